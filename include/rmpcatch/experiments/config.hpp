@@ -1,0 +1,102 @@
+#pragma once
+// The one configuration loader. A configuration is a YAML tree: the embedded
+// defaults (config/*.yaml, each file one top-level section) overlaid with a
+// scenario file and then with --set overrides. The defaults are the schema: a
+// key that is not in them is an error, and every typed read checks its range.
+// Errors are one line naming the file, the dotted key and the allowed range.
+#include <yaml-cpp/yaml.h>
+
+#include <limits>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rmpcatch {
+
+/// Bad input (file, YAML, key, type or range). `what()` is one line.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// An interval for range checks; formats itself as "[0, inf)" etc.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+  static Range any() { return {}; }
+  static Range atLeast(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, true}; }
+  static Range above(double lo) { return {lo, std::numeric_limits<double>::infinity(), true, true}; }
+  static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+  static Range halfOpen(double lo, double hi) { return {lo, hi, false, true}; }  ///< [lo, hi)
+  static Range open(double lo, double hi) { return {lo, hi, true, true}; }
+  bool contains(double x) const;
+  std::string str() const;
+};
+
+/// Where each leaf of a merged tree came from (dotted key → file name).
+using Origins = std::map<std::string, std::string>;
+
+/// A view of one map in the merged configuration, with typed, range-checked reads.
+class ConfigNode {
+ public:
+  ConfigNode(YAML::Node node, std::string path, std::shared_ptr<const Origins> origins);
+
+  const YAML::Node& yaml() const { return node_; }
+  const std::string& path() const { return path_; }
+  bool has(const std::string& key) const;
+
+  ConfigNode child(const std::string& key) const;  ///< a required sub-map
+  double getDouble(const std::string& key, Range r = Range::any()) const;
+  int getInt(const std::string& key, Range r = Range::any()) const;
+  std::uint64_t getUint64(const std::string& key) const;
+  bool getBool(const std::string& key) const;
+  std::string getString(const std::string& key) const;
+  /// A string that must be one of `allowed`.
+  std::string getEnum(const std::string& key, const std::vector<std::string>& allowed) const;
+  std::vector<double> getDoubles(const std::string& key, Range r = Range::any(),
+                                 std::size_t min_count = 0, std::size_t max_count = SIZE_MAX) const;
+  /// A list of sub-maps (e.g. waypoints); their own keys are checked by the caller.
+  std::vector<ConfigNode> getList(const std::string& key) const;
+
+  /// A ConfigError "FILE: KEY: MESSAGE" for `key` of this node.
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  std::string keyPath(const std::string& key) const;
+  std::string fileOf(const std::string& key) const;
+
+ private:
+  YAML::Node required(const std::string& key) const;
+  YAML::Node node_;
+  std::string path_;
+  std::shared_ptr<const Origins> origins_;
+};
+
+/// A whole configuration: the merged tree plus where every leaf came from.
+class Config {
+ public:
+  /// The embedded defaults (every config/*.yaml compiled into the binary).
+  static Config defaults();
+  /// Overlay a YAML file. Keys must exist in the tree already (else ConfigError).
+  void overlayFile(const std::string& file);
+  /// Overlay YAML text as if read from `origin` (tests, embedded scenarios).
+  void overlayText(const std::string& text, const std::string& origin);
+  /// Overlay one "dotted.key=value" (value parsed as YAML) from the command line.
+  void overlaySet(const std::string& assignment);
+
+  ConfigNode root() const;
+  ConfigNode section(const std::string& name) const { return root().child(name); }
+  /// Deep copy (the YAML tree is shared by reference otherwise).
+  Config clone() const;
+  const YAML::Node& tree() const { return tree_; }
+  std::string dump() const;  ///< the resolved configuration as YAML text
+
+ private:
+  void overlay(const YAML::Node& src, const std::string& origin);
+  YAML::Node tree_;
+  std::shared_ptr<Origins> origins_ = std::make_shared<Origins>();
+};
+
+}  // namespace rmpcatch

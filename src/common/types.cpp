@@ -1,0 +1,38 @@
+#include "rmpcatch/common/types.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rmpcatch {
+
+TrajectoryPoint Trajectory::sample(double t_s) const {
+  if (points.empty()) return TrajectoryPoint{};
+  const double s = (t_s - t_start_s) / dt_s;
+  if (!(s > 0.0)) return points.front();  // also catches NaN
+  const auto last = static_cast<double>(points.size() - 1);
+  if (s >= last) return points.back();
+  const auto i = static_cast<std::size_t>(std::floor(s));
+  const double w = s - static_cast<double>(i);
+  const TrajectoryPoint& a = points[i];
+  const TrajectoryPoint& b = points[i + 1];
+  TrajectoryPoint out;
+  out.p_world = (1.0 - w) * a.p_world + w * b.p_world;
+  out.v_world = (1.0 - w) * a.v_world + w * b.v_world;
+  out.a_world = (1.0 - w) * a.a_world + w * b.a_world;
+  // Interpolate yaw along the shorter arc.
+  const double dyaw = std::remainder(b.yaw_rad - a.yaw_rad, 2.0 * M_PI);
+  out.yaw_rad = a.yaw_rad + w * dyaw;
+  return out;
+}
+
+Trajectory holdTrajectory(const Vec3& p_world, double yaw_rad, double t_start_s) {
+  Trajectory tr;
+  tr.t_start_s = t_start_s;
+  TrajectoryPoint pt;
+  pt.p_world = p_world;
+  pt.yaw_rad = yaw_rad;
+  tr.points.push_back(pt);
+  return tr;
+}
+
+}  // namespace rmpcatch
