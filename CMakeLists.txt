@@ -31,9 +31,15 @@ include(cmake/embed.cmake)
 # that adding a file to a layer needs no edit here.
 function(rmpcatch_layer name)
   file(GLOB _srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
-  add_library(rmpcatch_${name} STATIC ${_srcs})
-  target_include_directories(rmpcatch_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
-  target_link_libraries(rmpcatch_${name} PUBLIC ${ARGN})
+  if(_srcs)
+    add_library(rmpcatch_${name} STATIC ${_srcs})
+    target_include_directories(rmpcatch_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+    target_link_libraries(rmpcatch_${name} PUBLIC ${ARGN})
+  else()  # header-only so far
+    add_library(rmpcatch_${name} INTERFACE)
+    target_include_directories(rmpcatch_${name} INTERFACE ${PROJECT_SOURCE_DIR}/include)
+    target_link_libraries(rmpcatch_${name} INTERFACE ${ARGN})
+  endif()
 endfunction()
 
 rmpcatch_layer(common Eigen3::Eigen)
@@ -59,10 +65,11 @@ if(RMPCATCH_WITH_MUJOCO)
 
   rmpcatch_layer(sim rmpcatch_common mujoco::mujoco)
   target_link_libraries(rmpcatch_sim PUBLIC rmpcatch_resources)
+  target_link_libraries(rmpcatch_resources PUBLIC rmpcatch_common)
   rmpcatch_layer(render rmpcatch_sim rmpcatch_perception PkgConfig::OSMESA Threads::Threads)
   rmpcatch_layer(experiments rmpcatch_planner rmpcatch_control rmpcatch_perception rmpcatch_sim
                  rmpcatch_render yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
-  target_compile_definitions(rmpcatch_experiments PRIVATE
+  target_compile_definitions(rmpcatch_experiments PUBLIC
     RMPCATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RMPCATCH_PYTHON="/usr/bin/python3")
 

@@ -1,0 +1,116 @@
+#pragma once
+// The MuJoCo world of one flight: scene + hexacopter + kinematic target. It
+// steps physics, applies the motor lag, and answers physical questions (state,
+// ground clearance, terrain contact, instability). It knows nothing of
+// planners, detections or experiment bookkeeping.
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "rmpcatch/common/types.hpp"
+#include "rmpcatch/common/vehicle.hpp"
+#include "rmpcatch/sim/terrain.hpp"
+
+namespace rmpcatch::sim {
+
+/// The model could not be built (bad MJCF, missing element). One line.
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+constexpr int kNumRotors = 6;
+using RotorArray = std::array<double, kNumRotors>;
+
+struct MotorParams {
+  double tau_up_s = 0.0125;    ///< first-order lag when thrust rises
+  double tau_down_s = 0.025;   ///< ... and when it falls
+};
+
+struct WorldParams {
+  std::string scene = "flat";            ///< "flat" or "mountain" (models/scene_<name>.xml)
+  std::string model_file;                ///< optional: a user MJCF file instead of the embedded scene
+  double timestep_s = 0.002;             ///< physics step (500 Hz)
+  MotorParams motor;
+  TerrainParams terrain;                 ///< used when the scene has an hfield named "terrain"
+  double camera_fovy_deg = 67.9351;      ///< vertical field of view of "up_camera"
+  int offscreen_width_px = 640;          ///< minimum off-screen buffer the renderers need
+  int offscreen_height_px = 480;
+};
+
+/// Installs MuJoCo error/warning handlers (idempotent, thread-safe) so that
+/// MuJoCo never prints "Press Enter" or waits on stdin. Errors are fatal: the
+/// message is printed on one line and the process exits with code 3.
+void installMujocoHandlers();
+
+class World {
+ public:
+  explicit World(const WorldParams& params);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const mjModel* model() const { return m_; }
+  mjModel* mutableModel() { return m_; }
+  const mjData* data() const { return d_; }
+  mjData* mutableData() { return d_; }
+  const Terrain& terrain() const { return terrain_; }
+  const WorldParams& params() const { return params_; }
+
+  /// Mass, inertia and rotor layout as the loaded model has them.
+  const VehicleParams& vehicle() const { return vehicle_; }
+
+  /// Puts the world back to its initial state with the carrier at rest.
+  void reset(const Vec3& carrier_p_world, double carrier_yaw_rad, const Vec3& target_p_world);
+  /// Sets the carrier's rotors to the hover thrust (motor state and command).
+  void setHoverThrust();
+
+  void setTargetPosition(const Vec3& p_world);
+  Vec3 targetPosition() const;
+  void setRotorCommands(const RotorArray& thrust_n);  ///< commanded thrusts, clamped to limits
+  const RotorArray& rotorThrusts() const { return thrust_state_; }  ///< after the motor lag
+
+  /// One physics step: motor lag, then mj_step.
+  void step();
+  double time() const { return d_->time; }
+  CarrierState carrierState() const;
+
+  /// Distance from the carrier's centre straight down to terrain (ray).
+  double groundClearance() const;
+  /// Terrain height straight below a point (the same surface the physics has).
+  double terrainHeight(double x, double y) const { return terrain_.height(x, y); }
+  /// Any contact of a carrier geom with the ground or terrain.
+  bool carrierTouchesTerrain() const;
+  /// MuJoCo reported instability (bad qacc, NaN) or the state is not finite.
+  bool diverged() const;
+
+  int upCameraId() const { return up_camera_id_; }
+  int carrierBodyId() const { return carrier_body_; }
+  int targetBodyId() const { return target_body_; }
+
+ private:
+  void loadModel();
+  void extractVehicle();
+  void fillTerrain();
+
+  WorldParams params_;
+  Terrain terrain_;
+  mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
+  VehicleParams vehicle_;
+  RotorArray thrust_cmd_{};
+  RotorArray thrust_state_{};
+  std::array<int, kNumRotors> actuator_ids_{};
+  int carrier_body_ = -1;
+  int target_body_ = -1;
+  int target_mocap_ = -1;
+  int up_camera_id_ = -1;
+  int qpos_adr_ = 0;
+  int qvel_adr_ = 0;
+  int terrain_group_ = 0;
+};
+
+}  // namespace rmpcatch::sim
