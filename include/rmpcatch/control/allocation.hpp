@@ -1,0 +1,73 @@
+#pragma once
+// Control allocation ("mixer") for a six-rotor airframe: wrench = A u, where
+// wrench = (collective thrust N, roll, pitch, yaw torque N m in body frame) and
+// u = the six rotor thrusts, N. The unconstrained solution is the pseudo-inverse
+// u = A⁺ wrench; when that leaves the rotor limits, the wrench is reduced with
+// the thrust direction (roll/pitch torque) first:
+//   1. roll/pitch torque is kept whole if some collective thrust makes it fit,
+//      else scaled down (direction kept) to the largest fraction that fits;
+//   2. collective thrust is moved into the interval in which that roll/pitch
+//      torque fits (shifted up or down; it gives way to roll/pitch);
+//   3. yaw torque is added only as far as it fits without moving any rotor out
+//      of its limits (scaled down, sign kept; yaw gives way to both).
+#include <Eigen/Core>
+
+#include "rmpcatch/common/types.hpp"
+#include "rmpcatch/common/vehicle.hpp"
+
+namespace rmpcatch::control {
+
+constexpr int kRotorCount = 6;
+using RotorVector = Eigen::Matrix<double, kRotorCount, 1>;
+using Wrench = Eigen::Vector4d;  ///< (collective thrust N, torque x, y, z N m), body frame
+using AllocationMatrix = Eigen::Matrix<double, 4, kRotorCount>;
+using AllocationInverse = Eigen::Matrix<double, kRotorCount, 4>;
+
+/// Row 0: Σ f_i; rows 1-3: Σ r_i × (0, 0, f_i) + spin_i k f_i e_z.
+/// Throws std::invalid_argument unless the vehicle has exactly six rotors.
+AllocationMatrix allocationMatrix(const VehicleParams& vehicle);
+
+struct AllocationResult {
+  RotorVector thrust_n = RotorVector::Zero();  ///< within [min, max] per rotor
+  Wrench wrench = Wrench::Zero();              ///< what thrust_n produces, A u
+  double roll_pitch_scale = 1.0;  ///< fraction of the roll/pitch torque kept (1 = all)
+  double yaw_scale = 1.0;         ///< fraction of the yaw torque kept
+  bool collective_shifted = false;  ///< collective thrust moved to make room
+  bool saturated() const {
+    return roll_pitch_scale < 1.0 || yaw_scale < 1.0 || collective_shifted;
+  }
+};
+
+class RotorAllocator {
+ public:
+  /// Throws std::invalid_argument for a vehicle without six rotors, a rank-
+  /// deficient layout, or one where collective thrust does not load every rotor.
+  explicit RotorAllocator(const VehicleParams& vehicle);
+
+  /// Rotor thrusts for `demand`, saturated as described at the top of this file.
+  AllocationResult allocate(const Wrench& demand) const;
+  /// The unconstrained pseudo-inverse solution (may leave the rotor limits).
+  RotorVector allocateUnconstrained(const Wrench& demand) const { return pinv_ * demand; }
+  /// The wrench produced by rotor thrusts `u`.
+  Wrench wrench(const RotorVector& u) const { return a_ * u; }
+
+  const AllocationMatrix& matrix() const { return a_; }
+  const AllocationInverse& pseudoInverse() const { return pinv_; }
+  double thrustMin() const { return f_min_; }
+  double thrustMax() const { return f_max_; }
+
+ private:
+  /// Collective thrust interval [lo, hi] in which base + c * pinv_.col(0) is within limits.
+  void collectiveInterval(const RotorVector& base, double* lo, double* hi) const;
+  /// Largest s in [0, 1] such that some collective fits base + s * d.
+  double maxScaleWithCollective(const RotorVector& base, const RotorVector& d) const;
+  /// Largest s in [0, 1] such that base + s * d is within limits as it stands.
+  double maxScaleFixed(const RotorVector& base, const RotorVector& d) const;
+
+  AllocationMatrix a_;
+  AllocationInverse pinv_;
+  double f_min_;
+  double f_max_;
+};
+
+}  // namespace rmpcatch::control

@@ -1,0 +1,45 @@
+#pragma once
+// Gains and limits of the tracking cascade. Loaded from config/controller.yaml
+// (experiments/load_controller.hpp); the defaults here equal the YAML defaults
+// and are tuned for the RotorS firefly airframe (docs/CONTROLLER.md).
+//
+// Gains are in acceleration units (mass and inertia factored out), so that the
+// same numbers give the same closed-loop dynamics on any airframe: the position
+// loop commands m/s², the rate loop rad/s².
+#include "rmpcatch/common/types.hpp"
+
+namespace rmpcatch::control {
+
+struct ControllerParams {
+  /// Controller update rate; the integrator uses dt = 1 / rate_hz.
+  double rate_hz = 500.0;
+
+  // Position / velocity loop (world frame): a = -kp e_p - kv e_v - ki ∫e_p + a_ref.
+  double kp_xy_per_s2 = 6.0;   ///< horizontal position gain, (m/s²)/m
+  double kp_z_per_s2 = 8.0;    ///< vertical position gain, (m/s²)/m
+  double kv_xy_per_s = 4.5;    ///< horizontal velocity gain, (m/s²)/(m/s)
+  double kv_z_per_s = 5.0;     ///< vertical velocity gain, (m/s²)/(m/s)
+  double ki_xy_per_s3 = 0.0;   ///< horizontal integral gain, (m/s²)/(m s)
+  double ki_z_per_s3 = 1.0;    ///< vertical integral gain, (m/s²)/(m s)
+  double integral_limit_mps2 = 2.0;  ///< bound on each component of the integral term, m/s²
+  bool acceleration_feedforward = true;  ///< add the reference acceleration a_ref
+
+  // Thrust vector limits.
+  double max_tilt_deg = 45.0;         ///< angle of the thrust vector from world +z, deg
+  double thrust_min_fraction = 0.1;   ///< min collective thrust / (n_rotors * rotor max)
+  double thrust_max_fraction = 0.9;   ///< max collective thrust / (n_rotors * rotor max)
+
+  // Attitude loop: ω_cmd = -k_att ∘ e_R (body frame, roll, pitch, yaw).
+  Vec3 attitude_gain_per_s = Vec3(8.0, 8.0, 2.0);     ///< (rad/s) per unit of e_R
+  Vec3 rate_limit_radps = Vec3(5.0, 5.0, 2.0);        ///< |ω_cmd| bound per axis, rad/s
+
+  // Body-rate loop: α_cmd = k_rate ∘ (ω_cmd - ω).
+  Vec3 rate_gain_per_s = Vec3(20.0, 20.0, 5.0);       ///< (rad/s²) per (rad/s)
+
+  double dt_s() const { return 1.0 / rate_hz; }
+};
+
+/// Throws std::invalid_argument naming the first field that is out of range.
+void validate(const ControllerParams& params);
+
+}  // namespace rmpcatch::control
