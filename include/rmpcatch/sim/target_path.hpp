@@ -1,0 +1,72 @@
+#pragma once
+// Kinematic target paths (thesis §4.1, SPEC "The experiments"): stationary,
+// linear, random walk and scripted waypoints. Each path is seeded and advanced
+// with the physics step; linear and random paths reflect off a floor kept above
+// the terrain.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rmpcatch/common/rng.hpp"
+#include "rmpcatch/common/types.hpp"
+
+namespace rmpcatch::sim {
+
+struct ScriptedWaypoint {
+  Vec3 p_world = Vec3::Zero();
+  double speed_mps = 2.0;  ///< speed on the leg that ends at this waypoint
+};
+
+struct TargetPathParams {
+  std::string kind = "stationary";  ///< stationary | linear | random | scripted
+  double speed_mps = 2.0;
+  /// Direction: azimuth phi (from +x, counter-clockwise) and polar angle theta
+  /// (from +z): theta < 90° climbs, > 90° descends. Drawn uniformly per flight.
+  double phi_min_rad = 0.0, phi_max_rad = 2.0 * M_PI;
+  double theta_min_rad = M_PI / 3.0, theta_max_rad = 2.0 * M_PI / 3.0;
+  /// Random walk: every `random_step_s`, phi += U[-dphi, dphi], theta += U[-dtheta, dtheta].
+  double random_step_s = 0.01;
+  double random_dphi_rad = 1.5 * M_PI / 180.0;
+  double random_dtheta_rad = 1.0 * M_PI / 180.0;
+  /// Linear/random paths keep at least this clearance above the terrain by
+  /// reflecting theta (theta -> pi - theta) when they reach it going down.
+  double floor_clearance_m = 8.0;
+  /// Scripted: legs from the start through each waypoint; holds at the last.
+  std::vector<ScriptedWaypoint> waypoints;
+};
+
+class TargetPath {
+ public:
+  using HeightFn = std::function<double(double, double)>;
+  /// `terrain_height` gives the ground height below (x, y); null = flat at 0.
+  TargetPath(const TargetPathParams& params, const Vec3& start_world, std::uint64_t seed,
+             HeightFn terrain_height = nullptr);
+
+  const Vec3& position() const { return p_; }
+  const Vec3& velocity() const { return v_; }
+  double phi() const { return phi_; }
+  double theta() const { return theta_; }
+  /// Advances the path by dt (any step; the random walk ticks at its own rate).
+  void advance(double dt_s);
+
+ private:
+  void updateVelocity();
+  void reflectOffFloor();
+  TargetPathParams p_params_;
+  HeightFn height_;
+  Rng rng_;
+  Vec3 p_;
+  Vec3 v_ = Vec3::Zero();
+  double phi_ = 0.0;
+  double theta_ = M_PI / 2.0;
+  double walk_clock_s_ = 0.0;
+  std::size_t leg_ = 0;
+};
+
+/// Start position relative to a carrier at `carrier_p` with yaw `carrier_yaw`:
+/// distance d, image radius e (px, zero tilt) in direction `angle_rad` on the
+/// image: the target is above the carrier at height h = d / sqrt(1 + (e/f)^2).
+Vec3 relativeStart(const Vec3& carrier_p, double carrier_yaw_rad, double distance_m, double pixel_error_px,
+                   double angle_rad, double focal_px);
+
+}  // namespace rmpcatch::sim

@@ -1,0 +1,83 @@
+#include "rmpcatch/sim/target_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rmpcatch::sim {
+
+TargetPath::TargetPath(const TargetPathParams& params, const Vec3& start, std::uint64_t seed, HeightFn h)
+    : p_params_(params), height_(std::move(h)), rng_(seed), p_(start) {
+  phi_ = rng_.uniform(p_params_.phi_min_rad, p_params_.phi_max_rad);
+  theta_ = rng_.uniform(p_params_.theta_min_rad, p_params_.theta_max_rad);
+  updateVelocity();
+}
+
+void TargetPath::updateVelocity() {
+  const auto& k = p_params_.kind;
+  if (k == "linear" || k == "random") {
+    const double s = p_params_.speed_mps;
+    v_ = Vec3(s * std::sin(theta_) * std::cos(phi_), s * std::sin(theta_) * std::sin(phi_), s * std::cos(theta_));
+  } else if (k == "scripted" && leg_ < p_params_.waypoints.size()) {
+    const auto& wp = p_params_.waypoints[leg_];
+    const Vec3 d = wp.p_world - p_;
+    const double n = d.norm();
+    v_ = n > 1e-9 ? Vec3(d * (wp.speed_mps / n)) : Vec3::Zero();
+  } else {
+    v_.setZero();
+  }
+}
+
+void TargetPath::reflectOffFloor() {
+  const double ground = height_ ? height_(p_.x(), p_.y()) : 0.0;
+  if (p_.z() - ground < p_params_.floor_clearance_m && std::cos(theta_) < 0.0) {
+    theta_ = M_PI - theta_;  // mirror the descent into a climb of the same angle
+    updateVelocity();
+  }
+}
+
+void TargetPath::advance(double dt) {
+  const auto& k = p_params_.kind;
+  if (k == "stationary") return;
+  if (k == "scripted") {
+    double left = dt;
+    while (left > 0.0 && leg_ < p_params_.waypoints.size()) {
+      const auto& wp = p_params_.waypoints[leg_];
+      const double dist = (wp.p_world - p_).norm();
+      const double step = wp.speed_mps * left;
+      if (step >= dist) {
+        p_ = wp.p_world;
+        left -= wp.speed_mps > 0 ? dist / wp.speed_mps : left;
+        ++leg_;
+      } else {
+        p_ += (wp.p_world - p_) * (step / dist);
+        left = 0.0;
+      }
+      updateVelocity();
+    }
+    return;
+  }
+  if (k == "random") {
+    // The walk ticks at its own fixed rate, whatever the caller's step.
+    walk_clock_s_ += dt;
+    while (walk_clock_s_ >= p_params_.random_step_s - 1e-12) {
+      walk_clock_s_ -= p_params_.random_step_s;
+      phi_ += rng_.uniform(-p_params_.random_dphi_rad, p_params_.random_dphi_rad);
+      theta_ += rng_.uniform(-p_params_.random_dtheta_rad, p_params_.random_dtheta_rad);
+      theta_ = std::clamp(theta_, 0.0, M_PI);
+      updateVelocity();
+    }
+  }
+  p_ += v_ * dt;
+  reflectOffFloor();
+}
+
+Vec3 relativeStart(const Vec3& carrier_p, double yaw, double d, double e, double angle, double f) {
+  const double r = e / f;                       // tan of the angle off the optical axis
+  const double h = d / std::sqrt(1.0 + r * r);  // height above the carrier
+  const double rho = h * r;                     // horizontal offset
+  // Image direction (u along body x, v along body y) rotated into the world by yaw.
+  const double a = angle + yaw;
+  return carrier_p + Vec3(rho * std::cos(a), rho * std::sin(a), h);
+}
+
+}  // namespace rmpcatch::sim
