@@ -10,6 +10,9 @@
 //      torque fits (shifted up or down; it gives way to roll/pitch);
 //   3. yaw torque is added only as far as it fits without moving any rotor out
 //      of its limits (scaled down, sign kept; yaw gives way to both).
+// The result is exact (A u = demand) whenever the demand and its part without
+// yaw both fit, and it varies continuously with the demand (no jump at the
+// edge of the feasible set).
 #include <Eigen/Core>
 
 #include "rmpcatch/common/types.hpp"

@@ -15,12 +15,12 @@ struct ControllerParams {
   double rate_hz = 500.0;
 
   // Position / velocity loop (world frame): a = -kp e_p - kv e_v - ki ∫e_p + a_ref.
-  double kp_xy_per_s2 = 6.0;   ///< horizontal position gain, (m/s²)/m
-  double kp_z_per_s2 = 8.0;    ///< vertical position gain, (m/s²)/m
+  double kp_xy_per_s2 = 7.5;   ///< horizontal position gain, (m/s²)/m
+  double kp_z_per_s2 = 16.0;   ///< vertical position gain, (m/s²)/m
   double kv_xy_per_s = 4.5;    ///< horizontal velocity gain, (m/s²)/(m/s)
-  double kv_z_per_s = 5.0;     ///< vertical velocity gain, (m/s²)/(m/s)
+  double kv_z_per_s = 8.0;     ///< vertical velocity gain, (m/s²)/(m/s)
   double ki_xy_per_s3 = 0.0;   ///< horizontal integral gain, (m/s²)/(m s)
-  double ki_z_per_s3 = 1.0;    ///< vertical integral gain, (m/s²)/(m s)
+  double ki_z_per_s3 = 2.0;    ///< vertical integral gain, (m/s²)/(m s)
   double integral_limit_mps2 = 2.0;  ///< bound on each component of the integral term, m/s²
   bool acceleration_feedforward = true;  ///< add the reference acceleration a_ref
 

@@ -1,0 +1,157 @@
+// The six-rotor allocation: exact where the rotor limits allow, and under
+// saturation the roll/pitch torque keeps its direction, yaw gives way first,
+// collective thrust second.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "rmpcatch/control/allocation.hpp"
+#include "rmpcatch/control/firefly.hpp"
+
+namespace rmpcatch::control {
+namespace {
+
+Wrench wrench(double t, double x, double y, double z) {
+  Wrench w;
+  w << t, x, y, z;
+  return w;
+}
+
+bool withinLimits(const RotorVector& u, double lo, double hi) {
+  return (u.array() >= lo - 1e-12).all() && (u.array() <= hi + 1e-12).all();
+}
+
+TEST(Allocation, MatrixColumnsFollowRotorGeometryAndSpin) {
+  const AllocationMatrix a = allocationMatrix(fireflyVehicle());
+  // Rotor 0, front-left at 30°, ccw propeller: lifts the left side (+roll), the
+  // nose (-pitch about +y), and pushes the body clockwise (-yaw).
+  EXPECT_NEAR(a(0, 0), 1.0, 1e-15);
+  EXPECT_NEAR(a(1, 0), 0.215 * 0.5, 1e-12);
+  EXPECT_NEAR(a(2, 0), -0.215 * std::sqrt(3.0) / 2.0, 1e-12);
+  EXPECT_NEAR(a(3, 0), -0.016, 1e-15);
+  // Rotor 1 at 90° (left, cw): +roll, no pitch, +yaw. Rotor 4 at 270° (right,
+  // ccw): -roll, no pitch, -yaw.
+  EXPECT_NEAR(a(1, 1), 0.215, 1e-12);
+  EXPECT_NEAR(a(2, 1), 0.0, 1e-12);
+  EXPECT_NEAR(a(3, 1), 0.016, 1e-15);
+  EXPECT_NEAR(a(1, 4), -0.215, 1e-12);
+  EXPECT_NEAR(a(2, 4), 0.0, 1e-12);
+  EXPECT_NEAR(a(3, 4), -0.016, 1e-15);
+  for (int i = 0; i < kRotorCount; ++i) EXPECT_DOUBLE_EQ(a(3, i), (i % 2 == 0 ? -0.016 : 0.016)) << "rotor " << i;
+}
+
+TEST(Allocation, PseudoInverseIsARightInverse) {
+  const RotorAllocator alloc(fireflyVehicle());
+  const Eigen::Matrix4d ident = alloc.matrix() * alloc.pseudoInverse();
+  EXPECT_LT((ident - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff(), 1e-12) << ident;
+}
+
+TEST(Allocation, RoundTripWrenchToRotorsAndBackWithin1e9) {
+  const RotorAllocator alloc(fireflyVehicle());
+  const Wrench demands[] = {wrench(15.0, 0.0, 0.0, 0.0), wrench(15.0, 0.3, -0.2, 0.05),
+                            wrench(22.0, -0.5, 0.4, -0.1), wrench(5.0, 0.1, 0.1, 0.02)};
+  for (const Wrench& d : demands) {
+    const AllocationResult r = alloc.allocate(d);
+    EXPECT_FALSE(r.saturated()) << "demand " << d.transpose() << " rotors " << r.thrust_n.transpose();
+    EXPECT_LT((alloc.wrench(r.thrust_n) - d).cwiseAbs().maxCoeff(), 1e-9)
+        << "demand " << d.transpose() << " achieved " << alloc.wrench(r.thrust_n).transpose();
+    EXPECT_LT((r.wrench - d).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
+TEST(Allocation, HoverWrenchLoadsEveryRotorEqually) {
+  const VehicleParams v = fireflyVehicle();
+  const RotorAllocator alloc(v);
+  const double weight_n = v.mass_kg * v.gravity_mps2;
+  const AllocationResult r = alloc.allocate(wrench(weight_n, 0, 0, 0));
+  for (int i = 0; i < kRotorCount; ++i) EXPECT_NEAR(r.thrust_n(i), weight_n / 6.0, 1e-12) << "rotor " << i;
+}
+
+TEST(Allocation, SaturationKeepsRollPitchTorqueDirectionAndRotorLimits) {
+  const RotorAllocator alloc(fireflyVehicle());
+  const Wrench demand = wrench(20.0, 4.0, -3.0, 0.5);  // far beyond what six 6 N rotors give
+  const AllocationResult r = alloc.allocate(demand);
+  EXPECT_TRUE(withinLimits(r.thrust_n, 0.0, 6.0)) << r.thrust_n.transpose();
+  const Eigen::Vector2d want = demand.segment<2>(1);
+  const Eigen::Vector2d got = r.wrench.segment<2>(1);
+  const double cross = want.x() * got.y() - want.y() * got.x();
+  EXPECT_LT(std::abs(cross) / (want.norm() * got.norm()), 1e-9)
+      << "roll/pitch torque demanded " << want.transpose() << " achieved " << got.transpose();
+  EXPECT_GT(want.dot(got), 0.0);
+  EXPECT_LT(r.roll_pitch_scale, 1.0);
+  EXPECT_NEAR(r.roll_pitch_scale, got.norm() / want.norm(), 1e-9);
+  EXPECT_LT(r.yaw_scale, 1.0);
+  EXPECT_GE(r.wrench(3) * demand(3), 0.0) << "yaw torque never reverses";
+  EXPECT_TRUE(r.saturated());
+}
+
+TEST(Allocation, YawGivesWayBeforeCollectiveThrust) {
+  const RotorAllocator alloc(fireflyVehicle());
+  const Wrench demand = wrench(33.0, 0.0, 0.0, 0.5);  // rotors at 5.5 N, yaw needs ±5 N
+  const AllocationResult r = alloc.allocate(demand);
+  EXPECT_TRUE(withinLimits(r.thrust_n, 0.0, 6.0)) << r.thrust_n.transpose();
+  EXPECT_NEAR(r.wrench(0), 33.0, 1e-9) << "collective thrust must be kept";
+  EXPECT_GT(r.yaw_scale, 0.0);
+  EXPECT_LT(r.yaw_scale, 1.0);
+  EXPECT_NEAR(r.wrench(3), r.yaw_scale * 0.5, 1e-9);
+  EXPECT_GT(r.wrench(3), 0.0) << "yaw torque keeps its sign";
+  EXPECT_FALSE(r.collective_shifted);
+}
+
+TEST(Allocation, CollectiveShiftsUpToKeepRollTorqueAtLowThrust) {
+  const RotorAllocator alloc(fireflyVehicle());
+  const Wrench demand = wrench(1.0, 0.8, 0.0, 0.0);  // 0.8 N m of roll needs more than 1 N in total
+  const AllocationResult r = alloc.allocate(demand);
+  EXPECT_TRUE(withinLimits(r.thrust_n, 0.0, 6.0)) << r.thrust_n.transpose();
+  EXPECT_NEAR(r.wrench(1), 0.8, 1e-9) << "roll torque must be kept whole";
+  EXPECT_GT(r.wrench(0), 1.0) << "collective thrust shifted up";
+  EXPECT_TRUE(r.collective_shifted);
+  EXPECT_DOUBLE_EQ(r.roll_pitch_scale, 1.0);
+}
+
+TEST(Allocation, CollectiveShiftsDownToKeepPitchTorqueAtHighThrust) {
+  const RotorAllocator alloc(fireflyVehicle());
+  const Wrench demand = wrench(35.0, 0.0, -1.0, 0.0);
+  const AllocationResult r = alloc.allocate(demand);
+  EXPECT_TRUE(withinLimits(r.thrust_n, 0.0, 6.0)) << r.thrust_n.transpose();
+  EXPECT_NEAR(r.wrench(2), -1.0, 1e-9);
+  EXPECT_LT(r.wrench(0), 35.0);
+  EXPECT_TRUE(r.collective_shifted);
+}
+
+// Property over many random demands, feasible and not.
+TEST(Allocation, RandomDemandsStayInLimitsKeepDirectionAndAreExactWhenFeasible) {
+  const RotorAllocator alloc(fireflyVehicle());
+  std::mt19937_64 rng(12345);
+  std::uniform_real_distribution<double> thrust(-5.0, 45.0);
+  std::uniform_real_distribution<double> torque(-3.0, 3.0);
+  std::uniform_real_distribution<double> yaw(-0.6, 0.6);
+  int feasible = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Wrench d = wrench(thrust(rng), torque(rng) * (k % 3 == 0 ? 0.1 : 1.0), torque(rng) * (k % 3 == 0 ? 0.1 : 1.0), yaw(rng));
+    const AllocationResult r = alloc.allocate(d);
+    ASSERT_TRUE(withinLimits(r.thrust_n, 0.0, 6.0)) << "demand " << d.transpose() << " rotors " << r.thrust_n.transpose();
+    const Eigen::Vector2d rp = d.segment<2>(1) * r.roll_pitch_scale;
+    ASSERT_LT((r.wrench.segment<2>(1) - rp).norm(), 1e-9)
+        << "demand " << d.transpose() << " achieved " << r.wrench.transpose();
+    ASSERT_NEAR(r.wrench(3), r.yaw_scale * d(3), 1e-9);
+    // Exact whenever the demand fits, and so does its part without yaw.
+    const RotorVector u = alloc.allocateUnconstrained(d);
+    const RotorVector u_no_yaw = alloc.allocateUnconstrained(wrench(d(0), d(1), d(2), 0.0));
+    if (withinLimits(u, 0.0, 6.0) && withinLimits(u_no_yaw, 0.0, 6.0)) {
+      ++feasible;
+      ASSERT_FALSE(r.saturated()) << "demand " << d.transpose();
+      ASSERT_LT((r.thrust_n - u).cwiseAbs().maxCoeff(), 1e-12);
+    }
+  }
+  EXPECT_GT(feasible, 100) << "the sample should include feasible demands";
+}
+
+TEST(Allocation, RejectsAVehicleWithoutSixRotors) {
+  VehicleParams v = fireflyVehicle();
+  v.rotors.pop_back();
+  EXPECT_THROW(RotorAllocator{v}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rmpcatch::control
