@@ -39,10 +39,13 @@ LimitedThrust limitThrustVector(const Vec3& thrust_world_n, const ThrustLimits& 
 }
 
 Mat3 desiredAttitude(const Vec3& thrust_dir_world, double yaw_rad) {
+  // Lee's construction with the heading's normal as the reference (as in
+  // PX4), so that body x stays in the heading's vertical plane and the yaw
+  // angle of the result is exactly yaw_rad at any tilt.
   const Vec3 b3 = thrust_dir_world.normalized();
-  const Vec3 heading(std::cos(yaw_rad), std::sin(yaw_rad), 0.0);
-  const Vec3 b2 = b3.cross(heading).normalized();
-  const Vec3 b1 = b2.cross(b3);
+  const Vec3 side(-std::sin(yaw_rad), std::cos(yaw_rad), 0.0);
+  const Vec3 b1 = side.cross(b3).normalized();
+  const Vec3 b2 = b3.cross(b1);
   Mat3 r;
   r.col(0) = b1;
   r.col(1) = b2;

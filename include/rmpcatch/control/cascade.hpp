@@ -38,9 +38,10 @@ struct LimitedThrust {
 LimitedThrust limitThrustVector(const Vec3& thrust_world_n, const ThrustLimits& limits);
 
 /// Desired attitude: body z along the thrust direction, body x in the vertical
-/// plane of heading yaw (b2 = b3 × (cos ψ, sin ψ, 0) normalised, b1 = b2 × b3).
-/// `thrust_dir_world` need not be normalised; it must not be horizontal-parallel
-/// to the heading (excluded by any tilt limit below 90°).
+/// plane of heading ψ (b1 = (-sin ψ, cos ψ, 0) × b3 normalised, b2 = b3 × b1),
+/// so the yaw angle atan2(R10, R00) of the result is ψ at any tilt.
+/// `thrust_dir_world` need not be normalised; it must not be horizontal
+/// (excluded by any tilt limit below 90°).
 Mat3 desiredAttitude(const Vec3& thrust_dir_world, double yaw_rad);
 
 /// Lee's SO(3) attitude error in body frame: e_R = ½ vee(R_dᵀ R - Rᵀ R_d).
