@@ -40,6 +40,8 @@ TEST(ClosedLoop, HoverAt10mStaysWithin2cmAndHalfDegreeForTenSecondsFromMotorsOff
   EXPECT_LT(max_err_m, 0.02) << "max position error " << max_err_m << " m";
   EXPECT_LT(max_tilt_deg, 0.5) << "max tilt " << max_tilt_deg << " deg";
   EXPECT_LT(worst_rotor_rel, 0.01) << "rotor thrust off m g / 6 by " << 100 * worst_rotor_rel << " %";
+  std::printf("[ hover ] max error %.4f m, max tilt %.4f deg, rotors off m g / 6 by %.2e\n", max_err_m,
+              max_tilt_deg, worst_rotor_rel);
 }
 
 TEST(ClosedLoop, HoverRecoversFromHalfMetreOffsetAnd15DegreeTiltWithin4s) {
