@@ -1,0 +1,293 @@
+#include "rmpcatch/planner/planner.hpp"
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace rmpcatch::planner {
+
+namespace {
+
+bool finite3(const Vec3& v) { return v.allFinite(); }
+
+}  // namespace
+
+double yawOf(const Quat& q_world_body) {
+  const Mat3 R = q_world_body.normalized().toRotationMatrix();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+Vec3 backProjectTarget(const CarrierState& state, const Detection& det, const CameraIntrinsics& cam) {
+  const Vec3 ray_body(det.u_px / cam.fx_px, det.v_px / cam.fy_px, 1.0);
+  const Vec3 p_body = det.d_m * ray_body.stableNormalized();
+  return state.p_world + state.q_world_body.normalized() * p_body;
+}
+
+Eigen::Vector2d projectZeroTilt(const Vec3& p_carrier_world, double yaw_rad,
+                                const Vec3& p_target_world, const CameraIntrinsics& cam,
+                                double min_height_m, bool* in_front) {
+  const rmp::ImageMap map =
+      rmp::ImageMap::make(p_target_world, yaw_rad, cam.fx_px, cam.fy_px, min_height_m);
+  if (in_front) *in_front = map.inFront(p_carrier_world);
+  return map.at(p_carrier_world).x;
+}
+
+// The leaves of one mode with everything that is constant over a horizon.
+struct Planner::Horizon {
+  bool use_distance = false;
+  bool use_image = false;
+  bool use_ground = false;
+  bool need_distance = false;  // for the distance leaf or for the damper switch
+  double dampers_off_below_m = 0.0;
+  double image_z_scale = 1.0;
+  double image_weight = 0.0;
+  Summation summation = Summation::kThesis;
+  rmp::DistanceMap distance_map;
+  rmp::ImageMap image_map;
+  rmp::DistancePolicy distance_damped, distance_undamped;
+  rmp::ImagePolicy image_damped, image_undamped;
+  rmp::GroundPolicy ground;
+};
+
+Planner::Planner(const PlannerParams& params, const CameraIntrinsics& camera)
+    : params_(params), camera_(camera) {}
+
+void Planner::setTerrain(TerrainHeightFn terrain) { terrain_ = std::move(terrain); }
+
+void Planner::setFlatGround(double z_ground_m) {
+  terrain_ = nullptr;
+  flat_ground_m_ = z_ground_m;
+}
+
+double Planner::terrainAt(double x, double y) const {
+  return terrain_ ? terrain_(x, y) : flat_ground_m_;
+}
+
+void Planner::makeHorizon(Mode m, bool target_known, const Vec3& p_target_world, double yaw_rad,
+                          Horizon* h) const {
+  const ModeParams& mp = params_.mode(m);
+  const DampingColumn& col = params_.dampingColumn();
+  h->use_distance = target_known && mp.a_d > 0.0;
+  h->use_image = target_known && (mp.a_u > 0.0 || mp.a_v > 0.0);
+  h->use_ground = mp.a_d2g > 0.0;
+  h->dampers_off_below_m = mp.dampers_off_below_m;
+  h->need_distance = target_known && (h->use_distance || mp.dampers_off_below_m > 0.0);
+  h->image_z_scale = mp.image_z_column_scale;
+  h->image_weight = 0.5 * (mp.a_u + mp.a_v);  // eq. 3.22 from the metric as set
+  h->summation = mp.summation;
+
+  h->distance_map.p_target_world = p_target_world;
+  h->image_map = rmp::ImageMap::make(p_target_world, yaw_rad, camera_.fx_px, camera_.fy_px,
+                                     params_.min_target_height_m);
+
+  rmp::DistancePolicy& dd = h->distance_damped;
+  dd.d_goal_m = mp.d_goal_m;
+  dd.f_max_mps2 = params_.f_max_mps2;
+  dd.beta_d = mp.distance_damper ? col.beta_d * mp.beta_d_scale : 0.0;
+  dd.a_d = mp.a_d;
+  dd.soft = params_.soft_distance;
+  h->distance_undamped = dd;
+  h->distance_undamped.beta_d = 0.0;
+
+  rmp::ImagePolicy& id = h->image_damped;
+  id.uv_goal_px = Eigen::Vector2d(params_.u_goal_px, params_.v_goal_px);
+  id.f_max_mps2 = params_.f_max_mps2;
+  id.beta_uv = mp.image_damper ? col.beta_uv : 0.0;
+  id.a_u_set = mp.a_u;
+  id.a_v_set = mp.a_v;
+  id.fx_px = camera_.fx_px;
+  id.fy_px = camera_.fy_px;
+  id.soft = params_.soft_image;
+  h->image_undamped = id;
+  h->image_undamped.beta_uv = 0.0;
+
+  h->ground.alpha = col.alpha_d2g;
+  h->ground.beta = col.beta_d2g;
+  h->ground.f_max_mps2 = params_.f_max_mps2;
+  h->ground.a_d2g = mp.a_d2g;
+  h->ground.min_distance_m = params_.min_ground_distance_m;
+}
+
+Vec3 Planner::evaluate(const Horizon& h, const Vec3& p, const Vec3& v, double z_ground_m,
+                       AccelerationBreakdown* detail) const {
+  rmp::ThesisSum<3> thesis;
+  rmp::MetricSum<3> metric;
+  const bool use_thesis = h.summation == Summation::kThesis;
+
+  double d_m = 0.0;
+  rmp::TaskPoint<1> dist;
+  if (h.need_distance) {
+    dist = h.distance_map.at(p);
+    d_m = dist.x(0);
+  }
+  const bool dampers_off = h.need_distance && d_m < h.dampers_off_below_m;
+
+  if (h.use_distance) {
+    const rmp::DistancePolicy& pol = dampers_off ? h.distance_undamped : h.distance_damped;
+    const double d_dot = (dist.J * v)(0);  // ḋ = J_d ṗ, target held still
+    const rmp::Rmp<1> leaf = pol.evaluate(d_m, d_dot);
+    if (use_thesis) {
+      const Vec3 a = thesis.add<1>(leaf, dist.J, leaf.A(0, 0));
+      if (detail) detail->a_distance_world = a;
+    } else {
+      metric.add<1>(leaf, dist.J);
+      if (detail) detail->a_distance_world = rmp::pulledAcceleration<1, 3>(leaf, dist.J);
+    }
+    if (detail) detail->f_distance_mps2 = leaf.f(0);
+  }
+
+  if (h.use_image) {
+    const rmp::TaskPoint<2> img = h.image_map.at(p);
+    const rmp::ImagePolicy& pol = dampers_off ? h.image_undamped : h.image_damped;
+    const Eigen::Vector2d uv_dot = img.J * v;  // unscaled J: the true image rate
+    const rmp::Rmp<2> leaf = pol.evaluate(img.x, uv_dot, h.image_map.height(p));
+    const rmp::Jac<2, 3> Js = rmp::scaleZColumn(img.J, h.image_z_scale);  // shapes the pullback only
+    if (use_thesis) {
+      const Vec3 a = thesis.add<2>(leaf, Js, h.image_weight);
+      if (detail) detail->a_image_world = a;
+    } else {
+      metric.add<2>(leaf, Js);
+      if (detail) detail->a_image_world = rmp::pulledAcceleration<2, 3>(leaf, Js);
+    }
+    if (detail) detail->f_image_pxps2 = leaf.f;
+  }
+
+  if (h.use_ground && std::isfinite(z_ground_m)) {
+    const rmp::TaskPoint<1> gnd = rmp::GroundMap{z_ground_m}.at(p);
+    const rmp::Rmp<1> leaf = h.ground.evaluate(gnd.x(0), v.z());  // ḋ_gnd = ż
+    if (use_thesis) {
+      const Vec3 a = thesis.add<1>(leaf, gnd.J, leaf.A(0, 0));
+      if (detail) detail->a_ground_world = a;
+    } else {
+      metric.add<1>(leaf, gnd.J);
+      if (detail) detail->a_ground_world = rmp::pulledAcceleration<1, 3>(leaf, gnd.J);
+    }
+    if (detail) detail->f_ground_mps2 = leaf.f(0);
+  }
+
+  Vec3 a = use_thesis ? thesis.resolve() : metric.resolve(params_.metric_regularisation);
+  const double limit = params_.accel_limit_mps2;
+  if (limit > 0.0) {
+    const double n = a.norm();
+    if (n > limit) a *= limit / n;
+  }
+
+  if (detail) {
+    detail->a_sum_world = a;
+    detail->d_ground_m = p.z() - z_ground_m;
+    if (h.need_distance) detail->d_m = d_m;
+    else detail->d_m = (p - h.distance_map.p_target_world).norm();
+    detail->uv_zero_tilt_px = h.image_map.at(p).x;
+  }
+  return a;
+}
+
+Vec3 Planner::acceleration(Mode m, const Vec3& p_world, const Vec3& v_world, bool target_known,
+                           const Vec3& p_target_world, double yaw_rad, double z_ground_m,
+                           AccelerationBreakdown* detail) const {
+  Horizon h;
+  makeHorizon(m, target_known, p_target_world, yaw_rad, &h);
+  return evaluate(h, p_world, v_world, z_ground_m, detail);
+}
+
+PlanStatus Planner::replan(const CarrierState& state, const Detection& det, double t_s,
+                           Trajectory& out, PlanReport* report) {
+  const double qn = state.q_world_body.coeffs().norm();
+  if (!finite3(state.p_world) || !finite3(state.v_world) || !(qn > 1e-9) || !std::isfinite(qn) ||
+      !std::isfinite(t_s)) {
+    if (report) {
+      report->status = PlanStatus::kInvalidState;
+      report->mode = report->previous_mode = mode_;
+    }
+    return PlanStatus::kInvalidState;
+  }
+
+  const double yaw = yawOf(state.q_world_body);  // held over the horizon (SPEC: trajectory yaw)
+  const double z_ground0 = terrainAt(state.p_world.x(), state.p_world.y());
+  ModeInputs in;
+  in.altitude_m = std::isfinite(z_ground0) ? state.p_world.z() - z_ground0
+                                           : std::numeric_limits<double>::infinity();
+  const bool det_ok = det.valid && std::isfinite(det.u_px) && std::isfinite(det.v_px) &&
+                      std::isfinite(det.d_m) && det.d_m > 0.0;
+  Vec3 p_target = Vec3::Zero();
+  if (det_ok) {
+    p_target = backProjectTarget(state, det, camera_);
+    in.target_known = p_target.allFinite();
+  }
+  if (in.target_known) {
+    in.uv_zero_tilt_px = projectZeroTilt(state.p_world, yaw, p_target, camera_,
+                                         params_.min_target_height_m, &in.target_in_front);
+    in.d_m = det.d_m;
+  }
+
+  const Mode previous = mode_;
+  mode_ = nextMode(mode_, in, params_, camera_);
+
+  if (report) {
+    *report = PlanReport{};
+    report->mode = mode_;
+    report->previous_mode = previous;
+    report->target_known = in.target_known;
+    report->p_target_world = p_target;
+    report->uv_real_px = Eigen::Vector2d(det.u_px, det.v_px);
+    report->uv_zero_tilt_px = in.uv_zero_tilt_px;
+    report->target_in_front = in.target_in_front;
+    report->d_m = in.d_m;
+    report->altitude_m = in.altitude_m;
+  }
+
+  if (!in.target_known && mode_ != Mode::kPreventGroundCrash) {
+    if (report) report->status = PlanStatus::kNoDetection;
+    return PlanStatus::kNoDetection;
+  }
+
+  Horizon h;
+  makeHorizon(mode_, in.target_known, p_target, yaw, &h);
+
+  const int n = params_.num_points;
+  const double dt = params_.dt_s;
+  out.t_start_s = t_s;
+  out.dt_s = dt;
+  if (out.points.size() != static_cast<std::size_t>(n)) out.points.resize(static_cast<std::size_t>(n));
+  int guards = 0;
+  auto accel = [&](const Vec3& p, const Vec3& v, AccelerationBreakdown* detail) {
+    Vec3 a = evaluate(h, p, v, terrainAt(p.x(), p.y()), detail);
+    if (!a.allFinite()) {  // never expected; counted so that tests can see it
+      ++guards;
+      a.setZero();
+    }
+    return a;
+  };
+
+  // Explicit trapezoidal integration (Heun): the acceleration of point i+1 is
+  // evaluated at the state predicted from point i, and then (p, v, a) of
+  // consecutive points satisfy the trapezoidal rule exactly:
+  //   v[i+1] = v[i] + dt/2 (a[i] + a[i+1]),  p[i+1] = p[i] + dt/2 (v[i] + v[i+1]).
+  // One RMP evaluation per point.
+  Vec3 p = state.p_world;
+  Vec3 v = state.v_world;
+  Vec3 a = accel(p, v, report ? &report->first : nullptr);
+  for (int i = 0; i < n; ++i) {
+    TrajectoryPoint& tp = out.points[static_cast<std::size_t>(i)];
+    tp.p_world = p;
+    tp.v_world = v;
+    tp.a_world = a;
+    tp.yaw_rad = yaw;
+    if (i + 1 == n) break;
+    const Vec3 v_pred = v + dt * a;
+    const Vec3 p_pred = p + dt * v + (0.5 * dt * dt) * a;
+    const Vec3 a_next = accel(p_pred, v_pred, nullptr);
+    const Vec3 v_next = v + (0.5 * dt) * (a + a_next);
+    p = p + (0.5 * dt) * (v + v_next);
+    v = v_next;
+    a = a_next;
+  }
+
+  if (report) {
+    report->status = PlanStatus::kPlanned;
+    report->nonfinite_guards = guards;
+  }
+  return PlanStatus::kPlanned;
+}
+
+}  // namespace rmpcatch::planner
