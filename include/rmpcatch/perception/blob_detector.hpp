@@ -1,0 +1,62 @@
+#pragma once
+// Finds the target in an RGB frame: colour segmentation of its emissive magenta,
+// 8-connected components over pixel runs, the largest component kept. Pure image
+// processing; the geometry (centroid and size → position) is in target_estimate.hpp.
+#include <cstdint>
+#include <vector>
+
+namespace rmpcatch::perception {
+
+/// A packed RGB8 image (3 bytes per pixel, no row padding).
+struct ImageView {
+  const std::uint8_t* rgb = nullptr;
+  int width = 0;
+  int height = 0;
+  bool bottom_up = false;  ///< first stored row is the bottom row (OpenGL read-back order)
+};
+
+/// A pixel is target-coloured when r >= min_r, g <= max_g and b >= min_b. The
+/// target material is pure magenta (1, 0, 1) with emission 1, so it renders as
+/// (255, 0, 255) whatever the light; sky, terrain and the carrier have g well above 90.
+struct ColourThreshold {
+  int min_r = 160;
+  int max_g = 90;
+  int min_b = 160;
+};
+
+/// One horizontal run of target pixels, in top-down image rows: columns [col0, col1).
+struct PixelRun {
+  int row = 0;
+  int col0 = 0;
+  int col1 = 0;
+};
+
+struct Blob {
+  bool found = false;
+  int pixel_count = 0;
+  int components = 0;         ///< connected components of target colour in the frame
+  int col_min = 0, col_max = 0, row_min = 0, row_max = 0;  ///< bounding box, inclusive
+  double centroid_col = 0.0;  ///< mean pixel centre (col + 0.5), top-left origin
+  double centroid_row = 0.0;
+  bool touches_border = false;
+  std::vector<PixelRun> runs;  ///< the pixels of the largest component
+};
+
+class BlobDetector {
+ public:
+  explicit BlobDetector(const ColourThreshold& colour = {}) : colour_(colour) {}
+  /// The largest 8-connected target-coloured component of `image`. Buffers are
+  /// reused between calls (one detector per thread).
+  const Blob& find(const ImageView& image);
+  const Blob& last() const { return blob_; }
+
+ private:
+  int findRoot(int i);
+  ColourThreshold colour_;
+  std::vector<PixelRun> runs_;
+  std::vector<int> parent_;
+  std::vector<int> area_;
+  Blob blob_;
+};
+
+}  // namespace rmpcatch::perception

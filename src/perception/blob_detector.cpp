@@ -1,0 +1,91 @@
+#include "rmpcatch/perception/blob_detector.hpp"
+
+#include <algorithm>
+
+namespace rmpcatch::perception {
+
+int BlobDetector::findRoot(int i) {
+  while (parent_[i] != i) {
+    parent_[i] = parent_[parent_[i]];  // path halving
+    i = parent_[i];
+  }
+  return i;
+}
+
+const Blob& BlobDetector::find(const ImageView& image) {
+  runs_.clear();
+  parent_.clear();
+  blob_ = Blob{};
+  const int w = image.width;
+  const int h = image.height;
+  const int min_r = colour_.min_r, max_g = colour_.max_g, min_b = colour_.min_b;
+  // Runs of the previous stored row are [prev_begin, prev_end) in runs_; stored
+  // rows are adjacent whichever way up the image is, so connectivity is the same.
+  std::size_t prev_begin = 0, prev_end = 0;
+  for (int mem_row = 0; mem_row < h; ++mem_row) {
+    const std::uint8_t* p = image.rgb + static_cast<std::size_t>(mem_row) * 3 * w;
+    const int row = image.bottom_up ? h - 1 - mem_row : mem_row;
+    const std::size_t row_begin = runs_.size();
+    int col = 0;
+    while (col < w) {
+      // Fast skip: most pixels fail on red or green.
+      while (col < w && (p[3 * col] < min_r || p[3 * col + 1] > max_g || p[3 * col + 2] < min_b)) ++col;
+      if (col == w) break;
+      const int c0 = col;
+      while (col < w && p[3 * col] >= min_r && p[3 * col + 1] <= max_g && p[3 * col + 2] >= min_b) ++col;
+      const int id = static_cast<int>(runs_.size());
+      runs_.push_back({row, c0, col});
+      parent_.push_back(id);
+      // 8-connectivity with the previous row: overlapping or diagonally touching.
+      for (std::size_t k = prev_begin; k < prev_end; ++k) {
+        const PixelRun& q = runs_[k];
+        if (q.col0 <= col && q.col1 >= c0) {
+          const int a = findRoot(static_cast<int>(k));
+          const int b = findRoot(id);
+          if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+        }
+      }
+    }
+    prev_begin = row_begin;
+    prev_end = runs_.size();
+  }
+  if (runs_.empty()) return blob_;
+
+  const int n = static_cast<int>(runs_.size());
+  area_.assign(static_cast<std::size_t>(n), 0);
+  for (int i = 0; i < n; ++i) {
+    const int r = findRoot(i);
+    if (r == i) ++blob_.components;
+    area_[r] += runs_[i].col1 - runs_[i].col0;
+  }
+  int best = 0;
+  for (int i = 1; i < n; ++i) {
+    if (area_[i] > area_[best]) best = i;
+  }
+  blob_.found = true;
+  blob_.pixel_count = area_[best];
+  blob_.col_min = w;
+  blob_.row_min = h;
+  blob_.col_max = -1;
+  blob_.row_max = -1;
+  double sum_col = 0.0, sum_row = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (findRoot(i) != best) continue;
+    const PixelRun& r = runs_[i];
+    blob_.runs.push_back(r);
+    const int len = r.col1 - r.col0;
+    // Σ (col + 0.5) over the run = len * (col0 + col1) / 2.
+    sum_col += 0.5 * len * static_cast<double>(r.col0 + r.col1);
+    sum_row += len * (r.row + 0.5);
+    blob_.col_min = std::min(blob_.col_min, r.col0);
+    blob_.col_max = std::max(blob_.col_max, r.col1 - 1);
+    blob_.row_min = std::min(blob_.row_min, r.row);
+    blob_.row_max = std::max(blob_.row_max, r.row);
+  }
+  blob_.centroid_col = sum_col / blob_.pixel_count;
+  blob_.centroid_row = sum_row / blob_.pixel_count;
+  blob_.touches_border = blob_.col_min == 0 || blob_.row_min == 0 || blob_.col_max == w - 1 || blob_.row_max == h - 1;
+  return blob_;
+}
+
+}  // namespace rmpcatch::perception
