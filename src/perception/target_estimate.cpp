@@ -48,7 +48,9 @@ PlaneMoments planeMoments(const Blob& blob, const CameraModel& camera, const Mat
 TargetEstimate estimateTarget(const PlaneMoments& m, const TargetShape& shape, const Mat3& R) {
   TargetEstimate e;
   if (!m.above_horizon || !(m.polar > 0.0) || !(m.area > 0.0)) return e;
-  e.height_m = std::pow(shape.polar_moment_m4 / m.polar, 0.25);
+  // tanθ of the line of sight is |centroid| on the unit-height plane.
+  const double j = shape.polar_moment_m4 * (1.0 + shape.oblique_moment_gain * m.centroid.norm());
+  e.height_m = std::pow(j / m.polar, 0.25);
   // The centroid ray passes through the point centroid_height_m above the centre.
   const double lambda = e.height_m + shape.centroid_height_m;
   e.p_level = Vec3(lambda * m.centroid.x(), lambda * m.centroid.y(), e.height_m);
@@ -68,6 +70,14 @@ void calibrateCentroidHeight(const PlaneMoments& m, const Vec3& p_true, TargetSh
   const double cc = m.centroid.squaredNorm();
   if (!(cc > 1e-6)) return;  // a view from straight below says nothing about h*
   shape.centroid_height_m = m.centroid.dot(p_true.head<2>()) / cc - p_true.z();
+}
+
+void calibrateObliqueGain(const PlaneMoments& m, const Vec3& p_true, TargetShape& shape) {
+  const double tan_theta = p_true.head<2>().norm() / p_true.z();
+  if (!(tan_theta > 0.05)) return;
+  const double h = p_true.z();
+  const double ratio = m.polar * h * h * h * h / shape.polar_moment_m4;
+  shape.oblique_moment_gain = (ratio - 1.0) / tan_theta;
 }
 
 }  // namespace rmpcatch::perception

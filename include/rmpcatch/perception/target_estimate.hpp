@@ -25,6 +25,10 @@ struct TargetShape {
   /// Height above the body origin of the point whose image is the silhouette's
   /// centroid (the rotors sit 15 mm above the arms, so it is not the origin).
   double centroid_height_m = 0.0;
+  /// Seen at an angle θ from the vertical, the target's thickness (hull, arms,
+  /// rotors) smears its silhouette on the plane by ~thickness·tanθ: to first order
+  /// the polar moment grows as (1 + k tanθ). k is calibrated from oblique views.
+  double oblique_moment_gain = 0.0;
 };
 
 /// Moments of a blob on the level plane at unit height above the camera, in the
@@ -55,5 +59,7 @@ TargetEstimate estimateTarget(const PlaneMoments& m, const TargetShape& shape, c
 /// centroid height from an oblique view (least squares along the centroid ray).
 void calibrateMoments(const PlaneMoments& m, const Vec3& p_level_true, TargetShape& shape);
 void calibrateCentroidHeight(const PlaneMoments& m, const Vec3& p_level_true, TargetShape& shape);
+/// k of (1 + k tanθ) from an oblique view (needs polar_moment_m4 calibrated first).
+void calibrateObliqueGain(const PlaneMoments& m, const Vec3& p_level_true, TargetShape& shape);
 
 }  // namespace rmpcatch::perception

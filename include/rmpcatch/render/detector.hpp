@@ -1,0 +1,143 @@
+#pragma once
+// The two detectors behind one interface, called by the runner once per camera
+// frame with the world in its current state:
+//   - AnalyticWorldDetector: pinhole projection of the true target (perception::
+//     AnalyticDetector), optionally made invalid when terrain blocks the line of sight;
+//   - RenderedDetector: renders the upward camera, finds the magenta blob, and
+//     estimates (u, v, d) from its centroid and size.
+// Noise, rate and latency are perception::CameraSensor's job, the same for both.
+#include <memory>
+#include <string>
+
+#include "rmpcatch/common/types.hpp"
+#include "rmpcatch/perception/analytic_detector.hpp"
+#include "rmpcatch/perception/blob_detector.hpp"
+#include "rmpcatch/perception/camera_model.hpp"
+#include "rmpcatch/perception/target_estimate.hpp"
+#include "rmpcatch/render/renderer.hpp"
+#include "rmpcatch/sim/world.hpp"
+
+namespace rmpcatch::render {
+
+class Detector {
+ public:
+  virtual ~Detector() = default;
+  /// The raw (noise-free) detection of the frame at t_s from the world's current state.
+  virtual Detection detect(const sim::World& world, double t_s) = 0;
+  virtual std::string kind() const = 0;  ///< "analytic" or "rendered"
+};
+
+/// A scratch mjData that mirrors a World's pose (qpos, mocap) with up-to-date
+/// kinematics. After mj_step the World's xpos/cam_xpos are one step older than
+/// its qpos; rendering this copy keeps the picture and carrierState() in step.
+class KinematicsMirror {
+ public:
+  KinematicsMirror() = default;
+  ~KinematicsMirror();
+  KinematicsMirror(const KinematicsMirror&) = delete;
+  KinematicsMirror& operator=(const KinematicsMirror&) = delete;
+  /// Copies the pose of `world` and runs kinematics (mj_kinematics, mj_comPos, mj_camlight).
+  const mjData* update(const sim::World& world);
+  /// The scratch data for `m` (made or remade when the model changes).
+  mjData* data(const mjModel* m);
+  /// Runs kinematics on the scratch data after the caller changed its pose.
+  void forward();
+
+ private:
+  const mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
+};
+
+struct AnalyticWorldDetectorParams {
+  perception::ValidityParams validity;
+  perception::TargetGeometry target;
+  /// Also invalid when the terrain (geom group 0) cuts the line of sight (mj_ray).
+  bool terrain_occlusion = true;
+};
+
+class AnalyticWorldDetector : public Detector {
+ public:
+  AnalyticWorldDetector(const CameraIntrinsics& nominal, const AnalyticWorldDetectorParams& params);
+  Detection detect(const sim::World& world, double t_s) override;
+  std::string kind() const override { return "analytic"; }
+
+ private:
+  perception::AnalyticDetector analytic_;
+  bool terrain_occlusion_;
+};
+
+struct RenderedDetectorParams {
+  CameraIntrinsics nominal;          ///< the camera the detections are reported in
+  int width_px = 0;                  ///< detection resolution; 0 → nominal
+  int height_px = 0;
+  perception::ValidityParams validity;
+  perception::ColourThreshold colour;
+  /// Render only the target group (and the terrain when it may cut the line of
+  /// sight); false renders the full scene with sky as the camera video shows it.
+  bool hide_non_target = true;
+  /// Terrain is drawn when the segment camera → target comes closer to it than this.
+  double occlusion_margin_m = 0.5;
+  /// Render a window around the previous detection only (falls back to the full
+  /// frame when the target is not found inside or touches the window edge).
+  bool roi = false;
+  int roi_size_px = 96;              ///< minimum window side, detection pixels
+  /// Calibrate the target shape (polar moment, centroid height) from renders of
+  /// the bound model; otherwise `shape` is used as given.
+  bool calibrate = true;
+  perception::TargetShape shape;
+};
+
+/// Diagnostics of the last rendered frame.
+struct RenderedFrameInfo {
+  bool rendered_terrain = false;
+  bool used_roi = false;
+  int blob_pixels = 0;
+  double area_nominal_px = 0.0;
+  double d_size_m = 0.0;
+};
+
+class RenderedDetector : public Detector {
+ public:
+  /// `renderer` must outlive the detector; it is re-bound to each world's model.
+  RenderedDetector(Renderer& renderer, const RenderedDetectorParams& params);
+  Detection detect(const sim::World& world, double t_s) override;
+  std::string kind() const override { return "rendered"; }
+
+  const perception::CameraModel& nominalCamera() const { return nominal_; }
+  const perception::CameraModel& detectionCamera() const { return detect_; }
+  const perception::TargetShape& shape() const { return shape_; }
+  const perception::Blob& lastBlob() const { return blob_; }
+  const RenderedFrameInfo& lastFrame() const { return info_; }
+  /// The last frame as rendered (bottom-up RGB; a window only when ROI was used).
+  const Image& lastImage() const { return image_; }
+
+  /// (Re)calibrates shape() from renders of `world`'s model (done automatically
+  /// on the first frame of each new model when params.calibrate is set).
+  void calibrate(const sim::World& world);
+
+ private:
+  void bindModel(const sim::World& world);
+  bool terrainMayOcclude(const sim::World& world, const Vec3& p_cam_world, const Vec3& p_target) const;
+  bool findInRender(const mjData* d, int cam_id, const RenderOptions& opt, const Roi* roi);
+  Roi roiAroundLast() const;
+  perception::PlaneMoments measure(const mjData* d, int cam_id, const RenderOptions& opt, Mat3* R_world_cam);
+
+  Renderer& renderer_;
+  RenderedDetectorParams p_;
+  perception::CameraModel nominal_;
+  perception::CameraModel detect_;
+  perception::TargetShape shape_;
+  perception::BlobDetector blobs_;
+  perception::Blob blob_;
+  KinematicsMirror mirror_;
+  Image image_;
+  RenderedFrameInfo info_;
+  const mjModel* bound_ = nullptr;
+  bool have_last_ = false;
+};
+
+/// R_world_cam of MuJoCo camera `cam_id` in the thesis camera frame (x = image
+/// right, y = image down, z = optical axis) from mjData's cam_xmat.
+Mat3 cameraRotation(const mjData* d, int cam_id);
+
+}  // namespace rmpcatch::render

@@ -1,0 +1,113 @@
+#pragma once
+// Off-screen MuJoCo rendering through OSMesa (llvmpipe), headless: no display,
+// no environment variables. One Renderer per thread; it owns an OSMesa context,
+// the mjrContext and an mjvScene. Making one costs 0.2–0.5 s (mjr_makeContext),
+// so keep it across flights and re-bind it to each new model with bind().
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "rmpcatch/perception/blob_detector.hpp"
+
+namespace rmpcatch::render {
+
+/// Rendering failed or was asked for something the context cannot do. One line.
+class RenderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Packed RGB8 frame as read back from OpenGL (bottom_up = true) or flipped.
+struct Image {
+  int width = 0;
+  int height = 0;
+  bool bottom_up = true;
+  std::vector<std::uint8_t> rgb;
+  perception::ImageView view() const { return {rgb.data(), width, height, bottom_up}; }
+  /// Reorders the rows top row first (no-op if already).
+  void toTopDown();
+};
+
+/// Metric depth along the optical axis (m), same row order as the Image.
+struct DepthImage {
+  int width = 0;
+  int height = 0;
+  bool bottom_up = true;
+  std::vector<float> z_m;
+};
+
+/// What is drawn. Geom groups follow models/: 0 terrain, 1 carrier, 2 target.
+struct RenderOptions {
+  std::array<bool, mjNGROUP> geom_groups{{true, true, true, false, false, false}};
+  bool sites = false;        ///< site groups (rotor sites) are never wanted in a picture
+  bool skybox = true;
+  bool shadows = false;      ///< NOTES: shadows dominate llvmpipe cost
+  bool reflections = false;
+  /// Everything visible (the chase view / camera video).
+  static RenderOptions full() { return {}; }
+  /// Only the target group, no sky: the detector's picture when nothing can occlude.
+  static RenderOptions targetOnly();
+};
+
+/// A sub-rectangle of a w x h image, top-left origin, in whole pixels.
+struct Roi {
+  int col0 = 0;
+  int row0 = 0;
+  int width = 0;
+  int height = 0;
+};
+
+mjvCamera fixedCamera(int camera_id);
+mjvCamera trackingCamera(int body_id, double distance_m, double azimuth_deg, double elevation_deg);
+
+class Renderer {
+ public:
+  /// Creates the GL context for `m`; the off-screen buffer is m's
+  /// <visual><global offwidth offheight> (sim::WorldParams::offscreen_*_px).
+  explicit Renderer(const mjModel* m);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Points the renderer at another model (e.g. the next flight's World). When it
+  /// has the same meshes and textures and fits the existing buffer, the GL context
+  /// is kept and only height fields are re-uploaded (cheap); otherwise the
+  /// mjrContext is made again (0.2–0.5 s). Returns true when the context was kept.
+  bool bind(const mjModel* m);
+  const mjModel* model() const { return m_; }
+  int maxWidth() const { return con_.offWidth; }
+  int maxHeight() const { return con_.offHeight; }
+
+  /// Renders `camera` of (m, d) at w x h (or only `roi` of that w x h image, whose
+  /// pixels then equal the same crop of the full render) and reads RGB and/or
+  /// depth back. Output images are resized as needed and stay bottom-up.
+  void render(const mjData* d, const mjvCamera& camera, int width, int height, const RenderOptions& options,
+              Image* rgb, DepthImage* depth = nullptr, const Roi* roi = nullptr);
+
+  /// Reads depth (metric) of a sub-rectangle of the last render (bottom-up rows,
+  /// rect in GL coordinates: left, bottom, width, height).
+  void readDepth(int left, int bottom, int width, int height, DepthImage* depth);
+
+  /// After changing a height field's data of the bound model.
+  void uploadHeightFields();
+
+ private:
+  void makeCurrent();
+  void makeGlContext();
+  void freeGlContext();
+  std::uint64_t assetHash(const mjModel* m) const;
+
+  void* osmesa_ = nullptr;  // OSMesaContext
+  std::vector<std::uint8_t> window_buffer_;
+  const mjModel* m_ = nullptr;
+  std::uint64_t asset_hash_ = 0;
+  mjrContext con_;
+  mjvScene scn_;
+  bool scene_made_ = false;
+  std::vector<float> depth_raw_;
+};
+
+}  // namespace rmpcatch::render
