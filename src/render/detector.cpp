@@ -283,7 +283,11 @@ Detection RenderedDetector::detect(const sim::World& world, double t_s) {
   if (!(e.p_cam.z() > p_.validity.min_depth_m)) return det;
   if (!nominal_.inImage(uv)) return det;
   if (det.d_m > p_.validity.max_range_m) return det;
-  if (info_.area_nominal_px < p_.validity.min_area_px) return det;
+  // Both the pixels seen and the area the estimated pose implies must reach the
+  // minimum: rasterising a sub-pixel target can light more pixels than its area.
+  const Vec3 up_cam = R.transpose() * Vec3::UnitZ();
+  const double area_model = perception::apparentAreaPx(nominal_.f(), shape_.area_m2, e.p_cam, up_cam);
+  if (std::min(info_.area_nominal_px, area_model) < p_.validity.min_area_px) return det;
   det.valid = true;
   return det;
 }

@@ -72,3 +72,150 @@ TEST(RenderedDetector, MatchesAnalyticWithinOnePixelAtNominalResolution) {
               s.polar_moment_m4, s.area_m2, s.centroid_height_m, s.oblique_moment_gain);
   std::printf("max |du| %.3f px, max |dv| %.3f px, max |dd|/d (<= 15 m) %.2f %%\n", max_du, max_dv, 100 * max_rel_d);
 }
+
+namespace {
+
+Quat pitch(double rad) { return Quat(Eigen::AngleAxisd(rad, Vec3::UnitY())); }
+
+}  // namespace
+
+TEST(RenderedDetector, OutOfImageIsInvalid) {
+  sim::World w(test::worldParams());
+  RenderedDetector rendered(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
+  // u = 1140 * 8 / 5 = 1824 px: well outside the 2048 px wide image.
+  test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(8, 0, 15));
+  EXPECT_FALSE(analytic.detect(w, 0).valid);
+  EXPECT_FALSE(rendered.detect(w, 0).valid);
+  EXPECT_FALSE(rendered.lastBlob().found);
+  // Inside (u = 684 px) both see it.
+  test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(3, 0, 15));
+  EXPECT_TRUE(analytic.detect(w, 0).valid);
+  EXPECT_TRUE(rendered.detect(w, 0).valid);
+}
+
+TEST(RenderedDetector, BeyondMaximumRangeIsInvalid) {
+  sim::World w(test::worldParams());
+  RenderedDetector rendered(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
+  test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(0.5, 0.3, 42));  // 32 m
+  EXPECT_FALSE(analytic.detect(w, 0).valid);
+  const Detection far = rendered.detect(w, 0);
+  EXPECT_TRUE(rendered.lastBlob().found);
+  EXPECT_FALSE(far.valid) << "d " << far.d_m;
+  test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(0.5, 0.3, 37));  // 27 m
+  EXPECT_TRUE(analytic.detect(w, 0).valid);
+  EXPECT_TRUE(rendered.detect(w, 0).valid);
+}
+
+TEST(RenderedDetector, UnderFourPixelsIsInvalid) {
+  // A 256x192 camera with the same field of view (f = 142.5 px) and a 100 m range:
+  // the target covers f² A / z² = 1.5 px at 20 m and 17 px at 6 m.
+  const CameraIntrinsics small{256, 192, 142.5, 142.5};
+  sim::World w(test::worldParams());
+  RenderedDetectorParams p;
+  p.nominal = small;
+  p.validity.max_range_m = 100.0;
+  AnalyticWorldDetectorParams ap;
+  ap.validity.max_range_m = 100.0;
+  RenderedDetector rendered(test::sharedRenderer(w.model()), p);
+  AnalyticWorldDetector analytic(small, ap);
+  test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(0, 0, 30));
+  EXPECT_FALSE(analytic.detect(w, 0).valid);
+  EXPECT_FALSE(rendered.detect(w, 0).valid) << "area " << rendered.lastFrame().area_nominal_px;
+  test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(0, 0, 16));
+  EXPECT_TRUE(analytic.detect(w, 0).valid);
+  EXPECT_TRUE(rendered.detect(w, 0).valid) << "area " << rendered.lastFrame().area_nominal_px;
+}
+
+// A 20 m hill at x = 20 m between the carrier (pitched 50° towards it) and the
+// target: the terrain is drawn in the detector's picture and hides the target.
+TEST(RenderedDetector, TargetBehindTerrainIsInvalid) {
+  sim::WorldParams wp = test::worldParams("mountain");
+  wp.terrain.peak_height_m = 20.0;
+  wp.terrain.sigma_m = 6.0;
+  wp.terrain.center_x_m = 20.0;
+  sim::World w(wp);
+  RenderedDetector rendered(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
+  const Vec3 carrier(5, 0, 3);
+  ASSERT_GT(carrier.z() - w.terrainHeight(5, 0), 1.5);
+  test::setPose(w, carrier, pitch(50 * M_PI / 180), Vec3(35, 0, 12));
+  const Detection a = analytic.detect(w, 0);
+  const Detection r = rendered.detect(w, 0);
+  EXPECT_TRUE(rendered.lastFrame().rendered_terrain);
+  EXPECT_FALSE(a.valid);
+  EXPECT_FALSE(r.valid);
+  // Without the hill in the way (target in front of it), both see the target.
+  test::setPose(w, carrier, pitch(50 * M_PI / 180), Vec3(8, 0, 4.5));
+  EXPECT_TRUE(analytic.detect(w, 0).valid);
+  const Detection front = rendered.detect(w, 0);
+  EXPECT_TRUE(front.valid) << "found " << rendered.lastBlob().found << " px " << rendered.lastBlob().pixel_count
+                           << " d " << front.d_m << " u " << front.u_px << " v " << front.v_px;
+  // High above the terrain it is safe to leave it out of the picture.
+  test::setPose(w, Vec3(5, 0, 25), Quat::Identity(), Vec3(6, 1, 31));
+  EXPECT_TRUE(rendered.detect(w, 0).valid);
+  EXPECT_FALSE(rendered.lastFrame().rendered_terrain);
+}
+
+// Lower detection resolutions (intrinsics scaled, output in nominal pixels): the
+// errors they cost, measured over the same poses as the nominal test.
+TEST(RenderedDetector, LowerDetectionResolutionAccuracy) {
+  sim::World w(test::worldParams());
+  AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
+  const Vec3 carrier(0.0, 0.0, 10.0);
+  struct Res { int w, h; double tol_px, tol_d; } const sizes[] = {{1024, 768, 1.5, 0.05}, {640, 480, 4.0, 0.15}};
+  for (const Res& res : sizes) {
+    RenderedDetectorParams p;
+    p.width_px = res.w;
+    p.height_px = res.h;
+    RenderedDetector rendered(test::sharedRenderer(w.model()), p);
+    double max_uv = 0, max_rel15 = 0, max_rel = 0, sum_uv = 0;
+    int n = 0, invalid_far = 0;
+    for (const Pose& pose : randomPoses(24, 2024, carrier)) {
+      test::setPose(w, carrier, pose.q, pose.target);
+      const Detection a = analytic.detect(w, 0.0);
+      const Detection b = rendered.detect(w, 0.0);
+      if (!b.valid && pose.d_m > 15.0) {
+        ++invalid_far;  // the range limit applies to the estimated distance
+        continue;
+      }
+      ASSERT_TRUE(b.valid) << res.w << "x" << res.h << " at " << pose.d_m << " m: found " << rendered.lastBlob().found
+                           << " d " << b.d_m << " px " << rendered.lastBlob().pixel_count;
+      const double e = std::max(std::fabs(b.u_px - a.u_px), std::fabs(b.v_px - a.v_px));
+      const double rel = std::fabs(b.d_m - a.d_m) / a.d_m;
+      max_uv = std::max(max_uv, e);
+      sum_uv += e;
+      ++n;
+      max_rel = std::max(max_rel, rel);
+      if (a.d_m <= 15.0) max_rel15 = std::max(max_rel15, rel);
+    }
+    std::printf("%dx%d: max |du|,|dv| %.2f px (mean %.2f), max |dd|/d %.1f %% (<= 15 m), %.1f %% (<= 25 m), "
+                "%d of the 24 invalid beyond 15 m\n", res.w, res.h, max_uv, sum_uv / n, 100 * max_rel15, 100 * max_rel,
+                invalid_far);
+    EXPECT_LE(max_uv, res.tol_px) << res.w << "x" << res.h;
+    EXPECT_LE(max_rel15, res.tol_d) << res.w << "x" << res.h;
+  }
+}
+
+TEST(RenderedDetector, RegionOfInterestKeepsAccuracy) {
+  sim::World w(test::worldParams());
+  RenderedDetectorParams p;
+  p.roi = true;
+  RenderedDetector rendered(test::sharedRenderer(w.model()), p);
+  RenderedDetector full(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  // A slow pass across the image: after the first frame every frame uses the window.
+  int roi_frames = 0;
+  double max_diff = 0;
+  for (int k = 0; k < 30; ++k) {
+    test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(-3.0 + 0.2 * k, 1.0, 16));
+    const Detection a = full.detect(w, 0);
+    const Detection b = rendered.detect(w, 0);
+    ASSERT_TRUE(a.valid && b.valid);
+    roi_frames += rendered.lastFrame().used_roi ? 1 : 0;
+    max_diff = std::max({max_diff, std::fabs(a.u_px - b.u_px), std::fabs(a.v_px - b.v_px)});
+    EXPECT_NEAR(a.d_m, b.d_m, 1e-6);
+  }
+  EXPECT_GE(roi_frames, 29);
+  EXPECT_LT(max_diff, 1e-6);  // a whole-pixel window is the same pixels as the full frame
+}
