@@ -1,8 +1,88 @@
+// rmpcatch command line. Thin: parses arguments, calls the experiments layer,
+// maps errors to exit codes (2 = bad input, 1 = runtime failure).
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "rmpcatch/experiments/flight.hpp"
+#include "rmpcatch/experiments/scenario.hpp"
+#include "rmpcatch/sim/world.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitFailure = 1;
+
+struct RunArgs {
+  std::string scenario;
+  std::string out;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  std::vector<std::string> sets;
+  bool force = false;
+  bool no_log = false;
+  bool quiet = false;
+};
+
+int runCommand(const RunArgs& a) {
+  std::vector<std::string> sets = a.sets;
+  if (a.seed_given) sets.push_back("scenario.seed=" + std::to_string(a.seed));
+  const rmpcatch::ScenarioParams s = rmpcatch::loadScenario(a.scenario, sets);
+  rmpcatch::FlightOptions o;
+  o.out_dir = a.out.empty() ? "renders/" + s.name + "-" + std::to_string(s.seed) : a.out;
+  o.overwrite = a.force;
+  o.write_log = !a.no_log;
+  const rmpcatch::FlightMetrics m = rmpcatch::runFlight(s, o);
+  if (!a.quiet) {
+    std::printf("%s: %s after %.2f s (wall %.2f s, %.1fx real time), min clearance %.2f m, tracking RMS %.3f m\n",
+                o.out_dir.c_str(), rmpcatch::outcomeName(m.outcome), m.sim_time_s, m.wall_time_s, m.real_time_factor,
+                m.min_ground_clearance_m, m.position_rms_error_m);
+  }
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"rmpcatch: physics-in-the-loop simulator of an RMP drone-catching drone"};
+  CLI::App app{"rmpcatch: physics-in-the-loop simulator of an RMP-planned drone-catching drone"};
   app.require_subcommand(1);
-  CLI11_PARSE(app, argc, argv);
+  app.set_help_all_flag("--help-all", "Help for every subcommand");
+
+  RunArgs run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Fly one scenario and write summary.json and log.csv");
+  run_cmd->add_option("scenario", run.scenario,
+                      "Scenario YAML (keys: docs/CONFIG.md); omitted = the embedded default (the demo)")
+      ->check(CLI::ExistingFile);
+  run_cmd->add_option("--out", run.out, "Output folder (default renders/<scenario.name>-<seed>/)");
+  run_cmd->add_option_function<std::uint64_t>(
+      "--seed", [&run](std::uint64_t v) { run.seed = v; run.seed_given = true; },
+      "Flight seed (overrides scenario.seed)");
+  run_cmd->add_option("--set", run.sets, "Override a key: --set target.speed_mps=4 (repeatable)")
+      ->type_name("KEY=VALUE");
+  run_cmd->add_flag("--force", run.force, "Replace a flight already in the output folder");
+  run_cmd->add_flag("--no-log", run.no_log, "Do not write log.csv");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "Print nothing on success");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*run_cmd) return runCommand(run);
+  } catch (const rmpcatch::ConfigError& e) {
+    std::fprintf(stderr, "rmpcatch: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const rmpcatch::sim::ModelError& e) {
+    std::fprintf(stderr, "rmpcatch: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rmpcatch: %s\n", e.what());
+    return kExitFailure;
+  }
   return 0;
 }

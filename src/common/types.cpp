@@ -10,7 +10,17 @@ TrajectoryPoint Trajectory::sample(double t_s) const {
   const double s = (t_s - t_start_s) / dt_s;
   if (!(s > 0.0)) return points.front();  // also catches NaN
   const auto last = static_cast<double>(points.size() - 1);
-  if (s >= last) return points.back();
+  if (s > last + 1e-9) {
+    // Past the end the carrier holds the last position: zero velocity and
+    // acceleration, or it would chase a velocity while pinned to a point.
+    TrajectoryPoint hold = points.back();
+    if (points.size() > 1) {
+      hold.v_world.setZero();
+      hold.a_world.setZero();
+    }
+    return hold;
+  }
+  if (s >= last) return points.back();  // at the last point (up to rounding of t)
   const auto i = static_cast<std::size_t>(std::floor(s));
   const double w = s - static_cast<double>(i);
   const TrajectoryPoint& a = points[i];

@@ -46,10 +46,15 @@ TEST(TrajectorySampling, HitsPointsExactlyAtTheirTimes) {
 
 TEST(TrajectorySampling, HoldsLastPointPastTheEndAndFirstBeforeTheStart) {
   const Trajectory tr = threePoints();
+  EXPECT_LT((tr.sample(1.02).v_world - tr.points[2].v_world).norm(), 1e-15);
   for (double t : {1.02, 1.5, 100.0}) {
     const TrajectoryPoint p = tr.sample(t);
     EXPECT_LT((p.p_world - tr.points[2].p_world).norm(), 1e-15) << "t " << t;
-    EXPECT_LT((p.v_world - tr.points[2].v_world).norm(), 1e-15) << "t " << t;
+    if (t > 1.02) {
+      // Past the end: held at rest at the last position.
+      EXPECT_EQ(p.v_world.norm(), 0.0) << "t " << t;
+      EXPECT_EQ(p.a_world.norm(), 0.0) << "t " << t;
+    }
     EXPECT_DOUBLE_EQ(p.yaw_rad, -2.0);
   }
   EXPECT_LT((tr.sample(0.0).p_world - tr.points[0].p_world).norm(), 1e-15);

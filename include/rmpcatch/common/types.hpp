@@ -29,8 +29,8 @@ struct TrajectoryPoint {
 };
 
 /// Time-stamped points at a fixed spacing: point i is at t_start_s + i * dt_s.
-/// `sample` interpolates linearly between points and holds the last point past
-/// the end (and the first before the start).
+/// `sample` interpolates linearly between points; past the end it holds the last
+/// position at rest (zero velocity and acceleration), before the start the first point.
 struct Trajectory {
   double t_start_s = 0.0;
   double dt_s = 0.01;

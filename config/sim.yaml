@@ -1,0 +1,79 @@
+# Defaults of the simulation, the scenario and the outcome rules. Together with
+# the other config/*.yaml files this is the embedded default configuration and
+# the schema of every scenario file: a key not listed here is rejected.
+# docs/CONFIG.md documents every key with units and range.
+
+scenario:
+  name: demo                 # output folder renders/<name>-<seed>/ unless --out
+  seed: 1                    # flight seed (--seed overrides); all randomness derives from it
+  duration_s: 40.0           # time limit, s, (0, 3600]
+  # Who makes the carrier's reference trajectory:
+  #   planner   - the RMP planner from detections (the product)
+  #   waypoints - a built-in waypoint mission (carrier.waypoints), no target needed
+  #   hover     - hold carrier.start
+  pilot: planner
+  catch_enabled: true        # catch mode allowed; false = follow-only experiment
+
+carrier:
+  start: [0.0, 0.0, 10.0]    # initial position, m, world ENU
+  yaw_deg: 0.0               # initial yaw, deg, [-180, 180]
+  # Waypoint mission (pilot: waypoints): straight legs flown with a smooth
+  # (minimum-jerk) profile at cruise_speed_mps, holding hold_s at each point.
+  cruise_speed_mps: 3.0
+  hold_s: 1.0
+  waypoints: []              # list of [x, y, z] in m
+
+vehicle:
+  # The airframe itself (mass, inertia, rotor layout, thrust limits) is the MJCF
+  # model models/hexacopter.xml. These are the parts the model cannot express.
+  motor_tau_up_s: 0.0125     # first-order motor lag, thrust rising, s (RotorS firefly)
+  motor_tau_down_s: 0.025    # ... thrust falling, s
+  motors_off_at_s: -1.0      # failure injection: all rotors stop at this time, s; negative = never
+
+target:
+  # stationary | linear | random | scripted (SPEC "The experiments")
+  path: linear
+  speed_mps: 2.0             # m/s, [0, 20]
+  # Start: relative = distance_m drawn U[distance_min_m, distance_max_m] from the
+  # carrier and image radius pixel_error_px in a random image direction;
+  # absolute = position.
+  start: relative
+  distance_min_m: 5.0
+  distance_max_m: 15.0
+  pixel_error_px: 200.0
+  position: [3.0, 0.0, 16.0]
+  # Linear/random direction: azimuth phi U[phi_min, phi_max], polar angle from +z
+  # theta U[theta_min, theta_max] (SPEC: theta in [60, 120] deg).
+  phi_min_deg: 0.0
+  phi_max_deg: 360.0
+  theta_min_deg: 60.0
+  theta_max_deg: 120.0
+  random_step_s: 0.01        # random walk: update period, s
+  random_dphi_deg: 1.5       # per update, phi += U[-dphi, dphi]
+  random_dtheta_deg: 1.0     # per update, theta += U[-dtheta, dtheta]
+  floor_clearance_m: 8.0     # linear/random reflect off this clearance above terrain (ground dive: 3)
+  waypoints: []              # scripted: list of {position: [x, y, z], speed_mps: s}
+
+scene:
+  name: flat                 # flat | mountain (models/scene_<name>.xml)
+  model_file: ""             # optional: your own MJCF scene instead (same names: carrier, target, up_camera)
+  terrain:                   # the height field of the mountain scene, generated at load time
+    type: hill               # hill (Gaussian peak) | ridge (Gaussian ridge along y) | flat
+    peak_height_m: 8.0
+    sigma_m: 10.0            # Gaussian width, m
+    center_x_m: 20.0
+    center_y_m: 0.0
+    half_size_m: 60.0        # the height field spans [-half, half]^2, m
+    grid_points: 121         # samples per side, [3, 1001]
+
+sim:
+  timestep_s: 0.002          # physics step, s (500 Hz), (0, 0.01]
+  planner_rate_hz: 10.0      # replanning rate (thesis: 10 Hz); must divide the physics rate
+  log_rate_hz: 100.0         # log.csv rate; must divide the physics rate
+
+outcome:
+  lost_after_s: 1.0          # no valid detection this long -> lost
+  catch_horizontal_m: 0.6    # caught: horizontal centre distance below this ...
+  catch_vertical_m: 0.25     # ... and vertical distance below this
+  max_distance_m: 1000.0     # diverged: carrier farther than this from the origin
+  max_speed_mps: 100.0       # diverged: carrier faster than this

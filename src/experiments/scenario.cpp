@@ -1,0 +1,151 @@
+#include "rmpcatch/experiments/scenario.hpp"
+
+#include <cmath>
+
+#include "rmpcatch/experiments/load_controller.hpp"
+
+namespace rmpcatch {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+Vec3 getVec3(const ConfigNode& n, const std::string& key, Range r = Range::any()) {
+  const auto v = n.getDoubles(key, r, 3, 3);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+void checkOnlyKeys(const ConfigNode& n, const std::vector<std::string>& keys) {
+  for (auto it = n.yaml().begin(); it != n.yaml().end(); ++it) {
+    const std::string k = it->first.as<std::string>();
+    bool ok = false;
+    std::string list;
+    for (const auto& a : keys) {
+      ok = ok || a == k;
+      list += (list.empty() ? "" : ", ") + a;
+    }
+    if (!ok) n.fail(k, "unknown key (allowed here: " + list + ")");
+  }
+}
+
+}  // namespace
+
+int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, const std::string& key) {
+  const double steps = 1.0 / (rate_hz * timestep_s);
+  const double rounded = std::round(steps);
+  if (rounded < 1.0 || std::fabs(steps - rounded) > 1e-6 * steps) {
+    node.fail(key, "must divide the physics rate " + std::to_string(1.0 / timestep_s) + " Hz (1/sim.timestep_s), got " +
+                       std::to_string(rate_hz));
+  }
+  return static_cast<int>(rounded);
+}
+
+ScenarioParams loadScenario(const Config& config) {
+  ScenarioParams s;
+  s.config = config.clone();
+  const ConfigNode root = config.root();
+
+  const ConfigNode sc = root.child("scenario");
+  s.name = sc.getString("name");
+  if (s.name.empty() || s.name.find('/') != std::string::npos) sc.fail("name", "must be a non-empty name without '/'");
+  s.seed = sc.getUint64("seed");
+  s.duration_s = sc.getDouble("duration_s", Range{0.0, 3600.0, true, false});
+  s.pilot = sc.getEnum("pilot", {"planner", "waypoints", "hover"});
+  s.catch_enabled = sc.getBool("catch_enabled");
+
+  const ConfigNode ca = root.child("carrier");
+  s.carrier_start = getVec3(ca, "start", Range::closed(-1e4, 1e4));
+  s.carrier_yaw_rad = ca.getDouble("yaw_deg", Range::closed(-180, 180)) * kDeg;
+  s.cruise_speed_mps = ca.getDouble("cruise_speed_mps", Range{0.0, 20.0, true, false});
+  s.hold_s = ca.getDouble("hold_s", Range::closed(0, 60));
+  {
+    const YAML::Node wps = ca.yaml()["waypoints"];
+    if (!wps.IsSequence()) ca.fail("waypoints", "must be a list of [x, y, z]");
+    for (std::size_t i = 0; i < wps.size(); ++i) {
+      YAML::Node wrap(YAML::NodeType::Map);
+      wrap["p"] = wps[i];
+      ConfigNode w(wrap, ca.keyPath("waypoints[" + std::to_string(i) + "]"), nullptr);
+      s.carrier_waypoints.push_back(getVec3(w, "p", Range::closed(-1e4, 1e4)));
+    }
+    if (s.pilot == "waypoints" && s.carrier_waypoints.empty()) {
+      ca.fail("waypoints", "must list at least one [x, y, z] when scenario.pilot is waypoints");
+    }
+  }
+
+  const ConfigNode ve = root.child("vehicle");
+  s.world.motor.tau_up_s = ve.getDouble("motor_tau_up_s", Range{0.0, 1.0, true, false});
+  s.world.motor.tau_down_s = ve.getDouble("motor_tau_down_s", Range{0.0, 1.0, true, false});
+  s.motors_off_at_s = ve.getDouble("motors_off_at_s", Range::closed(-1, 3600));
+
+  const ConfigNode ta = root.child("target");
+  auto& tp = s.target_path;
+  tp.kind = ta.getEnum("path", {"stationary", "linear", "random", "scripted"});
+  tp.speed_mps = ta.getDouble("speed_mps", Range::closed(0, 20));
+  s.target_start = ta.getEnum("start", {"relative", "absolute"});
+  s.target_distance_min_m = ta.getDouble("distance_min_m", Range{0.0, 100.0, true, false});
+  s.target_distance_max_m = ta.getDouble("distance_max_m", Range{0.0, 100.0, true, false});
+  if (s.target_distance_max_m < s.target_distance_min_m) {
+    ta.fail("distance_max_m", "must be >= target.distance_min_m (" + std::to_string(s.target_distance_min_m) + ")");
+  }
+  s.target_pixel_error_px = ta.getDouble("pixel_error_px", Range::closed(0, 5000));
+  s.target_position = getVec3(ta, "position", Range::closed(-1e4, 1e4));
+  tp.phi_min_rad = ta.getDouble("phi_min_deg", Range::closed(-360, 720)) * kDeg;
+  tp.phi_max_rad = ta.getDouble("phi_max_deg", Range::closed(-360, 720)) * kDeg;
+  tp.theta_min_rad = ta.getDouble("theta_min_deg", Range::closed(0, 180)) * kDeg;
+  tp.theta_max_rad = ta.getDouble("theta_max_deg", Range::closed(0, 180)) * kDeg;
+  if (tp.phi_max_rad < tp.phi_min_rad) ta.fail("phi_max_deg", "must be >= target.phi_min_deg");
+  if (tp.theta_max_rad < tp.theta_min_rad) ta.fail("theta_max_deg", "must be >= target.theta_min_deg");
+  tp.random_step_s = ta.getDouble("random_step_s", Range{0.0, 10.0, true, false});
+  tp.random_dphi_rad = ta.getDouble("random_dphi_deg", Range::closed(0, 180)) * kDeg;
+  tp.random_dtheta_rad = ta.getDouble("random_dtheta_deg", Range::closed(0, 180)) * kDeg;
+  tp.floor_clearance_m = ta.getDouble("floor_clearance_m", Range::closed(0, 1000));
+  for (const ConfigNode& w : ta.getList("waypoints")) {
+    checkOnlyKeys(w, {"position", "speed_mps"});
+    tp.waypoints.push_back({getVec3(w, "position", Range::closed(-1e4, 1e4)),
+                            w.getDouble("speed_mps", Range{0.0, 50.0, true, false})});
+  }
+  if (tp.kind == "scripted" && tp.waypoints.empty()) {
+    ta.fail("waypoints", "must list at least one {position, speed_mps} when target.path is scripted");
+  }
+
+  const ConfigNode scn = root.child("scene");
+  s.world.scene = scn.getEnum("name", {"flat", "mountain"});
+  s.world.model_file = scn.getString("model_file");
+  const ConfigNode te = scn.child("terrain");
+  auto& tr = s.world.terrain;
+  tr.type = te.getEnum("type", {"hill", "ridge", "flat"});
+  if (s.world.scene == "flat") tr.type = "flat";  // the flat scene has no height field
+  tr.peak_height_m = te.getDouble("peak_height_m", Range::closed(0, 500));
+  tr.sigma_m = te.getDouble("sigma_m", Range{0.0, 1000.0, true, false});
+  tr.center_x_m = te.getDouble("center_x_m", Range::closed(-1e4, 1e4));
+  tr.center_y_m = te.getDouble("center_y_m", Range::closed(-1e4, 1e4));
+  tr.half_size_m = te.getDouble("half_size_m", Range{0.0, 1e4, true, false});
+  tr.grid_points = te.getInt("grid_points", Range::closed(3, 1001));
+
+  const ConfigNode si = root.child("sim");
+  s.world.timestep_s = si.getDouble("timestep_s", Range{0.0, 0.01, true, false});
+  s.planner_rate_hz = si.getDouble("planner_rate_hz", Range{0.0, 1000.0, true, false});
+  s.log_rate_hz = si.getDouble("log_rate_hz", Range{0.0, 1000.0, true, false});
+  stepsPerPeriod(s.planner_rate_hz, s.world.timestep_s, si, "planner_rate_hz");
+  stepsPerPeriod(s.log_rate_hz, s.world.timestep_s, si, "log_rate_hz");
+
+  const ConfigNode oc = root.child("outcome");
+  s.outcome.lost_after_s = oc.getDouble("lost_after_s", Range{0.0, 3600.0, true, false});
+  s.outcome.catch_horizontal_m = oc.getDouble("catch_horizontal_m", Range{0.0, 10.0, true, false});
+  s.outcome.catch_vertical_m = oc.getDouble("catch_vertical_m", Range{0.0, 10.0, true, false});
+  s.outcome.max_distance_m = oc.getDouble("max_distance_m", Range{0.0, 1e6, true, false});
+  s.outcome.max_speed_mps = oc.getDouble("max_speed_mps", Range{0.0, 1e4, true, false});
+
+  s.controller = loadControllerParams(root.child("controller"));
+  stepsPerPeriod(s.controller.rate_hz, s.world.timestep_s, root.child("controller"), "rate_hz");
+  return s;
+}
+
+ScenarioParams loadScenario(const std::string& file, const std::vector<std::string>& sets) {
+  Config c = Config::defaults();
+  if (!file.empty()) c.overlayFile(file);
+  for (const auto& a : sets) c.overlaySet(a);
+  return loadScenario(c);
+}
+
+}  // namespace rmpcatch

@@ -1,0 +1,148 @@
+// CLI-level tests: run the real `rmpcatch` binary and check exit codes, the
+// one-line error messages and that nothing half-written is left behind.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out;  // stdout + stderr
+};
+
+CliRun rmpcatch(const std::string& args) {
+  const std::string cmd = std::string(RMPCATCH_EXE) + " " + args + " 2>&1 </dev/null";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+  const int st = pclose(p);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rmpcatch_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  static std::string read(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  static int lines(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+  }
+  fs::path dir_;
+};
+
+const std::string kHover = std::string(RMPCATCH_SOURCE_DIR) + "/config/scenarios/hover.yaml";
+
+}  // namespace
+
+TEST_F(Cli, HelpOnEverySubcommand) {
+  EXPECT_EQ(rmpcatch("--help").code, 0);
+  const CliRun r = rmpcatch("run --help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("--set"), std::string::npos);
+}
+
+TEST_F(Cli, MissingScenarioFileExits2) {
+  const CliRun r = rmpcatch("run /nonexistent/file.yaml --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("/nonexistent/file.yaml"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json"));
+}
+
+TEST_F(Cli, MalformedYamlExits2WithOneLine) {
+  const std::string f = write("bad.yaml", "scenario:\n  duration_s: [1,\n");
+  const CliRun r = rmpcatch("run " + f + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("bad.yaml: malformed YAML at line"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+}
+
+TEST_F(Cli, UnknownKeyExits2) {
+  const std::string f = write("unk.yaml", "scenario:\n  durashun_s: 3\n");
+  const CliRun r = rmpcatch("run " + f + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("unk.yaml: scenario.durashun_s: unknown key"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, WrongTypeExits2) {
+  const std::string f = write("type.yaml", "scenario:\n  catch_enabled: maybe\n");
+  const CliRun r = rmpcatch("run " + f + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("type.yaml: scenario.catch_enabled: must be true or false, got 'maybe'"), std::string::npos)
+      << r.out;
+}
+
+TEST_F(Cli, OutOfRangeExits2NamingRange) {
+  const CliRun r = rmpcatch("run " + kHover + " --set sim.timestep_s=-0.001 --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("sim.timestep_s: must be in (0, 0.01], got -0.001"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, MjcfErrorExits2WithoutPrompt) {
+  const std::string bad = write("bad.xml", "<mujoco><worldbody><geom type=\"sphere\" size=\"-1\"/></wrongtag></mujoco>");
+  const CliRun r = rmpcatch("run " + kHover + " --set scene.model_file=" + bad + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("bad.xml: MJCF error"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("Press Enter"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json"));
+}
+
+TEST_F(Cli, HoverWritesSummaryAndLog) {
+  const CliRun r = rmpcatch("run " + kHover + " --out " + (dir_ / "o").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string summary = read(dir_ / "o" / "summary.json");
+  EXPECT_NE(summary.find("\"outcome\": \"followed\""), std::string::npos) << summary;
+  for (const char* key : {"sim_time_s", "wall_time_s", "real_time_factor", "min_ground_clearance_m",
+                          "position_rms_error_m", "seed", "config"}) {
+    EXPECT_NE(summary.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  }
+  // 10 s at 100 Hz plus the header.
+  EXPECT_EQ(lines(read(dir_ / "o" / "log.csv")), 1001);
+}
+
+TEST_F(Cli, ExistingResultsAreNotOverwritten) {
+  const std::string out = (dir_ / "o").string();
+  ASSERT_EQ(rmpcatch("run " + kHover + " --set scenario.duration_s=0.5 --out " + out).code, 0);
+  const std::string before = read(dir_ / "o" / "summary.json");
+  const CliRun r = rmpcatch("run " + kHover + " --set scenario.duration_s=0.7 --out " + out);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("already holds a flight"), std::string::npos) << r.out;
+  EXPECT_EQ(read(dir_ / "o" / "summary.json"), before);
+  EXPECT_EQ(rmpcatch("run " + kHover + " --set scenario.duration_s=0.7 --force --out " + out).code, 0);
+}
+
+TEST_F(Cli, MotorsOffFromTenMetresCrashes) {
+  const CliRun r = rmpcatch("run " + kHover + " --set vehicle.motors_off_at_s=0 --out " + (dir_ / "o").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(read(dir_ / "o" / "summary.json").find("\"outcome\": \"crashed\""), std::string::npos);
+}

@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "rmpcatch/experiments/config.hpp"
+#include "rmpcatch/experiments/scenario.hpp"
+
+using namespace rmpcatch;
+
+namespace {
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Config, DefaultsLoadIntoAValidScenario) {
+  const ScenarioParams s = loadScenario(Config::defaults());
+  EXPECT_EQ(s.name, "demo");
+  EXPECT_EQ(s.world.timestep_s, 0.002);
+  EXPECT_EQ(s.carrier_start, Vec3(0, 0, 10));
+}
+
+TEST(Config, UnknownKeyNamesFileKeyAndAllowedKeys) {
+  Config c = Config::defaults();
+  const std::string e = errorOf([&] { c.overlayText("target:\n  sped_mps: 3\n", "my.yaml"); });
+  EXPECT_NE(e.find("my.yaml: target.sped_mps: unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("speed_mps"), std::string::npos) << e;
+}
+
+TEST(Config, OutOfRangeNamesFileKeyAndRange) {
+  Config c = Config::defaults();
+  c.overlayText("target:\n  speed_mps: 45\n", "my.yaml");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e, "my.yaml: target.speed_mps: must be in [0, 20], got 45");
+}
+
+TEST(Config, WrongTypeIsRejected) {
+  Config c = Config::defaults();
+  c.overlayText("sim:\n  timestep_s: fast\n", "t.yaml");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_NE(e.find("t.yaml: sim.timestep_s: must be a number in (0, 0.01], got 'fast'"), std::string::npos) << e;
+}
+
+TEST(Config, NonPositiveTimestepIsRejected) {
+  Config c = Config::defaults();
+  c.overlaySet("sim.timestep_s=0");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_NE(e.find("sim.timestep_s: must be in (0, 0.01]"), std::string::npos) << e;
+  EXPECT_NE(e.find("--set"), std::string::npos) << e;
+}
+
+TEST(Config, MalformedYamlNamesLine) {
+  Config c = Config::defaults();
+  const std::string e = errorOf([&] { c.overlayText("target:\n  speed_mps: [1, 2\n", "bad.yaml"); });
+  EXPECT_NE(e.find("bad.yaml: malformed YAML at line"), std::string::npos) << e;
+}
+
+TEST(Config, MissingFileIsAnError) {
+  Config c = Config::defaults();
+  const std::string e = errorOf([&] { c.overlayFile("/nonexistent/x.yaml"); });
+  EXPECT_EQ(e, "/nonexistent/x.yaml: cannot open file");
+}
+
+TEST(Config, SetOverridesDottedKeyAndKeepsSiblings) {
+  Config c = Config::defaults();
+  c.overlaySet("target.speed_mps=4");
+  c.overlaySet("carrier.start=[1, 2, 12]");
+  const ScenarioParams s = loadScenario(c);
+  EXPECT_EQ(s.target_path.speed_mps, 4.0);
+  EXPECT_EQ(s.carrier_start, Vec3(1, 2, 12));
+  EXPECT_EQ(s.target_path.kind, "linear");  // untouched sibling
+}
+
+TEST(Config, SetRejectsUnknownKeyAndBadSyntax) {
+  Config c = Config::defaults();
+  EXPECT_NE(errorOf([&] { c.overlaySet("target.nope=1"); }).find("target.nope: unknown key"), std::string::npos);
+  EXPECT_NE(errorOf([&] { c.overlaySet("novalue"); }).find("expected key=value"), std::string::npos);
+}
+
+TEST(Config, EnumListsAllowedValues) {
+  Config c = Config::defaults();
+  c.overlaySet("target.path=spiral");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_NE(e.find("target.path: must be one of {stationary, linear, random, scripted}, got 'spiral'"),
+            std::string::npos)
+      << e;
+}
+
+TEST(Config, RateMustDivideThePhysicsRate) {
+  Config c = Config::defaults();
+  c.overlaySet("sim.log_rate_hz=300");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_NE(e.find("sim.log_rate_hz: must divide the physics rate"), std::string::npos) << e;
+}
+
+TEST(Config, ShippedScenariosLoad) {
+  for (const char* name : {"hover", "waypoints"}) {
+    const std::string path = std::string(RMPCATCH_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml";
+    EXPECT_NO_THROW(loadScenario(path, {})) << path;
+  }
+}
