@@ -1,0 +1,135 @@
+#pragma once
+// Videos of a flight: an ffmpeg pipe writer (H.264, yuv420p), the camera-video
+// overlay (SPEC 5x5 mode grid shaded like thesis Fig. 3.2, detection marker,
+// mode and distance as text) and FlightVideo, which renders and writes the
+// camera and chase videos frame by frame.
+#include <array>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rmpcatch/common/types.hpp"
+#include "rmpcatch/render/detector.hpp"
+#include "rmpcatch/render/renderer.hpp"
+
+namespace rmpcatch::render {
+
+/// ffmpeg missing, refusing its arguments, or failing while encoding. One line,
+/// with the tail of ffmpeg's own message when there is one.
+class VideoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct EncoderParams {
+  std::string ffmpeg = "ffmpeg";  ///< executable, looked up on PATH
+  int crf = 23;                   ///< x264 quality (lower = better)
+  std::string preset = "veryfast";
+};
+
+class VideoWriter {
+ public:
+  /// Starts ffmpeg writing `path` (H.264, yuv420p). Width and height must be even.
+  VideoWriter(const std::string& path, int width, int height, double fps, const EncoderParams& enc = {});
+  ~VideoWriter();  ///< closes; errors are swallowed here — call close() to see them
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  /// One frame of exactly width x height (either row order).
+  void write(const Image& frame);
+  /// Finishes the file and waits for ffmpeg; throws VideoError if it failed.
+  void close();
+  int frames() const { return frames_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  [[noreturn]] void fail(const std::string& what);
+  std::string errorTail() const;
+  std::string path_;
+  int width_, height_;
+  int pid_ = -1;
+  int fd_ = -1;
+  std::string log_path_;
+  int frames_ = 0;
+  std::vector<std::uint8_t> flip_;
+};
+
+struct Rgb {
+  std::uint8_t r = 0, g = 0, b = 0;
+};
+
+/// Thesis Fig. 3.2 colours: follow white, recover red, catch green.
+struct ModeColours {
+  static Rgb follow() { return {255, 255, 255}; }
+  static Rgb recover() { return {230, 40, 40}; }
+  static Rgb catching() { return {40, 200, 60}; }
+};
+
+/// What the camera-video overlay shows. Mode ids are the caller's (the planner's);
+/// `mode_colours[id]` colours them.
+struct OverlayInfo {
+  CameraIntrinsics nominal;         ///< the camera (u, v) refer to
+  std::array<int, 25> grid_modes{};  ///< mode each 5x5 cell leads to, row-major from the top-left
+  std::vector<Rgb> mode_colours;
+  int mode_id = 0;
+  std::string mode_name;
+  bool detection_valid = false;
+  double u_px = 0.0, v_px = 0.0;    ///< detection in nominal pixels
+  double d_m = 0.0;
+  double t_s = 0.0;
+};
+
+/// The Fig. 3.2 grid for the current mode: in follow the outer ring leads to
+/// recover and (catching enabled) the centre cell to catch; in recover the inner
+/// 3x3 leads to follow; in catch the outer ring leads to recover. Any other mode
+/// (e.g. prevent ground crash) shades every cell with its own id.
+std::array<int, 25> fig32Grid(int current, int follow, int recover, int catching, bool catch_enabled = true);
+
+/// Draws the overlay onto a top-down frame of any size (nominal pixels are scaled
+/// by frame height / nominal height, as MuJoCo's fovy-based camera does).
+void drawCameraOverlay(Image& frame, const OverlayInfo& info);
+
+/// 5x7 bitmap text (A-Z, 0-9, space . , : - + / % = ( ) _; lower case drawn as
+/// upper case, other characters as '?'), `scale` pixels per font pixel.
+void drawText(Image& frame, int x, int y, const std::string& text, Rgb colour, int scale = 2);
+
+struct VideoParams {
+  bool camera_enabled = true;
+  bool chase_enabled = true;
+  int camera_width_px = 1024;   ///< even; the camera's fovy is kept, so 4:3 shows the full view
+  int camera_height_px = 768;
+  int chase_width_px = 1280;
+  int chase_height_px = 720;
+  double fps = 30.0;
+  /// Chase view when the model has no camera named "chase": tracking the carrier.
+  double chase_distance_m = 9.0;
+  double chase_azimuth_deg = 225.0;
+  double chase_elevation_deg = -15.0;
+  EncoderParams encoder;
+};
+
+/// DIR/camera.mp4 (upward camera + overlay) and DIR/chase.mp4 (third person).
+/// Call frameDue/addFrame once per physics step; frames at k / fps.
+class FlightVideo {
+ public:
+  FlightVideo(Renderer& renderer, const VideoParams& params, const std::string& dir);
+  bool frameDue(double t_s) const { return t_s >= next_t_s_ - 1e-9; }
+  /// Renders and writes one frame of each enabled video at world.time().
+  void addFrame(const sim::World& world, const OverlayInfo& overlay);
+  /// Closes both files; throws VideoError if ffmpeg failed on either.
+  void close();
+  int frames() const { return frames_; }
+  const Image& lastCameraFrame() const { return camera_; }
+
+ private:
+  Renderer& renderer_;
+  VideoParams p_;
+  std::unique_ptr<VideoWriter> camera_writer_, chase_writer_;
+  KinematicsMirror mirror_;
+  Image camera_, chase_;
+  double next_t_s_ = 0.0;
+  int frames_ = 0;
+};
+
+}  // namespace rmpcatch::render

@@ -1,0 +1,62 @@
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+#include "rmpcatch/render/video.hpp"
+
+namespace rmpcatch::render {
+
+FlightVideo::FlightVideo(Renderer& renderer, const VideoParams& params, const std::string& dir)
+    : renderer_(renderer), p_(params) {
+  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) {
+    throw VideoError(dir + ": cannot create directory: " + std::strerror(errno));
+  }
+  if (p_.camera_enabled) {
+    camera_writer_ = std::make_unique<VideoWriter>(dir + "/camera.mp4", p_.camera_width_px, p_.camera_height_px,
+                                                   p_.fps, p_.encoder);
+  }
+  if (p_.chase_enabled) {
+    chase_writer_ = std::make_unique<VideoWriter>(dir + "/chase.mp4", p_.chase_width_px, p_.chase_height_px,
+                                                  p_.fps, p_.encoder);
+  }
+}
+
+void FlightVideo::addFrame(const sim::World& world, const OverlayInfo& overlay) {
+  if (renderer_.model() != world.model()) renderer_.bind(world.model());
+  const mjData* d = mirror_.update(world);
+  if (camera_writer_) {
+    renderer_.render(d, fixedCamera(world.upCameraId()), p_.camera_width_px, p_.camera_height_px,
+                     RenderOptions::full(), &camera_);
+    camera_.toTopDown();
+    drawCameraOverlay(camera_, overlay);
+    camera_writer_->write(camera_);
+  }
+  if (chase_writer_) {
+    const int chase_id = mj_name2id(world.model(), mjOBJ_CAMERA, "chase");
+    const mjvCamera cam = chase_id >= 0 ? fixedCamera(chase_id)
+                                        : trackingCamera(world.carrierBodyId(), p_.chase_distance_m,
+                                                         p_.chase_azimuth_deg, p_.chase_elevation_deg);
+    renderer_.render(d, cam, p_.chase_width_px, p_.chase_height_px, RenderOptions::full(), &chase_);
+    chase_writer_->write(chase_);  // the writer flips bottom-up rows itself
+  }
+  ++frames_;
+  // Next frame index after this time (frames skipped by a coarse clock stay skipped).
+  next_t_s_ = (std::floor(world.time() * p_.fps + 1e-6) + 1.0) / p_.fps;
+}
+
+void FlightVideo::close() {
+  std::string errors;
+  for (auto* w : {camera_writer_.get(), chase_writer_.get()}) {
+    if (!w) continue;
+    try {
+      w->close();
+    } catch (const VideoError& e) {
+      errors += (errors.empty() ? "" : "; ") + std::string(e.what());
+    }
+  }
+  if (!errors.empty()) throw VideoError(errors);
+}
+
+}  // namespace rmpcatch::render
