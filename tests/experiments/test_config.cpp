@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "rmpcatch/experiments/config.hpp"
 #include "rmpcatch/experiments/scenario.hpp"
@@ -98,9 +100,38 @@ TEST(Config, RateMustDivideThePhysicsRate) {
   EXPECT_NE(e.find("sim.log_rate_hz: must divide the physics rate"), std::string::npos) << e;
 }
 
-TEST(Config, ShippedScenariosLoad) {
-  for (const char* name : {"hover", "waypoints"}) {
-    const std::string path = std::string(RMPCATCH_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml";
-    EXPECT_NO_THROW(loadScenario(path, {})) << path;
+TEST(Config, EveryShippedScenarioLoads) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(RMPCATCH_SOURCE_DIR) + "/config/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++n;
+    try {
+      loadScenario(e.path().string(), {});
+    } catch (const ConfigError& err) {
+      ADD_FAILURE() << err.what();
+    }
   }
+  EXPECT_GE(n, 2);
+}
+
+#include "rmpcatch/experiments/load_controller.hpp"
+
+TEST(Config, ControllerYamlDefaultsEqualTheStructDefaults) {
+  const control::ControllerParams a = loadControllerParams(Config::defaults().section("controller"));
+  const control::ControllerParams b{};
+  EXPECT_EQ(a.rate_hz, b.rate_hz);
+  EXPECT_EQ(a.kp_xy_per_s2, b.kp_xy_per_s2);
+  EXPECT_EQ(a.kp_z_per_s2, b.kp_z_per_s2);
+  EXPECT_EQ(a.kv_xy_per_s, b.kv_xy_per_s);
+  EXPECT_EQ(a.kv_z_per_s, b.kv_z_per_s);
+  EXPECT_EQ(a.ki_xy_per_s3, b.ki_xy_per_s3);
+  EXPECT_EQ(a.ki_z_per_s3, b.ki_z_per_s3);
+  EXPECT_EQ(a.integral_limit_mps2, b.integral_limit_mps2);
+  EXPECT_EQ(a.acceleration_feedforward, b.acceleration_feedforward);
+  EXPECT_EQ(a.max_tilt_deg, b.max_tilt_deg);
+  EXPECT_EQ(a.thrust_min_fraction, b.thrust_min_fraction);
+  EXPECT_EQ(a.thrust_max_fraction, b.thrust_max_fraction);
+  EXPECT_EQ(a.attitude_gain_per_s, b.attitude_gain_per_s);
+  EXPECT_EQ(a.rate_limit_radps, b.rate_limit_radps);
+  EXPECT_EQ(a.rate_gain_per_s, b.rate_gain_per_s);
 }

@@ -120,6 +120,33 @@ TEST(PulledAcceleration, ClosedFormsEqualTheGeneralPseudoInverse) {
   }
 }
 
+TEST(PulledAcceleration, ClosedFormNormEqualsTheNormOfThePseudoInverseSolution) {
+  std::mt19937_64 rng(8);
+  std::uniform_int_distribution<int> pattern(0, 4);
+  for (int i = 0; i < 1000; ++i) {
+    Rmp<1> x1;
+    x1.f = randomMatrix<1, 1>(rng);
+    x1.A(0, 0) = (i % 7 == 0) ? 0.0 : 1.3;
+    const Jac<1, 3> J1 = randomMatrix<1, 3>(rng);
+    const double ref1 = pull<1, 3>(x1, J1).f.norm();
+    const double got1 = pulledAccelerationNorm<1, 3>(x1, J1);
+    ASSERT_NEAR(got1, ref1, 1e-9 * (1.0 + ref1));
+    Rmp<2> x2;
+    x2.f = randomMatrix<2, 1>(rng);
+    const int pat = pattern(rng);
+    if (pat == 4) {
+      x2.A = randomSpd<2>(rng);
+    } else {
+      x2.A(0, 0) = (pat & 1) ? 0.0 : 0.7;
+      x2.A(1, 1) = (pat & 2) ? 0.0 : 2.0;
+    }
+    const Jac<2, 3> J2 = randomMatrix<2, 3>(rng);
+    const double ref = pull<2, 3>(x2, J2).f.norm();
+    const double got = pulledAccelerationNorm<2, 3>(x2, J2);
+    ASSERT_NEAR(got, ref, 1e-8 * (1.0 + ref)) << "pattern " << pat;
+  }
+}
+
 TEST(MetricSum, RootResolveEqualsSumOfPullbacks) {
   std::mt19937_64 rng(6);
   int compared = 0;
@@ -214,8 +241,9 @@ TEST(ThesisSum, WeightGivenExplicitlyOverridesTheMetricMean) {
   d.f << 2.0;
   d.A << 1.0;
   ThesisSum<3> s;
-  const Vec<3> a_img = s.add<2>(img, J, 1.0);  // pulled: (−1, 0, 0)
+  s.add<2>(img, J, 1.0);  // pulled: (−1, 0, 0)
   s.add<1>(d, (Jac<1, 3>() << 0, 0, 1).finished());
+  const Vec<3> a_img = pulledAcceleration<2, 3>(img, J);
   EXPECT_NEAR(a_img.x(), -1.0, 1e-12);
   EXPECT_NEAR(s.magnitude(), (1.0 * 1.0 + 1.0 * 2.0) / 2.0, 1e-12);
 }
