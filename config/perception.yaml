@@ -1,0 +1,60 @@
+# Defaults of the camera, the detectors and the videos (issue 4). Like every
+# config/*.yaml this is embedded in the binary and is the schema for overrides:
+# unknown keys are rejected. docs/PERCEPTION.md explains each key.
+
+camera:
+  # Nominal intrinsics (SPEC): detections are reported in these pixels.
+  # MuJoCo 2.2.2 renders square pixels only, so fx_px must equal fy_px; the MJCF
+  # up_camera's fovy is set from them (2 atan(height/2 / fy)).
+  width_px: 2048
+  height_px: 1536
+  fx_px: 1140.0
+  fy_px: 1140.0
+  rate_hz: 30.0              # camera frames per second, (0, 500]
+  latency_s: 0.0             # frame → planner delay, s, [0, 1]
+  # Resolution the rendered detector works at (same aspect as the nominal image;
+  # intrinsics are scaled, output stays in nominal pixels). 0 = nominal.
+  detection_width_px: 0
+  detection_height_px: 0
+
+detector:
+  kind: rendered             # rendered | analytic
+  max_range_m: 30.0          # farther → no detection
+  min_area_px: 4.0           # apparent area, nominal pixels; smaller → no detection
+  min_depth_m: 0.05          # camera-frame depth at or below → no detection (behind / level)
+  target_size_m: 0.4         # D of the noise model (rotor tip to tip)
+  target_area_m2: 0.0303     # silhouette from below (analytic area rule)
+  # analytic: also no detection when terrain cuts the line of sight (one mj_ray)
+  analytic_terrain_occlusion: true
+  # rendered:
+  hide_non_target: true      # draw only the target (+ terrain when it may occlude)
+  occlusion_margin_m: 0.5    # terrain drawn when the line of sight comes this close to it
+  roi: false                 # render a window around the last detection (fallback: full frame)
+  roi_size_px: 96            # minimum window side, detection pixels
+  calibrate: true            # calibrate the target's silhouette moments from renders
+  colour:                    # target-coloured pixel: r >= min_r, g <= max_g, b >= min_b
+    min_r: 160
+    max_g: 90
+    min_b: 160
+  noise:                     # SPEC "Sensing noise", applied to both detectors
+    enabled: true
+    std_px: 3.0              # stationary std of u and v
+    size_error_px: 3.0       # size error behind the distance std
+    correlation_time_s: 0.5  # Gauss–Markov correlation time, 0 = white
+    seed_stream: 4           # noise seed = deriveSeed(flight seed, seed_stream)
+
+video:
+  camera: true               # DIR/camera.mp4: up camera + mode grid overlay
+  chase: true                # DIR/chase.mp4: third person
+  camera_width_px: 1024      # even sizes (yuv420p)
+  camera_height_px: 768
+  chase_width_px: 1280
+  chase_height_px: 720
+  fps: 30.0
+  ffmpeg: ffmpeg             # executable on PATH
+  crf: 23                    # x264 quality, [0, 51]
+  preset: veryfast           # x264 preset
+  # Chase view when the model has no camera named "chase":
+  chase_distance_m: 9.0
+  chase_azimuth_deg: 225.0
+  chase_elevation_deg: -15.0

@@ -1,0 +1,123 @@
+#include "rmpcatch/experiments/load_perception.hpp"
+
+#include <algorithm>
+
+#include "rmpcatch/common/rng.hpp"
+#include "rmpcatch/perception/camera_model.hpp"
+
+namespace rmpcatch {
+
+double PerceptionConfig::fovyDeg() const { return perception::fovyDeg(intrinsics); }
+
+int PerceptionConfig::offscreenWidth(bool with_video) const {
+  int w = rendered.width_px > 0 ? rendered.width_px : intrinsics.width_px;
+  if (with_video && video.camera_enabled) w = std::max(w, video.camera_width_px);
+  if (with_video && video.chase_enabled) w = std::max(w, video.chase_width_px);
+  return w;
+}
+
+int PerceptionConfig::offscreenHeight(bool with_video) const {
+  int h = rendered.height_px > 0 ? rendered.height_px : intrinsics.height_px;
+  if (with_video && video.camera_enabled) h = std::max(h, video.camera_height_px);
+  if (with_video && video.chase_enabled) h = std::max(h, video.chase_height_px);
+  return h;
+}
+
+PerceptionConfig loadPerception(const ConfigNode& root) {
+  PerceptionConfig c;
+  const ConfigNode cam = root.child("camera");
+  c.intrinsics.width_px = cam.getInt("width_px", Range::closed(16, 8192));
+  c.intrinsics.height_px = cam.getInt("height_px", Range::closed(16, 8192));
+  c.intrinsics.fx_px = cam.getDouble("fx_px", Range::above(0.0));
+  c.intrinsics.fy_px = cam.getDouble("fy_px", Range::above(0.0));
+  try {
+    perception::validateIntrinsics(c.intrinsics);
+  } catch (const perception::CameraError& e) {
+    cam.fail("fy_px", e.what());
+  }
+  c.sensor.rate_hz = cam.getDouble("rate_hz", Range{0.0, 500.0, true, false});
+  c.sensor.latency_s = cam.getDouble("latency_s", Range::closed(0.0, 1.0));
+  const int dw = cam.getInt("detection_width_px", Range::closed(0, 8192));
+  const int dh = cam.getInt("detection_height_px", Range::closed(0, 8192));
+  if ((dw == 0) != (dh == 0)) cam.fail("detection_height_px", "detection_width_px and _height_px must both be 0 or both set");
+  if (dw > 0) {
+    try {
+      (void)perception::CameraModel(c.intrinsics).scaled(dw, dh);
+    } catch (const perception::CameraError& e) {
+      cam.fail("detection_width_px", e.what());
+    }
+  }
+
+  const ConfigNode det = root.child("detector");
+  c.detector_kind = det.getEnum("kind", {"rendered", "analytic"});
+  perception::ValidityParams validity;
+  validity.max_range_m = det.getDouble("max_range_m", Range::above(0.0));
+  validity.min_area_px = det.getDouble("min_area_px", Range::atLeast(0.0));
+  validity.min_depth_m = det.getDouble("min_depth_m", Range::atLeast(0.0));
+  perception::TargetGeometry target;
+  target.size_m = det.getDouble("target_size_m", Range::above(0.0));
+  target.area_m2 = det.getDouble("target_area_m2", Range::above(0.0));
+
+  c.analytic.validity = validity;
+  c.analytic.target = target;
+  c.analytic.terrain_occlusion = det.getBool("analytic_terrain_occlusion");
+
+  render::RenderedDetectorParams& r = c.rendered;
+  r.nominal = c.intrinsics;
+  r.width_px = dw;
+  r.height_px = dh;
+  r.validity = validity;
+  r.hide_non_target = det.getBool("hide_non_target");
+  r.occlusion_margin_m = det.getDouble("occlusion_margin_m", Range::atLeast(0.0));
+  r.roi = det.getBool("roi");
+  r.roi_size_px = det.getInt("roi_size_px", Range::closed(8, 8192));
+  r.calibrate = det.getBool("calibrate");
+  r.shape.area_m2 = target.area_m2;
+  const ConfigNode colour = det.child("colour");
+  r.colour.min_r = colour.getInt("min_r", Range::closed(0, 255));
+  r.colour.max_g = colour.getInt("max_g", Range::closed(0, 255));
+  r.colour.min_b = colour.getInt("min_b", Range::closed(0, 255));
+
+  const ConfigNode noise = det.child("noise");
+  c.noise.enabled = noise.getBool("enabled");
+  c.noise.std_px = noise.getDouble("std_px", Range::atLeast(0.0));
+  c.noise.size_error_px = noise.getDouble("size_error_px", Range::atLeast(0.0));
+  c.noise.correlation_time_s = noise.getDouble("correlation_time_s", Range::atLeast(0.0));
+  c.noise.target_size_m = target.size_m;
+  c.noise_seed_stream = noise.getUint64("seed_stream");
+
+  const ConfigNode v = root.child("video");
+  c.video.camera_enabled = v.getBool("camera");
+  c.video.chase_enabled = v.getBool("chase");
+  auto even = [&](const char* key) {
+    const int x = v.getInt(key, Range::closed(16, 8192));
+    if (x % 2) v.fail(key, "must be even (H.264 yuv420p), got " + std::to_string(x));
+    return x;
+  };
+  c.video.camera_width_px = even("camera_width_px");
+  c.video.camera_height_px = even("camera_height_px");
+  c.video.chase_width_px = even("chase_width_px");
+  c.video.chase_height_px = even("chase_height_px");
+  c.video.fps = v.getDouble("fps", Range{0.0, 240.0, true, false});
+  c.video.encoder.ffmpeg = v.getString("ffmpeg");
+  c.video.encoder.crf = v.getInt("crf", Range::closed(0, 51));
+  c.video.encoder.preset = v.getEnum("preset", {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
+                                                "slow", "slower", "veryslow"});
+  c.video.chase_distance_m = v.getDouble("chase_distance_m", Range::above(0.0));
+  c.video.chase_azimuth_deg = v.getDouble("chase_azimuth_deg", Range::closed(-360.0, 360.0));
+  c.video.chase_elevation_deg = v.getDouble("chase_elevation_deg", Range::closed(-90.0, 90.0));
+  return c;
+}
+
+std::unique_ptr<render::Detector> makeDetector(const PerceptionConfig& c, render::Renderer* renderer) {
+  if (c.detector_kind == "analytic") return std::make_unique<render::AnalyticWorldDetector>(c.intrinsics, c.analytic);
+  if (!renderer) throw render::RenderError("detector.kind rendered needs a renderer");
+  return std::make_unique<render::RenderedDetector>(*renderer, c.rendered);
+}
+
+perception::CameraSensor makeCameraSensor(const PerceptionConfig& c, std::uint64_t flight_seed) {
+  return perception::CameraSensor(c.sensor, c.noise, perception::CameraModel(c.intrinsics),
+                                  deriveSeed(flight_seed, c.noise_seed_stream));
+}
+
+}  // namespace rmpcatch
