@@ -126,14 +126,13 @@ Vec3 Planner::evaluate(const Horizon& h, const Vec3& p, const Vec3& v, double z_
     const rmp::DistancePolicy& pol = dampers_off ? h.distance_undamped : h.distance_damped;
     const double d_dot = (dist.J * v)(0);  // ḋ = J_d ṗ, target held still
     const rmp::Rmp<1> leaf = pol.evaluate(d_m, d_dot);
-    if (use_thesis) {
-      const Vec3 a = thesis.add<1>(leaf, dist.J, leaf.A(0, 0));
-      if (detail) detail->a_distance_world = a;
-    } else {
-      metric.add<1>(leaf, dist.J);
-      if (detail) detail->a_distance_world = rmp::pulledAcceleration<1, 3>(leaf, dist.J);
+    // J_d is a unit vector (or 0 at d = 0), so |f_dQ| = |f_d| (eq. 3.1 closed form).
+    if (use_thesis) thesis.addWithPulledNorm<1>(leaf, dist.J, leaf.A(0, 0), d_m > 0.0 ? std::fabs(leaf.f(0)) : 0.0);
+    else metric.add<1>(leaf, dist.J);
+    if (detail) {
+      detail->a_distance_world = rmp::pulledAcceleration<1, 3>(leaf, dist.J);  // eq. 3.1
+      detail->f_distance_mps2 = leaf.f(0);
     }
-    if (detail) detail->f_distance_mps2 = leaf.f(0);
   }
 
   if (h.use_image) {
@@ -142,34 +141,30 @@ Vec3 Planner::evaluate(const Horizon& h, const Vec3& p, const Vec3& v, double z_
     const Eigen::Vector2d uv_dot = img.J * v;  // unscaled J: the true image rate
     const rmp::Rmp<2> leaf = pol.evaluate(img.x, uv_dot, h.image_map.height(p));
     const rmp::Jac<2, 3> Js = rmp::scaleZColumn(img.J, h.image_z_scale);  // shapes the pullback only
-    if (use_thesis) {
-      const Vec3 a = thesis.add<2>(leaf, Js, h.image_weight);
-      if (detail) detail->a_image_world = a;
-    } else {
-      metric.add<2>(leaf, Js);
-      if (detail) detail->a_image_world = rmp::pulledAcceleration<2, 3>(leaf, Js);
+    if (use_thesis) thesis.add<2>(leaf, Js, h.image_weight);
+    else metric.add<2>(leaf, Js);
+    if (detail) {
+      detail->a_image_world = rmp::pulledAcceleration<2, 3>(leaf, Js);
+      detail->f_image_pxps2 = leaf.f;
     }
-    if (detail) detail->f_image_pxps2 = leaf.f;
   }
 
   if (h.use_ground && std::isfinite(z_ground_m)) {
     const rmp::TaskPoint<1> gnd = rmp::GroundMap{z_ground_m}.at(p);
     const rmp::Rmp<1> leaf = h.ground.evaluate(gnd.x(0), v.z());  // ḋ_gnd = ż
-    if (use_thesis) {
-      const Vec3 a = thesis.add<1>(leaf, gnd.J, leaf.A(0, 0));
-      if (detail) detail->a_ground_world = a;
-    } else {
-      metric.add<1>(leaf, gnd.J);
-      if (detail) detail->a_ground_world = rmp::pulledAcceleration<1, 3>(leaf, gnd.J);
+    if (use_thesis) thesis.addWithPulledNorm<1>(leaf, gnd.J, leaf.A(0, 0), std::fabs(leaf.f(0)));  // J = e_z
+    else metric.add<1>(leaf, gnd.J);
+    if (detail) {
+      detail->a_ground_world = rmp::pulledAcceleration<1, 3>(leaf, gnd.J);
+      detail->f_ground_mps2 = leaf.f(0);
     }
-    if (detail) detail->f_ground_mps2 = leaf.f(0);
   }
 
   Vec3 a = use_thesis ? thesis.resolve() : metric.resolve(params_.metric_regularisation);
   const double limit = params_.accel_limit_mps2;
   if (limit > 0.0) {
-    const double n = a.norm();
-    if (n > limit) a *= limit / n;
+    const double n2 = a.squaredNorm();
+    if (n2 > limit * limit) a *= limit / std::sqrt(n2);
   }
 
   if (detail) {
@@ -251,7 +246,10 @@ PlanStatus Planner::replan(const CarrierState& state, const Detection& det, doub
   if (out.points.size() != static_cast<std::size_t>(n)) out.points.resize(static_cast<std::size_t>(n));
   int guards = 0;
   auto accel = [&](const Vec3& p, const Vec3& v, AccelerationBreakdown* detail) {
-    Vec3 a = evaluate(h, p, v, terrainAt(p.x(), p.y()), detail);
+    // The terrain is read only where it is used (the ground leaf, the log).
+    const double z_ground = (h.use_ground || detail) ? terrainAt(p.x(), p.y())
+                                                     : std::numeric_limits<double>::quiet_NaN();
+    Vec3 a = evaluate(h, p, v, z_ground, detail);
     if (!a.allFinite()) {  // never expected; counted so that tests can see it
       ++guards;
       a.setZero();

@@ -29,6 +29,18 @@ TEST(SoftNormalization, MatchesTheNaiveFormulaWhereThatIsSafe) {
   }
 }
 
+TEST(SoftNormalization, SoftplusSeriesAgreesWithLog1pAcrossItsBranchPoint) {
+  double worst = 0.0;
+  for (double a = 0.0; a < 2.0; a += 1e-4) {
+    const double ref = std::log1p(std::exp(-a));
+    worst = std::fmax(worst, std::fabs(SoftNormalization::softplusNeg(a) - ref));
+  }
+  EXPECT_LT(worst, 5e-14) << "worst absolute error " << worst;
+  // Continuous across the branch point a = 1/4.
+  EXPECT_NEAR(SoftNormalization::softplusNeg(std::nextafter(0.25, 0.0)),
+              SoftNormalization::softplusNeg(0.25), 5e-14);
+}
+
 TEST(SoftNormalization, IsZeroAtZeroAndOdd) {
   EXPECT_EQ(kDistance(0.0), 0.0);
   for (double x : {0.1, 1.0, 3.0, 700.0}) {

@@ -109,6 +109,43 @@ Vec<N> pulledAcceleration(const Rmp<M>& x, const Jac<M, N>& J) {
   }
 }
 
+namespace detail {
+// The rare cases (rank-deficient J, partly zero metric) kept out of line so
+// that the common closed form inlines into the planner's loop.
+template <int M, int N>
+[[gnu::noinline]] double pulledAccelerationNormSlow(const Rmp<M>& x, const Jac<M, N>& J) {
+  return pulledAcceleration<M, N>(x, J).norm();
+}
+}  // namespace detail
+
+/// ‖(JᵀAJ)⁺ JᵀA f‖ without forming the vector, for eq. 3.23: for M = 1,
+/// |f| / ‖J‖; for M = 2 with a non-singular (or fully weighted diagonal) A,
+/// sqrt(fᵀ (JJᵀ)⁻¹ f). Other cases use pulledAcceleration().
+template <int M, int N>
+double pulledAccelerationNorm(const Rmp<M>& x, const Jac<M, N>& J) {
+  if constexpr (M == 1) {
+    const double jj = J.squaredNorm();
+    if (!(x.A(0, 0) > 0.0) || !(jj > 0.0)) return 0.0;
+    return std::fabs(x.f(0)) / std::sqrt(jj);
+  } else if constexpr (M == 2) {
+    const bool diagonal = x.A(0, 1) == 0.0 && x.A(1, 0) == 0.0;
+    const bool full = diagonal ? (x.A(0, 0) > 0.0 && x.A(1, 1) > 0.0) : (x.A.determinant() > 0.0);
+    if (full) {
+      const double g00 = J.row(0).squaredNorm();
+      const double g11 = J.row(1).squaredNorm();
+      const double g01 = J.row(0).dot(J.row(1));
+      const double det = g00 * g11 - g01 * g01;
+      if (det > 1e-14 * g00 * g11) {
+        const double q = (g11 * x.f(0) * x.f(0) - 2.0 * g01 * x.f(0) * x.f(1) + g00 * x.f(1) * x.f(1));
+        return std::sqrt((q > 0.0 ? q : 0.0) * (1.0 / det));
+      }
+    }
+    return detail::pulledAccelerationNormSlow<M, N>(x, J);
+  } else {
+    return pulledAcceleration<M, N>(x, J).norm();
+  }
+}
+
 /// Eq. 3.22: the weight of a leaf is the mean of its metric's diagonal.
 template <int M>
 double meanDiagonal(const Mat<M>& A) {
@@ -161,21 +198,29 @@ template <int N>
 class ThesisSum {
  public:
   /// Adds a leaf; `weight` is wᵢ of eq. 3.22 (the mean of the metric *as set*,
-  /// which for the image leaf is not the eq. 3.17-scaled A). Returns the leaf's
-  /// pulled-back acceleration (for logging).
+  /// which for the image leaf is not the eq. 3.17-scaled A). |fᵢQ| comes from
+  /// the closed form pulledAccelerationNorm (no pseudo-inverse per leaf).
   template <int M>
-  Vec<N> add(const Rmp<M>& x, const Jac<M, N>& J, double weight) {
+  void add(const Rmp<M>& x, const Jac<M, N>& J, double weight) {
     const Vec<N> JtAf = J.transpose() * (x.A * x.f);
-    const Vec<N> f_pulled = pulledAcceleration<M, N>(x, J);
     direction_ += JtAf;
-    scale_ += JtAf.norm();
+    scale2_ += JtAf.squaredNorm();
     weight_ += weight;
-    weighted_magnitude_ += weight * f_pulled.norm();
-    return f_pulled;
+    weighted_magnitude_ += weight * pulledAccelerationNorm<M, N>(x, J);
   }
   template <int M>
-  Vec<N> add(const Rmp<M>& x, const Jac<M, N>& J) {
-    return add<M>(x, J, meanDiagonal<M>(x.A));
+  void add(const Rmp<M>& x, const Jac<M, N>& J) {
+    add<M>(x, J, meanDiagonal<M>(x.A));
+  }
+  /// As add(), for a caller that knows |fᵢQ| in closed form already (a 1-D
+  /// leaf with a unit-norm Jacobian and a positive metric: |fᵢQ| = |fᵢ|).
+  template <int M>
+  void addWithPulledNorm(const Rmp<M>& x, const Jac<M, N>& J, double weight, double pulled_norm) {
+    const Vec<N> JtAf = J.transpose() * (x.A * x.f);
+    direction_ += JtAf;
+    scale2_ += JtAf.squaredNorm();
+    weight_ += weight;
+    weighted_magnitude_ += weight * pulled_norm;
   }
 
   /// Eq. 3.23.
@@ -184,16 +229,17 @@ class ThesisSum {
 
   /// Eq. 3.24. Σ wᵢ = 0 (all metrics zero) or Σ AᵢQ fᵢQ = 0 (no direction, e.g.
   /// two leaves cancelling exactly) give zero acceleration: "zero" is a
-  /// direction sum smaller than 1e-12 of the sum of its terms' norms.
+  /// direction sum shorter than 1e-12 of the root-sum-square of its terms.
   Vec<N> resolve() const {
-    const double n = direction_.norm();
-    if (!(weight_ > 0.0) || !(n > 1e-12 * scale_) || !std::isfinite(n)) return Vec<N>::Zero();
-    return direction_ * (magnitude() / n);
+    const double n2 = direction_.squaredNorm();
+    if (!(weight_ > 0.0) || !(n2 > 1e-24 * scale2_) || !std::isfinite(n2)) return Vec<N>::Zero();
+    const double n = std::sqrt(n2);
+    return direction_ * (weighted_magnitude_ / (weight_ * n));
   }
 
  private:
   Vec<N> direction_ = Vec<N>::Zero();
-  double scale_ = 0.0;
+  double scale2_ = 0.0;
   double weight_ = 0.0;
   double weighted_magnitude_ = 0.0;
 };

@@ -25,7 +25,14 @@ struct TaskPoint {
 struct DistanceMap {
   Vec3 p_target_world = Vec3::Zero();
 
-  TaskPoint<1> at(const Vec3& p_world) const;
+  TaskPoint<1> at(const Vec3& p_world) const {
+    TaskPoint<1> t;
+    const Vec3 delta = p_world - p_target_world;  // p − p_tm
+    const double d = delta.norm();
+    t.x(0) = d;
+    if (d > 0.0) t.J = delta.transpose() * (1.0 / d);  // eq. 3.4; J = 0 at d = 0
+    return t;
+  }
 };
 
 /// Image position of the target for a carrier with zero roll and pitch and
@@ -52,11 +59,32 @@ struct ImageMap {
                        double min_height_m);
 
   /// Δz_eff = max(z_tm − z, min_height_m), the depth the projection uses.
-  double height(const Vec3& p_world) const;
+  double height(const Vec3& p_world) const {
+    const double dz = p_target_world.z() - p_world.z();
+    return dz > min_height_m ? dz : min_height_m;
+  }
   /// True when the target is above the camera by more than min_height_m
   /// (the projection is then the exact one, not the clamped one).
-  bool inFront(const Vec3& p_world) const;
-  TaskPoint<2> at(const Vec3& p_world) const;
+  bool inFront(const Vec3& p_world) const {
+    return p_target_world.z() - p_world.z() > min_height_m;
+  }
+  // Inline: evaluated once per integration point.
+  TaskPoint<2> at(const Vec3& p_world) const {
+    TaskPoint<2> t;
+    const double dx = p_target_world.x() - p_world.x();
+    const double dy = p_target_world.y() - p_world.y();
+    const double dz = p_target_world.z() - p_world.z();
+    const bool clamped = !(dz > min_height_m);
+    const double inv_dz = 1.0 / (clamped ? min_height_m : dz);
+    const double bx = dx * cos_yaw + dy * sin_yaw;  // target in the yaw-only body frame
+    const double by = -dx * sin_yaw + dy * cos_yaw;
+    const double u = fx_px * bx * inv_dz;
+    const double v = fy_px * by * inv_dz;
+    t.x << u, v;
+    t.J << -fx_px * cos_yaw * inv_dz, -fx_px * sin_yaw * inv_dz, clamped ? 0.0 : u * inv_dz,
+        fy_px * sin_yaw * inv_dz, -fy_px * cos_yaw * inv_dz, clamped ? 0.0 : v * inv_dz;
+    return t;
+  }
 };
 
 /// The per-mode shaping of the image pullback (thesis §3.5): the z column of
@@ -75,7 +103,12 @@ inline Jac<2, 3> scaleZColumn(const Jac<2, 3>& J, double k) {
 struct GroundMap {
   double z_ground_m = 0.0;
 
-  TaskPoint<1> at(const Vec3& p_world) const;
+  TaskPoint<1> at(const Vec3& p_world) const {
+    TaskPoint<1> t;
+    t.x(0) = p_world.z() - z_ground_m;
+    t.J << 0.0, 0.0, 1.0;
+    return t;
+  }
 };
 
 }  // namespace rmpcatch::rmp
