@@ -1,6 +1,7 @@
 #include "rmpcatch/perception/blob_detector.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace rmpcatch::perception {
 
@@ -19,6 +20,11 @@ const Blob& BlobDetector::find(const ImageView& image) {
   const int w = image.width;
   const int h = image.height;
   const int min_r = colour_.min_r, max_g = colour_.max_g, min_b = colour_.min_b;
+  // With min_r >= 128 a target pixel has a byte with its top bit set, so 32 bytes
+  // without one (dark background: the detector's target-only picture) hold none:
+  // skip them 10 whole pixels at a time.
+  const bool skip_dark = min_r >= 128;
+  constexpr std::uint64_t kHigh = 0x8080808080808080ULL;
   // Runs of the previous stored row are [prev_begin, prev_end) in runs_; stored
   // rows are adjacent whichever way up the image is, so connectivity is the same.
   std::size_t prev_begin = 0, prev_end = 0;
@@ -28,8 +34,20 @@ const Blob& BlobDetector::find(const ImageView& image) {
     const std::size_t row_begin = runs_.size();
     int col = 0;
     while (col < w) {
-      // Fast skip: most pixels fail on red or green.
-      while (col < w && (p[3 * col] < min_r || p[3 * col + 1] > max_g || p[3 * col + 2] < min_b)) ++col;
+      if (skip_dark) {
+        while (col + 11 <= w) {
+          std::uint64_t q[4];
+          std::memcpy(q, p + 3 * col, sizeof q);
+          if (((q[0] | q[1] | q[2] | q[3]) & kHigh) != 0) break;
+          col += 10;
+        }
+      }
+      // Per pixel: most fail on red or green.
+      while (col < w && (p[3 * col] < min_r || p[3 * col + 1] > max_g || p[3 * col + 2] < min_b)) {
+        ++col;
+        if (skip_dark && (col & 15) == 0) break;  // back to the word-wise skip
+      }
+      if (col < w && (p[3 * col] < min_r || p[3 * col + 1] > max_g || p[3 * col + 2] < min_b)) continue;
       if (col == w) break;
       const int c0 = col;
       while (col < w && p[3 * col] >= min_r && p[3 * col + 1] <= max_g && p[3 * col + 2] >= min_b) ++col;

@@ -1,0 +1,118 @@
+// Camera-frame cost: a bare render + read-back versus a full rendered detection
+// (render, segmentation, moments) at 640x480 and 2048x1536; plus the full scene
+// (sky, ground) as the camera video draws it, ROI detection and the analytic detector.
+// Run: build/bench_render --benchmark_min_time=2
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "rmpcatch/perception/camera_model.hpp"
+#include "rmpcatch/render/detector.hpp"
+
+using namespace rmpcatch;
+using namespace rmpcatch::render;
+
+namespace {
+
+struct Fixture {
+  std::unique_ptr<sim::World> world;
+  std::unique_ptr<Renderer> renderer;
+  Fixture() {
+    sim::WorldParams p;
+    p.camera_fovy_deg = perception::fovyDeg(CameraIntrinsics{});
+    p.offscreen_width_px = 2048;
+    p.offscreen_height_px = 1536;
+    world = std::make_unique<sim::World>(p);
+    renderer = std::make_unique<Renderer>(world->model());
+    // A typical follow pose: 6 m below and a little aside, small tilt.
+    world->reset(Vec3(0, 0, 10), 0.3, Vec3(1.0, 0.5, 16.0));
+    mjData* d = world->mutableData();
+    const int adr = world->model()->jnt_qposadr[world->model()->body_jntadr[world->carrierBodyId()]];
+    const Quat q = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())) * Quat(Eigen::AngleAxisd(0.1, Vec3::UnitX()));
+    d->qpos[adr + 3] = q.w();
+    d->qpos[adr + 4] = q.x();
+    d->qpos[adr + 5] = q.y();
+    d->qpos[adr + 6] = q.z();
+    mj_forward(world->model(), d);
+  }
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+void BM_BareRenderReadback(benchmark::State& st) {
+  Fixture& f = fixture();
+  const int w = static_cast<int>(st.range(0)), h = static_cast<int>(st.range(1));
+  Image img;
+  const mjvCamera cam = fixedCamera(f.world->upCameraId());
+  for (auto _ : st) {
+    f.renderer->render(f.world->data(), cam, w, h, RenderOptions::targetOnly(), &img);
+    benchmark::DoNotOptimize(img.rgb.data());
+  }
+  st.counters["fps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_FullSceneRenderReadback(benchmark::State& st) {
+  Fixture& f = fixture();
+  const int w = static_cast<int>(st.range(0)), h = static_cast<int>(st.range(1));
+  Image img;
+  const mjvCamera cam = fixedCamera(f.world->upCameraId());
+  for (auto _ : st) {
+    f.renderer->render(f.world->data(), cam, w, h, RenderOptions::full(), &img);
+    benchmark::DoNotOptimize(img.rgb.data());
+  }
+  st.counters["fps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+void detectAt(benchmark::State& st, bool roi) {
+  Fixture& f = fixture();
+  RenderedDetectorParams p;
+  p.width_px = static_cast<int>(st.range(0));
+  p.height_px = static_cast<int>(st.range(1));
+  p.roi = roi;
+  RenderedDetector det(*f.renderer, p);
+  det.detect(*f.world, 0.0);  // binds and calibrates outside the timing
+  int valid = 0;
+  for (auto _ : st) valid += det.detect(*f.world, 0.0).valid;
+  if (valid != static_cast<int>(st.iterations())) st.SkipWithError("detection invalid");
+  st.counters["fps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_RenderedDetection(benchmark::State& st) { detectAt(st, false); }
+void BM_RenderedDetectionRoi(benchmark::State& st) { detectAt(st, true); }
+
+// The detector's own work on an already rendered frame: segmentation, moments,
+// estimate (what the detection adds to a bare render + read-back).
+void BM_SegmentAndEstimate(benchmark::State& st) {
+  Fixture& f = fixture();
+  const int w = static_cast<int>(st.range(0)), h = static_cast<int>(st.range(1));
+  Image img;
+  f.renderer->render(f.world->data(), fixedCamera(f.world->upCameraId()), w, h, RenderOptions::targetOnly(), &img);
+  const perception::CameraModel cam = perception::CameraModel(CameraIntrinsics{}).scaled(w, h);
+  const Mat3 R = cameraRotation(f.world->data(), f.world->upCameraId());
+  perception::BlobDetector blobs;
+  for (auto _ : st) {
+    const perception::Blob& b = blobs.find(img.view());
+    const auto e = perception::estimateTarget(perception::planeMoments(b, cam, R), perception::TargetShape{}, R);
+    benchmark::DoNotOptimize(e);
+  }
+}
+
+void BM_AnalyticDetection(benchmark::State& st) {
+  Fixture& f = fixture();
+  AnalyticWorldDetector det(CameraIntrinsics{}, {});
+  for (auto _ : st) benchmark::DoNotOptimize(det.detect(*f.world, 0.0));
+}
+
+}  // namespace
+
+BENCHMARK(BM_BareRenderReadback)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderedDetection)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderedDetectionRoi)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FullSceneRenderReadback)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SegmentAndEstimate)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AnalyticDetection)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
