@@ -15,6 +15,17 @@ const char* modeName(Mode m) {
   return "unknown";
 }
 
+bool modeFromName(const std::string& name, Mode* out) {
+  for (std::size_t i = 0; i < kModeCount; ++i) {
+    const Mode m = static_cast<Mode>(i);
+    if (name == modeName(m)) {
+      *out = m;
+      return true;
+    }
+  }
+  return false;
+}
+
 const DampingColumn& PlannerParams::dampingColumn() const {
   std::size_t best = 0;
   double best_gap = std::fabs(damping[0].target_speed_mps - target_speed_mps);

@@ -50,7 +50,7 @@ struct Planner::Horizon {
 };
 
 Planner::Planner(const PlannerParams& params, const CameraIntrinsics& camera)
-    : params_(params), camera_(camera) {}
+    : params_(params), camera_(camera), mode_(params.initial_mode) {}
 
 void Planner::setTerrain(TerrainHeightFn terrain) { terrain_ = std::move(terrain); }
 

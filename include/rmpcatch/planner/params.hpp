@@ -5,6 +5,7 @@
 // read by experiments/load_planner.hpp.
 #include <array>
 #include <cstddef>
+#include <string>
 
 #include "rmpcatch/rmp/soft_normalization.hpp"
 
@@ -16,6 +17,8 @@ inline constexpr std::size_t kModeCount = 5;
 
 /// "follow", "catch", "recover", "prevent_ground_crash", "recover_distance".
 const char* modeName(Mode m);
+/// The mode called `name` (as modeName prints it); false if there is none.
+bool modeFromName(const std::string& name, Mode* out);
 
 /// How the leaves are combined in configuration space.
 enum class Summation {
@@ -79,6 +82,7 @@ struct PlannerParams {
   }};
 
   // --- mode switches (§3.5.4) ---
+  Mode initial_mode = Mode::kFollow;     ///< mode before the first replanning (ours)
   bool catching_enabled = true;          ///< follow → catch allowed (off: follow-only runs)
   bool recover_distance_enabled = true;  ///< follow → recover distance allowed
   /// Image regions as a fraction of the image size, centred: a point is inside
