@@ -12,7 +12,7 @@ scenario:
   #   waypoints - a built-in waypoint mission (carrier.waypoints), no target needed
   #   hover     - hold carrier.start
   pilot: planner
-  catch_enabled: true        # catch mode allowed; false = follow-only experiment
+  # Catching on/off is planner.switches.catching_enabled (false = follow-only).
 
 carrier:
   start: [0.0, 0.0, 10.0]    # initial position, m, world ENU

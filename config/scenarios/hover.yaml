@@ -3,10 +3,12 @@ scenario:
   name: hover
   duration_s: 10.0
   pilot: hover
-  catch_enabled: false
 carrier:
   start: [0.0, 0.0, 10.0]
 target:
   path: stationary
   start: absolute
   position: [0.0, 0.0, 20.0]
+planner:
+  switches:
+    catching_enabled: false

@@ -4,7 +4,6 @@ scenario:
   name: waypoints
   duration_s: 40.0
   pilot: waypoints
-  catch_enabled: false
 carrier:
   start: [0.0, 0.0, 10.0]
   cruise_speed_mps: 3.0
@@ -18,3 +17,6 @@ target:
   path: stationary
   start: absolute
   position: [0.0, 0.0, 30.0]
+planner:
+  switches:
+    catching_enabled: false

@@ -24,6 +24,7 @@ struct RunArgs {
   bool force = false;
   bool no_log = false;
   bool quiet = false;
+  bool video = false;
 };
 
 int runCommand(const RunArgs& a) {
@@ -31,14 +32,31 @@ int runCommand(const RunArgs& a) {
   if (a.seed_given) sets.push_back("scenario.seed=" + std::to_string(a.seed));
   const rmpcatch::ScenarioParams s = rmpcatch::loadScenario(a.scenario, sets);
   rmpcatch::FlightOptions o;
-  o.out_dir = a.out.empty() ? "renders/" + s.name + "-" + std::to_string(s.seed) : a.out;
+  if (a.out.empty()) {
+    // The default folder never replaces an earlier flight: renders/<name>-<seed>,
+    // then -<seed>.2, -<seed>.3, ... (an explicit --out refuses instead, unless --force).
+    const std::string base = "renders/" + s.name + "-" + std::to_string(s.seed);
+    o.out_dir = base;
+    for (int i = 2; !a.force && std::filesystem::exists(o.out_dir + "/summary.json"); ++i) {
+      o.out_dir = base + "." + std::to_string(i);
+    }
+  } else {
+    o.out_dir = a.out;
+  }
   o.overwrite = a.force;
   o.write_log = !a.no_log;
+  o.video = a.video;
   const rmpcatch::FlightMetrics m = rmpcatch::runFlight(s, o);
   if (!a.quiet) {
-    std::printf("%s: %s after %.2f s (wall %.2f s, %.1fx real time), min clearance %.2f m, tracking RMS %.3f m\n",
+    std::printf("%s: %s after %.2f s (wall %.2f s, %.1fx real time), min clearance %.2f m, tracking RMS %.3f m",
                 o.out_dir.c_str(), rmpcatch::outcomeName(m.outcome), m.sim_time_s, m.wall_time_s, m.real_time_factor,
                 m.min_ground_clearance_m, m.position_rms_error_m);
+    if (s.pilot == "planner") {
+      std::printf(", detector %s, %.0f%% frames valid, mean distance %.2f m", m.detector.c_str(),
+                  100.0 * m.valid_detection_fraction, m.mean_distance_m);
+    }
+    if (m.video_frames > 0) std::printf(", %d video frames", m.video_frames);
+    std::printf("\n");
   }
   return 0;
 }
@@ -62,6 +80,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.sets, "Override a key: --set target.speed_mps=4 (repeatable)")
       ->type_name("KEY=VALUE");
   run_cmd->add_flag("--force", run.force, "Replace a flight already in the output folder");
+  run_cmd->add_flag("--video", run.video, "Also write camera.mp4 (up camera + mode overlay) and chase.mp4 (needs ffmpeg)");
   run_cmd->add_flag("--no-log", run.no_log, "Do not write log.csv");
   run_cmd->add_flag("-q,--quiet", run.quiet, "Print nothing on success");
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rmpcatch/experiments/load_controller.hpp"
+#include "rmpcatch/experiments/load_planner.hpp"
 
 namespace rmpcatch {
 
@@ -51,7 +52,6 @@ ScenarioParams loadScenario(const Config& config) {
   s.seed = sc.getUint64("seed");
   s.duration_s = sc.getDouble("duration_s", Range{0.0, 3600.0, true, false});
   s.pilot = sc.getEnum("pilot", {"planner", "waypoints", "hover"});
-  s.catch_enabled = sc.getBool("catch_enabled");
 
   const ConfigNode ca = root.child("carrier");
   s.carrier_start = getVec3(ca, "start", Range::closed(-1e4, 1e4));
@@ -138,6 +138,16 @@ ScenarioParams loadScenario(const Config& config) {
 
   s.controller = loadControllerParams(root.child("controller"));
   stepsPerPeriod(s.controller.rate_hz, s.world.timestep_s, root.child("controller"), "rate_hz");
+
+  s.planner = loadPlannerParams(root.child("planner"));
+  // The Table 3.1 column follows the configured target speed (SPEC), 0 for a
+  // stationary target.
+  s.catch_enabled = s.planner.catching_enabled;
+  s.planner.target_speed_mps = tp.kind == "stationary" ? 0.0 : tp.speed_mps;
+  s.planner.replan_period_s = 1.0 / s.planner_rate_hz;
+
+  s.perception = loadPerception(root);
+  s.world.camera_fovy_deg = s.perception.fovyDeg();
   return s;
 }
 

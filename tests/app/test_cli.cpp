@@ -93,10 +93,10 @@ TEST_F(Cli, UnknownKeyExits2) {
 }
 
 TEST_F(Cli, WrongTypeExits2) {
-  const std::string f = write("type.yaml", "scenario:\n  catch_enabled: maybe\n");
+  const std::string f = write("type.yaml", "planner:\n  switches:\n    catching_enabled: maybe\n");
   const CliRun r = rmpcatch("run " + f + " --out " + (dir_ / "o").string());
   EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find("type.yaml: scenario.catch_enabled: must be true or false, got 'maybe'"), std::string::npos)
+  EXPECT_NE(r.out.find("type.yaml: planner.switches.catching_enabled: must be true or false, got 'maybe'"), std::string::npos)
       << r.out;
 }
 

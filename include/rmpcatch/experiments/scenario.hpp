@@ -8,6 +8,8 @@
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/control/controller_params.hpp"
 #include "rmpcatch/experiments/config.hpp"
+#include "rmpcatch/experiments/load_perception.hpp"
+#include "rmpcatch/planner/params.hpp"
 #include "rmpcatch/sim/target_path.hpp"
 #include "rmpcatch/sim/world.hpp"
 
@@ -47,6 +49,8 @@ struct ScenarioParams {
   double log_rate_hz = 100.0;
   OutcomeParams outcome;
   control::ControllerParams controller;
+  planner::PlannerParams planner;
+  PerceptionConfig perception;
 
   /// The resolved configuration this was loaded from (for summary.json).
   Config config;
