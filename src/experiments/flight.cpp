@@ -158,6 +158,7 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   planner::PlanReport report;
   control::ControlOutput u;
 
+  const auto loop_start = std::chrono::steady_clock::now();
   for (std::uint64_t k = 0; k < n_steps && !ended; ++k) {
     const double t = static_cast<double>(k) * dt;
     const CarrierState state = world.carrierState();
@@ -300,6 +301,7 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
       }
     }
   }
+  m.loop_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
   if (!ended && m.outcome != Outcome::kLost) {
     m.outcome = (s.catch_enabled && use_planner) ? Outcome::kTimeout : Outcome::kFollowed;
   }
@@ -355,6 +357,7 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
   j["sim_time_s"] = m.sim_time_s;
   j["wall_time_s"] = m.wall_time_s;
   j["real_time_factor"] = m.real_time_factor;
+  j["loop_wall_time_s"] = m.loop_wall_time_s;
   j["physics_steps"] = m.physics_steps;
   j["min_ground_clearance_m"] = num(m.min_ground_clearance_m);
   j["position_rms_error_m"] = m.position_rms_error_m;

@@ -44,6 +44,7 @@ struct FlightMetrics {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;   ///< sim time / wall time
+  double loop_wall_time_s = 0.0;   ///< wall time of the stepping loop alone (no model load, no file output)
   double min_ground_clearance_m = std::numeric_limits<double>::infinity();
   double position_rms_error_m = 0.0;  ///< carrier vs commanded trajectory, over control updates
   double time_to_catch_s = kNaN;
