@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "commands.hpp"
 #include "rmpcatch/experiments/flight.hpp"
 #include "rmpcatch/experiments/scenario.hpp"
 #include "rmpcatch/sim/world.hpp"
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--video", run.video, "Also write camera.mp4 (up camera + mode overlay) and chase.mp4 (needs ffmpeg)");
   run_cmd->add_flag("--no-log", run.no_log, "Do not write log.csv");
   run_cmd->add_flag("-q,--quiet", run.quiet, "Print nothing on success");
+  const auto campaign_cmds = rmpcatch::app::addCampaignCommands(app);  // campaign, merge, report
 
   try {
     app.parse(argc, argv);
@@ -93,6 +95,9 @@ int main(int argc, char** argv) {
 
   try {
     if (*run_cmd) return runCommand(run);
+    for (const auto& c : campaign_cmds) {
+      if (*c.sub) return c.run();
+    }
   } catch (const rmpcatch::ConfigError& e) {
     std::fprintf(stderr, "rmpcatch: %s\n", e.what());
     return kExitBadInput;

@@ -1,0 +1,104 @@
+#pragma once
+// The files of a campaign results folder and what is computed from them:
+// results.csv (one row per flight), series.csv (10 Hz samples of every
+// flight), campaign.json (the definition and the runs that wrote the folder),
+// summary.md (per-cell success rates with 95% Wilson intervals), merging shard
+// folders, and the thesis-vs-ours report (docs/RESULTS.md).
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rmpcatch/experiments/campaign.hpp"
+#include "rmpcatch/experiments/flight.hpp"
+
+namespace rmpcatch {
+
+struct Interval {
+  double lo = 0.0;
+  double hi = 1.0;
+};
+/// Wilson score interval of a binomial proportion (k successes of n), z = 1.96
+/// for 95 %. n = 0 gives [0, 1].
+Interval wilsonInterval(std::size_t k, std::size_t n, double z = 1.959963984540054);
+
+/// A CSV file as written by the campaign (RFC 4180 quoting).
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  bool truncated = false;          ///< the last line had no newline (an interrupted write) and was dropped
+  std::size_t complete_bytes = 0;  ///< bytes up to the end of the last complete line
+  int column(const std::string& name) const;  ///< -1 if absent
+};
+/// Reads `path` (a missing or empty file gives an empty table). A row whose
+/// field count differs from the header's throws std::runtime_error, except the
+/// truncated last line, which is dropped.
+CsvTable readCsv(const std::string& path);
+std::string csvField(const std::string& s);
+std::string csvLine(const std::vector<std::string>& fields);
+
+inline constexpr const char* kResultsFile = "results.csv";
+inline constexpr const char* kSeriesFile = "series.csv";
+inline constexpr const char* kCampaignFile = "campaign.json";
+inline constexpr const char* kSummaryFile = "summary.md";
+
+std::vector<std::string> resultsHeader(const CampaignInfo& c);
+std::vector<std::string> seriesHeader();
+/// Success of a flight under the cell's criterion.
+bool flightSucceeded(SuccessCriterion c, Outcome o);
+/// The results.csv row of one flight (metrics with their series).
+std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, const FlightMetrics& m);
+/// The series.csv lines of one flight (each ends in '\n').
+std::string seriesLines(const CampaignInfo& c, const FlightRef& f, const FlightMetrics& m);
+
+/// campaign.json: {"campaign": {...}, "runs": [{command, commit, shard, started_utc}, ...]}.
+nlohmann::json campaignInfoJson(const CampaignInfo& c);
+CampaignInfo campaignInfoFromJson(const nlohmann::json& j);
+nlohmann::json readJsonFile(const std::string& path);
+
+/// (cell, index) of each row; throws std::runtime_error on a cell the campaign
+/// does not have or an index out of range.
+std::vector<std::pair<int, int>> rowKeys(const CampaignInfo& c, const CsvTable& results, const std::string& what);
+
+/// Per-cell statistics of the results.
+struct CellStats {
+  std::size_t n = 0;
+  std::size_t successes = 0;
+  Interval ci;
+  double mean_time_to_catch_s = kNaN;        ///< over caught flights
+  double settled_pixel_error_px = kNaN;      ///< mean over successful flights
+  double settled_horizontal_error_m = kNaN;
+  double settled_distance_m = kNaN;
+  double min_clearance_m = kNaN;             ///< minimum over all flights
+  std::vector<std::pair<std::string, int>> outcomes;  ///< outcome → count
+};
+std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results);
+
+/// summary.md text (header: campaign, runs with command and commit, flights
+/// recorded of the total; then one table row per cell).
+std::string summaryMarkdown(const CampaignInfo& c, const nlohmann::json& runs, const CsvTable& results,
+                            std::size_t expected);
+/// Rewrites DIR/summary.md from DIR/campaign.json + DIR/results.csv.
+void writeSummary(const std::string& dir);
+
+/// `git rev-parse HEAD` (+ "-dirty" when the work tree differs), or "unknown".
+std::string gitCommit();
+std::string utcNow();  ///< ISO 8601, seconds
+
+struct MergeReport {
+  std::size_t rows = 0;
+  std::vector<std::string> missing;  ///< "cell#index" of flights no folder holds
+};
+/// Combines shard folders into `out` (which must not hold results): same
+/// campaign hash everywhere, no flight twice. Writes results.csv (sorted),
+/// series.csv, campaign.json (all runs) and summary.md.
+MergeReport mergeCampaignDirs(const std::string& out, const std::vector<std::string>& dirs);
+
+/// docs/RESULTS.md: per campaign folder, the thesis's figures and ours side by
+/// side, with the commands and commits; plot links relative to `out_file`;
+/// `notes_file` (markdown, optional) is appended.
+std::string resultsReport(const std::vector<std::string>& dirs, const std::string& out_file,
+                          const std::string& command, const std::string& notes_file);
+
+}  // namespace rmpcatch

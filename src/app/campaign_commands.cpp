@@ -1,0 +1,163 @@
+// `rmpcatch campaign`, `rmpcatch merge` and `rmpcatch report`: argument parsing
+// and printing only; the work is in experiments/campaign*.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "rmpcatch/experiments/campaign.hpp"
+#include "rmpcatch/experiments/campaign_results.hpp"
+#include "rmpcatch/experiments/output.hpp"
+
+namespace fs = std::filesystem;
+
+namespace rmpcatch::app {
+
+namespace {
+
+struct CampaignArgs {
+  std::string file;
+  std::string out;
+  int jobs = 1;
+  bool resume = false;
+  std::string shard;
+  std::vector<std::string> sets;
+  bool quiet = false;
+  bool no_plots = false;
+};
+
+struct MergeArgs {
+  std::string out;
+  std::vector<std::string> dirs;
+  bool quiet = false;
+  bool no_plots = false;
+  bool allow_missing = false;
+};
+
+struct ReportArgs {
+  std::vector<std::string> dirs;
+  std::string out;
+  std::string notes;
+};
+
+/// A shell word for the recorded command line.
+std::string word(const std::string& s) {
+  if (!s.empty() && s.find_first_of(" \t'\"$`\\[]{}*?;&|<>()") == std::string::npos) return s;
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+int campaignCommand(const CampaignArgs& a) {
+  const Shard shard = a.shard.empty() ? Shard{} : parseShard(a.shard);
+  const Campaign camp = loadCampaign(a.file, a.sets);  // validates every cell first
+  CampaignRunOptions o;
+  o.out_dir = a.out.empty() ? "renders/campaign-" + camp.info.name : a.out;
+  o.jobs = a.jobs;
+  o.resume = a.resume;
+  o.shard = shard;
+  o.quiet = a.quiet;
+  o.plots = !a.no_plots;
+  std::string cmd = "rmpcatch campaign " + word(a.file);
+  if (!a.out.empty()) cmd += " --out " + word(a.out);
+  cmd += " --jobs " + std::to_string(a.jobs);
+  if (a.resume) cmd += " --resume";
+  if (!a.shard.empty()) cmd += " --shard " + a.shard;
+  for (const auto& s : a.sets) cmd += " --set " + word(s);
+  o.command = cmd;
+  if (!a.quiet) o.on_progress = makeProgressPrinter(camp.info.name, ::isatty(::fileno(stderr)) != 0);
+  if (!a.quiet && !::isatty(::fileno(stderr))) o.progress_period_s = 2.0;
+
+  const CampaignRunResult r = runCampaign(camp, o);
+  if (!r.plots_warning.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", r.plots_warning.c_str());
+  const auto& p = r.progress;
+  if (!a.quiet) {
+    std::printf("%s: %zu flights flown this run (%zu were already recorded), %zu of %zu recorded successes; %s/%s\n",
+                camp.info.name.c_str(), p.done, p.already_done, p.successes, p.done + p.already_done,
+                o.out_dir.c_str(), kSummaryFile);
+  }
+  if (p.failed) {
+    std::fprintf(stderr, "rmpcatch: %zu flights failed and were not recorded (first: %s); --resume retries them\n",
+                 p.failed, r.first_error.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+int mergeCommand(const MergeArgs& a) {
+  const MergeReport rep = mergeCampaignDirs(a.out, a.dirs);
+  if (!a.no_plots) {
+    const std::string w = runPlotsScript(a.out, a.quiet);
+    if (!w.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", w.c_str());
+  }
+  if (!a.quiet) std::printf("merged %zu flights from %zu folders into %s\n", rep.rows, a.dirs.size(), a.out.c_str());
+  if (!rep.missing.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < rep.missing.size() && i < 10; ++i) list += (i ? ", " : "") + rep.missing[i];
+    if (rep.missing.size() > 10) list += ", ...";
+    std::fprintf(stderr, "rmpcatch: %zu flights missing (%s); fill them with: rmpcatch campaign FILE --resume --out %s\n",
+                 rep.missing.size(), list.c_str(), a.out.c_str());
+    return a.allow_missing ? 0 : 1;
+  }
+  return 0;
+}
+
+int reportCommand(const ReportArgs& a) {
+  std::string cmd = "rmpcatch report";
+  for (const auto& d : a.dirs) cmd += " " + word(d);
+  if (!a.out.empty()) cmd += " --out " + word(a.out);
+  if (!a.notes.empty()) cmd += " --notes " + word(a.notes);
+  const std::string md = resultsReport(a.dirs, a.out.empty() ? "RESULTS.md" : a.out, cmd, a.notes);
+  if (a.out.empty()) {
+    std::fputs(md.c_str(), stdout);
+  } else {
+    writeFileAtomic(a.out, md);
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::vector<Command> addCampaignCommands(CLI::App& app) {
+  std::vector<Command> cmds;
+
+  auto ca = std::make_shared<CampaignArgs>();
+  CLI::App* c = app.add_subcommand("campaign", "Fly a grid of scenario cells x seeds in parallel (docs/CAMPAIGNS.md)");
+  c->add_option("campaign", ca->file, "Campaign YAML (e.g. config/campaigns/thesis_follow.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("--out", ca->out, "Results folder (default renders/campaign-<name>/)");
+  c->add_option("-j,--jobs", ca->jobs, "Parallel flights (one simulator and renderer per worker)")
+      ->check(CLI::Range(1, 256));
+  c->add_flag("--resume", ca->resume, "Continue an interrupted campaign: fly only flights missing from results.csv");
+  c->add_option("--shard", ca->shard, "Fly only shard K of N (flights with global index % N == K-1)")
+      ->type_name("K/N");
+  c->add_option("--set", ca->sets, "Override a key in every cell: --set detector.kind=rendered (repeatable)")
+      ->type_name("KEY=VALUE");
+  c->add_flag("-q,--quiet", ca->quiet, "No progress and no final line");
+  c->add_flag("--no-plots", ca->no_plots, "Do not run scripts/plots.py at the end");
+  cmds.push_back({c, [ca] { return campaignCommand(*ca); }});
+
+  auto ma = std::make_shared<MergeArgs>();
+  CLI::App* m = app.add_subcommand("merge", "Combine shard folders of one campaign into one results folder");
+  m->add_option("out", ma->out, "Merged results folder (must not exist or be empty)")->required();
+  m->add_option("dirs", ma->dirs, "Shard results folders")->required()->check(CLI::ExistingDirectory);
+  m->add_flag("-q,--quiet", ma->quiet, "Print only problems");
+  m->add_flag("--no-plots", ma->no_plots, "Do not run scripts/plots.py");
+  m->add_flag("--allow-missing", ma->allow_missing, "Exit 0 even when flights are missing");
+  cmds.push_back({m, [ma] { return mergeCommand(*ma); }});
+
+  auto ra = std::make_shared<ReportArgs>();
+  CLI::App* r = app.add_subcommand("report", "Write the thesis-vs-ours results page from campaign folders");
+  r->add_option("dirs", ra->dirs, "Campaign results folders")->required()->check(CLI::ExistingDirectory);
+  r->add_option("--out", ra->out, "Markdown file to write (e.g. docs/RESULTS.md); default stdout");
+  r->add_option("--notes", ra->notes, "Markdown appended verbatim (the discussion)")->check(CLI::ExistingFile);
+  cmds.push_back({r, [ra] { return reportCommand(*ra); }});
+  return cmds;
+}
+
+}  // namespace rmpcatch::app

@@ -1,0 +1,505 @@
+// Campaign files: parsing, cell expansion (explicit cells x axis grid),
+// validation of every cell's scenario, seeds and the campaign hash.
+#include "rmpcatch/experiments/campaign.hpp"
+
+#include <fnmatch.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "rmpcatch/common/rng.hpp"
+
+namespace fs = std::filesystem;
+
+namespace rmpcatch {
+
+namespace {
+
+const std::vector<std::string> kTopKeys = {"name",    "description", "scenario", "seed",  "seeds_per_cell",
+                                           "common_seeds", "success", "set",      "axes",  "cells",
+                                           "thesis",  "plots"};
+const std::vector<std::string> kCellKeys = {"name", "scenario", "set", "seeds", "success", "thesis", "group", "label"};
+const std::vector<std::string> kThesisKeys = {"success", "pixel_error_px", "horizontal_error_m", "distance_m", "note"};
+/// Figures of scripts/plots.py (docs/CAMPAIGNS.md); the first five default to every cell.
+const std::vector<std::string> kFigures = {"pixel_error",    "horizontal_error", "distance",        "successes",
+                                           "image_heatmap",  "altitude_modes",   "recover_u",       "recover_distance"};
+constexpr std::size_t kDefaultFigures = 5;
+
+std::string joinList(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+void checkOnlyKeys(const ConfigNode& n, const std::vector<std::string>& allowed) {
+  for (auto it = n.yaml().begin(); it != n.yaml().end(); ++it) {
+    const std::string k = it->first.as<std::string>();
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == k;
+    if (!ok) n.fail(k, "unknown key (allowed here: " + joinList(allowed) + ")");
+  }
+}
+
+bool validName(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                    c == '_' || c == '+' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+SuccessCriterion parseSuccess(const ConfigNode& n, const std::string& key) {
+  const std::string s = n.getEnum(key, {"followed", "caught", "not_crashed"});
+  if (s == "followed") return SuccessCriterion::kFollowed;
+  if (s == "caught") return SuccessCriterion::kCaught;
+  return SuccessCriterion::kNotCrashed;
+}
+
+/// `set:` maps may nest ({detector: {kind: analytic}}) or use dotted keys
+/// ({detector.kind: analytic}); both flatten to dotted leaves.
+void flattenSets(const YAML::Node& n, const std::string& prefix, std::vector<std::pair<std::string, YAML::Node>>& out) {
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string k = prefix.empty() ? it->first.as<std::string>() : prefix + "." + it->first.as<std::string>();
+    if (it->second.IsMap() && it->second.size() > 0) {
+      flattenSets(it->second, k, out);
+    } else {
+      out.emplace_back(k, it->second);
+    }
+  }
+}
+
+/// Overlays one dotted key with a YAML value through the configuration's own
+/// schema check (so errors name the key and the allowed keys).
+void overlayDotted(Config& c, const std::string& key, const YAML::Node& value, const std::string& origin) {
+  YAML::Node root(YAML::NodeType::Map);
+  YAML::Node cur = root;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty()) throw ConfigError(origin + ": '" + key + "': empty component in dotted key");
+    if (dot == std::string::npos) {
+      cur[part] = YAML::Clone(value);
+      break;
+    }
+    cur[part] = YAML::Node(YAML::NodeType::Map);
+    cur.reset(cur[part]);
+    start = dot + 1;
+  }
+  YAML::Emitter e;
+  e << root;
+  c.overlayText(e.c_str(), origin);
+}
+
+std::string yamlText(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "";
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+YAML::Node lookupDotted(const YAML::Node& tree, const std::string& key) {
+  YAML::Node cur = YAML::Clone(tree);
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!cur.IsMap()) return YAML::Node();
+    YAML::Node next = cur[part];
+    if (!next.IsDefined()) return YAML::Node();
+    if (dot == std::string::npos) return next;
+    cur.reset(next);
+    start = dot + 1;
+  }
+}
+
+ThesisFigures parseThesis(const ConfigNode& parent, const std::string& key) {
+  ThesisFigures t;
+  const YAML::Node n = parent.yaml()[key];
+  if (n.IsScalar()) {
+    t.success = n.Scalar();
+    return t;
+  }
+  if (!n.IsMap()) parent.fail(key, "must be a string like \"15/15\" or a map with keys " + joinList(kThesisKeys));
+  const ConfigNode c = parent.child(key);
+  checkOnlyKeys(c, kThesisKeys);
+  if (c.has("success")) t.success = c.getString("success");
+  if (c.has("pixel_error_px")) t.pixel_error_px = c.getString("pixel_error_px");
+  if (c.has("horizontal_error_m")) t.horizontal_error_m = c.getString("horizontal_error_m");
+  if (c.has("distance_m")) t.distance_m = c.getString("distance_m");
+  if (c.has("note")) t.note = c.getString("note");
+  return t;
+}
+
+std::string readText(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ConfigError(file + ": cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// A scenario path: absolute; else relative to the campaign file's folder, the
+/// working directory or the repository, first that exists.
+std::string resolveScenario(const ConfigNode& n, const std::string& key, const std::string& base_dir) {
+  const std::string p = n.getString(key);
+  if (p.empty()) return "";
+  const fs::path path(p);
+  std::vector<fs::path> tried;
+  if (path.is_absolute()) {
+    tried.push_back(path);
+  } else {
+    tried.push_back(fs::path(base_dir) / path);
+    tried.push_back(path);
+#ifdef RMPCATCH_SOURCE_DIR
+    tried.push_back(fs::path(RMPCATCH_SOURCE_DIR) / path);
+#endif
+  }
+  for (const auto& t : tried) {
+    if (fs::is_regular_file(t)) return t.lexically_normal().string();
+  }
+  std::string list;
+  for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t.string();
+  n.fail(key, "scenario file not found (tried " + list + ")");
+}
+
+struct Axis {
+  std::string key;
+  std::vector<YAML::Node> values;
+  std::vector<std::string> labels;
+};
+
+std::vector<Axis> parseAxes(const ConfigNode& top) {
+  std::vector<Axis> axes;
+  if (!top.has("axes")) return axes;
+  const YAML::Node an = top.yaml()["axes"];
+  if (an.IsNull()) return axes;
+  if (!an.IsMap()) top.fail("axes", "must be a map: scenario key → list of values (or {values, labels})");
+  const ConfigNode ac = top.child("axes");
+  for (auto it = an.begin(); it != an.end(); ++it) {
+    Axis a;
+    a.key = it->first.as<std::string>();
+    YAML::Node vals = it->second;
+    YAML::Node labels;
+    bool has_labels = false;
+    if (vals.IsMap()) {
+      const ConfigNode vc = ac.child(a.key);
+      checkOnlyKeys(vc, {"values", "labels"});
+      vals = vc.yaml()["values"];
+      has_labels = vc.has("labels");
+      if (has_labels) labels = vc.yaml()["labels"];
+      if (!vc.has("values")) vc.fail("values", "missing key");
+    }
+    if (!vals.IsSequence() || vals.size() == 0) ac.fail(a.key, "must be a non-empty list of values");
+    for (std::size_t i = 0; i < vals.size(); ++i) a.values.push_back(vals[i]);
+    if (has_labels) {
+      if (!labels.IsSequence() || labels.size() != vals.size()) {
+        ac.fail(a.key + ".labels", "must be a list with one label per value (" + std::to_string(vals.size()) + ")");
+      }
+      for (std::size_t i = 0; i < labels.size(); ++i) a.labels.push_back(yamlText(labels[i]));
+    } else {
+      for (const auto& v : a.values) a.labels.push_back(yamlText(v));
+    }
+    for (const auto& l : a.labels) {
+      if (!validName(l)) {
+        ac.fail(a.key, "value '" + l + "' cannot name a cell (letters, digits, . _ + - only); give labels: [...]");
+      }
+    }
+    axes.push_back(std::move(a));
+  }
+  return axes;
+}
+
+std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 0xcbf29ce484222325ULL) {
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+}  // namespace
+
+const char* successName(SuccessCriterion c) {
+  switch (c) {
+    case SuccessCriterion::kFollowed: return "followed";
+    case SuccessCriterion::kCaught: return "caught";
+    case SuccessCriterion::kNotCrashed: return "not_crashed";
+  }
+  return "?";
+}
+
+std::size_t CampaignInfo::flightCount() const {
+  std::size_t n = 0;
+  for (const auto& c : cells) n += static_cast<std::size_t>(c.flights);
+  return n;
+}
+
+int CampaignInfo::cellIndex(const std::string& n) const {
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (cells[i].name == n) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::uint64_t campaignFlightSeed(const CampaignInfo& c, int cell, int index) {
+  if (c.common_seeds) return deriveSeed(c.seed, static_cast<std::uint64_t>(index));
+  return deriveSeed(deriveSeed(c.seed, static_cast<std::uint64_t>(cell)), static_cast<std::uint64_t>(index));
+}
+
+std::vector<FlightRef> campaignFlights(const CampaignInfo& c) {
+  std::vector<FlightRef> out;
+  out.reserve(c.flightCount());
+  std::uint64_t g = 0;
+  for (std::size_t ci = 0; ci < c.cells.size(); ++ci) {
+    for (int i = 0; i < c.cells[ci].flights; ++i) {
+      out.push_back({static_cast<int>(ci), i, g++, campaignFlightSeed(c, static_cast<int>(ci), i)});
+    }
+  }
+  return out;
+}
+
+Shard parseShard(const std::string& text) {
+  Shard s;
+  const auto slash = text.find('/');
+  bool ok = slash != std::string::npos && slash > 0 && slash + 1 < text.size();
+  if (ok) {
+    try {
+      std::size_t p1 = 0, p2 = 0;
+      s.k = std::stoi(text.substr(0, slash), &p1);
+      s.n = std::stoi(text.substr(slash + 1), &p2);
+      ok = p1 == slash && p2 == text.size() - slash - 1 && s.n >= 1 && s.k >= 1 && s.k <= s.n;
+    } catch (const std::exception&) {
+      ok = false;
+    }
+  }
+  if (!ok) throw ConfigError("--shard: '" + text + "': expected K/N with 1 <= K <= N, e.g. 3/8");
+  return s;
+}
+
+Campaign loadCampaign(const std::string& file, const std::vector<std::string>& sets) {
+  return loadCampaignText(readText(file), file, fs::path(file).parent_path().string(), sets);
+}
+
+Campaign loadCampaignText(const std::string& text, const std::string& origin, const std::string& base_dir,
+                          const std::vector<std::string>& sets) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(origin + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
+                      std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  if (!doc.IsMap()) throw ConfigError(origin + ": a campaign file must be a map (keys: " + joinList(kTopKeys) + ")");
+  auto origins = std::make_shared<Origins>();
+  (*origins)[""] = origin;
+  const ConfigNode top(doc, "", origins);
+  checkOnlyKeys(top, kTopKeys);
+
+  Campaign camp;
+  CampaignInfo& info = camp.info;
+  info.file = origin;
+  info.name = top.has("name") ? top.getString("name") : fs::path(origin).stem().string();
+  if (!validName(info.name)) top.fail("name", "must be a non-empty name of letters, digits, . _ + -");
+  if (top.has("description")) info.description = top.getString("description");
+  info.seed = top.has("seed") ? top.getUint64("seed") : 1;
+  info.common_seeds = top.has("common_seeds") && top.getBool("common_seeds");
+  const int seeds_per_cell = top.has("seeds_per_cell") ? top.getInt("seeds_per_cell", Range::closed(1, 1e6)) : 1;
+  const bool has_success = top.has("success");
+  const SuccessCriterion success = has_success ? parseSuccess(top, "success") : SuccessCriterion::kFollowed;
+  const std::string base_scenario = top.has("scenario") ? resolveScenario(top, "scenario", base_dir) : "";
+
+  std::vector<std::pair<std::string, YAML::Node>> common_sets;
+  if (top.has("set") && !top.yaml()["set"].IsNull()) flattenSets(top.child("set").yaml(), "", common_sets);
+
+  const std::vector<Axis> axes = parseAxes(top);
+
+  // Explicit cells (or one unnamed cell when there are none), each crossed
+  // with every point of the axis grid.
+  struct Explicit {
+    std::string name, scenario, group, label;
+    bool has_group = false, has_label = false;
+    std::vector<std::pair<std::string, YAML::Node>> sets;
+    int seeds = 0;
+    bool has_success = false;
+    SuccessCriterion success = SuccessCriterion::kFollowed;
+    ThesisFigures thesis;
+    std::string where;
+  };
+  std::vector<Explicit> explicit_cells;
+  if (top.has("cells") && !top.yaml()["cells"].IsNull()) {
+    for (const ConfigNode& cn : top.getList("cells")) {
+      checkOnlyKeys(cn, kCellKeys);
+      Explicit e;
+      e.where = cn.path();
+      e.name = cn.getString("name");
+      if (!validName(e.name)) cn.fail("name", "must be a non-empty name of letters, digits, . _ + -");
+      e.scenario = cn.has("scenario") ? resolveScenario(cn, "scenario", base_dir) : base_scenario;
+      if (cn.has("set") && !cn.yaml()["set"].IsNull()) flattenSets(cn.child("set").yaml(), "", e.sets);
+      e.seeds = cn.has("seeds") ? cn.getInt("seeds", Range::closed(1, 1e6)) : seeds_per_cell;
+      e.has_success = cn.has("success");
+      if (e.has_success) e.success = parseSuccess(cn, "success");
+      if (cn.has("thesis")) e.thesis = parseThesis(cn, "thesis");
+      e.has_group = cn.has("group");
+      if (e.has_group) e.group = cn.getString("group");
+      e.has_label = cn.has("label");
+      if (e.has_label) e.label = cn.getString("label");
+      explicit_cells.push_back(std::move(e));
+    }
+    if (explicit_cells.empty()) top.fail("cells", "must list at least one cell (or be left out)");
+  } else {
+    Explicit e;
+    e.scenario = base_scenario;
+    e.seeds = seeds_per_cell;
+    e.where = "campaign";
+    explicit_cells.push_back(std::move(e));
+  }
+
+  std::size_t grid_points = 1;
+  for (const auto& a : axes) grid_points *= a.values.size();
+
+  // Key columns: every axis key, then every key an explicit cell sets.
+  auto addColumn = [&info](const std::string& k) {
+    for (const auto& c : info.key_columns) {
+      if (c == k) return;
+    }
+    info.key_columns.push_back(k);
+  };
+  for (const auto& a : axes) addColumn(a.key);
+  for (const auto& e : explicit_cells) {
+    for (const auto& s : e.sets) addColumn(s.first);
+  }
+
+  std::string hash_text = "seed=" + std::to_string(info.seed) + ";common=" + std::to_string(info.common_seeds) + "\n";
+  for (const Explicit& e : explicit_cells) {
+    for (std::size_t g = 0; g < grid_points; ++g) {
+      // Mixed-radix decomposition of g, first axis slowest.
+      std::vector<std::size_t> idx(axes.size());
+      std::size_t rest = g;
+      for (std::size_t a = axes.size(); a-- > 0;) {
+        idx[a] = rest % axes[a].values.size();
+        rest /= axes[a].values.size();
+      }
+      CampaignCell cell;
+      std::vector<std::string> labels;
+      for (std::size_t a = 0; a < axes.size(); ++a) labels.push_back(axes[a].labels[idx[a]]);
+      std::string grid_name;
+      for (const auto& l : labels) grid_name += (grid_name.empty() ? "" : "_") + l;
+      cell.name = e.name.empty() ? grid_name : (grid_name.empty() ? e.name : e.name + "_" + grid_name);
+      if (cell.name.empty()) cell.name = info.name;
+      if (info.cellIndex(cell.name) >= 0) {
+        throw ConfigError(origin + ": " + e.where + ": cell name '" + cell.name + "' is used twice");
+      }
+      if (axes.empty()) {
+        cell.group = e.has_group ? e.group : "";
+        cell.label = e.has_label ? e.label : cell.name;
+      } else {
+        std::string grp = e.name;
+        for (std::size_t a = 0; a + 1 < axes.size(); ++a) grp += (grp.empty() ? "" : "_") + labels[a];
+        cell.group = e.has_group ? e.group : grp;
+        cell.label = e.has_label ? e.label : labels.back();
+      }
+      cell.flights = e.seeds;
+      cell.thesis = e.thesis;
+      cell.scenario_file = e.scenario;
+
+      // Defaults → base scenario → campaign set → cell set → axis values → --set.
+      const std::string where = origin + " (cell " + cell.name + ")";
+      Config cfg = Config::defaults();
+      if (!e.scenario.empty()) cfg.overlayFile(e.scenario);
+      for (const auto& s : common_sets) overlayDotted(cfg, s.first, s.second, origin + ": set");
+      for (const auto& s : e.sets) overlayDotted(cfg, s.first, s.second, where + ": set");
+      for (std::size_t a = 0; a < axes.size(); ++a) {
+        overlayDotted(cfg, axes[a].key, axes[a].values[idx[a]], origin + ": axes");
+      }
+      for (const auto& s : sets) cfg.overlaySet(s);
+      ScenarioParams sp = loadScenario(cfg);
+
+      if (e.has_success) {
+        cell.success = e.success;
+      } else if (has_success) {
+        cell.success = success;
+      } else {
+        throw ConfigError(origin + ": success: missing key (one of followed, caught, not_crashed; or per cell)");
+      }
+      const bool planner = sp.pilot == "planner";
+      if (cell.success == SuccessCriterion::kCaught && !(planner && sp.catch_enabled)) {
+        throw ConfigError(where + ": success: 'caught' needs scenario.pilot planner and "
+                          "planner.switches.catching_enabled true");
+      }
+      if (cell.success == SuccessCriterion::kFollowed && planner && sp.catch_enabled) {
+        throw ConfigError(where + ": success: 'followed' needs planner.switches.catching_enabled false "
+                          "(with catching on the time limit ends as timeout)");
+      }
+      for (const auto& k : info.key_columns) cell.key_values.push_back(yamlText(lookupDotted(cfg.tree(), k)));
+      cell.image_width_px = sp.perception.intrinsics.width_px;
+      cell.image_height_px = sp.perception.intrinsics.height_px;
+      cell.duration_s = sp.duration_s;
+      hash_text += cell.name + ";" + std::to_string(cell.flights) + ";" + successName(cell.success) + "\n" +
+                   cfg.dump() + "\n";
+      info.cells.push_back(std::move(cell));
+      camp.scenarios.push_back(std::move(sp));
+    }
+  }
+
+  // Thesis figures by cell name (after expansion, so grid cells can be named).
+  if (top.has("thesis") && !top.yaml()["thesis"].IsNull()) {
+    const ConfigNode th = top.child("thesis");
+    for (auto it = th.yaml().begin(); it != th.yaml().end(); ++it) {
+      const std::string n = it->first.as<std::string>();
+      const int ci = info.cellIndex(n);
+      if (ci < 0) th.fail(n, "no such cell (cells: " + joinList([&] {
+                               std::vector<std::string> v;
+                               for (const auto& c : info.cells) v.push_back(c.name);
+                               return v;
+                             }()) + ")");
+      info.cells[static_cast<std::size_t>(ci)].thesis = parseThesis(th, n);
+    }
+  }
+
+  // Plots: figure → cell name patterns (fnmatch), "all" or [].
+  std::vector<std::string> all;
+  for (const auto& c : info.cells) all.push_back(c.name);
+  for (std::size_t f = 0; f < kDefaultFigures; ++f) info.plots[kFigures[f]] = all;
+  if (top.has("plots") && !top.yaml()["plots"].IsNull()) {
+    const ConfigNode pl = top.child("plots");
+    checkOnlyKeys(pl, kFigures);
+    for (auto it = pl.yaml().begin(); it != pl.yaml().end(); ++it) {
+      const std::string fig = it->first.as<std::string>();
+      std::vector<std::string> pats;
+      if (it->second.IsScalar() && it->second.Scalar() == "all") {
+        pats = {"*"};
+      } else if (it->second.IsSequence()) {
+        for (std::size_t i = 0; i < it->second.size(); ++i) pats.push_back(yamlText(it->second[i]));
+      } else {
+        pl.fail(fig, "must be \"all\" or a list of cell names (patterns with * allowed; [] = none)");
+      }
+      std::vector<std::string> names;
+      for (const auto& p : pats) {
+        bool matched = false;
+        for (const auto& c : info.cells) {
+          if (fnmatch(p.c_str(), c.name.c_str(), 0) == 0) {
+            matched = true;
+            bool dup = false;
+            for (const auto& n : names) dup = dup || n == c.name;
+            if (!dup) names.push_back(c.name);
+          }
+        }
+        if (!matched) pl.fail(fig, "'" + p + "' matches no cell");
+      }
+      info.plots[fig] = names;
+    }
+  }
+
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(hash_text)));
+  info.hash = buf;
+  return camp;
+}
+
+}  // namespace rmpcatch

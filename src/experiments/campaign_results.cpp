@@ -1,0 +1,660 @@
+// results.csv / series.csv / campaign.json: formats, reading, statistics,
+// summary.md and merging shard folders.
+#include "rmpcatch/experiments/campaign_results.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "rmpcatch/experiments/output.hpp"
+
+namespace fs = std::filesystem;
+
+namespace rmpcatch {
+
+namespace {
+
+const char* const kModeColumns[planner::kModeCount] = {"time_follow_s", "time_catch_s", "time_recover_s",
+                                                         "time_prevent_ground_crash_s", "time_recover_distance_s"};
+
+std::string readWhole(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+double toDouble(const std::string& s) {
+  if (s.empty() || s == "nan") return kNaN;
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  return (end && *end == '\0') ? x : kNaN;
+}
+
+std::string fmt(double x, int decimals) {
+  if (!std::isfinite(x)) return "–";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  return buf;
+}
+
+/// Mean of the finite values (NaN when there are none).
+struct Mean {
+  double sum = 0.0;
+  std::size_t n = 0;
+  void add(double x) {
+    if (std::isfinite(x)) sum += x, ++n;
+  }
+  double value() const { return n ? sum / static_cast<double>(n) : kNaN; }
+};
+
+std::string runCommandOutput(const std::string& cmd) {
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return "";
+  std::string out;
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int st = ::pclose(p);
+  if (st != 0) return "";
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string mdEscape(const std::string& s) {
+  std::string o;
+  for (char c : s) o += c == '|' ? std::string("\\|") : std::string(1, c);
+  return o;
+}
+
+std::string percent(double x) { return std::isfinite(x) ? fmt(100.0 * x, 0) + " %" : "–"; }
+
+}  // namespace
+
+Interval wilsonInterval(std::size_t k, std::size_t n, double z) {
+  if (n == 0) return {0.0, 1.0};
+  const double nn = static_cast<double>(n);
+  const double p = static_cast<double>(k) / nn;
+  const double z2 = z * z;
+  const double denom = 1.0 + z2 / nn;
+  const double centre = (p + z2 / (2.0 * nn)) / denom;
+  const double half = z / denom * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+// --- CSV ---------------------------------------------------------------------
+
+int CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string csvLine(const std::vector<std::string>& fields) {
+  std::string line;
+  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + csvField(fields[i]);
+  return line + "\n";
+}
+
+CsvTable readCsv(const std::string& path) {
+  CsvTable t;
+  const std::string text = readWhole(path);
+  std::vector<std::string> fields;
+  std::string field;
+  bool quoted = false;
+  std::size_t line_no = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"') {
+        if (i + 1 < text.size() && text[i + 1] == '"') {
+          field += '"';
+          ++i;
+        } else {
+          quoted = false;
+        }
+      } else {
+        field += c;
+      }
+      continue;
+    }
+    if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.push_back(std::move(field));
+      field.clear();
+    } else if (c == '\n') {
+      fields.push_back(std::move(field));
+      field.clear();
+      ++line_no;
+      if (!fields.empty() && !fields.back().empty() && fields.back().back() == '\r') fields.back().pop_back();
+      if (t.header.empty()) {
+        t.header = std::move(fields);
+      } else if (fields.size() != t.header.size()) {
+        throw std::runtime_error(path + ": line " + std::to_string(line_no) + " has " + std::to_string(fields.size()) +
+                                 " fields, the header " + std::to_string(t.header.size()));
+      } else {
+        t.rows.push_back(std::move(fields));
+      }
+      fields.clear();
+      t.complete_bytes = i + 1;
+    } else {
+      field += c;
+    }
+  }
+  t.truncated = t.complete_bytes < text.size();
+  return t;
+}
+
+// --- rows --------------------------------------------------------------------
+
+std::vector<std::string> resultsHeader(const CampaignInfo& c) {
+  std::vector<std::string> h = {"cell", "index", "seed"};
+  for (const auto& k : c.key_columns) h.push_back(k);
+  for (const char* k : {"outcome", "success", "sim_time_s", "time_to_catch_s"}) h.push_back(k);
+  for (const char* k : kModeColumns) h.push_back(k);
+  for (const char* k : {"mean_pixel_error_px", "settled_pixel_error_px", "mean_horizontal_error_m",
+                        "settled_horizontal_error_m", "mean_distance_m", "settled_distance_m", "final_distance_m",
+                        "min_clearance_m", "min_target_clearance_m", "max_detection_gap_s",
+                        "valid_detection_fraction", "position_rms_error_m", "detector", "wall_time_s"}) {
+    h.push_back(k);
+  }
+  return h;
+}
+
+std::vector<std::string> seriesHeader() {
+  return {"cell", "index", "t_s", "mode", "pixel_error_px", "horizontal_error_m", "distance_m",
+          "altitude_m", "target_clearance_m", "u_px", "v_px"};
+}
+
+bool flightSucceeded(SuccessCriterion c, Outcome o) {
+  switch (c) {
+    case SuccessCriterion::kFollowed: return o == Outcome::kFollowed;
+    case SuccessCriterion::kCaught: return o == Outcome::kCaught;
+    case SuccessCriterion::kNotCrashed: return o != Outcome::kCrashed && o != Outcome::kDiverged;
+  }
+  return false;
+}
+
+std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, const FlightMetrics& m) {
+  const CampaignCell& cell = c.cells[static_cast<std::size_t>(f.cell)];
+  // "Settled" values: the second half of the flight (the thesis reads where the
+  // errors settle off Figs. 4.4-4.8), from the 10 Hz series.
+  Mean pix, hor, dist;
+  double min_target = kNaN;
+  for (const auto& s : m.series) {
+    if (!(min_target <= s.target_clearance_m)) min_target = s.target_clearance_m;
+    if (s.t_s < 0.5 * m.sim_time_s) continue;
+    pix.add(s.pixel_error_px), hor.add(s.horizontal_error_m), dist.add(s.distance_m);
+  }
+  std::vector<std::string> r = {cell.name, std::to_string(f.index), std::to_string(f.seed)};
+  for (const auto& v : cell.key_values) r.push_back(v);
+  r.push_back(outcomeName(m.outcome));
+  r.push_back(flightSucceeded(cell.success, m.outcome) ? "1" : "0");
+  r.push_back(fmtDouble(m.sim_time_s));
+  r.push_back(fmtDouble(m.time_to_catch_s));
+  for (double t : m.time_in_mode_s) r.push_back(fmtDouble(t));
+  for (double x : {m.mean_pixel_error_px, pix.value(), m.mean_horizontal_error_m, hor.value(), m.mean_distance_m,
+                   dist.value(), m.final_distance_m, m.min_ground_clearance_m, min_target, m.max_detection_gap_s,
+                   m.valid_detection_fraction, m.position_rms_error_m}) {
+    r.push_back(fmtDouble(x));
+  }
+  r.push_back(m.detector);
+  r.push_back(fmtDouble(m.wall_time_s));
+  return r;
+}
+
+std::string seriesLines(const CampaignInfo& c, const FlightRef& f, const FlightMetrics& m) {
+  const std::string prefix = csvField(c.cells[static_cast<std::size_t>(f.cell)].name) + "," + std::to_string(f.index) + ",";
+  std::string out;
+  out.reserve(m.series.size() * 96);
+  for (const auto& s : m.series) {
+    out += prefix;
+    out += fmtDouble(s.t_s) + ",";
+    out += planner::modeName(static_cast<planner::Mode>(s.mode));
+    for (double x : {s.pixel_error_px, s.horizontal_error_m, s.distance_m, s.altitude_m, s.target_clearance_m,
+                     s.u_px, s.v_px}) {
+      out += "," + fmtDouble(x);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+// --- campaign.json -----------------------------------------------------------
+
+nlohmann::json campaignInfoJson(const CampaignInfo& c) {
+  nlohmann::json j;
+  j["name"] = c.name;
+  j["description"] = c.description;
+  j["file"] = c.file;
+  j["seed"] = std::to_string(c.seed);  // as text: JSON readers may lose 64-bit integers
+  j["common_seeds"] = c.common_seeds;
+  j["hash"] = c.hash;
+  j["key_columns"] = c.key_columns;
+  j["plots"] = c.plots;
+  j["flights"] = c.flightCount();
+  nlohmann::json cells = nlohmann::json::array();
+  for (const auto& cell : c.cells) {
+    nlohmann::json x;
+    x["name"] = cell.name;
+    x["group"] = cell.group;
+    x["label"] = cell.label;
+    x["flights"] = cell.flights;
+    x["success"] = successName(cell.success);
+    x["scenario_file"] = cell.scenario_file;
+    x["key_values"] = cell.key_values;
+    x["image_width_px"] = cell.image_width_px;
+    x["image_height_px"] = cell.image_height_px;
+    x["duration_s"] = cell.duration_s;
+    nlohmann::json th = nlohmann::json::object();
+    if (!cell.thesis.success.empty()) th["success"] = cell.thesis.success;
+    if (!cell.thesis.pixel_error_px.empty()) th["pixel_error_px"] = cell.thesis.pixel_error_px;
+    if (!cell.thesis.horizontal_error_m.empty()) th["horizontal_error_m"] = cell.thesis.horizontal_error_m;
+    if (!cell.thesis.distance_m.empty()) th["distance_m"] = cell.thesis.distance_m;
+    if (!cell.thesis.note.empty()) th["note"] = cell.thesis.note;
+    x["thesis"] = th;
+    cells.push_back(x);
+  }
+  j["cells"] = cells;
+  return j;
+}
+
+CampaignInfo campaignInfoFromJson(const nlohmann::json& j) {
+  CampaignInfo c;
+  try {
+    c.name = j.at("name").get<std::string>();
+    c.description = j.value("description", "");
+    c.file = j.value("file", "");
+    c.seed = std::stoull(j.at("seed").get<std::string>());
+    c.common_seeds = j.value("common_seeds", false);
+    c.hash = j.at("hash").get<std::string>();
+    c.key_columns = j.at("key_columns").get<std::vector<std::string>>();
+    c.plots = j.at("plots").get<std::map<std::string, std::vector<std::string>>>();
+    for (const auto& x : j.at("cells")) {
+      CampaignCell cell;
+      cell.name = x.at("name").get<std::string>();
+      cell.group = x.value("group", "");
+      cell.label = x.value("label", cell.name);
+      cell.flights = x.at("flights").get<int>();
+      const std::string s = x.at("success").get<std::string>();
+      cell.success = s == "caught" ? SuccessCriterion::kCaught
+                                   : (s == "not_crashed" ? SuccessCriterion::kNotCrashed : SuccessCriterion::kFollowed);
+      cell.scenario_file = x.value("scenario_file", "");
+      cell.key_values = x.at("key_values").get<std::vector<std::string>>();
+      cell.image_width_px = x.value("image_width_px", 2048);
+      cell.image_height_px = x.value("image_height_px", 1536);
+      cell.duration_s = x.value("duration_s", 0.0);
+      const auto& th = x.at("thesis");
+      cell.thesis.success = th.value("success", "");
+      cell.thesis.pixel_error_px = th.value("pixel_error_px", "");
+      cell.thesis.horizontal_error_m = th.value("horizontal_error_m", "");
+      cell.thesis.distance_m = th.value("distance_m", "");
+      cell.thesis.note = th.value("note", "");
+      c.cells.push_back(std::move(cell));
+    }
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("campaign.json: malformed (") + e.what() + ")");
+  }
+  return c;
+}
+
+nlohmann::json readJsonFile(const std::string& path) {
+  const std::string text = readWhole(path);
+  if (text.empty()) throw std::runtime_error(path + ": missing or empty (not a campaign results folder?)");
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": malformed JSON (" + e.what() + ")");
+  }
+}
+
+std::vector<std::pair<int, int>> rowKeys(const CampaignInfo& c, const CsvTable& results, const std::string& what) {
+  const int cc = results.column("cell"), ic = results.column("index");
+  if (!results.rows.empty() && (cc < 0 || ic < 0)) throw std::runtime_error(what + ": no cell/index columns");
+  std::vector<std::pair<int, int>> keys;
+  for (const auto& r : results.rows) {
+    const int ci = c.cellIndex(r[static_cast<std::size_t>(cc)]);
+    if (ci < 0) throw std::runtime_error(what + ": cell '" + r[static_cast<std::size_t>(cc)] + "' is not in the campaign");
+    int idx = -1;
+    try {
+      idx = std::stoi(r[static_cast<std::size_t>(ic)]);
+    } catch (const std::exception&) {
+    }
+    if (idx < 0 || idx >= c.cells[static_cast<std::size_t>(ci)].flights) {
+      throw std::runtime_error(what + ": cell " + c.cells[static_cast<std::size_t>(ci)].name + " has no flight index '" +
+                               r[static_cast<std::size_t>(ic)] + "'");
+    }
+    keys.emplace_back(ci, idx);
+  }
+  return keys;
+}
+
+// --- statistics and summary ----------------------------------------------------
+
+std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results) {
+  std::vector<CellStats> st(c.cells.size());
+  const auto keys = rowKeys(c, results, kResultsFile);
+  auto col = [&results](const char* n) { return results.column(n); };
+  const int oc = col("outcome"), sc = col("success"), tc = col("time_to_catch_s"), pc = col("settled_pixel_error_px"),
+            hc = col("settled_horizontal_error_m"), dc = col("settled_distance_m"), mc = col("min_clearance_m");
+  std::vector<Mean> ttc(c.cells.size()), pix(c.cells.size()), hor(c.cells.size()), dist(c.cells.size());
+  std::vector<std::map<std::string, int>> outcomes(c.cells.size());
+  for (std::size_t i = 0; i < results.rows.size(); ++i) {
+    const auto& r = results.rows[i];
+    const auto ci = static_cast<std::size_t>(keys[i].first);
+    auto get = [&r](int k) { return k >= 0 ? r[static_cast<std::size_t>(k)] : std::string(); };
+    CellStats& s = st[ci];
+    ++s.n;
+    const bool ok = get(sc) == "1";
+    s.successes += ok ? 1 : 0;
+    ++outcomes[ci][get(oc)];
+    ttc[ci].add(toDouble(get(tc)));
+    if (ok) pix[ci].add(toDouble(get(pc))), hor[ci].add(toDouble(get(hc))), dist[ci].add(toDouble(get(dc)));
+    const double mcl = toDouble(get(mc));
+    if (std::isfinite(mcl) && !(s.min_clearance_m <= mcl)) s.min_clearance_m = mcl;
+  }
+  for (std::size_t ci = 0; ci < st.size(); ++ci) {
+    st[ci].ci = wilsonInterval(st[ci].successes, st[ci].n);
+    st[ci].mean_time_to_catch_s = ttc[ci].value();
+    st[ci].settled_pixel_error_px = pix[ci].value();
+    st[ci].settled_horizontal_error_m = hor[ci].value();
+    st[ci].settled_distance_m = dist[ci].value();
+    for (const auto& [o, n] : outcomes[ci]) st[ci].outcomes.emplace_back(o, n);
+  }
+  return st;
+}
+
+namespace {
+
+std::string outcomesText(const CellStats& s) {
+  std::string t;
+  for (const auto& [o, n] : s.outcomes) t += (t.empty() ? "" : ", ") + o + " " + std::to_string(n);
+  return t;
+}
+
+std::string runsMarkdown(const nlohmann::json& runs) {
+  std::string md;
+  for (const auto& r : runs) {
+    md += "- `" + r.value("command", std::string("?")) + "` — commit " + r.value("commit", std::string("unknown")) +
+          ", started " + r.value("started_utc", std::string("?"));
+    const std::string shard = r.value("shard", std::string("1/1"));
+    if (shard != "1/1") md += ", shard " + shard;
+    md += "\n";
+  }
+  return md;
+}
+
+}  // namespace
+
+std::string summaryMarkdown(const CampaignInfo& c, const nlohmann::json& runs, const CsvTable& results,
+                            std::size_t expected) {
+  const auto st = cellStats(c, results);
+  std::ostringstream md;
+  md << "# Campaign " << c.name << "\n\n";
+  if (!c.description.empty()) md << c.description << "\n\n";
+  md << "Campaign file `" << c.file << "`, hash `" << c.hash << "`, seed " << c.seed
+     << (c.common_seeds ? " (common seeds across cells)" : "") << ".\n\n";
+  md << "Written by:\n\n" << runsMarkdown(runs) << "\n";
+  md << "Flights recorded: " << results.rows.size() << " of " << expected;
+  if (expected != c.flightCount()) md << " (this shard; the campaign has " << c.flightCount() << ")";
+  md << ".\n\n";
+  md << "Success rates with 95 % Wilson score intervals. Settled values are means over the second half of "
+        "each successful flight (10 Hz truth, zero-tilt image).\n\n";
+  md << "| cell |";
+  for (const auto& k : c.key_columns) md << " " << k << " |";
+  md << " success = | n | successes | rate | 95 % CI | thesis | outcomes | settled pixel error [px] | settled "
+        "horizontal error [m] | settled distance [m] | mean time to catch [s] | min clearance [m] |\n|---|";
+  for (std::size_t i = 0; i < c.key_columns.size(); ++i) md << "---|";
+  md << "---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < c.cells.size(); ++i) {
+    const auto& cell = c.cells[i];
+    const auto& s = st[i];
+    md << "| " << cell.name << " |";
+    for (const auto& v : cell.key_values) md << " " << mdEscape(v) << " |";
+    md << " " << successName(cell.success) << " | " << s.n << " | " << s.successes << " | "
+       << (s.n ? percent(static_cast<double>(s.successes) / static_cast<double>(s.n)) : "–") << " | "
+       << (s.n ? "[" + fmt(100 * s.ci.lo, 0) + ", " + fmt(100 * s.ci.hi, 0) + "] %" : "–") << " | "
+       << (cell.thesis.success.empty() ? "–" : mdEscape(cell.thesis.success)) << " | " << outcomesText(s) << " | "
+       << fmt(s.settled_pixel_error_px, 0) << " | " << fmt(s.settled_horizontal_error_m, 2) << " | "
+       << fmt(s.settled_distance_m, 2) << " | " << fmt(s.mean_time_to_catch_s, 1) << " | "
+       << fmt(s.min_clearance_m, 2) << " |\n";
+  }
+  return md.str();
+}
+
+namespace {
+
+std::size_t expectedFlights(const CampaignInfo& c, const nlohmann::json& doc) {
+  const Shard sh = parseShard(doc.value("shard", std::string("1/1")));
+  if (sh.whole()) return c.flightCount();
+  std::size_t n = 0;
+  for (const auto& f : campaignFlights(c)) n += sh.contains(f.global) ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+void writeSummary(const std::string& dir) {
+  const nlohmann::json doc = readJsonFile((fs::path(dir) / kCampaignFile).string());
+  const CampaignInfo c = campaignInfoFromJson(doc.at("campaign"));
+  const CsvTable results = readCsv((fs::path(dir) / kResultsFile).string());
+  writeFileAtomic((fs::path(dir) / kSummaryFile).string(),
+                  summaryMarkdown(c, doc.value("runs", nlohmann::json::array()), results, expectedFlights(c, doc)));
+}
+
+std::string gitCommit() {
+  std::vector<std::string> dirs = {"."};
+#ifdef RMPCATCH_SOURCE_DIR
+  dirs.push_back(RMPCATCH_SOURCE_DIR);
+#endif
+  for (const auto& d : dirs) {
+    const std::string head = runCommandOutput("git -C " + shellQuote(d) + " rev-parse HEAD 2>/dev/null");
+    if (head.size() < 40) continue;
+    const std::string dirty =
+        runCommandOutput("git -C " + shellQuote(d) + " status --porcelain --untracked-files=no 2>/dev/null");
+    return dirty.empty() ? head : head + "-dirty";
+  }
+  return "unknown";
+}
+
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  ::gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+// --- merge ---------------------------------------------------------------------
+
+MergeReport mergeCampaignDirs(const std::string& out, const std::vector<std::string>& dirs) {
+  if (dirs.empty()) throw std::runtime_error("merge: no input folders");
+  if (fs::exists(out) && !fs::is_empty(out)) {
+    throw std::runtime_error(out + ": output folder is not empty (merge never overwrites results)");
+  }
+  nlohmann::json first;
+  CampaignInfo info;
+  nlohmann::json runs = nlohmann::json::array();
+  CsvTable merged;
+  std::vector<std::pair<int, int>> keys;
+  std::map<std::pair<int, int>, std::string> owner;
+  std::vector<std::pair<std::pair<int, int>, std::string>> series_lines;  // key → line
+  std::vector<std::string> series_header;
+  for (const auto& d : dirs) {
+    const nlohmann::json doc = readJsonFile((fs::path(d) / kCampaignFile).string());
+    const CampaignInfo ci = campaignInfoFromJson(doc.at("campaign"));
+    if (first.is_null()) {
+      first = doc;
+      info = ci;
+    } else if (ci.hash != info.hash) {
+      throw std::runtime_error("merge: " + d + " holds campaign " + ci.name + " hash " + ci.hash + ", " + dirs[0] +
+                               " hash " + info.hash + " (not the same campaign)");
+    }
+    for (const auto& r : doc.value("runs", nlohmann::json::array())) runs.push_back(r);
+    const CsvTable t = readCsv((fs::path(d) / kResultsFile).string());
+    if (t.rows.empty()) continue;
+    if (merged.header.empty()) merged.header = t.header;
+    if (t.header != merged.header) throw std::runtime_error("merge: " + d + "/results.csv has another header");
+    const auto k = rowKeys(info, t, d + "/" + kResultsFile);
+    std::set<std::pair<int, int>> here;
+    for (std::size_t i = 0; i < k.size(); ++i) {
+      auto [it, fresh] = owner.emplace(k[i], d);
+      if (!fresh) {
+        throw std::runtime_error("merge: flight " + info.cells[static_cast<std::size_t>(k[i].first)].name + "#" +
+                                 std::to_string(k[i].second) + " is in both " + it->second + " and " + d);
+      }
+      here.insert(k[i]);
+      merged.rows.push_back(t.rows[i]);
+      keys.push_back(k[i]);
+    }
+    // Series of the flights this folder recorded (a flight interrupted between
+    // its series and its result row is not recorded).
+    const CsvTable s = readCsv((fs::path(d) / kSeriesFile).string());
+    if (!s.rows.empty()) {
+      if (series_header.empty()) series_header = s.header;
+      const int cc = s.column("cell"), ic = s.column("index");
+      for (const auto& r : s.rows) {
+        const int cell = info.cellIndex(r[static_cast<std::size_t>(cc)]);
+        const int idx = std::atoi(r[static_cast<std::size_t>(ic)].c_str());
+        if (here.count({cell, idx})) series_lines.emplace_back(std::make_pair(cell, idx), csvLine(r));
+      }
+    }
+  }
+  // Sort rows by (cell, index) for a stable, comparable file.
+  std::vector<std::size_t> order(merged.rows.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&keys](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+  std::string results_text = csvLine(merged.header.empty() ? resultsHeader(info) : merged.header);
+  for (std::size_t i : order) results_text += csvLine(merged.rows[i]);
+  std::stable_sort(series_lines.begin(), series_lines.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::string series_text = csvLine(series_header.empty() ? seriesHeader() : series_header);
+  for (const auto& l : series_lines) series_text += l.second;
+
+  MergeReport rep;
+  rep.rows = merged.rows.size();
+  for (const auto& f : campaignFlights(info)) {
+    if (!owner.count({f.cell, f.index})) {
+      rep.missing.push_back(info.cells[static_cast<std::size_t>(f.cell)].name + "#" + std::to_string(f.index));
+    }
+  }
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw std::runtime_error(out + ": cannot create (" + ec.message() + ")");
+  nlohmann::json doc;
+  doc["campaign"] = first.at("campaign");
+  doc["shard"] = "1/1";
+  doc["merged_from"] = dirs;
+  doc["runs"] = runs;
+  writeFileAtomic((fs::path(out) / kResultsFile).string(), results_text);
+  writeFileAtomic((fs::path(out) / kSeriesFile).string(), series_text);
+  writeFileAtomic((fs::path(out) / kCampaignFile).string(), doc.dump(2) + "\n");
+  writeSummary(out);
+  return rep;
+}
+
+// --- report --------------------------------------------------------------------
+
+std::string resultsReport(const std::vector<std::string>& dirs, const std::string& out_file,
+                          const std::string& command, const std::string& notes_file) {
+  std::ostringstream md;
+  md << "# Results: the thesis's experiments and ours\n\n";
+  md << "Generated by `" << command << "` at commit " << gitCommit() << " on " << utcNow()
+     << " from the campaign folders below; do not edit by hand (edit the notes file and regenerate).\n\n";
+  md << "Success rates carry 95 % Wilson score intervals. \"Settled\" values are means over the second half "
+        "of each successful flight. The thesis's figures are copied from its text (§4.2), per cell, into the "
+        "campaign files (`thesis:`).\n\n";
+  const fs::path out_dir = fs::absolute(fs::path(out_file)).parent_path();
+  for (const auto& d : dirs) {
+    const nlohmann::json doc = readJsonFile((fs::path(d) / kCampaignFile).string());
+    const CampaignInfo c = campaignInfoFromJson(doc.at("campaign"));
+    const CsvTable results = readCsv((fs::path(d) / kResultsFile).string());
+    const auto st = cellStats(c, results);
+    md << "## " << c.name << "\n\n";
+    if (!c.description.empty()) md << c.description << "\n\n";
+    md << "Folder `" << d << "`, campaign file `" << c.file << "` (hash `" << c.hash << "`), " << results.rows.size()
+       << " of " << c.flightCount() << " flights. Written by:\n\n"
+       << runsMarkdown(doc.value("runs", nlohmann::json::array())) << "\n";
+    bool any_pix = false, any_hor = false, any_dist = false;
+    for (const auto& cell : c.cells) {
+      any_pix = any_pix || !cell.thesis.pixel_error_px.empty();
+      any_hor = any_hor || !cell.thesis.horizontal_error_m.empty();
+      any_dist = any_dist || !cell.thesis.distance_m.empty();
+    }
+    md << "| cell | success = | thesis | ours | 95 % CI | outcomes |";
+    if (any_pix) md << " pixel error, thesis [px] | ours |";
+    if (any_hor) md << " horizontal error, thesis [m] | ours |";
+    if (any_dist) md << " distance, thesis [m] | ours |";
+    md << " min clearance [m] |\n|---|---|---|---|---|---|";
+    for (int i = 0; i < 2 * (any_pix + any_hor + any_dist); ++i) md << "---|";
+    md << "---|\n";
+    for (std::size_t i = 0; i < c.cells.size(); ++i) {
+      const auto& cell = c.cells[i];
+      const auto& s = st[i];
+      auto th = [](const std::string& x) { return x.empty() ? std::string("–") : mdEscape(x); };
+      md << "| " << cell.name << " | " << successName(cell.success) << " | " << th(cell.thesis.success) << " | "
+         << s.successes << "/" << s.n << " | "
+         << (s.n ? "[" + fmt(100 * s.ci.lo, 0) + ", " + fmt(100 * s.ci.hi, 0) + "] %" : "–") << " | "
+         << outcomesText(s) << " |";
+      if (any_pix) md << " " << th(cell.thesis.pixel_error_px) << " | " << fmt(s.settled_pixel_error_px, 0) << " |";
+      if (any_hor) md << " " << th(cell.thesis.horizontal_error_m) << " | " << fmt(s.settled_horizontal_error_m, 2) << " |";
+      if (any_dist) md << " " << th(cell.thesis.distance_m) << " | " << fmt(s.settled_distance_m, 2) << " |";
+      md << " " << fmt(s.min_clearance_m, 2) << " |\n";
+    }
+    md << "\n";
+    std::vector<std::string> notes;
+    for (const auto& cell : c.cells) {
+      if (!cell.thesis.note.empty()) notes.push_back("- " + cell.name + ": " + cell.thesis.note);
+    }
+    if (!notes.empty()) {
+      md << "Thesis notes:\n\n";
+      for (const auto& n : notes) md << n << "\n";
+      md << "\n";
+    }
+    const fs::path plots = fs::path(d) / "plots";
+    if (fs::is_directory(plots)) {
+      std::vector<fs::path> pngs;
+      for (const auto& e : fs::directory_iterator(plots)) {
+        if (e.path().extension() == ".png") pngs.push_back(e.path());
+      }
+      std::sort(pngs.begin(), pngs.end());
+      for (const auto& p : pngs) {
+        const std::string rel = fs::relative(fs::absolute(p), out_dir).string();
+        md << "![" << c.name << " " << p.stem().string() << "](" << rel << ")\n";
+      }
+      if (!pngs.empty()) md << "\n";
+    }
+  }
+  if (!notes_file.empty()) {
+    const std::string notes = readWhole(notes_file);
+    if (notes.empty()) throw std::runtime_error(notes_file + ": missing or empty notes file");
+    md << notes;
+    if (notes.back() != '\n') md << "\n";
+  }
+  return md.str();
+}
+
+}  // namespace rmpcatch
