@@ -311,6 +311,17 @@ TEST(Acceleration, GroundHeightFollowsTheTerrainBelowEachPoint) {
   EXPECT_NEAR(rep.first.a_sum_world.z(), 2.0, 1e-12);  // α/1.5
 }
 
+TEST(Params, PlannerStartsInTheConfiguredInitialMode) {
+  PlannerParams p;
+  EXPECT_EQ(Planner(p, kCam).mode(), Mode::kFollow);
+  p.initial_mode = Mode::kCatch;
+  EXPECT_EQ(Planner(p, kCam).mode(), Mode::kCatch);
+  Mode m = Mode::kFollow;
+  EXPECT_TRUE(modeFromName("recover_distance", &m));
+  EXPECT_EQ(m, Mode::kRecoverDistance);
+  EXPECT_FALSE(modeFromName("hover", &m));
+}
+
 TEST(Params, TargetSpeedPicksTheNearestTable31Column) {
   PlannerParams p;
   const double cases[][2] = {{0.0, 5.0}, {0.9, 5.0}, {1.0, 2.9}, {2.0, 2.9}, {3.2, 1.8}, {4.0, 1.8}, {9.0, 1.8}};

@@ -72,6 +72,10 @@ struct PlanReport {
   int nonfinite_guards = 0;  ///< points whose acceleration was non-finite and zeroed (expect 0)
 };
 
+namespace detail {
+struct Horizon;  // the leaves of one mode, fixed over one horizon (planner.cpp)
+}  // namespace detail
+
 class Planner {
  public:
   explicit Planner(const PlannerParams& params, const CameraIntrinsics& camera = {});
@@ -107,13 +111,10 @@ class Planner {
   const CameraIntrinsics& camera() const { return camera_; }
 
  private:
-  // Everything fixed over one horizon, built once per replanning.
-  struct Horizon;
-  Vec3 evaluate(const Horizon& h, const Vec3& p, const Vec3& v, double z_ground_m,
-                AccelerationBreakdown* detail) const;
-  void makeHorizon(Mode m, bool target_known, const Vec3& p_target_world, double yaw_rad,
-                   Horizon* h) const;
   double terrainAt(double x, double y) const;
+  template <class Sum>
+  void integrate(const detail::Horizon& h, const CarrierState& state, double yaw, Trajectory& out,
+                 PlanReport* report) const;
 
   PlannerParams params_;
   CameraIntrinsics camera_;

@@ -118,6 +118,19 @@ template <int M, int N>
 }
 }  // namespace detail
 
+/// ‖J⁺ f‖ = sqrt(fᵀ (JJᵀ)⁻¹ f) for a 2×N Jacobian of full row rank, or −1
+/// when J is numerically rank-deficient (the caller then takes the general path).
+template <int N>
+inline double minimumNormSolutionNorm(const Jac<2, N>& J, const Vec<2>& f) {
+  const double g00 = J.row(0).squaredNorm();
+  const double g11 = J.row(1).squaredNorm();
+  const double g01 = J.row(0).dot(J.row(1));
+  const double det = g00 * g11 - g01 * g01;
+  if (!(det > 1e-14 * g00 * g11)) return -1.0;
+  const double q = g11 * f(0) * f(0) - 2.0 * g01 * f(0) * f(1) + g00 * f(1) * f(1);
+  return std::sqrt((q > 0.0 ? q : 0.0) * (1.0 / det));
+}
+
 /// ‖(JᵀAJ)⁺ JᵀA f‖ without forming the vector, for eq. 3.23: for M = 1,
 /// |f| / ‖J‖; for M = 2 with a non-singular (or fully weighted diagonal) A,
 /// sqrt(fᵀ (JJᵀ)⁻¹ f). Other cases use pulledAcceleration().
@@ -131,14 +144,8 @@ double pulledAccelerationNorm(const Rmp<M>& x, const Jac<M, N>& J) {
     const bool diagonal = x.A(0, 1) == 0.0 && x.A(1, 0) == 0.0;
     const bool full = diagonal ? (x.A(0, 0) > 0.0 && x.A(1, 1) > 0.0) : (x.A.determinant() > 0.0);
     if (full) {
-      const double g00 = J.row(0).squaredNorm();
-      const double g11 = J.row(1).squaredNorm();
-      const double g01 = J.row(0).dot(J.row(1));
-      const double det = g00 * g11 - g01 * g01;
-      if (det > 1e-14 * g00 * g11) {
-        const double q = (g11 * x.f(0) * x.f(0) - 2.0 * g01 * x.f(0) * x.f(1) + g00 * x.f(1) * x.f(1));
-        return std::sqrt((q > 0.0 ? q : 0.0) * (1.0 / det));
-      }
+      const double n = minimumNormSolutionNorm<N>(J, x.f);
+      if (n >= 0.0) return n;
     }
     return detail::pulledAccelerationNormSlow<M, N>(x, J);
   } else {
