@@ -190,9 +190,9 @@ std::vector<Axis> parseAxes(const ConfigNode& top) {
     if (vals.IsMap()) {
       const ConfigNode vc = ac.child(a.key);
       checkOnlyKeys(vc, {"values", "labels"});
-      vals = vc.yaml()["values"];
+      vals.reset(vc.yaml()["values"]);
       has_labels = vc.has("labels");
-      if (has_labels) labels = vc.yaml()["labels"];
+      if (has_labels) labels.reset(vc.yaml()["labels"]);
       if (!vc.has("values")) vc.fail("values", "missing key");
     }
     if (!vals.IsSequence() || vals.size() == 0) ac.fail(a.key, "must be a non-empty list of values");

@@ -1,0 +1,39 @@
+# Thesis §4.1.3 / §4.2.2 (Fig. 4.9): the whole pipeline catching a target that
+# is stationary or flies linearly / randomly at 2 and 4 m/s, 15 seeds each (75
+# flights), 40 s limit. Success = caught (horizontal centre distance < 0.6 m and
+# vertical < 0.25 m) within 40 s without a crash.
+#   build/rmpcatch campaign config/campaigns/thesis_catch.yaml --jobs 2
+# With the rendered detector (OSMesa, one renderer per worker):
+#   build/rmpcatch campaign config/campaigns/thesis_catch.yaml --jobs 2 \
+#     --set detector.kind=rendered --out renders/campaign-thesis_catch-rendered
+name: thesis_catch
+description: >-
+  Catch mode (thesis §4.1.3, Fig. 4.9): stationary, 2 m/s linear, 2 m/s random,
+  4 m/s linear, 4 m/s random, 15 seeds, 40 s, full pipeline, 200 px initial
+  pixel error, analytic detector unless --set detector.kind=rendered.
+scenario: ../scenarios/catch_stationary.yaml
+seed: 2020
+seeds_per_cell: 15
+success: caught
+set:
+  scenario.duration_s: 40.0
+  detector.kind: analytic
+  planner.switches.catching_enabled: true
+# Thesis: "The success rate for a stationary or a linearly moving target was
+# 80% or higher" (>= 12/15); random 2 m/s 10/15; random 4 m/s 2/15.
+cells:
+  - name: stationary
+    set: {target.path: stationary, target.speed_mps: 0.0}
+    thesis: "≥12/15"
+  - name: linear_2ms
+    set: {target.path: linear, target.speed_mps: 2.0}
+    thesis: "≥12/15"
+  - name: random_2ms
+    set: {target.path: random, target.speed_mps: 2.0}
+    thesis: "10/15"
+  - name: linear_4ms
+    set: {target.path: linear, target.speed_mps: 4.0}
+    thesis: "≥12/15"
+  - name: random_4ms
+    set: {target.path: random, target.speed_mps: 4.0}
+    thesis: "2/15"
