@@ -48,13 +48,13 @@ video:
   chase: true                # DIR/chase.mp4: third person
   camera_width_px: 1024      # even sizes (yuv420p)
   camera_height_px: 768
-  chase_width_px: 1280
-  chase_height_px: 720
+  chase_width_px: 960
+  chase_height_px: 540
   fps: 30.0
   ffmpeg: ffmpeg             # executable on PATH
   crf: 23                    # x264 quality, [0, 51]
   preset: veryfast           # x264 preset
   # Chase view when the model has no camera named "chase":
-  chase_distance_m: 9.0
+  chase_distance_m: 5.0
   chase_azimuth_deg: 225.0
-  chase_elevation_deg: -15.0
+  chase_elevation_deg: -10.0

@@ -30,7 +30,6 @@
            rows along body +y, looking along body +z. fovy is overwritten at load
            time from the camera intrinsics in the configuration. -->
       <camera name="up_camera" pos="0 0 0" xyaxes="1 0 0 0 -1 0" fovy="67.9351"/>
-      <camera name="chase" mode="trackcom" pos="-6 -6 3" xyaxes="0.7071 -0.7071 0 0.25 0.25 0.9354"/>
       <geom name="hull" type="ellipsoid" size="0.09 0.09 0.035" pos="0 0 -0.01" material="body_shell" class="visual"/>
       <geom name="battery" type="box" size="0.06 0.03 0.02" pos="0 0 -0.06" material="frame" class="visual"/>
       <geom name="arm0" type="capsule" fromto="0 0 0 0.18620 0.10750 0" size="0.008" material="frame" class="visual"/>

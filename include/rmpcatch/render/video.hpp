@@ -99,13 +99,14 @@ struct VideoParams {
   bool chase_enabled = true;
   int camera_width_px = 1024;   ///< even; the camera's fovy is kept, so 4:3 shows the full view
   int camera_height_px = 768;
-  int chase_width_px = 1280;
-  int chase_height_px = 720;
+  int chase_width_px = 960;
+  int chase_height_px = 540;
   double fps = 30.0;
-  /// Chase view when the model has no camera named "chase": tracking the carrier.
-  double chase_distance_m = 9.0;
+  /// Chase view when the model has no camera named "chase": looks at the midpoint
+  /// of carrier and target from chase_distance_m + 0.6 x their separation (≤ 20 m).
+  double chase_distance_m = 5.0;
   double chase_azimuth_deg = 225.0;
-  double chase_elevation_deg = -15.0;
+  double chase_elevation_deg = -10.0;
   EncoderParams encoder;
 };
 
