@@ -308,8 +308,8 @@ def plot_heatmap(data, quiet):
     ax.set_ylim(h / 2, -h / 2)  # image rows grow downwards
     ax.set_xlabel("u [px] (body +x)")
     ax.set_ylabel("v [px] (body +y)")
-    ax.set_title("%s: target on the image, %d samples (%.0f min), successful flights"
-                 % (data.campaign["name"], len(u), len(u) * DT / 60))
+    ax.set_title("%s: target on the image (zero tilt)\n%d samples = %.0f min of successful flights"
+                 % (data.campaign["name"], len(u), len(u) * DT / 60), fontsize=10)
     fig.tight_layout()
     save(fig, data, "image_heatmap.png", quiet)
 
