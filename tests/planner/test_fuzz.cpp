@@ -25,12 +25,16 @@ TEST(Fuzz, HundredThousandRandomReplanningsAreFiniteAndWithinTheAccelerationLimi
   const CameraIntrinsics cam;
 
   // A few parameter variants, each with its own planner (built outside the loop).
+  // Only the base variant integrates the full 200 points, to keep the suite
+  // fast (also under the sanitizers); the others start the same way.
   PlannerParams base;
   PlannerParams metric = base;
   for (ModeParams& m : metric.modes) m.summation = Summation::kMetricWeighted;
+  metric.num_points = 50;
   PlannerParams follow_only = base;
   follow_only.catching_enabled = false;
   follow_only.recover_distance_enabled = false;
+  follow_only.num_points = 50;
   PlannerParams short_horizon = base;
   short_horizon.num_points = 20;
   const PlannerParams* variants[] = {&base, &metric, &follow_only, &short_horizon};
