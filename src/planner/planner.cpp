@@ -310,7 +310,11 @@ PlanStatus Planner::replan(const CarrierState& state, const Detection& det, doub
     report->altitude_m = in.altitude_m;
   }
 
-  if (!in.target_known && mode_ != Mode::kPreventGroundCrash) {
+  // Without a target only the ground leaf can plan, and only inside the
+  // ground band: above it the last trajectory is kept (it ends in a hold).
+  const bool ground_only = mode_ == Mode::kPreventGroundCrash &&
+                           !(in.altitude_m > params_.ground_exit_altitude_m);
+  if (!in.target_known && !ground_only) {
     if (report) report->status = PlanStatus::kNoDetection;
     return PlanStatus::kNoDetection;
   }

@@ -164,6 +164,21 @@ TEST(Degenerate, MissingDetectionBelowTwoMetresPlansAGroundOnlyClimb) {
   EXPECT_NEAR(rep.first.a_sum_world.z(), 3.0 / 1.2 + 0.5, 1e-12);
 }
 
+TEST(Degenerate, MissingDetectionAboveTheGroundBandKeepsTheLastTrajectory) {
+  Planner planner{PlannerParams{}, kCam};
+  Trajectory traj;
+  const CarrierState low = carrierAt(Vec3(0, 0, 1.5));
+  ASSERT_EQ(planner.replan(low, Detection{}, 0.0, traj), PlanStatus::kPlanned);
+  ASSERT_EQ(planner.mode(), Mode::kPreventGroundCrash);
+  const Vec3 last = traj.points.back().p_world;
+  PlanReport rep;
+  EXPECT_EQ(planner.replan(carrierAt(Vec3(0, 0, 2.1)), Detection{}, 0.1, traj, &rep), PlanStatus::kPlanned);
+  EXPECT_EQ(planner.replan(carrierAt(Vec3(0, 0, 3.0)), Detection{}, 0.2, traj, &rep), PlanStatus::kNoDetection);
+  EXPECT_EQ(rep.mode, Mode::kPreventGroundCrash);  // leaving needs the image rule, i.e. a target
+  EXPECT_EQ(traj.t_start_s, 0.1);
+  EXPECT_NE(traj.points.back().p_world, last);
+}
+
 TEST(Degenerate, NonFiniteCarrierStateIsRejectedWithoutTouchingAnything) {
   Planner planner{PlannerParams{}, kCam};
   Trajectory traj;

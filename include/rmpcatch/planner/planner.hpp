@@ -92,8 +92,8 @@ class Planner {
   /// kPlanned, `out` holds num_points points from t_s at dt_s, yaw held at the
   /// carrier's current yaw; its storage is reused. Missing detection: the mode
   /// machine still runs (the ground rule needs no target); in prevent ground
-  /// crash a ground-only trajectory is planned, otherwise `out` is untouched
-  /// and the runner keeps flying the last trajectory.
+  /// crash at or below its exit altitude a ground-only trajectory is planned,
+  /// otherwise `out` is untouched and the runner keeps flying the last one.
   PlanStatus replan(const CarrierState& state, const Detection& det, double t_s, Trajectory& out,
                     PlanReport* report = nullptr);
 
