@@ -328,23 +328,23 @@ TEST(CampaignResults, CsvQuotingRoundTripsAndATruncatedLastLineIsDropped) {
 
 // --- running -----------------------------------------------------------------------
 
-TEST_F(CampaignRun, ResultsDoNotDependOnJobs) {
-  const Campaign c = tiny();
+TEST_F(CampaignRun, SmokeResultsDoNotDependOnJobs) {
+  const Campaign c = loadCampaign(kSrc + "/config/campaigns/smoke.yaml");
   const auto r1 = runCampaign(c, opts("j1", 1));
   const auto r2 = runCampaign(c, opts("j2", 2));
-  EXPECT_EQ(r1.progress.done, 6u);
-  EXPECT_EQ(r2.progress.done, 6u);
+  EXPECT_EQ(r1.progress.done, 4u);
+  EXPECT_EQ(r2.progress.done, 4u);
   EXPECT_EQ(r1.progress.failed, 0u) << r1.first_error;
   const auto a = comparableRows(root_ / "j1");
-  ASSERT_EQ(a.size(), 6u);
+  ASSERT_EQ(a.size(), 4u);
   EXPECT_EQ(a, comparableRows(root_ / "j2"));
   const auto s = sortedSeries(root_ / "j1");
-  EXPECT_EQ(s.size(), 6u * 20u);  // 10 Hz x 2 s per flight
+  EXPECT_EQ(s.size(), 4u * 40u);  // 10 Hz x 4 s per flight
   EXPECT_EQ(s, sortedSeries(root_ / "j2"));
   // Every flight counted in the summary.
   const std::string summary = read(root_ / "j1" / kSummaryFile);
-  EXPECT_NE(summary.find("Flights recorded: 6 of 6."), std::string::npos) << summary;
-  EXPECT_NE(summary.find("| linear | linear | followed | 3 |"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("Flights recorded: 4 of 4."), std::string::npos) << summary;
+  EXPECT_NE(summary.find("| linear | linear | followed | 2 |"), std::string::npos) << summary;
   EXPECT_NE(summary.find("15/15"), std::string::npos);
 }
 
