@@ -104,6 +104,8 @@ planner:
   switches:                  # thesis §3.5.4, SPEC "Flight modes"
     catching_enabled: true          # follow → catch allowed; scenarios set it (follow-only runs: false)
     recover_distance_enabled: true  # follow → recover distance allowed; off in the thesis's follow runs
+    prevent_ground_crash_enabled: true  # any → prevent ground crash allowed; false only for the
+                                        #   with/without comparison (docs/SAFETY.md) (ours)
     # Image regions as centred fractions of the image (5 x 5 grid): inside q when
     # |u| < q W/2 and |v| < q H/2; outside q when |u| > q W/2 or |v| > q H/2.
     catch_region_fraction: 0.2          # inner fifth: follow → catch, (0, 1]

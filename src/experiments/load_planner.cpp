@@ -86,6 +86,7 @@ planner::PlannerParams loadPlannerParams(const ConfigNode& c) {
   const ConfigNode sw = c.child("switches");
   p.catching_enabled = sw.getBool("catching_enabled");
   p.recover_distance_enabled = sw.getBool("recover_distance_enabled");
+  p.prevent_ground_crash_enabled = sw.getBool("prevent_ground_crash_enabled");
   p.catch_region_fraction = sw.getDouble("catch_region_fraction", Range{0.0, 1.0, true, false});
   p.follow_return_region_fraction =
       sw.getDouble("follow_return_region_fraction", Range{0.0, 1.0, true, false});

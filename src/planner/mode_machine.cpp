@@ -42,7 +42,13 @@ Mode followRules(const ModeInputs& in, const PlannerParams& p, const CameraIntri
 Mode nextMode(Mode current, const ModeInputs& in, const PlannerParams& p,
               const CameraIntrinsics& cam) {
   // Highest priority, needs no target (§3.5.4). A NaN altitude never enters.
-  if (in.altitude_m < p.ground_enter_altitude_m) return Mode::kPreventGroundCrash;
+  // Disabled, the rule never fires and the mode is never kept, with or
+  // without a target (initial_mode may name it).
+  if (p.prevent_ground_crash_enabled) {
+    if (in.altitude_m < p.ground_enter_altitude_m) return Mode::kPreventGroundCrash;
+  } else if (current == Mode::kPreventGroundCrash) {
+    current = Mode::kFollow;
+  }
   if (!in.target_known) return current;
 
   // A mode whose enable flag is off behaves as follow.

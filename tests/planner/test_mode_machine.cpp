@@ -159,6 +159,47 @@ TEST(ModeMachine, RegionThresholdsComeFromTheParameters) {
   EXPECT_EQ(nextMode(Mode::kFollow, in, p, CameraIntrinsics{}), Mode::kFollow);
 }
 
+// The with/without comparison of docs/SAFETY.md: disabled, the ground rule
+// never fires (even at or below the ground), the mode is never kept, and the
+// other rules run as if it did not exist.
+TEST(ModeMachine, GroundRuleNeverFiresWhenPreventGroundCrashDisabled) {
+  PlannerParams p;
+  p.prevent_ground_crash_enabled = false;
+  ModeInputs in;
+  in.target_known = in.target_in_front = true;
+  in.d_m = 8.0;
+  const struct {
+    Mode from;
+    double u_px, altitude_m;
+    bool target_known;
+    Mode expected;
+  } cases[] = {
+      {Mode::kFollow, 500.0, 1.99, true, Mode::kFollow},
+      {Mode::kFollow, 500.0, -1.0, true, Mode::kFollow},
+      {Mode::kFollow, 900.0, 0.5, true, Mode::kRecover},
+      {Mode::kCatch, 0.0, 1.0, true, Mode::kCatch},
+      {Mode::kFollow, 0.0, 1.5, false, Mode::kFollow},
+      {Mode::kPreventGroundCrash, 500.0, 1.0, true, Mode::kFollow},
+      {Mode::kPreventGroundCrash, 900.0, 1.0, true, Mode::kRecover},
+      {Mode::kPreventGroundCrash, 0.0, 1.0, false, Mode::kFollow},
+  };
+  for (const auto& c : cases) {
+    in.uv_zero_tilt_px = Eigen::Vector2d(c.u_px, 0.0);
+    in.altitude_m = c.altitude_m;
+    in.target_known = c.target_known;
+    const Mode got = nextMode(c.from, in, p, CameraIntrinsics{});
+    EXPECT_EQ(got, c.expected) << "from " << modeName(c.from) << " u=" << c.u_px
+                               << " alt=" << c.altitude_m << " known=" << c.target_known
+                               << " → got " << modeName(got);
+  }
+  // Enabled (the default), the same inputs enter it.
+  p.prevent_ground_crash_enabled = true;
+  in.uv_zero_tilt_px = Eigen::Vector2d(500.0, 0.0);
+  in.altitude_m = 1.99;
+  in.target_known = true;
+  EXPECT_EQ(nextMode(Mode::kFollow, in, p, CameraIntrinsics{}), Mode::kPreventGroundCrash);
+}
+
 TEST(ModeMachine, ModeNamesAreTheConfigNames) {
   EXPECT_STREQ(modeName(Mode::kFollow), "follow");
   EXPECT_STREQ(modeName(Mode::kCatch), "catch");

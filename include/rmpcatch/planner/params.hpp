@@ -85,6 +85,9 @@ struct PlannerParams {
   Mode initial_mode = Mode::kFollow;     ///< mode before the first replanning (ours)
   bool catching_enabled = true;          ///< follow → catch allowed (off: follow-only runs)
   bool recover_distance_enabled = true;  ///< follow → recover distance allowed
+  /// any → prevent ground crash allowed (off: the ground rule never fires; for
+  /// the "does it crash without it" comparison, docs/SAFETY.md; ours)
+  bool prevent_ground_crash_enabled = true;
   /// Image regions as a fraction of the image size, centred: a point is inside
   /// fraction q when |u| < q W/2 and |v| < q H/2, outside it when |u| > q W/2 or
   /// |v| > q H/2 (5 x 5 grid of Fig. 3.2).
