@@ -1,7 +1,9 @@
 // `rmpcatch campaign`, `rmpcatch merge` and `rmpcatch report`: argument parsing
 // and printing only; the work is in experiments/campaign*.
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -44,6 +46,15 @@ struct ReportArgs {
   std::string notes;
 };
 
+std::atomic<bool> g_cancel{false};
+
+// First SIGINT/SIGTERM: start no new flight, let running ones finish and be
+// recorded (a cluster's time limit sends SIGTERM first); a second one kills.
+void onCancelSignal(int sig) {
+  g_cancel.store(true);
+  ::signal(sig, SIG_DFL);
+}
+
 /// A shell word for the recorded command line.
 std::string word(const std::string& s) {
   if (!s.empty() && s.find_first_of(" \t'\"$`\\[]{}*?;&|<>()") == std::string::npos) return s;
@@ -72,13 +83,23 @@ int campaignCommand(const CampaignArgs& a) {
   if (!a.quiet) o.on_progress = makeProgressPrinter(camp.info.name, ::isatty(::fileno(stderr)) != 0);
   if (!a.quiet && !::isatty(::fileno(stderr))) o.progress_period_s = 2.0;
 
+  o.cancel = &g_cancel;
+  ::signal(SIGINT, onCancelSignal);
+  ::signal(SIGTERM, onCancelSignal);
   const CampaignRunResult r = runCampaign(camp, o);
+  ::signal(SIGINT, SIG_DFL);
+  ::signal(SIGTERM, SIG_DFL);
   if (!r.plots_warning.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", r.plots_warning.c_str());
   const auto& p = r.progress;
   if (!a.quiet) {
     std::printf("%s: %zu flights flown this run (%zu were already recorded), %zu of %zu recorded successes; %s/%s\n",
                 camp.info.name.c_str(), p.done, p.already_done, p.successes, p.done + p.already_done,
                 o.out_dir.c_str(), kSummaryFile);
+  }
+  if (r.cancelled) {
+    std::fprintf(stderr, "rmpcatch: interrupted: %zu flights recorded in %s; --resume continues\n",
+                 p.done + p.already_done, o.out_dir.c_str());
+    return 130;
   }
   if (p.failed) {
     std::fprintf(stderr, "rmpcatch: %zu flights failed and were not recorded (first: %s); --resume retries them\n",

@@ -193,7 +193,7 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
     FlightResources resources;  // one renderer per worker, re-bound per flight
     FlightOptions fo;
     fo.keep_series = true;
-    while (!stop.load()) {
+    while (!stop.load() && !(opt.cancel && opt.cancel->load())) {
       const std::size_t i = next.fetch_add(1);
       if (i >= todo.size()) break;
       const FlightRef& f = todo[i];
@@ -260,6 +260,7 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
 
   writeSummary(opt.out_dir);
   const bool complete = prog.done + prog.failed == prog.total;
+  result.cancelled = !complete && opt.cancel && opt.cancel->load();
   if (opt.plots && opt.shard.whole() && complete) result.plots_warning = runPlotsScript(opt.out_dir, opt.quiet);
   return result;
 }

@@ -158,6 +158,43 @@ TEST_F(CampaignCli, KilledCampaignResumesWithoutLosingOrRepeatingAFlight) {
   EXPECT_NE(summary.find("--resume"), std::string::npos);  // both runs' commands recorded
 }
 
+TEST_F(CampaignCli, SigtermFinishesRunningFlightsWritesTheSummaryAndExits130) {
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string o = out("run");
+    execl(RMPCATCH_EXE, RMPCATCH_EXE, "campaign", file_.c_str(), "--out", o.c_str(), "--jobs", "2", "--no-plots", "-q",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int st = 0;
+  bool exited_early = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (lines(read(dir_ / "run" / "results.csv")).size() >= 3) break;  // header + 2 rows
+    if (waitpid(pid, &st, WNOHANG) == pid) {
+      exited_early = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_FALSE(exited_early) << "the campaign finished before it could be interrupted";
+  kill(pid, SIGTERM);
+  ASSERT_EQ(waitpid(pid, &st, 0), pid);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 130);
+  const std::string results = read(dir_ / "run" / "results.csv");
+  ASSERT_FALSE(results.empty());
+  EXPECT_EQ(results.back(), '\n');  // the flights in the air were recorded whole
+  const std::size_t n = rows(out("run")).size();
+  EXPECT_LT(n, 10u);
+  const std::string summary = read(dir_ / "run" / "summary.md");
+  EXPECT_NE(summary.find("Flights recorded: " + std::to_string(n) + " of 10."), std::string::npos) << summary;
+  const CliRun resumed = rmpcatch("campaign " + file_ + " --out " + out("run") + " --resume --jobs 2 --no-plots -q");
+  EXPECT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_EQ(rows(out("run")).size(), 10u);
+}
+
 TEST_F(CampaignCli, ShardsMergeAndReport) {
   ASSERT_EQ(rmpcatch("campaign " + file_ + " --out " + out("all") + " --jobs 2 --no-plots -q").code, 0);
   for (const char* s : {"1/3", "2/3", "3/3"}) {

@@ -6,6 +6,7 @@
 // The definition (CampaignInfo) is plain data that is also written to
 // DIR/campaign.json, so that summaries, merges and reports need only the
 // results folder; the validated scenarios are kept beside it for flying.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -131,12 +132,16 @@ struct CampaignRunOptions {
   /// Stop after this many flights of this run have been recorded (tests:
   /// a deliberate interruption). 0 = no limit.
   std::size_t stop_after = 0;
+  /// When set (e.g. by SIGINT/SIGTERM), no new flight starts; running flights
+  /// finish and are recorded, then the summary is written.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct CampaignRunResult {
   CampaignProgress progress;
   std::string first_error;      ///< of the first failed flight
   std::string plots_warning;    ///< why plots were not made ("" = made or not asked)
+  bool cancelled = false;       ///< stopped by options.cancel before every flight was flown
 };
 
 /// Flies the campaign into options.out_dir: results.csv and series.csv appended
