@@ -81,8 +81,9 @@ std::vector<render::Rgb> modeColours() {
 }
 
 /// Zero-tilt (A.12) image position of the true target.
-Eigen::Vector2d trueZeroTilt(const CarrierState& c, const Vec3& target, const CameraIntrinsics& cam, bool* in_front) {
-  return planner::projectZeroTilt(c.p_world, planner::yawOf(c.q_world_body), target, cam, 0.1, in_front);
+Eigen::Vector2d trueZeroTilt(const CarrierState& c, const Vec3& target, const CameraIntrinsics& cam,
+                             double min_height_m, bool* in_front) {
+  return planner::projectZeroTilt(c.p_world, planner::yawOf(c.q_world_body), target, cam, min_height_m, in_front);
 }
 
 }  // namespace
@@ -230,7 +231,7 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
       }
       if (series_now) {
         bool in_front = false;
-        const Eigen::Vector2d uv = trueZeroTilt(state, tp, pc.intrinsics, &in_front);
+        const Eigen::Vector2d uv = trueZeroTilt(state, tp, pc.intrinsics, s.planner.min_target_height_m, &in_front);
         SeriesSample smp;
         smp.t_s = t;
         smp.mode = static_cast<int>(plan.mode());

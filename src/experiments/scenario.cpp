@@ -140,10 +140,13 @@ ScenarioParams loadScenario(const Config& config) {
   stepsPerPeriod(s.controller.rate_hz, s.world.timestep_s, root.child("controller"), "rate_hz");
 
   s.planner = loadPlannerParams(root.child("planner"));
-  // The Table 3.1 column follows the configured target speed (SPEC), 0 for a
-  // stationary target.
   s.catch_enabled = s.planner.catching_enabled;
-  s.planner.target_speed_mps = tp.kind == "stationary" ? 0.0 : tp.speed_mps;
+  // The Table 3.1 column follows the configured target speed (SPEC; 0 for a
+  // stationary target) unless planner.target_speed_mps was set explicitly.
+  const ConfigNode pl = root.child("planner");
+  if (pl.fileOf("target_speed_mps") == "config/planner.yaml") {
+    s.planner.target_speed_mps = tp.kind == "stationary" ? 0.0 : tp.speed_mps;
+  }
   s.planner.replan_period_s = 1.0 / s.planner_rate_hz;
 
   s.perception = loadPerception(root);

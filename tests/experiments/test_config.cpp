@@ -135,3 +135,79 @@ TEST(Config, ControllerYamlDefaultsEqualTheStructDefaults) {
   EXPECT_EQ(a.rate_limit_radps, b.rate_limit_radps);
   EXPECT_EQ(a.rate_gain_per_s, b.rate_gain_per_s);
 }
+
+#include "rmpcatch/experiments/load_perception.hpp"
+#include "rmpcatch/experiments/load_planner.hpp"
+
+TEST(Config, PlannerYamlDefaultsEqualTheStructDefaults) {
+  const planner::PlannerParams a = loadPlannerParams(Config::defaults().section("planner"));
+  const planner::PlannerParams b{};
+  EXPECT_EQ(a.f_max_mps2, b.f_max_mps2);
+  EXPECT_EQ(a.num_points, b.num_points);
+  EXPECT_EQ(a.dt_s, b.dt_s);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(a.damping[i].beta_uv, b.damping[i].beta_uv) << i;
+    EXPECT_EQ(a.damping[i].beta_d, b.damping[i].beta_d) << i;
+    EXPECT_EQ(a.damping[i].beta_d2g, b.damping[i].beta_d2g) << i;
+    EXPECT_EQ(a.damping[i].alpha_d2g, b.damping[i].alpha_d2g) << i;
+  }
+  for (std::size_t m = 0; m < planner::kModeCount; ++m) {
+    const auto& x = a.modes[m];
+    const auto& y = b.modes[m];
+    EXPECT_EQ(x.a_u, y.a_u) << m;
+    EXPECT_EQ(x.a_v, y.a_v) << m;
+    EXPECT_EQ(x.a_d, y.a_d) << m;
+    EXPECT_EQ(x.a_d2g, y.a_d2g) << m;
+    EXPECT_EQ(x.image_z_column_scale, y.image_z_column_scale) << m;
+    EXPECT_EQ(x.d_goal_m, y.d_goal_m) << m;
+    EXPECT_EQ(x.image_damper, y.image_damper) << m;
+    EXPECT_EQ(x.distance_damper, y.distance_damper) << m;
+    EXPECT_EQ(x.beta_d_scale, y.beta_d_scale) << m;
+    EXPECT_EQ(x.dampers_off_below_m, y.dampers_off_below_m) << m;
+    EXPECT_EQ(x.summation, y.summation) << m;
+  }
+  EXPECT_EQ(a.ground_enter_altitude_m, b.ground_enter_altitude_m);
+  EXPECT_EQ(a.ground_exit_altitude_m, b.ground_exit_altitude_m);
+  EXPECT_EQ(a.recover_distance_enter_m, b.recover_distance_enter_m);
+  EXPECT_EQ(a.recover_distance_exit_m, b.recover_distance_exit_m);
+  EXPECT_EQ(a.catch_no_recover_below_m, b.catch_no_recover_below_m);
+  EXPECT_EQ(a.accel_limit_mps2, b.accel_limit_mps2);
+}
+
+TEST(Config, TargetSpeedPicksTheDampingColumnUnlessSetExplicitly) {
+  Config c = Config::defaults();
+  c.overlaySet("target.speed_mps=4");
+  EXPECT_EQ(loadScenario(c).planner.target_speed_mps, 4.0);
+  c.overlaySet("target.path=stationary");
+  EXPECT_EQ(loadScenario(c).planner.target_speed_mps, 0.0);
+  c.overlaySet("planner.target_speed_mps=2");
+  EXPECT_EQ(loadScenario(c).planner.target_speed_mps, 2.0);
+}
+
+TEST(Config, CatchingSwitchIsThePlannerKey) {
+  Config c = Config::defaults();
+  EXPECT_TRUE(loadScenario(c).catch_enabled);
+  c.overlaySet("planner.switches.catching_enabled=false");
+  const ScenarioParams s = loadScenario(c);
+  EXPECT_FALSE(s.catch_enabled);
+  EXPECT_FALSE(s.planner.catching_enabled);
+}
+
+TEST(Config, PerceptionDefaultsGiveTheSpecCamera) {
+  const PerceptionConfig p = loadPerception(Config::defaults().root());
+  EXPECT_EQ(p.intrinsics.width_px, 2048);
+  EXPECT_EQ(p.intrinsics.height_px, 1536);
+  EXPECT_EQ(p.intrinsics.fx_px, 1140.0);
+  EXPECT_NEAR(p.fovyDeg(), 2 * std::atan(768.0 / 1140.0) * 180 / M_PI, 1e-12);
+  EXPECT_EQ(p.sensor.rate_hz, 30.0);
+  EXPECT_TRUE(p.noise.enabled);
+  EXPECT_EQ(p.noise.std_px, 3.0);
+  EXPECT_EQ(p.noise.correlation_time_s, 0.5);
+}
+
+TEST(Config, NonSquarePixelsAreRejected) {
+  Config c = Config::defaults();
+  c.overlaySet("camera.fy_px=1000");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_NE(e.find("camera.fy_px"), std::string::npos) << e;
+}
