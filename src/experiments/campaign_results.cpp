@@ -588,12 +588,23 @@ std::string resultsReport(const std::vector<std::string>& dirs, const std::strin
         "of each successful flight. The thesis's figures are copied from its text (§4.2), per cell, into the "
         "campaign files (`thesis:`).\n\n";
   const fs::path out_dir = fs::absolute(fs::path(out_file)).parent_path();
+  std::map<std::string, int> name_count;
+  for (const auto& d : dirs) {
+    ++name_count[campaignInfoFromJson(readJsonFile((fs::path(d) / kCampaignFile).string()).at("campaign")).name];
+  }
   for (const auto& d : dirs) {
     const nlohmann::json doc = readJsonFile((fs::path(d) / kCampaignFile).string());
     const CampaignInfo c = campaignInfoFromJson(doc.at("campaign"));
     const CsvTable results = readCsv((fs::path(d) / kResultsFile).string());
     const auto st = cellStats(c, results);
-    md << "## " << c.name << "\n\n";
+    // The same campaign twice (e.g. analytic and rendered): the folder tells them apart.
+    md << "## " << c.name;
+    if (name_count[c.name] > 1) {
+      fs::path folder = fs::path(d).lexically_normal();
+      if (folder.filename().empty()) folder = folder.parent_path();  // "dir/"
+      md << " (" << folder.filename().string() << ")";
+    }
+    md << "\n\n";
     if (!c.description.empty()) md << c.description << "\n\n";
     md << "Folder `" << d << "`, campaign file `" << c.file << "` (hash `" << c.hash << "`), " << results.rows.size()
        << " of " << c.flightCount() << " flights. Written by:\n\n"
