@@ -104,6 +104,8 @@ planner:
   switches:                  # thesis §3.5.4, SPEC "Flight modes"
     catching_enabled: true          # follow → catch allowed; scenarios set it (follow-only runs: false)
     recover_distance_enabled: true  # follow → recover distance allowed; off in the thesis's follow runs
+    ground_braking_decel_mps2: 0.0  # ours: enter/leave prevent ground crash v_down²/(2b) higher, m/s², [0, 100];
+                                    #   0 = off (thesis's rule). See docs/SAFETY.md.
     prevent_ground_crash_enabled: true  # any → prevent ground crash allowed; false only for the
                                         #   with/without comparison (docs/SAFETY.md) (ours)
     # Image regions as centred fractions of the image (5 x 5 grid): inside q when

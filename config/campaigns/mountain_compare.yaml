@@ -18,8 +18,9 @@
 name: mountain_compare
 description: >-
   Mountain crossing and ground dive with the full planner, with prevent ground
-  crash disabled, with a 3 m ground-mode threshold and with a ground mode that
-  keeps the image leaf; 10 paired seeds, analytic detector; success = no crash.
+  crash disabled, with a 3 m ground-mode threshold, with a ground mode that
+  keeps the image leaf, and (ours) with the braking look-ahead (b = 3 m/s²),
+  alone and with the image leaf; 10 paired seeds, analytic detector; success = no crash.
 seed: 2020
 seeds_per_cell: 10
 common_seeds: true
@@ -45,6 +46,17 @@ cells:
     label: pgc_image
     set: {planner.modes.prevent_ground_crash.a_u: 1.0, planner.modes.prevent_ground_crash.a_v: 1.0,
           planner.modes.prevent_ground_crash.image_z_column_scale: 0.0}
+  - name: braking_mountain
+    scenario: ../scenarios/mountain.yaml
+    group: mountain
+    label: braking
+    set: {planner.switches.ground_braking_decel_mps2: 3.0}
+  - name: braking_pgc_image_mountain
+    scenario: ../scenarios/mountain.yaml
+    group: mountain
+    label: braking_pgc_image
+    set: {planner.switches.ground_braking_decel_mps2: 3.0, planner.modes.prevent_ground_crash.a_u: 1.0,
+          planner.modes.prevent_ground_crash.a_v: 1.0, planner.modes.prevent_ground_crash.image_z_column_scale: 0.0}
   - {name: full_ground_dive, scenario: ../scenarios/ground_dive.yaml, group: ground_dive, label: full}
   - name: no_pgc_ground_dive
     scenario: ../scenarios/ground_dive.yaml
@@ -63,6 +75,17 @@ cells:
     label: pgc_image
     set: {planner.modes.prevent_ground_crash.a_u: 1.0, planner.modes.prevent_ground_crash.a_v: 1.0,
           planner.modes.prevent_ground_crash.image_z_column_scale: 0.0}
+  - name: braking_ground_dive
+    scenario: ../scenarios/ground_dive.yaml
+    group: ground_dive
+    label: braking
+    set: {planner.switches.ground_braking_decel_mps2: 3.0}
+  - name: braking_pgc_image_ground_dive
+    scenario: ../scenarios/ground_dive.yaml
+    group: ground_dive
+    label: braking_pgc_image
+    set: {planner.switches.ground_braking_decel_mps2: 3.0, planner.modes.prevent_ground_crash.a_u: 1.0,
+          planner.modes.prevent_ground_crash.a_v: 1.0, planner.modes.prevent_ground_crash.image_z_column_scale: 0.0}
 plots:
   altitude_modes: ["*mountain", "*ground_dive"]
   pixel_error: []

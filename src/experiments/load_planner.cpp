@@ -98,6 +98,7 @@ planner::PlannerParams loadPlannerParams(const ConfigNode& c) {
     sw.fail("recover_region_fraction", "must be larger than follow_return_region_fraction");
   }
   p.ground_enter_altitude_m = sw.getDouble("ground_enter_altitude_m", Range::closed(0.0, 1000.0));
+  p.ground_braking_decel_mps2 = sw.getDouble("ground_braking_decel_mps2", Range::closed(0.0, 100.0));
   p.ground_exit_altitude_m =
       sw.getDouble("ground_exit_altitude_m", Range::closed(p.ground_enter_altitude_m, 1000.0));
   p.recover_distance_enter_m = sw.getDouble("recover_distance_enter_m", Range::closed(0.0, 1e4));

@@ -1,5 +1,7 @@
 #include "rmpcatch/planner/mode_machine.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 
 namespace rmpcatch::planner {
@@ -39,13 +41,20 @@ Mode followRules(const ModeInputs& in, const PlannerParams& p, const CameraIntri
 
 }  // namespace
 
+double groundBrakingMargin(const ModeInputs& in, const PlannerParams& p) {
+  if (!(p.ground_braking_decel_mps2 > 0.0)) return 0.0;
+  const double v = std::max(0.0, in.descent_rate_mps);
+  return v * v / (2.0 * p.ground_braking_decel_mps2);
+}
+
 Mode nextMode(Mode current, const ModeInputs& in, const PlannerParams& p,
               const CameraIntrinsics& cam) {
+  const double margin = groundBrakingMargin(in, p);
   // Highest priority, needs no target (§3.5.4). A NaN altitude never enters.
   // Disabled, the rule never fires and the mode is never kept, with or
   // without a target (initial_mode may name it).
   if (p.prevent_ground_crash_enabled) {
-    if (in.altitude_m < p.ground_enter_altitude_m) return Mode::kPreventGroundCrash;
+    if (in.altitude_m < p.ground_enter_altitude_m + margin) return Mode::kPreventGroundCrash;
   } else if (current == Mode::kPreventGroundCrash) {
     current = Mode::kFollow;
   }
@@ -59,7 +68,7 @@ Mode nextMode(Mode current, const ModeInputs& in, const PlannerParams& p,
 
   switch (current) {
     case Mode::kPreventGroundCrash:
-      return in.altitude_m > p.ground_exit_altitude_m ? imageRule(in, p, cam)
+      return in.altitude_m > p.ground_exit_altitude_m + margin ? imageRule(in, p, cam)
                                                        : Mode::kPreventGroundCrash;
     case Mode::kFollow:
       return followRules(in, p, cam);

@@ -1,5 +1,6 @@
 #include "rmpcatch/planner/planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -281,6 +282,7 @@ PlanStatus Planner::replan(const CarrierState& state, const Detection& det, doub
   ModeInputs in;
   in.altitude_m = std::isfinite(z_ground0) ? state.p_world.z() - z_ground0
                                            : std::numeric_limits<double>::infinity();
+  in.descent_rate_mps = std::max(0.0, -state.v_world.z());
   const bool det_ok = det.valid && std::isfinite(det.u_px) && std::isfinite(det.v_px) &&
                       std::isfinite(det.d_m) && det.d_m > 0.0;
   Vec3 p_target = Vec3::Zero();
@@ -313,7 +315,7 @@ PlanStatus Planner::replan(const CarrierState& state, const Detection& det, doub
   // Without a target only the ground leaf can plan, and only inside the
   // ground band: above it the last trajectory is kept (it ends in a hold).
   const bool ground_only = mode_ == Mode::kPreventGroundCrash &&
-                           !(in.altitude_m > params_.ground_exit_altitude_m);
+                           !(in.altitude_m > params_.ground_exit_altitude_m + groundBrakingMargin(in, params_));
   if (!in.target_known && !ground_only) {
     if (report) report->status = PlanStatus::kNoDetection;
     return PlanStatus::kNoDetection;

@@ -200,6 +200,35 @@ TEST(ModeMachine, GroundRuleNeverFiresWhenPreventGroundCrashDisabled) {
   EXPECT_EQ(nextMode(Mode::kFollow, in, p, CameraIntrinsics{}), Mode::kPreventGroundCrash);
 }
 
+// The braking look-ahead (ours): a carrier sinking at v enters prevent ground
+// crash v²/(2b) above the thesis's 2 m, and leaves only 2.2 m + the same margin
+// up; off (b = 0) it is the thesis's rule, whatever the descent rate.
+TEST(ModeMachine, BrakingLookAheadRaisesTheGroundBandBySinkRateSquaredOverTwoB) {
+  PlannerParams p;
+  ModeInputs in;
+  in.target_known = in.target_in_front = true;
+  in.d_m = 8.0;
+  in.uv_zero_tilt_px = Eigen::Vector2d(300.0, 0.0);  // follow stays follow by the image rules
+  in.descent_rate_mps = 6.0;
+  in.altitude_m = 4.0;
+  EXPECT_EQ(nextMode(Mode::kFollow, in, p, CameraIntrinsics{}), Mode::kFollow);  // b = 0: thesis
+  p.ground_braking_decel_mps2 = 4.0;  // margin 36 / 8 = 4.5 m → band below 6.5 m
+  EXPECT_NEAR(groundBrakingMargin(in, p), 4.5, 1e-12);
+  in.altitude_m = 6.4;
+  EXPECT_EQ(nextMode(Mode::kFollow, in, p, CameraIntrinsics{}), Mode::kPreventGroundCrash);
+  in.altitude_m = 6.6;
+  EXPECT_EQ(nextMode(Mode::kFollow, in, p, CameraIntrinsics{}), Mode::kFollow);
+  // Leaving needs altitude > 2.2 + margin: still sinking at 6 m/s at 6.6 m → stay.
+  EXPECT_EQ(nextMode(Mode::kPreventGroundCrash, in, p, CameraIntrinsics{}), Mode::kPreventGroundCrash);
+  in.altitude_m = 6.8;
+  EXPECT_EQ(nextMode(Mode::kPreventGroundCrash, in, p, CameraIntrinsics{}), Mode::kFollow);
+  // Climbing: no margin, the thesis's 2.0 / 2.2 m band.
+  in.descent_rate_mps = 0.0;
+  in.altitude_m = 2.1;
+  EXPECT_EQ(nextMode(Mode::kFollow, in, p, CameraIntrinsics{}), Mode::kFollow);
+  EXPECT_EQ(nextMode(Mode::kPreventGroundCrash, in, p, CameraIntrinsics{}), Mode::kPreventGroundCrash);
+}
+
 TEST(ModeMachine, ModeNamesAreTheConfigNames) {
   EXPECT_STREQ(modeName(Mode::kFollow), "follow");
   EXPECT_STREQ(modeName(Mode::kCatch), "catch");

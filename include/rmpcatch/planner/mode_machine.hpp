@@ -29,7 +29,12 @@ struct ModeInputs {
   Eigen::Vector2d uv_zero_tilt_px = Eigen::Vector2d::Zero();  ///< projection, zero roll/pitch
   double d_m = 0.0;                 ///< distance to the target
   double altitude_m = 1e9;          ///< height above the terrain straight below
+  double descent_rate_mps = 0.0;    ///< max(0, -ż): how fast the carrier sinks (braking look-ahead)
 };
+
+/// Extra altitude the braking look-ahead adds to the ground thresholds:
+/// v_down² / (2 ground_braking_decel), 0 when the look-ahead is off.
+double groundBrakingMargin(const ModeInputs& in, const PlannerParams& p);
 
 /// True when the target lies inside the centred region of `fraction` of the
 /// image (|u| < q W/2 and |v| < q H/2).

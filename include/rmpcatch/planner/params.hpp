@@ -96,6 +96,11 @@ struct PlannerParams {
   double recover_region_fraction = 0.8;         ///< outside: outer fifth → recover
   double ground_enter_altitude_m = 2.0;         ///< any → prevent ground crash below
   double ground_exit_altitude_m = 2.2;          ///< leave it above
+  /// Braking-distance look-ahead (ours; 0 = off, the thesis's rule): enter
+  /// prevent ground crash when altitude < ground_enter + v_down² / (2 b), the
+  /// height a descent at v_down needs to stop at deceleration b. Leaving uses
+  /// the same margin above ground_exit.
+  double ground_braking_decel_mps2 = 0.0;
   double recover_distance_enter_m = 17.0;       ///< follow → recover distance above
   double recover_distance_exit_m = 12.0;        ///< back to follow below
   double catch_no_recover_below_m = 1.5;        ///< catch never → recover when d < this (ours)
