@@ -9,5 +9,8 @@ scripts/setup.sh build
 (cd build && ctest --output-on-failure -j"$jobs")
 if [ "${RMPCATCH_SKIP_SANITIZE:-0}" != "1" ]; then
   scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRMPCATCH_SANITIZE=ON -DRMPCATCH_BUILD_BENCH=OFF
-  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j"$jobs" -LE slow)
+  # Mesa (OSMesa/llvmpipe) keeps a few one-time allocations until exit: suppressed
+  # by tests/lsan.supp; leaks in our own code still fail the run.
+  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp" \
+     ctest --output-on-failure -j"$jobs")
 fi
