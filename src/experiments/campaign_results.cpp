@@ -421,7 +421,7 @@ std::string summaryMarkdown(const CampaignInfo& c, const nlohmann::json& runs, c
   if (expected != c.flightCount()) md << " (this shard; the campaign has " << c.flightCount() << ")";
   md << ".\n\n";
   md << "Success rates with 95 % Wilson score intervals. Settled values are means over the second half of "
-        "each successful flight (10 Hz truth, zero-tilt image).\n\n";
+        "each successful flight (10 Hz truth, as the real tilted camera images it, noise-free).\n\n";
   md << "| cell |";
   for (const auto& k : c.key_columns) md << " " << k << " |";
   md << " success = | n | successes | rate | 95 % CI | thesis | outcomes | settled pixel error [px] | settled "

@@ -80,11 +80,6 @@ std::vector<render::Rgb> modeColours() {
           {255, 150, 0}, {60, 120, 255}};
 }
 
-/// Zero-tilt (A.12) image position of the true target.
-Eigen::Vector2d trueZeroTilt(const CarrierState& c, const Vec3& target, const CameraIntrinsics& cam,
-                             double min_height_m, bool* in_front) {
-  return planner::projectZeroTilt(c.p_world, planner::yawOf(c.q_world_body), target, cam, min_height_m, in_front);
-}
 
 }  // namespace
 
@@ -230,12 +225,20 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
         ++n_dist;
       }
       if (series_now) {
-        bool in_front = false;
-        const Eigen::Vector2d uv = trueZeroTilt(state, tp, pc.intrinsics, s.planner.min_target_height_m, &in_front);
         SeriesSample smp;
         smp.t_s = t;
         smp.mode = static_cast<int>(plan.mode());
-        if (in_front) smp.u_px = uv.x(), smp.v_px = uv.y(), smp.pixel_error_px = uv.norm();
+        // Pixel error: the truth as the real, tilted camera images it
+        // (noise-free), like the thesis's "pixel error on the actual image".
+        const Vec3 p_body = state.q_world_body.conjugate() * (tp - state.p_world);
+        if (p_body.z() > s.planner.min_target_height_m) {
+          smp.pixel_error_px = std::hypot(pc.intrinsics.fx_px * p_body.x(), pc.intrinsics.fy_px * p_body.y()) / p_body.z();
+        }
+        // u, v: the zero-tilt projection the mode switches use (SPEC).
+        bool in_front = false;
+        const Eigen::Vector2d uv = planner::projectZeroTilt(state.p_world, planner::yawOf(state.q_world_body), tp,
+                                                            pc.intrinsics, s.planner.min_target_height_m, &in_front);
+        if (in_front) smp.u_px = uv.x(), smp.v_px = uv.y();
         smp.horizontal_error_m = horiz;
         smp.distance_m = dist;
         smp.altitude_m = clearance;

@@ -31,12 +31,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 struct SeriesSample {
   double t_s = 0.0;
   int mode = 0;                    ///< planner::Mode as int
-  double pixel_error_px = kNaN;    ///< |u, v| of the target, zero-tilt projection of the truth
+  double pixel_error_px = kNaN;    ///< |u, v| of the true target in the real (tilted) camera, noise-free
   double horizontal_error_m = 0.0; ///< carrier-target horizontal distance
   double distance_m = 0.0;
   double altitude_m = 0.0;         ///< carrier clearance above terrain
   double target_clearance_m = 0.0; ///< target height above terrain
-  double u_px = kNaN, v_px = kNaN; ///< zero-tilt image position of the truth
+  double u_px = kNaN, v_px = kNaN; ///< zero-tilt (A.12) image position of the truth, as the mode switches see it
 };
 
 struct FlightMetrics {
