@@ -8,7 +8,7 @@ OUT="${1:-renders/results}"
 JOBS="${2:-2}"
 [ -x build/rmpcatch ] || scripts/setup.sh build
 
-for c in thesis_follow thesis_follow_rd thesis_catch ours_catch thesis_safety thesis_recover mountain_compare; do
+for c in thesis_follow thesis_follow_rd ours_follow thesis_catch ours_catch thesis_safety thesis_recover mountain_compare; do
   echo "== $c"
   build/rmpcatch campaign "config/campaigns/$c.yaml" --jobs "$JOBS" --out "$OUT/$c" --resume -q
 done
@@ -17,14 +17,14 @@ build/rmpcatch campaign config/campaigns/thesis_catch.yaml --jobs "$JOBS" --set 
   --out "$OUT/thesis_catch_rendered" --resume -q
 
 dirs=()
-for c in thesis_follow thesis_follow_rd thesis_catch thesis_catch_rendered ours_catch thesis_safety thesis_recover mountain_compare; do
+for c in thesis_follow thesis_follow_rd ours_follow thesis_catch thesis_catch_rendered ours_catch thesis_safety thesis_recover mountain_compare; do
   dirs+=("$OUT/$c")
 done
 build/rmpcatch report "${dirs[@]}" --out docs/RESULTS.md --notes docs/RESULTS_discussion.md
 
 # The plots next to RESULTS.md, one folder per campaign.
 rm -rf docs/results
-for c in thesis_follow thesis_follow_rd thesis_catch thesis_catch_rendered ours_catch thesis_safety thesis_recover mountain_compare; do
+for c in thesis_follow thesis_follow_rd ours_follow thesis_catch thesis_catch_rendered ours_catch thesis_safety thesis_recover mountain_compare; do
   if [ -d "$OUT/$c/plots" ]; then
     mkdir -p "docs/results/$c"
     cp "$OUT/$c"/plots/*.png "docs/results/$c/"

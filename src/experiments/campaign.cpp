@@ -75,24 +75,7 @@ void flattenSets(const YAML::Node& n, const std::string& prefix, std::vector<std
 /// Overlays one dotted key with a YAML value through the configuration's own
 /// schema check (so errors name the key and the allowed keys).
 void overlayDotted(Config& c, const std::string& key, const YAML::Node& value, const std::string& origin) {
-  YAML::Node root(YAML::NodeType::Map);
-  YAML::Node cur = root;
-  std::size_t start = 0;
-  while (true) {
-    const auto dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (part.empty()) throw ConfigError(origin + ": '" + key + "': empty component in dotted key");
-    if (dot == std::string::npos) {
-      cur[part] = YAML::Clone(value);
-      break;
-    }
-    cur[part] = YAML::Node(YAML::NodeType::Map);
-    cur.reset(cur[part]);
-    start = dot + 1;
-  }
-  YAML::Emitter e;
-  e << root;
-  c.overlayText(e.c_str(), origin);
+  c.overlayKey(key, value, origin);
 }
 
 std::string yamlText(const YAML::Node& n) {

@@ -304,6 +304,10 @@ void Config::overlaySet(const std::string& assignment) {
   } catch (const YAML::Exception& e) {
     throw ConfigError("--set: " + key + ": malformed value '" + value + "': " + e.msg);
   }
+  overlayKey(key, v, "--set");
+}
+
+void Config::overlayKey(const std::string& key, const YAML::Node& value, const std::string& origin) {
   // Build {a: {b: {c: value}}} and overlay it, so the schema check is shared.
   YAML::Node root(YAML::NodeType::Map);
   YAML::Node cur = root;
@@ -311,16 +315,16 @@ void Config::overlaySet(const std::string& assignment) {
   while (true) {
     const auto dot = key.find('.', start);
     const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (part.empty()) throw ConfigError("--set: '" + key + "': empty component in dotted key");
+    if (part.empty()) throw ConfigError(origin + ": '" + key + "': empty component in dotted key");
     if (dot == std::string::npos) {
-      cur[part] = v;
+      cur[part] = YAML::Clone(value);
       break;
     }
     cur[part] = YAML::Node(YAML::NodeType::Map);
     cur.reset(cur[part]);  // rebind; operator= would overwrite the node's value
     start = dot + 1;
   }
-  overlay(root, "--set");
+  overlay(root, origin);
 }
 
 ConfigNode Config::root() const { return ConfigNode(tree_, "", origins_); }

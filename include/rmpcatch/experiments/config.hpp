@@ -85,6 +85,8 @@ class Config {
   void overlayText(const std::string& text, const std::string& origin);
   /// Overlay one "dotted.key=value" (value parsed as YAML) from the command line.
   void overlaySet(const std::string& assignment);
+  /// Overlay `value` at a dotted key ("target.speed_mps"), as if read from `origin`.
+  void overlayKey(const std::string& dotted_key, const YAML::Node& value, const std::string& origin);
 
   ConfigNode root() const;
   ConfigNode section(const std::string& name) const { return root().child(name); }
