@@ -4,7 +4,7 @@
 # An interrupted run continues where it stopped (--resume).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-OUT="${1:-renders/results}"
+OUT="${1:-renders/results}"  # relative paths keep the report readable
 JOBS="${2:-2}"
 [ -x build/rmpcatch ] || scripts/setup.sh build
 
@@ -16,19 +16,18 @@ echo "== thesis_catch with the rendered detector"
 build/rmpcatch campaign config/campaigns/thesis_catch.yaml --jobs "$JOBS" --set detector.kind=rendered \
   --out "$OUT/thesis_catch_rendered" --resume -q
 
+# Keep what the report needs (definition, per-flight rows, summary, plots) in
+# docs/results/<campaign>/ — not series.csv, which stays in OUT — and write the
+# report from there so that its links and folders are inside the repository.
+CAMPAIGNS=(thesis_follow thesis_follow_rd ours_follow thesis_catch thesis_catch_rendered ours_catch
+           thesis_safety thesis_recover mountain_compare)
+rm -rf docs/results
 dirs=()
-for c in thesis_follow thesis_follow_rd ours_follow thesis_catch thesis_catch_rendered ours_catch thesis_safety thesis_recover mountain_compare; do
-  dirs+=("$OUT/$c")
+for c in "${CAMPAIGNS[@]}"; do
+  mkdir -p "docs/results/$c"
+  cp "$OUT/$c/campaign.json" "$OUT/$c/results.csv" "$OUT/$c/summary.md" "docs/results/$c/"
+  if [ -d "$OUT/$c/plots" ]; then cp -r "$OUT/$c/plots" "docs/results/$c/"; fi
+  dirs+=("docs/results/$c")
 done
 build/rmpcatch report "${dirs[@]}" --out docs/RESULTS.md --notes docs/RESULTS_discussion.md
-
-# The plots next to RESULTS.md, one folder per campaign.
-rm -rf docs/results
-for c in thesis_follow thesis_follow_rd ours_follow thesis_catch thesis_catch_rendered ours_catch thesis_safety thesis_recover mountain_compare; do
-  if [ -d "$OUT/$c/plots" ]; then
-    mkdir -p "docs/results/$c"
-    cp "$OUT/$c"/plots/*.png "docs/results/$c/"
-    cp "$OUT/$c/summary.md" "docs/results/$c/summary.md"
-  fi
-done
 echo "wrote docs/RESULTS.md and docs/results/"
