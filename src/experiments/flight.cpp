@@ -114,8 +114,17 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   // The analytic detector also runs beside the rendered one, to report their difference.
   render::AnalyticWorldDetector truth_detector(pc.intrinsics, pc.analytic);
   perception::CameraSensor sensor = makeCameraSensor(pc, s.seed);
+  // A video that cannot be made never costs the flight: the error is kept,
+  // the flight goes on without video, its results are written, then it is reported.
+  std::string video_error;
   std::unique_ptr<render::FlightVideo> video;
-  if (want_video) video = std::make_unique<render::FlightVideo>(*res.renderer, pc.video, opt.out_dir);
+  if (want_video) {
+    try {
+      video = std::make_unique<render::FlightVideo>(*res.renderer, pc.video, opt.out_dir);
+    } catch (const render::VideoError& e) {
+      video_error = e.what();
+    }
+  }
 
   control::TrackingController controller(s.controller, world.vehicle());
   planner::Planner plan(s.planner, pc.intrinsics);
@@ -279,7 +288,13 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
       ov.detection_valid = last_frame.valid;
       ov.u_px = last_frame.u_px, ov.v_px = last_frame.v_px, ov.d_m = last_frame.d_m;
       ov.t_s = t;
-      video->addFrame(world, ov);
+      try {
+        video->addFrame(world, ov);
+      } catch (const render::VideoError& e) {
+        video_error = e.what();
+        m.video_frames = video->frames();
+        video.reset();  // the encoder is gone; fly on without video
+      }
     }
 
     world.step();
@@ -328,7 +343,6 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   }
   m.mean_replan_us = m.replans ? replan_us_sum / static_cast<double>(m.replans) : 0.0;
 
-  std::string video_error;
   if (video) {
     try {
       video->close();

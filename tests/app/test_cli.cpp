@@ -146,3 +146,15 @@ TEST_F(Cli, MotorsOffFromTenMetresCrashes) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(read(dir_ / "o" / "summary.json").find("\"outcome\": \"crashed\""), std::string::npos);
 }
+
+TEST_F(Cli, MissingFfmpegIsAClearErrorAndTheFlightResultIsStillWritten) {
+  const std::string out = (dir_ / "o").string();
+  const CliRun r = rmpcatch("run " + std::string(RMPCATCH_SOURCE_DIR) +
+                            "/config/scenarios/catch_stationary.yaml --video --set detector.kind=analytic"
+                            " --set scenario.duration_s=0.5 --set video.ffmpeg=/nonexistent/ffmpeg --out " + out);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("ffmpeg"), std::string::npos) << r.out;
+  const std::string summary = read(dir_ / "o" / "summary.json");
+  EXPECT_NE(summary.find("\"outcome\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"video_error\""), std::string::npos) << summary;
+}
