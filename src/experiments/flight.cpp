@@ -105,7 +105,7 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   // Rendering: one renderer, re-bound to this flight's model (kept by the caller).
   FlightResources local;
   FlightResources& res = resources ? *resources : local;
-  if ((rendered || want_video)) {
+  if (rendered || want_video) {
     if (!res.renderer) res.renderer = std::make_unique<render::Renderer>(world.model());
     else res.renderer->bind(world.model());
   }
