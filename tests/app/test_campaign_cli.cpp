@@ -2,6 +2,8 @@
 // campaign killed mid-way and resumed (no flight lost or flown twice), shards
 // merged, the report and the plots.
 #include <gtest/gtest.h>
+
+#include "app/cli_run.hpp"
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -22,21 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out;  // stdout + stderr
-};
-
-CliRun rmpcatch(const std::string& args) {
-  const std::string cmd = std::string(RMPCATCH_EXE) + " " + args + " 2>&1 </dev/null";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int st = pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using cli_test::CliRun;
+CliRun rmpcatch(const std::string& args) { return cli_test::runCli(args); }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);

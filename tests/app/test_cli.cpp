@@ -1,6 +1,8 @@
 // CLI-level tests: run the real `rmpcatch` binary and check exit codes, the
 // one-line error messages and that nothing half-written is left behind.
 #include <gtest/gtest.h>
+
+#include "app/cli_run.hpp"
 #include <sys/wait.h>
 
 #include <array>
@@ -14,21 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out;  // stdout + stderr
-};
-
-CliRun rmpcatch(const std::string& args) {
-  const std::string cmd = std::string(RMPCATCH_EXE) + " " + args + " 2>&1 </dev/null";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int st = pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using cli_test::CliRun;
+CliRun rmpcatch(const std::string& args) { return cli_test::runCli(args); }
 
 class Cli : public ::testing::Test {
  protected:
