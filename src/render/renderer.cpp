@@ -215,15 +215,7 @@ void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int h
   }
   mjr_readPixels(rgb ? rgb->rgb.data() : nullptr, raw, viewport, &con_);
   if (depth) {
-    depth->width = vw;
-    depth->height = vh;
-    depth->bottom_up = true;
-    depth->z_m.resize(depth_raw_.size());
-    const double zn = m_->vis.map.znear * m_->stat.extent;
-    const double zf = m_->vis.map.zfar * m_->stat.extent;
-    for (std::size_t i = 0; i < depth_raw_.size(); ++i) {
-      depth->z_m[i] = static_cast<float>(zn * zf / (zf - depth_raw_[i] * (zf - zn)));
-    }
+    toMetricDepth(vw, vh, depth);
   }
 }
 
@@ -231,6 +223,11 @@ void Renderer::readDepth(int left, int bottom, int width, int height, DepthImage
   makeCurrent();
   depth_raw_.resize(static_cast<std::size_t>(width * height));
   mjr_readPixels(nullptr, depth_raw_.data(), mjrRect{left, bottom, width, height}, &con_);
+  toMetricDepth(width, height, depth);
+}
+
+void Renderer::toMetricDepth(int width, int height, DepthImage* depth) const {
+  // NOTES: window depth d → distance along the optical axis.
   depth->width = width;
   depth->height = height;
   depth->bottom_up = true;

@@ -95,6 +95,8 @@ class Renderer {
   void uploadHeightFields();
 
  private:
+  /// depth_raw_ (window depth of a width x height read) → metres into `depth`.
+  void toMetricDepth(int width, int height, DepthImage* depth) const;
   void makeCurrent();
   void makeGlContext();
   void freeGlContext();
