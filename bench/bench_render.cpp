@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "rmpcatch/perception/camera_model.hpp"
+#include "rmpcatch/common/camera_model.hpp"
 #include "rmpcatch/render/detector.hpp"
 
 using namespace rmpcatch;
@@ -19,7 +19,7 @@ struct Fixture {
   std::unique_ptr<Renderer> renderer;
   Fixture() {
     sim::WorldParams p;
-    p.camera_fovy_deg = perception::fovyDeg(CameraIntrinsics{});
+    p.camera_fovy_deg = fovyDeg(CameraIntrinsics{});
     p.offscreen_width_px = 2048;
     p.offscreen_height_px = 1536;
     world = std::make_unique<sim::World>(p);
@@ -90,7 +90,7 @@ void BM_SegmentAndEstimate(benchmark::State& st) {
   const int w = static_cast<int>(st.range(0)), h = static_cast<int>(st.range(1));
   Image img;
   f.renderer->render(f.world->data(), fixedCamera(f.world->upCameraId()), w, h, RenderOptions::targetOnly(), &img);
-  const perception::CameraModel cam = perception::CameraModel(CameraIntrinsics{}).scaled(w, h);
+  const CameraModel cam = CameraModel(CameraIntrinsics{}).scaled(w, h);
   const Mat3 R = cameraRotation(f.world->data(), f.world->upCameraId());
   perception::BlobDetector blobs;
   for (auto _ : st) {

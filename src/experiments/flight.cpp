@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "rmpcatch/common/camera_model.hpp"
 #include "rmpcatch/control/tracking_controller.hpp"
 #include "rmpcatch/experiments/mission.hpp"
 #include "rmpcatch/experiments/output.hpp"
@@ -41,12 +42,12 @@ using planner::Mode;
 // camera noise uses detector.noise.seed_stream (default 4).
 enum Stream : std::uint64_t { kStreamTargetStart = 1, kStreamTargetPath = 2 };
 
-Vec3 targetStart(const ScenarioParams& s, double focal_px) {
+Vec3 targetStart(const ScenarioParams& s, const CameraIntrinsics& cam) {
   if (s.target_start == "absolute") return s.target_position;
   Rng rng(deriveSeed(s.seed, kStreamTargetStart));
   const double d = rng.uniform(s.target_distance_min_m, s.target_distance_max_m);
   const double angle = rng.uniform(0.0, 2.0 * M_PI);
-  return sim::relativeStart(s.carrier_start, s.carrier_yaw_rad, d, s.target_pixel_error_px, angle, focal_px);
+  return sim::relativeStart(s.carrier_start, s.carrier_yaw_rad, d, s.target_pixel_error_px, angle, cam);
 }
 
 double tiltDeg(const Quat& q) {
@@ -96,7 +97,7 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   wp.offscreen_height_px = pc.offscreenHeight(want_video);
   sim::World world(wp);
   const double dt = s.world.timestep_s;
-  const Vec3 target0 = targetStart(s, pc.intrinsics.fx_px);
+  const Vec3 target0 = targetStart(s, pc.intrinsics);
   world.reset(s.carrier_start, s.carrier_yaw_rad, target0);
   world.setHoverThrust();  // the carrier starts hovering (SPEC)
   sim::TargetPath target(s.target_path, target0, deriveSeed(s.seed, kStreamTargetPath),
@@ -239,10 +240,8 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
         smp.mode = static_cast<int>(plan.mode());
         // Pixel error: the truth as the real, tilted camera images it
         // (noise-free), like the thesis's "pixel error on the actual image".
-        const Vec3 p_body = state.q_world_body.conjugate() * (tp - state.p_world);
-        if (p_body.z() > s.planner.min_target_height_m) {
-          smp.pixel_error_px = std::hypot(pc.intrinsics.fx_px * p_body.x(), pc.intrinsics.fy_px * p_body.y()) / p_body.z();
-        }
+        const Vec3 p_cam = cameraFromWorld(state, tp);
+        if (p_cam.z() > s.planner.min_target_height_m) smp.pixel_error_px = projectPinhole(pc.intrinsics, p_cam).norm();
         // u, v: the zero-tilt projection the mode switches use (SPEC).
         bool in_front = false;
         const Eigen::Vector2d uv = planner::projectZeroTilt(state.p_world, planner::yawOf(state.q_world_body), tp,

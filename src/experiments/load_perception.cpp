@@ -3,11 +3,11 @@
 #include <algorithm>
 
 #include "rmpcatch/common/rng.hpp"
-#include "rmpcatch/perception/camera_model.hpp"
+#include "rmpcatch/common/camera_model.hpp"
 
 namespace rmpcatch {
 
-double PerceptionConfig::fovyDeg() const { return perception::fovyDeg(intrinsics); }
+double PerceptionConfig::fovyDeg() const { return rmpcatch::fovyDeg(intrinsics); }
 
 int PerceptionConfig::offscreenWidth(bool with_video) const {
   int w = rendered.width_px > 0 ? rendered.width_px : intrinsics.width_px;
@@ -31,8 +31,8 @@ PerceptionConfig loadPerception(const ConfigNode& root) {
   c.intrinsics.fx_px = cam.getDouble("fx_px", Range::above(0.0));
   c.intrinsics.fy_px = cam.getDouble("fy_px", Range::above(0.0));
   try {
-    perception::validateIntrinsics(c.intrinsics);
-  } catch (const perception::CameraError& e) {
+    validateIntrinsics(c.intrinsics);
+  } catch (const CameraError& e) {
     cam.fail("fy_px", e.what());
   }
   c.sensor.rate_hz = cam.getDouble("rate_hz", Range{0.0, 500.0, true, false});
@@ -42,8 +42,8 @@ PerceptionConfig loadPerception(const ConfigNode& root) {
   if ((dw == 0) != (dh == 0)) cam.fail("detection_height_px", "detection_width_px and _height_px must both be 0 or both set");
   if (dw > 0) {
     try {
-      (void)perception::CameraModel(c.intrinsics).scaled(dw, dh);
-    } catch (const perception::CameraError& e) {
+      (void)CameraModel(c.intrinsics).scaled(dw, dh);
+    } catch (const CameraError& e) {
       cam.fail("detection_width_px", e.what());
     }
   }
@@ -116,7 +116,7 @@ std::unique_ptr<render::Detector> makeDetector(const PerceptionConfig& c, render
 }
 
 perception::CameraSensor makeCameraSensor(const PerceptionConfig& c, std::uint64_t flight_seed) {
-  return perception::CameraSensor(c.sensor, c.noise, perception::CameraModel(c.intrinsics),
+  return perception::CameraSensor(c.sensor, c.noise, CameraModel(c.intrinsics),
                                   deriveSeed(flight_seed, c.noise_seed_stream));
 }
 

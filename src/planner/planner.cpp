@@ -5,6 +5,8 @@
 #include <limits>
 #include <utility>
 
+#include "rmpcatch/common/camera_model.hpp"
+
 namespace rmpcatch::planner {
 
 double yawOf(const Quat& q_world_body) {
@@ -13,8 +15,7 @@ double yawOf(const Quat& q_world_body) {
 }
 
 Vec3 backProjectTarget(const CarrierState& state, const Detection& det, const CameraIntrinsics& cam) {
-  const Vec3 ray_body(det.u_px / cam.fx_px, det.v_px / cam.fy_px, 1.0);
-  const Vec3 p_body = det.d_m * ray_body.stableNormalized();
+  const Vec3 p_body = backProjectPinhole(cam, Eigen::Vector2d(det.u_px, det.v_px), det.d_m);
   return state.p_world + state.q_world_body.normalized() * p_body;
 }
 

@@ -54,7 +54,7 @@ Mat3 cameraRotation(const mjData* d, int cam_id) {
 // AnalyticWorldDetector
 
 AnalyticWorldDetector::AnalyticWorldDetector(const CameraIntrinsics& nominal, const AnalyticWorldDetectorParams& p)
-    : analytic_(perception::CameraModel(nominal), p.validity, p.target), terrain_occlusion_(p.terrain_occlusion) {}
+    : analytic_(CameraModel(nominal), p.validity, p.target), terrain_occlusion_(p.terrain_occlusion) {}
 
 Detection AnalyticWorldDetector::detect(const sim::World& world, double t_s) {
   const CarrierState s = world.carrierState();
@@ -79,8 +79,8 @@ Detection AnalyticWorldDetector::detect(const sim::World& world, double t_s) {
 
 namespace {
 
-perception::CameraModel detectionCameraOf(const RenderedDetectorParams& p) {
-  const perception::CameraModel nominal(p.nominal);
+CameraModel detectionCameraOf(const RenderedDetectorParams& p) {
+  const CameraModel nominal(p.nominal);
   if (p.width_px <= 0 || p.height_px <= 0) return nominal;
   return nominal.scaled(p.width_px, p.height_px);
 }
@@ -111,11 +111,11 @@ void RenderedDetector::bindModel(const sim::World& world) {
   const mjModel* m = world.model();
   if (m == bound_) return;
   const int cam = world.upCameraId();
-  const double want = perception::fovyDeg(p_.nominal);
+  const double want = fovyDeg(p_.nominal);
   if (std::fabs(m->cam_fovy[cam] - want) > 1e-4) {
     throw RenderError("render: up_camera fovy " + std::to_string(m->cam_fovy[cam]) +
                       " deg does not match the camera intrinsics (" + std::to_string(want) +
-                      " deg): set sim::WorldParams::camera_fovy_deg = perception::fovyDeg(intrinsics)");
+                      " deg): set sim::WorldParams::camera_fovy_deg = fovyDeg(intrinsics)");
   }
   if (renderer_.model() != m) renderer_.bind(m);
   bound_ = m;

@@ -1,5 +1,7 @@
 #include "rmpcatch/sim/target_path.hpp"
 
+#include "rmpcatch/common/camera_model.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -71,13 +73,10 @@ void TargetPath::advance(double dt) {
   reflectOffFloor();
 }
 
-Vec3 relativeStart(const Vec3& carrier_p, double yaw, double d, double e, double angle, double f) {
-  const double r = e / f;                       // tan of the angle off the optical axis
-  const double h = d / std::sqrt(1.0 + r * r);  // height above the carrier
-  const double rho = h * r;                     // horizontal offset
-  // Image direction (u along body x, v along body y) rotated into the world by yaw.
-  const double a = angle + yaw;
-  return carrier_p + Vec3(rho * std::cos(a), rho * std::sin(a), h);
+Vec3 relativeStart(const Vec3& carrier_p, double yaw, double d, double e, double angle, const CameraIntrinsics& cam) {
+  // At zero tilt the camera is the world frame turned by the yaw about z, which
+  // adds the yaw to the image direction.
+  return carrier_p + backProjectPolar(cam, e, angle + yaw, d);
 }
 
 }  // namespace rmpcatch::sim

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "rmpcatch/perception/camera_model.hpp"
+#include "rmpcatch/common/camera_model.hpp"
 
 namespace rmpcatch::test {
 
@@ -32,7 +32,7 @@ inline bool insideTargetSilhouette(double x, double y) {
 
 /// Top-down RGB image: sky-blue background, magenta target at p_level (world axes,
 /// relative to the camera) with yaw target_yaw; R_world_cam is the camera attitude.
-inline std::vector<std::uint8_t> renderSynthetic(const perception::CameraModel& cam, const Mat3& R_world_cam,
+inline std::vector<std::uint8_t> renderSynthetic(const CameraModel& cam, const Mat3& R_world_cam,
                                                  const Vec3& p_level, double target_yaw) {
   const int w = cam.width(), h = cam.height();
   std::vector<std::uint8_t> img(static_cast<std::size_t>(3 * w * h));

@@ -4,7 +4,7 @@
 // buffer, and carrier poses with roll/pitch.
 #include <memory>
 
-#include "rmpcatch/perception/camera_model.hpp"
+#include "rmpcatch/common/camera_model.hpp"
 #include "rmpcatch/render/renderer.hpp"
 #include "rmpcatch/sim/world.hpp"
 
@@ -13,7 +13,7 @@ namespace rmpcatch::test {
 inline sim::WorldParams worldParams(const std::string& scene = "flat") {
   sim::WorldParams p;
   p.scene = scene;
-  p.camera_fovy_deg = perception::fovyDeg(CameraIntrinsics{});
+  p.camera_fovy_deg = fovyDeg(CameraIntrinsics{});
   p.offscreen_width_px = 2048;
   p.offscreen_height_px = 1536;
   if (scene == "mountain") p.terrain.type = "hill";

@@ -22,7 +22,7 @@ struct Pose {
 // somewhere in the inner 90 % of the nominal image.
 std::vector<Pose> randomPoses(int n, std::uint64_t seed, const Vec3& carrier) {
   Rng rng(seed);
-  const perception::CameraModel cam(CameraIntrinsics{});
+  const CameraModel cam(CameraIntrinsics{});
   std::vector<Pose> out;
   for (int i = 0; i < n; ++i) {
     const double tilt = rng.uniform(0.0, 25.0) * M_PI / 180.0;

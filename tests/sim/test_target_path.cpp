@@ -76,7 +76,7 @@ TEST(TargetPath, RelativeStartHasRequestedDistanceAndPixelError) {
   const Vec3 c(0, 0, 10);
   const double f = 1140;
   for (double yaw : {0.0, 0.7}) {
-    const Vec3 t = relativeStart(c, yaw, 12.0, 400.0, 1.1, f);
+    const Vec3 t = relativeStart(c, yaw, 12.0, 400.0, 1.1, CameraIntrinsics{});
     EXPECT_NEAR((t - c).norm(), 12.0, 1e-9);
     const Vec3 d = t - c;
     const double u = f / d.z() * (d.x() * std::cos(yaw) + d.y() * std::sin(yaw));

@@ -3,7 +3,7 @@
 // real carrier pose, with the validity rules of SPEC "Sensing noise" (out of the
 // image, farther than the range limit, under the minimum area, behind the camera).
 #include "rmpcatch/common/types.hpp"
-#include "rmpcatch/perception/camera_model.hpp"
+#include "rmpcatch/common/camera_model.hpp"
 
 namespace rmpcatch::perception {
 

@@ -8,7 +8,7 @@
 
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/common/types.hpp"
-#include "rmpcatch/perception/camera_model.hpp"
+#include "rmpcatch/common/camera_model.hpp"
 
 namespace rmpcatch::perception {
 

@@ -12,7 +12,7 @@
 
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/perception/blob_detector.hpp"
-#include "rmpcatch/perception/camera_model.hpp"
+#include "rmpcatch/common/camera_model.hpp"
 
 namespace rmpcatch::perception {
 

@@ -12,7 +12,7 @@
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/perception/analytic_detector.hpp"
 #include "rmpcatch/perception/blob_detector.hpp"
-#include "rmpcatch/perception/camera_model.hpp"
+#include "rmpcatch/common/camera_model.hpp"
 #include "rmpcatch/perception/target_estimate.hpp"
 #include "rmpcatch/render/renderer.hpp"
 #include "rmpcatch/sim/world.hpp"
@@ -103,8 +103,8 @@ class RenderedDetector : public Detector {
   Detection detect(const sim::World& world, double t_s) override;
   std::string kind() const override { return "rendered"; }
 
-  const perception::CameraModel& nominalCamera() const { return nominal_; }
-  const perception::CameraModel& detectionCamera() const { return detect_; }
+  const CameraModel& nominalCamera() const { return nominal_; }
+  const CameraModel& detectionCamera() const { return detect_; }
   const perception::TargetShape& shape() const { return shape_; }
   const perception::Blob& lastBlob() const { return blob_; }
   const RenderedFrameInfo& lastFrame() const { return info_; }
@@ -124,8 +124,8 @@ class RenderedDetector : public Detector {
 
   Renderer& renderer_;
   RenderedDetectorParams p_;
-  perception::CameraModel nominal_;
-  perception::CameraModel detect_;
+  CameraModel nominal_;
+  CameraModel detect_;
   perception::TargetShape shape_;
   perception::BlobDetector blobs_;
   perception::Blob blob_;

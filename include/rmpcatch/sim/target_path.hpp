@@ -65,8 +65,9 @@ class TargetPath {
 
 /// Start position relative to a carrier at `carrier_p` with yaw `carrier_yaw`:
 /// distance d, image radius e (px, zero tilt) in direction `angle_rad` on the
-/// image: the target is above the carrier at height h = d / sqrt(1 + (e/f)^2).
+/// image: the target is above the carrier at height h = d / sqrt(1 + (e/f)^2)
+/// (CameraModel's backProjectPolar).
 Vec3 relativeStart(const Vec3& carrier_p, double carrier_yaw_rad, double distance_m, double pixel_error_px,
-                   double angle_rad, double focal_px);
+                   double angle_rad, const CameraIntrinsics& camera);
 
 }  // namespace rmpcatch::sim

@@ -1,8 +1,8 @@
-#include "rmpcatch/perception/camera_model.hpp"
+#include "rmpcatch/common/camera_model.hpp"
 
 #include <cmath>
 
-namespace rmpcatch::perception {
+namespace rmpcatch {
 
 void validateIntrinsics(const CameraIntrinsics& k) {
   if (k.width_px <= 0 || k.height_px <= 0) {
@@ -22,19 +22,34 @@ double fovyDeg(const CameraIntrinsics& k) {
   return 2.0 * std::atan(0.5 * k.height_px / k.fy_px) * 180.0 / M_PI;
 }
 
+Eigen::Vector2d projectPinhole(const CameraIntrinsics& k, const Vec3& p) {
+  return Eigen::Vector2d(k.fx_px * p.x() / p.z(), k.fy_px * p.y() / p.z());
+}
+
+Vec3 backProjectPinhole(const CameraIntrinsics& k, const Eigen::Vector2d& uv, double d) {
+  // stableNormalized: a ray far off the axis (|u| > fx) must not overflow; for
+  // rays inside the image (|u/fx|, |v/fy| < 1) it equals normalized() bit for bit.
+  const Vec3 ray(uv.x() / k.fx_px, uv.y() / k.fy_px, 1.0);
+  return d * ray.stableNormalized();
+}
+
+Vec3 backProjectPolar(const CameraIntrinsics& k, double radius_px, double angle, double d) {
+  const double r = radius_px / k.fx_px;          // tan of the angle off the optical axis
+  const double z = d / std::sqrt(1.0 + r * r);  // depth
+  const double rho = z * r;                     // distance off the axis
+  return Vec3(rho * std::cos(angle), rho * std::sin(angle), z);
+}
+
 CameraModel::CameraModel(const CameraIntrinsics& k) : k_(k) { validateIntrinsics(k_); }
 
-Eigen::Vector2d CameraModel::project(const Vec3& p) const {
-  return Eigen::Vector2d(k_.fx_px * p.x() / p.z(), k_.fy_px * p.y() / p.z());
-}
+Eigen::Vector2d CameraModel::project(const Vec3& p) const { return projectPinhole(k_, p); }
 
 Vec3 CameraModel::backProject(const Eigen::Vector2d& uv, double z) const {
   return Vec3(uv.x() * z / k_.fx_px, uv.y() * z / k_.fy_px, z);
 }
 
 Vec3 CameraModel::backProjectDistance(const Eigen::Vector2d& uv, double d) const {
-  const Vec3 ray(uv.x() / k_.fx_px, uv.y() / k_.fy_px, 1.0);
-  return d * ray.normalized();
+  return backProjectPinhole(k_, uv, d);
 }
 
 Eigen::Vector2d CameraModel::uvFromPixel(double col, double row) const {
@@ -65,4 +80,4 @@ Vec3 cameraFromWorld(const CarrierState& carrier, const Vec3& p_world) {
   return carrier.q_world_body.conjugate() * (p_world - carrier.p_world);
 }
 
-}  // namespace rmpcatch::perception
+}  // namespace rmpcatch

@@ -2,10 +2,9 @@
 
 #include <cmath>
 
-#include "rmpcatch/perception/camera_model.hpp"
+#include "rmpcatch/common/camera_model.hpp"
 
 using namespace rmpcatch;
-using namespace rmpcatch::perception;
 
 TEST(CameraModel, DefaultFovyMatchesSpec) {
   // SPEC: fovy = 2 atan(768 / 1140) for the default 2048x1536, f = 1140 px.

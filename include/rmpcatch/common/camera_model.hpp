@@ -2,13 +2,19 @@
 // The upward camera as a pinhole in the thesis convention (SPEC "Frames and the
 // camera"): camera frame = body frame, looking along +z; u along +x, v along +y,
 // both measured from the image centre. Pure math, no MuJoCo.
+//
+// This is the one place where a point is projected into the image or an image
+// point is turned back into a ray: perception (detectors, noise), the planner
+// (Algorithm 1 `transform`), sim (the target's relative start) and the flight
+// metrics all call it. The image task map of rmp/ (A.12) keeps its own closed
+// form because it also needs the Jacobian.
 #include <Eigen/Core>
 #include <stdexcept>
 #include <string>
 
 #include "rmpcatch/common/types.hpp"
 
-namespace rmpcatch::perception {
+namespace rmpcatch {
 
 /// Intrinsics that the renderer cannot reproduce (non-square pixels, bad sizes).
 class CameraError : public std::invalid_argument {
@@ -24,6 +30,14 @@ void validateIntrinsics(const CameraIntrinsics& k);
 /// Vertical field of view that gives fy at this image height: 2 atan(H/2 / fy), degrees.
 /// This is the value the MJCF "up_camera" must get (sim::WorldParams::camera_fovy_deg).
 double fovyDeg(const CameraIntrinsics& k);
+
+/// u = fx x/z, v = fy y/z of a camera-frame point (z must be > 0).
+Eigen::Vector2d projectPinhole(const CameraIntrinsics& k, const Vec3& p_cam);
+/// The camera-frame point at Euclidean distance d_m on the ray of (u, v).
+Vec3 backProjectPinhole(const CameraIntrinsics& k, const Eigen::Vector2d& uv_px, double d_m);
+/// The camera-frame point at distance d_m seen at image radius radius_px in image
+/// direction angle_rad (u = radius cos angle, v = radius sin angle); needs fx == fy.
+Vec3 backProjectPolar(const CameraIntrinsics& k, double radius_px, double angle_rad, double d_m);
 
 class CameraModel {
  public:
@@ -63,4 +77,4 @@ class CameraModel {
 /// is the body frame at the body origin (models/hexacopter.xml "up_camera").
 Vec3 cameraFromWorld(const CarrierState& carrier, const Vec3& p_world);
 
-}  // namespace rmpcatch::perception
+}  // namespace rmpcatch
