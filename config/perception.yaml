@@ -41,7 +41,6 @@ detector:
     std_px: 3.0              # stationary std of u and v
     size_error_px: 3.0       # size error behind the distance std
     correlation_time_s: 0.5  # Gauss–Markov correlation time, 0 = white
-    seed_stream: 4           # noise seed = deriveSeed(flight seed, seed_stream)
 
 video:
   camera: true               # DIR/camera.mp4: up camera + mode grid overlay

@@ -31,3 +31,13 @@ double Rng::normal() {
 }
 
 }  // namespace rmpcatch
+
+#include "rmpcatch/common/seed_streams.hpp"
+
+namespace rmpcatch {
+
+std::uint64_t streamSeed(std::uint64_t flight_seed, SeedStream stream) {
+  return deriveSeed(flight_seed, static_cast<std::uint64_t>(stream));
+}
+
+}  // namespace rmpcatch

@@ -33,15 +33,6 @@ std::string joinList(const std::vector<std::string>& v) {
   return s;
 }
 
-void checkOnlyKeys(const ConfigNode& n, const std::vector<std::string>& allowed) {
-  for (auto it = n.yaml().begin(); it != n.yaml().end(); ++it) {
-    const std::string k = it->first.as<std::string>();
-    bool ok = false;
-    for (const auto& a : allowed) ok = ok || a == k;
-    if (!ok) n.fail(k, "unknown key (allowed here: " + joinList(allowed) + ")");
-  }
-}
-
 bool validName(const std::string& s) {
   if (s.empty()) return false;
   for (char c : s) {
@@ -110,21 +101,13 @@ ThesisFigures parseThesis(const ConfigNode& parent, const std::string& key) {
   }
   if (!n.IsMap()) parent.fail(key, "must be a string like \"15/15\" or a map with keys " + joinList(kThesisKeys));
   const ConfigNode c = parent.child(key);
-  checkOnlyKeys(c, kThesisKeys);
+  c.checkKeys(kThesisKeys);
   if (c.has("success")) t.success = c.getString("success");
   if (c.has("pixel_error_px")) t.pixel_error_px = c.getString("pixel_error_px");
   if (c.has("horizontal_error_m")) t.horizontal_error_m = c.getString("horizontal_error_m");
   if (c.has("distance_m")) t.distance_m = c.getString("distance_m");
   if (c.has("note")) t.note = c.getString("note");
   return t;
-}
-
-std::string readText(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(file + ": cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 /// A scenario path: absolute; else relative to the campaign file's folder, the
@@ -172,7 +155,7 @@ std::vector<Axis> parseAxes(const ConfigNode& top) {
     bool has_labels = false;
     if (vals.IsMap()) {
       const ConfigNode vc = ac.child(a.key);
-      checkOnlyKeys(vc, {"values", "labels"});
+      vc.checkKeys({"values", "labels"});
       vals.reset(vc.yaml()["values"]);
       has_labels = vc.has("labels");
       if (has_labels) labels.reset(vc.yaml()["labels"]);
@@ -266,23 +249,17 @@ Shard parseShard(const std::string& text) {
 }
 
 Campaign loadCampaign(const std::string& file, const std::vector<std::string>& sets) {
-  return loadCampaignText(readText(file), file, fs::path(file).parent_path().string(), sets);
+  return loadCampaignText(readConfigFile(file), file, fs::path(file).parent_path().string(), sets);
 }
 
 Campaign loadCampaignText(const std::string& text, const std::string& origin, const std::string& base_dir,
                           const std::vector<std::string>& sets) {
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(origin + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
-                      std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
+  const YAML::Node doc = parseYaml(text, origin);
   if (!doc.IsMap()) throw ConfigError(origin + ": a campaign file must be a map (keys: " + joinList(kTopKeys) + ")");
   auto origins = std::make_shared<Origins>();
   (*origins)[""] = origin;
   const ConfigNode top(doc, "", origins);
-  checkOnlyKeys(top, kTopKeys);
+  top.checkKeys(kTopKeys);
 
   Campaign camp;
   CampaignInfo& info = camp.info;
@@ -317,7 +294,7 @@ Campaign loadCampaignText(const std::string& text, const std::string& origin, co
   std::vector<Explicit> explicit_cells;
   if (top.has("cells") && !top.yaml()["cells"].IsNull()) {
     for (const ConfigNode& cn : top.getList("cells")) {
-      checkOnlyKeys(cn, kCellKeys);
+      cn.checkKeys(kCellKeys);
       Explicit e;
       e.where = cn.path();
       e.name = cn.getString("name");
@@ -451,7 +428,7 @@ Campaign loadCampaignText(const std::string& text, const std::string& origin, co
   for (std::size_t f = 0; f < kDefaultFigures; ++f) info.plots[kFigures[f]] = all;
   if (top.has("plots") && !top.yaml()["plots"].IsNull()) {
     const ConfigNode pl = top.child("plots");
-    checkOnlyKeys(pl, kFigures);
+    pl.checkKeys(kFigures);
     for (auto it = pl.yaml().begin(); it != pl.yaml().end(); ++it) {
       const std::string fig = it->first.as<std::string>();
       std::vector<std::string> pats;

@@ -25,11 +25,8 @@ const char* const kModeColumns[planner::kModeCount] = {"time_follow_s", "time_ca
                                                          "time_prevent_ground_crash_s", "time_recover_distance_s"};
 
 std::string readWhole(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "";
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::string text;
+  return readWholeFile(path, text) ? text : std::string();  // missing file: an empty table
 }
 
 double toDouble(const std::string& s) {

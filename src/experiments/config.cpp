@@ -1,21 +1,14 @@
 #include "rmpcatch/experiments/config.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "rmpcatch/common/resources.hpp"
+#include "rmpcatch/experiments/output.hpp"
 
 namespace rmpcatch {
 
 namespace {
-
-std::string fmtNumber(double x) {
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
 
 std::string join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
@@ -49,17 +42,6 @@ bool parseDouble(const std::string& s, double& out) {
 
 }  // namespace
 
-bool Range::contains(double x) const {
-  if (std::isnan(x)) return false;
-  if (lo_open ? !(x > lo) : !(x >= lo)) return false;
-  if (hi_open ? !(x < hi) : !(x <= hi)) return false;
-  return true;
-}
-
-std::string Range::str() const {
-  return std::string(lo_open ? "(" : "[") + fmtNumber(lo) + ", " + fmtNumber(hi) + (hi_open ? ")" : "]");
-}
-
 ConfigNode::ConfigNode(YAML::Node node, std::string path, std::shared_ptr<const Origins> origins)
     : node_(std::move(node)), path_(std::move(path)), origins_(std::move(origins)) {}
 
@@ -72,6 +54,14 @@ std::string ConfigNode::fileOf(const std::string& key) const {
   while (true) {
     auto it = origins_->find(k);
     if (it != origins_->end()) return it->second;
+    // "a.b[2]" came from wherever the list "a.b" came from.
+    if (!k.empty() && k.back() == ']') {
+      const auto open = k.rfind('[');
+      if (open != std::string::npos && open > 0) {
+        k = k.substr(0, open);
+        continue;
+      }
+    }
     auto dot = k.rfind('.');
     if (dot == std::string::npos) break;
     k = k.substr(0, dot);
@@ -202,7 +192,58 @@ std::vector<ConfigNode> ConfigNode::getList(const std::string& key) const {
   return out;
 }
 
+Vec3 ConfigNode::getVec3(const std::string& key, Range r) const {
+  const auto v = getDoubles(key, r, 3, 3);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+std::vector<Vec3> ConfigNode::getVec3List(const std::string& key, Range r) const {
+  YAML::Node n = required(key);
+  if (!n.IsSequence()) fail(key, "must be a list of [x, y, z], got " + std::string(typeName(n)));
+  std::vector<Vec3> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    // Each entry read as the key "KEY[i]" of a one-entry map, so that errors name
+    // the entry and the file this node came from.
+    YAML::Node wrap(YAML::NodeType::Map);
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    wrap[k] = n[i];
+    const ConfigNode entry(wrap, path_, origins_);
+    if (!n[i].IsSequence()) entry.fail(k, "must be [x, y, z], got " + std::string(typeName(n[i])));
+    out.push_back(entry.getVec3(k, r));
+  }
+  return out;
+}
+
+void ConfigNode::checkKeys(const std::vector<std::string>& allowed) const {
+  if (!node_.IsMap()) return;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string k = it->first.as<std::string>();
+    bool ok = false;
+    std::string list;
+    for (const auto& a : allowed) {
+      ok = ok || a == k;
+      list += (list.empty() ? "" : ", ") + a;
+    }
+    if (!ok) fail(k, "unknown key (allowed here: " + list + ")");
+  }
+}
+
 // ---------------------------------------------------------------------------
+
+YAML::Node parseYaml(const std::string& text, const std::string& origin) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(origin + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
+                      std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+}
+
+std::string readConfigFile(const std::string& file) {
+  std::string text;
+  if (!readWholeFile(file, text)) throw ConfigError(file + ": cannot open file");
+  return text;
+}
 
 Config Config::defaults() {
   Config c;
@@ -210,12 +251,7 @@ Config Config::defaults() {
   for (const auto& name : resourceNames("config/")) {
     if (name.find('/', 7) != std::string::npos) continue;  // only config/*.yaml
     const auto text = resource(name);
-    YAML::Node doc;
-    try {
-      doc = YAML::Load(std::string(*text));
-    } catch (const YAML::Exception& e) {
-      throw ConfigError(name + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
+    const YAML::Node doc = parseYaml(std::string(*text), name);
     if (!doc.IsMap()) throw ConfigError(name + ": must be a map of sections");
     for (auto it = doc.begin(); it != doc.end(); ++it) {
       const std::string key = it->first.as<std::string>();
@@ -272,23 +308,10 @@ void Config::overlay(const YAML::Node& src, const std::string& origin) {
 }
 
 void Config::overlayText(const std::string& text, const std::string& origin) {
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(origin + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
-                      std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
-  overlay(doc, origin);
+  overlay(parseYaml(text, origin), origin);
 }
 
-void Config::overlayFile(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(file + ": cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  overlayText(ss.str(), file);
-}
+void Config::overlayFile(const std::string& file) { overlayText(readConfigFile(file), file); }
 
 void Config::overlaySet(const std::string& assignment) {
   const auto eq = assignment.find('=');

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "rmpcatch/common/camera_model.hpp"
+#include "rmpcatch/common/seed_streams.hpp"
 #include "rmpcatch/control/tracking_controller.hpp"
 #include "rmpcatch/experiments/mission.hpp"
 #include "rmpcatch/experiments/output.hpp"
@@ -38,13 +39,9 @@ namespace {
 
 using planner::Mode;
 
-// Stream ids of the flight's random sub-streams (deriveSeed(seed, id)); the
-// camera noise uses detector.noise.seed_stream (default 4).
-enum Stream : std::uint64_t { kStreamTargetStart = 1, kStreamTargetPath = 2 };
-
 Vec3 targetStart(const ScenarioParams& s, const CameraIntrinsics& cam) {
   if (s.target_start == "absolute") return s.target_position;
-  Rng rng(deriveSeed(s.seed, kStreamTargetStart));
+  Rng rng(streamSeed(s.seed, SeedStream::kTargetStart));
   const double d = rng.uniform(s.target_distance_min_m, s.target_distance_max_m);
   const double angle = rng.uniform(0.0, 2.0 * M_PI);
   return sim::relativeStart(s.carrier_start, s.carrier_yaw_rad, d, s.target_pixel_error_px, angle, cam);
@@ -100,7 +97,7 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   const Vec3 target0 = targetStart(s, pc.intrinsics);
   world.reset(s.carrier_start, s.carrier_yaw_rad, target0);
   world.setHoverThrust();  // the carrier starts hovering (SPEC)
-  sim::TargetPath target(s.target_path, target0, deriveSeed(s.seed, kStreamTargetPath),
+  sim::TargetPath target(s.target_path, target0, streamSeed(s.seed, SeedStream::kTargetPath),
                          [&world](double x, double y) { return world.terrainHeight(x, y); });
 
   // Rendering: one renderer, re-bound to this flight's model (kept by the caller).

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "rmpcatch/common/rng.hpp"
+#include "rmpcatch/common/seed_streams.hpp"
 #include "rmpcatch/common/camera_model.hpp"
 
 namespace rmpcatch {
@@ -84,7 +84,6 @@ PerceptionConfig loadPerception(const ConfigNode& root) {
   c.noise.size_error_px = noise.getDouble("size_error_px", Range::atLeast(0.0));
   c.noise.correlation_time_s = noise.getDouble("correlation_time_s", Range::atLeast(0.0));
   c.noise.target_size_m = target.size_m;
-  c.noise_seed_stream = noise.getUint64("seed_stream");
 
   const ConfigNode v = root.child("video");
   c.video.camera_enabled = v.getBool("camera");
@@ -117,7 +116,7 @@ std::unique_ptr<render::Detector> makeDetector(const PerceptionConfig& c, render
 
 perception::CameraSensor makeCameraSensor(const PerceptionConfig& c, std::uint64_t flight_seed) {
   return perception::CameraSensor(c.sensor, c.noise, CameraModel(c.intrinsics),
-                                  deriveSeed(flight_seed, c.noise_seed_stream));
+                                  streamSeed(flight_seed, SeedStream::kCameraNoise));
 }
 
 }  // namespace rmpcatch

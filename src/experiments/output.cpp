@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -25,6 +26,16 @@ void writeFileAtomic(const std::string& path, const std::string& content) {
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": write failed (" + std::strerror(errno) + ")");
   }
+}
+
+bool readWholeFile(const std::string& path, std::string& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return false;
+  out = ss.str();
+  return true;
 }
 
 void prepareOutputDir(const std::string& dir, bool overwrite) {

@@ -11,24 +11,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-Vec3 getVec3(const ConfigNode& n, const std::string& key, Range r = Range::any()) {
-  const auto v = n.getDoubles(key, r, 3, 3);
-  return Vec3(v[0], v[1], v[2]);
-}
-
-void checkOnlyKeys(const ConfigNode& n, const std::vector<std::string>& keys) {
-  for (auto it = n.yaml().begin(); it != n.yaml().end(); ++it) {
-    const std::string k = it->first.as<std::string>();
-    bool ok = false;
-    std::string list;
-    for (const auto& a : keys) {
-      ok = ok || a == k;
-      list += (list.empty() ? "" : ", ") + a;
-    }
-    if (!ok) n.fail(k, "unknown key (allowed here: " + list + ")");
-  }
-}
-
 }  // namespace
 
 int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, const std::string& key) {
@@ -54,22 +36,13 @@ ScenarioParams loadScenario(const Config& config) {
   s.pilot = sc.getEnum("pilot", {"planner", "waypoints", "hover"});
 
   const ConfigNode ca = root.child("carrier");
-  s.carrier_start = getVec3(ca, "start", Range::closed(-1e4, 1e4));
+  s.carrier_start = ca.getVec3("start", Range::closed(-1e4, 1e4));
   s.carrier_yaw_rad = ca.getDouble("yaw_deg", Range::closed(-180, 180)) * kDeg;
   s.cruise_speed_mps = ca.getDouble("cruise_speed_mps", Range{0.0, 20.0, true, false});
   s.hold_s = ca.getDouble("hold_s", Range::closed(0, 60));
-  {
-    const YAML::Node wps = ca.yaml()["waypoints"];
-    if (!wps.IsSequence()) ca.fail("waypoints", "must be a list of [x, y, z]");
-    for (std::size_t i = 0; i < wps.size(); ++i) {
-      YAML::Node wrap(YAML::NodeType::Map);
-      wrap["p"] = wps[i];
-      ConfigNode w(wrap, ca.keyPath("waypoints[" + std::to_string(i) + "]"), nullptr);
-      s.carrier_waypoints.push_back(getVec3(w, "p", Range::closed(-1e4, 1e4)));
-    }
-    if (s.pilot == "waypoints" && s.carrier_waypoints.empty()) {
-      ca.fail("waypoints", "must list at least one [x, y, z] when scenario.pilot is waypoints");
-    }
+  s.carrier_waypoints = ca.getVec3List("waypoints", Range::closed(-1e4, 1e4));
+  if (s.pilot == "waypoints" && s.carrier_waypoints.empty()) {
+    ca.fail("waypoints", "must list at least one [x, y, z] when scenario.pilot is waypoints");
   }
 
   const ConfigNode ve = root.child("vehicle");
@@ -88,7 +61,7 @@ ScenarioParams loadScenario(const Config& config) {
     ta.fail("distance_max_m", "must be >= target.distance_min_m (" + std::to_string(s.target_distance_min_m) + ")");
   }
   s.target_pixel_error_px = ta.getDouble("pixel_error_px", Range::closed(0, 5000));
-  s.target_position = getVec3(ta, "position", Range::closed(-1e4, 1e4));
+  s.target_position = ta.getVec3("position", Range::closed(-1e4, 1e4));
   tp.phi_min_rad = ta.getDouble("phi_min_deg", Range::closed(-360, 720)) * kDeg;
   tp.phi_max_rad = ta.getDouble("phi_max_deg", Range::closed(-360, 720)) * kDeg;
   tp.theta_min_rad = ta.getDouble("theta_min_deg", Range::closed(0, 180)) * kDeg;
@@ -100,8 +73,8 @@ ScenarioParams loadScenario(const Config& config) {
   tp.random_dtheta_rad = ta.getDouble("random_dtheta_deg", Range::closed(0, 180)) * kDeg;
   tp.floor_clearance_m = ta.getDouble("floor_clearance_m", Range::closed(0, 1000));
   for (const ConfigNode& w : ta.getList("waypoints")) {
-    checkOnlyKeys(w, {"position", "speed_mps"});
-    tp.waypoints.push_back({getVec3(w, "position", Range::closed(-1e4, 1e4)),
+    w.checkKeys({"position", "speed_mps"});
+    tp.waypoints.push_back({w.getVec3("position", Range::closed(-1e4, 1e4)),
                             w.getDouble("speed_mps", Range{0.0, 50.0, true, false})});
   }
   if (tp.kind == "scripted" && tp.waypoints.empty()) {

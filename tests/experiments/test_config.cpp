@@ -211,3 +211,49 @@ TEST(Config, NonSquarePixelsAreRejected) {
   const std::string e = errorOf([&] { loadScenario(c); });
   EXPECT_NE(e.find("camera.fy_px"), std::string::npos) << e;
 }
+
+TEST(Config, WaypointErrorNamesTheScenarioFileAndTheEntry) {
+  Config c = Config::defaults();
+  c.overlayText("carrier:\n  waypoints: [[0, 0, 10], [1, 2, nope]]\n", "scn.yaml");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e.rfind("scn.yaml: carrier.waypoints[1][2]: must be a number", 0), 0u) << e;
+  Config d = Config::defaults();
+  d.overlayText("carrier:\n  waypoints: [[0, 0, 10], 5]\n", "scn.yaml");
+  const std::string e2 = errorOf([&] { loadScenario(d); });
+  EXPECT_EQ(e2.rfind("scn.yaml: carrier.waypoints[1]: must be [x, y, z]", 0), 0u) << e2;
+}
+
+TEST(Config, ListEntryErrorsNameTheFileTheListCameFrom) {
+  Config c = Config::defaults();
+  c.overlayText("carrier:\n  start: [0, 0, 1e9]\n", "scn.yaml");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e.rfind("scn.yaml: carrier.start[2]: must be in [-10000, 10000]", 0), 0u) << e;
+}
+
+TEST(Config, UnknownKeyInAListEntryIsRejectedByTheSharedCheck) {
+  Config c = Config::defaults();
+  c.overlayText("target:\n  path: scripted\n  waypoints: [{position: [0, 0, 12], speed: 2}]\n", "scn.yaml");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_NE(e.find("target.waypoints[0].speed: unknown key (allowed here: position, speed_mps)"), std::string::npos) << e;
+}
+
+TEST(Config, ControllerRangesAreTheOnesValidateChecks) {
+  // One statement of each range (control::limits): the loader's error prints it,
+  // and validate() rejects the same value set from code.
+  Config c = Config::defaults();
+  c.overlayText("controller:\n  thrust:\n    max_tilt_deg: 90\n", "scn.yaml");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_NE(e.find("controller.thrust.max_tilt_deg: must be in " + control::limits::kMaxTilt.str()), std::string::npos)
+      << e;
+  control::ControllerParams p;
+  p.max_tilt_deg = 90.0;
+  EXPECT_THROW(control::validate(p), std::invalid_argument);
+  p.max_tilt_deg = 89.0;
+  EXPECT_NO_THROW(control::validate(p));
+}
+
+TEST(Config, ParseYamlNamesOriginLineAndColumn) {
+  const std::string e = errorOf([] { parseYaml("a: [1, 2\nb: 3\n", "x.yaml"); });
+  EXPECT_EQ(e.rfind("x.yaml: malformed YAML at line", 0), 0u) << e;
+  EXPECT_NE(e.find("column"), std::string::npos) << e;
+}

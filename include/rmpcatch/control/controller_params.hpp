@@ -6,6 +6,7 @@
 // Gains are in acceleration units (mass and inertia factored out), so that the
 // same numbers give the same closed-loop dynamics on any airframe: the position
 // loop commands m/s², the rate loop rad/s².
+#include "rmpcatch/common/range.hpp"
 #include "rmpcatch/common/types.hpp"
 
 namespace rmpcatch::control {
@@ -38,6 +39,18 @@ struct ControllerParams {
 
   double dt_s() const { return 1.0 / rate_hz; }
 };
+
+/// The allowed values, stated once: validate() checks them and the YAML loader
+/// (experiments/load_controller.cpp) reads every key against them.
+namespace limits {
+inline const Range kRate = Range::above(0.0);             ///< rate_hz
+inline const Range kGain = Range::atLeast(0.0);           ///< position/velocity/integral gains and limit
+inline const Range kMaxTilt = Range::open(0.0, 90.0);     ///< max_tilt_deg
+inline const Range kThrustMinFraction = Range::halfOpen(0.0, 1.0);
+/// thrust_max_fraction: above the min fraction, at most 1.
+inline Range thrustMaxFraction(double min_fraction) { return Range::openClosed(min_fraction, 1.0); }
+inline const Range kPositiveAxis = Range::above(0.0);     ///< each axis of the attitude/rate gains and rate limit
+}  // namespace limits
 
 /// Throws std::invalid_argument naming the first field that is out of range.
 void validate(const ControllerParams& params);

@@ -13,28 +13,15 @@
 #include <string>
 #include <vector>
 
+#include "rmpcatch/common/range.hpp"
+#include "rmpcatch/common/types.hpp"
+
 namespace rmpcatch {
 
 /// Bad input (file, YAML, key, type or range). `what()` is one line.
 class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-/// An interval for range checks; formats itself as "[0, inf)" etc.
-struct Range {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;
-  bool hi_open = false;
-  static Range any() { return {}; }
-  static Range atLeast(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, true}; }
-  static Range above(double lo) { return {lo, std::numeric_limits<double>::infinity(), true, true}; }
-  static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
-  static Range halfOpen(double lo, double hi) { return {lo, hi, false, true}; }  ///< [lo, hi)
-  static Range open(double lo, double hi) { return {lo, hi, true, true}; }
-  bool contains(double x) const;
-  std::string str() const;
 };
 
 /// Where each leaf of a merged tree came from (dotted key → file name).
@@ -61,6 +48,12 @@ class ConfigNode {
                                  std::size_t min_count = 0, std::size_t max_count = SIZE_MAX) const;
   /// A list of sub-maps (e.g. waypoints); their own keys are checked by the caller.
   std::vector<ConfigNode> getList(const std::string& key) const;
+  /// Three numbers [x, y, z].
+  Vec3 getVec3(const std::string& key, Range r = Range::any()) const;
+  /// A list of [x, y, z] (errors name the entry, e.g. carrier.waypoints[2][1]).
+  std::vector<Vec3> getVec3List(const std::string& key, Range r = Range::any()) const;
+  /// Fails on the first key of this map that is not in `allowed`.
+  void checkKeys(const std::vector<std::string>& allowed) const;
 
   /// A ConfigError "FILE: KEY: MESSAGE" for `key` of this node.
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
@@ -73,6 +66,12 @@ class ConfigNode {
   std::string path_;
   std::shared_ptr<const Origins> origins_;
 };
+
+/// Parses YAML text; a syntax error is a one-line ConfigError naming `origin`,
+/// the line and the column.
+YAML::Node parseYaml(const std::string& text, const std::string& origin);
+/// The whole content of a file; ConfigError "FILE: cannot open file" if it cannot be read.
+std::string readConfigFile(const std::string& file);
 
 /// A whole configuration: the merged tree plus where every leaf came from.
 class Config {

@@ -17,7 +17,6 @@ struct PerceptionConfig {
   CameraIntrinsics intrinsics;              ///< nominal camera
   perception::SensorParams sensor;          ///< rate, latency
   perception::NoiseParams noise;
-  std::uint64_t noise_seed_stream = 4;      ///< noise seed = deriveSeed(flight seed, this)
   std::string detector_kind = "rendered";   ///< "rendered" | "analytic"
   render::RenderedDetectorParams rendered;  ///< includes intrinsics and detection size
   render::AnalyticWorldDetectorParams analytic;

@@ -13,6 +13,9 @@ namespace rmpcatch {
 /// flushed, then renamed over `path`. Throws std::runtime_error on failure.
 void writeFileAtomic(const std::string& path, const std::string& content);
 
+/// Reads the whole file at `path` into `out`; false when it cannot be opened or read.
+bool readWholeFile(const std::string& path, std::string& out);
+
 /// Creates `dir` (and parents). With overwrite = false, throws
 /// std::runtime_error when it already holds a summary.json.
 void prepareOutputDir(const std::string& dir, bool overwrite);

@@ -1,0 +1,20 @@
+#pragma once
+// The random sub-streams of one flight, all derived from the flight seed with
+// deriveSeed(seed, stream). Named here, once: a new source of randomness gets
+// the next free id, and an id is never reused for something else (that would
+// change the results of every seed).
+#include <cstdint>
+
+namespace rmpcatch {
+
+enum class SeedStream : std::uint64_t {
+  kTargetStart = 1,  ///< the target's relative start (distance, image direction)
+  kTargetPath = 2,   ///< the target's path (direction, random walk)
+  // 3 was never used.
+  kCameraNoise = 4,  ///< the Gauss–Markov detection noise
+};
+
+/// The seed of `stream` of the flight seeded with `flight_seed`.
+std::uint64_t streamSeed(std::uint64_t flight_seed, SeedStream stream);
+
+}  // namespace rmpcatch
