@@ -27,6 +27,43 @@ find_package(Threads REQUIRED)
 
 include(cmake/embed.cmake)
 
+# Which layers each layer may include (a lower layer never includes a higher
+# one; ../shared/STYLE.md). Checked at configure time over include/ and src/.
+set(RMPCATCH_LAYER_DEPS
+  "common:"
+  "rmp:common"
+  "planner:rmp,common"
+  "control:common"
+  "perception:common"
+  "sim:common"
+  "render:sim,perception,common"
+  "flight:planner,control,perception,sim,render,rmp,common"
+  "experiments:flight,planner,control,perception,sim,render,rmp,common"
+  "app:experiments,flight,planner,control,perception,sim,render,rmp,common")
+foreach(_entry ${RMPCATCH_LAYER_DEPS})
+  string(REPLACE ":" ";" _parts "${_entry}")
+  list(GET _parts 0 _layer)
+  list(LENGTH _parts _np)
+  set(_allowed "${_layer}")
+  if(_np GREATER 1)
+    list(GET _parts 1 _deps)
+    string(REPLACE "," ";" _deps "${_deps}")
+    list(APPEND _allowed ${_deps})
+  endif()
+  file(GLOB _files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/rmpcatch/${_layer}/*
+                                     ${PROJECT_SOURCE_DIR}/src/${_layer}/*)
+  foreach(_f ${_files})
+    file(STRINGS ${_f} _incs REGEX "^#include \"rmpcatch/[a-z_]+/")
+    foreach(_inc ${_incs})
+      string(REGEX REPLACE "^#include \"rmpcatch/([a-z_]+)/.*" "\\1" _used "${_inc}")
+      list(FIND _allowed "${_used}" _ok)
+      if(_ok EQUAL -1)
+        message(FATAL_ERROR "${_f}: layer '${_layer}' includes rmpcatch/${_used}/ (allowed: ${_allowed})")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
 # One static library per layer (see ../shared/STYLE.md). Sources are globbed so
 # that adding a file to a layer needs no edit here.
 function(rmpcatch_layer name)
@@ -67,8 +104,8 @@ if(RMPCATCH_WITH_MUJOCO)
   target_link_libraries(rmpcatch_sim PUBLIC rmpcatch_resources)
   target_link_libraries(rmpcatch_resources PUBLIC rmpcatch_common)
   rmpcatch_layer(render rmpcatch_sim rmpcatch_perception PkgConfig::OSMESA Threads::Threads)
-  rmpcatch_layer(experiments rmpcatch_planner rmpcatch_control rmpcatch_perception rmpcatch_sim
-                 rmpcatch_render yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+  rmpcatch_layer(flight rmpcatch_planner rmpcatch_control rmpcatch_perception rmpcatch_sim rmpcatch_render)
+  rmpcatch_layer(experiments rmpcatch_flight yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
   target_compile_definitions(rmpcatch_experiments PUBLIC
     RMPCATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RMPCATCH_PYTHON="/usr/bin/python3")
@@ -102,6 +139,7 @@ if(RMPCATCH_BUILD_TESTS)
   if(RMPCATCH_WITH_MUJOCO)
     rmpcatch_tests(sim rmpcatch_sim rmpcatch_control)
     rmpcatch_tests(render rmpcatch_render)
+    rmpcatch_tests(flight rmpcatch_flight)
     rmpcatch_tests(experiments rmpcatch_experiments)
     rmpcatch_tests(app rmpcatch_experiments)
     if(TARGET test_app)
@@ -118,7 +156,11 @@ if(RMPCATCH_BUILD_BENCH)
     get_filename_component(_bn ${_b} NAME_WE)
     # bench_<layer>.cpp links the layer named after it (and everything below).
     string(REPLACE "bench_" "" _layer ${_bn})
-    if(TARGET rmpcatch_${_layer})
+    if(TARGET rmpcatch_${_layer} AND RMPCATCH_WITH_MUJOCO AND NOT _layer MATCHES "^(rmp|planner|control|perception|common)$")
+      # MuJoCo layers' benchmarks also load scenarios (experiments).
+      add_executable(${_bn} ${_b})
+      target_link_libraries(${_bn} PRIVATE rmpcatch_${_layer} rmpcatch_experiments benchmark::benchmark)
+    elseif(TARGET rmpcatch_${_layer})
       add_executable(${_bn} ${_b})
       target_link_libraries(${_bn} PRIVATE rmpcatch_${_layer} benchmark::benchmark)
     elseif(RMPCATCH_WITH_MUJOCO)

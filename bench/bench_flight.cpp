@@ -44,7 +44,7 @@ void flight(benchmark::State& st, const std::string& name, const std::vector<std
     const FlightMetrics m = runFlight(s);
     loop_s += m.loop_wall_time_s;
     total_s += m.wall_time_s;
-    benchmark::DoNotOptimize(m.position_rms_error_m);
+    benchmark::DoNotOptimize(m.plan_error_1s_m);
     // Interleaved with the flight, so machine load affects both alike.
     st.PauseTiming();
     bare_s += bareSteps(bare);

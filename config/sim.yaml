@@ -7,12 +7,22 @@ scenario:
   name: demo                 # output folder renders/<name>-<seed>/ unless --out
   seed: 1                    # flight seed (--seed overrides); all randomness derives from it
   duration_s: 40.0           # time limit, s, (0, 3600]
-  # Who makes the carrier's reference trajectory:
-  #   planner   - the RMP planner from detections (the product)
-  #   waypoints - a built-in waypoint mission (carrier.waypoints), no target needed
-  #   hover     - hold carrier.start
-  pilot: planner
   # Catching on/off is planner.switches.catching_enabled (false = follow-only).
+
+pilot:
+  # Who makes the carrier's reference trajectory, by name from the pilot
+  # registry (docs/PILOTS.md):
+  #   rmp       - the thesis's RMP planner, replanning from camera detections
+  #   waypoints - the built-in waypoint mission (carrier.waypoints), no camera
+  #   hover     - hold carrier.start, no camera
+  #   pursuit   - plain pursuit of a point below the detected target (the
+  #               worked example of docs/PILOTS.md)
+  kind: rmp
+  pursuit:
+    standoff_m: 3.0          # aim this far below the target, m
+    gain_per_s2: 1.5         # acceleration per metre of position error
+    damping_per_s: 2.0       # acceleration per m/s of velocity
+    max_accel_mps2: 5.0      # bound on the commanded acceleration
 
 carrier:
   start: [0.0, 0.0, 10.0]    # initial position, m, world ENU

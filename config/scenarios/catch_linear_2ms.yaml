@@ -3,7 +3,8 @@
 scenario:
   name: catch_linear_2ms
   duration_s: 40.0
-  pilot: planner
+pilot:
+  kind: rmp
 target:
   path: linear
   speed_mps: 2.0

@@ -3,7 +3,8 @@
 scenario:
   name: catch_random_2ms
   duration_s: 40.0
-  pilot: planner
+pilot:
+  kind: rmp
 target:
   path: random
   speed_mps: 2.0

@@ -5,7 +5,8 @@
 scenario:
   name: catch_stationary
   duration_s: 40.0
-  pilot: planner
+pilot:
+  kind: rmp
 target:
   path: stationary
   speed_mps: 0.0

@@ -4,7 +4,8 @@
 scenario:
   name: follow_linear_2ms
   duration_s: 20.0
-  pilot: planner
+pilot:
+  kind: rmp
 target:
   path: linear
   speed_mps: 2.0

@@ -4,7 +4,8 @@
 scenario:
   name: follow_random_4ms
   duration_s: 20.0
-  pilot: planner
+pilot:
+  kind: rmp
 target:
   path: random
   speed_mps: 4.0

@@ -19,7 +19,8 @@
 scenario:
   name: ground_dive
   duration_s: 30.0
-  pilot: planner
+pilot:
+  kind: rmp
 scene:
   name: flat
 target:

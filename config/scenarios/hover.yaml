@@ -2,7 +2,8 @@
 scenario:
   name: hover
   duration_s: 10.0
-  pilot: hover
+pilot:
+  kind: hover
 carrier:
   start: [0.0, 0.0, 10.0]
 target:

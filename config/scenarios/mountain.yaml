@@ -16,7 +16,8 @@
 scenario:
   name: mountain
   duration_s: 30.0
-  pilot: planner
+pilot:
+  kind: rmp
 scene:
   name: mountain
   terrain:

@@ -15,7 +15,8 @@
 scenario:
   name: recover
   duration_s: 20.0
-  pilot: planner
+pilot:
+  kind: rmp
 target:
   path: linear
   speed_mps: 4.0

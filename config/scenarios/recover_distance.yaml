@@ -16,7 +16,8 @@
 scenario:
   name: recover_distance
   duration_s: 20.0
-  pilot: planner
+pilot:
+  kind: rmp
 target:
   path: linear
   speed_mps: 4.0

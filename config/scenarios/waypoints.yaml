@@ -3,7 +3,8 @@
 scenario:
   name: waypoints
   duration_s: 40.0
-  pilot: waypoints
+pilot:
+  kind: waypoints
 carrier:
   start: [0.0, 0.0, 10.0]
   cruise_speed_mps: 3.0

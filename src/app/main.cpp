@@ -49,10 +49,10 @@ int runCommand(const RunArgs& a) {
   o.video = a.video;
   const rmpcatch::FlightMetrics m = rmpcatch::runFlight(s, o);
   if (!a.quiet) {
-    std::printf("%s: %s after %.2f s (wall %.2f s, %.1fx real time), min clearance %.2f m, tracking RMS %.3f m",
+    std::printf("%s: %s after %.2f s (wall %.2f s, %.1fx real time), min clearance %.2f m, plan error at 1 s %.2f m",
                 o.out_dir.c_str(), rmpcatch::outcomeName(m.outcome), m.sim_time_s, m.wall_time_s, m.real_time_factor,
-                m.min_ground_clearance_m, m.position_rms_error_m);
-    if (s.pilot == "planner") {
+                m.min_ground_clearance_m, m.plan_error_1s_m);
+    if (m.camera_frames > 0) {
       std::printf(", detector %s, %.0f%% frames valid, mean distance %.2f m", m.detector.c_str(),
                   100.0 * m.valid_detection_fraction, m.mean_distance_m);
     }

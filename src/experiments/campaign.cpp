@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "rmpcatch/common/rng.hpp"
+#include "rmpcatch/flight/pilot.hpp"
 
 namespace fs = std::filesystem;
 
@@ -387,10 +388,10 @@ Campaign loadCampaignText(const std::string& text, const std::string& origin, co
       } else {
         throw ConfigError(origin + ": success: missing key (one of followed, caught, not_crashed; or per cell)");
       }
-      const bool planner = sp.pilot == "planner";
+      const bool planner = flight::makePilot(sp)->usesCamera();  // the catch rule needs a target-seeking pilot
       if (cell.success == SuccessCriterion::kCaught && !(planner && sp.catch_enabled)) {
-        throw ConfigError(where + ": success: 'caught' needs scenario.pilot planner and "
-                          "planner.switches.catching_enabled true");
+        throw ConfigError(where + ": success: 'caught' needs a pilot that flies on the camera (pilot.kind rmp or "
+                          "pursuit) and planner.switches.catching_enabled true");
       }
       if (cell.success == SuccessCriterion::kFollowed && planner && sp.catch_enabled) {
         throw ConfigError(where + ": success: 'followed' needs planner.switches.catching_enabled false "

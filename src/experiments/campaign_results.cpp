@@ -174,7 +174,10 @@ std::vector<std::string> resultsHeader(const CampaignInfo& c) {
   for (const char* k : {"mean_pixel_error_px", "settled_pixel_error_px", "mean_horizontal_error_m",
                         "settled_horizontal_error_m", "mean_distance_m", "settled_distance_m", "final_distance_m",
                         "min_clearance_m", "min_target_clearance_m", "max_detection_gap_s",
-                        "valid_detection_fraction", "position_rms_error_m", "detector", "wall_time_s"}) {
+                        "valid_detection_fraction", "plan_error_0p5s_m", "plan_error_1s_m",
+                        "tracking_rms_vs_active_plan_m", "accel_cmd_vs_achieved_rms_mps2", "time_at_limit_s",
+                        "max_planned_accel_mps2", "max_planned_up_accel_mps2", "planned_outside_envelope_fraction",
+                        "detector", "wall_time_s"}) {
     h.push_back(k);
   }
   return h;
@@ -214,7 +217,9 @@ std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, c
   for (double t : m.time_in_mode_s) r.push_back(fmtDouble(t));
   for (double x : {m.mean_pixel_error_px, pix.value(), m.mean_horizontal_error_m, hor.value(), m.mean_distance_m,
                    dist.value(), m.final_distance_m, m.min_ground_clearance_m, min_target, m.max_detection_gap_s,
-                   m.valid_detection_fraction, m.position_rms_error_m}) {
+                   m.valid_detection_fraction, m.plan_error_0p5s_m, m.plan_error_1s_m, m.tracking_rms_vs_active_plan_m,
+                   m.accel_cmd_vs_achieved_rms_mps2, m.time_at_limit_s, m.max_planned_accel_mps2,
+                   m.max_planned_up_accel_mps2, m.planned_outside_envelope_fraction}) {
     r.push_back(fmtDouble(x));
   }
   r.push_back(m.detector);

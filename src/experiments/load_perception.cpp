@@ -2,29 +2,12 @@
 
 #include <algorithm>
 
-#include "rmpcatch/common/seed_streams.hpp"
 #include "rmpcatch/common/camera_model.hpp"
 
 namespace rmpcatch {
 
-double PerceptionConfig::fovyDeg() const { return rmpcatch::fovyDeg(intrinsics); }
-
-int PerceptionConfig::offscreenWidth(bool with_video) const {
-  int w = rendered.width_px > 0 ? rendered.width_px : intrinsics.width_px;
-  if (with_video && video.camera_enabled) w = std::max(w, video.camera_width_px);
-  if (with_video && video.chase_enabled) w = std::max(w, video.chase_width_px);
-  return w;
-}
-
-int PerceptionConfig::offscreenHeight(bool with_video) const {
-  int h = rendered.height_px > 0 ? rendered.height_px : intrinsics.height_px;
-  if (with_video && video.camera_enabled) h = std::max(h, video.camera_height_px);
-  if (with_video && video.chase_enabled) h = std::max(h, video.chase_height_px);
-  return h;
-}
-
-PerceptionConfig loadPerception(const ConfigNode& root) {
-  PerceptionConfig c;
+flight::PerceptionParams loadPerception(const ConfigNode& root) {
+  flight::PerceptionParams c;
   const ConfigNode cam = root.child("camera");
   c.intrinsics.width_px = cam.getInt("width_px", Range::closed(16, 8192));
   c.intrinsics.height_px = cam.getInt("height_px", Range::closed(16, 8192));
@@ -35,8 +18,8 @@ PerceptionConfig loadPerception(const ConfigNode& root) {
   } catch (const CameraError& e) {
     cam.fail("fy_px", e.what());
   }
-  c.sensor.rate_hz = cam.getDouble("rate_hz", Range{0.0, 500.0, true, false});
-  c.sensor.latency_s = cam.getDouble("latency_s", Range::closed(0.0, 1.0));
+  c.timing.rate_hz = cam.getDouble("rate_hz", Range{0.0, 500.0, true, false});
+  c.timing.latency_s = cam.getDouble("latency_s", Range::closed(0.0, 1.0));
   const int dw = cam.getInt("detection_width_px", Range::closed(0, 8192));
   const int dh = cam.getInt("detection_height_px", Range::closed(0, 8192));
   if ((dw == 0) != (dh == 0)) cam.fail("detection_height_px", "detection_width_px and _height_px must both be 0 or both set");
@@ -49,7 +32,8 @@ PerceptionConfig loadPerception(const ConfigNode& root) {
   }
 
   const ConfigNode det = root.child("detector");
-  c.detector_kind = det.getEnum("kind", {"rendered", "analytic"});
+  c.detector = det.getEnum("kind", {"rendered", "analytic"}) == "analytic" ? flight::PerceptionParams::Detector::kAnalytic
+                                                                          : flight::PerceptionParams::Detector::kRendered;
   perception::ValidityParams validity;
   validity.max_range_m = det.getDouble("max_range_m", Range::above(0.0));
   validity.min_area_px = det.getDouble("min_area_px", Range::atLeast(0.0));
@@ -106,17 +90,6 @@ PerceptionConfig loadPerception(const ConfigNode& root) {
   c.video.chase_azimuth_deg = v.getDouble("chase_azimuth_deg", Range::closed(-360.0, 360.0));
   c.video.chase_elevation_deg = v.getDouble("chase_elevation_deg", Range::closed(-90.0, 90.0));
   return c;
-}
-
-std::unique_ptr<render::Detector> makeDetector(const PerceptionConfig& c, render::Renderer* renderer) {
-  if (c.detector_kind == "analytic") return std::make_unique<render::AnalyticWorldDetector>(c.intrinsics, c.analytic);
-  if (!renderer) throw render::RenderError("detector.kind rendered needs a renderer");
-  return std::make_unique<render::RenderedDetector>(*renderer, c.rendered);
-}
-
-perception::CameraSensor makeCameraSensor(const PerceptionConfig& c, std::uint64_t flight_seed) {
-  return perception::CameraSensor(c.sensor, c.noise, CameraModel(c.intrinsics),
-                                  streamSeed(flight_seed, SeedStream::kCameraNoise));
 }
 
 }  // namespace rmpcatch

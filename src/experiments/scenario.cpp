@@ -3,7 +3,10 @@
 #include <cmath>
 
 #include "rmpcatch/experiments/load_controller.hpp"
+#include "rmpcatch/experiments/load_perception.hpp"
 #include "rmpcatch/experiments/load_planner.hpp"
+#include "rmpcatch/flight/clock.hpp"
+#include "rmpcatch/flight/pilot.hpp"
 
 namespace rmpcatch {
 
@@ -14,13 +17,12 @@ constexpr double kDeg = M_PI / 180.0;
 }  // namespace
 
 int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, const std::string& key) {
-  const double steps = 1.0 / (rate_hz * timestep_s);
-  const double rounded = std::round(steps);
-  if (rounded < 1.0 || std::fabs(steps - rounded) > 1e-6 * steps) {
+  const std::uint64_t n = flight::periodTicksOrZero(rate_hz, timestep_s);  // the flight's own rule
+  if (n == 0) {
     node.fail(key, "must divide the physics rate " + std::to_string(1.0 / timestep_s) + " Hz (1/sim.timestep_s), got " +
                        std::to_string(rate_hz));
   }
-  return static_cast<int>(rounded);
+  return static_cast<int>(n);
 }
 
 ScenarioParams loadScenario(const Config& config) {
@@ -33,7 +35,14 @@ ScenarioParams loadScenario(const Config& config) {
   if (s.name.empty() || s.name.find('/') != std::string::npos) sc.fail("name", "must be a non-empty name without '/'");
   s.seed = sc.getUint64("seed");
   s.duration_s = sc.getDouble("duration_s", Range{0.0, 3600.0, true, false});
-  s.pilot = sc.getEnum("pilot", {"planner", "waypoints", "hover"});
+
+  const ConfigNode pi = root.child("pilot");
+  s.pilot.kind = pi.getEnum("kind", flight::pilotKinds());
+  const ConfigNode pu = pi.child("pursuit");
+  s.pilot.pursuit.standoff_m = pu.getDouble("standoff_m", Range::closed(0.0, 100.0));
+  s.pilot.pursuit.gain_per_s2 = pu.getDouble("gain_per_s2", Range::above(0.0));
+  s.pilot.pursuit.damping_per_s = pu.getDouble("damping_per_s", Range::atLeast(0.0));
+  s.pilot.pursuit.max_accel_mps2 = pu.getDouble("max_accel_mps2", Range::above(0.0));
 
   const ConfigNode ca = root.child("carrier");
   s.carrier_start = ca.getVec3("start", Range::closed(-1e4, 1e4));
@@ -41,8 +50,8 @@ ScenarioParams loadScenario(const Config& config) {
   s.cruise_speed_mps = ca.getDouble("cruise_speed_mps", Range{0.0, 20.0, true, false});
   s.hold_s = ca.getDouble("hold_s", Range::closed(0, 60));
   s.carrier_waypoints = ca.getVec3List("waypoints", Range::closed(-1e4, 1e4));
-  if (s.pilot == "waypoints" && s.carrier_waypoints.empty()) {
-    ca.fail("waypoints", "must list at least one [x, y, z] when scenario.pilot is waypoints");
+  if (s.pilot.kind == "waypoints" && s.carrier_waypoints.empty()) {
+    ca.fail("waypoints", "must list at least one [x, y, z] when pilot.kind is waypoints");
   }
 
   const ConfigNode ve = root.child("vehicle");
@@ -54,7 +63,8 @@ ScenarioParams loadScenario(const Config& config) {
   auto& tp = s.target_path;
   tp.kind = ta.getEnum("path", {"stationary", "linear", "random", "scripted"});
   tp.speed_mps = ta.getDouble("speed_mps", Range::closed(0, 20));
-  s.target_start = ta.getEnum("start", {"relative", "absolute"});
+  s.target_start = ta.getEnum("start", {"relative", "absolute"}) == "absolute" ? ScenarioParams::TargetStart::kAbsolute
+                                                                               : ScenarioParams::TargetStart::kRelative;
   s.target_distance_min_m = ta.getDouble("distance_min_m", Range{0.0, 100.0, true, false});
   s.target_distance_max_m = ta.getDouble("distance_max_m", Range{0.0, 100.0, true, false});
   if (s.target_distance_max_m < s.target_distance_min_m) {
@@ -97,6 +107,11 @@ ScenarioParams loadScenario(const Config& config) {
 
   const ConfigNode si = root.child("sim");
   s.world.timestep_s = si.getDouble("timestep_s", Range{0.0, 0.01, true, false});
+  try {
+    flight::ticksPerSecond(s.world.timestep_s);
+  } catch (const std::invalid_argument& e) {
+    si.fail("timestep_s", e.what());
+  }
   s.planner_rate_hz = si.getDouble("planner_rate_hz", Range{0.0, 1000.0, true, false});
   s.log_rate_hz = si.getDouble("log_rate_hz", Range{0.0, 1000.0, true, false});
   stepsPerPeriod(s.planner_rate_hz, s.world.timestep_s, si, "planner_rate_hz");
@@ -120,7 +135,6 @@ ScenarioParams loadScenario(const Config& config) {
   if (pl.fileOf("target_speed_mps") == "config/planner.yaml") {
     s.planner.target_speed_mps = tp.kind == "stationary" ? 0.0 : tp.speed_mps;
   }
-  s.planner.replan_period_s = 1.0 / s.planner_rate_hz;
 
   s.perception = loadPerception(root);
   s.world.camera_fovy_deg = s.perception.fovyDeg();

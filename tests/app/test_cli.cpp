@@ -112,7 +112,7 @@ TEST_F(Cli, HoverWritesSummaryAndLog) {
   const std::string summary = read(dir_ / "o" / "summary.json");
   EXPECT_NE(summary.find("\"outcome\": \"followed\""), std::string::npos) << summary;
   for (const char* key : {"sim_time_s", "wall_time_s", "real_time_factor", "min_ground_clearance_m",
-                          "position_rms_error_m", "seed", "config"}) {
+                          "tracking", "seed", "config"}) {
     EXPECT_NE(summary.find(std::string("\"") + key + "\""), std::string::npos) << key;
   }
   // 10 s at 100 Hz plus the header.

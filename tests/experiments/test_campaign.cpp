@@ -114,7 +114,7 @@ TEST(CampaignFile, AxesExpandToNamedCellsWithKeyColumnsAndThesisFigures) {
   EXPECT_EQ(c.info.flightCount(), 6u);
   EXPECT_EQ(c.scenarios[1].target_path.kind, "random");
   EXPECT_DOUBLE_EQ(c.scenarios[0].duration_s, 2.0);
-  EXPECT_EQ(c.scenarios[0].perception.detector_kind, "analytic");
+  EXPECT_EQ(c.scenarios[0].perception.detector, flight::PerceptionParams::Detector::kAnalytic);
   EXPECT_FALSE(c.scenarios[0].catch_enabled);  // from the base scenario
 }
 

@@ -194,12 +194,12 @@ TEST(Config, CatchingSwitchIsThePlannerKey) {
 }
 
 TEST(Config, PerceptionDefaultsGiveTheSpecCamera) {
-  const PerceptionConfig p = loadPerception(Config::defaults().root());
+  const flight::PerceptionParams p = loadPerception(Config::defaults().root());
   EXPECT_EQ(p.intrinsics.width_px, 2048);
   EXPECT_EQ(p.intrinsics.height_px, 1536);
   EXPECT_EQ(p.intrinsics.fx_px, 1140.0);
   EXPECT_NEAR(p.fovyDeg(), 2 * std::atan(768.0 / 1140.0) * 180 / M_PI, 1e-12);
-  EXPECT_EQ(p.sensor.rate_hz, 30.0);
+  EXPECT_EQ(p.timing.rate_hz, 30.0);
   EXPECT_TRUE(p.noise.enabled);
   EXPECT_EQ(p.noise.std_px, 3.0);
   EXPECT_EQ(p.noise.correlation_time_s, 0.5);

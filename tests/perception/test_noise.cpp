@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "rmpcatch/perception/analytic_detector.hpp"
-#include "rmpcatch/perception/camera_sensor.hpp"
 #include "rmpcatch/perception/noise.hpp"
 
 using namespace rmpcatch;
@@ -112,55 +111,16 @@ TEST(Noise, DisabledOrInvalidPassesThrough) {
   EXPECT_EQ(i.u_px, raw.u_px);
 }
 
-TEST(CameraSensor, FramesAt30HzOnA500HzClock) {
+TEST(GaussMarkovNoise, NoiseIsAppliedIdenticallyWhateverTheDetector) {
+  // The noise sees only detections: the same raw input and seed → the same output.
   const CameraModel cam(CameraIntrinsics{});
-  NoiseParams off;
-  off.enabled = false;
-  CameraSensor sensor({30.0, 0.0}, off, cam, 1);
-  std::vector<double> frame_times;
-  for (int step = 0; step <= 500; ++step) {  // 1 s at 0.002 s
-    const double t = step * 0.002;
-    if (sensor.frameDue(t)) {
-      sensor.submit({t, 0, 0, 5, true});
-      frame_times.push_back(t);
-    }
-  }
-  ASSERT_EQ(frame_times.size(), 31u);  // t = 0, 1/30, ..., 1
-  for (std::size_t k = 0; k < frame_times.size(); ++k) {
-    EXPECT_GE(frame_times[k], k / 30.0 - 1e-9);
-    EXPECT_LT(frame_times[k], k / 30.0 + 0.002);
-  }
-}
-
-TEST(CameraSensor, LatencyDelaysDeliveryAndKeepsFrameTime) {
-  const CameraModel cam(CameraIntrinsics{});
-  NoiseParams off;
-  off.enabled = false;
-  CameraSensor sensor({30.0, 0.05}, off, cam, 1);
-  sensor.submit({0.0, 1, 2, 5, true});
-  EXPECT_FALSE(sensor.poll(0.049).has_value());
-  const auto d = sensor.poll(0.05);
-  ASSERT_TRUE(d.has_value());
-  EXPECT_EQ(d->t_s, 0.0);
-  EXPECT_EQ(d->u_px, 1.0);
-  EXPECT_FALSE(sensor.poll(0.06).has_value());  // delivered once
-  sensor.submit({1.0 / 30, 3, 4, 5, true});
-  sensor.submit({2.0 / 30, 5, 6, 5, true});
-  const auto newest = sensor.poll(1.0);
-  ASSERT_TRUE(newest.has_value());
-  EXPECT_EQ(newest->u_px, 5.0);  // the newest of those delivered
-}
-
-TEST(CameraSensor, NoiseIsAppliedIdenticallyWhateverTheDetector) {
-  // The sensor sees only detections: the same raw input and seed → the same output.
-  const CameraModel cam(CameraIntrinsics{});
-  CameraSensor a({30.0, 0.0}, NoiseParams{}, cam, 9), b({30.0, 0.0}, NoiseParams{}, cam, 9);
+  GaussMarkovNoise a(NoiseParams{}, cam, 9), b(NoiseParams{}, cam, 9);
   const AnalyticDetector det(cam, {}, {});
   CarrierState s;
   s.p_world = Vec3(0, 0, 10);
   for (int k = 0; k < 30; ++k) {
     const Detection raw = det.detect(s, Vec3(1, 1, 16), k / 30.0);
-    const Detection x = a.submit(raw), y = b.submit(raw);
+    const Detection x = a.apply(raw), y = b.apply(raw);
     EXPECT_EQ(x.u_px, y.u_px);
     EXPECT_NE(x.u_px, raw.u_px);
   }

@@ -108,7 +108,6 @@ struct PlannerParams {
   // --- trajectory (§3.6, Algorithm 1) ---
   int num_points = 200;
   double dt_s = 0.01;
-  double replan_period_s = 0.1;  ///< 10 Hz; used by the runner, not by replan()
 
   // --- numerics and safety (ours) ---
   double min_target_height_m = 0.1;   ///< image map depth clamp; below = "not in the image"

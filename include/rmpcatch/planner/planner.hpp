@@ -86,7 +86,7 @@ class Planner {
   void setTerrain(TerrainHeightFn terrain);
   void setFlatGround(double z_ground_m);
 
-  /// One replanning (call every params().replan_period_s). `state` is the
+  /// One replanning (the flight calls it at sim.planner_rate_hz). `state` is the
   /// carrier at time `t_s`; `det` the latest detection (u, v, d in the real
   /// camera; `valid` false or non-finite/non-positive d = missing). On
   /// kPlanned, `out` holds num_points points from t_s at dt_s, yaw held at the

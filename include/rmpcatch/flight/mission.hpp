@@ -6,7 +6,7 @@
 
 #include "rmpcatch/common/types.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::flight {
 
 /// The whole mission as one trajectory sampled every dt_s: from `start` through
 /// each waypoint, each leg lasting 1.875 * length / cruise speed (the minimum-jerk
@@ -14,4 +14,4 @@ namespace rmpcatch {
 Trajectory waypointMission(const Vec3& start, const std::vector<Vec3>& waypoints, double cruise_speed_mps,
                            double hold_s, double yaw_rad, double dt_s = 0.01);
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::flight

@@ -1,8 +1,8 @@
-#include "rmpcatch/experiments/mission.hpp"
+#include "rmpcatch/flight/mission.hpp"
 
 #include <cmath>
 
-namespace rmpcatch {
+namespace rmpcatch::flight {
 
 Trajectory waypointMission(const Vec3& start, const std::vector<Vec3>& waypoints, double speed, double hold_s,
                            double yaw, double dt) {
@@ -44,4 +44,4 @@ Trajectory waypointMission(const Vec3& start, const std::vector<Vec3>& waypoints
   return tr;
 }
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::flight

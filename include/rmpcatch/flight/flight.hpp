@@ -1,0 +1,153 @@
+#pragma once
+// One closed-loop flight: the MuJoCo world (carrier + target + scene), the
+// target's path, the upward camera with its detector, noise and latency, a
+// pilot and the tracking controller, on one integer time base (clock.hpp).
+// It knows nothing of files or campaigns: metrics, logs and videos are
+// observers (observer.hpp, metrics.hpp, csv_log.hpp, video_observer.hpp).
+//
+// One tick k (t = k * timestep), in this order:
+//   1. camera (pilots that use it): a frame due at k is detected and noised and
+//      queued; frames whose latency has passed are delivered; no valid
+//      detection for outcome.lost_after_s → `lost`, the flight ends here;
+//   2. pilot, every pilot period: sees the freshest delivered detection and
+//      may replace the controller's trajectory;
+//   3. controller, every control period: rotor commands from the state at k;
+//   4. observers' onTick;
+//   5. physics step, target step; then the end rules on the new state:
+//      diverged, crashed, caught (pilots that use the camera, catching on).
+// At the time limit: `timeout` for a catching flight, `followed` otherwise.
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rmpcatch/control/envelope.hpp"
+#include "rmpcatch/control/tracking_controller.hpp"
+#include "rmpcatch/flight/clock.hpp"
+#include "rmpcatch/flight/observer.hpp"
+#include "rmpcatch/flight/params.hpp"
+#include "rmpcatch/flight/pilot.hpp"
+#include "rmpcatch/render/detector.hpp"
+#include "rmpcatch/render/renderer.hpp"
+#include "rmpcatch/sim/target_path.hpp"
+#include "rmpcatch/sim/world.hpp"
+
+namespace rmpcatch::flight {
+
+/// How a flight ended (summary.json "outcome").
+enum class Outcome { kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError };
+const char* outcomeName(Outcome o);
+
+/// Kept across flights by a worker: making a render context costs 0.2–0.5 s,
+/// so one renderer per worker is re-bound to each flight's model.
+struct FlightResources {
+  FlightResources();
+  ~FlightResources();
+  FlightResources(const FlightResources&) = delete;
+  FlightResources& operator=(const FlightResources&) = delete;
+  std::unique_ptr<render::Renderer> renderer;
+};
+
+/// The camera of a flight: detector output → noise → delivery after the latency.
+struct CameraPipeline;
+
+class Flight {
+ public:
+  /// Builds the world (loads the scene), the pilot (params.pilot.kind), the
+  /// controller and the camera. `resources` (kept by the caller across flights)
+  /// may be null: the flight then owns its renderer. Throws sim::ModelError for
+  /// a bad model and std::invalid_argument for parameters out of range.
+  explicit Flight(const FlightParams& params, FlightResources* resources = nullptr);
+  ~Flight();
+  Flight(const Flight&) = delete;
+  Flight& operator=(const Flight&) = delete;
+
+  /// Attach before reset()/run(); not owned, must outlive the flight's use.
+  void attach(FlightObserver& observer);
+
+  /// Starts the flight again from t = 0 with `seed` (target start, path, noise).
+  void reset(std::uint64_t seed);
+  void reset() { reset(params_.seed); }
+  /// One physics tick (resets first if never reset). False once the flight has ended.
+  bool step();
+  /// Steps until the flight ends.
+  void run();
+
+  // --- What observers, tests and front ends read -----------------------------
+  const FlightParams& params() const { return params_; }
+  std::uint64_t seed() const { return seed_; }
+  bool ended() const { return outcome_ != Outcome::kRunning; }
+  Outcome outcome() const { return outcome_; }
+  /// The tick being flown (during observer calls) or the next one.
+  std::uint64_t tick() const { return tick_; }
+  double timestep_s() const { return dt_; }
+  double time_s() const { return static_cast<double>(tick_) * dt_; }
+  /// Simulated time reached: after the last physics step, or the time of the tick that ended the flight.
+  double simTime_s() const { return sim_time_s_; }
+  std::uint64_t physicsSteps() const { return physics_steps_; }
+  double timeToCatch_s() const;
+
+  const sim::World& world() const { return *world_; }
+  /// The carrier at the start of the current tick (what pilot and controller saw).
+  const CarrierState& carrier() const { return state_; }
+  Vec3 targetPosition() const { return world_->targetPosition(); }
+  const sim::TargetPath& targetPath() const { return *target_; }
+  const Pilot& pilot() const { return *pilot_; }
+  Pilot& mutablePilot() { return *pilot_; }
+  const control::TrackingController& controller() const { return *controller_; }
+  const control::ControlOutput& control() const { return controller_->output(); }
+  const control::AccelerationEnvelope& envelope() const { return envelope_; }
+  /// The trajectory the controller flies now.
+  const Trajectory& activeTrajectory() const { return controller_->trajectory(); }
+  /// Camera: does it run in this flight, the last frame as measured (noisy),
+  /// frames taken, and the freshest delivered detection.
+  bool cameraOn() const { return camera_on_; }
+  const Detection& lastFrame() const { return last_frame_; }
+  /// Time of the last delivered valid detection (the start counts as one).
+  double lastValidDetection_s() const { return last_valid_t_s_; }
+  long cameraFrames() const;
+  const char* detectorName() const;
+  bool isAt(std::uint64_t period_ticks) const { return period_ticks && tick_ % period_ticks == 0; }
+  std::uint64_t logPeriodTicks() const { return log_ticks_; }
+  std::uint64_t controlPeriodTicks() const { return ctrl_ticks_; }
+  std::uint64_t pilotPeriodTicks() const { return pilot_ticks_; }
+  /// The worker's renderer (made on first use), for the detector and the videos.
+  render::Renderer& renderer();
+
+ private:
+  void endWith(Outcome o, double sim_time_s);
+  void finish();
+  void cameraTick(std::uint64_t k, double t);
+
+  FlightParams params_;
+  FlightResources local_resources_;
+  FlightResources* res_;
+  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<sim::TargetPath> target_;
+  std::unique_ptr<Pilot> pilot_;
+  std::unique_ptr<control::TrackingController> controller_;
+  control::AccelerationEnvelope envelope_;
+  std::unique_ptr<render::Detector> detector_;
+  std::unique_ptr<CameraPipeline> camera_;
+  std::vector<FlightObserver*> observers_;
+
+  double dt_ = 0.002;
+  std::uint64_t n_ticks_ = 0, ctrl_ticks_ = 1, pilot_ticks_ = 1, log_ticks_ = 1;
+  bool camera_on_ = false;
+  bool catch_rule_ = false;
+  bool started_ = false;
+  std::uint64_t seed_ = 0;
+  std::uint64_t tick_ = 0;
+  std::uint64_t physics_steps_ = 0;
+  double sim_time_s_ = 0.0;
+  Outcome outcome_ = Outcome::kRunning;
+  CarrierState state_;
+  Trajectory plan_;                    // the pilot's output buffer
+  Detection last_frame_;
+  bool have_fresh_ = false;
+  Detection fresh_;                    // delivered since the last pilot call
+  double last_valid_t_s_ = 0.0;        // the start counts as a valid detection
+};
+
+}  // namespace rmpcatch::flight

@@ -1,0 +1,100 @@
+#pragma once
+// Everything one flight needs, as plain structs: no YAML, no files. The
+// experiments layer fills them from the configuration (experiments/scenario.cpp);
+// tests, benchmarks and the Python module may fill them from code.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rmpcatch/common/types.hpp"
+#include "rmpcatch/control/controller_params.hpp"
+#include "rmpcatch/perception/noise.hpp"
+#include "rmpcatch/planner/params.hpp"
+#include "rmpcatch/render/detector.hpp"
+#include "rmpcatch/render/video.hpp"
+#include "rmpcatch/sim/target_path.hpp"
+#include "rmpcatch/sim/world.hpp"
+
+namespace rmpcatch::flight {
+
+/// The outcome rules (SPEC "The experiments").
+struct OutcomeParams {
+  double lost_after_s = 1.0;        ///< no valid detection this long → lost
+  double catch_horizontal_m = 0.6;  ///< caught: horizontal centre distance below this ...
+  double catch_vertical_m = 0.25;   ///< ... and vertical distance below this
+  double max_distance_m = 1000.0;   ///< diverged: carrier farther than this from the origin
+  double max_speed_mps = 100.0;     ///< diverged: carrier faster than this
+};
+
+/// When camera frames are taken and when their detections reach the pilot.
+struct CameraTiming {
+  double rate_hz = 30.0;    ///< frames on the first tick at or after k / rate_hz
+  double latency_s = 0.0;   ///< a frame's detection is delivered this much later (rounded up to a tick)
+};
+
+/// The camera, its detector, its noise and the videos.
+struct PerceptionParams {
+  CameraIntrinsics intrinsics;              ///< nominal camera
+  CameraTiming timing;
+  perception::NoiseParams noise;
+  enum class Detector { kRendered, kAnalytic };
+  Detector detector = Detector::kRendered;
+  render::RenderedDetectorParams rendered;  ///< includes intrinsics and detection size
+  render::AnalyticWorldDetectorParams analytic;
+  render::VideoParams video;
+
+  const char* detectorName() const { return detector == Detector::kRendered ? "rendered" : "analytic"; }
+  /// fovy for sim::WorldParams::camera_fovy_deg.
+  double fovyDeg() const;
+  /// Smallest off-screen buffer the renderer needs for detection (+ videos when
+  /// `with_video`): for sim::WorldParams::offscreen_width_px/height_px.
+  int offscreenWidth(bool with_video) const;
+  int offscreenHeight(bool with_video) const;
+};
+
+/// The worked example pilot of docs/PILOTS.md (flight/pursuit_pilot.hpp).
+struct PursuitParams {
+  double standoff_m = 3.0;            ///< aim this far below the target
+  double gain_per_s2 = 1.5;           ///< acceleration per metre of position error
+  double damping_per_s = 2.0;         ///< acceleration per m/s of velocity
+  double max_accel_mps2 = 5.0;        ///< bound on the commanded acceleration
+};
+
+/// Who makes the carrier's reference trajectory (flight/pilot_registry.cpp).
+struct PilotParams {
+  std::string kind = "rmp";  ///< a name of the pilot registry: rmp | waypoints | hover | pursuit
+  PursuitParams pursuit;
+};
+
+struct FlightParams {
+  std::string name = "demo";
+  std::uint64_t seed = 1;
+  double duration_s = 40.0;
+  PilotParams pilot;
+  bool catch_enabled = true;  ///< the catch rule ends the flight (for pilots that seek the target)
+
+  Vec3 carrier_start = Vec3(0, 0, 10);
+  double carrier_yaw_rad = 0.0;
+  double cruise_speed_mps = 3.0;     ///< waypoints pilot
+  double hold_s = 1.0;               ///< waypoints pilot: hold at each waypoint
+  std::vector<Vec3> carrier_waypoints;
+
+  enum class TargetStart { kRelative, kAbsolute };
+  TargetStart target_start = TargetStart::kRelative;
+  double target_distance_min_m = 5.0;
+  double target_distance_max_m = 15.0;
+  double target_pixel_error_px = 200.0;
+  Vec3 target_position = Vec3(3, 0, 16);
+  sim::TargetPathParams target_path;
+
+  sim::WorldParams world;
+  double motors_off_at_s = -1.0;  ///< failure injection; negative = never
+  double planner_rate_hz = 10.0;  ///< pilot rate; must divide the physics rate
+  double log_rate_hz = 100.0;     ///< log and running metrics; must divide the physics rate
+  OutcomeParams outcome;
+  control::ControllerParams controller;
+  planner::PlannerParams planner;
+  PerceptionParams perception;
+};
+
+}  // namespace rmpcatch::flight

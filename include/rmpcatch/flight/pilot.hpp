@@ -1,0 +1,74 @@
+#pragma once
+// A pilot makes the carrier's reference trajectory. The flight calls it at the
+// pilot rate (sim.planner_rate_hz) with what the carrier knows at that moment;
+// the tracking controller flies whatever trajectory the pilot last returned.
+// Pilots are chosen by name from one registry (pilot_registry.cpp); adding one
+// is a file with the class and one line there (docs/PILOTS.md).
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rmpcatch/common/types.hpp"
+#include "rmpcatch/control/envelope.hpp"
+#include "rmpcatch/flight/params.hpp"
+
+namespace rmpcatch::flight {
+
+/// Terrain height below a world point, as the carrier's map has it.
+using TerrainMap = std::function<double(double x_m, double y_m)>;
+
+/// What a pilot is told once, at the start of each flight.
+struct PilotSetup {
+  double t_s = 0.0;
+  CarrierState start;                   ///< the carrier at rest before the first tick
+  CameraIntrinsics camera;              ///< the upward camera detections are reported in
+  control::AccelerationEnvelope envelope;  ///< what the airframe and controller can deliver
+  TerrainMap terrain;                   ///< never null; flat ground gives 0
+};
+
+/// What a pilot sees at one call.
+struct PilotInput {
+  double t_s = 0.0;
+  const CarrierState* carrier = nullptr;  ///< the carrier's state estimate (today: the true state)
+  /// The freshest camera detection delivered since the previous call (frame time
+  /// in detection->t_s; may be `valid == false`: a frame without the target), or
+  /// null when no frame arrived since then.
+  const Detection* detection = nullptr;
+  double clearance_below_m = 0.0;  ///< downward range to the terrain
+};
+
+class Pilot {
+ public:
+  virtual ~Pilot() = default;
+  /// The registry name ("rmp", "waypoints", ...).
+  virtual std::string kind() const = 0;
+  /// Does this pilot fly on camera detections? Then the flight runs the camera,
+  /// and the `lost` and catch rules apply.
+  virtual bool usesCamera() const = 0;
+  /// A new flight begins (also after Flight::reset).
+  virtual void reset(const PilotSetup& setup) = 0;
+  /// One call at input.t_s. Returns true when `out` holds a new trajectory for
+  /// the controller (its storage may be reused); false keeps the current one.
+  virtual bool plan(const PilotInput& input, Trajectory& out) = 0;
+
+  /// The pilot's current mode (planner::Mode for the rmp pilot), or -1 when it
+  /// has no modes; mode names for logs and the video.
+  virtual int mode() const { return -1; }
+  virtual std::string modeName() const { return kind(); }
+  /// Extra per-sample columns for log.csv (names fixed for a pilot, values at
+  /// the last call).
+  virtual std::vector<std::string> logColumns() const { return {}; }
+  virtual void logValues(std::vector<double>& out) const { (void)out; }
+};
+
+using PilotFactory = std::function<std::unique_ptr<Pilot>(const FlightParams& params)>;
+
+/// The pilot named params.pilot.kind; throws std::invalid_argument listing the
+/// registered names when there is none.
+std::unique_ptr<Pilot> makePilot(const FlightParams& params);
+/// Registered names, in registry order.
+std::vector<std::string> pilotKinds();
+bool isPilotKind(const std::string& kind);
+
+}  // namespace rmpcatch::flight

@@ -1,0 +1,71 @@
+#include "rmpcatch/flight/csv_log.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "rmpcatch/flight/flight.hpp"
+#include "rmpcatch/planner/planner.hpp"
+
+namespace rmpcatch::flight {
+
+void appendDouble(std::string& out, double x) {
+  if (std::isnan(x)) {
+    out += "nan";
+    return;
+  }
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 10);
+  out.append(buf, r.ptr);
+}
+
+namespace {
+double tiltDeg(const Quat& q) {
+  return std::acos(std::clamp((q * Vec3::UnitZ()).z(), -1.0, 1.0)) * 180.0 / M_PI;
+}
+}  // namespace
+
+void CsvLogObserver::onStart(const Flight& f) {
+  text_.clear();
+  text_.reserve(static_cast<std::size_t>(f.params().duration_s * f.params().log_rate_hz) * 700 + 4096);
+  text_ +=
+      "t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,qw,qx,qy,qz,wx_radps,wy_radps,wz_radps,yaw_deg,tilt_deg,"
+      "ref_x_m,ref_y_m,ref_z_m,ref_vx_mps,ref_vy_mps,ref_vz_mps,ref_ax_mps2,ref_ay_mps2,ref_az_mps2,ref_yaw_deg,"
+      "thrust0_n,thrust1_n,thrust2_n,thrust3_n,thrust4_n,thrust5_n,"
+      "target_x_m,target_y_m,target_z_m,distance_m,clearance_m,"
+      "mode,det_valid,det_u_px,det_v_px,det_d_m";
+  for (const std::string& c : f.pilot().logColumns()) text_ += "," + c;
+  text_ += '\n';
+}
+
+void CsvLogObserver::add(double x) {
+  if (!first_) text_ += ',';
+  first_ = false;
+  appendDouble(text_, x);
+}
+
+void CsvLogObserver::onTick(const Flight& f) {
+  if (!f.isAt(f.logPeriodTicks())) return;
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const CarrierState& state = f.carrier();
+  const Quat& q = state.q_world_body;
+  const TrajectoryPoint& r = f.control().reference;
+  const Vec3 tp = f.targetPosition();
+  const Detection& det = f.lastFrame();
+  first_ = true;
+  add(f.time_s()), add(state.p_world), add(state.v_world);
+  add(q.w()), add(q.x()), add(q.y()), add(q.z());
+  add(state.omega_body), add(planner::yawOf(q) * 180.0 / M_PI), add(tiltDeg(q));
+  add(r.p_world), add(r.v_world), add(r.a_world), add(r.yaw_rad * 180.0 / M_PI);
+  for (double th : f.world().rotorThrusts()) add(th);
+  add(tp), add((tp - state.p_world).norm()), add(f.world().groundClearance());
+  const int mode = f.pilot().mode();
+  add(f.cameraOn() && mode >= 0 ? static_cast<double>(mode) : nan);
+  add(det.valid ? 1.0 : 0.0);
+  add(det.valid ? det.u_px : nan), add(det.valid ? det.v_px : nan), add(det.valid ? det.d_m : nan);
+  pilot_values_.clear();
+  f.pilot().logValues(pilot_values_);
+  for (double x : pilot_values_) add(x);
+  text_ += '\n';
+}
+
+}  // namespace rmpcatch::flight

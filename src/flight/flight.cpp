@@ -1,0 +1,248 @@
+#include "rmpcatch/flight/flight.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "rmpcatch/common/rng.hpp"
+#include "rmpcatch/common/seed_streams.hpp"
+#include "rmpcatch/perception/noise.hpp"
+
+namespace rmpcatch::flight {
+
+const char* outcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::kRunning: return "running";
+    case Outcome::kFollowed: return "followed";
+    case Outcome::kCaught: return "caught";
+    case Outcome::kLost: return "lost";
+    case Outcome::kCrashed: return "crashed";
+    case Outcome::kTimeout: return "timeout";
+    case Outcome::kDiverged: return "diverged";
+    case Outcome::kError: return "error";
+  }
+  return "?";
+}
+
+FlightResources::FlightResources() = default;
+FlightResources::~FlightResources() = default;
+
+void CallbackObserver::onTick(const Flight& flight) {
+  if (flight.tick() % period_ == 0) on_tick_(flight);
+}
+
+// The camera as a sensor in the loop: frames on the camera clock, the SPEC
+// noise on whatever the detector saw, and delivery after the latency in ticks.
+struct CameraPipeline {
+  CameraPipeline(const PerceptionParams& p, double dt, std::uint64_t seed)
+      : clock(p.timing.rate_hz, dt),
+        latency_ticks(delayTicks(p.timing.latency_s, dt)),
+        noise(p.noise, CameraModel(p.intrinsics), streamSeed(seed, SeedStream::kCameraNoise)) {}
+  struct Pending {
+    std::uint64_t deliver_tick;
+    Detection det;
+  };
+  EventClock clock;
+  std::uint64_t latency_ticks;
+  perception::GaussMarkovNoise noise;
+  std::deque<Pending> queue;
+  long frames = 0;
+};
+
+namespace {
+
+Vec3 targetStart(const FlightParams& s, std::uint64_t seed) {
+  if (s.target_start == FlightParams::TargetStart::kAbsolute) return s.target_position;
+  Rng rng(streamSeed(seed, SeedStream::kTargetStart));
+  const double d = rng.uniform(s.target_distance_min_m, s.target_distance_max_m);
+  const double angle = rng.uniform(0.0, 2.0 * M_PI);
+  return sim::relativeStart(s.carrier_start, s.carrier_yaw_rad, d, s.target_pixel_error_px, angle,
+                            s.perception.intrinsics);
+}
+
+std::unique_ptr<render::Detector> makeDetector(const PerceptionParams& p, render::Renderer* renderer) {
+  if (p.detector == PerceptionParams::Detector::kAnalytic) {
+    return std::make_unique<render::AnalyticWorldDetector>(p.intrinsics, p.analytic);
+  }
+  return std::make_unique<render::RenderedDetector>(*renderer, p.rendered);
+}
+
+}  // namespace
+
+Flight::Flight(const FlightParams& params, FlightResources* resources)
+    : params_(params), res_(resources ? resources : &local_resources_) {
+  dt_ = params_.world.timestep_s;
+  n_ticks_ = static_cast<std::uint64_t>(std::llround(params_.duration_s / dt_));
+  ctrl_ticks_ = periodTicks(params_.controller.rate_hz, dt_, "controller.rate_hz");
+  pilot_ticks_ = periodTicks(params_.planner_rate_hz, dt_, "sim.planner_rate_hz");
+  log_ticks_ = periodTicks(params_.log_rate_hz, dt_, "sim.log_rate_hz");
+
+  world_ = std::make_unique<sim::World>(params_.world);
+  pilot_ = makePilot(params_);
+  camera_on_ = pilot_->usesCamera();
+  catch_rule_ = params_.catch_enabled && camera_on_;
+  controller_ = std::make_unique<control::TrackingController>(params_.controller, world_->vehicle());
+  envelope_ = control::envelopeOf(world_->vehicle(), controller_->thrustLimits());
+  if (camera_on_) {
+    const bool rendered = params_.perception.detector == PerceptionParams::Detector::kRendered;
+    detector_ = makeDetector(params_.perception, rendered ? &renderer() : nullptr);
+  }
+  plan_.points.reserve(static_cast<std::size_t>(std::max(params_.planner.num_points, 1)));
+}
+
+Flight::~Flight() = default;
+
+void Flight::attach(FlightObserver& observer) { observers_.push_back(&observer); }
+
+render::Renderer& Flight::renderer() {
+  if (!res_->renderer) res_->renderer = std::make_unique<render::Renderer>(world_->model());
+  else if (res_->renderer->model() != world_->model()) res_->renderer->bind(world_->model());
+  return *res_->renderer;
+}
+
+long Flight::cameraFrames() const { return camera_ ? camera_->frames : 0; }
+
+const char* Flight::detectorName() const { return camera_on_ ? params_.perception.detectorName() : "none"; }
+
+double Flight::timeToCatch_s() const {
+  return outcome_ == Outcome::kCaught ? sim_time_s_ : std::numeric_limits<double>::quiet_NaN();
+}
+
+void Flight::reset(std::uint64_t seed) {
+  seed_ = seed;
+  const Vec3 target0 = targetStart(params_, seed);
+  world_->reset(params_.carrier_start, params_.carrier_yaw_rad, target0);
+  world_->setHoverThrust();  // the carrier starts hovering (SPEC)
+  target_ = std::make_unique<sim::TargetPath>(params_.target_path, target0, streamSeed(seed, SeedStream::kTargetPath),
+                                              [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); });
+  controller_->reset();
+  // Until the pilot's first trajectory: hold the start.
+  controller_->setTrajectory(holdTrajectory(params_.carrier_start, params_.carrier_yaw_rad));
+  camera_ = camera_on_ ? std::make_unique<CameraPipeline>(params_.perception, dt_, seed) : nullptr;
+
+  PilotSetup setup;
+  setup.t_s = 0.0;
+  setup.start = world_->carrierState();
+  setup.camera = params_.perception.intrinsics;
+  setup.envelope = envelope_;
+  setup.terrain = [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); };
+  pilot_->reset(setup);
+
+  tick_ = 0;
+  physics_steps_ = 0;
+  sim_time_s_ = 0.0;
+  outcome_ = Outcome::kRunning;
+  state_ = world_->carrierState();
+  last_frame_ = Detection{};
+  have_fresh_ = false;
+  last_valid_t_s_ = 0.0;
+  started_ = true;
+  for (FlightObserver* o : observers_) o->onStart(*this);
+}
+
+void Flight::cameraTick(std::uint64_t k, double t) {
+  CameraPipeline& cam = *camera_;
+  if (cam.clock.due(k)) {
+    const Detection raw = detector_->detect(*world_, t);
+    last_frame_ = cam.noise.apply(raw);
+    cam.queue.push_back({k + cam.latency_ticks, last_frame_});
+    ++cam.frames;
+    cam.clock.fired(k);
+    for (FlightObserver* o : observers_) o->onCameraFrame(*this, raw, last_frame_);
+  }
+  // Of everything delivered by now, the pilot sees the newest.
+  while (!cam.queue.empty() && cam.queue.front().deliver_tick <= k) {
+    fresh_ = cam.queue.front().det;
+    have_fresh_ = true;
+    if (fresh_.valid) last_valid_t_s_ = t;
+    cam.queue.pop_front();
+  }
+}
+
+bool Flight::step() {
+  if (!started_) reset();
+  if (ended()) return false;
+  const std::uint64_t k = tick_;
+  if (k >= n_ticks_) {
+    finish();
+    return false;
+  }
+  const double t = static_cast<double>(k) * dt_;
+  state_ = world_->carrierState();
+
+  if (camera_on_) {
+    cameraTick(k, t);
+    if (t - last_valid_t_s_ >= params_.outcome.lost_after_s) {
+      endWith(Outcome::kLost, t);
+      return false;
+    }
+  }
+
+  if (k % pilot_ticks_ == 0) {
+    PilotInput in;
+    in.t_s = t;
+    in.carrier = &state_;
+    in.detection = camera_on_ && have_fresh_ ? &fresh_ : nullptr;
+    in.clearance_below_m = world_->groundClearance();
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool planned = pilot_->plan(in, plan_);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    have_fresh_ = false;
+    if (planned) controller_->setTrajectory(plan_);
+    PilotCall call;
+    call.t_s = t;
+    call.new_trajectory = planned;
+    call.trajectory = &controller_->trajectory();
+    call.wall_us = us;
+    for (FlightObserver* o : observers_) o->onPilotCall(*this, call);
+  }
+
+  if (k % ctrl_ticks_ == 0) {
+    const control::ControlOutput& u = controller_->update(state_, t);
+    const bool motors_off = params_.motors_off_at_s >= 0.0 && t >= params_.motors_off_at_s;
+    sim::RotorArray cmd;
+    for (int i = 0; i < sim::kNumRotors; ++i) cmd[i] = motors_off ? 0.0 : u.rotor_thrust_n[i];
+    world_->setRotorCommands(cmd);
+    for (FlightObserver* o : observers_) o->onControl(*this, u);
+  }
+
+  for (FlightObserver* o : observers_) o->onTick(*this);
+
+  world_->step();
+  target_->advance(dt_);
+  world_->setTargetPosition(target_->position());
+  physics_steps_ = k + 1;
+  sim_time_s_ = static_cast<double>(k + 1) * dt_;
+  tick_ = k + 1;
+
+  const CarrierState after = world_->carrierState();
+  if (world_->diverged() || after.p_world.norm() > params_.outcome.max_distance_m ||
+      after.v_world.norm() > params_.outcome.max_speed_mps) {
+    endWith(Outcome::kDiverged, sim_time_s_);
+  } else if (world_->carrierTouchesTerrain()) {
+    endWith(Outcome::kCrashed, sim_time_s_);
+  } else if (catch_rule_) {
+    const Vec3 d = world_->targetPosition() - after.p_world;
+    if (d.head<2>().norm() < params_.outcome.catch_horizontal_m && std::fabs(d.z()) < params_.outcome.catch_vertical_m) {
+      endWith(Outcome::kCaught, sim_time_s_);
+    }
+  }
+  if (!ended() && tick_ >= n_ticks_) finish();
+  return !ended();
+}
+
+void Flight::run() {
+  if (!started_) reset();
+  while (step()) {
+  }
+}
+
+void Flight::finish() { endWith(catch_rule_ ? Outcome::kTimeout : Outcome::kFollowed, sim_time_s_); }
+
+void Flight::endWith(Outcome o, double sim_time_s) {
+  outcome_ = o;
+  sim_time_s_ = sim_time_s;
+  for (FlightObserver* obs : observers_) obs->onEnd(*this);
+}
+
+}  // namespace rmpcatch::flight

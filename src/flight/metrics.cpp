@@ -1,0 +1,210 @@
+#include "rmpcatch/flight/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rmpcatch/common/camera_model.hpp"
+#include "rmpcatch/planner/planner.hpp"
+
+namespace rmpcatch::flight {
+
+namespace {
+constexpr double kLagsS[2] = {0.5, 1.0};
+}
+
+MetricsObserver::MetricsObserver(bool keep_series) : keep_series_(keep_series) {}
+MetricsObserver::~MetricsObserver() = default;
+
+void MetricsObserver::onStart(const Flight& f) {
+  m_ = FlightMetrics{};
+  sums_ = Sums{};
+  issued_.clear();
+  truth_.reset();
+  const FlightParams& p = f.params();
+  m_.detector = f.detectorName();
+  // The rendered detector is compared frame by frame with the analytic one (noise-free).
+  if (f.cameraOn() && p.perception.detector == PerceptionParams::Detector::kRendered) {
+    truth_ = std::make_unique<render::AnalyticWorldDetector>(p.perception.intrinsics, p.perception.analytic);
+  }
+  series_ticks_ = periodTicks(10.0, f.timestep_s(), "series rate");
+  for (int i = 0; i < 2; ++i) lag_ticks_[i] = static_cast<std::uint64_t>(std::llround(kLagsS[i] / f.timestep_s()));
+  m_.envelope_up_accel_mps2 = f.envelope().up_max_mps2();
+  m_.envelope_horizontal_accel_mps2 = f.envelope().horizontal_max_mps2();
+  recordPlan(f, f.activeTrajectory(), false);  // the hold until the pilot's first plan
+  loop_start_ = std::chrono::steady_clock::now();
+}
+
+void MetricsObserver::onCameraFrame(const Flight& f, const Detection& raw, const Detection& measured) {
+  if (truth_) {
+    const Detection ref = truth_->detect(f.world(), raw.t_s);
+    if (raw.valid && ref.valid) {
+      const double dpx = std::hypot(raw.u_px - ref.u_px, raw.v_px - ref.v_px);
+      const double dd = std::fabs(raw.d_m - ref.d_m);
+      sums_.diff_px += dpx, sums_.diff_d += dd, ++sums_.n_both;
+      sums_.diff_px_max = std::max(sums_.diff_px_max, dpx), sums_.diff_d_max = std::max(sums_.diff_d_max, dd);
+    }
+  }
+  if (measured.valid) {
+    ++sums_.n_valid;
+    sums_.pix += std::hypot(measured.u_px, measured.v_px);
+    ++sums_.n_pix;
+  }
+}
+
+void MetricsObserver::recordPlan(const Flight& f, const Trajectory& tr, bool from_pilot) {
+  issued_.push_back({f.tick(), tr});
+  if (!from_pilot) return;
+  for (const TrajectoryPoint& pt : tr.points) {
+    const double a = pt.a_world.norm();
+    if (!(m_.max_planned_accel_mps2 >= a)) m_.max_planned_accel_mps2 = a;
+    if (!(m_.max_planned_up_accel_mps2 >= pt.a_world.z())) m_.max_planned_up_accel_mps2 = pt.a_world.z();
+    ++sums_.planned_points;
+    sums_.planned_outside += f.envelope().contains(pt.a_world, 1e-6) ? 0 : 1;
+  }
+}
+
+void MetricsObserver::onPilotCall(const Flight& f, const PilotCall& call) {
+  ++m_.replans;
+  sums_.replan_us += call.wall_us;
+  if (call.new_trajectory) recordPlan(f, *call.trajectory, true);
+}
+
+void MetricsObserver::onControl(const Flight& f, const control::ControlOutput& u) {
+  const CarrierState& s = f.carrier();
+  const double t = f.time_s();
+  sums_.sq_err += (s.p_world - u.reference.p_world).squaredNorm();
+  ++sums_.n_ctrl;
+  if (u.saturated()) m_.time_at_limit_s += f.timestep_s() * static_cast<double>(f.controlPeriodTicks());
+  // The acceleration achieved over the last control period against what was
+  // asked for at its start.
+  if (sums_.have_prev_ctrl && t > sums_.prev_ctrl_t) {
+    const Vec3 achieved = (s.v_world - sums_.prev_v) / (t - sums_.prev_ctrl_t);
+    sums_.cmd_sq += (sums_.prev_cmd - achieved).squaredNorm();
+    sums_.ref_sq += (sums_.prev_ref - achieved).squaredNorm();
+    ++sums_.n_accel;
+  }
+  sums_.have_prev_ctrl = true;
+  sums_.prev_ctrl_t = t;
+  sums_.prev_v = s.v_world;
+  sums_.prev_cmd = u.accel_cmd_world;
+  sums_.prev_ref = u.reference.a_world;
+}
+
+void MetricsObserver::planErrors(const Flight& f) {
+  const std::uint64_t k = f.tick();
+  const double t = f.time_s();
+  for (int i = 0; i < 2; ++i) {
+    if (k < lag_ticks_[i]) continue;
+    const std::uint64_t at = k - lag_ticks_[i];
+    // The newest plan issued at or before t - lag.
+    const Issued* plan = nullptr;
+    for (auto it = issued_.rbegin(); it != issued_.rend(); ++it) {
+      if (it->tick <= at) {
+        plan = &*it;
+        break;
+      }
+    }
+    if (!plan || plan->trajectory.empty()) continue;
+    sums_.plan_sq[i] += (f.carrier().p_world - plan->trajectory.sample(t).p_world).squaredNorm();
+    ++sums_.plan_n[i];
+  }
+  // Keep only what the longest lag can still need: the newest plan at or
+  // before t - 1 s, and everything after it.
+  const std::uint64_t keep_from = k >= lag_ticks_[1] ? k - lag_ticks_[1] : 0;
+  while (issued_.size() > 1 && issued_[1].tick <= keep_from) issued_.pop_front();
+}
+
+void MetricsObserver::sample(const Flight& f) {
+  const bool log_now = f.isAt(f.logPeriodTicks());
+  const bool series_now = keep_series_ && f.isAt(series_ticks_);
+  if (!log_now && !series_now) return;
+  const sim::World& world = f.world();
+  const CarrierState& state = f.carrier();
+  const double clearance = world.groundClearance();
+  m_.min_ground_clearance_m = std::min(m_.min_ground_clearance_m, clearance);
+  const Vec3 tp = f.targetPosition();
+  const double dist = (tp - state.p_world).norm();
+  const double horiz = (tp - state.p_world).head<2>().norm();
+  if (log_now) {
+    sums_.dist += dist, sums_.horiz += horiz;
+    ++sums_.n_dist;
+    planErrors(f);
+  }
+  if (series_now) {
+    const FlightParams& p = f.params();
+    SeriesSample smp;
+    smp.t_s = f.time_s();
+    smp.mode = std::max(0, f.pilot().mode());
+    // Pixel error: the truth as the real, tilted camera images it (noise-free),
+    // like the thesis's "pixel error on the actual image".
+    const Vec3 p_cam = cameraFromWorld(state, tp);
+    if (p_cam.z() > p.planner.min_target_height_m) smp.pixel_error_px = projectPinhole(p.perception.intrinsics, p_cam).norm();
+    // u, v: the zero-tilt projection the mode switches use (SPEC).
+    bool in_front = false;
+    const Eigen::Vector2d uv = planner::projectZeroTilt(state.p_world, planner::yawOf(state.q_world_body), tp,
+                                                        p.perception.intrinsics, p.planner.min_target_height_m,
+                                                        &in_front);
+    if (in_front) smp.u_px = uv.x(), smp.v_px = uv.y();
+    smp.horizontal_error_m = horiz;
+    smp.distance_m = dist;
+    smp.altitude_m = clearance;
+    smp.target_clearance_m = tp.z() - world.terrainHeight(tp.x(), tp.y());
+    m_.series.push_back(smp);
+  }
+}
+
+void MetricsObserver::onTick(const Flight& f) {
+  if (f.cameraOn()) {
+    m_.max_detection_gap_s = std::max(m_.max_detection_gap_s, f.time_s() - f.lastValidDetection_s());
+    const int mode = f.pilot().mode();
+    if (mode >= 0 && mode < static_cast<int>(planner::kModeCount)) {
+      m_.time_in_mode_s[static_cast<std::size_t>(mode)] += f.timestep_s();
+    }
+  }
+  sample(f);
+}
+
+void MetricsObserver::onEnd(const Flight& f) {
+  m_.loop_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start_).count();
+  m_.outcome = f.outcome();
+  m_.sim_time_s = f.simTime_s();
+  m_.physics_steps = f.physicsSteps();
+  m_.time_to_catch_s = f.timeToCatch_s();
+  // The tick that found the target lost counts its gap.
+  if (f.outcome() == Outcome::kLost) {
+    m_.max_detection_gap_s = std::max(m_.max_detection_gap_s, f.simTime_s() - f.lastValidDetection_s());
+  }
+  const sim::World& world = f.world();
+  const CarrierState fin = world.carrierState();
+  m_.final_distance_m = (world.targetPosition() - fin.p_world).norm();
+  m_.min_ground_clearance_m = std::min(m_.min_ground_clearance_m, world.groundClearance());
+  m_.tracking_rms_vs_active_plan_m = sums_.n_ctrl ? std::sqrt(sums_.sq_err / static_cast<double>(sums_.n_ctrl)) : 0.0;
+  m_.mean_distance_m = sums_.n_dist ? sums_.dist / static_cast<double>(sums_.n_dist) : 0.0;
+  m_.mean_horizontal_error_m = sums_.n_dist ? sums_.horiz / static_cast<double>(sums_.n_dist) : 0.0;
+  m_.mean_pixel_error_px = sums_.n_pix ? sums_.pix / static_cast<double>(sums_.n_pix) : kNaN;
+  m_.camera_frames = f.cameraFrames();
+  m_.detection_rate_hz = m_.sim_time_s > 0 ? static_cast<double>(m_.camera_frames) / m_.sim_time_s : 0.0;
+  m_.valid_detection_fraction =
+      m_.camera_frames ? static_cast<double>(sums_.n_valid) / static_cast<double>(m_.camera_frames) : 0.0;
+  if (sums_.n_both) {
+    m_.mean_render_analytic_diff_px = sums_.diff_px / static_cast<double>(sums_.n_both);
+    m_.max_render_analytic_diff_px = sums_.diff_px_max;
+    m_.mean_render_analytic_diff_d_m = sums_.diff_d / static_cast<double>(sums_.n_both);
+    m_.max_render_analytic_diff_d_m = sums_.diff_d_max;
+  }
+  m_.mean_replan_us = m_.replans ? sums_.replan_us / static_cast<double>(m_.replans) : 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const double v = sums_.plan_n[i] ? std::sqrt(sums_.plan_sq[i] / static_cast<double>(sums_.plan_n[i])) : kNaN;
+    (i == 0 ? m_.plan_error_0p5s_m : m_.plan_error_1s_m) = v;
+  }
+  if (sums_.n_accel) {
+    m_.accel_cmd_vs_achieved_rms_mps2 = std::sqrt(sums_.cmd_sq / static_cast<double>(sums_.n_accel));
+    m_.accel_ref_vs_achieved_rms_mps2 = std::sqrt(sums_.ref_sq / static_cast<double>(sums_.n_accel));
+  }
+  if (sums_.planned_points) {
+    m_.planned_outside_envelope_fraction =
+        static_cast<double>(sums_.planned_outside) / static_cast<double>(sums_.planned_points);
+  }
+}
+
+}  // namespace rmpcatch::flight

@@ -1,0 +1,25 @@
+#include "rmpcatch/flight/params.hpp"
+
+#include <algorithm>
+
+#include "rmpcatch/common/camera_model.hpp"
+
+namespace rmpcatch::flight {
+
+double PerceptionParams::fovyDeg() const { return rmpcatch::fovyDeg(intrinsics); }
+
+int PerceptionParams::offscreenWidth(bool with_video) const {
+  int w = rendered.width_px > 0 ? rendered.width_px : intrinsics.width_px;
+  if (with_video && video.camera_enabled) w = std::max(w, video.camera_width_px);
+  if (with_video && video.chase_enabled) w = std::max(w, video.chase_width_px);
+  return w;
+}
+
+int PerceptionParams::offscreenHeight(bool with_video) const {
+  int h = rendered.height_px > 0 ? rendered.height_px : intrinsics.height_px;
+  if (with_video && video.camera_enabled) h = std::max(h, video.camera_height_px);
+  if (with_video && video.chase_enabled) h = std::max(h, video.chase_height_px);
+  return h;
+}
+
+}  // namespace rmpcatch::flight

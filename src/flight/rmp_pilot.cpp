@@ -1,0 +1,46 @@
+#include "rmpcatch/flight/rmp_pilot.hpp"
+
+#include <limits>
+
+namespace rmpcatch::flight {
+
+std::unique_ptr<Pilot> makeRmpPilot(const FlightParams& params) { return std::make_unique<RmpPilot>(params); }
+
+RmpPilot::RmpPilot(const FlightParams& params)
+    : params_(params.planner), planner_(std::make_unique<planner::Planner>(params.planner, params.perception.intrinsics)) {}
+
+void RmpPilot::reset(const PilotSetup& setup) {
+  // A new planner: the mode machine starts again from params.initial_mode.
+  planner_ = std::make_unique<planner::Planner>(params_, setup.camera);
+  planner_->setTerrain(setup.terrain);
+  report_ = planner::PlanReport{};
+}
+
+bool RmpPilot::plan(const PilotInput& in, Trajectory& out) {
+  // No new frame: the planner still runs (the ground rule needs no target).
+  const Detection det = in.detection ? *in.detection : Detection{};
+  return planner_->replan(*in.carrier, det, in.t_s, out, &report_) == planner::PlanStatus::kPlanned;
+}
+
+int RmpPilot::mode() const { return static_cast<int>(planner_->mode()); }
+
+std::string RmpPilot::modeName() const { return planner::modeName(planner_->mode()); }
+
+std::vector<std::string> RmpPilot::logColumns() const {
+  return {"uv0_u_px", "uv0_v_px", "plan_d_m", "a_dist_x", "a_dist_y", "a_dist_z", "a_img_x", "a_img_y",
+          "a_img_z",  "a_gnd_x",  "a_gnd_y",  "a_gnd_z",  "a_sum_x",  "a_sum_y",  "a_sum_z"};
+}
+
+void RmpPilot::logValues(std::vector<double>& out) const {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const planner::PlanReport& r = report_;
+  out.push_back(r.target_known ? r.uv_zero_tilt_px.x() : nan);
+  out.push_back(r.target_known ? r.uv_zero_tilt_px.y() : nan);
+  out.push_back(r.target_known ? r.d_m : nan);
+  for (const Vec3* a : {&r.first.a_distance_world, &r.first.a_image_world, &r.first.a_ground_world,
+                        &r.first.a_sum_world}) {
+    out.push_back(a->x()), out.push_back(a->y()), out.push_back(a->z());
+  }
+}
+
+}  // namespace rmpcatch::flight
