@@ -54,6 +54,6 @@ video:
   crf: 23                    # x264 quality, [0, 51]
   preset: veryfast           # x264 preset
   # Chase view when the model has no camera named "chase":
-  chase_distance_m: 5.0
+  chase_distance_m: 5.0      # closest; farther as needed to keep both in the middle 80 %
   chase_azimuth_deg: 225.0
   chase_elevation_deg: -10.0

@@ -8,27 +8,13 @@
 
 namespace rmpcatch::render {
 
-namespace {
-
-// Third-person view that keeps carrier and target in the frame: looks at their
-// midpoint (or 10 m towards the target when they are far apart) and backs off
-// with their separation (0.6 m per m).
-mjvCamera chaseCamera(const sim::World& world, const VideoParams& p) {
-  const Vec3 c = world.carrierState().p_world;
-  const Vec3 d = world.targetPosition() - c;
-  const double sep = std::min(d.norm(), 20.0);
-  const Vec3 lookat = d.norm() > 1e-9 ? Vec3(c + 0.5 * sep * d.normalized()) : c;
-  mjvCamera cam;
-  mjv_defaultCamera(&cam);
-  cam.type = mjCAMERA_FREE;
-  for (int i = 0; i < 3; ++i) cam.lookat[i] = lookat[i];
-  cam.distance = p.chase_distance_m + 0.6 * sep;
-  cam.azimuth = p.chase_azimuth_deg;
-  cam.elevation = p.chase_elevation_deg;
-  return cam;
+ChaseFraming chaseFraming(const VideoParams& p, const mjModel* m) {
+  ChaseFramingParams f;
+  f.min_distance_m = p.chase_distance_m;
+  f.azimuth_deg = p.chase_azimuth_deg;
+  f.elevation_deg = p.chase_elevation_deg;
+  return ChaseFraming(f, FreeCameraProjection(p.chase_width_px, p.chase_height_px, m->vis.global.fovy));
 }
-
-}  // namespace
 
 FlightVideo::FlightVideo(Renderer& renderer, const VideoParams& params, const std::string& dir)
     : renderer_(renderer), p_(params) {
@@ -57,7 +43,16 @@ void FlightVideo::addFrame(const sim::World& world, const OverlayInfo& overlay) 
   }
   if (chase_writer_) {
     const int chase_id = mj_name2id(world.model(), mjOBJ_CAMERA, "chase");
-    const mjvCamera cam = chase_id >= 0 ? fixedCamera(chase_id) : chaseCamera(world, p_);
+    mjvCamera cam;
+    if (chase_id >= 0) {
+      cam = fixedCamera(chase_id);
+    } else {
+      const double dt_s = chase_camera_ ? world.time() - chase_t_s_ : 0.0;
+      chase_camera_ = chaseFraming(p_, world.model())
+                          .at(world.carrierState().p_world, world.targetPosition(), chase_camera_, dt_s);
+      chase_t_s_ = world.time();
+      cam = chase_camera_->toMjv();
+    }
     renderer_.render(d, cam, p_.chase_width_px, p_.chase_height_px, RenderOptions::full(), &chase_);
     chase_writer_->write(chase_);  // the writer flips bottom-up rows itself
   }

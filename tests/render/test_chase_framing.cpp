@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <unistd.h>
 
 #include "render_fixture.hpp"
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/perception/blob_detector.hpp"
 #include "rmpcatch/render/chase_framing.hpp"
+#include "rmpcatch/render/video.hpp"
 
 using namespace rmpcatch;
 using namespace rmpcatch::render;
@@ -238,4 +241,47 @@ TEST(ChaseFraming, BodyRadiusBoundsEveryDrawnGeomOfCarrierAndTarget) {
     ++checked;
   }
   EXPECT_GT(checked, 40);
+}
+
+// FlightVideo renders the chase view from ChaseFraming: the target, rendered in
+// the chase frame while it climbs away from the carrier, stays in the middle 80 %.
+TEST(FlightVideo, ChaseFramesKeepTheRenderedTargetInTheMiddle80Percent) {
+  sim::World w(test::worldParams());
+  Renderer& r = test::sharedRenderer(w.model());
+  VideoParams vp;
+  vp.camera_enabled = false;
+  const auto dir = std::filesystem::temp_directory_path() / ("rmpcatch_test_chase_" + std::to_string(getpid()));
+  FlightVideo video(r, vp, dir.string());
+  w.reset(Vec3(0, 0, 10), 0.0, Vec3(0.5, 0, 11));
+  w.setHoverThrust();
+  perception::BlobDetector blobs;
+  const ChaseFraming f = chaseFraming(vp, w.model());
+  double worst_blob_ndc = 0.0;
+  for (int step = 0; step <= 1000; ++step) {  // 2 s at 500 Hz: the target climbs and drifts 0 → 24 m away
+    const double t = w.time();
+    w.setTargetPosition(Vec3(0.5 + 6.0 * t, -3.0 * t, 11.0 + 8.0 * t));
+    if (video.frameDue(t)) {
+      video.addFrame(w, OverlayInfo{});
+      ASSERT_TRUE(video.lastChaseCamera().has_value());
+      const FreeCamera cam = *video.lastChaseCamera();
+      EXPECT_LE(worstReach(f, cam, w.carrierState().p_world, w.targetPosition()), 0.8 + 1e-9) << "t " << t;
+      if (video.frames() % 10 == 1) {  // every tenth frame: render the same view and find the target
+        Image img;
+        r.render(w.data(), cam.toMjv(), vp.chase_width_px, vp.chase_height_px, RenderOptions::targetOnly(), &img);
+        const perception::Blob& b = blobs.find(img.view());
+        ASSERT_TRUE(b.found) << "t " << t;
+        const double half_w = 0.5 * vp.chase_width_px, half_h = 0.5 * vp.chase_height_px;
+        for (double col : {b.col_min + 0.0, b.col_max + 1.0})
+          worst_blob_ndc = std::max(worst_blob_ndc, std::fabs(col - half_w) / half_w);
+        for (double row : {b.row_min + 0.0, b.row_max + 1.0})
+          worst_blob_ndc = std::max(worst_blob_ndc, std::fabs(row - half_h) / half_h);
+      }
+    }
+    w.step();
+  }
+  video.close();
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(video.frames(), 61);
+  EXPECT_GT(worst_blob_ndc, 0.0);
+  EXPECT_LE(worst_blob_ndc, 0.8) << "rendered target's farthest pixel edge, ndc";
 }

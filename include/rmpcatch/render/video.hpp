@@ -5,11 +5,13 @@
 // camera and chase videos frame by frame.
 #include <array>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "rmpcatch/common/types.hpp"
+#include "rmpcatch/render/chase_framing.hpp"
 #include "rmpcatch/render/detector.hpp"
 #include "rmpcatch/render/renderer.hpp"
 
@@ -102,13 +104,18 @@ struct VideoParams {
   int chase_width_px = 960;
   int chase_height_px = 540;
   double fps = 30.0;
-  /// Chase view when the model has no camera named "chase": looks at the midpoint
-  /// of carrier and target from chase_distance_m + 0.6 x their separation (≤ 20 m).
+  /// Chase view when the model has no camera named "chase" (ChaseFraming): looks
+  /// at the carrier–target midpoint from this direction, from chase_distance_m or
+  /// farther, as far as keeps both bodies inside the middle 80 % of the frame.
   double chase_distance_m = 5.0;
   double chase_azimuth_deg = 225.0;
   double chase_elevation_deg = -10.0;
   EncoderParams encoder;
 };
+
+/// The chase framing these parameters give in a model (its free-camera fovy,
+/// m->vis.global.fovy, and the chase video's aspect).
+ChaseFraming chaseFraming(const VideoParams& params, const mjModel* m);
 
 /// DIR/camera.mp4 (upward camera + overlay) and DIR/chase.mp4 (third person).
 /// Call frameDue/addFrame once per physics step; frames at k / fps.
@@ -122,6 +129,8 @@ class FlightVideo {
   void close();
   int frames() const { return frames_; }
   const Image& lastCameraFrame() const { return camera_; }
+  /// The free camera of the last chase frame (none yet, or the model's own "chase" camera).
+  const std::optional<FreeCamera>& lastChaseCamera() const { return chase_camera_; }
 
  private:
   Renderer& renderer_;
@@ -131,6 +140,8 @@ class FlightVideo {
   Image camera_, chase_;
   double next_t_s_ = 0.0;
   int frames_ = 0;
+  std::optional<FreeCamera> chase_camera_;  // the framing's filter state
+  double chase_t_s_ = 0.0;                  // time of chase_camera_
 };
 
 }  // namespace rmpcatch::render
