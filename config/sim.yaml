@@ -19,10 +19,12 @@ pilot:
   #               worked example of docs/PILOTS.md)
   kind: rmp
   pursuit:
-    standoff_m: 3.0          # aim this far below the target, m
+    standoff_m: 5.0          # follow this far below the target, m
+    catch_radius_m: 0.5      # catching: climb into the target once horizontally this close, m
     gain_per_s2: 1.5         # acceleration per metre of position error
-    damping_per_s: 2.0       # acceleration per m/s of velocity
-    max_accel_mps2: 5.0      # bound on the commanded acceleration
+    damping_per_s: 2.5       # acceleration per m/s of velocity relative to the target
+    max_accel_mps2: 6.0      # bound on the commanded acceleration, m/s²
+    velocity_filter: 0.2     # weight of a new target-velocity sample, (0, 1]
 
 carrier:
   start: [0.0, 0.0, 10.0]    # initial position, m, world ENU

@@ -40,6 +40,8 @@ ScenarioParams loadScenario(const Config& config) {
   s.pilot.kind = pi.getEnum("kind", flight::pilotKinds());
   const ConfigNode pu = pi.child("pursuit");
   s.pilot.pursuit.standoff_m = pu.getDouble("standoff_m", Range::closed(0.0, 100.0));
+  s.pilot.pursuit.catch_radius_m = pu.getDouble("catch_radius_m", Range::closed(0.0, 10.0));
+  s.pilot.pursuit.velocity_filter = pu.getDouble("velocity_filter", Range::openClosed(0.0, 1.0));
   s.pilot.pursuit.gain_per_s2 = pu.getDouble("gain_per_s2", Range::above(0.0));
   s.pilot.pursuit.damping_per_s = pu.getDouble("damping_per_s", Range::atLeast(0.0));
   s.pilot.pursuit.max_accel_mps2 = pu.getDouble("max_accel_mps2", Range::above(0.0));

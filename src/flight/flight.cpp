@@ -1,5 +1,6 @@
 #include "rmpcatch/flight/flight.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -71,6 +72,17 @@ std::unique_ptr<render::Detector> makeDetector(const PerceptionParams& p, render
 
 Flight::Flight(const FlightParams& params, FlightResources* resources)
     : params_(params), res_(resources ? resources : &local_resources_) {
+  pilot_ = makePilot(params_);
+  init();
+}
+
+Flight::Flight(const FlightParams& params, std::unique_ptr<Pilot> pilot, FlightResources* resources)
+    : params_(params), res_(resources ? resources : &local_resources_), pilot_(std::move(pilot)) {
+  if (!pilot_) throw std::invalid_argument("flight: no pilot");
+  init();
+}
+
+void Flight::init() {
   dt_ = params_.world.timestep_s;
   n_ticks_ = static_cast<std::uint64_t>(std::llround(params_.duration_s / dt_));
   ctrl_ticks_ = periodTicks(params_.controller.rate_hz, dt_, "controller.rate_hz");
@@ -78,7 +90,6 @@ Flight::Flight(const FlightParams& params, FlightResources* resources)
   log_ticks_ = periodTicks(params_.log_rate_hz, dt_, "sim.log_rate_hz");
 
   world_ = std::make_unique<sim::World>(params_.world);
-  pilot_ = makePilot(params_);
   camera_on_ = pilot_->usesCamera();
   catch_rule_ = params_.catch_enabled && camera_on_;
   controller_ = std::make_unique<control::TrackingController>(params_.controller, world_->vehicle());
@@ -93,6 +104,10 @@ Flight::Flight(const FlightParams& params, FlightResources* resources)
 Flight::~Flight() = default;
 
 void Flight::attach(FlightObserver& observer) { observers_.push_back(&observer); }
+
+void Flight::detach(FlightObserver& observer) {
+  observers_.erase(std::remove(observers_.begin(), observers_.end(), &observer), observers_.end());
+}
 
 render::Renderer& Flight::renderer() {
   if (!res_->renderer) res_->renderer = std::make_unique<render::Renderer>(world_->model());

@@ -9,15 +9,18 @@ namespace rmpcatch::flight {
 
 std::unique_ptr<Pilot> makePursuitPilot(const FlightParams& params) { return std::make_unique<PursuitPilot>(params); }
 
-PursuitPilot::PursuitPilot(const FlightParams& params) : p_(params.pilot.pursuit), camera_(params.perception.intrinsics) {}
+PursuitPilot::PursuitPilot(const FlightParams& params)
+    : p_(params.pilot.pursuit), catching_(params.catch_enabled), camera_(params.perception.intrinsics) {}
 
 void PursuitPilot::reset(const PilotSetup& setup) {
   camera_ = setup.camera;
-  goal_world_ = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  have_target_ = false;
+  target_v_.setZero();
+  goal_world_ = Vec3::Constant(kNaN);
 }
 
-Vec3 PursuitPilot::acceleration(const Vec3& p, const Vec3& v, const Vec3& goal) const {
-  Vec3 a = p_.gain_per_s2 * (goal - p) - p_.damping_per_s * v;
+Vec3 PursuitPilot::acceleration(const Vec3& p, const Vec3& v, const Vec3& goal, const Vec3& goal_v) const {
+  Vec3 a = p_.gain_per_s2 * (goal - p) + p_.damping_per_s * (goal_v - v);
   const double n = a.norm();
   if (n > p_.max_accel_mps2) a *= p_.max_accel_mps2 / n;
   return a;
@@ -31,16 +34,27 @@ bool PursuitPilot::plan(const PilotInput& in, Trajectory& out) {
   // The target in the world: the detection's ray in the real, tilted camera.
   const Vec3 target = s.p_world + s.q_world_body.normalized() *
                                       backProjectPinhole(camera_, Eigen::Vector2d(det.u_px, det.v_px), det.d_m);
-  goal_world_ = target - Vec3(0, 0, p_.standoff_m);
+  if (have_target_ && det.t_s > target_t_s_) {
+    const Vec3 v_sample = (target - target_p_) / (det.t_s - target_t_s_);
+    target_v_ += p_.velocity_filter * (v_sample - target_v_);
+  }
+  have_target_ = true;
+  target_t_s_ = det.t_s;
+  target_p_ = target;
 
-  // Semi-implicit Euler of the point mass towards the goal, target held still.
+  const bool below = (target - s.p_world).head<2>().norm() < p_.catch_radius_m;
+  const double standoff = catching_ && below ? 0.0 : p_.standoff_m;
+  goal_world_ = target - Vec3(0, 0, standoff);
+
+  // Semi-implicit Euler of the point mass towards the goal, which moves on at
+  // the target's estimated velocity.
   out.t_start_s = in.t_s;
   out.dt_s = kDt;
   out.points.resize(kPoints);
   const double yaw = planner::yawOf(s.q_world_body);
-  Vec3 p = s.p_world, v = s.v_world;
+  Vec3 p = s.p_world, v = s.v_world, goal = goal_world_;
   for (int i = 0; i < kPoints; ++i) {
-    const Vec3 a = acceleration(p, v, goal_world_);
+    const Vec3 a = acceleration(p, v, goal, target_v_);
     TrajectoryPoint& tp = out.points[static_cast<std::size_t>(i)];
     tp.p_world = p;
     tp.v_world = v;
@@ -48,12 +62,18 @@ bool PursuitPilot::plan(const PilotInput& in, Trajectory& out) {
     tp.yaw_rad = yaw;
     v += kDt * a;
     p += kDt * v;
+    goal += kDt * target_v_;
   }
   return true;
 }
 
+std::vector<std::string> PursuitPilot::logColumns() const {
+  return {"goal_x_m", "goal_y_m", "goal_z_m", "target_vx_mps", "target_vy_mps", "target_vz_mps"};
+}
+
 void PursuitPilot::logValues(std::vector<double>& out) const {
   out.push_back(goal_world_.x()), out.push_back(goal_world_.y()), out.push_back(goal_world_.z());
+  out.push_back(target_v_.x()), out.push_back(target_v_.y()), out.push_back(target_v_.z());
 }
 
 }  // namespace rmpcatch::flight

@@ -6,8 +6,17 @@ namespace rmpcatch::flight {
 
 std::unique_ptr<Pilot> makeRmpPilot(const FlightParams& params) { return std::make_unique<RmpPilot>(params); }
 
+namespace {
+// The flight's catch switch is the one knob: the planner's follow → catch rule follows it.
+planner::PlannerParams plannerParams(const FlightParams& p) {
+  planner::PlannerParams pp = p.planner;
+  pp.catching_enabled = p.catch_enabled;
+  return pp;
+}
+}  // namespace
+
 RmpPilot::RmpPilot(const FlightParams& params)
-    : params_(params.planner), planner_(std::make_unique<planner::Planner>(params.planner, params.perception.intrinsics)) {}
+    : params_(plannerParams(params)), planner_(std::make_unique<planner::Planner>(params_, params.perception.intrinsics)) {}
 
 void RmpPilot::reset(const PilotSetup& setup) {
   // A new planner: the mode machine starts again from params.initial_mode.

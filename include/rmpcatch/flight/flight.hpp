@@ -59,12 +59,16 @@ class Flight {
   /// may be null: the flight then owns its renderer. Throws sim::ModelError for
   /// a bad model and std::invalid_argument for parameters out of range.
   explicit Flight(const FlightParams& params, FlightResources* resources = nullptr);
+  /// The same with a pilot of the caller's (not from the registry), e.g. a test's or Python's.
+  Flight(const FlightParams& params, std::unique_ptr<Pilot> pilot, FlightResources* resources = nullptr);
   ~Flight();
   Flight(const Flight&) = delete;
   Flight& operator=(const Flight&) = delete;
 
-  /// Attach before reset()/run(); not owned, must outlive the flight's use.
+  /// Attach before reset()/run(); not owned: it must outlive the flight or be
+  /// detached first.
   void attach(FlightObserver& observer);
+  void detach(FlightObserver& observer);
 
   /// Starts the flight again from t = 0 with `seed` (target start, path, noise).
   void reset(std::uint64_t seed);
@@ -116,6 +120,7 @@ class Flight {
   render::Renderer& renderer();
 
  private:
+  void init();
   void endWith(Outcome o, double sim_time_s);
   void finish();
   void cameraTick(std::uint64_t k, double t);

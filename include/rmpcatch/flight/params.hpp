@@ -54,10 +54,12 @@ struct PerceptionParams {
 
 /// The worked example pilot of docs/PILOTS.md (flight/pursuit_pilot.hpp).
 struct PursuitParams {
-  double standoff_m = 3.0;            ///< aim this far below the target
+  double standoff_m = 5.0;            ///< follow this far below the target
+  double catch_radius_m = 0.5;        ///< catching: horizontally this close, climb into the target
   double gain_per_s2 = 1.5;           ///< acceleration per metre of position error
-  double damping_per_s = 2.0;         ///< acceleration per m/s of velocity
-  double max_accel_mps2 = 5.0;        ///< bound on the commanded acceleration
+  double damping_per_s = 2.5;         ///< acceleration per m/s of velocity relative to the target
+  double max_accel_mps2 = 6.0;        ///< bound on the commanded acceleration
+  double velocity_filter = 0.2;       ///< weight of a new target velocity sample (first-order filter), (0, 1]
 };
 
 /// Who makes the carrier's reference trajectory (flight/pilot_registry.cpp).
@@ -71,7 +73,10 @@ struct FlightParams {
   std::uint64_t seed = 1;
   double duration_s = 40.0;
   PilotParams pilot;
-  bool catch_enabled = true;  ///< the catch rule ends the flight (for pilots that seek the target)
+  /// Catching on: the catch rule ends the flight (pilots that use the camera),
+  /// and the rmp pilot may switch to catch (this overrides planner.catching_enabled;
+  /// the YAML key is planner.switches.catching_enabled).
+  bool catch_enabled = true;
 
   Vec3 carrier_start = Vec3(0, 0, 10);
   double carrier_yaw_rad = 0.0;
