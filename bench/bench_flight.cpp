@@ -9,6 +9,7 @@
 #include "rmpcatch/sim/world.hpp"
 
 using namespace rmpcatch;
+using namespace rmpcatch::experiments;
 
 namespace {
 

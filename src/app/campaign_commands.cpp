@@ -19,6 +19,8 @@ namespace fs = std::filesystem;
 
 namespace rmpcatch::app {
 
+using namespace rmpcatch::experiments;
+
 namespace {
 
 struct CampaignArgs {

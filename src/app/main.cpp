@@ -31,8 +31,8 @@ struct RunArgs {
 int runCommand(const RunArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (a.seed_given) sets.push_back("scenario.seed=" + std::to_string(a.seed));
-  const rmpcatch::ScenarioParams s = rmpcatch::loadScenario(a.scenario, sets);
-  rmpcatch::FlightOptions o;
+  const rmpcatch::experiments::ScenarioParams s = rmpcatch::experiments::loadScenario(a.scenario, sets);
+  rmpcatch::experiments::FlightOptions o;
   if (a.out.empty()) {
     // The default folder never replaces an earlier flight: renders/<name>-<seed>,
     // then -<seed>.2, -<seed>.3, ... (an explicit --out refuses instead, unless --force).
@@ -47,10 +47,10 @@ int runCommand(const RunArgs& a) {
   o.overwrite = a.force;
   o.write_log = !a.no_log;
   o.video = a.video;
-  const rmpcatch::FlightMetrics m = rmpcatch::runFlight(s, o);
+  const rmpcatch::flight::FlightMetrics m = rmpcatch::experiments::runFlight(s, o);
   if (!a.quiet) {
     std::printf("%s: %s after %.2f s (wall %.2f s, %.1fx real time), min clearance %.2f m, plan error at 1 s %.2f m",
-                o.out_dir.c_str(), rmpcatch::outcomeName(m.outcome), m.sim_time_s, m.wall_time_s, m.real_time_factor,
+                o.out_dir.c_str(), rmpcatch::flight::outcomeName(m.outcome), m.sim_time_s, m.wall_time_s, m.real_time_factor,
                 m.min_ground_clearance_m, m.plan_error_1s_m);
     if (m.camera_frames > 0) {
       std::printf(", detector %s, %.0f%% frames valid, mean distance %.2f m", m.detector.c_str(),
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
     for (const auto& c : campaign_cmds) {
       if (*c.sub) return c.run();
     }
-  } catch (const rmpcatch::ConfigError& e) {
+  } catch (const rmpcatch::experiments::ConfigError& e) {
     std::fprintf(stderr, "rmpcatch: %s\n", e.what());
     return kExitBadInput;
   } catch (const rmpcatch::sim::ModelError& e) {

@@ -14,7 +14,7 @@
 
 namespace fs = std::filesystem;
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 namespace {
 
@@ -463,4 +463,4 @@ Campaign loadCampaignText(const std::string& text, const std::string& origin, co
   return camp;
 }
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

@@ -17,7 +17,7 @@
 
 namespace fs = std::filesystem;
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 namespace {
 
@@ -670,4 +670,4 @@ std::string resultsReport(const std::vector<std::string>& dirs, const std::strin
   return md.str();
 }
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

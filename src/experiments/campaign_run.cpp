@@ -24,7 +24,7 @@
 
 namespace fs = std::filesystem;
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 namespace {
 
@@ -330,4 +330,4 @@ std::function<void(const CampaignProgress&, bool)> makeProgressPrinter(const std
   };
 }
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

@@ -6,7 +6,7 @@
 #include "rmpcatch/common/resources.hpp"
 #include "rmpcatch/experiments/output.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 namespace {
 
@@ -365,4 +365,4 @@ std::string Config::dump() const {
   return out.c_str();
 }
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

@@ -10,7 +10,7 @@
 #include "rmpcatch/flight/video_observer.hpp"
 #include "rmpcatch/planner/params.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, FlightResources* resources) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -109,4 +109,4 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
   return j;
 }
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 control::ControllerParams loadControllerParams(const ConfigNode& c) {
   namespace limits = control::limits;
@@ -41,4 +41,4 @@ control::ControllerParams loadControllerParams(const ConfigNode& c) {
   return p;
 }
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

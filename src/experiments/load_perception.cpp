@@ -4,7 +4,7 @@
 
 #include "rmpcatch/common/camera_model.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 flight::PerceptionParams loadPerception(const ConfigNode& root) {
   flight::PerceptionParams c;
@@ -92,4 +92,4 @@ flight::PerceptionParams loadPerception(const ConfigNode& root) {
   return c;
 }
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

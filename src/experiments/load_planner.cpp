@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 namespace {
 
@@ -114,4 +114,4 @@ planner::PlannerParams loadPlannerParams(const ConfigNode& c) {
   return p;
 }
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

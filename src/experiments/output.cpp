@@ -13,7 +13,7 @@
 
 namespace fs = std::filesystem;
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 void writeFileAtomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
@@ -85,4 +85,4 @@ std::string fmtDouble(double x) {
   return buf;
 }
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

@@ -8,7 +8,7 @@
 #include "rmpcatch/flight/clock.hpp"
 #include "rmpcatch/flight/pilot.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 namespace {
 
@@ -150,4 +150,4 @@ ScenarioParams loadScenario(const std::string& file, const std::vector<std::stri
   return loadScenario(c);
 }
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

@@ -16,6 +16,7 @@
 
 namespace fs = std::filesystem;
 using namespace rmpcatch;
+using namespace rmpcatch::experiments;
 
 namespace {
 

@@ -20,6 +20,7 @@
 #include "rmpcatch/sim/world.hpp"
 
 using namespace rmpcatch;
+using namespace rmpcatch::experiments;
 namespace fs = std::filesystem;
 
 namespace {

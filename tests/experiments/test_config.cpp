@@ -8,6 +8,7 @@
 #include "rmpcatch/experiments/scenario.hpp"
 
 using namespace rmpcatch;
+using namespace rmpcatch::experiments;
 
 namespace {
 std::string errorOf(const std::function<void()>& f) {

@@ -9,6 +9,7 @@
 #include "rmpcatch/experiments/flight.hpp"
 
 using namespace rmpcatch;
+using namespace rmpcatch::experiments;
 namespace fs = std::filesystem;
 
 namespace {

@@ -11,6 +11,7 @@
 #include "rmpcatch/experiments/flight.hpp"
 
 using namespace rmpcatch;
+using namespace rmpcatch::experiments;
 using planner::Mode;
 
 namespace {

@@ -17,7 +17,7 @@
 
 #include "rmpcatch/experiments/scenario.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 /// What counts as a successful flight (SPEC "The experiments").
 enum class SuccessCriterion { kFollowed, kCaught, kNotCrashed };
@@ -157,4 +157,4 @@ std::string runPlotsScript(const std::string& dir, bool quiet);
 /// otherwise.
 std::function<void(const CampaignProgress&, bool)> makeProgressPrinter(const std::string& name, bool tty);
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

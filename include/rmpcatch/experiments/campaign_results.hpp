@@ -13,7 +13,7 @@
 #include "rmpcatch/experiments/campaign.hpp"
 #include "rmpcatch/experiments/flight.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 struct Interval {
   double lo = 0.0;
@@ -101,4 +101,4 @@ MergeReport mergeCampaignDirs(const std::string& out, const std::vector<std::str
 std::string resultsReport(const std::vector<std::string>& dirs, const std::string& out_file,
                           const std::string& command, const std::string& notes_file);
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

@@ -16,7 +16,7 @@
 #include "rmpcatch/common/range.hpp"
 #include "rmpcatch/common/types.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 /// Bad input (file, YAML, key, type or range). `what()` is one line.
 class ConfigError : public std::runtime_error {
@@ -100,4 +100,4 @@ class Config {
   std::shared_ptr<Origins> origins_ = std::make_shared<Origins>();
 };
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

@@ -10,7 +10,7 @@
 #include "rmpcatch/flight/flight.hpp"
 #include "rmpcatch/flight/metrics.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 using flight::FlightMetrics;
 using flight::FlightResources;
@@ -37,4 +37,4 @@ FlightMetrics runFlight(const ScenarioParams& scenario, const FlightOptions& opt
 /// The summary.json document of a flight.
 nlohmann::json summaryJson(const ScenarioParams& scenario, const FlightMetrics& m);
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

@@ -4,10 +4,10 @@
 #include "rmpcatch/control/controller_params.hpp"
 #include "rmpcatch/experiments/config.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 /// Every key is required (the embedded defaults provide them); throws
 /// ConfigError naming file, key and allowed range for a bad value.
 control::ControllerParams loadControllerParams(const ConfigNode& controller_section);
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

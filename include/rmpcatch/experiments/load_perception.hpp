@@ -4,10 +4,10 @@
 #include "rmpcatch/experiments/config.hpp"
 #include "rmpcatch/flight/params.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 /// `root` is the configuration's root node; every key is required (the embedded
 /// defaults provide them). Throws ConfigError naming file, key and range.
 flight::PerceptionParams loadPerception(const ConfigNode& root);
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

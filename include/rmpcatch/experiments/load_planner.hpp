@@ -4,7 +4,7 @@
 #include "rmpcatch/experiments/config.hpp"
 #include "rmpcatch/planner/params.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 /// Every key is required (the embedded defaults provide them); throws
 /// ConfigError naming file, key and allowed range for a bad value, including
@@ -12,4 +12,4 @@ namespace rmpcatch {
 /// inner < return < recover, exit thresholds on the right side of the enter ones).
 planner::PlannerParams loadPlannerParams(const ConfigNode& planner_section);
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

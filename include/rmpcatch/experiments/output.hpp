@@ -7,7 +7,7 @@
 
 #include <string>
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 /// Writes `content` to `path` atomically: a temporary file in the same folder,
 /// flushed, then renamed over `path`. Throws std::runtime_error on failure.
@@ -26,4 +26,4 @@ nlohmann::json yamlToJson(const YAML::Node& node);
 /// Formats a double for CSV/JSON with round-trip precision ("nan" for NaN).
 std::string fmtDouble(double x);
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments

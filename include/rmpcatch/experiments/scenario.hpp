@@ -8,7 +8,7 @@
 #include "rmpcatch/experiments/config.hpp"
 #include "rmpcatch/flight/params.hpp"
 
-namespace rmpcatch {
+namespace rmpcatch::experiments {
 
 using flight::OutcomeParams;
 
@@ -27,4 +27,4 @@ ScenarioParams loadScenario(const std::string& scenario_file, const std::vector<
 /// rate does not divide the physics rate.
 int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, const std::string& key);
 
-}  // namespace rmpcatch
+}  // namespace rmpcatch::experiments
