@@ -363,6 +363,12 @@ std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results)
             hc = col("settled_horizontal_error_m"), dc = col("settled_distance_m"), mc = col("min_clearance_m");
   std::vector<Mean> ttc(c.cells.size()), pix(c.cells.size()), hor(c.cells.size()), dist(c.cells.size());
   std::vector<std::map<std::string, int>> outcomes(c.cells.size());
+  const int p05c = col("plan_error_0p5s_m"), p1c = col("plan_error_1s_m"), trc = col("tracking_rms_vs_active_plan_m"),
+            acc = col("accel_cmd_vs_achieved_rms_mps2"), tlc = col("time_at_limit_s"), stc = col("sim_time_s"),
+            mpc = col("max_planned_accel_mps2"), ofc = col("planned_outside_envelope_fraction");
+  const bool tracking = p05c >= 0 && p1c >= 0 && trc >= 0 && acc >= 0 && tlc >= 0 && mpc >= 0 && ofc >= 0;
+  std::vector<Mean> p05(c.cells.size()), p1(c.cells.size()), trk(c.cells.size()), acm(c.cells.size()),
+      lim(c.cells.size()), outside(c.cells.size());
   for (std::size_t i = 0; i < results.rows.size(); ++i) {
     const auto& r = results.rows[i];
     const auto ci = static_cast<std::size_t>(keys[i].first);
@@ -376,6 +382,14 @@ std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results)
     if (ok) pix[ci].add(toDouble(get(pc))), hor[ci].add(toDouble(get(hc))), dist[ci].add(toDouble(get(dc)));
     const double mcl = toDouble(get(mc));
     if (std::isfinite(mcl) && !(s.min_clearance_m <= mcl)) s.min_clearance_m = mcl;
+    if (tracking) {
+      p05[ci].add(toDouble(get(p05c))), p1[ci].add(toDouble(get(p1c))), trk[ci].add(toDouble(get(trc)));
+      acm[ci].add(toDouble(get(acc))), outside[ci].add(toDouble(get(ofc)));
+      const double T = toDouble(get(stc));
+      if (T > 0) lim[ci].add(toDouble(get(tlc)) / T);
+      const double mp = toDouble(get(mpc));
+      if (std::isfinite(mp) && !(s.max_planned_accel_mps2 >= mp)) s.max_planned_accel_mps2 = mp;
+    }
   }
   for (std::size_t ci = 0; ci < st.size(); ++ci) {
     st[ci].ci = wilsonInterval(st[ci].successes, st[ci].n);
@@ -384,6 +398,13 @@ std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results)
     st[ci].settled_horizontal_error_m = hor[ci].value();
     st[ci].settled_distance_m = dist[ci].value();
     for (const auto& [o, n] : outcomes[ci]) st[ci].outcomes.emplace_back(o, n);
+    st[ci].has_tracking = tracking;
+    st[ci].plan_error_0p5s_m = p05[ci].value();
+    st[ci].plan_error_1s_m = p1[ci].value();
+    st[ci].tracking_rms_vs_active_plan_m = trk[ci].value();
+    st[ci].accel_cmd_vs_achieved_rms_mps2 = acm[ci].value();
+    st[ci].time_at_limit_fraction = lim[ci].value();
+    st[ci].planned_outside_envelope_fraction = outside[ci].value();
   }
   return st;
 }
@@ -394,6 +415,31 @@ std::string outcomesText(const CellStats& s) {
   std::string t;
   for (const auto& [o, n] : s.outcomes) t += (t.empty() ? "" : ", ") + o + " " + std::to_string(n);
   return t;
+}
+
+/// The tracking table of a campaign (docs/METRICS.md), or "" for results that
+/// predate the tracking columns.
+std::string trackingMarkdown(const CampaignInfo& c, const std::vector<CellStats>& st) {
+  if (st.empty() || !st.front().has_tracking) return "";
+  std::ostringstream md;
+  md << "Tracking, means over every flight of a cell (docs/METRICS.md): the carrier against what the plan issued "
+        "0.5 s / 1 s earlier said it would be now, against the plan it is flying (restarts at every replanning), "
+        "the acceleration asked for against the one achieved, the time at the tilt/thrust/rotor limit, and the "
+        "plans against the airframe's envelope.\n\n";
+  md << "| cell | plan error 0.5 s [m] | plan error 1 s [m] | vs active plan [m] | accel cmd − achieved RMS [m/s²] | "
+        "time at limit | max planned accel [m/s²] | planned points outside envelope |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < c.cells.size(); ++i) {
+    const CellStats& s = st[i];
+    md << "| " << c.cells[i].name << " | " << fmt(s.plan_error_0p5s_m, 2) << " | " << fmt(s.plan_error_1s_m, 2) << " | "
+       << fmt(s.tracking_rms_vs_active_plan_m, 4) << " | " << fmt(s.accel_cmd_vs_achieved_rms_mps2, 2) << " | "
+       << (std::isfinite(s.time_at_limit_fraction) ? fmt(100.0 * s.time_at_limit_fraction, 1) + " %" : "–") << " | "
+       << fmt(s.max_planned_accel_mps2, 1) << " | "
+       << (std::isfinite(s.planned_outside_envelope_fraction) ? fmt(100.0 * s.planned_outside_envelope_fraction, 1) + " %" : "–")
+       << " |\n";
+  }
+  md << "\n";
+  return md.str();
 }
 
 std::string runsMarkdown(const nlohmann::json& runs) {
@@ -443,6 +489,7 @@ std::string summaryMarkdown(const CampaignInfo& c, const nlohmann::json& runs, c
        << fmt(s.settled_distance_m, 2) << " | " << fmt(s.mean_time_to_catch_s, 1) << " | "
        << fmt(s.min_clearance_m, 2) << " |\n";
   }
+  md << "\n" << trackingMarkdown(c, st);
   return md.str();
 }
 
@@ -637,7 +684,7 @@ std::string resultsReport(const std::vector<std::string>& dirs, const std::strin
       if (any_dist) md << " " << th(cell.thesis.distance_m) << " | " << fmt(s.settled_distance_m, 2) << " |";
       md << " " << fmt(s.min_clearance_m, 2) << " |\n";
     }
-    md << "\n";
+    md << "\n" << trackingMarkdown(c, st);
     std::vector<std::string> notes;
     for (const auto& cell : c.cells) {
       if (!cell.thesis.note.empty()) notes.push_back("- " + cell.name + ": " + cell.thesis.note);

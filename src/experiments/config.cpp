@@ -266,6 +266,18 @@ Config Config::defaults() {
 
 namespace {
 
+// Keys that existed in earlier versions: the error says where they went.
+std::string movedKeyHint(const std::string& dotted_key) {
+  static const std::pair<const char*, const char*> kMoved[] = {
+      {"scenario.pilot", "moved to pilot.kind (planner is now rmp; waypoints, hover unchanged)"},
+      {"detector.noise.seed_stream", "removed: the noise stream is fixed (common/seed_streams.hpp)"},
+  };
+  for (const auto& [key, hint] : kMoved) {
+    if (dotted_key == key) return hint;
+  }
+  return "";
+}
+
 // Recursively overlays src onto dst. Maps in the defaults are schemas: their
 // keys are the allowed keys. A default that is an empty map ({}) is open: any
 // keys may be added below it. Scalars and lists are replaced whole.
@@ -281,7 +293,9 @@ void overlayNode(YAML::Node dst, const YAML::Node& src, const std::string& path,
         for (auto jt = dst.begin(); jt != dst.end(); ++jt) {
           allowed += (allowed.empty() ? "" : ", ") + jt->first.as<std::string>();
         }
-        throw ConfigError(origin + ": " + kp + ": unknown key (allowed here: " + allowed + ")");
+        const std::string moved = movedKeyHint(kp);
+        throw ConfigError(origin + ": " + kp + ": " +
+                          (moved.empty() ? "unknown key (allowed here: " + allowed + ")" : moved));
       }
       dst[key] = YAML::Clone(it->second);
       origins[kp] = origin;

@@ -258,3 +258,16 @@ TEST(Config, ParseYamlNamesOriginLineAndColumn) {
   EXPECT_EQ(e.rfind("x.yaml: malformed YAML at line", 0), 0u) << e;
   EXPECT_NE(e.find("column"), std::string::npos) << e;
 }
+
+TEST(Config, AMovedKeySaysWhereItWent) {
+  Config c = Config::defaults();
+  const std::string e = errorOf([&] { c.overlayText("scenario:\n  pilot: planner\n", "old.yaml"); });
+  EXPECT_EQ(e, "old.yaml: scenario.pilot: moved to pilot.kind (planner is now rmp; waypoints, hover unchanged)");
+}
+
+TEST(Config, PilotKindIsOneOfTheRegisteredPilots) {
+  Config c = Config::defaults();
+  c.overlayText("pilot:\n  kind: autopilot\n", "p.yaml");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e, "p.yaml: pilot.kind: must be one of {rmp, waypoints, hover, pursuit}, got 'autopilot'");
+}

@@ -71,6 +71,15 @@ struct CellStats {
   double settled_horizontal_error_m = kNaN;
   double settled_distance_m = kNaN;
   double min_clearance_m = kNaN;             ///< minimum over all flights
+  // Tracking, means over all flights of the cell (docs/METRICS.md); NaN when
+  // the results predate these columns.
+  bool has_tracking = false;
+  double plan_error_0p5s_m = kNaN, plan_error_1s_m = kNaN;
+  double tracking_rms_vs_active_plan_m = kNaN;
+  double accel_cmd_vs_achieved_rms_mps2 = kNaN;
+  double time_at_limit_fraction = kNaN;          ///< time at a limit / flight time
+  double max_planned_accel_mps2 = kNaN;          ///< maximum over the cell's flights
+  double planned_outside_envelope_fraction = kNaN;
   std::vector<std::pair<std::string, int>> outcomes;  ///< outcome → count
 };
 std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results);
