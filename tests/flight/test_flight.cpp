@@ -205,7 +205,7 @@ TEST(Pilots, PursuitExampleCatchesAStationaryTarget) {
   p.pilot.kind = "pursuit";
   p.target_path.kind = "stationary";
   int caught = 0;
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+  for (std::uint64_t seed = 1000; seed < 1005; ++seed) {  // tuning seeds (SPEC)
     Flight f(p);
     const FlightMetrics m = fly(f, seed);
     caught += m.outcome == Outcome::kCaught;
@@ -218,7 +218,7 @@ TEST(Pilots, PursuitExampleFollowsALinear2mpsTargetWithoutLosingIt) {
   FlightParams p = demoParams(20.0);
   p.pilot.kind = "pursuit";
   p.catch_enabled = false;
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+  for (std::uint64_t seed = 1000; seed < 1003; ++seed) {  // tuning seeds (SPEC)
     Flight f(p);
     const FlightMetrics m = fly(f, seed);
     EXPECT_EQ(m.outcome, Outcome::kFollowed) << seed;
