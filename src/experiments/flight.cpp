@@ -20,7 +20,13 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   flight::FlightParams params = s;
   params.world.offscreen_width_px = s.perception.offscreenWidth(want_video);
   params.world.offscreen_height_px = s.perception.offscreenHeight(want_video);
-  flight::Flight f(params, resources);
+  std::unique_ptr<flight::Flight> made;
+  try {
+    made = std::make_unique<flight::Flight>(params, resources);
+  } catch (const flight::ParamError& e) {
+    throw ConfigError(s.config.root().fileOf(e.key()) + ": " + e.key() + ": " + e.what());
+  }
+  flight::Flight& f = *made;
 
   flight::MetricsObserver metrics(opt.keep_series);
   f.attach(metrics);

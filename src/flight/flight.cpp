@@ -92,6 +92,24 @@ void Flight::init() {
   world_ = std::make_unique<sim::World>(params_.world);
   camera_on_ = pilot_->usesCamera();
   catch_rule_ = params_.catch_enabled && camera_on_;
+  {
+    // The collective limits must bracket the weight of the model's airframe.
+    const VehicleParams& v = world_->vehicle();
+    const double capacity_n = static_cast<double>(v.rotors.size()) * v.rotor_thrust_max_n;
+    const double weight_fraction = v.mass_kg * v.gravity_mps2 / capacity_n;
+    const control::ControllerParams& c = params_.controller;
+    if (!(c.thrust_max_fraction > weight_fraction)) {
+      throw ParamError("controller.thrust.max_fraction",
+                       "must be above the hover fraction " + std::to_string(weight_fraction) + " of this airframe (" +
+                           std::to_string(v.mass_kg) + " kg, " + std::to_string(capacity_n) + " N), got " +
+                           std::to_string(c.thrust_max_fraction));
+    }
+    if (!(c.thrust_min_fraction < weight_fraction)) {
+      throw ParamError("controller.thrust.min_fraction",
+                       "must be below the hover fraction " + std::to_string(weight_fraction) + " of this airframe, got " +
+                           std::to_string(c.thrust_min_fraction));
+    }
+  }
   controller_ = std::make_unique<control::TrackingController>(params_.controller, world_->vehicle());
   envelope_ = control::envelopeOf(world_->vehicle(), controller_->thrustLimits());
   if (camera_on_) {

@@ -96,6 +96,17 @@ TEST_F(Cli, OutOfRangeExits2NamingRange) {
   EXPECT_NE(r.out.find("sim.timestep_s: must be in (0, 0.01], got -0.001"), std::string::npos) << r.out;
 }
 
+TEST_F(Cli, ThrustLimitBelowTheAirframesWeightExits2NamingFileKeyAndRange) {
+  const std::string scn = write("weak.yaml", "controller:\n  thrust:\n    max_fraction: 0.3\n");
+  const CliRun r = rmpcatch("run " + scn + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("weak.yaml: controller.thrust.max_fraction: must be above the hover fraction 0.41"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json"));
+}
+
 TEST_F(Cli, MjcfErrorExits2WithoutPrompt) {
   const std::string bad = write("bad.xml", "<mujoco><worldbody><geom type=\"sphere\" size=\"-1\"/></wrongtag></mujoco>");
   const CliRun r = rmpcatch("run " + kHover + " --set scene.model_file=" + bad + " --out " + (dir_ / "o").string());

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,17 @@
 #include "rmpcatch/sim/world.hpp"
 
 namespace rmpcatch::flight {
+
+/// A parameter that does not fit the loaded model (e.g. thrust limits below the
+/// airframe's weight); `key` is its configuration key, what() says the allowed range.
+class ParamError : public std::invalid_argument {
+ public:
+  ParamError(std::string key, const std::string& message) : std::invalid_argument(message), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
 
 /// How a flight ended (summary.json "outcome").
 enum class Outcome { kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError };
