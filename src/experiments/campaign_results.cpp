@@ -169,7 +169,7 @@ CsvTable readCsv(const std::string& path) {
 std::vector<std::string> resultsHeader(const CampaignInfo& c) {
   std::vector<std::string> h = {"cell", "index", "seed"};
   for (const auto& k : c.key_columns) h.push_back(k);
-  for (const char* k : {"outcome", "success", "sim_time_s", "time_to_catch_s"}) h.push_back(k);
+  for (const char* k : {"outcome", "success", "sim_time_s", "physics_steps", "time_to_catch_s"}) h.push_back(k);
   for (const char* k : kModeColumns) h.push_back(k);
   for (const char* k : {"mean_pixel_error_px", "settled_pixel_error_px", "mean_horizontal_error_m",
                         "settled_horizontal_error_m", "mean_distance_m", "settled_distance_m", "final_distance_m",
@@ -213,6 +213,7 @@ std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, c
   r.push_back(outcomeName(m.outcome));
   r.push_back(flightSucceeded(cell.success, m.outcome) ? "1" : "0");
   r.push_back(fmtDouble(m.sim_time_s));
+  r.push_back(std::to_string(m.physics_steps));
   r.push_back(fmtDouble(m.time_to_catch_s));
   for (double t : m.time_in_mode_s) r.push_back(fmtDouble(t));
   for (double x : {m.mean_pixel_error_px, pix.value(), m.mean_horizontal_error_m, hor.value(), m.mean_distance_m,
