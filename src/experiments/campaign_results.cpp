@@ -169,7 +169,10 @@ CsvTable readCsv(const std::string& path) {
 std::vector<std::string> resultsHeader(const CampaignInfo& c) {
   std::vector<std::string> h = {"cell", "index", "seed"};
   for (const auto& k : c.key_columns) h.push_back(k);
-  for (const char* k : {"outcome", "success", "sim_time_s", "physics_steps", "time_to_catch_s"}) h.push_back(k);
+  for (const char* k : {"outcome", "success", "sim_time_s", "physics_steps", "time_to_catch_s",
+                        "capture_relative_speed_mps", "capture_horizontal_miss_m"}) {
+    h.push_back(k);
+  }
   for (const char* k : kModeColumns) h.push_back(k);
   for (const char* k : {"mean_pixel_error_px", "settled_pixel_error_px", "mean_horizontal_error_m",
                         "settled_horizontal_error_m", "mean_distance_m", "settled_distance_m", "final_distance_m",
@@ -215,6 +218,8 @@ std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, c
   r.push_back(fmtDouble(m.sim_time_s));
   r.push_back(std::to_string(m.physics_steps));
   r.push_back(fmtDouble(m.time_to_catch_s));
+  r.push_back(fmtDouble(m.capture_relative_speed_mps));
+  r.push_back(fmtDouble(m.capture_horizontal_miss_m));
   for (double t : m.time_in_mode_s) r.push_back(fmtDouble(t));
   for (double x : {m.mean_pixel_error_px, pix.value(), m.mean_horizontal_error_m, hor.value(), m.mean_distance_m,
                    dist.value(), m.final_distance_m, m.min_ground_clearance_m, min_target, m.max_detection_gap_s,
@@ -368,6 +373,8 @@ std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results)
             acc = col("accel_cmd_vs_achieved_rms_mps2"), tlc = col("time_at_limit_s"), stc = col("sim_time_s"),
             mpc = col("max_planned_accel_mps2"), ofc = col("planned_outside_envelope_fraction");
   const bool tracking = p05c >= 0 && p1c >= 0 && trc >= 0 && acc >= 0 && tlc >= 0 && mpc >= 0 && ofc >= 0;
+  const int csc = col("capture_relative_speed_mps"), cmc = col("capture_horizontal_miss_m");
+  std::vector<std::vector<double>> capture_speeds(c.cells.size());
   std::vector<Mean> p05(c.cells.size()), p1(c.cells.size()), trk(c.cells.size()), acm(c.cells.size()),
       lim(c.cells.size()), outside(c.cells.size());
   for (std::size_t i = 0; i < results.rows.size(); ++i) {
@@ -383,6 +390,12 @@ std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results)
     if (ok) pix[ci].add(toDouble(get(pc))), hor[ci].add(toDouble(get(hc))), dist[ci].add(toDouble(get(dc)));
     const double mcl = toDouble(get(mc));
     if (std::isfinite(mcl) && !(s.min_clearance_m <= mcl)) s.min_clearance_m = mcl;
+    if (csc >= 0 && cmc >= 0 && get(oc) == "caught") {
+      const double v = toDouble(get(csc)), miss = toDouble(get(cmc));
+      if (std::isfinite(v)) capture_speeds[ci].push_back(v);
+      ++s.captures;
+      s.captures_within_net += miss < kNetRadiusM ? 1 : 0;
+    }
     if (tracking) {
       p05[ci].add(toDouble(get(p05c))), p1[ci].add(toDouble(get(p1c))), trk[ci].add(toDouble(get(trc)));
       acm[ci].add(toDouble(get(acc))), outside[ci].add(toDouble(get(ofc)));
@@ -400,6 +413,13 @@ std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results)
     st[ci].settled_distance_m = dist[ci].value();
     for (const auto& [o, n] : outcomes[ci]) st[ci].outcomes.emplace_back(o, n);
     st[ci].has_tracking = tracking;
+    auto& cs = capture_speeds[ci];
+    if (!cs.empty()) {
+      std::sort(cs.begin(), cs.end());
+      const std::size_t n = cs.size();
+      st[ci].median_capture_speed_mps = n % 2 ? cs[n / 2] : 0.5 * (cs[n / 2 - 1] + cs[n / 2]);
+      st[ci].max_capture_speed_mps = cs.back();
+    }
     st[ci].plan_error_0p5s_m = p05[ci].value();
     st[ci].plan_error_1s_m = p1[ci].value();
     st[ci].tracking_rms_vs_active_plan_m = trk[ci].value();
@@ -423,16 +443,20 @@ std::string outcomesText(const CellStats& s) {
 std::string trackingMarkdown(const CampaignInfo& c, const std::vector<CellStats>& st) {
   if (st.empty() || !st.front().has_tracking) return "";
   std::ostringstream md;
-  md << "Tracking, means over every flight of a cell (docs/METRICS.md): the carrier against what the plan issued "
+  md << "Captures and tracking (docs/METRICS.md): relative speed and horizontal miss at the catch; then means over "
+        "every flight of a cell: the carrier against what the plan issued "
         "0.5 s / 1 s earlier said it would be now, against the plan it is flying (restarts at every replanning), "
         "the acceleration asked for against the one achieved, the time at the tilt/thrust/rotor limit, and the "
         "plans against the airframe's envelope.\n\n";
-  md << "| cell | plan error 0.5 s [m] | plan error 1 s [m] | vs active plan [m] | accel cmd − achieved RMS [m/s²] | "
+  md << "| cell | captures | capture speed, median / max [m/s] | within the net (" << fmt(kNetRadiusM, 2)
+     << " m) | plan error 0.5 s [m] | plan error 1 s [m] | vs active plan [m] | accel cmd − achieved RMS [m/s²] | "
         "time at limit | max planned accel [m/s²] | planned points outside envelope |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < c.cells.size(); ++i) {
     const CellStats& s = st[i];
-    md << "| " << c.cells[i].name << " | " << fmt(s.plan_error_0p5s_m, 2) << " | " << fmt(s.plan_error_1s_m, 2) << " | "
+    md << "| " << c.cells[i].name << " | " << s.captures << " | " << fmt(s.median_capture_speed_mps, 2) << " / "
+       << fmt(s.max_capture_speed_mps, 2) << " | " << s.captures_within_net << "/" << s.captures << " | "
+       << fmt(s.plan_error_0p5s_m, 2) << " | " << fmt(s.plan_error_1s_m, 2) << " | "
        << fmt(s.tracking_rms_vs_active_plan_m, 4) << " | " << fmt(s.accel_cmd_vs_achieved_rms_mps2, 2) << " | "
        << (std::isfinite(s.time_at_limit_fraction) ? fmt(100.0 * s.time_at_limit_fraction, 1) + " %" : "–") << " | "
        << fmt(s.max_planned_accel_mps2, 1) << " | "

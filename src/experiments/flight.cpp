@@ -79,6 +79,9 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
   j["physics_steps"] = m.physics_steps;
   j["min_ground_clearance_m"] = num(m.min_ground_clearance_m);
   j["time_to_catch_s"] = num(m.time_to_catch_s);
+  j["capture"] = {{"relative_speed_mps", num(m.capture_relative_speed_mps)},
+                  {"horizontal_miss_m", num(m.capture_horizontal_miss_m)},
+                  {"vertical_offset_m", num(m.capture_vertical_offset_m)}};
   j["mean_distance_m"] = m.mean_distance_m;
   j["final_distance_m"] = m.final_distance_m;
   j["mean_horizontal_error_m"] = m.mean_horizontal_error_m;

@@ -176,6 +176,12 @@ void MetricsObserver::onEnd(const Flight& f) {
   }
   const sim::World& world = f.world();
   const CarrierState fin = world.carrierState();
+  if (f.outcome() == Outcome::kCaught) {
+    const Vec3 d = world.targetPosition() - fin.p_world;
+    m_.capture_relative_speed_mps = (f.targetPath().velocity() - fin.v_world).norm();
+    m_.capture_horizontal_miss_m = d.head<2>().norm();
+    m_.capture_vertical_offset_m = d.z();
+  }
   m_.final_distance_m = (world.targetPosition() - fin.p_world).norm();
   m_.min_ground_clearance_m = std::min(m_.min_ground_clearance_m, world.groundClearance());
   m_.tracking_rms_vs_active_plan_m = sums_.n_ctrl ? std::sqrt(sums_.sq_err / static_cast<double>(sums_.n_ctrl)) : 0.0;

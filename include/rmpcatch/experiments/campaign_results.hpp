@@ -71,6 +71,10 @@ struct CellStats {
   double settled_horizontal_error_m = kNaN;
   double settled_distance_m = kNaN;
   double min_clearance_m = kNaN;             ///< minimum over all flights
+  // Captures (caught flights): relative speed and horizontal miss at the catch.
+  std::size_t captures = 0;
+  double median_capture_speed_mps = kNaN, max_capture_speed_mps = kNaN;
+  std::size_t captures_within_net = 0;  ///< horizontal miss below kNetRadiusM
   // Tracking, means over all flights of the cell (docs/METRICS.md); NaN when
   // the results predate these columns.
   bool has_tracking = false;
@@ -83,6 +87,9 @@ struct CellStats {
   std::vector<std::pair<std::string, int>> outcomes;  ///< outcome → count
 };
 std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results);
+/// Radius of the carrier's net ring (net_rim geoms of models/hexacopter.xml), for
+/// the "within the net" count of captures.
+inline constexpr double kNetRadiusM = 0.32;
 
 /// summary.md text (header: campaign, runs with command and commit, flights
 /// recorded of the total; then one table row per cell).

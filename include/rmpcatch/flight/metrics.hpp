@@ -40,6 +40,11 @@ struct FlightMetrics {
   double loop_wall_time_s = 0.0;   ///< wall time of the stepping loop alone (no model load, no file output)
   double min_ground_clearance_m = std::numeric_limits<double>::infinity();
   double time_to_catch_s = kNaN;
+  /// At the catch (caught flights only): |v_target − v_carrier| and the target
+  /// centre's horizontal and vertical offsets from the carrier's centre.
+  double capture_relative_speed_mps = kNaN;
+  double capture_horizontal_miss_m = kNaN;
+  double capture_vertical_offset_m = kNaN;
   double mean_distance_m = 0.0;       ///< carrier-target distance, mean over log samples
   double final_distance_m = 0.0;
   double mean_pixel_error_px = kNaN;  ///< mean |u, v| of the valid detections (real camera)
