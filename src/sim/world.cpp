@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csetjmp>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,7 +16,21 @@ namespace rmpcatch::sim {
 
 namespace {
 
+// Where a MuJoCo error inside a World call returns to (python/mujoco/errors.h of
+// MuJoCo's bindings does the same): mju_user_error must not return, or the
+// engine carries on past the failed check. One per thread, so that a failing
+// flight in one thread leaves the others flying.
+struct ErrorTrap {
+  std::jmp_buf env;
+  char message[1000];
+};
+thread_local ErrorTrap* t_trap = nullptr;
+
 void onMujocoError(const char* msg) {
+  if (ErrorTrap* trap = t_trap) {
+    std::snprintf(trap->message, sizeof trap->message, "%s", msg ? msg : "");
+    std::longjmp(trap->env, 1);
+  }
   // MuJoCo's default would print "Press Enter to exit" and wait on stdin.
   std::string line(msg ? msg : "");
   std::replace(line.begin(), line.end(), '\n', ' ');
@@ -84,6 +99,26 @@ void installMujocoHandlers() {
   });
 }
 
+// Between the setjmp and the handler's longjmp lie only MuJoCo's C frames and
+// the call's lambda: the jump skips no destructor.
+template <typename Call>
+void World::guarded(Call&& call) {
+  if (failed()) throw SimulationError(error_ + " (earlier; this world cannot go on)");
+  ErrorTrap trap;
+  ErrorTrap* const outer = t_trap;
+  t_trap = &trap;
+  if (setjmp(trap.env) == 0) {
+    call();
+    t_trap = outer;
+    return;
+  }
+  t_trap = outer;
+  error_ = "MuJoCo error: " + oneLine(trap.message);
+  // The engine stopped half-way through: its stack and derived arrays are not consistent.
+  if (d_) mj_resetData(m_, d_);
+  throw SimulationError(error_);
+}
+
 World::World(const WorldParams& params) : params_(params), terrain_(params.terrain) {
   installMujocoHandlers();
   loadModel();
@@ -128,7 +163,7 @@ void World::loadModel() {
     if (!m_) throw ModelError("models/" + scene_file + ": MJCF error: " + oneLine(err));
   }
   m_->opt.timestep = params_.timestep_s;
-  d_ = mj_makeData(m_);
+  guarded([this] { d_ = mj_makeData(m_); });
 
   carrier_body_ = mj_name2id(m_, mjOBJ_BODY, "carrier");
   target_body_ = mj_name2id(m_, mjOBJ_BODY, "target");
@@ -195,7 +230,7 @@ void World::fillTerrain() {
 }
 
 void World::reset(const Vec3& p, double yaw, const Vec3& target_p) {
-  mj_resetData(m_, d_);
+  guarded([this] { mj_resetData(m_, d_); });
   d_->qpos[qpos_adr_ + 0] = p.x();
   d_->qpos[qpos_adr_ + 1] = p.y();
   d_->qpos[qpos_adr_ + 2] = p.z();
@@ -206,7 +241,7 @@ void World::reset(const Vec3& p, double yaw, const Vec3& target_p) {
   thrust_cmd_.fill(0.0);
   thrust_state_.fill(0.0);
   setTargetPosition(target_p);
-  mj_forward(m_, d_);
+  guarded([this] { mj_forward(m_, d_); });
 }
 
 void World::setHoverThrust() {
@@ -243,7 +278,7 @@ void World::step() {
     thrust_state_[k] += (e > 0 ? a_up : a_down) * e;
     d_->ctrl[actuator_ids_[k]] = thrust_state_[k];
   }
-  mj_step(m_, d_);
+  guarded([this] { mj_step(m_, d_); });
 }
 
 CarrierState World::carrierState() const {

@@ -22,6 +22,13 @@ class ModelError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// MuJoCo raised a fatal error inside a World call ("MuJoCo error: Stack
+/// overflow"). The world's data has been reset and the world is failed().
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 constexpr int kNumRotors = 6;
 using RotorArray = std::array<double, kNumRotors>;
 
@@ -42,7 +49,9 @@ struct WorldParams {
 };
 
 /// Installs MuJoCo error/warning handlers (idempotent, thread-safe) so that
-/// MuJoCo never prints "Press Enter" or waits on stdin. Errors are fatal: the
+/// MuJoCo never prints "Press Enter" or waits on stdin. An error inside a World
+/// call (step, reset, building its data) becomes a SimulationError from that
+/// call, in whichever thread made it; an error anywhere else is fatal: the
 /// message is printed on one line and the process exits with code 3.
 void installMujocoHandlers();
 
@@ -86,6 +95,9 @@ class World {
   bool carrierTouchesTerrain() const;
   /// MuJoCo reported instability (bad qacc, NaN) or the state is not finite.
   bool diverged() const;
+  /// A MuJoCo error ended this world (SimulationError was thrown): its data is
+  /// reset and every later step or reset throws again. Build a new World.
+  bool failed() const { return !error_.empty(); }
 
   int upCameraId() const { return up_camera_id_; }
   int carrierBodyId() const { return carrier_body_; }
@@ -95,6 +107,8 @@ class World {
   void loadModel();
   void extractVehicle();
   void fillTerrain();
+  template <typename Call>
+  void guarded(Call&& call);
 
   WorldParams params_;
   Terrain terrain_;
@@ -111,6 +125,7 @@ class World {
   int qpos_adr_ = 0;
   int qvel_adr_ = 0;
   int terrain_group_ = 0;
+  std::string error_;  ///< the SimulationError text once failed
 };
 
 }  // namespace rmpcatch::sim

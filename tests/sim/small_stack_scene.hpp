@@ -1,0 +1,35 @@
+#pragma once
+// A real mid-flight MuJoCo fatal error for the tests (NOTES "Step cost, fatal
+// errors"): the flat scene with <size nstack="150"/> compiles and hovers, and
+// the first ground contact overflows MuJoCo's stack ("Stack overflow").
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace test_util {
+
+/// Writes the small-stack copy of models/scene_flat.xml (and the two files it
+/// includes) into `dir`; returns the scene's path, for sim.model_file.
+inline std::string writeSmallStackScene(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  const fs::path models = fs::path(RMPCATCH_SOURCE_DIR) / "models";
+  fs::create_directories(dir);
+  for (const char* f : {"hexacopter.xml", "target.xml"}) {
+    fs::copy_file(models / f, dir / f, fs::copy_options::overwrite_existing);
+  }
+  std::ifstream in(models / "scene_flat.xml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string xml = ss.str();
+  const std::size_t open = xml.find("<mujoco");
+  const std::size_t end = open == std::string::npos ? open : xml.find('>', open);
+  if (end == std::string::npos) throw std::runtime_error("scene_flat.xml: no <mujoco> element");
+  xml.insert(end + 1, "\n  <size nstack=\"150\"/>");
+  const fs::path scene = dir / "scene_small_stack.xml";
+  std::ofstream(scene) << xml;
+  return scene.string();
+}
+
+}  // namespace test_util
