@@ -241,7 +241,8 @@ def plot_successes(data, quiet):
         return
     names, rates, lo, hi, labels, thesis = [], [], [], [], [], []
     for c in cells:
-        rs = [r for r in data.results if r["cell"] == c["name"]]
+        # Flights that ended in error have no result: left out, as in summary.md.
+        rs = [r for r in data.results if r["cell"] == c["name"] and r.get("outcome") != "error"]
         k = sum(r["success"] == "1" for r in rs)
         n = len(rs)
         names.append(c["name"])

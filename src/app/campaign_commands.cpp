@@ -116,14 +116,21 @@ int mergeCommand(const MergeArgs& a) {
     if (!w.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", w.c_str());
   }
   if (!a.quiet) std::printf("merged %zu flights from %zu folders into %s\n", rep.rows, a.dirs.size(), a.out.c_str());
-  if (!rep.missing.empty()) {
+  auto listed = [](const std::vector<std::string>& v) {
     std::string list;
-    for (std::size_t i = 0; i < rep.missing.size() && i < 10; ++i) list += (i ? ", " : "") + rep.missing[i];
-    if (rep.missing.size() > 10) list += ", ...";
+    for (std::size_t i = 0; i < v.size() && i < 10; ++i) list += (i ? ", " : "") + v[i];
+    return v.size() > 10 ? list + ", ..." : list;
+  };
+  if (!rep.missing.empty()) {
     std::fprintf(stderr, "rmpcatch: %zu flights missing (%s); fill them with: rmpcatch campaign FILE --resume --out %s\n",
-                 rep.missing.size(), list.c_str(), a.out.c_str());
-    return a.allow_missing ? 0 : 1;
+                 rep.missing.size(), listed(rep.missing).c_str(), a.out.c_str());
   }
+  if (!rep.errors.empty()) {
+    std::fprintf(stderr,
+                 "rmpcatch: %zu flights ended in error (%s); fly them again with: rmpcatch campaign FILE --resume --out %s\n",
+                 rep.errors.size(), listed(rep.errors).c_str(), a.out.c_str());
+  }
+  if (!rep.missing.empty() || !rep.errors.empty()) return a.allow_missing ? 0 : 1;
   return 0;
 }
 
@@ -169,7 +176,7 @@ std::vector<Command> addCampaignCommands(CLI::App& app) {
   m->add_option("dirs", ma->dirs, "Shard results folders")->required()->check(CLI::ExistingDirectory);
   m->add_flag("-q,--quiet", ma->quiet, "Print only problems");
   m->add_flag("--no-plots", ma->no_plots, "Do not run scripts/plots.py");
-  m->add_flag("--allow-missing", ma->allow_missing, "Exit 0 even when flights are missing");
+  m->add_flag("--allow-missing", ma->allow_missing, "Exit 0 even when flights are missing or ended in error");
   cmds.push_back({m, [ma] { return mergeCommand(*ma); }});
 
   auto ra = std::make_shared<ReportArgs>();

@@ -177,7 +177,7 @@ std::vector<std::string> resultsHeader(const CampaignInfo& c) {
   for (const char* k : {"mean_pixel_error_px", "settled_pixel_error_px", "mean_horizontal_error_m",
                         "settled_horizontal_error_m", "mean_distance_m", "settled_distance_m", "final_distance_m",
                         "min_clearance_m", "min_target_clearance_m", "max_detection_gap_s",
-                        "valid_detection_fraction", "position_rms_error_m", "detector", "wall_time_s"}) {
+                        "valid_detection_fraction", "position_rms_error_m", "detector", "wall_time_s", "error"}) {
     h.push_back(k);
   }
   return h;
@@ -192,7 +192,7 @@ bool flightSucceeded(SuccessCriterion c, Outcome o) {
   switch (c) {
     case SuccessCriterion::kFollowed: return o == Outcome::kFollowed;
     case SuccessCriterion::kCaught: return o == Outcome::kCaught;
-    case SuccessCriterion::kNotCrashed: return o != Outcome::kCrashed && o != Outcome::kDiverged;
+    case SuccessCriterion::kNotCrashed: return o != Outcome::kCrashed && o != Outcome::kDiverged && o != Outcome::kError;
   }
   return false;
 }
@@ -222,7 +222,41 @@ std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, c
   }
   r.push_back(m.detector);
   r.push_back(fmtDouble(m.wall_time_s));
+  r.push_back("");  // error
   return r;
+}
+
+std::vector<std::string> errorRow(const CampaignInfo& c, const FlightRef& f, const std::string& message,
+                                  double wall_time_s) {
+  const CampaignCell& cell = c.cells[static_cast<std::size_t>(f.cell)];
+  std::vector<std::string> r = {cell.name, std::to_string(f.index), std::to_string(f.seed)};
+  for (const auto& v : cell.key_values) r.push_back(v);
+  r.push_back(outcomeName(Outcome::kError));
+  r.push_back("0");
+  // Nothing was measured: every column up to detector, wall_time_s and error.
+  const std::size_t measured = resultsHeader(c).size() - r.size() - 3;
+  for (std::size_t i = 0; i < measured; ++i) r.push_back(fmtDouble(kNaN));
+  r.push_back("");  // detector
+  r.push_back(fmtDouble(wall_time_s));
+  std::string line = message.empty() ? std::string("unknown error") : message;
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  std::replace(line.begin(), line.end(), '\r', ' ');
+  r.push_back(line);
+  return r;
+}
+
+bool upgradeResultsTable(const CampaignInfo& c, CsvTable& t) {
+  std::vector<std::string> before = resultsHeader(c);
+  before.pop_back();  // the error column came last
+  if (t.header != before) return false;
+  t.header.push_back("error");
+  for (auto& r : t.rows) r.push_back("");
+  return true;
+}
+
+bool isErrorRow(const CsvTable& t, const std::vector<std::string>& row) {
+  const int oc = t.column("outcome");
+  return oc >= 0 && row[static_cast<std::size_t>(oc)] == outcomeName(Outcome::kError);
 }
 
 std::string seriesLines(const CampaignInfo& c, const FlightRef& f, const FlightMetrics& m) {
@@ -366,10 +400,14 @@ std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results)
     const auto ci = static_cast<std::size_t>(keys[i].first);
     auto get = [&r](int k) { return k >= 0 ? r[static_cast<std::size_t>(k)] : std::string(); };
     CellStats& s = st[ci];
+    ++outcomes[ci][get(oc)];
+    if (isErrorRow(results, r)) {
+      ++s.errors;
+      continue;
+    }
     ++s.n;
     const bool ok = get(sc) == "1";
     s.successes += ok ? 1 : 0;
-    ++outcomes[ci][get(oc)];
     ttc[ci].add(toDouble(get(tc)));
     if (ok) pix[ci].add(toDouble(get(pc))), hor[ci].add(toDouble(get(hc))), dist[ci].add(toDouble(get(dc)));
     const double mcl = toDouble(get(mc));
@@ -420,6 +458,14 @@ std::string summaryMarkdown(const CampaignInfo& c, const nlohmann::json& runs, c
   md << "Flights recorded: " << results.rows.size() << " of " << expected;
   if (expected != c.flightCount()) md << " (this shard; the campaign has " << c.flightCount() << ")";
   md << ".\n\n";
+  std::size_t errors = 0;
+  for (const auto& s : st) errors += s.errors;
+  if (errors) {
+    md << errors << (errors == 1 ? " flight" : " flights")
+       << " ended in error (a simulator failure, not an outcome of the flight; the message is in results.csv, "
+          "column `error`): left out of n, the rates and the intervals, listed under outcomes. `--resume` flies "
+          "them again.\n\n";
+  }
   md << "Success rates with 95 % Wilson score intervals. Settled values are means over the second half of "
         "each successful flight (10 Hz truth, as the real tilted camera images it, noise-free).\n\n";
   md << "| cell |";
@@ -503,6 +549,7 @@ MergeReport mergeCampaignDirs(const std::string& out, const std::vector<std::str
   std::map<std::pair<int, int>, std::string> owner;
   std::vector<std::pair<std::pair<int, int>, std::string>> series_lines;  // key → line
   std::vector<std::string> series_header;
+  MergeReport rep;
   for (const auto& d : dirs) {
     const nlohmann::json doc = readJsonFile((fs::path(d) / kCampaignFile).string());
     const CampaignInfo ci = campaignInfoFromJson(doc.at("campaign"));
@@ -514,7 +561,8 @@ MergeReport mergeCampaignDirs(const std::string& out, const std::vector<std::str
                                " hash " + info.hash + " (not the same campaign)");
     }
     for (const auto& r : doc.value("runs", nlohmann::json::array())) runs.push_back(r);
-    const CsvTable t = readCsv((fs::path(d) / kResultsFile).string());
+    CsvTable t = readCsv((fs::path(d) / kResultsFile).string());
+    upgradeResultsTable(info, t);  // a folder written before the error column
     if (t.rows.empty()) continue;
     if (merged.header.empty()) merged.header = t.header;
     if (t.header != merged.header) throw std::runtime_error("merge: " + d + "/results.csv has another header");
@@ -527,6 +575,9 @@ MergeReport mergeCampaignDirs(const std::string& out, const std::vector<std::str
                                  std::to_string(k[i].second) + " is in both " + it->second + " and " + d);
       }
       here.insert(k[i]);
+      if (isErrorRow(t, t.rows[i])) {
+        rep.errors.push_back(info.cells[static_cast<std::size_t>(k[i].first)].name + "#" + std::to_string(k[i].second));
+      }
       merged.rows.push_back(t.rows[i]);
       keys.push_back(k[i]);
     }
@@ -554,7 +605,6 @@ MergeReport mergeCampaignDirs(const std::string& out, const std::vector<std::str
   std::string series_text = csvLine(series_header.empty() ? seriesHeader() : series_header);
   for (const auto& l : series_lines) series_text += l.second;
 
-  MergeReport rep;
   rep.rows = merged.rows.size();
   for (const auto& f : campaignFlights(info)) {
     if (!owner.count({f.cell, f.index})) {
@@ -606,8 +656,12 @@ std::string resultsReport(const std::vector<std::string>& dirs, const std::strin
     }
     md << "\n\n";
     if (!c.description.empty()) md << c.description << "\n\n";
+    std::size_t errors = 0;
+    for (const auto& s : st) errors += s.errors;
     md << "Folder `" << d << "`, campaign file `" << c.file << "` (hash `" << c.hash << "`), " << results.rows.size()
-       << " of " << c.flightCount() << " flights. Written by:\n\n"
+       << " of " << c.flightCount() << " flights"
+       << (errors ? " (" + std::to_string(errors) + " ended in error, left out of the rates)" : std::string())
+       << ". Written by:\n\n"
        << runsMarkdown(doc.value("runs", nlohmann::json::array())) << "\n";
     bool any_pix = false, any_hor = false, any_dist = false;
     for (const auto& cell : c.cells) {

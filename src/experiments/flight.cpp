@@ -26,6 +26,7 @@ const char* outcomeName(Outcome o) {
     case Outcome::kCrashed: return "crashed";
     case Outcome::kTimeout: return "timeout";
     case Outcome::kDiverged: return "diverged";
+    case Outcome::kError: return "error";
   }
   return "?";
 }

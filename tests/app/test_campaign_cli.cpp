@@ -41,11 +41,28 @@ std::vector<std::string> lines(const std::string& s) {
   return v;
 }
 
-/// Data rows of results.csv without the wall_time_s column (last), sorted.
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::istringstream is(line);
+  for (std::string x; std::getline(is, x, ',');) f.push_back(x);
+  if (!line.empty() && line.back() == ',') f.emplace_back();
+  return f;
+}
+
+/// Data rows of results.csv without the wall_time_s column, sorted (this
+/// campaign's values need no CSV quoting).
 std::vector<std::string> rows(const fs::path& dir) {
   auto v = lines(read(dir / "results.csv"));
-  if (!v.empty()) v.erase(v.begin());
-  for (auto& l : v) l = l.substr(0, l.rfind(','));
+  if (v.empty()) return v;
+  const auto header = fields(v.front());
+  const auto wall = std::find(header.begin(), header.end(), "wall_time_s") - header.begin();
+  v.erase(v.begin());
+  for (auto& l : v) {
+    auto f = fields(l);
+    if (wall < static_cast<long>(f.size())) f.erase(f.begin() + wall);
+    l.clear();
+    for (const auto& x : f) l += x + ",";
+  }
   std::sort(v.begin(), v.end());
   return v;
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -303,6 +304,73 @@ TEST(CampaignResults, SuccessCriteriaFollowTheExperiment) {
   EXPECT_TRUE(flightSucceeded(SuccessCriterion::kNotCrashed, Outcome::kCaught));
   EXPECT_FALSE(flightSucceeded(SuccessCriterion::kNotCrashed, Outcome::kCrashed));
   EXPECT_FALSE(flightSucceeded(SuccessCriterion::kNotCrashed, Outcome::kDiverged));
+  for (auto c : {SuccessCriterion::kFollowed, SuccessCriterion::kCaught, SuccessCriterion::kNotCrashed}) {
+    EXPECT_FALSE(flightSucceeded(c, Outcome::kError)) << successName(c);
+  }
+}
+
+TEST(CampaignResults, AnErrorRowHasNoMetricsAndItsMessageOnOneLineInTheLastColumn) {
+  const Campaign c = tiny();
+  const auto flights = campaignFlights(c.info);
+  const auto header = resultsHeader(c.info);
+  EXPECT_EQ(header.back(), "error");
+  const auto row = errorRow(c.info, flights[4], "MuJoCo error: Stack overflow\nat step 7", 0.25);
+  ASSERT_EQ(row.size(), header.size());
+  std::map<std::string, std::string> v;
+  for (std::size_t i = 0; i < header.size(); ++i) v[header[i]] = row[i];
+  EXPECT_EQ(v["cell"], "random");
+  EXPECT_EQ(v["index"], "1");
+  EXPECT_EQ(v["seed"], std::to_string(flights[4].seed));
+  EXPECT_EQ(v["target.path"], "random");
+  EXPECT_EQ(v["outcome"], "error");
+  EXPECT_EQ(v["success"], "0");
+  for (const char* k : {"sim_time_s", "time_to_catch_s", "time_follow_s", "mean_distance_m", "min_clearance_m",
+                        "position_rms_error_m"}) {
+    EXPECT_EQ(v[k], "nan") << k;
+  }
+  EXPECT_EQ(v["wall_time_s"], "0.25");
+  EXPECT_EQ(v["error"], "MuJoCo error: Stack overflow at step 7");
+}
+
+TEST(CampaignResults, ErrorRowsAreListedUnderOutcomesButLeftOutOfTheRates) {
+  const Campaign c = tiny();
+  const auto flights = campaignFlights(c.info);
+  CsvTable t;
+  t.header = resultsHeader(c.info);
+  FlightMetrics followed;
+  followed.outcome = Outcome::kFollowed;
+  FlightMetrics lost;
+  lost.outcome = Outcome::kLost;
+  t.rows.push_back(resultsRow(c.info, flights[0], followed));
+  t.rows.push_back(resultsRow(c.info, flights[1], lost));
+  t.rows.push_back(errorRow(c.info, flights[2], "worker killed by signal 11 (Segmentation fault)", 1.0));
+  const auto st = cellStats(c.info, t);
+  EXPECT_EQ(st[0].n, 2u);
+  EXPECT_EQ(st[0].successes, 1u);
+  EXPECT_EQ(st[0].errors, 1u);
+  EXPECT_DOUBLE_EQ(st[0].ci.lo, wilsonInterval(1, 2).lo);
+  const std::vector<std::pair<std::string, int>> outcomes = {{"error", 1}, {"followed", 1}, {"lost", 1}};
+  EXPECT_EQ(st[0].outcomes, outcomes);
+  const std::string md = summaryMarkdown(c.info, nlohmann::json::array(), t, 6);
+  EXPECT_NE(md.find("Flights recorded: 3 of 6."), std::string::npos) << md;
+  EXPECT_NE(md.find("1 flight ended in error"), std::string::npos) << md;
+  EXPECT_NE(md.find("| linear | linear | followed | 2 | 1 | 50 % |"), std::string::npos) << md;
+}
+
+TEST(CampaignResults, ResultsWrittenBeforeTheErrorColumnGetAnEmptyOne) {
+  const Campaign c = tiny();
+  CsvTable t;
+  t.header = resultsHeader(c.info);
+  t.header.pop_back();
+  FlightMetrics m;
+  auto row = resultsRow(c.info, campaignFlights(c.info)[0], m);
+  row.pop_back();
+  t.rows.push_back(row);
+  EXPECT_TRUE(upgradeResultsTable(c.info, t));
+  EXPECT_EQ(t.header, resultsHeader(c.info));
+  ASSERT_EQ(t.rows[0].size(), t.header.size());
+  EXPECT_EQ(t.rows[0].back(), "");
+  EXPECT_FALSE(upgradeResultsTable(c.info, t));  // already current
 }
 
 TEST(CampaignResults, CsvQuotingRoundTripsAndATruncatedLastLineIsDropped) {

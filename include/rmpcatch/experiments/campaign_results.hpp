@@ -49,6 +49,16 @@ std::vector<std::string> seriesHeader();
 bool flightSucceeded(SuccessCriterion c, Outcome o);
 /// The results.csv row of one flight (metrics with their series).
 std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, const FlightMetrics& m);
+/// The row of a flight that ended in error (a MuJoCo error, an exception, its
+/// worker process dying): outcome "error", success 0, no metrics (nan), the
+/// message in the last column, `error`.
+std::vector<std::string> errorRow(const CampaignInfo& c, const FlightRef& f, const std::string& message,
+                                  double wall_time_s);
+/// A results.csv written before the `error` column existed gets an empty one
+/// (rows padded); returns true when `t` changed. Other headers are left alone.
+bool upgradeResultsTable(const CampaignInfo& c, CsvTable& t);
+/// The row's outcome is "error".
+bool isErrorRow(const CsvTable& t, const std::vector<std::string>& row);
 /// The series.csv lines of one flight (each ends in '\n').
 std::string seriesLines(const CampaignInfo& c, const FlightRef& f, const FlightMetrics& m);
 
@@ -61,10 +71,13 @@ nlohmann::json readJsonFile(const std::string& path);
 /// does not have or an index out of range.
 std::vector<std::pair<int, int>> rowKeys(const CampaignInfo& c, const CsvTable& results, const std::string& what);
 
-/// Per-cell statistics of the results.
+/// Per-cell statistics of the results. Flights that ended in error are not
+/// flights with a result: they are left out of n, the successes and the
+/// interval, and counted in `errors` and `outcomes`.
 struct CellStats {
   std::size_t n = 0;
   std::size_t successes = 0;
+  std::size_t errors = 0;
   Interval ci;
   double mean_time_to_catch_s = kNaN;        ///< over caught flights
   double settled_pixel_error_px = kNaN;      ///< mean over successful flights
@@ -89,6 +102,7 @@ std::string utcNow();  ///< ISO 8601, seconds
 struct MergeReport {
   std::size_t rows = 0;
   std::vector<std::string> missing;  ///< "cell#index" of flights no folder holds
+  std::vector<std::string> errors;   ///< "cell#index" of flights that ended in error
 };
 /// Combines shard folders into `out` (which must not hold results): same
 /// campaign hash everywhere, no flight twice. Writes results.csv (sorted),

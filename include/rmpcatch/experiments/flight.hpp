@@ -22,7 +22,7 @@ class Renderer;
 }
 
 /// How a flight ended (summary.json "outcome").
-enum class Outcome { kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged };
+enum class Outcome { kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError };
 const char* outcomeName(Outcome o);
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
