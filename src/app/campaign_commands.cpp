@@ -92,8 +92,10 @@ int campaignCommand(const CampaignArgs& a) {
   if (!r.plots_warning.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", r.plots_warning.c_str());
   const auto& p = r.progress;
   if (!a.quiet) {
-    std::printf("%s: %zu flights flown this run (%zu were already recorded), %zu of %zu recorded successes; %s/%s\n",
-                camp.info.name.c_str(), p.done, p.already_done, p.successes, p.done + p.already_done,
+    const std::string retried =
+        r.retried ? ", " + std::to_string(r.retried) + " of them flown again after an error" : std::string();
+    std::printf("%s: %zu flights flown this run%s (%zu were already recorded), %zu of %zu recorded successes; %s/%s\n",
+                camp.info.name.c_str(), p.done, retried.c_str(), p.already_done, p.successes, p.done + p.already_done,
                 o.out_dir.c_str(), kSummaryFile);
   }
   if (r.cancelled) {
@@ -102,8 +104,9 @@ int campaignCommand(const CampaignArgs& a) {
     return 130;
   }
   if (p.failed) {
-    std::fprintf(stderr, "rmpcatch: %zu flights failed and were not recorded (first: %s); --resume retries them\n",
-                 p.failed, r.first_error.c_str());
+    std::fprintf(stderr, "rmpcatch: %zu %s in error, recorded with outcome error (first: %s); --resume flies %s again\n",
+                 p.failed, p.failed == 1 ? "flight ended" : "flights ended", r.first_error.c_str(),
+                 p.failed == 1 ? "it" : "them");
     return 1;
   }
   return 0;
@@ -159,9 +162,10 @@ std::vector<Command> addCampaignCommands(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   c->add_option("--out", ca->out, "Results folder (default renders/campaign-<name>/)");
-  c->add_option("-j,--jobs", ca->jobs, "Parallel flights (one simulator and renderer per worker)")
+  c->add_option("-j,--jobs", ca->jobs, "Parallel flights (worker processes, each with its own simulator and renderer)")
       ->check(CLI::Range(1, 256));
-  c->add_flag("--resume", ca->resume, "Continue an interrupted campaign: fly only flights missing from results.csv");
+  c->add_flag("--resume", ca->resume,
+              "Continue an interrupted campaign: fly only flights missing from results.csv or recorded as error");
   c->add_option("--shard", ca->shard, "Fly only shard K of N (flights with global index % N == K-1)")
       ->type_name("K/N");
   c->add_option("--set", ca->sets, "Override a key in every cell: --set detector.kind=rendered (repeatable)")

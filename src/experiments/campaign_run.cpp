@@ -1,22 +1,27 @@
-// Flying a campaign: worker threads (each with its own FlightResources, kept
-// across flights), one writer appending results.csv / series.csv under a
-// mutex, resume and shards, the progress display and the plots script.
+// Flying a campaign: forked worker processes (each with its own
+// FlightResources, kept across flights) fed flight indices over a socket pair,
+// the parent alone appending results.csv / series.csv, resume and shards, the
+// progress display and the plots script.
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <chrono>
-#include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <mutex>
 #include <set>
+#include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "rmpcatch/experiments/campaign.hpp"
 #include "rmpcatch/experiments/campaign_results.hpp"
@@ -27,6 +32,8 @@ namespace fs = std::filesystem;
 namespace rmpcatch {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 /// An append-only file written with write(2): every line reaches the kernel
 /// when appended (no user-space buffer to lose on a kill).
@@ -50,6 +57,7 @@ class AppendFile {
       off += static_cast<std::size_t>(n);
     }
   }
+  int fd() const { return fd_; }
 
  private:
   std::string path_;
@@ -93,12 +101,257 @@ void reconcileSeries(const std::string& path, const CampaignInfo& info, const st
   if (dropped) writeFileAtomic(path, text);
 }
 
+// --- worker processes --------------------------------------------------------
+
+/// RMPCATCH_FAULT_INJECT, a test hook (docs/CAMPAIGNS.md): the worker flying
+/// flight `index` of cell `cell` dies at its start, by SIGSEGV, SIGABRT or
+/// _exit(3) (what an unguarded MuJoCo error does), as a real crash would.
+struct Fault {
+  int cell = -1;
+  int index = -1;
+  std::string how;  ///< segv | abort | exit
+};
+
+std::vector<Fault> faultsFromEnvironment(const CampaignInfo& info) {
+  std::vector<Fault> faults;
+  const char* env = std::getenv("RMPCATCH_FAULT_INJECT");
+  if (!env) return faults;
+  std::stringstream list(env);
+  for (std::string item; std::getline(list, item, ',');) {
+    auto bad = [&item](const std::string& why) {
+      return ConfigError("RMPCATCH_FAULT_INJECT: '" + item + "': " + why +
+                         " (allowed: cell#index:segv|abort|exit, comma-separated)");
+    };
+    const std::size_t hash = item.rfind('#'), colon = item.rfind(':');
+    if (hash == std::string::npos || colon == std::string::npos || colon < hash) throw bad("malformed");
+    Fault f;
+    f.cell = info.cellIndex(item.substr(0, hash));
+    if (f.cell < 0) throw bad("no such cell");
+    const std::string index = item.substr(hash + 1, colon - hash - 1);
+    if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos || index.size() > 9) {
+      throw bad("index must be a number");
+    }
+    f.index = std::atoi(index.c_str());
+    f.how = item.substr(colon + 1);
+    if (f.how != "segv" && f.how != "abort" && f.how != "exit") throw bad("unknown fault '" + f.how + "'");
+    faults.push_back(f);
+  }
+  return faults;
+}
+
+[[noreturn]] void injectFault(const std::string& how) {
+  const rlimit no_core{0, 0};  // a deliberate crash leaves no core file behind
+  ::setrlimit(RLIMIT_CORE, &no_core);
+  if (how == "exit") ::_exit(3);
+  const int sig = how == "segv" ? SIGSEGV : SIGABRT;
+  ::signal(sig, SIG_DFL);  // die by the signal itself, not by a sanitizer's report
+  ::raise(sig);
+  ::_exit(125);
+}
+
+/// What a worker sends back per flight, followed by `text_bytes` of text (the
+/// results.csv line, or the error message) and `series_bytes` of series.csv
+/// lines. Parent and worker are one forked image, so the layout is shared.
+struct Report {
+  std::uint32_t flight = 0;   ///< index into the parent's list of flights to fly
+  std::uint32_t error = 0;    ///< 1: the flight threw; text is e.what()
+  std::uint32_t success = 0;  ///< the cell's criterion held
+  double wall_time_s = 0.0;
+  std::uint64_t text_bytes = 0;
+  std::uint64_t series_bytes = 0;
+};
+
+// MSG_NOSIGNAL: a peer that is gone is an error return, never a SIGPIPE.
+bool sendAll(int fd, const void* data, std::size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t k = ::send(fd, p, n, MSG_NOSIGNAL);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    p += k;
+    n -= static_cast<std::size_t>(k);
+  }
+  return true;
+}
+
+bool recvAll(int fd, void* data, std::size_t n) {
+  char* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t k = ::recv(fd, p, n, 0);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    p += k;
+    n -= static_cast<std::size_t>(k);
+  }
+  return true;
+}
+
+/// What a forked worker flies; all of it is the parent's memory, inherited.
+struct WorkerJob {
+  const CampaignInfo& info;
+  const std::vector<ScenarioParams>& scenarios;
+  const std::vector<FlightRef>& todo;
+  const std::vector<Fault>& faults;
+};
+
+/// A worker's life: flight indices in, one report per flight out, until the
+/// parent closes the socket. Never returns into the parent's stack.
+[[noreturn]] void workerMain(int fd, const WorkerJob& job) {
+  // Cancelling is the parent's: a Ctrl-C reaches the whole process group, and
+  // the flight in the air must finish and be recorded.
+  ::signal(SIGINT, SIG_IGN);
+  ::signal(SIGTERM, SIG_IGN);
+  int code = 0;
+  try {
+    FlightResources resources;  // one renderer per worker, re-bound per flight
+    FlightOptions fo;
+    fo.keep_series = true;
+    std::uint32_t i = 0;
+    while (recvAll(fd, &i, sizeof i)) {
+      const FlightRef& f = job.todo.at(i);
+      for (const auto& x : job.faults) {
+        if (x.cell == f.cell && x.index == f.index) injectFault(x.how);
+      }
+      const auto t0 = Clock::now();
+      ScenarioParams sp = job.scenarios[static_cast<std::size_t>(f.cell)];
+      sp.seed = f.seed;
+      Report r;
+      r.flight = i;
+      std::string text, series;
+      try {
+        const FlightMetrics m = runFlight(sp, fo, &resources);
+        text = csvLine(resultsRow(job.info, f, m));
+        series = seriesLines(job.info, f, m);
+        r.success = flightSucceeded(job.info.cells[static_cast<std::size_t>(f.cell)].success, m.outcome) ? 1 : 0;
+      } catch (const std::exception& e) {
+        r.error = 1;
+        text = e.what();
+      } catch (...) {
+        r.error = 1;
+        text = "unknown exception";
+      }
+      r.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      r.text_bytes = text.size();
+      r.series_bytes = series.size();
+      if (!sendAll(fd, &r, sizeof r) || !sendAll(fd, text.data(), text.size()) ||
+          !sendAll(fd, series.data(), series.size())) {
+        break;  // the parent is gone
+      }
+    }
+  } catch (...) {
+    code = 4;
+  }
+  ::_exit(code);  // no atexit handlers or static destructors: they are the parent's
+}
+
+std::string exitText(int status) {
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return "worker killed by signal " + std::to_string(sig) + " (" + ::strsignal(sig) + ")";
+  }
+  if (WIFEXITED(status)) return "worker exited with code " + std::to_string(WEXITSTATUS(status));
+  return "worker ended with status " + std::to_string(status);
+}
+
+/// The campaign's worker processes. Forking needs a process without threads
+/// (a forked child has only the forking thread, and Mesa's would be missing),
+/// so the parent flies nothing and makes no GL context.
+class WorkerPool {
+ public:
+  struct Worker {
+    pid_t pid = -1;
+    int fd = -1;            ///< the parent's end of the socket pair; -1: gone
+    long flight = -1;       ///< index into todo of the flight in the air; -1: idle
+    bool fresh = true;      ///< has not been handed a flight yet
+    Clock::time_point started;
+    std::string inbox;      ///< received bytes that are not yet a whole report
+  };
+
+  WorkerPool(const WorkerJob& job, std::vector<int> parent_only_fds)
+      : job_(job), parent_only_fds_(std::move(parent_only_fds)) {}
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+  /// On an exception: stop the workers at once rather than wait for their flights.
+  ~WorkerPool() {
+    for (auto& w : workers_) {
+      if (w.pid > 0) ::kill(w.pid, SIGKILL);
+    }
+    shutdown();
+  }
+
+  std::vector<Worker>& workers() { return workers_; }
+
+  void add() { workers_.push_back(spawn()); }
+
+  /// Replaces a worker that is gone by a new process.
+  void respawn(Worker& w) { w = spawn(); }
+
+  /// Reaps a worker whose socket reached its end; returns its wait status.
+  int reap(Worker& w) {
+    if (w.fd >= 0) ::close(w.fd);
+    w.fd = -1;
+    int status = 0;
+    while (w.pid > 0 && ::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    w.pid = -1;
+    return status;
+  }
+
+  /// Closing a worker's socket ends its loop; then it is reaped.
+  void shutdown() {
+    for (auto& w : workers_) {
+      if (w.fd >= 0) ::close(w.fd);
+      w.fd = -1;
+    }
+    for (auto& w : workers_) reap(w);
+  }
+
+ private:
+  Worker spawn() {
+    int sv[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
+      throw std::runtime_error(std::string("campaign: socketpair failed (") + std::strerror(errno) + ")");
+    }
+    const pid_t parent = ::getpid();
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      const int e = errno;
+      ::close(sv[0]);
+      ::close(sv[1]);
+      throw std::runtime_error(std::string("campaign: cannot start a worker process (") + std::strerror(e) + ")");
+    }
+    if (pid == 0) {
+      ::close(sv[0]);
+      // Only the parent writes results; another worker's socket held open here
+      // would hide that worker's end from the parent.
+      for (int fd : parent_only_fds_) ::close(fd);
+      for (const auto& w : workers_) {
+        if (w.fd >= 0) ::close(w.fd);
+      }
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // a kill -9 of the parent leaves no worker flying on
+      if (::getppid() != parent) ::_exit(0);
+      workerMain(sv[1], job_);
+    }
+    ::close(sv[1]);
+    ::fcntl(sv[0], F_SETFL, O_NONBLOCK);
+    Worker w;
+    w.pid = pid;
+    w.fd = sv[0];
+    return w;
+  }
+
+  const WorkerJob& job_;
+  std::vector<int> parent_only_fds_;
+  std::vector<Worker> workers_;
+};
+
 }  // namespace
 
 CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& opt) {
   const CampaignInfo& info = camp.info;
   if (opt.out_dir.empty()) throw std::runtime_error("campaign: no output folder");
   if (opt.jobs < 1) throw ConfigError("--jobs: must be at least 1, got " + std::to_string(opt.jobs));
+  const std::vector<Fault> faults = faultsFromEnvironment(info);
   const fs::path dir(opt.out_dir);
   const std::string results_path = (dir / kResultsFile).string();
   const std::string series_path = (dir / kSeriesFile).string();
@@ -135,27 +388,44 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
   }
 
   // What is already recorded. A truncated last line is an interrupted write:
-  // cut it off so appending continues on a line boundary.
+  // cut it off so appending continues on a line boundary. Rows with outcome
+  // error are flown again: they go (in one atomic rewrite), like a missing row.
   CampaignRunResult result;
   std::set<std::pair<int, int>> done;
   {
-    const CsvTable res = readCsv(results_path);
+    CsvTable res = readCsv(results_path);
     if (res.truncated) fs::resize_file(results_path, res.complete_bytes);
+    bool rewrite = upgradeResultsTable(info, res);  // a folder written before the error column
     if (!res.header.empty() && res.header != resultsHeader(info)) {
       throw std::runtime_error(results_path + ": header differs from this campaign's columns");
     }
-    for (const auto& k : rowKeys(info, res, results_path)) {
+    const auto keys = rowKeys(info, res, results_path);
+    for (const auto& k : keys) {
       if (!done.insert(k).second) {
         throw std::runtime_error(results_path + ": flight " + info.cells[static_cast<std::size_t>(k.first)].name + "#" +
                                  std::to_string(k.second) + " recorded twice");
       }
+    }
+    std::vector<std::vector<std::string>> kept;
+    for (std::size_t i = 0; i < res.rows.size(); ++i) {
+      if (isErrorRow(res, res.rows[i])) {
+        done.erase(keys[i]);
+        ++result.retried;
+      } else {
+        kept.push_back(std::move(res.rows[i]));
+      }
+    }
+    res.rows = std::move(kept);
+    if (rewrite || result.retried) {
+      std::string text = csvLine(res.header);
+      for (const auto& r : res.rows) text += csvLine(r);
+      writeFileAtomic(results_path, text);
     }
     reconcileSeries(series_path, info, done);
     result.progress.already_done = done.size();
     const int sc = res.column("success");
     for (const auto& r : res.rows) result.progress.successes += sc >= 0 && r[static_cast<std::size_t>(sc)] == "1";
   }
-
   nlohmann::json run;
   run["command"] = opt.command;
   run["commit"] = gitCommit();
@@ -175,91 +445,150 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
   if (fs::file_size(results_path) == 0) results_file.append(csvLine(resultsHeader(info)));
   if (fs::file_size(series_path) == 0) series_file.append(csvLine(seriesHeader()));
 
-  // Workers copy scenarios from here: no YAML nodes shared between threads.
-  std::vector<ScenarioParams> scenarios = camp.scenarios;
-  for (auto& s : scenarios) s.config = Config();
-
-  std::mutex mu;
-  std::condition_variable cv;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
   CampaignProgress& prog = result.progress;
   prog.total = todo.size();
-  int finished_workers = 0;
+  bool stop = false;
   std::string write_error;
-  const auto t0 = std::chrono::steady_clock::now();
+  auto stopping = [&] { return stop || (opt.cancel && opt.cancel->load()); };
+  const auto t0 = Clock::now();
 
-  auto worker = [&]() {
-    FlightResources resources;  // one renderer per worker, re-bound per flight
-    FlightOptions fo;
-    fo.keep_series = true;
-    while (!stop.load() && !(opt.cancel && opt.cancel->load())) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= todo.size()) break;
-      const FlightRef& f = todo[i];
-      ScenarioParams sp = scenarios[static_cast<std::size_t>(f.cell)];
-      sp.seed = f.seed;
-      FlightMetrics m;
-      try {
-        m = runFlight(sp, fo, &resources);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lk(mu);
-        ++prog.failed;
-        if (result.first_error.empty()) {
-          result.first_error = info.cells[static_cast<std::size_t>(f.cell)].name + "#" + std::to_string(f.index) +
-                               ": " + e.what();
-        }
-        cv.notify_all();
-        continue;
-      }
-      const std::string series = seriesLines(info, f, m);
-      const std::string row = csvLine(resultsRow(info, f, m));
-      const bool ok = flightSucceeded(info.cells[static_cast<std::size_t>(f.cell)].success, m.outcome);
-      std::lock_guard<std::mutex> lk(mu);
-      try {
-        // Series first: a row in results.csv means the flight is complete.
-        series_file.append(series);
-        results_file.append(row);
-      } catch (const std::exception& e) {
-        if (write_error.empty()) write_error = e.what();
-        stop = true;
-        cv.notify_all();
-        break;
-      }
-      ++prog.done;
-      prog.successes += ok ? 1 : 0;
-      if (opt.stop_after && prog.done >= opt.stop_after) stop = true;
-      cv.notify_all();
+  // The parent alone appends: series first, then the row, so that a row in
+  // results.csv means the flight is complete.
+  auto record = [&](const FlightRef& f, const std::string& series, const std::string& row, bool ok,
+                    const std::string& error) {
+    if (!write_error.empty()) return;
+    try {
+      if (!series.empty()) series_file.append(series);
+      results_file.append(row);
+    } catch (const std::exception& e) {
+      write_error = e.what();
+      stop = true;
+      return;
     }
-    std::lock_guard<std::mutex> lk(mu);
-    ++finished_workers;
-    cv.notify_all();
+    ++prog.done;
+    prog.successes += ok ? 1 : 0;
+    if (!error.empty()) {
+      ++prog.failed;
+      if (result.first_error.empty()) {
+        result.first_error = info.cells[static_cast<std::size_t>(f.cell)].name + "#" + std::to_string(f.index) + ": " + error;
+      }
+    }
+    if (opt.stop_after && prog.done >= opt.stop_after) stop = true;
+  };
+  auto recordError = [&](const FlightRef& f, const std::string& message, double wall_time_s) {
+    record(f, "", csvLine(errorRow(info, f, message, wall_time_s)), false, message);
   };
 
-  const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(std::max<std::size_t>(todo.size(), 1))));
-  std::vector<std::thread> threads;
-  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-  {
-    std::unique_lock<std::mutex> lk(mu);
-    const auto period = std::chrono::duration<double>(opt.progress_period_s);
-    while (finished_workers < jobs) {
-      cv.wait_for(lk, period);
-      if (opt.on_progress) {
-        prog.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const CampaignProgress snap = prog;
-        lk.unlock();
-        opt.on_progress(snap, false);
-        lk.lock();
+  const WorkerJob job{info, camp.scenarios, todo, faults};
+  WorkerPool pool(job, {results_file.fd(), series_file.fd()});
+  using Worker = WorkerPool::Worker;
+  std::size_t next = 0;
+
+  // A worker whose socket ended has exited or died: the flight it was flying
+  // becomes an error row, and a new worker takes its place while flights remain.
+  auto workerGone = [&](Worker& w) {
+    const long flight = w.flight;
+    const auto started = w.started;
+    const int status = pool.reap(w);
+    if (flight >= 0) {
+      recordError(todo[static_cast<std::size_t>(flight)], exitText(status),
+                  std::chrono::duration<double>(Clock::now() - started).count());
+    }
+    if (!stopping() && next < todo.size()) pool.respawn(w);
+  };
+
+  auto readReports = [&](Worker& w) {
+    char buf[1 << 16];
+    bool ended = false;
+    for (;;) {
+      const ssize_t n = ::read(w.fd, buf, sizeof buf);
+      if (n > 0) {
+        w.inbox.append(buf, static_cast<std::size_t>(n));
+      } else if (n < 0 && errno == EINTR) {
+        continue;
+      } else {
+        ended = !(n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK));
+        break;
       }
     }
+    while (w.inbox.size() >= sizeof(Report)) {
+      Report r;
+      std::memcpy(&r, w.inbox.data(), sizeof r);
+      const std::size_t whole = sizeof r + r.text_bytes + r.series_bytes;
+      if (w.inbox.size() < whole) break;
+      if (static_cast<long>(r.flight) != w.flight) {
+        throw std::runtime_error("campaign: a worker reported flight " + std::to_string(r.flight) + " while flying " +
+                                 std::to_string(w.flight));
+      }
+      const std::string text = w.inbox.substr(sizeof r, r.text_bytes);
+      const std::string series = w.inbox.substr(sizeof r + r.text_bytes, r.series_bytes);
+      w.inbox.erase(0, whole);
+      const FlightRef& f = todo[static_cast<std::size_t>(w.flight)];
+      w.flight = -1;
+      if (r.error) {
+        recordError(f, text, r.wall_time_s);
+      } else {
+        record(f, series, text, r.success != 0, "");
+      }
+    }
+    if (ended) workerGone(w);
+  };
+
+  if (!todo.empty()) {
+    const int jobs = std::min<int>(opt.jobs, static_cast<int>(todo.size()));
+    for (int j = 0; j < jobs; ++j) pool.add();
   }
-  for (auto& t : threads) t.join();
-  prog.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt.progress_period_s));
+  auto next_progress = t0 + period;
+  for (;;) {
+    for (auto& w : pool.workers()) {
+      if (w.fd < 0 || w.flight >= 0 || stopping() || next >= todo.size()) continue;
+      const auto i = static_cast<std::uint32_t>(next);
+      if (!sendAll(w.fd, &i, sizeof i)) {
+        // Gone between two flights (killed from outside): a new worker takes
+        // the flight; one that dies before its first is a broken setup.
+        if (w.fresh) throw std::runtime_error("campaign: a worker process ended before its first flight");
+        workerGone(w);
+        continue;
+      }
+      w.flight = static_cast<long>(next++);
+      w.fresh = false;
+      w.started = Clock::now();
+    }
+    std::vector<pollfd> fds;
+    std::vector<Worker*> polled;
+    bool flying = false;
+    for (auto& w : pool.workers()) {
+      if (w.fd < 0) continue;
+      fds.push_back({w.fd, POLLIN, 0});
+      polled.push_back(&w);
+      flying = flying || w.flight >= 0;
+    }
+    if (!flying) {
+      if (stopping() || next >= todo.size()) break;
+      continue;  // every worker was replaced: hand out flights again
+    }
+    const auto now = Clock::now();
+    const int wait_ms = static_cast<int>(std::max<long long>(
+        0, std::chrono::duration_cast<std::chrono::milliseconds>(next_progress - now).count() + 1));
+    const int n = ::poll(fds.data(), fds.size(), wait_ms);
+    if (n < 0 && errno != EINTR) throw std::runtime_error(std::string("campaign: poll failed (") + std::strerror(errno) + ")");
+    for (std::size_t k = 0; n > 0 && k < fds.size(); ++k) {
+      if (fds[k].revents) readReports(*polled[k]);
+    }
+    if (opt.on_progress && Clock::now() >= next_progress) {
+      prog.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      opt.on_progress(prog, false);
+      next_progress = Clock::now() + period;
+    }
+  }
+  pool.shutdown();
+  prog.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
   if (opt.on_progress) opt.on_progress(prog, true);
   if (!write_error.empty()) throw std::runtime_error(write_error);
 
   writeSummary(opt.out_dir);
-  const bool complete = prog.done + prog.failed == prog.total;
+  const bool complete = prog.done == prog.total;
   result.cancelled = !complete && opt.cancel && opt.cancel->load();
   if (opt.plots && opt.shard.whole() && complete) result.plots_warning = runPlotsScript(opt.out_dir, opt.quiet);
   return result;
@@ -295,8 +624,8 @@ std::function<void(const CampaignProgress&, bool)> makeProgressPrinter(const std
   auto last_print = std::make_shared<double>(-1e9);
   auto last_done = std::make_shared<std::size_t>(static_cast<std::size_t>(-1));
   return [name, tty, last_print, last_done](const CampaignProgress& p, bool final) {
-    const double rate = p.elapsed_s > 0 ? static_cast<double>(p.done + p.failed) / p.elapsed_s : 0.0;
-    const double eta = rate > 0 ? static_cast<double>(p.total - p.done - p.failed) / rate : -1.0;
+    const double rate = p.elapsed_s > 0 ? static_cast<double>(p.done) / p.elapsed_s : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(p.total - p.done) / rate : -1.0;
     const std::size_t all = p.total + p.already_done;
     const std::size_t done_all = p.done + p.already_done;
     char line[256];
@@ -307,7 +636,7 @@ std::function<void(const CampaignProgress&, bool)> makeProgressPrinter(const std
       bar += std::string(static_cast<std::size_t>(kWidth - fill), '-');
       std::snprintf(line, sizeof line, "\r%s [%s] %zu/%zu flights, %zu ok%s, %s elapsed, ETA %s\x1b[K", name.c_str(),
                     bar.c_str(), done_all, all, p.successes,
-                    p.failed ? (", " + std::to_string(p.failed) + " failed").c_str() : "", clock(p.elapsed_s).c_str(),
+                    p.failed ? (", " + std::to_string(p.failed) + (p.failed == 1 ? " error" : " errors")).c_str() : "", clock(p.elapsed_s).c_str(),
                     final ? "0:00" : clock(eta).c_str());
       std::fputs(line, stderr);
       if (final) std::fputc('\n', stderr);
@@ -323,7 +652,7 @@ std::function<void(const CampaignProgress&, bool)> makeProgressPrinter(const std
     *last_print = p.elapsed_s;
     *last_done = p.done;
     std::snprintf(line, sizeof line, "%s: %zu/%zu flights, %zu successes%s, %s elapsed%s%s\n", name.c_str(), done_all,
-                  all, p.successes, p.failed ? (", " + std::to_string(p.failed) + " failed").c_str() : "",
+                  all, p.successes, p.failed ? (", " + std::to_string(p.failed) + (p.failed == 1 ? " error" : " errors")).c_str() : "",
                   clock(p.elapsed_s).c_str(), final ? "" : ", ETA ", final ? "" : clock(eta).c_str());
     std::fputs(line, stderr);
     std::fflush(stderr);

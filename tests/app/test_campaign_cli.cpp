@@ -67,6 +67,20 @@ std::vector<std::string> rows(const fs::path& dir) {
   return v;
 }
 
+/// Processes whose command line mentions `needle` (a campaign's --out folder:
+/// its forked workers have the parent's command line).
+int processesMentioning(const std::string& needle) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string pid = e.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmd = read(e.path() / "cmdline");
+    std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+    n += cmd.find(needle) != std::string::npos;
+  }
+  return n;
+}
+
 // 2 cells x 5 seeds of 6 s follow flights (analytic detector): long enough to
 // be killed in the middle.
 const std::string kCampaign = std::string(R"(
@@ -143,6 +157,12 @@ TEST_F(CampaignCli, KilledCampaignResumesWithoutLosingOrRepeatingAFlight) {
     waitpid(pid, nullptr, 0);
   }
   ASSERT_FALSE(exited_early) << "the campaign finished before it could be interrupted";
+  // Its worker processes die with it (PR_SET_PDEATHSIG) instead of flying on.
+  const std::string run_dir = out("run");
+  for (int i = 0; i < 200 && processesMentioning(run_dir) > 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(processesMentioning(run_dir), 0) << "a worker outlived its killed campaign";
   const auto partial = rows(out("run"));
   ASSERT_GE(partial.size(), 3u);
   ASSERT_LT(partial.size(), 10u);

@@ -460,6 +460,43 @@ TEST_F(CampaignRun, ResumeAfterInterruptionFliesEachMissingFlightExactlyOnce) {
   EXPECT_EQ(doc.at("runs").size(), 3u);
 }
 
+TEST_F(CampaignRun, ResumeFliesErrorRowsAgainAndUpgradesAnOlderResultsFile) {
+  const Campaign c = tiny();
+  runCampaign(c, opts("ref", 2));
+  runCampaign(c, opts("run", 2));
+  // Two flights recorded as errors, in a results.csv of the format before the
+  // error column (as an older build wrote it).
+  const fs::path res = root_ / "run" / kResultsFile;
+  CsvTable t = readCsv(res.string());
+  const auto flights = campaignFlights(c.info);
+  std::string text;
+  {
+    auto h = t.header;
+    h.pop_back();
+    text = csvLine(h);
+  }
+  for (auto r : t.rows) {
+    if ((r[0] == "linear" && r[1] == "1") || (r[0] == "random" && r[1] == "2")) {
+      const int cell = c.info.cellIndex(r[0]);
+      r = errorRow(c.info, flights[static_cast<std::size_t>(3 * cell + std::stoi(r[1]))], "test error", 0.0);
+    }
+    r.pop_back();
+    text += csvLine(r);
+  }
+  std::ofstream(res, std::ios::trunc) << text;
+
+  CampaignRunOptions again = opts("run", 2);
+  again.resume = true;
+  const auto r = runCampaign(c, again);
+  EXPECT_EQ(r.retried, 2u);
+  EXPECT_EQ(r.progress.already_done, 4u);
+  EXPECT_EQ(r.progress.done, 2u);
+  EXPECT_EQ(r.progress.failed, 0u) << r.first_error;
+  EXPECT_EQ(readCsv(res.string()).header, resultsHeader(c.info));
+  EXPECT_EQ(comparableRows(root_ / "run"), comparableRows(root_ / "ref"));
+  EXPECT_EQ(sortedSeries(root_ / "run"), sortedSeries(root_ / "ref"));
+}
+
 TEST_F(CampaignRun, ResumeRefusesAFolderOfAnotherCampaign) {
   const Campaign c = tiny();
   CampaignRunOptions o = opts("x", 1);

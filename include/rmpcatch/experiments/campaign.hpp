@@ -111,16 +111,16 @@ Shard parseShard(const std::string& text);
 /// Progress of a running campaign (for the progress display).
 struct CampaignProgress {
   std::size_t total = 0;        ///< flights this run will fly
-  std::size_t done = 0;
+  std::size_t done = 0;         ///< flights this run recorded, those that ended in error included
   std::size_t successes = 0;   ///< of all recorded flights (this run and before)
-  std::size_t failed = 0;       ///< flights that threw (not recorded; --resume retries them)
+  std::size_t failed = 0;       ///< of `done`: ended in error (recorded as such; --resume flies them again)
   std::size_t already_done = 0; ///< recorded before this run (--resume)
   double elapsed_s = 0.0;
 };
 
 struct CampaignRunOptions {
   std::string out_dir;
-  int jobs = 1;
+  int jobs = 1;                 ///< worker processes (docs/CAMPAIGNS.md "Worker processes")
   bool resume = false;
   Shard shard;
   bool quiet = false;
@@ -139,7 +139,8 @@ struct CampaignRunOptions {
 
 struct CampaignRunResult {
   CampaignProgress progress;
-  std::string first_error;      ///< of the first failed flight
+  std::string first_error;      ///< "cell#index: message" of the first flight that ended in error
+  std::size_t retried = 0;      ///< error rows of earlier runs dropped by --resume to be flown again
   std::string plots_warning;    ///< why plots were not made ("" = made or not asked)
   bool cancelled = false;       ///< stopped by options.cancel before every flight was flown
 };
@@ -147,7 +148,11 @@ struct CampaignRunResult {
 /// Flies the campaign into options.out_dir: results.csv and series.csv appended
 /// flight by flight, then summary.md (and the plots). Without `resume`, a
 /// non-empty out_dir is an error (results are never overwritten); with it, only
-/// flights missing from results.csv are flown. Throws ConfigError / runtime_error.
+/// flights missing from results.csv, or recorded with outcome error, are flown.
+/// Flights fly in `jobs` forked worker processes, so a MuJoCo error, an
+/// exception or a crash costs one flight (an error row), never the campaign;
+/// call it before the process has threads or a GL context. Throws ConfigError
+/// / runtime_error.
 CampaignRunResult runCampaign(const Campaign& campaign, const CampaignRunOptions& options);
 
 /// Runs scripts/plots.py on a results folder; returns "" or why no plots were made.
