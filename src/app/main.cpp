@@ -28,6 +28,17 @@ struct RunArgs {
   bool video = false;
 };
 
+// A flight MuJoCo stopped half-way has no summary.json or log.csv (runFlight
+// writes them last); what it leaves is videos cut short, and the folder.
+void discardUnfinishedFlight(const std::string& dir, bool folder_existed, bool video) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (video) {
+    for (const char* f : {"camera.mp4", "chase.mp4"}) fs::remove(fs::path(dir) / f, ec);
+  }
+  if (!folder_existed && fs::is_empty(dir, ec)) fs::remove(dir, ec);
+}
+
 int runCommand(const RunArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (a.seed_given) sets.push_back("scenario.seed=" + std::to_string(a.seed));
@@ -47,7 +58,14 @@ int runCommand(const RunArgs& a) {
   o.overwrite = a.force;
   o.write_log = !a.no_log;
   o.video = a.video;
-  const rmpcatch::FlightMetrics m = rmpcatch::runFlight(s, o);
+  const bool folder_existed = std::filesystem::exists(o.out_dir);
+  rmpcatch::FlightMetrics m;
+  try {
+    m = rmpcatch::runFlight(s, o);
+  } catch (const rmpcatch::sim::SimulationError&) {
+    discardUnfinishedFlight(o.out_dir, folder_existed, a.video);
+    throw;  // main(): the one-line message, exit 1
+  }
   if (!a.quiet) {
     std::printf("%s: %s after %.2f s (wall %.2f s, %.1fx real time), min clearance %.2f m, tracking RMS %.3f m",
                 o.out_dir.c_str(), rmpcatch::outcomeName(m.outcome), m.sim_time_s, m.wall_time_s, m.real_time_factor,

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "app/cli_run.hpp"
+#include "sim/small_stack_scene.hpp"
 #include <sys/wait.h>
 
 #include <array>
@@ -104,6 +105,18 @@ TEST_F(Cli, MjcfErrorExits2WithoutPrompt) {
   EXPECT_NE(r.out.find("bad.xml: MJCF error"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("Press Enter"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json"));
+}
+
+TEST_F(Cli, MujocoErrorMidFlightExits1WithOneLineAndLeavesNoFolder) {
+  const std::string scene = test_util::writeSmallStackScene(dir_ / "models");
+  const std::string out = (dir_ / "o").string();
+  const CliRun r = rmpcatch("run " + kHover + " --set scene.model_file=" + scene +
+                            " --set vehicle.motors_off_at_s=0.5 --out " + out);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("rmpcatch: MuJoCo error: Stack overflow"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("Press Enter"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out)) << "a flight MuJoCo stopped left a folder behind";
 }
 
 TEST_F(Cli, HoverWritesSummaryAndLog) {
