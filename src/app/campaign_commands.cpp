@@ -94,8 +94,10 @@ int campaignCommand(const CampaignArgs& a) {
   if (!r.plots_warning.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", r.plots_warning.c_str());
   const auto& p = r.progress;
   if (!a.quiet) {
-    std::printf("%s: %zu flights flown this run (%zu were already recorded), %zu of %zu recorded successes; %s/%s\n",
-                camp.info.name.c_str(), p.done, p.already_done, p.successes, p.done + p.already_done,
+    const std::string retried =
+        r.retried ? ", " + std::to_string(r.retried) + " of them flown again after an error" : std::string();
+    std::printf("%s: %zu flights flown this run%s (%zu were already recorded), %zu of %zu recorded successes; %s/%s\n",
+                camp.info.name.c_str(), p.done, retried.c_str(), p.already_done, p.successes, p.done + p.already_done,
                 o.out_dir.c_str(), kSummaryFile);
   }
   if (r.cancelled) {
@@ -104,8 +106,9 @@ int campaignCommand(const CampaignArgs& a) {
     return 130;
   }
   if (p.failed) {
-    std::fprintf(stderr, "rmpcatch: %zu flights failed and were not recorded (first: %s); --resume retries them\n",
-                 p.failed, r.first_error.c_str());
+    std::fprintf(stderr, "rmpcatch: %zu %s in error, recorded with outcome error (first: %s); --resume flies %s again\n",
+                 p.failed, p.failed == 1 ? "flight ended" : "flights ended", r.first_error.c_str(),
+                 p.failed == 1 ? "it" : "them");
     return 1;
   }
   return 0;
@@ -118,14 +121,21 @@ int mergeCommand(const MergeArgs& a) {
     if (!w.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", w.c_str());
   }
   if (!a.quiet) std::printf("merged %zu flights from %zu folders into %s\n", rep.rows, a.dirs.size(), a.out.c_str());
-  if (!rep.missing.empty()) {
+  auto listed = [](const std::vector<std::string>& v) {
     std::string list;
-    for (std::size_t i = 0; i < rep.missing.size() && i < 10; ++i) list += (i ? ", " : "") + rep.missing[i];
-    if (rep.missing.size() > 10) list += ", ...";
+    for (std::size_t i = 0; i < v.size() && i < 10; ++i) list += (i ? ", " : "") + v[i];
+    return v.size() > 10 ? list + ", ..." : list;
+  };
+  if (!rep.missing.empty()) {
     std::fprintf(stderr, "rmpcatch: %zu flights missing (%s); fill them with: rmpcatch campaign FILE --resume --out %s\n",
-                 rep.missing.size(), list.c_str(), a.out.c_str());
-    return a.allow_missing ? 0 : 1;
+                 rep.missing.size(), listed(rep.missing).c_str(), a.out.c_str());
   }
+  if (!rep.errors.empty()) {
+    std::fprintf(stderr,
+                 "rmpcatch: %zu flights ended in error (%s); fly them again with: rmpcatch campaign FILE --resume --out %s\n",
+                 rep.errors.size(), listed(rep.errors).c_str(), a.out.c_str());
+  }
+  if (!rep.missing.empty() || !rep.errors.empty()) return a.allow_missing ? 0 : 1;
   return 0;
 }
 
@@ -154,9 +164,10 @@ std::vector<Command> addCampaignCommands(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   c->add_option("--out", ca->out, "Results folder (default renders/campaign-<name>/)");
-  c->add_option("-j,--jobs", ca->jobs, "Parallel flights (one simulator and renderer per worker)")
+  c->add_option("-j,--jobs", ca->jobs, "Parallel flights (worker processes, each with its own simulator and renderer)")
       ->check(CLI::Range(1, 256));
-  c->add_flag("--resume", ca->resume, "Continue an interrupted campaign: fly only flights missing from results.csv");
+  c->add_flag("--resume", ca->resume,
+              "Continue an interrupted campaign: fly only flights missing from results.csv or recorded as error");
   c->add_option("--shard", ca->shard, "Fly only shard K of N (flights with global index % N == K-1)")
       ->type_name("K/N");
   c->add_option("--set", ca->sets, "Override a key in every cell: --set detector.kind=rendered (repeatable)")
@@ -171,7 +182,7 @@ std::vector<Command> addCampaignCommands(CLI::App& app) {
   m->add_option("dirs", ma->dirs, "Shard results folders")->required()->check(CLI::ExistingDirectory);
   m->add_flag("-q,--quiet", ma->quiet, "Print only problems");
   m->add_flag("--no-plots", ma->no_plots, "Do not run scripts/plots.py");
-  m->add_flag("--allow-missing", ma->allow_missing, "Exit 0 even when flights are missing");
+  m->add_flag("--allow-missing", ma->allow_missing, "Exit 0 even when flights are missing or ended in error");
   cmds.push_back({m, [ma] { return mergeCommand(*ma); }});
 
   auto ra = std::make_shared<ReportArgs>();

@@ -165,6 +165,7 @@ void Flight::reset(std::uint64_t seed) {
   physics_steps_ = 0;
   sim_time_s_ = 0.0;
   outcome_ = Outcome::kRunning;
+  error_.clear();
   state_ = world_->carrierState();
   last_frame_ = Detection{};
   have_fresh_ = false;
@@ -241,7 +242,15 @@ bool Flight::step() {
 
   for (FlightObserver* o : observers_) o->onTick(*this);
 
-  world_->step();
+  try {
+    world_->step();
+  } catch (const sim::SimulationError& e) {
+    // The world is unusable until reset: the flight ends in error, and the
+    // caller gets the exception (campaigns record it as an error row).
+    error_ = e.what();
+    endWith(Outcome::kError, time_s());
+    throw;
+  }
   target_->advance(dt_);
   world_->setTargetPosition(target_->position());
   physics_steps_ = k + 1;

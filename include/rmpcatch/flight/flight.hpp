@@ -103,6 +103,8 @@ class Flight {
   double simTime_s() const { return sim_time_s_; }
   std::uint64_t physicsSteps() const { return physics_steps_; }
   double timeToCatch_s() const;
+  /// Outcome error: the MuJoCo error that ended the flight.
+  const std::string& error() const { return error_; }
 
   const sim::World& world() const { return *world_; }
   /// The carrier at the start of the current tick (what pilot and controller saw).
@@ -159,6 +161,7 @@ class Flight {
   std::uint64_t physics_steps_ = 0;
   double sim_time_s_ = 0.0;
   Outcome outcome_ = Outcome::kRunning;
+  std::string error_;
   CarrierState state_;
   Trajectory plan_;                    // the pilot's output buffer
   Detection last_frame_;
