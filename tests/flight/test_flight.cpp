@@ -254,7 +254,7 @@ TEST(Metrics, ReplanningHidesTheErrorAgainstTheActivePlanButNotAgainstOlderPlans
 TEST(Metrics, PlansAreComparedWithTheAirframeEnvelope) {
   Flight f(demoParams());
   const FlightMetrics m = fly(f, 4);
-  const control::AccelerationEnvelope& e = f.envelope();
+  const AccelerationEnvelope& e = f.envelope();
   // Firefly: 6 x 6 N, 90 % usable, 1.53 kg.
   EXPECT_NEAR(e.up_max_mps2(), 0.9 * 36.0 / 1.53 - 9.81, 1e-9);
   EXPECT_NEAR(m.envelope_up_accel_mps2, e.up_max_mps2(), 1e-12);

@@ -115,7 +115,7 @@ class Flight {
   Pilot& mutablePilot() { return *pilot_; }
   const control::TrackingController& controller() const { return *controller_; }
   const control::ControlOutput& control() const { return controller_->output(); }
-  const control::AccelerationEnvelope& envelope() const { return envelope_; }
+  const AccelerationEnvelope& envelope() const { return envelope_; }
   /// The trajectory the controller flies now.
   const Trajectory& activeTrajectory() const { return controller_->trajectory(); }
   /// Camera: does it run in this flight, the last frame as measured (noisy),
@@ -146,7 +146,7 @@ class Flight {
   std::unique_ptr<sim::TargetPath> target_;
   std::unique_ptr<Pilot> pilot_;
   std::unique_ptr<control::TrackingController> controller_;
-  control::AccelerationEnvelope envelope_;
+  AccelerationEnvelope envelope_;
   std::unique_ptr<render::Detector> detector_;
   std::unique_ptr<CameraPipeline> camera_;
   std::vector<FlightObserver*> observers_;

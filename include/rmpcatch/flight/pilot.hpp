@@ -23,7 +23,7 @@ struct PilotSetup {
   double t_s = 0.0;
   CarrierState start;                   ///< the carrier at rest before the first tick
   CameraIntrinsics camera;              ///< the upward camera detections are reported in
-  control::AccelerationEnvelope envelope;  ///< what the airframe and controller can deliver
+  AccelerationEnvelope envelope;  ///< what the airframe and controller can deliver
   TerrainMap terrain;                   ///< never null; flat ground gives 0
 };
 
