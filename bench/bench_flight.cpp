@@ -24,7 +24,7 @@ double bareSteps(sim::World& world) {
   const double hover = world.vehicle().mass_kg * world.vehicle().gravity_mps2 / 6.0;
   for (int i = 0; i < world.model()->nu; ++i) world.mutableData()->ctrl[i] = hover;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < 10000; ++k) mj_step(world.mutableModel(), world.mutableData());
+  for (int k = 0; k < 10000; ++k) mj_step(world.model(), world.mutableData());
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

@@ -17,13 +17,15 @@ namespace {
 struct Fixture {
   std::unique_ptr<sim::World> world;
   std::unique_ptr<Renderer> renderer;
+  KinematicsMirror mirror;
+  const mjData* pose = nullptr;  ///< the world's pose in data of its render model
   Fixture() {
     sim::WorldParams p;
     p.camera_fovy_deg = fovyDeg(CameraIntrinsics{});
     p.offscreen_width_px = 2048;
     p.offscreen_height_px = 1536;
     world = std::make_unique<sim::World>(p);
-    renderer = std::make_unique<Renderer>(world->model());
+    renderer = std::make_unique<Renderer>(world->renderModel());
     // A typical follow pose: 6 m below and a little aside, small tilt.
     world->reset(Vec3(0, 0, 10), 0.3, Vec3(1.0, 0.5, 16.0));
     mjData* d = world->mutableData();
@@ -34,6 +36,7 @@ struct Fixture {
     d->qpos[adr + 5] = q.y();
     d->qpos[adr + 6] = q.z();
     mj_forward(world->model(), d);
+    pose = mirror.update(*world);
   }
 };
 
@@ -48,7 +51,7 @@ void BM_BareRenderReadback(benchmark::State& st) {
   Image img;
   const mjvCamera cam = fixedCamera(f.world->upCameraId());
   for (auto _ : st) {
-    f.renderer->render(f.world->data(), cam, w, h, RenderOptions::targetOnly(), &img);
+    f.renderer->render(f.pose, cam, w, h, RenderOptions::targetOnly(), &img);
     benchmark::DoNotOptimize(img.rgb.data());
   }
   st.counters["fps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
@@ -60,7 +63,7 @@ void BM_FullSceneRenderReadback(benchmark::State& st) {
   Image img;
   const mjvCamera cam = fixedCamera(f.world->upCameraId());
   for (auto _ : st) {
-    f.renderer->render(f.world->data(), cam, w, h, RenderOptions::full(), &img);
+    f.renderer->render(f.pose, cam, w, h, RenderOptions::full(), &img);
     benchmark::DoNotOptimize(img.rgb.data());
   }
   st.counters["fps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
@@ -89,9 +92,9 @@ void BM_SegmentAndEstimate(benchmark::State& st) {
   Fixture& f = fixture();
   const int w = static_cast<int>(st.range(0)), h = static_cast<int>(st.range(1));
   Image img;
-  f.renderer->render(f.world->data(), fixedCamera(f.world->upCameraId()), w, h, RenderOptions::targetOnly(), &img);
+  f.renderer->render(f.pose, fixedCamera(f.world->upCameraId()), w, h, RenderOptions::targetOnly(), &img);
   const CameraModel cam = CameraModel(CameraIntrinsics{}).scaled(w, h);
-  const Mat3 R = cameraRotation(f.world->data(), f.world->upCameraId());
+  const Mat3 R = cameraRotation(f.pose, f.world->upCameraId());
   perception::BlobDetector blobs;
   for (auto _ : st) {
     const perception::Blob& b = blobs.find(img.view());

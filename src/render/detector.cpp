@@ -29,7 +29,9 @@ void KinematicsMirror::forward() {
 }
 
 const mjData* KinematicsMirror::update(const sim::World& world) {
-  const mjModel* m = world.model();
+  // Physics and render model share bodies, joints and mocap bodies (checked by
+  // sim::CompiledScene), so the pose copies over index for index.
+  const mjModel* m = world.renderModel();
   const mjData* src = world.data();
   mjData* d = data(m);
   std::memcpy(d->qpos, src->qpos, sizeof(mjtNum) * m->nq);
@@ -108,7 +110,7 @@ RenderedDetector::RenderedDetector(Renderer& renderer, const RenderedDetectorPar
       shape_(params.shape), blobs_(params.colour) {}
 
 void RenderedDetector::bindModel(const sim::World& world) {
-  const mjModel* m = world.model();
+  const mjModel* m = world.renderModel();
   if (m == bound_) return;
   const int cam = world.upCameraId();
   const double want = fovyDeg(p_.nominal);
@@ -172,7 +174,7 @@ perception::PlaneMoments RenderedDetector::measure(const mjData* d, int cam_id, 
 }
 
 void RenderedDetector::calibrate(const sim::World& world) {
-  const mjModel* m = world.model();
+  const mjModel* m = world.renderModel();
   if (renderer_.model() != m) renderer_.bind(m);
   mjData* d = mirror_.data(m);
   const int cam = world.upCameraId();

@@ -32,7 +32,7 @@ FlightVideo::FlightVideo(Renderer& renderer, const VideoParams& params, const st
 }
 
 void FlightVideo::addFrame(const sim::World& world, const OverlayInfo& overlay) {
-  if (renderer_.model() != world.model()) renderer_.bind(world.model());
+  if (renderer_.model() != world.renderModel()) renderer_.bind(world.renderModel());
   const mjData* d = mirror_.update(world);
   if (camera_writer_) {
     renderer_.render(d, fixedCamera(world.upCameraId()), p_.camera_width_px, p_.camera_height_px,
@@ -42,7 +42,7 @@ void FlightVideo::addFrame(const sim::World& world, const OverlayInfo& overlay) 
     camera_writer_->write(camera_);
   }
   if (chase_writer_) {
-    const int chase_id = mj_name2id(world.model(), mjOBJ_CAMERA, "chase");
+    const int chase_id = mj_name2id(world.renderModel(), mjOBJ_CAMERA, "chase");
     mjvCamera cam;
     if (chase_id >= 0) {
       cam = fixedCamera(chase_id);

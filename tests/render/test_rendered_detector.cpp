@@ -44,7 +44,7 @@ std::vector<Pose> randomPoses(int n, std::uint64_t seed, const Vec3& carrier) {
 // 3–25 m): |Δu|, |Δv| <= 1 px at 2048x1536; distance within 5 % up to 15 m.
 TEST(RenderedDetector, MatchesAnalyticWithinOnePixelAtNominalResolution) {
   sim::World w(test::worldParams());
-  Renderer& r = test::sharedRenderer(w.model());
+  Renderer& r = test::sharedRenderer(w.renderModel());
   RenderedDetector rendered(r, RenderedDetectorParams{});
   AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
   const Vec3 carrier(0.0, 0.0, 10.0);
@@ -81,7 +81,7 @@ Quat pitch(double rad) { return Quat(Eigen::AngleAxisd(rad, Vec3::UnitY())); }
 
 TEST(RenderedDetector, OutOfImageIsInvalid) {
   sim::World w(test::worldParams());
-  RenderedDetector rendered(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  RenderedDetector rendered(test::sharedRenderer(w.renderModel()), RenderedDetectorParams{});
   AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
   // u = 1140 * 8 / 5 = 1824 px: well outside the 2048 px wide image.
   test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(8, 0, 15));
@@ -96,7 +96,7 @@ TEST(RenderedDetector, OutOfImageIsInvalid) {
 
 TEST(RenderedDetector, BeyondMaximumRangeIsInvalid) {
   sim::World w(test::worldParams());
-  RenderedDetector rendered(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  RenderedDetector rendered(test::sharedRenderer(w.renderModel()), RenderedDetectorParams{});
   AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
   test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(0.5, 0.3, 42));  // 32 m
   EXPECT_FALSE(analytic.detect(w, 0).valid);
@@ -118,7 +118,7 @@ TEST(RenderedDetector, UnderFourPixelsIsInvalid) {
   p.validity.max_range_m = 100.0;
   AnalyticWorldDetectorParams ap;
   ap.validity.max_range_m = 100.0;
-  RenderedDetector rendered(test::sharedRenderer(w.model()), p);
+  RenderedDetector rendered(test::sharedRenderer(w.renderModel()), p);
   AnalyticWorldDetector analytic(small, ap);
   test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(0, 0, 30));
   EXPECT_FALSE(analytic.detect(w, 0).valid);
@@ -136,7 +136,7 @@ TEST(RenderedDetector, TargetBehindTerrainIsInvalid) {
   wp.terrain.sigma_m = 6.0;
   wp.terrain.center_x_m = 20.0;
   sim::World w(wp);
-  RenderedDetector rendered(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  RenderedDetector rendered(test::sharedRenderer(w.renderModel()), RenderedDetectorParams{});
   AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
   const Vec3 carrier(5, 0, 3);
   ASSERT_GT(carrier.z() - w.terrainHeight(5, 0), 1.5);
@@ -169,7 +169,7 @@ TEST(RenderedDetector, LowerDetectionResolutionAccuracy) {
     RenderedDetectorParams p;
     p.width_px = res.w;
     p.height_px = res.h;
-    RenderedDetector rendered(test::sharedRenderer(w.model()), p);
+    RenderedDetector rendered(test::sharedRenderer(w.renderModel()), p);
     double max_uv = 0, max_rel15 = 0, max_rel = 0, sum_uv = 0;
     int n = 0, invalid_far = 0;
     for (const Pose& pose : randomPoses(24, 2024, carrier)) {
@@ -202,8 +202,8 @@ TEST(RenderedDetector, RegionOfInterestKeepsAccuracy) {
   sim::World w(test::worldParams());
   RenderedDetectorParams p;
   p.roi = true;
-  RenderedDetector rendered(test::sharedRenderer(w.model()), p);
-  RenderedDetector full(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  RenderedDetector rendered(test::sharedRenderer(w.renderModel()), p);
+  RenderedDetector full(test::sharedRenderer(w.renderModel()), RenderedDetectorParams{});
   // A slow pass across the image: after the first frame every frame uses the window.
   int roi_frames = 0;
   double max_diff = 0;
@@ -219,3 +219,4 @@ TEST(RenderedDetector, RegionOfInterestKeepsAccuracy) {
   EXPECT_GE(roi_frames, 29);
   EXPECT_LT(max_diff, 1e-6);  // a whole-pixel window is the same pixels as the full frame
 }
+

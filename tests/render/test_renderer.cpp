@@ -10,11 +10,12 @@ using namespace rmpcatch::render;
 
 TEST(Renderer, MetricDepthOfTheTargetStraightAbove) {
   sim::World w(test::worldParams());
-  Renderer& r = test::sharedRenderer(w.model());
+  Renderer& r = test::sharedRenderer(w.renderModel());
   test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(0, 0, 15));
   Image rgb;
   DepthImage depth;
-  r.render(w.data(), fixedCamera(w.upCameraId()), 640, 480, RenderOptions::targetOnly(), &rgb, &depth);
+  KinematicsMirror mirror;
+  r.render(mirror.update(w), fixedCamera(w.upCameraId()), 640, 480, RenderOptions::targetOnly(), &rgb, &depth);
   // The centre pixel sees the bottom of the hull box, 25 mm below the target origin.
   const float z = depth.z_m[static_cast<std::size_t>(240 * 640 + 320)];
   EXPECT_NEAR(z, 5.0 - 0.025, 0.01);
@@ -26,13 +27,15 @@ TEST(Renderer, MetricDepthOfTheTargetStraightAbove) {
 
 TEST(Renderer, RegionOfInterestEqualsTheSameCropOfTheFullFrame) {
   sim::World w(test::worldParams());
-  Renderer& r = test::sharedRenderer(w.model());
+  Renderer& r = test::sharedRenderer(w.renderModel());
   test::setPose(w, Vec3(0, 0, 10), Quat(Eigen::AngleAxisd(0.4, Vec3::UnitZ())), Vec3(1.0, 0.6, 14));
   Image full, part;
-  r.render(w.data(), fixedCamera(w.upCameraId()), 640, 480, RenderOptions::full(), &full);
+  KinematicsMirror mirror;
+  const mjData* d = mirror.update(w);
+  r.render(d, fixedCamera(w.upCameraId()), 640, 480, RenderOptions::full(), &full);
   full.toTopDown();
   const Roi roi{300, 170, 96, 64};
-  r.render(w.data(), fixedCamera(w.upCameraId()), 640, 480, RenderOptions::full(), &part, nullptr, &roi);
+  r.render(d, fixedCamera(w.upCameraId()), 640, 480, RenderOptions::full(), &part, nullptr, &roi);
   part.toTopDown();
   int differing = 0;
   for (int y = 0; y < roi.height; ++y)
@@ -45,11 +48,11 @@ TEST(Renderer, RegionOfInterestEqualsTheSameCropOfTheFullFrame) {
 
 TEST(Renderer, RebindKeepsContextForTheSameSceneAndRemakesItOtherwise) {
   sim::World a(test::worldParams());
-  Renderer& r = test::sharedRenderer(a.model());
+  Renderer& r = test::sharedRenderer(a.renderModel());
   sim::World b(test::worldParams());
-  EXPECT_TRUE(r.bind(b.model()));
+  EXPECT_TRUE(r.bind(b.renderModel()));
   sim::World m(test::worldParams("mountain"));
-  EXPECT_FALSE(r.bind(m.model()));
+  EXPECT_FALSE(r.bind(m.renderModel()));
   // Still renders correctly after re-binding.
   RenderedDetector det(r, RenderedDetectorParams{});
   test::setPose(b, Vec3(0, 0, 10), Quat::Identity(), Vec3(0.5, 0.5, 16));
@@ -61,15 +64,16 @@ TEST(Renderer, RebindKeepsContextForTheSameSceneAndRemakesItOtherwise) {
 
 TEST(Renderer, TooLargeAFrameIsAClearError) {
   sim::World w(test::worldParams());
-  Renderer& r = test::sharedRenderer(w.model());
+  Renderer& r = test::sharedRenderer(w.renderModel());
   Image img;
-  EXPECT_THROW(r.render(w.data(), fixedCamera(w.upCameraId()), 4096, 3072, RenderOptions::full(), &img), RenderError);
+  KinematicsMirror mirror;
+  EXPECT_THROW(r.render(mirror.update(w), fixedCamera(w.upCameraId()), 4096, 3072, RenderOptions::full(), &img), RenderError);
 }
 
 TEST(RenderedDetector, FovyMismatchIsAClearError) {
   sim::WorldParams p = test::worldParams();
   p.camera_fovy_deg = 60.0;
   sim::World w(p);
-  RenderedDetector det(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  RenderedDetector det(test::sharedRenderer(w.renderModel()), RenderedDetectorParams{});
   EXPECT_THROW(det.detect(w, 0.0), RenderError);
 }

@@ -42,7 +42,7 @@ OverlayInfo followOverlay() {
 // Issue 4: ffprobe of a 5 s flight at 30 fps shows H.264 with 150 frames (±1) in each file.
 TEST(FlightVideo, FiveSecondsAt30FpsIs150H264Frames) {
   sim::World w(test::worldParams());
-  Renderer& r = test::sharedRenderer(w.model());
+  Renderer& r = test::sharedRenderer(w.renderModel());
   VideoParams vp;
   vp.camera_width_px = 320;
   vp.camera_height_px = 240;

@@ -27,8 +27,9 @@ class Detector {
   virtual std::string kind() const = 0;  ///< "analytic" or "rendered"
 };
 
-/// A scratch mjData that mirrors a World's pose (qpos, mocap) with up-to-date
-/// kinematics. After mj_step the World's xpos/cam_xpos are one step older than
+/// A scratch mjData of a World's render model that mirrors the World's pose
+/// (qpos, mocap) with up-to-date kinematics. The physics data has no visual
+/// geoms to draw, and after mj_step its xpos/cam_xpos are one step older than
 /// its qpos; rendering this copy keeps the picture and carrierState() in step.
 class KinematicsMirror {
  public:
@@ -36,7 +37,8 @@ class KinematicsMirror {
   ~KinematicsMirror();
   KinematicsMirror(const KinematicsMirror&) = delete;
   KinematicsMirror& operator=(const KinematicsMirror&) = delete;
-  /// Copies the pose of `world` and runs kinematics (mj_kinematics, mj_comPos, mj_camlight).
+  /// Copies the pose of `world` into data of world.renderModel() and runs
+  /// kinematics (mj_kinematics, mj_comPos, mj_camlight).
   const mjData* update(const sim::World& world);
   /// The scratch data for `m` (made or remade when the model changes).
   mjData* data(const mjModel* m);
@@ -111,7 +113,7 @@ class RenderedDetector : public Detector {
   /// The last frame as rendered (bottom-up RGB; a window only when ROI was used).
   const Image& lastImage() const { return image_; }
 
-  /// (Re)calibrates shape() from renders of `world`'s model (done automatically
+  /// (Re)calibrates shape() from renders of `world`'s render model (done automatically
   /// on the first frame of each new model when params.calibrate is set).
   void calibrate(const sim::World& world);
 

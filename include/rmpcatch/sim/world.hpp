@@ -2,7 +2,9 @@
 // The MuJoCo world of one flight: scene + hexacopter + kinematic target. It
 // steps physics, applies the motor lag, and answers physical questions (state,
 // ground clearance, terrain contact, instability). It knows nothing of
-// planners, detections or experiment bookkeeping.
+// planners, detections or experiment bookkeeping. Its models come from a
+// CompiledScene (compiled_scene.hpp): physics without visual geoms, and the
+// full model for pictures; the World owns only its mjData.
 #include <mujoco/mujoco.h>
 
 #include <array>
@@ -46,6 +48,9 @@ struct WorldParams {
   double camera_fovy_deg = 67.9351;      ///< vertical field of view of "up_camera"
   int offscreen_width_px = 640;          ///< minimum off-screen buffer the renderers need
   int offscreen_height_px = 480;
+  /// false: the full MJCF for physics too (one model, as before the split),
+  /// to compare against; mj_step then costs ~2.7x as much.
+  bool separate_render_model = true;
 };
 
 /// Installs MuJoCo error/warning handlers (idempotent, thread-safe) so that
@@ -55,22 +60,39 @@ struct WorldParams {
 /// message is printed on one line and the process exits with code 3.
 void installMujocoHandlers();
 
+/// A MuJoCo message (several lines) as one line, for our one-line errors.
+std::string mujocoMessageLine(std::string message);
+
+class CompiledScene;
+class SceneCache;
+
 class World {
  public:
+  /// Compiles its own scene (what a CompiledScene of `params` holds).
   explicit World(const WorldParams& params);
+  /// Shares the compiled scene for `params` from `cache` (compiled on first use).
+  World(const WorldParams& params, SceneCache& cache);
+  /// Shares `scene`, which must have been compiled for `params` (same sceneKey; else ModelError).
+  World(const WorldParams& params, std::shared_ptr<const CompiledScene> scene);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
+  /// The physics model: mj_step, contacts and mj_ray queries. May be shared with
+  /// other Worlds, hence read-only.
   const mjModel* model() const { return m_; }
-  mjModel* mutableModel() { return m_; }
+  /// The full model for pictures (same bodies, joints, mocap bodies and cameras,
+  /// in the same order): render it with a pose copied from data(), e.g. through
+  /// render::KinematicsMirror.
+  const mjModel* renderModel() const { return render_m_; }
+  const CompiledScene& scene() const { return *scene_; }
   const mjData* data() const { return d_; }
   mjData* mutableData() { return d_; }
-  const Terrain& terrain() const { return terrain_; }
+  const Terrain& terrain() const;
   const WorldParams& params() const { return params_; }
 
   /// Mass, inertia and rotor layout as the loaded model has them.
-  const VehicleParams& vehicle() const { return vehicle_; }
+  const VehicleParams& vehicle() const;
 
   /// Puts the world back to its initial state with the carrier at rest.
   void reset(const Vec3& carrier_p_world, double carrier_yaw_rad, const Vec3& target_p_world);
@@ -90,7 +112,7 @@ class World {
   /// Distance from the carrier's centre straight down to terrain (ray).
   double groundClearance() const;
   /// Terrain height straight below a point (the same surface the physics has).
-  double terrainHeight(double x, double y) const { return terrain_.height(x, y); }
+  double terrainHeight(double x, double y) const;
   /// Any contact of a carrier geom with the ground or terrain.
   bool carrierTouchesTerrain() const;
   /// MuJoCo reported instability (bad qacc, NaN) or the state is not finite.
@@ -99,32 +121,22 @@ class World {
   /// reset and every later step or reset throws again. Build a new World.
   bool failed() const { return !error_.empty(); }
 
-  int upCameraId() const { return up_camera_id_; }
-  int carrierBodyId() const { return carrier_body_; }
-  int targetBodyId() const { return target_body_; }
+  /// Ids in both models (the render layer uses them with renderModel()).
+  int upCameraId() const;
+  int carrierBodyId() const;
+  int targetBodyId() const;
 
  private:
-  void loadModel();
-  void extractVehicle();
-  void fillTerrain();
   template <typename Call>
   void guarded(Call&& call);
 
   WorldParams params_;
-  Terrain terrain_;
-  mjModel* m_ = nullptr;
+  std::shared_ptr<const CompiledScene> scene_;
+  const mjModel* m_ = nullptr;
+  const mjModel* render_m_ = nullptr;
   mjData* d_ = nullptr;
-  VehicleParams vehicle_;
   RotorArray thrust_cmd_{};
   RotorArray thrust_state_{};
-  std::array<int, kNumRotors> actuator_ids_{};
-  int carrier_body_ = -1;
-  int target_body_ = -1;
-  int target_mocap_ = -1;
-  int up_camera_id_ = -1;
-  int qpos_adr_ = 0;
-  int qvel_adr_ = 0;
-  int terrain_group_ = 0;
   std::string error_;  ///< the SimulationError text once failed
 };
 

@@ -1,0 +1,101 @@
+#pragma once
+// The compiled MuJoCo models of one scene, and a cache of them.
+//
+// A scene compiles into two models from the same MJCF:
+//   - the physics model, which mj_step runs on: the full scene without the
+//     geoms that never touch anything (the carrier's 46 visual geoms and the
+//     target's 7). Such geoms still cost every step (kinematics, broad phase):
+//     ~6.7 µs vs ~2.5 µs per step (NOTES "Step cost");
+//   - the render model: the full MJCF, for pictures. Bodies, joints, mocap
+//     bodies, cameras and lights are the same, in the same order, so a pose
+//     (qpos, mocap) copied from physics data renders as it is.
+// Once built a CompiledScene is never written to: many Worlds (and threads) may
+// share it, each with its own mjData.
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cstddef>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <utility>
+
+#include "rmpcatch/common/vehicle.hpp"
+#include "rmpcatch/sim/terrain.hpp"
+#include "rmpcatch/sim/world.hpp"
+
+namespace rmpcatch::sim {
+
+/// Indices into the models that a World needs (equal in both models).
+struct SceneIds {
+  int carrier_body = -1;
+  int target_body = -1;
+  int target_mocap = -1;
+  int up_camera = -1;
+  int carrier_qpos_adr = 0;
+  int carrier_qvel_adr = 0;
+  std::array<int, kNumRotors> rotor_actuators{};
+};
+
+class CompiledScene {
+ public:
+  /// Compiles the scene `params` describes (scene or model_file, terrain,
+  /// timestep, camera fovy, off-screen size). Throws ModelError.
+  explicit CompiledScene(const WorldParams& params);
+  ~CompiledScene();
+  CompiledScene(const CompiledScene&) = delete;
+  CompiledScene& operator=(const CompiledScene&) = delete;
+
+  const mjModel* physicsModel() const { return physics_; }
+  const mjModel* renderModel() const { return render_; }
+  /// False when one model serves both (params.separate_render_model off, or a
+  /// user scene whose visual geoms could not be left out; see whyNotSplit()).
+  bool split() const { return physics_ != render_; }
+  const std::string& whyNotSplit() const { return why_not_split_; }
+  /// Number of geoms the physics model leaves out.
+  int strippedGeoms() const { return render_->ngeom - physics_->ngeom; }
+
+  const std::string& key() const { return key_; }
+  const Terrain& terrain() const { return terrain_; }
+  const SceneIds& ids() const { return ids_; }
+  /// Mass, inertia and rotor layout as the model has them.
+  const VehicleParams& vehicle() const { return vehicle_; }
+
+ private:
+  void compile(const WorldParams& params);
+  void configure(mjModel* m, const WorldParams& params) const;
+  void findIds(const std::string& what);
+  void extractVehicle();
+
+  std::string key_;
+  Terrain terrain_;
+  mjModel* physics_ = nullptr;
+  mjModel* render_ = nullptr;
+  std::string why_not_split_;
+  SceneIds ids_;
+  VehicleParams vehicle_;
+};
+
+/// Everything in `params` that changes the compiled models (not the motor lag).
+std::string sceneKey(const WorldParams& params);
+
+/// Compiled scenes by sceneKey(), so that a campaign worker compiles each scene
+/// once and reuses it across flights. Thread-safe. Keeps the `capacity` scenes
+/// used last; a scene dropped from the cache lives on while a World holds it.
+/// Model files are read when first compiled: edit one and make a new cache.
+class SceneCache {
+ public:
+  explicit SceneCache(std::size_t capacity = 8);
+  std::shared_ptr<const CompiledScene> get(const WorldParams& params);
+  std::size_t size() const;
+  std::size_t compilations() const;  ///< scenes compiled so far (misses)
+
+ private:
+  mutable std::mutex mutex_;
+  std::size_t capacity_;
+  std::size_t compilations_ = 0;
+  std::list<std::pair<std::string, std::shared_ptr<const CompiledScene>>> scenes_;  ///< most recent first
+};
+
+}  // namespace rmpcatch::sim
