@@ -132,6 +132,18 @@ std::uint64_t Renderer::assetHash(const mjModel* m) const {
   h.bytes(m->hfield_nrow, sizeof(int) * m->nhfield);
   h.bytes(m->hfield_ncol, sizeof(int) * m->nhfield);
   h.bytes(m->hfield_size, sizeof(mjtNum) * 4 * m->nhfield);
+  // Plane grids are display lists in plane order, sized by the plane and its
+  // texture repeat, clipped at zfar (sim::CompiledScene's physics model keeps
+  // every plane, so a context made from it serves the render model).
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_type[g] != mjGEOM_PLANE) continue;
+    h.bytes(m->geom_size + 3 * g, sizeof(mjtNum) * 3);
+    const int mat = m->geom_matid[g];
+    h.value(mat);
+    if (mat >= 0) h.bytes(m->mat_texrepeat + 2 * mat, sizeof(float) * 2);
+  }
+  h.value(m->stat.extent);
+  h.value(m->vis.map.zfar);
   h.value(m->vis.quality.shadowsize);
   h.value(m->vis.quality.offsamples);
   return h.h;
