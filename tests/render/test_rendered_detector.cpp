@@ -5,6 +5,7 @@
 
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/render/detector.hpp"
+#include "rmpcatch/sim/compiled_scene.hpp"
 #include "render_fixture.hpp"
 
 using namespace rmpcatch;
@@ -220,3 +221,45 @@ TEST(RenderedDetector, RegionOfInterestKeepsAccuracy) {
   EXPECT_LT(max_diff, 1e-6);  // a whole-pixel window is the same pixels as the full frame
 }
 
+// Pictures come from the render model posed like the physics data: detections,
+// calibrated shape and pixels equal those of the single full model (physics and
+// pictures on one model, as before the physics model left out the visual geoms).
+TEST(RenderedDetector, RenderModelDetectionsEqualTheSingleFullModelOnes) {
+  sim::WorldParams one = test::worldParams();
+  one.separate_render_model = false;
+  struct Frame {
+    Detection det;
+    std::vector<std::uint8_t> rgb;
+  };
+  auto fly = [](sim::World& w, bool hide_non_target, perception::TargetShape* shape) {
+    RenderedDetectorParams p;
+    p.hide_non_target = hide_non_target;
+    RenderedDetector rendered(test::sharedRenderer(w.renderModel()), p);
+    std::vector<Frame> frames;
+    for (const Pose& pose : randomPoses(8, 77, Vec3(0, 0, 10))) {
+      test::setPose(w, Vec3(0, 0, 10), pose.q, pose.target);
+      frames.push_back({rendered.detect(w, 0.0), rendered.lastImage().rgb});
+    }
+    *shape = rendered.shape();
+    return frames;
+  };
+  for (bool hide : {true, false}) {
+    perception::TargetShape shape_split, shape_single;
+    sim::World split(test::worldParams());
+    const std::vector<Frame> a = fly(split, hide, &shape_split);
+    sim::World single(one);
+    const std::vector<Frame> b = fly(single, hide, &shape_single);
+    ASSERT_TRUE(split.scene().split());
+    ASSERT_FALSE(single.scene().split());
+    EXPECT_EQ(shape_split.polar_moment_m4, shape_single.polar_moment_m4);
+    EXPECT_EQ(shape_split.centroid_height_m, shape_single.centroid_height_m);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_TRUE(a[i].det.valid) << i;
+      EXPECT_EQ(a[i].det.valid, b[i].det.valid) << i;
+      EXPECT_EQ(a[i].det.u_px, b[i].det.u_px) << i;
+      EXPECT_EQ(a[i].det.v_px, b[i].det.v_px) << i;
+      EXPECT_EQ(a[i].det.d_m, b[i].det.d_m) << i;
+      EXPECT_TRUE(a[i].rgb == b[i].rgb) << "frame " << i << (hide ? " (target only)" : " (full scene)");
+    }
+  }
+}

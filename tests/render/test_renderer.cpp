@@ -62,6 +62,17 @@ TEST(Renderer, RebindKeepsContextForTheSameSceneAndRemakesItOtherwise) {
   EXPECT_NEAR(d.d_m, std::sqrt(36.5), 0.3);
 }
 
+// The flight loop makes its renderer from World::model(), the physics model: the
+// render model keeps that GL context (same textures, planes and height fields).
+TEST(Renderer, AContextMadeForThePhysicsModelServesTheRenderModel) {
+  sim::World m(test::worldParams("mountain"));
+  Renderer& r = test::sharedRenderer(m.model());
+  EXPECT_TRUE(r.bind(m.renderModel()));
+  sim::World f(test::worldParams());
+  r.bind(f.model());
+  EXPECT_TRUE(r.bind(f.renderModel()));
+}
+
 TEST(Renderer, TooLargeAFrameIsAClearError) {
   sim::World w(test::worldParams());
   Renderer& r = test::sharedRenderer(w.renderModel());

@@ -1,0 +1,295 @@
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <string>
+
+#include "rmpcatch/common/resources.hpp"
+#include "rmpcatch/sim/compiled_scene.hpp"
+#include "rmpcatch/sim/world.hpp"
+
+using namespace rmpcatch;
+using namespace rmpcatch::sim;
+
+namespace {
+
+WorldParams sceneParams(const std::string& scene) {
+  WorldParams p;
+  p.scene = scene;
+  if (scene == "mountain") p.terrain.type = "hill";
+  return p;
+}
+
+WorldParams singleModel(WorldParams p) {
+  p.separate_render_model = false;
+  return p;
+}
+
+// Names of the geoms of class "visual" or "target" in the embedded models.
+std::set<std::string> visualClassGeoms() {
+  std::set<std::string> names;
+  const std::regex geom("<geom\\b[^>]*>");
+  const std::regex name("\\bname=\"([^\"]+)\"");
+  const std::regex cls("\\bclass=\"(visual|target)\"");
+  for (const auto& file : resourceNames("models/")) {
+    const std::string text(*resource(file));
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), geom); it != std::sregex_iterator(); ++it) {
+      const std::string tag = it->str();
+      std::smatch n;
+      if (std::regex_search(tag, cls) && std::regex_search(tag, n, name)) names.insert(n[1]);
+    }
+  }
+  return names;
+}
+
+std::set<std::string> geomNames(const mjModel* m) {
+  std::set<std::string> names;
+  for (int g = 0; g < m->ngeom; ++g) names.insert(mj_id2name(m, mjOBJ_GEOM, g));
+  return names;
+}
+
+// Bitwise comparison of n values; on a difference, says where.
+template <class T>
+::testing::AssertionResult sameBits(const char* what, const T* a, const T* b, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (std::memcmp(a + i, b + i, sizeof(T)) != 0) {
+      return ::testing::AssertionFailure() << what << "[" << i << "]: " << a[i] << " vs " << b[i];
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult samePhysicsState(const World& a, const World& b) {
+  const mjModel* m = a.model();
+  const mjData* da = a.data();
+  const mjData* db = b.data();
+  if (da->time != db->time) return ::testing::AssertionFailure() << "time " << da->time << " vs " << db->time;
+  if (da->ncon != db->ncon) return ::testing::AssertionFailure() << "ncon " << da->ncon << " vs " << db->ncon;
+  if (da->nefc != db->nefc) return ::testing::AssertionFailure() << "nefc " << da->nefc << " vs " << db->nefc;
+  for (auto r : {sameBits("qpos", da->qpos, db->qpos, m->nq), sameBits("qvel", da->qvel, db->qvel, m->nv),
+                 sameBits("qacc", da->qacc, db->qacc, m->nv), sameBits("ctrl", da->ctrl, db->ctrl, m->nu),
+                 sameBits("qacc_warmstart", da->qacc_warmstart, db->qacc_warmstart, m->nv),
+                 sameBits("xpos", da->xpos, db->xpos, 3 * m->nbody),
+                 sameBits("efc_force", da->efc_force, db->efc_force, da->nefc)}) {
+    if (!r) return r;
+  }
+  return ::testing::AssertionSuccess();
+}
+
+// Flies both worlds with the same rotor commands and compares their physics
+// after every step; returns the number of steps with contacts.
+int flyBothAndCompare(World& split, World& single, const Vec3& start, double yaw, int steps,
+                      double (*thrust_n)(int step, int rotor)) {
+  split.reset(start, yaw, Vec3(1, 2, 18));
+  single.reset(start, yaw, Vec3(1, 2, 18));
+  int contact_steps = 0;
+  for (int i = 0; i < steps; ++i) {
+    RotorArray cmd;
+    for (int k = 0; k < kNumRotors; ++k) cmd[static_cast<std::size_t>(k)] = thrust_n(i, k);
+    split.setRotorCommands(cmd);
+    single.setRotorCommands(cmd);
+    split.setTargetPosition(Vec3(1 + 0.001 * i, 2, 18));
+    single.setTargetPosition(Vec3(1 + 0.001 * i, 2, 18));
+    split.step();
+    single.step();
+    EXPECT_TRUE(samePhysicsState(split, single)) << "after step " << i;
+    if (::testing::Test::HasFailure()) break;
+    contact_steps += split.data()->ncon > 0;
+  }
+  EXPECT_EQ(split.carrierTouchesTerrain(), single.carrierTouchesTerrain());
+  EXPECT_EQ(split.groundClearance(), single.groundClearance());
+  return contact_steps;
+}
+
+std::filesystem::path tempDir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("rmpcatch_test_" + name + "_" + std::to_string(getpid()));
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+// The embedded models written out as files, `edit` applied to each text.
+std::filesystem::path writeModels(const std::filesystem::path& dir, std::string (*edit)(std::string) = nullptr) {
+  for (const auto& file : resourceNames("models/")) {
+    std::string text(*resource(file));
+    if (edit) text = edit(text);
+    std::ofstream(dir / file.substr(std::strlen("models/"))) << text;
+  }
+  return dir / "scene_flat.xml";
+}
+
+}  // namespace
+
+TEST(CompiledScene, PhysicsModelLeavesOutExactlyTheVisualAndTargetClassGeoms) {
+  for (const char* scene : {"flat", "mountain"}) {
+    const CompiledScene s(sceneParams(scene));
+    ASSERT_TRUE(s.split()) << scene;
+    const std::set<std::string> full = geomNames(s.renderModel());
+    const std::set<std::string> physics = geomNames(s.physicsModel());
+    std::set<std::string> stripped;
+    for (const auto& n : full) {
+      if (!physics.count(n)) stripped.insert(n);
+    }
+    EXPECT_EQ(stripped, visualClassGeoms()) << scene;
+    EXPECT_EQ(s.strippedGeoms(), 53) << scene;  // 46 carrier + 7 target
+    for (int g = 0; g < s.physicsModel()->ngeom; ++g) {
+      const mjModel* m = s.physicsModel();
+      EXPECT_TRUE(m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0) << mj_id2name(m, mjOBJ_GEOM, g);
+    }
+  }
+}
+
+TEST(CompiledScene, PhysicsAndRenderModelShareBodiesJointsMocapAndCameras) {
+  for (const char* scene : {"flat", "mountain"}) {
+    const CompiledScene s(sceneParams(scene));
+    const mjModel* p = s.physicsModel();
+    const mjModel* r = s.renderModel();
+    EXPECT_EQ(p->nq, r->nq);
+    EXPECT_EQ(p->nv, r->nv);
+    EXPECT_EQ(p->nu, r->nu);
+    EXPECT_EQ(p->nmocap, r->nmocap);
+    ASSERT_EQ(p->nbody, r->nbody);
+    ASSERT_EQ(p->ncam, r->ncam);
+    for (int b = 0; b < p->nbody; ++b) {
+      EXPECT_STREQ(mj_id2name(p, mjOBJ_BODY, b), mj_id2name(r, mjOBJ_BODY, b));
+      EXPECT_EQ(p->body_mass[b], r->body_mass[b]) << b;
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(p->body_inertia[3 * b + k], r->body_inertia[3 * b + k]) << b;
+    }
+    for (int c = 0; c < p->ncam; ++c) {
+      EXPECT_STREQ(mj_id2name(p, mjOBJ_CAMERA, c), mj_id2name(r, mjOBJ_CAMERA, c));
+      EXPECT_EQ(p->cam_fovy[c], r->cam_fovy[c]);
+    }
+    EXPECT_EQ(p->opt.timestep, r->opt.timestep);
+    EXPECT_EQ(p->nhfield, r->nhfield);
+    if (p->nhfield > 0) {
+      EXPECT_EQ(0, std::memcmp(p->hfield_data, r->hfield_data, sizeof(float) * p->nhfielddata));
+    }
+  }
+}
+
+// The split must not change the physics: the same commands give bit-identical
+// states to a World on the single full model (as before the split), in the air
+// and in ground / height-field contact.
+TEST(CompiledScene, PhysicsStateEqualsTheSingleFullModelBitForBit) {
+  {
+    World split(sceneParams("flat"));
+    World single(singleModel(sceneParams("flat")));
+    ASSERT_FALSE(single.scene().split());
+    ASSERT_EQ(single.model()->ngeom, split.model()->ngeom + 53);
+    // Tilting climb-out, then motors off: a fall onto the ground plane.
+    const int contact_steps = flyBothAndCompare(split, single, Vec3(0, 0, 1.0), 0.3, 3000, [](int i, int k) {
+      if (i > 600) return 0.0;
+      return 2.6 + 0.3 * std::sin(0.01 * i + k) + (k < 3 ? 0.2 : -0.2);
+    });
+    EXPECT_GT(contact_steps, 100);
+  }
+  {
+    World split(sceneParams("mountain"));
+    World single(singleModel(sceneParams("mountain")));
+    // Dropped onto the flank of the hill (centre (20, 0), 8 m high).
+    const int contact_steps =
+        flyBothAndCompare(split, single, Vec3(16, 2, 9.5), -0.7, 2000, [](int i, int) { return i < 200 ? 2.0 : 0.5; });
+    EXPECT_GT(contact_steps, 100);
+  }
+}
+
+TEST(SceneCache, EqualParamsShareOneCompiledSceneOtherTerrainGetsAnother) {
+  SceneCache cache;
+  WorldParams a = sceneParams("mountain");
+  WorldParams b = a;
+  b.motor.tau_up_s = 0.02;  // the motor lag is not part of the compiled model
+  WorldParams c = a;
+  c.terrain.peak_height_m = 6.0;
+  const auto sa = cache.get(a);
+  const auto sb = cache.get(b);
+  const auto sc = cache.get(c);
+  EXPECT_EQ(sa.get(), sb.get());
+  EXPECT_EQ(sa->physicsModel(), sb->physicsModel());
+  EXPECT_NE(sa.get(), sc.get());
+  EXPECT_NE(sa->physicsModel(), sc->physicsModel());
+  EXPECT_EQ(cache.compilations(), 2u);
+  EXPECT_EQ(cache.size(), 2u);
+
+  World wa(a, cache);
+  World wb(b, cache);
+  EXPECT_EQ(wa.model(), wb.model());
+  EXPECT_NE(wa.data(), wb.data());
+  EXPECT_EQ(wb.params().motor.tau_up_s, 0.02);
+  EXPECT_EQ(cache.compilations(), 2u);
+  EXPECT_NEAR(World(c, cache).terrainHeight(20, 0), 6.0, 1e-9);
+}
+
+TEST(SceneCache, KeepsTheScenesUsedLastAndDroppedOnesLiveOnInTheirWorlds) {
+  SceneCache cache(2);
+  WorldParams p = sceneParams("mountain");
+  auto first = std::make_unique<World>(p, cache);
+  for (double h : {5.0, 6.0, 7.0}) {
+    WorldParams q = p;
+    q.terrain.peak_height_m = h;
+    cache.get(q);
+  }
+  EXPECT_EQ(cache.size(), 2u);
+  first->step();  // its scene left the cache but not the World
+  EXPECT_NEAR(first->terrainHeight(20, 0), 8.0, 1e-9);
+  World again(p, cache);  // compiled anew
+  EXPECT_EQ(cache.compilations(), 5u);
+}
+
+TEST(SceneCache, AWorldFromTheCacheFliesLikeOneThatCompiledItsOwn) {
+  SceneCache cache;
+  const WorldParams p = sceneParams("flat");
+  World cached(p, cache);
+  World own(p);
+  cached.reset(Vec3(0, 0, 10), 0.2, Vec3(0, 0, 15));
+  own.reset(Vec3(0, 0, 10), 0.2, Vec3(0, 0, 15));
+  RotorArray cmd{2.4, 2.6, 2.5, 2.45, 2.55, 2.5};
+  for (int i = 0; i < 500; ++i) {
+    cached.setRotorCommands(cmd);
+    own.setRotorCommands(cmd);
+    cached.step();
+    own.step();
+  }
+  EXPECT_TRUE(samePhysicsState(cached, own));
+}
+
+TEST(World, ASceneCompiledForOtherParamsIsRejected) {
+  auto scene = std::make_shared<const CompiledScene>(sceneParams("flat"));
+  WorldParams other = sceneParams("flat");
+  other.timestep_s = 0.001;
+  EXPECT_THROW({ World w(other, scene); }, ModelError);
+  EXPECT_NO_THROW({ World w(sceneParams("flat"), scene); });
+}
+
+TEST(CompiledScene, UserSceneFileWithIncludesSplitsLikeTheEmbeddedOne) {
+  const auto dir = tempDir("user_scene");
+  WorldParams p;
+  p.model_file = writeModels(dir).string();
+  const CompiledScene s(p);
+  EXPECT_TRUE(s.split()) << s.whyNotSplit();
+  EXPECT_EQ(s.strippedGeoms(), 53);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CompiledScene, UserSceneWhoseMassComesFromVisualGeomsKeepsOneModel) {
+  const auto dir = tempDir("user_scene_mass");
+  WorldParams p;
+  p.model_file = writeModels(dir, [](std::string t) {
+                   t = std::regex_replace(t, std::regex(" inertiafromgeom=\"false\""), "");
+                   t = std::regex_replace(t, std::regex("<inertial [^>]*/>"), "");
+                   return std::regex_replace(t, std::regex("(class=\"(visual|target)\">\\s*<geom [^>]*) density=\"0\""), "$1");
+                 }).string();
+  const CompiledScene s(p);
+  EXPECT_FALSE(s.split());
+  EXPECT_FALSE(s.whyNotSplit().empty());
+  EXPECT_GT(s.vehicle().mass_kg, 0.0);
+  std::printf("why not split: %s\n", s.whyNotSplit().c_str());
+  World w(p);  // flies on the one model
+  w.step();
+  EXPECT_EQ(w.model(), w.renderModel());
+  std::filesystem::remove_all(dir);
+}
