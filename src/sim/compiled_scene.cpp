@@ -235,6 +235,143 @@ void fillTerrain(mjModel* m, const Terrain& terrain) {
   for (int i = 0; i < nrow * ncol; ++i) data[i] = static_cast<float>(g[static_cast<std::size_t>(i)] / scale);
 }
 
+
+// ---------------------------------------------------------------------------
+// Contact pairs listed up front
+//
+// With its visual geoms gone, most of what the physics model's step still costs
+// beyond a bare free body is MuJoCo's broad phase (covariance, mju_eig3, sweep
+// and prune over bodies), run every step although the only possible contacts
+// are carrier geom vs ground / terrain (docs/PERFORMANCE.md). Listing exactly
+// those geom pairs (mjCOL_PAIR) skips it. It gives the same contacts, in the
+// same order, with the same parameters, when (all checked here):
+//   - every geom pair the dynamic filter passes (contype/conaffinity, weld,
+//     parent) involves the world body: those body pairs are never pruned by the
+//     broad phase, so dynamic mode tests them all, as the list does;
+//   - the list follows dynamic mode's order (body pair, then geom ids);
+//   - each pair's compiled condim, friction, solref, solimp, margin and gap are
+//     bit-equal to what mj_collideGeoms (2.2.2) mixes from the two geoms;
+//   - the model has no pairs or excludes of its own.
+
+struct GeomPair {
+  int g1 = -1;
+  int g2 = -1;
+};
+
+bool filteredOut(const mjModel* m, int g1, int g2) {
+  const int w1 = m->body_weldid[m->geom_bodyid[g1]];
+  const int w2 = m->body_weldid[m->geom_bodyid[g2]];
+  if (!(m->geom_contype[g1] & m->geom_conaffinity[g2]) && !(m->geom_contype[g2] & m->geom_conaffinity[g1])) return true;
+  if (w1 == w2) return true;
+  const bool filterparent = !(m->opt.disableflags & mjDSBL_FILTERPARENT) && w1 && w2;
+  const int p1 = m->body_weldid[m->body_parentid[w1]];
+  const int p2 = m->body_weldid[m->body_parentid[w2]];
+  return filterparent && (w1 == p2 || w2 == p1);
+}
+
+// The geom pairs dynamic collision would test, in its order; nullopt when a
+// list cannot stand in for it.
+std::optional<std::vector<GeomPair>> worldContactPairs(const mjModel* m) {
+  if (m->npair > 0 || m->nexclude > 0 || m->opt.collision != mjCOL_ALL) return std::nullopt;
+  std::vector<GeomPair> pairs;
+  for (int b1 = 0; b1 < m->nbody; ++b1) {
+    for (int b2 = b1 + 1; b2 < m->nbody; ++b2) {
+      for (int g1 = m->body_geomadr[b1]; g1 < m->body_geomadr[b1] + m->body_geomnum[b1]; ++g1) {
+        for (int g2 = m->body_geomadr[b2]; g2 < m->body_geomadr[b2] + m->body_geomnum[b2]; ++g2) {
+          if (filteredOut(m, g1, g2)) continue;
+          if (b1 != 0) return std::nullopt;  // subject to the broad phase's pruning
+          if (!usedByName(m, mjOBJ_GEOM, g1) || !usedByName(m, mjOBJ_GEOM, g2)) return std::nullopt;
+          pairs.push_back({g1, g2});
+        }
+      }
+    }
+  }
+  if (pairs.empty()) return std::nullopt;
+  return pairs;
+}
+
+// Whether compiled pair `p` carries exactly the parameters mj_collideGeoms
+// would mix at run time from geoms g1, g2 (engine_collision_driver.c, 2.2.2).
+bool pairMatchesDynamicMix(const mjModel* m, int p, int g1, int g2) {
+  int condim;
+  mjtNum friction[5], solref[mjNREF], solimp[mjNIMP];
+  if (m->geom_priority[g1] != m->geom_priority[g2]) {
+    const int gp = m->geom_priority[g1] > m->geom_priority[g2] ? g1 : g2;
+    condim = m->geom_condim[gp];
+    for (int i = 0; i < 3; ++i) friction[2 * i] = m->geom_friction[3 * gp + i];
+    for (int i = 0; i < mjNREF; ++i) solref[i] = m->geom_solref[mjNREF * gp + i];
+    for (int i = 0; i < mjNIMP; ++i) solimp[i] = m->geom_solimp[mjNIMP * gp + i];
+  } else {
+    condim = std::max(m->geom_condim[g1], m->geom_condim[g2]);
+    for (int i = 0; i < 3; ++i) friction[2 * i] = std::max(m->geom_friction[3 * g1 + i], m->geom_friction[3 * g2 + i]);
+    const mjtNum s1 = m->geom_solmix[g1], s2 = m->geom_solmix[g2];
+    mjtNum mix;
+    if (s1 >= mjMINVAL && s2 >= mjMINVAL) mix = s1 / (s1 + s2);
+    else if (s1 < mjMINVAL && s2 < mjMINVAL) mix = 0.5;
+    else mix = s1 < mjMINVAL ? 0.0 : 1.0;
+    for (int i = 0; i < mjNREF; ++i) {
+      const mjtNum r1 = m->geom_solref[mjNREF * g1 + i], r2 = m->geom_solref[mjNREF * g2 + i];
+      solref[i] = (m->geom_solref[mjNREF * g1] > 0 && m->geom_solref[mjNREF * g2] > 0) ? mix * r1 + (1 - mix) * r2
+                                                                                     : std::min(r1, r2);
+    }
+    for (int i = 0; i < mjNIMP; ++i) {
+      solimp[i] = m->geom_solimp[mjNIMP * g1 + i] * mix + m->geom_solimp[mjNIMP * g2 + i] * (1 - mix);
+    }
+  }
+  friction[1] = friction[0];
+  friction[3] = friction[4];
+  const mjtNum margin = std::max(m->geom_margin[g1], m->geom_margin[g2]);
+  const mjtNum gap = std::max(m->geom_gap[g1], m->geom_gap[g2]);
+  return m->pair_dim[p] == condim && sameArray(m->pair_friction + 5 * p, friction, 5) &&
+         sameArray(m->pair_solref + mjNREF * p, solref, mjNREF) &&
+         sameArray(m->pair_solimp + mjNIMP * p, solimp, mjNIMP) && sameArray(m->pair_margin + p, &margin, 1) &&
+         sameArray(m->pair_gap + p, &gap, 1);
+}
+
+// `text` with the pairs appended as a <contact> section of its main file.
+bool addContactPairs(MjcfText& text, const mjModel* m, const std::vector<GeomPair>& pairs) {
+  const std::string main = lower(baseName(text.load_name));
+  for (auto& [name, xml] : text.files) {
+    if (lower(name) != main) continue;
+    const std::size_t end = xml.rfind("</mujoco>");
+    if (end == std::string::npos) return false;
+    std::string block = "  <contact>  <!-- added by rmpcatch: the physics model's only possible contacts -->\n";
+    for (const GeomPair& p : pairs) {
+      block += std::string("    <pair geom1=\"") + mj_id2name(m, mjOBJ_GEOM, p.g1) + "\" geom2=\"" +
+               mj_id2name(m, mjOBJ_GEOM, p.g2) + "\"/>\n";
+    }
+    block += "  </contact>\n";
+    xml.insert(end, block);
+    return true;
+  }
+  return false;
+}
+
+// The physics model `m` (compiled from `text`) with its contact pairs listed,
+// or nullptr when they cannot be (then `m` stays as it is).
+mjModel* withContactPairs(const mjModel* m, MjcfText text, const std::string& what) {
+  const auto pairs = worldContactPairs(m);
+  if (!pairs || !addContactPairs(text, m, *pairs)) return nullptr;
+  mjModel* listed = nullptr;
+  try {
+    listed = compileText(text, what);
+  } catch (const ModelError&) {
+    return nullptr;
+  }
+  bool same = listed->ngeom == m->ngeom && listed->nbody == m->nbody && listed->npair == static_cast<int>(pairs->size());
+  for (int p = 0; same && p < listed->npair; ++p) {
+    const GeomPair& want = (*pairs)[static_cast<std::size_t>(p)];
+    same = listed->pair_geom1[p] == want.g1 && listed->pair_geom2[p] == want.g2 &&
+           pairMatchesDynamicMix(listed, p, want.g1, want.g2);
+  }
+  if (!same) {
+    mj_deleteModel(listed);
+    return nullptr;
+  }
+  listed->opt.collision = mjCOL_PAIR;
+  return listed;
+}
+
 }  // namespace
 
 std::string sceneKey(const WorldParams& p) {
@@ -309,6 +446,11 @@ void CompiledScene::compile(const WorldParams& params) {
       // physics; mjr_makeContext reads extent, and the renderer may be made from
       // either model (see render::Renderer::bind).
       physics_->stat = render_->stat;
+      if (mjModel* listed = withContactPairs(physics_, *text, what + " (physics model, contact pairs)")) {
+        listed->stat = render_->stat;
+        mj_deleteModel(physics_);
+        physics_ = listed;
+      }
     }
   }
 

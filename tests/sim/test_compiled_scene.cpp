@@ -172,6 +172,21 @@ TEST(CompiledScene, PhysicsAndRenderModelShareBodiesJointsMocapAndCameras) {
   }
 }
 
+// The only contacts the physics model can make, listed so that no step runs the
+// broad phase: carrier collision geoms against the ground (and the height field).
+TEST(CompiledScene, PhysicsModelListsTheCarrierVsTerrainContactPairs) {
+  const CompiledScene flat(sceneParams("flat"));
+  const CompiledScene mountain(sceneParams("mountain"));
+  EXPECT_EQ(flat.listedContactPairs(), 2);
+  EXPECT_EQ(mountain.listedContactPairs(), 4);
+  const mjModel* m = mountain.physicsModel();
+  for (int p = 0; p < m->npair; ++p) {
+    EXPECT_EQ(m->geom_bodyid[m->pair_geom1[p]], 0);
+    EXPECT_EQ(m->geom_bodyid[m->pair_geom2[p]], mountain.ids().carrier_body);
+  }
+  EXPECT_EQ(CompiledScene(singleModel(sceneParams("flat"))).listedContactPairs(), 0);
+}
+
 // The split must not change the physics: the same commands give bit-identical
 // states to a World on the single full model (as before the split), in the air
 // and in ground / height-field contact.
@@ -181,6 +196,7 @@ TEST(CompiledScene, PhysicsStateEqualsTheSingleFullModelBitForBit) {
     World single(singleModel(sceneParams("flat")));
     ASSERT_FALSE(single.scene().split());
     ASSERT_EQ(single.model()->ngeom, split.model()->ngeom + 53);
+    ASSERT_GT(split.scene().listedContactPairs(), 0);  // against dynamic collision of the full model
     // Tilting climb-out, then motors off: a fall onto the ground plane.
     const int contact_steps = flyBothAndCompare(split, single, Vec3(0, 0, 1.0), 0.3, 3000, [](int i, int k) {
       if (i > 600) return 0.0;
@@ -272,6 +288,7 @@ TEST(CompiledScene, UserSceneFileWithIncludesSplitsLikeTheEmbeddedOne) {
   const CompiledScene s(p);
   EXPECT_TRUE(s.split()) << s.whyNotSplit();
   EXPECT_EQ(s.strippedGeoms(), 53);
+  EXPECT_EQ(s.listedContactPairs(), 2);
   std::filesystem::remove_all(dir);
 }
 
@@ -291,5 +308,20 @@ TEST(CompiledScene, UserSceneWhoseMassComesFromVisualGeomsKeepsOneModel) {
   World w(p);  // flies on the one model
   w.step();
   EXPECT_EQ(w.model(), w.renderModel());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CompiledScene, UserSceneWithItsOwnContactPairsKeepsDynamicCollision) {
+  const auto dir = tempDir("user_scene_pairs");
+  WorldParams p;
+  p.model_file = writeModels(dir, [](std::string t) {
+                   const std::string pair = "<contact><pair geom1=\"ground\" geom2=\"collision_disc\"/></contact>\n</mujoco>";
+                   return t.find("rmpcatch_flat") == std::string::npos ? t : std::regex_replace(t, std::regex("</mujoco>"), pair);
+                 }).string();
+  const CompiledScene s(p);
+  EXPECT_TRUE(s.split());
+  EXPECT_EQ(s.listedContactPairs(), 0);
+  EXPECT_EQ(s.physicsModel()->npair, 1);
+  EXPECT_EQ(s.physicsModel()->opt.collision, mjCOL_ALL);
   std::filesystem::remove_all(dir);
 }

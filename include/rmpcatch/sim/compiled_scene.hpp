@@ -6,6 +6,9 @@
 //     geoms that never touch anything (the carrier's 46 visual geoms and the
 //     target's 7). Such geoms still cost every step (kinematics, broad phase):
 //     ~6.7 µs vs ~2.5 µs per step (NOTES "Step cost");
+//     Its possible contacts (carrier geom vs ground / terrain) are listed as
+//     contact pairs when that provably changes nothing (compiled_scene.cpp),
+//     which skips MuJoCo's broad phase, most of what a step still cost then;
 //   - the render model: the full MJCF, for pictures. Bodies, joints, mocap
 //     bodies, cameras and lights are the same, in the same order, so a pose
 //     (qpos, mocap) copied from physics data renders as it is.
@@ -55,6 +58,8 @@ class CompiledScene {
   const std::string& whyNotSplit() const { return why_not_split_; }
   /// Number of geoms the physics model leaves out.
   int strippedGeoms() const { return render_->ngeom - physics_->ngeom; }
+  /// Contact pairs the physics model lists instead of running the broad phase (0: dynamic collision).
+  int listedContactPairs() const { return physics_->opt.collision == mjCOL_PAIR ? physics_->npair : 0; }
 
   const std::string& key() const { return key_; }
   const Terrain& terrain() const { return terrain_; }
