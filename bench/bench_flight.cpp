@@ -1,11 +1,18 @@
 // Cost of the closed loop next to bare physics (issue 2's goal: a 20 s flight's
-// stepping loop costs at most 1.3x the bare mj_step calls for the same steps).
+// stepping loop costs at most 1.3x the bare mj_step calls for the same steps);
+// the physics model's step next to a minimal reference model and the full
+// (render) model (issue 7's goal: physics / reference <= 1.25); World
+// construction with and without the scene cache.
 //   build/bench_flight --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "rmpcatch/experiments/flight.hpp"
+#include "rmpcatch/sim/compiled_scene.hpp"
 #include "rmpcatch/sim/world.hpp"
 
 using namespace rmpcatch;
@@ -73,6 +80,157 @@ void BM_FollowFlightAnalytic20s(benchmark::State& st) {
   flight(st, "follow_linear_2ms", {"detector.kind=analytic"});
 }
 BENCHMARK(BM_FollowFlightAnalytic20s)->Unit(benchmark::kMillisecond);
+
+// ---------------------------------------------------------------------------
+// Physics model vs render model vs a minimal reference
+
+// The least a hexacopter step can cost in MuJoCo: one free body with the
+// carrier's inertial, its six rotor site actuators and a ground plane, under
+// the flat scene's options. No geom on the body, so no collision work at all.
+const char* const kReferenceMjcf = R"(
+<mujoco model="reference">
+  <compiler angle="degree" inertiafromgeom="false"/>
+  <option timestep="0.002" gravity="0 0 -9.81" integrator="Euler"/>
+  <worldbody>
+    <geom name="ground" type="plane" size="200 200 0.1" contype="0" conaffinity="1"/>
+    <body name="carrier" pos="0 0 10">
+      <freejoint/>
+      <inertial pos="0 0 0" mass="1.53" diaginertia="0.0347563 0.0458929 0.0806"/>
+      <site name="rotor0" pos="0.18620 0.10750 0.03"/>
+      <site name="rotor1" pos="0.00000 0.21500 0.03"/>
+      <site name="rotor2" pos="-0.18620 0.10750 0.03"/>
+      <site name="rotor3" pos="-0.18620 -0.10750 0.03"/>
+      <site name="rotor4" pos="-0.00000 -0.21500 0.03"/>
+      <site name="rotor5" pos="0.18620 -0.10750 0.03"/>
+    </body>
+  </worldbody>
+  <actuator>
+    <general site="rotor0" gear="0 0 1 0 0 -0.016" ctrllimited="true" ctrlrange="0 6"/>
+    <general site="rotor1" gear="0 0 1 0 0 0.016" ctrllimited="true" ctrlrange="0 6"/>
+    <general site="rotor2" gear="0 0 1 0 0 -0.016" ctrllimited="true" ctrlrange="0 6"/>
+    <general site="rotor3" gear="0 0 1 0 0 0.016" ctrllimited="true" ctrlrange="0 6"/>
+    <general site="rotor4" gear="0 0 1 0 0 -0.016" ctrllimited="true" ctrlrange="0 6"/>
+    <general site="rotor5" gear="0 0 1 0 0 0.016" ctrllimited="true" ctrlrange="0 6"/>
+  </actuator>
+</mujoco>
+)";
+
+mjModel* compileString(const char* xml) {
+  mjVFS vfs;  // ~2 MB of names: static storage would do too, but this runs once
+  mj_defaultVFS(&vfs);
+  const int n = static_cast<int>(std::strlen(xml));
+  mj_makeEmptyFileVFS(&vfs, "reference.xml", n);
+  std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, "reference.xml")], xml, static_cast<std::size_t>(n));
+  char err[1000] = "";
+  mjModel* m = mj_loadXML("reference.xml", &vfs, err, sizeof err);
+  mj_deleteVFS(&vfs);
+  if (!m) throw std::runtime_error(std::string("reference model: ") + err);
+  return m;
+}
+
+// One model stepped hovering at 10 m: every rotor at m g / 6, straight into ctrl.
+struct Hover {
+  const mjModel* m;
+  mjData* d;
+  int body;
+  Hover(const mjModel* model, const char* body_name) : m(model), d(mj_makeData(model)) {
+    body = mj_name2id(m, mjOBJ_BODY, body_name);
+  }
+  ~Hover() { mj_deleteData(d); }
+  Hover(const Hover&) = delete;
+  Hover& operator=(const Hover&) = delete;
+  // 10 000 steps (20 s) from rest at 10 m; returns their wall time.
+  double run() {
+    mj_resetData(m, d);
+    d->qpos[m->jnt_qposadr[m->body_jntadr[body]] + 2] = 10.0;
+    const double hover = m->body_subtreemass[body] * -m->opt.gravity[2] / 6.0;
+    for (int i = 0; i < m->nu; ++i) d->ctrl[i] = hover;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < 10000; ++k) mj_step(m, d);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+};
+
+// Interleaved, so machine load affects the three models alike.
+void BM_PhysicsVsRenderModelStep(benchmark::State& st) {
+  sim::installMujocoHandlers();
+  mjModel* reference = compileString(kReferenceMjcf);
+  const sim::CompiledScene scene(sim::WorldParams{});
+  // The physics model with the broad phase back on (its listed pairs merged
+  // in): what leaving out the visual geoms alone gives.
+  mjModel* broadphase = mj_copyModel(nullptr, scene.physicsModel());
+  broadphase->opt.collision = mjCOL_ALL;
+  Hover ref(reference, "carrier");
+  Hover physics(scene.physicsModel(), "carrier");
+  Hover stripped(broadphase, "carrier");
+  Hover full(scene.renderModel(), "carrier");
+  double ref_s = 0, physics_s = 0, stripped_s = 0, full_s = 0;
+  for (auto _ : st) {
+    ref_s += ref.run();
+    physics_s += physics.run();
+    stripped_s += stripped.run();
+    full_s += full.run();
+  }
+  const double steps = 10000.0 * static_cast<double>(st.iterations());
+  st.counters["ref_us"] = 1e6 * ref_s / steps;
+  st.counters["physics_us"] = 1e6 * physics_s / steps;
+  st.counters["broadphase_us"] = 1e6 * stripped_s / steps;
+  st.counters["full_us"] = 1e6 * full_s / steps;
+  st.counters["physics_over_ref"] = physics_s / ref_s;
+  st.counters["broadphase_over_ref"] = stripped_s / ref_s;
+  st.counters["full_over_ref"] = full_s / ref_s;
+  st.counters["physics_geoms"] = scene.physicsModel()->ngeom;
+  st.counters["full_geoms"] = scene.renderModel()->ngeom;
+  mj_deleteModel(broadphase);
+  mj_deleteModel(reference);
+}
+BENCHMARK(BM_PhysicsVsRenderModelStep)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// ---------------------------------------------------------------------------
+// World construction: compiling its own models vs sharing a cached scene
+
+sim::WorldParams sceneParams(bool mountain) {
+  sim::WorldParams p;
+  if (mountain) {
+    p.scene = "mountain";
+    p.terrain.type = "hill";
+  }
+  return p;
+}
+
+// Compiles its own scene: physics + render model (two MJCF compilations).
+void BM_WorldConstructOwn(benchmark::State& st) {
+  const sim::WorldParams p = sceneParams(st.range(0) != 0);
+  for (auto _ : st) {
+    sim::World w(p);
+    benchmark::DoNotOptimize(w.data());
+  }
+}
+BENCHMARK(BM_WorldConstructOwn)->Arg(0)->Arg(1)->ArgName("mountain")->Unit(benchmark::kMillisecond);
+
+// One full model for physics and pictures, as before the split (one compilation).
+void BM_WorldConstructSingleModel(benchmark::State& st) {
+  sim::WorldParams p = sceneParams(st.range(0) != 0);
+  p.separate_render_model = false;
+  for (auto _ : st) {
+    sim::World w(p);
+    benchmark::DoNotOptimize(w.data());
+  }
+}
+BENCHMARK(BM_WorldConstructSingleModel)->Arg(0)->Arg(1)->ArgName("mountain")->Unit(benchmark::kMillisecond);
+
+// From a warm cache: mj_makeData and the initial reset only.
+void BM_WorldConstructCached(benchmark::State& st) {
+  const sim::WorldParams p = sceneParams(st.range(0) != 0);
+  sim::SceneCache cache;
+  cache.get(p);
+  for (auto _ : st) {
+    sim::World w(p, cache);
+    benchmark::DoNotOptimize(w.data());
+  }
+  st.counters["compilations"] = static_cast<double>(cache.compilations());
+}
+BENCHMARK(BM_WorldConstructCached)->Arg(0)->Arg(1)->ArgName("mountain")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
