@@ -253,10 +253,7 @@ void fillTerrain(mjModel* m, const Terrain& terrain) {
 //     bit-equal to what mj_collideGeoms (2.2.2) mixes from the two geoms;
 //   - the model has no pairs or excludes of its own.
 
-struct GeomPair {
-  int g1 = -1;
-  int g2 = -1;
-};
+using NamePair = std::pair<std::string, std::string>;
 
 bool filteredOut(const mjModel* m, int g1, int g2) {
   const int w1 = m->body_weldid[m->geom_bodyid[g1]];
@@ -269,11 +266,13 @@ bool filteredOut(const mjModel* m, int g1, int g2) {
   return filterparent && (w1 == p2 || w2 == p1);
 }
 
-// The geom pairs dynamic collision would test, in its order; nullopt when a
-// list cannot stand in for it.
-std::optional<std::vector<GeomPair>> worldContactPairs(const mjModel* m) {
+// The geom pairs dynamic collision would test, in its order (body pair, then
+// geom ids), by name; nullopt when a list cannot stand in for it. The geoms the
+// physics model leaves out never pass the filter, so the full model answers
+// for it (same bodies, same order of the remaining geoms).
+std::optional<std::vector<NamePair>> worldContactPairs(const mjModel* m) {
   if (m->npair > 0 || m->nexclude > 0 || m->opt.collision != mjCOL_ALL) return std::nullopt;
-  std::vector<GeomPair> pairs;
+  std::vector<NamePair> pairs;
   for (int b1 = 0; b1 < m->nbody; ++b1) {
     for (int b2 = b1 + 1; b2 < m->nbody; ++b2) {
       for (int g1 = m->body_geomadr[b1]; g1 < m->body_geomadr[b1] + m->body_geomnum[b1]; ++g1) {
@@ -281,7 +280,7 @@ std::optional<std::vector<GeomPair>> worldContactPairs(const mjModel* m) {
           if (filteredOut(m, g1, g2)) continue;
           if (b1 != 0) return std::nullopt;  // subject to the broad phase's pruning
           if (!usedByName(m, mjOBJ_GEOM, g1) || !usedByName(m, mjOBJ_GEOM, g2)) return std::nullopt;
-          pairs.push_back({g1, g2});
+          pairs.emplace_back(mj_id2name(m, mjOBJ_GEOM, g1), mj_id2name(m, mjOBJ_GEOM, g2));
         }
       }
     }
@@ -328,48 +327,32 @@ bool pairMatchesDynamicMix(const mjModel* m, int p, int g1, int g2) {
          sameArray(m->pair_gap + p, &gap, 1);
 }
 
+// Whether `m` lists exactly `pairs`, each as dynamic collision would make it.
+bool listsPairsAsDynamic(const mjModel* m, const std::vector<NamePair>& pairs) {
+  if (m->npair != static_cast<int>(pairs.size())) return false;
+  for (int p = 0; p < m->npair; ++p) {
+    const auto& [n1, n2] = pairs[static_cast<std::size_t>(p)];
+    const int g1 = mj_name2id(m, mjOBJ_GEOM, n1.c_str());
+    const int g2 = mj_name2id(m, mjOBJ_GEOM, n2.c_str());
+    if (m->pair_geom1[p] != g1 || m->pair_geom2[p] != g2 || !pairMatchesDynamicMix(m, p, g1, g2)) return false;
+  }
+  return true;
+}
+
 // `text` with the pairs appended as a <contact> section of its main file.
-bool addContactPairs(MjcfText& text, const mjModel* m, const std::vector<GeomPair>& pairs) {
+std::optional<MjcfText> withContactPairs(MjcfText text, const std::vector<NamePair>& pairs) {
   const std::string main = lower(baseName(text.load_name));
   for (auto& [name, xml] : text.files) {
     if (lower(name) != main) continue;
     const std::size_t end = xml.rfind("</mujoco>");
-    if (end == std::string::npos) return false;
+    if (end == std::string::npos) return std::nullopt;
     std::string block = "  <contact>  <!-- added by rmpcatch: the physics model's only possible contacts -->\n";
-    for (const GeomPair& p : pairs) {
-      block += std::string("    <pair geom1=\"") + mj_id2name(m, mjOBJ_GEOM, p.g1) + "\" geom2=\"" +
-               mj_id2name(m, mjOBJ_GEOM, p.g2) + "\"/>\n";
-    }
+    for (const auto& [g1, g2] : pairs) block += "    <pair geom1=\"" + g1 + "\" geom2=\"" + g2 + "\"/>\n";
     block += "  </contact>\n";
     xml.insert(end, block);
-    return true;
+    return text;
   }
-  return false;
-}
-
-// The physics model `m` (compiled from `text`) with its contact pairs listed,
-// or nullptr when they cannot be (then `m` stays as it is).
-mjModel* withContactPairs(const mjModel* m, MjcfText text, const std::string& what) {
-  const auto pairs = worldContactPairs(m);
-  if (!pairs || !addContactPairs(text, m, *pairs)) return nullptr;
-  mjModel* listed = nullptr;
-  try {
-    listed = compileText(text, what);
-  } catch (const ModelError&) {
-    return nullptr;
-  }
-  bool same = listed->ngeom == m->ngeom && listed->nbody == m->nbody && listed->npair == static_cast<int>(pairs->size());
-  for (int p = 0; same && p < listed->npair; ++p) {
-    const GeomPair& want = (*pairs)[static_cast<std::size_t>(p)];
-    same = listed->pair_geom1[p] == want.g1 && listed->pair_geom2[p] == want.g2 &&
-           pairMatchesDynamicMix(listed, p, want.g1, want.g2);
-  }
-  if (!same) {
-    mj_deleteModel(listed);
-    return nullptr;
-  }
-  listed->opt.collision = mjCOL_PAIR;
-  return listed;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -428,10 +411,26 @@ void CompiledScene::compile(const WorldParams& params) {
   } else {
     std::set<std::string> removed;
     for (auto& [name, xml] : text->files) xml = removeGeoms(xml, strip, &removed);
+    const auto pairs = worldContactPairs(render_);
+    const auto listed = pairs ? withContactPairs(*text, *pairs) : std::nullopt;
     std::string mismatch;
     try {
-      physics_ = compileText(*text, what + " (physics model)");
+      bool pairs_ok = false;
+      if (listed) {
+        try {
+          physics_ = compileText(*listed, what + " (physics model)");
+          pairs_ok = listsPairsAsDynamic(physics_, *pairs);
+        } catch (const ModelError&) {
+          physics_ = render_;
+        }
+      }
+      if (!pairs_ok) {  // dynamic collision then, compiled again without the list
+        if (physics_ != render_) mj_deleteModel(physics_);
+        physics_ = render_;  // until the compilation below succeeds
+        physics_ = compileText(*text, what + " (physics model)");
+      }
       mismatch = splitMismatch(render_, physics_, removed.size());
+      if (pairs_ok) physics_->opt.collision = mjCOL_PAIR;  // after the comparison of options
     } catch (const ModelError& e) {
       mismatch = e.what();
     }
@@ -446,11 +445,6 @@ void CompiledScene::compile(const WorldParams& params) {
       // physics; mjr_makeContext reads extent, and the renderer may be made from
       // either model (see render::Renderer::bind).
       physics_->stat = render_->stat;
-      if (mjModel* listed = withContactPairs(physics_, *text, what + " (physics model, contact pairs)")) {
-        listed->stat = render_->stat;
-        mj_deleteModel(physics_);
-        physics_ = listed;
-      }
     }
   }
 
