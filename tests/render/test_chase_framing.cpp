@@ -97,7 +97,8 @@ TEST(FreeCameraProjection, FrameEdgesAreNdcPlusMinusOneAtTheModelsFovy) {
 // corners, has its pixel centroid where FreeCameraProjection puts its origin.
 TEST(FreeCameraProjection, MatchesTheRenderedTargetWithinTwoPixels) {
   sim::World w(test::worldParams());
-  Renderer& r = test::sharedRenderer(w.model());
+  Renderer& r = test::sharedRenderer(w.renderModel());
+  KinematicsMirror mirror;
   ASSERT_NEAR(w.model()->vis.global.fovy, kFovyDeg, 1e-9) << "the scene changed the free camera's fovy";
   const FreeCameraProjection proj(kWidth, kHeight, w.model()->vis.global.fovy);
   perception::BlobDetector blobs;
@@ -123,7 +124,7 @@ TEST(FreeCameraProjection, MatchesTheRenderedTargetWithinTwoPixels) {
       const Vec3 target = cam.eyeWorld() + depth_m * ray;
       test::setPose(w, Vec3(50, 50, 5), Quat::Identity(), target);  // carrier far away (not drawn anyway)
       Image img;
-      r.render(w.data(), cam.toMjv(), kWidth, kHeight, RenderOptions::targetOnly(), &img);
+      r.render(mirror.update(w), cam.toMjv(), kWidth, kHeight, RenderOptions::targetOnly(), &img);
       const perception::Blob& b = blobs.find(img.view());
       ASSERT_TRUE(b.found) << "az " << v.azimuth_deg << " el " << v.elevation_deg << " ndc " << s.transpose();
       // Blob centroids count from pixel edges (centre = col + 0.5); pixel() from centres.
@@ -229,8 +230,9 @@ TEST(ChaseFraming, SteepPairBringsAHighCameraTowardsTheHorizon) {
 TEST(ChaseFraming, BodyRadiusBoundsEveryDrawnGeomOfCarrierAndTarget) {
   sim::World w(test::worldParams());
   test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(3, 0, 16));
-  const mjModel* m = w.model();
-  const mjData* d = w.data();
+  KinematicsMirror mirror;  // the drawn geoms are the render model's
+  const mjModel* m = w.renderModel();
+  const mjData* d = mirror.update(w);
   const int target_body = mj_name2id(m, mjOBJ_BODY, "target");
   const double radius_m = ChaseFramingParams{}.body_radius_m;
   int checked = 0;
@@ -247,7 +249,8 @@ TEST(ChaseFraming, BodyRadiusBoundsEveryDrawnGeomOfCarrierAndTarget) {
 // the chase frame while it climbs away from the carrier, stays in the middle 80 %.
 TEST(FlightVideo, ChaseFramesKeepTheRenderedTargetInTheMiddle80Percent) {
   sim::World w(test::worldParams());
-  Renderer& r = test::sharedRenderer(w.model());
+  Renderer& r = test::sharedRenderer(w.renderModel());
+  KinematicsMirror mirror;
   VideoParams vp;
   vp.camera_enabled = false;
   const auto dir = std::filesystem::temp_directory_path() / ("rmpcatch_test_chase_" + std::to_string(getpid()));
@@ -267,7 +270,7 @@ TEST(FlightVideo, ChaseFramesKeepTheRenderedTargetInTheMiddle80Percent) {
       EXPECT_LE(worstReach(f, cam, w.carrierState().p_world, w.targetPosition()), 0.8 + 1e-9) << "t " << t;
       if (video.frames() % 10 == 1) {  // every tenth frame: render the same view and find the target
         Image img;
-        r.render(w.data(), cam.toMjv(), vp.chase_width_px, vp.chase_height_px, RenderOptions::targetOnly(), &img);
+        r.render(mirror.update(w), cam.toMjv(), vp.chase_width_px, vp.chase_height_px, RenderOptions::targetOnly(), &img);
         const perception::Blob& b = blobs.find(img.view());
         ASSERT_TRUE(b.found) << "t " << t;
         const double half_w = 0.5 * vp.chase_width_px, half_h = 0.5 * vp.chase_height_px;
