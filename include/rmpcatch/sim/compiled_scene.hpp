@@ -5,7 +5,7 @@
 //   - the physics model, which mj_step runs on: the full scene without the
 //     geoms that never touch anything (the carrier's 46 visual geoms and the
 //     target's 7). Such geoms still cost every step (kinematics, broad phase):
-//     ~6.7 µs vs ~2.5 µs per step (NOTES "Step cost");
+//     ~6.7 µs vs ~2.5 µs per step (NOTES "Step cost").
 //     Its possible contacts (carrier geom vs ground / terrain) are listed as
 //     contact pairs when that provably changes nothing (compiled_scene.cpp),
 //     which skips MuJoCo's broad phase, most of what a step still cost then;

@@ -49,7 +49,7 @@ struct WorldParams {
   int offscreen_width_px = 640;          ///< minimum off-screen buffer the renderers need
   int offscreen_height_px = 480;
   /// false: the full MJCF for physics too (one model, as before the split),
-  /// to compare against; mj_step then costs ~2.7x as much.
+  /// to compare against; mj_step then costs ~3x as much (docs/PERFORMANCE.md).
   bool separate_render_model = true;
 };
 
