@@ -5,6 +5,7 @@
 
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/render/detector.hpp"
+#include "rmpcatch/sim/compiled_scene.hpp"
 #include "render_fixture.hpp"
 
 using namespace rmpcatch;
@@ -44,7 +45,7 @@ std::vector<Pose> randomPoses(int n, std::uint64_t seed, const Vec3& carrier) {
 // 3–25 m): |Δu|, |Δv| <= 1 px at 2048x1536; distance within 5 % up to 15 m.
 TEST(RenderedDetector, MatchesAnalyticWithinOnePixelAtNominalResolution) {
   sim::World w(test::worldParams());
-  Renderer& r = test::sharedRenderer(w.model());
+  Renderer& r = test::sharedRenderer(w.renderModel());
   RenderedDetector rendered(r, RenderedDetectorParams{});
   AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
   const Vec3 carrier(0.0, 0.0, 10.0);
@@ -81,7 +82,7 @@ Quat pitch(double rad) { return Quat(Eigen::AngleAxisd(rad, Vec3::UnitY())); }
 
 TEST(RenderedDetector, OutOfImageIsInvalid) {
   sim::World w(test::worldParams());
-  RenderedDetector rendered(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  RenderedDetector rendered(test::sharedRenderer(w.renderModel()), RenderedDetectorParams{});
   AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
   // u = 1140 * 8 / 5 = 1824 px: well outside the 2048 px wide image.
   test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(8, 0, 15));
@@ -96,7 +97,7 @@ TEST(RenderedDetector, OutOfImageIsInvalid) {
 
 TEST(RenderedDetector, BeyondMaximumRangeIsInvalid) {
   sim::World w(test::worldParams());
-  RenderedDetector rendered(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  RenderedDetector rendered(test::sharedRenderer(w.renderModel()), RenderedDetectorParams{});
   AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
   test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(0.5, 0.3, 42));  // 32 m
   EXPECT_FALSE(analytic.detect(w, 0).valid);
@@ -118,7 +119,7 @@ TEST(RenderedDetector, UnderFourPixelsIsInvalid) {
   p.validity.max_range_m = 100.0;
   AnalyticWorldDetectorParams ap;
   ap.validity.max_range_m = 100.0;
-  RenderedDetector rendered(test::sharedRenderer(w.model()), p);
+  RenderedDetector rendered(test::sharedRenderer(w.renderModel()), p);
   AnalyticWorldDetector analytic(small, ap);
   test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(0, 0, 30));
   EXPECT_FALSE(analytic.detect(w, 0).valid);
@@ -136,7 +137,7 @@ TEST(RenderedDetector, TargetBehindTerrainIsInvalid) {
   wp.terrain.sigma_m = 6.0;
   wp.terrain.center_x_m = 20.0;
   sim::World w(wp);
-  RenderedDetector rendered(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  RenderedDetector rendered(test::sharedRenderer(w.renderModel()), RenderedDetectorParams{});
   AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
   const Vec3 carrier(5, 0, 3);
   ASSERT_GT(carrier.z() - w.terrainHeight(5, 0), 1.5);
@@ -169,7 +170,7 @@ TEST(RenderedDetector, LowerDetectionResolutionAccuracy) {
     RenderedDetectorParams p;
     p.width_px = res.w;
     p.height_px = res.h;
-    RenderedDetector rendered(test::sharedRenderer(w.model()), p);
+    RenderedDetector rendered(test::sharedRenderer(w.renderModel()), p);
     double max_uv = 0, max_rel15 = 0, max_rel = 0, sum_uv = 0;
     int n = 0, invalid_far = 0;
     for (const Pose& pose : randomPoses(24, 2024, carrier)) {
@@ -202,8 +203,8 @@ TEST(RenderedDetector, RegionOfInterestKeepsAccuracy) {
   sim::World w(test::worldParams());
   RenderedDetectorParams p;
   p.roi = true;
-  RenderedDetector rendered(test::sharedRenderer(w.model()), p);
-  RenderedDetector full(test::sharedRenderer(w.model()), RenderedDetectorParams{});
+  RenderedDetector rendered(test::sharedRenderer(w.renderModel()), p);
+  RenderedDetector full(test::sharedRenderer(w.renderModel()), RenderedDetectorParams{});
   // A slow pass across the image: after the first frame every frame uses the window.
   int roi_frames = 0;
   double max_diff = 0;
@@ -218,4 +219,47 @@ TEST(RenderedDetector, RegionOfInterestKeepsAccuracy) {
   }
   EXPECT_GE(roi_frames, 29);
   EXPECT_LT(max_diff, 1e-6);  // a whole-pixel window is the same pixels as the full frame
+}
+
+// Pictures come from the render model posed like the physics data: detections,
+// calibrated shape and pixels equal those of the single full model (physics and
+// pictures on one model, as before the physics model left out the visual geoms).
+TEST(RenderedDetector, RenderModelDetectionsEqualTheSingleFullModelOnes) {
+  sim::WorldParams one = test::worldParams();
+  one.separate_render_model = false;
+  struct Frame {
+    Detection det;
+    std::vector<std::uint8_t> rgb;
+  };
+  auto fly = [](sim::World& w, bool hide_non_target, perception::TargetShape* shape) {
+    RenderedDetectorParams p;
+    p.hide_non_target = hide_non_target;
+    RenderedDetector rendered(test::sharedRenderer(w.renderModel()), p);
+    std::vector<Frame> frames;
+    for (const Pose& pose : randomPoses(8, 77, Vec3(0, 0, 10))) {
+      test::setPose(w, Vec3(0, 0, 10), pose.q, pose.target);
+      frames.push_back({rendered.detect(w, 0.0), rendered.lastImage().rgb});
+    }
+    *shape = rendered.shape();
+    return frames;
+  };
+  for (bool hide : {true, false}) {
+    perception::TargetShape shape_split, shape_single;
+    sim::World split(test::worldParams());
+    const std::vector<Frame> a = fly(split, hide, &shape_split);
+    sim::World single(one);
+    const std::vector<Frame> b = fly(single, hide, &shape_single);
+    ASSERT_TRUE(split.scene().split());
+    ASSERT_FALSE(single.scene().split());
+    EXPECT_EQ(shape_split.polar_moment_m4, shape_single.polar_moment_m4);
+    EXPECT_EQ(shape_split.centroid_height_m, shape_single.centroid_height_m);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_TRUE(a[i].det.valid) << i;
+      EXPECT_EQ(a[i].det.valid, b[i].det.valid) << i;
+      EXPECT_EQ(a[i].det.u_px, b[i].det.u_px) << i;
+      EXPECT_EQ(a[i].det.v_px, b[i].det.v_px) << i;
+      EXPECT_EQ(a[i].det.d_m, b[i].det.d_m) << i;
+      EXPECT_TRUE(a[i].rgb == b[i].rgb) << "frame " << i << (hide ? " (target only)" : " (full scene)");
+    }
+  }
 }
