@@ -89,7 +89,7 @@ void Flight::init() {
   pilot_ticks_ = periodTicks(params_.planner_rate_hz, dt_, "sim.planner_rate_hz");
   log_ticks_ = periodTicks(params_.log_rate_hz, dt_, "sim.log_rate_hz");
 
-  world_ = std::make_unique<sim::World>(params_.world);
+  world_ = std::make_unique<sim::World>(params_.world, res_->scenes);
   camera_on_ = pilot_->usesCamera();
   catch_rule_ = params_.catch_enabled && camera_on_;
   {
@@ -128,8 +128,9 @@ void Flight::detach(FlightObserver& observer) {
 }
 
 render::Renderer& Flight::renderer() {
-  if (!res_->renderer) res_->renderer = std::make_unique<render::Renderer>(world_->model());
-  else if (res_->renderer->model() != world_->model()) res_->renderer->bind(world_->model());
+  const mjModel* m = world_->renderModel();  // pictures come from the full model
+  if (!res_->renderer) res_->renderer = std::make_unique<render::Renderer>(m);
+  else if (res_->renderer->model() != m) res_->renderer->bind(m);
   return *res_->renderer;
 }
 

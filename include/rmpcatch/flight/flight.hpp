@@ -31,6 +31,7 @@
 #include "rmpcatch/flight/pilot.hpp"
 #include "rmpcatch/render/detector.hpp"
 #include "rmpcatch/render/renderer.hpp"
+#include "rmpcatch/sim/compiled_scene.hpp"
 #include "rmpcatch/sim/target_path.hpp"
 #include "rmpcatch/sim/world.hpp"
 
@@ -51,13 +52,15 @@ class ParamError : public std::invalid_argument {
 enum class Outcome { kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError };
 const char* outcomeName(Outcome o);
 
-/// Kept across flights by a worker: making a render context costs 0.2–0.5 s,
-/// so one renderer per worker is re-bound to each flight's model.
+/// Kept across flights by a worker: compiling a scene costs ~25 ms and making a
+/// render context 0.2–0.5 s, so each worker compiles each scene once (the cache
+/// hands out read-only models) and re-binds one renderer to each flight's model.
 struct FlightResources {
   FlightResources();
   ~FlightResources();
   FlightResources(const FlightResources&) = delete;
   FlightResources& operator=(const FlightResources&) = delete;
+  sim::SceneCache scenes;
   std::unique_ptr<render::Renderer> renderer;
 };
 
