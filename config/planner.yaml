@@ -6,6 +6,36 @@
 # thesis §3.6), so there is one source for it.
 
 planner:
+  # Which RMP planner the rmp pilot flies (docs/PLANNER.md):
+  #   thesis      - the thesis's planner, modes and Table 3.1 columns (reproduces docs/results)
+  #   interceptor - the interceptor: intercept-point attractor on a target estimate,
+  #                 final approach at capture speed, keep-in-view, terrain ahead, envelope
+  profile: thesis
+
+  # The interceptor profile (ours; tuned on seeds 1000-1999 only). Never reads
+  # target.speed_mps or planner.target_speed_mps.
+  interceptor:
+    follow_height_m: 4.0           # standoff below the target while approaching / following, m, [0.5, 30]
+    time_to_go_min_s: 0.8          # t_go = max(this, range / closing speed), s, [0.1, 10]
+    closing_speed_base_mps: 3.0    # closing-speed limit = base + gain * |estimated target speed|, m/s, (0, 30]
+    closing_speed_gain: 0.5        # [0, 5]
+    velocity_gain_per_s: 3.0       # acceleration per m/s of velocity error, 1/s, (0, 50]
+    target_accel_feedforward: 1.0  # weight of the estimated target acceleration, [0, 1]
+    capture_speed_mps: 1.5         # final approach: climb into the target at this relative speed, m/s, (0, 10]
+    final_enter_radius_m: 0.5      # horizontally within this: final approach, m, (0, 5]
+    final_exit_radius_m: 1.2       # back to approach beyond this, m, [final_enter_radius_m, 10]
+    final_velocity_gain_per_s: 4.0 # velocity gain in the final approach, 1/s, (0, 50]
+    view_margin: 0.6               # keep-in-view acts beyond this fraction of the half field of view, (0, 1)
+    view_gain_per_s2: 6.0          # keep-in-view acceleration per metre of lateral excess, 1/s², [0, 100]
+    view_metric: 4.0               # keep-in-view metric at the image edge, [0, 1000]
+    ground_band_m: 2.5             # never plan below this clearance over the terrain ahead, m, [0, 20]
+    ground_decel_mps2: 3.0         # descent-rate bound v_z >= -sqrt(2 b (clearance - band)), m/s², (0, 9]
+    ground_lookahead_s: 2.0        # terrain sampled along the path this far ahead, s, [0, 10]
+    ground_lookahead_samples: 5    # ... at this many points, [1, 50]
+    ground_gain_per_s: 4.0         # acceleration per m/s of descent-rate violation, 1/s, (0, 50]
+    ground_metric: 50.0            # metric of the terrain barrier when active, [0, 1e4]
+    envelope_margin: 0.9           # plan within this fraction of the thrust range and tilt limit, (0, 1]
+
   initial_mode: follow       # mode before the first replanning: follow | catch | recover |
                              #   prevent_ground_crash | recover_distance (ours)
 

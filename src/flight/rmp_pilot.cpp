@@ -4,7 +4,13 @@
 
 namespace rmpcatch::flight {
 
-std::unique_ptr<Pilot> makeRmpPilot(const FlightParams& params) { return std::make_unique<RmpPilot>(params); }
+std::unique_ptr<Pilot> makeInterceptorPilot(const FlightParams& params);
+
+// planner.profile picks the RMP planner: the thesis's or the interceptor.
+std::unique_ptr<Pilot> makeRmpPilot(const FlightParams& params) {
+  if (params.planner.profile == planner::Profile::kInterceptor) return makeInterceptorPilot(params);
+  return std::make_unique<RmpPilot>(params);
+}
 
 namespace {
 // The flight's catch switch is the one knob: the planner's follow → catch rule follows it.

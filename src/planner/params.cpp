@@ -15,6 +15,8 @@ const char* modeName(Mode m) {
   return "unknown";
 }
 
+const char* profileName(Profile p) { return p == Profile::kInterceptor ? "interceptor" : "thesis"; }
+
 bool modeFromName(const std::string& name, Mode* out) {
   for (std::size_t i = 0; i < kModeCount; ++i) {
     const Mode m = static_cast<Mode>(i);

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <string>
 
+#include "rmpcatch/planner/interceptor.hpp"
 #include "rmpcatch/rmp/soft_normalization.hpp"
 
 namespace rmpcatch::planner {
@@ -52,7 +53,17 @@ struct DampingColumn {
   double alpha_d2g = 3.0;
 };
 
+/// Which RMP planner the rmp pilot flies (planner.profile).
+enum class Profile {
+  kThesis,       ///< the thesis's planner, bit for bit (planner.hpp)
+  kInterceptor,  ///< the interceptor (interceptor.hpp)
+};
+const char* profileName(Profile p);
+
 struct PlannerParams {
+  Profile profile = Profile::kThesis;
+  InterceptorParams interceptor;  ///< used by the interceptor profile only
+
   // --- policies (§3.3) ---
   double f_max_mps2 = 8.0;  ///< maximum acceleration f_max (eq. 3.13, 3.15, 3.18)
   /// Table 3.1, columns 0 / 2 / 4 m/s.

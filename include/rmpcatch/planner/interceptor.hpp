@@ -1,0 +1,133 @@
+#pragma once
+// The interceptor planner (planner.profile: interceptor; docs/PLANNER.md,
+// "The interceptor"). Still RMPs and still 2 s trajectories, but designed from
+// the thesis planner's measured failures:
+//   - an attractor to the predicted intercept point below the target, with a
+//     time-to-go from range and a closing-speed limit scheduled from the
+//     target's estimated speed, damping the velocity *relative to the target*;
+//   - a final approach from below at a bounded relative speed
+//     (capture_speed_mps) once horizontally aligned, flown on the prediction
+//     (the target leaves the camera's view in the last half-metre);
+//   - a keep-in-view leaf in normalised image coordinates (x/z, y/z), limits
+//     from the intrinsics, so any camera behaves the same;
+//   - a terrain barrier on the clearance along the planned path (the terrain
+//     under the carrier's position 0–2 s ahead, not only straight down), which
+//     bounds the descent rate so that the carrier can always stop above the
+//     safety band;
+//   - every planned acceleration clamped into the airframe's envelope (read
+//     from the vehicle model and the controller's thrust limits).
+// It never reads target.speed_mps or planner.target_speed_mps. No MuJoCo, no
+// I/O; it allocates only when the output trajectory must grow.
+#include <functional>
+
+#include "rmpcatch/common/envelope.hpp"
+#include "rmpcatch/common/types.hpp"
+
+namespace rmpcatch::planner {
+
+/// Parameters (config/planner.yaml `interceptor:`); defaults are ours, tuned on
+/// seeds 1000–1999 only (docs/PLANNER.md).
+struct InterceptorParams {
+  // --- intercept attractor ---
+  double follow_height_m = 4.0;        ///< standoff below the target while approaching / following
+  double time_to_go_min_s = 0.8;       ///< t_go = max(this, range / closing speed): the attractor's gain is 1/t_go
+  double closing_speed_base_mps = 3.0;  ///< closing-speed limit: base + gain · |v̂_target|
+  double closing_speed_gain = 0.5;
+  double velocity_gain_per_s = 3.0;    ///< k_v: acceleration per m/s of error to the desired velocity
+  double target_accel_feedforward = 1.0;  ///< weight of the estimated target acceleration (0 = none)
+  // --- final approach (catching) ---
+  double capture_speed_mps = 1.5;      ///< climb into the target at this relative speed
+  double final_enter_radius_m = 0.5;   ///< horizontally within this of the target: final approach
+  double final_exit_radius_m = 1.2;    ///< ... and back to approach beyond this
+  double final_velocity_gain_per_s = 4.0;  ///< k_v in the final approach
+  // --- keep in view ---
+  double view_margin = 0.6;            ///< the leaf acts beyond this fraction of the half field of view
+  double view_gain_per_s2 = 6.0;       ///< acceleration per unit of normalised excess, times depth
+  double view_metric = 4.0;            ///< metric at the field's edge (grows quadratically from the margin)
+  // --- terrain ---
+  double ground_band_m = 2.5;          ///< never plan below this clearance over the terrain ahead
+  double ground_decel_mps2 = 3.0;      ///< descent-rate bound v_z ≥ −sqrt(2 b (clearance − band))
+  double ground_lookahead_s = 2.0;     ///< terrain sampled along the path this far ahead ...
+  int ground_lookahead_samples = 5;    ///< ... at this many points (≥ 1; 1 = straight down only)
+  double ground_gain_per_s = 4.0;      ///< acceleration per m/s of descent-rate violation
+  double ground_metric = 50.0;         ///< metric of the barrier when active
+  // --- envelope ---
+  double envelope_margin = 0.9;        ///< plan within this fraction of the thrust and tilt limits
+  // --- trajectory ---
+  int num_points = 200;
+  double dt_s = 0.01;
+};
+
+/// Throws std::invalid_argument naming the field and the allowed range.
+void validate(const InterceptorParams& p);
+
+/// What the planner knows of the target: the estimate at `t_s` and its motion
+/// model (constant acceleration `a` over the horizon, held at zero when absent).
+struct TargetPrediction {
+  bool valid = false;
+  double t_s = 0.0;
+  Vec3 p_world = Vec3::Zero();
+  Vec3 v_world = Vec3::Zero();
+  Vec3 a_world = Vec3::Zero();
+  /// The predicted target at time t (≥ t_s; the acceleration acts for at most 2 s).
+  Vec3 positionAt(double t) const;
+  Vec3 velocityAt(double t) const;
+};
+
+enum class InterceptPhase { kNoTarget = 0, kApproach, kFinal };
+const char* phaseName(InterceptPhase p);
+
+/// The acceleration at one point and where it came from, for the log.
+struct InterceptLeaves {
+  Vec3 a_attractor = Vec3::Zero();
+  Vec3 a_view = Vec3::Zero();
+  Vec3 a_ground = Vec3::Zero();
+  Vec3 a_sum = Vec3::Zero();       ///< after the envelope clamp
+  Vec3 goal_world = Vec3::Zero();  ///< the intercept point the attractor aims at
+  double time_to_go_s = 0.0;
+  double clearance_ahead_m = 0.0;  ///< height over the highest terrain ahead
+  bool view_active = false;
+  bool ground_active = false;
+  bool clamped = false;            ///< the envelope clamp changed the acceleration
+};
+
+class InterceptorPlanner {
+ public:
+  using TerrainFn = std::function<double(double x_m, double y_m)>;
+
+  InterceptorPlanner(const InterceptorParams& params, const CameraIntrinsics& camera,
+                     const AccelerationEnvelope& envelope, bool catching);
+
+  /// Terrain height below a world point; default flat ground at z = 0.
+  void setTerrain(TerrainFn terrain) { terrain_ = std::move(terrain); }
+
+  /// One replanning at t_s from the carrier state and the target prediction.
+  /// Without a valid prediction only the terrain barrier and a brake to rest
+  /// act. Always writes num_points points into `out`.
+  void plan(double t_s, const CarrierState& carrier, const TargetPrediction& target, Trajectory& out);
+
+  /// The acceleration at (p, v) at time t with phase `phase` (what plan() integrates).
+  Vec3 acceleration(InterceptPhase phase, double t, const Vec3& p, const Vec3& v, double yaw_rad,
+                    const TargetPrediction& target, InterceptLeaves* leaves = nullptr) const;
+
+  InterceptPhase phase() const { return phase_; }
+  const InterceptLeaves& firstLeaves() const { return first_; }
+  const InterceptorParams& params() const { return p_; }
+  /// The envelope the plans are kept inside (the airframe's, shrunk by envelope_margin).
+  const AccelerationEnvelope& planningEnvelope() const { return envelope_; }
+  void reset() { phase_ = InterceptPhase::kNoTarget; }
+
+ private:
+  double terrainAt(double x, double y) const { return terrain_ ? terrain_(x, y) : 0.0; }
+  double clearanceAhead(const Vec3& p, const Vec3& v) const;
+
+  InterceptorParams p_;
+  CameraIntrinsics camera_;
+  AccelerationEnvelope envelope_;
+  bool catching_;
+  TerrainFn terrain_;
+  InterceptPhase phase_ = InterceptPhase::kNoTarget;
+  InterceptLeaves first_;
+};
+
+}  // namespace rmpcatch::planner

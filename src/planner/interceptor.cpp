@@ -1,0 +1,241 @@
+#include "rmpcatch/planner/interceptor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "rmpcatch/planner/planner.hpp"
+#include "rmpcatch/rmp/rmp.hpp"
+
+namespace rmpcatch::planner {
+
+namespace {
+
+constexpr double kAccelHorizonS = 2.0;  // the target's estimated acceleration acts at most this long
+
+void require(bool ok, const char* field, const std::string& range) {
+  if (!ok) throw std::invalid_argument(std::string("planner.interceptor.") + field + ": must be " + range);
+}
+
+}  // namespace
+
+void validate(const InterceptorParams& p) {
+  require(p.follow_height_m >= 0.5 && p.follow_height_m <= 30.0, "follow_height_m", "in [0.5, 30] m");
+  require(p.time_to_go_min_s >= 0.1 && p.time_to_go_min_s <= 10.0, "time_to_go_min_s", "in [0.1, 10] s");
+  require(p.closing_speed_base_mps > 0.0 && p.closing_speed_base_mps <= 30.0, "closing_speed_base_mps",
+          "in (0, 30] m/s");
+  require(p.closing_speed_gain >= 0.0 && p.closing_speed_gain <= 5.0, "closing_speed_gain", "in [0, 5]");
+  require(p.velocity_gain_per_s > 0.0 && p.velocity_gain_per_s <= 50.0, "velocity_gain_per_s", "in (0, 50] 1/s");
+  require(p.target_accel_feedforward >= 0.0 && p.target_accel_feedforward <= 1.0, "target_accel_feedforward",
+          "in [0, 1]");
+  require(p.capture_speed_mps > 0.0 && p.capture_speed_mps <= 10.0, "capture_speed_mps", "in (0, 10] m/s");
+  require(p.final_enter_radius_m > 0.0 && p.final_enter_radius_m <= 5.0, "final_enter_radius_m", "in (0, 5] m");
+  require(p.final_exit_radius_m >= p.final_enter_radius_m && p.final_exit_radius_m <= 10.0, "final_exit_radius_m",
+          "in [final_enter_radius_m, 10] m");
+  require(p.final_velocity_gain_per_s > 0.0 && p.final_velocity_gain_per_s <= 50.0, "final_velocity_gain_per_s",
+          "in (0, 50] 1/s");
+  require(p.view_margin > 0.0 && p.view_margin < 1.0, "view_margin", "in (0, 1)");
+  require(p.view_gain_per_s2 >= 0.0 && p.view_gain_per_s2 <= 100.0, "view_gain_per_s2", "in [0, 100] 1/s²");
+  require(p.view_metric >= 0.0 && p.view_metric <= 1000.0, "view_metric", "in [0, 1000]");
+  require(p.ground_band_m >= 0.0 && p.ground_band_m <= 20.0, "ground_band_m", "in [0, 20] m");
+  require(p.ground_decel_mps2 > 0.0 && p.ground_decel_mps2 <= 9.0, "ground_decel_mps2", "in (0, 9] m/s²");
+  require(p.ground_lookahead_s >= 0.0 && p.ground_lookahead_s <= 10.0, "ground_lookahead_s", "in [0, 10] s");
+  require(p.ground_lookahead_samples >= 1 && p.ground_lookahead_samples <= 50, "ground_lookahead_samples",
+          "an integer in [1, 50]");
+  require(p.ground_gain_per_s > 0.0 && p.ground_gain_per_s <= 50.0, "ground_gain_per_s", "in (0, 50] 1/s");
+  require(p.ground_metric >= 0.0 && p.ground_metric <= 1e4, "ground_metric", "in [0, 1e4]");
+  require(p.envelope_margin > 0.0 && p.envelope_margin <= 1.0, "envelope_margin", "in (0, 1]");
+  require(p.num_points >= 2 && p.num_points <= 100000, "num_points", "an integer in [2, 100000]");
+  require(p.dt_s > 0.0 && p.dt_s <= 1.0, "dt_s", "in (0, 1] s");
+}
+
+Vec3 TargetPrediction::positionAt(double t) const {
+  const double tau = std::max(0.0, t - t_s);
+  const double ta = std::min(tau, kAccelHorizonS);  // constant acceleration, then constant velocity
+  return p_world + v_world * tau + a_world * (ta * (tau - 0.5 * ta));
+}
+
+Vec3 TargetPrediction::velocityAt(double t) const {
+  const double tau = std::max(0.0, t - t_s);
+  return v_world + a_world * std::min(tau, kAccelHorizonS);
+}
+
+const char* phaseName(InterceptPhase p) {
+  switch (p) {
+    case InterceptPhase::kNoTarget: return "no_target";
+    case InterceptPhase::kApproach: return "approach";
+    case InterceptPhase::kFinal: return "final";
+  }
+  return "?";
+}
+
+InterceptorPlanner::InterceptorPlanner(const InterceptorParams& params, const CameraIntrinsics& camera,
+                                       const AccelerationEnvelope& envelope, bool catching)
+    : p_(params), camera_(camera), envelope_(envelope), catching_(catching) {
+  validate(p_);
+  // Headroom for the tracking controller: the plan stays within a fraction of
+  // the thrust range above hover and of the tilt limit.
+  const double hover_n = envelope.mass_kg * envelope.gravity_mps2;
+  envelope_.thrust_max_n = hover_n + p_.envelope_margin * (envelope.thrust_max_n - hover_n);
+  envelope_.thrust_min_n = hover_n - p_.envelope_margin * (hover_n - envelope.thrust_min_n);
+  envelope_.max_tilt_rad = p_.envelope_margin * envelope.max_tilt_rad;
+}
+
+double InterceptorPlanner::clearanceAhead(const Vec3& p, const Vec3& v) const {
+  const int n = p_.ground_lookahead_samples;
+  double z_max = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n; ++k) {
+    const double tau = n > 1 ? p_.ground_lookahead_s * k / (n - 1) : 0.0;
+    const double z = terrainAt(p.x() + v.x() * tau, p.y() + v.y() * tau);
+    if (std::isfinite(z)) z_max = std::max(z_max, z);
+  }
+  return p.z() - z_max;  // +inf without terrain information
+}
+
+Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3& p, const Vec3& v,
+                                      double yaw_rad, const TargetPrediction& target,
+                                      InterceptLeaves* leaves) const {
+  InterceptLeaves lv;
+  rmp::MetricSum<3> sum;
+  const double clearance = clearanceAhead(p, v);
+  const double z_floor = p.z() - clearance + p_.ground_band_m;  // lowest height a goal may have
+  lv.clearance_ahead_m = clearance;
+
+  // --- attractor: to the intercept point, damping the velocity relative to the target ---
+  Vec3 a_att = -p_.velocity_gain_per_s * v;  // no target: brake to rest
+  if (target.valid && phase != InterceptPhase::kNoTarget) {
+    const Vec3 pt = target.positionAt(t);
+    const double speed = target.v_world.norm();  // scheduled from the estimate, never from the scenario
+    const double v_close = p_.closing_speed_base_mps + p_.closing_speed_gain * speed;
+    if (phase == InterceptPhase::kFinal) {
+      // Horizontally onto the target's predicted position; vertically a climb
+      // at capture speed relative to the target.
+      const double t_go = p_.time_to_go_min_s * 0.5;
+      // (aim − p)/t_go = v_target + (p_target − p)/t_go for a constant-velocity target.
+      const Vec3 aim = target.positionAt(t + t_go);
+      Vec3 v_des = (aim - p) / t_go;
+      v_des.z() = target.velocityAt(t).z() + p_.capture_speed_mps;
+      a_att = p_.final_velocity_gain_per_s * (v_des - v);
+      lv.goal_world = pt;
+      lv.time_to_go_s = std::max(0.0, pt.z() - p.z()) / p_.capture_speed_mps;
+    } else {
+      Vec3 goal = pt - Vec3(0, 0, p_.follow_height_m);
+      goal.z() = std::max(goal.z(), z_floor);
+      const double range = (goal - p).norm();
+      const double t_go = std::max(p_.time_to_go_min_s, range / v_close);
+      // The intercept point: where the goal will be after t_go; the velocity
+      // that gets there in t_go, which equals v_target + (goal − p)/t_go for a
+      // constant-velocity target.
+      Vec3 aim = target.positionAt(t + t_go) - Vec3(0, 0, p_.follow_height_m);
+      aim.z() = std::max(aim.z(), z_floor);
+      const Vec3 v_des = (aim - p) / t_go;
+      a_att = p_.velocity_gain_per_s * (v_des - v);
+      lv.goal_world = aim;
+      lv.time_to_go_s = t_go;
+    }
+    if (t - target.t_s < kAccelHorizonS) a_att += p_.target_accel_feedforward * target.a_world;
+  }
+  sum.add(rmp::Rmp<3>{a_att, rmp::Mat<3>::Identity()});
+  lv.a_attractor = a_att;
+
+  // --- keep in view: normalised image coordinates n = b / Δz (zero tilt) ---
+  if (target.valid && phase == InterceptPhase::kApproach && p_.view_metric > 0.0) {
+    const Vec3 pt = target.positionAt(t);
+    const double dz = pt.z() - p.z();
+    if (dz > 0.5) {
+      const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+      const Vec3 d = pt - p;
+      const Eigen::Vector2d n((d.x() * c + d.y() * s) / dz, (-d.x() * s + d.y() * c) / dz);
+      const Eigen::Vector2d n_max(0.5 * camera_.width_px / camera_.fx_px, 0.5 * camera_.height_px / camera_.fy_px);
+      rmp::Jac<2, 3> J;
+      J << -c / dz, -s / dz, n.x() / dz, s / dz, -c / dz, n.y() / dz;
+      const Eigen::Vector2d n_dot = J * (v - target.velocityAt(t));
+      // The pullback sees only the horizontal columns: a target drifting to the
+      // edge is followed sideways, never by descending (the thesis's recover
+      // mode dives because its image leaf pulls along z; SPEC, issue 9).
+      J.col(2).setZero();
+      rmp::Rmp<2> leaf;
+      for (int i = 0; i < 2; ++i) {
+        const double edge = p_.view_margin * n_max(i);
+        const double excess = std::fabs(n(i)) - edge;
+        if (!(excess > 0.0)) continue;
+        const double sgn = n(i) > 0.0 ? 1.0 : -1.0;
+        const double outward_rate = std::max(0.0, sgn * n_dot(i));
+        // In metres: the lateral excess times the gain, the outward drift damped.
+        leaf.f(i) = -sgn * (p_.view_gain_per_s2 * excess + 2.0 * outward_rate);
+        const double w = std::min(4.0, excess / ((1.0 - p_.view_margin) * n_max(i)));
+        leaf.A(i, i) = p_.view_metric * w * w * dz * dz;  // ×Δz² so JᵀAJ is on the attractor's scale
+        lv.view_active = true;
+      }
+      if (lv.view_active) {
+        sum.add<2>(leaf, J);
+        lv.a_view = rmp::pulledAcceleration<2, 3>(leaf, J);
+      }
+    }
+  }
+
+  // --- terrain barrier: bound the descent rate over the clearance ahead ---
+  if (std::isfinite(clearance) && p_.ground_metric > 0.0) {
+    const double room = clearance - p_.ground_band_m;
+    const double v_min = room > 0.0 ? -std::sqrt(2.0 * p_.ground_decel_mps2 * room) : std::min(2.0, -room);
+    const double violation = v_min - v.z();  // > 0: descending faster than allowed
+    const double ramp = std::clamp((violation + 1.0) / 1.0, 0.0, 1.0);  // starts 1 m/s before the bound
+    if (ramp > 0.0) {
+      rmp::Rmp<1> leaf;
+      leaf.f(0) = std::max(0.0, p_.ground_gain_per_s * violation);
+      leaf.A(0, 0) = p_.ground_metric * ramp * ramp;
+      rmp::Jac<1, 3> J;
+      J << 0.0, 0.0, 1.0;
+      sum.add<1>(leaf, J);
+      lv.a_ground = Vec3(0, 0, leaf.f(0));
+      lv.ground_active = true;
+    }
+  }
+
+  const Vec3 a_raw = sum.resolve(1e-9);
+  Vec3 a = envelope_.clamp(a_raw.allFinite() ? a_raw : Vec3::Zero());
+  lv.clamped = (a - a_raw).norm() > 1e-12;
+  lv.a_sum = a;
+  if (leaves) *leaves = lv;
+  return a;
+}
+
+void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const TargetPrediction& target,
+                              Trajectory& out) {
+  // Phase switches, once per replanning, with hysteresis on the horizontal error.
+  if (!target.valid) {
+    phase_ = InterceptPhase::kNoTarget;
+  } else {
+    const Vec3 pt = target.positionAt(t_s);
+    const double e_h = (pt - carrier.p_world).head<2>().norm();
+    const bool above = pt.z() > carrier.p_world.z() - 0.3;
+    if (phase_ != InterceptPhase::kFinal) {
+      phase_ = catching_ && above && e_h < p_.final_enter_radius_m ? InterceptPhase::kFinal : InterceptPhase::kApproach;
+    } else if (!above || e_h > p_.final_exit_radius_m) {
+      phase_ = InterceptPhase::kApproach;
+    }
+  }
+
+  const double yaw = yawOf(carrier.q_world_body);
+  out.t_start_s = t_s;
+  out.dt_s = p_.dt_s;
+  out.points.resize(static_cast<std::size_t>(p_.num_points));
+  Vec3 p = carrier.p_world, v = carrier.v_world;
+  for (int i = 0; i < p_.num_points; ++i) {
+    const double t = t_s + i * p_.dt_s;
+    InterceptLeaves* lv = i == 0 ? &first_ : nullptr;
+    const Vec3 a = acceleration(phase_, t, p, v, yaw, target, lv);
+    TrajectoryPoint& tp = out.points[static_cast<std::size_t>(i)];
+    tp.p_world = p;
+    tp.v_world = v;
+    tp.a_world = a;
+    tp.yaw_rad = yaw;
+    // Semi-implicit Euler.
+    v += p_.dt_s * a;
+    p += p_.dt_s * v;
+  }
+}
+
+}  // namespace rmpcatch::planner

@@ -1,0 +1,253 @@
+// The interceptor planner (planner/interceptor.hpp): hand-derived cases for
+// each leaf, the envelope, the terrain barrier, the phases, and a point-mass
+// closed loop flying its own plans against a moving target.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "rmpcatch/planner/interceptor.hpp"
+
+namespace rmpcatch::planner {
+namespace {
+
+const CameraIntrinsics kCam;  // 2048x1536, f = 1140 px
+
+AccelerationEnvelope airframe() { return AccelerationEnvelope{}; }
+
+TargetPrediction target(const Vec3& p, const Vec3& v = Vec3::Zero(), double t_s = 0.0) {
+  TargetPrediction tp;
+  tp.valid = true;
+  tp.t_s = t_s;
+  tp.p_world = p;
+  tp.v_world = v;
+  return tp;
+}
+
+CarrierState carrier(const Vec3& p, const Vec3& v = Vec3::Zero()) {
+  CarrierState s;
+  s.p_world = p;
+  s.v_world = v;
+  return s;
+}
+
+InterceptorParams noLeavesButAttractor() {
+  InterceptorParams p;
+  p.view_metric = 0.0;
+  p.ground_metric = 0.0;
+  p.target_accel_feedforward = 0.0;
+  return p;
+}
+
+TEST(Interceptor, ValidationNamesTheFieldAndRange) {
+  InterceptorParams p;
+  p.capture_speed_mps = 0.0;
+  try {
+    validate(p);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("planner.interceptor.capture_speed_mps"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(0, 10]"), std::string::npos) << e.what();
+  }
+  p = InterceptorParams{};
+  p.final_exit_radius_m = 0.1;  // below the enter radius
+  EXPECT_THROW(validate(p), std::invalid_argument);
+  EXPECT_NO_THROW(validate(InterceptorParams{}));
+}
+
+TEST(Interceptor, PredictionIsConstantAccelerationForTwoSecondsThenConstantVelocity) {
+  TargetPrediction tp = target(Vec3(1, 2, 3), Vec3(1, 0, 0), 5.0);
+  tp.a_world = Vec3(0, 2, 0);
+  EXPECT_TRUE(tp.positionAt(6.0).isApprox(Vec3(2, 3, 3)));             // ½·2·1²
+  EXPECT_TRUE(tp.positionAt(8.0).isApprox(Vec3(4, 2 + 4 + 4 * 1, 3)));  // ½·2·2² + (2·2)·1
+  EXPECT_TRUE(tp.velocityAt(9.0).isApprox(Vec3(1, 4, 0)));
+  EXPECT_TRUE(tp.positionAt(4.0).isApprox(tp.p_world));  // never extrapolated backwards
+}
+
+// Far from the goal the desired velocity is the closing-speed limit along the
+// line to the intercept point; the acceleration is k_v (v_des − v).
+TEST(Interceptor, FarAttractorClosesAtTheScheduledClosingSpeed) {
+  const InterceptorParams p = noLeavesButAttractor();
+  InterceptorPlanner planner(p, kCam, airframe(), true);
+  const Vec3 tv(2, 0, 0);
+  const TargetPrediction tp = target(Vec3(20, 0, 14), tv);
+  const Vec3 pos(0, 0, 10);
+  InterceptLeaves lv;
+  planner.acceleration(InterceptPhase::kApproach, 0.0, pos, Vec3::Zero(), 0.0, tp, &lv);
+  const Vec3 goal0 = tp.p_world - Vec3(0, 0, p.follow_height_m);
+  const double v_close = p.closing_speed_base_mps + p.closing_speed_gain * tv.norm();
+  const double t_go = (goal0 - pos).norm() / v_close;
+  EXPECT_NEAR(lv.time_to_go_s, t_go, 1e-12);
+  const Vec3 aim = tp.p_world + tv * t_go - Vec3(0, 0, p.follow_height_m);
+  EXPECT_TRUE(lv.goal_world.isApprox(aim, 1e-12));
+  EXPECT_TRUE(lv.a_attractor.isApprox(p.velocity_gain_per_s * (aim - pos) / t_go, 1e-12));
+}
+
+// At the goal and moving with the target, the approach asks for nothing: the
+// damping acts on the velocity relative to the target (no lag, no lead).
+TEST(Interceptor, MatchedVelocityBelowTheTargetIsAnEquilibrium) {
+  const InterceptorParams p = noLeavesButAttractor();
+  InterceptorPlanner planner(p, kCam, airframe(), true);
+  const Vec3 tv(3, -1, 0.5);
+  const TargetPrediction tp = target(Vec3(5, 5, 20), tv);
+  const Vec3 pos = tp.p_world - Vec3(0, 0, p.follow_height_m);
+  const Vec3 a = planner.acceleration(InterceptPhase::kApproach, 0.0, pos, tv, 0.0, tp);
+  EXPECT_LT(a.norm(), 1e-9);
+}
+
+// Final approach: aligned and moving with the target horizontally, the carrier
+// is asked to climb at the target's vertical speed + capture_speed_mps.
+TEST(Interceptor, FinalApproachClimbsAtCaptureSpeedRelativeToTheTarget) {
+  const InterceptorParams p = noLeavesButAttractor();
+  InterceptorPlanner planner(p, kCam, airframe(), true);
+  const Vec3 tv(2, 1, 0.3);
+  const TargetPrediction tp = target(Vec3(0, 0, 15), tv);
+  const Vec3 pos(0, 0, 13);
+  const Vec3 v_eq(tv.x(), tv.y(), tv.z() + p.capture_speed_mps);
+  const Vec3 a = planner.acceleration(InterceptPhase::kFinal, 0.0, pos, v_eq, 0.0, tp);
+  EXPECT_LT(a.norm(), 1e-6);
+  // Slower than that: pushed up by k_final times the shortfall.
+  const Vec3 a2 = planner.acceleration(InterceptPhase::kFinal, 0.0, pos, v_eq - Vec3(0, 0, 1), 0.0, tp);
+  EXPECT_NEAR(a2.z(), p.final_velocity_gain_per_s * 1.0, 1e-6);  // 1e-9 relative regularisation
+}
+
+TEST(Interceptor, PhaseEntersFinalWhenAlignedAndLeavesItWithHysteresis) {
+  InterceptorParams p;
+  InterceptorPlanner planner(p, kCam, airframe(), true);
+  Trajectory out;
+  planner.plan(0.0, carrier(Vec3(0, 0, 10)), target(Vec3(2, 0, 14)), out);
+  EXPECT_EQ(planner.phase(), InterceptPhase::kApproach);
+  planner.plan(0.1, carrier(Vec3(0, 0, 10)), target(Vec3(0.4, 0, 14)), out);
+  EXPECT_EQ(planner.phase(), InterceptPhase::kFinal);
+  planner.plan(0.2, carrier(Vec3(0, 0, 10)), target(Vec3(1.0, 0, 14)), out);  // between enter and exit
+  EXPECT_EQ(planner.phase(), InterceptPhase::kFinal);
+  planner.plan(0.3, carrier(Vec3(0, 0, 10)), target(Vec3(1.5, 0, 14)), out);
+  EXPECT_EQ(planner.phase(), InterceptPhase::kApproach);
+  planner.plan(0.4, carrier(Vec3(0, 0, 10)), TargetPrediction{}, out);
+  EXPECT_EQ(planner.phase(), InterceptPhase::kNoTarget);
+  // Catching off: never the final approach.
+  InterceptorPlanner follower(p, kCam, airframe(), false);
+  follower.plan(0.0, carrier(Vec3(0, 0, 10)), target(Vec3(0.1, 0, 14)), out);
+  EXPECT_EQ(follower.phase(), InterceptPhase::kApproach);
+}
+
+TEST(Interceptor, EveryPlannedAccelerationIsInsideTheAirframeEnvelope) {
+  InterceptorParams p;
+  InterceptorPlanner planner(p, kCam, airframe(), true);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Trajectory out;
+  for (int trial = 0; trial < 300; ++trial) {
+    const CarrierState s = carrier(Vec3(10 * u(rng), 10 * u(rng), 10 + 5 * u(rng)),
+                                   Vec3(6 * u(rng), 6 * u(rng), 3 * u(rng)));
+    const TargetPrediction tp = target(Vec3(20 * u(rng), 20 * u(rng), 15 + 10 * u(rng)),
+                                       Vec3(5 * u(rng), 5 * u(rng), 2 * u(rng)));
+    planner.plan(0.1 * trial, s, tp, out);
+    ASSERT_EQ(out.points.size(), 200u);
+    for (const TrajectoryPoint& pt : out.points) {
+      ASSERT_TRUE(pt.a_world.allFinite());
+      ASSERT_TRUE(airframe().contains(pt.a_world, 1e-9)) << pt.a_world.transpose();
+      ASSERT_TRUE(planner.planningEnvelope().contains(pt.a_world, 1e-9)) << pt.a_world.transpose();
+    }
+  }
+  // The planning envelope is the airframe's shrunk by the margin.
+  EXPECT_NEAR(planner.planningEnvelope().up_max_mps2(), p.envelope_margin * airframe().up_max_mps2(), 1e-9);
+}
+
+// No dive: a target far below (a ground dive) never pulls a plan under the band,
+// and a carrier falling fast is braked before the band by the barrier.
+TEST(Interceptor, PlansStayAboveTheGroundBand) {
+  InterceptorParams p;
+  InterceptorPlanner planner(p, kCam, airframe(), true);
+  Trajectory out;
+  planner.plan(0.0, carrier(Vec3(0, 0, 6), Vec3(0, 0, -4)), target(Vec3(3, 0, 1.0), Vec3(0, 0, -1)), out);
+  double z_min = 1e9;
+  for (const TrajectoryPoint& pt : out.points) z_min = std::min(z_min, pt.p_world.z());
+  EXPECT_GT(z_min, p.ground_band_m - 0.3);
+  EXPECT_GT(out.points.back().v_world.z(), -0.5);  // stopped (or climbing) by the end
+}
+
+// Terrain ahead: a wall 8 m ahead of a carrier flying at 5 m/s is climbed
+// before it is reached; the same planner looking straight down only is not.
+TEST(Interceptor, ClimbsASlopeBeforeReachingIt) {
+  auto wall = [](double x, double) { return x > 8.0 ? 8.0 : 0.0; };
+  const CarrierState s = carrier(Vec3(0, 0, 6), Vec3(5, 0, 0));
+  const TargetPrediction tp = target(Vec3(40, 0, 10), Vec3(5, 0, 0));
+  InterceptorParams ahead;
+  InterceptorPlanner a(ahead, kCam, airframe(), false);
+  a.setTerrain(wall);
+  InterceptorParams down = ahead;
+  down.ground_lookahead_samples = 1;
+  InterceptorPlanner b(down, kCam, airframe(), false);
+  b.setTerrain(wall);
+  Trajectory ta, tb;
+  a.plan(0.0, s, tp, ta);
+  b.plan(0.0, s, tp, tb);
+  EXPECT_TRUE(a.firstLeaves().ground_active);
+  EXPECT_FALSE(b.firstLeaves().ground_active);
+  EXPECT_GT(ta.points[50].v_world.z(), tb.points[50].v_world.z() + 0.5);
+}
+
+// Keep in view: a target near the image edge makes the view leaf pull the
+// carrier towards it (normalised coordinates: the same for any intrinsics
+// with the same field of view).
+TEST(Interceptor, ViewLeafActsNearTheEdgeTheSameForAnyIntrinsics) {
+  InterceptorParams p;
+  const Vec3 pos(0, 0, 10);
+  const TargetPrediction tp = target(Vec3(3.2, 0, 14));  // x/Δz = 0.8 of 0.898 (half width / f)
+  CameraIntrinsics small;
+  small.width_px = 1024;
+  small.height_px = 768;
+  small.fx_px = small.fy_px = 570.0;  // same field of view, half the pixels
+  InterceptLeaves la, lb;
+  InterceptorPlanner(p, kCam, airframe(), false).acceleration(InterceptPhase::kApproach, 0, pos, Vec3::Zero(), 0, tp, &la);
+  InterceptorPlanner(p, small, airframe(), false).acceleration(InterceptPhase::kApproach, 0, pos, Vec3::Zero(), 0, tp, &lb);
+  EXPECT_TRUE(la.view_active);
+  EXPECT_GT(la.a_view.x(), 0.0);
+  EXPECT_EQ(la.a_view.z(), 0.0);  // sideways, never a dive
+  EXPECT_TRUE(la.a_sum.isApprox(lb.a_sum, 1e-12));
+  // Near the centre: inactive.
+  InterceptLeaves lc;
+  InterceptorPlanner(p, kCam, airframe(), false)
+      .acceleration(InterceptPhase::kApproach, 0, pos, Vec3::Zero(), 0, target(Vec3(0.5, 0, 14)), &lc);
+  EXPECT_FALSE(lc.view_active);
+}
+
+// Closed loop on a point mass with a first-order acceleration lag flying the
+// first 0.1 s of each plan: a 4 m/s target is reached from below, the final
+// approach's relative speed is near capture_speed_mps, and the carrier passes
+// within 0.15 m horizontally of the target's centre.
+TEST(Interceptor, PointMassCatchesAFourMetrePerSecondTargetSlowly) {
+  InterceptorParams p;
+  InterceptorPlanner planner(p, kCam, airframe(), true);
+  const Vec3 tv(4, 1, 0);
+  Vec3 tp0(8, -6, 18);
+  Vec3 pos(0, 0, 10), vel = Vec3::Zero(), acc = Vec3::Zero();
+  Trajectory out;
+  const double dt = 0.002, tau = 0.08;
+  bool caught = false;
+  double rel_speed = 0, miss = 0;
+  for (int k = 0; k < 20000 && !caught; ++k) {
+    const double t = k * dt;
+    const Vec3 tgt = tp0 + tv * t;
+    if (k % 50 == 0) planner.plan(t, carrier(pos, vel), target(tgt, tv, t), out);
+    const Vec3 a_ref = out.sample(t).a_world;
+    acc += dt / tau * (a_ref - acc);
+    vel += dt * acc;
+    pos += dt * vel;
+    const Vec3 rel = tgt - pos;
+    if (rel.head<2>().norm() < 0.6 && std::fabs(rel.z()) < 0.25) {
+      caught = true;
+      rel_speed = (vel - tv).norm();
+      miss = rel.head<2>().norm();
+    }
+  }
+  ASSERT_TRUE(caught);
+  EXPECT_LT(rel_speed, 2.0);
+  EXPECT_GT(rel_speed, 0.8);
+  EXPECT_LT(miss, 0.15);
+}
+
+}  // namespace
+}  // namespace rmpcatch::planner
