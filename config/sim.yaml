@@ -17,6 +17,10 @@ pilot:
   #   hover     - hold carrier.start, no camera
   #   pursuit   - plain pursuit of a point below the detected target (the
   #               worked example of docs/PILOTS.md)
+  #   interceptor - the interceptor planner (as rmp with planner.profile: interceptor)
+  #   pn        - proportional navigation on a tracked estimate, aimed below
+  #               the target, plans kept in the airframe envelope (a baseline)
+  # rmp flies planner.profile: thesis (the thesis's planner) or interceptor.
   kind: rmp
   pursuit:
     standoff_m: 5.0          # follow this far below the target, m
@@ -25,6 +29,12 @@ pilot:
     damping_per_s: 2.5       # acceleration per m/s of velocity relative to the target
     max_accel_mps2: 6.0      # bound on the commanded acceleration, m/s²
     velocity_filter: 0.2     # weight of a new target-velocity sample, (0, 1]
+  pn:
+    navigation_constant: 3.0 # N of a = N V_c (Ω × r̂), [0, 10]
+    standoff_m: 4.0          # aim this far below the target, m, [0, 100] ...
+    catch_radius_m: 0.5      # ... until horizontally this close (catching): then at the target, m, [0, 10]
+    closing_speed_mps: 3.0   # wanted closing speed along the line of sight, m/s, (0, 30]
+    closing_gain_per_s: 2.0  # acceleration per m/s of closing-speed error, 1/s, (0, 50]
 
 carrier:
   start: [0.0, 0.0, 10.0]    # initial position, m, world ENU
@@ -43,7 +53,8 @@ vehicle:
   motors_off_at_s: -1.0      # failure injection: all rotors stop at this time, s; negative = never
 
 target:
-  # stationary | linear | random | scripted (SPEC "The experiments")
+  # stationary | linear | random | scripted (SPEC "The experiments") | zigzag | turn
+  # (evasive, ours: docs/CONFIG.md)
   path: linear
   speed_mps: 2.0             # m/s, [0, 20]
   # Start: relative = distance_m drawn U[distance_min_m, distance_max_m] from the
@@ -63,7 +74,11 @@ target:
   random_step_s: 0.01        # random walk: update period, s
   random_dphi_deg: 1.5       # per update, phi += U[-dphi, dphi]
   random_dtheta_deg: 1.0     # per update, theta += U[-dtheta, dtheta]
-  floor_clearance_m: 8.0     # linear/random reflect off this clearance above terrain (ground dive: 3)
+  floor_clearance_m: 8.0     # linear/random/evasive reflect off this clearance above terrain (ground dive: 3)
+  zigzag_amplitude_m: 3.0    # zigzag: lateral offset from the mean line within ±this, m, (0, 100]
+  zigzag_angle_deg: 45.0     # zigzag: legs at ±this from the mean heading, deg, (0, 90)
+  turn_after_s: 4.0          # turn: the sudden turn happens this long after the start, s, [0, 3600]
+  turn_angle_deg: 90.0       # turn: by this much, left or right (drawn), deg, [0, 180]
   waypoints: []              # scripted: list of {position: [x, y, z], speed_mps: s}
 
 scene:

@@ -45,6 +45,12 @@ ScenarioParams loadScenario(const Config& config) {
   s.pilot.pursuit.gain_per_s2 = pu.getDouble("gain_per_s2", Range::above(0.0));
   s.pilot.pursuit.damping_per_s = pu.getDouble("damping_per_s", Range::atLeast(0.0));
   s.pilot.pursuit.max_accel_mps2 = pu.getDouble("max_accel_mps2", Range::above(0.0));
+  const ConfigNode pn = pi.child("pn");
+  s.pilot.pn.navigation_constant = pn.getDouble("navigation_constant", Range::closed(0.0, 10.0));
+  s.pilot.pn.standoff_m = pn.getDouble("standoff_m", Range::closed(0.0, 100.0));
+  s.pilot.pn.catch_radius_m = pn.getDouble("catch_radius_m", Range::closed(0.0, 10.0));
+  s.pilot.pn.closing_speed_mps = pn.getDouble("closing_speed_mps", Range::openClosed(0.0, 30.0));
+  s.pilot.pn.closing_gain_per_s = pn.getDouble("closing_gain_per_s", Range::openClosed(0.0, 50.0));
 
   const ConfigNode ca = root.child("carrier");
   s.carrier_start = ca.getVec3("start", Range::closed(-1e4, 1e4));
@@ -63,7 +69,7 @@ ScenarioParams loadScenario(const Config& config) {
 
   const ConfigNode ta = root.child("target");
   auto& tp = s.target_path;
-  tp.kind = ta.getEnum("path", {"stationary", "linear", "random", "scripted"});
+  tp.kind = ta.getEnum("path", {"stationary", "linear", "random", "scripted", "zigzag", "turn"});
   tp.speed_mps = ta.getDouble("speed_mps", Range::closed(0, 20));
   s.target_start = ta.getEnum("start", {"relative", "absolute"}) == "absolute" ? ScenarioParams::TargetStart::kAbsolute
                                                                                : ScenarioParams::TargetStart::kRelative;
@@ -84,6 +90,10 @@ ScenarioParams loadScenario(const Config& config) {
   tp.random_dphi_rad = ta.getDouble("random_dphi_deg", Range::closed(0, 180)) * kDeg;
   tp.random_dtheta_rad = ta.getDouble("random_dtheta_deg", Range::closed(0, 180)) * kDeg;
   tp.floor_clearance_m = ta.getDouble("floor_clearance_m", Range::closed(0, 1000));
+  tp.zigzag_amplitude_m = ta.getDouble("zigzag_amplitude_m", Range::openClosed(0, 100));
+  tp.zigzag_angle_rad = ta.getDouble("zigzag_angle_deg", Range::open(0, 90)) * kDeg;
+  tp.turn_after_s = ta.getDouble("turn_after_s", Range::closed(0, 3600));
+  tp.turn_angle_rad = ta.getDouble("turn_angle_deg", Range::closed(0, 180)) * kDeg;
   for (const ConfigNode& w : ta.getList("waypoints")) {
     w.checkKeys({"position", "speed_mps"});
     tp.waypoints.push_back({w.getVec3("position", Range::closed(-1e4, 1e4)),

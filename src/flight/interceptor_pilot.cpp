@@ -54,12 +54,17 @@ planner::TargetPrediction TrackFilter::predict(double t_s) const {
   return out;
 }
 
+// Registered as "interceptor"; the rmp pilot's factory makes one named "rmp"
+// when planner.profile is interceptor.
 std::unique_ptr<Pilot> makeInterceptorPilot(const FlightParams& params) {
-  return std::make_unique<InterceptorPilot>(params);
+  return std::make_unique<InterceptorPilot>(params, params.pilot.kind == "rmp" ? "rmp" : "interceptor");
 }
 
-InterceptorPilot::InterceptorPilot(const FlightParams& params)
-    : params_(params.planner.interceptor),
+InterceptorPilot::InterceptorPilot(const FlightParams& params) : InterceptorPilot(params, "interceptor") {}
+
+InterceptorPilot::InterceptorPilot(const FlightParams& params, std::string kind)
+    : kind_(std::move(kind)),
+      params_(params.planner.interceptor),
       catching_(params.catch_enabled),
       camera_(params.perception.intrinsics),
       filter_(TrackFilter::Params{}) {

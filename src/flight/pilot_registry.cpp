@@ -11,6 +11,8 @@ std::unique_ptr<Pilot> makeRmpPilot(const FlightParams&);
 std::unique_ptr<Pilot> makeWaypointsPilot(const FlightParams&);
 std::unique_ptr<Pilot> makeHoverPilot(const FlightParams&);
 std::unique_ptr<Pilot> makePursuitPilot(const FlightParams&);
+std::unique_ptr<Pilot> makePnPilot(const FlightParams&);
+std::unique_ptr<Pilot> makeInterceptorPilot(const FlightParams&);
 
 namespace {
 
@@ -21,10 +23,12 @@ struct Entry {
 
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> kPilots = {
-      {"rmp", makeRmpPilot},              // the thesis's RMP planner (rmp_pilot.cpp)
+      {"rmp", makeRmpPilot},              // the RMP planner of planner.profile (rmp_pilot.cpp)
+      {"interceptor", makeInterceptorPilot},  // the interceptor whatever planner.profile says
       {"waypoints", makeWaypointsPilot},  // the built-in waypoint mission
       {"hover", makeHoverPilot},          // hold the start
       {"pursuit", makePursuitPilot},      // docs/PILOTS.md's worked example
+      {"pn", makePnPilot},                // proportional navigation baseline (pn_pilot.cpp)
   };
   return kPilots;
 }

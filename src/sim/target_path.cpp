@@ -11,14 +11,18 @@ TargetPath::TargetPath(const TargetPathParams& params, const Vec3& start, std::u
     : p_params_(params), height_(std::move(h)), rng_(seed), p_(start) {
   phi_ = rng_.uniform(p_params_.phi_min_rad, p_params_.phi_max_rad);
   theta_ = rng_.uniform(p_params_.theta_min_rad, p_params_.theta_max_rad);
+  // Evasive paths draw more (after the shared draws, so the other kinds keep their streams).
+  if (p_params_.kind == "zigzag") heading_offset_rad_ = rng_.uniform(0.0, 1.0) < 0.5 ? -p_params_.zigzag_angle_rad : p_params_.zigzag_angle_rad;
+  if (p_params_.kind == "turn") turn_sign_ = rng_.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
   updateVelocity();
 }
 
 void TargetPath::updateVelocity() {
   const auto& k = p_params_.kind;
-  if (k == "linear" || k == "random") {
+  if (k == "linear" || k == "random" || k == "zigzag" || k == "turn") {
     const double s = p_params_.speed_mps;
-    v_ = Vec3(s * std::sin(theta_) * std::cos(phi_), s * std::sin(theta_) * std::sin(phi_), s * std::cos(theta_));
+    const double psi = phi_ + heading_offset_rad_;
+    v_ = Vec3(s * std::sin(theta_) * std::cos(psi), s * std::sin(theta_) * std::sin(psi), s * std::cos(theta_));
   } else if (k == "scripted" && leg_ < p_params_.waypoints.size()) {
     const auto& wp = p_params_.waypoints[leg_];
     const Vec3 d = wp.p_world - p_;
@@ -66,6 +70,22 @@ void TargetPath::advance(double dt) {
       phi_ += rng_.uniform(-p_params_.random_dphi_rad, p_params_.random_dphi_rad);
       theta_ += rng_.uniform(-p_params_.random_dtheta_rad, p_params_.random_dtheta_rad);
       theta_ = std::clamp(theta_, 0.0, M_PI);
+      updateVelocity();
+    }
+  }
+  if (k == "zigzag") {
+    lateral_m_ += p_params_.speed_mps * std::sin(theta_) * std::sin(heading_offset_rad_) * dt;
+    const double a = p_params_.zigzag_amplitude_m;
+    if ((heading_offset_rad_ > 0.0 && lateral_m_ >= a) || (heading_offset_rad_ < 0.0 && lateral_m_ <= -a)) {
+      heading_offset_rad_ = -heading_offset_rad_;
+      updateVelocity();
+    }
+  }
+  if (k == "turn") {
+    clock_s_ += dt;
+    if (!turned_ && clock_s_ >= p_params_.turn_after_s - 1e-12) {
+      turned_ = true;
+      phi_ += turn_sign_ * p_params_.turn_angle_rad;
       updateVelocity();
     }
   }

@@ -89,7 +89,7 @@ TEST(Config, EnumListsAllowedValues) {
   Config c = Config::defaults();
   c.overlaySet("target.path=spiral");
   const std::string e = errorOf([&] { loadScenario(c); });
-  EXPECT_NE(e.find("target.path: must be one of {stationary, linear, random, scripted}, got 'spiral'"),
+  EXPECT_NE(e.find("target.path: must be one of {stationary, linear, random, scripted, zigzag, turn}, got 'spiral'"),
             std::string::npos)
       << e;
 }
@@ -269,5 +269,5 @@ TEST(Config, PilotKindIsOneOfTheRegisteredPilots) {
   Config c = Config::defaults();
   c.overlayText("pilot:\n  kind: autopilot\n", "p.yaml");
   const std::string e = errorOf([&] { loadScenario(c); });
-  EXPECT_EQ(e, "p.yaml: pilot.kind: must be one of {rmp, waypoints, hover, pursuit}, got 'autopilot'");
+  EXPECT_EQ(e, "p.yaml: pilot.kind: must be one of {rmp, interceptor, waypoints, hover, pursuit, pn}, got 'autopilot'");
 }

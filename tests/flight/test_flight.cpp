@@ -164,7 +164,7 @@ TEST(Flight, TheTargetLostForOneSecondEndsTheFlightAsLost) {
 
 TEST(Pilots, TheRegistryListsEveryPilotAndRejectsUnknownNames) {
   const std::vector<std::string> kinds = pilotKinds();
-  for (const char* k : {"rmp", "waypoints", "hover", "pursuit"}) {
+  for (const char* k : {"rmp", "interceptor", "waypoints", "hover", "pursuit", "pn"}) {
     EXPECT_TRUE(isPilotKind(k)) << k;
   }
   EXPECT_EQ(kinds.front(), "rmp");
@@ -174,7 +174,7 @@ TEST(Pilots, TheRegistryListsEveryPilotAndRejectsUnknownNames) {
     makePilot(p);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("registered: rmp, waypoints, hover, pursuit"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("registered: rmp, interceptor, waypoints, hover, pursuit, pn"), std::string::npos) << e.what();
   }
 }
 

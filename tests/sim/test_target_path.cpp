@@ -85,3 +85,57 @@ TEST(TargetPath, RelativeStartHasRequestedDistanceAndPixelError) {
     EXPECT_NEAR(std::atan2(v, u), 1.1, 1e-9);
   }
 }
+
+// Zigzag (issue 9's evasive path): legs at ±45° about the drawn mean heading,
+// the lateral offset from the mean line stays within ±amplitude and reaches
+// both bounds; the speed is constant.
+TEST(TargetPath, ZigzagStaysWithinItsAmplitudeAndTurnsAtBothBounds) {
+  TargetPathParams p;
+  p.kind = "zigzag";
+  p.speed_mps = 3.0;
+  p.theta_min_rad = p.theta_max_rad = M_PI / 2;  // level, so the lateral geometry is exact
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    TargetPath path(p, Vec3(0, 0, 40), seed);
+    const Vec3 mean_dir(std::cos(path.phi()), std::sin(path.phi()), 0.0);
+    const Vec3 lateral_dir(-mean_dir.y(), mean_dir.x(), 0.0);
+    double lo = 0.0, hi = 0.0;
+    int turns = 0;
+    Vec3 v_prev = path.velocity();
+    for (int i = 0; i < 10000; ++i) {  // 20 s
+      path.advance(0.002);
+      ASSERT_NEAR(path.velocity().norm(), 3.0, 1e-9);
+      const double l = path.position().dot(lateral_dir);
+      lo = std::min(lo, l), hi = std::max(hi, l);
+      if (path.velocity().dot(v_prev) < 0.5 * 9.0) {
+        ++turns;
+        EXPECT_NEAR(path.velocity().dot(v_prev), 0.0, 1e-9);  // ±45° legs: a 90° turn
+      }
+      v_prev = path.velocity();
+    }
+    EXPECT_NEAR(hi, 3.0, 0.01) << "seed " << seed;
+    EXPECT_NEAR(lo, -3.0, 0.01) << "seed " << seed;
+    EXPECT_GE(turns, 6);  // a leg crosses 6 m at 3 sin 45° m/s: 2.83 s
+  }
+}
+
+TEST(TargetPath, TurnChangesHeadingOnceByTheTurnAngle) {
+  TargetPathParams p;
+  p.kind = "turn";
+  p.speed_mps = 4.0;
+  p.turn_after_s = 4.0;
+  int left = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    TargetPath path(p, Vec3(0, 0, 40), seed);
+    const Vec3 v0 = path.velocity();
+    for (int i = 0; i < 1999; ++i) path.advance(0.002);  // just before 4 s
+    EXPECT_TRUE(path.velocity().isApprox(v0));
+    for (int i = 0; i < 1001; ++i) path.advance(0.002);  // to 6 s
+    const Vec3 v1 = path.velocity();
+    EXPECT_NEAR(v1.z(), v0.z(), 1e-12);
+    const Eigen::Vector2d h0 = v0.head<2>(), h1 = v1.head<2>();
+    EXPECT_NEAR(h0.dot(h1), 0.0, 1e-9);
+    left += h0.x() * h1.y() - h0.y() * h1.x() > 0.0;
+  }
+  EXPECT_GT(left, 2);  // both sides are drawn
+  EXPECT_LT(left, 18);
+}

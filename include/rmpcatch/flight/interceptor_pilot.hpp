@@ -46,7 +46,8 @@ class TrackFilter {
 class InterceptorPilot : public Pilot {
  public:
   explicit InterceptorPilot(const FlightParams& params);
-  std::string kind() const override { return "rmp"; }
+  explicit InterceptorPilot(const FlightParams& params, std::string kind);
+  std::string kind() const override { return kind_; }
   bool usesCamera() const override { return true; }
   void reset(const PilotSetup& setup) override;
   bool plan(const PilotInput& input, Trajectory& out) override;
@@ -59,6 +60,7 @@ class InterceptorPilot : public Pilot {
   const planner::TargetPrediction& lastPrediction() const { return prediction_; }
 
  private:
+  std::string kind_;
   planner::InterceptorParams params_;
   bool catching_;
   CameraIntrinsics camera_;

@@ -62,10 +62,20 @@ struct PursuitParams {
   double velocity_filter = 0.2;       ///< weight of a new target velocity sample (first-order filter), (0, 1]
 };
 
+/// Proportional navigation baseline (registry name "pn", flight/pn_pilot.cpp).
+struct PnParams {
+  double navigation_constant = 3.0;  ///< N of a = N V_c (Ω × r̂)
+  double standoff_m = 4.0;           ///< aim this far below the target ...
+  double catch_radius_m = 0.5;       ///< ... until horizontally this close (catching): then at the target
+  double closing_speed_mps = 3.0;    ///< wanted closing speed along the line of sight
+  double closing_gain_per_s = 2.0;   ///< acceleration per m/s of closing-speed error
+};
+
 /// Who makes the carrier's reference trajectory (flight/pilot_registry.cpp).
 struct PilotParams {
-  std::string kind = "rmp";  ///< a name of the pilot registry: rmp | waypoints | hover | pursuit
+  std::string kind = "rmp";  ///< a name of the pilot registry: rmp | waypoints | hover | pursuit | pn
   PursuitParams pursuit;
+  PnParams pn;
 };
 
 struct FlightParams {

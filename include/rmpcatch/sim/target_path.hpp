@@ -1,6 +1,9 @@
 #pragma once
 // Kinematic target paths (thesis §4.1, SPEC "The experiments"): stationary,
-// linear, random walk and scripted waypoints. Each path is seeded and advanced
+// linear, random walk and scripted waypoints; and two evasive paths (ours,
+// issue 9): zigzag (legs at ±zigzag_angle about a drawn mean heading, turning
+// whenever the lateral offset reaches ±zigzag_amplitude) and turn (linear,
+// then one sudden turn of turn_angle, side drawn, at turn_after_s). Each path is seeded and advanced
 // with the physics step; linear and random paths reflect off a floor kept above
 // the terrain.
 #include <functional>
@@ -18,7 +21,7 @@ struct ScriptedWaypoint {
 };
 
 struct TargetPathParams {
-  std::string kind = "stationary";  ///< stationary | linear | random | scripted
+  std::string kind = "stationary";  ///< stationary | linear | random | scripted | zigzag | turn
   double speed_mps = 2.0;
   /// Direction: azimuth phi (from +x, counter-clockwise) and polar angle theta
   /// (from +z): theta < 90° climbs, > 90° descends. Drawn uniformly per flight.
@@ -31,6 +34,12 @@ struct TargetPathParams {
   /// Linear/random paths keep at least this clearance above the terrain by
   /// reflecting theta (theta -> pi - theta) when they reach it going down.
   double floor_clearance_m = 8.0;
+  /// Zigzag: legs at ±angle from the mean heading, lateral offset within ±amplitude.
+  double zigzag_amplitude_m = 3.0;
+  double zigzag_angle_rad = M_PI / 4.0;
+  /// Turn: after this long the heading turns by turn_angle (left or right, drawn).
+  double turn_after_s = 4.0;
+  double turn_angle_rad = M_PI / 2.0;
   /// Scripted: legs from the start through each waypoint; holds at the last.
   std::vector<ScriptedWaypoint> waypoints;
 };
@@ -61,6 +70,11 @@ class TargetPath {
   double theta_ = M_PI / 2.0;
   double walk_clock_s_ = 0.0;
   std::size_t leg_ = 0;
+  double heading_offset_rad_ = 0.0;  // zigzag: ±angle about phi
+  double lateral_m_ = 0.0;           // zigzag: offset from the mean line
+  double clock_s_ = 0.0;             // turn: time since the start
+  double turn_sign_ = 1.0;
+  bool turned_ = false;
 };
 
 /// Start position relative to a carrier at `carrier_p` with yaw `carrier_yaw`:

@@ -1,0 +1,55 @@
+# The interceptor's evaluation (issue 9; docs/PLANNER.md "The interceptor",
+# docs/RESULTS.md). Campaign seed 9009: a fresh seed, outside the tuning seeds
+# 1000-1999, never looked at while designing or tuning any pilot here.
+# 50 seeds a cell, common seeds (paired comparisons), analytic detector.
+# rmpcatch campaign config/campaigns/interceptor.yaml --jobs 2
+name: interceptor
+description: >-
+  Pilots thesis (the thesis's RMP planner), interceptor, pn (proportional
+  navigation on the same track) and pursuit (docs/PILOTS.md) on the catch
+  protocol: stationary, linear 1-5 m/s, random 2-4 m/s, a ±3 m zigzag at 3 m/s,
+  a sudden 90° turn at 4 m/s; ground dive and mountain (catching off, success =
+  followed); off-protocol linear 2 m/s cells (1280x960 camera with f = 900 px;
+  15 Hz camera with 50 ms latency; initial yaw 90°; 600 px initial image error).
+  50 seeds a cell, 40 s, analytic detector.
+scenario: ../scenarios/catch_stationary.yaml
+seed: 9009
+seeds_per_cell: 50
+common_seeds: true
+success: caught
+set:
+  scenario.duration_s: 40.0
+  detector.kind: analytic
+  planner.switches.catching_enabled: true
+  planner.profile: thesis
+axes:
+  pilot.kind: {values: [rmp, interceptor, pn, pursuit], labels: [thesis, interceptor, pn, pursuit]}
+cells:
+  - {name: stationary, set: {target.path: stationary, target.speed_mps: 0.0}}
+  - {name: linear_1ms, set: {target.path: linear, target.speed_mps: 1.0}}
+  - {name: linear_2ms, set: {target.path: linear, target.speed_mps: 2.0}}
+  - {name: linear_3ms, set: {target.path: linear, target.speed_mps: 3.0}}
+  - {name: linear_4ms, set: {target.path: linear, target.speed_mps: 4.0}}
+  - {name: linear_5ms, set: {target.path: linear, target.speed_mps: 5.0}}
+  - {name: random_2ms, set: {target.path: random, target.speed_mps: 2.0}}
+  - {name: random_3ms, set: {target.path: random, target.speed_mps: 3.0}}
+  - {name: random_4ms, set: {target.path: random, target.speed_mps: 4.0}}
+  - {name: zigzag_3ms, set: {target.path: zigzag, target.speed_mps: 3.0}}
+  - {name: turn_4ms, set: {target.path: turn, target.speed_mps: 4.0}}
+  - name: ground_dive
+    scenario: ../scenarios/ground_dive.yaml
+    success: followed
+    set: {scenario.duration_s: 30.0, planner.switches.catching_enabled: false, planner.profile: thesis}
+  - name: mountain
+    scenario: ../scenarios/mountain.yaml
+    success: followed
+    set: {scenario.duration_s: 30.0, planner.switches.catching_enabled: false, planner.profile: thesis}
+  - name: cam1280_linear_2ms
+    set: {target.path: linear, target.speed_mps: 2.0, camera.width_px: 1280, camera.height_px: 960,
+          camera.fx_px: 900.0, camera.fy_px: 900.0}
+  - name: cam15hz_50ms_linear_2ms
+    set: {target.path: linear, target.speed_mps: 2.0, camera.rate_hz: 15.0, camera.latency_s: 0.05}
+  - name: yaw90_linear_2ms
+    set: {target.path: linear, target.speed_mps: 2.0, carrier.yaw_deg: 90.0}
+  - name: px600_linear_2ms
+    set: {target.path: linear, target.speed_mps: 2.0, target.pixel_error_px: 600.0}

@@ -1,0 +1,89 @@
+// Proportional navigation baseline (registry name "pn"): on the same target
+// track as the interceptor (TrackFilter), aimed at a point standoff_m below
+// the target (at the target itself once horizontally within catch_radius_m
+// when catching), a = N V_c (Ω × r̂) + k (V_wanted − V_c) r̂ with the line of
+// sight r from the carrier to the aim point, Ω = (r × ṙ)/|r|², V_c = −ṙ·r̂;
+// clamped into the airframe envelope, integrated into a 2 s trajectory with the
+// aim point moving on at the estimated velocity.
+#include <cmath>
+
+#include "rmpcatch/common/camera_model.hpp"
+#include "rmpcatch/flight/interceptor_pilot.hpp"
+#include "rmpcatch/planner/planner.hpp"
+
+namespace rmpcatch::flight {
+
+namespace {
+
+class PnPilot : public Pilot {
+ public:
+  explicit PnPilot(const FlightParams& params)
+      : p_(params.pilot.pn), catching_(params.catch_enabled), camera_(params.perception.intrinsics),
+        filter_(TrackFilter::Params{}) {}
+  std::string kind() const override { return "pn"; }
+  bool usesCamera() const override { return true; }
+
+  void reset(const PilotSetup& setup) override {
+    camera_ = setup.camera;
+    envelope_ = setup.envelope;
+    filter_.reset();
+    track_ = planner::TargetPrediction{};
+  }
+
+  bool plan(const PilotInput& in, Trajectory& out) override {
+    const CarrierState& s = *in.carrier;
+    if (in.detection && in.detection->valid && in.detection->d_m > 0.0) {
+      const Detection& det = *in.detection;
+      const Vec3 z = s.p_world + s.q_world_body.normalized() *
+                                     backProjectPinhole(camera_, Eigen::Vector2d(det.u_px, det.v_px), det.d_m);
+      filter_.update(det.t_s, z, det.d_m);
+    }
+    track_ = filter_.predict(in.t_s);
+    out.t_start_s = in.t_s;
+    out.dt_s = kDt;
+    out.points.resize(kPoints);
+    const double yaw = planner::yawOf(s.q_world_body);
+    Vec3 p = s.p_world, v = s.v_world;
+    for (int i = 0; i < kPoints; ++i) {
+      const double t = in.t_s + i * kDt;
+      Vec3 a = -2.0 * v;  // no track: brake to rest
+      if (track_.valid) a = acceleration(p, v, track_.positionAt(t), track_.velocityAt(t));
+      a = envelope_.clamp(a);
+      TrajectoryPoint& tp = out.points[static_cast<std::size_t>(i)];
+      tp.p_world = p, tp.v_world = v, tp.a_world = a, tp.yaw_rad = yaw;
+      v += kDt * a;
+      p += kDt * v;
+    }
+    return true;
+  }
+
+ private:
+  Vec3 acceleration(const Vec3& p, const Vec3& v, const Vec3& target, const Vec3& target_v) const {
+    const bool close = catching_ && (target - p).head<2>().norm() < p_.catch_radius_m;
+    const Vec3 aim = target - Vec3(0, 0, close ? 0.0 : p_.standoff_m);
+    const Vec3 r = aim - p, r_dot = target_v - v;
+    const double range = r.norm();
+    if (range < 1e-6) return Vec3::Zero();
+    const Vec3 los = r / range;
+    const Vec3 omega = r.cross(r_dot) / (range * range);
+    const double v_c = -r_dot.dot(los);
+    // Wanted closing speed falls to zero at the aim point (a stop below the target).
+    const double v_want = std::min(p_.closing_speed_mps, range * p_.closing_gain_per_s * 0.5);
+    return p_.navigation_constant * v_c * omega.cross(los) + p_.closing_gain_per_s * (v_want - v_c) * los;
+  }
+
+  PnParams p_;
+  bool catching_;
+  CameraIntrinsics camera_;
+  AccelerationEnvelope envelope_;
+  TrackFilter filter_;
+  planner::TargetPrediction track_;
+  static constexpr int kPoints = 200;
+  static constexpr double kDt = 0.01;
+};
+
+}  // namespace
+
+std::unique_ptr<Pilot> makePnPilot(const FlightParams& params) { return std::make_unique<PnPilot>(params); }
+
+}  // namespace rmpcatch::flight
