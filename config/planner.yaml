@@ -23,7 +23,7 @@ planner:
     target_accel_feedforward: 1.0  # weight of the estimated target acceleration, [0, 1]
     capture_speed_mps: 1.5         # final approach: climb into the target at this relative speed, m/s, (0, 10]
     final_enter_radius_m: 0.5      # horizontally within this: final approach, m, (0, 5]
-    final_exit_radius_m: 1.2       # back to approach beyond this, m, [final_enter_radius_m, 10]
+    final_exit_radius_m: 2.5       # back to approach beyond this, m, [final_enter_radius_m, 10] (tuning seeds: 1.2 lost every zigzag)
     final_velocity_gain_per_s: 4.0 # velocity gain in the final approach, 1/s, (0, 50]
     view_margin: 0.6               # keep-in-view acts beyond this fraction of the half field of view, (0, 1)
     view_gain_per_s2: 6.0          # keep-in-view acceleration per metre of lateral excess, 1/s², [0, 100]

@@ -120,9 +120,9 @@ TEST(Interceptor, PhaseEntersFinalWhenAlignedAndLeavesItWithHysteresis) {
   EXPECT_EQ(planner.phase(), InterceptPhase::kApproach);
   planner.plan(0.1, carrier(Vec3(0, 0, 10)), target(Vec3(0.4, 0, 14)), out);
   EXPECT_EQ(planner.phase(), InterceptPhase::kFinal);
-  planner.plan(0.2, carrier(Vec3(0, 0, 10)), target(Vec3(1.0, 0, 14)), out);  // between enter and exit
+  planner.plan(0.2, carrier(Vec3(0, 0, 10)), target(Vec3(2.0, 0, 14)), out);  // between enter and exit
   EXPECT_EQ(planner.phase(), InterceptPhase::kFinal);
-  planner.plan(0.3, carrier(Vec3(0, 0, 10)), target(Vec3(1.5, 0, 14)), out);
+  planner.plan(0.3, carrier(Vec3(0, 0, 10)), target(Vec3(2.6, 0, 14)), out);
   EXPECT_EQ(planner.phase(), InterceptPhase::kApproach);
   planner.plan(0.4, carrier(Vec3(0, 0, 10)), TargetPrediction{}, out);
   EXPECT_EQ(planner.phase(), InterceptPhase::kNoTarget);

@@ -38,7 +38,7 @@ struct InterceptorParams {
   // --- final approach (catching) ---
   double capture_speed_mps = 1.5;      ///< climb into the target at this relative speed
   double final_enter_radius_m = 0.5;   ///< horizontally within this of the target: final approach
-  double final_exit_radius_m = 1.2;    ///< ... and back to approach beyond this
+  double final_exit_radius_m = 2.5;    ///< ... and back to approach beyond this (tuning seeds: 1.2 lost every zigzag)
   double final_velocity_gain_per_s = 4.0;  ///< k_v in the final approach
   // --- keep in view ---
   double view_margin = 0.6;            ///< the leaf acts beyond this fraction of the half field of view
