@@ -4,6 +4,7 @@
 // Run: build/bench_render --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <memory>
 
 #include "rmpcatch/common/camera_model.hpp"
@@ -83,6 +84,36 @@ void detectAt(benchmark::State& st, bool roi) {
   st.counters["fps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 
+// Where a detection's time goes: mjv_updateScene, drawing (mjr_render until
+// glFinish: clear + rasterisation), read-back, and the rest (pose mirror,
+// segmentation, moments, estimate), per frame. Arguments: width, height, roi.
+void BM_DetectionBreakdown(benchmark::State& st) {
+  Fixture& f = fixture();
+  RenderedDetectorParams p;
+  p.width_px = static_cast<int>(st.range(0));
+  p.height_px = static_cast<int>(st.range(1));
+  p.roi = st.range(2) != 0;
+  RenderedDetector det(*f.renderer, p);
+  det.detect(*f.world, 0.0);
+  RenderProfile& prof = f.renderer->profile();
+  prof = RenderProfile{};
+  prof.enabled = true;
+  int valid = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : st) valid += det.detect(*f.world, 0.0).valid;
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const RenderProfile got = prof;
+  prof = RenderProfile{};
+  if (valid != static_cast<int>(st.iterations())) st.SkipWithError("detection invalid");
+  const double n = static_cast<double>(st.iterations());
+  st.counters["scene_ms"] = 1e3 * got.scene_s / n;
+  st.counters["draw_ms"] = 1e3 * got.draw_s / n;
+  st.counters["readback_ms"] = 1e3 * got.readback_s / n;
+  st.counters["rest_ms"] = 1e3 * (total - got.scene_s - got.draw_s - got.readback_s) / n;
+  st.counters["renders"] = static_cast<double>(got.frames) / n;
+  st.counters["kpx_read"] = 1e-3 * static_cast<double>(got.pixels) / n;
+}
+
 void BM_RenderedDetection(benchmark::State& st) { detectAt(st, false); }
 void BM_RenderedDetectionRoi(benchmark::State& st) { detectAt(st, true); }
 
@@ -114,6 +145,7 @@ void BM_AnalyticDetection(benchmark::State& st) {
 BENCHMARK(BM_BareRenderReadback)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RenderedDetection)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RenderedDetectionRoi)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DetectionBreakdown)->Args({2048, 1536, 0})->Args({2048, 1536, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullSceneRenderReadback)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SegmentAndEstimate)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AnalyticDetection)->Unit(benchmark::kMicrosecond);

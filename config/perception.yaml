@@ -29,8 +29,7 @@ detector:
   # rendered:
   hide_non_target: true      # draw only the target (+ terrain when it may occlude)
   occlusion_margin_m: 0.5    # terrain drawn when the line of sight comes this close to it
-  roi: false                 # render a window around the last detection (fallback: full frame)
-  roi_size_px: 96            # minimum window side, detection pixels
+  roi: true                  # render only the window the target can reach (bit-identical to the full frame); false: full frames
   calibrate: true            # calibrate the target's silhouette moments from renders
   colour:                    # target-coloured pixel: r >= min_r, g <= max_g, b >= min_b
     min_r: 160

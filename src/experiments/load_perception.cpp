@@ -54,7 +54,6 @@ flight::PerceptionParams loadPerception(const ConfigNode& root) {
   r.hide_non_target = det.getBool("hide_non_target");
   r.occlusion_margin_m = det.getDouble("occlusion_margin_m", Range::atLeast(0.0));
   r.roi = det.getBool("roi");
-  r.roi_size_px = det.getInt("roi_size_px", Range::closed(8, 8192));
   r.calibrate = det.getBool("calibrate");
   r.shape.area_m2 = target.area_m2;
   const ConfigNode colour = det.child("colour");

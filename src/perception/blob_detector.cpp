@@ -19,6 +19,11 @@ const Blob& BlobDetector::find(const ImageView& image) {
   blob_ = Blob{};
   const int w = image.width;
   const int h = image.height;
+  // Window offset: runs, connectivity and sums are in frame coordinates, so a
+  // window holding every target pixel gives exactly the frame's blob.
+  const int dc = image.col0, dr = image.row0;
+  const int frame_w = image.frame_width > 0 ? image.frame_width : w;
+  const int frame_h = image.frame_height > 0 ? image.frame_height : h;
   const int min_r = colour_.min_r, max_g = colour_.max_g, min_b = colour_.min_b;
   // With min_r >= 128 a target pixel has a byte with its top bit set, so 32 bytes
   // without one (dark background: the detector's target-only picture) hold none:
@@ -30,7 +35,7 @@ const Blob& BlobDetector::find(const ImageView& image) {
   std::size_t prev_begin = 0, prev_end = 0;
   for (int mem_row = 0; mem_row < h; ++mem_row) {
     const std::uint8_t* p = image.rgb + static_cast<std::size_t>(mem_row) * 3 * w;
-    const int row = image.bottom_up ? h - 1 - mem_row : mem_row;
+    const int row = (image.bottom_up ? h - 1 - mem_row : mem_row) + dr;
     const std::size_t row_begin = runs_.size();
     int col = 0;
     while (col < w) {
@@ -52,12 +57,13 @@ const Blob& BlobDetector::find(const ImageView& image) {
       const int c0 = col;
       while (col < w && p[3 * col] >= min_r && p[3 * col + 1] <= max_g && p[3 * col + 2] >= min_b) ++col;
       const int id = static_cast<int>(runs_.size());
-      runs_.push_back({row, c0, col});
+      const int f0 = c0 + dc, f1 = col + dc;
+      runs_.push_back({row, f0, f1});
       parent_.push_back(id);
       // 8-connectivity with the previous row: overlapping or diagonally touching.
       for (std::size_t k = prev_begin; k < prev_end; ++k) {
         const PixelRun& q = runs_[k];
-        if (q.col0 <= col && q.col1 >= c0) {
+        if (q.col0 <= f1 && q.col1 >= f0) {
           const int a = findRoot(static_cast<int>(k));
           const int b = findRoot(id);
           if (a != b) parent_[std::max(a, b)] = std::min(a, b);
@@ -82,8 +88,8 @@ const Blob& BlobDetector::find(const ImageView& image) {
   }
   blob_.found = true;
   blob_.pixel_count = area_[best];
-  blob_.col_min = w;
-  blob_.row_min = h;
+  blob_.col_min = frame_w;
+  blob_.row_min = frame_h;
   blob_.col_max = -1;
   blob_.row_max = -1;
   double sum_col = 0.0, sum_row = 0.0;
@@ -102,7 +108,8 @@ const Blob& BlobDetector::find(const ImageView& image) {
   }
   blob_.centroid_col = sum_col / blob_.pixel_count;
   blob_.centroid_row = sum_row / blob_.pixel_count;
-  blob_.touches_border = blob_.col_min == 0 || blob_.row_min == 0 || blob_.col_max == w - 1 || blob_.row_max == h - 1;
+  blob_.touches_border =
+      blob_.col_min == 0 || blob_.row_min == 0 || blob_.col_max == frame_w - 1 || blob_.row_max == frame_h - 1;
   return blob_;
 }
 

@@ -87,22 +87,6 @@ CameraModel detectionCameraOf(const RenderedDetectorParams& p) {
   return nominal.scaled(p.width_px, p.height_px);
 }
 
-// Shifts a blob found in a window at (col0, row0) into full-image coordinates.
-void offsetBlob(perception::Blob& b, int col0, int row0, int w, int h) {
-  for (auto& r : b.runs) {
-    r.row += row0;
-    r.col0 += col0;
-    r.col1 += col0;
-  }
-  b.col_min += col0;
-  b.col_max += col0;
-  b.row_min += row0;
-  b.row_max += row0;
-  b.centroid_col += col0;
-  b.centroid_row += row0;
-  b.touches_border = b.col_min == 0 || b.row_min == 0 || b.col_max == w - 1 || b.row_max == h - 1;
-}
-
 }  // namespace
 
 RenderedDetector::RenderedDetector(Renderer& renderer, const RenderedDetectorParams& params)
@@ -121,35 +105,117 @@ void RenderedDetector::bindModel(const sim::World& world) {
   }
   if (renderer_.model() != m) renderer_.bind(m);
   bound_ = m;
-  have_last_ = false;
   if (p_.calibrate) calibrate(world);
 }
 
-bool RenderedDetector::findInRender(const mjData* d, int cam_id, const RenderOptions& opt, const Roi* roi) {
+bool RenderedDetector::findInRender(const mjData* d, int cam_id, const RenderOptions& opt, const Roi* roi,
+                                    bool* cut) {
   renderer_.render(d, fixedCamera(cam_id), detect_.width(), detect_.height(), opt, &image_, nullptr, roi);
-  blob_ = blobs_.find(image_.view());
+  perception::ImageView view = image_.view();
+  if (roi) {
+    view.col0 = roi->col0;
+    view.row0 = roi->row0;
+    view.frame_width = detect_.width();
+    view.frame_height = detect_.height();
+  }
+  blob_ = blobs_.find(view);
+  if (cut) *cut = false;
   if (!blob_.found) return false;
   if (roi) {
-    const bool inner_edge = (blob_.col_min == 0 && roi->col0 > 0) || (blob_.row_min == 0 && roi->row0 > 0) ||
-                            (blob_.col_max == roi->width - 1 && roi->col0 + roi->width < detect_.width()) ||
-                            (blob_.row_max == roi->height - 1 && roi->row0 + roi->height < detect_.height());
-    offsetBlob(blob_, roi->col0, roi->row0, detect_.width(), detect_.height());
-    if (inner_edge) return false;  // cut by the window: not trustworthy
+    const int w = detect_.width(), h = detect_.height();
+    const bool inner_edge = (blob_.col_min == roi->col0 && roi->col0 > 0) ||
+                            (blob_.row_min == roi->row0 && roi->row0 > 0) ||
+                            (blob_.col_max == roi->col0 + roi->width - 1 && roi->col0 + roi->width < w) ||
+                            (blob_.row_max == roi->row0 + roi->height - 1 && roi->row0 + roi->height < h);
+    if (inner_edge) {
+      if (cut) *cut = true;
+      return false;  // cut by the window: not trustworthy
+    }
   }
   return true;
 }
 
-Roi RenderedDetector::roiAroundLast() const {
+RenderedDetector::Window RenderedDetector::windowOf(const mjData* d, int cam_id, const RenderOptions& opt,
+                                                    Roi* roi) const {
+  const mjModel* m = renderer_.model();
+  const Mat3 R = cameraRotation(d, cam_id);
+  const Vec3 c(d->cam_xpos[3 * cam_id], d->cam_xpos[3 * cam_id + 1], d->cam_xpos[3 * cam_id + 2]);
   const int w = detect_.width(), h = detect_.height();
-  const int span = std::max(blob_.col_max - blob_.col_min + 1, blob_.row_max - blob_.row_min + 1);
-  const int side_w = std::min(w, std::max(p_.roi_size_px, 3 * span));
-  const int side_h = std::min(h, std::max(p_.roi_size_px, 3 * span));
-  Roi r;
-  r.width = side_w;
-  r.height = side_h;
-  r.col0 = std::clamp(static_cast<int>(std::lround(blob_.centroid_col - 0.5 * side_w)), 0, w - side_w);
-  r.row0 = std::clamp(static_cast<int>(std::lround(blob_.centroid_row - 0.5 * side_h)), 0, h - side_h);
-  return r;
+  const double f = detect_.f();
+  // Closer than this to the camera plane a sphere's image is unbounded (or
+  // clipped by the near plane): draw the full frame.
+  const double min_z = 0.05;
+  constexpr int kMarginPx = 2;  // beyond the exact sphere bounds (rasterisation rounding is < 1 px)
+  bool any = false;
+  double u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int group = m->geom_group[g];
+    if (group < 0 || group >= mjNGROUP || !opt.geom_groups[static_cast<std::size_t>(group)]) continue;
+    const int type = m->geom_type[g];
+    if (type == mjGEOM_PLANE || type == mjGEOM_HFIELD) return Window::kFull;
+    const double r = m->geom_rbound[g] * (1.0 + 1e-6) + 1e-6;
+    if (!(r > 1e-6)) return Window::kFull;
+    const Vec3 p = R.transpose() * (Vec3(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]) - c);
+    if (p.z() + r <= 0.0) continue;             // wholly behind the camera: never drawn
+    if (p.z() - r <= min_z) return Window::kFull;
+    // Extreme image coordinates of a sphere: the tangent planes through the
+    // camera's y (for u) or x (for v) axis, i.e. the 2-D tangents in xz / yz.
+    auto extent = [&](double q, double* lo, double* hi) {
+      const double a = std::atan2(q, p.z());
+      const double s = std::asin(std::min(1.0, r / std::hypot(q, p.z())));
+      *lo = f * std::tan(a - s);
+      *hi = f * std::tan(a + s);
+    };
+    double gl, gh, hl, hh;
+    extent(p.x(), &gl, &gh);
+    extent(p.y(), &hl, &hh);
+    if (!any) {
+      u_lo = gl, u_hi = gh, v_lo = hl, v_hi = hh;
+      any = true;
+    } else {
+      u_lo = std::min(u_lo, gl), u_hi = std::max(u_hi, gh);
+      v_lo = std::min(v_lo, hl), v_hi = std::max(v_hi, hh);
+    }
+  }
+  if (!any) return Window::kNone;
+  // Image coordinates (origin at the centre) → pixel columns/rows, top-left origin.
+  const double c_lo = std::floor(u_lo + 0.5 * w) - kMarginPx, c_hi = std::floor(u_hi + 0.5 * w) + kMarginPx;
+  const double r_lo = std::floor(v_lo + 0.5 * h) - kMarginPx, r_hi = std::floor(v_hi + 0.5 * h) + kMarginPx;
+  if (c_hi < 0 || r_hi < 0 || c_lo > w - 1 || r_lo > h - 1) return Window::kNone;
+  const int col0 = static_cast<int>(std::max(0.0, c_lo)), col1 = static_cast<int>(std::min<double>(w - 1, c_hi));
+  const int row0 = static_cast<int>(std::max(0.0, r_lo)), row1 = static_cast<int>(std::min<double>(h - 1, r_hi));
+  roi->col0 = col0;
+  roi->row0 = row0;
+  roi->width = col1 - col0 + 1;
+  roi->height = row1 - row0 + 1;
+  return Window::kWindow;
+}
+
+bool RenderedDetector::renderAndFind(const mjData* d, int cam_id, const RenderOptions& opt) {
+  if (p_.roi && p_.hide_non_target) {
+    Roi roi;
+    switch (windowOf(d, cam_id, opt, &roi)) {
+      case Window::kNone:
+        // Nothing drawn can reach the image: the frame would be black.
+        info_.skipped_render = true;
+        blob_ = perception::Blob{};
+        image_ = Image{};
+        return false;
+      case Window::kWindow: {
+        bool cut = false;
+        const bool found = findInRender(d, cam_id, opt, &roi, &cut);
+        if (!cut) {
+          info_.used_roi = true;
+          return found;  // every pixel the target can light is in the window
+        }
+        info_.roi_fallback = true;
+        break;
+      }
+      case Window::kFull:
+        break;
+    }
+  }
+  return findInRender(d, cam_id, opt, nullptr, nullptr);
 }
 
 bool RenderedDetector::terrainMayOcclude(const sim::World& world, const Vec3& c, const Vec3& t) const {
@@ -169,7 +235,7 @@ bool RenderedDetector::terrainMayOcclude(const sim::World& world, const Vec3& c,
 perception::PlaneMoments RenderedDetector::measure(const mjData* d, int cam_id, const RenderOptions& opt,
                                                    Mat3* R) {
   *R = cameraRotation(d, cam_id);
-  if (!findInRender(d, cam_id, opt, nullptr)) return {};
+  if (!renderAndFind(d, cam_id, opt)) return {};
   return perception::planeMoments(blob_, detect_, *R);
 }
 
@@ -238,7 +304,6 @@ void RenderedDetector::calibrate(const sim::World& world) {
     s.oblique_moment_gain = gain / n;
   }
   shape_ = s;
-  have_last_ = false;
 }
 
 Detection RenderedDetector::detect(const sim::World& world, double t_s) {
@@ -260,14 +325,7 @@ Detection RenderedDetector::detect(const sim::World& world, double t_s) {
     info_.rendered_terrain = true;
   }
 
-  bool found = false;
-  if (p_.roi && have_last_) {
-    const Roi roi = roiAroundLast();
-    found = findInRender(d, cam, opt, &roi);
-    info_.used_roi = found;
-  }
-  if (!found) found = findInRender(d, cam, opt, nullptr);
-  have_last_ = false;
+  const bool found = renderAndFind(d, cam, opt);
   if (!found) return det;
 
   const perception::PlaneMoments pm = perception::planeMoments(blob_, detect_, R);
@@ -281,7 +339,6 @@ Detection RenderedDetector::detect(const sim::World& world, double t_s) {
   det.v_px = uv.y();
   det.d_m = e.p_cam.norm();
   info_.d_size_m = det.d_m;
-  have_last_ = true;  // even if invalid below: the blob is where to look next
   if (!(e.p_cam.z() > p_.validity.min_depth_m)) return det;
   if (!nominal_.inImage(uv)) return det;
   if (det.d_m > p_.validity.max_range_m) return det;

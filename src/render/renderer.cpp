@@ -1,8 +1,13 @@
 #include "rmpcatch/render/renderer.hpp"
 
+// GL entry points come from libOSMesa itself (NOTES: never link OpenGL::GL).
+#define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <string>
 
@@ -109,6 +114,7 @@ void Renderer::makeGlContext() {
 }
 
 void Renderer::freeGlContext() {
+  freeWindowBuffers();
   if (scene_made_) mjv_freeScene(&scn_);
   scene_made_ = false;
   mjr_freeContext(&con_);
@@ -173,13 +179,78 @@ void Renderer::uploadHeightFields() {
   for (int i = 0; i < m_->nhfield; ++i) mjr_uploadHField(m_, &con_, i);
 }
 
+namespace {
+
+// The colour every pixel of the scene's geoms is drawn in when that colour is
+// exact whatever the lighting: opaque, untextured, non-specular geoms whose
+// every channel is either 0 (then ambient, diffuse and emission terms are all
+// 0 x something) or saturated by the emission alone (rgba * emission >= 1, so
+// the lit sum clamps to 1). Red must be saturated (the window buffer keeps only
+// red). False when some geom does not qualify.
+bool flatEmissiveColour(const mjvScene& scn, std::array<std::uint8_t, 3>* colour) {
+  if (scn.ngeom == 0) return false;
+  std::array<std::uint8_t, 3> c{};
+  for (int i = 0; i < scn.ngeom; ++i) {
+    const mjvGeom& g = scn.geoms[i];
+    if (g.type == mjGEOM_PLANE || g.type == mjGEOM_HFIELD || g.type == mjGEOM_LINE || g.texid >= 0 ||
+        g.rgba[3] < 1.0f || g.specular != 0.0f || g.reflectance != 0.0f || g.label[0] != '\0') {
+      return false;
+    }
+    std::array<std::uint8_t, 3> gc{};
+    for (int k = 0; k < 3; ++k) {
+      if (g.rgba[k] == 0.0f) gc[k] = 0;
+      else if (g.rgba[k] * g.emission >= 1.0f) gc[k] = 255;
+      else return false;
+    }
+    if (gc[0] != 255 || (i > 0 && gc != c)) return false;
+    c = gc;
+  }
+  *colour = c;
+  return true;
+}
+
+}  // namespace
+
+Renderer::WindowBuffer& Renderer::windowBuffer(int width, int height) {
+  // Sizes rounded up to 256 px steps: a handful of buffers serve every window.
+  const int w = ((width + 255) / 256) * 256;
+  const int h = ((height + 255) / 256) * 256;
+  for (WindowBuffer& b : window_fbos_) {
+    if (b.width == w && b.height == h) return b;
+  }
+  WindowBuffer b;
+  b.width = w;
+  b.height = h;
+  glGenFramebuffers(1, &b.fbo);
+  glGenRenderbuffers(1, &b.colour);
+  glBindRenderbuffer(GL_RENDERBUFFER, b.colour);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_R8, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, b.fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, b.colour);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  mjr_restoreBuffer(&con_);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    glDeleteFramebuffers(1, &b.fbo);
+    glDeleteRenderbuffers(1, &b.colour);
+    throw RenderError("render: window framebuffer incomplete (status " + std::to_string(status) + ")");
+  }
+  window_fbos_.push_back(b);
+  return window_fbos_.back();
+}
+
+void Renderer::freeWindowBuffers() {
+  for (WindowBuffer& b : window_fbos_) {
+    glDeleteFramebuffers(1, &b.fbo);
+    glDeleteRenderbuffers(1, &b.colour);
+  }
+  window_fbos_.clear();
+}
+
 void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int height, const RenderOptions& options,
                       Image* rgb, DepthImage* depth, const Roi* roi) {
   if (width <= 0 || height <= 0) throw RenderError("render: image size must be positive");
-  const int vw = roi ? roi->width : width;
-  const int vh = roi ? roi->height : height;
-  if (vw > con_.offWidth || vh > con_.offHeight || (!roi && (width > con_.offWidth || height > con_.offHeight))) {
-    throw RenderError("render: " + std::to_string(vw) + "x" + std::to_string(vh) +
+  if (width > con_.offWidth || height > con_.offHeight) {
+    throw RenderError("render: " + std::to_string(width) + "x" + std::to_string(height) +
                       " exceeds the off-screen buffer " + std::to_string(con_.offWidth) + "x" +
                       std::to_string(con_.offHeight) +
                       " (raise sim::WorldParams::offscreen_width_px/height_px)");
@@ -188,7 +259,13 @@ void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int h
               roi->col0 + roi->width > width || roi->row0 + roi->height > height)) {
     throw RenderError("render: region of interest outside the image");
   }
+  const int vw = roi ? roi->width : width;
+  const int vh = roi ? roi->height : height;
   makeCurrent();
+  using Clock = std::chrono::steady_clock;
+  const bool prof = profile_.enabled;
+  Clock::time_point t0;
+  if (prof) t0 = Clock::now();
   mjvOption opt;
   mjv_defaultOption(&opt);
   for (int g = 0; g < mjNGROUP; ++g) {
@@ -201,31 +278,87 @@ void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int h
   scn_.flags[mjRND_SKYBOX] = options.skybox;
   scn_.flags[mjRND_SHADOW] = options.shadows;
   scn_.flags[mjRND_REFLECTION] = options.reflections;
-  if (roi) {
-    // NOTES: region-of-interest frustum, set on both eyes (mono averages them).
-    // s = near / f in frustum units per pixel of the full w x h image.
-    for (int e = 0; e < 2; ++e) {
-      mjvGLCamera& c = scn_.camera[e];
-      const double s = 2.0 * c.frustum_top / height;
-      c.frustum_center = static_cast<float>((roi->col0 + 0.5 * roi->width - 0.5 * width) * s);
-      c.frustum_top = static_cast<float>((0.5 * height - roi->row0) * s);
-      c.frustum_bottom = static_cast<float>((0.5 * height - roi->row0 - roi->height) * s);
+  // A window is drawn with the full image's viewport and projection, so every
+  // vertex lands on the same (fixed-point) window coordinates and each pixel of
+  // the window is the full render's pixel, bit for bit; only the rectangle read
+  // back, and (fast path) the buffer drawn into, are smaller. GL's origin is the
+  // bottom-left corner: the window's rows [row0, row0 + h) from the top are GL
+  // rows [height - row0 - h, height - row0).
+  const int gl_left = roi ? roi->col0 : 0;
+  const int gl_bottom = roi ? height - roi->row0 - roi->height : 0;
+  std::array<std::uint8_t, 3> flat{};
+  // Fast path: a window of a picture in one exact flat colour (the detector's
+  // target-only frame) is drawn into a one-channel buffer without depth that
+  // reaches just past the window: the clear and the rasterisation cover that
+  // buffer, not the full image. With one colour the depth test cannot change a
+  // pixel (the first fragment colours it, later ones repaint the same colour),
+  // and red alone tells the colour from the black background.
+  const bool fast = roi && !depth && rgb && !options.skybox && !options.shadows && !options.reflections &&
+                    flatEmissiveColour(scn_, &flat);
+  const mjrRect full_viewport{0, 0, width, height};
+  Clock::time_point t1, t2;
+  if (prof) t1 = Clock::now();
+  if (fast) {
+    const WindowBuffer& b = windowBuffer(gl_left + vw, gl_bottom + vh);
+    glBindFramebuffer(GL_FRAMEBUFFER, b.fbo);
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    mjr_render(full_viewport, &scn_, &con_);  // ends by re-binding MuJoCo's buffer
+    if (prof) {
+      mjr_finish();
+      t2 = Clock::now();
     }
-  }
-  const mjrRect viewport{0, 0, vw, vh};
-  mjr_render(viewport, &scn_, &con_);
-  if (rgb) {
     rgb->width = vw;
     rgb->height = vh;
     rgb->bottom_up = true;
+    red_.resize(static_cast<std::size_t>(vw * vh));
     rgb->rgb.resize(static_cast<std::size_t>(3 * vw * vh));
+    GLint pack = 4;
+    glGetIntegerv(GL_PACK_ALIGNMENT, &pack);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, b.fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(gl_left, gl_bottom, vw, vh, GL_RED, GL_UNSIGNED_BYTE, red_.data());
+    glPixelStorei(GL_PACK_ALIGNMENT, pack);
+    mjr_restoreBuffer(&con_);
+    std::uint8_t* out = rgb->rgb.data();
+    for (std::size_t i = 0; i < red_.size(); ++i, out += 3) {
+      if (red_[i]) {
+        out[0] = flat[0];
+        out[1] = flat[1];
+        out[2] = flat[2];
+      } else {
+        out[0] = out[1] = out[2] = 0;
+      }
+    }
+  } else {
+    mjr_render(full_viewport, &scn_, &con_);
+    if (prof) {
+      mjr_finish();
+      t2 = Clock::now();
+    }
+    if (rgb) {
+      rgb->width = vw;
+      rgb->height = vh;
+      rgb->bottom_up = true;
+      rgb->rgb.resize(static_cast<std::size_t>(3 * vw * vh));
+    }
+    float* raw = nullptr;
+    if (depth) {
+      depth_raw_.resize(static_cast<std::size_t>(vw * vh));
+      raw = depth_raw_.data();
+    }
+    mjr_readPixels(rgb ? rgb->rgb.data() : nullptr, raw, mjrRect{gl_left, gl_bottom, vw, vh}, &con_);
   }
-  float* raw = nullptr;
-  if (depth) {
-    depth_raw_.resize(static_cast<std::size_t>(vw * vh));
-    raw = depth_raw_.data();
+  last_fast_ = fast;
+  if (prof) {
+    const Clock::time_point t3 = Clock::now();
+    ++profile_.frames;
+    profile_.fast_frames += fast ? 1 : 0;
+    profile_.scene_s += std::chrono::duration<double>(t1 - t0).count();
+    profile_.draw_s += std::chrono::duration<double>(t2 - t1).count();
+    profile_.readback_s += std::chrono::duration<double>(t3 - t2).count();
+    profile_.pixels += static_cast<long>(vw) * vh;
   }
-  mjr_readPixels(rgb ? rgb->rgb.data() : nullptr, raw, viewport, &con_);
   if (depth) {
     toMetricDepth(vw, vh, depth);
   }

@@ -13,6 +13,13 @@ struct ImageView {
   int width = 0;
   int height = 0;
   bool bottom_up = false;  ///< first stored row is the bottom row (OpenGL read-back order)
+  /// When the pixels are a window of a larger frame: the window's top-left pixel
+  /// in that frame and the frame's size (0 = the view is the whole frame). Blobs
+  /// are then reported in frame coordinates, computed exactly as from the frame.
+  int col0 = 0;
+  int row0 = 0;
+  int frame_width = 0;
+  int frame_height = 0;
 };
 
 /// A pixel is target-coloured when r >= min_r, g <= max_g and b >= min_b. The
@@ -38,7 +45,7 @@ struct Blob {
   int col_min = 0, col_max = 0, row_min = 0, row_max = 0;  ///< bounding box, inclusive
   double centroid_col = 0.0;  ///< mean pixel centre (col + 0.5), top-left origin
   double centroid_row = 0.0;
-  bool touches_border = false;
+  bool touches_border = false;  ///< touches the frame's border
   std::vector<PixelRun> runs;  ///< the pixels of the largest component
 };
 

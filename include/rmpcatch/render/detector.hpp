@@ -79,10 +79,12 @@ struct RenderedDetectorParams {
   bool hide_non_target = true;
   /// Terrain is drawn when the segment camera → target comes closer to it than this.
   double occlusion_margin_m = 0.5;
-  /// Render a window around the previous detection only (falls back to the full
-  /// frame when the target is not found inside or touches the window edge).
-  bool roi = false;
-  int roi_size_px = 96;              ///< minimum window side, detection pixels
+  /// Render only the window of the image the target's geoms can reach (their
+  /// bounding spheres projected through the camera, plus a margin; pixels bit
+  /// for bit those of the full frame), and nothing at all when they cannot reach
+  /// the image. Full frame when the terrain is drawn, when a geom reaches the
+  /// camera plane, or (a safety net) when the blob touches an inner window edge.
+  bool roi = true;
   /// Calibrate the target shape (polar moment, centroid height) from renders of
   /// the bound model; otherwise `shape` is used as given.
   bool calibrate = true;
@@ -92,7 +94,9 @@ struct RenderedDetectorParams {
 /// Diagnostics of the last rendered frame.
 struct RenderedFrameInfo {
   bool rendered_terrain = false;
-  bool used_roi = false;
+  bool used_roi = false;        ///< the detection came from a window render
+  bool skipped_render = false;  ///< no target geom could reach the image: nothing rendered
+  bool roi_fallback = false;    ///< a window was rendered but the blob touched its inner edge
   int blob_pixels = 0;
   double area_nominal_px = 0.0;
   double d_size_m = 0.0;
@@ -120,8 +124,16 @@ class RenderedDetector : public Detector {
  private:
   void bindModel(const sim::World& world);
   bool terrainMayOcclude(const sim::World& world, const Vec3& p_cam_world, const Vec3& p_target) const;
-  bool findInRender(const mjData* d, int cam_id, const RenderOptions& opt, const Roi* roi);
-  Roi roiAroundLast() const;
+  enum class Window { kNone, kWindow, kFull };
+  /// The window of the detection image that the drawn geoms of `opt` can reach:
+  /// kNone (none can reach the image), kWindow (*roi), kFull (unbounded: e.g. a
+  /// plane, or a geom at the camera plane).
+  Window windowOf(const mjData* d, int cam_id, const RenderOptions& opt, Roi* roi) const;
+  /// Renders (a window or the full frame) and finds the blob: false when none.
+  bool renderAndFind(const mjData* d, int cam_id, const RenderOptions& opt);
+  /// One render of `roi` (or the full frame) and the blob search; `cut` is set
+  /// when a window's blob touches an inner window edge.
+  bool findInRender(const mjData* d, int cam_id, const RenderOptions& opt, const Roi* roi, bool* cut);
   perception::PlaneMoments measure(const mjData* d, int cam_id, const RenderOptions& opt, Mat3* R_world_cam);
 
   Renderer& renderer_;
@@ -135,7 +147,6 @@ class RenderedDetector : public Detector {
   Image image_;
   RenderedFrameInfo info_;
   const mjModel* bound_ = nullptr;
-  bool have_last_ = false;
 };
 
 /// R_world_cam of MuJoCo camera `cam_id` in the thesis camera frame (x = image

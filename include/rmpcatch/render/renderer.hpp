@@ -60,6 +60,20 @@ struct Roi {
   int height = 0;
 };
 
+/// Wall time of render()'s stages, summed over the calls made while `enabled`.
+/// Enabled, render() waits for the drawing to finish (glFinish) before reading
+/// back, so that each stage is timed alone (llvmpipe draws on the flush);
+/// for measurements only (bench/bench_render.cpp), off in flights.
+struct RenderProfile {
+  bool enabled = false;
+  long frames = 0;
+  double scene_s = 0.0;     ///< mjv_updateScene (+ window frustum)
+  double draw_s = 0.0;      ///< mjr_render + glFinish (clear, rasterisation)
+  double readback_s = 0.0;  ///< read-back (and, for windows, colour expansion)
+  long fast_frames = 0;     ///< windows drawn into the small one-channel buffer
+  long pixels = 0;          ///< pixels read back
+};
+
 mjvCamera fixedCamera(int camera_id);
 mjvCamera trackingCamera(int body_id, double distance_m, double azimuth_deg, double elevation_deg);
 
@@ -81,9 +95,12 @@ class Renderer {
   int maxWidth() const { return con_.offWidth; }
   int maxHeight() const { return con_.offHeight; }
 
-  /// Renders `camera` of (m, d) at w x h (or only `roi` of that w x h image, whose
-  /// pixels then equal the same crop of the full render) and reads RGB and/or
-  /// depth back. Output images are resized as needed and stay bottom-up.
+  /// Renders `camera` of (m, d) at w x h and reads RGB and/or depth back; with
+  /// `roi`, only that window of the w x h image, whose pixels are bit for bit
+  /// the same crop of the full render (same viewport and projection; a target-only
+  /// picture in one exact emissive colour is drawn into a small one-channel buffer,
+  /// anything else is drawn whole and only the window read back). Output images
+  /// are resized as needed and stay bottom-up.
   void render(const mjData* d, const mjvCamera& camera, int width, int height, const RenderOptions& options,
               Image* rgb, DepthImage* depth = nullptr, const Roi* roi = nullptr);
 
@@ -94,6 +111,10 @@ class Renderer {
   /// After changing a height field's data of the bound model.
   void uploadHeightFields();
 
+  RenderProfile& profile() { return profile_; }
+  /// Whether the last render() took the small-buffer window path.
+  bool lastWindowWasFast() const { return last_fast_; }
+
  private:
   /// depth_raw_ (window depth of a width x height read) → metres into `depth`.
   void toMetricDepth(int width, int height, DepthImage* depth) const;
@@ -101,6 +122,14 @@ class Renderer {
   void makeGlContext();
   void freeGlContext();
   std::uint64_t assetHash(const mjModel* m) const;
+
+  struct WindowBuffer {
+    int width = 0, height = 0;
+    unsigned fbo = 0, colour = 0;  // GLuint
+  };
+  /// A one-channel framebuffer at least width x height (made on first use).
+  WindowBuffer& windowBuffer(int width, int height);
+  void freeWindowBuffers();
 
   void* osmesa_ = nullptr;  // OSMesaContext
   std::vector<std::uint8_t> window_buffer_;
@@ -110,6 +139,10 @@ class Renderer {
   mjvScene scn_;
   bool scene_made_ = false;
   std::vector<float> depth_raw_;
+  RenderProfile profile_;
+  std::vector<WindowBuffer> window_fbos_;
+  std::vector<std::uint8_t> red_;
+  bool last_fast_ = false;
 };
 
 }  // namespace rmpcatch::render
