@@ -576,9 +576,13 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
     for (std::size_t k = 0; n > 0 && k < fds.size(); ++k) {
       if (fds[k].revents) readReports(*polled[k]);
     }
-    if (opt.on_progress && Clock::now() >= next_progress) {
-      prog.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
-      opt.on_progress(prog, false);
+    // The deadline moves on even without a progress callback (-q): else the
+    // wait above would be 0 ms from then on and this loop would spin a core.
+    if (Clock::now() >= next_progress) {
+      if (opt.on_progress) {
+        prog.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
+        opt.on_progress(prog, false);
+      }
       next_progress = Clock::now() + period;
     }
   }
