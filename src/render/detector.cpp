@@ -206,6 +206,7 @@ bool RenderedDetector::renderAndFind(const mjData* d, int cam_id, const RenderOp
         const bool found = findInRender(d, cam_id, opt, &roi, &cut);
         if (!cut) {
           info_.used_roi = true;
+          info_.window = roi;
           return found;  // every pixel the target can light is in the window
         }
         info_.roi_fallback = true;

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "render_fixture.hpp"
 #include "rmpcatch/render/detector.hpp"
@@ -44,6 +46,83 @@ TEST(Renderer, RegionOfInterestEqualsTheSameCropOfTheFullFrame) {
         differing += part.rgb[static_cast<std::size_t>(3 * (y * roi.width + x) + k)] !=
                      full.rgb[static_cast<std::size_t>(3 * ((y + roi.row0) * 640 + x + roi.col0) + k)];
   EXPECT_EQ(differing, 0);
+}
+
+// Pixels of `part` (a window render) that differ from the same crop of `full`
+// (both bottom-up as read back).
+int windowPixelsDiffering(const Image& full, const Image& part, const Roi& roi) {
+  int differing = 0;
+  for (int y = 0; y < roi.height; ++y) {
+    const int fy = full.height - roi.row0 - roi.height + y;  // bottom-up rows
+    for (int x = 0; x < roi.width; ++x) {
+      const std::uint8_t* a = &part.rgb[static_cast<std::size_t>(3 * (y * roi.width + x))];
+      const std::uint8_t* b = &full.rgb[static_cast<std::size_t>(3 * (fy * full.width + x + roi.col0))];
+      differing += (a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) ? 1 : 0;
+    }
+  }
+  return differing;
+}
+
+// The detector's window renders (target only, one emissive colour: the small
+// one-channel buffer) equal the full frame's crop bit for bit, over random
+// attitudes, distances and windows anywhere in the nominal 2048x1536 image. The
+// former window (a shifted projection) differed by a pixel in ~1 % of such windows.
+TEST(Renderer, TargetWindowsAreBitIdenticalToTheFullFrameCrop) {
+  sim::World w(test::worldParams());
+  Renderer& r = test::sharedRenderer(w.renderModel());
+  KinematicsMirror mirror;
+  perception::BlobDetector blobs;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int W = 2048, H = 1536;
+  Image full, part;
+  int windows = 0, fast = 0, differing_windows = 0, lit = 0;
+  for (int i = 0; i < 60; ++i) {
+    const double dz = 2.0 + 12.0 * (0.5 + 0.5 * u(rng));
+    const Vec3 t(u(rng) * 0.5 * dz, u(rng) * 0.4 * dz, 10.0 + dz);
+    const Quat q = Quat(Eigen::AngleAxisd(3.0 * u(rng), Vec3::UnitZ())) *
+                   Quat(Eigen::AngleAxisd(0.3 * u(rng), Vec3(u(rng), u(rng), 0.0).normalized()));
+    test::setPose(w, Vec3(0, 0, 10), q, t);
+    const mjData* d = mirror.update(w);
+    r.render(d, fixedCamera(w.upCameraId()), W, H, RenderOptions::targetOnly(), &full);
+    const perception::Blob& b = blobs.find(full.view());
+    if (!b.found) continue;
+    for (int k = 0; k < 3; ++k) {
+      // Around the blob, somewhat off-centre, and clipped to the image.
+      const int span = std::max(b.col_max - b.col_min + 1, b.row_max - b.row_min + 1);
+      Roi roi;
+      roi.width = std::min(W, span + 8 + static_cast<int>(60 * (0.5 + 0.5 * u(rng))));
+      roi.height = std::min(H, span + 8 + static_cast<int>(60 * (0.5 + 0.5 * u(rng))));
+      roi.col0 = std::clamp(static_cast<int>(b.centroid_col - 0.5 * roi.width + 4 * u(rng)), 0, W - roi.width);
+      roi.row0 = std::clamp(static_cast<int>(b.centroid_row - 0.5 * roi.height + 4 * u(rng)), 0, H - roi.height);
+      r.render(d, fixedCamera(w.upCameraId()), W, H, RenderOptions::targetOnly(), &part, nullptr, &roi);
+      ++windows;
+      fast += r.lastWindowWasFast() ? 1 : 0;
+      const int n = windowPixelsDiffering(full, part, roi);
+      differing_windows += n > 0 ? 1 : 0;
+      for (std::size_t p = 0; p < part.rgb.size(); p += 3) lit += part.rgb[p] != 0 ? 1 : 0;
+    }
+  }
+  EXPECT_GE(windows, 120);
+  EXPECT_EQ(fast, windows);  // all took the one-channel buffer
+  EXPECT_GT(lit, 0);
+  EXPECT_EQ(differing_windows, 0);
+}
+
+// Anything but a flat emissive picture (here the full scene with ground and sky)
+// is drawn whole and only the window read back: the same pixels again.
+TEST(Renderer, FullSceneWindowsTakeTheFullBufferAndAreIdenticalToo) {
+  sim::World w(test::worldParams());
+  Renderer& r = test::sharedRenderer(w.renderModel());
+  KinematicsMirror mirror;
+  test::setPose(w, Vec3(0, 0, 10), Quat(Eigen::AngleAxisd(0.5, Vec3::UnitX())), Vec3(1.0, 2.0, 14));
+  const mjData* d = mirror.update(w);
+  Image full, part;
+  r.render(d, fixedCamera(w.upCameraId()), 2048, 1536, RenderOptions::full(), &full);
+  const Roi roi{1500, 1100, 300, 200};
+  r.render(d, fixedCamera(w.upCameraId()), 2048, 1536, RenderOptions::full(), &part, nullptr, &roi);
+  EXPECT_FALSE(r.lastWindowWasFast());
+  EXPECT_EQ(windowPixelsDiffering(full, part, roi), 0);
 }
 
 TEST(Renderer, RebindKeepsContextForTheSameSceneAndRemakesItOtherwise) {

@@ -97,6 +97,7 @@ struct RenderedFrameInfo {
   bool used_roi = false;        ///< the detection came from a window render
   bool skipped_render = false;  ///< no target geom could reach the image: nothing rendered
   bool roi_fallback = false;    ///< a window was rendered but the blob touched its inner edge
+  Roi window;                   ///< the window rendered (when used_roi)
   int blob_pixels = 0;
   double area_nominal_px = 0.0;
   double d_size_m = 0.0;
