@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <ctime>
 #include <stdexcept>
 #include <string>
 
@@ -233,5 +234,60 @@ void BM_WorldConstructCached(benchmark::State& st) {
 BENCHMARK(BM_WorldConstructCached)->Arg(0)->Arg(1)->ArgName("mountain")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+// A thesis_catch cell's flight (linear 2 m/s, seed 2020, 40 s limit) with the
+// rendered detector at the nominal 2048x1536, windows (arg 1, the default) or
+// full frames (arg 0). One worker's renderer is kept across iterations as in a
+// campaign (made and calibrated before the timing). Per camera frame: wall and
+// process CPU (all threads: llvmpipe rasterises in its own), and per render the
+// stages of render::RenderProfile (glFinish after drawing).
+double processCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void BM_RenderedCatchFlight(benchmark::State& st) {
+  const bool roi = st.range(0) != 0;
+  const ScenarioParams s = scenario("catch_stationary", {"scenario.duration_s=40", "detector.kind=rendered",
+                                                         "target.path=linear", "target.speed_mps=2.0",
+                                                         "planner.switches.catching_enabled=true",
+                                                         std::string("detector.roi=") + (roi ? "true" : "false")});
+  flight::FlightParams params = s;
+  params.world.offscreen_width_px = s.perception.offscreenWidth(false);
+  params.world.offscreen_height_px = s.perception.offscreenHeight(false);
+  flight::FlightResources res;
+  {
+    flight::Flight warm(params, &res);
+    warm.reset(2020);
+    for (int k = 0; k < 50; ++k) warm.step();  // context made, first frames drawn
+  }
+  render::RenderProfile& prof = res.renderer->profile();
+  prof = render::RenderProfile{};
+  prof.enabled = true;
+  double frames = 0, wall = 0, cpu = 0;
+  for (auto _ : st) {
+    const double c0 = processCpuSeconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    flight::Flight f(params, &res);  // a new detector: binds and calibrates (8 renders)
+    f.reset(2020);
+    f.run();
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu += processCpuSeconds() - c0;
+    frames += static_cast<double>(f.cameraFrames());
+  }
+  const render::RenderProfile got = prof;
+  prof = render::RenderProfile{};
+  const double renders = static_cast<double>(std::max(1L, got.frames));
+  st.counters["frames"] = frames / static_cast<double>(st.iterations());
+  st.counters["wall_ms_per_frame"] = 1e3 * wall / frames;
+  st.counters["cpu_ms_per_frame"] = 1e3 * cpu / frames;
+  st.counters["renders_per_frame"] = static_cast<double>(got.frames) / frames;
+  st.counters["window_renders"] = static_cast<double>(got.fast_frames) / renders;
+  st.counters["draw_ms"] = 1e3 * got.draw_s / renders;
+  st.counters["readback_ms"] = 1e3 * got.readback_s / renders;
+  st.counters["kpx_read"] = 1e-3 * static_cast<double>(got.pixels) / renders;
+}
+BENCHMARK(BM_RenderedCatchFlight)->Arg(1)->Arg(0)->ArgName("roi")->Unit(benchmark::kMillisecond)->Iterations(2);
 
 BENCHMARK_MAIN();
