@@ -141,7 +141,9 @@ RenderedDetector::Window RenderedDetector::windowOf(const mjData* d, int cam_id,
   const Mat3 R = cameraRotation(d, cam_id);
   const Vec3 c(d->cam_xpos[3 * cam_id], d->cam_xpos[3 * cam_id + 1], d->cam_xpos[3 * cam_id + 2]);
   const int w = detect_.width(), h = detect_.height();
-  const double f = detect_.f();
+  // MuJoCo's pinhole (square pixels, principal point at the centre, fovy of the
+  // model's camera), which is what the pixels come from.
+  const double f = 0.5 * h / std::tan(0.5 * m->cam_fovy[cam_id] * M_PI / 180.0);
   // Closer than this to the camera plane a sphere's image is unbounded (or
   // clipped by the near plane): draw the full frame.
   const double min_z = 0.05;
