@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <memory>
 
 #include "rmpcatch/common/camera_model.hpp"
@@ -114,6 +115,42 @@ void BM_DetectionBreakdown(benchmark::State& st) {
   st.counters["kpx_read"] = 1e-3 * static_cast<double>(got.pixels) / n;
 }
 
+// What a window render's cost is made of (process CPU per render, so llvmpipe's
+// raster threads count): arg 0, a 64x64 window in the bottom-left corner (a
+// 256x256 one-channel buffer; the target, near the centre, lies outside it: its
+// triangles are transformed and culled, none rasterised); arg 1, the window
+// around the target's blob (+2 px; the buffer reaches just past it: the
+// target's triangles are rasterised); arg 2, a 64x64 window in the top-right
+// corner (the buffer is the whole 2048x1536 image: full clear, target rasterised).
+double processCpu() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void BM_WindowRenderComposition(benchmark::State& st) {
+  Fixture& f = fixture();
+  const int W = 2048, H = 1536;
+  const mjvCamera cam = fixedCamera(f.world->upCameraId());
+  Image img;
+  f.renderer->render(f.pose, cam, W, H, RenderOptions::targetOnly(), &img);
+  perception::BlobDetector blobs;
+  const perception::Blob& b = blobs.find(img.view());
+  Roi roi{0, H - 64, 64, 64};
+  if (st.range(0) == 1) roi = Roi{b.col_min - 2, b.row_min - 2, b.col_max - b.col_min + 5, b.row_max - b.row_min + 5};
+  if (st.range(0) == 2) roi = Roi{W - 64, 0, 64, 64};
+  double cpu = 0.0;
+  long fast = 0;
+  for (auto _ : st) {
+    const double c0 = processCpu();
+    f.renderer->render(f.pose, cam, W, H, RenderOptions::targetOnly(), &img, nullptr, &roi);
+    cpu += processCpu() - c0;
+    fast += f.renderer->lastWindowWasFast() ? 1 : 0;
+  }
+  if (fast != static_cast<long>(st.iterations())) st.SkipWithError("not the one-channel window path");
+  st.counters["cpu_ms"] = 1e3 * cpu / static_cast<double>(st.iterations());
+}
+
 void BM_RenderedDetection(benchmark::State& st) { detectAt(st, false); }
 void BM_RenderedDetectionRoi(benchmark::State& st) { detectAt(st, true); }
 
@@ -146,6 +183,7 @@ BENCHMARK(BM_BareRenderReadback)->Args({640, 480})->Args({2048, 1536})->Unit(ben
 BENCHMARK(BM_RenderedDetection)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RenderedDetectionRoi)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_DetectionBreakdown)->Args({2048, 1536, 0})->Args({2048, 1536, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WindowRenderComposition)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullSceneRenderReadback)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SegmentAndEstimate)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AnalyticDetection)->Unit(benchmark::kMicrosecond);
