@@ -20,11 +20,14 @@ inline sim::WorldParams worldParams(const std::string& scene = "flat") {
   return p;
 }
 
-/// The renderer of this test binary, bound to `m`.
+/// The renderer of this test binary, bound to `m`. Bound every time, not only
+/// when the pointer differs: a new World's model can land at the address of a
+/// freed one, and binding is what uploads its height fields (else the picture
+/// shows the previous world's terrain).
 inline render::Renderer& sharedRenderer(const mjModel* m) {
   static std::unique_ptr<render::Renderer> r;
   if (!r) r = std::make_unique<render::Renderer>(m);
-  else if (r->model() != m) r->bind(m);
+  else r->bind(m);
   return *r;
 }
 
