@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "rmpcatch/perception/blob_detector.hpp"
@@ -141,4 +142,59 @@ TEST(TargetEstimate, CentroidHeightCalibrationSolvesTheRayOffset) {
   TargetShape shape;
   calibrateCentroidHeight(m, t, shape);
   EXPECT_NEAR(shape.centroid_height_m, 0.01, 1e-12);
+}
+
+// A window of a frame holding every target pixel, with its offset, gives exactly
+// the frame's blob (frame coordinates, same runs in the same order, same sums),
+// both row orders.
+TEST(BlobDetector, AWindowWithItsOffsetGivesTheFramesBlobExactly) {
+  Canvas c(64, 48);
+  c.rect(20, 10, 31, 17);
+  c.rect(32, 18, 36, 30);  // diagonal neighbour: one component
+  c.rect(60, 45, 61, 46);  // a second, smaller component, outside the window
+  c.set(27, 12, 30, 30, 30);  // a hole
+  const int col0 = 17, row0 = 8, ww = 40, wh = 36;
+  for (bool bottom_up : {false, true}) {
+    // The window's pixels, in the same memory row order as the frame.
+    std::vector<std::uint8_t> win(static_cast<std::size_t>(3 * ww * wh));
+    for (int r = 0; r < wh; ++r) {
+      const int frame_row = row0 + r;  // top-down
+      const int mem_w = bottom_up ? wh - 1 - r : r;
+      for (int k = 0; k < 3 * ww; ++k) {  // the canvas is stored top-down
+        win[static_cast<std::size_t>(3 * ww * mem_w + k)] =
+            c.px[static_cast<std::size_t>(3 * (frame_row * c.w + col0) + k)];
+      }
+    }
+    std::vector<std::uint8_t> frame = c.px;
+    if (bottom_up) {  // the frame stored bottom row first
+      for (int r = 0; r < c.h; ++r)
+        std::copy_n(&c.px[static_cast<std::size_t>(3 * c.w * (c.h - 1 - r))], 3 * c.w,
+                    &frame[static_cast<std::size_t>(3 * c.w * r)]);
+    }
+    BlobDetector a, b;
+    const Blob& full = a.find({frame.data(), c.w, c.h, bottom_up});
+    ImageView v{win.data(), ww, wh, bottom_up};
+    v.col0 = col0;
+    v.row0 = row0;
+    v.frame_width = c.w;
+    v.frame_height = c.h;
+    const Blob& part = b.find(v);
+    ASSERT_TRUE(full.found);
+    ASSERT_TRUE(part.found);
+    EXPECT_EQ(part.pixel_count, full.pixel_count);
+    EXPECT_EQ(part.components, full.components - 1);  // the small one is outside the window
+    EXPECT_EQ(part.col_min, full.col_min);
+    EXPECT_EQ(part.col_max, full.col_max);
+    EXPECT_EQ(part.row_min, full.row_min);
+    EXPECT_EQ(part.row_max, full.row_max);
+    EXPECT_EQ(part.centroid_col, full.centroid_col);  // bit for bit
+    EXPECT_EQ(part.centroid_row, full.centroid_row);
+    EXPECT_EQ(part.touches_border, full.touches_border);
+    ASSERT_EQ(part.runs.size(), full.runs.size());
+    for (std::size_t i = 0; i < part.runs.size(); ++i) {
+      EXPECT_EQ(part.runs[i].row, full.runs[i].row);
+      EXPECT_EQ(part.runs[i].col0, full.runs[i].col0);
+      EXPECT_EQ(part.runs[i].col1, full.runs[i].col1);
+    }
+  }
 }
