@@ -12,7 +12,7 @@ endif()
 option(RMPCATCH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(RMPCATCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RMPCATCH_BUILD_BENCH "Build the Google Benchmark executables" ON)
-# The math layers (rmp/, planner/, control/) need only Eigen; turning this off
+# The math layers (rmp/, planner/, control/, estimation/) need only Eigen; turning this off
 # builds and tests them on a machine without MuJoCo/OSMesa.
 option(RMPCATCH_WITH_MUJOCO "Build the MuJoCo-based layers (sim, render, experiments, app)" ON)
 
@@ -35,11 +35,12 @@ set(RMPCATCH_LAYER_DEPS
   "planner:rmp,common"
   "control:common"
   "perception:common"
+  "estimation:common"
   "sim:common"
   "render:sim,perception,common"
-  "flight:planner,control,perception,sim,render,rmp,common"
-  "experiments:flight,planner,control,perception,sim,render,rmp,common"
-  "app:experiments,flight,planner,control,perception,sim,render,rmp,common")
+  "flight:planner,control,perception,estimation,sim,render,rmp,common"
+  "experiments:flight,planner,control,perception,estimation,sim,render,rmp,common"
+  "app:experiments,flight,planner,control,perception,estimation,sim,render,rmp,common")
 foreach(_entry ${RMPCATCH_LAYER_DEPS})
   string(REPLACE ":" ";" _parts "${_entry}")
   list(GET _parts 0 _layer)
@@ -84,6 +85,7 @@ rmpcatch_layer(rmp rmpcatch_common)
 rmpcatch_layer(planner rmpcatch_rmp)
 rmpcatch_layer(control rmpcatch_common)
 rmpcatch_layer(perception rmpcatch_common)
+rmpcatch_layer(estimation rmpcatch_common)
 
 if(RMPCATCH_WITH_MUJOCO)
   find_package(mujoco 2.2.2 REQUIRED CONFIG)
@@ -136,6 +138,9 @@ if(RMPCATCH_BUILD_TESTS)
   rmpcatch_tests(planner rmpcatch_planner)
   rmpcatch_tests(control rmpcatch_control)
   rmpcatch_tests(perception rmpcatch_perception)
+  # The estimator's consistency tests feed it the project's own detector and
+  # SPEC noise (perception), which the estimation layer itself does not use.
+  rmpcatch_tests(estimation rmpcatch_estimation rmpcatch_perception)
   if(RMPCATCH_WITH_MUJOCO)
     rmpcatch_tests(sim rmpcatch_sim rmpcatch_control)
     rmpcatch_tests(render rmpcatch_render)
@@ -156,7 +161,7 @@ if(RMPCATCH_BUILD_BENCH)
     get_filename_component(_bn ${_b} NAME_WE)
     # bench_<layer>.cpp links the layer named after it (and everything below).
     string(REPLACE "bench_" "" _layer ${_bn})
-    if(TARGET rmpcatch_${_layer} AND RMPCATCH_WITH_MUJOCO AND NOT _layer MATCHES "^(rmp|planner|control|perception|common)$")
+    if(TARGET rmpcatch_${_layer} AND RMPCATCH_WITH_MUJOCO AND NOT _layer MATCHES "^(rmp|planner|control|perception|estimation|common)$")
       # MuJoCo layers' benchmarks also load scenarios (experiments).
       add_executable(${_bn} ${_b})
       target_link_libraries(${_bn} PRIVATE rmpcatch_${_layer} rmpcatch_experiments benchmark::benchmark)
