@@ -1,0 +1,49 @@
+#include "rmpcatch/estimation/measurement.hpp"
+
+#include <cmath>
+
+#include "rmpcatch/common/camera_model.hpp"
+
+namespace rmpcatch::estimation {
+
+double lateralNoiseStdM(const SensorNoiseModel& m, double f, double z) { return std::fabs(z) * m.std_px / f; }
+
+double depthNoiseStdM(const SensorNoiseModel& m, double f, double z) {
+  const double az = std::fabs(z);
+  if (!(az > 0.0)) return 0.0;
+  const double D = m.target_size_m;
+  return std::fabs(D * f / (m.size_error_px + f * D / az) - az);
+}
+
+Mat3 noiseGainCamera(const SensorNoiseModel& m, double f, const Vec3& p_cam) {
+  const double s_xy = lateralNoiseStdM(m, f, p_cam.z());
+  const double s_z = depthNoiseStdM(m, f, p_cam.z());
+  Mat3 N = Mat3::Zero();
+  N(0, 0) = s_xy;
+  N(1, 1) = s_xy;
+  N.col(2) = s_z * p_cam / p_cam.z();  // the depth error moves the point along its ray
+  return N;
+}
+
+Mat3 whiteNoiseCovCamera(const SensorNoiseModel& m, double f, const Vec3& p_cam) {
+  const double s_xy = std::fabs(p_cam.z()) * m.white_std_px / f;
+  const double s_z = m.white_depth_fraction * depthNoiseStdM(m, f, p_cam.z());
+  Mat3 N = Mat3::Zero();
+  N(0, 0) = s_xy;
+  N(1, 1) = s_xy;
+  N.col(2) = s_z * p_cam / p_cam.z();
+  // A floor keeps the covariance positive definite when both white terms are 0.
+  return N * N.transpose() + 1e-10 * Mat3::Identity();
+}
+
+PositionMeasurement positionMeasurement(const Detection& det, const CarrierState& pose, const CameraIntrinsics& k) {
+  PositionMeasurement out;
+  out.t_s = det.t_s;
+  out.p_cam = backProjectPinhole(k, Eigen::Vector2d(det.u_px, det.v_px), det.d_m);
+  out.camera_p_world = pose.p_world;
+  out.R_world_cam = pose.q_world_body.normalized().toRotationMatrix();
+  out.z_world = out.camera_p_world + out.R_world_cam * out.p_cam;
+  return out;
+}
+
+}  // namespace rmpcatch::estimation
