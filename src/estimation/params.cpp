@@ -12,7 +12,7 @@ void require(const Range& r, double x, const std::string& field) {
 }  // namespace
 
 void validate(const EstimatorParams& p) {
-  require(limits::kPositive, p.noise.std_px, "noise.std_px");
+  require(limits::kNonNegative, p.noise.std_px, "noise.std_px");
   require(limits::kNonNegative, p.noise.size_error_px, "noise.size_error_px");
   require(limits::kPositive, p.noise.target_size_m, "noise.target_size_m");
   require(limits::kNonNegative, p.noise.correlation_time_s, "noise.correlation_time_s");

@@ -35,7 +35,7 @@ struct MotionModelParams {
 /// Gauss–Markov state η per camera axis, scaled to z·std_px/f laterally and to
 /// |D f / (e + f D / z) − z| in depth. The defaults equal perception::NoiseParams.
 struct SensorNoiseModel {
-  double std_px = 3.0;               ///< stationary std of u and v, px
+  double std_px = 3.0;               ///< stationary std of u and v, px (0 allowed: white noise only)
   double size_error_px = 3.0;        ///< size error e behind the depth std, px
   double target_size_m = 0.4;        ///< D, m
   /// Correlation time τ of η, s. 0 treats the noise as white (the η states are
