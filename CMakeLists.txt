@@ -106,7 +106,7 @@ if(RMPCATCH_WITH_MUJOCO)
   target_link_libraries(rmpcatch_sim PUBLIC rmpcatch_resources)
   target_link_libraries(rmpcatch_resources PUBLIC rmpcatch_common)
   rmpcatch_layer(render rmpcatch_sim rmpcatch_perception PkgConfig::OSMESA Threads::Threads)
-  rmpcatch_layer(flight rmpcatch_planner rmpcatch_control rmpcatch_perception rmpcatch_sim rmpcatch_render)
+  rmpcatch_layer(flight rmpcatch_planner rmpcatch_control rmpcatch_perception rmpcatch_estimation rmpcatch_sim rmpcatch_render)
   rmpcatch_layer(experiments rmpcatch_flight yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
   target_compile_definitions(rmpcatch_experiments PUBLIC
     RMPCATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -42,6 +42,7 @@ struct CameraPipeline {
   struct Pending {
     std::uint64_t deliver_tick;
     Detection det;
+    CarrierState pose;  ///< the carrier (= camera) at the frame time, for the estimator
   };
   EventClock clock;
   std::uint64_t latency_ticks;
@@ -134,6 +135,15 @@ render::Renderer& Flight::renderer() {
   return *res_->renderer;
 }
 
+estimation::TargetTrack Flight::targetTrack(double t_s) const {
+  if (!estimator_) {
+    estimation::TargetTrack none;
+    none.t_s = t_s;
+    return none;
+  }
+  return estimator_->track(t_s);
+}
+
 long Flight::cameraFrames() const { return camera_ ? camera_->frames : 0; }
 
 const char* Flight::detectorName() const { return camera_on_ ? params_.perception.detectorName() : "none"; }
@@ -153,6 +163,22 @@ void Flight::reset(std::uint64_t seed) {
   // Until the pilot's first trajectory: hold the start.
   controller_->setTrajectory(holdTrajectory(params_.carrier_start, params_.carrier_yaw_rad));
   camera_ = camera_on_ ? std::make_unique<CameraPipeline>(params_.perception, dt_, seed) : nullptr;
+  estimator_.reset();
+  if (camera_on_) {
+    // The estimator's noise model is the perception noise of this flight (derived
+    // once, here); intrinsics are the nominal camera the detections are in.
+    estimation::EstimatorParams ep = params_.estimator;
+    // With the noise off the estimator keeps its SPEC model (conservative).
+    const perception::NoiseParams& np = params_.perception.noise;
+    if (np.enabled) {
+      ep.noise.std_px = np.std_px;
+      ep.noise.size_error_px = np.size_error_px;
+      ep.noise.target_size_m = np.target_size_m;
+      ep.noise.correlation_time_s = np.correlation_time_s;
+    }
+    estimator_ = std::make_unique<estimation::TargetEstimator>(ep, params_.perception.intrinsics);
+  }
+  pilot_track_ = estimation::TargetTrack{};
 
   PilotSetup setup;
   setup.t_s = 0.0;
@@ -180,7 +206,7 @@ void Flight::cameraTick(std::uint64_t k, double t) {
   if (cam.clock.due(k)) {
     const Detection raw = detector_->detect(*world_, t);
     last_frame_ = cam.noise.apply(raw);
-    cam.queue.push_back({k + cam.latency_ticks, last_frame_});
+    cam.queue.push_back({k + cam.latency_ticks, last_frame_, state_});
     ++cam.frames;
     cam.clock.fired(k);
     for (FlightObserver* o : observers_) o->onCameraFrame(*this, raw, last_frame_);
@@ -189,7 +215,11 @@ void Flight::cameraTick(std::uint64_t k, double t) {
   while (!cam.queue.empty() && cam.queue.front().deliver_tick <= k) {
     fresh_ = cam.queue.front().det;
     have_fresh_ = true;
-    if (fresh_.valid) last_valid_t_s_ = t;
+    if (fresh_.valid) {
+      last_valid_t_s_ = t;
+      // Every delivered detection, at its frame time (the latency is in t - t_s).
+      if (estimator_) estimator_->update(fresh_, cam.queue.front().pose);
+    }
     cam.queue.pop_front();
   }
 }
@@ -219,6 +249,10 @@ bool Flight::step() {
     in.carrier = &state_;
     in.detection = camera_on_ && have_fresh_ ? &fresh_ : nullptr;
     in.clearance_below_m = world_->groundClearance();
+    if (estimator_) {
+      pilot_track_ = estimator_->track(t);
+      in.target = pilot_track_.status != estimation::TrackStatus::kNone ? &pilot_track_ : nullptr;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const bool planned = pilot_->plan(in, plan_);
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();

@@ -25,6 +25,7 @@
 
 #include "rmpcatch/control/envelope.hpp"
 #include "rmpcatch/control/tracking_controller.hpp"
+#include "rmpcatch/estimation/target_estimator.hpp"
 #include "rmpcatch/flight/clock.hpp"
 #include "rmpcatch/flight/observer.hpp"
 #include "rmpcatch/flight/params.hpp"
@@ -129,6 +130,11 @@ class Flight {
   double lastValidDetection_s() const { return last_valid_t_s_; }
   long cameraFrames() const;
   const char* detectorName() const;
+  /// The target estimator (fed by every delivered detection with the carrier
+  /// pose of its frame time), null when the camera is off.
+  const estimation::TargetEstimator* targetEstimator() const { return estimator_.get(); }
+  /// The estimate predicted to t_s; status kNone without a track or estimator.
+  estimation::TargetTrack targetTrack(double t_s) const;
   bool isAt(std::uint64_t period_ticks) const { return period_ticks && tick_ % period_ticks == 0; }
   std::uint64_t logPeriodTicks() const { return log_ticks_; }
   std::uint64_t controlPeriodTicks() const { return ctrl_ticks_; }
@@ -152,6 +158,8 @@ class Flight {
   AccelerationEnvelope envelope_;
   std::unique_ptr<render::Detector> detector_;
   std::unique_ptr<CameraPipeline> camera_;
+  std::unique_ptr<estimation::TargetEstimator> estimator_;
+  estimation::TargetTrack pilot_track_;  // what the last pilot call was given
   std::vector<FlightObserver*> observers_;
 
   double dt_ = 0.002;

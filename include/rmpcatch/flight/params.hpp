@@ -8,6 +8,7 @@
 
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/control/controller_params.hpp"
+#include "rmpcatch/estimation/params.hpp"
 #include "rmpcatch/perception/noise.hpp"
 #include "rmpcatch/planner/params.hpp"
 #include "rmpcatch/render/detector.hpp"
@@ -100,6 +101,10 @@ struct FlightParams {
   control::ControllerParams controller;
   planner::PlannerParams planner;
   PerceptionParams perception;
+  /// The target estimator fed by every delivered detection (pilots that use the
+  /// camera). Its sensor-noise model is taken from perception.noise when the
+  /// flight starts (docs/ESTIMATION.md); no pilot of the thesis profile reads it.
+  estimation::EstimatorParams estimator;
 };
 
 }  // namespace rmpcatch::flight

@@ -11,6 +11,7 @@
 
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/control/envelope.hpp"
+#include "rmpcatch/estimation/target_estimator.hpp"
 #include "rmpcatch/flight/params.hpp"
 
 namespace rmpcatch::flight {
@@ -36,6 +37,10 @@ struct PilotInput {
   /// null when no frame arrived since then.
   const Detection* detection = nullptr;
   double clearance_below_m = 0.0;  ///< downward range to the terrain
+  /// The target estimate predicted to t_s (docs/ESTIMATION.md), or null when
+  /// there is no track (before the first detection; pilots without camera).
+  /// A lost track is passed with status kLost: check target->valid().
+  const estimation::TargetTrack* target = nullptr;
 };
 
 class Pilot {
