@@ -111,6 +111,9 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
                              {"max_px", num(m.max_render_analytic_diff_px)},
                              {"mean_d_m", num(m.mean_render_analytic_diff_d_m)},
                              {"max_d_m", num(m.max_render_analytic_diff_d_m)}};
+  j["estimate"] = {{"estimate_rmse_position_m", num(m.estimate_rmse_position_m)},
+                   {"estimate_rmse_velocity_m_s", num(m.estimate_rmse_velocity_m_s)},
+                   {"estimate_ticks", m.estimate_ticks}};
   j["replans"] = m.replans;
   j["mean_replan_us"] = m.mean_replan_us;
   j["video_frames"] = m.video_frames;

@@ -160,6 +160,14 @@ void MetricsObserver::onTick(const Flight& f) {
     if (mode >= 0 && mode < static_cast<int>(planner::kModeCount)) {
       m_.time_in_mode_s[static_cast<std::size_t>(mode)] += f.timestep_s();
     }
+    if (f.targetEstimator() && f.isAt(f.logPeriodTicks())) {
+      const estimation::TargetTrack tr = f.targetTrack(f.time_s());
+      if (tr.valid()) {
+        sums_.est_p_sq += (tr.p_world - f.targetPosition()).squaredNorm();
+        sums_.est_v_sq += (tr.v_world - f.targetPath().velocity()).squaredNorm();
+        ++sums_.n_est;
+      }
+    }
   }
   sample(f);
 }
@@ -198,6 +206,11 @@ void MetricsObserver::onEnd(const Flight& f) {
     m_.mean_render_analytic_diff_d_m = sums_.diff_d / static_cast<double>(sums_.n_both);
     m_.max_render_analytic_diff_d_m = sums_.diff_d_max;
   }
+  if (sums_.n_est) {
+    m_.estimate_rmse_position_m = std::sqrt(sums_.est_p_sq / static_cast<double>(sums_.n_est));
+    m_.estimate_rmse_velocity_m_s = std::sqrt(sums_.est_v_sq / static_cast<double>(sums_.n_est));
+  }
+  m_.estimate_ticks = sums_.n_est;
   m_.mean_replan_us = m_.replans ? sums_.replan_us / static_cast<double>(m_.replans) : 0.0;
   for (int i = 0; i < 2; ++i) {
     const double v = sums_.plan_n[i] ? std::sqrt(sums_.plan_sq[i] / static_cast<double>(sums_.plan_n[i])) : kNaN;

@@ -83,6 +83,13 @@ struct FlightMetrics {
   /// where both are valid.
   double mean_render_analytic_diff_px = kNaN, max_render_analytic_diff_px = kNaN;
   double mean_render_analytic_diff_d_m = kNaN, max_render_analytic_diff_d_m = kNaN;
+  /// Target estimator against the true target (docs/METRICS.md): RMS of the
+  /// position and velocity errors of the estimate predicted to the tick, over
+  /// the log-rate ticks (100 Hz) where a track exists and is not lost; NaN
+  /// without such ticks. estimate_ticks: how many.
+  double estimate_rmse_position_m = kNaN;
+  double estimate_rmse_velocity_m_s = kNaN;
+  long estimate_ticks = 0;
   long replans = 0;                   ///< pilot calls
   double mean_replan_us = 0.0;        ///< wall time of one pilot call
   int video_frames = 0;
@@ -135,6 +142,8 @@ class MetricsObserver : public FlightObserver {
     Vec3 prev_v = Vec3::Zero(), prev_cmd = Vec3::Zero(), prev_ref = Vec3::Zero();
     double cmd_sq = 0.0, ref_sq = 0.0;
     std::uint64_t n_accel = 0;
+    double est_p_sq = 0.0, est_v_sq = 0.0;
+    long n_est = 0;
   } sums_;
   // Plans issued, newest last, kept as long as a lag needs them.
   std::deque<Issued> issued_;
