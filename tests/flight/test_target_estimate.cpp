@@ -1,0 +1,116 @@
+// The target estimator in the loop: fed by every delivered detection (with the
+// pose of its frame time, after the camera latency), handed to pilots as
+// PilotInput::target, and measured against the truth by the MetricsObserver.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <vector>
+
+#include "rmpcatch/flight/flight.hpp"
+#include "rmpcatch/flight/metrics.hpp"
+
+using namespace rmpcatch;
+using namespace rmpcatch::flight;
+
+namespace {
+
+FlightParams followParams(const char* path, double speed, double duration_s) {
+  FlightParams p;
+  p.duration_s = duration_s;
+  p.catch_enabled = false;
+  p.perception.detector = PerceptionParams::Detector::kAnalytic;
+  p.target_path.kind = path;
+  p.target_path.speed_mps = speed;
+  p.planner.target_speed_mps = speed;
+  return p;
+}
+
+// Hovers and records the estimate it is given.
+class EstimateRecordingPilot : public Pilot {
+ public:
+  std::string kind() const override { return "estimate-recording"; }
+  bool usesCamera() const override { return true; }
+  void reset(const PilotSetup& setup) override {
+    calls.clear();
+    start_ = setup.start.p_world;
+  }
+  bool plan(const PilotInput& in, Trajectory& out) override {
+    Call c;
+    c.t_s = in.t_s;
+    c.has_target = in.target != nullptr;
+    if (in.target) c.track = *in.target;
+    calls.push_back(c);
+    out = holdTrajectory(start_, 0.0, in.t_s);
+    return true;
+  }
+  struct Call {
+    double t_s = 0.0;
+    bool has_target = false;
+    estimation::TargetTrack track;
+  };
+  std::vector<Call> calls;
+  Vec3 start_ = Vec3::Zero();
+};
+
+}  // namespace
+
+TEST(TargetEstimate, PilotsGetTheEstimatePredictedToTheCallTimeOnceADetectionArrived) {
+  FlightParams p = followParams("stationary", 0.0, 2.0);
+  p.perception.timing.latency_s = 0.05;
+  auto pilot = std::make_unique<EstimateRecordingPilot>();
+  EstimateRecordingPilot* rec = pilot.get();
+  Flight f(p, std::move(pilot));
+  f.reset(3);
+  f.run();
+  ASSERT_GE(rec->calls.size(), 10u);
+  EXPECT_FALSE(rec->calls[0].has_target) << "no detection delivered at t = 0";
+  for (std::size_t i = 1; i < rec->calls.size(); ++i) {
+    ASSERT_TRUE(rec->calls[i].has_target) << i;
+    EXPECT_EQ(rec->calls[i].track.t_s, rec->calls[i].t_s) << i;
+    EXPECT_TRUE(rec->calls[i].track.valid()) << i;
+  }
+  // A still target, hovering carrier: the estimate ends within 3 of its own
+  // position std of the truth (the depth noise is ~1 m at 15 m), and slow.
+  const estimation::TargetTrack& last = rec->calls.back().track;
+  EXPECT_LT((last.p_world - f.targetPosition()).norm(), 3.0 * last.position_std_m);
+  EXPECT_LT(last.position_std_m, 1.5);
+  EXPECT_LT(last.v_world.norm(), 1.0);
+  EXPECT_GT(f.targetEstimator()->counters().accepted, 50u);
+}
+
+TEST(TargetEstimate, MetricsReportTheEstimateErrorAgainstTheTruth) {
+  for (const char* path : {"linear", "random"}) {
+    FlightParams p = followParams(path, 2.0, 20.0);
+    p.perception.timing.latency_s = 0.05;
+    Flight f(p);
+    MetricsObserver m;
+    f.attach(m);
+    f.reset(5);
+    f.run();
+    f.detach(m);
+    const FlightMetrics& r = m.metrics();
+    std::cout << "[ flight estimate ] " << path << " 2 m/s, rmp pilot, 50 ms latency: outcome " << outcomeName(r.outcome)
+              << ", RMSE position " << r.estimate_rmse_position_m << " m, velocity " << r.estimate_rmse_velocity_m_s
+              << " m/s over " << r.estimate_ticks << " samples; gated " << f.targetEstimator()->counters().gated
+              << ", starts " << f.targetEstimator()->counters().initialisations << "\n";
+    ASSERT_EQ(r.outcome, Outcome::kFollowed) << path;
+    EXPECT_GT(r.estimate_ticks, 1900) << path;  // 100 Hz over ~20 s
+    EXPECT_LT(r.estimate_rmse_position_m, 0.6) << path;
+    EXPECT_LT(r.estimate_rmse_velocity_m_s, 0.8) << path;
+  }
+}
+
+TEST(TargetEstimate, WithoutTheCameraThereIsNoEstimatorAndNoEstimateMetric) {
+  FlightParams p = followParams("stationary", 0.0, 1.0);
+  p.pilot.kind = "hover";
+  Flight f(p);
+  MetricsObserver m;
+  f.attach(m);
+  f.reset(1);
+  f.run();
+  f.detach(m);
+  EXPECT_EQ(f.targetEstimator(), nullptr);
+  EXPECT_EQ(f.targetTrack(0.5).status, estimation::TrackStatus::kNone);
+  EXPECT_TRUE(std::isnan(m.metrics().estimate_rmse_position_m));
+  EXPECT_EQ(m.metrics().estimate_ticks, 0);
+}
