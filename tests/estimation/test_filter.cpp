@@ -25,10 +25,17 @@ TrackSpec spec(PathKind kind, double speed, double duration_s = 20.0) {
   return s;
 }
 
-/// The detection of a point `offset_world` away from what `f` saw.
+/// The detection of a point `offset_world` away from what `f` saw; invalid when
+/// that point is not well in front of the camera (a point behind it would come
+/// back mirrored in front, near the target: not a 10 m jump).
 Detection shifted(const Frame& f, const Vec3& offset_world) {
   const Vec3 z = estimation::positionMeasurement(f.det, f.pose, CameraIntrinsics{}).z_world + offset_world;
   const Vec3 p_cam = cameraFromWorld(f.pose, z);
+  if (!(p_cam.z() > 1.0)) {
+    Detection none = f.det;
+    none.valid = false;
+    return none;
+  }
   const Eigen::Vector2d uv = projectPinhole(CameraIntrinsics{}, p_cam);
   Detection d = f.det;
   d.u_px = uv.x();
@@ -70,7 +77,7 @@ TEST(TargetEstimator, GateRejectsInjected10mJumpsWithoutLosingTheTrack) {
       if (outlier) {
         const Vec3 dir = Vec3(rng.normal(), rng.normal(), rng.normal()).normalized();
         d = shifted(f, 10.0 * dir);
-        if (!(d.d_m > 0.5)) d = f.det;  // the jump landed behind the camera: skip it
+        if (!d.valid) d = f.det;  // the jump landed behind the camera: no outlier this frame
       }
       const UpdateResult res = est.update(d, f.pose);
       if (outlier && d.d_m != f.det.d_m) {
@@ -93,9 +100,7 @@ TEST(TargetEstimator, GateRejectsInjected10mJumpsWithoutLosingTheTrack) {
   std::cout << "[ gating ] injected " << injected << " rejected " << rejected << " other gated " << other_gated
             << " initialisations " << inits << " velocity RMSE " << rmse_v << " m/s\n";
   EXPECT_GT(injected, 500u);
-  // A jump whose direction is nearly along the ray at long range can fall inside
-  // the depth noise's gate; allow 1 in 200.
-  EXPECT_GE(rejected, injected - injected / 200);
+  EXPECT_EQ(rejected, injected);
   EXPECT_LE(other_gated, injected / 100);
   EXPECT_EQ(inits, static_cast<std::uint64_t>(kRuns));
   EXPECT_LT(rmse_v, 0.6);
@@ -116,7 +121,7 @@ TEST(TargetEstimator, WithoutTheGateTheSameOutliersRuinTheEstimate) {
     Detection d = f.det;
     if (f.t_s > 2.0 && k % 10 == 0) {
       d = shifted(f, 10.0 * Vec3(rng.normal(), rng.normal(), rng.normal()).normalized());
-      if (!(d.d_m > 0.5)) d = f.det;
+      if (!d.valid) d = f.det;
     }
     est.update(d, f.pose);
     if (f.t_s > 2.0) {

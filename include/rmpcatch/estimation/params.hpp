@@ -55,13 +55,13 @@ struct EstimatorParams {
   /// models: quiet (q = 0.005 m²/s³: straight flight), random (q = 0.6 m²/s³:
   /// the SPEC random path, whose heading random walk is a white lateral
   /// acceleration of PSD ≈ 0.37 m²/s³ horizontally at 4 m/s) and manoeuvre
-  /// (q = 40 m²/s³, short sojourn: a sudden turn is a velocity step). Chosen
+  /// (q = 15 m²/s³, short sojourn: a sudden turn is a velocity step). Chosen
   /// on the seeds of the consistency tests' exploration (300–399), not on the
   /// tests' own seeds.
   std::vector<MotionModelParams> models = {
       {MotionModelKind::kConstantVelocity, 0.005, 2.0, 0.8},
       {MotionModelKind::kConstantVelocity, 0.6, 4.0, 0.1},
-      {MotionModelKind::kConstantVelocity, 40.0, 0.3, 0.1},
+      {MotionModelKind::kConstantVelocity, 15.0, 0.5, 0.1},
   };
   /// Residual std of the acceleration state in constant-velocity models, m/s²
   /// (keeps the covariance positive definite when a is reset to zero).
