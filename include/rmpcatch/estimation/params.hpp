@@ -56,8 +56,9 @@ struct EstimatorParams {
   /// the SPEC random path, whose heading random walk is a white lateral
   /// acceleration of PSD ≈ 0.37 m²/s³ horizontally at 4 m/s) and manoeuvre
   /// (q = 15 m²/s³, short sojourn: a sudden turn is a velocity step). Chosen
-  /// on the seeds of the consistency tests' exploration (300–399), not on the
-  /// tests' own seeds.
+  /// on exploration seeds of the test generator (100–129, 300–349); the tests'
+  /// own seeds (7000–8299) were seen while writing them, so they are no blind
+  /// hold-out (docs/ESTIMATION.md).
   std::vector<MotionModelParams> models = {
       {MotionModelKind::kConstantVelocity, 0.005, 2.0, 0.8},
       {MotionModelKind::kConstantVelocity, 0.6, 4.0, 0.1},
