@@ -3,54 +3,18 @@
 #include <cmath>
 #include <limits>
 
-#include "rmpcatch/common/camera_model.hpp"
 #include "rmpcatch/planner/planner.hpp"
 
 namespace rmpcatch::flight {
 
-void TrackFilter::update(double t_s, const Vec3& z, double d_m) {
-  const double sigma = cfg_.noise_base_m + cfg_.noise_per_m * d_m;
-  const double r = sigma * sigma;
-  if (valid_ && t_s - t_last_update_s_ > cfg_.drop_after_s) valid_ = false;
-  if (!valid_) {
-    valid_ = true;
-    t_s_ = t_last_update_s_ = t_s;
-    p_ = z;
-    v_.setZero();
-    Ppp_.setConstant(r);
-    Ppv_.setZero();
-    Pvv_.setConstant(cfg_.init_velocity_std_mps * cfg_.init_velocity_std_mps);
-    return;
-  }
-  if (t_s < t_s_) return;  // older than the filter: the pilot only sees the newest frames
-  // Predict to the frame time.
-  const double dt = t_s - t_s_, q = cfg_.accel_psd;
-  p_ += v_ * dt;
-  Ppp_ += 2.0 * dt * Ppv_ + dt * dt * Pvv_ + Vec3::Constant(q * dt * dt * dt / 3.0);
-  Ppv_ += dt * Pvv_ + Vec3::Constant(0.5 * q * dt * dt);
-  Pvv_ += Vec3::Constant(q * dt);
-  t_s_ = t_s;
-  // Gate: the squared Mahalanobis distance of the innovation (3 axes).
-  const Vec3 y = z - p_;
-  const Vec3 S = Ppp_ + Vec3::Constant(r);
-  const double m2 = (y.array().square() / S.array()).sum();
-  if (!(m2 < cfg_.gate_sigma * cfg_.gate_sigma)) return;
-  const Vec3 kp = Ppp_.cwiseQuotient(S), kv = Ppv_.cwiseQuotient(S);
-  p_ += kp.cwiseProduct(y);
-  v_ += kv.cwiseProduct(y);
-  Pvv_ -= kv.cwiseProduct(Ppv_);
-  Ppp_ = (Vec3::Ones() - kp).cwiseProduct(Ppp_);
-  Ppv_ = (Vec3::Ones() - kp).cwiseProduct(Ppv_);
-  t_last_update_s_ = t_s;
-}
-
-planner::TargetPrediction TrackFilter::predict(double t_s) const {
+planner::TargetPrediction predictionOf(const estimation::TargetTrack* track, double accel_weight) {
   planner::TargetPrediction out;
-  if (!valid_ || t_s - t_last_update_s_ > cfg_.drop_after_s) return out;
+  if (!track || !track->valid()) return out;
   out.valid = true;
-  out.t_s = t_s;
-  out.p_world = p_ + v_ * std::max(0.0, t_s - t_s_);
-  out.v_world = v_;
+  out.t_s = track->t_s;
+  out.p_world = track->p_world;
+  out.v_world = track->v_world;
+  out.a_world = accel_weight * track->a_world;
   return out;
 }
 
@@ -65,30 +29,19 @@ InterceptorPilot::InterceptorPilot(const FlightParams& params) : InterceptorPilo
 InterceptorPilot::InterceptorPilot(const FlightParams& params, std::string kind)
     : kind_(std::move(kind)),
       params_(params.planner.interceptor),
-      catching_(params.catch_enabled),
-      camera_(params.perception.intrinsics),
-      filter_(TrackFilter::Params{}) {
+      catching_(params.catch_enabled) {
   planner::validate(params_);
 }
 
 void InterceptorPilot::reset(const PilotSetup& setup) {
-  camera_ = setup.camera;
   planner_ = std::make_unique<planner::InterceptorPlanner>(params_, setup.camera, setup.envelope, catching_);
   planner_->setTerrain(setup.terrain);
-  filter_.reset();
   prediction_ = planner::TargetPrediction{};
 }
 
 bool InterceptorPilot::plan(const PilotInput& in, Trajectory& out) {
-  const CarrierState& s = *in.carrier;
-  if (in.detection && in.detection->valid && in.detection->d_m > 0.0) {
-    const Detection& det = *in.detection;
-    const Vec3 z = s.p_world + s.q_world_body.normalized() *
-                                   backProjectPinhole(camera_, Eigen::Vector2d(det.u_px, det.v_px), det.d_m);
-    filter_.update(det.t_s, z, det.d_m);
-  }
-  prediction_ = filter_.predict(in.t_s);
-  planner_->plan(in.t_s, s, prediction_, out);
+  prediction_ = predictionOf(in.target, params_.target_accel_feedforward);
+  planner_->plan(in.t_s, *in.carrier, prediction_, out);
   return true;
 }
 

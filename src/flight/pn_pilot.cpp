@@ -1,5 +1,6 @@
 // Proportional navigation baseline (registry name "pn"): on the same target
-// track as the interceptor (TrackFilter), aimed at a point standoff_m below
+// estimate as the interceptor (PilotInput::target, constant-velocity
+// prediction), aimed at a point standoff_m below
 // the target (at the target itself once horizontally within catch_radius_m
 // when catching), a = N V_c (Ω × r̂) + k (V_wanted − V_c) r̂ with the line of
 // sight r from the carrier to the aim point, Ω = (r × ṙ)/|r|², V_c = −ṙ·r̂;
@@ -7,7 +8,6 @@
 // aim point moving on at the estimated velocity.
 #include <cmath>
 
-#include "rmpcatch/common/camera_model.hpp"
 #include "rmpcatch/flight/interceptor_pilot.hpp"
 #include "rmpcatch/planner/planner.hpp"
 
@@ -18,27 +18,18 @@ namespace {
 class PnPilot : public Pilot {
  public:
   explicit PnPilot(const FlightParams& params)
-      : p_(params.pilot.pn), catching_(params.catch_enabled), camera_(params.perception.intrinsics),
-        filter_(TrackFilter::Params{}) {}
+      : p_(params.pilot.pn), catching_(params.catch_enabled) {}
   std::string kind() const override { return "pn"; }
   bool usesCamera() const override { return true; }
 
   void reset(const PilotSetup& setup) override {
-    camera_ = setup.camera;
     envelope_ = setup.envelope;
-    filter_.reset();
     track_ = planner::TargetPrediction{};
   }
 
   bool plan(const PilotInput& in, Trajectory& out) override {
     const CarrierState& s = *in.carrier;
-    if (in.detection && in.detection->valid && in.detection->d_m > 0.0) {
-      const Detection& det = *in.detection;
-      const Vec3 z = s.p_world + s.q_world_body.normalized() *
-                                     backProjectPinhole(camera_, Eigen::Vector2d(det.u_px, det.v_px), det.d_m);
-      filter_.update(det.t_s, z, det.d_m);
-    }
-    track_ = filter_.predict(in.t_s);
+    track_ = predictionOf(in.target, 0.0);
     out.t_start_s = in.t_s;
     out.dt_s = kDt;
     out.points.resize(kPoints);
@@ -74,9 +65,7 @@ class PnPilot : public Pilot {
 
   PnParams p_;
   bool catching_;
-  CameraIntrinsics camera_;
   AccelerationEnvelope envelope_;
-  TrackFilter filter_;
   planner::TargetPrediction track_;
   static constexpr int kPoints = 200;
   static constexpr double kDt = 0.01;

@@ -1,8 +1,7 @@
 #pragma once
-// The interceptor profile's pilot (planner.profile: interceptor, pilot.kind: rmp):
-// the interceptor planner (planner/interceptor.hpp) fed with a target
-// prediction. The prediction comes from the pilot's own constant-velocity
-// Kalman filter on the back-projected detections (TrackFilter below).
+// The interceptor profile's pilot (planner.profile: interceptor, pilot.kind: rmp,
+// or pilot.kind: interceptor): the interceptor planner (planner/interceptor.hpp)
+// fed with the flight's target estimate (estimation/, PilotInput::target).
 #include <memory>
 
 #include "rmpcatch/flight/pilot.hpp"
@@ -10,38 +9,10 @@
 
 namespace rmpcatch::flight {
 
-/// A constant-velocity Kalman filter per world axis (state p, v; white
-/// acceleration noise of spectral density q) on target positions. Predicts
-/// through missing detections; a position farther than `gate_sigma` standard
-/// deviations from the prediction is rejected; the track is dropped after
-/// `drop_after_s` without an accepted measurement.
-class TrackFilter {
- public:
-  struct Params {
-    double accel_psd = 2.0;       ///< q, (m/s²)²/Hz
-    double noise_base_m = 0.05;   ///< measurement std = base + per_m · distance
-    double noise_per_m = 0.03;
-    double gate_sigma = 5.0;
-    double drop_after_s = 3.0;
-    double init_velocity_std_mps = 3.0;
-  };
-  explicit TrackFilter(const Params& p) : cfg_(p) {}
-  void reset() { valid_ = false; }
-  /// A measured target position at frame time t_s from distance d_m.
-  void update(double t_s, const Vec3& z_world, double d_m);
-  /// The track at time t (predicted, not stored); invalid without a track.
-  planner::TargetPrediction predict(double t_s) const;
-  bool valid() const { return valid_; }
-
- private:
-  Params cfg_;
-  bool valid_ = false;
-  double t_s_ = 0.0;
-  double t_last_update_s_ = 0.0;
-  Eigen::Vector3d p_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero();
-  // Per axis covariance [[Ppp, Ppv], [Ppv, Pvv]].
-  Eigen::Vector3d Ppp_ = Eigen::Vector3d::Zero(), Ppv_ = Eigen::Vector3d::Zero(), Pvv_ = Eigen::Vector3d::Zero();
-};
+/// The planner's view of the flight's target estimate (PilotInput::target):
+/// invalid when there is none or it is lost; its acceleration scaled by
+/// `accel_weight` (planner.interceptor.target_accel_feedforward).
+planner::TargetPrediction predictionOf(const estimation::TargetTrack* track, double accel_weight);
 
 class InterceptorPilot : public Pilot {
  public:
@@ -63,9 +34,7 @@ class InterceptorPilot : public Pilot {
   std::string kind_;
   planner::InterceptorParams params_;
   bool catching_;
-  CameraIntrinsics camera_;
   std::unique_ptr<planner::InterceptorPlanner> planner_;
-  TrackFilter filter_;
   planner::TargetPrediction prediction_;
 };
 
