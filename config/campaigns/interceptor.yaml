@@ -1,6 +1,9 @@
 # The interceptor's evaluation (issue 9; docs/PLANNER.md "The interceptor",
-# docs/RESULTS.md). Campaign seed 9009: a fresh seed, outside the tuning seeds
-# 1000-1999, never looked at while designing or tuning any pilot here.
+# docs/RESULTS.md). Campaign seed 9010: a fresh seed, outside the tuning seeds
+# 1000-1999, never flown before this evaluation. (Seed 9009 evaluated the
+# first design, before the final-approach exit radius and the IMM estimate;
+# docs/RESULTS.md says what it gave. A design change after an evaluation is
+# evaluated again on a fresh seed.)
 # 50 seeds a cell, common seeds (paired comparisons), analytic detector.
 # rmpcatch campaign config/campaigns/interceptor.yaml --jobs 2
 name: interceptor
@@ -10,10 +13,11 @@ description: >-
   protocol: stationary, linear 1-5 m/s, random 2-4 m/s, a ±3 m zigzag at 3 m/s,
   a sudden 90° turn at 4 m/s; ground dive and mountain (catching off, success =
   followed); off-protocol linear 2 m/s cells (1280x960 camera with f = 900 px;
-  15 Hz camera with 50 ms latency; initial yaw 90°; 600 px initial image error).
-  50 seeds a cell, 40 s, analytic detector.
+  15 Hz camera with 50 ms latency; initial yaw 90°; 600 px initial image error);
+  the rendered detector on linear 2 and 4 m/s and random 4 m/s. 50 seeds a
+  cell, 40 s, analytic detector unless the cell says rendered.
 scenario: ../scenarios/catch_stationary.yaml
-seed: 9009
+seed: 9010
 seeds_per_cell: 50
 common_seeds: true
 success: caught
@@ -53,3 +57,6 @@ cells:
     set: {target.path: linear, target.speed_mps: 2.0, carrier.yaw_deg: 90.0}
   - name: px600_linear_2ms
     set: {target.path: linear, target.speed_mps: 2.0, target.pixel_error_px: 600.0}
+  - {name: rendered_linear_2ms, set: {target.path: linear, target.speed_mps: 2.0, detector.kind: rendered}}
+  - {name: rendered_linear_4ms, set: {target.path: linear, target.speed_mps: 4.0, detector.kind: rendered}}
+  - {name: rendered_random_4ms, set: {target.path: random, target.speed_mps: 4.0, detector.kind: rendered}}
