@@ -12,7 +12,7 @@ scenario:
 pilot:
   # Who makes the carrier's reference trajectory, by name from the pilot
   # registry (docs/PILOTS.md):
-  #   rmp       - the thesis's RMP planner, replanning from camera detections
+  #   rmp       - the RMP planner of planner.profile (interceptor by default, or thesis)
   #   waypoints - the built-in waypoint mission (carrier.waypoints), no camera
   #   hover     - hold carrier.start, no camera
   #   pursuit   - plain pursuit of a point below the detected target (the
@@ -20,7 +20,7 @@ pilot:
   #   interceptor - the interceptor planner (as rmp with planner.profile: interceptor)
   #   pn        - proportional navigation on a tracked estimate, aimed below
   #               the target, plans kept in the airframe envelope (a baseline)
-  # rmp flies planner.profile: thesis (the thesis's planner) or interceptor.
+  # rmp flies planner.profile: interceptor (default) or thesis (the thesis's planner).
   kind: rmp
   pursuit:
     standoff_m: 5.0          # follow this far below the target, m

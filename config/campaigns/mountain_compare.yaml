@@ -26,6 +26,7 @@ seeds_per_cell: 10
 common_seeds: true
 success: not_crashed
 set:
+  planner.profile: thesis          # the thesis planner (the default profile is the interceptor)
   detector.kind: analytic
 cells:
   - {name: full_mountain, scenario: ../scenarios/mountain.yaml, group: mountain, label: full}

@@ -12,6 +12,7 @@ seed: 2020
 seeds_per_cell: 15
 success: followed
 set:
+  planner.profile: thesis          # the thesis planner (the default profile is the interceptor)
   # Ours: the braking look-ahead of prevent ground crash (docs/SAFETY.md).
   planner.switches.ground_braking_decel_mps2: 3.0
   scenario.duration_s: 20.0

@@ -13,6 +13,7 @@ seeds_per_cell: 50
 common_seeds: true
 success: caught
 set:
+  planner.profile: thesis          # the thesis planner (the default profile is the interceptor)
   scenario.duration_s: 40.0
   detector.kind: analytic
   planner.switches.catching_enabled: true

@@ -8,6 +8,7 @@ seed: 7
 seeds_per_cell: 2
 success: followed
 set:
+  planner.profile: thesis          # the thesis planner (the default profile is the interceptor)
   scenario.duration_s: 4.0
   detector.kind: analytic
 axes:

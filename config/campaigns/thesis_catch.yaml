@@ -16,6 +16,7 @@ seed: 2020
 seeds_per_cell: 15
 success: caught
 set:
+  planner.profile: thesis          # the thesis planner (the default profile is the interceptor)
   scenario.duration_s: 40.0
   detector.kind: analytic
   planner.switches.catching_enabled: true

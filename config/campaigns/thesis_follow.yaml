@@ -15,6 +15,7 @@ seed: 2020
 seeds_per_cell: 15
 success: followed
 set:
+  planner.profile: thesis          # the thesis planner (the default profile is the interceptor)
   scenario.duration_s: 20.0
   detector.kind: analytic
   planner.switches.catching_enabled: false

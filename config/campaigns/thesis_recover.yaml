@@ -15,6 +15,7 @@ seeds_per_cell: 5
 common_seeds: true
 success: followed
 set:
+  planner.profile: thesis          # the thesis planner (the default profile is the interceptor)
   detector.kind: analytic
 cells:
   - name: recover

@@ -15,6 +15,7 @@ seed: 2020
 seeds_per_cell: 10
 success: not_crashed
 set:
+  planner.profile: thesis          # the thesis planner (the default profile is the interceptor)
   detector.kind: analytic
 cells:
   - name: mountain

@@ -27,6 +27,7 @@ target:
   theta_min_deg: 90.0
   theta_max_deg: 90.0
 planner:
+  profile: thesis            # this scenario shows a mode of the thesis planner (docs/SAFETY.md)
   switches:
     catching_enabled: false
     recover_distance_enabled: false

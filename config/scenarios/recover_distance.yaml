@@ -28,6 +28,7 @@ target:
   theta_min_deg: 15.0
   theta_max_deg: 15.0
 planner:
+  profile: thesis            # this scenario shows a mode of the thesis planner (docs/SAFETY.md)
   switches:
     catching_enabled: false
     recover_distance_enabled: true

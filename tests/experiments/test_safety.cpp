@@ -18,9 +18,11 @@ namespace {
 
 constexpr const char* kPgcOff = "planner.switches.prevent_ground_crash_enabled=false";
 
-FlightMetrics fly(const std::string& name, const std::vector<std::string>& sets = {}) {
+// These are the thesis planner's safety modes (thesis §4.1.4): its profile is set explicitly.
+FlightMetrics fly(const std::string& name, std::vector<std::string> sets = {}) {
   FlightOptions o;
   o.keep_series = true;
+  sets.insert(sets.begin(), "planner.profile=thesis");
   return runFlight(
       loadScenario(std::string(RMPCATCH_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml", sets), o);
 }
