@@ -38,26 +38,11 @@ rmp::SoftNormalization loadSoft(const ConfigNode& n, const std::string& sigma_ke
 
 planner::InterceptorParams loadInterceptor(const ConfigNode& n, int num_points, double dt_s) {
   planner::InterceptorParams p;
-  p.follow_height_m = n.getDouble("follow_height_m", Range::closed(0.5, 30.0));
-  p.time_to_go_min_s = n.getDouble("time_to_go_min_s", Range::closed(0.1, 10.0));
-  p.closing_speed_base_mps = n.getDouble("closing_speed_base_mps", Range::openClosed(0.0, 30.0));
-  p.closing_speed_gain = n.getDouble("closing_speed_gain", Range::closed(0.0, 5.0));
-  p.velocity_gain_per_s = n.getDouble("velocity_gain_per_s", Range::openClosed(0.0, 50.0));
-  p.target_accel_feedforward = n.getDouble("target_accel_feedforward", Range::closed(0.0, 1.0));
-  p.capture_speed_mps = n.getDouble("capture_speed_mps", Range::openClosed(0.0, 10.0));
-  p.final_enter_radius_m = n.getDouble("final_enter_radius_m", Range::openClosed(0.0, 5.0));
-  p.final_exit_radius_m = n.getDouble("final_exit_radius_m", Range::closed(p.final_enter_radius_m, 10.0));
-  p.final_velocity_gain_per_s = n.getDouble("final_velocity_gain_per_s", Range::openClosed(0.0, 50.0));
-  p.view_margin = n.getDouble("view_margin", Range::open(0.0, 1.0));
-  p.view_gain_per_s2 = n.getDouble("view_gain_per_s2", Range::closed(0.0, 100.0));
-  p.view_metric = n.getDouble("view_metric", Range::closed(0.0, 1000.0));
-  p.ground_band_m = n.getDouble("ground_band_m", Range::closed(0.0, 20.0));
-  p.ground_decel_mps2 = n.getDouble("ground_decel_mps2", Range::openClosed(0.0, 9.0));
-  p.ground_lookahead_s = n.getDouble("ground_lookahead_s", Range::closed(0.0, 10.0));
-  p.ground_lookahead_samples = n.getInt("ground_lookahead_samples", Range::closed(1.0, 50.0));
-  p.ground_gain_per_s = n.getDouble("ground_gain_per_s", Range::openClosed(0.0, 50.0));
-  p.ground_metric = n.getDouble("ground_metric", Range::closed(0.0, 1e4));
-  p.envelope_margin = n.getDouble("envelope_margin", Range::openClosed(0.0, 1.0));
+  for (const planner::InterceptorField& f : planner::interceptorFields()) p.*f.member = n.getDouble(f.key, f.range);
+  p.ground_lookahead_samples = n.getInt("ground_lookahead_samples", planner::kLookaheadSamples);
+  if (p.final_exit_radius_m < p.final_enter_radius_m) {
+    n.fail("final_exit_radius_m", "must be >= final_enter_radius_m (" + std::to_string(p.final_enter_radius_m) + ")");
+  }
   p.num_points = num_points;  // the horizon is shared with the thesis planner (planner.horizon)
   p.dt_s = dt_s;
   return p;

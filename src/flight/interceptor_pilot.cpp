@@ -1,9 +1,6 @@
 #include "rmpcatch/flight/interceptor_pilot.hpp"
 
-#include <cmath>
 #include <limits>
-
-#include "rmpcatch/planner/planner.hpp"
 
 namespace rmpcatch::flight {
 
@@ -18,16 +15,14 @@ planner::TargetPrediction predictionOf(const estimation::TargetTrack* track, dou
   return out;
 }
 
-// Registered as "interceptor"; the rmp pilot's factory makes one named "rmp"
-// when planner.profile is interceptor.
+// Registered as "interceptor"; the rmp pilot's factory makes one too when
+// planner.profile is interceptor (its kind is then "rmp", as configured).
 std::unique_ptr<Pilot> makeInterceptorPilot(const FlightParams& params) {
-  return std::make_unique<InterceptorPilot>(params, params.pilot.kind == "rmp" ? "rmp" : "interceptor");
+  return std::make_unique<InterceptorPilot>(params);
 }
 
-InterceptorPilot::InterceptorPilot(const FlightParams& params) : InterceptorPilot(params, "interceptor") {}
-
-InterceptorPilot::InterceptorPilot(const FlightParams& params, std::string kind)
-    : kind_(std::move(kind)),
+InterceptorPilot::InterceptorPilot(const FlightParams& params)
+    : kind_(params.pilot.kind),
       params_(params.planner.interceptor),
       catching_(params.catch_enabled) {
   planner::validate(params_);

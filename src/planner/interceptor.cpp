@@ -15,40 +15,46 @@ namespace {
 
 constexpr double kAccelHorizonS = 2.0;  // the target's estimated acceleration acts at most this long
 
-void require(bool ok, const char* field, const std::string& range) {
-  if (!ok) throw std::invalid_argument(std::string("planner.interceptor.") + field + ": must be " + range);
+void require(bool ok, const std::string& field, const std::string& range) {
+  if (!ok) throw std::invalid_argument("planner.interceptor." + field + ": must be in " + range);
 }
 
 }  // namespace
 
+const std::vector<InterceptorField>& interceptorFields() {
+  using P = InterceptorParams;
+  static const std::vector<InterceptorField> kFields = {
+      {"follow_height_m", &P::follow_height_m, Range::closed(0.5, 30.0)},
+      {"time_to_go_min_s", &P::time_to_go_min_s, Range::closed(0.1, 10.0)},
+      {"closing_speed_base_mps", &P::closing_speed_base_mps, Range::openClosed(0.0, 30.0)},
+      {"closing_speed_gain", &P::closing_speed_gain, Range::closed(0.0, 5.0)},
+      {"velocity_gain_per_s", &P::velocity_gain_per_s, Range::openClosed(0.0, 50.0)},
+      {"target_accel_feedforward", &P::target_accel_feedforward, Range::closed(0.0, 1.0)},
+      {"capture_speed_mps", &P::capture_speed_mps, Range::openClosed(0.0, 10.0)},
+      {"final_enter_radius_m", &P::final_enter_radius_m, Range::openClosed(0.0, 5.0)},
+      {"final_exit_radius_m", &P::final_exit_radius_m, Range::openClosed(0.0, 10.0)},
+      {"final_velocity_gain_per_s", &P::final_velocity_gain_per_s, Range::openClosed(0.0, 50.0)},
+      {"view_margin", &P::view_margin, Range::open(0.0, 1.0)},
+      {"view_gain_per_s2", &P::view_gain_per_s2, Range::closed(0.0, 100.0)},
+      {"view_metric", &P::view_metric, Range::closed(0.0, 1000.0)},
+      {"ground_band_m", &P::ground_band_m, Range::closed(0.0, 20.0)},
+      {"ground_decel_mps2", &P::ground_decel_mps2, Range::openClosed(0.0, 9.0)},
+      {"ground_lookahead_s", &P::ground_lookahead_s, Range::closed(0.0, 10.0)},
+      {"ground_gain_per_s", &P::ground_gain_per_s, Range::openClosed(0.0, 50.0)},
+      {"ground_metric", &P::ground_metric, Range::closed(0.0, 1e4)},
+      {"envelope_margin", &P::envelope_margin, Range::openClosed(0.0, 1.0)},
+  };
+  return kFields;
+}
+
 void validate(const InterceptorParams& p) {
-  require(p.follow_height_m >= 0.5 && p.follow_height_m <= 30.0, "follow_height_m", "in [0.5, 30] m");
-  require(p.time_to_go_min_s >= 0.1 && p.time_to_go_min_s <= 10.0, "time_to_go_min_s", "in [0.1, 10] s");
-  require(p.closing_speed_base_mps > 0.0 && p.closing_speed_base_mps <= 30.0, "closing_speed_base_mps",
-          "in (0, 30] m/s");
-  require(p.closing_speed_gain >= 0.0 && p.closing_speed_gain <= 5.0, "closing_speed_gain", "in [0, 5]");
-  require(p.velocity_gain_per_s > 0.0 && p.velocity_gain_per_s <= 50.0, "velocity_gain_per_s", "in (0, 50] 1/s");
-  require(p.target_accel_feedforward >= 0.0 && p.target_accel_feedforward <= 1.0, "target_accel_feedforward",
-          "in [0, 1]");
-  require(p.capture_speed_mps > 0.0 && p.capture_speed_mps <= 10.0, "capture_speed_mps", "in (0, 10] m/s");
-  require(p.final_enter_radius_m > 0.0 && p.final_enter_radius_m <= 5.0, "final_enter_radius_m", "in (0, 5] m");
-  require(p.final_exit_radius_m >= p.final_enter_radius_m && p.final_exit_radius_m <= 10.0, "final_exit_radius_m",
-          "in [final_enter_radius_m, 10] m");
-  require(p.final_velocity_gain_per_s > 0.0 && p.final_velocity_gain_per_s <= 50.0, "final_velocity_gain_per_s",
-          "in (0, 50] 1/s");
-  require(p.view_margin > 0.0 && p.view_margin < 1.0, "view_margin", "in (0, 1)");
-  require(p.view_gain_per_s2 >= 0.0 && p.view_gain_per_s2 <= 100.0, "view_gain_per_s2", "in [0, 100] 1/s²");
-  require(p.view_metric >= 0.0 && p.view_metric <= 1000.0, "view_metric", "in [0, 1000]");
-  require(p.ground_band_m >= 0.0 && p.ground_band_m <= 20.0, "ground_band_m", "in [0, 20] m");
-  require(p.ground_decel_mps2 > 0.0 && p.ground_decel_mps2 <= 9.0, "ground_decel_mps2", "in (0, 9] m/s²");
-  require(p.ground_lookahead_s >= 0.0 && p.ground_lookahead_s <= 10.0, "ground_lookahead_s", "in [0, 10] s");
-  require(p.ground_lookahead_samples >= 1 && p.ground_lookahead_samples <= 50, "ground_lookahead_samples",
-          "an integer in [1, 50]");
-  require(p.ground_gain_per_s > 0.0 && p.ground_gain_per_s <= 50.0, "ground_gain_per_s", "in (0, 50] 1/s");
-  require(p.ground_metric >= 0.0 && p.ground_metric <= 1e4, "ground_metric", "in [0, 1e4]");
-  require(p.envelope_margin > 0.0 && p.envelope_margin <= 1.0, "envelope_margin", "in (0, 1]");
-  require(p.num_points >= 2 && p.num_points <= 100000, "num_points", "an integer in [2, 100000]");
-  require(p.dt_s > 0.0 && p.dt_s <= 1.0, "dt_s", "in (0, 1] s");
+  for (const InterceptorField& f : interceptorFields()) require(f.range.contains(p.*f.member), f.key, f.range.str());
+  require(p.final_exit_radius_m >= p.final_enter_radius_m, "final_exit_radius_m",
+          "[final_enter_radius_m, 10]");
+  require(kLookaheadSamples.contains(p.ground_lookahead_samples), "ground_lookahead_samples",
+          "integers " + kLookaheadSamples.str());
+  require(p.num_points >= 2 && p.num_points <= 100000, "num_points", "integers [2, 100000]");
+  require(p.dt_s > 0.0 && p.dt_s <= 1.0, "dt_s", "(0, 1]");
 }
 
 Vec3 TargetPrediction::positionAt(double t) const {

@@ -16,8 +16,8 @@ planner::TargetPrediction predictionOf(const estimation::TargetTrack* track, dou
 
 class InterceptorPilot : public Pilot {
  public:
+  /// kind() is params.pilot.kind: "interceptor", or "rmp" under the interceptor profile.
   explicit InterceptorPilot(const FlightParams& params);
-  explicit InterceptorPilot(const FlightParams& params, std::string kind);
   std::string kind() const override { return kind_; }
   bool usesCamera() const override { return true; }
   void reset(const PilotSetup& setup) override;

@@ -19,8 +19,10 @@
 // It never reads target.speed_mps or planner.target_speed_mps. No MuJoCo, no
 // I/O; it allocates only when the output trajectory must grow.
 #include <functional>
+#include <vector>
 
 #include "rmpcatch/common/envelope.hpp"
+#include "rmpcatch/common/range.hpp"
 #include "rmpcatch/common/types.hpp"
 
 namespace rmpcatch::planner {
@@ -57,6 +59,18 @@ struct InterceptorParams {
   int num_points = 200;
   double dt_s = 0.01;
 };
+
+/// Every real-valued parameter with its key (config/planner.yaml `interceptor:`)
+/// and allowed range, stated once: the loader checks the YAML against it and
+/// validate() checks values set from code. final_exit_radius_m must also be at
+/// least final_enter_radius_m; ground_lookahead_samples is an integer in kLookaheadSamples.
+struct InterceptorField {
+  const char* key;
+  double InterceptorParams::*member;
+  Range range;
+};
+const std::vector<InterceptorField>& interceptorFields();
+inline const Range kLookaheadSamples = Range::closed(1.0, 50.0);
 
 /// Throws std::invalid_argument naming the field and the allowed range.
 void validate(const InterceptorParams& p);
