@@ -51,6 +51,25 @@ vehicle:
   motor_tau_up_s: 0.0125     # first-order motor lag, thrust rising, s (RotorS firefly)
   motor_tau_down_s: 0.025    # ... thrust falling, s
   motors_off_at_s: -1.0      # failure injection: all rotors stop at this time, s; negative = never
+  # Drag (docs/DYNAMICS.md): on | off | auto (= off under planner.profile thesis,
+  # the SPEC's airless world; on otherwise). Airspeed is relative to the wind.
+  aerodynamics: auto
+  rotor_drag_coeff: 8.06428e-5       # λ of F = -|ω| λ v⊥ per rotor, N/(rad/s · m/s), [0, 1e-2] (RotorS firefly)
+  thrust_coeff: 8.54858e-6           # k_T of T = k_T ω², to get ω from thrust, N/(rad/s)², (0, 1e-3] (RotorS firefly)
+  body_drag_coeff: [0.02, 0.02, 0.05] # c of F = -c |v| v per body axis, N/(m/s)², [0, 10] (ours)
+
+wind:
+  # The air (docs/DYNAMICS.md); still by default. It pushes the carrier (through
+  # vehicle.aerodynamics) and displaces the target from its path.
+  mean_mps: [0.0, 0.0, 0.0]  # mean wind, world ENU, m/s, each [-50, 50]
+  gusts: []                  # list of {start_s, duration_s, peak_mps: [x, y, z]}: 1 - cos bumps
+  turbulence:                # Dryden (MIL-F-8785C), in the mean wind's axes (u along, v lateral, w up)
+    enabled: false
+    sigma_mps: [1.46, 1.46, 0.77]  # intensities σ_u, σ_v, σ_w, m/s, [0, 20] (light, at 10 m)
+    length_m: [67.6, 67.6, 10.0]   # scale lengths L_u, L_v, L_w, m, (0, 5000] (at 10 m)
+  target_drag_per_s: 0.3     # how the wind moves the target: drag / mass, 1/s, [0, 10]
+  target_hold_omega_rad_s: 1.0  # ... against its position hold of this bandwidth, rad/s, (0, 20]
+  target_hold_damping: 1.0   # ... and damping ratio, (0, 5]
 
 target:
   # stationary | linear | random | scripted (SPEC "The experiments") | zigzag | turn
@@ -99,6 +118,13 @@ sim:
   log_rate_hz: 100.0         # log.csv rate; must divide the physics rate
 
 outcome:
+  # box: SPEC, caught inside the catch_horizontal_m x catch_vertical_m box; the
+  # target touches nothing. net: caught when the target's centre passes down
+  # through the carrier's net ring at most capture_speed_max_mps relative to it;
+  # faster, or touching the carrier's body, is `collision`. auto = box under
+  # planner.profile thesis, net otherwise.
+  catch_rule: auto
+  capture_speed_max_mps: 3.0 # net rule, m/s, (0, 50]
   lost_after_s: 1.0          # no valid detection this long -> lost
   catch_horizontal_m: 0.6    # caught: horizontal centre distance below this ...
   catch_vertical_m: 0.25     # ... and vertical distance below this

@@ -170,7 +170,7 @@ std::vector<std::string> resultsHeader(const CampaignInfo& c) {
   std::vector<std::string> h = {"cell", "index", "seed"};
   for (const auto& k : c.key_columns) h.push_back(k);
   for (const char* k : {"outcome", "success", "sim_time_s", "physics_steps", "time_to_catch_s",
-                        "capture_relative_speed_mps", "capture_horizontal_miss_m"}) {
+                        "capture_relative_speed_mps", "capture_horizontal_miss_m", "collision_relative_speed_mps"}) {
     h.push_back(k);
   }
   for (const char* k : kModeColumns) h.push_back(k);
@@ -195,7 +195,8 @@ bool flightSucceeded(SuccessCriterion c, Outcome o) {
   switch (c) {
     case SuccessCriterion::kFollowed: return o == Outcome::kFollowed;
     case SuccessCriterion::kCaught: return o == Outcome::kCaught;
-    case SuccessCriterion::kNotCrashed: return o != Outcome::kCrashed && o != Outcome::kDiverged && o != Outcome::kError;
+    case SuccessCriterion::kNotCrashed:
+      return o != Outcome::kCrashed && o != Outcome::kDiverged && o != Outcome::kError && o != Outcome::kCollision;
   }
   return false;
 }
@@ -220,6 +221,7 @@ std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, c
   r.push_back(fmtDouble(m.time_to_catch_s));
   r.push_back(fmtDouble(m.capture_relative_speed_mps));
   r.push_back(fmtDouble(m.capture_horizontal_miss_m));
+  r.push_back(fmtDouble(m.collision_relative_speed_mps));
   for (double t : m.time_in_mode_s) r.push_back(fmtDouble(t));
   for (double x : {m.mean_pixel_error_px, pix.value(), m.mean_horizontal_error_m, hor.value(), m.mean_distance_m,
                    dist.value(), m.final_distance_m, m.min_ground_clearance_m, min_target, m.max_detection_gap_s,

@@ -81,7 +81,13 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
   j["time_to_catch_s"] = num(m.time_to_catch_s);
   j["capture"] = {{"relative_speed_mps", num(m.capture_relative_speed_mps)},
                   {"horizontal_miss_m", num(m.capture_horizontal_miss_m)},
-                  {"vertical_offset_m", num(m.capture_vertical_offset_m)}};
+                  {"vertical_offset_m", num(m.capture_vertical_offset_m)},
+                  {"relative_velocity_mps", {num(m.capture_relative_velocity_mps.x()), num(m.capture_relative_velocity_mps.y()),
+                                             num(m.capture_relative_velocity_mps.z())}}};
+  if (m.outcome == Outcome::kCollision) {
+    j["collision"] = {{"relative_speed_mps", num(m.collision_relative_speed_mps)},
+                      {"body_contact", m.collision_contact}};
+  }
   j["mean_distance_m"] = m.mean_distance_m;
   j["final_distance_m"] = m.final_distance_m;
   j["mean_horizontal_error_m"] = m.mean_horizontal_error_m;

@@ -66,6 +66,28 @@ ScenarioParams loadScenario(const Config& config) {
   s.world.motor.tau_up_s = ve.getDouble("motor_tau_up_s", Range{0.0, 1.0, true, false});
   s.world.motor.tau_down_s = ve.getDouble("motor_tau_down_s", Range{0.0, 1.0, true, false});
   s.motors_off_at_s = ve.getDouble("motors_off_at_s", Range::closed(-1, 3600));
+  const std::string aero = ve.getEnum("aerodynamics", {"auto", "on", "off"});
+  const bool thesis_profile = root.child("planner").getEnum("profile", {"thesis", "interceptor"}) == "thesis";
+  s.world.aero.enabled = aero == "on" || (aero == "auto" && !thesis_profile);
+  s.world.aero.rotor_drag_coeff = ve.getDouble("rotor_drag_coeff", Range::closed(0, 1e-2));
+  s.world.aero.thrust_coeff = ve.getDouble("thrust_coeff", Range::openClosed(0, 1e-3));
+  s.world.aero.body_drag_coeff = ve.getVec3("body_drag_coeff", Range::closed(0, 10));
+
+  const ConfigNode wi = root.child("wind");
+  s.wind.mean_mps = wi.getVec3("mean_mps", Range::closed(-50, 50));
+  for (const ConfigNode& g : wi.getList("gusts")) {
+    g.checkKeys({"start_s", "duration_s", "peak_mps"});
+    s.wind.gusts.push_back({g.getDouble("start_s", Range::closed(0, 3600)),
+                            g.getDouble("duration_s", Range::openClosed(0, 3600)),
+                            g.getVec3("peak_mps", Range::closed(-50, 50))});
+  }
+  const ConfigNode tu = wi.child("turbulence");
+  s.wind.turbulence.enabled = tu.getBool("enabled");
+  s.wind.turbulence.sigma_mps = tu.getVec3("sigma_mps", Range::closed(0, 20));
+  s.wind.turbulence.length_m = tu.getVec3("length_m", Range::openClosed(0, 5000));
+  s.target_wind.drag_per_s = wi.getDouble("target_drag_per_s", Range::closed(0, 10));
+  s.target_wind.hold_omega_rad_s = wi.getDouble("target_hold_omega_rad_s", Range::openClosed(0, 20));
+  s.target_wind.hold_damping = wi.getDouble("target_hold_damping", Range::openClosed(0, 5));
 
   const ConfigNode ta = root.child("target");
   auto& tp = s.target_path;
@@ -130,6 +152,10 @@ ScenarioParams loadScenario(const Config& config) {
   stepsPerPeriod(s.log_rate_hz, s.world.timestep_s, si, "log_rate_hz");
 
   const ConfigNode oc = root.child("outcome");
+  const std::string rule = oc.getEnum("catch_rule", {"auto", "box", "net"});
+  s.outcome.catch_rule = rule == "net" || (rule == "auto" && !thesis_profile) ? flight::OutcomeParams::CatchRule::kNet
+                                                                              : flight::OutcomeParams::CatchRule::kBox;
+  s.outcome.capture_speed_max_mps = oc.getDouble("capture_speed_max_mps", Range::openClosed(0, 50));
   s.outcome.lost_after_s = oc.getDouble("lost_after_s", Range{0.0, 3600.0, true, false});
   s.outcome.catch_horizontal_m = oc.getDouble("catch_horizontal_m", Range{0.0, 10.0, true, false});
   s.outcome.catch_vertical_m = oc.getDouble("catch_vertical_m", Range{0.0, 10.0, true, false});

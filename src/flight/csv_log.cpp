@@ -33,6 +33,9 @@ void CsvLogObserver::onStart(const Flight& f) {
       "thrust0_n,thrust1_n,thrust2_n,thrust3_n,thrust4_n,thrust5_n,"
       "target_x_m,target_y_m,target_z_m,distance_m,clearance_m,"
       "mode,det_valid,det_u_px,det_v_px,det_d_m";
+  // The air, only when there is any (logs of the airless thesis world unchanged).
+  air_ = f.params().wind.enabled() || f.params().world.aero.enabled;
+  if (air_) text_ += ",wind_x_mps,wind_y_mps,wind_z_mps,aero_fx_n,aero_fy_n,aero_fz_n";
   for (const std::string& c : f.pilot().logColumns()) text_ += "," + c;
   text_ += '\n';
 }
@@ -62,6 +65,7 @@ void CsvLogObserver::onTick(const Flight& f) {
   add(f.cameraOn() && mode >= 0 ? static_cast<double>(mode) : nan);
   add(det.valid ? 1.0 : 0.0);
   add(det.valid ? det.u_px : nan), add(det.valid ? det.v_px : nan), add(det.valid ? det.d_m : nan);
+  if (air_) add(f.wind()), add(f.world().aeroWrench().force_world);
   pilot_values_.clear();
   f.pilot().logValues(pilot_values_);
   for (double x : pilot_values_) add(x);

@@ -21,6 +21,7 @@ const char* outcomeName(Outcome o) {
     case Outcome::kTimeout: return "timeout";
     case Outcome::kDiverged: return "diverged";
     case Outcome::kError: return "error";
+    case Outcome::kCollision: return "collision";
   }
   return "?";
 }
@@ -90,8 +91,15 @@ void Flight::init() {
   pilot_ticks_ = periodTicks(params_.planner_rate_hz, dt_, "sim.planner_rate_hz");
   log_ticks_ = periodTicks(params_.log_rate_hz, dt_, "sim.log_rate_hz");
 
-  world_ = std::make_unique<sim::World>(params_.world, res_->scenes);
   camera_on_ = pilot_->usesCamera();
+  // The net rule is an interception rule: pilots without the camera (hover,
+  // waypoints) fly past an intangible target, as under the box rule.
+  net_rule_ = params_.outcome.catch_rule == OutcomeParams::CatchRule::kNet && camera_on_;
+  params_.world.target_collision = net_rule_;  // contacts decide `collision`
+  world_ = std::make_unique<sim::World>(params_.world, res_->scenes);
+  if (net_rule_ && !world_->net().present) {
+    throw ParamError("outcome.catch_rule", "net needs a carrier model with a net ring (geoms named net_rim*); use box");
+  }
   catch_rule_ = params_.catch_enabled && camera_on_;
   {
     // The collective limits must bracket the weight of the model's airframe.
@@ -159,6 +167,16 @@ void Flight::reset(std::uint64_t seed) {
   world_->setHoverThrust();  // the carrier starts hovering (SPEC)
   target_ = std::make_unique<sim::TargetPath>(params_.target_path, target0, streamSeed(seed, SeedStream::kTargetPath),
                                               [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); });
+  if (params_.wind.enabled()) {
+    wind_ = std::make_unique<sim::WindField>(params_.wind, streamSeed(seed, SeedStream::kWind), dt_);
+    drift_ = std::make_unique<sim::TargetDrift>(params_.target_wind);
+  } else {
+    wind_.reset();
+    drift_.reset();
+  }
+  world_->setWind(wind());
+  capture_ = CaptureEvent{};
+  have_prev_rel_ = false;
   controller_->reset();
   // Until the pilot's first trajectory: hold the start.
   controller_->setTrajectory(holdTrajectory(params_.carrier_start, params_.carrier_yaw_rad));
@@ -287,7 +305,14 @@ bool Flight::step() {
     throw;
   }
   target_->advance(dt_);
-  world_->setTargetPosition(target_->position());
+  if (wind_) {
+    drift_->advance(wind_->velocity(), dt_);  // the wind of the step just flown
+    wind_->advance();
+    world_->setWind(wind_->velocity());
+    world_->setTargetPosition(target_->position() + drift_->offset());
+  } else {
+    world_->setTargetPosition(target_->position());
+  }
   physics_steps_ = k + 1;
   sim_time_s_ = static_cast<double>(k + 1) * dt_;
   tick_ = k + 1;
@@ -298,6 +323,8 @@ bool Flight::step() {
     endWith(Outcome::kDiverged, sim_time_s_);
   } else if (world_->carrierTouchesTerrain()) {
     endWith(Outcome::kCrashed, sim_time_s_);
+  } else if (net_rule_) {
+    netRule(after);
   } else if (catch_rule_) {
     const Vec3 d = world_->targetPosition() - after.p_world;
     if (d.head<2>().norm() < params_.outcome.catch_horizontal_m && std::fabs(d.z()) < params_.outcome.catch_vertical_m) {
@@ -306,6 +333,45 @@ bool Flight::step() {
   }
   if (!ended() && tick_ >= n_ticks_) finish();
   return !ended();
+}
+
+Vec3 Flight::targetVelocity() const {
+  return drift_ ? Vec3(target_->velocity() + drift_->velocity()) : target_->velocity();
+}
+
+// The net rule, on the state after a physics step: a contact of the target with
+// the carrier's body is a collision; the target's centre passing down through
+// the ring plane inside the ring is a capture, if slow enough (else a collision).
+void Flight::netRule(const CarrierState& after) {
+  const Mat3 R = after.q_world_body.toRotationMatrix();
+  const Vec3 rel = R.transpose() * (world_->targetPosition() - after.p_world);
+  const Vec3 v_rel = targetVelocity() - after.v_world;
+  const sim::NetRing& net = world_->net();
+  auto record = [&](const Vec3& point, bool contact) {
+    capture_.happened = true;
+    capture_.t_s = sim_time_s_;
+    capture_.point_body = point;
+    capture_.miss_m = point.head<2>().norm();
+    capture_.relative_velocity_world = v_rel;
+    capture_.contact = contact;
+  };
+  if (world_->carrierTouchesTarget()) {
+    record(rel, true);
+    endWith(Outcome::kCollision, sim_time_s_);
+    return;
+  }
+  if (catch_rule_ && have_prev_rel_ && prev_rel_body_.z() >= net.height_m && rel.z() < net.height_m) {
+    const double s = (prev_rel_body_.z() - net.height_m) / (prev_rel_body_.z() - rel.z());
+    const Vec3 cross = prev_rel_body_ + s * (rel - prev_rel_body_);
+    if (cross.head<2>().norm() < net.radius_m) {
+      record(cross, false);
+      endWith(v_rel.norm() <= params_.outcome.capture_speed_max_mps ? Outcome::kCaught : Outcome::kCollision,
+              sim_time_s_);
+      return;
+    }
+  }
+  prev_rel_body_ = rel;
+  have_prev_rel_ = true;
 }
 
 void Flight::run() {

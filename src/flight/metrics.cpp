@@ -164,7 +164,7 @@ void MetricsObserver::onTick(const Flight& f) {
       const estimation::TargetTrack tr = f.targetTrack(f.time_s());
       if (tr.valid()) {
         sums_.est_p_sq += (tr.p_world - f.targetPosition()).squaredNorm();
-        sums_.est_v_sq += (tr.v_world - f.targetPath().velocity()).squaredNorm();
+        sums_.est_v_sq += (tr.v_world - f.targetVelocity()).squaredNorm();
         ++sums_.n_est;
       }
     }
@@ -184,11 +184,21 @@ void MetricsObserver::onEnd(const Flight& f) {
   }
   const sim::World& world = f.world();
   const CarrierState fin = world.carrierState();
-  if (f.outcome() == Outcome::kCaught) {
+  const CaptureEvent& cap = f.capture();
+  if (f.outcome() == Outcome::kCaught && cap.happened) {  // net rule
+    m_.capture_relative_velocity_mps = cap.relative_velocity_world;
+    m_.capture_relative_speed_mps = cap.relative_velocity_world.norm();
+    m_.capture_horizontal_miss_m = cap.miss_m;
+    m_.capture_vertical_offset_m = cap.point_body.z();
+  } else if (f.outcome() == Outcome::kCaught) {  // box rule
     const Vec3 d = world.targetPosition() - fin.p_world;
-    m_.capture_relative_speed_mps = (f.targetPath().velocity() - fin.v_world).norm();
+    m_.capture_relative_velocity_mps = f.targetVelocity() - fin.v_world;
+    m_.capture_relative_speed_mps = m_.capture_relative_velocity_mps.norm();
     m_.capture_horizontal_miss_m = d.head<2>().norm();
     m_.capture_vertical_offset_m = d.z();
+  } else if (f.outcome() == Outcome::kCollision) {
+    m_.collision_relative_speed_mps = cap.relative_velocity_world.norm();
+    m_.collision_contact = cap.contact;
   }
   m_.final_distance_m = (world.targetPosition() - fin.p_world).norm();
   m_.min_ground_clearance_m = std::min(m_.min_ground_clearance_m, world.groundClearance());

@@ -81,6 +81,18 @@ MjcfText embeddedText(const WorldParams& p, const Terrain& terrain) {
                             {"size", fmt(tp.half_size_m) + " " + fmt(tp.half_size_m) + " " +
                                          fmt(std::max(terrain.maxHeight(), 1e-3)) + " 0.5"}});
     }
+    if (base == "target.xml" && p.target_collision) {
+      // The net catch rule's contacts: a disc over the target's rotors, hidden
+      // (group 3), touching what has contype 1 (the carrier's collision geoms)
+      // and nothing else (contype 0: not the terrain, conaffinity 1 only).
+      const std::string open = "<body name=\"target\"";
+      const std::size_t at = text.find(open);
+      const std::size_t end = at == std::string::npos ? at : text.find('>', at);
+      if (end == std::string::npos) throw ModelError("scene '" + p.scene + "': target.xml has no body 'target'");
+      text.insert(end + 1,
+                  "\n      <geom name=\"target_collision\" type=\"cylinder\" size=\"0.15 0.025\" contype=\"0\" "
+                  "conaffinity=\"1\" group=\"3\" density=\"0\" rgba=\"1 0 1 0.3\"/>");
+    }
     t.files.emplace_back(base, std::move(text));
   }
   return t;
@@ -278,7 +290,11 @@ std::optional<std::vector<NamePair>> worldContactPairs(const mjModel* m) {
       for (int g1 = m->body_geomadr[b1]; g1 < m->body_geomadr[b1] + m->body_geomnum[b1]; ++g1) {
         for (int g2 = m->body_geomadr[b2]; g2 < m->body_geomadr[b2] + m->body_geomnum[b2]; ++g2) {
           if (filteredOut(m, g1, g2)) continue;
-          if (b1 != 0) return std::nullopt;  // subject to the broad phase's pruning
+          // Pairs of moving bodies are subject to the broad phase's pruning; a
+          // static or mocap body (weld id 0: the net rule's target) is listed
+          // too: pruning drops only pairs too far apart to touch, so the list
+          // gives the same contacts (the net rule ends the flight at the first).
+          if (b1 != 0 && m->body_weldid[b1] != 0 && m->body_weldid[b2] != 0) return std::nullopt;
           if (!usedByName(m, mjOBJ_GEOM, g1) || !usedByName(m, mjOBJ_GEOM, g2)) return std::nullopt;
           pairs.emplace_back(mj_id2name(m, mjOBJ_GEOM, g1), mj_id2name(m, mjOBJ_GEOM, g2));
         }
@@ -368,6 +384,7 @@ std::string sceneKey(const WorldParams& p) {
   k += "camera_fovy_deg=" + exact(p.camera_fovy_deg) + "\n";
   k += "offscreen_px=" + std::to_string(p.offscreen_width_px) + "x" + std::to_string(p.offscreen_height_px) + "\n";
   k += std::string("separate_render_model=") + (p.separate_render_model ? "1" : "0") + "\n";
+  if (p.target_collision) k += "target_collision=1\n";  // absent when off: keys of older scenes unchanged
   return k;
 }
 
@@ -452,6 +469,43 @@ void CompiledScene::compile(const WorldParams& params) {
   configure(render_, params);
   if (split()) configure(physics_, params);
   extractVehicle();
+  extractNet();
+  if (params.target_collision) {
+    bool touchable = false;
+    const int tb = ids_.target_body;
+    for (int g = physics_->body_geomadr[tb]; g < physics_->body_geomadr[tb] + physics_->body_geomnum[tb]; ++g) {
+      touchable = touchable || physics_->geom_contype[g] != 0 || physics_->geom_conaffinity[g] != 0;
+    }
+    if (!touchable) throw ModelError(what + ": outcome.catch_rule net (the default outside planner.profile thesis) needs a "
+                                         "colliding geom on body 'target' (contype or conaffinity not 0); add one or "
+                                         "set outcome.catch_rule: box");
+  }
+}
+
+void CompiledScene::extractNet() {
+  // Rim capsules: each end point pos ± R(quat) (0, 0, half length), in the carrier frame.
+  const mjModel* m = render_;
+  net_ = NetRing{};
+  double z_sum = 0.0;
+  int n = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    if (!name || std::strncmp(name, "net_rim", 7) != 0 || m->geom_bodyid[g] != ids_.carrier_body) continue;
+    if (m->geom_type[g] != mjGEOM_CAPSULE) continue;
+    const mjtNum* q = m->geom_quat + 4 * g;
+    const Quat quat(q[0], q[1], q[2], q[3]);
+    const Vec3 axis = quat * Vec3(0, 0, m->geom_size[3 * g + 1]);
+    const Vec3 pos(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
+    for (const Vec3& e : {Vec3(pos + axis), Vec3(pos - axis)}) {
+      net_.radius_m = std::max(net_.radius_m, e.head<2>().norm());
+      z_sum += e.z();
+      ++n;
+    }
+  }
+  if (n > 0) {
+    net_.present = true;
+    net_.height_m = z_sum / n;
+  }
 }
 
 void CompiledScene::configure(mjModel* m, const WorldParams& params) const {

@@ -171,6 +171,15 @@ void World::step() {
     thrust_state_[k] += (e > 0 ? a_up : a_down) * e;
     d_->ctrl[ids.rotor_actuators[static_cast<std::size_t>(k)]] = thrust_state_[k];
   }
+  if (params_.aero.enabled) {
+    aero_ = aerodynamicWrench(params_.aero, vehicle(), carrierState(), wind_,
+                              std::vector<double>(thrust_state_.begin(), thrust_state_.end()));
+    mjtNum* f = d_->xfrc_applied + 6 * ids.carrier_body;  // world frame, at the centre of mass
+    for (int i = 0; i < 3; ++i) {
+      f[i] = aero_.force_world[i];
+      f[3 + i] = aero_.torque_world[i];
+    }
+  }
   guarded([this] { mj_step(m_, d_); });
 }
 
@@ -211,6 +220,23 @@ bool World::carrierTouchesTerrain() const {
   }
   return false;
 }
+
+bool World::carrierTouchesTarget() const {
+  const SceneIds& ids = scene_->ids();
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    const int b1 = m_->geom_bodyid[c.geom1];
+    const int b2 = m_->geom_bodyid[c.geom2];
+    const int r1 = m_->body_rootid[b1];
+    const int r2 = m_->body_rootid[b2];
+    if ((r1 == ids.carrier_body && b2 == ids.target_body) || (r2 == ids.carrier_body && b1 == ids.target_body)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+const NetRing& World::net() const { return scene_->net(); }
 
 bool World::diverged() const {
   if (d_->warning[mjWARN_BADQACC].number > 0 || d_->warning[mjWARN_BADQPOS].number > 0 ||

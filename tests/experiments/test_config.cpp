@@ -271,3 +271,41 @@ TEST(Config, PilotKindIsOneOfTheRegisteredPilots) {
   const std::string e = errorOf([&] { loadScenario(c); });
   EXPECT_EQ(e, "p.yaml: pilot.kind: must be one of {rmp, interceptor, waypoints, hover, pursuit, pn}, got 'autopilot'");
 }
+
+TEST(Config, CatchRuleAndDragFollowTheProfileUnlessSet) {
+  using Rule = flight::OutcomeParams::CatchRule;
+  const ScenarioParams def = loadScenario("", {});
+  EXPECT_EQ(def.outcome.catch_rule, Rule::kNet);  // the interceptor profile's world
+  EXPECT_TRUE(def.world.aero.enabled);
+  EXPECT_FALSE(def.wind.enabled());
+  const ScenarioParams thesis = loadScenario("", {"planner.profile=thesis"});
+  EXPECT_EQ(thesis.outcome.catch_rule, Rule::kBox);  // the SPEC's
+  EXPECT_FALSE(thesis.world.aero.enabled);
+  const ScenarioParams mixed =
+      loadScenario("", {"planner.profile=thesis", "outcome.catch_rule=net", "vehicle.aerodynamics=on"});
+  EXPECT_EQ(mixed.outcome.catch_rule, Rule::kNet);
+  EXPECT_TRUE(mixed.world.aero.enabled);
+  EXPECT_FALSE(loadScenario("", {"vehicle.aerodynamics=off"}).world.aero.enabled);
+  EXPECT_EQ(loadScenario("", {"outcome.catch_rule=box"}).outcome.catch_rule, Rule::kBox);
+}
+
+TEST(Config, WindKeysLoadAndAreChecked) {
+  const ScenarioParams s = loadScenario(
+      "", {"wind.mean_mps=[3, 0, 0]", "wind.turbulence.enabled=true",
+           "wind.gusts=[{start_s: 2, duration_s: 1.5, peak_mps: [0, 4, 0]}]"});
+  EXPECT_EQ(s.wind.mean_mps, Vec3(3, 0, 0));
+  EXPECT_TRUE(s.wind.turbulence.enabled);
+  ASSERT_EQ(s.wind.gusts.size(), 1u);
+  EXPECT_EQ(s.wind.gusts[0].peak_mps, Vec3(0, 4, 0));
+  EXPECT_EQ(s.wind.gusts[0].duration_s, 1.5);
+  std::string e = errorOf([] { loadScenario("", {"wind.mean_mps=[80, 0, 0]"}); });
+  EXPECT_NE(e.find("wind.mean_mps"), std::string::npos) << e;
+  EXPECT_NE(e.find("[-50, 50]"), std::string::npos) << e;
+  e = errorOf([] { loadScenario("", {"wind.gusts=[{start_s: 2, length_s: 1}]"}); });
+  EXPECT_NE(e.find("length_s"), std::string::npos) << e;
+  e = errorOf([] { loadScenario("", {"outcome.catch_rule=bag"}); });
+  EXPECT_NE(e.find("outcome.catch_rule"), std::string::npos) << e;
+  EXPECT_NE(e.find("net"), std::string::npos) << e;
+  e = errorOf([] { loadScenario("", {"outcome.capture_speed_max_mps=0"}); });
+  EXPECT_NE(e.find("outcome.capture_speed_max_mps"), std::string::npos) << e;
+}

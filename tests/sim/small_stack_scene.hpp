@@ -16,13 +16,21 @@ inline std::string writeSmallStackScene(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   const fs::path models = fs::path(RMPCATCH_SOURCE_DIR) / "models";
   fs::create_directories(dir);
-  for (const char* f : {"hexacopter.xml", "target.xml"}) {
-    fs::copy_file(models / f, dir / f, fs::copy_options::overwrite_existing);
-  }
-  std::ifstream in(models / "scene_flat.xml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string xml = ss.str();
+  auto read = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  fs::copy_file(models / "hexacopter.xml", dir / "hexacopter.xml", fs::copy_options::overwrite_existing);
+  // A user scene flown under the net catch rule needs a target it can touch.
+  std::string target = read(models / "target.xml");
+  const std::size_t body = target.find("<body name=\"target\"");
+  const std::size_t body_end = body == std::string::npos ? body : target.find('>', body);
+  if (body_end == std::string::npos) throw std::runtime_error("target.xml: no body 'target'");
+  target.insert(body_end + 1, "\n<geom name=\"touch\" type=\"sphere\" size=\"0.15\" contype=\"0\" conaffinity=\"1\" group=\"3\" density=\"0\"/>");
+  std::ofstream(dir / "target.xml") << target;
+  std::string xml = read(models / "scene_flat.xml");
   const std::size_t open = xml.find("<mujoco");
   const std::size_t end = open == std::string::npos ? open : xml.find('>', open);
   if (end == std::string::npos) throw std::runtime_error("scene_flat.xml: no <mujoco> element");

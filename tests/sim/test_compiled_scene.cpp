@@ -325,3 +325,15 @@ TEST(CompiledScene, UserSceneWithItsOwnContactPairsKeepsDynamicCollision) {
   EXPECT_EQ(s.physicsModel()->opt.collision, mjCOL_ALL);
   std::filesystem::remove_all(dir);
 }
+
+TEST(CompiledScene, TouchableTargetKeepsListedContactPairs) {
+  sim::WorldParams plain, net;
+  net.target_collision = true;
+  const sim::CompiledScene a(plain), b(net);
+  EXPECT_NE(sim::sceneKey(plain), sim::sceneKey(net));
+  EXPECT_GT(a.listedContactPairs(), 0);
+  // The carrier's collision geoms against the target's disc come on top.
+  EXPECT_GT(b.listedContactPairs(), a.listedContactPairs());
+  EXPECT_EQ(b.physicsModel()->ngeom, a.physicsModel()->ngeom + 1);
+  EXPECT_EQ(b.net().radius_m, a.net().radius_m);
+}

@@ -12,6 +12,7 @@ enum class SeedStream : std::uint64_t {
   kTargetPath = 2,   ///< the target's path (direction, random walk)
   // 3 was never used.
   kCameraNoise = 4,  ///< the Gauss–Markov detection noise
+  kWind = 5,         ///< the Dryden turbulence
 };
 
 /// The seed of `stream` of the flight seeded with `flight_seed`.

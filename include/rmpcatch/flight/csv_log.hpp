@@ -23,6 +23,7 @@ class CsvLogObserver : public FlightObserver {
   std::string text_;
   std::vector<double> pilot_values_;
   bool first_ = true;
+  bool air_ = false;  // wind / drag columns
 };
 
 /// `x` as "%.10g" (round-trip enough for logs), "nan" for NaN, appended to `out`.

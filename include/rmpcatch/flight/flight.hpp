@@ -50,7 +50,19 @@ class ParamError : public std::invalid_argument {
 };
 
 /// How a flight ended (summary.json "outcome").
-enum class Outcome { kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError };
+enum class Outcome { kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError, kCollision };
+
+/// The moment the target met the net or the carrier (net catch rule).
+struct CaptureEvent {
+  bool happened = false;
+  double t_s = 0.0;
+  /// Where the target's centre crossed the ring plane, in the carrier frame
+  /// (for a contact: the target's centre at the contact), m.
+  Vec3 point_body = Vec3::Zero();
+  double miss_m = 0.0;                     ///< distance of that point from the ring's axis, m
+  Vec3 relative_velocity_world = Vec3::Zero();  ///< target minus carrier velocity, m/s
+  bool contact = false;                    ///< ended by a contact with the carrier's body
+};
 const char* outcomeName(Outcome o);
 
 /// Kept across flights by a worker: compiling a scene costs ~25 ms and making a
@@ -114,6 +126,12 @@ class Flight {
   /// The carrier at the start of the current tick (what pilot and controller saw).
   const CarrierState& carrier() const { return state_; }
   Vec3 targetPosition() const { return world_->targetPosition(); }
+  /// The target's true velocity (its path's, plus the wind's push when the wind is on).
+  Vec3 targetVelocity() const;
+  /// The wind now (zero in still air).
+  Vec3 wind() const { return wind_ ? wind_->velocity() : Vec3::Zero(); }
+  /// Net catch rule: the capture or collision that ended the flight.
+  const CaptureEvent& capture() const { return capture_; }
   const sim::TargetPath& targetPath() const { return *target_; }
   const Pilot& pilot() const { return *pilot_; }
   Pilot& mutablePilot() { return *pilot_; }
@@ -147,12 +165,19 @@ class Flight {
   void endWith(Outcome o, double sim_time_s);
   void finish();
   void cameraTick(std::uint64_t k, double t);
+  void netRule(const CarrierState& after);
 
   FlightParams params_;
   FlightResources local_resources_;
   FlightResources* res_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::TargetPath> target_;
+  std::unique_ptr<sim::WindField> wind_;     // null in still air
+  std::unique_ptr<sim::TargetDrift> drift_;  // null in still air
+  bool net_rule_ = false;
+  bool have_prev_rel_ = false;
+  Vec3 prev_rel_body_ = Vec3::Zero();        // target relative to the carrier, carrier frame, last tick
+  CaptureEvent capture_;
   std::unique_ptr<Pilot> pilot_;
   std::unique_ptr<control::TrackingController> controller_;
   AccelerationEnvelope envelope_;

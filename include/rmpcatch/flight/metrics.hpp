@@ -41,10 +41,18 @@ struct FlightMetrics {
   double min_ground_clearance_m = std::numeric_limits<double>::infinity();
   double time_to_catch_s = kNaN;
   /// At the catch (caught flights only): |v_target − v_carrier| and the target
-  /// centre's horizontal and vertical offsets from the carrier's centre.
+  /// centre's horizontal and vertical offsets from the carrier's centre. Box
+  /// rule: world-frame offsets at the catch; net rule: where the target's
+  /// centre crossed the ring plane, in the carrier frame (horizontal = distance
+  /// from the ring's axis, vertical = the ring's height).
   double capture_relative_speed_mps = kNaN;
   double capture_horizontal_miss_m = kNaN;
   double capture_vertical_offset_m = kNaN;
+  Vec3 capture_relative_velocity_mps = Vec3::Constant(kNaN);  ///< target − carrier velocity at the catch (world)
+  /// Outcome collision only: |v_target − v_carrier| when the target hit the
+  /// carrier or passed the ring too fast, and whether it was a body contact.
+  double collision_relative_speed_mps = kNaN;
+  bool collision_contact = false;
   double mean_distance_m = 0.0;       ///< carrier-target distance, mean over log samples
   double final_distance_m = 0.0;
   double mean_pixel_error_px = kNaN;  ///< mean |u, v| of the valid detections (real camera)

@@ -14,12 +14,21 @@
 #include "rmpcatch/render/detector.hpp"
 #include "rmpcatch/render/video.hpp"
 #include "rmpcatch/sim/target_path.hpp"
+#include "rmpcatch/sim/wind.hpp"
 #include "rmpcatch/sim/world.hpp"
 
 namespace rmpcatch::flight {
 
-/// The outcome rules (SPEC "The experiments").
+/// The outcome rules (SPEC "The experiments"; the net rule is ours, issue 10).
 struct OutcomeParams {
+  /// box: SPEC, caught inside catch_horizontal_m x catch_vertical_m around the
+  /// carrier's centre, the target touches nothing. net: caught when the
+  /// target's centre passes down through the net ring (sim::NetRing) at most
+  /// capture_speed_max_mps relative to the carrier; faster, or any contact of
+  /// the target with the carrier's body, ends the flight as `collision`.
+  enum class CatchRule { kBox, kNet };
+  CatchRule catch_rule = CatchRule::kBox;
+  double capture_speed_max_mps = 3.0;
   double lost_after_s = 1.0;        ///< no valid detection this long → lost
   double catch_horizontal_m = 0.6;  ///< caught: horizontal centre distance below this ...
   double catch_vertical_m = 0.25;   ///< ... and vertical distance below this
@@ -104,6 +113,10 @@ struct FlightParams {
   sim::TargetPathParams target_path;
 
   sim::WorldParams world;
+  /// The air (issue 10; docs/DYNAMICS.md): the wind acts on the carrier through
+  /// world.aero and displaces the target from its path (target_wind) when on.
+  sim::WindParams wind;
+  sim::TargetWindResponse target_wind;
   double motors_off_at_s = -1.0;  ///< failure injection; negative = never
   double planner_rate_hz = 10.0;  ///< pilot rate; must divide the physics rate
   double log_rate_hz = 100.0;     ///< log and running metrics; must divide the physics rate

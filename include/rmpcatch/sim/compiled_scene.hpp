@@ -66,12 +66,15 @@ class CompiledScene {
   const SceneIds& ids() const { return ids_; }
   /// Mass, inertia and rotor layout as the model has them.
   const VehicleParams& vehicle() const { return vehicle_; }
+  /// The carrier's net ring, from the render model's "net_rim*" capsules.
+  const NetRing& net() const { return net_; }
 
  private:
   void compile(const WorldParams& params);
   void configure(mjModel* m, const WorldParams& params) const;
   void findIds(const std::string& what);
   void extractVehicle();
+  void extractNet();
 
   std::string key_;
   Terrain terrain_;
@@ -80,6 +83,7 @@ class CompiledScene {
   std::string why_not_split_;
   SceneIds ids_;
   VehicleParams vehicle_;
+  NetRing net_;
 };
 
 /// Everything in `params` that changes the compiled models (not the motor lag).

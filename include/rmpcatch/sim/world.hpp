@@ -14,6 +14,7 @@
 
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/common/vehicle.hpp"
+#include "rmpcatch/sim/aerodynamics.hpp"
 #include "rmpcatch/sim/terrain.hpp"
 
 namespace rmpcatch::sim {
@@ -51,6 +52,20 @@ struct WorldParams {
   /// false: the full MJCF for physics too (one model, as before the split),
   /// to compare against; mj_step then costs ~3x as much (docs/PERFORMANCE.md).
   bool separate_render_model = true;
+  /// The target gets a collision geom ("target_collision", a 0.15 m-radius disc
+  /// 0.05 m thick, touching carrier geoms only) so that contacts can decide a
+  /// `collision` (the net catch rule). Off: the target touches nothing (SPEC).
+  bool target_collision = false;
+  /// Drag on the carrier (aerodynamics.hpp); airspeed is relative to setWind().
+  AeroParams aero;
+};
+
+/// The net on top of the carrier, from the model's "net_rim*" geoms: a ring of
+/// `radius_m` at `height_m` above the carrier's origin (body z).
+struct NetRing {
+  bool present = false;
+  double radius_m = 0.0;
+  double height_m = 0.0;
 };
 
 /// Installs MuJoCo error/warning handlers (idempotent, thread-safe) so that
@@ -104,7 +119,13 @@ class World {
   void setRotorCommands(const RotorArray& thrust_n);  ///< commanded thrusts, clamped to limits
   const RotorArray& rotorThrusts() const { return thrust_state_; }  ///< after the motor lag
 
-  /// One physics step: motor lag, then mj_step.
+  /// The wind the carrier's aerodynamics sees from now on (world frame, m/s).
+  void setWind(const Vec3& wind_world) { wind_ = wind_world; }
+  const Vec3& wind() const { return wind_; }
+  /// The aerodynamic wrench applied in the last step (zero when aero is off).
+  const Wrench& aeroWrench() const { return aero_; }
+
+  /// One physics step: motor lag, aerodynamic forces, then mj_step.
   void step();
   double time() const { return d_->time; }
   CarrierState carrierState() const;
@@ -115,6 +136,10 @@ class World {
   double terrainHeight(double x, double y) const;
   /// Any contact of a carrier geom with the ground or terrain.
   bool carrierTouchesTerrain() const;
+  /// Any contact of a carrier geom with a target geom (only with target_collision).
+  bool carrierTouchesTarget() const;
+  /// The net ring of the carrier model (present = false when it has none).
+  const NetRing& net() const;
   /// MuJoCo reported instability (bad qacc, NaN) or the state is not finite.
   bool diverged() const;
   /// A MuJoCo error ended this world (SimulationError was thrown): its data is
@@ -137,6 +162,8 @@ class World {
   mjData* d_ = nullptr;
   RotorArray thrust_cmd_{};
   RotorArray thrust_state_{};
+  Vec3 wind_ = Vec3::Zero();
+  Wrench aero_;
   std::string error_;  ///< the SimulationError text once failed
 };
 
