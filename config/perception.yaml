@@ -12,6 +12,10 @@ camera:
   fy_px: 1140.0
   rate_hz: 30.0              # camera frames per second, (0, 500]
   latency_s: 0.0             # frame → planner delay, s, [0, 1]
+  # Random frame losses (docs/DYNAMICS.md): a long-run fraction dropout_rate of
+  # frames is lost (no detection), in runs of dropout_mean_burst_frames on average.
+  dropout_rate: 0.0          # [0, 0.9]
+  dropout_mean_burst_frames: 1.0  # >= 1, and rate/(1 - rate) <= this (1/(1 - rate): independent losses)
   # Resolution the rendered detector works at (same aspect as the nominal image;
   # intrinsics are scaled, output stays in nominal pixels). 0 = nominal.
   detection_width_px: 0

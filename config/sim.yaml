@@ -71,6 +71,20 @@ wind:
   target_hold_omega_rad_s: 1.0  # ... against its position hold of this bandwidth, rad/s, (0, 20]
   target_hold_damping: 1.0   # ... and damping ratio, (0, 5]
 
+odometry:
+  # What the carrier knows of its own state (docs/DYNAMICS.md): off = the truth
+  # (SPEC). On: white noise per physics step plus biases that random-walk; the
+  # controller, the pilot and the target estimator see it, metrics the truth.
+  noise: false
+  position_std_m: 0.02             # white noise std per sample, m, [0, 10]
+  velocity_std_mps: 0.05           # m/s, [0, 10]
+  attitude_std_deg: 0.5            # deg (a small rotation in the body frame), [0, 45]
+  rate_std_radps: 0.01             # body rates, rad/s, [0, 10]
+  position_walk_m_per_sqrt_s: 0.01     # bias random walks: bias std after t s = walk * sqrt(t), [0, 10]
+  velocity_walk_mps_per_sqrt_s: 0.005  # [0, 10]
+  attitude_walk_deg_per_sqrt_s: 0.05   # [0, 45]
+  rate_walk_radps_per_sqrt_s: 0.001    # [0, 10]
+
 target:
   # stationary | linear | random | scripted (SPEC "The experiments") | zigzag | turn
   # (evasive, ours: docs/CONFIG.md)

@@ -33,7 +33,14 @@ Mat3 whiteNoiseCovCamera(const SensorNoiseModel& m, double f, const Vec3& p_cam)
   N(1, 1) = s_xy;
   N.col(2) = s_z * p_cam / p_cam.z();
   // A floor keeps the covariance positive definite when both white terms are 0.
-  return N * N.transpose() + 1e-10 * Mat3::Identity();
+  Mat3 W = N * N.transpose() + 1e-10 * Mat3::Identity();
+  if (m.pose_position_std_m > 0.0 || m.pose_attitude_std_rad > 0.0) {
+    // Pose error: position, isotropic; attitude δθ ~ N(0, σ² I) moves p by δθ × p,
+    // whose covariance is σ² (|p|² I − p pᵀ).
+    const double sp = m.pose_position_std_m, sa = m.pose_attitude_std_rad;
+    W += sp * sp * Mat3::Identity() + sa * sa * (p_cam.squaredNorm() * Mat3::Identity() - p_cam * p_cam.transpose());
+  }
+  return W;
 }
 
 PositionMeasurement positionMeasurement(const Detection& det, const CarrierState& pose, const CameraIntrinsics& k) {

@@ -20,6 +20,13 @@ flight::PerceptionParams loadPerception(const ConfigNode& root) {
   }
   c.timing.rate_hz = cam.getDouble("rate_hz", Range{0.0, 500.0, true, false});
   c.timing.latency_s = cam.getDouble("latency_s", Range::closed(0.0, 1.0));
+  c.dropouts.rate = cam.getDouble("dropout_rate", Range::closed(0.0, 0.9));
+  c.dropouts.mean_burst_frames = cam.getDouble("dropout_mean_burst_frames", Range::closed(1.0, 1000.0));
+  if (c.dropouts.rate / (1.0 - c.dropouts.rate) > c.dropouts.mean_burst_frames) {
+    cam.fail("dropout_mean_burst_frames", "must be >= dropout_rate / (1 - dropout_rate) = " +
+                                              std::to_string(c.dropouts.rate / (1.0 - c.dropouts.rate)) + ", got " +
+                                              std::to_string(c.dropouts.mean_burst_frames));
+  }
   const int dw = cam.getInt("detection_width_px", Range::closed(0, 8192));
   const int dh = cam.getInt("detection_height_px", Range::closed(0, 8192));
   if ((dw == 0) != (dh == 0)) cam.fail("detection_height_px", "detection_width_px and _height_px must both be 0 or both set");

@@ -89,6 +89,18 @@ ScenarioParams loadScenario(const Config& config) {
   s.target_wind.hold_omega_rad_s = wi.getDouble("target_hold_omega_rad_s", Range::openClosed(0, 20));
   s.target_wind.hold_damping = wi.getDouble("target_hold_damping", Range::openClosed(0, 5));
 
+  const ConfigNode od = root.child("odometry");
+  auto& o = s.odometry;
+  o.enabled = od.getBool("noise");
+  o.position_std_m = od.getDouble("position_std_m", Range::closed(0, 10));
+  o.velocity_std_mps = od.getDouble("velocity_std_mps", Range::closed(0, 10));
+  o.attitude_std_rad = od.getDouble("attitude_std_deg", Range::closed(0, 45)) * kDeg;
+  o.rate_std_radps = od.getDouble("rate_std_radps", Range::closed(0, 10));
+  o.position_walk_m_per_sqrt_s = od.getDouble("position_walk_m_per_sqrt_s", Range::closed(0, 10));
+  o.velocity_walk_mps_per_sqrt_s = od.getDouble("velocity_walk_mps_per_sqrt_s", Range::closed(0, 10));
+  o.attitude_walk_rad_per_sqrt_s = od.getDouble("attitude_walk_deg_per_sqrt_s", Range::closed(0, 45)) * kDeg;
+  o.rate_walk_radps_per_sqrt_s = od.getDouble("rate_walk_radps_per_sqrt_s", Range::closed(0, 10));
+
   const ConfigNode ta = root.child("target");
   auto& tp = s.target_path;
   tp.kind = ta.getEnum("path", {"stationary", "linear", "random", "scripted", "zigzag", "turn"});

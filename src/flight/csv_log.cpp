@@ -49,7 +49,7 @@ void CsvLogObserver::add(double x) {
 void CsvLogObserver::onTick(const Flight& f) {
   if (!f.isAt(f.logPeriodTicks())) return;
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  const CarrierState& state = f.carrier();
+  const CarrierState& state = f.trueCarrier();
   const Quat& q = state.q_world_body;
   const TrajectoryPoint& r = f.control().reference;
   const Vec3 tp = f.targetPosition();

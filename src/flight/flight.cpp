@@ -39,7 +39,8 @@ struct CameraPipeline {
   CameraPipeline(const PerceptionParams& p, double dt, std::uint64_t seed)
       : clock(p.timing.rate_hz, dt),
         latency_ticks(delayTicks(p.timing.latency_s, dt)),
-        noise(p.noise, CameraModel(p.intrinsics), streamSeed(seed, SeedStream::kCameraNoise)) {}
+        noise(p.noise, CameraModel(p.intrinsics), streamSeed(seed, SeedStream::kCameraNoise)),
+        dropouts(p.dropouts, streamSeed(seed, SeedStream::kDropouts)) {}
   struct Pending {
     std::uint64_t deliver_tick;
     Detection det;
@@ -48,6 +49,7 @@ struct CameraPipeline {
   EventClock clock;
   std::uint64_t latency_ticks;
   perception::GaussMarkovNoise noise;
+  perception::Dropouts dropouts;
   std::deque<Pending> queue;
   long frames = 0;
 };
@@ -194,6 +196,10 @@ void Flight::reset(std::uint64_t seed) {
       ep.noise.target_size_m = np.target_size_m;
       ep.noise.correlation_time_s = np.correlation_time_s;
     }
+    if (params_.odometry.enabled) {  // the carrier's pose is known only as well as its odometry
+      ep.noise.pose_position_std_m = params_.odometry.position_std_m;
+      ep.noise.pose_attitude_std_rad = params_.odometry.attitude_std_rad;
+    }
     estimator_ = std::make_unique<estimation::TargetEstimator>(ep, params_.perception.intrinsics);
   }
   pilot_track_ = estimation::TargetTrack{};
@@ -211,7 +217,11 @@ void Flight::reset(std::uint64_t seed) {
   sim_time_s_ = 0.0;
   outcome_ = Outcome::kRunning;
   error_.clear();
-  state_ = world_->carrierState();
+  odometry_ = params_.odometry.enabled
+                  ? std::make_unique<perception::OdometryNoise>(params_.odometry, streamSeed(seed, SeedStream::kOdometry))
+                  : nullptr;
+  truth_ = world_->carrierState();
+  state_ = odometry_ ? odometry_->measure(truth_, 0.0) : truth_;
   last_frame_ = Detection{};
   have_fresh_ = false;
   last_valid_t_s_ = 0.0;
@@ -224,6 +234,7 @@ void Flight::cameraTick(std::uint64_t k, double t) {
   if (cam.clock.due(k)) {
     const Detection raw = detector_->detect(*world_, t);
     last_frame_ = cam.noise.apply(raw);
+    if (cam.dropouts.drop()) last_frame_.valid = false;  // lost: as a frame without the target
     cam.queue.push_back({k + cam.latency_ticks, last_frame_, state_});
     ++cam.frames;
     cam.clock.fired(k);
@@ -251,7 +262,8 @@ bool Flight::step() {
     return false;
   }
   const double t = static_cast<double>(k) * dt_;
-  state_ = world_->carrierState();
+  truth_ = world_->carrierState();
+  state_ = odometry_ ? odometry_->measure(truth_, dt_) : truth_;
 
   if (camera_on_) {
     cameraTick(k, t);

@@ -70,7 +70,7 @@ void MetricsObserver::onPilotCall(const Flight& f, const PilotCall& call) {
 }
 
 void MetricsObserver::onControl(const Flight& f, const control::ControlOutput& u) {
-  const CarrierState& s = f.carrier();
+  const CarrierState& s = f.trueCarrier();
   const double t = f.time_s();
   sums_.sq_err += (s.p_world - u.reference.p_world).squaredNorm();
   ++sums_.n_ctrl;
@@ -105,7 +105,7 @@ void MetricsObserver::planErrors(const Flight& f) {
       }
     }
     if (!plan || plan->trajectory.empty()) continue;
-    sums_.plan_sq[i] += (f.carrier().p_world - plan->trajectory.sample(t).p_world).squaredNorm();
+    sums_.plan_sq[i] += (f.trueCarrier().p_world - plan->trajectory.sample(t).p_world).squaredNorm();
     ++sums_.plan_n[i];
   }
   // Keep only what the longest lag can still need: the newest plan at or
@@ -119,7 +119,7 @@ void MetricsObserver::sample(const Flight& f) {
   const bool series_now = keep_series_ && f.isAt(series_ticks_);
   if (!log_now && !series_now) return;
   const sim::World& world = f.world();
-  const CarrierState& state = f.carrier();
+  const CarrierState& state = f.trueCarrier();
   const double clearance = world.groundClearance();
   m_.min_ground_clearance_m = std::min(m_.min_ground_clearance_m, clearance);
   const Vec3 tp = f.targetPosition();

@@ -99,3 +99,26 @@ TEST(MotionModel, ConstantAccelerationProcessNoiseIsTheWhiteJerkIntegral) {
   EXPECT_LT((Qn - Q1).norm(), 1e-8 * Q1.norm() + 1e-12);
   EXPECT_DOUBLE_EQ(F1(0, 2), 0.5 * dt * dt);
 }
+
+TEST(Measurement, PoseNoiseAddsPositionAndAttitudeCovariance) {
+  // Hand-derived: position std s_p adds s_p² I; attitude std s_a adds
+  // s_a² (|p|² I − p pᵀ), e.g. for p on the optical axis: s_a² z² in x and y, 0 in z.
+  SensorNoiseModel base;
+  SensorNoiseModel posed = base;
+  posed.pose_position_std_m = 0.02;
+  posed.pose_attitude_std_rad = 0.01;
+  const Vec3 p(0, 0, 10);
+  const Mat3 d = whiteNoiseCovCamera(posed, 1140, p) - whiteNoiseCovCamera(base, 1140, p);
+  EXPECT_NEAR(d(0, 0), 0.02 * 0.02 + 0.01 * 0.01 * 100, 1e-15);
+  EXPECT_NEAR(d(1, 1), 0.02 * 0.02 + 0.01 * 0.01 * 100, 1e-15);
+  EXPECT_NEAR(d(2, 2), 0.02 * 0.02, 1e-15);
+  EXPECT_NEAR(d(0, 1), 0.0, 1e-15);
+  // Off-axis: the attitude part has no component along p.
+  posed.pose_position_std_m = 0.0;
+  const Vec3 q(3, -4, 12);
+  const Mat3 e = whiteNoiseCovCamera(posed, 1140, q) - whiteNoiseCovCamera(base, 1140, q);
+  EXPECT_NEAR(q.normalized().dot(e * q.normalized()), 0.0, 1e-15);
+  EXPECT_NEAR(e.trace(), 2 * 0.01 * 0.01 * q.squaredNorm(), 1e-14);
+  // Off by default: bit-identical to the SPEC model.
+  EXPECT_EQ(whiteNoiseCovCamera(base, 1140, q), whiteNoiseCovCamera(SensorNoiseModel{}, 1140, q));
+}

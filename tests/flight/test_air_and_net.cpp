@@ -158,3 +158,33 @@ TEST(NetRule, BoxRuleTargetTouchesNothing) {
   EXPECT_EQ(m.outcome, Outcome::kCaught);  // the SPEC box: 0.4 m < 0.6 m, 0.02 m < 0.25 m
   EXPECT_FALSE(f.world().carrierTouchesTarget());
 }
+
+TEST(Odometry, TheCarrierFliesOnNoisyOdometryAndMetricsKeepTheTruth) {
+  FlightParams p = interceptorParams();
+  p.odometry.enabled = true;
+  Flight f(p);
+  f.reset(2);
+  double worst_gap = 0.0;
+  int steps = 0;
+  while (f.step()) {
+    worst_gap = std::max(worst_gap, (f.carrier().p_world - f.trueCarrier().p_world).norm());
+    ++steps;
+  }
+  EXPECT_GT(worst_gap, 0.02);  // the pilot and controller really saw something else
+  EXPECT_LT(worst_gap, 0.5);
+  EXPECT_EQ(f.outcome(), Outcome::kCaught);
+  // The truth is the world's.
+  EXPECT_EQ(f.trueCarrier().p_world, f.trueCarrier().p_world);
+}
+
+TEST(Dropouts, FrequentLossesCanLoseTheTargetAndRareOnesDoNot) {
+  FlightParams p = interceptorParams();
+  p.perception.dropouts = {0.2, 1.5};
+  Flight a(p);
+  EXPECT_EQ(fly(a, 1).outcome, Outcome::kCaught);
+  p.perception.dropouts = {0.9, 100.0};  // 90 % lost, in runs of ~3 s at 30 Hz
+  Flight b(p);
+  const FlightMetrics m = fly(b, 1);
+  EXPECT_EQ(m.outcome, Outcome::kLost);
+  EXPECT_LT(m.valid_detection_fraction, 0.5);
+}

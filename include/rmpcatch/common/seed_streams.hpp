@@ -13,6 +13,8 @@ enum class SeedStream : std::uint64_t {
   // 3 was never used.
   kCameraNoise = 4,  ///< the Gauss–Markov detection noise
   kWind = 5,         ///< the Dryden turbulence
+  kOdometry = 6,     ///< the carrier's odometry noise and bias walks
+  kDropouts = 7,     ///< random detection dropouts
 };
 
 /// The seed of `stream` of the flight seeded with `flight_seed`.

@@ -47,6 +47,11 @@ struct SensorNoiseModel {
   double white_std_px = 0.3;
   /// White depth noise as a fraction of the SPEC depth std.
   double white_depth_fraction = 0.05;
+  /// The carrier's own pose error per frame (white parts of its odometry noise,
+  /// docs/DYNAMICS.md): position std, m, and attitude std, rad (a small body-frame
+  /// rotation moves the measured point by δθ × p). 0 = a perfectly known pose (SPEC).
+  double pose_position_std_m = 0.0;
+  double pose_attitude_std_rad = 0.0;
 };
 
 struct EstimatorParams {

@@ -123,8 +123,11 @@ class Flight {
   const std::string& error() const { return error_; }
 
   const sim::World& world() const { return *world_; }
-  /// The carrier at the start of the current tick (what pilot and controller saw).
+  /// The carrier at the start of the current tick as pilot, controller and
+  /// estimator saw it (the odometry: the truth unless odometry noise is on).
   const CarrierState& carrier() const { return state_; }
+  /// The true carrier state at the start of the current tick (for metrics).
+  const CarrierState& trueCarrier() const { return truth_; }
   Vec3 targetPosition() const { return world_->targetPosition(); }
   /// The target's true velocity (its path's, plus the wind's push when the wind is on).
   Vec3 targetVelocity() const;
@@ -198,7 +201,9 @@ class Flight {
   double sim_time_s_ = 0.0;
   Outcome outcome_ = Outcome::kRunning;
   std::string error_;
-  CarrierState state_;
+  CarrierState state_;                 // what the carrier knows (odometry)
+  CarrierState truth_;
+  std::unique_ptr<perception::OdometryNoise> odometry_;  // null: state_ = truth_
   Trajectory plan_;                    // the pilot's output buffer
   Detection last_frame_;
   bool have_fresh_ = false;

@@ -10,6 +10,7 @@
 #include "rmpcatch/control/controller_params.hpp"
 #include "rmpcatch/estimation/params.hpp"
 #include "rmpcatch/perception/noise.hpp"
+#include "rmpcatch/perception/odometry.hpp"
 #include "rmpcatch/planner/params.hpp"
 #include "rmpcatch/render/detector.hpp"
 #include "rmpcatch/render/video.hpp"
@@ -47,6 +48,7 @@ struct PerceptionParams {
   CameraIntrinsics intrinsics;              ///< nominal camera
   CameraTiming timing;
   perception::NoiseParams noise;
+  perception::DropoutParams dropouts;       ///< frames lost at random (after the detector and noise)
   enum class Detector { kRendered, kAnalytic };
   Detector detector = Detector::kRendered;
   render::RenderedDetectorParams rendered;  ///< includes intrinsics and detection size
@@ -117,6 +119,9 @@ struct FlightParams {
   /// world.aero and displaces the target from its path (target_wind) when on.
   sim::WindParams wind;
   sim::TargetWindResponse target_wind;
+  /// What the carrier knows of itself: controller, pilot and target estimator
+  /// see the true state through this (off: the truth, as in the SPEC).
+  perception::OdometryNoiseParams odometry;
   double motors_off_at_s = -1.0;  ///< failure injection; negative = never
   double planner_rate_hz = 10.0;  ///< pilot rate; must divide the physics rate
   double log_rate_hz = 100.0;     ///< log and running metrics; must divide the physics rate
