@@ -71,6 +71,18 @@ wind:
   target_hold_omega_rad_s: 1.0  # ... against its position hold of this bandwidth, rad/s, (0, 20]
   target_hold_damping: 1.0   # ... and damping ratio, (0, 5]
 
+randomize:
+  # Domain randomisation for campaigns (docs/DYNAMICS.md): per flight seed the
+  # airframe differs from the model, each value drawn uniformly; controller,
+  # pilots and estimator keep the nominal values. The draws go into summary.json
+  # and results.csv.
+  enabled: false
+  mass_fraction: 0.1           # mass x U[1 - f, 1 + f], [0, 0.5]
+  inertia_fraction: 0.1        # each principal inertia x U[1 - f, 1 + f], [0, 0.5]
+  thrust_coeff_fraction: 0.05  # each rotor's thrust coefficient x U[1 - f, 1 + f], [0, 0.3]
+  motor_tau_fraction: 0.2      # both motor time constants x U[1 - f, 1 + f], [0, 0.9]
+  camera_tilt_deg: 2.0         # camera mounting tilt U[0, this], direction U[0, 360), deg, [0, 20] (analytic detector only)
+
 odometry:
   # What the carrier knows of its own state (docs/DYNAMICS.md): off = the truth
   # (SPEC). On: white noise per physics step plus biases that random-walk; the

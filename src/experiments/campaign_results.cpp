@@ -180,6 +180,12 @@ std::vector<std::string> resultsHeader(const CampaignInfo& c) {
                         "valid_detection_fraction", "plan_error_0p5s_m", "plan_error_1s_m",
                         "tracking_rms_vs_active_plan_m", "accel_cmd_vs_achieved_rms_mps2", "time_at_limit_s",
                         "max_planned_accel_mps2", "max_planned_up_accel_mps2", "planned_outside_envelope_fraction",
+                        // Domain randomisation: what each flight drew (nan when off).
+                        "rand_mass_scale", "rand_inertia_scale_x", "rand_inertia_scale_y", "rand_inertia_scale_z",
+                        "rand_thrust_scale_0", "rand_thrust_scale_1", "rand_thrust_scale_2", "rand_thrust_scale_3",
+                        "rand_thrust_scale_4", "rand_thrust_scale_5", "rand_motor_tau_scale", "rand_camera_tilt_deg",
+                        "rand_camera_tilt_azimuth_deg",
+                        // Last, in this order (errorRow, upgradeResultsTable).
                         "detector", "wall_time_s", "error"}) {
     h.push_back(k);
   }
@@ -229,6 +235,16 @@ std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, c
                    m.accel_cmd_vs_achieved_rms_mps2, m.time_at_limit_s, m.max_planned_accel_mps2,
                    m.max_planned_up_accel_mps2, m.planned_outside_envelope_fraction}) {
     r.push_back(fmtDouble(x));
+  }
+  {
+    const flight::RandomDraw& d = m.random_draw;
+    auto put = [&](double x) { r.push_back(fmtDouble(m.randomized ? x : kNaN)); };
+    put(d.physics.mass_scale);
+    for (int i = 0; i < 3; ++i) put(d.physics.inertia_scale[i]);
+    for (double t : d.physics.thrust_scale) put(t);
+    put(d.physics.motor_tau_scale);
+    put(d.camera_tilt_rad * 180.0 / M_PI);
+    put(d.camera_tilt_azimuth_rad * 180.0 / M_PI);
   }
   r.push_back(m.detector);
   r.push_back(fmtDouble(m.wall_time_s));

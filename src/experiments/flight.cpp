@@ -84,6 +84,15 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
                   {"vertical_offset_m", num(m.capture_vertical_offset_m)},
                   {"relative_velocity_mps", {num(m.capture_relative_velocity_mps.x()), num(m.capture_relative_velocity_mps.y()),
                                              num(m.capture_relative_velocity_mps.z())}}};
+  if (m.randomized) {
+    const sim::PhysicalVariation& v = m.random_draw.physics;
+    j["randomized"] = {{"mass_scale", v.mass_scale},
+                       {"inertia_scale", {v.inertia_scale.x(), v.inertia_scale.y(), v.inertia_scale.z()}},
+                       {"thrust_scale", v.thrust_scale},
+                       {"motor_tau_scale", v.motor_tau_scale},
+                       {"camera_tilt_deg", m.random_draw.camera_tilt_rad * 180.0 / M_PI},
+                       {"camera_tilt_azimuth_deg", m.random_draw.camera_tilt_azimuth_rad * 180.0 / M_PI}};
+  }
   if (m.outcome == Outcome::kCollision) {
     j["collision"] = {{"relative_speed_mps", num(m.collision_relative_speed_mps)},
                       {"body_contact", m.collision_contact}};

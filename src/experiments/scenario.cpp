@@ -89,6 +89,14 @@ ScenarioParams loadScenario(const Config& config) {
   s.target_wind.hold_omega_rad_s = wi.getDouble("target_hold_omega_rad_s", Range::openClosed(0, 20));
   s.target_wind.hold_damping = wi.getDouble("target_hold_damping", Range::openClosed(0, 5));
 
+  const ConfigNode rz = root.child("randomize");
+  s.randomize.enabled = rz.getBool("enabled");
+  s.randomize.mass_fraction = rz.getDouble("mass_fraction", Range::closed(0, 0.5));
+  s.randomize.inertia_fraction = rz.getDouble("inertia_fraction", Range::closed(0, 0.5));
+  s.randomize.thrust_coeff_fraction = rz.getDouble("thrust_coeff_fraction", Range::closed(0, 0.3));
+  s.randomize.motor_tau_fraction = rz.getDouble("motor_tau_fraction", Range::closed(0, 0.9));
+  s.randomize.camera_tilt_max_rad = rz.getDouble("camera_tilt_deg", Range::closed(0, 20)) * kDeg;
+
   const ConfigNode od = root.child("odometry");
   auto& o = s.odometry;
   o.enabled = od.getBool("noise");
@@ -187,6 +195,11 @@ ScenarioParams loadScenario(const Config& config) {
   }
 
   s.perception = loadPerception(root);
+  if (s.randomize.enabled && s.randomize.camera_tilt_max_rad > 0.0 &&
+      s.perception.detector == flight::PerceptionParams::Detector::kRendered) {
+    rz.fail("camera_tilt_deg", "must be 0 with detector.kind rendered (a mounting tilt is built for the analytic "
+                               "detector only), got " + std::to_string(s.randomize.camera_tilt_max_rad / kDeg));
+  }
   s.world.camera_fovy_deg = s.perception.fovyDeg();
   return s;
 }

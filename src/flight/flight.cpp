@@ -126,6 +126,11 @@ void Flight::init() {
   if (camera_on_) {
     const bool rendered = params_.perception.detector == PerceptionParams::Detector::kRendered;
     detector_ = makeDetector(params_.perception, rendered ? &renderer() : nullptr);
+    const RandomizeParams& rz = params_.randomize;
+    if (rz.enabled && rz.camera_tilt_max_rad > 0.0 && !detector_->supportsMount()) {
+      throw ParamError("randomize.camera_tilt_deg", "must be 0 with detector.kind rendered (a mounting tilt is built "
+                                                    "for the analytic detector only)");
+    }
   }
   plan_.points.reserve(static_cast<std::size_t>(std::max(params_.planner.num_points, 1)));
 }
@@ -162,8 +167,27 @@ double Flight::timeToCatch_s() const {
   return outcome_ == Outcome::kCaught ? sim_time_s_ : std::numeric_limits<double>::quiet_NaN();
 }
 
+namespace {
+RandomDraw drawRandomization(const RandomizeParams& r, std::uint64_t seed) {
+  RandomDraw d;
+  if (!r.enabled) return d;
+  Rng rng(streamSeed(seed, SeedStream::kRandomize));
+  auto around1 = [&](double f) { return rng.uniform(1.0 - f, 1.0 + f); };
+  d.physics.mass_scale = around1(r.mass_fraction);
+  for (int i = 0; i < 3; ++i) d.physics.inertia_scale[i] = around1(r.inertia_fraction);
+  for (double& t : d.physics.thrust_scale) t = around1(r.thrust_coeff_fraction);
+  d.physics.motor_tau_scale = around1(r.motor_tau_fraction);
+  d.camera_tilt_rad = rng.uniform(0.0, r.camera_tilt_max_rad);
+  d.camera_tilt_azimuth_rad = rng.uniform(0.0, 2.0 * M_PI);
+  return d;
+}
+}  // namespace
+
 void Flight::reset(std::uint64_t seed) {
   seed_ = seed;
+  draw_ = drawRandomization(params_.randomize, seed);
+  world_->setVariation(draw_.physics);
+  if (detector_ && detector_->supportsMount()) detector_->setMount(draw_.cameraMount());
   const Vec3 target0 = targetStart(params_, seed);
   world_->reset(params_.carrier_start, params_.carrier_yaw_rad, target0);
   world_->setHoverThrust();  // the carrier starts hovering (SPEC)

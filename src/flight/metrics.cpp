@@ -184,6 +184,8 @@ void MetricsObserver::onEnd(const Flight& f) {
   }
   const sim::World& world = f.world();
   const CarrierState fin = world.carrierState();
+  m_.randomized = f.params().randomize.enabled;
+  m_.random_draw = f.randomDraw();
   const CaptureEvent& cap = f.capture();
   if (f.outcome() == Outcome::kCaught && cap.happened) {  // net rule
     m_.capture_relative_velocity_mps = cap.relative_velocity_world;

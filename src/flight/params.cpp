@@ -22,4 +22,10 @@ int PerceptionParams::offscreenHeight(bool with_video) const {
   return h;
 }
 
+Quat RandomDraw::cameraMount() const {
+  if (camera_tilt_rad == 0.0) return Quat::Identity();
+  const Vec3 axis(std::cos(camera_tilt_azimuth_rad), std::sin(camera_tilt_azimuth_rad), 0.0);
+  return Quat(Eigen::AngleAxisd(camera_tilt_rad, axis));
+}
+
 }  // namespace rmpcatch::flight

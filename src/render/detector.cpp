@@ -59,7 +59,8 @@ AnalyticWorldDetector::AnalyticWorldDetector(const CameraIntrinsics& nominal, co
     : analytic_(CameraModel(nominal), p.validity, p.target), terrain_occlusion_(p.terrain_occlusion) {}
 
 Detection AnalyticWorldDetector::detect(const sim::World& world, double t_s) {
-  const CarrierState s = world.carrierState();
+  CarrierState s = world.carrierState();
+  if (mount_.w() != 1.0) s.q_world_body = s.q_world_body * mount_;  // the camera's real frame
   const Vec3 target = world.targetPosition();
   Detection det = analytic_.detect(s, target, t_s);
   if (det.valid && terrain_occlusion_) {

@@ -109,7 +109,25 @@ World::World(const WorldParams& params, std::shared_ptr<const CompiledScene> sce
 
 World::~World() {
   if (d_) mj_deleteData(d_);
+  if (own_m_) mj_deleteModel(own_m_);
 }
+
+void World::setVariation(const PhysicalVariation& v) {
+  variation_ = v;
+  const mjModel* base = scene_->physicsModel();
+  if (v.identity()) {
+    m_ = base;
+    return;
+  }
+  if (!own_m_) guarded([&] { own_m_ = mj_copyModel(nullptr, base); });
+  const int b = scene_->ids().carrier_body;
+  own_m_->body_mass[b] = base->body_mass[b] * v.mass_scale;
+  for (int i = 0; i < 3; ++i) own_m_->body_inertia[3 * b + i] = base->body_inertia[3 * b + i] * v.inertia_scale[i];
+  m_ = own_m_;
+  guarded([this] { mj_setConst(own_m_, d_); });  // subtree masses, dof weights from the new values
+}
+
+double World::physicalMass() const { return m_->body_subtreemass[scene_->ids().carrier_body]; }
 
 const Terrain& World::terrain() const { return scene_->terrain(); }
 const VehicleParams& World::vehicle() const { return scene_->vehicle(); }
@@ -164,12 +182,15 @@ void World::step() {
   const SceneIds& ids = scene_->ids();
   // Exact discretisation of the first-order motor lag over one step.
   const double dt = m_->opt.timestep;
-  const double a_up = 1.0 - std::exp(-dt / params_.motor.tau_up_s);
-  const double a_down = 1.0 - std::exp(-dt / params_.motor.tau_down_s);
+  const double tau_scale = variation_.motor_tau_scale;
+  const double a_up = 1.0 - std::exp(-dt / (params_.motor.tau_up_s * tau_scale));
+  const double a_down = 1.0 - std::exp(-dt / (params_.motor.tau_down_s * tau_scale));
   for (int k = 0; k < kNumRotors; ++k) {
     const double e = thrust_cmd_[k] - thrust_state_[k];
     thrust_state_[k] += (e > 0 ? a_up : a_down) * e;
-    d_->ctrl[ids.rotor_actuators[static_cast<std::size_t>(k)]] = thrust_state_[k];
+    // A rotor whose k_T differs gives that much more or less for the same command
+    // (x 1.0 is exact: nominal flights are unchanged bit for bit).
+    d_->ctrl[ids.rotor_actuators[static_cast<std::size_t>(k)]] = thrust_state_[k] * variation_.thrust_scale[k];
   }
   if (params_.aero.enabled) {
     aero_ = aerodynamicWrench(params_.aero, vehicle(), carrierState(), wind_,

@@ -188,3 +188,88 @@ TEST(Dropouts, FrequentLossesCanLoseTheTargetAndRareOnesDoNot) {
   EXPECT_EQ(m.outcome, Outcome::kLost);
   EXPECT_LT(m.valid_detection_fraction, 0.5);
 }
+
+TEST(Randomize, OffDrawsTheIdentityAndFliesTheSceneModel) {
+  FlightParams p = interceptorParams(1.0);
+  Flight f(p);
+  f.reset(3);
+  EXPECT_TRUE(f.randomDraw().physics.identity());
+  EXPECT_EQ(f.world().model(), f.world().scene().physicsModel());
+  EXPECT_EQ(f.randomDraw().camera_tilt_rad, 0.0);
+}
+
+TEST(Randomize, DrawsWithinBoundsPerSeedAndThePhysicsFliesThem) {
+  FlightParams p = interceptorParams(1.0);
+  p.randomize.enabled = true;
+  Flight f(p);
+  const double nominal_mass = f.world().vehicle().mass_kg;
+  double prev_mass = 0.0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    f.reset(seed);
+    const RandomDraw& d = f.randomDraw();
+    EXPECT_GE(d.physics.mass_scale, 0.9);
+    EXPECT_LE(d.physics.mass_scale, 1.1);
+    for (double t : d.physics.thrust_scale) EXPECT_NEAR(t, 1.0, 0.05 + 1e-12);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(d.physics.inertia_scale[i], 1.0, 0.1 + 1e-12);
+    EXPECT_NEAR(d.physics.motor_tau_scale, 1.0, 0.2 + 1e-12);
+    EXPECT_LE(d.camera_tilt_rad, 2.0 * M_PI / 180.0);
+    EXPECT_NEAR(f.world().physicalMass(), nominal_mass * d.physics.mass_scale, 1e-9);
+    EXPECT_EQ(f.world().vehicle().mass_kg, nominal_mass);  // the controller's airframe stays nominal
+    EXPECT_NE(f.world().physicalMass(), prev_mass);
+    prev_mass = f.world().physicalMass();
+  }
+  f.reset(7);
+  const double m7 = f.world().physicalMass();
+  f.reset(8);
+  f.reset(7);
+  EXPECT_EQ(f.world().physicalMass(), m7);  // same seed, same airframe
+}
+
+TEST(Randomize, RandomizedAirframesStillHoverAndCatch) {
+  FlightParams p = interceptorParams();
+  p.randomize.enabled = true;
+  Flight f(p);
+  for (std::uint64_t seed : {1, 2, 3, 4}) EXPECT_EQ(fly(f, seed).outcome, Outcome::kCaught) << "seed " << seed;
+  FlightParams h;
+  h.pilot.kind = "hover";
+  h.duration_s = 25.0;  // the vertical integral term settles in ~8 s (ki/kp)
+  h.randomize.enabled = true;
+  // The vertical integral term takes up a mass error up to its limit of 2 m/s²,
+  // i.e. ±17 %; beyond that a steady altitude error stays (docs/DYNAMICS.md).
+  h.randomize.mass_fraction = 0.15;
+  Flight hover(h);
+  hover.reset(5);
+  hover.run();
+  EXPECT_EQ(hover.outcome(), Outcome::kFollowed);
+  // Altitude: the integral term removes the mass error. Horizontally the rotor
+  // mismatch leaves an offset (no horizontal integral term): bounded, not zero.
+  const Vec3 e = hover.world().carrierState().p_world - h.carrier_start;
+  EXPECT_LT(std::fabs(e.z()), 0.05) << e.transpose();
+  EXPECT_LT(e.head<2>().norm(), 0.3) << e.transpose();
+  EXPECT_GT(std::fabs(hover.randomDraw().physics.mass_scale - 1.0), 0.05);
+}
+
+TEST(Randomize, CameraTiltMovesTheAnalyticDetection) {
+  // The same frame through a camera tilted by α moves the target by ~f tan α pixels.
+  FlightParams p = interceptorParams(0.1);
+  p.perception.noise.enabled = false;
+  p.target_path.kind = "stationary";
+  p.randomize.enabled = true;
+  p.randomize.mass_fraction = p.randomize.inertia_fraction = p.randomize.thrust_coeff_fraction = 0.0;
+  p.randomize.motor_tau_fraction = 0.0;
+  p.randomize.camera_tilt_max_rad = 3.0 * M_PI / 180.0;
+  Flight tilted(p);
+  tilted.reset(11);
+  tilted.step();
+  p.randomize.enabled = false;
+  Flight straight(p);
+  straight.reset(11);
+  straight.step();
+  const Detection& a = tilted.lastFrame();
+  const Detection& b = straight.lastFrame();
+  ASSERT_TRUE(a.valid && b.valid);
+  const double moved = std::hypot(a.u_px - b.u_px, a.v_px - b.v_px);
+  const double alpha = tilted.randomDraw().camera_tilt_rad;
+  EXPECT_GT(alpha, 0.0);
+  EXPECT_NEAR(moved, p.perception.intrinsics.fx_px * std::tan(alpha), 0.35 * p.perception.intrinsics.fx_px * alpha);
+}

@@ -15,6 +15,7 @@ enum class SeedStream : std::uint64_t {
   kWind = 5,         ///< the Dryden turbulence
   kOdometry = 6,     ///< the carrier's odometry noise and bias walks
   kDropouts = 7,     ///< random detection dropouts
+  kRandomize = 8,    ///< domain randomisation of the airframe and camera mounting
 };
 
 /// The seed of `stream` of the flight seeded with `flight_seed`.

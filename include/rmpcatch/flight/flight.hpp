@@ -133,6 +133,8 @@ class Flight {
   Vec3 targetVelocity() const;
   /// The wind now (zero in still air).
   Vec3 wind() const { return wind_ ? wind_->velocity() : Vec3::Zero(); }
+  /// Domain randomisation: what this flight drew (identity when off).
+  const RandomDraw& randomDraw() const { return draw_; }
   /// Net catch rule: the capture or collision that ended the flight.
   const CaptureEvent& capture() const { return capture_; }
   const sim::TargetPath& targetPath() const { return *target_; }
@@ -181,6 +183,7 @@ class Flight {
   bool have_prev_rel_ = false;
   Vec3 prev_rel_body_ = Vec3::Zero();        // target relative to the carrier, carrier frame, last tick
   CaptureEvent capture_;
+  RandomDraw draw_;
   std::unique_ptr<Pilot> pilot_;
   std::unique_ptr<control::TrackingController> controller_;
   AccelerationEnvelope envelope_;

@@ -53,6 +53,9 @@ struct FlightMetrics {
   /// carrier or passed the ring too fast, and whether it was a body contact.
   double collision_relative_speed_mps = kNaN;
   bool collision_contact = false;
+  /// Domain randomisation: whether it was on, and what the flight drew.
+  bool randomized = false;
+  RandomDraw random_draw;
   double mean_distance_m = 0.0;       ///< carrier-target distance, mean over log samples
   double final_distance_m = 0.0;
   double mean_pixel_error_px = kNaN;  ///< mean |u, v| of the valid detections (real camera)

@@ -90,6 +90,26 @@ struct PilotParams {
   PnParams pn;
 };
 
+/// Domain randomisation (issue 10; docs/DYNAMICS.md): per flight seed, the
+/// airframe differs from the model within these bounds, each drawn uniformly;
+/// the controller, the pilots and the estimator keep the nominal values.
+struct RandomizeParams {
+  bool enabled = false;
+  double mass_fraction = 0.1;          ///< mass × U[1 − f, 1 + f]
+  double inertia_fraction = 0.1;       ///< each principal inertia × U[1 − f, 1 + f]
+  double thrust_coeff_fraction = 0.05; ///< each rotor's k_T × U[1 − f, 1 + f]
+  double motor_tau_fraction = 0.2;     ///< both motor time constants × U[1 − f, 1 + f]
+  double camera_tilt_max_rad = 2.0 * M_PI / 180.0;  ///< mounting tilt U[0, max], direction U[0, 2π)
+};
+
+/// What one flight drew (the identity when randomisation is off).
+struct RandomDraw {
+  sim::PhysicalVariation physics;
+  double camera_tilt_rad = 0.0;
+  double camera_tilt_azimuth_rad = 0.0;
+  Quat cameraMount() const;  ///< body ← camera rotation of the drawn tilt
+};
+
 struct FlightParams {
   std::string name = "demo";
   std::uint64_t seed = 1;
@@ -122,6 +142,7 @@ struct FlightParams {
   /// What the carrier knows of itself: controller, pilot and target estimator
   /// see the true state through this (off: the truth, as in the SPEC).
   perception::OdometryNoiseParams odometry;
+  RandomizeParams randomize;
   double motors_off_at_s = -1.0;  ///< failure injection; negative = never
   double planner_rate_hz = 10.0;  ///< pilot rate; must divide the physics rate
   double log_rate_hz = 100.0;     ///< log and running metrics; must divide the physics rate

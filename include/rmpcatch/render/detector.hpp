@@ -25,6 +25,12 @@ class Detector {
   /// The raw (noise-free) detection of the frame at t_s from the world's current state.
   virtual Detection detect(const sim::World& world, double t_s) = 0;
   virtual std::string kind() const = 0;  ///< "analytic" or "rendered"
+  /// Can it detect through a camera mounted other than nominally (setMount)?
+  virtual bool supportsMount() const { return false; }
+  /// The camera's real mounting in the body (rotates camera vectors into body),
+  /// which the detections are made with; pilots and estimator assume the
+  /// nominal identity (domain randomisation). Ignored unless supportsMount().
+  virtual void setMount(const Quat&) {}
 };
 
 /// A scratch mjData of a World's render model that mirrors the World's pose
@@ -62,10 +68,13 @@ class AnalyticWorldDetector : public Detector {
   AnalyticWorldDetector(const CameraIntrinsics& nominal, const AnalyticWorldDetectorParams& params);
   Detection detect(const sim::World& world, double t_s) override;
   std::string kind() const override { return "analytic"; }
+  bool supportsMount() const override { return true; }
+  void setMount(const Quat& q_body_cam) override { mount_ = q_body_cam; }
 
  private:
   perception::AnalyticDetector analytic_;
   bool terrain_occlusion_;
+  Quat mount_ = Quat::Identity();
 };
 
 struct RenderedDetectorParams {

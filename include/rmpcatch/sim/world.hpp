@@ -68,6 +68,21 @@ struct NetRing {
   double height_m = 0.0;
 };
 
+/// How this airframe differs from the model (domain randomisation): physics
+/// flies the varied values, the controller keeps the model's nominal ones.
+struct PhysicalVariation {
+  double mass_scale = 1.0;
+  Vec3 inertia_scale = Vec3::Ones();                  ///< principal inertias, body axes
+  std::array<double, 6> thrust_scale{{1, 1, 1, 1, 1, 1}};  ///< thrust per rotor for the same command (k_T varied)
+  double motor_tau_scale = 1.0;                       ///< both motor time constants
+  bool identity() const {
+    for (double t : thrust_scale) {
+      if (t != 1.0) return false;
+    }
+    return mass_scale == 1.0 && inertia_scale == Vec3::Ones() && motor_tau_scale == 1.0;
+  }
+};
+
 /// Installs MuJoCo error/warning handlers (idempotent, thread-safe) so that
 /// MuJoCo never prints "Press Enter" or waits on stdin. An error inside a World
 /// call (step, reset, building its data) becomes a SimulationError from that
@@ -108,6 +123,14 @@ class World {
 
   /// Mass, inertia and rotor layout as the loaded model has them.
   const VehicleParams& vehicle() const;
+
+  /// The airframe's variation from the model for the flights to come (call
+  /// before reset). Not the identity: the world flies a private copy of the
+  /// physics model with the varied mass and inertia.
+  void setVariation(const PhysicalVariation& v);
+  const PhysicalVariation& variation() const { return variation_; }
+  /// The carrier's mass as the physics has it (varied), kg.
+  double physicalMass() const;
 
   /// Puts the world back to its initial state with the carrier at rest.
   void reset(const Vec3& carrier_p_world, double carrier_yaw_rad, const Vec3& target_p_world);
@@ -158,6 +181,8 @@ class World {
   WorldParams params_;
   std::shared_ptr<const CompiledScene> scene_;
   const mjModel* m_ = nullptr;
+  mjModel* own_m_ = nullptr;  ///< the varied copy (null: the scene's model)
+  PhysicalVariation variation_;
   const mjModel* render_m_ = nullptr;
   mjData* d_ = nullptr;
   RotorArray thrust_cmd_{};
