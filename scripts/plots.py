@@ -19,6 +19,9 @@ writes DIR/plots/*.png:
   altitude_modes.png    altitude over time coloured by mode (Fig. 4.10)
   recover_u.png         u over time coloured by mode + horizontal distance (Fig. 4.11)
   recover_distance.png  distance over time coloured by mode (Fig. 4.12)
+  success_by_group.png  success rate per group (x) and label (one bar each, e.g.
+                        a disturbance level by pilot), 95 % Wilson intervals
+                        ("success_by_group"; ours, issue 10)
 
 Image positions are the zero-roll/pitch projection of the true target (the
 planner's frame), not the tilted camera's. Exit codes: 0 ok, 2 bad input,
@@ -281,6 +284,48 @@ def plot_successes(data, quiet):
     save(fig, data, "successes.png", quiet)
 
 
+def plot_success_by_group(data, quiet):
+    cells = data.cells_for("success_by_group")
+    if not cells:
+        return
+    groups, labels = [], []
+    for c in cells:
+        g, l = c.get("group", ""), c.get("label", c["name"])
+        if g not in groups:
+            groups.append(g)
+        if l not in labels:
+            labels.append(l)
+    stats = {}
+    for c in cells:
+        rs = [r for r in data.results if r["cell"] == c["name"] and r.get("outcome") != "error"]
+        k = sum(r["success"] == "1" for r in rs)
+        stats[(c.get("group", ""), c.get("label", c["name"]))] = (k, len(rs))
+    width = 0.8 / max(len(labels), 1)
+    fig, ax = plt.subplots(figsize=(max(7, 0.9 * len(groups) * max(len(labels), 1) * 0.45 + 3), 4.8))
+    x = np.arange(len(groups))
+    for j, lab in enumerate(labels):
+        rate, lo, hi = [], [], []
+        for g in groups:
+            k, n = stats.get((g, lab), (0, 0))
+            a, b = wilson(k, n)
+            r = 100.0 * k / n if n else math.nan
+            rate.append(r)
+            lo.append(max(r - 100.0 * a, 0) if n else 0)
+            hi.append(max(100.0 * b - r, 0) if n else 0)
+        xs = x - 0.4 + width * (j + 0.5)
+        ax.bar(xs, rate, width, label=lab, alpha=0.8)
+        ax.errorbar(xs, rate, yerr=[lo, hi], fmt="none", ecolor="k", capsize=2, linewidth=0.8)
+    ax.set_xticks(x)
+    ax.set_xticklabels(groups, rotation=40, ha="right", fontsize=8)
+    ax.set_ylim(0, 105)
+    ax.set_ylabel("successful flights [%] (95 % Wilson)")
+    ax.set_title("%s: success by condition" % data.campaign["name"])
+    ax.grid(axis="y", alpha=0.3)
+    ax.legend(fontsize=8, loc="lower left")
+    fig.tight_layout()
+    save(fig, data, "success_by_group.png", quiet)
+
+
 def plot_heatmap(data, quiet):
     cells = data.cells_for("image_heatmap")
     if not cells:
@@ -366,6 +411,7 @@ def main(argv):
     plot_distance(data, quiet)
     plot_successes(data, quiet)
     plot_heatmap(data, quiet)
+    plot_success_by_group(data, quiet)
     plot_modes(data, "altitude_modes", "altitude_modes.png", [("altitude_m", "altitude above terrain [m]")], quiet)
     plot_modes(data, "recover_u", "recover_u.png",
                [("u_px", "u [px] (zero tilt)"), ("horizontal_error_m", "horizontal distance [m]")], quiet)
