@@ -51,6 +51,13 @@ vehicle:
   motor_tau_up_s: 0.0125     # first-order motor lag, thrust rising, s (RotorS firefly)
   motor_tau_down_s: 0.025    # ... thrust falling, s
   motors_off_at_s: -1.0      # failure injection: all rotors stop at this time, s; negative = never
+  # Rotor failures (docs/DYNAMICS.md "Rotor failure"): list of {rotor, at_s, efficiency}:
+  # from at_s (s, [0, 3600]) rotor `rotor` ([0, 5], the model's thrust<k>) gives at
+  # most efficiency ([0, 1); 0 = lost) x its maximum thrust. The controller
+  # re-allocates over the remaining rotors and the pilot gets the reduced envelope
+  # rotor_failure_detect_delay_s later (s, [0, 10]; 0 = perfect fault detection).
+  rotor_failures: []
+  rotor_failure_detect_delay_s: 0.0
   # Drag (docs/DYNAMICS.md): on | off | auto (= off under planner.profile thesis,
   # the SPEC's airless world; on otherwise). Airspeed is relative to the wind.
   aerodynamics: auto

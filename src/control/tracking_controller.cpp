@@ -45,6 +45,13 @@ void TrackingController::reset() {
   out_ = ControlOutput{};
 }
 
+void TrackingController::setRotorEfficiency(const RotorVector& efficiency) {
+  allocator_.setRotorEfficiency(efficiency);
+  // With too few rotors left to hover the controller still flies at its limit.
+  limits_.collective_max_n = std::max(limits_.collective_min_n,
+                                      params_.thrust_max_fraction * allocator_.collectiveCapacity());
+}
+
 double TrackingController::hoverRotorThrust() const {
   return vehicle_.mass_kg * vehicle_.gravity_mps2 / kRotorCount;
 }
@@ -78,7 +85,9 @@ const ControlOutput& TrackingController::update(const CarrierState& state, doubl
       limits_);
   o.thrust_world_n = thrust.thrust_world_n;
   o.thrust_limited = thrust.limited;
-  const Mat3 r_des = desiredAttitude(o.thrust_world_n, o.reference.yaw_rad);
+  // After a rotor failure the heading is given up (yaw is best effort): keep the current one.
+  const double yaw_des_rad = allocator_.degraded() ? yawOf(r) : o.reference.yaw_rad;
+  const Mat3 r_des = desiredAttitude(o.thrust_world_n, yaw_des_rad);
   o.q_world_body_des = Quat(r_des);
   o.attitude_error = attitudeError(r, r_des);
 

@@ -120,6 +120,19 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
   j["estimate"] = {{"estimate_rmse_position_m", num(m.estimate_rmse_position_m)},
                    {"estimate_rmse_velocity_m_s", num(m.estimate_rmse_velocity_m_s)},
                    {"estimate_ticks", m.estimate_ticks}};
+  if (!m.rotor_failures.empty()) {
+    nlohmann::json failures = nlohmann::json::array();
+    for (const flight::ScheduledRotorFailure& r : m.rotor_failures) {
+      failures.push_back({{"rotor", r.failure.rotor},
+                          {"efficiency", r.failure.efficiency},
+                          {"at_s", r.at_s},
+                          {"detected_s", r.detected_s}});
+    }
+    j["rotor_failures"] = {{"failures", failures},
+                           {"altitude_loss_m", num(m.failure_altitude_loss_m)},
+                           {"max_tilt_deg", num(m.failure_max_tilt_deg)},
+                           {"max_yaw_rate_radps", num(m.failure_max_yaw_rate_radps)}};
+  }
   j["replans"] = m.replans;
   j["mean_replan_us"] = m.mean_replan_us;
   j["video_frames"] = m.video_frames;

@@ -66,6 +66,13 @@ ScenarioParams loadScenario(const Config& config) {
   s.world.motor.tau_up_s = ve.getDouble("motor_tau_up_s", Range{0.0, 1.0, true, false});
   s.world.motor.tau_down_s = ve.getDouble("motor_tau_down_s", Range{0.0, 1.0, true, false});
   s.motors_off_at_s = ve.getDouble("motors_off_at_s", Range::closed(-1, 3600));
+  for (const ConfigNode& f : ve.getList("rotor_failures")) {
+    f.checkKeys({"rotor", "at_s", "efficiency"});
+    s.rotor_failures.push_back({f.getInt("rotor", Range::closed(0, sim::kNumRotors - 1)),
+                                f.getDouble("at_s", Range::closed(0, 3600)),
+                                f.getDouble("efficiency", Range::halfOpen(0, 1))});
+  }
+  s.rotor_failure_detect_delay_s = ve.getDouble("rotor_failure_detect_delay_s", Range::closed(0, 10));
   const std::string aero = ve.getEnum("aerodynamics", {"auto", "on", "off"});
   const bool thesis_profile = root.child("planner").getEnum("profile", {"thesis", "interceptor"}) == "thesis";
   s.world.aero.enabled = aero == "on" || (aero == "auto" && !thesis_profile);

@@ -121,11 +121,72 @@ void Flight::init() {
   }
   controller_ = std::make_unique<control::TrackingController>(params_.controller, world_->vehicle());
   envelope_ = control::envelopeOf(world_->vehicle(), controller_->thrustLimits());
+  nominal_envelope_ = envelope_;
+  scheduleRotorFailures();
   if (camera_on_) {
     const bool rendered = params_.perception.detector == PerceptionParams::Detector::kRendered;
     detector_ = makeDetector(params_.perception, rendered ? &renderer() : nullptr);
   }
   plan_.points.reserve(static_cast<std::size_t>(std::max(params_.planner.num_points, 1)));
+}
+
+// Failures on the flight's clock: applied on the first tick at or after at_s,
+// detected rotor_failure_detect_delay_s later (delayTicks rounds both up). Each
+// rotor set the controller will be told of is checked here, so that a failure
+// the allocation cannot fly is a parameter error, not an exception mid-flight.
+void Flight::scheduleRotorFailures() {
+  rotor_failures_.clear();
+  const std::uint64_t delay = delayTicks(params_.rotor_failure_detect_delay_s, dt_);
+  for (const sim::RotorFailure& f : params_.rotor_failures) {
+    if (f.rotor < 0 || f.rotor >= sim::kNumRotors) {
+      throw ParamError("vehicle.rotor_failures", "rotor must be in [0, " + std::to_string(sim::kNumRotors - 1) +
+                                                     "], got " + std::to_string(f.rotor));
+    }
+    if (!(f.at_s >= 0.0)) throw ParamError("vehicle.rotor_failures", "at_s must be >= 0, got " + std::to_string(f.at_s));
+    if (!(f.efficiency >= 0.0 && f.efficiency < 1.0)) {
+      throw ParamError("vehicle.rotor_failures", "efficiency must be in [0, 1), got " + std::to_string(f.efficiency));
+    }
+    ScheduledRotorFailure s;
+    s.failure = f;
+    s.tick = delayTicks(f.at_s, dt_);
+    s.detected_tick = s.tick + delay;
+    s.at_s = static_cast<double>(s.tick) * dt_;
+    s.detected_s = static_cast<double>(s.detected_tick) * dt_;
+    rotor_failures_.push_back(s);
+  }
+  // Same tick: the later entry wins (stable sort keeps the configured order).
+  std::stable_sort(rotor_failures_.begin(), rotor_failures_.end(),
+                   [](const ScheduledRotorFailure& a, const ScheduledRotorFailure& b) { return a.tick < b.tick; });
+  control::RotorAllocator check(world_->vehicle());
+  control::RotorVector e = control::RotorVector::Ones();
+  for (const ScheduledRotorFailure& s : rotor_failures_) {
+    e(s.failure.rotor) = s.failure.efficiency;
+    try {
+      check.setRotorEfficiency(e);
+    } catch (const std::invalid_argument& err) {
+      throw ParamError("vehicle.rotor_failures", std::string("must leave a rotor set the controller can fly (one rotor, "
+                                                             "or two opposite ones): ") + err.what());
+    }
+  }
+}
+
+void Flight::rotorFailureTick(std::uint64_t k) {
+  while (next_failure_applied_ < rotor_failures_.size() && rotor_failures_[next_failure_applied_].tick <= k) {
+    const sim::RotorFailure& f = rotor_failures_[next_failure_applied_++].failure;
+    world_->setRotorEfficiency(f.rotor, f.efficiency);
+  }
+  // Detection ticks are in the same order as the failure ticks (one delay for all).
+  bool told = false;
+  while (next_failure_detected_ < rotor_failures_.size() &&
+         rotor_failures_[next_failure_detected_].detected_tick <= k) {
+    const sim::RotorFailure& f = rotor_failures_[next_failure_detected_++].failure;
+    known_efficiency_(f.rotor) = f.efficiency;
+    told = true;
+  }
+  if (!told) return;
+  controller_->setRotorEfficiency(known_efficiency_);
+  envelope_ = control::envelopeOf(world_->vehicle(), controller_->thrustLimits());
+  pilot_->onEnvelopeChange(envelope_);
 }
 
 Flight::~Flight() = default;
@@ -178,6 +239,12 @@ void Flight::reset(std::uint64_t seed) {
   capture_ = CaptureEvent{};
   have_prev_rel_ = false;
   controller_->reset();
+  if (!rotor_failures_.empty()) {  // every rotor whole again (the world's reset did the same)
+    known_efficiency_.setOnes();
+    controller_->setRotorEfficiency(known_efficiency_);
+    envelope_ = nominal_envelope_;
+  }
+  next_failure_applied_ = next_failure_detected_ = 0;
   // Until the pilot's first trajectory: hold the start.
   controller_->setTrajectory(holdTrajectory(params_.carrier_start, params_.carrier_yaw_rad));
   camera_ = camera_on_ ? std::make_unique<CameraPipeline>(params_.perception, dt_, seed) : nullptr;
@@ -252,6 +319,7 @@ bool Flight::step() {
   }
   const double t = static_cast<double>(k) * dt_;
   state_ = world_->carrierState();
+  if (next_failure_detected_ < rotor_failures_.size()) rotorFailureTick(k);
 
   if (camera_on_) {
     cameraTick(k, t);

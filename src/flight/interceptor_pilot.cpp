@@ -40,6 +40,10 @@ bool InterceptorPilot::plan(const PilotInput& in, Trajectory& out) {
   return true;
 }
 
+void InterceptorPilot::onEnvelopeChange(const AccelerationEnvelope& envelope) {
+  if (planner_) planner_->setEnvelope(envelope);
+}
+
 int InterceptorPilot::mode() const { return planner_ ? static_cast<int>(planner_->phase()) : 0; }
 
 std::string InterceptorPilot::modeName() const {

@@ -30,6 +30,7 @@ void MetricsObserver::onStart(const Flight& f) {
   for (int i = 0; i < 2; ++i) lag_ticks_[i] = static_cast<std::uint64_t>(std::llround(kLagsS[i] / f.timestep_s()));
   m_.envelope_up_accel_mps2 = f.envelope().up_max_mps2();
   m_.envelope_horizontal_accel_mps2 = f.envelope().horizontal_max_mps2();
+  m_.rotor_failures = f.rotorFailures();
   recordPlan(f, f.activeTrajectory(), false);  // the hold until the pilot's first plan
   loop_start_ = std::chrono::steady_clock::now();
 }
@@ -154,6 +155,17 @@ void MetricsObserver::sample(const Flight& f) {
 }
 
 void MetricsObserver::onTick(const Flight& f) {
+  if (!m_.rotor_failures.empty() && f.tick() >= m_.rotor_failures.front().tick) {
+    const CarrierState& s = f.carrier();
+    if (f.tick() == m_.rotor_failures.front().tick) {
+      sums_.failure_z0_m = s.p_world.z();
+      m_.failure_altitude_loss_m = m_.failure_max_tilt_deg = m_.failure_max_yaw_rate_radps = 0.0;
+    }
+    const double cos_tilt = std::clamp(s.q_world_body.toRotationMatrix()(2, 2), -1.0, 1.0);
+    m_.failure_altitude_loss_m = std::max(m_.failure_altitude_loss_m, sums_.failure_z0_m - s.p_world.z());
+    m_.failure_max_tilt_deg = std::max(m_.failure_max_tilt_deg, std::acos(cos_tilt) * 180.0 / M_PI);
+    m_.failure_max_yaw_rate_radps = std::max(m_.failure_max_yaw_rate_radps, std::fabs(s.omega_body.z()));
+  }
   if (f.cameraOn()) {
     m_.max_detection_gap_s = std::max(m_.max_detection_gap_s, f.time_s() - f.lastValidDetection_s());
     const int mode = f.pilot().mode();

@@ -27,6 +27,8 @@ class PnPilot : public Pilot {
     track_ = planner::TargetPrediction{};
   }
 
+  void onEnvelopeChange(const AccelerationEnvelope& envelope) override { envelope_ = envelope; }
+
   bool plan(const PilotInput& in, Trajectory& out) override {
     const CarrierState& s = *in.carrier;
     track_ = predictionOf(in.target, 0.0);

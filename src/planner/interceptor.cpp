@@ -79,10 +79,15 @@ const char* phaseName(InterceptPhase p) {
 
 InterceptorPlanner::InterceptorPlanner(const InterceptorParams& params, const CameraIntrinsics& camera,
                                        const AccelerationEnvelope& envelope, bool catching)
-    : p_(params), camera_(camera), envelope_(envelope), catching_(catching) {
+    : p_(params), camera_(camera), catching_(catching) {
   validate(p_);
+  setEnvelope(envelope);
+}
+
+void InterceptorPlanner::setEnvelope(const AccelerationEnvelope& envelope) {
   // Headroom for the tracking controller: the plan stays within a fraction of
   // the thrust range above hover and of the tilt limit.
+  envelope_ = envelope;
   const double hover_n = envelope.mass_kg * envelope.gravity_mps2;
   envelope_.thrust_max_n = hover_n + p_.envelope_margin * (envelope.thrust_max_n - hover_n);
   envelope_.thrust_min_n = hover_n - p_.envelope_margin * (hover_n - envelope.thrust_min_n);

@@ -130,6 +130,8 @@ void World::reset(const Vec3& p, double yaw, const Vec3& target_p) {
   d_->qpos[ids.carrier_qpos_adr + 6] = std::sin(0.5 * yaw);
   thrust_cmd_.fill(0.0);
   thrust_state_.fill(0.0);
+  efficiency_.fill(1.0);
+  thrust_cap_.fill(vehicle().rotor_thrust_max_n);
   setTargetPosition(target_p);
   guarded([this] { mj_forward(m_, d_); });
 }
@@ -156,8 +158,23 @@ Vec3 World::targetPosition() const {
 void World::setRotorCommands(const RotorArray& thrust_n) {
   for (int k = 0; k < kNumRotors; ++k) {
     const double x = std::isfinite(thrust_n[k]) ? thrust_n[k] : 0.0;
-    thrust_cmd_[k] = std::clamp(x, vehicle().rotor_thrust_min_n, vehicle().rotor_thrust_max_n);
+    thrust_cmd_[k] = std::clamp(x, std::min(vehicle().rotor_thrust_min_n, thrust_cap_[k]), thrust_cap_[k]);
   }
+}
+
+void World::setRotorEfficiency(int rotor, double efficiency) {
+  if (rotor < 0 || rotor >= kNumRotors) {
+    throw std::invalid_argument("world: rotor " + std::to_string(rotor) + " does not exist (0.." +
+                                std::to_string(kNumRotors - 1) + ")");
+  }
+  if (!(efficiency >= 0.0 && efficiency <= 1.0)) {
+    throw std::invalid_argument("world: rotor efficiency must be in [0, 1], got " + std::to_string(efficiency));
+  }
+  const auto k = static_cast<std::size_t>(rotor);
+  efficiency_[k] = efficiency;
+  thrust_cap_[k] = efficiency * vehicle().rotor_thrust_max_n;
+  thrust_cmd_[k] = std::min(thrust_cmd_[k], thrust_cap_[k]);
+  thrust_state_[k] = std::min(thrust_state_[k], thrust_cap_[k]);
 }
 
 void World::step() {

@@ -309,3 +309,43 @@ TEST(Config, WindKeysLoadAndAreChecked) {
   e = errorOf([] { loadScenario("", {"outcome.capture_speed_max_mps=0"}); });
   EXPECT_NE(e.find("outcome.capture_speed_max_mps"), std::string::npos) << e;
 }
+
+TEST(Config, RotorFailureKeysLoadAndAreChecked) {
+  const ScenarioParams none = loadScenario(Config::defaults());
+  EXPECT_TRUE(none.rotor_failures.empty());
+  EXPECT_EQ(none.rotor_failure_detect_delay_s, 0.0);
+  const ScenarioParams s = loadScenario(
+      "", {"vehicle.rotor_failures=[{rotor: 4, at_s: 2.5, efficiency: 0.5}, {rotor: 1, at_s: 7, efficiency: 0}]",
+           "vehicle.rotor_failure_detect_delay_s=0.05"});
+  ASSERT_EQ(s.rotor_failures.size(), 2u);
+  EXPECT_EQ(s.rotor_failures[0].rotor, 4);
+  EXPECT_EQ(s.rotor_failures[0].at_s, 2.5);
+  EXPECT_EQ(s.rotor_failures[0].efficiency, 0.5);
+  EXPECT_EQ(s.rotor_failures[1].rotor, 1);
+  EXPECT_EQ(s.rotor_failures[1].efficiency, 0.0);
+  EXPECT_EQ(s.rotor_failure_detect_delay_s, 0.05);
+
+  const struct {
+    const char* set;
+    const char* key;
+    const char* range;
+  } bad[] = {
+      {"vehicle.rotor_failures=[{rotor: 6, at_s: 1, efficiency: 0}]", "vehicle.rotor_failures[0].rotor", "[0, 5], got 6"},
+      {"vehicle.rotor_failures=[{rotor: -1, at_s: 1, efficiency: 0}]", "vehicle.rotor_failures[0].rotor", "[0, 5]"},
+      {"vehicle.rotor_failures=[{rotor: 0, at_s: 1, efficiency: 1}]", "vehicle.rotor_failures[0].efficiency",
+       "[0, 1), got 1"},
+      {"vehicle.rotor_failures=[{rotor: 0, at_s: 1, efficiency: -0.2}]", "vehicle.rotor_failures[0].efficiency",
+       "[0, 1)"},
+      {"vehicle.rotor_failures=[{rotor: 0, at_s: -1, efficiency: 0}]", "vehicle.rotor_failures[0].at_s",
+       "[0, 3600], got -1"},
+      {"vehicle.rotor_failures=[{rotor: 0, at_s: 1, efficiency: 0}, {rotor: 2, at_s: 1, efficency: 0}]",
+       "vehicle.rotor_failures[1].efficency", "unknown key"},
+      {"vehicle.rotor_failure_detect_delay_s=20", "vehicle.rotor_failure_detect_delay_s", "[0, 10], got 20"},
+  };
+  for (const auto& b : bad) {
+    const std::string e = errorOf([&] { loadScenario("", {b.set}); });
+    EXPECT_NE(e.find(b.key), std::string::npos) << b.set << " -> " << e;
+    EXPECT_NE(e.find(b.range), std::string::npos) << b.set << " -> " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
+  }
+}

@@ -13,6 +13,14 @@
 // The result is exact (A u = demand) whenever the demand and its part without
 // yaw both fit, and it varies continuously with the demand (no jump at the
 // edge of the feasible set).
+//
+// After a rotor failure (setRotorEfficiency, docs/CONTROLLER.md "Degraded
+// allocation") the same three steps run over the remaining rotors, each with
+// its own upper limit e_i f_max: steps 1-2 use the pseudo-inverse of the
+// thrust and roll/pitch rows only (yaw left free), and step 3 adds, as far as
+// it fits, the yaw correction along the reduced layout's pure-yaw direction.
+// A hexacopter on five rotors can make yaw torque of one sign only around
+// hover: yaw is then best effort and does not count as saturation.
 #include <Eigen/Core>
 
 #include "rmpcatch/common/types.hpp"
@@ -36,8 +44,11 @@ struct AllocationResult {
   double roll_pitch_scale = 1.0;  ///< fraction of the roll/pitch torque kept (1 = all)
   double yaw_scale = 1.0;         ///< fraction of the yaw torque kept
   bool collective_shifted = false;  ///< collective thrust moved to make room
+  /// Degraded allocation (a rotor failed): yaw_scale is the fraction of the yaw
+  /// correction applied, and yaw is best effort (not part of saturated()).
+  bool yaw_best_effort = false;
   bool saturated() const {
-    return roll_pitch_scale < 1.0 || yaw_scale < 1.0 || collective_shifted;
+    return roll_pitch_scale < 1.0 || (yaw_scale < 1.0 && !yaw_best_effort) || collective_shifted;
   }
 };
 
@@ -54,16 +65,37 @@ class RotorAllocator {
   /// The wrench produced by rotor thrusts `u`.
   Wrench wrench(const RotorVector& u) const { return a_ * u; }
 
+  /// Rotor i delivers at most efficiency(i) x its nominal maximum from now on
+  /// (0 = lost). All ones = the nominal allocation, exactly as constructed.
+  /// Throws std::invalid_argument (allocator unchanged) for an efficiency
+  /// outside [0, 1] or a remaining rotor set that cannot make thrust and
+  /// roll/pitch torque independently with collective thrust loading every
+  /// remaining rotor.
+  void setRotorEfficiency(const RotorVector& efficiency);
+  bool degraded() const { return degraded_; }
+  const RotorVector& efficiency() const { return efficiency_; }
+  /// Largest collective thrust with zero roll/pitch torque that steps 1-2
+  /// guarantee, N: n f_max nominally, min_i f_max,i / t_i after a failure.
+  double collectiveCapacity() const;
+
   const AllocationMatrix& matrix() const { return a_; }
+  /// The nominal pseudo-inverse; after a failure the allocation uses activeInverse().
   const AllocationInverse& pseudoInverse() const { return pinv_; }
+  /// Columns t, c_x, c_y, c_z in use: pseudoInverse() nominally; after a failure
+  /// t, c_x, c_y of the reduced thrust/roll/pitch rows and c_z the reduced
+  /// layout's pure-yaw direction (zero when it has none).
+  const AllocationInverse& activeInverse() const { return degraded_ ? pinv_degraded_ : pinv_; }
   double thrustMin() const { return f_min_; }
   double thrustMax() const { return f_max_; }
+  /// Per-rotor limits in use (e_i f_max after a failure).
+  const RotorVector& rotorThrustMin() const { return lo_; }
+  const RotorVector& rotorThrustMax() const { return hi_; }
 
  private:
-  /// Collective thrust interval [lo, hi] in which base + c * pinv_.col(0) is within limits.
-  void collectiveInterval(const RotorVector& base, double* lo, double* hi) const;
+  /// Collective thrust interval [lo, hi] in which base + c * t is within limits.
+  void collectiveInterval(const RotorVector& base, const RotorVector& t, double* lo, double* hi) const;
   /// Largest s in [0, 1] such that some collective fits base + s * d.
-  double maxScaleWithCollective(const RotorVector& base, const RotorVector& d) const;
+  double maxScaleWithCollective(const RotorVector& base, const RotorVector& d, const RotorVector& t) const;
   /// Largest s in [0, 1] such that base + s * d is within limits as it stands.
   double maxScaleFixed(const RotorVector& base, const RotorVector& d) const;
 
@@ -71,6 +103,13 @@ class RotorAllocator {
   AllocationInverse pinv_;
   double f_min_;
   double f_max_;
+  // Rotor failures: limits per rotor, which rotors still work, and the inverse used then.
+  bool degraded_ = false;
+  RotorVector efficiency_ = RotorVector::Ones();
+  RotorVector lo_;
+  RotorVector hi_;
+  Eigen::Matrix<bool, kRotorCount, 1> active_;
+  AllocationInverse pinv_degraded_ = AllocationInverse::Zero();
 };
 
 }  // namespace rmpcatch::control

@@ -46,7 +46,18 @@ class TrackingController {
   const ControlOutput& update(const CarrierState& state, double t_s);
 
   /// Clears the integral and the hold point (e.g. at the start of a flight).
+  /// Rotor efficiencies are kept: a new flight sets them again.
   void reset();
+
+  /// The controller is told of a rotor failure (rotor i delivers at most
+  /// efficiency(i) x nominal; all ones = nominal). The allocation re-solves over
+  /// the remaining rotors, the collective limit becomes max_fraction x what the
+  /// remaining rotors can lift (RotorAllocator::collectiveCapacity), and while
+  /// any rotor is degraded the heading is given up: the desired attitude keeps
+  /// the current yaw, so the attitude error is tilt only, and the rate loop
+  /// still damps the yaw rate as far as the rotors allow (docs/CONTROLLER.md).
+  /// Throws std::invalid_argument as RotorAllocator::setRotorEfficiency.
+  void setRotorEfficiency(const RotorVector& efficiency);
 
   const ControlOutput& output() const { return out_; }
   const Trajectory& trajectory() const { return trajectory_; }

@@ -6,6 +6,8 @@
 // observers (observer.hpp, metrics.hpp, csv_log.hpp, video_observer.hpp).
 //
 // One tick k (t = k * timestep), in this order:
+//   0. rotor failures due at k: applied to the world; detected at k: the
+//      controller re-allocates and the pilot is told the reduced envelope;
 //   1. camera (pilots that use it): a frame due at k is detected and noised and
 //      queued; frames whose latency has passed are delivered; no valid
 //      detection for outcome.lost_after_s → `lost`, the flight ends here;
@@ -64,6 +66,15 @@ struct CaptureEvent {
   bool contact = false;                    ///< ended by a contact with the carrier's body
 };
 const char* outcomeName(Outcome o);
+
+/// A configured rotor failure on the flight's clock (FlightParams::rotor_failures).
+struct ScheduledRotorFailure {
+  sim::RotorFailure failure;
+  std::uint64_t tick = 0;           ///< the world applies it at the start of this tick
+  std::uint64_t detected_tick = 0;  ///< controller and pilot envelope learn of it here
+  double at_s = 0.0;                ///< tick x timestep
+  double detected_s = 0.0;          ///< detected_tick x timestep
+};
 
 /// Kept across flights by a worker: compiling a scene costs ~25 ms and making a
 /// render context 0.2–0.5 s, so each worker compiles each scene once (the cache
@@ -137,7 +148,10 @@ class Flight {
   Pilot& mutablePilot() { return *pilot_; }
   const control::TrackingController& controller() const { return *controller_; }
   const control::ControlOutput& control() const { return controller_->output(); }
+  /// The envelope the pilot was last told (changes when a rotor failure is detected).
   const AccelerationEnvelope& envelope() const { return envelope_; }
+  /// The configured rotor failures in the order of their ticks.
+  const std::vector<ScheduledRotorFailure>& rotorFailures() const { return rotor_failures_; }
   /// The trajectory the controller flies now.
   const Trajectory& activeTrajectory() const { return controller_->trajectory(); }
   /// Camera: does it run in this flight, the last frame as measured (noisy),
@@ -166,6 +180,8 @@ class Flight {
   void finish();
   void cameraTick(std::uint64_t k, double t);
   void netRule(const CarrierState& after);
+  void scheduleRotorFailures();
+  void rotorFailureTick(std::uint64_t k);
 
   FlightParams params_;
   FlightResources local_resources_;
@@ -181,6 +197,10 @@ class Flight {
   std::unique_ptr<Pilot> pilot_;
   std::unique_ptr<control::TrackingController> controller_;
   AccelerationEnvelope envelope_;
+  AccelerationEnvelope nominal_envelope_;
+  std::vector<ScheduledRotorFailure> rotor_failures_;  // sorted by tick
+  std::size_t next_failure_applied_ = 0, next_failure_detected_ = 0;
+  control::RotorVector known_efficiency_ = control::RotorVector::Ones();  // what the controller was told
   std::unique_ptr<render::Detector> detector_;
   std::unique_ptr<CameraPipeline> camera_;
   std::unique_ptr<estimation::TargetEstimator> estimator_;

@@ -22,6 +22,7 @@ class InterceptorPilot : public Pilot {
   bool usesCamera() const override { return true; }
   void reset(const PilotSetup& setup) override;
   bool plan(const PilotInput& input, Trajectory& out) override;
+  void onEnvelopeChange(const AccelerationEnvelope& envelope) override;
   int mode() const override;
   std::string modeName() const override;
   std::vector<std::string> logColumns() const override;

@@ -98,6 +98,14 @@ struct FlightMetrics {
   double estimate_rmse_position_m = kNaN;
   double estimate_rmse_velocity_m_s = kNaN;
   long estimate_ticks = 0;
+  /// Rotor failures (FlightParams::rotor_failures; docs/METRICS.md): the schedule
+  /// as flown, and from the tick the first one is applied to the end: the
+  /// largest drop of the carrier below its altitude at that tick, the largest
+  /// tilt of body z from world z and the largest |yaw rate|. NaN without failures.
+  std::vector<ScheduledRotorFailure> rotor_failures;
+  double failure_altitude_loss_m = kNaN;
+  double failure_max_tilt_deg = kNaN;
+  double failure_max_yaw_rate_radps = kNaN;
   long replans = 0;                   ///< pilot calls
   double mean_replan_us = 0.0;        ///< wall time of one pilot call
   int video_frames = 0;
@@ -152,6 +160,7 @@ class MetricsObserver : public FlightObserver {
     std::uint64_t n_accel = 0;
     double est_p_sq = 0.0, est_v_sq = 0.0;
     long n_est = 0;
+    double failure_z0_m = 0.0;  // altitude at the first rotor failure
   } sums_;
   // Plans issued, newest last, kept as long as a lag needs them.
   std::deque<Issued> issued_;

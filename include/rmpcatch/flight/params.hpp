@@ -118,6 +118,12 @@ struct FlightParams {
   sim::WindParams wind;
   sim::TargetWindResponse target_wind;
   double motors_off_at_s = -1.0;  ///< failure injection; negative = never
+  /// Rotor failures (docs/DYNAMICS.md "Rotor failure"): the world applies each
+  /// on the first tick at or after at_s; the controller and the pilot's
+  /// envelope learn of it rotor_failure_detect_delay_s later (rounded up to a
+  /// tick; 0 = perfect fault detection). Empty = every rotor whole.
+  std::vector<sim::RotorFailure> rotor_failures;
+  double rotor_failure_detect_delay_s = 0.0;
   double planner_rate_hz = 10.0;  ///< pilot rate; must divide the physics rate
   double log_rate_hz = 100.0;     ///< log and running metrics; must divide the physics rate
   OutcomeParams outcome;

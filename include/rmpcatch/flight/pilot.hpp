@@ -56,6 +56,10 @@ class Pilot {
   /// One call at input.t_s. Returns true when `out` holds a new trajectory for
   /// the controller (its storage may be reused); false keeps the current one.
   virtual bool plan(const PilotInput& input, Trajectory& out) = 0;
+  /// The airframe's envelope changed mid-flight (a detected rotor failure:
+  /// docs/PILOTS.md); called before the next plan(). Pilots that keep their
+  /// plans inside PilotSetup::envelope take the new one; the default ignores it.
+  virtual void onEnvelopeChange(const AccelerationEnvelope& envelope) { (void)envelope; }
 
   /// The pilot's current mode (planner::Mode for the rmp pilot), or -1 when it
   /// has no modes; mode names for logs and the video.

@@ -112,6 +112,10 @@ class InterceptorPlanner {
   InterceptorPlanner(const InterceptorParams& params, const CameraIntrinsics& camera,
                      const AccelerationEnvelope& envelope, bool catching);
 
+  /// The airframe's envelope changed (a rotor failure): plans from now on stay
+  /// inside it, shrunk by envelope_margin as at construction.
+  void setEnvelope(const AccelerationEnvelope& envelope);
+
   /// Terrain height below a world point; default flat ground at z = 0.
   void setTerrain(TerrainFn terrain) { terrain_ = std::move(terrain); }
 

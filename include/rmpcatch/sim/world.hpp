@@ -35,6 +35,15 @@ class SimulationError : public std::runtime_error {
 constexpr int kNumRotors = 6;
 using RotorArray = std::array<double, kNumRotors>;
 
+/// A rotor that loses thrust (issue 10 item 6; docs/DYNAMICS.md "Rotor
+/// failure"): from at_s on, rotor `rotor` delivers at most efficiency x its
+/// nominal maximum thrust (0 = the rotor is lost).
+struct RotorFailure {
+  int rotor = 0;            ///< 0..kNumRotors-1, the model's thrust<k> actuator
+  double at_s = 0.0;        ///< s, >= 0
+  double efficiency = 0.0;  ///< [0, 1)
+};
+
 struct MotorParams {
   double tau_up_s = 0.0125;    ///< first-order lag when thrust rises
   double tau_down_s = 0.025;   ///< ... and when it falls
@@ -117,6 +126,13 @@ class World {
   void setTargetPosition(const Vec3& p_world);
   Vec3 targetPosition() const;
   void setRotorCommands(const RotorArray& thrust_n);  ///< commanded thrusts, clamped to limits
+  /// A rotor failure: from now on rotor `rotor` delivers at most efficiency x
+  /// its maximum thrust (a broken propeller: the thrust above it is gone at
+  /// once, not through the motor lag). reset() makes every rotor whole again.
+  /// Throws std::invalid_argument for a rotor outside 0..5 or efficiency outside [0, 1].
+  void setRotorEfficiency(int rotor, double efficiency);
+  /// Each rotor's fraction of its nominal maximum thrust (1 = whole).
+  const RotorArray& rotorEfficiency() const { return efficiency_; }
   const RotorArray& rotorThrusts() const { return thrust_state_; }  ///< after the motor lag
 
   /// The wind the carrier's aerodynamics sees from now on (world frame, m/s).
@@ -162,6 +178,8 @@ class World {
   mjData* d_ = nullptr;
   RotorArray thrust_cmd_{};
   RotorArray thrust_state_{};
+  RotorArray efficiency_{};  ///< set to ones by reset()
+  RotorArray thrust_cap_{};  ///< efficiency x maximum thrust, N
   Vec3 wind_ = Vec3::Zero();
   Wrench aero_;
   std::string error_;  ///< the SimulationError text once failed
