@@ -6,10 +6,12 @@
 #include <cmath>
 
 #include "rmpcatch/flight/flight.hpp"
+#include "flight/flight_helpers.hpp"
 #include "rmpcatch/flight/metrics.hpp"
 
 using namespace rmpcatch;
 using namespace rmpcatch::flight;
+using namespace rmpcatch::flight_test;
 
 namespace {
 
@@ -23,15 +25,6 @@ FlightParams interceptorParams(double duration_s = 20.0) {
   p.outcome.catch_rule = OutcomeParams::CatchRule::kNet;
   p.world.aero.enabled = true;
   return p;
-}
-
-FlightMetrics fly(Flight& f, std::uint64_t seed) {
-  MetricsObserver m(false);
-  f.attach(m);
-  f.reset(seed);
-  f.run();
-  f.detach(m);
-  return m.metrics();
 }
 
 }  // namespace

@@ -9,9 +9,11 @@
 #include "rmpcatch/flight/flight.hpp"
 #include "rmpcatch/flight/metrics.hpp"
 #include "rmpcatch/flight/rmp_pilot.hpp"
+#include "flight/flight_helpers.hpp"
 
 using namespace rmpcatch;
 using namespace rmpcatch::flight;
+using namespace rmpcatch::flight_test;
 
 namespace {
 
@@ -25,40 +27,6 @@ FlightParams demoParams(double duration_s = 20.0) {
   p.planner.target_speed_mps = 2.0;
   return p;
 }
-
-FlightMetrics fly(Flight& f, std::uint64_t seed, bool series = false) {
-  MetricsObserver m(series);
-  f.attach(m);
-  f.reset(seed);
-  f.run();
-  f.detach(m);
-  return m.metrics();
-}
-
-// Records what a pilot is given, and hovers.
-class RecordingPilot : public Pilot {
- public:
-  std::string kind() const override { return "recording"; }
-  bool usesCamera() const override { return true; }
-  void reset(const PilotSetup& setup) override {
-    calls.clear();
-    setup_ = setup;
-  }
-  bool plan(const PilotInput& in, Trajectory& out) override {
-    calls.push_back({in.t_s, in.detection != nullptr, in.detection ? in.detection->t_s : -1.0,
-                     in.detection && in.detection->valid});
-    out = holdTrajectory(setup_.start.p_world, 0.0, in.t_s);
-    return true;
-  }
-  struct Call {
-    double t_s;
-    bool has_detection;
-    double frame_t_s;
-    bool valid;
-  };
-  std::vector<Call> calls;
-  PilotSetup setup_;
-};
 
 struct CountingObserver : FlightObserver {
   int starts = 0, ends = 0, frames = 0, pilot_calls = 0, controls = 0;

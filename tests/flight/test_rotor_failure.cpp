@@ -7,10 +7,12 @@
 #include <cmath>
 
 #include "rmpcatch/flight/flight.hpp"
+#include "flight/flight_helpers.hpp"
 #include "rmpcatch/flight/metrics.hpp"
 
 using namespace rmpcatch;
 using namespace rmpcatch::flight;
+using namespace rmpcatch::flight_test;
 
 namespace {
 
@@ -21,31 +23,6 @@ FlightParams hoverParams(double duration_s) {
   p.world.aero.enabled = true;
   return p;
 }
-
-FlightMetrics fly(Flight& f, std::uint64_t seed) {
-  MetricsObserver m(false);
-  f.attach(m);
-  f.reset(seed);
-  f.run();
-  f.detach(m);
-  return m.metrics();
-}
-
-// Records every envelope change it is told of; otherwise holds still.
-class EnvelopeRecorder : public Pilot {
- public:
-  std::string kind() const override { return "envelope-recorder"; }
-  bool usesCamera() const override { return false; }
-  void reset(const PilotSetup& setup) override { changes.clear(), start = setup.envelope; }
-  bool plan(const PilotInput& in, Trajectory& out) override {
-    (void)in, (void)out;
-    return false;
-  }
-  void onEnvelopeChange(const AccelerationEnvelope& e) override { changes.push_back({now, e}); }
-  double now = 0.0;  // set by the test's observer
-  AccelerationEnvelope start;
-  std::vector<std::pair<double, AccelerationEnvelope>> changes;
-};
 
 }  // namespace
 
@@ -114,26 +91,31 @@ TEST(RotorFailure, TheWorldAppliesItOnTheTickOfAtSAndTheControllerLearnsAfterThe
 }
 
 TEST(RotorFailure, PilotIsToldTheReducedEnvelopeOnceWhenTheFailureIsDetected) {
-  FlightParams p = hoverParams(3.0);
+  FlightParams p = hoverParams(2.0);
+  p.target_path.kind = "stationary";  // the recording pilot flies on the camera: keep the target in view
+  p.perception.detector = PerceptionParams::Detector::kAnalytic;
+  p.catch_enabled = false;
   p.rotor_failures = {{0, 1.0, 0.0}};
-  auto owned = std::make_unique<EnvelopeRecorder>();
-  EnvelopeRecorder* pilot = owned.get();
+  auto owned = std::make_unique<RecordingPilot>();
+  RecordingPilot* pilot = owned.get();
   Flight f(p, std::move(owned));
-  CallbackObserver clock([&](const Flight& fl) { pilot->now = fl.time_s(); });
-  f.attach(clock);
   f.reset(1);
   f.run();
-  ASSERT_EQ(pilot->changes.size(), 1u);
-  const AccelerationEnvelope& e = pilot->changes[0].second;
-  EXPECT_NEAR(pilot->start.thrust_max_n, 0.9 * 36.0, 1e-9);
-  // Five rotors, yaw free: 6 N / (5/18) = 21.6 N of collective, 90 % of it planned.
+  ASSERT_EQ(f.outcome(), Outcome::kFollowed);
+  ASSERT_EQ(pilot->envelope_changes.size(), 1u);
+  const AccelerationEnvelope& start = pilot->setup_.envelope;
+  const AccelerationEnvelope& e = pilot->envelope_changes[0].envelope;
+  // Pilot calls at 0, 0.1, ..., 0.9 s came before; the one at 1.0 s sees the new envelope.
+  EXPECT_EQ(pilot->envelope_changes[0].calls_before, 10u);
+  EXPECT_NEAR(start.thrust_max_n, 0.9 * 36.0, 1e-9);
+  // Five rotors, yaw free: 6 N / (5/18) = 21.6 N of collective, 90 % of it usable.
   EXPECT_NEAR(e.thrust_max_n, 0.9 * 21.6, 1e-9);
-  EXPECT_EQ(e.thrust_min_n, pilot->start.thrust_min_n);
-  EXPECT_LT(e.up_max_mps2(), pilot->start.up_max_mps2());
+  EXPECT_EQ(e.thrust_min_n, start.thrust_min_n);
+  EXPECT_LT(e.up_max_mps2(), start.up_max_mps2());
   EXPECT_EQ(f.envelope().thrust_max_n, e.thrust_max_n);
   // After a reset every rotor is whole again.
   f.reset(1);
-  EXPECT_EQ(f.envelope().thrust_max_n, pilot->start.thrust_max_n);
+  EXPECT_EQ(f.envelope().thrust_max_n, start.thrust_max_n);
   EXPECT_FALSE(f.controller().allocator().degraded());
   EXPECT_EQ(f.world().rotorEfficiency()[0], 1.0);
 }
