@@ -160,6 +160,32 @@ TEST_F(Cli, MotorsOffFromTenMetresCrashes) {
   EXPECT_NE(read(dir_ / "o" / "summary.json").find("\"outcome\": \"crashed\""), std::string::npos);
 }
 
+TEST_F(Cli, RotorFailureIsRecordedInTheSummaryOnlyWhenConfigured) {
+  const CliRun r = rmpcatch("run " + kHover + " --set scenario.duration_s=3" +
+                            " --set 'vehicle.rotor_failures=[{rotor: 2, at_s: 1, efficiency: 0}]' --out " +
+                            (dir_ / "o").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string summary = read(dir_ / "o" / "summary.json");
+  EXPECT_NE(summary.find("\"outcome\": \"followed\""), std::string::npos) << summary;
+  for (const char* key : {"rotor_failures", "detected_s", "altitude_loss_m", "max_tilt_deg", "max_yaw_rate_radps"}) {
+    EXPECT_NE(summary.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  }
+  ASSERT_EQ(rmpcatch("run " + kHover + " --set scenario.duration_s=0.5 --out " + (dir_ / "p").string()).code, 0);
+  EXPECT_EQ(read(dir_ / "p" / "summary.json").find("\"altitude_loss_m\""), std::string::npos);
+}
+
+TEST_F(Cli, UnflyableRotorFailuresAreAOneLineErrorNamingTheKey) {
+  const CliRun r = rmpcatch("run " + kHover +
+                            " --set 'vehicle.rotor_failures=[{rotor: 4, at_s: 1, efficiency: 0},"
+                            " {rotor: 5, at_s: 1, efficiency: 0}]' --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--set: vehicle.rotor_failures: must leave a rotor set the controller can fly"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "summary.json"));
+}
+
 TEST_F(Cli, MissingFfmpegIsAClearErrorAndTheFlightResultIsStillWritten) {
   const std::string out = (dir_ / "o").string();
   const CliRun r = rmpcatch("run " + std::string(RMPCATCH_SOURCE_DIR) +
