@@ -8,6 +8,7 @@
 
 #include "rmpcatch/flight/flight.hpp"
 #include "flight/flight_helpers.hpp"
+#include "rmpcatch/flight/interceptor_pilot.hpp"
 #include "rmpcatch/flight/metrics.hpp"
 
 using namespace rmpcatch;
@@ -66,6 +67,21 @@ TEST(RotorFailure, HalfEfficiencyRotorWhileHoveringHoldsThePointAndCapsThatRotor
   EXPECT_LE(max_rotor3, 3.0 + 1e-12);
   EXPECT_LT(m.metrics().failure_altitude_loss_m, 0.5);
   EXPECT_LT((f.world().carrierState().p_world - p.carrier_start).norm(), 0.3);
+}
+
+TEST(RotorFailure, DetectedATenthOfASecondLateTheHoveringCarrierStillHolds) {
+  // Until it knows, the controller allocates to the dead rotor: the carrier rolls
+  // and sags a little, then recovers (measured: 24 mm, 4.3 degrees; docs/DYNAMICS.md).
+  FlightParams p = hoverParams(8.0);
+  p.rotor_failures = {{0, 2.0, 0.0}};
+  p.rotor_failure_detect_delay_s = 0.1;
+  Flight f(p);
+  const FlightMetrics m = fly(f, 1);
+  EXPECT_EQ(f.outcome(), Outcome::kFollowed);
+  EXPECT_GT(m.failure_max_tilt_deg, 1.0) << "the undetected failure should be felt";
+  EXPECT_LT(m.failure_max_tilt_deg, 10.0);
+  EXPECT_LT(m.failure_altitude_loss_m, 0.1);
+  EXPECT_LT((f.world().carrierState().p_world - p.carrier_start).norm(), 0.1);
 }
 
 TEST(RotorFailure, TheWorldAppliesItOnTheTickOfAtSAndTheControllerLearnsAfterTheDelay) {
@@ -173,6 +189,12 @@ TEST(RotorFailure, FollowingWithTheInterceptorRotorZeroLostAtFiveSecondsKeepsThe
     EXPECT_EQ(f.outcome(), Outcome::kFollowed) << "seed " << seed << ": " << outcomeName(f.outcome());
     EXPECT_LT(m.failure_max_tilt_deg, 45.0) << "seed " << seed;
     EXPECT_LT(m.max_detection_gap_s, 0.1) << "seed " << seed << ": the target left the picture";
+    // The planner plans inside the reduced envelope, with its own margin on top.
+    const auto& planner = dynamic_cast<const InterceptorPilot&>(f.pilot()).planner();
+    const double hover_n = f.envelope().mass_kg * f.envelope().gravity_mps2;
+    EXPECT_NEAR(planner.planningEnvelope().thrust_max_n,
+                hover_n + planner.params().envelope_margin * (0.9 * 21.6 - hover_n), 1e-9);
+    EXPECT_EQ(m.planned_outside_envelope_fraction, 0.0) << "seed " << seed;
     std::printf("seed %d: %s, max detection gap %.2f s, mean distance %.2f m, altitude loss %.2f m, "
                 "max tilt %.1f deg, max |yaw rate| %.2f rad/s\n",
                 static_cast<int>(seed), outcomeName(f.outcome()), m.max_detection_gap_s, m.mean_distance_m,
