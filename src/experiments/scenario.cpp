@@ -68,11 +68,12 @@ ScenarioParams loadScenario(const Config& config) {
   s.motors_off_at_s = ve.getDouble("motors_off_at_s", Range::closed(-1, 3600));
   for (const ConfigNode& f : ve.getList("rotor_failures")) {
     f.checkKeys({"rotor", "at_s", "efficiency"});
-    s.rotor_failures.push_back({f.getInt("rotor", Range::closed(0, sim::kNumRotors - 1)),
-                                f.getDouble("at_s", Range::closed(0, 3600)),
-                                f.getDouble("efficiency", Range::halfOpen(0, 1))});
+    s.rotor_failures.push_back({f.getInt("rotor", sim::limits::kRotorIndex),
+                                f.getDouble("at_s", sim::limits::kRotorFailureAt),
+                                f.getDouble("efficiency", sim::limits::kRotorEfficiency)});
   }
-  s.rotor_failure_detect_delay_s = ve.getDouble("rotor_failure_detect_delay_s", Range::closed(0, 10));
+  s.rotor_failure_detect_delay_s =
+      ve.getDouble("rotor_failure_detect_delay_s", flight::FlightParams::kRotorFailureDetectDelay);
   const std::string aero = ve.getEnum("aerodynamics", {"auto", "on", "off"});
   const bool thesis_profile = root.child("planner").getEnum("profile", {"thesis", "interceptor"}) == "thesis";
   s.world.aero.enabled = aero == "on" || (aero == "auto" && !thesis_profile);

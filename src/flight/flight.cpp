@@ -136,16 +136,18 @@ void Flight::init() {
 // the allocation cannot fly is a parameter error, not an exception mid-flight.
 void Flight::scheduleRotorFailures() {
   rotor_failures_.clear();
+  auto inRange = [](const char* key, const char* field, double value, const Range& range) {
+    if (!range.contains(value)) {
+      throw ParamError(key, std::string(field) + "must be in " + range.str() + ", got " + std::to_string(value));
+    }
+  };
+  inRange("vehicle.rotor_failure_detect_delay_s", "", params_.rotor_failure_detect_delay_s,
+          FlightParams::kRotorFailureDetectDelay);
   const std::uint64_t delay = delayTicks(params_.rotor_failure_detect_delay_s, dt_);
   for (const sim::RotorFailure& f : params_.rotor_failures) {
-    if (f.rotor < 0 || f.rotor >= sim::kNumRotors) {
-      throw ParamError("vehicle.rotor_failures", "rotor must be in [0, " + std::to_string(sim::kNumRotors - 1) +
-                                                     "], got " + std::to_string(f.rotor));
-    }
-    if (!(f.at_s >= 0.0)) throw ParamError("vehicle.rotor_failures", "at_s must be >= 0, got " + std::to_string(f.at_s));
-    if (!(f.efficiency >= 0.0 && f.efficiency < 1.0)) {
-      throw ParamError("vehicle.rotor_failures", "efficiency must be in [0, 1), got " + std::to_string(f.efficiency));
-    }
+    inRange("vehicle.rotor_failures", "rotor ", f.rotor, sim::limits::kRotorIndex);
+    inRange("vehicle.rotor_failures", "at_s ", f.at_s, sim::limits::kRotorFailureAt);
+    inRange("vehicle.rotor_failures", "efficiency ", f.efficiency, sim::limits::kRotorEfficiency);
     ScheduledRotorFailure s;
     s.failure = f;
     s.tick = delayTicks(f.at_s, dt_);

@@ -123,7 +123,8 @@ struct FlightParams {
   /// envelope learn of it rotor_failure_detect_delay_s later (rounded up to a
   /// tick; 0 = perfect fault detection). Empty = every rotor whole.
   std::vector<sim::RotorFailure> rotor_failures;
-  double rotor_failure_detect_delay_s = 0.0;
+  double rotor_failure_detect_delay_s = 0.0;  ///< in kRotorFailureDetectDelay
+  static inline const Range kRotorFailureDetectDelay = Range::closed(0.0, 10.0);
   double planner_rate_hz = 10.0;  ///< pilot rate; must divide the physics rate
   double log_rate_hz = 100.0;     ///< log and running metrics; must divide the physics rate
   OutcomeParams outcome;

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "rmpcatch/common/range.hpp"
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/common/vehicle.hpp"
 #include "rmpcatch/sim/aerodynamics.hpp"
@@ -43,6 +44,14 @@ struct RotorFailure {
   double at_s = 0.0;        ///< s, >= 0
   double efficiency = 0.0;  ///< [0, 1)
 };
+
+/// The allowed values of a RotorFailure, stated once: the YAML loader reads the
+/// keys against them and the flight checks failures set from code.
+namespace limits {
+inline const Range kRotorIndex = Range::closed(0.0, kNumRotors - 1.0);
+inline const Range kRotorFailureAt = Range::closed(0.0, 3600.0);  ///< at_s
+inline const Range kRotorEfficiency = Range::halfOpen(0.0, 1.0);
+}  // namespace limits
 
 struct MotorParams {
   double tau_up_s = 0.0125;    ///< first-order lag when thrust rises
