@@ -301,7 +301,7 @@ def plot_success_by_group(data, quiet):
         k = sum(r["success"] == "1" for r in rs)
         stats[(c.get("group", ""), c.get("label", c["name"]))] = (k, len(rs))
     width = 0.8 / max(len(labels), 1)
-    fig, ax = plt.subplots(figsize=(max(7, 0.9 * len(groups) * max(len(labels), 1) * 0.45 + 3), 4.8))
+    fig, ax = plt.subplots(figsize=(max(7, 0.25 * len(groups) * max(len(labels), 1) + 2), 5))
     x = np.arange(len(groups))
     for j, lab in enumerate(labels):
         rate, lo, hi = [], [], []
