@@ -78,6 +78,15 @@ wind:
   target_hold_omega_rad_s: 1.0  # ... against its position hold of this bandwidth, rad/s, (0, 20]
   target_hold_damping: 1.0   # ... and damping ratio, (0, 5]
 
+decoys:
+  # Clutter (docs/DYNAMICS.md): birds (0.25 m, random walk 5 m/s), a second drone
+  # (0.4 m, linear 2 m/s) and balloons (0.5 m, still), in turn, coloured close to
+  # the target, started around it. The detector reports each one it sees and the
+  # flight associates candidates with the target estimate (analytic detector only).
+  count: 0                   # [0, 12]
+  distance_min_m: 2.0        # start from the target's start, m, [0, 100]
+  distance_max_m: 8.0        # m, [distance_min_m, 100]
+
 randomize:
   # Domain randomisation for campaigns (docs/DYNAMICS.md): per flight seed the
   # airframe differs from the model, each value drawn uniformly; controller,

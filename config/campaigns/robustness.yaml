@@ -4,7 +4,8 @@
 # net ring at <= 3 m/s) with drag on; success = caught. Campaign seed 9100:
 # fresh, outside the tuning seeds 1000-1999, chosen before any of these
 # flights; no parameter was tuned on this world (the interceptor is issue 9's).
-# Not in it yet: decoys (not built; see docs/RESULTS.md).
+# Decoys are detected by the analytic detector (the rendered detector's
+# full-scene multi-blob report is not built; docs/DYNAMICS.md).
 # rmpcatch campaign config/campaigns/robustness.yaml --jobs 2
 name: robustness
 description: >-
@@ -14,7 +15,7 @@ description: >-
   wind with two 1 - cos gusts and light Dryden turbulence; odometry noise;
   camera latency 50 and 100 ms; domain randomisation; randomisation with
   odometry noise; rotor 0 lost at 5 s, catching and (success = followed)
-  following only. 30 seeds a cell, 40 s, analytic detector.
+  following only; 3 decoys (a bird, a second drone, a balloon). 30 seeds a cell, 40 s, analytic detector.
 scenario: ../scenarios/catch_linear_2ms.yaml
 seed: 9100
 seeds_per_cell: 30
@@ -45,6 +46,7 @@ cells:
   - {name: lin2_randomized, set: {target.path: linear, target.speed_mps: 2.0, randomize.enabled: true}}
   - name: lin2_randomized_odometry
     set: {target.path: linear, target.speed_mps: 2.0, randomize.enabled: true, odometry.noise: true}
+  - {name: lin2_decoys3, set: {target.path: linear, target.speed_mps: 2.0, decoys.count: 3}}
   - name: lin2_rotor_out_5s
     set: {target.path: linear, target.speed_mps: 2.0, vehicle.rotor_failures: [{rotor: 0, at_s: 5.0, efficiency: 0.0}]}
   - name: lin2_follow_rotor_out_5s
@@ -66,6 +68,7 @@ cells:
   - {name: rand3_randomized, set: {target.path: random, target.speed_mps: 3.0, randomize.enabled: true}}
   - name: rand3_randomized_odometry
     set: {target.path: random, target.speed_mps: 3.0, randomize.enabled: true, odometry.noise: true}
+  - {name: rand3_decoys3, set: {target.path: random, target.speed_mps: 3.0, decoys.count: 3}}
   - name: rand3_rotor_out_5s
     set: {target.path: random, target.speed_mps: 3.0, vehicle.rotor_failures: [{rotor: 0, at_s: 5.0, efficiency: 0.0}]}
   - name: rand3_follow_rotor_out_5s

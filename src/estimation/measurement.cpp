@@ -1,6 +1,7 @@
 #include "rmpcatch/estimation/measurement.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "rmpcatch/common/camera_model.hpp"
 
@@ -51,6 +52,16 @@ PositionMeasurement positionMeasurement(const Detection& det, const CarrierState
   out.R_world_cam = pose.q_world_body.normalized().toRotationMatrix();
   out.z_world = out.camera_p_world + out.R_world_cam * out.p_cam;
   return out;
+}
+
+double associationDistance2(const Vec3& p_pred, const Mat3& P_pp, const Detection& det, const CarrierState& pose,
+                            const CameraIntrinsics& k, const SensorNoiseModel& m) {
+  const PositionMeasurement z = positionMeasurement(det, pose, k);
+  if (!(z.p_cam.z() > 0.0) || !z.z_world.allFinite()) return std::numeric_limits<double>::infinity();
+  const Mat3 N = z.R_world_cam * noiseGainCamera(m, k.fx_px, z.p_cam);
+  const Mat3 S = P_pp + N * N.transpose() + z.R_world_cam * whiteNoiseCovCamera(m, k.fx_px, z.p_cam) * z.R_world_cam.transpose();
+  const Vec3 nu = z.z_world - p_pred;
+  return nu.dot(S.ldlt().solve(nu));
 }
 
 }  // namespace rmpcatch::estimation

@@ -180,6 +180,7 @@ std::vector<std::string> resultsHeader(const CampaignInfo& c) {
                         "valid_detection_fraction", "plan_error_0p5s_m", "plan_error_1s_m",
                         "tracking_rms_vs_active_plan_m", "accel_cmd_vs_achieved_rms_mps2", "time_at_limit_s",
                         "max_planned_accel_mps2", "max_planned_up_accel_mps2", "planned_outside_envelope_fraction",
+                        "decoy_frames",
                         // Domain randomisation: what each flight drew (nan when off).
                         "rand_mass_scale", "rand_inertia_scale_x", "rand_inertia_scale_y", "rand_inertia_scale_z",
                         "rand_thrust_scale_0", "rand_thrust_scale_1", "rand_thrust_scale_2", "rand_thrust_scale_3",
@@ -236,6 +237,7 @@ std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, c
                    m.max_planned_up_accel_mps2, m.planned_outside_envelope_fraction}) {
     r.push_back(fmtDouble(x));
   }
+  r.push_back(std::to_string(m.decoy_frames));
   {
     const flight::RandomDraw& d = m.random_draw;
     auto put = [&](double x) { r.push_back(fmtDouble(m.randomized ? x : kNaN)); };

@@ -97,6 +97,14 @@ ScenarioParams loadScenario(const Config& config) {
   s.target_wind.hold_omega_rad_s = wi.getDouble("target_hold_omega_rad_s", Range::openClosed(0, 20));
   s.target_wind.hold_damping = wi.getDouble("target_hold_damping", Range::openClosed(0, 5));
 
+  const ConfigNode dc = root.child("decoys");
+  s.decoys.count = dc.getInt("count", Range::closed(0, 12));
+  s.decoys.distance_min_m = dc.getDouble("distance_min_m", Range::closed(0, 100));
+  s.decoys.distance_max_m = dc.getDouble("distance_max_m", Range::closed(0, 100));
+  if (s.decoys.distance_max_m < s.decoys.distance_min_m) {
+    dc.fail("distance_max_m", "must be >= decoys.distance_min_m (" + std::to_string(s.decoys.distance_min_m) + ")");
+  }
+
   const ConfigNode rz = root.child("randomize");
   s.randomize.enabled = rz.getBool("enabled");
   s.randomize.mass_fraction = rz.getDouble("mass_fraction", Range::closed(0, 0.5));
@@ -203,6 +211,10 @@ ScenarioParams loadScenario(const Config& config) {
   }
 
   s.perception = loadPerception(root);
+  if (s.decoys.count > 0 && s.perception.detector == flight::PerceptionParams::Detector::kRendered) {
+    dc.fail("count", "must be 0 with detector.kind rendered (decoys are detected by the analytic detector only), got " +
+                         std::to_string(s.decoys.count));
+  }
   if (s.randomize.enabled && s.randomize.camera_tilt_max_rad > 0.0 &&
       s.perception.detector == flight::PerceptionParams::Detector::kRendered) {
     rz.fail("camera_tilt_deg", "must be 0 with detector.kind rendered (a mounting tilt is built for the analytic "

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/common/seed_streams.hpp"
+#include "rmpcatch/estimation/measurement.hpp"
 #include "rmpcatch/perception/noise.hpp"
 
 namespace rmpcatch::flight {
@@ -98,6 +100,7 @@ void Flight::init() {
   // waypoints) fly past an intangible target, as under the box rule.
   net_rule_ = params_.outcome.catch_rule == OutcomeParams::CatchRule::kNet && camera_on_;
   params_.world.target_collision = net_rule_;  // contacts decide `collision`
+  params_.world.decoys = params_.decoys.count;
   world_ = std::make_unique<sim::World>(params_.world, res_->scenes);
   if (net_rule_ && !world_->net().present) {
     throw ParamError("outcome.catch_rule", "net needs a carrier model with a net ring (geoms named net_rim*); use box");
@@ -128,6 +131,10 @@ void Flight::init() {
   if (camera_on_) {
     const bool rendered = params_.perception.detector == PerceptionParams::Detector::kRendered;
     detector_ = makeDetector(params_.perception, rendered ? &renderer() : nullptr);
+    if (params_.decoys.count > 0 && rendered) {
+      throw ParamError("decoys.count", "must be 0 with detector.kind rendered (decoys are detected by the analytic "
+                                       "detector only; the rendered detector's multi-blob report is not built)");
+    }
     const RandomizeParams& rz = params_.randomize;
     if (rz.enabled && rz.camera_tilt_max_rad > 0.0 && !detector_->supportsMount()) {
       throw ParamError("randomize.camera_tilt_deg", "must be 0 with detector.kind rendered (a mounting tilt is built "
@@ -264,6 +271,26 @@ void Flight::reset(std::uint64_t seed) {
     drift_.reset();
   }
   world_->setWind(wind());
+  decoy_paths_.clear();
+  decoy_frames_ = 0;
+  if (params_.decoys.count > 0) {
+    Rng rng(streamSeed(seed, SeedStream::kDecoys));
+    for (int i = 0; i < params_.decoys.count; ++i) {
+      sim::TargetPathParams dp = params_.target_path;
+      switch (sim::decoyKind(i)) {
+        case sim::DecoyKind::kBird: dp.kind = "random", dp.speed_mps = 5.0, dp.random_dphi_rad = 4.0 * M_PI / 180.0; break;
+        case sim::DecoyKind::kDrone: dp.kind = "linear", dp.speed_mps = 2.0; break;
+        case sim::DecoyKind::kBalloon: dp.kind = "stationary", dp.speed_mps = 0.0; break;
+      }
+      const double r = rng.uniform(params_.decoys.distance_min_m, params_.decoys.distance_max_m);
+      const double az = rng.uniform(0.0, 2.0 * M_PI), el = rng.uniform(-0.5, 0.5);
+      const Vec3 start = target0 + r * Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      decoy_paths_.push_back(std::make_unique<sim::TargetPath>(
+          dp, start, deriveSeed(streamSeed(seed, SeedStream::kDecoys), static_cast<std::uint64_t>(i) + 1),
+          [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); }));
+      world_->setDecoyPosition(i, start);
+    }
+  }
   capture_ = CaptureEvent{};
   have_prev_rel_ = false;
   controller_->reset();
@@ -325,7 +352,7 @@ void Flight::reset(std::uint64_t seed) {
 void Flight::cameraTick(std::uint64_t k, double t) {
   CameraPipeline& cam = *camera_;
   if (cam.clock.due(k)) {
-    const Detection raw = detector_->detect(*world_, t);
+    const Detection raw = decoy_paths_.empty() ? detector_->detect(*world_, t) : associate(t);
     last_frame_ = cam.noise.apply(raw);
     if (cam.dropouts.drop()) last_frame_.valid = false;  // lost: as a frame without the target
     cam.queue.push_back({k + cam.latency_ticks, last_frame_, state_});
@@ -419,6 +446,10 @@ bool Flight::step() {
   } else {
     world_->setTargetPosition(target_->position());
   }
+  for (std::size_t i = 0; i < decoy_paths_.size(); ++i) {
+    decoy_paths_[i]->advance(dt_);
+    world_->setDecoyPosition(static_cast<int>(i), decoy_paths_[i]->position());
+  }
   physics_steps_ = k + 1;
   sim_time_s_ = static_cast<double>(k + 1) * dt_;
   tick_ = k + 1;
@@ -439,6 +470,31 @@ bool Flight::step() {
   }
   if (!ended() && tick_ >= n_ticks_) finish();
   return !ended();
+}
+
+// Decoys in view: of the valid candidates, the one nearest the track's
+// prediction (Mahalanobis, with the sensor noise at the candidate); without a
+// valid track the one that looks closest (smallest size-based range). The
+// target's own detection is candidates_[0].
+Detection Flight::associate(double t) {
+  detector_->detectCandidates(*world_, t, candidates_);
+  const estimation::TargetTrack tr = estimator_ ? estimator_->track(t) : estimation::TargetTrack{};
+  estimation::SensorNoiseModel noise = params_.estimator.noise;
+  int best = -1;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    const Detection& c = candidates_[i];
+    if (!c.valid) continue;
+    const double score = tr.valid() ? estimation::associationDistance2(tr.p_world, tr.covariance.topLeftCorner<3, 3>(), c,
+                                                                       state_, params_.perception.intrinsics, noise)
+                                    : c.d_m;
+    if (score < best_score) {
+      best_score = score;
+      best = static_cast<int>(i);
+    }
+  }
+  if (best > 0) ++decoy_frames_;
+  return best >= 0 ? candidates_[static_cast<std::size_t>(best)] : candidates_.front();
 }
 
 Vec3 Flight::targetVelocity() const {

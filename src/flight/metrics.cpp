@@ -196,6 +196,7 @@ void MetricsObserver::onEnd(const Flight& f) {
   }
   const sim::World& world = f.world();
   const CarrierState fin = world.carrierState();
+  m_.decoy_frames = f.decoyFrames();
   m_.randomized = f.params().randomize.enabled;
   m_.random_draw = f.randomDraw();
   const CaptureEvent& cap = f.capture();

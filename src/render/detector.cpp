@@ -77,6 +77,23 @@ Detection AnalyticWorldDetector::detect(const sim::World& world, double t_s) {
   return det;
 }
 
+void AnalyticWorldDetector::detectCandidates(const sim::World& world, double t_s, std::vector<Detection>& out) {
+  out.assign(1, detect(world, t_s));
+  CarrierState s = world.carrierState();
+  if (mount_.w() != 1.0) s.q_world_body = s.q_world_body * mount_;
+  const double target_size = analytic_.target().size_m;
+  for (int i = 0; i < world.decoyCount(); ++i) {
+    const double size = sim::decoySize(sim::decoyKind(i));
+    perception::TargetGeometry g = analytic_.target();
+    g.area_m2 *= (size / target_size) * (size / target_size);
+    const perception::AnalyticDetector decoy(analytic_.camera(), analytic_.validity(), g);
+    Detection d = decoy.detect(s, world.decoyPosition(i), t_s);
+    if (!d.valid) continue;
+    d.d_m *= target_size / size;  // a size-based range assumes the target's size
+    out.push_back(d);
+  }
+}
+
 // ---------------------------------------------------------------------------
 // RenderedDetector
 

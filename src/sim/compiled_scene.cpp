@@ -81,6 +81,28 @@ MjcfText embeddedText(const WorldParams& p, const Terrain& terrain) {
                             {"size", fmt(tp.half_size_m) + " " + fmt(tp.half_size_m) + " " +
                                          fmt(std::max(terrain.maxHeight(), 1e-3)) + " 0.5"}});
     }
+    if (base == "target.xml" && p.decoys > 0) {
+      // Decoys: mocap spheres in the target's geom group (the rendered detector's
+      // picture would hold them), emissive, a colour close to the target's.
+      std::string bodies;
+      for (int i = 0; i < p.decoys; ++i) {
+        const DecoyKind k = decoyKind(i);
+        bodies += "    <body name=\"decoy" + std::to_string(i) + "\" mocap=\"true\" pos=\"0 0 -100\">\n"
+                  "      <geom name=\"decoy" + std::to_string(i) + "_geom\" type=\"sphere\" size=\"" +
+                  fmt(0.5 * decoySize(k)) + "\" contype=\"0\" conaffinity=\"0\" group=\"2\" density=\"0\" material=\"decoy_" +
+                  decoyKindName(k) + "\"/>\n    </body>\n";
+      }
+      const std::size_t end = text.rfind("</worldbody>");
+      const std::size_t asset = text.find("<asset>");
+      if (end == std::string::npos || asset == std::string::npos) {
+        throw ModelError("scene '" + p.scene + "': target.xml has no <asset> or <worldbody>");
+      }
+      text.insert(end, bodies);
+      text.insert(asset + 7,
+                  "\n    <material name=\"decoy_bird\" rgba=\"0.85 0.1 0.8 1\" emission=\"1\" specular=\"0\"/>"
+                  "\n    <material name=\"decoy_drone\" rgba=\"1 0.15 0.9 1\" emission=\"1\" specular=\"0\"/>"
+                  "\n    <material name=\"decoy_balloon\" rgba=\"0.9 0.05 0.95 1\" emission=\"1\" specular=\"0\"/>");
+    }
     if (base == "target.xml" && p.target_collision) {
       // The net catch rule's contacts: a disc over the target's rotors, hidden
       // (group 3), touching what has contype 1 (the carrier's collision geoms)
@@ -384,7 +406,8 @@ std::string sceneKey(const WorldParams& p) {
   k += "camera_fovy_deg=" + exact(p.camera_fovy_deg) + "\n";
   k += "offscreen_px=" + std::to_string(p.offscreen_width_px) + "x" + std::to_string(p.offscreen_height_px) + "\n";
   k += std::string("separate_render_model=") + (p.separate_render_model ? "1" : "0") + "\n";
-  if (p.target_collision) k += "target_collision=1\n";  // absent when off: keys of older scenes unchanged
+  if (p.target_collision) k += "target_collision=1\n";
+  if (p.decoys > 0) k += "decoys=" + std::to_string(p.decoys) + "\n";  // absent when off: keys of older scenes unchanged
   return k;
 }
 
@@ -534,6 +557,12 @@ void CompiledScene::findIds(const std::string& what) {
     throw ModelError(what + ": physics and render model disagree on carrier, target or up_camera ids");
   }
   ids.target_mocap = m->body_mocapid[ids.target_body];
+  ids.decoy_mocap.clear();
+  for (int i = 0;; ++i) {
+    const int b = mj_name2id(m, mjOBJ_BODY, ("decoy" + std::to_string(i)).c_str());
+    if (b < 0 || m->body_mocapid[b] < 0) break;
+    ids.decoy_mocap.push_back(m->body_mocapid[b]);
+  }
   const int jnt = m->body_jntadr[ids.carrier_body];
   if (jnt < 0 || m->jnt_type[jnt] != mjJNT_FREE) throw ModelError(what + ": body 'carrier' needs a free joint");
   ids.carrier_qpos_adr = m->jnt_qposadr[jnt];

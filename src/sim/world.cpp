@@ -167,6 +167,31 @@ void World::setTargetPosition(const Vec3& p) {
   d_->mocap_pos[3 * ids.target_mocap + 2] = p.z();
 }
 
+DecoyKind decoyKind(int i) { return static_cast<DecoyKind>(((i % 3) + 3) % 3); }
+
+const char* decoyKindName(DecoyKind k) {
+  switch (k) {
+    case DecoyKind::kBird: return "bird";
+    case DecoyKind::kDrone: return "drone";
+    case DecoyKind::kBalloon: return "balloon";
+  }
+  return "?";
+}
+
+double decoySize(DecoyKind k) { return k == DecoyKind::kBird ? 0.25 : k == DecoyKind::kDrone ? 0.4 : 0.5; }
+
+int World::decoyCount() const { return static_cast<int>(scene_->ids().decoy_mocap.size()); }
+
+void World::setDecoyPosition(int i, const Vec3& p) {
+  const int id = scene_->ids().decoy_mocap.at(static_cast<std::size_t>(i));
+  for (int k = 0; k < 3; ++k) d_->mocap_pos[3 * id + k] = p[k];
+}
+
+Vec3 World::decoyPosition(int i) const {
+  const int id = scene_->ids().decoy_mocap.at(static_cast<std::size_t>(i));
+  return Vec3(d_->mocap_pos[3 * id], d_->mocap_pos[3 * id + 1], d_->mocap_pos[3 * id + 2]);
+}
+
 Vec3 World::targetPosition() const {
   const SceneIds& ids = scene_->ids();
   return Vec3(d_->mocap_pos[3 * ids.target_mocap], d_->mocap_pos[3 * ids.target_mocap + 1],

@@ -363,3 +363,14 @@ TEST(Config, RotorFailureKeysLoadAndAreChecked) {
     EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
   }
 }
+
+TEST(Config, DecoyKeysAndTheRenderedDetector) {
+  EXPECT_EQ(loadScenario("", {"decoys.count=3", "detector.kind=analytic"}).decoys.count, 3);
+  std::string e = errorOf([] { loadScenario("", {"decoys.count=3"}); });  // rendered by default
+  EXPECT_NE(e.find("decoys.count"), std::string::npos) << e;
+  EXPECT_NE(e.find("rendered"), std::string::npos) << e;
+  e = errorOf([] { loadScenario("", {"decoys.count=13", "detector.kind=analytic"}); });
+  EXPECT_NE(e.find("[0, 12]"), std::string::npos) << e;
+  e = errorOf([] { loadScenario("", {"decoys.distance_min_m=9", "decoys.distance_max_m=3"}); });
+  EXPECT_NE(e.find("decoys.distance_max_m"), std::string::npos) << e;
+}

@@ -266,3 +266,67 @@ TEST(Randomize, CameraTiltMovesTheAnalyticDetection) {
   EXPECT_GT(alpha, 0.0);
   EXPECT_NEAR(moved, p.perception.intrinsics.fx_px * std::tan(alpha), 0.35 * p.perception.intrinsics.fx_px * alpha);
 }
+
+TEST(Decoys, AreInTheSceneAndDetectedAsCandidates) {
+  FlightParams p = interceptorParams(0.5);
+  p.decoys.count = 3;
+  Flight f(p);
+  f.reset(3);
+  ASSERT_EQ(f.world().decoyCount(), 3);
+  EXPECT_EQ(f.decoyCount(), 3);
+  // A decoy straight above the carrier is seen, its range scaled by its size.
+  auto& world = const_cast<sim::World&>(f.world());
+  world.setDecoyPosition(2, f.world().carrierState().p_world + Vec3(0, 0, 6));  // the balloon, 0.5 m
+  render::AnalyticWorldDetector det(p.perception.intrinsics, p.perception.analytic);
+  std::vector<Detection> c;
+  det.detectCandidates(f.world(), 0.0, c);
+  ASSERT_GE(c.size(), 2u);
+  const Detection& balloon = c.back();
+  EXPECT_TRUE(balloon.valid);
+  EXPECT_NEAR(balloon.d_m, 6.0 * 0.4 / 0.5, 1e-9);
+  EXPECT_NEAR(balloon.u_px, 0.0, 1e-9);
+  // Without decoys: only the target's detection.
+  Flight plain(interceptorParams(0.5));
+  plain.reset(3);
+  det.detectCandidates(plain.world(), 0.0, c);
+  EXPECT_EQ(c.size(), 1u);
+}
+
+TEST(Decoys, NoDecoyNoChangeAndRenderedIsRefused) {
+  FlightParams p = interceptorParams();
+  Flight a(p);
+  const FlightMetrics ma = fly(a, 4);
+  p.decoys.count = 3;
+  p.decoys.distance_min_m = p.decoys.distance_max_m = 90.0;  // far out of view
+  Flight b(p);
+  const FlightMetrics mb = fly(b, 4);
+  EXPECT_EQ(ma.outcome, mb.outcome);
+  EXPECT_EQ(ma.sim_time_s, mb.sim_time_s);  // decoys out of view change nothing
+  EXPECT_EQ(mb.decoy_frames, 0);
+  p.perception.detector = PerceptionParams::Detector::kRendered;
+  EXPECT_THROW(Flight{p}, ParamError);
+}
+
+TEST(Decoys, AnEstablishedTrackKeepsTheTargetAgainstADecoyNearby) {
+  // Track first, then a decoy appears 3 m from the target: association by the
+  // track's prediction keeps the target (the nearest-looking blob would not always).
+  FlightParams p = interceptorParams(6.0);
+  p.planner.catching_enabled = false;
+  p.catch_enabled = false;
+  p.decoys.count = 3;
+  p.decoys.distance_min_m = p.decoys.distance_max_m = 90.0;
+  Flight f(p);
+  f.reset(2);
+  while (f.time_s() < 3.0 && f.step()) {
+  }
+  ASSERT_FALSE(f.ended());
+  ASSERT_EQ(f.decoyFrames(), 0);
+  auto& world = const_cast<sim::World&>(f.world());
+  const Vec3 near = f.targetPosition() + Vec3(3.0, 0, -1.5);  // a balloon, closer to the carrier
+  world.setDecoyPosition(2, near);
+  long frames_before = f.cameraFrames();
+  // The decoy paths overwrite decoy positions after every step: set it again each tick.
+  while (f.time_s() < 4.0 && f.step()) world.setDecoyPosition(2, near);
+  EXPECT_GT(f.cameraFrames(), frames_before + 20);
+  EXPECT_EQ(f.decoyFrames(), 0) << "the association chose the decoy";
+}

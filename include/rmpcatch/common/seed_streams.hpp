@@ -16,6 +16,7 @@ enum class SeedStream : std::uint64_t {
   kOdometry = 6,     ///< the carrier's odometry noise and bias walks
   kDropouts = 7,     ///< random detection dropouts
   kRandomize = 8,    ///< domain randomisation of the airframe and camera mounting
+  kDecoys = 9,       ///< decoy starts and paths
 };
 
 /// The seed of `stream` of the flight seeded with `flight_seed`.

@@ -40,4 +40,10 @@ struct PositionMeasurement {
 PositionMeasurement positionMeasurement(const Detection& det, const CarrierState& camera_pose,
                                         const CameraIntrinsics& k);
 
+/// Data association (issue 10, decoys): the squared Mahalanobis distance of a
+/// candidate detection from a predicted target position with covariance P_pp,
+/// with the sensor noise (coloured + white) of `m` at the candidate's point.
+double associationDistance2(const Vec3& predicted_p_world, const Mat3& P_pp, const Detection& det,
+                            const CarrierState& camera_pose, const CameraIntrinsics& k, const SensorNoiseModel& m);
+
 }  // namespace rmpcatch::estimation

@@ -144,6 +144,10 @@ class Flight {
   Vec3 targetVelocity() const;
   /// The wind now (zero in still air).
   Vec3 wind() const { return wind_ ? wind_->velocity() : Vec3::Zero(); }
+  /// Decoys: their true positions, and the camera frames in which the
+  /// association chose a decoy over the target.
+  int decoyCount() const { return static_cast<int>(decoy_paths_.size()); }
+  long decoyFrames() const { return decoy_frames_; }
   /// Domain randomisation: what this flight drew (identity when off).
   const RandomDraw& randomDraw() const { return draw_; }
   /// Net catch rule: the capture or collision that ended the flight.
@@ -200,6 +204,10 @@ class Flight {
   Vec3 prev_rel_body_ = Vec3::Zero();        // target relative to the carrier, carrier frame, last tick
   CaptureEvent capture_;
   RandomDraw draw_;
+  std::vector<std::unique_ptr<sim::TargetPath>> decoy_paths_;
+  std::vector<Detection> candidates_;
+  long decoy_frames_ = 0;
+  Detection associate(double t);
   std::unique_ptr<Pilot> pilot_;
   std::unique_ptr<control::TrackingController> controller_;
   AccelerationEnvelope envelope_;

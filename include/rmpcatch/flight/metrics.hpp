@@ -53,6 +53,8 @@ struct FlightMetrics {
   /// carrier or passed the ring too fast, and whether it was a body contact.
   double collision_relative_speed_mps = kNaN;
   bool collision_contact = false;
+  /// Decoys: camera frames in which the association chose a decoy (nan-free: 0 without decoys).
+  long decoy_frames = 0;
   /// Domain randomisation: whether it was on, and what the flight drew.
   bool randomized = false;
   RandomDraw random_draw;

@@ -110,6 +110,14 @@ struct RandomDraw {
   Quat cameraMount() const;  ///< body ← camera rotation of the drawn tilt
 };
 
+/// Decoys (issue 10; docs/DYNAMICS.md): birds, a second drone and balloons in
+/// turn, coloured close to the target, started around the target's start.
+struct DecoyParams {
+  int count = 0;                 ///< 0 = none
+  double distance_min_m = 2.0;   ///< from the target's start, U[min, max], random direction
+  double distance_max_m = 8.0;
+};
+
 struct FlightParams {
   std::string name = "demo";
   std::uint64_t seed = 1;
@@ -143,6 +151,7 @@ struct FlightParams {
   /// see the true state through this (off: the truth, as in the SPEC).
   perception::OdometryNoiseParams odometry;
   RandomizeParams randomize;
+  DecoyParams decoys;
   double motors_off_at_s = -1.0;  ///< failure injection; negative = never
   /// Rotor failures (docs/DYNAMICS.md "Rotor failure"): the world applies each
   /// on the first tick at or after at_s; the controller and the pilot's

@@ -8,6 +8,7 @@
 // Noise, rate and latency are the flight's camera pipeline (flight/flight.cpp), the same for both.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/perception/analytic_detector.hpp"
@@ -25,6 +26,11 @@ class Detector {
   /// The raw (noise-free) detection of the frame at t_s from the world's current state.
   virtual Detection detect(const sim::World& world, double t_s) = 0;
   virtual std::string kind() const = 0;  ///< "analytic" or "rendered"
+  /// Every candidate of the frame (issue 10, decoys): the target's detection
+  /// first, then one per decoy the camera sees. Default: the target's only.
+  virtual void detectCandidates(const sim::World& world, double t_s, std::vector<Detection>& out) {
+    out.assign(1, detect(world, t_s));
+  }
   /// Can it detect through a camera mounted other than nominally (setMount)?
   virtual bool supportsMount() const { return false; }
   /// The camera's real mounting in the body (rotates camera vectors into body),
@@ -69,6 +75,9 @@ class AnalyticWorldDetector : public Detector {
   Detection detect(const sim::World& world, double t_s) override;
   std::string kind() const override { return "analytic"; }
   bool supportsMount() const override { return true; }
+  /// Decoys are detected like the target; their range is estimated from their
+  /// apparent size as if they were the target (d × D_target / D_decoy).
+  void detectCandidates(const sim::World& world, double t_s, std::vector<Detection>& out) override;
   void setMount(const Quat& q_body_cam) override { mount_ = q_body_cam; }
 
  private:

@@ -23,6 +23,7 @@
 #include <mutex>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "rmpcatch/common/vehicle.hpp"
 #include "rmpcatch/sim/terrain.hpp"
@@ -35,6 +36,7 @@ struct SceneIds {
   int carrier_body = -1;
   int target_body = -1;
   int target_mocap = -1;
+  std::vector<int> decoy_mocap;  ///< mocap ids of decoy0, decoy1, ...
   int up_camera = -1;
   int carrier_qpos_adr = 0;
   int carrier_qvel_adr = 0;

@@ -74,9 +74,18 @@ struct WorldParams {
   /// 0.05 m thick, touching carrier geoms only) so that contacts can decide a
   /// `collision` (the net catch rule). Off: the target touches nothing (SPEC).
   bool target_collision = false;
+  /// Decoys (issue 10): this many mocap bodies "decoy<i>" of decoySize(i),
+  /// coloured close to the target's magenta, touching nothing.
+  int decoys = 0;
   /// Drag on the carrier (aerodynamics.hpp); airspeed is relative to setWind().
   AeroParams aero;
 };
+
+/// Decoy i: a bird (0.25 m), a second drone (0.4 m) or a balloon (0.5 m), in turn.
+enum class DecoyKind { kBird, kDrone, kBalloon };
+DecoyKind decoyKind(int i);
+const char* decoyKindName(DecoyKind k);
+double decoySize(DecoyKind k);  ///< across, m
 
 /// The net on top of the carrier, from the model's "net_rim*" geoms: a ring of
 /// `radius_m` at `height_m` above the carrier's origin (body z).
@@ -156,6 +165,9 @@ class World {
   void setHoverThrust();
 
   void setTargetPosition(const Vec3& p_world);
+  int decoyCount() const;
+  void setDecoyPosition(int i, const Vec3& p_world);
+  Vec3 decoyPosition(int i) const;
   Vec3 targetPosition() const;
   void setRotorCommands(const RotorArray& thrust_n);  ///< commanded thrusts, clamped to limits
   /// A rotor failure: from now on rotor `rotor` delivers at most efficiency x
