@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "rmpcatch/flight/interceptor_pilot.hpp"
+#include "rmpcatch/flight/point_mass.hpp"
 #include "rmpcatch/planner/planner.hpp"
 
 namespace rmpcatch::flight {
@@ -30,21 +31,13 @@ class PnPilot : public Pilot {
   bool plan(const PilotInput& in, Trajectory& out) override {
     const CarrierState& s = *in.carrier;
     track_ = predictionOf(in.target, 0.0);
-    out.t_start_s = in.t_s;
-    out.dt_s = kDt;
-    out.points.resize(kPoints);
-    const double yaw = planner::yawOf(s.q_world_body);
-    Vec3 p = s.p_world, v = s.v_world;
-    for (int i = 0; i < kPoints; ++i) {
-      const double t = in.t_s + i * kDt;
-      Vec3 a = -2.0 * v;  // no track: brake to rest
-      if (track_.valid) a = acceleration(p, v, track_.positionAt(t), track_.velocityAt(t));
-      a = envelope_.clamp(a);
-      TrajectoryPoint& tp = out.points[static_cast<std::size_t>(i)];
-      tp.p_world = p, tp.v_world = v, tp.a_world = a, tp.yaw_rad = yaw;
-      v += kDt * a;
-      p += kDt * v;
-    }
+    rolloutPointMass(in.t_s, s.p_world, s.v_world, planner::yawOf(s.q_world_body), kPoints, kDt,
+                     [this](double t, const Vec3& p, const Vec3& v) {
+                       Vec3 a = -2.0 * v;  // no track: brake to rest
+                       if (track_.valid) a = acceleration(p, v, track_.positionAt(t), track_.velocityAt(t));
+                       return envelope_.clamp(a);
+                     },
+                     out);
     return true;
   }
 

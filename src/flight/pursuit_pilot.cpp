@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rmpcatch/common/camera_model.hpp"
+#include "rmpcatch/flight/point_mass.hpp"
 #include "rmpcatch/planner/planner.hpp"
 
 namespace rmpcatch::flight {
@@ -48,22 +49,14 @@ bool PursuitPilot::plan(const PilotInput& in, Trajectory& out) {
 
   // Semi-implicit Euler of the point mass towards the goal, which moves on at
   // the target's estimated velocity.
-  out.t_start_s = in.t_s;
-  out.dt_s = kDt;
-  out.points.resize(kPoints);
-  const double yaw = planner::yawOf(s.q_world_body);
-  Vec3 p = s.p_world, v = s.v_world, goal = goal_world_;
-  for (int i = 0; i < kPoints; ++i) {
-    const Vec3 a = acceleration(p, v, goal, target_v_);
-    TrajectoryPoint& tp = out.points[static_cast<std::size_t>(i)];
-    tp.p_world = p;
-    tp.v_world = v;
-    tp.a_world = a;
-    tp.yaw_rad = yaw;
-    v += kDt * a;
-    p += kDt * v;
-    goal += kDt * target_v_;
-  }
+  Vec3 goal = goal_world_;
+  rolloutPointMass(in.t_s, s.p_world, s.v_world, planner::yawOf(s.q_world_body), kPoints, kDt,
+                   [this, &goal](double, const Vec3& p, const Vec3& v) {
+                     const Vec3 a = acceleration(p, v, goal, target_v_);
+                     goal += kDt * target_v_;
+                     return a;
+                   },
+                   out);
   return true;
 }
 
