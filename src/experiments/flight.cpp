@@ -17,22 +17,14 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   if (!opt.out_dir.empty()) prepareOutputDir(opt.out_dir, opt.overwrite);
   const bool want_video = opt.video && !opt.out_dir.empty();
 
-  flight::FlightParams params = s;
-  params.world.offscreen_width_px = s.perception.offscreenWidth(want_video);
-  params.world.offscreen_height_px = s.perception.offscreenHeight(want_video);
-  std::unique_ptr<flight::Flight> made;
-  try {
-    made = std::make_unique<flight::Flight>(params, resources);
-  } catch (const flight::ParamError& e) {
-    throw ConfigError(s.config.root().fileOf(e.key()) + ": " + e.key() + ": " + e.what());
-  }
+  const std::unique_ptr<flight::Flight> made = makeFlight(s, want_video, nullptr, resources);
   flight::Flight& f = *made;
 
   flight::MetricsObserver metrics(opt.keep_series);
   f.attach(metrics);
   flight::CsvLogObserver log;
   const bool logging = !opt.out_dir.empty() && opt.write_log;
-  if (logging) f.attach(log);
+  if (logging || opt.log_csv) f.attach(log);
   std::unique_ptr<flight::VideoObserver> video;
   if (want_video) {
     video = std::make_unique<flight::VideoObserver>(f, s.perception.video, opt.out_dir);
@@ -52,6 +44,7 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   m.real_time_factor = m.wall_time_s > 0 ? m.sim_time_s / m.wall_time_s : 0.0;
 
+  if (opt.log_csv) *opt.log_csv = log.text();
   if (!opt.out_dir.empty()) {
     namespace fs = std::filesystem;
     if (logging) writeFileAtomic((fs::path(opt.out_dir) / "log.csv").string(), log.text());
@@ -62,6 +55,19 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   }
   if (!video_error.empty()) throw render::VideoError(video_error + " (the flight's summary.json was written)");
   return m;
+}
+
+std::unique_ptr<flight::Flight> makeFlight(const ScenarioParams& s, bool with_video, std::unique_ptr<flight::Pilot> pilot,
+                                           FlightResources* resources) {
+  flight::FlightParams params = s;
+  params.world.offscreen_width_px = s.perception.offscreenWidth(with_video);
+  params.world.offscreen_height_px = s.perception.offscreenHeight(with_video);
+  try {
+    if (pilot) return std::make_unique<flight::Flight>(params, std::move(pilot), resources);
+    return std::make_unique<flight::Flight>(params, resources);
+  } catch (const flight::ParamError& e) {
+    throw ConfigError(s.config.root().fileOf(e.key()) + ": " + e.key() + ": " + e.what());
+  }
 }
 
 nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {

@@ -2,6 +2,7 @@
 // A flight as `rmpcatch run` and the campaigns fly it: a flight::Flight from a
 // loaded scenario, with the metrics observer, and (when writing to a folder)
 // log.csv, summary.json and the videos. The closed loop itself is src/flight/.
+#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -25,7 +26,17 @@ struct FlightOptions {
   bool overwrite = false;   ///< allow replacing a previous flight in out_dir
   bool video = false;       ///< camera.mp4 + chase.mp4 in out_dir
   bool keep_series = false; ///< fill FlightMetrics::series
+  /// When set, receives log.csv's text (also without out_dir), e.g. for the Python module.
+  std::string* log_csv = nullptr;
 };
+
+/// The flight::Flight of a loaded scenario (its off-screen buffer sized for the
+/// detector, plus the videos when `with_video`), with `pilot` when given, else
+/// the registry's pilot.kind. A parameter that does not fit the model is a
+/// ConfigError naming file and key, like every other bad input.
+std::unique_ptr<flight::Flight> makeFlight(const ScenarioParams& scenario, bool with_video = false,
+                                           std::unique_ptr<flight::Pilot> pilot = nullptr,
+                                           FlightResources* resources = nullptr);
 
 /// Runs the flight. Throws ConfigError / sim::ModelError for bad input and
 /// std::runtime_error when an output file cannot be written. A failing video
