@@ -16,6 +16,32 @@ option(RMPCATCH_BUILD_BENCH "Build the Google Benchmark executables" ON)
 # builds and tests them on a machine without MuJoCo/OSMesa.
 option(RMPCATCH_WITH_MUJOCO "Build the MuJoCo-based layers (sim, render, experiments, app)" ON)
 
+# The Python module `rmpcatch` (python/, src/python/; docs/PYTHON.md): pybind11 and
+# the interpreter from Debian (scripts/setup.sh), nothing downloaded. Default ON
+# when they are found, except in the sanitizer build: an ASan-built extension
+# cannot be imported into an interpreter that is not built with ASan.
+set(_rmpcatch_python_default OFF)
+if(RMPCATCH_WITH_MUJOCO)
+  # Debian's interpreter: python3-numpy and python3-pytest are installed for it,
+  # whatever python3 comes first on PATH (e.g. a pyenv shim).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter OPTIONAL_COMPONENTS Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND Python3_Development.Module_FOUND AND NOT RMPCATCH_SANITIZE)
+    set(_rmpcatch_python_default ON)
+  endif()
+endif()
+option(RMPCATCH_PYTHON "Build the Python module rmpcatch (pybind11; docs/PYTHON.md)" ${_rmpcatch_python_default})
+if(RMPCATCH_PYTHON)
+  if(NOT RMPCATCH_WITH_MUJOCO OR NOT pybind11_FOUND OR NOT Python3_Development.Module_FOUND)
+    message(FATAL_ERROR "RMPCATCH_PYTHON needs RMPCATCH_WITH_MUJOCO, pybind11 (pybind11-dev) and the Python 3 headers (python3-dev)")
+  endif()
+  # The layers' static libraries are linked into the extension module.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(RMPCATCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -40,7 +66,8 @@ set(RMPCATCH_LAYER_DEPS
   "render:sim,perception,common"
   "flight:planner,control,perception,estimation,sim,render,rmp,common"
   "experiments:flight,planner,control,perception,estimation,sim,render,rmp,common"
-  "app:experiments,flight,planner,control,perception,estimation,sim,render,rmp,common")
+  "app:experiments,flight,planner,control,perception,estimation,sim,render,rmp,common"
+  "python:experiments,flight,planner,control,perception,estimation,sim,render,rmp,common")
 foreach(_entry ${RMPCATCH_LAYER_DEPS})
   string(REPLACE ":" ";" _parts "${_entry}")
   list(GET _parts 0 _layer)
@@ -94,7 +121,6 @@ if(RMPCATCH_WITH_MUJOCO)
   find_package(yaml-cpp REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(CLI11 REQUIRED)
-  find_package(Python3 COMPONENTS Interpreter)
 
   # Models and default configuration are compiled into the binary so that
   # `rmpcatch` runs from anywhere with no data files next to it.
@@ -115,6 +141,40 @@ if(RMPCATCH_WITH_MUJOCO)
   file(GLOB _app_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
   add_executable(rmpcatch ${_app_srcs})
   target_link_libraries(rmpcatch PRIVATE rmpcatch_experiments CLI11::CLI11)
+
+  if(RMPCATCH_PYTHON)
+    # The package as Python imports it: build/python/rmpcatch/ holds the .py
+    # files of python/rmpcatch/ (copied) and the extension _core, so
+    # PYTHONPATH=build/python imports the build tree.
+    set(RMPCATCH_PY_DIR ${PROJECT_BINARY_DIR}/python/rmpcatch)
+    file(GLOB _py_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/rmpcatch/*.py)
+    file(GLOB _pyext_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/python/*.cpp)
+    pybind11_add_module(rmpcatch_python MODULE ${_pyext_srcs})
+    target_link_libraries(rmpcatch_python PRIVATE rmpcatch_experiments)
+    target_include_directories(rmpcatch_python PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    set_target_properties(rmpcatch_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${RMPCATCH_PY_DIR})
+    set(_py_copies)
+    foreach(_py ${_py_srcs})
+      get_filename_component(_pyn ${_py} NAME)
+      add_custom_command(OUTPUT ${RMPCATCH_PY_DIR}/${_pyn}
+                         COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_py} ${RMPCATCH_PY_DIR}/${_pyn}
+                         DEPENDS ${_py} COMMENT "python/rmpcatch/${_pyn}")
+      list(APPEND _py_copies ${RMPCATCH_PY_DIR}/${_pyn})
+    endforeach()
+    add_custom_target(rmpcatch_python_files ALL DEPENDS ${_py_copies})
+    add_dependencies(rmpcatch_python rmpcatch_python_files)
+
+    # cmake --install: <prefix>/lib/python3.X/site-packages/rmpcatch (override
+    # with -DRMPCATCH_PYTHON_INSTALL_DIR=...).
+    if(NOT DEFINED RMPCATCH_PYTHON_INSTALL_DIR)
+      execute_process(COMMAND ${Python3_EXECUTABLE} -c
+                        "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'base': '', 'platbase': ''}).lstrip('/'))"
+                      OUTPUT_VARIABLE _py_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set(RMPCATCH_PYTHON_INSTALL_DIR "${_py_platlib}" CACHE STRING "Install folder of the Python package, relative to the prefix")
+    endif()
+    install(TARGETS rmpcatch_python LIBRARY DESTINATION ${RMPCATCH_PYTHON_INSTALL_DIR}/rmpcatch)
+    install(FILES ${_py_srcs} DESTINATION ${RMPCATCH_PYTHON_INSTALL_DIR}/rmpcatch)
+  endif()
 endif()
 
 if(RMPCATCH_BUILD_TESTS)
@@ -147,6 +207,18 @@ if(RMPCATCH_BUILD_TESTS)
     rmpcatch_tests(flight rmpcatch_flight)
     rmpcatch_tests(experiments rmpcatch_experiments)
     rmpcatch_tests(app rmpcatch_experiments)
+    if(RMPCATCH_PYTHON)
+      # tests/python (pytest) against the build tree's package.
+      add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python
+               WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+      set_tests_properties(python PROPERTIES LABELS python TIMEOUT 600
+        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RMPCATCH_EXE=$<TARGET_FILE:rmpcatch>;RMPCATCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+      add_test(NAME python_install
+               COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${PROJECT_BINARY_DIR}/python-install-test
+                       -DPYTHON=${Python3_EXECUTABLE} -DPKG_DIR=${RMPCATCH_PYTHON_INSTALL_DIR}
+                       -P ${PROJECT_SOURCE_DIR}/cmake/test_python_install.cmake)
+      set_tests_properties(python_install PROPERTIES LABELS python ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+    endif()
     if(TARGET test_app)
       add_dependencies(test_app rmpcatch)
       target_compile_definitions(test_app PRIVATE RMPCATCH_EXE="$<TARGET_FILE:rmpcatch>")

@@ -1,0 +1,45 @@
+#pragma once
+// A pilot written in Python (docs/PYTHON.md): any object with
+// plan(t, carrier, detection, estimate), flown by the C++ loop at the pilot
+// rate. The GIL is taken only inside reset() and plan(); kind, mode and log
+// columns answer without Python, so the loop between pilot calls runs with the
+// GIL released and never waits on Python.
+#include <pybind11/pybind11.h>
+
+#include "rmpcatch/flight/pilot.hpp"
+
+namespace rmpcatch::python {
+
+namespace py = pybind11;
+
+class PythonPilot : public flight::Pilot {
+ public:
+  /// `pilot.plan` must exist; `pilot.uses_camera` (default True) and
+  /// `pilot.reset(setup)` are optional. Call with the GIL held.
+  explicit PythonPilot(py::object pilot);
+  ~PythonPilot() override;
+
+  std::string kind() const override { return "python"; }
+  bool usesCamera() const override { return uses_camera_; }
+  void reset(const flight::PilotSetup& setup) override;
+  bool plan(const flight::PilotInput& input, Trajectory& out) override;
+
+ private:
+  py::object pilot_;
+  py::object plan_;  // the bound method, looked up once
+  bool uses_camera_ = true;
+  AccelerationEnvelope envelope_;
+};
+
+/// plan()'s result as the controller's trajectory: None → false (keep the
+/// current one); an acceleration [ax, ay, az] (world, m/s²) → clamped into
+/// `envelope` and held for kSetpointHorizon_s from the carrier's state `now`;
+/// a trajectory (a dict or an object with t, pos, vel and optionally acc,
+/// yaw; t evenly spaced) → copied. Throws TypeError / ValueError otherwise.
+bool trajectoryFromPython(const py::handle& result, double t_s, const CarrierState& now,
+                          const AccelerationEnvelope& envelope, Trajectory& out);
+
+/// How long an acceleration set point is held (the next call replaces it at the pilot rate).
+constexpr double kSetpointHorizon_s = 0.5;
+
+}  // namespace rmpcatch::python
