@@ -13,7 +13,7 @@ from ._sets import set_args
 for _cls in (Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError):
     _cls.__module__ = __name__  # rmpcatch.ConfigError in messages, not rmpcatch._core.ConfigError
 
-__all__ = ["run", "Flight", "ConfigError", "ModelError", "SimulationError", "Carrier", "Detection", "Estimate"]
+__all__ = ["run", "Flight", "load_results", "ConfigError", "ModelError", "SimulationError", "Carrier", "Detection", "Estimate"]
 
 
 def _path(p):
@@ -61,3 +61,19 @@ class Flight(_core.Flight):
 
     def __init__(self, scenario=None, seed=None, overrides=None, pilot=None):
         super().__init__(_path(scenario), set_args(overrides, seed), pilot)
+
+
+def load_results(folder, file="results.csv"):
+    """A campaign folder's results.csv (or ``file="series.csv"``) as columns.
+
+    Read by the campaigns' own CSV reader (a truncated last line, from an
+    interrupted write, is dropped). Columns are numpy arrays: the counts
+    index, seed, success, physics_steps, mode as int64 (seeds as uint64),
+    bool for true/false, float64 for other numbers (empty and "nan" as NaN),
+    str otherwise.
+    A pandas DataFrame when pandas is importable.
+    """
+    path = os.path.join(os.fspath(folder), file)
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"{path}: no such campaign file")
+    return _table(_core.read_table(path))

@@ -76,4 +76,73 @@ py::dict logColumns(const std::string& csv) {
   return out;
 }
 
+namespace {
+
+template <class T>
+bool parseAll(const std::vector<std::vector<std::string>>& rows, std::size_t c, std::vector<T>& out) {
+  out.clear();
+  for (const auto& row : rows) {
+    const std::string& f = row[c];
+    T x{};
+    const auto r = std::from_chars(f.data(), f.data() + f.size(), x);
+    if (f.empty() || r.ec != std::errc() || r.ptr != f.data() + f.size()) return false;
+    out.push_back(x);
+  }
+  return true;
+}
+
+template <class T>
+py::array_t<T> toArray(const std::vector<T>& v) {
+  return py::array_t<T>(static_cast<py::ssize_t>(v.size()), v.data());
+}
+
+}  // namespace
+
+py::dict tableColumns(const experiments::CsvTable& t) {
+  py::dict out;
+  std::vector<std::int64_t> ints;
+  std::vector<std::uint64_t> uints;
+  std::vector<double> doubles;
+  for (std::size_t c = 0; c < t.header.size(); ++c) {
+    const py::str name(t.header[c]);
+    // Integers only where the campaign writes counts (resultsRow, seriesLines):
+    // a metric such as time_catch_s stays float64 even when every value is "0".
+    const bool integer = t.header[c] == "index" || t.header[c] == "seed" || t.header[c] == "success" ||
+                         t.header[c] == "physics_steps" || t.header[c] == "mode";
+    if (integer && !t.rows.empty() && parseAll(t.rows, c, ints)) {
+      out[name] = toArray(ints);
+      continue;
+    }
+    if (integer && !t.rows.empty() && parseAll(t.rows, c, uints)) {
+      out[name] = toArray(uints);
+      continue;
+    }
+    bool bools = !t.rows.empty(), numbers = true, any_number = false;
+    doubles.clear();
+    for (const auto& row : t.rows) {
+      const std::string& f = row[c];
+      bools = bools && (f == "true" || f == "false");
+      double x = std::numeric_limits<double>::quiet_NaN();
+      if (!f.empty() && f != "nan") {
+        const auto r = std::from_chars(f.data(), f.data() + f.size(), x);
+        if (r.ec != std::errc() || r.ptr != f.data() + f.size()) numbers = false;
+      }
+      any_number = any_number || !f.empty();
+      doubles.push_back(x);
+    }
+    if (bools) {
+      py::array_t<bool> a(static_cast<py::ssize_t>(t.rows.size()));
+      for (std::size_t i = 0; i < t.rows.size(); ++i) a.mutable_data()[i] = t.rows[i][c] == "true";
+      out[name] = a;
+    } else if (numbers && any_number) {
+      out[name] = toArray(doubles);
+    } else {
+      py::list l;
+      for (const auto& row : t.rows) l.append(py::str(row[c]));
+      out[name] = py::module_::import("numpy").attr("array")(l, py::arg("dtype") = "str");
+    }
+  }
+  return out;
+}
+
 }  // namespace rmpcatch::python

@@ -1,10 +1,12 @@
 #pragma once
 // C++ results → Python values: summary.json's document as a dict, log.csv's
-// text as columns of numpy arrays.
+// text and a campaign's CSV tables as columns of numpy arrays.
 #include <pybind11/pybind11.h>
 
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "rmpcatch/experiments/campaign_results.hpp"
 
 namespace rmpcatch::python {
 
@@ -16,5 +18,12 @@ py::object toPython(const nlohmann::json& j);
 
 /// log.csv's text as {column name: 1-D float64 array}, in the file's column order.
 py::dict logColumns(const std::string& csv);
+
+/// A campaign CSV table (results.csv, series.csv; experiments::readCsv) as
+/// {column: 1-D array}: the count columns (index, seed, success,
+/// physics_steps, mode) int64 (uint64 when a seed needs it) when every field
+/// is an integer; bool where every field is true/false; float64 where every
+/// field is a number, "nan" or empty (empty → NaN) and one is not empty; str otherwise.
+py::dict tableColumns(const experiments::CsvTable& table);
 
 }  // namespace rmpcatch::python

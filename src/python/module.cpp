@@ -137,6 +137,8 @@ void bind(py::module_& m) {
                ", " + std::to_string(t.p_world.y()) + ", " + std::to_string(t.p_world.z()) + "])";
       });
 
+  m.def("read_table", [](const std::string& path) { return tableColumns(experiments::readCsv(path)); },
+        py::arg("path"), "A campaign CSV table (experiments::readCsv) as columns of numpy arrays.");
   m.def("run", &run, py::arg("scenario"), py::arg("sets"), py::arg("out"),
         "Fly a scenario as `rmpcatch run` does: (summary dict, log columns).");
 

@@ -1,0 +1,74 @@
+"""rmpcatch.load_results: a campaign folder's CSV tables as numpy columns."""
+
+import csv
+import math
+import os
+
+import numpy as np
+import pytest
+
+import rmpcatch
+from conftest import SOURCE_DIR, run_cli, scenario
+
+
+def columns(table):
+    if isinstance(table, dict):
+        return table
+    return {c: table[c].to_numpy() for c in table.columns}
+
+
+def read_text_table(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def test_a_committed_campaign_loads_value_for_value():
+    folder = os.path.join(SOURCE_DIR, "docs", "results", "thesis_follow")
+    r = columns(rmpcatch.load_results(folder))
+    header, rows = read_text_table(os.path.join(folder, "results.csv"))
+    assert list(r) == header
+    assert all(len(v) == len(rows) for v in r.values())
+    col = {name: [row[i] for row in rows] for i, name in enumerate(header)}
+    assert r["seed"].dtype == np.uint64 and r["index"].dtype == np.int64 and r["success"].dtype == np.int64
+    assert [int(x) for x in r["seed"]] == [int(x) for x in col["seed"]]  # 64-bit seeds, not rounded
+    assert list(r["outcome"]) == col["outcome"] and list(r["cell"]) == col["cell"]
+    for name in ("mean_distance_m", "time_to_catch_s", "time_catch_s"):
+        assert r[name].dtype == np.float64, name
+        want = [float(x) if x not in ("", "nan") else math.nan for x in col[name]]
+        np.testing.assert_array_equal(r[name], want, err_msg=name)
+
+
+@pytest.fixture(scope="module")
+def smoke(tmp_path_factory, rmpcatch_exe):
+    out = tmp_path_factory.mktemp("campaign") / "smoke"
+    run_cli(rmpcatch_exe, "campaign", os.path.join(SOURCE_DIR, "config", "campaigns", "smoke.yaml"),
+            "--out", str(out), "--jobs", "1", "-q", "--no-plots")
+    return out
+
+
+def test_a_campaign_row_is_the_flight_run_gives_for_its_seed(smoke):
+    r = columns(rmpcatch.load_results(smoke))
+    assert len(r["seed"]) == 4 and set(r["outcome"]) == {"followed"}
+    # smoke.yaml: follow_linear_2ms, thesis planner, 4 s, analytic; axis target.path.
+    for i in range(len(r["seed"])):
+        s = rmpcatch.run(scenario("follow_linear_2ms"), seed=int(r["seed"][i]),
+                         overrides={"planner.profile": "thesis", "scenario.duration_s": 4.0,
+                                    "detector.kind": "analytic", "target.path": str(r["target.path"][i])})
+        assert s["outcome"] == r["outcome"][i]
+        assert s["physics_steps"] == r["physics_steps"][i]
+        for name in ("mean_distance_m", "final_distance_m", "sim_time_s"):
+            assert float(f"{s[name]:.10g}") == r[name][i], name  # results.csv writes %.10g
+
+
+def test_series_and_a_truncated_last_line(smoke, tmp_path):
+    s = columns(rmpcatch.load_results(smoke, "series.csv"))
+    assert s["t_s"].dtype == np.float64 and s["index"].dtype == np.int64 and len(s["t_s"]) > 100
+    text = (smoke / "results.csv").read_text()
+    (tmp_path / "results.csv").write_text(text + text.splitlines()[1][:20])  # an interrupted append
+    assert len(columns(rmpcatch.load_results(tmp_path))["seed"]) == 4
+
+
+def test_a_folder_without_results_is_file_not_found(tmp_path):
+    with pytest.raises(FileNotFoundError, match="results.csv"):
+        rmpcatch.load_results(tmp_path)
