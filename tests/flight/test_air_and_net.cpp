@@ -29,13 +29,19 @@ FlightParams interceptorParams(double duration_s = 20.0) {
 
 }  // namespace
 
-TEST(Aerodynamics, FallingCarrierReachesTheAnalyticTerminalSpeed) {
+// A carrier dropped from 600 m with its motors off from the start.
+FlightParams fallParams(double duration_s, bool drag) {
   FlightParams p;
   p.pilot.kind = "hover";
-  p.duration_s = 14.0;
+  p.duration_s = duration_s;
   p.carrier_start = Vec3(0, 0, 600);
   p.motors_off_at_s = 0.0;
-  p.world.aero.enabled = true;
+  p.world.aero.enabled = drag;
+  return p;
+}
+
+TEST(Aerodynamics, FallingCarrierReachesTheAnalyticTerminalSpeed) {
+  const FlightParams p = fallParams(14.0, true);
   Flight f(p);
   f.reset(1);
   f.run();
@@ -47,12 +53,7 @@ TEST(Aerodynamics, FallingCarrierReachesTheAnalyticTerminalSpeed) {
 }
 
 TEST(Aerodynamics, WithoutDragTheCarrierFallsFreely) {
-  FlightParams p;
-  p.pilot.kind = "hover";
-  p.duration_s = 3.0;
-  p.carrier_start = Vec3(0, 0, 600);
-  p.motors_off_at_s = 0.0;
-  Flight f(p);
+  Flight f(fallParams(3.0, false));
   f.reset(1);
   f.run();
   // g t minus what the decaying motor thrust (τ = 0.025 s) still gave: within 1 %.
