@@ -479,7 +479,8 @@ bool Flight::step() {
 Detection Flight::associate(double t) {
   detector_->detectCandidates(*world_, t, candidates_);
   const estimation::TargetTrack tr = estimator_ ? estimator_->track(t) : estimation::TargetTrack{};
-  estimation::SensorNoiseModel noise = params_.estimator.noise;
+  // The noise model the flight's estimator runs on (perception noise, pose noise).
+  const estimation::SensorNoiseModel& noise = estimator_ ? estimator_->params().noise : params_.estimator.noise;
   int best = -1;
   double best_score = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < candidates_.size(); ++i) {

@@ -58,9 +58,14 @@ Mat3 cameraRotation(const mjData* d, int cam_id) {
 AnalyticWorldDetector::AnalyticWorldDetector(const CameraIntrinsics& nominal, const AnalyticWorldDetectorParams& p)
     : analytic_(CameraModel(nominal), p.validity, p.target), terrain_occlusion_(p.terrain_occlusion) {}
 
-Detection AnalyticWorldDetector::detect(const sim::World& world, double t_s) {
+CarrierState AnalyticWorldDetector::cameraPose(const sim::World& world) const {
   CarrierState s = world.carrierState();
   if (mount_.w() != 1.0) s.q_world_body = s.q_world_body * mount_;  // the camera's real frame
+  return s;
+}
+
+Detection AnalyticWorldDetector::detect(const sim::World& world, double t_s) {
+  const CarrierState s = cameraPose(world);
   const Vec3 target = world.targetPosition();
   Detection det = analytic_.detect(s, target, t_s);
   if (det.valid && terrain_occlusion_) {
@@ -79,8 +84,7 @@ Detection AnalyticWorldDetector::detect(const sim::World& world, double t_s) {
 
 void AnalyticWorldDetector::detectCandidates(const sim::World& world, double t_s, std::vector<Detection>& out) {
   out.assign(1, detect(world, t_s));
-  CarrierState s = world.carrierState();
-  if (mount_.w() != 1.0) s.q_world_body = s.q_world_body * mount_;
+  const CarrierState s = cameraPose(world);
   const double target_size = analytic_.target().size_m;
   for (int i = 0; i < world.decoyCount(); ++i) {
     const double size = sim::decoySize(sim::decoyKind(i));

@@ -5,14 +5,14 @@
 namespace rmpcatch::sim {
 
 Wrench aerodynamicWrench(const AeroParams& p, const VehicleParams& vehicle, const CarrierState& s,
-                         const Vec3& wind_world, const std::vector<double>& thrust_n) {
+                         const Vec3& wind_world, const double* thrust_n, std::size_t count) {
   Wrench w;
   if (!p.enabled) return w;
   const Mat3 R = s.q_world_body.toRotationMatrix();
   const Vec3 va_body = R.transpose() * (s.v_world - wind_world);  // airspeed of the centre of mass
   Vec3 f_body = Vec3::Zero();
   Vec3 tau_body = Vec3::Zero();
-  const std::size_t n = std::min(vehicle.rotors.size(), thrust_n.size());
+  const std::size_t n = std::min(vehicle.rotors.size(), count);
   for (std::size_t i = 0; i < n; ++i) {
     const double thrust = std::max(thrust_n[i], 0.0);
     const double omega = p.thrust_coeff > 0 ? std::sqrt(thrust / p.thrust_coeff) : 0.0;

@@ -235,8 +235,7 @@ void World::step() {
     d_->ctrl[ids.rotor_actuators[static_cast<std::size_t>(k)]] = thrust_state_[k] * variation_.thrust_scale[k];
   }
   if (params_.aero.enabled) {
-    aero_ = aerodynamicWrench(params_.aero, vehicle(), carrierState(), wind_,
-                              std::vector<double>(thrust_state_.begin(), thrust_state_.end()));
+    aero_ = aerodynamicWrench(params_.aero, vehicle(), carrierState(), wind_, thrust_state_.data(), thrust_state_.size());
     mjtNum* f = d_->xfrc_applied + 6 * ids.carrier_body;  // world frame, at the centre of mass
     for (int i = 0; i < 3; ++i) {
       f[i] = aero_.force_world[i];

@@ -29,13 +29,19 @@ AeroParams on() {
   return p;
 }
 
+// Every rotor at thrust `t`.
+Wrench withEqualThrust(const AeroParams& p, const CarrierState& s, const Vec3& wind, double t) {
+  const std::vector<double> th(6, t);
+  return aerodynamicWrench(p, hex(), s, wind, th.data(), th.size());
+}
+
 }  // namespace
 
 TEST(Aerodynamics, OffGivesNothing) {
   AeroParams p;
   CarrierState s;
   s.v_world = Vec3(3, 1, -2);
-  const Wrench w = aerodynamicWrench(p, hex(), s, Vec3(5, 0, 0), std::vector<double>(6, 2.5));
+  const Wrench w = withEqualThrust(p, s, Vec3(5, 0, 0), 2.5);
   EXPECT_EQ(w.force_world, Vec3::Zero());
   EXPECT_EQ(w.torque_world, Vec3::Zero());
 }
@@ -47,7 +53,7 @@ TEST(Aerodynamics, LevelHoverInSteadyWindMatchesHandDerivedForce) {
   CarrierState s;
   const double T = 2.5;
   const double omega = std::sqrt(T / p.thrust_coeff);
-  const Wrench w = aerodynamicWrench(p, hex(), s, Vec3(5, 0, 0), std::vector<double>(6, T));
+  const Wrench w = withEqualThrust(p, s, Vec3(5, 0, 0), T);
   const double expected = 6 * omega * p.rotor_drag_coeff * 5.0 + p.body_drag_coeff.x() * 25.0;
   EXPECT_NEAR(w.force_world.x(), expected, 1e-12);
   EXPECT_NEAR(w.force_world.y(), 0.0, 1e-12);
@@ -63,7 +69,7 @@ TEST(Aerodynamics, AxialAirspeedMeetsOnlyBodyDrag) {
   const AeroParams p = on();
   CarrierState s;
   s.v_world = Vec3(0, 0, -7);
-  const Wrench w = aerodynamicWrench(p, hex(), s, Vec3::Zero(), std::vector<double>(6, 3.0));
+  const Wrench w = withEqualThrust(p, s, Vec3::Zero(), 3.0);
   EXPECT_NEAR(w.force_world.z(), p.body_drag_coeff.z() * 49.0, 1e-12);
   EXPECT_NEAR(w.force_world.head<2>().norm(), 0.0, 1e-12);
   EXPECT_NEAR(w.torque_world.norm(), 0.0, 1e-12);
@@ -73,7 +79,7 @@ TEST(Aerodynamics, StoppedRotorsHaveNoRotorDrag) {
   const AeroParams p = on();
   CarrierState s;
   s.v_world = Vec3(4, 0, 0);
-  const Wrench w = aerodynamicWrench(p, hex(), s, Vec3::Zero(), std::vector<double>(6, 0.0));
+  const Wrench w = withEqualThrust(p, s, Vec3::Zero(), 0.0);
   EXPECT_NEAR(w.force_world.x(), -p.body_drag_coeff.x() * 16.0, 1e-12);
 }
 
@@ -89,8 +95,8 @@ TEST(Aerodynamics, FrameInvariantUnderYawWithIsotropicDrag) {
   b.v_world = R * a.v_world;
   const std::vector<double> thrust{2.0, 2.5, 3.0, 2.2, 2.8, 2.4};
   // Rotating the body permutes nothing, so compare against the yawed rotor layout.
-  const Wrench wa = aerodynamicWrench(p, hex(), a, Vec3(3, -1, 0), thrust);
-  const Wrench wb = aerodynamicWrench(p, hex(), b, R * Vec3(3, -1, 0), thrust);
+  const Wrench wa = aerodynamicWrench(p, hex(), a, Vec3(3, -1, 0), thrust.data(), thrust.size());
+  const Wrench wb = aerodynamicWrench(p, hex(), b, R * Vec3(3, -1, 0), thrust.data(), thrust.size());
   EXPECT_LT((R * wa.force_world - wb.force_world).norm(), 1e-12);
   EXPECT_LT((R * wa.torque_world - wb.torque_world).norm(), 1e-12);
 }
@@ -102,7 +108,7 @@ TEST(Aerodynamics, RotationRateAddsHubVelocity) {
   CarrierState s;
   s.omega_body = Vec3(0, 0, 2.0);
   const double T = 2.5, omega = std::sqrt(T / p.thrust_coeff);
-  const Wrench w = aerodynamicWrench(p, hex(), s, Vec3::Zero(), std::vector<double>(6, T));
+  const Wrench w = withEqualThrust(p, s, Vec3::Zero(), T);
   EXPECT_NEAR(w.torque_world.z(), -6 * omega * p.rotor_drag_coeff * 0.215 * 0.215 * 2.0, 1e-12);
   EXPECT_NEAR(w.force_world.norm(), 0.0, 1e-12);
 }

@@ -81,6 +81,8 @@ class AnalyticWorldDetector : public Detector {
   void setMount(const Quat& q_body_cam) override { mount_ = q_body_cam; }
 
  private:
+  /// The carrier's pose turned to the camera's real mounting.
+  CarrierState cameraPose(const sim::World& world) const;
   perception::AnalyticDetector analytic_;
   bool terrain_occlusion_;
   Quat mount_ = Quat::Identity();

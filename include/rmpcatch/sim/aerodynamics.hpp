@@ -33,9 +33,9 @@ struct Wrench {
 };
 
 /// The aerodynamic wrench on a carrier in state `s` (true state) in wind
-/// `wind_world`, with rotor thrusts `thrust_n` (after the motor lag).
+/// `wind_world`, with rotor thrusts thrust_n[0..count) (after the motor lag).
 Wrench aerodynamicWrench(const AeroParams& p, const VehicleParams& vehicle, const CarrierState& s,
-                         const Vec3& wind_world, const std::vector<double>& thrust_n);
+                         const Vec3& wind_world, const double* thrust_n, std::size_t count);
 
 /// Vertical terminal speed of the carrier falling with its rotors stopped
 /// (only body drag acts): sqrt(m g / c_z). Used by tests and docs.
