@@ -86,6 +86,15 @@ decoys:
   count: 0                   # [0, 12]
   distance_min_m: 2.0        # start from the target's start, m, [0, 100]
   distance_max_m: 8.0        # m, [distance_min_m, 100]
+  # Designation by an external sensor (a ground radar tracking the target): its
+  # position with this per-axis error, at t = 0 and every designation_period_s,
+  # tracked by a constant-velocity filter. Before any camera track, candidates
+  # are matched to it; a camera track that disagrees with it is dropped.
+  # 0 = none: the candidate that looks closest is taken.
+  designation_std_m: 0.0     # m, [0, 100]
+  designation_period_s: 0.5  # s, [0, 60]; 0 = only at t = 0
+  designation_speed_std_mps: 5.0   # the filter's velocity σ before the 2nd report, m/s, [0, 50]
+  designation_accel_std_mps2: 2.0  # the target's white acceleration, m/s², [0, 50]
 
 randomize:
   # Domain randomisation for campaigns (docs/DYNAMICS.md): per flight seed the

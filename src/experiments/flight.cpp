@@ -90,7 +90,10 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
                   {"vertical_offset_m", num(m.capture_vertical_offset_m)},
                   {"relative_velocity_mps", {num(m.capture_relative_velocity_mps.x()), num(m.capture_relative_velocity_mps.y()),
                                              num(m.capture_relative_velocity_mps.z())}}};
-  if (s.decoys.count > 0) j["decoys"] = {{"count", s.decoys.count}, {"frames_associated_to_a_decoy", m.decoy_frames}};
+  if (s.decoys.count > 0) {
+    j["decoys"] = {{"count", s.decoys.count}, {"frames_associated_to_a_decoy", m.decoy_frames}};
+    if (s.decoys.designation_std_m > 0) j["decoys"]["tracks_dropped_by_designation"] = m.reacquisitions;
+  }
   if (m.randomized) {
     const sim::PhysicalVariation& v = m.random_draw.physics;
     j["randomized"] = {{"mass_scale", v.mass_scale},

@@ -104,6 +104,10 @@ ScenarioParams loadScenario(const Config& config) {
   if (s.decoys.distance_max_m < s.decoys.distance_min_m) {
     dc.fail("distance_max_m", "must be >= decoys.distance_min_m (" + std::to_string(s.decoys.distance_min_m) + ")");
   }
+  s.decoys.designation_std_m = dc.getDouble("designation_std_m", Range::closed(0, 100));
+  s.decoys.designation_period_s = dc.getDouble("designation_period_s", Range::closed(0, 60));
+  s.decoys.designation_speed_std_mps = dc.getDouble("designation_speed_std_mps", Range::closed(0, 50));
+  s.decoys.designation_accel_std_mps2 = dc.getDouble("designation_accel_std_mps2", Range::closed(0, 50));
 
   const ConfigNode rz = root.child("randomize");
   s.randomize.enabled = rz.getBool("enabled");

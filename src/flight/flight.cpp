@@ -8,6 +8,7 @@
 
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/common/seed_streams.hpp"
+#include "rmpcatch/estimation/chi_square.hpp"
 #include "rmpcatch/estimation/measurement.hpp"
 #include "rmpcatch/perception/noise.hpp"
 
@@ -226,7 +227,8 @@ estimation::TargetTrack Flight::targetTrack(double t_s) const {
     none.t_s = t_s;
     return none;
   }
-  return estimator_->track(t_s);
+  const estimation::TargetTrack tr = estimator_->track(t_s);
+  return !tr.valid() && designationFresh(t_s) ? designationTrack(t_s) : tr;
 }
 
 long Flight::cameraFrames() const { return camera_ ? camera_->frames : 0; }
@@ -290,6 +292,22 @@ void Flight::reset(std::uint64_t seed) {
           [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); }));
       world_->setDecoyPosition(i, start);
     }
+  }
+  reacquisitions_ = 0;
+  designation_rng_.reset();
+  designation_.reset();
+  if (params_.decoys.count > 0 && params_.decoys.designation_std_m > 0.0) {
+    designation_rng_ = std::make_unique<Rng>(streamSeed(seed, SeedStream::kDesignation));
+    estimation::DesignationTrackParams dp;
+    dp.position_std_m = params_.decoys.designation_std_m;
+    dp.initial_speed_std_mps = params_.decoys.designation_speed_std_mps;
+    dp.accel_std_mps2 = params_.decoys.designation_accel_std_mps2;
+    designation_ = std::make_unique<estimation::DesignationTrack>(dp);
+    designation_period_ticks_ =
+        params_.decoys.designation_period_s > 0.0
+            ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(params_.decoys.designation_period_s / dt_)))
+            : 0;
+    designation_next_tick_ = 0;
   }
   capture_ = CaptureEvent{};
   have_prev_rel_ = false;
@@ -387,8 +405,9 @@ bool Flight::step() {
   if (next_failure_detected_ < rotor_failures_.size()) rotorFailureTick(k);
 
   if (camera_on_) {
+    if (designation_) designationTick(k, t);
     cameraTick(k, t);
-    if (t - last_valid_t_s_ >= params_.outcome.lost_after_s) {
+    if (t - last_valid_t_s_ >= params_.outcome.lost_after_s && !designationFresh(t)) {
       endWith(Outcome::kLost, t);
       return false;
     }
@@ -401,7 +420,7 @@ bool Flight::step() {
     in.detection = camera_on_ && have_fresh_ ? &fresh_ : nullptr;
     in.clearance_below_m = world_->groundClearance();
     if (estimator_) {
-      pilot_track_ = estimator_->track(t);
+      pilot_track_ = targetTrack(t);
       in.target = pilot_track_.status != estimation::TrackStatus::kNone ? &pilot_track_ : nullptr;
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -472,30 +491,94 @@ bool Flight::step() {
   return !ended();
 }
 
+// A designation report at most outcome.lost_after_s old: the target is not
+// lost (docs/DYNAMICS.md), and pilots fly on the designation track while the
+// camera has no valid track.
+bool Flight::designationFresh(double t) const {
+  return designation_ && designation_->initialised() && t - designation_->lastReport_s() <= params_.outcome.lost_after_s;
+}
+
+// The designation track as a target estimate (no acceleration).
+estimation::TargetTrack Flight::designationTrack(double t) const {
+  estimation::TargetTrack out;
+  out.t_s = t;
+  out.status = estimation::TrackStatus::kTracking;
+  out.p_world = designation_->position(t);
+  out.v_world = designation_->velocity();
+  double pp, pv, vv;
+  designation_->covariance(t, pp, pv, vv);
+  out.covariance.topLeftCorner<3, 3>() = pp * Mat3::Identity();
+  out.covariance.block<3, 3>(0, 3) = out.covariance.block<3, 3>(3, 0) = pv * Mat3::Identity();
+  out.covariance.block<3, 3>(3, 3) = vv * Mat3::Identity();
+  out.time_since_update_s = t - designation_->lastReport_s();
+  out.position_std_m = std::sqrt(pp);
+  return out;
+}
+
+// A designation report due at tick k: the target's true position plus noise,
+// into the designation track. A valid camera track that disagrees with the
+// designation track (squared Mahalanobis distance, both position covariances,
+// beyond the 99.9 % chi-square quantile of 3 dof) was taken from a decoy: it is
+// dropped, and the next frames are matched to the designation track.
+void Flight::designationTick(std::uint64_t k, double t) {
+  if (!designation_ || k < designation_next_tick_) return;
+  designation_next_tick_ =
+      designation_period_ticks_ == 0 ? std::numeric_limits<std::uint64_t>::max() : k + designation_period_ticks_;
+  const double sd = params_.decoys.designation_std_m;
+  const bool first = !designation_->initialised();
+  const double nx = designation_rng_->normal(), ny = designation_rng_->normal(), nz = designation_rng_->normal();
+  designation_->update(t, world_->targetPosition() + sd * Vec3(nx, ny, nz));
+  if (first || !estimator_) return;
+  const estimation::TargetTrack tr = estimator_->track(t);
+  if (!tr.valid()) return;
+  static const double kGate = estimation::chiSquareQuantile(0.999, 3.0);
+  if (designation_->distance2(t, tr.p_world, tr.covariance.topLeftCorner<3, 3>()) > kGate) {
+    estimator_->reset();
+    ++reacquisitions_;
+  }
+}
+
 // Decoys in view: of the valid candidates, the one nearest the track's
-// prediction (Mahalanobis, with the sensor noise at the candidate); without a
-// valid track the one that looks closest (smallest size-based range). The
-// target's own detection is candidates_[0].
+// prediction (Mahalanobis, with the sensor noise at the candidate). Without a
+// valid camera track: with a designation (decoys.designation_std_m), the one
+// nearest the designation track's prediction, if inside its gate; without one,
+// the one that looks closest (smallest size-based range). The target's own
+// detection is candidates_[0].
 Detection Flight::associate(double t) {
   detector_->detectCandidates(*world_, t, candidates_);
   const estimation::TargetTrack tr = estimator_ ? estimator_->track(t) : estimation::TargetTrack{};
   // The noise model the flight's estimator runs on (perception noise, pose noise).
   const estimation::SensorNoiseModel& noise = estimator_ ? estimator_->params().noise : params_.estimator.noise;
+  const bool designated = designation_ != nullptr;
+  Vec3 prior_p = tr.p_world;
+  Mat3 prior_P = tr.covariance.topLeftCorner<3, 3>();
+  if (designated && !tr.valid()) {
+    prior_p = designation_->position(t);
+    prior_P = designation_->positionCovariance(t);
+  }
+  const bool use_prior = tr.valid() || designated;
   int best = -1;
   double best_score = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
     const Detection& c = candidates_[i];
     if (!c.valid) continue;
-    const double score = tr.valid() ? estimation::associationDistance2(tr.p_world, tr.covariance.topLeftCorner<3, 3>(), c,
-                                                                       state_, params_.perception.intrinsics, noise)
-                                    : c.d_m;
+    const double score = use_prior ? estimation::associationDistance2(prior_p, prior_P, c, state_,
+                                                                      params_.perception.intrinsics, noise)
+                                   : c.d_m;
     if (score < best_score) {
       best_score = score;
       best = static_cast<int>(i);
     }
   }
+  // Matched to the designation: only inside its gate (with a valid camera
+  // track, the estimator's own gate decides).
+  static const double kGate = estimation::chiSquareQuantile(0.999, 3.0);
+  if (designated && !tr.valid() && best >= 0 && best_score > kGate) best = -1;
   if (best > 0) ++decoy_frames_;
-  return best >= 0 ? candidates_[static_cast<std::size_t>(best)] : candidates_.front();
+  if (best >= 0) return candidates_[static_cast<std::size_t>(best)];
+  Detection none = candidates_.front();
+  none.valid = false;
+  return none;
 }
 
 Vec3 Flight::targetVelocity() const {

@@ -197,6 +197,7 @@ void MetricsObserver::onEnd(const Flight& f) {
   const sim::World& world = f.world();
   const CarrierState fin = world.carrierState();
   m_.decoy_frames = f.decoyFrames();
+  m_.reacquisitions = f.reacquisitions();
   m_.randomized = f.params().randomize.enabled;
   m_.random_draw = f.randomDraw();
   const CaptureEvent& cap = f.capture();

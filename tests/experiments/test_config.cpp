@@ -373,4 +373,12 @@ TEST(Config, DecoyKeysAndTheRenderedDetector) {
   EXPECT_NE(e.find("[0, 12]"), std::string::npos) << e;
   e = errorOf([] { loadScenario("", {"decoys.distance_min_m=9", "decoys.distance_max_m=3"}); });
   EXPECT_NE(e.find("decoys.distance_max_m"), std::string::npos) << e;
+  const auto d = loadScenario("", {"decoys.designation_std_m=2", "decoys.designation_period_s=1"}).decoys;
+  EXPECT_EQ(d.designation_std_m, 2.0);
+  EXPECT_EQ(d.designation_period_s, 1.0);
+  e = errorOf([] { loadScenario("", {"decoys.designation_std_m=-1"}); });
+  EXPECT_NE(e.find("decoys.designation_std_m"), std::string::npos) << e;
+  EXPECT_NE(e.find("[0, 100]"), std::string::npos) << e;
+  e = errorOf([] { loadScenario("", {"decoys.designation_accel_std_mps2=60"}); });
+  EXPECT_NE(e.find("decoys.designation_accel_std_mps2"), std::string::npos) << e;
 }

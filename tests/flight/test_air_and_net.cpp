@@ -331,3 +331,74 @@ TEST(Decoys, AnEstablishedTrackKeepsTheTargetAgainstADecoyNearby) {
   EXPECT_GT(f.cameraFrames(), frames_before + 20);
   EXPECT_EQ(f.decoyFrames(), 0) << "the association chose the decoy";
 }
+
+TEST(Decoys, ADesignationTakesTheFirstLockFromACloserLookingDecoy) {
+  // A balloon 4 m straight above the carrier looks closer than the target: the
+  // first lock takes it, unless a designation of the target is matched first.
+  FlightParams p = interceptorParams(2.0);
+  p.planner.catching_enabled = false;
+  p.catch_enabled = false;
+  p.decoys.count = 3;
+  p.decoys.distance_min_m = p.decoys.distance_max_m = 90.0;
+  auto firstSecond = [&](double designation_std_m) {
+    p.decoys.designation_std_m = designation_std_m;
+    Flight f(p);
+    f.reset(2);
+    auto& world = const_cast<sim::World&>(f.world());
+    const Vec3 above = f.world().carrierState().p_world + Vec3(0, 0, 4);
+    world.setDecoyPosition(2, above);
+    while (f.time_s() < 1.0 && f.step()) world.setDecoyPosition(2, above);
+    return f.decoyFrames();
+  };
+  EXPECT_GT(firstSecond(0.0), 20) << "without a designation the closer-looking balloon should win";
+  EXPECT_EQ(firstSecond(0.5), 0);
+}
+
+TEST(Decoys, ATrackThatLeavesTheDesignationIsDroppedAndTheDecoyGatedOut) {
+  // Track the target for 3 s; then the target vanishes from view (200 m away,
+  // where the designation follows it) and a decoy flies on along its path. The
+  // camera track follows the decoy; with a designation the next report drops
+  // it, the decoy (far from the designation) is gated out, and the flight's
+  // estimate is the designation track: the carrier is not lost and heads for
+  // the target. Without one the decoy is followed to the end.
+  FlightParams p = interceptorParams(5.0);
+  p.planner.catching_enabled = false;
+  p.catch_enabled = false;
+  p.decoys.count = 3;
+  p.decoys.distance_min_m = p.decoys.distance_max_m = 90.0;
+  struct Result {
+    Outcome outcome;
+    long decoy_frames, drops;
+    double estimate_from_decoy_m;  // the flight's estimate, from the decoy
+  };
+  auto fly = [&](double designation_std_m) {
+    p.decoys.designation_std_m = designation_std_m;
+    Flight f(p);
+    f.reset(2);
+    while (f.time_s() < 3.0 && f.step()) {
+    }
+    EXPECT_FALSE(f.ended());
+    EXPECT_EQ(f.decoyFrames(), 0);
+    auto& world = const_cast<sim::World&>(f.world());
+    auto swap = [&] {
+      const Vec3 path = f.targetPath().position();
+      world.setDecoyPosition(1, path);  // the second drone, the target's size
+      world.setTargetPosition(path + Vec3(200, 0, 0));
+    };
+    swap();
+    while (f.step()) swap();
+    const estimation::TargetTrack tr = f.targetTrack(f.simTime_s());
+    // The decoy sits on the target's path (the last step put the target back there).
+    return Result{f.outcome(), f.decoyFrames(), f.reacquisitions(), (tr.p_world - f.targetPath().position()).norm()};
+  };
+  const Result plain = fly(0.0);
+  EXPECT_EQ(plain.outcome, Outcome::kFollowed) << "without a designation the decoy should be followed to the end";
+  EXPECT_GT(plain.decoy_frames, 50);
+  EXPECT_EQ(plain.drops, 0);
+  EXPECT_LT(plain.estimate_from_decoy_m, 3.0);
+  const Result designated = fly(1.0);
+  EXPECT_EQ(designated.outcome, Outcome::kFollowed);
+  EXPECT_EQ(designated.drops, 1);
+  EXPECT_LE(designated.decoy_frames, 16);  // at most the frames until the next report (0.5 s at 30 Hz)
+  EXPECT_GT(designated.estimate_from_decoy_m, 100.0);  // the designation track, out towards the target
+}

@@ -17,6 +17,7 @@ enum class SeedStream : std::uint64_t {
   kDropouts = 7,     ///< random detection dropouts
   kRandomize = 8,    ///< domain randomisation of the airframe and camera mounting
   kDecoys = 9,       ///< decoy starts and paths
+  kDesignation = 10, ///< the error of the target's designation (decoys.designation_std_m)
 };
 
 /// The seed of `stream` of the flight seeded with `flight_seed`.

@@ -25,8 +25,10 @@
 #include <string>
 #include <vector>
 
+#include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/control/envelope.hpp"
 #include "rmpcatch/control/tracking_controller.hpp"
+#include "rmpcatch/estimation/designation_track.hpp"
 #include "rmpcatch/estimation/target_estimator.hpp"
 #include "rmpcatch/flight/clock.hpp"
 #include "rmpcatch/flight/observer.hpp"
@@ -148,6 +150,8 @@ class Flight {
   /// association chose a decoy over the target.
   int decoyCount() const { return static_cast<int>(decoy_paths_.size()); }
   long decoyFrames() const { return decoy_frames_; }
+  /// Tracks dropped because a designation disagreed with them (decoys.designation_std_m).
+  long reacquisitions() const { return reacquisitions_; }
   /// Domain randomisation: what this flight drew (identity when off).
   const RandomDraw& randomDraw() const { return draw_; }
   /// Net catch rule: the capture or collision that ended the flight.
@@ -174,7 +178,9 @@ class Flight {
   /// The target estimator (fed by every delivered detection with the carrier
   /// pose of its frame time), null when the camera is off.
   const estimation::TargetEstimator* targetEstimator() const { return estimator_.get(); }
-  /// The estimate predicted to t_s; status kNone without a track or estimator.
+  /// The estimate predicted to t_s, what pilots get: the camera estimator's
+  /// track or, while it has no valid one, the designation track (when fresh;
+  /// decoys.designation_std_m); status kNone without a track or estimator.
   estimation::TargetTrack targetTrack(double t_s) const;
   bool isAt(std::uint64_t period_ticks) const { return period_ticks && tick_ % period_ticks == 0; }
   std::uint64_t logPeriodTicks() const { return log_ticks_; }
@@ -207,6 +213,16 @@ class Flight {
   std::vector<std::unique_ptr<sim::TargetPath>> decoy_paths_;
   std::vector<Detection> candidates_;
   long decoy_frames_ = 0;
+  // Designation (decoys.designation_std_m > 0): the reports' track, the tick
+  // of the next report, and the camera tracks it dropped.
+  std::unique_ptr<estimation::DesignationTrack> designation_;
+  std::uint64_t designation_next_tick_ = 0;
+  std::uint64_t designation_period_ticks_ = 0;
+  long reacquisitions_ = 0;
+  std::unique_ptr<Rng> designation_rng_;
+  void designationTick(std::uint64_t k, double t);
+  estimation::TargetTrack designationTrack(double t) const;
+  bool designationFresh(double t) const;
   Detection associate(double t);
   std::unique_ptr<Pilot> pilot_;
   std::unique_ptr<control::TrackingController> controller_;

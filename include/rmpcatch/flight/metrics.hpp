@@ -55,6 +55,7 @@ struct FlightMetrics {
   bool collision_contact = false;
   /// Decoys: camera frames in which the association chose a decoy (nan-free: 0 without decoys).
   long decoy_frames = 0;
+  long reacquisitions = 0;  ///< tracks dropped by a disagreeing designation
   /// Domain randomisation: whether it was on, and what the flight drew.
   bool randomized = false;
   RandomDraw random_draw;

@@ -116,6 +116,19 @@ struct DecoyParams {
   int count = 0;                 ///< 0 = none
   double distance_min_m = 2.0;   ///< from the target's start, U[min, max], random direction
   double distance_max_m = 8.0;
+  /// Designation by an external sensor (a ground radar tracking the target):
+  /// the target's true position plus white noise of this per-axis standard
+  /// deviation, m, at t = 0 and then every designation_period_s (0 = only at
+  /// t = 0), tracked by estimation::DesignationTrack (initial velocity σ
+  /// designation_speed_std_mps, white acceleration designation_accel_std_mps2).
+  /// Before any camera track, candidates are matched to its prediction; a
+  /// camera track that disagrees with it at a report (chi-square 3 dof,
+  /// 99.9 %) is dropped and the target re-acquired. 0 = no designation: the
+  /// candidate that looks closest is taken (docs/DYNAMICS.md).
+  double designation_std_m = 0.0;
+  double designation_period_s = 0.5;
+  double designation_speed_std_mps = 5.0;
+  double designation_accel_std_mps2 = 2.0;
 };
 
 struct FlightParams {
