@@ -82,7 +82,7 @@ decoys:
   # Clutter (docs/DYNAMICS.md): birds (0.25 m, random walk 5 m/s), a second drone
   # (0.4 m, linear 2 m/s) and balloons (0.5 m, still), in turn, coloured close to
   # the target, started around it. The detector reports each one it sees and the
-  # flight associates candidates with the target estimate (analytic detector only).
+  # flight associates candidates with the target estimate (both detectors).
   count: 0                   # [0, 12]
   distance_min_m: 2.0        # start from the target's start, m, [0, 100]
   distance_max_m: 8.0        # m, [distance_min_m, 100]

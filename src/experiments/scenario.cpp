@@ -215,10 +215,6 @@ ScenarioParams loadScenario(const Config& config) {
   }
 
   s.perception = loadPerception(root);
-  if (s.decoys.count > 0 && s.perception.detector == flight::PerceptionParams::Detector::kRendered) {
-    dc.fail("count", "must be 0 with detector.kind rendered (decoys are detected by the analytic detector only), got " +
-                         std::to_string(s.decoys.count));
-  }
   if (s.randomize.enabled && s.randomize.camera_tilt_max_rad > 0.0 &&
       s.perception.detector == flight::PerceptionParams::Detector::kRendered) {
     rz.fail("camera_tilt_deg", "must be 0 with detector.kind rendered (a mounting tilt is built for the analytic "

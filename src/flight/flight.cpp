@@ -132,10 +132,6 @@ void Flight::init() {
   if (camera_on_) {
     const bool rendered = params_.perception.detector == PerceptionParams::Detector::kRendered;
     detector_ = makeDetector(params_.perception, rendered ? &renderer() : nullptr);
-    if (params_.decoys.count > 0 && rendered) {
-      throw ParamError("decoys.count", "must be 0 with detector.kind rendered (decoys are detected by the analytic "
-                                       "detector only; the rendered detector's multi-blob report is not built)");
-    }
     const RandomizeParams& rz = params_.randomize;
     if (rz.enabled && rz.camera_tilt_max_rad > 0.0 && !detector_->supportsMount()) {
       throw ParamError("randomize.camera_tilt_deg", "must be 0 with detector.kind rendered (a mounting tilt is built "

@@ -13,17 +13,14 @@ int BlobDetector::findRoot(int i) {
   return i;
 }
 
-const Blob& BlobDetector::find(const ImageView& image) {
+void BlobDetector::segment(const ImageView& image) {
   runs_.clear();
   parent_.clear();
-  blob_ = Blob{};
   const int w = image.width;
   const int h = image.height;
   // Window offset: runs, connectivity and sums are in frame coordinates, so a
   // window holding every target pixel gives exactly the frame's blob.
   const int dc = image.col0, dr = image.row0;
-  const int frame_w = image.frame_width > 0 ? image.frame_width : w;
-  const int frame_h = image.frame_height > 0 ? image.frame_height : h;
   const int min_r = colour_.min_r, max_g = colour_.max_g, min_b = colour_.min_b;
   // With min_r >= 128 a target pixel has a byte with its top bit set, so 32 bytes
   // without one (dark background: the detector's target-only picture) hold none:
@@ -73,44 +70,81 @@ const Blob& BlobDetector::find(const ImageView& image) {
     prev_begin = row_begin;
     prev_end = runs_.size();
   }
-  if (runs_.empty()) return blob_;
+}
 
+int BlobDetector::countComponents() {
   const int n = static_cast<int>(runs_.size());
   area_.assign(static_cast<std::size_t>(n), 0);
+  int components = 0;
   for (int i = 0; i < n; ++i) {
     const int r = findRoot(i);
-    if (r == i) ++blob_.components;
+    if (r == i) ++components;
     area_[r] += runs_[i].col1 - runs_[i].col0;
   }
-  int best = 0;
-  for (int i = 1; i < n; ++i) {
-    if (area_[i] > area_[best]) best = i;
-  }
-  blob_.found = true;
-  blob_.pixel_count = area_[best];
-  blob_.col_min = frame_w;
-  blob_.row_min = frame_h;
-  blob_.col_max = -1;
-  blob_.row_max = -1;
+  return components;
+}
+
+void BlobDetector::fill(int root, const ImageView& image, int components, Blob& blob) {
+  const int frame_w = image.frame_width > 0 ? image.frame_width : image.width;
+  const int frame_h = image.frame_height > 0 ? image.frame_height : image.height;
+  const int n = static_cast<int>(runs_.size());
+  blob.found = true;
+  blob.components = components;
+  blob.pixel_count = area_[root];
+  blob.col_min = frame_w;
+  blob.row_min = frame_h;
+  blob.col_max = -1;
+  blob.row_max = -1;
+  blob.runs.clear();
   double sum_col = 0.0, sum_row = 0.0;
   for (int i = 0; i < n; ++i) {
-    if (findRoot(i) != best) continue;
+    if (findRoot(i) != root) continue;
     const PixelRun& r = runs_[i];
-    blob_.runs.push_back(r);
+    blob.runs.push_back(r);
     const int len = r.col1 - r.col0;
     // Σ (col + 0.5) over the run = len * (col0 + col1) / 2.
     sum_col += 0.5 * len * static_cast<double>(r.col0 + r.col1);
     sum_row += len * (r.row + 0.5);
-    blob_.col_min = std::min(blob_.col_min, r.col0);
-    blob_.col_max = std::max(blob_.col_max, r.col1 - 1);
-    blob_.row_min = std::min(blob_.row_min, r.row);
-    blob_.row_max = std::max(blob_.row_max, r.row);
+    blob.col_min = std::min(blob.col_min, r.col0);
+    blob.col_max = std::max(blob.col_max, r.col1 - 1);
+    blob.row_min = std::min(blob.row_min, r.row);
+    blob.row_max = std::max(blob.row_max, r.row);
   }
-  blob_.centroid_col = sum_col / blob_.pixel_count;
-  blob_.centroid_row = sum_row / blob_.pixel_count;
-  blob_.touches_border =
-      blob_.col_min == 0 || blob_.row_min == 0 || blob_.col_max == frame_w - 1 || blob_.row_max == frame_h - 1;
+  blob.centroid_col = sum_col / blob.pixel_count;
+  blob.centroid_row = sum_row / blob.pixel_count;
+  blob.touches_border =
+      blob.col_min == 0 || blob.row_min == 0 || blob.col_max == frame_w - 1 || blob.row_max == frame_h - 1;
+}
+
+const Blob& BlobDetector::find(const ImageView& image) {
+  blob_ = Blob{};
+  segment(image);
+  if (runs_.empty()) return blob_;
+  const int components = countComponents();
+  const int n = static_cast<int>(runs_.size());
+  int best = 0;
+  for (int i = 1; i < n; ++i) {
+    if (area_[i] > area_[best]) best = i;
+  }
+  fill(best, image, components, blob_);
   return blob_;
+}
+
+void BlobDetector::findAll(const ImageView& image, int min_pixels, std::vector<Blob>& out) {
+  segment(image);
+  std::size_t used = 0;
+  if (!runs_.empty()) {
+    const int components = countComponents();
+    // Roots (a component's first run in scan order), largest first; ties in scan order.
+    roots_.clear();
+    for (int i = 0; i < static_cast<int>(runs_.size()); ++i) {
+      if (parent_[i] == i && area_[i] >= std::max(1, min_pixels)) roots_.push_back(i);
+    }
+    std::stable_sort(roots_.begin(), roots_.end(), [&](int a, int b) { return area_[a] > area_[b]; });
+    if (out.size() < roots_.size()) out.resize(roots_.size());
+    for (int r : roots_) fill(r, image, components, out[used++]);
+  }
+  out.resize(used);
 }
 
 }  // namespace rmpcatch::perception

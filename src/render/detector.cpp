@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace rmpcatch::render {
 
@@ -331,6 +332,19 @@ void RenderedDetector::calibrate(const sim::World& world) {
   shape_ = s;
 }
 
+// What a frame draws: the target's geom group (it holds the decoys too), and
+// the terrain when it may cut the line of sight; or the full scene.
+RenderOptions RenderedDetector::frameOptions(const sim::World& world, const Vec3& cam_world) {
+  if (!p_.hide_non_target) {
+    info_.rendered_terrain = true;
+    return RenderOptions::full();
+  }
+  RenderOptions opt = RenderOptions::targetOnly();
+  info_.rendered_terrain = terrainMayOcclude(world, cam_world, world.targetPosition());
+  opt.geom_groups[0] = info_.rendered_terrain;
+  return opt;
+}
+
 Detection RenderedDetector::detect(const sim::World& world, double t_s) {
   bindModel(world);
   info_ = RenderedFrameInfo{};
@@ -341,29 +355,29 @@ Detection RenderedDetector::detect(const sim::World& world, double t_s) {
   const Mat3 R = cameraRotation(d, cam);
   const Vec3 c(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
 
-  RenderOptions opt = RenderOptions::full();
-  if (p_.hide_non_target) {
-    opt = RenderOptions::targetOnly();
-    info_.rendered_terrain = terrainMayOcclude(world, c, world.targetPosition());
-    opt.geom_groups[0] = info_.rendered_terrain;
-  } else {
-    info_.rendered_terrain = true;
-  }
-
+  const RenderOptions opt = frameOptions(world, c);
   const bool found = renderAndFind(d, cam, opt);
   if (!found) return det;
+  return fromBlob(blob_, R, t_s, true);
+}
 
-  const perception::PlaneMoments pm = perception::planeMoments(blob_, detect_, R);
+Detection RenderedDetector::fromBlob(const perception::Blob& blob, const Mat3& R, double t_s, bool record) {
+  Detection det;
+  det.t_s = t_s;
+  const perception::PlaneMoments pm = perception::planeMoments(blob, detect_, R);
   const perception::TargetEstimate e = perception::estimateTarget(pm, shape_, R);
   const double s = nominal_.scaleTo(detect_);  // detection pixels per nominal pixel
-  info_.blob_pixels = blob_.pixel_count;
-  info_.area_nominal_px = blob_.pixel_count / (s * s);
+  const double area_nominal_px = blob.pixel_count / (s * s);
+  if (record) {
+    info_.blob_pixels = blob.pixel_count;
+    info_.area_nominal_px = area_nominal_px;
+  }
   if (!e.ok) return det;
   const Eigen::Vector2d uv = nominal_.project(e.p_cam);
   det.u_px = uv.x();
   det.v_px = uv.y();
   det.d_m = e.p_cam.norm();
-  info_.d_size_m = det.d_m;
+  if (record) info_.d_size_m = det.d_m;
   if (!(e.p_cam.z() > p_.validity.min_depth_m)) return det;
   if (!nominal_.inImage(uv)) return det;
   if (det.d_m > p_.validity.max_range_m) return det;
@@ -371,9 +385,61 @@ Detection RenderedDetector::detect(const sim::World& world, double t_s) {
   // minimum: rasterising a sub-pixel target can light more pixels than its area.
   const Vec3 up_cam = R.transpose() * Vec3::UnitZ();
   const double area_model = perception::apparentAreaPx(nominal_.f(), shape_.area_m2, e.p_cam, up_cam);
-  if (std::min(info_.area_nominal_px, area_model) < p_.validity.min_area_px) return det;
+  if (std::min(area_nominal_px, area_model) < p_.validity.min_area_px) return det;
   det.valid = true;
   return det;
+}
+
+// Every blob of the frame as a candidate, each measured as if it were the
+// target (its size-based range then is wrong for a decoy of another size). The
+// simulator knows which blob is the target's: the one nearest the true target's
+// projection, within the blob's own extent (+ 3 px); it goes first, as the
+// Detector interface asks (for the decoy-frame count only; the flight's
+// association does not look at the order). No such blob: the first candidate
+// is an invalid detection (the target unseen).
+void RenderedDetector::detectCandidates(const sim::World& world, double t_s, std::vector<Detection>& out) {
+  out.clear();
+  Detection none;
+  none.t_s = t_s;
+  out.push_back(none);
+  bindModel(world);
+  info_ = RenderedFrameInfo{};
+  const int cam = world.upCameraId();
+  const mjData* d = mirror_.update(world);
+  const Mat3 R = cameraRotation(d, cam);
+  const Vec3 c(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
+  const RenderOptions opt = frameOptions(world, c);
+  if (!renderAndFind(d, cam, opt)) return;
+  perception::ImageView view = image_.view();
+  if (info_.used_roi) {
+    view.col0 = info_.window.col0;
+    view.row0 = info_.window.row0;
+    view.frame_width = detect_.width();
+    view.frame_height = detect_.height();
+  }
+  blobs_.findAll(view, 1, all_blobs_);
+  // The true target's pixel in the detection image (top-left origin).
+  const Vec3 p_cam = R.transpose() * (world.targetPosition() - c);
+  int target_blob = -1;
+  if (p_cam.z() > 0.0) {
+    const Eigen::Vector2d uv = detect_.project(p_cam);
+    const double col = uv.x() + 0.5 * detect_.width(), row = uv.y() + 0.5 * detect_.height();
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < all_blobs_.size(); ++i) {
+      const perception::Blob& b = all_blobs_[i];
+      const double reach = 0.5 * std::hypot(b.col_max - b.col_min + 1, b.row_max - b.row_min + 1) + 3.0;
+      const double dist = std::hypot(b.centroid_col - col, b.centroid_row - row);
+      if (dist <= reach && dist < best) best = dist, target_blob = static_cast<int>(i);
+    }
+  }
+  for (std::size_t i = 0; i < all_blobs_.size(); ++i) {
+    const Detection det = fromBlob(all_blobs_[i], R, t_s, static_cast<int>(i) == target_blob);
+    if (static_cast<int>(i) == target_blob) {
+      out.front() = det;
+    } else if (det.valid) {
+      out.push_back(det);
+    }
+  }
 }
 
 }  // namespace rmpcatch::render

@@ -364,12 +364,10 @@ TEST(Config, RotorFailureKeysLoadAndAreChecked) {
   }
 }
 
-TEST(Config, DecoyKeysAndTheRenderedDetector) {
+TEST(Config, DecoyKeys) {
   EXPECT_EQ(loadScenario("", {"decoys.count=3", "detector.kind=analytic"}).decoys.count, 3);
-  std::string e = errorOf([] { loadScenario("", {"decoys.count=3"}); });  // rendered by default
-  EXPECT_NE(e.find("decoys.count"), std::string::npos) << e;
-  EXPECT_NE(e.find("rendered"), std::string::npos) << e;
-  e = errorOf([] { loadScenario("", {"decoys.count=13", "detector.kind=analytic"}); });
+  EXPECT_EQ(loadScenario("", {"decoys.count=3"}).decoys.count, 3);  // the rendered detector, by default
+  std::string e = errorOf([] { loadScenario("", {"decoys.count=13", "detector.kind=analytic"}); });
   EXPECT_NE(e.find("[0, 12]"), std::string::npos) << e;
   e = errorOf([] { loadScenario("", {"decoys.distance_min_m=9", "decoys.distance_max_m=3"}); });
   EXPECT_NE(e.find("decoys.distance_max_m"), std::string::npos) << e;

@@ -293,7 +293,7 @@ TEST(Decoys, AreInTheSceneAndDetectedAsCandidates) {
   EXPECT_EQ(c.size(), 1u);
 }
 
-TEST(Decoys, NoDecoyNoChangeAndRenderedIsRefused) {
+TEST(Decoys, NoDecoyNoChange) {
   FlightParams p = interceptorParams();
   Flight a(p);
   const FlightMetrics ma = fly(a, 4);
@@ -304,8 +304,6 @@ TEST(Decoys, NoDecoyNoChangeAndRenderedIsRefused) {
   EXPECT_EQ(ma.outcome, mb.outcome);
   EXPECT_EQ(ma.sim_time_s, mb.sim_time_s);  // decoys out of view change nothing
   EXPECT_EQ(mb.decoy_frames, 0);
-  p.perception.detector = PerceptionParams::Detector::kRendered;
-  EXPECT_THROW(Flight{p}, ParamError);
 }
 
 TEST(Decoys, AnEstablishedTrackKeepsTheTargetAgainstADecoyNearby) {
@@ -335,23 +333,33 @@ TEST(Decoys, AnEstablishedTrackKeepsTheTargetAgainstADecoyNearby) {
 TEST(Decoys, ADesignationTakesTheFirstLockFromACloserLookingDecoy) {
   // A balloon 4 m straight above the carrier looks closer than the target: the
   // first lock takes it, unless a designation of the target is matched first.
-  FlightParams p = interceptorParams(2.0);
-  p.planner.catching_enabled = false;
-  p.catch_enabled = false;
-  p.decoys.count = 3;
-  p.decoys.distance_min_m = p.decoys.distance_max_m = 90.0;
-  auto firstSecond = [&](double designation_std_m) {
-    p.decoys.designation_std_m = designation_std_m;
-    Flight f(p);
-    f.reset(2);
-    auto& world = const_cast<sim::World&>(f.world());
-    const Vec3 above = f.world().carrierState().p_world + Vec3(0, 0, 4);
-    world.setDecoyPosition(2, above);
-    while (f.time_s() < 1.0 && f.step()) world.setDecoyPosition(2, above);
-    return f.decoyFrames();
-  };
-  EXPECT_GT(firstSecond(0.0), 20) << "without a designation the closer-looking balloon should win";
-  EXPECT_EQ(firstSecond(0.5), 0);
+  // With both detectors (the rendered one reports every blob).
+  for (const auto kind : {PerceptionParams::Detector::kAnalytic, PerceptionParams::Detector::kRendered}) {
+    FlightParams p = interceptorParams(2.0);
+    p.perception.detector = kind;
+    p.world.camera_fovy_deg = p.perception.fovyDeg();
+    p.world.offscreen_width_px = p.perception.offscreenWidth(false);
+    p.world.offscreen_height_px = p.perception.offscreenHeight(false);
+    p.planner.catching_enabled = false;
+    p.catch_enabled = false;
+    p.decoys.count = 3;
+    p.decoys.distance_min_m = p.decoys.distance_max_m = 90.0;
+    auto firstSecond = [&](double designation_std_m) {
+      p.decoys.designation_std_m = designation_std_m;
+      Flight f(p);
+      f.reset(2);
+      auto& world = const_cast<sim::World&>(f.world());
+      const Vec3 above = f.world().carrierState().p_world + Vec3(0, 0, 4);
+      world.setDecoyPosition(2, above);
+      while (f.time_s() < 1.0 && f.step()) world.setDecoyPosition(2, above);
+      EXPECT_GT(f.cameraFrames(), 25);
+      return f.decoyFrames();
+    };
+    const bool rendered = kind == PerceptionParams::Detector::kRendered;
+    EXPECT_GT(firstSecond(0.0), 20) << "without a designation the closer-looking balloon should win; rendered "
+                                    << rendered;
+    EXPECT_EQ(firstSecond(0.5), 0) << "rendered " << rendered;
+  }
 }
 
 TEST(Decoys, ATrackThatLeavesTheDesignationIsDroppedAndTheDecoyGatedOut) {

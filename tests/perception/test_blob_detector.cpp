@@ -198,3 +198,41 @@ TEST(BlobDetector, AWindowWithItsOffsetGivesTheFramesBlobExactly) {
     }
   }
 }
+
+TEST(BlobDetector, FindAllReportsEveryComponentLargestFirst) {
+  Canvas c(80, 60);
+  c.rect(40, 30, 42, 32);  // 9 px, centre (41.5, 31.5)
+  c.rect(10, 5, 19, 9);    // 50 px
+  c.rect(60, 2, 61, 3);    // 4 px
+  c.rect(2, 50, 4, 52);    // 9 px, below the other one: after it in scan order
+  BlobDetector det;
+  std::vector<Blob> all;
+  det.findAll(c.view(), 1, all);
+  ASSERT_EQ(all.size(), 4u);
+  EXPECT_EQ(all[0].pixel_count, 50);
+  EXPECT_EQ(all[1].pixel_count, 9);
+  EXPECT_EQ(all[2].pixel_count, 9);
+  EXPECT_EQ(all[3].pixel_count, 4);
+  EXPECT_DOUBLE_EQ(all[1].centroid_col, 41.5);  // equal sizes in scan order (row 30 before row 50)
+  EXPECT_DOUBLE_EQ(all[2].centroid_row, 51.5);
+  for (const Blob& b : all) EXPECT_EQ(b.components, 4);
+  // The largest is what find() reports, field for field.
+  const Blob largest = det.find(c.view());
+  EXPECT_EQ(largest.pixel_count, all[0].pixel_count);
+  EXPECT_EQ(largest.centroid_col, all[0].centroid_col);
+  EXPECT_EQ(largest.centroid_row, all[0].centroid_row);
+  EXPECT_EQ(largest.runs.size(), all[0].runs.size());
+  // A minimum size drops the small ones; the same image upside down gives the same blobs.
+  det.findAll(c.view(), 9, all);
+  EXPECT_EQ(all.size(), 3u);
+  Canvas flipped(80, 60);
+  for (int r = 0; r < 60; ++r)
+    for (int col = 0; col < 80; ++col)
+      for (int k = 0; k < 3; ++k) flipped.px[3 * ((59 - r) * 80 + col) + k] = c.px[3 * (r * 80 + col) + k];
+  std::vector<Blob> up;
+  det.findAll(flipped.view(true), 9, up);
+  ASSERT_EQ(up.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(up[i].pixel_count, all[i].pixel_count);
+  det.findAll(Canvas(20, 10).view(), 1, all);
+  EXPECT_TRUE(all.empty());
+}

@@ -263,3 +263,45 @@ TEST(RenderedDetector, RenderModelDetectionsEqualTheSingleFullModelOnes) {
     }
   }
 }
+
+// Issue 10, decoys with the rendered detector: every blob of target colour is a
+// candidate, the target's (by the truth) first and equal to detect()'s when it
+// is the largest; a decoy sphere's range is size-based, as if it were the target.
+TEST(RenderedDetector, ReportsEveryBlobAsACandidateTargetFirst) {
+  sim::WorldParams wp = test::worldParams();
+  wp.decoys = 3;
+  sim::World w(wp);
+  Renderer& r = test::sharedRenderer(w.renderModel());
+  RenderedDetector rendered(r, RenderedDetectorParams{});
+  const Vec3 carrier(0.0, 0.0, 10.0);
+  test::setPose(w, carrier, Quat::Identity(), carrier + Vec3(1.0, 0.5, 6.0));
+  for (int i = 0; i < 3; ++i) w.setDecoyPosition(i, Vec3(200.0 + 10 * i, 0, 10));  // out of view
+  std::vector<Detection> c;
+  rendered.detectCandidates(w, 0.0, c);
+  ASSERT_EQ(c.size(), 1u);
+  const Detection alone = rendered.detect(w, 0.0);
+  ASSERT_TRUE(alone.valid);
+  EXPECT_TRUE(c[0].valid);
+  EXPECT_EQ(c[0].u_px, alone.u_px);
+  EXPECT_EQ(c[0].d_m, alone.d_m);
+  // The balloon (0.5 m sphere) 8 m straight up, the bird (0.25 m) off to one side.
+  w.setDecoyPosition(2, carrier + Vec3(0.0, 0.0, 8.0));
+  w.setDecoyPosition(0, carrier + Vec3(-2.0, 1.0, 7.0));
+  rendered.detectCandidates(w, 0.0, c);
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_TRUE(c[0].valid);
+  EXPECT_NEAR(c[0].u_px, alone.u_px, 1e-9);
+  EXPECT_NEAR(c[0].d_m, alone.d_m, 1e-9);
+  // The balloon is the candidate near the image centre: its range is not 8 m.
+  const Detection* balloon = nullptr;
+  for (std::size_t i = 1; i < c.size(); ++i)
+    if (std::hypot(c[i].u_px, c[i].v_px) < 20.0) balloon = &c[i];
+  ASSERT_NE(balloon, nullptr);
+  EXPECT_TRUE(balloon->valid);
+  EXPECT_GT(std::fabs(balloon->d_m - 8.0), 0.5) << "a size-based range should be wrong for a decoy";
+  // The target hidden (far away): no target candidate, the decoys still reported.
+  w.setTargetPosition(Vec3(500, 0, 10));
+  rendered.detectCandidates(w, 0.0, c);
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_FALSE(c[0].valid);
+}

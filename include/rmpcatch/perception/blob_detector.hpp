@@ -56,13 +56,23 @@ class BlobDetector {
   /// reused between calls (one detector per thread).
   const Blob& find(const ImageView& image);
   const Blob& last() const { return blob_; }
+  /// Every 8-connected target-coloured component of at least `min_pixels`
+  /// pixels, largest first (equal sizes in scan order); `components` of each
+  /// counts all of the frame's. Used for decoys: every candidate blob.
+  void findAll(const ImageView& image, int min_pixels, std::vector<Blob>& out);
 
  private:
   int findRoot(int i);
+  /// Runs of target colour and their union-find forest.
+  void segment(const ImageView& image);
+  /// Pixel count per root into area_; the number of components.
+  int countComponents();
+  void fill(int root, const ImageView& image, int components, Blob& blob);
   ColourThreshold colour_;
   std::vector<PixelRun> runs_;
   std::vector<int> parent_;
   std::vector<int> area_;
+  std::vector<int> roots_;
   Blob blob_;
 };
 

@@ -129,6 +129,9 @@ class RenderedDetector : public Detector {
   RenderedDetector(Renderer& renderer, const RenderedDetectorParams& params);
   Detection detect(const sim::World& world, double t_s) override;
   std::string kind() const override { return "rendered"; }
+  /// Every blob of target colour in the frame (decoys), each measured as if it
+  /// were the target; the target's own (found with the simulator's truth) first.
+  void detectCandidates(const sim::World& world, double t_s, std::vector<Detection>& out) override;
 
   const CameraModel& nominalCamera() const { return nominal_; }
   const CameraModel& detectionCamera() const { return detect_; }
@@ -156,6 +159,9 @@ class RenderedDetector : public Detector {
   /// when a window's blob touches an inner window edge.
   bool findInRender(const mjData* d, int cam_id, const RenderOptions& opt, const Roi* roi, bool* cut);
   perception::PlaneMoments measure(const mjData* d, int cam_id, const RenderOptions& opt, Mat3* R_world_cam);
+  RenderOptions frameOptions(const sim::World& world, const Vec3& cam_world);
+  /// The detection a blob gives (validity rules of the SPEC); `record` fills lastFrame()'s blob fields.
+  Detection fromBlob(const perception::Blob& blob, const Mat3& R_world_cam, double t_s, bool record);
 
   Renderer& renderer_;
   RenderedDetectorParams p_;
@@ -164,6 +170,7 @@ class RenderedDetector : public Detector {
   perception::TargetShape shape_;
   perception::BlobDetector blobs_;
   perception::Blob blob_;
+  std::vector<perception::Blob> all_blobs_;
   KinematicsMirror mirror_;
   Image image_;
   RenderedFrameInfo info_;
