@@ -16,6 +16,10 @@ camera:
   # frames is lost (no detection), in runs of dropout_mean_burst_frames on average.
   dropout_rate: 0.0          # [0, 0.9]
   dropout_mean_burst_frames: 1.0  # >= 1, and rate/(1 - rate) <= this (1/(1 - rate): independent losses)
+  # Exposure blur (docs/PERCEPTION.md): a frame integrates [t - exposure_s, t],
+  # drawn as exposure_samples sub-frames (rendered) or projections (analytic).
+  exposure_s: 0.0            # s, [0, 0.1]; 0 = no blur
+  exposure_samples: 5        # [2, 32]
   # Resolution the rendered detector works at (same aspect as the nominal image;
   # intrinsics are scaled, output stays in nominal pixels). 0 = nominal.
   detection_width_px: 0

@@ -27,6 +27,8 @@ flight::PerceptionParams loadPerception(const ConfigNode& root) {
                                               std::to_string(c.dropouts.rate / (1.0 - c.dropouts.rate)) + ", got " +
                                               std::to_string(c.dropouts.mean_burst_frames));
   }
+  c.exposure.exposure_s = cam.getDouble("exposure_s", Range::closed(0.0, 0.1));
+  c.exposure.samples = cam.getInt("exposure_samples", Range::closed(2, 32));
   const int dw = cam.getInt("detection_width_px", Range::closed(0, 8192));
   const int dh = cam.getInt("detection_height_px", Range::closed(0, 8192));
   if ((dw == 0) != (dh == 0)) cam.fail("detection_height_px", "detection_width_px and _height_px must both be 0 or both set");

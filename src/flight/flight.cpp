@@ -132,6 +132,7 @@ void Flight::init() {
   if (camera_on_) {
     const bool rendered = params_.perception.detector == PerceptionParams::Detector::kRendered;
     detector_ = makeDetector(params_.perception, rendered ? &renderer() : nullptr);
+    detector_->setExposure(params_.perception.exposure);
     const RandomizeParams& rz = params_.randomize;
     if (rz.enabled && rz.camera_tilt_max_rad > 0.0 && !detector_->supportsMount()) {
       throw ParamError("randomize.camera_tilt_deg", "must be 0 with detector.kind rendered (a mounting tilt is built "
@@ -366,6 +367,11 @@ void Flight::reset(std::uint64_t seed) {
 void Flight::cameraTick(std::uint64_t k, double t) {
   CameraPipeline& cam = *camera_;
   if (cam.clock.due(k)) {
+    if (params_.perception.exposure.enabled()) {  // the blur needs the targets' motion
+      decoy_velocities_.resize(decoy_paths_.size());
+      for (std::size_t i = 0; i < decoy_paths_.size(); ++i) decoy_velocities_[i] = decoy_paths_[i]->velocity();
+      detector_->setSceneMotion(targetVelocity(), decoy_velocities_);
+    }
     const Detection raw = decoy_paths_.empty() ? detector_->detect(*world_, t) : associate(t);
     last_frame_ = cam.noise.apply(raw);
     if (cam.dropouts.drop()) last_frame_.valid = false;  // lost: as a frame without the target

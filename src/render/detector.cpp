@@ -1,5 +1,7 @@
 #include "rmpcatch/render/detector.hpp"
 
+#include "rmpcatch/perception/exposure.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -68,7 +70,7 @@ CarrierState AnalyticWorldDetector::cameraPose(const sim::World& world) const {
 Detection AnalyticWorldDetector::detect(const sim::World& world, double t_s) {
   const CarrierState s = cameraPose(world);
   const Vec3 target = world.targetPosition();
-  Detection det = analytic_.detect(s, target, t_s);
+  Detection det = analytic_.detectBlurred(s, target, target_velocity_, exposure_, litFraction(), t_s);
   if (det.valid && terrain_occlusion_) {
     const Vec3 ray = target - s.p_world;
     const double dist = ray.norm();
@@ -92,7 +94,7 @@ void AnalyticWorldDetector::detectCandidates(const sim::World& world, double t_s
     perception::TargetGeometry g = analytic_.target();
     g.area_m2 *= (size / target_size) * (size / target_size);
     const perception::AnalyticDetector decoy(analytic_.camera(), analytic_.validity(), g);
-    Detection d = decoy.detect(s, world.decoyPosition(i), t_s);
+    Detection d = decoy.detectBlurred(s, world.decoyPosition(i), decoyVelocity(i), exposure_, litFraction(), t_s);
     if (!d.valid) continue;
     d.d_m *= target_size / size;  // a size-based range assumes the target's size
     out.push_back(d);
@@ -244,6 +246,107 @@ bool RenderedDetector::renderAndFind(const mjData* d, int cam_id, const RenderOp
   return findInRender(d, cam_id, opt, nullptr, nullptr);
 }
 
+bool RenderedDetector::renderFrame(const sim::World& world, const mjData* d, int cam_id, const RenderOptions& opt) {
+  if (!exposure_.enabled()) return renderAndFind(d, cam_id, opt);
+  const bool found = renderExposure(world, cam_id, opt);
+  mirror_.update(world);  // back to the frame time
+  return found;
+}
+
+void RenderedDetector::poseBack(const sim::World& world, double tau_s) {
+  const mjModel* m = world.renderModel();
+  mirror_.update(world);
+  mjData* d = mirror_.data(m);
+  // The carrier's free joint: qpos (origin, quaternion) moved back by its qvel
+  // (origin velocity in the world, angular velocity in the body frame), as
+  // perception::backExtrapolate does for the carrier state.
+  const int jnt = m->body_jntadr[world.carrierBodyId()];
+  const int qadr = m->jnt_qposadr[jnt], vadr = m->jnt_dofadr[jnt];
+  const mjtNum* qvel = world.data()->qvel + vadr;
+  CarrierState s;
+  s.p_world = Vec3(d->qpos[qadr], d->qpos[qadr + 1], d->qpos[qadr + 2]);
+  s.q_world_body = Quat(d->qpos[qadr + 3], d->qpos[qadr + 4], d->qpos[qadr + 5], d->qpos[qadr + 6]);
+  s.v_world = Vec3(qvel[0], qvel[1], qvel[2]);
+  s.omega_body = Vec3(qvel[3], qvel[4], qvel[5]);
+  s = perception::backExtrapolate(s, tau_s);
+  for (int k = 0; k < 3; ++k) d->qpos[qadr + k] = s.p_world[k];
+  d->qpos[qadr + 3] = s.q_world_body.w();
+  d->qpos[qadr + 4] = s.q_world_body.x();
+  d->qpos[qadr + 5] = s.q_world_body.y();
+  d->qpos[qadr + 6] = s.q_world_body.z();
+  auto moveBack = [&](int mocap, const Vec3& v) {
+    for (int k = 0; k < 3; ++k) d->mocap_pos[3 * mocap + k] -= tau_s * v[k];
+  };
+  moveBack(world.targetMocapId(), target_velocity_);
+  for (int i = 0; i < world.decoyCount(); ++i) moveBack(world.decoyMocapId(i), decoyVelocity(i));
+  mirror_.forward();
+}
+
+bool RenderedDetector::renderExposure(const sim::World& world, int cam_id, const RenderOptions& opt) {
+  const int K = exposure_.samples;
+  const int w = detect_.width(), h = detect_.height();
+  // The window every sub-frame's geoms can reach (the full frame if one is unbounded).
+  bool full = !(p_.roi && p_.hide_non_target), any = false;
+  Roi roi;
+  for (int j = 0; j < K && !full; ++j) {
+    poseBack(world, exposure_.offset_s(j));
+    Roi one;
+    const Window win = windowOf(mirror_.data(world.renderModel()), cam_id, opt, &one);
+    if (win == Window::kFull) full = true;
+    if (win != Window::kWindow) continue;
+    if (!any) {
+      roi = one;
+      any = true;
+    } else {
+      const int c1 = std::max(roi.col0 + roi.width, one.col0 + one.width);
+      const int r1 = std::max(roi.row0 + roi.height, one.row0 + one.height);
+      roi.col0 = std::min(roi.col0, one.col0), roi.row0 = std::min(roi.row0, one.row0);
+      roi.width = c1 - roi.col0, roi.height = r1 - roi.row0;
+    }
+  }
+  if (!full && !any) {
+    info_.skipped_render = true;
+    blob_ = perception::Blob{};
+    image_ = Image{};
+    return false;
+  }
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const Roi* window = full ? nullptr : &roi;
+    for (int j = 0; j < K; ++j) {
+      poseBack(world, exposure_.offset_s(j));
+      renderer_.render(mirror_.data(world.renderModel()), fixedCamera(cam_id), w, h, opt, &image_, nullptr, window);
+      if (j == 0) exposure_sum_.assign(image_.rgb.size(), 0);
+      for (std::size_t i = 0; i < image_.rgb.size(); ++i) exposure_sum_[i] += image_.rgb[i];
+    }
+    for (std::size_t i = 0; i < image_.rgb.size(); ++i) {
+      image_.rgb[i] = static_cast<std::uint8_t>((exposure_sum_[i] + static_cast<std::uint32_t>(K / 2)) / K);
+    }
+    perception::ImageView view = image_.view();
+    if (window) {
+      view.col0 = roi.col0;
+      view.row0 = roi.row0;
+      view.frame_width = w;
+      view.frame_height = h;
+    }
+    blob_ = blobs_.find(view);
+    if (!blob_.found) return false;
+    const bool inner_edge = window && ((blob_.col_min == roi.col0 && roi.col0 > 0) ||
+                                       (blob_.row_min == roi.row0 && roi.row0 > 0) ||
+                                       (blob_.col_max == roi.col0 + roi.width - 1 && roi.col0 + roi.width < w) ||
+                                       (blob_.row_max == roi.row0 + roi.height - 1 && roi.row0 + roi.height < h));
+    if (!inner_edge) {
+      if (window) {
+        info_.used_roi = true;
+        info_.window = roi;
+      }
+      return true;
+    }
+    info_.roi_fallback = true;
+    full = true;
+  }
+  return false;
+}
+
 bool RenderedDetector::terrainMayOcclude(const sim::World& world, const Vec3& c, const Vec3& t) const {
   // Sample the terrain below the segment camera → target (and the ground plane at
   // z = 0). Between samples 0.25 m apart a slope below 1 changes the height by less
@@ -356,7 +459,7 @@ Detection RenderedDetector::detect(const sim::World& world, double t_s) {
   const Vec3 c(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
 
   const RenderOptions opt = frameOptions(world, c);
-  const bool found = renderAndFind(d, cam, opt);
+  const bool found = renderFrame(world, d, cam, opt);
   if (!found) return det;
   return fromBlob(blob_, R, t_s, true);
 }
@@ -409,7 +512,7 @@ void RenderedDetector::detectCandidates(const sim::World& world, double t_s, std
   const Mat3 R = cameraRotation(d, cam);
   const Vec3 c(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
   const RenderOptions opt = frameOptions(world, c);
-  if (!renderAndFind(d, cam, opt)) return;
+  if (!renderFrame(world, d, cam, opt)) return;
   perception::ImageView view = image_.view();
   if (info_.used_roi) {
     view.col0 = info_.window.col0;

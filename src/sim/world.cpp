@@ -135,6 +135,8 @@ double World::terrainHeight(double x, double y) const { return scene_->terrain()
 int World::upCameraId() const { return scene_->ids().up_camera; }
 int World::carrierBodyId() const { return scene_->ids().carrier_body; }
 int World::targetBodyId() const { return scene_->ids().target_body; }
+int World::targetMocapId() const { return scene_->ids().target_mocap; }
+int World::decoyMocapId(int i) const { return scene_->ids().decoy_mocap.at(static_cast<std::size_t>(i)); }
 
 void World::reset(const Vec3& p, double yaw, const Vec3& target_p) {
   const SceneIds& ids = scene_->ids();

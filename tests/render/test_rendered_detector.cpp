@@ -305,3 +305,48 @@ TEST(RenderedDetector, ReportsEveryBlobAsACandidateTargetFirst) {
   ASSERT_EQ(c.size(), 3u);
   EXPECT_FALSE(c[0].valid);
 }
+
+// Exposure blur (perception/exposure.hpp): the rendered detector averages the
+// exposure's sub-frames; the analytic one uses the swept-disc model. A target
+// crossing the view at 8 m/s, 6 m up, 20 ms exposure: both centroids move back
+// to mid-exposure (f x 0.08 m / 6 m, ~24 px) and agree within 1.5 px; at 40 m/s
+// the smear exceeds the target and no pixel is lit long enough in either.
+TEST(RenderedDetector, ExposureBlurAgreesWithTheAnalyticModel) {
+  sim::World w(test::worldParams());
+  Renderer& r = test::sharedRenderer(w.renderModel());
+  RenderedDetector rendered(r, RenderedDetectorParams{});
+  AnalyticWorldDetector analytic(CameraIntrinsics{}, {});
+  const Vec3 carrier(0.0, 0.0, 10.0);
+  test::setPose(w, carrier, Quat::Identity(), carrier + Vec3(0.5, 0.3, 6.0));
+  const Detection sharp_r = rendered.detect(w, 0.0), sharp_a = analytic.detect(w, 0.0);
+  ASSERT_TRUE(sharp_r.valid && sharp_a.valid);
+  perception::ExposureParams e;
+  e.exposure_s = 0.02;
+  e.samples = 8;
+  for (Detector* d : std::initializer_list<Detector*>{&rendered, &analytic}) {
+    d->setExposure(e);
+    d->setSceneMotion(Vec3::Zero(), {});
+  }
+  {
+    const Detection still = rendered.detect(w, 0.0);
+    EXPECT_EQ(still.u_px, sharp_r.u_px);
+    EXPECT_EQ(still.d_m, sharp_r.d_m);
+  }
+  for (Detector* d : std::initializer_list<Detector*>{&rendered, &analytic}) d->setSceneMotion(Vec3(8.0, 0.0, 0.0), {});
+  const Detection blur_r = rendered.detect(w, 0.0), blur_a = analytic.detect(w, 0.0);
+  ASSERT_TRUE(blur_r.valid);
+  ASSERT_TRUE(blur_a.valid);
+  const CameraModel cam(CameraIntrinsics{});
+  // Body x is image u (thesis camera): moving +x, the mid-exposure image is 0.08 m behind.
+  const double expected_shift = -cam.f() * 8.0 * 0.01 / 6.0;
+  EXPECT_NEAR(blur_a.u_px - sharp_a.u_px, expected_shift, 1.0);
+  EXPECT_NEAR(blur_r.u_px - sharp_r.u_px, blur_a.u_px - sharp_a.u_px, 1.5);
+  EXPECT_NEAR(blur_r.v_px - sharp_r.v_px, blur_a.v_px - sharp_a.v_px, 1.5);
+  EXPECT_GT(std::fabs(expected_shift), 10.0);
+  // The smear shrinks the lit area: both size-based ranges grow.
+  EXPECT_GT(blur_a.d_m, sharp_a.d_m);
+  EXPECT_GT(blur_r.d_m, sharp_r.d_m);
+  for (Detector* d : std::initializer_list<Detector*>{&rendered, &analytic}) d->setSceneMotion(Vec3(40.0, 0.0, 0.0), {});
+  EXPECT_FALSE(rendered.detect(w, 0.0).valid);
+  EXPECT_FALSE(analytic.detect(w, 0.0).valid);
+}

@@ -212,6 +212,7 @@ class Flight {
   RandomDraw draw_;
   std::vector<std::unique_ptr<sim::TargetPath>> decoy_paths_;
   std::vector<Detection> candidates_;
+  std::vector<Vec3> decoy_velocities_;  // exposure blur
   long decoy_frames_ = 0;
   // Designation (decoys.designation_std_m > 0): the reports' track, the tick
   // of the next report, and the camera tracks it dropped.

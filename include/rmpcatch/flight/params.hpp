@@ -49,6 +49,7 @@ struct PerceptionParams {
   CameraTiming timing;
   perception::NoiseParams noise;
   perception::DropoutParams dropouts;       ///< frames lost at random (after the detector and noise)
+  perception::ExposureParams exposure;      ///< exposure blur (off by default)
   enum class Detector { kRendered, kAnalytic };
   Detector detector = Detector::kRendered;
   render::RenderedDetectorParams rendered;  ///< includes intrinsics and detection size

@@ -4,6 +4,7 @@
 // image, farther than the range limit, under the minimum area, behind the camera).
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/common/camera_model.hpp"
+#include "rmpcatch/perception/exposure.hpp"
 
 namespace rmpcatch::perception {
 
@@ -34,6 +35,15 @@ class AnalyticDetector {
 
   /// Detection of the target at p_target_world seen from the carrier pose, frame time t_s.
   Detection detect(const CarrierState& carrier, const Vec3& p_target_world, double t_s) const;
+  /// The same frame exposed over [t_s - T, t_s] (exposure.enabled()), the
+  /// target moving at v_target_world: (u, v) the mean of the K sub-frame
+  /// projections; the smear L the image distance between the exposure's ends;
+  /// the apparent area that of the swept disc (sweptDiscAreaPx with
+  /// lit_fraction) and the range d x sqrt(A / A_swept), as a size-based range
+  /// would read it; invalid as detect() is at the middle of the exposure, or
+  /// when the swept area is under the minimum. Without blur: detect().
+  Detection detectBlurred(const CarrierState& carrier, const Vec3& p_target_world, const Vec3& v_target_world,
+                          const ExposureParams& exposure, double lit_fraction, double t_s) const;
 
   const CameraModel& camera() const { return camera_; }
   const ValidityParams& validity() const { return validity_; }

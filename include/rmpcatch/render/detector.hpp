@@ -31,12 +31,30 @@ class Detector {
   virtual void detectCandidates(const sim::World& world, double t_s, std::vector<Detection>& out) {
     out.assign(1, detect(world, t_s));
   }
+  /// Exposure blur (perception/exposure.hpp; off by default): each frame
+  /// integrates [t - T, t]. Before each frame the flight passes the target's
+  /// and the decoys' velocities (the carrier's are in the world's state).
+  void setExposure(const perception::ExposureParams& exposure) { exposure_ = exposure; }
+  const perception::ExposureParams& exposure() const { return exposure_; }
+  void setSceneMotion(const Vec3& target_velocity, const std::vector<Vec3>& decoy_velocities) {
+    target_velocity_ = target_velocity;
+    decoy_velocities_ = decoy_velocities;
+  }
   /// Can it detect through a camera mounted other than nominally (setMount)?
   virtual bool supportsMount() const { return false; }
   /// The camera's real mounting in the body (rotates camera vectors into body),
   /// which the detections are made with; pilots and estimator assume the
   /// nominal identity (domain randomisation). Ignored unless supportsMount().
   virtual void setMount(const Quat&) {}
+
+ protected:
+  perception::ExposureParams exposure_;
+  Vec3 target_velocity_ = Vec3::Zero();
+  std::vector<Vec3> decoy_velocities_;
+  Vec3 decoyVelocity(int i) const {
+    return i >= 0 && i < static_cast<int>(decoy_velocities_.size()) ? decoy_velocities_[static_cast<std::size_t>(i)]
+                                                                     : Vec3::Zero();
+  }
 };
 
 /// A scratch mjData of a World's render model that mirrors the World's pose
@@ -83,6 +101,9 @@ class AnalyticWorldDetector : public Detector {
  private:
   /// The carrier's pose turned to the camera's real mounting.
   CarrierState cameraPose(const sim::World& world) const;
+  /// Exposure blur: a pixel counts when lit this fraction of the exposure, the
+  /// rendered detector's default red threshold on a black background.
+  static double litFraction() { return perception::ColourThreshold{}.min_r / 255.0; }
   perception::AnalyticDetector analytic_;
   bool terrain_occlusion_;
   Quat mount_ = Quat::Identity();
@@ -153,6 +174,16 @@ class RenderedDetector : public Detector {
   /// kNone (none can reach the image), kWindow (*roi), kFull (unbounded: e.g. a
   /// plane, or a geom at the camera plane).
   Window windowOf(const mjData* d, int cam_id, const RenderOptions& opt, Roi* roi) const;
+  /// The frame of detect() and detectCandidates(): renderAndFind(), or with
+  /// exposure blur the average of the exposure's sub-frames (renderExposure).
+  bool renderFrame(const sim::World& world, const mjData* d, int cam_id, const RenderOptions& opt);
+  /// Exposure blur: K sub-frames of the scene extrapolated back from t (the
+  /// carrier by its velocity and body rate, target and decoys by theirs), drawn
+  /// in the union of their windows, averaged pixel by pixel into image_, and
+  /// the blob found in the average.
+  bool renderExposure(const sim::World& world, int cam_id, const RenderOptions& opt);
+  /// Poses the mirror's data as the scene `tau_s` before the world's state.
+  void poseBack(const sim::World& world, double tau_s);
   /// Renders (a window or the full frame) and finds the blob: false when none.
   bool renderAndFind(const mjData* d, int cam_id, const RenderOptions& opt);
   /// One render of `roi` (or the full frame) and the blob search; `cut` is set
@@ -171,6 +202,7 @@ class RenderedDetector : public Detector {
   perception::BlobDetector blobs_;
   perception::Blob blob_;
   std::vector<perception::Blob> all_blobs_;
+  std::vector<std::uint32_t> exposure_sum_;  ///< sub-frame pixel sums (exposure blur)
   KinematicsMirror mirror_;
   Image image_;
   RenderedFrameInfo info_;

@@ -210,6 +210,9 @@ class World {
   int upCameraId() const;
   int carrierBodyId() const;
   int targetBodyId() const;
+  /// Mocap indices (the same in the physics and the render model).
+  int targetMocapId() const;
+  int decoyMocapId(int i) const;
 
  private:
   template <typename Call>
