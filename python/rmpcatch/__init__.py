@@ -10,10 +10,20 @@ from . import _core
 from ._core import Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError
 from ._sets import set_args
 
+
+
+class CampaignError(RuntimeError):
+    """Flights of a campaign ended in error; ``result`` is campaign()'s dict."""
+
+    def __init__(self, message, result):
+        super().__init__(message)
+        self.result = result
+
+
 for _cls in (Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError):
     _cls.__module__ = __name__  # rmpcatch.ConfigError in messages, not rmpcatch._core.ConfigError
 
-__all__ = ["run", "Flight", "load_results", "ConfigError", "ModelError", "SimulationError", "Carrier", "Detection", "Estimate"]
+__all__ = ["run", "Flight", "load_results", "campaign", "report", "CampaignError", "env", "ConfigError", "ModelError", "SimulationError", "Carrier", "Detection", "Estimate"]
 
 
 def _path(p):
@@ -77,3 +87,64 @@ def load_results(folder, file="results.csv"):
     if not os.path.isfile(path):
         raise FileNotFoundError(f"{path}: no such campaign file")
     return _table(_core.read_table(path))
+
+
+def campaign(file, out=None, jobs=None, overrides=None, resume=False, progress=None, plots=True,
+             progress_period_s=0.5):
+    """Fly a campaign as ``rmpcatch campaign FILE --out OUT --jobs N [--resume] [--set K=V ...]``.
+
+    file: the campaign YAML. out: the results folder (None: renders/campaign-<name>).
+    jobs: worker processes (None: 1, the CLI's default). overrides: {dotted key:
+    value} applied to every cell (``--set``). resume: continue a folder.
+    progress: None or a callable ``progress(p, final)`` with p a dict (total,
+    done, successes, failed, already_done, elapsed_s), called about every
+    progress_period_s on this thread with the GIL held, and once with
+    final=True; an exception it raises cancels the campaign (flights in the
+    air finish and are recorded) and is re-raised here. plots: run
+    scripts/plots.py at the end (``--no-plots`` when False).
+
+    Returns the run's counts as a dict. Raises ConfigError for bad input,
+    RuntimeError for a folder it may not write, CampaignError (with .result)
+    when flights ended in error. The workers are forked from this process:
+    docs/PYTHON.md says when that is safe.
+    """
+    if jobs is None:
+        jobs = 1
+    if isinstance(jobs, bool) or not isinstance(jobs, int):
+        raise ConfigError(f"--jobs: must be in [1, 256], got {jobs!r}")
+    if progress is not None and not callable(progress):
+        raise TypeError(f"progress: expected a callable progress(p, final) or None, got {progress!r}")
+    path = os.fspath(file)
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"{path}: no such campaign file")
+    r = _core.campaign(path, _path(out), jobs, set_args(overrides), bool(resume), progress, bool(plots),
+                       float(progress_period_s))
+    if r["failed"]:
+        n = r["failed"]
+        raise CampaignError(f"{n} {'flight ended' if n == 1 else 'flights ended'} in error, recorded with outcome "
+                            f"error (first: {r['first_error']}); resume=True flies {'it' if n == 1 else 'them'} again",
+                            r)
+    return r
+
+
+def report(dirs, out=None, notes=None):
+    """The thesis-vs-ours results page of campaign folders, as ``rmpcatch report DIRS [--out OUT] [--notes NOTES]``.
+
+    dirs: campaign results folders. out: the markdown file to write (None:
+    nothing written). notes: a markdown file appended verbatim. Returns the
+    markdown text.
+    """
+    if isinstance(dirs, (str, os.PathLike)):
+        dirs = [dirs]
+    dirs = [os.fspath(d) for d in dirs]
+    if not dirs:
+        raise ValueError("dirs: at least one campaign results folder is needed")
+    for d in dirs:
+        if not os.path.isdir(d):
+            raise FileNotFoundError(f"{d}: no such campaign results folder")
+    if notes is not None and not os.path.isfile(os.fspath(notes)):
+        raise FileNotFoundError(f"{os.fspath(notes)}: no such notes file")
+    return _core.report(dirs, _path(out), _path(notes))
+
+
+from . import env  # noqa: E402  (rmpcatch.env needs the package above)

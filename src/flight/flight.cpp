@@ -343,6 +343,7 @@ void Flight::reset(std::uint64_t seed) {
   truth_ = world_->carrierState();
   state_ = odometry_ ? odometry_->measure(truth_, 0.0) : truth_;
   last_frame_ = Detection{};
+  last_delivered_ = Detection{};
   have_fresh_ = false;
   last_valid_t_s_ = 0.0;
   started_ = true;
@@ -363,6 +364,7 @@ void Flight::cameraTick(std::uint64_t k, double t) {
   // Of everything delivered by now, the pilot sees the newest.
   while (!cam.queue.empty() && cam.queue.front().deliver_tick <= k) {
     fresh_ = cam.queue.front().det;
+    last_delivered_ = fresh_;
     have_fresh_ = true;
     if (fresh_.valid) {
       last_valid_t_s_ = t;

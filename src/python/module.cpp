@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bindings.hpp"
 #include "convert.hpp"
 #include "python_pilot.hpp"
 #include "rmpcatch/experiments/flight.hpp"
@@ -38,6 +39,7 @@ const char* statusName(estimation::TrackStatus s) {
 py::tuple run(const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
               const std::optional<std::string>& out) {
   const ScenarioParams s = experiments::loadScenario(scenario.value_or(""), sets);
+  noteFlight(s);
   experiments::FlightOptions o;
   o.out_dir = out.value_or("");
   std::string log;
@@ -61,6 +63,7 @@ class StepFlight {
       own = std::make_unique<PythonPilot>(pilot);
       scenario_.pilot.kind = own->kind();  // what summary() reports
     }
+    noteFlight(scenario_);
     flight_ = experiments::makeFlight(scenario_, false, std::move(own));
     flight_->attach(metrics_);
   }
@@ -170,6 +173,9 @@ void bind(py::module_& m) {
       .def_property_readonly("mode", [](StepFlight& s) { return s.f().pilot().modeName(); }, "The pilot's mode name.")
       .def_property_readonly("pilot_kind", [](StepFlight& s) { return s.f().pilot().kind(); })
       .def_property_readonly("scenario_name", [](StepFlight& s) { return s.scenario().name; });
+
+  bindEnv(m);
+  bindCampaign(m);
 }
 
 }  // namespace rmpcatch::python

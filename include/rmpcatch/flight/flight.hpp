@@ -167,6 +167,9 @@ class Flight {
   /// frames taken, and the freshest delivered detection.
   bool cameraOn() const { return camera_on_; }
   const Detection& lastFrame() const { return last_frame_; }
+  /// The newest detection delivered to the carrier (after the latency; what
+  /// the pilot is handed at its next call); valid false before the first.
+  const Detection& lastDelivered() const { return last_delivered_; }
   /// Time of the last delivered valid detection (the start counts as one).
   double lastValidDetection_s() const { return last_valid_t_s_; }
   long cameraFrames() const;
@@ -239,6 +242,7 @@ class Flight {
   Detection last_frame_;
   bool have_fresh_ = false;
   Detection fresh_;                    // delivered since the last pilot call
+  Detection last_delivered_;           // the newest delivered, kept across pilot calls
   double last_valid_t_s_ = 0.0;        // the start counts as a valid detection
 };
 

@@ -1,0 +1,204 @@
+#include "env.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "bindings.hpp"
+#include "rmpcatch/common/rng.hpp"
+#include "rmpcatch/sim/world.hpp"
+
+namespace rmpcatch::python {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+const std::array<ObsElement, kObsSize>& observationLayout() {
+  static const std::array<ObsElement, kObsSize> layout = {{
+      {"carrier_x", "m", -kInf, kInf},
+      {"carrier_y", "m", -kInf, kInf},
+      {"carrier_z", "m", -kInf, kInf},
+      {"carrier_vx", "m/s", -kInf, kInf},
+      {"carrier_vy", "m/s", -kInf, kInf},
+      {"carrier_vz", "m/s", -kInf, kInf},
+      {"carrier_qw", "1", -1.0, 1.0},
+      {"carrier_qx", "1", -1.0, 1.0},
+      {"carrier_qy", "1", -1.0, 1.0},
+      {"carrier_qz", "1", -1.0, 1.0},
+      {"carrier_wx", "rad/s", -kInf, kInf},
+      {"carrier_wy", "rad/s", -kInf, kInf},
+      {"carrier_wz", "rad/s", -kInf, kInf},
+      {"target_rel_x", "m", -kInf, kInf},
+      {"target_rel_y", "m", -kInf, kInf},
+      {"target_rel_z", "m", -kInf, kInf},
+      {"target_rel_vx", "m/s", -kInf, kInf},
+      {"target_rel_vy", "m/s", -kInf, kInf},
+      {"target_rel_vz", "m/s", -kInf, kInf},
+      {"estimate_valid", "1", 0.0, 1.0},
+      {"time_since_detection_s", "s", 0.0, kInf},
+      {"detection_valid", "1", 0.0, 1.0},
+      {"detection_u", "1", -1.0, 1.0},
+      {"detection_v", "1", -1.0, 1.0},
+      {"detection_distance_m", "m", 0.0, kInf},
+  }};
+  return layout;
+}
+
+std::uint64_t nextEpisodeSeed(std::uint64_t seed) { return deriveSeed(seed, 1); }
+
+EnvCore::EnvCore(const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s)
+    : scenario_(experiments::loadScenario(scenario, sets)) {
+  auto pilot = std::make_unique<ActionPilot>();
+  pilot_ = pilot.get();
+  scenario_.pilot.kind = pilot->kind();
+  noteFlight(scenario_);
+  flight_ = experiments::makeFlight(scenario_, false, std::move(pilot));
+  period_ticks_ = flight_->pilotPeriodTicks();
+  if (max_episode_s > 0.0) {
+    limit_ticks_ = static_cast<std::uint64_t>(std::ceil(max_episode_s / flight_->timestep_s() - 1e-9));
+  }
+}
+
+double EnvCore::episodeLimit_s() const {
+  const double own = limit_ticks_ ? static_cast<double>(limit_ticks_) * flight_->timestep_s() : kInf;
+  return std::min(own, scenario_.duration_s);
+}
+
+void EnvCore::reset(std::uint64_t seed) {
+  seed_ = seed;
+  error_.clear();
+  flight_->reset(seed);
+  started_ = true;
+  terminated_ = truncated_ = false;
+  reward_ = return_ = 0.0;
+  steps_ = 0;
+  observe();
+}
+
+void EnvCore::step(const Vec3& action) {
+  if (!started_) throw std::logic_error("env: step() before reset()");
+  if (done()) throw std::logic_error("env: step() after the episode ended (terminated or truncated): call reset()");
+  pilot_->setAction(action);
+  const std::uint64_t k0 = flight_->tick();
+  const std::uint64_t end = k0 + period_ticks_;
+  try {
+    while (flight_->tick() < end && flight_->step()) {
+    }
+  } catch (const sim::SimulationError& e) {
+    error_ = e.what();  // the flight ended in error (outcome "error")
+  }
+  const double flown_s = static_cast<double>(flight_->tick() - k0) * flight_->timestep_s();
+  observe();
+  ++steps_;
+  reward_ = -distance_m_ * flown_s;
+  if (flight_->ended()) {
+    const flight::Outcome o = flight_->outcome();
+    if (o == flight::Outcome::kTimeout || o == flight::Outcome::kFollowed) {
+      truncated_ = true;
+    } else {
+      terminated_ = true;
+      reward_ += o == flight::Outcome::kCaught ? kCaughtBonus : kFailurePenalty;
+    }
+  } else if (limit_ticks_ && flight_->tick() >= limit_ticks_) {
+    truncated_ = true;
+  }
+  return_ += reward_;
+}
+
+void EnvCore::observe() {
+  const flight::Flight& f = *flight_;
+  const CarrierState c = f.world().carrierState();  // the true state at time_s()
+  double* o = obs_.data();
+  for (int i = 0; i < 3; ++i) o[i] = c.p_world[i], o[3 + i] = c.v_world[i], o[10 + i] = c.omega_body[i];
+  const Quat& q = c.q_world_body;
+  o[6] = std::clamp(q.w(), -1.0, 1.0), o[7] = std::clamp(q.x(), -1.0, 1.0);
+  o[8] = std::clamp(q.y(), -1.0, 1.0), o[9] = std::clamp(q.z(), -1.0, 1.0);
+  const double t = f.time_s();
+  const estimation::TargetTrack tr = f.targetTrack(t);
+  const bool est = tr.valid();
+  for (int i = 0; i < 3; ++i) {
+    o[13 + i] = est ? tr.p_world[i] - c.p_world[i] : 0.0;
+    o[16 + i] = est ? tr.v_world[i] - c.v_world[i] : 0.0;
+  }
+  o[19] = est ? 1.0 : 0.0;
+  o[20] = std::max(0.0, t - f.lastValidDetection_s());
+  const Detection& d = f.lastDelivered();
+  const CameraIntrinsics& cam = f.params().perception.intrinsics;
+  o[21] = d.valid ? 1.0 : 0.0;
+  o[22] = d.valid ? std::clamp(d.u_px / (0.5 * cam.width_px), -1.0, 1.0) : 0.0;
+  o[23] = d.valid ? std::clamp(d.v_px / (0.5 * cam.height_px), -1.0, 1.0) : 0.0;
+  o[24] = d.valid ? std::max(0.0, d.d_m) : 0.0;
+  for (int i = 0; i < kObsSize; ++i) {
+    if (!std::isfinite(o[i])) o[i] = 0.0;  // a diverged flight's state; it has ended
+  }
+  distance_m_ = (f.targetPosition() - c.p_world).norm();
+  if (!std::isfinite(distance_m_)) distance_m_ = 0.0;
+}
+
+ThreadTeam::ThreadTeam(int n) : n_(std::max(1, n)), errors_(static_cast<std::size_t>(n_)) {
+  for (int w = 1; w < n_; ++w) threads_.emplace_back([this, w] { loop(w); });
+}
+
+ThreadTeam::~ThreadTeam() {
+  {
+    std::lock_guard<std::mutex> lk(mu_);
+    quit_ = true;
+  }
+  start_cv_.notify_all();
+  for (auto& t : threads_) t.join();
+}
+
+void ThreadTeam::run(const std::function<void(int)>& job) {
+  if (n_ == 1) {
+    job(0);
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lk(mu_);
+    job_ = &job;
+    pending_ = n_ - 1;
+    for (auto& e : errors_) e = nullptr;
+    ++generation_;
+  }
+  start_cv_.notify_all();
+  try {
+    job(0);
+  } catch (...) {
+    errors_[0] = std::current_exception();
+  }
+  {
+    std::unique_lock<std::mutex> lk(mu_);
+    done_cv_.wait(lk, [this] { return pending_ == 0; });
+    job_ = nullptr;
+  }
+  for (auto& e : errors_) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
+void ThreadTeam::loop(int w) {
+  std::uint64_t seen = 0;
+  for (;;) {
+    const std::function<void(int)>* job = nullptr;
+    {
+      std::unique_lock<std::mutex> lk(mu_);
+      start_cv_.wait(lk, [&] { return quit_ || generation_ != seen; });
+      if (quit_) return;
+      seen = generation_;
+      job = job_;
+    }
+    try {
+      (*job)(w);
+    } catch (...) {
+      errors_[static_cast<std::size_t>(w)] = std::current_exception();
+    }
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      if (--pending_ == 0) done_cv_.notify_one();
+    }
+  }
+}
+
+}  // namespace rmpcatch::python

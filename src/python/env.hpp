@@ -1,0 +1,115 @@
+#pragma once
+// The C++ side of rmpcatch.env (docs/PYTHON.md "Environment"): one flight
+// flown by an ActionPilot, stepped one action period (= pilot period) at a
+// time, with its observation vector and reward computed here; and N of them
+// stepped on C++ threads. Nothing here touches Python: the bindings release
+// the GIL around reset()/step().
+#include <array>
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "action_pilot.hpp"
+#include "rmpcatch/experiments/flight.hpp"
+#include "rmpcatch/experiments/scenario.hpp"
+
+namespace rmpcatch::python {
+
+/// Observation layout (docs/PYTHON.md has the table).
+inline constexpr int kObsSize = 25;
+struct ObsElement {
+  const char* name;
+  const char* unit;
+  double low, high;
+};
+const std::array<ObsElement, kObsSize>& observationLayout();
+
+/// Terminal rewards (docs/PYTHON.md "Reward").
+inline constexpr double kCaughtBonus = 100.0;
+inline constexpr double kFailurePenalty = -100.0;
+
+class EnvCore {
+ public:
+  /// The scenario's flight with an ActionPilot; sets must already hold
+  /// sim.planner_rate_hz (the action rate). max_episode_s <= 0: the
+  /// scenario's duration only. Throws ConfigError.
+  EnvCore(const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s);
+
+  /// Starts an episode with `seed`; the observation is that at t = 0.
+  void reset(std::uint64_t seed);
+  /// Sets the action, flies one action period (or until the flight ends) and
+  /// computes observation, reward, terminated and truncated.
+  void step(const Vec3& action);
+
+  bool started() const { return started_; }
+  bool done() const { return terminated_ || truncated_; }
+  const std::array<double, kObsSize>& obs() const { return obs_; }
+  double reward() const { return reward_; }
+  bool terminated() const { return terminated_; }
+  bool truncated() const { return truncated_; }
+  std::uint64_t seed() const { return seed_; }
+  double time_s() const { return flight_->time_s(); }
+  const char* outcome() const { return flight::outcomeName(flight_->outcome()); }
+  const std::string& error() const { return error_; }
+  Vec3 targetPosition() const { return flight_->targetPosition(); }
+  Vec3 carrierPosition() const { return flight_->world().carrierState().p_world; }
+  double distance_m() const { return distance_m_; }
+  Vec3 appliedAction() const { return pilot_->appliedAction(); }
+  const AccelerationEnvelope& envelope() const { return pilot_->envelope(); }
+  double actionPeriod_s() const { return static_cast<double>(period_ticks_) * flight_->timestep_s(); }
+  double episodeLimit_s() const;
+  long episodeSteps() const { return steps_; }
+  double episodeReturn() const { return return_; }
+  const experiments::ScenarioParams& scenario() const { return scenario_; }
+  const flight::Flight& flight() const { return *flight_; }
+
+ private:
+  void observe();
+
+  experiments::ScenarioParams scenario_;
+  std::unique_ptr<flight::Flight> flight_;
+  ActionPilot* pilot_ = nullptr;  // owned by flight_
+  std::uint64_t period_ticks_ = 1;
+  std::uint64_t limit_ticks_ = 0;  // 0: none but the scenario's
+  bool started_ = false, terminated_ = false, truncated_ = false;
+  std::uint64_t seed_ = 0;
+  std::array<double, kObsSize> obs_{};
+  double reward_ = 0.0, distance_m_ = 0.0, return_ = 0.0;
+  long steps_ = 0;
+  std::string error_;
+};
+
+/// Runs job(w) for w = 0..n-1 on n threads (w = 0 on the caller's), waits for
+/// all. Threads are kept between calls.
+class ThreadTeam {
+ public:
+  explicit ThreadTeam(int n);
+  ~ThreadTeam();
+  ThreadTeam(const ThreadTeam&) = delete;
+  ThreadTeam& operator=(const ThreadTeam&) = delete;
+  int size() const { return n_; }
+  void run(const std::function<void(int)>& job);
+
+ private:
+  void loop(int w);
+  int n_;
+  std::vector<std::thread> threads_;
+  std::mutex mu_;
+  std::condition_variable start_cv_, done_cv_;
+  const std::function<void(int)>* job_ = nullptr;
+  std::uint64_t generation_ = 0;
+  int pending_ = 0;
+  bool quit_ = false;
+  std::vector<std::exception_ptr> errors_;
+};
+
+/// The seed of the episode after one flown with `seed` (reset() without a seed, auto-reset).
+std::uint64_t nextEpisodeSeed(std::uint64_t seed);
+
+}  // namespace rmpcatch::python

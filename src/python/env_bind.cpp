@@ -1,0 +1,297 @@
+// rmpcatch._core.Env and VecEnv: the C++ halves of rmpcatch.env.CatchEnv and
+// VecCatchEnv (python/rmpcatch/env.py, docs/PYTHON.md "Environment").
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bindings.hpp"
+#include "env.hpp"
+
+namespace rmpcatch::python {
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+py::array_t<double> vec3(const Vec3& v) {
+  py::array_t<double> a(3);
+  for (int i = 0; i < 3; ++i) a.mutable_data()[i] = v[i];
+  return a;
+}
+
+Vec3 actionOf(const py::handle& h) {
+  const Array a = Array::ensure(h);
+  if (!a || a.size() != 3) throw py::value_error("action: expected [ax, ay, az] (3 numbers, m/s², world frame)");
+  const Vec3 v(a.data()[0], a.data()[1], a.data()[2]);
+  if (!v.allFinite()) throw py::value_error("action: must be finite, got [" + std::to_string(v.x()) + ", " +
+                                            std::to_string(v.y()) + ", " + std::to_string(v.z()) + "]");
+  return v;
+}
+
+/// What info holds for one env (docs/PYTHON.md).
+struct EnvInfo {
+  std::string outcome, error;
+  double time_s = 0.0, distance_m = 0.0, episode_return = 0.0, step_reward = 0.0;
+  bool terminated = false, truncated = false;
+  long episode_steps = 0;
+  std::uint64_t seed = 0;
+  Vec3 target = Vec3::Zero(), carrier = Vec3::Zero(), applied = Vec3::Zero();
+  std::array<double, kObsSize> obs{};
+};
+
+EnvInfo infoOf(const EnvCore& e) {
+  EnvInfo i;
+  i.outcome = e.outcome();
+  i.error = e.error();
+  i.time_s = e.time_s();
+  i.distance_m = e.distance_m();
+  i.episode_return = e.episodeReturn();
+  i.step_reward = e.reward();
+  i.terminated = e.terminated();
+  i.truncated = e.truncated();
+  i.episode_steps = e.episodeSteps();
+  i.seed = e.seed();
+  i.target = e.targetPosition();
+  i.carrier = e.carrierPosition();
+  i.applied = e.appliedAction();
+  i.obs = e.obs();
+  return i;
+}
+
+py::dict infoDict(const EnvInfo& i) {
+  py::dict d;
+  d["outcome"] = i.outcome;
+  d["time_s"] = i.time_s;
+  d["target_position"] = vec3(i.target);
+  d["carrier_position"] = vec3(i.carrier);
+  d["distance_m"] = i.distance_m;
+  d["applied_action"] = vec3(i.applied);
+  d["seed"] = i.seed;
+  d["episode_steps"] = i.episode_steps;
+  d["episode_return"] = i.episode_return;
+  if (!i.error.empty()) d["error"] = i.error;
+  return d;
+}
+
+py::array_t<double> obsArray(const std::array<double, kObsSize>& o) {
+  return py::array_t<double>(kObsSize, o.data());
+}
+
+py::dict envelopeDict(const AccelerationEnvelope& e) {
+  py::dict d;
+  d["up_max_mps2"] = e.up_max_mps2();
+  d["down_max_mps2"] = e.down_max_mps2();
+  d["horizontal_max_mps2"] = e.horizontal_max_mps2();
+  d["max_tilt_rad"] = e.max_tilt_rad;
+  d["mass_kg"] = e.mass_kg;
+  return d;
+}
+
+/// N environments stepped on a team of threads; env i always on thread i % threads.
+class VecEnv {
+ public:
+  VecEnv(int n, int threads, const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s)
+      : team_(threads) {
+    if (n < 1) throw py::value_error("n: must be at least 1, got " + std::to_string(n));
+    for (int i = 0; i < n; ++i) envs_.push_back(std::make_unique<EnvCore>(scenario, sets, max_episode_s));
+    finals_.resize(static_cast<std::size_t>(n));
+    final_.assign(static_cast<std::size_t>(n), false);
+  }
+
+  int size() const { return static_cast<int>(envs_.size()); }
+  int threads() const { return team_.size(); }
+  EnvCore& env(int i) { return *envs_[static_cast<std::size_t>(i)]; }
+
+  py::array_t<double> reset(const std::vector<std::uint64_t>& seeds) {
+    if (seeds.size() != envs_.size()) {
+      throw py::value_error("seeds: expected " + std::to_string(envs_.size()) + ", got " + std::to_string(seeds.size()));
+    }
+    {
+      py::gil_scoped_release nogil;
+      team_.run([&](int w) {
+        for (std::size_t i = static_cast<std::size_t>(w); i < envs_.size(); i += static_cast<std::size_t>(team_.size())) {
+          envs_[i]->reset(seeds[i]);
+        }
+      });
+    }
+    return observations();
+  }
+
+  py::tuple step(const py::handle& actions_obj) {
+    const Array a = Array::ensure(actions_obj);
+    const auto n = static_cast<py::ssize_t>(envs_.size());
+    if (!a || a.ndim() != 2 || a.shape(0) != n || a.shape(1) != 3) {
+      throw py::value_error("actions: expected shape (" + std::to_string(n) + ", 3): one [ax, ay, az] per env");
+    }
+    std::vector<Vec3> acts(envs_.size());
+    for (std::size_t i = 0; i < envs_.size(); ++i) {
+      acts[i] = Vec3(a.data()[3 * i], a.data()[3 * i + 1], a.data()[3 * i + 2]);
+      if (!acts[i].allFinite()) throw py::value_error("actions: row " + std::to_string(i) + " is not finite");
+      if (!envs_[i]->started()) throw py::value_error("env: step() before reset()");
+    }
+    py::array_t<double> rewards(n);
+    py::array_t<bool> terminated(n), truncated(n);
+    {
+      py::gil_scoped_release nogil;
+      team_.run([&](int w) {
+        for (std::size_t i = static_cast<std::size_t>(w); i < envs_.size(); i += static_cast<std::size_t>(team_.size())) {
+          EnvCore& e = *envs_[i];
+          e.step(acts[i]);
+          final_[i] = e.done();
+          if (e.done()) {  // auto-reset: keep the final observation and info first
+            finals_[i] = infoOf(e);
+            e.reset(nextEpisodeSeed(e.seed()));
+          }
+        }
+      });
+    }
+    // rewards/terminated/truncated are those of the step, before any auto-reset.
+    fillStepResults(rewards, terminated, truncated);
+    return py::make_tuple(observations(), rewards, terminated, truncated, info(true));
+  }
+
+  py::array_t<double> observations() const {
+    const auto n = static_cast<py::ssize_t>(envs_.size());
+    py::array_t<double> o({n, static_cast<py::ssize_t>(kObsSize)});
+    for (std::size_t i = 0; i < envs_.size(); ++i) {
+      std::copy(envs_[i]->obs().begin(), envs_[i]->obs().end(), o.mutable_data() + i * kObsSize);
+    }
+    return o;
+  }
+
+  py::dict info(bool with_finals) const {
+    const auto n = static_cast<py::ssize_t>(envs_.size());
+    py::list outcome;
+    py::array_t<double> time_s(n), distance(n), ret(n), target({n, py::ssize_t(3)}), carrier({n, py::ssize_t(3)}),
+        applied({n, py::ssize_t(3)});
+    py::array_t<std::uint64_t> seed(n);
+    py::array_t<long> steps(n);
+    for (std::size_t i = 0; i < envs_.size(); ++i) {
+      const EnvInfo e = infoOf(*envs_[i]);
+      outcome.append(e.outcome);
+      time_s.mutable_data()[i] = e.time_s;
+      distance.mutable_data()[i] = e.distance_m;
+      ret.mutable_data()[i] = e.episode_return;
+      seed.mutable_data()[i] = e.seed;
+      steps.mutable_data()[i] = e.episode_steps;
+      for (int j = 0; j < 3; ++j) {
+        target.mutable_data()[3 * i + j] = e.target[j];
+        carrier.mutable_data()[3 * i + j] = e.carrier[j];
+        applied.mutable_data()[3 * i + j] = e.applied[j];
+      }
+    }
+    py::dict d;
+    d["outcome"] = py::module_::import("numpy").attr("array")(outcome, py::arg("dtype") = "object");
+    d["time_s"] = time_s;
+    d["target_position"] = target;
+    d["carrier_position"] = carrier;
+    d["distance_m"] = distance;
+    d["applied_action"] = applied;
+    d["seed"] = seed;
+    d["episode_steps"] = steps;
+    d["episode_return"] = ret;
+    if (with_finals) {
+      py::array_t<bool> mask(n);
+      py::list fobs, finfo;
+      bool any = false;
+      for (std::size_t i = 0; i < envs_.size(); ++i) {
+        mask.mutable_data()[i] = final_[i];
+        any = any || final_[i];
+        fobs.append(final_[i] ? py::object(obsArray(finals_[i].obs)) : py::none());
+        finfo.append(final_[i] ? py::object(infoDict(finals_[i])) : py::none());
+      }
+      if (any) {
+        auto np_array = py::module_::import("numpy").attr("array");
+        d["final_observation"] = np_array(fobs, py::arg("dtype") = "object");
+        d["_final_observation"] = mask;
+        d["final_info"] = np_array(finfo, py::arg("dtype") = "object");
+        d["_final_info"] = mask;
+      }
+    }
+    return d;
+  }
+
+ private:
+  void fillStepResults(py::array_t<double>& rewards, py::array_t<bool>& terminated, py::array_t<bool>& truncated) {
+    for (std::size_t i = 0; i < envs_.size(); ++i) {
+      if (final_[i]) {
+        rewards.mutable_data()[i] = finals_[i].step_reward;
+        terminated.mutable_data()[i] = finals_[i].terminated;
+        truncated.mutable_data()[i] = finals_[i].truncated;
+      } else {
+        rewards.mutable_data()[i] = envs_[i]->reward();
+        terminated.mutable_data()[i] = false;
+        truncated.mutable_data()[i] = false;
+      }
+    }
+  }
+
+  ThreadTeam team_;
+  std::vector<std::unique_ptr<EnvCore>> envs_;
+  std::vector<EnvInfo> finals_;
+  std::vector<char> final_;
+};
+
+}  // namespace
+
+void bindEnv(py::module_& m) {
+  m.def("observation_layout", [] {
+    py::list l;
+    for (const auto& e : observationLayout()) l.append(py::make_tuple(e.name, e.unit, e.low, e.high));
+    return l;
+  }, "The observation vector's elements: (name, unit, low, high).");
+  m.def("next_episode_seed", &nextEpisodeSeed, py::arg("seed"), "The seed of the episode after one flown with `seed`.");
+  m.attr("CAUGHT_BONUS") = kCaughtBonus;
+  m.attr("FAILURE_PENALTY") = kFailurePenalty;
+
+  py::class_<EnvCore>(m, "Env")
+      .def(py::init<const std::string&, const std::vector<std::string>&, double>(), py::arg("scenario"), py::arg("sets"),
+           py::arg("max_episode_s"))
+      .def("reset", [](EnvCore& e, std::uint64_t seed) {
+             {
+               py::gil_scoped_release nogil;
+               e.reset(seed);
+             }
+             return py::make_tuple(obsArray(e.obs()), infoDict(infoOf(e)));
+           }, py::arg("seed"))
+      .def("step", [](EnvCore& e, const py::handle& action) {
+             const Vec3 a = actionOf(action);
+             if (!e.started()) throw py::value_error("env: step() before reset()");
+             if (e.done()) throw py::value_error("env: step() after the episode ended (terminated or truncated): call reset()");
+             {
+               py::gil_scoped_release nogil;
+               e.step(a);
+             }
+             return py::make_tuple(obsArray(e.obs()), e.reward(), e.terminated(), e.truncated(), infoDict(infoOf(e)));
+           }, py::arg("action"))
+      .def_property_readonly("envelope", [](const EnvCore& e) { return envelopeDict(e.envelope()); })
+      .def_property_readonly("action_period_s", &EnvCore::actionPeriod_s)
+      .def_property_readonly("episode_limit_s", &EnvCore::episodeLimit_s)
+      .def_property_readonly("scenario_seed", [](const EnvCore& e) { return e.scenario().seed; })
+      .def_property_readonly("scenario_name", [](const EnvCore& e) { return e.scenario().name; })
+      .def_property_readonly("seed", &EnvCore::seed)
+      .def_property_readonly("time_s", &EnvCore::time_s)
+      .def_property_readonly("done", &EnvCore::done);
+
+  py::class_<VecEnv>(m, "VecEnv")
+      .def(py::init<int, int, const std::string&, const std::vector<std::string>&, double>(), py::arg("n"),
+           py::arg("threads"), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"))
+      .def("reset", [](VecEnv& v, const std::vector<std::uint64_t>& seeds) {
+             py::array_t<double> o = v.reset(seeds);
+             return py::make_tuple(o, v.info(false));
+           }, py::arg("seeds"))
+      .def("step", &VecEnv::step, py::arg("actions"))
+      .def_property_readonly("n", &VecEnv::size)
+      .def_property_readonly("threads", &VecEnv::threads)
+      .def_property_readonly("envelope", [](VecEnv& v) { return envelopeDict(v.env(0).envelope()); })
+      .def_property_readonly("action_period_s", [](VecEnv& v) { return v.env(0).actionPeriod_s(); })
+      .def_property_readonly("episode_limit_s", [](VecEnv& v) { return v.env(0).episodeLimit_s(); })
+      .def_property_readonly("scenario_seed", [](VecEnv& v) { return v.env(0).scenario().seed; });
+}
+
+}  // namespace rmpcatch::python

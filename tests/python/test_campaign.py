@@ -1,0 +1,128 @@
+"""rmpcatch.campaign and rmpcatch.report against the CLI (docs/PYTHON.md "Campaigns")."""
+
+import os
+import re
+
+import numpy as np
+import pytest
+
+import rmpcatch
+
+from conftest import SOURCE_DIR, run_cli, scenario
+
+CAMPAIGN = """\
+name: tiny
+description: "2 cells x 2 seeds of 1 s follow flights, analytic detector (tests/python/test_campaign.py)."
+scenario: {scenario}
+seed: 5
+seeds_per_cell: 2
+success: followed
+set:
+  planner.profile: thesis
+  scenario.duration_s: 1.0
+  detector.kind: analytic
+axes:
+  target.path: [linear, random]
+"""
+
+
+@pytest.fixture
+def tiny(tmp_path):
+    path = tmp_path / "tiny.yaml"
+    path.write_text(CAMPAIGN.format(scenario=scenario("follow_linear_2ms")))
+    return str(path)
+
+
+def table(folder):
+    """results.csv rows without the wall-clock column, as text."""
+    lines = open(os.path.join(folder, "results.csv")).read().splitlines()
+    header = lines[0].split(",")
+    wall = header.index("wall_time_s")
+    return [",".join(f for j, f in enumerate(l.split(",")) if j != wall) for l in lines]
+
+
+def test_campaign_calls_progress_and_matches_the_cli(tiny, tmp_path, rmpcatch_exe):
+    calls = []
+    out = str(tmp_path / "py")
+    r = rmpcatch.campaign(tiny, out, jobs=2, progress=lambda p, final: calls.append((dict(p), final)),
+                          plots=False, progress_period_s=0.05)
+    assert (r["total"], r["done"], r["failed"], r["cancelled"]) == (4, 4, 0, False)
+    assert r["command"] == f"rmpcatch campaign {tiny} --out {out} --jobs 2 --no-plots"
+    assert calls and calls[-1][1] is True and calls[-1][0]["done"] == 4 and calls[-1][0]["total"] == 4
+    assert all(not final for _, final in calls[:-1])
+    assert [p["done"] for p, _ in calls] == sorted(p["done"] for p, _ in calls)
+    res = rmpcatch.load_results(out)
+    assert len(res["seed"]) == 4 and sorted(set(np.asarray(res["cell"]).tolist())) == ["linear", "random"]
+    assert os.path.isfile(os.path.join(out, "summary.md"))
+    cli = str(tmp_path / "cli")
+    run_cli(rmpcatch_exe, "campaign", tiny, "--out", cli, "--jobs", "1", "--no-plots", "-q")
+    assert sorted(table(out)[1:]) == sorted(table(cli)[1:]) and table(out)[0] == table(cli)[0]
+
+
+class Stop(Exception):
+    pass
+
+
+def test_an_exception_in_progress_cancels_cleanly_and_resume_finishes(tiny, tmp_path):
+    out = str(tmp_path / "stopped")
+
+    def stop(p, final):
+        raise Stop(f"stop at {p['done']}")
+
+    with pytest.raises(Stop, match="stop at"):
+        rmpcatch.campaign(tiny, out, jobs=1, progress=stop, plots=False, progress_period_s=0.01)
+    recorded = len(rmpcatch.load_results(out)["seed"])
+    assert recorded < 4 and os.path.isfile(os.path.join(out, "summary.md"))
+    r = rmpcatch.campaign(tiny, out, resume=True, plots=False)
+    assert (r["already_done"], r["done"]) == (recorded, 4 - recorded)
+    res = rmpcatch.load_results(out)
+    assert sorted(zip(np.asarray(res["cell"]).tolist(), res["index"].tolist())) == [
+        ("linear", 0), ("linear", 1), ("random", 0), ("random", 1)]
+
+
+def test_campaign_errors_are_the_clis(tiny, tmp_path, rmpcatch_exe):
+    out = str(tmp_path / "once")
+    rmpcatch.campaign(tiny, out, plots=False)
+    with pytest.raises(RuntimeError, match="results folder is not empty; pass --resume"):
+        rmpcatch.campaign(tiny, out, plots=False)
+    with pytest.raises(rmpcatch.ConfigError) as e:
+        rmpcatch.campaign(tiny, str(tmp_path / "x"), overrides={"target.speed_mps": -1})
+    cli = run_cli(rmpcatch_exe, "campaign", tiny, "--out", str(tmp_path / "y"), "--set", "target.speed_mps=-1",
+                  check=False)
+    assert cli.returncode != 0 and cli.stderr.strip() == f"rmpcatch: {e.value}"
+    with pytest.raises(rmpcatch.ConfigError, match=r"--jobs: must be in \[1, 256\], got 0"):
+        rmpcatch.campaign(tiny, str(tmp_path / "z"), jobs=0)
+    with pytest.raises(FileNotFoundError, match="no_such.yaml"):
+        rmpcatch.campaign(str(tmp_path / "no_such.yaml"), str(tmp_path / "z"))
+    with pytest.raises(TypeError, match="progress"):
+        rmpcatch.campaign(tiny, str(tmp_path / "z"), progress=3)
+    assert not os.path.exists(tmp_path / "x") and not os.path.exists(tmp_path / "z")
+
+
+def test_report_is_the_clis(tmp_path, rmpcatch_exe):
+    dirs = [os.path.join(SOURCE_DIR, "docs", "results", d) for d in ("thesis_follow", "thesis_catch")]
+    md = rmpcatch.report(dirs)
+    assert md == run_cli(rmpcatch_exe, "report", *dirs).stdout
+    out = str(tmp_path / "RESULTS.md")
+    run_cli(rmpcatch_exe, "report", *dirs, "--out", out)
+    cli = open(out).read()
+    os.remove(out)
+    assert rmpcatch.report(dirs, out=out) == cli == open(out).read()
+    with pytest.raises(FileNotFoundError, match="no such campaign results folder"):
+        rmpcatch.report([str(tmp_path / "none")])
+
+
+def test_compare_campaigns_example(tmp_path):
+    from conftest import import_example
+    cmp = import_example("compare_campaigns.py")
+    a, b = (os.path.join(SOURCE_DIR, "docs", "results", d) for d in ("thesis_catch", "ours_catch"))
+    # The intervals are summary.md's (the C++ wilsonInterval), cell by cell.
+    text = open(os.path.join(a, "summary.md")).read()
+    rates = cmp.cell_rates(a)
+    for cell, (k, n, lo, hi) in rates.items():
+        m = re.search(rf"^\| {re.escape(cell)} \|.*?\| {n} \| {k} \| \d+ % \| \[(\d+), (\d+)\] % \|", text, re.M)
+        assert m, cell
+        assert (round(100 * lo), round(100 * hi)) == (int(m.group(1)), int(m.group(2)))
+    out = tmp_path / "fig.png"
+    cmp.main([a, b, "--out", str(out)])
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
