@@ -2,6 +2,7 @@
 
 import os
 import re
+import threading
 
 import numpy as np
 import pytest
@@ -42,10 +43,15 @@ def table(folder):
 
 
 def test_campaign_calls_progress_and_matches_the_cli(tiny, tmp_path, rmpcatch_exe):
-    calls = []
+    calls, threads = [], set()
+
+    def progress(p, final):
+        calls.append((dict(p), final))
+        threads.add(threading.get_ident())
+
     out = str(tmp_path / "py")
-    r = rmpcatch.campaign(tiny, out, jobs=2, progress=lambda p, final: calls.append((dict(p), final)),
-                          plots=False, progress_period_s=0.05)
+    r = rmpcatch.campaign(tiny, out, jobs=2, progress=progress, plots=False, progress_period_s=0.05)
+    assert threads == {threading.get_ident()}  # on the calling thread
     assert (r["total"], r["done"], r["failed"], r["cancelled"]) == (4, 4, 0, False)
     assert r["command"] == f"rmpcatch campaign {tiny} --out {out} --jobs 2 --no-plots"
     assert calls and calls[-1][1] is True and calls[-1][0]["done"] == 4 and calls[-1][0]["total"] == 4
@@ -126,3 +132,16 @@ def test_compare_campaigns_example(tmp_path):
     out = tmp_path / "fig.png"
     cmp.main([a, b, "--out", str(out)])
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_a_crashing_flight_is_an_error_row_and_a_campaign_error(tiny, tmp_path, monkeypatch):
+    out = str(tmp_path / "crash")
+    monkeypatch.setenv("RMPCATCH_FAULT_INJECT", "random#1:segv")  # that flight's worker dies (campaign_run.cpp)
+    with pytest.raises(rmpcatch.CampaignError, match=r"1 flight ended in error.*random#1: worker killed by signal 11") as e:
+        rmpcatch.campaign(tiny, out, jobs=2, plots=False)
+    assert (e.value.result["done"], e.value.result["failed"]) == (4, 1)
+    res = rmpcatch.load_results(out)
+    assert sorted(np.asarray(res["outcome"]).tolist()).count("error") == 1
+    monkeypatch.delenv("RMPCATCH_FAULT_INJECT")
+    r = rmpcatch.campaign(tiny, out, resume=True, plots=False)
+    assert (r["retried"], r["done"], r["failed"]) == (1, 1, 0)
