@@ -1,6 +1,7 @@
 #include "env.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -137,6 +138,24 @@ void EnvCore::observe() {
   if (!std::isfinite(distance_m_)) distance_m_ = 0.0;
 }
 
+namespace {
+// How long a team thread (and the caller, for the others) spins before it
+// blocks: about one step of the Python side between two calls.
+constexpr auto kSpin = std::chrono::microseconds(100);
+
+template <class Pred>
+bool spinFor(const Pred& done) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  for (int i = 0;; ++i) {
+    if (done()) return true;
+    if ((i & 63) == 63) {
+      if (std::chrono::steady_clock::now() >= until) return false;
+      std::this_thread::yield();
+    }
+  }
+}
+}  // namespace
+
 ThreadTeam::ThreadTeam(int n) : n_(std::max(1, n)), errors_(static_cast<std::size_t>(n_)) {
   for (int w = 1; w < n_; ++w) threads_.emplace_back([this, w] { loop(w); });
 }
@@ -144,7 +163,7 @@ ThreadTeam::ThreadTeam(int n) : n_(std::max(1, n)), errors_(static_cast<std::siz
 ThreadTeam::~ThreadTeam() {
   {
     std::lock_guard<std::mutex> lk(mu_);
-    quit_ = true;
+    quit_.store(true);
   }
   start_cv_.notify_all();
   for (auto& t : threads_) t.join();
@@ -155,12 +174,14 @@ void ThreadTeam::run(const std::function<void(int)>& job) {
     job(0);
     return;
   }
+  for (auto& e : errors_) e = nullptr;
+  job_.store(&job);
+  pending_.store(n_ - 1);
   {
+    // Under the mutex: a thread that checked generation_ and is about to
+    // sleep cannot miss this call's notify.
     std::lock_guard<std::mutex> lk(mu_);
-    job_ = &job;
-    pending_ = n_ - 1;
-    for (auto& e : errors_) e = nullptr;
-    ++generation_;
+    generation_.fetch_add(1);
   }
   start_cv_.notify_all();
   try {
@@ -168,11 +189,11 @@ void ThreadTeam::run(const std::function<void(int)>& job) {
   } catch (...) {
     errors_[0] = std::current_exception();
   }
-  {
+  if (!spinFor([this] { return pending_.load() == 0; })) {
     std::unique_lock<std::mutex> lk(mu_);
-    done_cv_.wait(lk, [this] { return pending_ == 0; });
-    job_ = nullptr;
+    done_cv_.wait(lk, [this] { return pending_.load() == 0; });
   }
+  job_.store(nullptr);
   for (auto& e : errors_) {
     if (e) std::rethrow_exception(e);
   }
@@ -181,22 +202,21 @@ void ThreadTeam::run(const std::function<void(int)>& job) {
 void ThreadTeam::loop(int w) {
   std::uint64_t seen = 0;
   for (;;) {
-    const std::function<void(int)>* job = nullptr;
-    {
+    auto called = [&] { return quit_.load() || generation_.load() != seen; };
+    if (!spinFor(called)) {
       std::unique_lock<std::mutex> lk(mu_);
-      start_cv_.wait(lk, [&] { return quit_ || generation_ != seen; });
-      if (quit_) return;
-      seen = generation_;
-      job = job_;
+      start_cv_.wait(lk, called);
     }
+    if (quit_.load()) return;
+    seen = generation_.load();
     try {
-      (*job)(w);
+      (*job_.load())(w);
     } catch (...) {
       errors_[static_cast<std::size_t>(w)] = std::current_exception();
     }
-    {
-      std::lock_guard<std::mutex> lk(mu_);
-      if (--pending_ == 0) done_cv_.notify_one();
+    if (pending_.fetch_sub(1) == 1) {
+      std::lock_guard<std::mutex> lk(mu_);  // the caller checks pending_ under it before sleeping
+      done_cv_.notify_one();
     }
   }
 }

@@ -5,6 +5,7 @@
 // stepped on C++ threads. Nothing here touches Python: the bindings release
 // the GIL around reset()/step().
 #include <array>
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -86,7 +87,9 @@ class EnvCore {
 };
 
 /// Runs job(w) for w = 0..n-1 on n threads (w = 0 on the caller's), waits for
-/// all. Threads are kept between calls.
+/// all. Threads are kept between calls; between two calls a thread spins for a
+/// short while (kSpin) before it sleeps, so that a caller stepping at a high
+/// rate does not pay a wake-up per call.
 class ThreadTeam {
  public:
   explicit ThreadTeam(int n);
@@ -102,10 +105,10 @@ class ThreadTeam {
   std::vector<std::thread> threads_;
   std::mutex mu_;
   std::condition_variable start_cv_, done_cv_;
-  const std::function<void(int)>* job_ = nullptr;
-  std::uint64_t generation_ = 0;
-  int pending_ = 0;
-  bool quit_ = false;
+  std::atomic<const std::function<void(int)>*> job_{nullptr};
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<bool> quit_{false};
   std::vector<std::exception_ptr> errors_;
 };
 
