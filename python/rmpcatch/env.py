@@ -26,7 +26,8 @@ except ImportError:  # pragma: no cover - gymnasium is not a dependency
     _gym = None
     _spaces = None
 
-__all__ = ["CatchEnv", "VecCatchEnv", "Box", "OBSERVATION_NAMES", "CAUGHT_BONUS", "FAILURE_PENALTY"]
+__all__ = ["CatchEnv", "VecCatchEnv", "Box", "OBSERVATION_NAMES", "OBSERVATION_UNITS", "CAUGHT_BONUS", "FAILURE_PENALTY",
+           "next_episode_seed"]
 
 _LAYOUT = _core.observation_layout()
 #: The observation vector's element names, in order (docs/PYTHON.md has the table).
@@ -34,6 +35,11 @@ OBSERVATION_NAMES = tuple(e[0] for e in _LAYOUT)
 OBSERVATION_UNITS = tuple(e[1] for e in _LAYOUT)
 CAUGHT_BONUS = _core.CAUGHT_BONUS
 FAILURE_PENALTY = _core.FAILURE_PENALTY
+
+
+def next_episode_seed(seed):
+    """The seed of the episode after one flown with ``seed`` (reset() without a seed, auto-reset)."""
+    return _core.next_episode_seed(_seed(seed))
 
 
 class Box:
@@ -48,8 +54,8 @@ class Box:
     def __init__(self, low, high, dtype=np.float64, seed=None):
         self.low = np.array(low, dtype=dtype)
         self.high = np.array(high, dtype=dtype)
-        if self.low.shape != self.high.shape or self.low.ndim != 1:
-            raise ValueError("Box: low and high must be 1-D arrays of one shape")
+        if self.low.shape != self.high.shape:
+            raise ValueError("Box: low and high must have one shape")
         if np.any(self.low > self.high):
             raise ValueError("Box: low must not exceed high")
         self.shape = self.low.shape
@@ -183,7 +189,7 @@ class CatchEnv(_Base):
         elif self._seed is None:
             s = self._core.scenario_seed
         else:
-            s = _core.next_episode_seed(self._seed)
+            s = next_episode_seed(self._seed)
         self._seed = s
         return self._core.reset(s)
 
@@ -225,9 +231,9 @@ class VecCatchEnv:
         self.num_envs = int(n)
         self.threads = self._core.threads
         self.single_action_space, self.single_observation_space = _spaces_of(self._core)
-        e = self._core.envelope
-        h = e["horizontal_max_mps2"]
-        self.action_space = _box(np.tile([-h, -h, -e["down_max_mps2"]], n), np.tile([h, h, e["up_max_mps2"]], n))
+        a, o = self.single_action_space, self.single_observation_space
+        self.action_space = _box(np.tile(a.low, (n, 1)), np.tile(a.high, (n, 1)))
+        self.observation_space = _box(np.tile(o.low, (n, 1)), np.tile(o.high, (n, 1)))
         self.action_rate_hz = float(action_rate_hz)
 
     @property
@@ -254,8 +260,8 @@ class VecCatchEnv:
         return self._core.reset(seeds)
 
     def sample_actions(self):
-        """Random actions of shape (n, 3) from the single action space."""
-        return np.stack([self.single_action_space.sample() for _ in range(self.num_envs)])
+        """Random actions of shape (n, 3) (action_space.sample())."""
+        return self.action_space.sample()
 
     def step(self, actions):
         return self._core.step(actions)

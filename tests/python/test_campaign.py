@@ -75,11 +75,12 @@ def test_an_exception_in_progress_cancels_cleanly_and_resume_finishes(tiny, tmp_
     def stop(p, final):
         raise Stop(f"stop at {p['done']}")
 
+    longer = {"scenario.duration_s": 4.0}  # 4 flights take far longer than the first call's 10 ms
     with pytest.raises(Stop, match="stop at"):
-        rmpcatch.campaign(tiny, out, jobs=1, progress=stop, plots=False, progress_period_s=0.01)
+        rmpcatch.campaign(tiny, out, jobs=1, overrides=longer, progress=stop, plots=False, progress_period_s=0.01)
     recorded = len(rmpcatch.load_results(out)["seed"])
     assert recorded < 4 and os.path.isfile(os.path.join(out, "summary.md"))
-    r = rmpcatch.campaign(tiny, out, resume=True, plots=False)
+    r = rmpcatch.campaign(tiny, out, overrides=longer, resume=True, plots=False)
     assert (r["already_done"], r["done"]) == (recorded, 4 - recorded)
     res = rmpcatch.load_results(out)
     assert sorted(zip(np.asarray(res["cell"]).tolist(), res["index"].tolist())) == [
@@ -105,15 +106,23 @@ def test_campaign_errors_are_the_clis(tiny, tmp_path, rmpcatch_exe):
     assert not os.path.exists(tmp_path / "x") and not os.path.exists(tmp_path / "z")
 
 
+def undated(md):
+    """The report without its generation time (utcNow, to the second)."""
+    text, n = re.subn(r"( at commit \S+ on )\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", r"\1<time>", md)
+    assert n == 1, md[:300]
+    return text
+
+
 def test_report_is_the_clis(tmp_path, rmpcatch_exe):
     dirs = [os.path.join(SOURCE_DIR, "docs", "results", d) for d in ("thesis_follow", "thesis_catch")]
     md = rmpcatch.report(dirs)
-    assert md == run_cli(rmpcatch_exe, "report", *dirs).stdout
+    assert undated(md) == undated(run_cli(rmpcatch_exe, "report", *dirs).stdout)
     out = str(tmp_path / "RESULTS.md")
     run_cli(rmpcatch_exe, "report", *dirs, "--out", out)
     cli = open(out).read()
     os.remove(out)
-    assert rmpcatch.report(dirs, out=out) == cli == open(out).read()
+    md = rmpcatch.report(dirs, out=out)
+    assert md == open(out).read() and undated(md) == undated(cli)
     with pytest.raises(FileNotFoundError, match="no such campaign results folder"):
         rmpcatch.report([str(tmp_path / "none")])
 
@@ -145,3 +154,10 @@ def test_a_crashing_flight_is_an_error_row_and_a_campaign_error(tiny, tmp_path, 
     monkeypatch.delenv("RMPCATCH_FAULT_INJECT")
     r = rmpcatch.campaign(tiny, out, resume=True, plots=False)
     assert (r["retried"], r["done"], r["failed"]) == (1, 1, 0)
+
+
+def test_a_rendering_campaign_is_refused_after_a_rendered_flight_here(tiny, tmp_path):
+    rmpcatch.Flight(scenario("hover"), overrides={"detector.kind": "rendered"})  # this process may render now
+    with pytest.raises(RuntimeError, match="already flown a rendered-detector flight"):
+        rmpcatch.campaign(tiny, str(tmp_path / "r"), overrides={"detector.kind": "rendered"})
+    assert not os.path.exists(tmp_path / "r")

@@ -196,10 +196,10 @@ def test_reset_without_a_seed_follows_the_seed_chain():
     _, info = env.reset()
     assert info["seed"] == env._core.scenario_seed
     _, info = env.reset()
-    assert info["seed"] == rmpcatch._core.next_episode_seed(env._core.scenario_seed)
+    assert info["seed"] == rmpcatch.env.next_episode_seed(env._core.scenario_seed) != env._core.scenario_seed
     env.reset(seed=50)
     _, info = env.reset()
-    assert info["seed"] == rmpcatch._core.next_episode_seed(50)
+    assert info["seed"] == rmpcatch.env.next_episode_seed(50)
 
 
 def single_envs_rollout(n, seed, actions, max_episode_s):
@@ -257,7 +257,8 @@ def test_vector_env_arguments():
         v.step(np.zeros((3, 3)))
     with pytest.raises(ValueError, match="seed: expected 2 seeds"):
         v.reset(seed=[1])
-    assert v.sample_actions().shape == (2, 3)
+    assert v.sample_actions().shape == (2, 3) and v.action_space.contains(v.sample_actions())
+    assert v.observation_space.shape == (2, 25)
 
 
 def test_box_without_gymnasium_samples_in_bounds_reproducibly():
