@@ -8,7 +8,8 @@
 (c) VecCatchEnv stepping n envs on 1 and on 2 threads: throughput ratio, goal >= 1.8.
 
 Timing only: no assertions (the test suite has none on time). Each figure is
-the best of --repeats runs, to take out some of the noise of a shared machine.
+the best of --repeats runs (2 x --repeats, 1- and 2-thread runs interleaved,
+for (c)), to take out some of the noise of a shared machine.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/python_speed.py [--out docs/results/python_speed.md]
 """
@@ -83,18 +84,19 @@ def env_speed(steps, repeats):
     return best
 
 
-def vec_throughput(n, threads, steps, repeats):
-    """Env steps per wall second of VecCatchEnv(n) on `threads` threads."""
-    v = VecCatchEnv(n, scenario=SCENARIO, overrides=ANALYTIC, threads=threads)
+def vec_throughput(n, steps, repeats):
+    """Env steps per wall second of VecCatchEnv(n) on 1 and on 2 threads, runs interleaved (best of repeats each)."""
+    envs = {t: VecCatchEnv(n, scenario=SCENARIO, overrides=ANALYTIC, threads=t) for t in (1, 2)}
     actions = np.zeros((n, 3))
-    best = 0.0
+    best = {1: 0.0, 2: 0.0}
     for r in range(repeats):
-        v.reset(seed=200 + 10 * r)
-        t0 = time.perf_counter()
-        for _ in range(steps):
-            v.step(actions)
-        best = max(best, n * steps / (time.perf_counter() - t0))
-    return best
+        for t, v in envs.items():
+            v.reset(seed=200 + 10 * r)
+            t0 = time.perf_counter()
+            for _ in range(steps):
+                v.step(actions)
+            best[t] = max(best[t], n * steps / (time.perf_counter() - t0))
+    return best[1], best[2]
 
 
 def main():
@@ -113,8 +115,7 @@ def main():
     print(f"(a) pilot 10 Hz: C++ pn {c_ms:.2f} ms/sim-s, Python pn {p_ms:.2f} ms/sim-s, ratio {ratio:.3f} (goal <= 1.10)")
     rtf = env_speed(a.env_steps, a.repeats)
     print(f"(b) CatchEnv.step at 50 Hz: {rtf:.0f} simulated s per wall s (goal >= 100)")
-    t1 = vec_throughput(a.vec_n, 1, a.vec_steps, a.repeats)
-    t2 = vec_throughput(a.vec_n, 2, a.vec_steps, a.repeats)
+    t1, t2 = vec_throughput(a.vec_n, a.vec_steps, 2 * a.repeats)
     print(f"(c) VecCatchEnv({a.vec_n}): 1 thread {t1:.0f} env steps/s, 2 threads {t2:.0f}, ratio {t2 / t1:.2f} (goal >= 1.8)")
     load1 = os.getloadavg()
 
@@ -128,7 +129,7 @@ def main():
     text = f"""# Python front end: speed
 
 Written by `scripts/python_speed.py` (docs/PYTHON.md "Speed"); every figure is
-the best of {a.repeats} runs.
+the best of {a.repeats} runs ({2 * a.repeats} for (c), 1- and 2-thread runs interleaved).
 
 - Command: `{cmd.strip()}`
 - Measured: {now}, commit {commit}, {platform.machine()}, {os.cpu_count()} CPUs,

@@ -268,3 +268,17 @@ def test_box_without_gymnasium_samples_in_bounds_reproducibly():
     b.seed(4)
     assert np.array_equal(b.sample(), xs[0])
     assert not b.contains([2.0, 0.0, 0.0]) and not b.contains([0.0, 0.0])
+
+
+def test_vector_env_with_the_rendered_detector_is_the_same_on_1_and_2_threads():
+    runs = []
+    for threads in (1, 2):
+        v = VecCatchEnv(2, scenario=LINEAR, overrides={"detector.kind": "rendered"}, threads=threads)
+        o, _ = v.reset(seed=8)
+        obs = [o]
+        for k in range(30):  # 0.6 s: frames rendered, delivered and tracked
+            o, r, term, trunc, info = v.step(np.full((2, 3), 0.2 * (k % 3 - 1)))
+            obs.append(o)
+        runs.append(np.stack(obs))
+    assert np.all(runs[0][-1][:, 21] == 1.0) and np.all(runs[0][-1][:, 19] == 1.0)
+    assert np.array_equal(runs[0], runs[1])
