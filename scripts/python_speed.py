@@ -89,14 +89,18 @@ def vec_throughput(n, steps, repeats):
     envs = {t: VecCatchEnv(n, scenario=SCENARIO, overrides=ANALYTIC, threads=t) for t in (1, 2)}
     actions = np.zeros((n, 3))
     best = {1: 0.0, 2: 0.0}
+    cores = {1: 0.0, 2: 0.0}  # CPU seconds the process got per wall second, in the best run
     for r in range(repeats):
         for t, v in envs.items():
             v.reset(seed=200 + 10 * r)
-            t0 = time.perf_counter()
+            c0, t0 = os.times(), time.perf_counter()
             for _ in range(steps):
                 v.step(actions)
-            best[t] = max(best[t], n * steps / (time.perf_counter() - t0))
-    return best[1], best[2]
+            wall, c1 = time.perf_counter() - t0, os.times()
+            if n * steps / wall > best[t]:
+                best[t] = n * steps / wall
+                cores[t] = (c1.user - c0.user + c1.system - c0.system) / wall
+    return best[1], best[2], cores[1], cores[2]
 
 
 def main():
@@ -115,15 +119,22 @@ def main():
     print(f"(a) pilot 10 Hz: C++ pn {c_ms:.2f} ms/sim-s, Python pn {p_ms:.2f} ms/sim-s, ratio {ratio:.3f} (goal <= 1.10)")
     rtf = env_speed(a.env_steps, a.repeats)
     print(f"(b) CatchEnv.step at 50 Hz: {rtf:.0f} simulated s per wall s (goal >= 100)")
-    t1, t2 = vec_throughput(a.vec_n, a.vec_steps, 2 * a.repeats)
-    print(f"(c) VecCatchEnv({a.vec_n}): 1 thread {t1:.0f} env steps/s, 2 threads {t2:.0f}, ratio {t2 / t1:.2f} (goal >= 1.8)")
+    t1, t2, c1, c2 = vec_throughput(a.vec_n, a.vec_steps, 2 * a.repeats)
+    print(f"(c) VecCatchEnv({a.vec_n}): 1 thread {t1:.0f} env steps/s, 2 threads {t2:.0f}, ratio {t2 / t1:.2f} "
+          f"(goal >= 1.8); CPU obtained {c1:.2f} and {c2:.2f} cores")
     load1 = os.getloadavg()
 
     try:
         commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     except OSError:
         commit = "unknown"
-    cmd = "PYTHONPATH=build/python /usr/bin/python3 scripts/python_speed.py " + " ".join(sys.argv[1:])
+    args, skip = [], False
+    for x in sys.argv[1:]:  # the note is written below, not in the command
+        if skip or x == "--note" or x.startswith("--note="):
+            skip = x == "--note"
+            continue
+        args.append(x)
+    cmd = "PYTHONPATH=build/python /usr/bin/python3 scripts/python_speed.py " + " ".join(args)
     now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     ok = lambda good: "met" if good else "**not met**"
     text = f"""# Python front end: speed
@@ -141,6 +152,11 @@ the best of {a.repeats} runs ({2 * a.repeats} for (c), 1- and 2-thread runs inte
 | (a) Python pilot at 10 Hz vs the C++ `pn` pilot, `Flight.run()` wall time per simulated second, catch_linear_2ms analytic, seeds {seeds[0]}–{seeds[-1]} (median) | C++ {c_ms:.2f} ms, Python {p_ms:.2f} ms: ratio **{ratio:.3f}** | ≤ 1.10 | {ok(ratio <= 1.10)} |
 | (b) `CatchEnv.step` at 50 Hz (zero action, catch_linear_2ms analytic, {a.env_steps} steps) | **{rtf:.0f}x** real time | ≥ 100x | {ok(rtf >= 100)} |
 | (c) `VecCatchEnv({a.vec_n})` env steps per second, 1 → 2 threads ({a.vec_steps} steps) | {t1:.0f} → {t2:.0f}: **{t2 / t1:.2f}x** | ≥ 1.8x | {ok(t2 / t1 >= 1.8)} |
+
+CPU the process obtained during the best (c) runs: {c1:.2f} cores with 1 thread,
+{c2:.2f} with 2 (CPU seconds per wall second, spinning between steps included).
+Below ~1.9 with 2 threads the machine did not give the second core: (c) then
+measures the machine's load, not the scaling.
 """
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out, "w") as f:
