@@ -3,7 +3,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -92,13 +94,36 @@ py::dict envelopeDict(const AccelerationEnvelope& e) {
   return d;
 }
 
-/// N environments stepped on a team of threads; env i always on thread i % threads.
+/// A 1-D numpy array of n Python objects (each None).
+py::array objectArray(py::ssize_t n) { return py::array(py::dtype("O"), std::vector<py::ssize_t>{n}); }
+
+/// Puts `value` into slot i of an object array's data (which holds None, or a reference).
+void setObject(PyObject** slots, std::size_t i, py::object value) {
+  PyObject* old = slots[i];
+  slots[i] = value.release().ptr();
+  Py_XDECREF(old);
+}
+
+/// The outcome's name as a Python str, made once per name.
+py::object outcomeName(const char* name) {
+  static auto* cache = new std::map<std::string, py::object>();  // never freed: outlives the interpreter's teardown order
+  auto it = cache->find(name);
+  if (it == cache->end()) it = cache->emplace(name, py::str(name)).first;
+  return it->second;
+}
+
+/// N environments stepped on a team of threads. Each env is independent, so
+/// which thread steps it changes nothing in its results: without rendering the
+/// threads take the next env not yet taken (a thread the machine preempts holds
+/// up one env, not its share); with the rendered detector env i is always on
+/// thread i % threads (each flight's OSMesa context stays on one thread).
 class VecEnv {
  public:
   VecEnv(int n, int threads, const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s)
       : team_(threads) {
     if (n < 1) throw py::value_error("n: must be at least 1, got " + std::to_string(n));
     for (int i = 0; i < n; ++i) envs_.push_back(std::make_unique<EnvCore>(scenario, sets, max_episode_s));
+    pinned_ = envs_.front()->scenario().perception.detector == flight::PerceptionParams::Detector::kRendered;
     finals_.resize(static_cast<std::size_t>(n));
     final_.assign(static_cast<std::size_t>(n), false);
   }
@@ -113,11 +138,7 @@ class VecEnv {
     }
     {
       py::gil_scoped_release nogil;
-      team_.run([&](int w) {
-        for (std::size_t i = static_cast<std::size_t>(w); i < envs_.size(); i += static_cast<std::size_t>(team_.size())) {
-          envs_[i]->reset(seeds[i]);
-        }
-      });
+      forEachEnv([&](std::size_t i) { envs_[i]->reset(seeds[i]); });
     }
     return observations();
   }
@@ -138,15 +159,13 @@ class VecEnv {
     py::array_t<bool> terminated(n), truncated(n);
     {
       py::gil_scoped_release nogil;
-      team_.run([&](int w) {
-        for (std::size_t i = static_cast<std::size_t>(w); i < envs_.size(); i += static_cast<std::size_t>(team_.size())) {
-          EnvCore& e = *envs_[i];
-          e.step(acts[i]);
-          final_[i] = e.done();
-          if (e.done()) {  // auto-reset: keep the final observation and info first
-            finals_[i] = infoOf(e);
-            e.reset(nextEpisodeSeed(e.seed()));
-          }
+      forEachEnv([&](std::size_t i) {
+        EnvCore& e = *envs_[i];
+        e.step(acts[i]);
+        final_[i] = e.done();
+        if (e.done()) {  // auto-reset: keep the final observation and info first
+          finals_[i] = infoOf(e);
+          e.reset(nextEpisodeSeed(e.seed()));
         }
       });
     }
@@ -166,27 +185,29 @@ class VecEnv {
 
   py::dict info(bool with_finals) const {
     const auto n = static_cast<py::ssize_t>(envs_.size());
-    py::list outcome;
+    py::array outcome = objectArray(n);
     py::array_t<double> time_s(n), distance(n), ret(n), target({n, py::ssize_t(3)}), carrier({n, py::ssize_t(3)}),
         applied({n, py::ssize_t(3)});
     py::array_t<std::uint64_t> seed(n);
     py::array_t<long> steps(n);
+    auto** slots = static_cast<PyObject**>(outcome.mutable_data());
     for (std::size_t i = 0; i < envs_.size(); ++i) {
-      const EnvInfo e = infoOf(*envs_[i]);
-      outcome.append(e.outcome);
-      time_s.mutable_data()[i] = e.time_s;
-      distance.mutable_data()[i] = e.distance_m;
-      ret.mutable_data()[i] = e.episode_return;
-      seed.mutable_data()[i] = e.seed;
-      steps.mutable_data()[i] = e.episode_steps;
+      const EnvCore& e = *envs_[i];
+      setObject(slots, i, outcomeName(e.outcome()));
+      time_s.mutable_data()[i] = e.time_s();
+      distance.mutable_data()[i] = e.distance_m();
+      ret.mutable_data()[i] = e.episodeReturn();
+      seed.mutable_data()[i] = e.seed();
+      steps.mutable_data()[i] = e.episodeSteps();
+      const Vec3 tp = e.targetPosition(), cp = e.carrierPosition(), ap = e.appliedAction();
       for (int j = 0; j < 3; ++j) {
-        target.mutable_data()[3 * i + j] = e.target[j];
-        carrier.mutable_data()[3 * i + j] = e.carrier[j];
-        applied.mutable_data()[3 * i + j] = e.applied[j];
+        target.mutable_data()[3 * i + j] = tp[j];
+        carrier.mutable_data()[3 * i + j] = cp[j];
+        applied.mutable_data()[3 * i + j] = ap[j];
       }
     }
     py::dict d;
-    d["outcome"] = py::module_::import("numpy").attr("array")(outcome, py::arg("dtype") = "object");
+    d["outcome"] = outcome;
     d["time_s"] = time_s;
     d["target_position"] = target;
     d["carrier_position"] = carrier;
@@ -195,28 +216,40 @@ class VecEnv {
     d["seed"] = seed;
     d["episode_steps"] = steps;
     d["episode_return"] = ret;
-    if (with_finals) {
+    bool any = false;
+    for (std::size_t i = 0; with_finals && i < envs_.size(); ++i) any = any || final_[i];
+    if (any) {
       py::array_t<bool> mask(n);
-      py::list fobs, finfo;
-      bool any = false;
+      py::array fobs = objectArray(n), finfo = objectArray(n);
+      auto** o = static_cast<PyObject**>(fobs.mutable_data());
+      auto** f = static_cast<PyObject**>(finfo.mutable_data());
       for (std::size_t i = 0; i < envs_.size(); ++i) {
         mask.mutable_data()[i] = final_[i];
-        any = any || final_[i];
-        fobs.append(final_[i] ? py::object(obsArray(finals_[i].obs)) : py::none());
-        finfo.append(final_[i] ? py::object(infoDict(finals_[i])) : py::none());
+        setObject(o, i, final_[i] ? py::object(obsArray(finals_[i].obs)) : py::none());
+        setObject(f, i, final_[i] ? py::object(infoDict(finals_[i])) : py::none());
       }
-      if (any) {
-        auto np_array = py::module_::import("numpy").attr("array");
-        d["final_observation"] = np_array(fobs, py::arg("dtype") = "object");
-        d["_final_observation"] = mask;
-        d["final_info"] = np_array(finfo, py::arg("dtype") = "object");
-        d["_final_info"] = mask;
-      }
+      d["final_observation"] = fobs;
+      d["_final_observation"] = mask;
+      d["final_info"] = finfo;
+      d["_final_info"] = mask;
     }
     return d;
   }
 
  private:
+  template <class Work>
+  void forEachEnv(const Work& work) {
+    const std::size_t n = envs_.size(), t = static_cast<std::size_t>(team_.size());
+    std::atomic<std::size_t> next{0};
+    team_.run([&](int w) {
+      if (pinned_) {
+        for (std::size_t i = static_cast<std::size_t>(w); i < n; i += t) work(i);
+      } else {
+        for (std::size_t i; (i = next.fetch_add(1)) < n;) work(i);
+      }
+    });
+  }
+
   void fillStepResults(py::array_t<double>& rewards, py::array_t<bool>& terminated, py::array_t<bool>& truncated) {
     for (std::size_t i = 0; i < envs_.size(); ++i) {
       if (final_[i]) {
@@ -235,6 +268,7 @@ class VecEnv {
   std::vector<std::unique_ptr<EnvCore>> envs_;
   std::vector<EnvInfo> finals_;
   std::vector<char> final_;
+  bool pinned_ = false;
 };
 
 }  // namespace

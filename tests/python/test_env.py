@@ -237,6 +237,7 @@ def test_vector_env_equals_single_envs_whatever_the_threads():
                 assert np.array_equal(o[i], wo) and r[i] == wr and term[i] == wterm and trunc[i] == wtrunc
                 if wfinal is not None:
                     finals += 1
+                    assert info["final_observation"].shape == (n,) == info["final_info"].shape
                     assert info["_final_observation"][i]
                     assert np.array_equal(info["final_observation"][i], wfinal)
                     assert info["final_info"][i]["outcome"] == woutcome
