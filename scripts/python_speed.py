@@ -8,8 +8,8 @@
 (c) VecCatchEnv stepping n envs on 1 and on 2 threads: throughput ratio, goal >= 1.8.
 
 Timing only: no assertions (the test suite has none on time). Each figure is
-the best of --repeats runs (2 x --repeats, 1- and 2-thread runs interleaved,
-for (c)), to take out some of the noise of a shared machine.
+the best of --repeats runs (--vec-repeats short runs, 1- and 2-thread runs
+interleaved, for (c)), to take out some of the noise of a shared machine.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/python_speed.py [--out docs/results/python_speed.md]
 """
@@ -109,7 +109,8 @@ def main():
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--env-steps", type=int, default=2000, help="CatchEnv steps per run (50 per simulated second)")
     ap.add_argument("--vec-n", type=int, default=8, help="envs of the VecCatchEnv")
-    ap.add_argument("--vec-steps", type=int, default=250)
+    ap.add_argument("--vec-steps", type=int, default=150)
+    ap.add_argument("--vec-repeats", type=int, default=20, help="interleaved 1- and 2-thread runs of (c), best of each")
     ap.add_argument("--note", default="", help="a line about the machine's load, written into the file")
     a = ap.parse_args()
 
@@ -119,7 +120,7 @@ def main():
     print(f"(a) pilot 10 Hz: C++ pn {c_ms:.2f} ms/sim-s, Python pn {p_ms:.2f} ms/sim-s, ratio {ratio:.3f} (goal <= 1.10)")
     rtf = env_speed(a.env_steps, a.repeats)
     print(f"(b) CatchEnv.step at 50 Hz: {rtf:.0f} simulated s per wall s (goal >= 100)")
-    t1, t2, c1, c2 = vec_throughput(a.vec_n, a.vec_steps, 2 * a.repeats)
+    t1, t2, c1, c2 = vec_throughput(a.vec_n, a.vec_steps, a.vec_repeats)
     print(f"(c) VecCatchEnv({a.vec_n}): 1 thread {t1:.0f} env steps/s, 2 threads {t2:.0f}, ratio {t2 / t1:.2f} "
           f"(goal >= 1.8); CPU obtained {c1:.2f} and {c2:.2f} cores")
     load1 = os.getloadavg()
@@ -140,7 +141,7 @@ def main():
     text = f"""# Python front end: speed
 
 Written by `scripts/python_speed.py` (docs/PYTHON.md "Speed"); every figure is
-the best of {a.repeats} runs ({2 * a.repeats} for (c), 1- and 2-thread runs interleaved).
+the best of {a.repeats} runs ({a.vec_repeats} short ones for (c), 1- and 2-thread runs interleaved).
 
 - Command: `{cmd.strip()}`
 - Measured: {now}, commit {commit}, {platform.machine()}, {os.cpu_count()} CPUs,
