@@ -1,4 +1,6 @@
-"""rmpcatch from Python: fly scenarios, step flights, write pilots (docs/PYTHON.md).
+"""rmpcatch from Python: fly scenarios, step flights, write pilots, fly campaigns (docs/PYTHON.md).
+
+``rmpcatch.env`` holds the Gymnasium-style environments CatchEnv and VecCatchEnv.
 
 A thin layer over the C++ core (the extension ``rmpcatch._core``): scenarios are
 loaded, range-checked, flown and summarised by the same code as ``rmpcatch run``.
@@ -9,7 +11,6 @@ import os
 from . import _core
 from ._core import Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError
 from ._sets import set_args
-
 
 
 class CampaignError(RuntimeError):
@@ -23,7 +24,8 @@ class CampaignError(RuntimeError):
 for _cls in (Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError):
     _cls.__module__ = __name__  # rmpcatch.ConfigError in messages, not rmpcatch._core.ConfigError
 
-__all__ = ["run", "Flight", "load_results", "campaign", "report", "CampaignError", "env", "ConfigError", "ModelError", "SimulationError", "Carrier", "Detection", "Estimate"]
+__all__ = ["run", "Flight", "load_results", "campaign", "report", "env", "ConfigError", "ModelError", "SimulationError",
+           "CampaignError", "Carrier", "Detection", "Estimate"]
 
 
 def _path(p):
@@ -110,7 +112,7 @@ def campaign(file, out=None, jobs=None, overrides=None, resume=False, progress=N
     """
     if jobs is None:
         jobs = 1
-    if isinstance(jobs, bool) or not isinstance(jobs, int):
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or not 1 <= jobs <= 256:
         raise ConfigError(f"--jobs: must be in [1, 256], got {jobs!r}")
     if progress is not None and not callable(progress):
         raise TypeError(f"progress: expected a callable progress(p, final) or None, got {progress!r}")

@@ -99,6 +99,8 @@ def test_campaign_errors_are_the_clis(tiny, tmp_path, rmpcatch_exe):
     assert cli.returncode != 0 and cli.stderr.strip() == f"rmpcatch: {e.value}"
     with pytest.raises(rmpcatch.ConfigError, match=r"--jobs: must be in \[1, 256\], got 0"):
         rmpcatch.campaign(tiny, str(tmp_path / "z"), jobs=0)
+    with pytest.raises(rmpcatch.ConfigError, match=r"--jobs: must be in \[1, 256\], got 300"):
+        rmpcatch.campaign(tiny, str(tmp_path / "z"), jobs=300)
     with pytest.raises(FileNotFoundError, match="no_such.yaml"):
         rmpcatch.campaign(str(tmp_path / "no_such.yaml"), str(tmp_path / "z"))
     with pytest.raises(TypeError, match="progress"):
