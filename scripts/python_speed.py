@@ -45,23 +45,20 @@ def pn_example():
 
 
 def pilot_ratio(seeds, repeats):
-    """(C++ pn ms per sim s, Python pn ms per sim s, ratio) over the seeds, best of repeats per flight."""
+    """(C++ pn ms per sim s, Python pn ms per sim s, ratio): per seed the best of `repeats` runs of each, the
+    C++ and Python runs interleaved; medians over the seeds."""
     pn = pn_example()
     cpp, py = [], []
     for seed in seeds:
-        best = {}
-        for kind in ("cpp", "python"):
-            t_best = float("inf")
-            for _ in range(repeats):
-                if kind == "cpp":
-                    f = rmpcatch.Flight(SCENARIO, seed=seed, overrides={**ANALYTIC, "pilot.kind": "pn"})
-                else:
-                    f = rmpcatch.Flight(SCENARIO, seed=seed, overrides=ANALYTIC, pilot=pn.PnPilot())
+        flights = {"cpp": rmpcatch.Flight(SCENARIO, seed=seed, overrides={**ANALYTIC, "pilot.kind": "pn"}),
+                   "python": rmpcatch.Flight(SCENARIO, seed=seed, overrides=ANALYTIC, pilot=pn.PnPilot())}
+        best = {"cpp": float("inf"), "python": float("inf")}
+        for _ in range(repeats):
+            for kind, f in flights.items():
                 f.reset(seed)
                 t0 = time.perf_counter()
                 f.run()
-                t_best = min(t_best, (time.perf_counter() - t0) / f.sim_time_s)
-            best[kind] = t_best
+                best[kind] = min(best[kind], (time.perf_counter() - t0) / f.sim_time_s)
         cpp.append(best["cpp"])
         py.append(best["python"])
     c, p = float(np.median(cpp)), float(np.median(py))

@@ -83,7 +83,8 @@ void EnvCore::step(const Vec3& action) {
   if (done()) throw std::logic_error("env: step() after the episode ended (terminated or truncated): call reset()");
   pilot_->setAction(action);
   const std::uint64_t k0 = flight_->tick();
-  const std::uint64_t end = k0 + period_ticks_;
+  std::uint64_t end = k0 + period_ticks_;
+  if (limit_ticks_) end = std::min(end, limit_ticks_);  // the last step stops at max_episode_s
   try {
     while (flight_->tick() < end && flight_->step()) {
     }

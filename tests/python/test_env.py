@@ -131,6 +131,14 @@ def test_truncation_at_max_episode_s_and_at_the_scenario_duration():
     assert info["time_s"] == pytest.approx(0.5)
     with pytest.raises(ValueError, match="after the episode ended"):
         env.step([0, 0, 0])
+    env = make(max_episode_s=0.51)  # not a whole number of steps: the last one is shorter
+    env.reset(seed=2)
+    for k in range(1, 100):
+        obs, r, term, trunc, info = env.step([0, 0, 0])
+        if term or trunc:
+            break
+    assert (k, trunc, info["time_s"]) == (26, True, pytest.approx(0.51))
+    assert r == pytest.approx(-info["distance_m"] * 0.01)
     env = make(**{"scenario.duration_s": 0.3})
     env.reset(seed=2)
     for k in range(1, 100):
