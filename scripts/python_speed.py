@@ -86,18 +86,19 @@ def vec_throughput(n, steps, repeats):
     envs = {t: VecCatchEnv(n, scenario=SCENARIO, overrides=ANALYTIC, threads=t) for t in (1, 2)}
     actions = np.zeros((n, 3))
     best = {1: 0.0, 2: 0.0}
-    cores = {1: 0.0, 2: 0.0}  # CPU seconds the process got per wall second, in the best run
+    cpu = {1: 0.0, 2: 0.0}   # CPU seconds the process got, over all runs (os.times ticks: 10 ms)
+    wall = {1: 0.0, 2: 0.0}
     for r in range(repeats):
         for t, v in envs.items():
             v.reset(seed=200 + 10 * r)
             c0, t0 = os.times(), time.perf_counter()
             for _ in range(steps):
                 v.step(actions)
-            wall, c1 = time.perf_counter() - t0, os.times()
-            if n * steps / wall > best[t]:
-                best[t] = n * steps / wall
-                cores[t] = (c1.user - c0.user + c1.system - c0.system) / wall
-    return best[1], best[2], cores[1], cores[2]
+            w, c1 = time.perf_counter() - t0, os.times()
+            best[t] = max(best[t], n * steps / w)
+            cpu[t] += c1.user - c0.user + c1.system - c0.system
+            wall[t] += w
+    return best[1], best[2], cpu[1] / wall[1], cpu[2] / wall[2]
 
 
 def main():
@@ -151,7 +152,7 @@ the best of {a.repeats} runs ({a.vec_repeats} short ones for (c), 1- and 2-threa
 | (b) `CatchEnv.step` at 50 Hz (zero action, catch_linear_2ms analytic, {a.env_steps} steps) | **{rtf:.0f}x** real time | ≥ 100x | {ok(rtf >= 100)} |
 | (c) `VecCatchEnv({a.vec_n})` env steps per second, 1 → 2 threads ({a.vec_steps} steps) | {t1:.0f} → {t2:.0f}: **{t2 / t1:.2f}x** | ≥ 1.8x | {ok(t2 / t1 >= 1.8)} |
 
-CPU the process obtained during the best (c) runs: {c1:.2f} cores with 1 thread,
+CPU the process obtained over all (c) runs: {c1:.2f} cores with 1 thread,
 {c2:.2f} with 2 (CPU seconds per wall second, spinning between steps included).
 Below ~1.9 with 2 threads the machine did not give the second core: (c) then
 measures the machine's load, not the scaling.
