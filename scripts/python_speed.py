@@ -154,8 +154,8 @@ the best of {a.repeats} runs ({a.vec_repeats} short ones for (c), 1- and 2-threa
 
 CPU the process obtained over all (c) runs: {c1:.2f} cores with 1 thread,
 {c2:.2f} with 2 (CPU seconds per wall second, spinning between steps included).
-Below ~1.9 with 2 threads the machine did not give the second core: (c) then
-measures the machine's load, not the scaling.
+Below ~1.9 cores with 2 threads another process had part of the second core:
+(c) then measures the machine's load as well as the scaling.
 """
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out, "w") as f:

@@ -113,10 +113,11 @@ py::object outcomeName(const char* name) {
 }
 
 /// N environments stepped on a team of threads. Each env is independent, so
-/// which thread steps it changes nothing in its results: without rendering the
-/// threads take the next env not yet taken (a thread the machine preempts holds
-/// up one env, not its share); with the rendered detector env i is always on
-/// thread i % threads (each flight's OSMesa context stays on one thread).
+/// which thread steps it changes nothing in its results. Thread w steps envs
+/// w, w + threads, ... (their state stays in its core's cache) and then, without
+/// rendering, takes any env the others have not started (a thread the machine
+/// preempts holds up one env, not its share); with the rendered detector env i
+/// is always on thread i % threads (each flight's OSMesa context stays on one thread).
 class VecEnv {
  public:
   VecEnv(int n, int threads, const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s)
@@ -125,6 +126,7 @@ class VecEnv {
     for (int i = 0; i < n; ++i) envs_.push_back(std::make_unique<EnvCore>(scenario, sets, max_episode_s));
     pinned_ = envs_.front()->scenario().perception.detector == flight::PerceptionParams::Detector::kRendered;
     finals_.resize(static_cast<std::size_t>(n));
+    claimed_ = std::vector<std::atomic<bool>>(static_cast<std::size_t>(n));
     final_.assign(static_cast<std::size_t>(n), false);
   }
 
@@ -240,12 +242,16 @@ class VecEnv {
   template <class Work>
   void forEachEnv(const Work& work) {
     const std::size_t n = envs_.size(), t = static_cast<std::size_t>(team_.size());
-    std::atomic<std::size_t> next{0};
+    for (auto& c : claimed_) c.store(false, std::memory_order_relaxed);
     team_.run([&](int w) {
-      if (pinned_) {
-        for (std::size_t i = static_cast<std::size_t>(w); i < n; i += t) work(i);
-      } else {
-        for (std::size_t i; (i = next.fetch_add(1)) < n;) work(i);
+      // Its own envs first (their state stays in this core's cache), then,
+      // unless pinned, any env another thread has not taken yet.
+      for (std::size_t i = static_cast<std::size_t>(w); i < n; i += t) {
+        if (pinned_ || !claimed_[i].exchange(true)) work(i);
+      }
+      if (pinned_) return;
+      for (std::size_t i = n; i-- > 0;) {  // from the end: the owners work from the front
+        if (!claimed_[i].exchange(true)) work(i);
       }
     });
   }
@@ -268,6 +274,7 @@ class VecEnv {
   std::vector<std::unique_ptr<EnvCore>> envs_;
   std::vector<EnvInfo> finals_;
   std::vector<char> final_;
+  std::vector<std::atomic<bool>> claimed_;  // this call: env i taken by a thread
   bool pinned_ = false;
 };
 
