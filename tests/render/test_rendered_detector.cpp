@@ -309,7 +309,7 @@ TEST(RenderedDetector, ReportsEveryBlobAsACandidateTargetFirst) {
 // Exposure blur (perception/exposure.hpp): the rendered detector averages the
 // exposure's sub-frames; the analytic one uses the swept-disc model. A target
 // crossing the view at 8 m/s, 6 m up, 20 ms exposure: both centroids move back
-// to mid-exposure (f x 0.08 m / 6 m, ~24 px) and agree within 1.5 px; at 40 m/s
+// to mid-exposure (f x 0.08 m / 6 m, ~15 px) and agree within 1.5 px; at 40 m/s
 // the smear exceeds the target and no pixel is lit long enough in either.
 TEST(RenderedDetector, ExposureBlurAgreesWithTheAnalyticModel) {
   sim::World w(test::worldParams());
