@@ -21,9 +21,9 @@ build/rmpcatch campaign config/campaigns/thesis_catch.yaml --jobs "$JOBS" --set 
 # report from there so that its links and folders are inside the repository.
 CAMPAIGNS=(thesis_follow thesis_follow_rd ours_follow thesis_catch thesis_catch_rendered ours_catch
            thesis_safety thesis_recover mountain_compare interceptor robustness decoys decoys_rendered exposure)
-rm -rf docs/results
 dirs=()
 for c in "${CAMPAIGNS[@]}"; do
+  rm -rf "docs/results/$c"  # only the campaign folders: docs/results/python_speed.md stays
   mkdir -p "docs/results/$c"
   cp "$OUT/$c/campaign.json" "$OUT/$c/results.csv" "$OUT/$c/summary.md" "docs/results/$c/"
   if [ -d "$OUT/$c/plots" ]; then cp -r "$OUT/$c/plots" "docs/results/$c/"; fi
