@@ -12,6 +12,43 @@ namespace rmpcatch::experiments {
 
 namespace {
 
+// The target estimator's own parameters (config/estimator.yaml; its sensor-noise
+// model is derived from the perception noise by the flight).
+void loadEstimator(const ConfigNode& e, estimation::EstimatorParams& p) {
+  const std::vector<ConfigNode> models = e.getList("models");
+  if (models.empty() || models.size() > static_cast<std::size_t>(estimation::kMaxModels)) {
+    e.fail("models", "must list 1 to " + std::to_string(estimation::kMaxModels) + " models, got " +
+                         std::to_string(models.size()));
+  }
+  p.models.clear();
+  double probability = 0.0;
+  for (const ConfigNode& m : models) {
+    m.checkKeys({"kind", "process_noise_psd", "mean_sojourn_s", "initial_probability"});
+    estimation::MotionModelParams mp;
+    mp.kind = m.getEnum("kind", {"constant_velocity", "constant_acceleration"}) == "constant_velocity"
+                  ? estimation::MotionModelKind::kConstantVelocity
+                  : estimation::MotionModelKind::kConstantAcceleration;
+    mp.process_noise_psd = m.getDouble("process_noise_psd", Range::openClosed(0, 1e4));
+    mp.mean_sojourn_s = m.getDouble("mean_sojourn_s", Range::openClosed(0, 1e4));
+    mp.initial_probability = m.getDouble("initial_probability", Range::closed(0, 1));
+    probability += mp.initial_probability;
+    p.models.push_back(mp);
+  }
+  if (!(probability > 0.0)) e.fail("models", "the initial_probability values must not all be 0");
+  p.cv_acceleration_std_m_s2 = e.getDouble("cv_acceleration_std_m_s2", Range::openClosed(0, 100));
+  p.init_velocity_std_m_s = e.getDouble("init_velocity_std_m_s", Range::openClosed(0, 100));
+  p.init_acceleration_std_m_s2 = e.getDouble("init_acceleration_std_m_s2", Range::openClosed(0, 100));
+  p.gate_probability = e.getDouble("gate_probability", Range::open(0, 1));
+  p.gate_extra_std_m = e.getDouble("gate_extra_std_m", Range::closed(0, 100));
+  p.reinit_after_rejections = e.getInt("reinit_after_rejections", Range::closed(1, 10000));
+  p.history_s = e.getDouble("history_s", Range::closed(0, 10));
+  p.lost_after_s = e.getDouble("lost_after_s", Range::openClosed(0, 100));
+  p.lost_position_std_m = e.getDouble("lost_position_std_m", Range::openClosed(0, 1000));
+  p.noise.white_std_px = e.getDouble("white_std_px", Range::closed(0, 100));
+  p.noise.white_depth_fraction = e.getDouble("white_depth_fraction", Range::closed(0, 10));
+  estimation::validate(p);
+}
+
 constexpr double kDeg = M_PI / 180.0;
 
 }  // namespace
@@ -215,6 +252,7 @@ ScenarioParams loadScenario(const Config& config) {
   }
 
   s.perception = loadPerception(root);
+  loadEstimator(root.child("estimator"), s.estimator);
   if (s.randomize.enabled && s.randomize.camera_tilt_max_rad > 0.0 &&
       s.perception.detector == flight::PerceptionParams::Detector::kRendered) {
     rz.fail("camera_tilt_deg", "must be 0 with detector.kind rendered (a mounting tilt is built for the analytic "

@@ -380,3 +380,48 @@ TEST(Config, DecoyKeys) {
   e = errorOf([] { loadScenario("", {"decoys.designation_accel_std_mps2=60"}); });
   EXPECT_NE(e.find("decoys.designation_accel_std_mps2"), std::string::npos) << e;
 }
+
+TEST(Config, EstimatorKeysDefaultToTheEstimatorsOwnDefaultsAndAreChecked) {
+  const estimation::EstimatorParams d;  // the C++ defaults
+  const estimation::EstimatorParams p = loadScenario("", {}).estimator;
+  ASSERT_EQ(p.models.size(), d.models.size());
+  for (std::size_t i = 0; i < d.models.size(); ++i) {
+    EXPECT_EQ(p.models[i].kind, d.models[i].kind);
+    EXPECT_EQ(p.models[i].process_noise_psd, d.models[i].process_noise_psd);
+    EXPECT_EQ(p.models[i].mean_sojourn_s, d.models[i].mean_sojourn_s);
+    EXPECT_EQ(p.models[i].initial_probability, d.models[i].initial_probability);
+  }
+  EXPECT_EQ(p.cv_acceleration_std_m_s2, d.cv_acceleration_std_m_s2);
+  EXPECT_EQ(p.init_velocity_std_m_s, d.init_velocity_std_m_s);
+  EXPECT_EQ(p.init_acceleration_std_m_s2, d.init_acceleration_std_m_s2);
+  EXPECT_EQ(p.gate_probability, d.gate_probability);
+  EXPECT_EQ(p.gate_extra_std_m, d.gate_extra_std_m);
+  EXPECT_EQ(p.reinit_after_rejections, d.reinit_after_rejections);
+  EXPECT_EQ(p.history_s, d.history_s);
+  EXPECT_EQ(p.lost_after_s, d.lost_after_s);
+  EXPECT_EQ(p.lost_position_std_m, d.lost_position_std_m);
+  EXPECT_EQ(p.noise.white_std_px, d.noise.white_std_px);
+  EXPECT_EQ(p.noise.white_depth_fraction, d.noise.white_depth_fraction);
+
+  const auto one = loadScenario(
+      "", {"estimator.models=[{kind: constant_acceleration, process_noise_psd: 2, mean_sojourn_s: 3, initial_probability: 1}]",
+           "estimator.gate_probability=0.99"}).estimator;
+  ASSERT_EQ(one.models.size(), 1u);
+  EXPECT_EQ(one.models[0].kind, estimation::MotionModelKind::kConstantAcceleration);
+  EXPECT_EQ(one.models[0].process_noise_psd, 2.0);
+  EXPECT_EQ(one.gate_probability, 0.99);
+
+  std::string e = errorOf([] { loadScenario("", {"estimator.models=[]"}); });
+  EXPECT_NE(e.find("estimator.models"), std::string::npos) << e;
+  e = errorOf([] {
+    loadScenario("", {"estimator.models=[{kind: cv, process_noise_psd: 1, mean_sojourn_s: 1, initial_probability: 1}]"});
+  });
+  EXPECT_NE(e.find("estimator.models[0].kind"), std::string::npos) << e;
+  e = errorOf([] { loadScenario("", {"estimator.gate_probability=1"}); });
+  EXPECT_NE(e.find("(0, 1)"), std::string::npos) << e;
+  e = errorOf([] {
+    loadScenario("", {"estimator.models=[{kind: constant_velocity, process_noise_psd: 1, mean_sojourn_s: 1, "
+                      "initial_probability: 0}]"});
+  });
+  EXPECT_NE(e.find("initial_probability"), std::string::npos) << e;
+}
