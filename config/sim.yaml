@@ -106,7 +106,7 @@ randomize:
   inertia_fraction: 0.1        # each principal inertia x U[1 - f, 1 + f], [0, 0.5]
   thrust_coeff_fraction: 0.05  # each rotor's thrust coefficient x U[1 - f, 1 + f], [0, 0.3]
   motor_tau_fraction: 0.2      # both motor time constants x U[1 - f, 1 + f], [0, 0.9]
-  camera_tilt_deg: 2.0         # camera mounting tilt U[0, this], direction U[0, 360), deg, [0, 20] (analytic detector only)
+  camera_tilt_deg: 2.0         # camera mounting tilt U[0, this], direction U[0, 360), deg, [0, 20]
 
 odometry:
   # What the carrier knows of its own state (docs/DYNAMICS.md): off = the truth

@@ -253,11 +253,6 @@ ScenarioParams loadScenario(const Config& config) {
 
   s.perception = loadPerception(root);
   loadEstimator(root.child("estimator"), s.estimator);
-  if (s.randomize.enabled && s.randomize.camera_tilt_max_rad > 0.0 &&
-      s.perception.detector == flight::PerceptionParams::Detector::kRendered) {
-    rz.fail("camera_tilt_deg", "must be 0 with detector.kind rendered (a mounting tilt is built for the analytic "
-                               "detector only), got " + std::to_string(s.randomize.camera_tilt_max_rad / kDeg));
-  }
   s.world.camera_fovy_deg = s.perception.fovyDeg();
   return s;
 }

@@ -135,8 +135,8 @@ void Flight::init() {
     detector_->setExposure(params_.perception.exposure);
     const RandomizeParams& rz = params_.randomize;
     if (rz.enabled && rz.camera_tilt_max_rad > 0.0 && !detector_->supportsMount()) {
-      throw ParamError("randomize.camera_tilt_deg", "must be 0 with detector.kind rendered (a mounting tilt is built "
-                                                    "for the analytic detector only)");
+      throw ParamError("randomize.camera_tilt_deg", std::string("must be 0 with detector.kind ") + detector_->kind() +
+                                                        " (it cannot tilt its camera)");
     }
   }
   plan_.points.reserve(static_cast<std::size_t>(std::max(params_.planner.num_points, 1)));

@@ -250,6 +250,7 @@ bool RenderedDetector::renderFrame(const sim::World& world, const mjData* d, int
   if (!exposure_.enabled()) return renderAndFind(d, cam_id, opt);
   const bool found = renderExposure(world, cam_id, opt);
   mirror_.update(world);  // back to the frame time
+  applyMount(world, mirror_.data(world.renderModel()));
   return found;
 }
 
@@ -280,6 +281,24 @@ void RenderedDetector::poseBack(const sim::World& world, double tau_s) {
   moveBack(world.targetMocapId(), target_velocity_);
   for (int i = 0; i < world.decoyCount(); ++i) moveBack(world.decoyMocapId(i), decoyVelocity(i));
   mirror_.forward();
+  applyMount(world, d);
+}
+
+void RenderedDetector::applyMount(const sim::World& world, mjData* d) const {
+  if (mount_.w() == 1.0) return;
+  const int cam = world.upCameraId();
+  const mjtNum* xb = d->xmat + 9 * world.carrierBodyId();
+  Mat3 R_wb;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R_wb(r, c) = xb[3 * r + c];
+  const Mat3 turn = R_wb * mount_.toRotationMatrix() * R_wb.transpose();
+  mjtNum* xc = d->cam_xmat + 9 * cam;
+  Mat3 C;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) C(r, c) = xc[3 * r + c];
+  C = turn * C;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) xc[3 * r + c] = C(r, c);
 }
 
 bool RenderedDetector::renderExposure(const sim::World& world, int cam_id, const RenderOptions& opt) {
@@ -455,6 +474,7 @@ Detection RenderedDetector::detect(const sim::World& world, double t_s) {
   det.t_s = t_s;
   const int cam = world.upCameraId();
   const mjData* d = mirror_.update(world);
+  applyMount(world, mirror_.data(world.renderModel()));
   const Mat3 R = cameraRotation(d, cam);
   const Vec3 c(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
 
@@ -509,6 +529,7 @@ void RenderedDetector::detectCandidates(const sim::World& world, double t_s, std
   info_ = RenderedFrameInfo{};
   const int cam = world.upCameraId();
   const mjData* d = mirror_.update(world);
+  applyMount(world, mirror_.data(world.renderModel()));
   const Mat3 R = cameraRotation(d, cam);
   const Vec3 c(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
   const RenderOptions opt = frameOptions(world, c);

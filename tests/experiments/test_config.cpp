@@ -310,16 +310,14 @@ TEST(Config, WindKeysLoadAndAreChecked) {
   EXPECT_NE(e.find("outcome.capture_speed_max_mps"), std::string::npos) << e;
 }
 
-TEST(Config, RandomizationKeysAndTheRenderedCameraTilt) {
+TEST(Config, RandomizationKeys) {
   const ScenarioParams s = loadScenario("", {"randomize.enabled=true", "detector.kind=analytic",
                                              "randomize.mass_fraction=0.2"});
   EXPECT_TRUE(s.randomize.enabled);
   EXPECT_EQ(s.randomize.mass_fraction, 0.2);
-  std::string e = errorOf([] { loadScenario("", {"randomize.enabled=true"}); });  // rendered detector, tilt 2°
-  EXPECT_NE(e.find("randomize.camera_tilt_deg"), std::string::npos) << e;
-  EXPECT_NE(e.find("rendered"), std::string::npos) << e;
-  EXPECT_EQ(errorOf([] { loadScenario("", {"randomize.enabled=true", "randomize.camera_tilt_deg=0"}); }), "");
-  e = errorOf([] { loadScenario("", {"randomize.mass_fraction=0.7"}); });
+  // The rendered detector (the default) tilts its camera too.
+  EXPECT_EQ(errorOf([] { loadScenario("", {"randomize.enabled=true"}); }), "");
+  std::string e = errorOf([] { loadScenario("", {"randomize.mass_fraction=0.7"}); });
   EXPECT_NE(e.find("randomize.mass_fraction"), std::string::npos) << e;
   EXPECT_NE(e.find("[0, 0.5]"), std::string::npos) << e;
 }

@@ -243,29 +243,45 @@ TEST(Randomize, RandomizedAirframesStillHoverAndCatch) {
   EXPECT_GT(std::fabs(hover.randomDraw().physics.mass_scale - 1.0), 0.05);
 }
 
-TEST(Randomize, CameraTiltMovesTheAnalyticDetection) {
-  // The same frame through a camera tilted by α moves the target by ~f tan α pixels.
-  FlightParams p = interceptorParams(0.1);
-  p.perception.noise.enabled = false;
-  p.target_path.kind = "stationary";
-  p.randomize.enabled = true;
-  p.randomize.mass_fraction = p.randomize.inertia_fraction = p.randomize.thrust_coeff_fraction = 0.0;
-  p.randomize.motor_tau_fraction = 0.0;
-  p.randomize.camera_tilt_max_rad = 3.0 * M_PI / 180.0;
-  Flight tilted(p);
-  tilted.reset(11);
-  tilted.step();
-  p.randomize.enabled = false;
-  Flight straight(p);
-  straight.reset(11);
-  straight.step();
-  const Detection& a = tilted.lastFrame();
-  const Detection& b = straight.lastFrame();
-  ASSERT_TRUE(a.valid && b.valid);
-  const double moved = std::hypot(a.u_px - b.u_px, a.v_px - b.v_px);
-  const double alpha = tilted.randomDraw().camera_tilt_rad;
-  EXPECT_GT(alpha, 0.0);
-  EXPECT_NEAR(moved, p.perception.intrinsics.fx_px * std::tan(alpha), 0.35 * p.perception.intrinsics.fx_px * alpha);
+TEST(Randomize, CameraTiltMovesTheDetectionAndBothDetectorsAgree) {
+  // The same frame through a camera tilted by α moves the target by ~f tan α
+  // pixels; the rendered detector (its up camera turned in the mirror) and the
+  // analytic one (its carrier pose turned) report the same tilted detection.
+  Detection tilted_frame[2];
+  double alpha = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    FlightParams p = interceptorParams(0.1);
+    if (k == 1) {
+      p.perception.detector = PerceptionParams::Detector::kRendered;
+      p.world.camera_fovy_deg = p.perception.fovyDeg();
+      p.world.offscreen_width_px = p.perception.offscreenWidth(false);
+      p.world.offscreen_height_px = p.perception.offscreenHeight(false);
+    }
+    p.perception.noise.enabled = false;
+    p.target_path.kind = "stationary";
+    p.randomize.enabled = true;
+    p.randomize.mass_fraction = p.randomize.inertia_fraction = p.randomize.thrust_coeff_fraction = 0.0;
+    p.randomize.motor_tau_fraction = 0.0;
+    p.randomize.camera_tilt_max_rad = 3.0 * M_PI / 180.0;
+    Flight tilted(p);
+    tilted.reset(11);
+    tilted.step();
+    p.randomize.enabled = false;
+    Flight straight(p);
+    straight.reset(11);
+    straight.step();
+    const Detection& a = tilted.lastFrame();
+    const Detection& b = straight.lastFrame();
+    ASSERT_TRUE(a.valid && b.valid) << "detector " << k;
+    const double moved = std::hypot(a.u_px - b.u_px, a.v_px - b.v_px);
+    alpha = tilted.randomDraw().camera_tilt_rad;
+    EXPECT_GT(alpha, 0.0);
+    EXPECT_NEAR(moved, p.perception.intrinsics.fx_px * std::tan(alpha), 0.35 * p.perception.intrinsics.fx_px * alpha)
+        << "detector " << k;
+    tilted_frame[k] = a;
+  }
+  EXPECT_NEAR(tilted_frame[1].u_px, tilted_frame[0].u_px, 1.0);
+  EXPECT_NEAR(tilted_frame[1].v_px, tilted_frame[0].v_px, 1.0);
 }
 
 TEST(Decoys, AreInTheSceneAndDetectedAsCandidates) {

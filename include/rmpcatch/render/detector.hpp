@@ -153,6 +153,11 @@ class RenderedDetector : public Detector {
   /// Every blob of target colour in the frame (decoys), each measured as if it
   /// were the target; the target's own (found with the simulator's truth) first.
   void detectCandidates(const sim::World& world, double t_s, std::vector<Detection>& out) override;
+  /// A camera mounted tilted in the body (domain randomisation): every frame's
+  /// up camera is turned by it about the camera's centre (cam_xmat = R_wb M
+  /// R_wbᵀ cam_xmat), as the analytic detector turns its carrier pose.
+  bool supportsMount() const override { return true; }
+  void setMount(const Quat& q_body_cam) override { mount_ = q_body_cam; }
 
   const CameraModel& nominalCamera() const { return nominal_; }
   const CameraModel& detectionCamera() const { return detect_; }
@@ -182,6 +187,8 @@ class RenderedDetector : public Detector {
   /// in the union of their windows, averaged pixel by pixel into image_, and
   /// the blob found in the average.
   bool renderExposure(const sim::World& world, int cam_id, const RenderOptions& opt);
+  /// The mirror's up camera turned by the mount (after every mirror update).
+  void applyMount(const sim::World& world, mjData* d) const;
   /// Poses the mirror's data as the scene `tau_s` before the world's state.
   void poseBack(const sim::World& world, double tau_s);
   /// Renders (a window or the full frame) and finds the blob: false when none.
@@ -203,6 +210,7 @@ class RenderedDetector : public Detector {
   perception::Blob blob_;
   std::vector<perception::Blob> all_blobs_;
   std::vector<std::uint32_t> exposure_sum_;  ///< sub-frame pixel sums (exposure blur)
+  Quat mount_ = Quat::Identity();
   KinematicsMirror mirror_;
   Image image_;
   RenderedFrameInfo info_;
