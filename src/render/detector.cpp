@@ -106,6 +106,14 @@ void AnalyticWorldDetector::detectCandidates(const sim::World& world, double t_s
 
 namespace {
 
+// A blob found in a window that touches one of the window's edges inside the
+// frame may be cut by it: not trustworthy.
+bool touchesInnerEdge(const perception::Blob& b, const Roi& roi, int w, int h) {
+  return (b.col_min == roi.col0 && roi.col0 > 0) || (b.row_min == roi.row0 && roi.row0 > 0) ||
+         (b.col_max == roi.col0 + roi.width - 1 && roi.col0 + roi.width < w) ||
+         (b.row_max == roi.row0 + roi.height - 1 && roi.row0 + roi.height < h);
+}
+
 CameraModel detectionCameraOf(const RenderedDetectorParams& p) {
   const CameraModel nominal(p.nominal);
   if (p.width_px <= 0 || p.height_px <= 0) return nominal;
@@ -147,12 +155,7 @@ bool RenderedDetector::findInRender(const mjData* d, int cam_id, const RenderOpt
   if (cut) *cut = false;
   if (!blob_.found) return false;
   if (roi) {
-    const int w = detect_.width(), h = detect_.height();
-    const bool inner_edge = (blob_.col_min == roi->col0 && roi->col0 > 0) ||
-                            (blob_.row_min == roi->row0 && roi->row0 > 0) ||
-                            (blob_.col_max == roi->col0 + roi->width - 1 && roi->col0 + roi->width < w) ||
-                            (blob_.row_max == roi->row0 + roi->height - 1 && roi->row0 + roi->height < h);
-    if (inner_edge) {
+    if (touchesInnerEdge(blob_, *roi, detect_.width(), detect_.height())) {
       if (cut) *cut = true;
       return false;  // cut by the window: not trustworthy
     }
@@ -349,11 +352,7 @@ bool RenderedDetector::renderExposure(const sim::World& world, int cam_id, const
     }
     blob_ = blobs_.find(view);
     if (!blob_.found) return false;
-    const bool inner_edge = window && ((blob_.col_min == roi.col0 && roi.col0 > 0) ||
-                                       (blob_.row_min == roi.row0 && roi.row0 > 0) ||
-                                       (blob_.col_max == roi.col0 + roi.width - 1 && roi.col0 + roi.width < w) ||
-                                       (blob_.row_max == roi.row0 + roi.height - 1 && roi.row0 + roi.height < h));
-    if (!inner_edge) {
+    if (!window || !touchesInnerEdge(blob_, roi, w, h)) {
       if (window) {
         info_.used_roi = true;
         info_.window = roi;
@@ -467,20 +466,24 @@ RenderOptions RenderedDetector::frameOptions(const sim::World& world, const Vec3
   return opt;
 }
 
-Detection RenderedDetector::detect(const sim::World& world, double t_s) {
+bool RenderedDetector::takeFrame(const sim::World& world, Mat3* R) {
   bindModel(world);
   info_ = RenderedFrameInfo{};
-  Detection det;
-  det.t_s = t_s;
   const int cam = world.upCameraId();
   const mjData* d = mirror_.update(world);
   applyMount(world, mirror_.data(world.renderModel()));
-  const Mat3 R = cameraRotation(d, cam);
+  *R = cameraRotation(d, cam);
   const Vec3 c(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
+  return renderFrame(world, d, cam, frameOptions(world, c));
+}
 
-  const RenderOptions opt = frameOptions(world, c);
-  const bool found = renderFrame(world, d, cam, opt);
-  if (!found) return det;
+Detection RenderedDetector::detect(const sim::World& world, double t_s) {
+  Mat3 R;
+  if (!takeFrame(world, &R)) {
+    Detection none;
+    none.t_s = t_s;
+    return none;
+  }
   return fromBlob(blob_, R, t_s, true);
 }
 
@@ -525,15 +528,11 @@ void RenderedDetector::detectCandidates(const sim::World& world, double t_s, std
   Detection none;
   none.t_s = t_s;
   out.push_back(none);
-  bindModel(world);
-  info_ = RenderedFrameInfo{};
+  Mat3 R;
+  if (!takeFrame(world, &R)) return;
   const int cam = world.upCameraId();
-  const mjData* d = mirror_.update(world);
-  applyMount(world, mirror_.data(world.renderModel()));
-  const Mat3 R = cameraRotation(d, cam);
+  const mjData* d = mirror_.data(world.renderModel());
   const Vec3 c(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
-  const RenderOptions opt = frameOptions(world, c);
-  if (!renderFrame(world, d, cam, opt)) return;
   perception::ImageView view = image_.view();
   if (info_.used_roi) {
     view.col0 = info_.window.col0;

@@ -15,6 +15,14 @@ using namespace rmpcatch::flight_test;
 
 namespace {
 
+// The rendered detector, with the camera's fovy and an off-screen buffer for it.
+void useRenderedDetector(FlightParams& p) {
+  p.perception.detector = PerceptionParams::Detector::kRendered;
+  p.world.camera_fovy_deg = p.perception.fovyDeg();
+  p.world.offscreen_width_px = p.perception.offscreenWidth(false);
+  p.world.offscreen_height_px = p.perception.offscreenHeight(false);
+}
+
 FlightParams interceptorParams(double duration_s = 20.0) {
   FlightParams p;
   p.duration_s = duration_s;
@@ -251,12 +259,7 @@ TEST(Randomize, CameraTiltMovesTheDetectionAndBothDetectorsAgree) {
   double alpha = 0.0;
   for (int k = 0; k < 2; ++k) {
     FlightParams p = interceptorParams(0.1);
-    if (k == 1) {
-      p.perception.detector = PerceptionParams::Detector::kRendered;
-      p.world.camera_fovy_deg = p.perception.fovyDeg();
-      p.world.offscreen_width_px = p.perception.offscreenWidth(false);
-      p.world.offscreen_height_px = p.perception.offscreenHeight(false);
-    }
+    if (k == 1) useRenderedDetector(p);
     p.perception.noise.enabled = false;
     p.target_path.kind = "stationary";
     p.randomize.enabled = true;
@@ -352,10 +355,7 @@ TEST(Decoys, ADesignationTakesTheFirstLockFromACloserLookingDecoy) {
   // With both detectors (the rendered one reports every blob).
   for (const auto kind : {PerceptionParams::Detector::kAnalytic, PerceptionParams::Detector::kRendered}) {
     FlightParams p = interceptorParams(2.0);
-    p.perception.detector = kind;
-    p.world.camera_fovy_deg = p.perception.fovyDeg();
-    p.world.offscreen_width_px = p.perception.offscreenWidth(false);
-    p.world.offscreen_height_px = p.perception.offscreenHeight(false);
+    if (kind == PerceptionParams::Detector::kRendered) useRenderedDetector(p);
     p.planner.catching_enabled = false;
     p.catch_enabled = false;
     p.decoys.count = 3;

@@ -179,6 +179,9 @@ class RenderedDetector : public Detector {
   /// kNone (none can reach the image), kWindow (*roi), kFull (unbounded: e.g. a
   /// plane, or a geom at the camera plane).
   Window windowOf(const mjData* d, int cam_id, const RenderOptions& opt, Roi* roi) const;
+  /// Binds, mirrors the world (camera mount applied), renders the frame and
+  /// finds the blob (renderFrame); *R is the camera rotation at the frame time.
+  bool takeFrame(const sim::World& world, Mat3* R);
   /// The frame of detect() and detectCandidates(): renderAndFind(), or with
   /// exposure blur the average of the exposure's sub-frames (renderExposure).
   bool renderFrame(const sim::World& world, const mjData* d, int cam_id, const RenderOptions& opt);
