@@ -24,7 +24,7 @@ class CampaignError(RuntimeError):
 for _cls in (Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError):
     _cls.__module__ = __name__  # rmpcatch.ConfigError in messages, not rmpcatch._core.ConfigError
 
-__all__ = ["run", "Flight", "load_results", "campaign", "report", "env", "ConfigError", "ModelError", "SimulationError",
+__all__ = ["run", "Flight", "load_results", "load_summary", "campaign", "report", "env", "ConfigError", "ModelError", "SimulationError",
            "CampaignError", "Carrier", "Detection", "Estimate"]
 
 
@@ -89,6 +89,24 @@ def load_results(folder, file="results.csv"):
     if not os.path.isfile(path):
         raise FileNotFoundError(f"{path}: no such campaign file")
     return _table(_core.read_table(path))
+
+
+def load_summary(folder):
+    """A flight folder's summary.json, or a campaign folder's campaign.json, as a dict.
+
+    The JSON as written (``null`` for non-finite numbers comes back as None, as
+    run() returns it). A flight folder is one written by ``rmpcatch run --out``
+    or run(out=...); a campaign folder one written by ``rmpcatch campaign``
+    or campaign(). A folder with neither file is FileNotFoundError.
+    """
+    import json
+    folder = os.fspath(folder)
+    for name in ("summary.json", "campaign.json"):
+        path = os.path.join(folder, name)
+        if os.path.isfile(path):
+            with open(path, encoding="utf-8") as f:
+                return json.load(f)
+    raise FileNotFoundError(f"{folder}: no summary.json (flight) or campaign.json (campaign)")
 
 
 def campaign(file, out=None, jobs=None, overrides=None, resume=False, progress=None, plots=True,

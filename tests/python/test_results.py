@@ -72,3 +72,18 @@ def test_series_and_a_truncated_last_line(smoke, tmp_path):
 def test_a_folder_without_results_is_file_not_found(tmp_path):
     with pytest.raises(FileNotFoundError, match="results.csv"):
         rmpcatch.load_results(tmp_path)
+
+
+def test_load_summary_reads_a_flight_folder_and_a_campaign_folder(tmp_path):
+    out = tmp_path / "flight"
+    r = rmpcatch.run(scenario("catch_linear_2ms"), seed=3, overrides={"detector.kind": "analytic"}, out=out)
+    s = rmpcatch.load_summary(out)
+    assert s["outcome"] == r["outcome"]
+    assert s["seed"] == r["seed"]
+    assert s["sim_time_s"] == r["sim_time_s"]
+    assert s["config"] == r["config"]
+    c = rmpcatch.load_summary(os.path.join(SOURCE_DIR, "docs", "results", "decoys"))
+    assert c["campaign"]["name"] == "decoys"
+    assert len(c["campaign"]["cells"]) == 30
+    with pytest.raises(FileNotFoundError):
+        rmpcatch.load_summary(tmp_path)
