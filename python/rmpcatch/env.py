@@ -139,7 +139,21 @@ def _spaces_of(core):
 _Base = _gym.Env if _gym is not None else object
 
 
-class CatchEnv(_Base):
+class _CoreReadouts:
+    """What CatchEnv and VecCatchEnv read from their C++ core alike."""
+
+    @property
+    def envelope(self):
+        """The airframe's acceleration envelope the actions are clamped into (dict)."""
+        return self._core.envelope
+
+    @property
+    def dt(self):
+        """Simulated seconds per step (1 / action_rate_hz)."""
+        return self._core.action_period_s
+
+
+class CatchEnv(_CoreReadouts, _Base):
     """Catch the target: one flight per episode, an acceleration set point per step.
 
     scenario, overrides: as for rmpcatch.run (None: the embedded default).
@@ -159,16 +173,6 @@ class CatchEnv(_Base):
         self.action_space, self.observation_space = _spaces_of(self._core)
         self.action_rate_hz = float(action_rate_hz)
         self._seed = None
-
-    @property
-    def envelope(self):
-        """The airframe's acceleration envelope the actions are clamped into (dict)."""
-        return self._core.envelope
-
-    @property
-    def dt(self):
-        """Simulated seconds per step (1 / action_rate_hz)."""
-        return self._core.action_period_s
 
     @property
     def episode_limit_s(self):
@@ -204,7 +208,7 @@ class CatchEnv(_Base):
         pass
 
 
-class VecCatchEnv:
+class VecCatchEnv(_CoreReadouts):
     """N CatchEnvs stepped together on C++ threads (GIL released).
 
     ``reset(seed=None)`` -> (obs (n, 25), info); ``step(actions (n, 3))`` ->
@@ -235,14 +239,6 @@ class VecCatchEnv:
         self.action_space = _box(np.tile(a.low, (n, 1)), np.tile(a.high, (n, 1)))
         self.observation_space = _box(np.tile(o.low, (n, 1)), np.tile(o.high, (n, 1)))
         self.action_rate_hz = float(action_rate_hz)
-
-    @property
-    def envelope(self):
-        return self._core.envelope
-
-    @property
-    def dt(self):
-        return self._core.action_period_s
 
     def reset(self, seed=None, options=None):
         """Reset every env: env i with seed + i (None: scenario.seed + i), or a list of n seeds."""

@@ -46,7 +46,6 @@ void loadEstimator(const ConfigNode& e, estimation::EstimatorParams& p) {
   p.lost_position_std_m = e.getDouble("lost_position_std_m", Range::openClosed(0, 1000));
   p.noise.white_std_px = e.getDouble("white_std_px", Range::closed(0, 100));
   p.noise.white_depth_fraction = e.getDouble("white_depth_fraction", Range::closed(0, 10));
-  estimation::validate(p);
 }
 
 constexpr double kDeg = M_PI / 180.0;

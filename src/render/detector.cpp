@@ -31,7 +31,7 @@ void KinematicsMirror::forward() {
   mj_camlight(m_, d_);
 }
 
-const mjData* KinematicsMirror::update(const sim::World& world) {
+mjData* KinematicsMirror::copyPose(const sim::World& world) {
   // Physics and render model share bodies, joints and mocap bodies (checked by
   // sim::CompiledScene), so the pose copies over index for index.
   const mjModel* m = world.renderModel();
@@ -41,6 +41,11 @@ const mjData* KinematicsMirror::update(const sim::World& world) {
   std::memcpy(d->mocap_pos, src->mocap_pos, sizeof(mjtNum) * 3 * m->nmocap);
   std::memcpy(d->mocap_quat, src->mocap_quat, sizeof(mjtNum) * 4 * m->nmocap);
   d->time = src->time;
+  return d;
+}
+
+const mjData* KinematicsMirror::update(const sim::World& world) {
+  mjData* d = copyPose(world);
   forward();
   return d;
 }
@@ -259,8 +264,7 @@ bool RenderedDetector::renderFrame(const sim::World& world, const mjData* d, int
 
 void RenderedDetector::poseBack(const sim::World& world, double tau_s) {
   const mjModel* m = world.renderModel();
-  mirror_.update(world);
-  mjData* d = mirror_.data(m);
+  mjData* d = mirror_.copyPose(world);
   // The carrier's free joint: qpos (origin, quaternion) moved back by its qvel
   // (origin velocity in the world, angular velocity in the body frame), as
   // perception::backExtrapolate does for the carrier state.

@@ -35,6 +35,16 @@ FlightParams interceptorParams(double duration_s = 20.0) {
   return p;
 }
 
+// Following (catching off) with 3 decoys started 90 m away, out of view until a test moves one.
+FlightParams followingAmongFarDecoys(double duration_s) {
+  FlightParams p = interceptorParams(duration_s);
+  p.planner.catching_enabled = false;
+  p.catch_enabled = false;
+  p.decoys.count = 3;
+  p.decoys.distance_min_m = p.decoys.distance_max_m = 90.0;
+  return p;
+}
+
 }  // namespace
 
 // A carrier dropped from 600 m with its motors off from the start.
@@ -328,11 +338,7 @@ TEST(Decoys, NoDecoyNoChange) {
 TEST(Decoys, AnEstablishedTrackKeepsTheTargetAgainstADecoyNearby) {
   // Track first, then a decoy appears 3 m from the target: association by the
   // track's prediction keeps the target (the nearest-looking blob would not always).
-  FlightParams p = interceptorParams(6.0);
-  p.planner.catching_enabled = false;
-  p.catch_enabled = false;
-  p.decoys.count = 3;
-  p.decoys.distance_min_m = p.decoys.distance_max_m = 90.0;
+  FlightParams p = followingAmongFarDecoys(6.0);
   Flight f(p);
   f.reset(2);
   while (f.time_s() < 3.0 && f.step()) {
@@ -354,12 +360,8 @@ TEST(Decoys, ADesignationTakesTheFirstLockFromACloserLookingDecoy) {
   // first lock takes it, unless a designation of the target is matched first.
   // With both detectors (the rendered one reports every blob).
   for (const auto kind : {PerceptionParams::Detector::kAnalytic, PerceptionParams::Detector::kRendered}) {
-    FlightParams p = interceptorParams(2.0);
+    FlightParams p = followingAmongFarDecoys(2.0);
     if (kind == PerceptionParams::Detector::kRendered) useRenderedDetector(p);
-    p.planner.catching_enabled = false;
-    p.catch_enabled = false;
-    p.decoys.count = 3;
-    p.decoys.distance_min_m = p.decoys.distance_max_m = 90.0;
     auto firstSecond = [&](double designation_std_m) {
       p.decoys.designation_std_m = designation_std_m;
       Flight f(p);
@@ -385,11 +387,7 @@ TEST(Decoys, ATrackThatLeavesTheDesignationIsDroppedAndTheDecoyGatedOut) {
   // it, the decoy (far from the designation) is gated out, and the flight's
   // estimate is the designation track: the carrier is not lost and heads for
   // the target. Without one the decoy is followed to the end.
-  FlightParams p = interceptorParams(5.0);
-  p.planner.catching_enabled = false;
-  p.catch_enabled = false;
-  p.decoys.count = 3;
-  p.decoys.distance_min_m = p.decoys.distance_max_m = 90.0;
+  FlightParams p = followingAmongFarDecoys(5.0);
   struct Result {
     Outcome outcome;
     long decoy_frames, drops;

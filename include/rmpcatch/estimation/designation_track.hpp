@@ -27,7 +27,7 @@ class DesignationTrack {
   /// The predicted position at t_s ≥ the last report's time, and its covariance.
   Vec3 position(double t_s) const;
   Mat3 positionCovariance(double t_s) const;
-  /// The velocity and its per-axis variance at the last report.
+  /// The velocity estimate at the last report.
   Vec3 velocity() const { return v_; }
   /// The per-axis (p, v) covariance predicted to t_s: [pp, pv; pv, vv] (the axes are alike).
   void covariance(double t_s, double& pp, double& pv, double& vv) const { predicted(t_s - t_s_, pp, pv, vv); }

@@ -70,6 +70,9 @@ class KinematicsMirror {
   /// Copies the pose of `world` into data of world.renderModel() and runs
   /// kinematics (mj_kinematics, mj_comPos, mj_camlight).
   const mjData* update(const sim::World& world);
+  /// The pose copy of update() without the kinematics (the caller changes the
+  /// pose, then calls forward()).
+  mjData* copyPose(const sim::World& world);
   /// The scratch data for `m` (made or remade when the model changes).
   mjData* data(const mjModel* m);
   /// Runs kinematics on the scratch data after the caller changed its pose.
