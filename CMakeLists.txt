@@ -45,6 +45,10 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(RMPCATCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12's -Wmaybe-uninitialized gives false positives inside libstdc++
+  # (<regex>, <functional>) once the sanitizers instrument it; the Release
+  # build keeps the warning.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -8,7 +8,11 @@ jobs="$(nproc)"
 scripts/setup.sh build
 (cd build && ctest --output-on-failure -j"$jobs")
 if [ "${RMPCATCH_SKIP_SANITIZE:-0}" != "1" ]; then
-  scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRMPCATCH_SANITIZE=ON -DRMPCATCH_BUILD_BENCH=OFF
+  # -O1 -g1 (line tables only): what the sanitizers recommend, and half the
+  # compile time of -O2 -g (the sanitizer build was ~11 of the 20 minutes); the
+  # tests themselves run as fast (docs/PERFORMANCE.md, "Test suite").
+  scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRMPCATCH_SANITIZE=ON -DRMPCATCH_BUILD_BENCH=OFF \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
   # Mesa (OSMesa/llvmpipe) keeps a few one-time allocations until exit: suppressed
   # by tests/lsan.supp; leaks in our own code still fail the run.
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp" \

@@ -134,15 +134,21 @@ class VecEnv {
   int threads() const { return team_.size(); }
   EnvCore& env(int i) { return *envs_[static_cast<std::size_t>(i)]; }
 
-  py::array_t<double> reset(const std::vector<std::uint64_t>& seeds) {
+  /// Resets env i with seeds[i]; returns (observations, info).
+  py::tuple reset(const std::vector<std::uint64_t>& seeds) {
     if (seeds.size() != envs_.size()) {
       throw py::value_error("seeds: expected " + std::to_string(envs_.size()) + ", got " + std::to_string(seeds.size()));
     }
+    Rows rows(envs_.size());
     {
       py::gil_scoped_release nogil;
-      forEachEnv([&](std::size_t i) { envs_[i]->reset(seeds[i]); });
+      forEachEnv([&](std::size_t i) {
+        envs_[i]->reset(seeds[i]);
+        final_[i] = false;
+        rows.write(i, *envs_[i], envs_[i]->reward(), false, false);
+      });
     }
-    return observations();
+    return py::make_tuple(rows.obs, info(rows, false));
   }
 
   py::tuple step(const py::handle& actions_obj) {
@@ -157,72 +163,96 @@ class VecEnv {
       if (!acts[i].allFinite()) throw py::value_error("actions: row " + std::to_string(i) + " is not finite");
       if (!envs_[i]->started()) throw py::value_error("env: step() before reset()");
     }
-    py::array_t<double> rewards(n);
-    py::array_t<bool> terminated(n), truncated(n);
+    // Every output array is made here, with the GIL; the threads fill their
+    // envs' rows without it, so only the dict and the outcome names stay serial.
+    Rows rows(envs_.size());
     {
       py::gil_scoped_release nogil;
       forEachEnv([&](std::size_t i) {
         EnvCore& e = *envs_[i];
         e.step(acts[i]);
         final_[i] = e.done();
-        if (e.done()) {  // auto-reset: keep the final observation and info first
-          finals_[i] = infoOf(e);
-          e.reset(nextEpisodeSeed(e.seed()));
+        if (!final_[i]) {
+          rows.write(i, e, e.reward(), false, false);
+          return;
         }
+        // Auto-reset: the step's reward/terminated/truncated and the final
+        // observation and info are kept first; the rows are the new episode's.
+        finals_[i] = infoOf(e);
+        e.reset(nextEpisodeSeed(e.seed()));
+        rows.write(i, e, finals_[i].step_reward, finals_[i].terminated, finals_[i].truncated);
       });
     }
-    // rewards/terminated/truncated are those of the step, before any auto-reset.
-    fillStepResults(rewards, terminated, truncated);
-    return py::make_tuple(observations(), rewards, terminated, truncated, info(true));
+    return py::make_tuple(rows.obs, rows.rewards, rows.terminated, rows.truncated, info(rows, true));
   }
 
-  py::array_t<double> observations() const {
-    const auto n = static_cast<py::ssize_t>(envs_.size());
-    py::array_t<double> o({n, static_cast<py::ssize_t>(kObsSize)});
-    for (std::size_t i = 0; i < envs_.size(); ++i) {
-      std::copy(envs_[i]->obs().begin(), envs_[i]->obs().end(), o.mutable_data() + i * kObsSize);
-    }
-    return o;
-  }
+ private:
+  /// The arrays one reset/step returns; write() fills env i's row of each and
+  /// holds no Python object, so the threads call it without the GIL.
+  struct Rows {
+    explicit Rows(std::size_t n_envs)
+        : n(static_cast<py::ssize_t>(n_envs)),
+          obs({n, static_cast<py::ssize_t>(kObsSize)}), rewards(n), time_s(n), distance(n), ret(n),
+          target({n, py::ssize_t(3)}), carrier({n, py::ssize_t(3)}), applied({n, py::ssize_t(3)}),
+          terminated(n), truncated(n), seed(n), steps(n), outcome(n_envs, nullptr),
+          obs_p(obs.mutable_data()), rewards_p(rewards.mutable_data()), time_p(time_s.mutable_data()),
+          distance_p(distance.mutable_data()), ret_p(ret.mutable_data()), target_p(target.mutable_data()),
+          carrier_p(carrier.mutable_data()), applied_p(applied.mutable_data()),
+          terminated_p(terminated.mutable_data()), truncated_p(truncated.mutable_data()),
+          seed_p(seed.mutable_data()), steps_p(steps.mutable_data()) {}
 
-  py::dict info(bool with_finals) const {
-    const auto n = static_cast<py::ssize_t>(envs_.size());
-    py::array outcome = objectArray(n);
-    py::array_t<double> time_s(n), distance(n), ret(n), target({n, py::ssize_t(3)}), carrier({n, py::ssize_t(3)}),
-        applied({n, py::ssize_t(3)});
-    py::array_t<std::uint64_t> seed(n);
-    py::array_t<long> steps(n);
-    auto** slots = static_cast<PyObject**>(outcome.mutable_data());
-    for (std::size_t i = 0; i < envs_.size(); ++i) {
-      const EnvCore& e = *envs_[i];
-      setObject(slots, i, outcomeName(e.outcome()));
-      time_s.mutable_data()[i] = e.time_s();
-      distance.mutable_data()[i] = e.distance_m();
-      ret.mutable_data()[i] = e.episodeReturn();
-      seed.mutable_data()[i] = e.seed();
-      steps.mutable_data()[i] = e.episodeSteps();
+    void write(std::size_t i, const EnvCore& e, double reward, bool term, bool trunc) {
+      std::copy(e.obs().begin(), e.obs().end(), obs_p + i * kObsSize);
+      rewards_p[i] = reward;
+      terminated_p[i] = term;
+      truncated_p[i] = trunc;
+      time_p[i] = e.time_s();
+      distance_p[i] = e.distance_m();
+      ret_p[i] = e.episodeReturn();
+      seed_p[i] = e.seed();
+      steps_p[i] = e.episodeSteps();
+      outcome[i] = e.outcome();
       const Vec3 tp = e.targetPosition(), cp = e.carrierPosition(), ap = e.appliedAction();
       for (int j = 0; j < 3; ++j) {
-        target.mutable_data()[3 * i + j] = tp[j];
-        carrier.mutable_data()[3 * i + j] = cp[j];
-        applied.mutable_data()[3 * i + j] = ap[j];
+        target_p[3 * i + j] = tp[j];
+        carrier_p[3 * i + j] = cp[j];
+        applied_p[3 * i + j] = ap[j];
       }
     }
+
+    py::ssize_t n;
+    py::array_t<double> obs, rewards, time_s, distance, ret, target, carrier, applied;
+    py::array_t<bool> terminated, truncated;
+    py::array_t<std::uint64_t> seed;
+    py::array_t<long> steps;
+    std::vector<const char*> outcome;
+    double *obs_p, *rewards_p, *time_p, *distance_p, *ret_p, *target_p, *carrier_p, *applied_p;
+    bool *terminated_p, *truncated_p;
+    std::uint64_t* seed_p;
+    long* steps_p;
+  };
+
+  /// info as a dict of arrays (docs/PYTHON.md); with_finals adds the final
+  /// observation and info of the envs whose episode ended in this step.
+  py::dict info(const Rows& r, bool with_finals) const {
+    py::array outcome = objectArray(r.n);
+    auto** slots = static_cast<PyObject**>(outcome.mutable_data());
+    for (std::size_t i = 0; i < envs_.size(); ++i) setObject(slots, i, outcomeName(r.outcome[i]));
     py::dict d;
     d["outcome"] = outcome;
-    d["time_s"] = time_s;
-    d["target_position"] = target;
-    d["carrier_position"] = carrier;
-    d["distance_m"] = distance;
-    d["applied_action"] = applied;
-    d["seed"] = seed;
-    d["episode_steps"] = steps;
-    d["episode_return"] = ret;
+    d["time_s"] = r.time_s;
+    d["target_position"] = r.target;
+    d["carrier_position"] = r.carrier;
+    d["distance_m"] = r.distance;
+    d["applied_action"] = r.applied;
+    d["seed"] = r.seed;
+    d["episode_steps"] = r.steps;
+    d["episode_return"] = r.ret;
     bool any = false;
     for (std::size_t i = 0; with_finals && i < envs_.size(); ++i) any = any || final_[i];
     if (any) {
-      py::array_t<bool> mask(n);
-      py::array fobs = objectArray(n), finfo = objectArray(n);
+      py::array_t<bool> mask(r.n);
+      py::array fobs = objectArray(r.n), finfo = objectArray(r.n);
       auto** o = static_cast<PyObject**>(fobs.mutable_data());
       auto** f = static_cast<PyObject**>(finfo.mutable_data());
       for (std::size_t i = 0; i < envs_.size(); ++i) {
@@ -238,7 +268,6 @@ class VecEnv {
     return d;
   }
 
- private:
   template <class Work>
   void forEachEnv(const Work& work) {
     const std::size_t n = envs_.size(), t = static_cast<std::size_t>(team_.size());
@@ -254,20 +283,6 @@ class VecEnv {
         if (!claimed_[i].exchange(true)) work(i);
       }
     });
-  }
-
-  void fillStepResults(py::array_t<double>& rewards, py::array_t<bool>& terminated, py::array_t<bool>& truncated) {
-    for (std::size_t i = 0; i < envs_.size(); ++i) {
-      if (final_[i]) {
-        rewards.mutable_data()[i] = finals_[i].step_reward;
-        terminated.mutable_data()[i] = finals_[i].terminated;
-        truncated.mutable_data()[i] = finals_[i].truncated;
-      } else {
-        rewards.mutable_data()[i] = envs_[i]->reward();
-        terminated.mutable_data()[i] = false;
-        truncated.mutable_data()[i] = false;
-      }
-    }
   }
 
   ThreadTeam team_;
@@ -322,10 +337,7 @@ void bindEnv(py::module_& m) {
   py::class_<VecEnv>(m, "VecEnv")
       .def(py::init<int, int, const std::string&, const std::vector<std::string>&, double>(), py::arg("n"),
            py::arg("threads"), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"))
-      .def("reset", [](VecEnv& v, const std::vector<std::uint64_t>& seeds) {
-             py::array_t<double> o = v.reset(seeds);
-             return py::make_tuple(o, v.info(false));
-           }, py::arg("seeds"))
+      .def("reset", &VecEnv::reset, py::arg("seeds"))
       .def("step", &VecEnv::step, py::arg("actions"))
       .def_property_readonly("n", &VecEnv::size)
       .def_property_readonly("threads", &VecEnv::threads)
