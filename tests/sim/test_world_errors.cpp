@@ -7,6 +7,8 @@
 #include <string>
 #include <thread>
 
+#include <unistd.h>
+
 #include "rmpcatch/sim/world.hpp"
 #include "sim/small_stack_scene.hpp"
 
@@ -16,9 +18,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// The small-stack scene in a folder of this process's own: ctest runs each
+/// test of this file as a process of its own, in parallel, and a shared folder
+/// let one process rewrite the files while another compiled them.
 std::string smallStackScene() {
-  static const std::string path = test_util::writeSmallStackScene(fs::temp_directory_path() / "rmpcatch_small_stack");
-  return path;
+  struct Folder {
+    fs::path dir = fs::temp_directory_path() / ("rmpcatch_small_stack_" + std::to_string(::getpid()));
+    std::string scene = test_util::writeSmallStackScene(dir);
+    ~Folder() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  };
+  static const Folder folder;
+  return folder.scene;
 }
 
 /// Drops the carrier (motors off) from 0.5 m; returns the error text, or "" if
