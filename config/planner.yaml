@@ -25,6 +25,9 @@ planner:
     final_enter_radius_m: 0.5      # horizontally within this: final approach, m, (0, 5]
     final_exit_radius_m: 2.5       # back to approach beyond this, m, [final_enter_radius_m, 10] (tuning seeds: 1.2 lost every zigzag)
     final_velocity_gain_per_s: 4.0 # velocity gain in the final approach, 1/s, (0, 50]
+    final_view_slow: 0.9           # view guard: the final climb slows beyond this fraction of the half-field tangent, [0, 2]
+    final_view_open: 1.2           # ... and opens the gap at capture speed at this fraction; 0 = off, (final_view_slow, 2]
+    final_view_tolerance_m: 0.15   # horizontal error the view guard ignores, m, [0, 2]
     view_margin: 0.6               # keep-in-view acts beyond this fraction of the half field of view, (0, 1)
     view_gain_per_s2: 6.0          # keep-in-view acceleration per metre of lateral excess, 1/s², [0, 100]
     view_metric: 4.0               # keep-in-view metric at the image edge, [0, 1000]

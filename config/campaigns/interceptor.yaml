@@ -1,9 +1,10 @@
 # The interceptor's evaluation (issue 9; docs/PLANNER.md "The interceptor",
-# docs/RESULTS.md). Campaign seed 9010: a fresh seed, outside the tuning seeds
+# docs/RESULTS.md). Campaign seed 9011: a fresh seed, outside the tuning seeds
 # 1000-1999, never flown before this evaluation. (Seed 9009 evaluated the
 # first design, before the final-approach exit radius and the IMM estimate;
-# docs/RESULTS.md says what it gave. A design change after an evaluation is
-# evaluated again on a fresh seed.)
+# seed 9010 the second, before the final climb's view guard; docs/RESULTS.md
+# says what they gave. A design change after an evaluation is evaluated again
+# on a fresh seed.)
 # 50 seeds a cell, common seeds (paired comparisons), analytic detector.
 # rmpcatch campaign config/campaigns/interceptor.yaml --jobs 2
 name: interceptor
@@ -17,7 +18,7 @@ description: >-
   the rendered detector on linear 2 and 4 m/s and random 4 m/s. 50 seeds a
   cell, 40 s, analytic detector unless the cell says rendered.
 scenario: ../scenarios/catch_stationary.yaml
-seed: 9010
+seed: 9011
 seeds_per_cell: 50
 common_seeds: true
 success: caught

@@ -34,6 +34,9 @@ const std::vector<InterceptorField>& interceptorFields() {
       {"final_enter_radius_m", &P::final_enter_radius_m, Range::openClosed(0.0, 5.0)},
       {"final_exit_radius_m", &P::final_exit_radius_m, Range::openClosed(0.0, 10.0)},
       {"final_velocity_gain_per_s", &P::final_velocity_gain_per_s, Range::openClosed(0.0, 50.0)},
+      {"final_view_slow", &P::final_view_slow, Range::closed(0.0, 2.0)},
+      {"final_view_open", &P::final_view_open, Range::closed(0.0, 2.0)},
+      {"final_view_tolerance_m", &P::final_view_tolerance_m, Range::closed(0.0, 2.0)},
       {"view_margin", &P::view_margin, Range::open(0.0, 1.0)},
       {"view_gain_per_s2", &P::view_gain_per_s2, Range::closed(0.0, 100.0)},
       {"view_metric", &P::view_metric, Range::closed(0.0, 1000.0)},
@@ -51,6 +54,8 @@ void validate(const InterceptorParams& p) {
   for (const InterceptorField& f : interceptorFields()) require(f.range.contains(p.*f.member), f.key, f.range.str());
   require(p.final_exit_radius_m >= p.final_enter_radius_m, "final_exit_radius_m",
           "[final_enter_radius_m, 10]");
+  require(p.final_view_open == 0.0 || p.final_view_open > p.final_view_slow, "final_view_open",
+          "0 (off) or (final_view_slow, 2]");
   require(kLookaheadSamples.contains(p.ground_lookahead_samples), "ground_lookahead_samples",
           "integers " + kLookaheadSamples.str());
   require(p.num_points >= 2 && p.num_points <= 100000, "num_points", "integers [2, 100000]");
@@ -105,6 +110,16 @@ double InterceptorPlanner::clearanceAhead(const Vec3& p, const Vec3& v) const {
   return p.z() - z_max;  // +inf without terrain information
 }
 
+double InterceptorPlanner::finalClimbScale(const Vec3& target_p, const Vec3& p) const {
+  if (p_.final_view_open <= 0.0) return 1.0;
+  const double dz = std::max(target_p.z() - p.z(), 0.05);
+  const double e = std::max(0.0, (target_p - p).head<2>().norm() - p_.final_view_tolerance_m);
+  const double n_lim = 0.5 * std::min(camera_.width_px / camera_.fx_px, camera_.height_px / camera_.fy_px);
+  const double n = e / dz;
+  const double lo = p_.final_view_slow * n_lim, hi = p_.final_view_open * n_lim;
+  return 1.0 - 2.0 * std::clamp((n - lo) / (hi - lo), 0.0, 1.0);
+}
+
 Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3& p, const Vec3& v,
                                       double yaw_rad, const TargetPrediction& target,
                                       InterceptLeaves* leaves) const {
@@ -127,7 +142,7 @@ Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3
       // (aim − p)/t_go = v_target + (p_target − p)/t_go for a constant-velocity target.
       const Vec3 aim = target.positionAt(t + t_go);
       Vec3 v_des = (aim - p) / t_go;
-      v_des.z() = target.velocityAt(t).z() + p_.capture_speed_mps;
+      v_des.z() = target.velocityAt(t).z() + p_.capture_speed_mps * finalClimbScale(pt, p);
       a_att = p_.final_velocity_gain_per_s * (v_des - v);
       lv.goal_world = pt;
       lv.time_to_go_s = std::max(0.0, pt.z() - p.z()) / p_.capture_speed_mps;

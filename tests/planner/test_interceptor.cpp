@@ -112,6 +112,51 @@ TEST(Interceptor, FinalApproachClimbsAtCaptureSpeedRelativeToTheTarget) {
   EXPECT_NEAR(a2.z(), p.final_velocity_gain_per_s * 1.0, 1e-6);  // 1e-9 relative regularisation
 }
 
+TEST(Interceptor, ViewGuardScalesTheFinalClimbByTheTargetsOffAxisTangent) {
+  InterceptorParams p;
+  p.final_view_slow = 0.9;
+  p.final_view_open = 1.2;
+  p.final_view_tolerance_m = 0.15;
+  const InterceptorPlanner planner(p, kCam, airframe(), true);
+  // n_lim: the smaller half-field tangent, 768 / 1140.
+  const double n_lim = 768.0 / 1140.0;
+  const Vec3 c(0, 0, 10);
+  auto at = [&](double n, double dz) {  // target at off-axis tangent n (tolerance added back)
+    return Vec3(n * dz + p.final_view_tolerance_m, 0, 10 + dz);
+  };
+  EXPECT_DOUBLE_EQ(planner.finalClimbScale(Vec3(0, 0, 12), c), 1.0);          // straight above
+  EXPECT_DOUBLE_EQ(planner.finalClimbScale(Vec3(0.15, 0, 10.2), c), 1.0);     // inside the tolerance, close
+  EXPECT_NEAR(planner.finalClimbScale(at(0.8 * n_lim, 2.0), c), 1.0, 1e-12);  // below slow
+  EXPECT_NEAR(planner.finalClimbScale(at(1.05 * n_lim, 2.0), c), 0.0, 1e-9);  // half-way: hold the gap
+  EXPECT_NEAR(planner.finalClimbScale(at(1.2 * n_lim, 2.0), c), -1.0, 1e-9);  // at open: open the gap
+  EXPECT_NEAR(planner.finalClimbScale(at(3.0 * n_lim, 2.0), c), -1.0, 1e-12);  // beyond: no faster
+  // The same tangent at another depth gives the same scale; direction does not matter.
+  EXPECT_NEAR(planner.finalClimbScale(at(1.1 * n_lim, 0.7), c), planner.finalClimbScale(at(1.1 * n_lim, 3.0), c), 1e-9);
+  const Vec3 d = at(1.1 * n_lim, 2.0) - c;
+  EXPECT_NEAR(planner.finalClimbScale(c + Vec3(0, -d.x(), d.z()), c), planner.finalClimbScale(c + d, c), 1e-12);
+  // Off: always the full climb.
+  p.final_view_open = 0.0;
+  const InterceptorPlanner off(p, kCam, airframe(), true);
+  EXPECT_DOUBLE_EQ(off.finalClimbScale(at(3.0 * n_lim, 2.0), c), 1.0);
+}
+
+TEST(Interceptor, ViewGuardOpensTheGapWhenTheTargetDriftsOutOfView) {
+  InterceptorParams p = noLeavesButAttractor();
+  p.final_velocity_gain_per_s = 1.0;  // every acceleration below inside the envelope (no clamping)
+  const InterceptorPlanner planner(p, kCam, airframe(), true);
+  const Vec3 tv(0, 0, -0.5);  // descending onto the carrier
+  const Vec3 pos(0, 0, 13);
+  // Aligned: the desired vertical velocity is the target's plus capture speed.
+  const TargetPrediction above = target(Vec3(0, 0, 14), tv);
+  const Vec3 a_in = planner.acceleration(InterceptPhase::kFinal, 0.0, pos, Vec3::Zero(), 0.0, above);
+  EXPECT_NEAR(a_in.z(), p.final_velocity_gain_per_s * (tv.z() + p.capture_speed_mps), 1e-6);
+  // 1 m off axis at 1 m of height (outside the view): it opens the gap
+  // at capture speed relative to the target, i.e. descends.
+  const TargetPrediction beside = target(Vec3(1, 0, 14), tv);
+  const Vec3 a_out = planner.acceleration(InterceptPhase::kFinal, 0.0, pos, Vec3::Zero(), 0.0, beside);
+  EXPECT_NEAR(a_out.z(), p.final_velocity_gain_per_s * (tv.z() - p.capture_speed_mps), 1e-6);
+}
+
 TEST(Interceptor, PhaseEntersFinalWhenAlignedAndLeavesItWithHysteresis) {
   InterceptorParams p;
   InterceptorPlanner planner(p, kCam, airframe(), true);

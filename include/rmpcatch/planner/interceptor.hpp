@@ -42,6 +42,14 @@ struct InterceptorParams {
   double final_enter_radius_m = 0.5;   ///< horizontally within this of the target: final approach
   double final_exit_radius_m = 2.5;    ///< ... and back to approach beyond this (tuning seeds: 1.2 lost every zigzag)
   double final_velocity_gain_per_s = 4.0;  ///< k_v in the final approach
+  // View guard of the final climb: with n = max(0, e_h − tolerance) / Δz (the
+  // target's off-axis tangent, the ring's tolerance taken off) and n_lim the
+  // smaller half-field tangent, the climb runs at capture speed up to
+  // slow·n_lim and turns linearly into an opening descent at −capture speed at
+  // open·n_lim. open = 0: off (the climb ignores the view).
+  double final_view_slow = 0.9;        ///< fraction of n_lim where the climb starts to slow (tuning seeds 1700, 1701)
+  double final_view_open = 1.2;        ///< fraction of n_lim where it opens the gap at capture speed (0: off)
+  double final_view_tolerance_m = 0.15;  ///< horizontal error the guard ignores (inside the ring)
   // --- keep in view ---
   double view_margin = 0.6;            ///< the leaf acts beyond this fraction of the half field of view
   double view_gain_per_s2 = 6.0;       ///< acceleration per unit of normalised excess, times depth
@@ -124,6 +132,8 @@ class InterceptorPlanner {
   /// act. Always writes num_points points into `out`.
   void plan(double t_s, const CarrierState& carrier, const TargetPrediction& target, Trajectory& out);
 
+  /// The final climb's speed as a fraction of capture_speed_mps (docs/PLANNER.md "View guard").
+  double finalClimbScale(const Vec3& target_p, const Vec3& p) const;
   /// The acceleration at (p, v) at time t with phase `phase` (what plan() integrates).
   Vec3 acceleration(InterceptPhase phase, double t, const Vec3& p, const Vec3& v, double yaw_rad,
                     const TargetPrediction& target, InterceptLeaves* leaves = nullptr) const;
