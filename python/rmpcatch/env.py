@@ -1,7 +1,8 @@
 """Gymnasium-style environments over the C++ flight (docs/PYTHON.md "Environment").
 
-``CatchEnv``: one flight of a scenario flown by an acceleration set point that
-the agent sets at the action rate. ``VecCatchEnv``: N of them stepped at once on
+``CatchEnv``: one flight of a scenario flown by a set point that the agent sets
+at the action rate: an acceleration (``action="acceleration"``) or body rates
+and a collective thrust (``action="body_rate"``). ``VecCatchEnv``: N of them stepped at once on
 C++ threads. Both work without gymnasium; when gymnasium is importable,
 CatchEnv is a ``gymnasium.Env`` with ``gymnasium.spaces.Box`` spaces and is
 registered as ``rmpcatch/Catch-v0``.
@@ -26,7 +27,7 @@ except ImportError:  # pragma: no cover - gymnasium is not a dependency
     _gym = None
     _spaces = None
 
-__all__ = ["CatchEnv", "VecCatchEnv", "Box", "OBSERVATION_NAMES", "OBSERVATION_UNITS", "CAUGHT_BONUS", "FAILURE_PENALTY",
+__all__ = ["CatchEnv", "VecCatchEnv", "Box", "ACTIONS", "OBSERVATION_NAMES", "OBSERVATION_UNITS", "CAUGHT_BONUS", "FAILURE_PENALTY",
            "next_episode_seed"]
 
 _LAYOUT = _core.observation_layout()
@@ -102,9 +103,13 @@ def _box(low, high):
     return Box(low, high)
 
 
+#: The action types: the set point's layout for each (docs/PYTHON.md "Action space").
+ACTIONS = ("acceleration", "body_rate")
+
+
 def _sets(overrides, action_rate_hz, action):
-    if action != "acceleration":
-        raise ValueError(f"action: must be 'acceleration' (the only action type), got {action!r}")
+    if not isinstance(action, str) or action not in ACTIONS:
+        raise ValueError(f"action: must be 'acceleration' or 'body_rate', got {action!r}")
     if (isinstance(action_rate_hz, bool) or not isinstance(action_rate_hz, numbers.Real)
             or not math.isfinite(action_rate_hz) or action_rate_hz <= 0):
         raise ValueError(f"action_rate_hz: must be a number in (0, 1000] dividing the physics rate, got {action_rate_hz!r}")
@@ -129,9 +134,8 @@ def _seed(seed, name="seed"):
 
 
 def _spaces_of(core):
-    e = core.envelope
-    h = e["horizontal_max_mps2"]
-    action_space = _box([-h, -h, -e["down_max_mps2"]], [h, h, e["up_max_mps2"]])
+    # The box is the C++ pilot's (src/python/action_pilot.cpp), from the nominal envelope.
+    action_space = _box(core.action_low, core.action_high)
     observation_space = _box([l[2] for l in _LAYOUT], [l[3] for l in _LAYOUT])
     return action_space, observation_space
 
@@ -159,8 +163,10 @@ class CatchEnv(_CoreReadouts, _Base):
     scenario, overrides: as for rmpcatch.run (None: the embedded default).
     action_rate_hz: steps per simulated second; the pilot rate
     (sim.planner_rate_hz) is set to it, so it must divide the physics rate.
-    action: "acceleration" (world-frame [ax, ay, az], m/s^2, no gravity), the
-    only one. max_episode_s: an episode limit below the scenario's duration
+    action: "acceleration" (world-frame [ax, ay, az], m/s^2, no gravity) or
+    "body_rate" ([p, q, r, thrust]: body rates in rad/s, body frame x forward,
+    y left, z up, and the collective thrust per unit mass in m/s^2, g = hover
+    when level), flown straight by the controller's rate loop. max_episode_s: an episode limit below the scenario's duration
     (None: the duration only). docs/PYTHON.md documents spaces and reward.
     """
 
@@ -169,7 +175,8 @@ class CatchEnv(_CoreReadouts, _Base):
 
     def __init__(self, scenario=None, overrides=None, action_rate_hz=50, action="acceleration", max_episode_s=None):
         sets = _sets(overrides, action_rate_hz, action)
-        self._core = _core.Env(os.fspath(scenario) if scenario is not None else "", sets, _limit(max_episode_s))
+        self._core = _core.Env(os.fspath(scenario) if scenario is not None else "", sets, _limit(max_episode_s), action)
+        self.action = action
         self.action_space, self.observation_space = _spaces_of(self._core)
         self.action_rate_hz = float(action_rate_hz)
         self._seed = None
@@ -211,7 +218,8 @@ class CatchEnv(_CoreReadouts, _Base):
 class VecCatchEnv(_CoreReadouts):
     """N CatchEnvs stepped together on C++ threads (GIL released).
 
-    ``reset(seed=None)`` -> (obs (n, 25), info); ``step(actions (n, 3))`` ->
+    ``reset(seed=None)`` -> (obs (n, 25), info); ``step(actions (n, 3))`` (``(n, 4)`` for
+    ``action="body_rate"``) ->
     (obs, rewards, terminated, truncated, info) with info a dict of arrays.
     An env whose episode ends is reset at once with next_episode_seed(its
     seed): the returned observation is the new episode's first, the final one
@@ -231,7 +239,8 @@ class VecCatchEnv(_CoreReadouts):
             raise ValueError(f"threads: must be an integer in [1, 256], got {threads!r}")
         sets = _sets(overrides, action_rate_hz, action)
         self._core = _core.VecEnv(int(n), int(threads), os.fspath(scenario) if scenario is not None else "", sets,
-                                  _limit(max_episode_s))
+                                  _limit(max_episode_s), action)
+        self.action = action
         self.num_envs = int(n)
         self.threads = self._core.threads
         self.single_action_space, self.single_observation_space = _spaces_of(self._core)
@@ -256,7 +265,7 @@ class VecCatchEnv(_CoreReadouts):
         return self._core.reset(seeds)
 
     def sample_actions(self):
-        """Random actions of shape (n, 3) (action_space.sample())."""
+        """Random actions of shape (n, 3), (n, 4) for body_rate (action_space.sample())."""
         return self.action_space.sample()
 
     def step(self, actions):

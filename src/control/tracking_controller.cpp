@@ -67,6 +67,16 @@ TrajectoryPoint TrackingController::reference(const CarrierState& state, double 
   return hold_;
 }
 
+void TrackingController::rateLoopAndAllocation(const Vec3& omega_body, ControlOutput& o) {
+  o.angular_accel_cmd_body = angularAccelerationCommand(o.rate_cmd_body, omega_body, params_.rate_gain_per_s);
+  o.torque_cmd_body = torqueCommand(o.angular_accel_cmd_body, omega_body, vehicle_.inertia_body);
+  Wrench demand;
+  demand << o.collective_thrust_n, o.torque_cmd_body;
+  o.allocation = allocator_.allocate(demand);
+  o.rotor_thrust_n = o.allocation.thrust_n;
+  o.wrench_achieved = o.allocation.wrench;
+}
+
 const ControlOutput& TrackingController::update(const CarrierState& state, double t_s) {
   ControlOutput& o = out_;
   o.reference = reference(state, t_s);
@@ -91,19 +101,10 @@ const ControlOutput& TrackingController::update(const CarrierState& state, doubl
   o.q_world_body_des = Quat(r_des);
   o.attitude_error = attitudeError(r, r_des);
 
-  // Rate loop and torque.
+  // Rate loop, torque and allocation.
   o.rate_cmd_body = rateCommand(o.attitude_error, params_.attitude_gain_per_s, params_.rate_limit_radps);
-  o.angular_accel_cmd_body =
-      angularAccelerationCommand(o.rate_cmd_body, state.omega_body, params_.rate_gain_per_s);
-  o.torque_cmd_body = torqueCommand(o.angular_accel_cmd_body, state.omega_body, vehicle_.inertia_body);
   o.collective_thrust_n = collectiveThrust(o.thrust_world_n, r, limits_);
-
-  // Allocation.
-  Wrench demand;
-  demand << o.collective_thrust_n, o.torque_cmd_body;
-  o.allocation = allocator_.allocate(demand);
-  o.rotor_thrust_n = o.allocation.thrust_n;
-  o.wrench_achieved = o.allocation.wrench;
+  rateLoopAndAllocation(state.omega_body, o);
 
   // Integrate only while the command is met (anti-windup), and never past the
   // point where the integral term reaches its bound.
@@ -118,6 +119,36 @@ const ControlOutput& TrackingController::update(const CarrierState& state, doubl
       }
     }
   }
+  return o;
+}
+
+RateThrustCommand TrackingController::clampRates(const RateThrustCommand& command) const {
+  RateThrustCommand c;
+  const Vec3& limit = params_.rate_limit_radps;
+  c.rate_body_radps = command.rate_body_radps.cwiseMax(-limit).cwiseMin(limit);
+  c.collective_thrust_n = std::clamp(command.collective_thrust_n, 0.0, limits_.collective_max_n);
+  return c;
+}
+
+const ControlOutput& TrackingController::updateRates(const CarrierState& state, const RateThrustCommand& command) {
+  ControlOutput& o = out_;
+  const RateThrustCommand c = clampRates(command);
+  const Quat q = state.q_world_body.normalized();
+  // No reference to track: the carrier's own state stands in, so that the
+  // tracking errors observers compute from it read zero, not a stale trajectory.
+  o.reference = TrajectoryPoint{};
+  o.reference.p_world = state.p_world;
+  o.reference.v_world = state.v_world;
+  o.reference.yaw_rad = yawOf(q.toRotationMatrix());
+  o.thrust_world_n = q.toRotationMatrix().col(2) * c.collective_thrust_n;
+  o.accel_cmd_world = o.thrust_world_n / vehicle_.mass_kg - Vec3(0.0, 0.0, vehicle_.gravity_mps2);
+  o.accel_integral_world.setZero();
+  o.thrust_limited = c.collective_thrust_n != command.collective_thrust_n;
+  o.q_world_body_des = q;
+  o.attitude_error.setZero();
+  o.rate_cmd_body = c.rate_body_radps;
+  o.collective_thrust_n = c.collective_thrust_n;
+  rateLoopAndAllocation(state.omega_body, o);
   return o;
 }
 

@@ -97,6 +97,7 @@ void Flight::init() {
   log_ticks_ = periodTicks(params_.log_rate_hz, dt_, "sim.log_rate_hz");
 
   camera_on_ = pilot_->usesCamera();
+  rates_ = pilot_->fliesRates();
   // The net rule is an interception rule: pilots without the camera (hover,
   // waypoints) fly past an intangible target, as under the box rule.
   net_rule_ = params_.outcome.catch_rule == OutcomeParams::CatchRule::kNet && camera_on_;
@@ -338,6 +339,9 @@ void Flight::reset(std::uint64_t seed) {
     estimator_ = std::make_unique<estimation::TargetEstimator>(ep, params_.perception.intrinsics);
   }
   pilot_track_ = estimation::TargetTrack{};
+  // A rate pilot that gives no set point at its first call hovers level.
+  rate_cmd_ = control::RateThrustCommand{};
+  rate_cmd_.collective_thrust_n = world_->vehicle().mass_kg * world_->vehicle().gravity_mps2;
 
   PilotSetup setup;
   setup.t_s = 0.0;
@@ -428,20 +432,21 @@ bool Flight::step() {
       in.target = pilot_track_.status != estimation::TrackStatus::kNone ? &pilot_track_ : nullptr;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const bool planned = pilot_->plan(in, plan_);
+    const bool planned = rates_ ? pilot_->command(in, rate_cmd_) : pilot_->plan(in, plan_);
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
     have_fresh_ = false;
-    if (planned) controller_->setTrajectory(plan_);
+    const bool new_trajectory = planned && !rates_;
+    if (new_trajectory) controller_->setTrajectory(plan_);
     PilotCall call;
     call.t_s = t;
-    call.new_trajectory = planned;
+    call.new_trajectory = new_trajectory;
     call.trajectory = &controller_->trajectory();
     call.wall_us = us;
     for (FlightObserver* o : observers_) o->onPilotCall(*this, call);
   }
 
   if (k % ctrl_ticks_ == 0) {
-    const control::ControlOutput& u = controller_->update(state_, t);
+    const control::ControlOutput& u = rates_ ? controller_->updateRates(state_, rate_cmd_) : controller_->update(state_, t);
     const bool motors_off = params_.motors_off_at_s >= 0.0 && t >= params_.motors_off_at_s;
     sim::RotorArray cmd;
     for (int i = 0; i < sim::kNumRotors; ++i) cmd[i] = motors_off ? 0.0 : u.rotor_thrust_n[i];

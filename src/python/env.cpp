@@ -49,14 +49,16 @@ const std::array<ObsElement, kObsSize>& observationLayout() {
 
 std::uint64_t nextEpisodeSeed(std::uint64_t seed) { return deriveSeed(seed, 1); }
 
-EnvCore::EnvCore(const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s)
+EnvCore::EnvCore(const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s,
+                 ActionKind action)
     : scenario_(experiments::loadScenario(scenario, sets)) {
-  auto pilot = std::make_unique<ActionPilot>();
+  auto pilot = std::make_unique<ActionPilot>(action, scenario_.controller.rate_limit_radps);
   pilot_ = pilot.get();
   scenario_.pilot.kind = pilot->kind();
   noteFlight(scenario_);
   flight_ = experiments::makeFlight(scenario_, false, std::move(pilot));
   period_ticks_ = flight_->pilotPeriodTicks();
+  pilot_->actionBounds(flight_->envelope(), action_low_, action_high_);
   if (max_episode_s > 0.0) {
     limit_ticks_ = static_cast<std::uint64_t>(std::ceil(max_episode_s / flight_->timestep_s() - 1e-9));
   }
@@ -78,7 +80,7 @@ void EnvCore::reset(std::uint64_t seed) {
   observe();
 }
 
-void EnvCore::step(const Vec3& action) {
+void EnvCore::step(const Action& action) {
   if (!started_) throw std::logic_error("env: step() before reset()");
   if (done()) throw std::logic_error("env: step() after the episode ended (terminated or truncated): call reset()");
   pilot_->setAction(action);

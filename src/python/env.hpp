@@ -37,16 +37,17 @@ inline constexpr double kFailurePenalty = -100.0;
 
 class EnvCore {
  public:
-  /// The scenario's flight with an ActionPilot; sets must already hold
-  /// sim.planner_rate_hz (the action rate). max_episode_s <= 0: the
+  /// The scenario's flight with an ActionPilot of `action`; sets must already
+  /// hold sim.planner_rate_hz (the action rate). max_episode_s <= 0: the
   /// scenario's duration only. Throws ConfigError.
-  EnvCore(const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s);
+  EnvCore(const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s,
+          ActionKind action = ActionKind::kAcceleration);
 
   /// Starts an episode with `seed`; the observation is that at t = 0.
   void reset(std::uint64_t seed);
   /// Sets the action, flies one action period (or until the flight ends) and
   /// computes observation, reward, terminated and truncated.
-  void step(const Vec3& action);
+  void step(const Action& action);
 
   bool started() const { return started_; }
   bool done() const { return terminated_ || truncated_; }
@@ -61,8 +62,14 @@ class EnvCore {
   Vec3 targetPosition() const { return flight_->targetPosition(); }
   Vec3 carrierPosition() const { return flight_->world().carrierState().p_world; }
   double distance_m() const { return distance_m_; }
-  Vec3 appliedAction() const { return pilot_->appliedAction(); }
-  const AccelerationEnvelope& envelope() const { return pilot_->envelope(); }
+  Action appliedAction() const { return pilot_->appliedAction(); }
+  ActionKind actionKind() const { return pilot_->actionKind(); }
+  int actionSize() const { return python::actionSize(actionKind()); }
+  /// The action space's box (first actionSize() elements), from the nominal envelope.
+  const Action& actionLow() const { return action_low_; }
+  const Action& actionHigh() const { return action_high_; }
+  /// The envelope the pilot was last told (before the first reset: the nominal one).
+  const AccelerationEnvelope& envelope() const { return flight_->envelope(); }
   double actionPeriod_s() const { return static_cast<double>(period_ticks_) * flight_->timestep_s(); }
   double episodeLimit_s() const;
   long episodeSteps() const { return steps_; }
@@ -77,6 +84,7 @@ class EnvCore {
   std::unique_ptr<flight::Flight> flight_;
   ActionPilot* pilot_ = nullptr;  // owned by flight_
   std::uint64_t period_ticks_ = 1;
+  Action action_low_ = Action::Zero(), action_high_ = Action::Zero();
   std::uint64_t limit_ticks_ = 0;  // 0: none but the scenario's
   bool started_ = false, terminated_ = false, truncated_ = false;
   std::uint64_t seed_ = 0;

@@ -26,12 +26,37 @@ py::array_t<double> vec3(const Vec3& v) {
   return a;
 }
 
-Vec3 actionOf(const py::handle& h) {
+/// The first `size` elements of an action as a Python array.
+py::array_t<double> actionArray(const Action& a, int size) { return py::array_t<double>(size, a.data()); }
+
+/// What one action holds, for the errors: "[ax, ay, az] (...)" or "[p, q, r, thrust] (...)".
+std::string actionLayout(ActionKind kind) {
+  return kind == ActionKind::kAcceleration
+             ? "[ax, ay, az] (m/s², world frame)"
+             : "[p, q, r, thrust] (body rates rad/s, collective thrust per unit mass m/s²)";
+}
+
+ActionKind actionKindArg(const std::string& name) {
+  try {
+    return actionKindOf(name);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
+}
+
+Action actionOf(const py::handle& h, ActionKind kind) {
+  const int n = actionSize(kind);
   const Array a = Array::ensure(h);
-  if (!a || a.size() != 3) throw py::value_error("action: expected [ax, ay, az] (3 numbers, m/s², world frame)");
-  const Vec3 v(a.data()[0], a.data()[1], a.data()[2]);
-  if (!v.allFinite()) throw py::value_error("action: must be finite, got [" + std::to_string(v.x()) + ", " +
-                                            std::to_string(v.y()) + ", " + std::to_string(v.z()) + "]");
+  if (!a || a.size() != n) {
+    throw py::value_error("action: expected shape (" + std::to_string(n) + ",): " + actionLayout(kind));
+  }
+  Action v = Action::Zero();
+  for (int i = 0; i < n; ++i) v(i) = a.data()[i];
+  if (!v.allFinite()) {
+    std::string list;
+    for (int i = 0; i < n; ++i) list += (i ? ", " : "") + std::to_string(v(i));
+    throw py::value_error("action: must be finite, got [" + list + "]");
+  }
   return v;
 }
 
@@ -42,7 +67,9 @@ struct EnvInfo {
   bool terminated = false, truncated = false;
   long episode_steps = 0;
   std::uint64_t seed = 0;
-  Vec3 target = Vec3::Zero(), carrier = Vec3::Zero(), applied = Vec3::Zero();
+  Vec3 target = Vec3::Zero(), carrier = Vec3::Zero();
+  Action applied = Action::Zero();
+  int action_size = 3;
   std::array<double, kObsSize> obs{};
 };
 
@@ -61,6 +88,7 @@ EnvInfo infoOf(const EnvCore& e) {
   i.target = e.targetPosition();
   i.carrier = e.carrierPosition();
   i.applied = e.appliedAction();
+  i.action_size = e.actionSize();
   i.obs = e.obs();
   return i;
 }
@@ -72,7 +100,7 @@ py::dict infoDict(const EnvInfo& i) {
   d["target_position"] = vec3(i.target);
   d["carrier_position"] = vec3(i.carrier);
   d["distance_m"] = i.distance_m;
-  d["applied_action"] = vec3(i.applied);
+  d["applied_action"] = actionArray(i.applied, i.action_size);
   d["seed"] = i.seed;
   d["episode_steps"] = i.episode_steps;
   d["episode_return"] = i.episode_return;
@@ -91,6 +119,9 @@ py::dict envelopeDict(const AccelerationEnvelope& e) {
   d["horizontal_max_mps2"] = e.horizontal_max_mps2();
   d["max_tilt_rad"] = e.max_tilt_rad;
   d["mass_kg"] = e.mass_kg;
+  d["gravity_mps2"] = e.gravity_mps2;
+  d["thrust_min_n"] = e.thrust_min_n;  // collective limits of the controller, N
+  d["thrust_max_n"] = e.thrust_max_n;
   return d;
 }
 
@@ -120,10 +151,11 @@ py::object outcomeName(const char* name) {
 /// is always on thread i % threads (each flight's OSMesa context stays on one thread).
 class VecEnv {
  public:
-  VecEnv(int n, int threads, const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s)
-      : team_(threads) {
+  VecEnv(int n, int threads, const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s,
+         ActionKind action)
+      : team_(threads), action_(action) {
     if (n < 1) throw py::value_error("n: must be at least 1, got " + std::to_string(n));
-    for (int i = 0; i < n; ++i) envs_.push_back(std::make_unique<EnvCore>(scenario, sets, max_episode_s));
+    for (int i = 0; i < n; ++i) envs_.push_back(std::make_unique<EnvCore>(scenario, sets, max_episode_s, action));
     pinned_ = envs_.front()->scenario().perception.detector == flight::PerceptionParams::Detector::kRendered;
     finals_.resize(static_cast<std::size_t>(n));
     claimed_ = std::vector<std::atomic<bool>>(static_cast<std::size_t>(n));
@@ -139,7 +171,7 @@ class VecEnv {
     if (seeds.size() != envs_.size()) {
       throw py::value_error("seeds: expected " + std::to_string(envs_.size()) + ", got " + std::to_string(seeds.size()));
     }
-    Rows rows(envs_.size());
+    Rows rows(envs_.size(), actionSize(action_));
     {
       py::gil_scoped_release nogil;
       forEachEnv([&](std::size_t i) {
@@ -154,18 +186,20 @@ class VecEnv {
   py::tuple step(const py::handle& actions_obj) {
     const Array a = Array::ensure(actions_obj);
     const auto n = static_cast<py::ssize_t>(envs_.size());
-    if (!a || a.ndim() != 2 || a.shape(0) != n || a.shape(1) != 3) {
-      throw py::value_error("actions: expected shape (" + std::to_string(n) + ", 3): one [ax, ay, az] per env");
+    const int m = actionSize(action_);
+    if (!a || a.ndim() != 2 || a.shape(0) != n || a.shape(1) != m) {
+      throw py::value_error("actions: expected shape (" + std::to_string(n) + ", " + std::to_string(m) + "): one " +
+                            actionLayout(action_) + " per env");
     }
-    std::vector<Vec3> acts(envs_.size());
+    std::vector<Action> acts(envs_.size(), Action::Zero());
     for (std::size_t i = 0; i < envs_.size(); ++i) {
-      acts[i] = Vec3(a.data()[3 * i], a.data()[3 * i + 1], a.data()[3 * i + 2]);
+      for (int j = 0; j < m; ++j) acts[i](j) = a.data()[static_cast<std::size_t>(m) * i + static_cast<std::size_t>(j)];
       if (!acts[i].allFinite()) throw py::value_error("actions: row " + std::to_string(i) + " is not finite");
       if (!envs_[i]->started()) throw py::value_error("env: step() before reset()");
     }
     // Every output array is made here, with the GIL; the threads fill their
     // envs' rows without it, so only the dict and the outcome names stay serial.
-    Rows rows(envs_.size());
+    Rows rows(envs_.size(), m);
     {
       py::gil_scoped_release nogil;
       forEachEnv([&](std::size_t i) {
@@ -190,10 +224,10 @@ class VecEnv {
   /// The arrays one reset/step returns; write() fills env i's row of each and
   /// holds no Python object, so the threads call it without the GIL.
   struct Rows {
-    explicit Rows(std::size_t n_envs)
-        : n(static_cast<py::ssize_t>(n_envs)),
+    Rows(std::size_t n_envs, int action_size)
+        : n(static_cast<py::ssize_t>(n_envs)), m(action_size),
           obs({n, static_cast<py::ssize_t>(kObsSize)}), rewards(n), time_s(n), distance(n), ret(n),
-          target({n, py::ssize_t(3)}), carrier({n, py::ssize_t(3)}), applied({n, py::ssize_t(3)}),
+          target({n, py::ssize_t(3)}), carrier({n, py::ssize_t(3)}), applied({n, py::ssize_t(m)}),
           terminated(n), truncated(n), seed(n), steps(n), outcome(n_envs, nullptr),
           obs_p(obs.mutable_data()), rewards_p(rewards.mutable_data()), time_p(time_s.mutable_data()),
           distance_p(distance.mutable_data()), ret_p(ret.mutable_data()), target_p(target.mutable_data()),
@@ -212,15 +246,17 @@ class VecEnv {
       seed_p[i] = e.seed();
       steps_p[i] = e.episodeSteps();
       outcome[i] = e.outcome();
-      const Vec3 tp = e.targetPosition(), cp = e.carrierPosition(), ap = e.appliedAction();
+      const Vec3 tp = e.targetPosition(), cp = e.carrierPosition();
       for (int j = 0; j < 3; ++j) {
         target_p[3 * i + j] = tp[j];
         carrier_p[3 * i + j] = cp[j];
-        applied_p[3 * i + j] = ap[j];
       }
+      const Action ap = e.appliedAction();
+      for (int j = 0; j < m; ++j) applied_p[static_cast<std::size_t>(m) * i + static_cast<std::size_t>(j)] = ap[j];
     }
 
     py::ssize_t n;
+    int m;  // action size
     py::array_t<double> obs, rewards, time_s, distance, ret, target, carrier, applied;
     py::array_t<bool> terminated, truncated;
     py::array_t<std::uint64_t> seed;
@@ -286,6 +322,7 @@ class VecEnv {
   }
 
   ThreadTeam team_;
+  ActionKind action_;
   std::vector<std::unique_ptr<EnvCore>> envs_;
   std::vector<EnvInfo> finals_;
   std::vector<char> final_;
@@ -306,8 +343,10 @@ void bindEnv(py::module_& m) {
   m.attr("FAILURE_PENALTY") = kFailurePenalty;
 
   py::class_<EnvCore>(m, "Env")
-      .def(py::init<const std::string&, const std::vector<std::string>&, double>(), py::arg("scenario"), py::arg("sets"),
-           py::arg("max_episode_s"))
+      .def(py::init([](const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s,
+                       const std::string& action) {
+             return std::make_unique<EnvCore>(scenario, sets, max_episode_s, actionKindArg(action));
+           }), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"), py::arg("action") = "acceleration")
       .def("reset", [](EnvCore& e, std::uint64_t seed) {
              {
                py::gil_scoped_release nogil;
@@ -316,7 +355,7 @@ void bindEnv(py::module_& m) {
              return py::make_tuple(obsArray(e.obs()), infoDict(infoOf(e)));
            }, py::arg("seed"))
       .def("step", [](EnvCore& e, const py::handle& action) {
-             const Vec3 a = actionOf(action);
+             const Action a = actionOf(action, e.actionKind());
              if (!e.started()) throw py::value_error("env: step() before reset()");
              if (e.done()) throw py::value_error("env: step() after the episode ended (terminated or truncated): call reset()");
              {
@@ -326,6 +365,9 @@ void bindEnv(py::module_& m) {
              return py::make_tuple(obsArray(e.obs()), e.reward(), e.terminated(), e.truncated(), infoDict(infoOf(e)));
            }, py::arg("action"))
       .def_property_readonly("envelope", [](const EnvCore& e) { return envelopeDict(e.envelope()); })
+      .def_property_readonly("action", [](const EnvCore& e) { return actionKindName(e.actionKind()); })
+      .def_property_readonly("action_low", [](const EnvCore& e) { return actionArray(e.actionLow(), e.actionSize()); })
+      .def_property_readonly("action_high", [](const EnvCore& e) { return actionArray(e.actionHigh(), e.actionSize()); })
       .def_property_readonly("action_period_s", &EnvCore::actionPeriod_s)
       .def_property_readonly("episode_limit_s", &EnvCore::episodeLimit_s)
       .def_property_readonly("scenario_seed", [](const EnvCore& e) { return e.scenario().seed; })
@@ -335,13 +377,20 @@ void bindEnv(py::module_& m) {
       .def_property_readonly("done", &EnvCore::done);
 
   py::class_<VecEnv>(m, "VecEnv")
-      .def(py::init<int, int, const std::string&, const std::vector<std::string>&, double>(), py::arg("n"),
-           py::arg("threads"), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"))
+      .def(py::init([](int n, int threads, const std::string& scenario, const std::vector<std::string>& sets,
+                       double max_episode_s, const std::string& action) {
+             return std::make_unique<VecEnv>(n, threads, scenario, sets, max_episode_s, actionKindArg(action));
+           }), py::arg("n"), py::arg("threads"), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"),
+           py::arg("action") = "acceleration")
       .def("reset", &VecEnv::reset, py::arg("seeds"))
       .def("step", &VecEnv::step, py::arg("actions"))
       .def_property_readonly("n", &VecEnv::size)
       .def_property_readonly("threads", &VecEnv::threads)
       .def_property_readonly("envelope", [](VecEnv& v) { return envelopeDict(v.env(0).envelope()); })
+      .def_property_readonly("action", [](VecEnv& v) { return actionKindName(v.env(0).actionKind()); })
+      .def_property_readonly("action_low", [](VecEnv& v) { return actionArray(v.env(0).actionLow(), v.env(0).actionSize()); })
+      .def_property_readonly("action_high",
+                             [](VecEnv& v) { return actionArray(v.env(0).actionHigh(), v.env(0).actionSize()); })
       .def_property_readonly("action_period_s", [](VecEnv& v) { return v.env(0).actionPeriod_s(); })
       .def_property_readonly("episode_limit_s", [](VecEnv& v) { return v.env(0).episodeLimit_s(); })
       .def_property_readonly("scenario_seed", [](VecEnv& v) { return v.env(0).scenario().seed; });

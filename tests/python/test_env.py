@@ -100,10 +100,10 @@ def test_bad_actions_and_arguments_raise():
     env.reset(seed=1)
     with pytest.raises(ValueError, match="action: must be finite"):
         env.step([np.nan, 0, 0])
-    with pytest.raises(ValueError, match=r"action: expected \[ax, ay, az\]"):
+    with pytest.raises(ValueError, match=r"action: expected shape \(3,\): \[ax, ay, az\]"):
         env.step([1.0, 2.0])
-    with pytest.raises(ValueError, match="action: must be 'acceleration'"):
-        CatchEnv(LINEAR, overrides=ANALYTIC, action="body_rate")
+    with pytest.raises(ValueError, match="action: must be 'acceleration' or 'body_rate'"):
+        CatchEnv(LINEAR, overrides=ANALYTIC, action="thrust")
     with pytest.raises(ValueError, match="action_rate_hz"):
         CatchEnv(LINEAR, overrides=ANALYTIC, action_rate_hz=-5)
     with pytest.raises(rmpcatch.ConfigError, match=r"sim\.planner_rate_hz: must divide the physics rate"):

@@ -31,6 +31,13 @@ struct ControlOutput {
   bool saturated() const { return thrust_limited || allocation.saturated(); }
 };
 
+/// A set point for the body-rate loop alone (docs/CONTROLLER.md "Direct rate
+/// path"): what a pilot that flies rates instead of trajectories asks for.
+struct RateThrustCommand {
+  Vec3 rate_body_radps = Vec3::Zero();  ///< ω_cmd, body frame (x forward, y left, z up), rad/s
+  double collective_thrust_n = 0.0;     ///< along body +z, N
+};
+
 class TrackingController {
  public:
   /// Throws std::invalid_argument for out-of-range params or an airframe the
@@ -44,6 +51,18 @@ class TrackingController {
 
   /// One control step at simulation time t_s (the trajectory's time base).
   const ControlOutput& update(const CarrierState& state, double t_s);
+
+  /// One control step of the rate loop and the allocation only (cascade stages
+  /// 5, 6 and 8): the position/velocity and attitude loops are bypassed, the
+  /// integral is left as it is. `command` is clamped first (clampRates). The
+  /// output's reference is the carrier's own state (there is none to track),
+  /// accel_cmd_world the acceleration the commanded thrust gives along the
+  /// current body z, q_world_body_des the current attitude.
+  const ControlOutput& updateRates(const CarrierState& state, const RateThrustCommand& command);
+  /// `command` as updateRates flies it: each rate into ±rate_limit_radps, the
+  /// thrust into [0, collective max] (the agent owns the thrust: the collective
+  /// minimum, an altitude safety limit of the position loop, does not apply).
+  RateThrustCommand clampRates(const RateThrustCommand& command) const;
 
   /// Clears the integral and the hold point (e.g. at the start of a flight).
   /// Rotor efficiencies are kept: a new flight sets them again.
@@ -70,6 +89,8 @@ class TrackingController {
 
  private:
   TrajectoryPoint reference(const CarrierState& state, double t_s);
+  /// Stages 5, 6 and 8 from o.rate_cmd_body and o.collective_thrust_n.
+  void rateLoopAndAllocation(const Vec3& omega_body, ControlOutput& o);
 
   ControllerParams params_;
   VehicleParams vehicle_;

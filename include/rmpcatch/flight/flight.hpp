@@ -13,7 +13,8 @@
 //      detection for outcome.lost_after_s → `lost`, the flight ends here;
 //   2. pilot, every pilot period: sees the freshest delivered detection and
 //      may replace the controller's trajectory;
-//   3. controller, every control period: rotor commands from the state at k;
+//   3. controller, every control period: rotor commands from the state at k
+//      (a rate pilot's set point through the rate loop only: Pilot::fliesRates);
 //   4. observers' onTick;
 //   5. physics step, target step; then the end rules on the new state:
 //      diverged, crashed, caught (pilots that use the camera, catching on).
@@ -165,6 +166,9 @@ class Flight {
   const AccelerationEnvelope& envelope() const { return envelope_; }
   /// The configured rotor failures in the order of their ticks.
   const std::vector<ScheduledRotorFailure>& rotorFailures() const { return rotor_failures_; }
+  /// Does the pilot fly body rates (Pilot::fliesRates), and the set point it last gave.
+  bool fliesRates() const { return rates_; }
+  const control::RateThrustCommand& rateCommand() const { return rate_cmd_; }
   /// The trajectory the controller flies now.
   const Trajectory& activeTrajectory() const { return controller_->trajectory(); }
   /// Camera: does it run in this flight, the last frame as measured (noisy),
@@ -256,6 +260,8 @@ class Flight {
   CarrierState truth_;
   std::unique_ptr<perception::OdometryNoise> odometry_;  // null: state_ = truth_
   Trajectory plan_;                    // the pilot's output buffer
+  bool rates_ = false;                 // the pilot flies rates: rate_cmd_, not plan_
+  control::RateThrustCommand rate_cmd_;
   Detection last_frame_;
   bool have_fresh_ = false;
   Detection fresh_;                    // delivered since the last pilot call

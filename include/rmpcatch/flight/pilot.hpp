@@ -2,6 +2,9 @@
 // A pilot makes the carrier's reference trajectory. The flight calls it at the
 // pilot rate (sim.planner_rate_hz) with what the carrier knows at that moment;
 // the tracking controller flies whatever trajectory the pilot last returned.
+// A rate pilot (fliesRates()) instead returns a body-rate + collective-thrust
+// set point, which the controller's rate loop flies directly (no trajectory,
+// no position or attitude loop: docs/CONTROLLER.md "Direct rate path").
 // Pilots are chosen by name from one registry (pilot_registry.cpp); adding one
 // is a file with the class and one line there (docs/PILOTS.md).
 #include <functional>
@@ -11,6 +14,7 @@
 
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/control/envelope.hpp"
+#include "rmpcatch/control/tracking_controller.hpp"
 #include "rmpcatch/estimation/target_estimator.hpp"
 #include "rmpcatch/flight/params.hpp"
 
@@ -56,6 +60,17 @@ class Pilot {
   /// One call at input.t_s. Returns true when `out` holds a new trajectory for
   /// the controller (its storage may be reused); false keeps the current one.
   virtual bool plan(const PilotInput& input, Trajectory& out) = 0;
+  /// Does this pilot fly body rates and collective thrust (command()) instead
+  /// of trajectories (plan())? Fixed for a pilot; the flight asks once.
+  virtual bool fliesRates() const { return false; }
+  /// Rate pilots: called instead of plan(), at the same times with the same
+  /// input. Returns true when `out` holds a new set point; false keeps the
+  /// current one (at the start of a flight: zero rates, thrust m g). The
+  /// controller flies it at its own rate until the next call.
+  virtual bool command(const PilotInput& input, control::RateThrustCommand& out) {
+    (void)input, (void)out;
+    return false;
+  }
   /// The airframe's envelope changed mid-flight (a detected rotor failure:
   /// docs/PILOTS.md); called before the next plan(). Pilots that keep their
   /// plans inside PilotSetup::envelope take the new one; the default ignores it.
