@@ -119,6 +119,7 @@ TEST(RatePilot, RatesBeyondTheLimitAreClampedToIt) {
   EXPECT_EQ(f.control().rate_cmd_body, Vec3(limit.x(), 0.0, -limit.z()));
   EXPECT_NEAR(r.mean_omega.x(), limit.x(), 0.05 * limit.x());
   EXPECT_LT(r.max_abs_omega.x(), 1.1 * limit.x());  // never near the 3x asked for
+  EXPECT_LT(r.max_abs_omega.z(), 1.1 * limit.z());
 }
 
 TEST(RatePilot, ThrustIsClampedIntoZeroToTheCollectiveLimit) {

@@ -75,7 +75,9 @@ def test_roll_rate_command_is_flown_and_more_thrust_climbs():
     obs0, _ = env.reset(seed=3)
     for _ in range(25):
         obs, *_ = env.step([0.0, 0.0, 0.0, 12.0])
-    assert obs[2] > obs0[2] + 0.5 and obs[5] > 0.5  # 2.2 m/s² up for 0.5 s
+    a_up = 12.0 - env.envelope["gravity_mps2"]  # 2.19 m/s² for 0.5 s (less the motors' lag)
+    assert obs[2] - obs0[2] == pytest.approx(0.5 * a_up * 0.5**2, rel=0.1)
+    assert obs[5] == pytest.approx(a_up * 0.5, rel=0.1)
 
 
 def rollout(env, seed, actions):
