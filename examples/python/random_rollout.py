@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Random actions in rmpcatch.env.CatchEnv: prints each episode's return.
 
-Each step samples an acceleration set point from the action space (seeded),
-flies it for one action period (1/50 s) and adds up the reward. Random actions
+Each step samples a set point from the action space (seeded): an acceleration,
+or with --action body_rate body rates and a collective thrust; it flies it for
+one action period (1/50 s) and adds up the reward. Random actions
 do not catch anything: the point is the loop, the seeding and the numbers.
 
     PYTHONPATH=build/python python3 examples/python/random_rollout.py --episodes 3 --steps 200 --seed 1
@@ -17,9 +18,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_SCENARIO = os.path.join(HERE, "..", "..", "config", "scenarios", "catch_linear_2ms.yaml")
 
 
-def rollout(episodes=3, steps=200, seed=1, scenario=DEFAULT_SCENARIO, detector="analytic"):
+def rollout(episodes=3, steps=200, seed=1, scenario=DEFAULT_SCENARIO, detector="analytic", action="acceleration"):
     """[(episode return, outcome, steps flown, seed)] of `episodes` random-action episodes."""
-    env = CatchEnv(scenario, overrides={"detector.kind": detector})
+    env = CatchEnv(scenario, overrides={"detector.kind": detector}, action=action)
     env.action_space.seed(seed)
     results = []
     for episode in range(episodes):
@@ -41,8 +42,10 @@ def main():
     ap.add_argument("--seed", type=int, default=1, help="episode i is flown with seed + i; actions from this seed")
     ap.add_argument("--scenario", default=DEFAULT_SCENARIO)
     ap.add_argument("--detector", default="analytic", choices=["analytic", "rendered"])
+    ap.add_argument("--action", default="acceleration", choices=["acceleration", "body_rate"])
     a = ap.parse_args()
-    for i, (ret, outcome, n, seed) in enumerate(rollout(a.episodes, a.steps, a.seed, a.scenario, a.detector)):
+    results = rollout(a.episodes, a.steps, a.seed, a.scenario, a.detector, a.action)
+    for i, (ret, outcome, n, seed) in enumerate(results):
         print(f"episode {i} (seed {seed}): return {ret:.3f} after {n} steps, outcome {outcome}")
 
 

@@ -21,6 +21,13 @@ def test_random_rollout_prints_reproducible_episode_returns():
     assert again[0][3] == 3 and again[1][3] == 4
 
 
+def test_random_rollout_with_body_rate_actions():
+    cmd = [sys.executable, example_path("random_rollout.py"), "--episodes", "1", "--steps", "30", "--action", "body_rate"]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert re.match(r"episode 0 \(seed 1\): return -?\d+\.\d+ after \d+ steps, outcome \w+", r.stdout), r.stdout
+
+
 def test_compare_campaigns_runs_as_a_script(tmp_path):
     a, b = (os.path.join(SOURCE_DIR, "docs", "results", d) for d in ("thesis_follow", "ours_follow"))
     out = tmp_path / "fig.png"
