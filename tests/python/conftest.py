@@ -36,6 +36,25 @@ def run_cli(exe, *args, check=True):
     return r
 
 
+def single_envs_rollout(make_env, n, seed, actions):
+    """What VecCatchEnv must give: n envs from make_env(), env i seeded seed + i,
+    reset() without a seed when done. Returns the first observations and, per
+    step, per env (obs, reward, terminated, truncated, final obs or None, info)."""
+    envs = [make_env() for _ in range(n)]
+    obs = [e.reset(seed=seed + i)[0] for i, e in enumerate(envs)]
+    rows = []
+    for a in actions:
+        step = []
+        for i, e in enumerate(envs):
+            o, r, term, trunc, info = e.step(a[i])
+            final = o if (term or trunc) else None
+            if term or trunc:
+                o, _ = e.reset()
+            step.append((o, r, term, trunc, final, info))
+        rows.append(step)
+    return obs, rows
+
+
 def example_path(name):
     return os.path.join(EXAMPLES, name)
 

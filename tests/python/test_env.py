@@ -6,7 +6,7 @@ import pytest
 import rmpcatch
 from rmpcatch.env import CatchEnv, VecCatchEnv, OBSERVATION_NAMES, CAUGHT_BONUS, FAILURE_PENALTY
 
-from conftest import ANALYTIC, scenario
+from conftest import ANALYTIC, scenario, single_envs_rollout
 
 LINEAR = scenario("catch_linear_2ms")
 
@@ -210,27 +210,10 @@ def test_reset_without_a_seed_follows_the_seed_chain():
     assert info["seed"] == rmpcatch.env.next_episode_seed(50)
 
 
-def single_envs_rollout(n, seed, actions, max_episode_s):
-    """What VecCatchEnv must give: n CatchEnvs, env i seeded seed + i, reset() without a seed when done."""
-    envs = [make(max_episode_s=max_episode_s) for _ in range(n)]
-    obs = [e.reset(seed=seed + i)[0] for i, e in enumerate(envs)]
-    rows = []
-    for a in actions:
-        step = []
-        for i, e in enumerate(envs):
-            o, r, term, trunc, info = e.step(a[i])
-            final = o if (term or trunc) else None
-            if term or trunc:
-                o, _ = e.reset()
-            step.append((o, r, term, trunc, final, info["outcome"]))
-        rows.append(step)
-    return obs, rows
-
-
 def test_vector_env_equals_single_envs_whatever_the_threads():
     n, seed, limit = 3, 21, 0.3  # 15 steps an episode: auto-resets happen
     actions = np.random.default_rng(5).uniform(-4, 4, size=(40, n, 3))
-    obs0, rows = single_envs_rollout(n, seed, actions, limit)
+    obs0, rows = single_envs_rollout(lambda: make(max_episode_s=limit), n, seed, actions)
     for threads in (1, 2):
         v = VecCatchEnv(n, overrides=ANALYTIC, scenario=LINEAR, max_episode_s=limit, threads=threads)
         assert v.threads == threads and v.num_envs == n
@@ -241,14 +224,14 @@ def test_vector_env_equals_single_envs_whatever_the_threads():
         for a, want in zip(actions, rows):
             o, r, term, trunc, info = v.step(a)
             assert o.shape == (n, 25) and r.shape == (n,)
-            for i, (wo, wr, wterm, wtrunc, wfinal, woutcome) in enumerate(want):
+            for i, (wo, wr, wterm, wtrunc, wfinal, winfo) in enumerate(want):
                 assert np.array_equal(o[i], wo) and r[i] == wr and term[i] == wterm and trunc[i] == wtrunc
                 if wfinal is not None:
                     finals += 1
                     assert info["final_observation"].shape == (n,) == info["final_info"].shape
                     assert info["_final_observation"][i]
                     assert np.array_equal(info["final_observation"][i], wfinal)
-                    assert info["final_info"][i]["outcome"] == woutcome
+                    assert info["final_info"][i]["outcome"] == winfo["outcome"]
                 elif "_final_observation" in info:
                     assert not info["_final_observation"][i] and info["final_observation"][i] is None
                 assert v.single_observation_space.contains(o[i])

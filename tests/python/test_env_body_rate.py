@@ -5,7 +5,7 @@ import pytest
 
 from rmpcatch.env import CatchEnv, VecCatchEnv
 
-from conftest import ANALYTIC, scenario
+from conftest import ANALYTIC, scenario, single_envs_rollout
 
 LINEAR = scenario("catch_linear_2ms")
 LIMIT = np.array([5.0, 5.0, 2.0])  # the default controller.rate_limit_radps
@@ -105,18 +105,7 @@ def test_same_seed_and_actions_give_identical_observations():
 def test_vector_env_equals_single_envs_on_1_and_2_threads():
     n, seed, limit = 2, 31, 0.3  # 15 steps an episode: auto-resets happen
     actions = np.random.default_rng(4).uniform([-2, -2, -1, 6.0], [2, 2, 1, 13.0], size=(35, n, 4))
-    singles = [make(max_episode_s=limit) for _ in range(n)]
-    want_obs = [e.reset(seed=seed + i)[0] for i, e in enumerate(singles)]
-    want = []
-    for a in actions:
-        row = []
-        for i, e in enumerate(singles):
-            o, r, term, trunc, info = e.step(a[i])
-            applied = info["applied_action"]
-            if term or trunc:
-                o, _ = e.reset()
-            row.append((o, r, term, trunc, applied))
-        want.append(row)
+    want_obs, want = single_envs_rollout(lambda: make(max_episode_s=limit), n, seed, actions)
     for threads in (1, 2):
         v = VecCatchEnv(n, scenario=LINEAR, overrides=ANALYTIC, action="body_rate", max_episode_s=limit,
                         threads=threads)
@@ -127,10 +116,10 @@ def test_vector_env_equals_single_envs_on_1_and_2_threads():
         assert np.array_equal(o, np.stack(want_obs)) and info["applied_action"].shape == (n, 4)
         for a, row in zip(actions, want):
             o, r, term, trunc, info = v.step(a)
-            for i, (wo, wr, wterm, wtrunc, wapplied) in enumerate(row):
+            for i, (wo, wr, wterm, wtrunc, _, winfo) in enumerate(row):
                 assert np.array_equal(o[i], wo) and r[i] == wr and term[i] == wterm and trunc[i] == wtrunc
                 if not (wterm or wtrunc):
-                    assert np.array_equal(info["applied_action"][i], wapplied)
+                    assert np.array_equal(info["applied_action"][i], winfo["applied_action"])
 
 
 def test_bad_actions_raise_value_errors_naming_the_shape():
