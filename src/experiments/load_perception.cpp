@@ -64,6 +64,10 @@ flight::PerceptionParams loadPerception(const ConfigNode& root) {
   r.occlusion_margin_m = det.getDouble("occlusion_margin_m", Range::atLeast(0.0));
   r.roi = det.getBool("roi");
   r.calibrate = det.getBool("calibrate");
+  // auto: dropped unless the thesis profile flies (its rule: every blob measured).
+  const std::string border = det.getEnum("border_blobs", {"auto", "keep", "drop"});
+  r.drop_border_blobs = border == "drop" ||
+      (border == "auto" && root.child("planner").getEnum("profile", {"thesis", "interceptor"}) != "thesis");
   r.shape.area_m2 = target.area_m2;
   const ConfigNode colour = det.child("colour");
   r.colour.min_r = colour.getInt("min_r", Range::closed(0, 255));

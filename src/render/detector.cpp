@@ -503,6 +503,7 @@ Detection RenderedDetector::fromBlob(const perception::Blob& blob, const Mat3& R
     info_.area_nominal_px = area_nominal_px;
   }
   if (!e.ok) return det;
+  if (p_.drop_border_blobs && blob.touches_border) return det;  // cut by the frame: no range
   const Eigen::Vector2d uv = nominal_.project(e.p_cam);
   det.u_px = uv.x();
   det.v_px = uv.y();

@@ -287,6 +287,13 @@ TEST(Config, CatchRuleAndDragFollowTheProfileUnlessSet) {
   EXPECT_TRUE(mixed.world.aero.enabled);
   EXPECT_FALSE(loadScenario("", {"vehicle.aerodynamics=off"}).world.aero.enabled);
   EXPECT_EQ(loadScenario("", {"outcome.catch_rule=box"}).outcome.catch_rule, Rule::kBox);
+  // Border-cut blobs: dropped in the interceptor profile's world, measured under the thesis's.
+  EXPECT_TRUE(def.perception.rendered.drop_border_blobs);
+  EXPECT_FALSE(thesis.perception.rendered.drop_border_blobs);
+  EXPECT_TRUE(loadScenario("", {"planner.profile=thesis", "detector.border_blobs=drop"}).perception.rendered.drop_border_blobs);
+  EXPECT_FALSE(loadScenario("", {"detector.border_blobs=keep"}).perception.rendered.drop_border_blobs);
+  EXPECT_EQ(errorOf([] { loadScenario("", {"detector.border_blobs=cut"}); }),
+            "--set: detector.border_blobs: must be one of {auto, keep, drop}, got 'cut'");
 }
 
 TEST(Config, WindKeysLoadAndAreChecked) {

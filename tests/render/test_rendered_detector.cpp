@@ -95,6 +95,38 @@ TEST(RenderedDetector, OutOfImageIsInvalid) {
   EXPECT_TRUE(rendered.detect(w, 0).valid);
 }
 
+// A blob cut by the frame's border measures too small, so its size-based range
+// reads far too long (the interceptor campaign's fast captures, seed 9011):
+// with drop_border_blobs such a frame is no detection; inside the frame both
+// settings give the same detection.
+TEST(RenderedDetector, ABlobCutByTheFrameBorderIsDroppedWhenAsked) {
+  sim::World w(test::worldParams());
+  Renderer& r = test::sharedRenderer(w.renderModel());
+  RenderedDetectorParams keep_p, drop_p;
+  drop_p.drop_border_blobs = true;
+  RenderedDetector keep(r, keep_p), drop(r, drop_p);
+  // 5 m above, u = 1140 · 4.43 / 5 ≈ 1010 px: the ~45 px wide image of the
+  // target crosses the border at u = 1024 px.
+  test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(4.43, 0, 15));
+  const Detection k = keep.detect(w, 0);
+  ASSERT_TRUE(keep.lastBlob().found);
+  EXPECT_TRUE(keep.lastBlob().touches_border);
+  ASSERT_TRUE(k.valid);
+  const double true_d = std::hypot(4.43, 5.0);
+  EXPECT_GT(k.d_m, 1.15 * true_d) << "the cut blob's range, " << k.d_m << " m for " << true_d << " m";
+  EXPECT_FALSE(drop.detect(w, 0).valid);
+  EXPECT_TRUE(drop.lastBlob().touches_border);
+  // Inside the frame (u = 684 px): the same detection either way.
+  test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(3, 0, 15));
+  const Detection ki = keep.detect(w, 0), di = drop.detect(w, 0);
+  ASSERT_TRUE(ki.valid);
+  ASSERT_TRUE(di.valid);
+  EXPECT_FALSE(drop.lastBlob().touches_border);
+  EXPECT_EQ(ki.u_px, di.u_px);
+  EXPECT_EQ(ki.v_px, di.v_px);
+  EXPECT_EQ(ki.d_m, di.d_m);
+}
+
 TEST(RenderedDetector, BeyondMaximumRangeIsInvalid) {
   sim::World w(test::worldParams());
   RenderedDetector rendered(test::sharedRenderer(w.renderModel()), RenderedDetectorParams{});

@@ -132,6 +132,11 @@ struct RenderedDetectorParams {
   /// Calibrate the target shape (polar moment, centroid height) from renders of
   /// the bound model; otherwise `shape` is used as given.
   bool calibrate = true;
+  /// A blob that touches the frame's border is cut by it: its centroid and
+  /// above all its size-based range are wrong (seen up to 3.5x too far).
+  /// true: such a frame is no detection; false (the thesis's rule): measured
+  /// like any other. Config `detector.border_blobs` (docs/PERCEPTION.md).
+  bool drop_border_blobs = false;
   perception::TargetShape shape;
 };
 
