@@ -134,13 +134,14 @@ const ControlOutput& TrackingController::updateRates(const CarrierState& state, 
   ControlOutput& o = out_;
   const RateThrustCommand c = clampRates(command);
   const Quat q = state.q_world_body.normalized();
+  const Mat3 r = q.toRotationMatrix();
   // No reference to track: the carrier's own state stands in, so that the
   // tracking errors observers compute from it read zero, not a stale trajectory.
   o.reference = TrajectoryPoint{};
   o.reference.p_world = state.p_world;
   o.reference.v_world = state.v_world;
-  o.reference.yaw_rad = yawOf(q.toRotationMatrix());
-  o.thrust_world_n = q.toRotationMatrix().col(2) * c.collective_thrust_n;
+  o.reference.yaw_rad = yawOf(r);
+  o.thrust_world_n = r.col(2) * c.collective_thrust_n;
   o.accel_cmd_world = o.thrust_world_n / vehicle_.mass_kg - Vec3(0.0, 0.0, vehicle_.gravity_mps2);
   o.accel_integral_world.setZero();
   o.thrust_limited = c.collective_thrust_n != command.collective_thrust_n;

@@ -6,7 +6,7 @@
 
 namespace rmpcatch::experiments {
 
-flight::PerceptionParams loadPerception(const ConfigNode& root) {
+flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_profile) {
   flight::PerceptionParams c;
   const ConfigNode cam = root.child("camera");
   c.intrinsics.width_px = cam.getInt("width_px", Range::closed(16, 8192));
@@ -66,8 +66,7 @@ flight::PerceptionParams loadPerception(const ConfigNode& root) {
   r.calibrate = det.getBool("calibrate");
   // auto: dropped unless the thesis profile flies (its rule: every blob measured).
   const std::string border = det.getEnum("border_blobs", {"auto", "keep", "drop"});
-  r.drop_border_blobs = border == "drop" ||
-      (border == "auto" && root.child("planner").getEnum("profile", {"thesis", "interceptor"}) != "thesis");
+  r.drop_border_blobs = border == "drop" || (border == "auto" && !thesis_profile);
   r.shape.area_m2 = target.area_m2;
   const ConfigNode colour = det.child("colour");
   r.colour.min_r = colour.getInt("min_r", Range::closed(0, 255));

@@ -250,7 +250,7 @@ ScenarioParams loadScenario(const Config& config) {
     s.planner.target_speed_mps = tp.kind == "stationary" ? 0.0 : tp.speed_mps;
   }
 
-  s.perception = loadPerception(root);
+  s.perception = loadPerception(root, thesis_profile);
   loadEstimator(root.child("estimator"), s.estimator);
   s.world.camera_fovy_deg = s.perception.fovyDeg();
   return s;

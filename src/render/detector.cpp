@@ -494,16 +494,16 @@ Detection RenderedDetector::detect(const sim::World& world, double t_s) {
 Detection RenderedDetector::fromBlob(const perception::Blob& blob, const Mat3& R, double t_s, bool record) {
   Detection det;
   det.t_s = t_s;
-  const perception::PlaneMoments pm = perception::planeMoments(blob, detect_, R);
-  const perception::TargetEstimate e = perception::estimateTarget(pm, shape_, R);
   const double s = nominal_.scaleTo(detect_);  // detection pixels per nominal pixel
   const double area_nominal_px = blob.pixel_count / (s * s);
   if (record) {
     info_.blob_pixels = blob.pixel_count;
     info_.area_nominal_px = area_nominal_px;
   }
-  if (!e.ok) return det;
   if (p_.drop_border_blobs && blob.touches_border) return det;  // cut by the frame: no range
+  const perception::PlaneMoments pm = perception::planeMoments(blob, detect_, R);
+  const perception::TargetEstimate e = perception::estimateTarget(pm, shape_, R);
+  if (!e.ok) return det;
   const Eigen::Vector2d uv = nominal_.project(e.p_cam);
   det.u_px = uv.x();
   det.v_px = uv.y();

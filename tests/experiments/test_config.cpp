@@ -195,7 +195,7 @@ TEST(Config, CatchingSwitchIsThePlannerKey) {
 }
 
 TEST(Config, PerceptionDefaultsGiveTheSpecCamera) {
-  const flight::PerceptionParams p = loadPerception(Config::defaults().root());
+  const flight::PerceptionParams p = loadPerception(Config::defaults().root(), false);
   EXPECT_EQ(p.intrinsics.width_px, 2048);
   EXPECT_EQ(p.intrinsics.height_px, 1536);
   EXPECT_EQ(p.intrinsics.fx_px, 1140.0);

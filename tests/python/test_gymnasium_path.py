@@ -46,7 +46,10 @@ STAND_IN = {
 PROBE = textwrap.dedent("""
     import json, sys
     import numpy as np
-    import gymnasium
+    try:
+        import gymnasium
+    except ImportError:
+        gymnasium = None
     from rmpcatch import env as E
 
     def flight(env):
@@ -60,13 +63,13 @@ PROBE = textwrap.dedent("""
     env = E.CatchEnv(overrides={"detector.kind": "analytic"})
     out = {
         "gym": E._gym is not None,
-        "is_gym_env": isinstance(env, gymnasium.Env),
-        "registered": gymnasium.REGISTERED,
+        "is_gym_env": gymnasium is not None and isinstance(env, gymnasium.Env),
+        "registered": gymnasium.REGISTERED if gymnasium else [],
         "action_box": type(env.action_space).__module__ + "." + type(env.action_space).__name__,
         "obs_box": type(env.observation_space).__module__ + "." + type(env.observation_space).__name__,
         "action_shape": list(env.action_space.shape),
         "flight": flight(env),
-        "reset_seeds": gymnasium.Env.reset_seeds,
+        "reset_seeds": gymnasium.Env.reset_seeds if gymnasium else [],
     }
     out["obs_in_space"] = bool(env.observation_space.contains(np.asarray(out["flight"][-1][:-1])))
     json.dump(out, sys.stdout)
@@ -74,7 +77,7 @@ PROBE = textwrap.dedent("""
 
 
 def _probe(pythonpath):
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(pythonpath))
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(pythonpath + _build_path()))
     r = subprocess.run([sys.executable, "-c", PROBE], capture_output=True, text=True, env=env, timeout=300)
     assert r.returncode == 0, r.stderr
     return json.loads(r.stdout)
@@ -84,12 +87,16 @@ def _build_path():
     return [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
 
 
+def _package(folder, files):
+    """A `gymnasium` package of `files` (name -> text) in folder; returns folder."""
+    (folder / "gymnasium").mkdir(parents=True)
+    for name, text in files.items():
+        (folder / "gymnasium" / name).write_text(text)
+    return str(folder)
+
+
 def test_with_gymnasium_catchenv_is_a_registered_gymnasium_env_with_box_spaces(tmp_path):
-    pkg = tmp_path / "gymnasium"
-    pkg.mkdir()
-    for name, text in STAND_IN.items():
-        (pkg / name).write_text(text)
-    got = _probe([str(tmp_path)] + _build_path())
+    got = _probe([_package(tmp_path, STAND_IN)])
     assert got["gym"] is True
     assert got["is_gym_env"] is True
     assert got["registered"] == [["rmpcatch/Catch-v0", "rmpcatch.env:CatchEnv"]]
@@ -102,21 +109,9 @@ def test_with_gymnasium_catchenv_is_a_registered_gymnasium_env_with_box_spaces(t
 
 def test_the_gymnasium_path_flies_the_same_as_without_it(tmp_path):
     """Stand-in present or absent, the same seed and actions give the same observations and rewards."""
-    pkg = tmp_path / "gymnasium"
-    pkg.mkdir()
-    for name, text in STAND_IN.items():
-        (pkg / name).write_text(text)
-    with_gym = _probe([str(tmp_path)] + _build_path())
-    # Without: a stand-in that fails to import, as a missing gymnasium does.
-    empty = tmp_path / "none"
-    (empty / "gymnasium").mkdir(parents=True)
-    (empty / "gymnasium" / "__init__.py").write_text("raise ImportError('no gymnasium here')\n")
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(empty)] + _build_path()))
-    probe = PROBE.replace("import gymnasium\n", "").replace("isinstance(env, gymnasium.Env)", "False") \
-                 .replace("gymnasium.REGISTERED", "[]").replace("gymnasium.Env.reset_seeds", "[]")
-    r = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env, timeout=300)
-    assert r.returncode == 0, r.stderr
-    without = json.loads(r.stdout)
+    with_gym = _probe([_package(tmp_path / "with", STAND_IN)])
+    # Without: a package that fails to import, as a missing gymnasium does.
+    without = _probe([_package(tmp_path / "none", {"__init__.py": "raise ImportError('no gymnasium here')\n"})])
     assert without["gym"] is False
     assert without["action_box"] == "rmpcatch.env.Box"
     assert with_gym["flight"] == without["flight"]

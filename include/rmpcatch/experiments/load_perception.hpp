@@ -7,7 +7,8 @@
 namespace rmpcatch::experiments {
 
 /// `root` is the configuration's root node; every key is required (the embedded
-/// defaults provide them). Throws ConfigError naming file, key and range.
-flight::PerceptionParams loadPerception(const ConfigNode& root);
+/// defaults provide them). `thesis_profile`: planner.profile is thesis (the
+/// `auto` keys follow it). Throws ConfigError naming file, key and range.
+flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_profile);
 
 }  // namespace rmpcatch::experiments

@@ -166,9 +166,8 @@ class Flight {
   const AccelerationEnvelope& envelope() const { return envelope_; }
   /// The configured rotor failures in the order of their ticks.
   const std::vector<ScheduledRotorFailure>& rotorFailures() const { return rotor_failures_; }
-  /// Does the pilot fly body rates (Pilot::fliesRates), and the set point it last gave.
+  /// Does the pilot fly body rates (Pilot::fliesRates)?
   bool fliesRates() const { return rates_; }
-  const control::RateThrustCommand& rateCommand() const { return rate_cmd_; }
   /// The trajectory the controller flies now.
   const Trajectory& activeTrajectory() const { return controller_->trajectory(); }
   /// Camera: does it run in this flight, the last frame as measured (noisy),
