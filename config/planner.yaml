@@ -21,7 +21,11 @@ planner:
     closing_speed_gain: 0.5        # [0, 5]
     velocity_gain_per_s: 3.0       # acceleration per m/s of velocity error, 1/s, (0, 50]
     target_accel_feedforward: 1.0  # weight of the estimated target acceleration, [0, 1]
-    capture_speed_mps: 1.5         # final approach: climb into the target at this relative speed, m/s, (0, 10]
+    capture_speed_mps: 1.5         # bound on the relative speed at capture (the net's), m/s, (0, 10]
+    capture_speed_margin_mps: 0.1  # the last gap is planned this much below the bound (tracking allowance), m/s, [0, capture_speed_mps)
+    final_climb_fast_mps: 3.0      # final climb relative to the target far below it; <= the planned capture speed: that speed all the way, m/s, [0, 10]
+    final_brake_mps2: 2.0          # braking from the fast climb to the planned capture speed, m/s^2, (0, 20]
+    final_capture_gap_m: 0.5       # the last gap below the target flown at the planned capture speed, m, [0, 10]
     final_enter_radius_m: 0.5      # horizontally within this: final approach, m, (0, 5]
     final_exit_radius_m: 2.5       # back to approach beyond this, m, [final_enter_radius_m, 10] (tuning seeds: 1.2 lost every zigzag)
     final_velocity_gain_per_s: 4.0 # velocity gain in the final approach, 1/s, (0, 50]

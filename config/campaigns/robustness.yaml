@@ -1,9 +1,10 @@
 # Robustness (issue 10; docs/DYNAMICS.md, docs/RESULTS.md): the interceptor,
 # the thesis planner and proportional navigation in a world that pushes back.
 # Every cell flies the net catch rule (the target must come down through the
-# net ring at <= 3 m/s) with drag on; success = caught. Campaign seed 9101:
+# net ring at <= 3 m/s) with drag on; success = caught. Campaign seed 9102:
 # fresh, outside the tuning seeds 1000-1999, chosen before any of these
-# flights (9100 flew the interceptor before its final-climb view guard); no
+# flights (9100 flew the interceptor before its final-climb view guard, 9101
+# before its fast-then-braking final climb); no
 # parameter was tuned on this world (the interceptor is issue 9's).
 # Decoys are detected by the analytic detector here (the rendered detector
 # among decoys is campaign decoys_rendered; docs/DYNAMICS.md).
@@ -18,7 +19,7 @@ description: >-
   odometry noise; rotor 0 lost at 5 s, catching and (success = followed)
   following only; 3 decoys (a bird, a second drone, a balloon). 30 seeds a cell, 40 s, analytic detector.
 scenario: ../scenarios/catch_linear_2ms.yaml
-seed: 9101
+seed: 9102
 seeds_per_cell: 30
 common_seeds: true
 success: caught

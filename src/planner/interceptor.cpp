@@ -31,6 +31,10 @@ const std::vector<InterceptorField>& interceptorFields() {
       {"velocity_gain_per_s", &P::velocity_gain_per_s, Range::openClosed(0.0, 50.0)},
       {"target_accel_feedforward", &P::target_accel_feedforward, Range::closed(0.0, 1.0)},
       {"capture_speed_mps", &P::capture_speed_mps, Range::openClosed(0.0, 10.0)},
+      {"capture_speed_margin_mps", &P::capture_speed_margin_mps, Range::closed(0.0, 5.0)},
+      {"final_climb_fast_mps", &P::final_climb_fast_mps, Range::closed(0.0, 10.0)},
+      {"final_brake_mps2", &P::final_brake_mps2, Range::openClosed(0.0, 20.0)},
+      {"final_capture_gap_m", &P::final_capture_gap_m, Range::closed(0.0, 10.0)},
       {"final_enter_radius_m", &P::final_enter_radius_m, Range::openClosed(0.0, 5.0)},
       {"final_exit_radius_m", &P::final_exit_radius_m, Range::openClosed(0.0, 10.0)},
       {"final_velocity_gain_per_s", &P::final_velocity_gain_per_s, Range::openClosed(0.0, 50.0)},
@@ -56,6 +60,7 @@ void validate(const InterceptorParams& p) {
           "[final_enter_radius_m, 10]");
   require(p.final_view_open == 0.0 || p.final_view_open > p.final_view_slow, "final_view_open",
           "0 (off) or (final_view_slow, 2]");
+  require(p.capture_speed_margin_mps < p.capture_speed_mps, "capture_speed_margin_mps", "[0, capture_speed_mps)");
   require(kLookaheadSamples.contains(p.ground_lookahead_samples), "ground_lookahead_samples",
           "integers " + kLookaheadSamples.str());
   require(p.num_points >= 2 && p.num_points <= 100000, "num_points", "integers [2, 100000]");
@@ -120,6 +125,13 @@ double InterceptorPlanner::finalClimbScale(const Vec3& target_p, const Vec3& p) 
   return 1.0 - 2.0 * std::clamp((n - lo) / (hi - lo), 0.0, 1.0);
 }
 
+double InterceptorPlanner::finalClimbSpeed(double dz) const {
+  const double c = p_.capture_speed_mps - p_.capture_speed_margin_mps;
+  if (p_.final_climb_fast_mps <= c) return c;
+  const double room = std::max(0.0, dz - p_.final_capture_gap_m);
+  return std::min(p_.final_climb_fast_mps, std::sqrt(c * c + 2.0 * p_.final_brake_mps2 * room));
+}
+
 Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3& p, const Vec3& v,
                                       double yaw_rad, const TargetPrediction& target,
                                       InterceptLeaves* leaves) const {
@@ -142,10 +154,19 @@ Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3
       // (aim − p)/t_go = v_target + (p_target − p)/t_go for a constant-velocity target.
       const Vec3 aim = target.positionAt(t + t_go);
       Vec3 v_des = (aim - p) / t_go;
-      v_des.z() = target.velocityAt(t).z() + p_.capture_speed_mps * finalClimbScale(pt, p);
+      // The view guard scales the climb; it opens the gap at the capture speed.
+      const double dz = pt.z() - p.z();
+      const double s = finalClimbScale(pt, p);
+      const double climb = finalClimbSpeed(dz);
+      const Vec3 vt = target.velocityAt(t);
+      v_des.z() = vt.z() + (s >= 0.0 ? s * climb : s * finalClimbSpeed(0.0));
       a_att = p_.final_velocity_gain_per_s * (v_des - v);
+      // Braking feed-forward: d/dt of the profile sqrt(c² + 2 b (Δz − gap)) is
+      // (b / climb) dΔz/dt, with dΔz/dt = v_target,z − v_z.
+      if (s > 0.0 && climb > finalClimbSpeed(0.0) && climb < p_.final_climb_fast_mps)
+        a_att.z() += s * p_.final_brake_mps2 / climb * (vt.z() - v.z());
       lv.goal_world = pt;
-      lv.time_to_go_s = std::max(0.0, pt.z() - p.z()) / p_.capture_speed_mps;
+      lv.time_to_go_s = std::max(0.0, dz) / climb;
     } else {
       Vec3 goal = pt - Vec3(0, 0, p_.follow_height_m);
       goal.z() = std::max(goal.z(), z_floor);

@@ -96,20 +96,73 @@ TEST(Interceptor, MatchedVelocityBelowTheTargetIsAnEquilibrium) {
   EXPECT_LT(a.norm(), 1e-9);
 }
 
-// Final approach: aligned and moving with the target horizontally, the carrier
-// is asked to climb at the target's vertical speed + capture_speed_mps.
+// Final approach: aligned and moving with the target horizontally, within the
+// last gap, the carrier is asked to climb at the target's vertical speed +
+// capture_speed_mps − capture_speed_margin_mps.
 TEST(Interceptor, FinalApproachClimbsAtCaptureSpeedRelativeToTheTarget) {
   const InterceptorParams p = noLeavesButAttractor();
   InterceptorPlanner planner(p, kCam, airframe(), true);
   const Vec3 tv(2, 1, 0.3);
   const TargetPrediction tp = target(Vec3(0, 0, 15), tv);
-  const Vec3 pos(0, 0, 13);
-  const Vec3 v_eq(tv.x(), tv.y(), tv.z() + p.capture_speed_mps);
+  const Vec3 pos(0, 0, 15 - 0.9 * p.final_capture_gap_m);
+  const double c = p.capture_speed_mps - p.capture_speed_margin_mps;
+  ASSERT_GT(c, 0.0);
+  const Vec3 v_eq(tv.x(), tv.y(), tv.z() + c);
   const Vec3 a = planner.acceleration(InterceptPhase::kFinal, 0.0, pos, v_eq, 0.0, tp);
   EXPECT_LT(a.norm(), 1e-6);
   // Slower than that: pushed up by k_final times the shortfall.
   const Vec3 a2 = planner.acceleration(InterceptPhase::kFinal, 0.0, pos, v_eq - Vec3(0, 0, 1), 0.0, tp);
   EXPECT_NEAR(a2.z(), p.final_velocity_gain_per_s * 1.0, 1e-6);  // 1e-9 relative regularisation
+}
+
+// The climb profile, by hand: c = 1.5 − 0.1 = 1.4 m/s within the last 0.5 m;
+// sqrt(c² + 2 b (Δz − 0.5)) above it (b = 2: 1.4² + 4·1 = 5.96 at Δz = 1.5);
+// never more than the fast climb (3 m/s: reached at Δz = 0.5 + (9 − 1.96)/4 =
+// 2.26 m); fast ≤ c turns the profile off (c everywhere).
+TEST(Interceptor, FinalClimbSpeedBrakesFromTheFastClimbToCaptureSpeed) {
+  InterceptorParams p;
+  p.capture_speed_mps = 1.5;
+  p.capture_speed_margin_mps = 0.1;
+  p.final_climb_fast_mps = 3.0;
+  p.final_brake_mps2 = 2.0;
+  p.final_capture_gap_m = 0.5;
+  const InterceptorPlanner planner(p, kCam, airframe(), true);
+  EXPECT_DOUBLE_EQ(planner.finalClimbSpeed(0.0), 1.4);
+  EXPECT_DOUBLE_EQ(planner.finalClimbSpeed(0.5), 1.4);
+  EXPECT_NEAR(planner.finalClimbSpeed(1.5), std::sqrt(5.96), 1e-12);
+  EXPECT_NEAR(planner.finalClimbSpeed(2.26), 3.0, 1e-9);
+  EXPECT_DOUBLE_EQ(planner.finalClimbSpeed(10.0), 3.0);
+  // Braking distance: from 3 m/s to 1.4 at 2 m/s² takes (9 − 1.96) / 4 = 1.76 m.
+  for (double dz = 0.6; dz < 2.2; dz += 0.1) {
+    const double v = planner.finalClimbSpeed(dz);
+    EXPECT_NEAR((v * v - 1.96) / (2 * 2.0), dz - 0.5, 1e-9);
+  }
+  p.final_climb_fast_mps = 1.0;
+  const InterceptorPlanner off(p, kCam, airframe(), true);
+  EXPECT_DOUBLE_EQ(off.finalClimbSpeed(5.0), 1.4);
+  // The margin must leave a positive capture speed.
+  p.capture_speed_margin_mps = 1.5;
+  EXPECT_THROW(validate(p), std::invalid_argument);
+}
+
+// In the braking band the final approach's vertical acceleration is the
+// velocity error times the gain plus the profile's derivative along the
+// relative motion: (b / w(Δz)) (v_target,z − v_z).
+TEST(Interceptor, FinalClimbBrakingHasItsFeedForward) {
+  const InterceptorParams p = noLeavesButAttractor();
+  const InterceptorPlanner planner(p, kCam, airframe(), true);
+  const Vec3 tv(0, 0, 0);
+  const TargetPrediction tp = target(Vec3(0, 0, 15), tv);
+  const Vec3 pos(0, 0, 13.8);  // Δz = 1.2: between the gap and the fast climb
+  const double w = planner.finalClimbSpeed(1.2);
+  ASSERT_GT(w, p.capture_speed_mps - p.capture_speed_margin_mps);
+  ASSERT_LT(w, p.final_climb_fast_mps);
+  const Vec3 v_on(0, 0, w);  // on the profile: only the braking remains
+  const Vec3 a = planner.acceleration(InterceptPhase::kFinal, 0.0, pos, v_on, 0.0, tp);
+  EXPECT_NEAR(a.z(), -p.final_brake_mps2, 1e-6);
+  // Far below (Δz = 4 m), on the fast climb: no feed-forward, no acceleration.
+  const Vec3 a_far = planner.acceleration(InterceptPhase::kFinal, 0.0, Vec3(0, 0, 11), Vec3(0, 0, 3.0), 0.0, tp);
+  EXPECT_NEAR(a_far.z(), 0.0, 1e-6);
 }
 
 TEST(Interceptor, ViewGuardScalesTheFinalClimbByTheTargetsOffAxisTangent) {
@@ -149,12 +202,14 @@ TEST(Interceptor, ViewGuardOpensTheGapWhenTheTargetDriftsOutOfView) {
   // Aligned: the desired vertical velocity is the target's plus capture speed.
   const TargetPrediction above = target(Vec3(0, 0, 14), tv);
   const Vec3 a_in = planner.acceleration(InterceptPhase::kFinal, 0.0, pos, Vec3::Zero(), 0.0, above);
-  EXPECT_NEAR(a_in.z(), p.final_velocity_gain_per_s * (tv.z() + p.capture_speed_mps), 1e-6);
+  const double w = planner.finalClimbSpeed(1.0);
+  const double ff = w > planner.finalClimbSpeed(0.0) ? p.final_brake_mps2 / w * tv.z() : 0.0;
+  EXPECT_NEAR(a_in.z(), p.final_velocity_gain_per_s * (tv.z() + w) + ff, 1e-6);
   // 1 m off axis at 1 m of height (outside the view): it opens the gap
   // at capture speed relative to the target, i.e. descends.
   const TargetPrediction beside = target(Vec3(1, 0, 14), tv);
   const Vec3 a_out = planner.acceleration(InterceptPhase::kFinal, 0.0, pos, Vec3::Zero(), 0.0, beside);
-  EXPECT_NEAR(a_out.z(), p.final_velocity_gain_per_s * (tv.z() - p.capture_speed_mps), 1e-6);
+  EXPECT_NEAR(a_out.z(), p.final_velocity_gain_per_s * (tv.z() - planner.finalClimbSpeed(0.0)), 1e-6);
 }
 
 TEST(Interceptor, PhaseEntersFinalWhenAlignedAndLeavesItWithHysteresis) {

@@ -38,7 +38,16 @@ struct InterceptorParams {
   double velocity_gain_per_s = 3.0;    ///< k_v: acceleration per m/s of error to the desired velocity
   double target_accel_feedforward = 1.0;  ///< weight of the estimated target acceleration (0 = none)
   // --- final approach (catching) ---
-  double capture_speed_mps = 1.5;      ///< climb into the target at this relative speed
+  double capture_speed_mps = 1.5;      ///< bound on the relative speed at capture (the net's)
+  double capture_speed_margin_mps = 0.1;  ///< the last gap is planned this much below the bound (tracking allowance)
+  // Final climb profile: with c = capture_speed_mps − capture_speed_margin_mps
+  // and Δz the target's height above the carrier, the climb's speed relative to
+  // the target is min(fast, sqrt(c² + 2 b max(0, Δz − gap))): the last `gap`
+  // metres at c, braking at b before them. fast ≤ c: c all the way (the
+  // design before 2026-12-20).
+  double final_climb_fast_mps = 3.0;   ///< fastest relative climb far below the target (tuning seeds 1710, 1711)
+  double final_brake_mps2 = 2.0;       ///< b: braking from the fast climb to c
+  double final_capture_gap_m = 0.5;    ///< the last gap flown at c
   double final_enter_radius_m = 0.5;   ///< horizontally within this of the target: final approach
   double final_exit_radius_m = 2.5;    ///< ... and back to approach beyond this (tuning seeds: 1.2 lost every zigzag)
   double final_velocity_gain_per_s = 4.0;  ///< k_v in the final approach
@@ -134,6 +143,8 @@ class InterceptorPlanner {
 
   /// The final climb's speed as a fraction of capture_speed_mps (docs/PLANNER.md "View guard").
   double finalClimbScale(const Vec3& target_p, const Vec3& p) const;
+  /// The final climb's speed relative to the target at height dz below it, before the view guard.
+  double finalClimbSpeed(double dz) const;
   /// The acceleration at (p, v) at time t with phase `phase` (what plan() integrates).
   Vec3 acceleration(InterceptPhase phase, double t, const Vec3& p, const Vec3& v, double yaw_rad,
                     const TargetPrediction& target, InterceptLeaves* leaves = nullptr) const;
