@@ -4,6 +4,9 @@ estimator:
   # Its sensor-noise model follows detector.noise (and the odometry noise when
   # on); these are the filter's own choices. Defaults: three nearly
   # constant-velocity models (straight flight, the SPEC random path, a manoeuvre).
+  run: auto                  # auto: only when the pilot flies on the estimate (interceptor, pn, pursuit,
+                             # Python pilots) or decoys are present; always: in every flight with the
+                             # camera (the estimate metrics for the thesis planner too). auto | always
   models:                    # 1 to 4; every entry needs all four keys
     - {kind: constant_velocity, process_noise_psd: 0.005, mean_sojourn_s: 2.0, initial_probability: 0.8}
     - {kind: constant_velocity, process_noise_psd: 0.6, mean_sojourn_s: 4.0, initial_probability: 0.1}

@@ -252,6 +252,7 @@ ScenarioParams loadScenario(const Config& config) {
 
   s.perception = loadPerception(root, thesis_profile);
   loadEstimator(root.child("estimator"), s.estimator);
+  s.estimator_always = root.child("estimator").getEnum("run", {"auto", "always"}) == "always";
   s.world.camera_fovy_deg = s.perception.fovyDeg();
   return s;
 }

@@ -320,7 +320,7 @@ void Flight::reset(std::uint64_t seed) {
   controller_->setTrajectory(holdTrajectory(params_.carrier_start, params_.carrier_yaw_rad));
   camera_ = camera_on_ ? std::make_unique<CameraPipeline>(params_.perception, dt_, seed) : nullptr;
   estimator_.reset();
-  if (camera_on_) {
+  if (camera_on_ && (params_.estimator_always || pilot_->readsTargetEstimate() || params_.decoys.count > 0)) {
     // The estimator's noise model is the perception noise of this flight (derived
     // once, here); intrinsics are the nominal camera the detections are in.
     estimation::EstimatorParams ep = params_.estimator;

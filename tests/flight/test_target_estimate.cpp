@@ -82,6 +82,7 @@ TEST(TargetEstimate, MetricsReportTheEstimateErrorAgainstTheTruth) {
   for (const char* path : {"linear", "random"}) {
     FlightParams p = followParams(path, 2.0, 20.0);
     p.perception.timing.latency_s = 0.05;
+    p.estimator_always = true;  // the thesis pilot (FlightParams' default) does not read it
     Flight f(p);
     MetricsObserver m;
     f.attach(m);
@@ -113,4 +114,45 @@ TEST(TargetEstimate, WithoutTheCameraThereIsNoEstimatorAndNoEstimateMetric) {
   EXPECT_EQ(f.targetTrack(0.5).status, estimation::TrackStatus::kNone);
   EXPECT_TRUE(std::isnan(m.metrics().estimate_rmse_position_m));
   EXPECT_EQ(m.metrics().estimate_ticks, 0);
+}
+
+// estimator.run: auto runs the estimator only for pilots that read it (or with
+// decoys, which the association needs); the thesis's rmp pilot flies on
+// detections, so its flights have none unless estimator.run is always. The
+// flight itself is the same either way (the thesis pilot never sees it).
+TEST(TargetEstimate, TheThesisPilotRunsNoEstimatorUnlessAskedAndFliesTheSame) {
+  FlightParams p = followParams("linear", 2.0, 3.0);
+  p.planner.profile = planner::Profile::kThesis;
+  auto fly = [](const FlightParams& fp, FlightMetrics& out, Vec3& end) {
+    Flight f(fp);
+    MetricsObserver m;
+    f.attach(m);
+    f.reset(11);
+    f.run();
+    f.detach(m);
+    out = m.metrics();
+    end = f.world().carrierState().p_world;
+    return f.targetEstimator() != nullptr;
+  };
+  FlightMetrics a, b, c;
+  Vec3 end_a, end_b, end_c;
+  EXPECT_FALSE(fly(p, a, end_a));
+  EXPECT_TRUE(std::isnan(a.estimate_rmse_position_m));
+  EXPECT_EQ(a.estimate_ticks, 0);
+  p.estimator_always = true;
+  EXPECT_TRUE(fly(p, b, end_b));
+  EXPECT_GT(b.estimate_ticks, 250);
+  EXPECT_LT(b.estimate_rmse_position_m, 1.5);
+  EXPECT_EQ(end_a, end_b) << "the estimator must not change the thesis pilot's flight";
+  EXPECT_EQ(a.physics_steps, b.physics_steps);
+  // Decoys need it for the association, whatever the pilot.
+  p.estimator_always = false;
+  p.decoys.count = 1;
+  EXPECT_TRUE(fly(p, c, end_c));
+  // The interceptor reads it.
+  FlightParams q = followParams("linear", 2.0, 1.0);
+  q.planner.profile = planner::Profile::kInterceptor;
+  Flight fi(q);
+  fi.reset(11);
+  EXPECT_NE(fi.targetEstimator(), nullptr);
 }

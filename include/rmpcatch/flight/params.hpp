@@ -184,6 +184,11 @@ struct FlightParams {
   /// camera). Its sensor-noise model is taken from perception.noise when the
   /// flight starts (docs/ESTIMATION.md); no pilot of the thesis profile reads it.
   estimation::EstimatorParams estimator;
+  /// estimator.run: false (auto) = the estimator runs only when the pilot reads
+  /// it (Pilot::readsTargetEstimate) or decoys are present (association, the
+  /// designation's gate); true (always) = in every flight with the camera, for
+  /// its estimate metrics with any pilot.
+  bool estimator_always = false;
 };
 
 }  // namespace rmpcatch::flight

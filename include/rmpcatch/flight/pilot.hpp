@@ -55,6 +55,10 @@ class Pilot {
   /// Does this pilot fly on camera detections? Then the flight runs the camera,
   /// and the `lost` and catch rules apply.
   virtual bool usesCamera() const = 0;
+  /// Does this pilot read PilotInput::target (the flight's target estimate)?
+  /// Under estimator.run: auto the flight runs the estimator only when it does
+  /// (or decoys need it for association); the thesis's rmp pilot does not.
+  virtual bool readsTargetEstimate() const { return usesCamera(); }
   /// A new flight begins (also after Flight::reset).
   virtual void reset(const PilotSetup& setup) = 0;
   /// One call at input.t_s. Returns true when `out` holds a new trajectory for

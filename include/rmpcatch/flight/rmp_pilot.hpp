@@ -13,6 +13,7 @@ class RmpPilot : public Pilot {
   explicit RmpPilot(const FlightParams& params);
   std::string kind() const override { return "rmp"; }
   bool usesCamera() const override { return true; }
+  bool readsTargetEstimate() const override { return false; }  // it flies on detections
   void reset(const PilotSetup& setup) override;
   bool plan(const PilotInput& input, Trajectory& out) override;
   int mode() const override;
