@@ -124,14 +124,23 @@ double RotorAllocator::maxScaleWithCollective(const RotorVector& base, const Rot
   // Some c fits base + s d + c t iff for every pair (i, j):
   //   (f_min,i - b_i - s d_i) / t_i <= (f_max,j - b_j - s d_j) / t_j,
   // which is linear in s; each pair with a positive coefficient bounds s.
+  // The per-rotor quotients once (the same operations as per pair, so the
+  // same bits), then the pairs.
+  RotorVector dt, hit, lot;
+  for (int i = 0; i < kRotorCount; ++i) {
+    if (!active_(i)) continue;
+    dt(i) = d(i) / t(i);
+    hit(i) = (hi_(i) - base(i)) / t(i);
+    lot(i) = (lo_(i) - base(i)) / t(i);
+  }
   double s = 1.0;
   for (int i = 0; i < kRotorCount; ++i) {
     if (!active_(i)) continue;
     for (int j = 0; j < kRotorCount; ++j) {
       if (i == j || !active_(j)) continue;
-      const double k = d(j) / t(j) - d(i) / t(i);
+      const double k = dt(j) - dt(i);
       if (k <= 0.0) continue;
-      const double rhs = (hi_(j) - base(j)) / t(j) - (lo_(i) - base(i)) / t(i);
+      const double rhs = hit(j) - lot(i);
       s = std::min(s, rhs / k);
     }
   }
