@@ -51,8 +51,7 @@ EstimatorCounters TargetEstimator::counters() const {
   return c;
 }
 
-void TargetEstimator::predict(const FilterState& s, double t_s, Prediction& out) const {
-  const double dt = std::max(0.0, t_s - s.t_s);
+void TargetEstimator::mix(const FilterState& s, double dt, Mixing& m) const {
   const int M = n_models_;
   // Model transition over dt (continuous-time Markov chain): stay with
   // exp(-dt/T_i), else move to one of the others uniformly.
@@ -67,17 +66,28 @@ void TargetEstimator::predict(const FilterState& s, double t_s, Prediction& out)
   for (int j = 0; j < M; ++j) {
     double c = 0.0;
     for (int i = 0; i < M; ++i) c += pi[i][j] * s.mu[i];
-    out.c[j] = c;
+    m.c[j] = c;
     StateVec x0 = StateVec::Zero();
-    double w[kMaxModels];
     for (int i = 0; i < M; ++i) {
-      w[i] = c > 0.0 ? pi[i][j] * s.mu[i] / c : (i == j ? 1.0 : 0.0);
-      x0 += w[i] * s.models[i].x;
+      m.w[j][i] = c > 0.0 ? pi[i][j] * s.mu[i] / c : (i == j ? 1.0 : 0.0);
+      x0 += m.w[j][i] * s.models[i].x;
     }
+    m.x0[j] = x0;
+  }
+}
+
+void TargetEstimator::predict(const FilterState& s, double t_s, Prediction& out) const {
+  const double dt = std::max(0.0, t_s - s.t_s);
+  const int M = n_models_;
+  Mixing m;
+  mix(s, dt, m);
+  for (int j = 0; j < M; ++j) {
+    out.c[j] = m.c[j];
+    const StateVec& x0 = m.x0[j];
     StateCov P0 = StateCov::Zero();
     for (int i = 0; i < M; ++i) {
       const StateVec dx = s.models[i].x - x0;
-      P0 += w[i] * (s.models[i].P + dx * dx.transpose());
+      P0 += m.w[j][i] * (s.models[i].P + dx * dx.transpose());
     }
     StateCov F, Q;
     stateTransition(params_.models[j], dt, params_.cv_acceleration_std_m_s2 * params_.cv_acceleration_std_m_s2,
@@ -265,33 +275,91 @@ UpdateResult TargetEstimator::update(const Detection& det, const CarrierState& p
   return r;
 }
 
-TargetTrack TargetEstimator::trackFrom(const FilterState& s, double t_s) const {
+TargetTrack TargetEstimator::finishTrack(const FilterState& s, double t_s, const StateVec& x, const Mat3& P_pos,
+                                         const std::array<double, kMaxModels>& c) const {
   TargetTrack out;
   out.t_s = t_s;
   out.n_models = n_models_;
-  if (!s.initialised) return out;
-  Prediction pred;
-  predict(s, t_s, pred);
-  out.p_world = pred.x.segment<3>(kP);
-  out.v_world = pred.x.segment<3>(kV);
-  out.a_world = pred.x.segment<3>(kA);
-  out.covariance = pred.P.topLeftCorner<9, 9>();
-  for (int j = 0; j < n_models_; ++j) out.model_probability[j] = pred.c[j];
+  out.p_world = x.segment<3>(kP);
+  out.v_world = x.segment<3>(kV);
+  out.a_world = x.segment<3>(kA);
+  for (int j = 0; j < n_models_; ++j) out.model_probability[j] = c[j];
   out.time_since_update_s = t_s - s.t_last_accept_s;
-  out.position_std_m = largestPositionStd(pred.P);
+  Eigen::SelfAdjointEigenSolver<Mat3> es(P_pos, Eigen::EigenvaluesOnly);
+  out.position_std_m = std::sqrt(std::max(0.0, es.eigenvalues().maxCoeff()));
   const bool lost = out.time_since_update_s > params_.lost_after_s || out.position_std_m > params_.lost_position_std_m;
   out.status = lost ? TrackStatus::kLost : TrackStatus::kTracking;
   return out;
 }
 
-TargetTrack TargetEstimator::track(double t_s) const {
-  if (t_s >= state_.t_s || history_.empty()) return trackFrom(state_, t_s);
+TargetTrack TargetEstimator::trackFrom(const FilterState& s, double t_s) const {
+  if (!s.initialised) {
+    TargetTrack none;
+    none.t_s = t_s;
+    none.n_models = n_models_;
+    return none;
+  }
+  Prediction pred;
+  predict(s, t_s, pred);
+  TargetTrack out = finishTrack(s, t_s, pred.x, pred.P.block<3, 3>(kP, kP), pred.c);
+  out.covariance = pred.P.topLeftCorner<9, 9>();
+  return out;
+}
+
+// The mean exactly as predict() forms it; of the covariance only the position
+// block: F's position rows touch p, v and a only, so the mixed covariance is
+// needed in its top-left 9x9 alone.
+TargetTrack TargetEstimator::trackMeanFrom(const FilterState& s, double t_s) const {
+  if (!s.initialised) {
+    TargetTrack none;
+    none.t_s = t_s;
+    none.n_models = n_models_;
+    return none;
+  }
+  using Vec9 = Eigen::Matrix<double, 9, 1>;
+  using Mat9 = Eigen::Matrix<double, 9, 9>;
+  const double dt = std::max(0.0, t_s - s.t_s);
+  const int M = n_models_;
+  Mixing m;
+  mix(s, dt, m);
+  std::array<StateVec, kMaxModels> xj{};
+  std::array<Mat3, kMaxModels> Pj{};
+  for (int j = 0; j < M; ++j) {
+    StateCov F, Q;
+    stateTransition(params_.models[j], dt, params_.cv_acceleration_std_m_s2 * params_.cv_acceleration_std_m_s2,
+                    params_.noise.correlation_time_s, F, Q);
+    xj[j] = F * m.x0[j];
+    Mat9 P0 = Mat9::Zero();
+    for (int i = 0; i < M; ++i) {
+      const Vec9 dx = (s.models[i].x - m.x0[j]).head<9>();
+      P0 += m.w[j][i] * (s.models[i].P.topLeftCorner<9, 9>() + dx * dx.transpose());
+    }
+    const Eigen::Matrix<double, 3, 9> Fp = F.topLeftCorner<3, 9>();
+    const Mat3 P = Fp * P0 * Fp.transpose() + Q.topLeftCorner<3, 3>();
+    Pj[j] = 0.5 * (P + P.transpose());
+  }
+  StateVec x = StateVec::Zero();
+  for (int j = 0; j < M; ++j) x += m.c[j] * xj[j];
+  Mat3 Pp = Mat3::Zero();
+  for (int j = 0; j < M; ++j) {
+    const Vec3 dx = (xj[j] - x).segment<3>(kP);
+    Pp += m.c[j] * (Pj[j] + dx * dx.transpose());
+  }
+  return finishTrack(s, t_s, x, Pp, m.c);
+}
+
+const TargetEstimator::FilterState& TargetEstimator::stateFor(double t_s) const {
+  if (t_s >= state_.t_s || history_.empty()) return state_;
   // Before the filter time: the newest kept state at or before t_s.
   for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
-    if (it->after.initialised && it->after.t_s <= t_s) return trackFrom(it->after, t_s);
+    if (it->after.initialised && it->after.t_s <= t_s) return it->after;
   }
-  return trackFrom(base_.initialised ? base_ : history_.front().after, t_s);
+  return base_.initialised ? base_ : history_.front().after;
 }
+
+TargetTrack TargetEstimator::track(double t_s) const { return trackFrom(stateFor(t_s), t_s); }
+
+TargetTrack TargetEstimator::trackMean(double t_s) const { return trackMeanFrom(stateFor(t_s), t_s); }
 
 void TargetEstimator::reset() {
   FilterState fresh;

@@ -229,6 +229,16 @@ estimation::TargetTrack Flight::targetTrack(double t_s) const {
   return !tr.valid() && designationFresh(t_s) ? designationTrack(t_s) : tr;
 }
 
+estimation::TargetTrack Flight::targetTrackMean(double t_s) const {
+  if (!estimator_) {
+    estimation::TargetTrack none;
+    none.t_s = t_s;
+    return none;
+  }
+  const estimation::TargetTrack tr = estimator_->trackMean(t_s);
+  return !tr.valid() && designationFresh(t_s) ? designationTrack(t_s) : tr;
+}
+
 long Flight::cameraFrames() const { return camera_ ? camera_->frames : 0; }
 
 const char* Flight::detectorName() const { return camera_on_ ? params_.perception.detectorName() : "none"; }

@@ -173,7 +173,7 @@ void MetricsObserver::onTick(const Flight& f) {
       m_.time_in_mode_s[static_cast<std::size_t>(mode)] += f.timestep_s();
     }
     if (f.targetEstimator() && f.isAt(f.logPeriodTicks())) {
-      const estimation::TargetTrack tr = f.targetTrack(f.time_s());
+      const estimation::TargetTrack tr = f.targetTrackMean(f.time_s());
       if (tr.valid()) {
         sums_.est_p_sq += (tr.p_world - f.targetPosition()).squaredNorm();
         sums_.est_v_sq += (tr.v_world - f.targetVelocity()).squaredNorm();

@@ -120,7 +120,7 @@ void EnvCore::observe() {
   o[6] = std::clamp(q.w(), -1.0, 1.0), o[7] = std::clamp(q.x(), -1.0, 1.0);
   o[8] = std::clamp(q.y(), -1.0, 1.0), o[9] = std::clamp(q.z(), -1.0, 1.0);
   const double t = f.time_s();
-  const estimation::TargetTrack tr = f.targetTrack(t);
+  const estimation::TargetTrack tr = f.targetTrackMean(t);  // the mean and status; no covariance needed
   const bool est = tr.valid();
   for (int i = 0; i < 3; ++i) {
     o[13 + i] = est ? tr.p_world[i] - c.p_world[i] : 0.0;

@@ -325,3 +325,43 @@ TEST(TargetEstimator, InvalidDetectionsAreCountedAndIgnored) {
   EXPECT_EQ(est.counters().invalid, 1u);
   EXPECT_EQ(est.track(0.0).status, TrackStatus::kNone);
 }
+
+// trackMean: the metrics' cheap sampler. Its mean and model probabilities are
+// track()'s bit for bit, its position std equals the one from the full
+// covariance to rounding, and its status agrees, over tracks of every path kind,
+// at queries ahead of, at and behind the filter time (history), through a 3 s
+// gap to a lost track, and with several model sets (1 model, and a CA model).
+TEST(TargetEstimator, TrackMeanIsTrackWithoutTheFullCovariance) {
+  std::vector<EstimatorParams> sets(3);
+  sets[1].models = {{estimation::MotionModelKind::kConstantVelocity, 0.3, 2.0, 1.0}};
+  sets[2].models.push_back({estimation::MotionModelKind::kConstantAcceleration, 2.0, 1.0, 0.1});
+  int compared = 0, lost = 0;
+  for (const EstimatorParams& params : sets) {
+    for (PathKind kind : {PathKind::kStraight, PathKind::kRandomWalk, PathKind::kTurn90}) {
+      const auto frames = makeFrames(spec(kind, 4.0, 10.0), 91);
+      TargetEstimator est(params, CameraIntrinsics{});
+      EXPECT_EQ(est.trackMean(0.0).status, TrackStatus::kNone);
+      for (std::size_t k = 0; k < frames.size(); ++k) {
+        const Frame& f = frames[k];
+        if (f.t_s > 5.0 && f.t_s < 8.0) continue;  // a 3 s gap: the track is lost in it
+        est.update(f.det, f.pose);
+        for (double dt : {-0.2, -0.01, 0.0, 0.013, 0.3, 2.5}) {
+          const double t = f.t_s + dt;
+          const TargetTrack a = est.track(t), b = est.trackMean(t);
+          ASSERT_EQ(a.status, b.status) << t;
+          EXPECT_EQ(a.p_world, b.p_world) << t;
+          EXPECT_EQ(a.v_world, b.v_world) << t;
+          EXPECT_EQ(a.a_world, b.a_world) << t;
+          EXPECT_EQ(a.model_probability, b.model_probability) << t;
+          EXPECT_EQ(a.time_since_update_s, b.time_since_update_s) << t;
+          EXPECT_NEAR(a.position_std_m, b.position_std_m, 1e-9 * a.position_std_m) << t;
+          EXPECT_EQ(b.covariance, TargetTrack{}.covariance);
+          ++compared;
+          lost += a.status == TrackStatus::kLost;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 4000);
+  EXPECT_GT(lost, 100) << "the comparison must include lost tracks";
+}

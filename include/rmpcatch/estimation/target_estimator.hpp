@@ -84,6 +84,13 @@ class TargetEstimator {
   /// within the history, also for a t_s before the newest measurement). Does
   /// not change the filter. status kNone when there is no track.
   TargetTrack track(double t_s) const;
+  /// track(t_s) without the full covariance propagation, for samplers that need
+  /// the estimate and its status only (the flight's metrics at 100 Hz): p, v, a,
+  /// the model probabilities and time_since_update_s are bit-identical to
+  /// track(t_s); position_std_m comes from the position block alone (equal to
+  /// track's to rounding; status follows it); covariance is left zero. About a
+  /// fifth of track()'s cost.
+  TargetTrack trackMean(double t_s) const;
 
   /// Forgets the track (the next detection initialises a new one); counters kept.
   void reset();
@@ -128,7 +135,19 @@ class TargetEstimator {
     StateCov P = StateCov::Zero();
   };
 
+  /// The IMM mixing over dt: predicted model probabilities c, mixing weights
+  /// w[j][i] and each model's mixed mean x0[j] (shared by both predictions).
+  struct Mixing {
+    std::array<double, kMaxModels> c{};
+    double w[kMaxModels][kMaxModels] = {};
+    std::array<StateVec, kMaxModels> x0{};
+  };
+  void mix(const FilterState& s, double dt, Mixing& m) const;
   void predict(const FilterState& s, double t_s, Prediction& out) const;
+  const FilterState& stateFor(double t_s) const;
+  TargetTrack trackMeanFrom(const FilterState& s, double t_s) const;
+  TargetTrack finishTrack(const FilterState& s, double t_s, const StateVec& x, const Mat3& P_pos,
+                          const std::array<double, kMaxModels>& c) const;
   UpdateResult process(FilterState& s, const Detection& det, const CarrierState& pose) const;
   void initialise(FilterState& s, const PositionMeasurement& z) const;
   TargetTrack trackFrom(const FilterState& s, double t_s) const;

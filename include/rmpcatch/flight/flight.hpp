@@ -182,12 +182,16 @@ class Flight {
   long cameraFrames() const;
   const char* detectorName() const;
   /// The target estimator (fed by every delivered detection with the carrier
-  /// pose of its frame time), null when the camera is off.
+  /// pose of its frame time); null when the camera is off or no one needs it
+  /// (estimator.run: auto and a pilot that does not read it, without decoys).
   const estimation::TargetEstimator* targetEstimator() const { return estimator_.get(); }
   /// The estimate predicted to t_s, what pilots get: the camera estimator's
   /// track or, while it has no valid one, the designation track (when fresh;
   /// decoys.designation_std_m); status kNone without a track or estimator.
   estimation::TargetTrack targetTrack(double t_s) const;
+  /// The same without the full covariance (TargetEstimator::trackMean): what the
+  /// metrics sample at 100 Hz.
+  estimation::TargetTrack targetTrackMean(double t_s) const;
   bool isAt(std::uint64_t period_ticks) const { return period_ticks && tick_ % period_ticks == 0; }
   std::uint64_t logPeriodTicks() const { return log_ticks_; }
   std::uint64_t controlPeriodTicks() const { return ctrl_ticks_; }
