@@ -292,13 +292,15 @@ TargetTrack TargetEstimator::finishTrack(const FilterState& s, double t_s, const
   return out;
 }
 
+TargetTrack TargetEstimator::noTrack(double t_s) const {
+  TargetTrack none;
+  none.t_s = t_s;
+  none.n_models = n_models_;
+  return none;
+}
+
 TargetTrack TargetEstimator::trackFrom(const FilterState& s, double t_s) const {
-  if (!s.initialised) {
-    TargetTrack none;
-    none.t_s = t_s;
-    none.n_models = n_models_;
-    return none;
-  }
+  if (!s.initialised) return noTrack(t_s);
   Prediction pred;
   predict(s, t_s, pred);
   TargetTrack out = finishTrack(s, t_s, pred.x, pred.P.block<3, 3>(kP, kP), pred.c);
@@ -310,12 +312,7 @@ TargetTrack TargetEstimator::trackFrom(const FilterState& s, double t_s) const {
 // block: F's position rows touch p, v and a only, so the mixed covariance is
 // needed in its top-left 9x9 alone.
 TargetTrack TargetEstimator::trackMeanFrom(const FilterState& s, double t_s) const {
-  if (!s.initialised) {
-    TargetTrack none;
-    none.t_s = t_s;
-    none.n_models = n_models_;
-    return none;
-  }
+  if (!s.initialised) return noTrack(t_s);
   using Vec9 = Eigen::Matrix<double, 9, 1>;
   using Mat9 = Eigen::Matrix<double, 9, 9>;
   const double dt = std::max(0.0, t_s - s.t_s);

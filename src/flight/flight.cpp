@@ -219,25 +219,19 @@ render::Renderer& Flight::renderer() {
   return *res_->renderer;
 }
 
-estimation::TargetTrack Flight::targetTrack(double t_s) const {
+estimation::TargetTrack Flight::estimate(double t_s, bool mean_only) const {
   if (!estimator_) {
     estimation::TargetTrack none;
     none.t_s = t_s;
     return none;
   }
-  const estimation::TargetTrack tr = estimator_->track(t_s);
+  const estimation::TargetTrack tr = mean_only ? estimator_->trackMean(t_s) : estimator_->track(t_s);
   return !tr.valid() && designationFresh(t_s) ? designationTrack(t_s) : tr;
 }
 
-estimation::TargetTrack Flight::targetTrackMean(double t_s) const {
-  if (!estimator_) {
-    estimation::TargetTrack none;
-    none.t_s = t_s;
-    return none;
-  }
-  const estimation::TargetTrack tr = estimator_->trackMean(t_s);
-  return !tr.valid() && designationFresh(t_s) ? designationTrack(t_s) : tr;
-}
+estimation::TargetTrack Flight::targetTrack(double t_s) const { return estimate(t_s, false); }
+
+estimation::TargetTrack Flight::targetTrackMean(double t_s) const { return estimate(t_s, true); }
 
 long Flight::cameraFrames() const { return camera_ ? camera_->frames : 0; }
 

@@ -146,6 +146,7 @@ class TargetEstimator {
   void predict(const FilterState& s, double t_s, Prediction& out) const;
   const FilterState& stateFor(double t_s) const;
   TargetTrack trackMeanFrom(const FilterState& s, double t_s) const;
+  TargetTrack noTrack(double t_s) const;  ///< status kNone at t_s
   TargetTrack finishTrack(const FilterState& s, double t_s, const StateVec& x, const Mat3& P_pos,
                           const std::array<double, kMaxModels>& c) const;
   UpdateResult process(FilterState& s, const Detection& det, const CarrierState& pose) const;

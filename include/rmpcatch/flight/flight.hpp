@@ -233,6 +233,8 @@ class Flight {
   std::unique_ptr<Rng> designation_rng_;
   void designationTick(std::uint64_t k, double t);
   estimation::TargetTrack designationTrack(double t) const;
+  /// targetTrack (mean_only false) or targetTrackMean (true).
+  estimation::TargetTrack estimate(double t_s, bool mean_only) const;
   bool designationFresh(double t) const;
   Detection associate(double t);
   std::unique_ptr<Pilot> pilot_;
