@@ -136,9 +136,8 @@ void TargetEstimator::initialise(FilterState& s, const PositionMeasurement& z) c
   ++s.initialisations;
 }
 
-double TargetEstimator::largestPositionStd(const StateCov& P) {
-  const Mat3 Pp = P.block<3, 3>(kP, kP);
-  Eigen::SelfAdjointEigenSolver<Mat3> es(Pp, Eigen::EigenvaluesOnly);
+double TargetEstimator::largestPositionStd(const Mat3& P_pos) {
+  Eigen::SelfAdjointEigenSolver<Mat3> es(P_pos, Eigen::EigenvaluesOnly);
   return std::sqrt(std::max(0.0, es.eigenvalues().maxCoeff()));
 }
 
@@ -152,7 +151,7 @@ UpdateResult TargetEstimator::process(FilterState& s, const Detection& det, cons
   Prediction pred;
   predict(s, z.t_s, pred);
   const bool stale = z.t_s - s.t_last_accept_s > params_.lost_after_s ||
-                     largestPositionStd(pred.P) > params_.lost_position_std_m;
+                     largestPositionStd(pred.P.block<3, 3>(kP, kP)) > params_.lost_position_std_m;
   if (stale) {  // the track was lost before this detection: start again from it
     initialise(s, z);
     return UpdateResult::kInitialised;
@@ -285,8 +284,7 @@ TargetTrack TargetEstimator::finishTrack(const FilterState& s, double t_s, const
   out.a_world = x.segment<3>(kA);
   for (int j = 0; j < n_models_; ++j) out.model_probability[j] = c[j];
   out.time_since_update_s = t_s - s.t_last_accept_s;
-  Eigen::SelfAdjointEigenSolver<Mat3> es(P_pos, Eigen::EigenvaluesOnly);
-  out.position_std_m = std::sqrt(std::max(0.0, es.eigenvalues().maxCoeff()));
+  out.position_std_m = largestPositionStd(P_pos);
   const bool lost = out.time_since_update_s > params_.lost_after_s || out.position_std_m > params_.lost_position_std_m;
   out.status = lost ? TrackStatus::kLost : TrackStatus::kTracking;
   return out;

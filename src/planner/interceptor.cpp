@@ -126,7 +126,7 @@ double InterceptorPlanner::finalClimbScale(const Vec3& target_p, const Vec3& p) 
 }
 
 double InterceptorPlanner::finalClimbSpeed(double dz) const {
-  const double c = p_.capture_speed_mps - p_.capture_speed_margin_mps;
+  const double c = plannedCaptureSpeed();
   if (p_.final_climb_fast_mps <= c) return c;
   const double room = std::max(0.0, dz - p_.final_capture_gap_m);
   return std::min(p_.final_climb_fast_mps, std::sqrt(c * c + 2.0 * p_.final_brake_mps2 * room));
@@ -159,11 +159,12 @@ Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3
       const double s = finalClimbScale(pt, p);
       const double climb = finalClimbSpeed(dz);
       const Vec3 vt = target.velocityAt(t);
-      v_des.z() = vt.z() + (s >= 0.0 ? s * climb : s * finalClimbSpeed(0.0));
+      const double c = plannedCaptureSpeed();
+      v_des.z() = vt.z() + (s >= 0.0 ? s * climb : s * c);
       a_att = p_.final_velocity_gain_per_s * (v_des - v);
       // Braking feed-forward: d/dt of the profile sqrt(c² + 2 b (Δz − gap)) is
       // (b / climb) dΔz/dt, with dΔz/dt = v_target,z − v_z.
-      if (s > 0.0 && climb > finalClimbSpeed(0.0) && climb < p_.final_climb_fast_mps)
+      if (s > 0.0 && climb > c && climb < p_.final_climb_fast_mps)
         a_att.z() += s * p_.final_brake_mps2 / climb * (vt.z() - v.z());
       lv.goal_world = pt;
       lv.time_to_go_s = std::max(0.0, dz) / climb;

@@ -152,7 +152,8 @@ class TargetEstimator {
   UpdateResult process(FilterState& s, const Detection& det, const CarrierState& pose) const;
   void initialise(FilterState& s, const PositionMeasurement& z) const;
   TargetTrack trackFrom(const FilterState& s, double t_s) const;
-  static double largestPositionStd(const StateCov& P);
+  /// sqrt of the largest eigenvalue of a position covariance block.
+  static double largestPositionStd(const Mat3& P_pos);
 
   EstimatorParams params_;
   CameraIntrinsics intrinsics_;

@@ -145,6 +145,8 @@ class InterceptorPlanner {
   double finalClimbScale(const Vec3& target_p, const Vec3& p) const;
   /// The final climb's speed relative to the target at height dz below it, before the view guard.
   double finalClimbSpeed(double dz) const;
+  /// c = capture_speed_mps − capture_speed_margin_mps: the last gap's climb (and the view guard's opening).
+  double plannedCaptureSpeed() const { return p_.capture_speed_mps - p_.capture_speed_margin_mps; }
   /// The acceleration at (p, v) at time t with phase `phase` (what plan() integrates).
   Vec3 acceleration(InterceptPhase phase, double t, const Vec3& p, const Vec3& v, double yaw_rad,
                     const TargetPrediction& target, InterceptLeaves* leaves = nullptr) const;
