@@ -149,6 +149,7 @@ target:
   zigzag_angle_deg: 45.0     # zigzag: legs at ±this from the mean heading, deg, (0, 90)
   turn_after_s: 4.0          # turn: the sudden turn happens this long after the start, s, [0, 3600]
   turn_angle_deg: 90.0       # turn: by this much, left or right (drawn), deg, [0, 180]
+  max_accel_mps2: 0.0        # linear/random/zigzag/turn: the target's velocity follows the path's at most this fast, m/s², [0, 1000]; 0 = jumps with it
   waypoints: []              # scripted: list of {position: [x, y, z], speed_mps: s}
 
 scene:

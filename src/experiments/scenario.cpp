@@ -192,6 +192,7 @@ ScenarioParams loadScenario(const Config& config) {
   tp.zigzag_angle_rad = ta.getDouble("zigzag_angle_deg", Range::open(0, 90)) * kDeg;
   tp.turn_after_s = ta.getDouble("turn_after_s", Range::closed(0, 3600));
   tp.turn_angle_rad = ta.getDouble("turn_angle_deg", Range::closed(0, 180)) * kDeg;
+  tp.max_accel_mps2 = ta.getDouble("max_accel_mps2", Range::closed(0, 1000));
   for (const ConfigNode& w : ta.getList("waypoints")) {
     w.checkKeys({"position", "speed_mps"});
     tp.waypoints.push_back({w.getVec3("position", Range::closed(-1e4, 1e4)),

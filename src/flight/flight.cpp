@@ -281,6 +281,7 @@ void Flight::reset(std::uint64_t seed) {
     Rng rng(streamSeed(seed, SeedStream::kDecoys));
     for (int i = 0; i < params_.decoys.count; ++i) {
       sim::TargetPathParams dp = params_.target_path;
+      dp.max_accel_mps2 = 0.0;  // decoys keep their kinematic paths
       switch (sim::decoyKind(i)) {
         case sim::DecoyKind::kBird: dp.kind = "random", dp.speed_mps = 5.0, dp.random_dphi_rad = 4.0 * M_PI / 180.0; break;
         case sim::DecoyKind::kDrone: dp.kind = "linear", dp.speed_mps = 2.0; break;

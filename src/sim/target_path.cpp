@@ -8,13 +8,14 @@
 namespace rmpcatch::sim {
 
 TargetPath::TargetPath(const TargetPathParams& params, const Vec3& start, std::uint64_t seed, HeightFn h)
-    : p_params_(params), height_(std::move(h)), rng_(seed), p_(start) {
+    : p_params_(params), height_(std::move(h)), rng_(seed), p_(start), start_(start) {
   phi_ = rng_.uniform(p_params_.phi_min_rad, p_params_.phi_max_rad);
   theta_ = rng_.uniform(p_params_.theta_min_rad, p_params_.theta_max_rad);
   // Evasive paths draw more (after the shared draws, so the other kinds keep their streams).
   if (p_params_.kind == "zigzag") heading_offset_rad_ = rng_.uniform(0.0, 1.0) < 0.5 ? -p_params_.zigzag_angle_rad : p_params_.zigzag_angle_rad;
   if (p_params_.kind == "turn") turn_sign_ = rng_.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
   updateVelocity();
+  if (bounded()) v_ = v_path_;  // it starts moving at the path's velocity
 }
 
 void TargetPath::updateVelocity() {
@@ -22,7 +23,7 @@ void TargetPath::updateVelocity() {
   if (k == "linear" || k == "random" || k == "zigzag" || k == "turn") {
     const double s = p_params_.speed_mps;
     const double psi = phi_ + heading_offset_rad_;
-    v_ = Vec3(s * std::sin(theta_) * std::cos(psi), s * std::sin(theta_) * std::sin(psi), s * std::cos(theta_));
+    (bounded() ? v_path_ : v_) = Vec3(s * std::sin(theta_) * std::cos(psi), s * std::sin(theta_) * std::sin(psi), s * std::cos(theta_));
   } else if (k == "scripted" && leg_ < p_params_.waypoints.size()) {
     const auto& wp = p_params_.waypoints[leg_];
     const Vec3 d = wp.p_world - p_;
@@ -38,6 +39,17 @@ void TargetPath::reflectOffFloor() {
   if (p_.z() - ground < p_params_.floor_clearance_m && std::cos(theta_) < 0.0) {
     theta_ = M_PI - theta_;  // mirror the descent into a climb of the same angle
     updateVelocity();
+  }
+}
+
+void TargetPath::followPathVelocity(double dt) {
+  const Vec3 dv = v_path_ - v_;
+  const double n = dv.norm();
+  const double most = p_params_.max_accel_mps2 * dt;
+  if (n > most) {
+    v_ += dv * (most / n);
+  } else {
+    v_ = v_path_;
   }
 }
 
@@ -74,9 +86,20 @@ void TargetPath::advance(double dt) {
     }
   }
   if (k == "zigzag") {
-    lateral_m_ += p_params_.speed_mps * std::sin(theta_) * std::sin(heading_offset_rad_) * dt;
     const double a = p_params_.zigzag_amplitude_m;
-    if ((heading_offset_rad_ > 0.0 && lateral_m_ >= a) || (heading_offset_rad_ < 0.0 && lateral_m_ <= -a)) {
+    // Where the lateral offset is heading: unbounded, the offset itself (the
+    // velocity reverses at once); bounded, where the target would stop if it
+    // reversed now (offset + w|w| / 2 a_max), so that it stays within ±a.
+    double reach = 0.0;
+    if (bounded()) {
+      const Vec3 side(-std::sin(phi_), std::cos(phi_), 0.0);
+      const double w = v_.dot(side);
+      reach = (p_ - start_).dot(side) + w * std::abs(w) / (2.0 * p_params_.max_accel_mps2);
+    } else {
+      lateral_m_ += p_params_.speed_mps * std::sin(theta_) * std::sin(heading_offset_rad_) * dt;
+      reach = lateral_m_;
+    }
+    if ((heading_offset_rad_ > 0.0 && reach >= a) || (heading_offset_rad_ < 0.0 && reach <= -a)) {
       heading_offset_rad_ = -heading_offset_rad_;
       updateVelocity();
     }
@@ -89,6 +112,7 @@ void TargetPath::advance(double dt) {
       updateVelocity();
     }
   }
+  if (bounded()) followPathVelocity(dt);
   p_ += v_ * dt;
   reflectOffFloor();
 }

@@ -139,3 +139,97 @@ TEST(TargetPath, TurnChangesHeadingOnceByTheTurnAngle) {
   EXPECT_GT(left, 2);  // both sides are drawn
   EXPECT_LT(left, 18);
 }
+
+// max_accel_mps2 (a real multicopter's bound): no step changes the velocity by
+// more than a dt, and the target ends up at its path's velocity.
+TEST(TargetPath, BoundedAccelerationNeverExceedsItsBound) {
+  for (const char* kind : {"linear", "random", "zigzag", "turn"}) {
+    TargetPathParams p;
+    p.kind = kind;
+    p.speed_mps = 4.0;
+    p.max_accel_mps2 = 5.0;
+    int acted = 0;
+    for (std::uint64_t seed = 0; seed < 5; ++seed) {
+      TargetPath path(p, Vec3(0, 0, 12), seed);  // low: descending linear/random paths reflect off the floor
+      EXPECT_TRUE(path.velocity().isApprox(path.pathVelocity()));  // starts at the path's velocity
+      double largest = 0.0;
+      for (int i = 0; i < 5000; ++i) {  // 10 s
+        const Vec3 v0 = path.velocity();
+        path.advance(0.002);
+        largest = std::max(largest, (path.velocity() - v0).norm() / 0.002);
+      }
+      EXPECT_LE(largest, 5.0 + 1e-9) << kind << " seed " << seed;
+      acted += largest > 4.0;  // the bound was reached
+    }
+    EXPECT_GE(acted, 2) << kind;  // it acts
+  }
+}
+
+// A bound so large that no step reaches it gives the unbounded path bit for
+// bit: the bound adds no draws and moves nothing else.
+TEST(TargetPath, AnUnreachableBoundGivesTheUnboundedPath) {
+  for (const char* kind : {"linear", "random", "turn"}) {
+    TargetPathParams p;
+    p.kind = kind;
+    p.speed_mps = 4.0;
+    TargetPathParams q = p;
+    q.max_accel_mps2 = 1e9;
+    TargetPath a(p, Vec3(0, 0, 12), 5), b(q, Vec3(0, 0, 12), 5);
+    for (int i = 0; i < 5000; ++i) {
+      a.advance(0.002), b.advance(0.002);
+      ASSERT_EQ(a.position(), b.position()) << kind << " step " << i;
+      // (A reflection off the floor reaches the bounded velocity at the next step.)
+      ASSERT_EQ(a.velocity(), b.pathVelocity()) << kind << " step " << i;
+    }
+  }
+}
+
+// Hand-derived: a 90° turn at 4 m/s is a velocity change of 4√2 m/s along the
+// chord; at 5 m/s² it takes 4√2 / 5 = 1.131 s, and halfway through the speed
+// is 4 cos 45° = 2.83 m/s.
+TEST(TargetPath, BoundedTurnTakesItsVelocityChangeOverTime) {
+  TargetPathParams p;
+  p.kind = "turn";
+  p.speed_mps = 4.0;
+  p.turn_after_s = 1.0;
+  p.theta_min_rad = p.theta_max_rad = M_PI / 2;
+  p.max_accel_mps2 = 5.0;
+  TargetPath path(p, Vec3(0, 0, 40), 3);
+  const double dt = 0.001;
+  double t = 0.0, done_at = -1.0, slowest = 1e9;
+  for (int i = 0; i < 4000; ++i) {
+    path.advance(dt);
+    t += dt;
+    slowest = std::min(slowest, path.velocity().norm());
+    if (done_at < 0.0 && t > 1.0 && path.velocity() == path.pathVelocity()) done_at = t;
+  }
+  EXPECT_NEAR(done_at, 1.0 + 4.0 * std::sqrt(2.0) / 5.0, 2.0 * dt);
+  EXPECT_NEAR(slowest, 4.0 * std::cos(M_PI / 4.0), 0.01);
+  EXPECT_NEAR(path.velocity().norm(), 4.0, 1e-12);
+}
+
+// Bounded zigzag: the target reverses early enough to stop at the bounds, so
+// its lateral offset reaches ±amplitude and stays within it (unbounded it
+// reverses at the bound itself).
+TEST(TargetPath, BoundedZigzagStaysWithinItsAmplitude) {
+  TargetPathParams p;
+  p.kind = "zigzag";
+  p.speed_mps = 3.0;
+  p.theta_min_rad = p.theta_max_rad = M_PI / 2;
+  p.max_accel_mps2 = 5.0;
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    TargetPath path(p, Vec3(0, 0, 40), seed);
+    const Vec3 lateral_dir(-std::sin(path.phi()), std::cos(path.phi()), 0.0);
+    double lo = 0.0, hi = 0.0;
+    for (int i = 0; i < 10000; ++i) {  // 20 s
+      path.advance(0.002);
+      const double l = path.position().dot(lateral_dir);
+      lo = std::min(lo, l), hi = std::max(hi, l);
+    }
+    // Discrete steps: within one step's lateral travel (3 sin 45° x 2 ms) of the bound.
+    EXPECT_LE(hi, 3.0 + 0.005) << "seed " << seed;
+    EXPECT_GE(hi, 3.0 - 0.01) << "seed " << seed;
+    EXPECT_GE(lo, -3.0 - 0.005) << "seed " << seed;
+    EXPECT_LE(lo, -3.0 + 0.01) << "seed " << seed;
+  }
+}

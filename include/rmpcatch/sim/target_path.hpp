@@ -3,7 +3,9 @@
 // linear, random walk and scripted waypoints; and two evasive paths (ours,
 // issue 9): zigzag (legs at ±zigzag_angle about a drawn mean heading, turning
 // whenever the lateral offset reaches ±zigzag_amplitude) and turn (linear,
-// then one sudden turn of turn_angle, side drawn, at turn_after_s). Each path is seeded and advanced
+// then one sudden turn of turn_angle, side drawn, at turn_after_s). With
+// max_accel_mps2 > 0 the target follows its path's velocity at bounded
+// acceleration instead of jumping with it. Each path is seeded and advanced
 // with the physics step; linear and random paths reflect off a floor kept above
 // the terrain.
 #include <functional>
@@ -42,6 +44,12 @@ struct TargetPathParams {
   double turn_angle_rad = M_PI / 2.0;
   /// Scripted: legs from the start through each waypoint; holds at the last.
   std::vector<ScriptedWaypoint> waypoints;
+  /// Largest acceleration of the moving kinds (linear, random, zigzag, turn),
+  /// m/s²: the target's velocity follows the path's velocity changing by at
+  /// most this per second (a real multicopter's bound). 0 = unbounded: the
+  /// velocity jumps with the path (the thesis's kinematic target). Scripted
+  /// paths go through their waypoints exactly and ignore it.
+  double max_accel_mps2 = 0.0;
 };
 
 class TargetPath {
@@ -52,26 +60,35 @@ class TargetPath {
              HeightFn terrain_height = nullptr);
 
   const Vec3& position() const { return p_; }
+  /// The target's velocity: the path's velocity, or with max_accel_mps2 > 0
+  /// its bounded-acceleration follower.
   const Vec3& velocity() const { return v_; }
+  /// The velocity the path asks for (= velocity() when unbounded).
+  const Vec3& pathVelocity() const { return bounded() ? v_path_ : v_; }
   double phi() const { return phi_; }
   double theta() const { return theta_; }
   /// Advances the path by dt (any step; the random walk ticks at its own rate).
   void advance(double dt_s);
 
  private:
+  bool bounded() const { return p_params_.max_accel_mps2 > 0.0 && p_params_.kind != "scripted"; }
   void updateVelocity();
   void reflectOffFloor();
+  /// Bounded acceleration: moves v_ towards v_path_ by at most max_accel dt.
+  void followPathVelocity(double dt_s);
   TargetPathParams p_params_;
   HeightFn height_;
   Rng rng_;
   Vec3 p_;
+  Vec3 start_;  // zigzag (bounded): the mean line passes through it
   Vec3 v_ = Vec3::Zero();
+  Vec3 v_path_ = Vec3::Zero();  // bounded acceleration: the path's velocity
   double phi_ = 0.0;
   double theta_ = M_PI / 2.0;
   double walk_clock_s_ = 0.0;
   std::size_t leg_ = 0;
   double heading_offset_rad_ = 0.0;  // zigzag: ±angle about phi
-  double lateral_m_ = 0.0;           // zigzag: offset from the mean line
+  double lateral_m_ = 0.0;           // zigzag (unbounded): offset from the mean line
   double clock_s_ = 0.0;             // turn: time since the start
   double turn_sign_ = 1.0;
   bool turned_ = false;
