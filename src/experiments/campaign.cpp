@@ -79,14 +79,45 @@ std::string yamlText(const YAML::Node& n) {
   return e.c_str();
 }
 
+// The resolved tree as unambiguous text for the campaign hash (scalars
+// length-prefixed, maps in their order): the same information as
+// Config::dump() at a fraction of the YAML emitter's cost.
+void appendCanonical(const YAML::Node& n, std::string& out) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map:
+      out += '{';
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        appendCanonical(it->first, out);
+        appendCanonical(it->second, out);
+      }
+      out += '}';
+      break;
+    case YAML::NodeType::Sequence:
+      out += '[';
+      for (auto it = n.begin(); it != n.end(); ++it) appendCanonical(*it, out);
+      out += ']';
+      break;
+    case YAML::NodeType::Scalar:
+      out += std::to_string(n.Scalar().size());
+      out += ':';
+      out += n.Scalar();
+      break;
+    default:
+      out += '~';  // null or undefined
+  }
+}
+
 YAML::Node lookupDotted(const YAML::Node& tree, const std::string& key) {
-  YAML::Node cur = YAML::Clone(tree);
+  // Read through const nodes only: const operator[] never inserts a missing
+  // key, so the tree is neither changed nor copied.
+  YAML::Node cur = tree;
   std::size_t start = 0;
   while (true) {
     const auto dot = key.find('.', start);
     const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (!cur.IsMap()) return YAML::Node();
-    YAML::Node next = cur[part];
+    const YAML::Node& here = cur;
+    if (!here.IsMap()) return YAML::Node();
+    YAML::Node next = here[part];
     if (!next.IsDefined()) return YAML::Node();
     if (dot == std::string::npos) return next;
     cur.reset(next);
@@ -402,8 +433,9 @@ Campaign loadCampaignText(const std::string& text, const std::string& origin, co
       cell.image_width_px = sp.perception.intrinsics.width_px;
       cell.image_height_px = sp.perception.intrinsics.height_px;
       cell.duration_s = sp.duration_s;
-      hash_text += cell.name + ";" + std::to_string(cell.flights) + ";" + successName(cell.success) + "\n" +
-                   cfg.dump() + "\n";
+      hash_text += cell.name + ";" + std::to_string(cell.flights) + ";" + successName(cell.success) + "\n";
+      appendCanonical(cfg.tree(), hash_text);
+      hash_text += '\n';
       info.cells.push_back(std::move(cell));
       camp.scenarios.push_back(std::move(sp));
     }

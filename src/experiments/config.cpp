@@ -1,6 +1,7 @@
 #include "rmpcatch/experiments/config.hpp"
 
 #include <cmath>
+#include <mutex>
 #include <sstream>
 
 #include "rmpcatch/common/resources.hpp"
@@ -246,22 +247,30 @@ std::string readConfigFile(const std::string& file) {
 }
 
 Config Config::defaults() {
-  Config c;
-  c.tree_.reset(YAML::Node(YAML::NodeType::Map));
-  for (const auto& name : resourceNames("config/")) {
-    if (name.find('/', 7) != std::string::npos) continue;  // only config/*.yaml
-    const auto text = resource(name);
-    const YAML::Node doc = parseYaml(std::string(*text), name);
-    if (!doc.IsMap()) throw ConfigError(name + ": must be a map of sections");
-    for (auto it = doc.begin(); it != doc.end(); ++it) {
-      const std::string key = it->first.as<std::string>();
-      if (c.tree_[key].IsDefined()) throw ConfigError(name + ": section '" + key + "' defined twice");
-      c.tree_[key] = it->second;
-      (*c.origins_)[key] = name;
+  // Parsed once per process (a campaign builds one configuration per cell:
+  // parsing every embedded file again was most of a campaign's start-up), then
+  // deep-copied; the copy is the same tree, marks and styles included.
+  static const Config kParsed = [] {
+    Config c;
+    c.tree_.reset(YAML::Node(YAML::NodeType::Map));
+    for (const auto& name : resourceNames("config/")) {
+      if (name.find('/', 7) != std::string::npos) continue;  // only config/*.yaml
+      const auto text = resource(name);
+      const YAML::Node doc = parseYaml(std::string(*text), name);
+      if (!doc.IsMap()) throw ConfigError(name + ": must be a map of sections");
+      for (auto it = doc.begin(); it != doc.end(); ++it) {
+        const std::string key = it->first.as<std::string>();
+        if (c.tree_[key].IsDefined()) throw ConfigError(name + ": section '" + key + "' defined twice");
+        c.tree_[key] = it->second;
+        (*c.origins_)[key] = name;
+      }
     }
-  }
-  (*c.origins_)[""] = "<defaults>";
-  return c;
+    (*c.origins_)[""] = "<defaults>";
+    return c;
+  }();
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  return kParsed.clone();
 }
 
 namespace {

@@ -170,6 +170,13 @@ TEST(CampaignFile, CommandLineSetsApplyToEveryCellLastAndChangeTheHash) {
   EXPECT_DOUBLE_EQ(b.scenarios[1].target_path.speed_mps, 3.0);
   EXPECT_NE(a.info.hash, b.info.hash);
   EXPECT_EQ(a.info.hash, tiny().info.hash);  // deterministic
+  // A value deep in a list.
+  const Campaign c = tiny({"estimator.models=[{kind: constant_velocity, process_noise_psd: 0.005, mean_sojourn_s: 2.0, "
+                           "initial_probability: 0.8}]"});
+  const Campaign d = tiny({"estimator.models=[{kind: constant_velocity, process_noise_psd: 0.006, mean_sojourn_s: 2.0, "
+                           "initial_probability: 0.8}]"});
+  EXPECT_NE(c.info.hash, a.info.hash);
+  EXPECT_NE(c.info.hash, d.info.hash);
 }
 
 TEST(CampaignFile, ShippedCampaignsLoad) {

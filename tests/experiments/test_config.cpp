@@ -28,6 +28,20 @@ TEST(Config, DefaultsLoadIntoAValidScenario) {
   EXPECT_EQ(s.carrier_start, Vec3(0, 0, 10));
 }
 
+// The defaults are parsed once and each call hands out its own deep copy: an
+// overlay on one never shows in the next, and every copy names its files.
+TEST(Config, EveryDefaultsCallIsAnIndependentCopy) {
+  Config a = Config::defaults();
+  const std::string fresh = a.dump();
+  a.overlayText("target:\n  speed_mps: 7\n", "my.yaml");
+  EXPECT_EQ(loadScenario(a).target_path.speed_mps, 7.0);
+  const Config b = Config::defaults();
+  EXPECT_EQ(b.dump(), fresh);
+  EXPECT_EQ(loadScenario(b).target_path.speed_mps, 2.0);
+  EXPECT_EQ(b.root().child("target").fileOf("speed_mps"), "config/sim.yaml");
+  EXPECT_EQ(a.root().child("target").fileOf("speed_mps"), "my.yaml");
+}
+
 TEST(Config, UnknownKeyNamesFileKeyAndAllowedKeys) {
   Config c = Config::defaults();
   const std::string e = errorOf([&] { c.overlayText("target:\n  sped_mps: 3\n", "my.yaml"); });
