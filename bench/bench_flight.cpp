@@ -7,12 +7,16 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstring>
+#include <memory>
 #include <ctime>
 #include <stdexcept>
 #include <string>
 
 #include "rmpcatch/experiments/flight.hpp"
+#include "rmpcatch/flight/flight.hpp"
+#include "rmpcatch/flight/metrics.hpp"
 #include "rmpcatch/sim/compiled_scene.hpp"
 #include "rmpcatch/sim/world.hpp"
 
@@ -81,6 +85,48 @@ void BM_FollowFlightAnalytic20s(benchmark::State& st) {
   flight(st, "follow_linear_2ms", {"detector.kind=analytic"});
 }
 BENCHMARK(BM_FollowFlightAnalytic20s)->Unit(benchmark::kMillisecond);
+
+// Where a thesis follow flight's time goes (the 255-flight throughput goal of
+// docs/PERFORMANCE.md): the flight of thesis_follow's random_4ms_400px cell
+// (thesis planner, analytic camera, 20 s, seed 2020), its mj_step calls timed
+// in the loop (WorldParams::time_physics), next to the same number of bare
+// steps of the physics model in a tight loop. in_flight_step_us / bare_step_us:
+// what the rest of the loop costs mj_step (caches, branch predictors);
+// rest_us_per_step: the planner, controller, target, camera and metrics.
+void BM_ThesisFollowStepShare(benchmark::State& st) {
+  ScenarioParams s = scenario("follow_linear_2ms",
+                              {"planner.profile=thesis", "scenario.duration_s=20.0", "detector.kind=analytic",
+                               "planner.switches.catching_enabled=false",
+                               "planner.switches.recover_distance_enabled=false", "target.path=random",
+                               "target.speed_mps=4.0", "target.pixel_error_px=400.0", "scenario.seed=2020"});
+  s.world.time_physics = true;
+  sim::World bare(sim::WorldParams{});
+  double loop_s = 0, phys_s = 0, bare_s = 0;
+  std::int64_t steps = 0;
+  for (auto _ : st) {
+    const std::unique_ptr<flight::Flight> f = makeFlight(s);
+    flight::MetricsObserver metrics(false);  // as in a campaign flight
+    f->attach(metrics);
+    f->reset(s.seed);
+    const auto t0 = std::chrono::steady_clock::now();
+    f->run();
+    loop_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    phys_s += f->world().physicsWallTimeS();
+    steps += f->world().physicsSteps();
+    st.PauseTiming();
+    bare_s += bareSteps(bare);
+    st.ResumeTiming();
+  }
+  const double n = static_cast<double>(st.iterations());
+  const double bare_step_s = bare_s / (10000.0 * n);
+  const double in_step_s = phys_s / static_cast<double>(steps);
+  st.counters["bare_step_us"] = 1e6 * bare_step_s;
+  st.counters["in_flight_step_us"] = 1e6 * in_step_s;
+  st.counters["in_flight_over_bare"] = in_step_s / bare_step_s;
+  st.counters["rest_us_per_step"] = 1e6 * (loop_s - phys_s) / static_cast<double>(steps);
+  st.counters["loop_over_bare_physics"] = loop_s / (static_cast<double>(steps) * bare_step_s);
+}
+BENCHMARK(BM_ThesisFollowStepShare)->Unit(benchmark::kMillisecond);
 
 // ---------------------------------------------------------------------------
 // Physics model vs render model vs a minimal reference

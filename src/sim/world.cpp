@@ -1,6 +1,7 @@
 #include "rmpcatch/sim/world.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
@@ -141,6 +142,8 @@ int World::decoyMocapId(int i) const { return scene_->ids().decoy_mocap.at(stati
 void World::reset(const Vec3& p, double yaw, const Vec3& target_p) {
   const SceneIds& ids = scene_->ids();
   guarded([this] { mj_resetData(m_, d_); });
+  physics_wall_s_ = 0.0;
+  physics_steps_ = 0;
   d_->qpos[ids.carrier_qpos_adr + 0] = p.x();
   d_->qpos[ids.carrier_qpos_adr + 1] = p.y();
   d_->qpos[ids.carrier_qpos_adr + 2] = p.z();
@@ -224,11 +227,18 @@ void World::setRotorEfficiency(int rotor, double efficiency) {
 
 void World::step() {
   const SceneIds& ids = scene_->ids();
-  // Exact discretisation of the first-order motor lag over one step.
+  // Exact discretisation of the first-order motor lag over one step (the
+  // coefficients change only with the timestep and the drawn motor lag).
   const double dt = m_->opt.timestep;
   const double tau_scale = variation_.motor_tau_scale;
-  const double a_up = 1.0 - std::exp(-dt / (params_.motor.tau_up_s * tau_scale));
-  const double a_down = 1.0 - std::exp(-dt / (params_.motor.tau_down_s * tau_scale));
+  if (dt != lag_dt_ || tau_scale != lag_tau_scale_) {
+    lag_up_ = 1.0 - std::exp(-dt / (params_.motor.tau_up_s * tau_scale));
+    lag_down_ = 1.0 - std::exp(-dt / (params_.motor.tau_down_s * tau_scale));
+    lag_dt_ = dt;
+    lag_tau_scale_ = tau_scale;
+  }
+  const double a_up = lag_up_;
+  const double a_down = lag_down_;
   for (int k = 0; k < kNumRotors; ++k) {
     const double e = thrust_cmd_[k] - thrust_state_[k];
     thrust_state_[k] += (e > 0 ? a_up : a_down) * e;
@@ -244,7 +254,14 @@ void World::step() {
       f[3 + i] = aero_.torque_world[i];
     }
   }
+  if (!params_.time_physics) {
+    guarded([this] { mj_step(m_, d_); });
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
   guarded([this] { mj_step(m_, d_); });
+  physics_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++physics_steps_;
 }
 
 CarrierState World::carrierState() const {

@@ -62,3 +62,23 @@ TEST(World, MountainTerrainMatchesRayClearance) {
     EXPECT_NEAR(w.groundClearance(), expected, 2e-3) << "at " << xs[k] << ", " << ys[k];
   }
 }
+
+// WorldParams::time_physics counts and times every mj_step since the last
+// reset; off (the default) it counts nothing and the steps are the same.
+TEST(World, TimesItsPhysicsStepsOnlyWhenAsked) {
+  sim::WorldParams timed;
+  timed.time_physics = true;
+  sim::World a(timed), b{sim::WorldParams{}};
+  for (sim::World* w : {&a, &b}) {
+    w->setHoverThrust();
+    for (int i = 0; i < 50; ++i) w->step();
+  }
+  EXPECT_EQ(a.physicsSteps(), 50);
+  EXPECT_GT(a.physicsWallTimeS(), 0.0);
+  EXPECT_EQ(b.physicsSteps(), 0);
+  EXPECT_EQ(b.physicsWallTimeS(), 0.0);
+  EXPECT_EQ(a.carrierState().p_world, b.carrierState().p_world);
+  a.reset(Vec3(0, 0, 10), 0.0, Vec3(3, 0, 16));
+  EXPECT_EQ(a.physicsSteps(), 0);
+  EXPECT_EQ(a.physicsWallTimeS(), 0.0);
+}

@@ -8,6 +8,8 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -79,6 +81,9 @@ struct WorldParams {
   int decoys = 0;
   /// Drag on the carrier (aerodynamics.hpp); airspeed is relative to setWind().
   AeroParams aero;
+  /// Time every mj_step with the steady clock (physicsWallTimeS()); for
+  /// benchmarks: ~40 ns a step, off by default.
+  bool time_physics = false;
 };
 
 /// Decoy i: a bird (0.25 m), a second drone (0.4 m) or a balloon (0.5 m), in turn.
@@ -187,6 +192,10 @@ class World {
 
   /// One physics step: motor lag, aerodynamic forces, then mj_step.
   void step();
+  /// With WorldParams::time_physics: wall time spent in mj_step, and its
+  /// calls, since the last reset (0 otherwise).
+  double physicsWallTimeS() const { return physics_wall_s_; }
+  std::int64_t physicsSteps() const { return physics_steps_; }
   double time() const { return d_->time; }
   CarrierState carrierState() const;
 
@@ -231,6 +240,12 @@ class World {
   RotorArray thrust_cap_{};  ///< efficiency x maximum thrust, N
   Vec3 wind_ = Vec3::Zero();
   Wrench aero_;
+  double physics_wall_s_ = 0.0;
+  // Motor-lag coefficients for (lag_dt_, lag_tau_scale_); NaN: not computed yet.
+  double lag_dt_ = std::numeric_limits<double>::quiet_NaN();
+  double lag_tau_scale_ = std::numeric_limits<double>::quiet_NaN();
+  double lag_up_ = 0.0, lag_down_ = 0.0;
+  std::int64_t physics_steps_ = 0;
   std::string error_;  ///< the SimulationError text once failed
 };
 
