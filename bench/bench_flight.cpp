@@ -9,11 +9,12 @@
 #include <chrono>
 #include <cstdint>
 #include <cstring>
-#include <memory>
 #include <ctime>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "rmpcatch/experiments/campaign.hpp"
 #include "rmpcatch/experiments/flight.hpp"
 #include "rmpcatch/flight/flight.hpp"
 #include "rmpcatch/flight/metrics.hpp"
@@ -87,18 +88,18 @@ void BM_FollowFlightAnalytic20s(benchmark::State& st) {
 BENCHMARK(BM_FollowFlightAnalytic20s)->Unit(benchmark::kMillisecond);
 
 // Where a thesis follow flight's time goes (the 255-flight throughput goal of
-// docs/PERFORMANCE.md): the flight of thesis_follow's random_4ms_400px cell
-// (thesis planner, analytic camera, 20 s, seed 2020), its mj_step calls timed
-// in the loop (WorldParams::time_physics), next to the same number of bare
-// steps of the physics model in a tight loop. in_flight_step_us / bare_step_us:
-// what the rest of the loop costs mj_step (caches, branch predictors);
-// rest_us_per_step: the planner, controller, target, camera and metrics.
+// docs/PERFORMANCE.md): flight 0 of thesis_follow's random_4ms_400px cell
+// (thesis planner, analytic camera, 20 s), its mj_step calls timed in the loop
+// (WorldParams::time_physics), next to bare steps of the physics model in a
+// tight loop. in_flight_step_us / bare_step_us: what the rest of the loop
+// costs mj_step (caches, branch predictors); rest_us_per_step: the planner,
+// controller, target, camera and metrics.
 void BM_ThesisFollowStepShare(benchmark::State& st) {
-  ScenarioParams s = scenario("follow_linear_2ms",
-                              {"planner.profile=thesis", "scenario.duration_s=20.0", "detector.kind=analytic",
-                               "planner.switches.catching_enabled=false",
-                               "planner.switches.recover_distance_enabled=false", "target.path=random",
-                               "target.speed_mps=4.0", "target.pixel_error_px=400.0", "scenario.seed=2020"});
+  const Campaign camp = loadCampaign(std::string(RMPCATCH_SOURCE_DIR) + "/config/campaigns/thesis_follow.yaml");
+  const int cell = camp.info.cellIndex("random_4ms_400px");
+  if (cell < 0) throw std::runtime_error("thesis_follow has no cell random_4ms_400px");
+  ScenarioParams s = camp.scenarios[static_cast<std::size_t>(cell)];
+  s.seed = campaignFlightSeed(camp.info, cell, 0);
   s.world.time_physics = true;
   sim::World bare(sim::WorldParams{});
   double loop_s = 0, phys_s = 0, bare_s = 0;

@@ -8,7 +8,12 @@
 namespace rmpcatch::sim {
 
 TargetPath::TargetPath(const TargetPathParams& params, const Vec3& start, std::uint64_t seed, HeightFn h)
-    : p_params_(params), height_(std::move(h)), rng_(seed), p_(start), start_(start) {
+    : p_params_(params),
+      bounded_(params.max_accel_mps2 > 0.0 && params.kind != "scripted"),
+      height_(std::move(h)),
+      rng_(seed),
+      p_(start),
+      start_(start) {
   phi_ = rng_.uniform(p_params_.phi_min_rad, p_params_.phi_max_rad);
   theta_ = rng_.uniform(p_params_.theta_min_rad, p_params_.theta_max_rad);
   // Evasive paths draw more (after the shared draws, so the other kinds keep their streams).

@@ -105,6 +105,7 @@ World::World(const WorldParams& params, std::shared_ptr<const CompiledScene> sce
   m_ = scene_->physicsModel();
   render_m_ = scene_->renderModel();
   guarded([this] { d_ = mj_makeData(m_); });
+  updateMotorLag();
   reset(Vec3(0, 0, 10), 0.0, Vec3(3, 0, 16));
 }
 
@@ -113,8 +114,17 @@ World::~World() {
   if (own_m_) mj_deleteModel(own_m_);
 }
 
+void World::updateMotorLag() {
+  // Exact discretisation of the first-order motor lag over one step.
+  const double dt = m_->opt.timestep;
+  const double tau_scale = variation_.motor_tau_scale;
+  lag_up_ = 1.0 - std::exp(-dt / (params_.motor.tau_up_s * tau_scale));
+  lag_down_ = 1.0 - std::exp(-dt / (params_.motor.tau_down_s * tau_scale));
+}
+
 void World::setVariation(const PhysicalVariation& v) {
   variation_ = v;
+  updateMotorLag();
   const mjModel* base = scene_->physicsModel();
   if (v.identity()) {
     m_ = base;
@@ -227,21 +237,9 @@ void World::setRotorEfficiency(int rotor, double efficiency) {
 
 void World::step() {
   const SceneIds& ids = scene_->ids();
-  // Exact discretisation of the first-order motor lag over one step (the
-  // coefficients change only with the timestep and the drawn motor lag).
-  const double dt = m_->opt.timestep;
-  const double tau_scale = variation_.motor_tau_scale;
-  if (dt != lag_dt_ || tau_scale != lag_tau_scale_) {
-    lag_up_ = 1.0 - std::exp(-dt / (params_.motor.tau_up_s * tau_scale));
-    lag_down_ = 1.0 - std::exp(-dt / (params_.motor.tau_down_s * tau_scale));
-    lag_dt_ = dt;
-    lag_tau_scale_ = tau_scale;
-  }
-  const double a_up = lag_up_;
-  const double a_down = lag_down_;
   for (int k = 0; k < kNumRotors; ++k) {
     const double e = thrust_cmd_[k] - thrust_state_[k];
-    thrust_state_[k] += (e > 0 ? a_up : a_down) * e;
+    thrust_state_[k] += (e > 0 ? lag_up_ : lag_down_) * e;
     // A rotor whose k_T differs gives that much more or less for the same command
     // (x 1.0 is exact: nominal flights are unchanged bit for bit).
     d_->ctrl[ids.rotor_actuators[static_cast<std::size_t>(k)]] = thrust_state_[k] * variation_.thrust_scale[k];

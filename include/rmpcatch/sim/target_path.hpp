@@ -71,12 +71,13 @@ class TargetPath {
   void advance(double dt_s);
 
  private:
-  bool bounded() const { return p_params_.max_accel_mps2 > 0.0 && p_params_.kind != "scripted"; }
+  bool bounded() const { return bounded_; }
   void updateVelocity();
   void reflectOffFloor();
   /// Bounded acceleration: moves v_ towards v_path_ by at most max_accel dt.
   void followPathVelocity(double dt_s);
   TargetPathParams p_params_;
+  bool bounded_;  // max_accel_mps2 > 0 on a kind it applies to
   HeightFn height_;
   Rng rng_;
   Vec3 p_;

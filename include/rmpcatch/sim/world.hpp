@@ -9,7 +9,6 @@
 
 #include <array>
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -226,6 +225,8 @@ class World {
  private:
   template <typename Call>
   void guarded(Call&& call);
+  /// The motor lag's coefficients from the timestep and the drawn lag scale.
+  void updateMotorLag();
 
   WorldParams params_;
   std::shared_ptr<const CompiledScene> scene_;
@@ -241,9 +242,7 @@ class World {
   Vec3 wind_ = Vec3::Zero();
   Wrench aero_;
   double physics_wall_s_ = 0.0;
-  // Motor-lag coefficients for (lag_dt_, lag_tau_scale_); NaN: not computed yet.
-  double lag_dt_ = std::numeric_limits<double>::quiet_NaN();
-  double lag_tau_scale_ = std::numeric_limits<double>::quiet_NaN();
+  // The motor lag's per-step coefficients (updateMotorLag) for rising and falling thrust.
   double lag_up_ = 0.0, lag_down_ = 0.0;
   std::int64_t physics_steps_ = 0;
   std::string error_;  ///< the SimulationError text once failed
