@@ -1,11 +1,13 @@
 # Robustness (issue 10; docs/DYNAMICS.md, docs/RESULTS.md): the interceptor,
 # the thesis planner and proportional navigation in a world that pushes back.
 # Every cell flies the net catch rule (the target must come down through the
-# net ring at <= 3 m/s) with drag on; success = caught. Campaign seed 9102:
+# net ring at <= 3 m/s) with drag on; success = caught. Campaign seed 9103:
 # fresh, outside the tuning seeds 1000-1999, chosen before any of these
 # flights (9100 flew the interceptor before its final-climb view guard, 9101
-# before its fast-then-braking final climb); no
-# parameter was tuned on this world (the interceptor is issue 9's).
+# before its fast-then-braking final climb, 9102 before its stage and commit);
+# the interceptor is issue 9's (its stage and commit was checked on tuning
+# seed 1720 of these cells, which is how its stage height came to be measured
+# above the net's plane).
 # Decoys are detected by the analytic detector here (the rendered detector
 # among decoys is campaign decoys_rendered; docs/DYNAMICS.md).
 # rmpcatch campaign config/campaigns/robustness.yaml --jobs 2
@@ -19,7 +21,7 @@ description: >-
   odometry noise; rotor 0 lost at 5 s, catching and (success = followed)
   following only; 3 decoys (a bird, a second drone, a balloon). 30 seeds a cell, 40 s, analytic detector.
 scenario: ../scenarios/catch_linear_2ms.yaml
-seed: 9102
+seed: 9103
 seeds_per_cell: 30
 common_seeds: true
 success: caught

@@ -353,6 +353,7 @@ void Flight::reset(std::uint64_t seed) {
   setup.start = world_->carrierState();
   setup.camera = params_.perception.intrinsics;
   setup.envelope = envelope_;
+  setup.capture_height_m = net_rule_ ? world_->net().height_m : params_.outcome.catch_vertical_m;
   setup.terrain = [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); };
   pilot_->reset(setup);
 

@@ -31,6 +31,7 @@ InterceptorPilot::InterceptorPilot(const FlightParams& params)
 void InterceptorPilot::reset(const PilotSetup& setup) {
   planner_ = std::make_unique<planner::InterceptorPlanner>(params_, setup.camera, setup.envelope, catching_);
   planner_->setTerrain(setup.terrain);
+  planner_->setCaptureHeight(setup.capture_height_m);
   prediction_ = planner::TargetPrediction{};
 }
 

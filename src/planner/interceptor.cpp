@@ -41,6 +41,12 @@ const std::vector<InterceptorField>& interceptorFields() {
       {"final_view_slow", &P::final_view_slow, Range::closed(0.0, 2.0)},
       {"final_view_open", &P::final_view_open, Range::closed(0.0, 2.0)},
       {"final_view_tolerance_m", &P::final_view_tolerance_m, Range::closed(0.0, 2.0)},
+      {"final_stage_gap_m", &P::final_stage_gap_m, Range::closed(0.0, 5.0)},
+      {"final_stage_gain_per_s", &P::final_stage_gain_per_s, Range::openClosed(0.0, 50.0)},
+      {"final_commit_radius_m", &P::final_commit_radius_m, Range::openClosed(0.0, 2.0)},
+      {"final_abort_radius_m", &P::final_abort_radius_m, Range::openClosed(0.0, 5.0)},
+      {"final_commit_band_m", &P::final_commit_band_m, Range::closed(0.0, 5.0)},
+      {"final_commit_gain_per_s", &P::final_commit_gain_per_s, Range::openClosed(0.0, 50.0)},
       {"view_margin", &P::view_margin, Range::open(0.0, 1.0)},
       {"view_gain_per_s2", &P::view_gain_per_s2, Range::closed(0.0, 100.0)},
       {"view_metric", &P::view_metric, Range::closed(0.0, 1000.0)},
@@ -60,6 +66,8 @@ void validate(const InterceptorParams& p) {
           "[final_enter_radius_m, 10]");
   require(p.final_view_open == 0.0 || p.final_view_open > p.final_view_slow, "final_view_open",
           "0 (off) or (final_view_slow, 2]");
+  require(p.final_abort_radius_m >= p.final_commit_radius_m, "final_abort_radius_m",
+          "[final_commit_radius_m, 5]");
   require(p.capture_speed_margin_mps < p.capture_speed_mps, "capture_speed_margin_mps", "[0, capture_speed_mps)");
   require(kLookaheadSamples.contains(p.ground_lookahead_samples), "ground_lookahead_samples",
           "integers " + kLookaheadSamples.str());
@@ -132,6 +140,23 @@ double InterceptorPlanner::finalClimbSpeed(double dz) const {
   return std::min(p_.final_climb_fast_mps, std::sqrt(c * c + 2.0 * p_.final_brake_mps2 * room));
 }
 
+double InterceptorPlanner::finalStageSpeed(double dz, double* slope) const {
+  // Linear near the stage gap (gain k), a braking profile sqrt(2 b d) above it,
+  // joined where they meet (d0 = 2 b / k²), at most the fast climb.
+  const double d = dz - stageHeight();
+  const double k = p_.final_stage_gain_per_s, b = p_.final_brake_mps2;
+  const double d0 = 2.0 * b / (k * k);
+  double w = 0.0, dw = 0.0;
+  if (d <= d0) {
+    w = k * d, dw = k;
+  } else {
+    w = std::sqrt(2.0 * b * d), dw = b / w;
+  }
+  if (p_.final_climb_fast_mps > 0.0 && w > p_.final_climb_fast_mps) w = p_.final_climb_fast_mps, dw = 0.0;
+  if (slope) *slope = dw;
+  return w;
+}
+
 Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3& p, const Vec3& v,
                                       double yaw_rad, const TargetPrediction& target,
                                       InterceptLeaves* leaves) const {
@@ -157,17 +182,32 @@ Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3
       // The view guard scales the climb; it opens the gap at the capture speed.
       const double dz = pt.z() - p.z();
       const double s = finalClimbScale(pt, p);
-      const double climb = finalClimbSpeed(dz);
       const Vec3 vt = target.velocityAt(t);
       const double c = plannedCaptureSpeed();
-      v_des.z() = vt.z() + (s >= 0.0 ? s * climb : s * c);
-      a_att = p_.final_velocity_gain_per_s * (v_des - v);
-      // Braking feed-forward: d/dt of the profile sqrt(c² + 2 b (Δz − gap)) is
-      // (b / climb) dΔz/dt, with dΔz/dt = v_target,z − v_z.
-      if (s > 0.0 && climb > c && climb < p_.final_climb_fast_mps)
-        a_att.z() += s * p_.final_brake_mps2 / climb * (vt.z() - v.z());
+      if (committed()) {
+        const double climb = finalClimbSpeed(dz);
+        v_des.z() = vt.z() + (s >= 0.0 ? s * climb : s * c);
+        a_att = p_.final_velocity_gain_per_s * (v_des - v);
+        if (p_.final_stage_gap_m > 0.0) a_att.z() = p_.final_commit_gain_per_s * (v_des.z() - v.z());
+        // Braking feed-forward: d/dt of the profile sqrt(c² + 2 b (Δz − gap)) is
+        // (b / climb) dΔz/dt, with dΔz/dt = v_target,z − v_z.
+        if (s > 0.0 && climb > c && climb < p_.final_climb_fast_mps)
+          a_att.z() += s * p_.final_brake_mps2 / climb * (vt.z() - v.z());
+        lv.time_to_go_s = std::max(0.0, dz) / climb;
+      } else {
+        // Stage: close to the stage gap and hold there (the view guard may
+        // still hold or open it); the same feed-forward along the profile.
+        double slope = 0.0;
+        const double w = finalStageSpeed(dz, &slope);
+        // A carrier closer than the stage gap backs off whatever the guard says;
+        // a guard that opens the gap opens it at least at c.
+        const double scale = s >= 0.0 ? (w >= 0.0 ? s : 1.0) : (w < s * c ? 1.0 : 0.0);
+        v_des.z() = vt.z() + (scale > 0.0 ? scale * w : s * c);
+        a_att = p_.final_velocity_gain_per_s * (v_des - v);
+        a_att.z() += scale * slope * (vt.z() - v.z());
+        lv.time_to_go_s = std::max(0.0, dz) / c;
+      }
       lv.goal_world = pt;
-      lv.time_to_go_s = std::max(0.0, dz) / climb;
     } else {
       Vec3 goal = pt - Vec3(0, 0, p_.follow_height_m);
       goal.z() = std::max(goal.z(), z_floor);
@@ -264,7 +304,22 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
     } else if (!above || e_h > p_.final_exit_radius_m) {
       phase_ = InterceptPhase::kApproach;
     }
+    if (phase_ == InterceptPhase::kFinal && p_.final_stage_gap_m > 0.0) {
+      // Stage and commit: the predicted miss when the centres are level, if
+      // both kept their velocities and the carrier climbed at capture speed.
+      const Vec3 d = pt - carrier.p_world;
+      const Vec3 u = target.velocityAt(t_s) - carrier.v_world;
+      const double t_contact = std::max(0.0, d.z()) / plannedCaptureSpeed();
+      const double miss = (d + u * t_contact).head<2>().norm();
+      if (!committed_) {
+        committed_ = d.z() <= stageHeight() + p_.final_commit_band_m && e_h < p_.final_commit_radius_m &&
+                     miss < p_.final_commit_radius_m;
+      } else if (miss > p_.final_abort_radius_m) {
+        committed_ = false;
+      }
+    }
   }
+  if (phase_ != InterceptPhase::kFinal) committed_ = false;
 
   const double yaw = yawOf(carrier.q_world_body);
   out.t_start_s = t_s;

@@ -40,6 +40,14 @@ InterceptorParams noLeavesButAttractor() {
   return p;
 }
 
+// The committed climb alone: stage and commit off, so the final approach climbs
+// straight on (what the staged climb flies once it has committed).
+InterceptorParams committedClimb() {
+  InterceptorParams p = noLeavesButAttractor();
+  p.final_stage_gap_m = 0.0;
+  return p;
+}
+
 TEST(Interceptor, ValidationNamesTheFieldAndRange) {
   InterceptorParams p;
   p.capture_speed_mps = 0.0;
@@ -100,7 +108,7 @@ TEST(Interceptor, MatchedVelocityBelowTheTargetIsAnEquilibrium) {
 // last gap, the carrier is asked to climb at the target's vertical speed +
 // capture_speed_mps − capture_speed_margin_mps.
 TEST(Interceptor, FinalApproachClimbsAtCaptureSpeedRelativeToTheTarget) {
-  const InterceptorParams p = noLeavesButAttractor();
+  const InterceptorParams p = committedClimb();
   InterceptorPlanner planner(p, kCam, airframe(), true);
   const Vec3 tv(2, 1, 0.3);
   const TargetPrediction tp = target(Vec3(0, 0, 15), tv);
@@ -149,7 +157,7 @@ TEST(Interceptor, FinalClimbSpeedBrakesFromTheFastClimbToCaptureSpeed) {
 // velocity error times the gain plus the profile's derivative along the
 // relative motion: (b / w(Δz)) (v_target,z − v_z).
 TEST(Interceptor, FinalClimbBrakingHasItsFeedForward) {
-  const InterceptorParams p = noLeavesButAttractor();
+  const InterceptorParams p = committedClimb();
   const InterceptorPlanner planner(p, kCam, airframe(), true);
   const Vec3 tv(0, 0, 0);
   const TargetPrediction tp = target(Vec3(0, 0, 15), tv);
@@ -194,7 +202,7 @@ TEST(Interceptor, ViewGuardScalesTheFinalClimbByTheTargetsOffAxisTangent) {
 }
 
 TEST(Interceptor, ViewGuardOpensTheGapWhenTheTargetDriftsOutOfView) {
-  InterceptorParams p = noLeavesButAttractor();
+  InterceptorParams p = committedClimb();
   p.final_velocity_gain_per_s = 1.0;  // every acceleration below inside the envelope (no clamping)
   const InterceptorPlanner planner(p, kCam, airframe(), true);
   const Vec3 tv(0, 0, -0.5);  // descending onto the carrier
@@ -210,6 +218,72 @@ TEST(Interceptor, ViewGuardOpensTheGapWhenTheTargetDriftsOutOfView) {
   const TargetPrediction beside = target(Vec3(1, 0, 14), tv);
   const Vec3 a_out = planner.acceleration(InterceptPhase::kFinal, 0.0, pos, Vec3::Zero(), 0.0, beside);
   EXPECT_NEAR(a_out.z(), p.final_velocity_gain_per_s * (tv.z() - planner.finalClimbSpeed(0.0)), 1e-6);
+}
+
+// The stage profile, by hand (k = 4 /s, b = 2 m/s², fast 3 m/s): zero at the
+// stage height (capture height 0.25 + gap 0.1 = 0.35 m), k d within
+// d0 = 2 b / k² = 0.25 m above it, sqrt(2 b d) beyond (equal at d0: 1 m/s),
+// capped at the fast climb; negative (backing off) closer than the stage.
+TEST(Interceptor, StageSpeedHoldsAtTheStageHeightAboveTheCaptureHeight) {
+  InterceptorParams p;
+  p.final_stage_gap_m = 0.1;
+  p.final_stage_gain_per_s = 4.0;
+  p.final_brake_mps2 = 2.0;
+  p.final_climb_fast_mps = 3.0;
+  InterceptorPlanner planner(p, kCam, airframe(), true);
+  EXPECT_DOUBLE_EQ(planner.stageHeight(), 0.35);  // the SPEC box's top by default
+  double slope = 0.0;
+  EXPECT_NEAR(planner.finalStageSpeed(0.35, &slope), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(slope, 4.0);
+  EXPECT_NEAR(planner.finalStageSpeed(0.45), 0.4, 1e-12);
+  EXPECT_NEAR(planner.finalStageSpeed(0.25), -0.4, 1e-12);  // too close: back off
+  EXPECT_NEAR(planner.finalStageSpeed(0.6), 1.0, 1e-12);    // the two branches meet
+  EXPECT_NEAR(planner.finalStageSpeed(0.6 + 1e-9), 1.0, 1e-6);
+  EXPECT_NEAR(planner.finalStageSpeed(1.35, &slope), 2.0, 1e-12);  // sqrt(2·2·1)
+  EXPECT_NEAR(slope, 2.0 / 2.0, 1e-12);                              // b / w
+  EXPECT_DOUBLE_EQ(planner.finalStageSpeed(5.0, &slope), 3.0);
+  EXPECT_DOUBLE_EQ(slope, 0.0);
+  // Under the net rule the capture height is the ring's plane.
+  planner.setCaptureHeight(0.12);
+  EXPECT_NEAR(planner.finalStageSpeed(0.22), 0.0, 1e-12);
+  // Validation: the abort radius may not be inside the commit radius.
+  p.final_abort_radius_m = 0.1;
+  EXPECT_THROW(validate(p), std::invalid_argument);
+}
+
+// Stage and commit through plan(): held at the stage height while the target
+// is 0.25 m off axis; committed once within the commit radius (the climb then
+// accelerates at the commit gain times capture speed); back to the stage when
+// the target moves off at 2 m/s (predicted miss 0.1 + 2·0.35/1.4 = 0.6 m);
+// never committed outside the final approach; always committed with it off.
+TEST(Interceptor, StagedClimbHoldsUntilAlignedThenCommitsAndAbortsOnAPredictedMiss) {
+  InterceptorParams p = noLeavesButAttractor();
+  p.envelope_margin = 1.0;
+  InterceptorPlanner planner(p, kCam, airframe(), true);
+  Trajectory out;
+  const CarrierState c = carrier(Vec3(0, 0, 10));
+  planner.plan(0.0, c, target(Vec3(0.25, 0, 10.35)), out);
+  ASSERT_EQ(planner.phase(), InterceptPhase::kFinal);
+  EXPECT_FALSE(planner.committed());
+  EXPECT_NEAR(planner.firstLeaves().a_attractor.z(), 0.0, 1e-12);  // holding: the stage speed is 0
+  planner.plan(0.1, c, target(Vec3(0.1, 0, 10.35)), out);
+  EXPECT_TRUE(planner.committed());
+  const double cap = p.capture_speed_mps - p.capture_speed_margin_mps;
+  EXPECT_NEAR(planner.firstLeaves().a_attractor.z(), p.final_commit_gain_per_s * cap, 1e-9);
+  planner.plan(0.2, c, target(Vec3(0.1, 0, 10.35), Vec3(2, 0, 0)), out);
+  EXPECT_FALSE(planner.committed());
+  planner.plan(0.3, c, target(Vec3(0.1, 0, 10.35)), out);
+  EXPECT_TRUE(planner.committed());
+  planner.plan(0.4, c, target(Vec3(0.1, 0, 9.0)), out);  // below the carrier: approach
+  EXPECT_EQ(planner.phase(), InterceptPhase::kApproach);
+  EXPECT_FALSE(planner.committed());
+  // Not at the stage height yet (1 m below the target): no commit however aligned.
+  planner.plan(0.5, c, target(Vec3(0.0, 0, 11.0)), out);
+  EXPECT_EQ(planner.phase(), InterceptPhase::kFinal);
+  EXPECT_FALSE(planner.committed());
+  p.final_stage_gap_m = 0.0;
+  const InterceptorPlanner off(p, kCam, airframe(), true);
+  EXPECT_TRUE(off.committed());
 }
 
 TEST(Interceptor, PhaseEntersFinalWhenAlignedAndLeavesItWithHysteresis) {

@@ -30,6 +30,10 @@ struct PilotSetup {
   CameraIntrinsics camera;              ///< the upward camera detections are reported in
   AccelerationEnvelope envelope;  ///< what the airframe and controller can deliver
   TerrainMap terrain;                   ///< never null; flat ground gives 0
+  /// Height above the carrier's origin at which a target coming down counts as
+  /// caught: the SPEC box's top (outcome.catch_vertical_m) under the box rule,
+  /// the net ring's plane under the net rule. The pilot's own net, not the target.
+  double capture_height_m = 0.25;
 };
 
 /// What a pilot sees at one call.

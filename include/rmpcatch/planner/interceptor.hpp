@@ -58,7 +58,19 @@ struct InterceptorParams {
   // open·n_lim. open = 0: off (the climb ignores the view).
   double final_view_slow = 0.9;        ///< fraction of n_lim where the climb starts to slow (tuning seeds 1700, 1701)
   double final_view_open = 1.2;        ///< fraction of n_lim where it opens the gap at capture speed (0: off)
-  double final_view_tolerance_m = 0.15;  ///< horizontal error the guard ignores (inside the ring)
+  double final_view_tolerance_m = 0.05;  ///< horizontal error the guard ignores (0.15 before stage and commit)
+  // Stage and commit (docs/PLANNER.md "Stage and commit"): the final climb
+  // first closes until the target is `final_stage_gap_m` above the capture
+  // height (the net's plane, PilotSetup::capture_height_m) and holds there until
+  // the predicted miss at contact, |e_h + u_h Δz / c|, is under the commit
+  // radius; then it climbs to the capture as above. Beyond the abort radius it
+  // falls back to the stage gap. 0: off (the climb goes straight on).
+  double final_stage_gap_m = 0.1;      ///< hold this far above the capture height until aligned (0: off; tuning seeds 1710-1722)
+  double final_stage_gain_per_s = 4.0; ///< relative climb per metre of height error near the stage gap
+  double final_commit_radius_m = 0.2;  ///< commit to the capture when the predicted miss is under this
+  double final_abort_radius_m = 0.3;   ///< ... and fall back to the stage gap when it exceeds this
+  double final_commit_band_m = 0.2;    ///< commit only within this height above the stage height
+  double final_commit_gain_per_s = 10.0;  ///< vertical velocity gain once committed (with staging on)
   // --- keep in view ---
   double view_margin = 0.6;            ///< the leaf acts beyond this fraction of the half field of view
   double view_gain_per_s2 = 6.0;       ///< acceleration per unit of normalised excess, times depth
@@ -133,6 +145,12 @@ class InterceptorPlanner {
   /// inside it, shrunk by envelope_margin as at construction.
   void setEnvelope(const AccelerationEnvelope& envelope);
 
+  /// Height above the carrier's origin at which a target counts as caught (the
+  /// net's plane); the stage gap is measured above it. Default 0.25 m (SPEC box).
+  void setCaptureHeight(double h_m) { capture_height_m_ = h_m; }
+  /// Where the staged climb holds: the capture height plus final_stage_gap_m.
+  double stageHeight() const { return capture_height_m_ + p_.final_stage_gap_m; }
+
   /// Terrain height below a world point; default flat ground at z = 0.
   void setTerrain(TerrainFn terrain) { terrain_ = std::move(terrain); }
 
@@ -145,6 +163,12 @@ class InterceptorPlanner {
   double finalClimbScale(const Vec3& target_p, const Vec3& p) const;
   /// The final climb's speed relative to the target at height dz below it, before the view guard.
   double finalClimbSpeed(double dz) const;
+  /// Before the commit: the relative climb at height dz below the target that
+  /// brings the carrier to the stage gap (negative closer than it), and its
+  /// derivative in dz (for the braking feed-forward).
+  double finalStageSpeed(double dz, double* slope = nullptr) const;
+  /// Whether the final climb has committed to the capture (always true with staging off).
+  bool committed() const { return committed_ || p_.final_stage_gap_m <= 0.0; }
   /// c = capture_speed_mps − capture_speed_margin_mps: the last gap's climb (and the view guard's opening).
   double plannedCaptureSpeed() const { return p_.capture_speed_mps - p_.capture_speed_margin_mps; }
   /// The acceleration at (p, v) at time t with phase `phase` (what plan() integrates).
@@ -156,7 +180,10 @@ class InterceptorPlanner {
   const InterceptorParams& params() const { return p_; }
   /// The envelope the plans are kept inside (the airframe's, shrunk by envelope_margin).
   const AccelerationEnvelope& planningEnvelope() const { return envelope_; }
-  void reset() { phase_ = InterceptPhase::kNoTarget; }
+  void reset() {
+    phase_ = InterceptPhase::kNoTarget;
+    committed_ = false;
+  }
 
  private:
   double terrainAt(double x, double y) const { return terrain_ ? terrain_(x, y) : 0.0; }
@@ -168,6 +195,8 @@ class InterceptorPlanner {
   bool catching_;
   TerrainFn terrain_;
   InterceptPhase phase_ = InterceptPhase::kNoTarget;
+  bool committed_ = false;  ///< stage and commit: the climb to the capture has begun
+  double capture_height_m_ = 0.25;
   InterceptLeaves first_;
 };
 
