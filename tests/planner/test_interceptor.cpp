@@ -3,6 +3,7 @@
 // closed loop flying its own plans against a moving target.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -421,6 +422,61 @@ TEST(Interceptor, PointMassCatchesAFourMetrePerSecondTargetSlowly) {
   EXPECT_LT(rel_speed, 2.0);
   EXPECT_GT(rel_speed, 0.8);
   EXPECT_LT(miss, 0.15);
+}
+
+// Stage and commit against a manoeuvring target, on a point mass (first-order
+// acceleration lag, 80 ms) with a perfect constant-velocity prediction: a
+// target flying at 2 m/s along x starts, at one of 53 onsets over the last
+// second before the unperturbed capture, to accelerate sideways at 5 or
+// 10 m/s² up to 3 m/s. The climb that goes straight on lets the box take the
+// target outside the ring after many onsets; the staged climb keeps it inside
+// (docs/PLANNER.md "Stage and commit").
+struct PointMassCapture {
+  bool caught = false;
+  double miss_m = 0.0, t_s = 0.0;
+};
+
+PointMassCapture flyAgainstSideStep(const InterceptorParams& p, double onset_s, double accel_mps2) {
+  InterceptorPlanner planner(p, kCam, airframe(), true);
+  Vec3 tp(3, -2, 14), tv(2, 0, 0);
+  Vec3 pos(0, 0, 10), vel = Vec3::Zero(), acc = Vec3::Zero();
+  Trajectory out;
+  const double dt = 0.002, tau = 0.08;
+  for (int k = 0; k < 15000; ++k) {
+    const double t = k * dt;
+    if (t >= onset_s) tv.y() = std::min(3.0, tv.y() + accel_mps2 * dt);
+    tp += tv * dt;
+    if (k % 50 == 0) planner.plan(t, carrier(pos, vel), target(tp, tv, t), out);
+    acc += dt / tau * (out.sample(t).a_world - acc);
+    vel += dt * acc;
+    pos += dt * vel;
+    const Vec3 rel = tp - pos;
+    if (rel.head<2>().norm() < 0.6 && std::fabs(rel.z()) < 0.25) return {true, rel.head<2>().norm(), t};
+  }
+  return {};
+}
+
+TEST(Interceptor, PointMassStageAndCommitKeepsASideSteppingTargetInTheRing) {
+  InterceptorParams staged;
+  InterceptorParams straight;  // the design before stage and commit
+  straight.final_stage_gap_m = 0.0;
+  straight.final_view_tolerance_m = 0.15;
+  auto ringOuts = [](const InterceptorParams& p, double accel) {
+    const PointMassCapture still = flyAgainstSideStep(p, 1e9, accel);
+    EXPECT_TRUE(still.caught);
+    EXPECT_LT(still.miss_m, 0.05);
+    int outside = 0;
+    for (int i = 0; i <= 52; ++i) {
+      const PointMassCapture c = flyAgainstSideStep(p, still.t_s - 1.0 + 0.02 * i, accel);
+      EXPECT_TRUE(c.caught);
+      outside += c.miss_m > 0.32;
+    }
+    return outside;
+  };
+  EXPECT_EQ(ringOuts(staged, 5.0), 0);
+  EXPECT_LE(ringOuts(staged, 10.0), 1);
+  EXPECT_GE(ringOuts(straight, 5.0), 8);
+  EXPECT_GE(ringOuts(straight, 10.0), 4);
 }
 
 }  // namespace
