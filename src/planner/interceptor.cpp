@@ -142,7 +142,7 @@ double InterceptorPlanner::finalClimbSpeed(double dz) const {
 
 double InterceptorPlanner::finalStageSpeed(double dz, double* slope) const {
   // Linear near the stage gap (gain k), a braking profile sqrt(2 b d) above it,
-  // joined where they meet (d0 = 2 b / k²), at most the fast climb.
+  // joined where they meet (d0 = 2 b / k²), at most the fast climb (c when fast ≤ c).
   const double d = dz - stageHeight();
   const double k = p_.final_stage_gain_per_s, b = p_.final_brake_mps2;
   const double d0 = 2.0 * b / (k * k);
@@ -152,7 +152,8 @@ double InterceptorPlanner::finalStageSpeed(double dz, double* slope) const {
   } else {
     w = std::sqrt(2.0 * b * d), dw = b / w;
   }
-  if (p_.final_climb_fast_mps > 0.0 && w > p_.final_climb_fast_mps) w = p_.final_climb_fast_mps, dw = 0.0;
+  const double w_max = std::max(p_.final_climb_fast_mps, plannedCaptureSpeed());  // as finalClimbSpeed
+  if (w > w_max) w = w_max, dw = 0.0;
   if (slope) *slope = dw;
   return w;
 }
@@ -188,7 +189,7 @@ Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3
         const double climb = finalClimbSpeed(dz);
         v_des.z() = vt.z() + (s >= 0.0 ? s * climb : s * c);
         a_att = p_.final_velocity_gain_per_s * (v_des - v);
-        if (p_.final_stage_gap_m > 0.0) a_att.z() = p_.final_commit_gain_per_s * (v_des.z() - v.z());
+        if (staging()) a_att.z() = p_.final_commit_gain_per_s * (v_des.z() - v.z());
         // Braking feed-forward: d/dt of the profile sqrt(c² + 2 b (Δz − gap)) is
         // (b / climb) dΔz/dt, with dΔz/dt = v_target,z − v_z.
         if (s > 0.0 && climb > c && climb < p_.final_climb_fast_mps)
@@ -304,7 +305,7 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
     } else if (!above || e_h > p_.final_exit_radius_m) {
       phase_ = InterceptPhase::kApproach;
     }
-    if (phase_ == InterceptPhase::kFinal && p_.final_stage_gap_m > 0.0) {
+    if (phase_ == InterceptPhase::kFinal && staging()) {
       // Stage and commit: the predicted miss when the centres are level, if
       // both kept their velocities and the carrier climbed at capture speed.
       const Vec3 d = pt - carrier.p_world;

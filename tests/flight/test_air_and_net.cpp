@@ -159,6 +159,22 @@ TEST(NetRule, TheRingComesFromTheModel) {
   EXPECT_NEAR(f.world().net().height_m, 0.12, 1e-6);
 }
 
+// The pilot is told its capture height: the ring's plane under the net rule,
+// the SPEC box's top under the box rule (the interceptor's stage is above it).
+TEST(NetRule, ThePilotIsToldTheCaptureHeightOfTheRule) {
+  for (const bool net : {true, false}) {
+    FlightParams p = interceptorParams(0.2);
+    p.catch_enabled = true;
+    p.outcome.catch_rule = net ? OutcomeParams::CatchRule::kNet : OutcomeParams::CatchRule::kBox;
+    auto owned = std::make_unique<RecordingPilot>();
+    RecordingPilot* pilot = owned.get();
+    Flight f(p, std::move(owned));
+    f.reset(1);
+    EXPECT_NEAR(pilot->setup_.capture_height_m, net ? f.world().net().height_m : p.outcome.catch_vertical_m, 1e-12);
+    EXPECT_NEAR(pilot->setup_.capture_height_m, net ? 0.12 : 0.25, 1e-6);
+  }
+}
+
 TEST(NetRule, BoxRuleTargetTouchesNothing) {
   FlightParams p = interceptorParams(2.0);
   p.outcome.catch_rule = OutcomeParams::CatchRule::kBox;

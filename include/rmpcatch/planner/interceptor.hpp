@@ -167,8 +167,10 @@ class InterceptorPlanner {
   /// brings the carrier to the stage gap (negative closer than it), and its
   /// derivative in dz (for the braking feed-forward).
   double finalStageSpeed(double dz, double* slope = nullptr) const;
+  /// Stage and commit is on (final_stage_gap_m > 0).
+  bool staging() const { return p_.final_stage_gap_m > 0.0; }
   /// Whether the final climb has committed to the capture (always true with staging off).
-  bool committed() const { return committed_ || p_.final_stage_gap_m <= 0.0; }
+  bool committed() const { return committed_ || !staging(); }
   /// c = capture_speed_mps − capture_speed_margin_mps: the last gap's climb (and the view guard's opening).
   double plannedCaptureSpeed() const { return p_.capture_speed_mps - p_.capture_speed_margin_mps; }
   /// The acceleration at (p, v) at time t with phase `phase` (what plan() integrates).
