@@ -28,3 +28,8 @@ controller:
 
   rate:                      # α_cmd = k_rate ∘ (ω_cmd - ω); torque τ = J α_cmd + ω × Jω
     gain_per_s: [20.0, 20.0, 5.0]      # roll, pitch, yaw: (rad/s²) per (rad/s), > 0
+
+  allocation:                # rotor allocation when a demand leaves the rotor limits (docs/CONTROLLER.md)
+    collective_raise: auto   # may the collective rise above the demand to make room for roll/pitch torque?
+                             # allow (every pilot before 2026-12-23, the thesis) | forbid (scale the torque
+                             # instead) | auto (the pilot's choice: forbid for the interceptor, allow otherwise)

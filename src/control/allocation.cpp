@@ -168,9 +168,22 @@ AllocationResult RotorAllocator::allocate(const Wrench& demand) const {
   double lo = 0.0;
   double hi = 0.0;
   collectiveInterval(u, p.col(0), &lo, &hi);
-  const double collective = std::clamp(demand(0), lo, std::max(lo, hi));
-  out.collective_shifted = collective != demand(0);
-  u += collective * p.col(0);
+  if (!raise_allowed_ && demand(0) < lo) {
+    // Raise forbidden: the collective stays at the demand (within what the
+    // rotors give without torque), the roll/pitch torque is scaled to fit it.
+    double lo0 = 0.0;
+    double hi0 = 0.0;
+    collectiveInterval(RotorVector::Zero(), p.col(0), &lo0, &hi0);
+    const double collective = std::clamp(demand(0), lo0, std::max(lo0, hi0));
+    out.collective_shifted = collective != demand(0);
+    u = collective * p.col(0);
+    out.roll_pitch_scale = std::min(out.roll_pitch_scale, maxScaleFixed(u, u_rp));
+    u += out.roll_pitch_scale * u_rp;
+  } else {
+    const double collective = std::clamp(demand(0), lo, std::max(lo, hi));
+    out.collective_shifted = collective != demand(0);
+    u += collective * p.col(0);
+  }
 
   // 3. yaw torque as far as it fits. After a failure steps 1-2 leave a yaw
   // torque of their own: the correction to the demand is what is added.

@@ -29,6 +29,7 @@ TrackingController::TrackingController(const ControllerParams& params, const Veh
                                 std::to_string(limits_.collective_max_n) + "] N");
   }
   trajectory_.points.reserve(256);
+  allocator_.setCollectiveRaise(params_.collective_raise != ControllerParams::CollectiveRaise::kForbid);
 }
 
 void TrackingController::setTrajectory(const Trajectory& trajectory) {

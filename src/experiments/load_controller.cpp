@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace rmpcatch::experiments {
 
@@ -30,6 +31,10 @@ control::ControllerParams loadControllerParams(const ConfigNode& c) {
   p.attitude_gain_per_s = att.getVec3("gain_per_s", limits::kPositiveAxis);
   p.rate_limit_radps = att.getVec3("rate_limit_radps", limits::kPositiveAxis);
   p.rate_gain_per_s = c.child("rate").getVec3("gain_per_s", limits::kPositiveAxis);
+
+  using Raise = control::ControllerParams::CollectiveRaise;
+  const std::string raise = c.child("allocation").getEnum("collective_raise", {"auto", "allow", "forbid"});
+  p.collective_raise = raise == "allow" ? Raise::kAllow : raise == "forbid" ? Raise::kForbid : Raise::kAuto;
 
   // Every range above is the one validate() checks (control::limits); what is
   // left for validate() here are rules across keys, reported as config errors.

@@ -127,6 +127,11 @@ void Flight::init() {
     }
   }
   controller_ = std::make_unique<control::TrackingController>(params_.controller, world_->vehicle());
+  {
+    using Raise = control::ControllerParams::CollectiveRaise;
+    const Raise raise = params_.controller.collective_raise;
+    controller_->setCollectiveRaise(raise == Raise::kAuto ? !pilot_->forbidsCollectiveRaise() : raise == Raise::kAllow);
+  }
   envelope_ = control::envelopeOf(world_->vehicle(), controller_->thrustLimits());
   nominal_envelope_ = envelope_;
   scheduleRotorFailures();

@@ -120,6 +120,88 @@ TEST(Allocation, CollectiveShiftsDownToKeepPitchTorqueAtHighThrust) {
   EXPECT_TRUE(r.collective_shifted);
 }
 
+// Collective raise forbidden (the interceptor's allocation): the same 0.8 N m
+// of roll at 1 N of collective. By hand: roll torque comes from the rotors at
+// ±30°, ±90°, ±150° with arms 0.215 m: τx = 0.215 Σ sin(θ_i) f_i. Around a
+// collective C each rotor carries C/6; the roll direction of the pseudo-
+// inverse moves rotor i by τ sin(θ_i) / (0.215 · Σ sin²) = τ sin(θ_i) / 0.645,
+// so the rotors at ±90° move by ±τ / 0.645 and the one at -90° reaches 0 N at
+// τ = 0.645 · C/6 = 0.1075 N m for C = 1 N.
+TEST(Allocation, CollectiveRaiseForbiddenKeepsTheCollectiveAndScalesRollTorqueByHand) {
+  RotorAllocator alloc(fireflyVehicle());
+  alloc.setCollectiveRaise(false);
+  EXPECT_FALSE(alloc.collectiveRaiseAllowed());
+  const AllocationResult r = alloc.allocate(wrench(1.0, 0.8, 0.0, 0.0));
+  EXPECT_TRUE(withinLimits(r.thrust_n, 0.0, 6.0)) << r.thrust_n.transpose();
+  EXPECT_NEAR(r.wrench(0), 1.0, 1e-12) << "collective stays at the demand";
+  EXPECT_NEAR(r.wrench(1), 0.645 / 6.0, 1e-9) << "roll torque scaled to what 1 N allows";
+  EXPECT_NEAR(r.roll_pitch_scale, 0.645 / 6.0 / 0.8, 1e-9);
+  EXPECT_NEAR(r.wrench(2), 0.0, 1e-12);
+  EXPECT_FALSE(r.collective_shifted);
+  EXPECT_TRUE(r.saturated());
+  EXPECT_NEAR(r.thrust_n.minCoeff(), 0.0, 1e-12) << "the low side at its minimum";
+}
+
+TEST(Allocation, CollectiveRaiseForbiddenStillShiftsDownAndChangesNothingThatFits) {
+  RotorAllocator allow(fireflyVehicle());
+  RotorAllocator forbid(fireflyVehicle());
+  forbid.setCollectiveRaise(false);
+  // High thrust: the collective still gives way downwards, exactly as before.
+  const Wrench high = wrench(35.0, 0.0, -1.0, 0.0);
+  EXPECT_EQ(forbid.allocate(high).thrust_n, allow.allocate(high).thrust_n);
+  // Demands that fit, and a negative collective demand (clamped to the rotors'
+  // range without torque, then the torque that fits there): the raise only
+  // changes demands below the interval the roll/pitch torque needs.
+  std::mt19937_64 rng(777);
+  std::uniform_real_distribution<double> thrust(-5.0, 45.0);
+  std::uniform_real_distribution<double> torque(-3.0, 3.0);
+  std::uniform_real_distribution<double> yaw(-0.6, 0.6);
+  int held = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Wrench d = wrench(thrust(rng), torque(rng) * (k % 3 == 0 ? 0.1 : 1.0), torque(rng) * (k % 3 == 0 ? 0.1 : 1.0), yaw(rng));
+    const AllocationResult a = allow.allocate(d);
+    const AllocationResult f = forbid.allocate(d);
+    ASSERT_TRUE(withinLimits(f.thrust_n, 0.0, 6.0)) << d.transpose();
+    ASSERT_LT((f.wrench.segment<2>(1) - d.segment<2>(1) * f.roll_pitch_scale).norm(), 1e-9) << "direction kept";
+    ASSERT_NEAR(f.wrench(3), f.yaw_scale * d(3), 1e-9);
+    if (a.wrench(0) <= std::max(d(0), 0.0) + 1e-9) {
+      ASSERT_EQ(f.thrust_n, a.thrust_n) << "no raise needed: same allocation, bit for bit; demand " << d.transpose();
+    } else {
+      ++held;
+      // Never above the demand (or above zero for a negative one), never more torque.
+      ASSERT_LE(f.wrench(0), std::max(d(0), 0.0) + 1e-9) << d.transpose();
+      ASSERT_LE(f.roll_pitch_scale, a.roll_pitch_scale + 1e-12) << d.transpose();
+    }
+  }
+  EXPECT_GT(held, 100) << "the sample should include demands the raise would lift";
+}
+
+TEST(Allocation, CollectiveRaiseForbiddenIsContinuousAtTheEdgeOfTheRaise) {
+  // Just below the collective the roll torque needs (1 N m of roll needs
+  // 6 · 1/0.645 = 9.30 N), the held allocation meets the raised one.
+  RotorAllocator allow(fireflyVehicle());
+  RotorAllocator forbid(fireflyVehicle());
+  forbid.setCollectiveRaise(false);
+  const double c_edge = 6.0 * 1.0 / 0.645;
+  const AllocationResult at = allow.allocate(wrench(c_edge, 1.0, 0.0, 0.0));
+  const AllocationResult below = forbid.allocate(wrench(c_edge - 1e-7, 1.0, 0.0, 0.0));
+  EXPECT_LT((at.thrust_n - below.thrust_n).cwiseAbs().maxCoeff(), 1e-6)
+      << at.thrust_n.transpose() << " vs " << below.thrust_n.transpose();
+  EXPECT_NEAR(allow.allocate(wrench(c_edge - 0.5, 1.0, 0.0, 0.0)).wrench(0), c_edge, 1e-9) << "allow: raised to the edge";
+  EXPECT_NEAR(forbid.allocate(wrench(c_edge - 0.5, 1.0, 0.0, 0.0)).wrench(1), (c_edge - 0.5) * 0.645 / 6.0, 1e-9);
+}
+
+TEST(Allocation, ControllerTakesTheCollectiveRaiseFromItsParams) {
+  ControllerParams p;
+  EXPECT_EQ(p.collective_raise, ControllerParams::CollectiveRaise::kAuto);
+  EXPECT_TRUE(TrackingController(p, fireflyVehicle()).allocator().collectiveRaiseAllowed()) << "auto on its own: allow";
+  p.collective_raise = ControllerParams::CollectiveRaise::kForbid;
+  TrackingController c(p, fireflyVehicle());
+  EXPECT_FALSE(c.allocator().collectiveRaiseAllowed());
+  c.setCollectiveRaise(true);
+  EXPECT_TRUE(c.allocator().collectiveRaiseAllowed());
+}
+
 // Property over many random demands, feasible and not.
 TEST(Allocation, RandomDemandsStayInLimitsKeepDirectionAndAreExactWhenFeasible) {
   const RotorAllocator alloc(fireflyVehicle());

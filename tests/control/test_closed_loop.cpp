@@ -166,5 +166,74 @@ TEST(ClosedLoop, VerticalIntegralRemovesHoverOffsetOfA10PercentHeavierCarrier) {
   EXPECT_LT(std::abs(with_m), 0.02) << "with integral z error " << with_m << " m";
 }
 
+// Braking a climb while tilting (the interceptor's abort below a target that
+// turned, docs/CONTROLLER.md "Collective raise"): climbing at 1.5 m/s, the
+// reference switches to -6.7 m/s² vertically and 3 m/s² sideways. With the
+// raise allowed, the roll/pitch torque of the tilt lifts the collective far
+// above the small thrust the brake asks for (the low-side rotors would fall
+// below zero), and the carrier keeps climbing; with it forbidden, the
+// collective stays low and the tilt is slower.
+TEST(ClosedLoop, BrakingAClimbWhileTiltingStopsSoonerWithTheCollectiveRaiseForbidden) {
+  struct Result {
+    double rise_m, peak_vz, tilt_deg_at_0p2s;
+  };
+  auto brake = [&](ControllerParams::CollectiveRaise raise) {
+    ControllerParams params;
+    params.collective_raise = raise;
+    TrackingController ctrl(params, control::fireflyVehicle());
+    RigidBodyPlant plant(fireflyPlant());
+    startAt(plant, kHover, ctrl.hoverRotorThrust());
+    const Vec3 v0(0.0, 0.0, 1.5), a(3.0, 0.0, -6.7);
+    plant.state().v_world = v0;
+    // Climbing at v0 until t = 0.3 s, then the brake from wherever the climb is.
+    auto ramp = [](const Vec3& p, const Vec3& v, const Vec3& acc, double t0) {
+      Trajectory tr;
+      tr.t_start_s = t0;
+      tr.dt_s = 0.01;
+      tr.points.resize(201);
+      for (int i = 0; i <= 200; ++i) {
+        const double tau = 0.01 * i;
+        TrajectoryPoint& pt = tr.points[static_cast<std::size_t>(i)];
+        pt.p_world = p + v * tau + 0.5 * tau * tau * acc;
+        pt.v_world = v + tau * acc;
+        pt.a_world = acc;
+        pt.yaw_rad = 0.0;
+      }
+      return tr;
+    };
+    ctrl.setTrajectory(ramp(kHover, v0, Vec3::Zero(), 0.0));
+    const double t_brake = 0.3;
+    bool braking = false;
+    double z_brake = 0.0;
+    Result r{0.0, 0.0, 0.0};
+    fly(
+        ctrl, plant, 1.0,
+        [&](double t) {
+          if (!braking && t >= t_brake - 1e-9) {
+            ctrl.setTrajectory(ramp(plant.state().p_world, plant.state().v_world, a, t));
+            z_brake = plant.state().p_world.z();
+            braking = true;
+          }
+        },
+        [&](double t, const CarrierState& s, const ControlOutput&) {
+          if (!braking) return;
+          r.rise_m = std::max(r.rise_m, s.p_world.z() - z_brake);
+          r.peak_vz = std::max(r.peak_vz, s.v_world.z());
+          if (std::abs(t - (t_brake + 0.2)) < 1e-9) {
+            const Vec3 zb = s.q_world_body * Vec3::UnitZ();
+            r.tilt_deg_at_0p2s = std::acos(std::clamp(zb.z(), -1.0, 1.0)) * kRadToDeg;
+          }
+        });
+    return r;
+  };
+  const Result allow = brake(ControllerParams::CollectiveRaise::kAllow);
+  const Result forbid = brake(ControllerParams::CollectiveRaise::kForbid);
+  // Measured: rise 0.46 m vs 0.19 m, peak climb 1.68 vs 1.50 m/s, tilt after 0.2 s 33° vs 9°.
+  EXPECT_LT(forbid.rise_m, 0.6 * allow.rise_m) << "allow " << allow.rise_m << " m, forbid " << forbid.rise_m << " m";
+  EXPECT_GT(allow.peak_vz, 1.6) << "the raised collective keeps accelerating the climb";
+  EXPECT_LT(forbid.peak_vz, 1.55) << "held collective: the climb only slows";
+  EXPECT_LT(forbid.tilt_deg_at_0p2s, allow.tilt_deg_at_0p2s) << "the price: a slower tilt";
+}
+
 }  // namespace
 }  // namespace rmpcatch::control_test

@@ -175,6 +175,29 @@ TEST(NetRule, ThePilotIsToldTheCaptureHeightOfTheRule) {
   }
 }
 
+// controller.allocation.collective_raise: auto is the pilot's choice (the
+// interceptor forbids the raise, every other pilot keeps it); allow and forbid
+// override it for any pilot.
+TEST(CollectiveRaise, AutoIsThePilotsChoiceAndAnExplicitValueOverridesIt) {
+  using Raise = control::ControllerParams::CollectiveRaise;
+  struct Case {
+    std::string pilot;
+    Raise raise;
+    bool allowed;
+  };
+  const Case cases[] = {{"interceptor", Raise::kAuto, false}, {"rmp", Raise::kAuto, true},
+                        {"pn", Raise::kAuto, true},           {"pursuit", Raise::kAuto, true},
+                        {"interceptor", Raise::kAllow, true}, {"rmp", Raise::kForbid, false}};
+  for (const Case& c : cases) {
+    FlightParams p = interceptorParams(0.2);
+    p.pilot.kind = c.pilot;
+    p.controller.collective_raise = c.raise;
+    Flight f(p);
+    f.reset(1);
+    EXPECT_EQ(f.controller().allocator().collectiveRaiseAllowed(), c.allowed) << c.pilot;
+  }
+}
+
 TEST(NetRule, BoxRuleTargetTouchesNothing) {
   FlightParams p = interceptorParams(2.0);
   p.outcome.catch_rule = OutcomeParams::CatchRule::kBox;

@@ -14,6 +14,16 @@
 // yaw both fit, and it varies continuously with the demand (no jump at the
 // edge of the feasible set).
 //
+// With the collective raise forbidden (setCollectiveRaise(false); the
+// interceptor's choice, docs/CONTROLLER.md "Collective raise") step 2 never
+// moves the collective above the demand: where the roll/pitch torque of step 1
+// would need a larger collective (the rotors on its low side would fall below
+// their minimum), the collective stays at the demand and the roll/pitch torque
+// is scaled down (direction kept) to the largest fraction that fits around it.
+// A carrier that asks for little thrust to brake a climb then gets it, at the
+// cost of a slower attitude change. Lowering the collective to make room at
+// the top is unchanged; so is every allocation the demand fits.
+//
 // After a rotor failure (setRotorEfficiency, docs/CONTROLLER.md "Degraded
 // allocation") the same three steps run over the remaining rotors, each with
 // its own upper limit e_i f_max: steps 1-2 use the pseudo-inverse of the
@@ -73,6 +83,10 @@ class RotorAllocator {
   /// remaining rotor.
   void setRotorEfficiency(const RotorVector& efficiency);
   bool degraded() const { return degraded_; }
+  /// Whether step 2 may raise the collective above the demand (the default,
+  /// true: every allocation as before) or must scale the roll/pitch torque instead.
+  void setCollectiveRaise(bool allowed) { raise_allowed_ = allowed; }
+  bool collectiveRaiseAllowed() const { return raise_allowed_; }
   const RotorVector& efficiency() const { return efficiency_; }
   /// Largest collective thrust with zero roll/pitch torque that steps 1-2
   /// guarantee, N: n f_max nominally, min_i f_max,i / t_i after a failure.
@@ -105,6 +119,7 @@ class RotorAllocator {
   double f_max_;
   // Rotor failures: limits per rotor, which rotors still work, and the inverse used then.
   bool degraded_ = false;
+  bool raise_allowed_ = true;
   RotorVector efficiency_ = RotorVector::Ones();
   RotorVector lo_;
   RotorVector hi_;

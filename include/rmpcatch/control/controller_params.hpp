@@ -37,6 +37,13 @@ struct ControllerParams {
   // Body-rate loop: α_cmd = k_rate ∘ (ω_cmd - ω).
   Vec3 rate_gain_per_s = Vec3(20.0, 20.0, 5.0);       ///< (rad/s²) per (rad/s)
 
+  // Allocation: may the collective rise above the demand to make room for
+  // roll/pitch torque (RotorAllocator::setCollectiveRaise)? kAuto leaves the
+  // choice to the flight's pilot (Pilot::forbidsCollectiveRaise); a controller
+  // built on its own treats kAuto as kAllow.
+  enum class CollectiveRaise { kAuto, kAllow, kForbid };
+  CollectiveRaise collective_raise = CollectiveRaise::kAuto;
+
   double dt_s() const { return 1.0 / rate_hz; }
 };
 

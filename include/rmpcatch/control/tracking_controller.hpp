@@ -83,6 +83,8 @@ class TrackingController {
   const ControllerParams& params() const { return params_; }
   const VehicleParams& vehicle() const { return vehicle_; }
   const RotorAllocator& allocator() const { return allocator_; }
+  /// Allow or forbid the allocator's collective raise (ControllerParams::collective_raise).
+  void setCollectiveRaise(bool allowed) { allocator_.setCollectiveRaise(allowed); }
   const ThrustLimits& thrustLimits() const { return limits_; }
   /// Per-rotor thrust at hover, m g / n, N.
   double hoverRotorThrust() const;

@@ -20,6 +20,8 @@ class InterceptorPilot : public Pilot {
   explicit InterceptorPilot(const FlightParams& params);
   std::string kind() const override { return kind_; }
   bool usesCamera() const override { return true; }
+  /// Brakes a climb at low thrust whatever the attitude demand (docs/CONTROLLER.md "Collective raise").
+  bool forbidsCollectiveRaise() const override { return true; }
   void reset(const PilotSetup& setup) override;
   bool plan(const PilotInput& input, Trajectory& out) override;
   void onEnvelopeChange(const AccelerationEnvelope& envelope) override;

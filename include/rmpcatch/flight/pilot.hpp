@@ -71,6 +71,11 @@ class Pilot {
   /// Does this pilot fly body rates and collective thrust (command()) instead
   /// of trajectories (plan())? Fixed for a pilot; the flight asks once.
   virtual bool fliesRates() const { return false; }
+  /// Under controller.allocation.collective_raise: auto, should the allocator
+  /// never raise the collective above the demand to make room for roll/pitch
+  /// torque (docs/CONTROLLER.md "Collective raise")? Fixed for a pilot; the
+  /// flight asks once. The default keeps the raise (every pilot but the interceptor).
+  virtual bool forbidsCollectiveRaise() const { return false; }
   /// Rate pilots: called instead of plan(), at the same times with the same
   /// input. Returns true when `out` holds a new set point; false keeps the
   /// current one (at the start of a flight: zero rates, thrust m g). The
