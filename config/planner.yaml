@@ -38,6 +38,9 @@ planner:
     final_abort_radius_m: 0.3      # back to the stage gap when it exceeds this, m, [final_commit_radius_m, 5]
     final_commit_band_m: 0.2       # commit only within this height above the stage height, m, [0, 5]
     final_commit_gain_per_s: 10.0  # vertical velocity gain once committed (staging on), 1/s, (0, 50]
+    disturbance_tau_s: 2.0         # horizontal disturbance estimate (a steady push: wind on the drag), time constant, s; 0 = off, [0, 100]
+    disturbance_limit_mps2: 3.0    # ... its magnitude at most this, m/s^2, [0, 20]
+    disturbance_residual_limit_mps2: 1.0  # ... each replanning's residual at most this (a manoeuvre's lag is not a push), m/s^2, [0, 20]
     view_margin: 0.6               # keep-in-view acts beyond this fraction of the half field of view, (0, 1)
     view_gain_per_s2: 6.0          # keep-in-view acceleration per metre of lateral excess, 1/s², [0, 100]
     view_metric: 4.0               # keep-in-view metric at the image edge, [0, 1000]

@@ -55,7 +55,7 @@ std::vector<std::string> InterceptorPilot::logColumns() const {
   return {"est_x_m",   "est_y_m",   "est_z_m",   "est_vx_mps", "est_vy_mps", "est_vz_mps", "goal_x_m",
           "goal_y_m",  "goal_z_m",  "t_go_s",    "clear_ahead_m", "a_att_x", "a_att_y",  "a_att_z",
           "a_view_x",  "a_view_y",  "a_view_z",  "a_gnd_z",    "a_sum_x",   "a_sum_y",    "a_sum_z",
-          "committed"};
+          "committed", "dist_x_mps2", "dist_y_mps2"};
 }
 
 void InterceptorPilot::logValues(std::vector<double>& out) const {
@@ -74,6 +74,9 @@ void InterceptorPilot::logValues(std::vector<double>& out) const {
   out.push_back(l.a_sum.x()), out.push_back(l.a_sum.y()), out.push_back(l.a_sum.z());
   // Stage and commit: 1 once the final climb has committed to the capture.
   out.push_back(planner_ && planner_->phase() == planner::InterceptPhase::kFinal && planner_->committed() ? 1.0 : 0.0);
+  // The disturbance estimate d̂ (docs/PLANNER.md "A steady push"), m/s².
+  const Eigen::Vector2d d = planner_ ? planner_->disturbance() : Eigen::Vector2d::Zero();
+  out.push_back(d.x()), out.push_back(d.y());
 }
 
 }  // namespace rmpcatch::flight

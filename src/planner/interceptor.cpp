@@ -47,6 +47,9 @@ const std::vector<InterceptorField>& interceptorFields() {
       {"final_abort_radius_m", &P::final_abort_radius_m, Range::openClosed(0.0, 5.0)},
       {"final_commit_band_m", &P::final_commit_band_m, Range::closed(0.0, 5.0)},
       {"final_commit_gain_per_s", &P::final_commit_gain_per_s, Range::openClosed(0.0, 50.0)},
+      {"disturbance_tau_s", &P::disturbance_tau_s, Range::closed(0.0, 100.0)},
+      {"disturbance_limit_mps2", &P::disturbance_limit_mps2, Range::closed(0.0, 20.0)},
+      {"disturbance_residual_limit_mps2", &P::disturbance_residual_limit_mps2, Range::closed(0.0, 20.0)},
       {"view_margin", &P::view_margin, Range::open(0.0, 1.0)},
       {"view_gain_per_s2", &P::view_gain_per_s2, Range::closed(0.0, 100.0)},
       {"view_metric", &P::view_metric, Range::closed(0.0, 1000.0)},
@@ -322,6 +325,23 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
   }
   if (phase_ != InterceptPhase::kFinal) committed_ = false;
 
+  // Disturbance: what the carrier's velocity did beyond the previous plan's prediction.
+  if (p_.disturbance_tau_s > 0.0 && !prev_plan_v_.empty()) {
+    const double dt = t_s - prev_plan_t0_s_;
+    const double k = std::round(dt / p_.dt_s);
+    if (dt > 1e-6 && k >= 1.0 && k < static_cast<double>(prev_plan_v_.size())) {
+      const Vec3& v_pred = prev_plan_v_[static_cast<std::size_t>(k)];
+      Eigen::Vector2d r = (carrier.v_world - v_pred).head<2>() / dt;
+      // A steady push changes slowly; a large residual is the carrier's own lag in a manoeuvre.
+      const double rn = r.norm();
+      if (rn > p_.disturbance_residual_limit_mps2) r *= p_.disturbance_residual_limit_mps2 / rn;
+      disturbance_ += std::min(1.0, dt / p_.disturbance_tau_s) * r;
+      const double n = disturbance_.norm();
+      if (n > p_.disturbance_limit_mps2) disturbance_ *= p_.disturbance_limit_mps2 / n;
+    }
+  }
+  const Vec3 d(disturbance_.x(), disturbance_.y(), 0.0);
+
   const double yaw = yawOf(carrier.q_world_body);
   out.t_start_s = t_s;
   out.dt_s = p_.dt_s;
@@ -334,11 +354,17 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
     TrajectoryPoint& tp = out.points[static_cast<std::size_t>(i)];
     tp.p_world = p;
     tp.v_world = v;
-    tp.a_world = a;
+    // Ask for a − d̂ (within the envelope), expect what that gives with d̂.
+    tp.a_world = p_.disturbance_tau_s > 0.0 ? envelope_.clamp(a - d) : a;
     tp.yaw_rad = yaw;
     // Semi-implicit Euler.
-    v += p_.dt_s * a;
+    v += p_.dt_s * (p_.disturbance_tau_s > 0.0 ? Vec3(tp.a_world + d) : a);
     p += p_.dt_s * v;
+  }
+  if (p_.disturbance_tau_s > 0.0) {
+    prev_plan_t0_s_ = t_s;
+    prev_plan_v_.resize(out.points.size());
+    for (std::size_t i = 0; i < out.points.size(); ++i) prev_plan_v_[i] = out.points[i].v_world;
   }
 }
 

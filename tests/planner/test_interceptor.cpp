@@ -393,6 +393,61 @@ TEST(Interceptor, ViewLeafActsNearTheEdgeTheSameForAnyIntrinsics) {
 // first 0.1 s of each plan: a 4 m/s target is reached from below, the final
 // approach's relative speed is near capture_speed_mps, and the carrier passes
 // within 0.15 m horizontally of the target's centre.
+// A steady push (wind on the carrier's drag): a point mass with an 80 ms
+// acceleration lag and a constant extra acceleration d follows a stationary
+// target at the standoff (catching off). Without the disturbance estimate the
+// carrier settles off the goal, by about d τ_att-worth of the attractor's
+// error; with it, d̂ converges to d and the offset goes (docs/PLANNER.md
+// "A steady push").
+struct PushResult {
+  double offset_m = 0.0;
+  Eigen::Vector2d d_hat = Eigen::Vector2d::Zero();
+};
+
+PushResult followUnderAPush(double tau_s, const Vec3& push) {
+  InterceptorParams p;
+  p.disturbance_tau_s = tau_s;
+  InterceptorPlanner planner(p, kCam, airframe(), false);
+  const Vec3 tgt(2, 1, 16);
+  Vec3 pos(0, 0, 12), vel = Vec3::Zero(), acc = Vec3::Zero();
+  Trajectory out;
+  const double dt = 0.002, lag = 0.08;
+  for (int k = 0; k < 10000; ++k) {  // 20 s
+    const double t = k * dt;
+    if (k % 50 == 0) planner.plan(t, carrier(pos, vel), target(tgt, Vec3::Zero(), t), out);
+    acc += dt / lag * (out.sample(t).a_world - acc);
+    vel += dt * (acc + push);
+    pos += dt * vel;
+  }
+  return {(tgt - pos).head<2>().norm(), planner.disturbance()};
+}
+
+TEST(Interceptor, DisturbanceEstimateRemovesTheOffsetOfASteadyPush) {
+  const Vec3 push(1.5, -0.5, 0.0);
+  const PushResult off = followUnderAPush(0.0, push);
+  const PushResult on = followUnderAPush(2.0, push);
+  EXPECT_EQ(off.d_hat, Eigen::Vector2d::Zero()) << "tau 0: no estimate";
+  EXPECT_GT(off.offset_m, 0.2) << "without it the push holds the carrier off the target";
+  EXPECT_LT((on.d_hat - push.head<2>()).norm(), 0.05) << "d_hat " << on.d_hat.transpose();
+  EXPECT_LT(on.offset_m, 0.02) << "with it, under the target";
+}
+
+TEST(Interceptor, DisturbanceResidualIsBoundedSoAManoeuvreMovesTheEstimateLittle) {
+  // One replanning 0.1 s after the first, the carrier 2 m/s off the plan's
+  // prediction (a 20 m/s² residual): d̂ moves by at most the residual limit
+  // times Δt/τ.
+  InterceptorParams p;
+  p.disturbance_tau_s = 2.0;
+  InterceptorPlanner planner(p, kCam, airframe(), true);
+  Trajectory out;
+  const TargetPrediction tgt = target(Vec3(0, 0, 16));
+  planner.plan(0.0, carrier(Vec3(0, 0, 12)), tgt, out);
+  const Vec3 predicted = out.sample(0.1).v_world;
+  planner.plan(0.1, carrier(out.sample(0.1).p_world, predicted + Vec3(2.0, 0.0, 0.0)), tgt, out);
+  EXPECT_NEAR(planner.disturbance().x(), p.disturbance_residual_limit_mps2 * 0.1 / 2.0, 1e-9);
+  EXPECT_NEAR(planner.disturbance().y(), 0.0, 1e-12);
+}
+
 TEST(Interceptor, PointMassCatchesAFourMetrePerSecondTargetSlowly) {
   InterceptorParams p;
   InterceptorPlanner planner(p, kCam, airframe(), true);

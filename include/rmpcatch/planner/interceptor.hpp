@@ -71,6 +71,15 @@ struct InterceptorParams {
   double final_abort_radius_m = 0.3;   ///< ... and fall back to the stage gap when it exceeds this
   double final_commit_band_m = 0.2;    ///< commit only within this height above the stage height
   double final_commit_gain_per_s = 10.0;  ///< vertical velocity gain once committed (with staging on)
+  // --- disturbance (docs/PLANNER.md "A steady push") ---
+  // The horizontal acceleration the carrier gets beyond what it was planned to
+  // get (wind on its drag): at each replanning the velocity it reached minus
+  // the one the previous plan predicted for now, over the time between (the
+  // residual, at most its limit), is folded into d̂ with gain Δt/τ; plans then
+  // ask for a − d̂ (within the envelope) and predict what that gives with d̂.
+  double disturbance_tau_s = 2.0;        ///< time constant of d̂, s (0: off; tuning seeds 1710-1732)
+  double disturbance_limit_mps2 = 3.0;   ///< |d̂| at most this
+  double disturbance_residual_limit_mps2 = 1.0;  ///< each residual at most this (a manoeuvre's lag is not a push)
   // --- keep in view ---
   double view_margin = 0.6;            ///< the leaf acts beyond this fraction of the half field of view
   double view_gain_per_s2 = 6.0;       ///< acceleration per unit of normalised excess, times depth
@@ -185,7 +194,11 @@ class InterceptorPlanner {
   void reset() {
     phase_ = InterceptPhase::kNoTarget;
     committed_ = false;
+    disturbance_.setZero();
+    prev_plan_v_.clear();
   }
+  /// The horizontal disturbance estimate d̂ (zero with disturbance_tau_s = 0).
+  const Eigen::Vector2d& disturbance() const { return disturbance_; }
 
  private:
   double terrainAt(double x, double y) const { return terrain_ ? terrain_(x, y) : 0.0; }
@@ -199,6 +212,9 @@ class InterceptorPlanner {
   InterceptPhase phase_ = InterceptPhase::kNoTarget;
   bool committed_ = false;  ///< stage and commit: the climb to the capture has begun
   double capture_height_m_ = 0.25;
+  Eigen::Vector2d disturbance_ = Eigen::Vector2d::Zero();
+  std::vector<Vec3> prev_plan_v_;  ///< the previous plan's predicted velocities
+  double prev_plan_t0_s_ = 0.0;
   InterceptLeaves first_;
 };
 
