@@ -4,12 +4,12 @@
 # designation of the target by an external sensor (a ground radar reporting
 # its position with 2 or 4 m per-axis error at 2 Hz, or once at the start).
 # Every cell flies the net catch rule with drag on; success = caught.
-# Campaign seed 9209: fresh, outside the tuning seeds 1000-1999 (the
+# Campaign seed 9211: fresh, outside the tuning seeds 1000-1999 (the
 # designation's association was designed on campaign seed 1500), chosen and
 # written down before any of these flights (9200 flew the interceptor before
 # its final-climb view guard, 9202 before its fast-then-braking final climb,
 # 9205 before its stage and commit, 9207 before it forbade the allocator's
-# collective raise).
+# collective raise, 9209 before its disturbance estimate).
 # rmpcatch campaign config/campaigns/decoys.yaml --jobs 2
 name: decoys
 description: >-
@@ -22,7 +22,7 @@ description: >-
   single designation at t = 0 with 2 m error. 50 seeds a cell, 40 s,
   analytic detector, net catch rule, drag.
 scenario: ../scenarios/catch_linear_2ms.yaml
-seed: 9209
+seed: 9211
 seeds_per_cell: 50
 common_seeds: true
 success: caught

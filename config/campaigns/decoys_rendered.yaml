@@ -1,12 +1,13 @@
 # Decoys with the rendered detector (issue 10; docs/DYNAMICS.md "Decoys and data
 # association"): the interceptor among 3 decoys, every blob of target colour in
 # the rendered camera a candidate, without and with a designation (2 m, 2 Hz).
-# Net catch rule, drag; success = caught. Campaign seed 9210: fresh, chosen and
+# Net catch rule, drag; success = caught. Campaign seed 9212: fresh, chosen and
 # written down before any of these flights (nothing was tuned on the rendered
 # detector with decoys; 9201 flew the interceptor before its final-climb view
 # guard, 9203 the detector before it dropped border-cut blobs, 9204 the
 # interceptor before its fast-then-braking final climb, 9206 before its stage
-# and commit, 9208 before it forbade the allocator's collective raise).
+# and commit, 9208 before it forbade the allocator's collective raise, 9210
+# before its disturbance estimate).
 # rmpcatch campaign config/campaigns/decoys_rendered.yaml --jobs 2
 name: decoys_rendered
 description: >-
@@ -15,7 +16,7 @@ description: >-
   no designation, and a designation with 2 m error at 2 Hz. 50 seeds a cell,
   40 s, net catch rule, drag.
 scenario: ../scenarios/catch_linear_2ms.yaml
-seed: 9210
+seed: 9212
 seeds_per_cell: 50
 common_seeds: true
 success: caught

@@ -6,12 +6,13 @@
 # velocity following its path at most 10 m/s² (about 1 g, an agile
 # multicopter) and 5 m/s² (a camera drone's ~27° tilt). docs/CONFIG.md
 # target.max_accel_mps2. Nothing was tuned on this campaign: the pilots are
-# issue 9's as evaluated by the interceptor campaign (seed 9015; the final
+# issue 9's as evaluated by the interceptor campaign (seed 9016; the final
 # climb's stage and commit was chosen on tuning seeds 1712 and 1713 of this
 # campaign's cells, the forbidden collective raise checked on 1712-1716).
-# Campaign seed 9403: a fresh seed, outside the tuning seeds
+# Campaign seed 9404: a fresh seed, outside the tuning seeds
 # 1000-1999 (9401 flew the interceptor before its stage and commit, 9402
-# before it forbade the allocator's collective raise).
+# before it forbade the allocator's collective raise, 9403 before its
+# disturbance estimate).
 # rmpcatch campaign config/campaigns/evasive_bounded.yaml --jobs 2
 name: evasive_bounded
 description: >-
@@ -21,7 +22,7 @@ description: >-
   10 m/s² and at most 5 m/s². 50 seeds a cell, 40 s, analytic detector, the
   thesis profile's world (box rule, no drag).
 scenario: ../scenarios/catch_stationary.yaml
-seed: 9403
+seed: 9404
 seeds_per_cell: 50
 common_seeds: true
 success: caught

@@ -1,5 +1,5 @@
 # The interceptor's evaluation (issue 9; docs/PLANNER.md "The interceptor",
-# docs/RESULTS.md). Campaign seed 9015: a fresh seed, outside the tuning seeds
+# docs/RESULTS.md). Campaign seed 9016: a fresh seed, outside the tuning seeds
 # 1000-1999, never flown before this evaluation. (Seed 9009 evaluated the
 # first design, before the final-approach exit radius and the IMM estimate;
 # seed 9010 the second, before the final climb's view guard; seed 9011 the
@@ -7,7 +7,8 @@
 # seed 9012 the fourth, before the final climb's fast-then-braking profile and
 # capture-speed margin; seed 9013 the sixth, before the final climb's stage
 # and commit; seed 9014 the seventh, before the interceptor forbade the
-# allocator's collective raise (docs/CONTROLLER.md); docs/RESULTS.md says what they gave. A design change after an evaluation is
+# allocator's collective raise (docs/CONTROLLER.md); seed 9015 the eighth,
+# before its disturbance estimate (docs/PLANNER.md); docs/RESULTS.md says what they gave. A design change after an evaluation is
 # evaluated again on a fresh seed.) The common set flies the thesis profile's
 # world (box rule, no drag) for every pilot; the rendered cells drop
 # border-cut blobs (detector.border_blobs, which that profile keeps) for every
@@ -25,7 +26,7 @@ description: >-
   the rendered detector on linear 2 and 4 m/s and random 4 m/s. 50 seeds a
   cell, 40 s, analytic detector unless the cell says rendered.
 scenario: ../scenarios/catch_stationary.yaml
-seed: 9015
+seed: 9016
 seeds_per_cell: 50
 common_seeds: true
 success: caught

@@ -1,11 +1,11 @@
 # Robustness (issue 10; docs/DYNAMICS.md, docs/RESULTS.md): the interceptor,
 # the thesis planner and proportional navigation in a world that pushes back.
 # Every cell flies the net catch rule (the target must come down through the
-# net ring at <= 3 m/s) with drag on; success = caught. Campaign seed 9104:
+# net ring at <= 3 m/s) with drag on; success = caught. Campaign seed 9105:
 # fresh, outside the tuning seeds 1000-1999, chosen before any of these
 # flights (9100 flew the interceptor before its final-climb view guard, 9101
 # before its fast-then-braking final climb, 9102 before its stage and commit, 9103 before it forbade the allocator's
-# collective raise);
+# collective raise, 9104 before its disturbance estimate);
 # the interceptor is issue 9's (its stage and commit was checked on tuning
 # seed 1720 of these cells, which is how its stage height came to be measured
 # above the net's plane).
@@ -22,7 +22,7 @@ description: >-
   odometry noise; rotor 0 lost at 5 s, catching and (success = followed)
   following only; 3 decoys (a bird, a second drone, a balloon). 30 seeds a cell, 40 s, analytic detector.
 scenario: ../scenarios/catch_linear_2ms.yaml
-seed: 9104
+seed: 9105
 seeds_per_cell: 30
 common_seeds: true
 success: caught
