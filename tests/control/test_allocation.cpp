@@ -22,6 +22,19 @@ bool withinLimits(const RotorVector& u, double lo, double hi) {
   return (u.array() >= lo - 1e-12).all() && (u.array() <= hi + 1e-12).all();
 }
 
+// Demands feasible and not: thrust -5..45 N, roll/pitch ±3 N m (±0.3 every
+// third), yaw ±0.6 N m.
+Wrench randomDemand(std::mt19937_64& rng, int k) {
+  std::uniform_real_distribution<double> thrust(-5.0, 45.0);
+  std::uniform_real_distribution<double> torque(-3.0, 3.0);
+  std::uniform_real_distribution<double> yaw(-0.6, 0.6);
+  const double s = k % 3 == 0 ? 0.1 : 1.0;
+  const double t = thrust(rng);
+  const double x = torque(rng) * s;
+  const double y = torque(rng) * s;
+  return wrench(t, x, y, yaw(rng));
+}
+
 TEST(Allocation, MatrixColumnsFollowRotorGeometryAndSpin) {
   const AllocationMatrix a = allocationMatrix(fireflyVehicle());
   // Rotor 0, front-left at 30°, ccw propeller: lifts the left side (+roll), the
@@ -153,12 +166,9 @@ TEST(Allocation, CollectiveRaiseForbiddenStillShiftsDownAndChangesNothingThatFit
   // range without torque, then the torque that fits there): the raise only
   // changes demands below the interval the roll/pitch torque needs.
   std::mt19937_64 rng(777);
-  std::uniform_real_distribution<double> thrust(-5.0, 45.0);
-  std::uniform_real_distribution<double> torque(-3.0, 3.0);
-  std::uniform_real_distribution<double> yaw(-0.6, 0.6);
   int held = 0;
   for (int k = 0; k < 2000; ++k) {
-    const Wrench d = wrench(thrust(rng), torque(rng) * (k % 3 == 0 ? 0.1 : 1.0), torque(rng) * (k % 3 == 0 ? 0.1 : 1.0), yaw(rng));
+    const Wrench d = randomDemand(rng, k);
     const AllocationResult a = allow.allocate(d);
     const AllocationResult f = forbid.allocate(d);
     ASSERT_TRUE(withinLimits(f.thrust_n, 0.0, 6.0)) << d.transpose();
@@ -206,12 +216,9 @@ TEST(Allocation, ControllerTakesTheCollectiveRaiseFromItsParams) {
 TEST(Allocation, RandomDemandsStayInLimitsKeepDirectionAndAreExactWhenFeasible) {
   const RotorAllocator alloc(fireflyVehicle());
   std::mt19937_64 rng(12345);
-  std::uniform_real_distribution<double> thrust(-5.0, 45.0);
-  std::uniform_real_distribution<double> torque(-3.0, 3.0);
-  std::uniform_real_distribution<double> yaw(-0.6, 0.6);
   int feasible = 0;
   for (int k = 0; k < 2000; ++k) {
-    const Wrench d = wrench(thrust(rng), torque(rng) * (k % 3 == 0 ? 0.1 : 1.0), torque(rng) * (k % 3 == 0 ? 0.1 : 1.0), yaw(rng));
+    const Wrench d = randomDemand(rng, k);
     const AllocationResult r = alloc.allocate(d);
     ASSERT_TRUE(withinLimits(r.thrust_n, 0.0, 6.0)) << "demand " << d.transpose() << " rotors " << r.thrust_n.transpose();
     const Eigen::Vector2d rp = d.segment<2>(1) * r.roll_pitch_scale;
