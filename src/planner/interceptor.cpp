@@ -15,6 +15,12 @@ namespace {
 
 constexpr double kAccelHorizonS = 2.0;  // the target's estimated acceleration acts at most this long
 
+// v scaled down, direction kept, to a norm of at most `limit`.
+void clampNorm(Eigen::Vector2d& v, double limit) {
+  const double n = v.norm();
+  if (n > limit) v *= limit / n;
+}
+
 void require(bool ok, const std::string& field, const std::string& range) {
   if (!ok) throw std::invalid_argument("planner.interceptor." + field + ": must be in " + range);
 }
@@ -326,18 +332,17 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
   if (phase_ != InterceptPhase::kFinal) committed_ = false;
 
   // Disturbance: what the carrier's velocity did beyond the previous plan's prediction.
-  if (p_.disturbance_tau_s > 0.0 && !prev_plan_v_.empty()) {
+  const bool estimate_push = p_.disturbance_tau_s > 0.0;
+  if (estimate_push && !prev_plan_v_.empty()) {
     const double dt = t_s - prev_plan_t0_s_;
-    const double k = std::round(dt / p_.dt_s);
-    if (dt > 1e-6 && k >= 1.0 && k < static_cast<double>(prev_plan_v_.size())) {
+    const double k = std::round(dt / p_.dt_s);  // ≥ 1: at least one plan step since
+    if (k >= 1.0 && k < static_cast<double>(prev_plan_v_.size())) {
       const Vec3& v_pred = prev_plan_v_[static_cast<std::size_t>(k)];
       Eigen::Vector2d r = (carrier.v_world - v_pred).head<2>() / dt;
       // A steady push changes slowly; a large residual is the carrier's own lag in a manoeuvre.
-      const double rn = r.norm();
-      if (rn > p_.disturbance_residual_limit_mps2) r *= p_.disturbance_residual_limit_mps2 / rn;
+      clampNorm(r, p_.disturbance_residual_limit_mps2);
       disturbance_ += std::min(1.0, dt / p_.disturbance_tau_s) * r;
-      const double n = disturbance_.norm();
-      if (n > p_.disturbance_limit_mps2) disturbance_ *= p_.disturbance_limit_mps2 / n;
+      clampNorm(disturbance_, p_.disturbance_limit_mps2);
     }
   }
   const Vec3 d(disturbance_.x(), disturbance_.y(), 0.0);
@@ -355,13 +360,13 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
     tp.p_world = p;
     tp.v_world = v;
     // Ask for a − d̂ (within the envelope), expect what that gives with d̂.
-    tp.a_world = p_.disturbance_tau_s > 0.0 ? envelope_.clamp(a - d) : a;
+    tp.a_world = estimate_push ? envelope_.clamp(a - d) : a;
     tp.yaw_rad = yaw;
     // Semi-implicit Euler.
-    v += p_.dt_s * (p_.disturbance_tau_s > 0.0 ? Vec3(tp.a_world + d) : a);
+    v += p_.dt_s * (estimate_push ? Vec3(tp.a_world + d) : a);
     p += p_.dt_s * v;
   }
-  if (p_.disturbance_tau_s > 0.0) {
+  if (estimate_push) {
     prev_plan_t0_s_ = t_s;
     prev_plan_v_.resize(out.points.size());
     for (std::size_t i = 0; i < out.points.size(); ++i) prev_plan_v_[i] = out.points[i].v_world;
