@@ -58,7 +58,6 @@ video:
   chase_width_px: 960
   chase_height_px: 540
   fps: 30.0
-  ffmpeg: ffmpeg             # executable on PATH
   crf: 23                    # x264 quality, [0, 51]
   preset: veryfast           # x264 preset
   # Chase view when the model has no camera named "chase":

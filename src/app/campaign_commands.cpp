@@ -50,11 +50,14 @@ struct ReportArgs {
 
 std::atomic<bool> g_cancel{false};
 
-// First SIGINT/SIGTERM: start no new flight, let running ones finish and be
-// recorded (a cluster's time limit sends SIGTERM first); a second one kills.
-void onCancelSignal(int sig) {
+constexpr int kCancelSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+// First SIGINT/SIGTERM/SIGHUP: start no new flight, let running ones finish and
+// be recorded (a cluster's time limit sends SIGTERM first); any second one of
+// them, the same or another, ends the process at once.
+void onCancelSignal(int) {
   g_cancel.store(true);
-  ::signal(sig, SIG_DFL);
+  for (int s : kCancelSignals) ::signal(s, SIG_DFL);
 }
 
 /// A shell word for the recorded command line.
@@ -75,8 +78,9 @@ int campaignCommand(const CampaignArgs& a) {
   o.shard = shard;
   o.quiet = a.quiet;
   o.plots = !a.no_plots;
-  std::string cmd = "rmpcatch campaign " + word(a.file);
-  if (!a.out.empty()) cmd += " --out " + word(a.out);
+  // As the records keep it: paths inside the repository relative to it.
+  std::string cmd = "rmpcatch campaign " + word(recordedPath(a.file));
+  if (!a.out.empty()) cmd += " --out " + word(recordedPath(a.out));
   cmd += " --jobs " + std::to_string(a.jobs);
   if (a.resume) cmd += " --resume";
   if (!a.shard.empty()) cmd += " --shard " + a.shard;
@@ -86,11 +90,9 @@ int campaignCommand(const CampaignArgs& a) {
   if (!a.quiet && !::isatty(::fileno(stderr))) o.progress_period_s = 2.0;
 
   o.cancel = &g_cancel;
-  ::signal(SIGINT, onCancelSignal);
-  ::signal(SIGTERM, onCancelSignal);
+  for (int s : kCancelSignals) ::signal(s, onCancelSignal);
   const CampaignRunResult r = runCampaign(camp, o);
-  ::signal(SIGINT, SIG_DFL);
-  ::signal(SIGTERM, SIG_DFL);
+  for (int s : kCancelSignals) ::signal(s, SIG_DFL);
   if (!r.plots_warning.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", r.plots_warning.c_str());
   const auto& p = r.progress;
   if (!a.quiet) {
@@ -141,9 +143,9 @@ int mergeCommand(const MergeArgs& a) {
 
 int reportCommand(const ReportArgs& a) {
   std::string cmd = "rmpcatch report";
-  for (const auto& d : a.dirs) cmd += " " + word(d);
-  if (!a.out.empty()) cmd += " --out " + word(a.out);
-  if (!a.notes.empty()) cmd += " --notes " + word(a.notes);
+  for (const auto& d : a.dirs) cmd += " " + word(recordedPath(d));
+  if (!a.out.empty()) cmd += " --out " + word(recordedPath(a.out));
+  if (!a.notes.empty()) cmd += " --notes " + word(recordedPath(a.notes));
   const std::string md = resultsReport(a.dirs, a.out.empty() ? "RESULTS.md" : a.out, cmd, a.notes);
   if (a.out.empty()) {
     std::fputs(md.c_str(), stdout);

@@ -2,9 +2,13 @@
 // maps errors to exit codes (2 = bad input, 1 = runtime failure).
 #include <CLI/CLI.hpp>
 
+#include <signal.h>
+
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
 #include "rmpcatch/experiments/flight.hpp"
@@ -19,7 +23,7 @@ constexpr int kExitFailure = 1;
 struct RunArgs {
   std::string scenario;
   std::string out;
-  std::uint64_t seed = 0;
+  std::string seed;  ///< as typed: checked by the scenario.seed rule (one parser for CLI, YAML and Python)
   bool seed_given = false;
   std::vector<std::string> sets;
   bool force = false;
@@ -28,47 +32,54 @@ struct RunArgs {
   bool video = false;
 };
 
-// A flight MuJoCo stopped half-way has no summary.json or log.csv (runFlight
-// writes them last); what it leaves is videos cut short, and the folder.
-void discardUnfinishedFlight(const std::string& dir, bool folder_existed, bool video) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (video) {
-    for (const char* f : {"camera.mp4", "chase.mp4"}) fs::remove(fs::path(dir) / f, ec);
-  }
-  if (!folder_existed && fs::is_empty(dir, ec)) fs::remove(dir, ec);
+std::atomic<bool> g_cancel{false};
+
+// First SIGINT/SIGTERM/SIGHUP: stop the flight at the next step and remove what
+// it had staged; any second one of them ends the process at once.
+void onRunSignal(int) {
+  g_cancel.store(true);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) ::signal(s, SIG_DFL);
 }
 
 int runCommand(const RunArgs& a) {
-  std::vector<std::string> sets = a.sets;
-  if (a.seed_given) sets.push_back("scenario.seed=" + std::to_string(a.seed));
-  const rmpcatch::experiments::ScenarioParams s = rmpcatch::experiments::loadScenario(a.scenario, sets);
+  rmpcatch::experiments::Config c = rmpcatch::experiments::Config::defaults();
+  if (!a.scenario.empty()) c.overlayFile(a.scenario);
+  for (const auto& set : a.sets) c.overlaySet(set);
+  if (a.seed_given) c.overlayKey("scenario.seed", YAML::Node(a.seed), "--seed");
+  const rmpcatch::experiments::ScenarioParams s = rmpcatch::experiments::loadScenario(c);
   rmpcatch::experiments::FlightOptions o;
+  std::unique_ptr<rmpcatch::experiments::FlightFolder> folder;
   if (a.out.empty()) {
-    // The default folder never replaces an earlier flight: renders/<name>-<seed>,
-    // then -<seed>.2, -<seed>.3, ... (an explicit --out refuses instead, unless --force).
+    // The default folder never replaces an earlier flight, nor one another
+    // process is writing: renders/<name>-<seed>, then -<seed>.2, -<seed>.3, ...
+    // (an explicit --out refuses instead, unless --force).
     const std::string base = "renders/" + s.name + "-" + std::to_string(s.seed);
-    o.out_dir = base;
-    for (int i = 2; !a.force && std::filesystem::exists(o.out_dir + "/summary.json"); ++i) {
-      o.out_dir = base + "." + std::to_string(i);
+    if (a.force) folder = std::make_unique<rmpcatch::experiments::FlightFolder>(base, true);
+    for (int i = 1; !folder; ++i) {
+      if (i > 100000) throw std::runtime_error(base + ": no free folder name");
+      folder = rmpcatch::experiments::FlightFolder::tryClaim(i == 1 ? base : base + "." + std::to_string(i));
     }
   } else {
-    o.out_dir = a.out;
+    folder = std::make_unique<rmpcatch::experiments::FlightFolder>(a.out, a.force);
   }
-  o.overwrite = a.force;
+  o.folder = folder.get();
   o.write_log = !a.no_log;
   o.video = a.video;
-  const bool folder_existed = std::filesystem::exists(o.out_dir);
+  o.cancel = &g_cancel;
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::signal(sig, onRunSignal);
   rmpcatch::flight::FlightMetrics m;
   try {
     m = rmpcatch::experiments::runFlight(s, o);
-  } catch (const rmpcatch::sim::SimulationError&) {
-    discardUnfinishedFlight(o.out_dir, folder_existed, a.video);
-    throw;  // main(): the one-line message, exit 1
+  } catch (const rmpcatch::experiments::FlightCancelled&) {
+    const std::string dir = folder->dir();
+    folder.reset();  // the staging folder goes
+    std::fprintf(stderr, "rmpcatch: interrupted: nothing written to %s\n", dir.c_str());
+    return 130;
   }
+  const std::string& out_dir = folder->dir();
   if (!a.quiet) {
     std::printf("%s: %s after %.2f s (wall %.2f s, %.1fx real time), min clearance %.2f m, plan error at 1 s %.2f m",
-                o.out_dir.c_str(), rmpcatch::flight::outcomeName(m.outcome), m.sim_time_s, m.wall_time_s, m.real_time_factor,
+                out_dir.c_str(), rmpcatch::flight::outcomeName(m.outcome), m.sim_time_s, m.wall_time_s, m.real_time_factor,
                 m.min_ground_clearance_m, m.plan_error_1s_m);
     if (m.camera_frames > 0) {
       std::printf(", detector %s, %.0f%% frames valid, mean distance %.2f m", m.detector.c_str(),
@@ -93,9 +104,9 @@ int main(int argc, char** argv) {
                       "Scenario YAML (keys: docs/CONFIG.md); omitted = the embedded default (the demo)")
       ->check(CLI::ExistingFile);
   run_cmd->add_option("--out", run.out, "Output folder (default renders/<scenario.name>-<seed>/)");
-  run_cmd->add_option_function<std::uint64_t>(
-      "--seed", [&run](std::uint64_t v) { run.seed = v; run.seed_given = true; },
-      "Flight seed (overrides scenario.seed)");
+  run_cmd->add_option_function<std::string>(
+      "--seed", [&run](const std::string& v) { run.seed = v; run.seed_given = true; },
+      "Flight seed, 0 ... 18446744073709551615 (overrides scenario.seed)");
   run_cmd->add_option("--set", run.sets, "Override a key: --set target.speed_mps=4 (repeatable)")
       ->type_name("KEY=VALUE");
   run_cmd->add_flag("--force", run.force, "Replace a flight already in the output folder");

@@ -7,10 +7,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "rmpcatch/common/rng.hpp"
+#include "rmpcatch/experiments/flight.hpp"
 #include "rmpcatch/flight/pilot.hpp"
+#include "rmpcatch/sim/world.hpp"
 
 namespace fs = std::filesystem;
 
@@ -368,6 +371,7 @@ Campaign loadCampaignText(const std::string& text, const std::string& origin, co
     for (const auto& s : e.sets) addColumn(s.first);
   }
 
+  std::set<std::string> checked_models;
   std::string hash_text = "seed=" + std::to_string(info.seed) + ";common=" + std::to_string(info.common_seeds) + "\n";
   for (const Explicit& e : explicit_cells) {
     for (std::size_t g = 0; g < grid_points; ++g) {
@@ -412,6 +416,14 @@ Campaign loadCampaignText(const std::string& text, const std::string& origin, co
       }
       for (const auto& s : sets) cfg.overlaySet(s);
       ScenarioParams sp = loadScenario(cfg);
+      // Every cell's model is compiled before anything flies (each distinct one once).
+      if (checked_models.insert(modelKey(sp)).second) {
+        try {
+          checkModel(sp);
+        } catch (const sim::ModelError& e) {
+          throw ConfigError(where + ": " + e.what());
+        }
+      }
 
       if (e.has_success) {
         cell.success = e.success;

@@ -310,7 +310,7 @@ nlohmann::json campaignInfoJson(const CampaignInfo& c) {
   nlohmann::json j;
   j["name"] = c.name;
   j["description"] = c.description;
-  j["file"] = c.file;
+  j["file"] = recordedPath(c.file);
   j["seed"] = std::to_string(c.seed);  // as text: JSON readers may lose 64-bit integers
   j["common_seeds"] = c.common_seeds;
   j["hash"] = c.hash;
@@ -325,7 +325,7 @@ nlohmann::json campaignInfoJson(const CampaignInfo& c) {
     x["label"] = cell.label;
     x["flights"] = cell.flights;
     x["success"] = successName(cell.success);
-    x["scenario_file"] = cell.scenario_file;
+    x["scenario_file"] = recordedPath(cell.scenario_file);
     x["key_values"] = cell.key_values;
     x["image_width_px"] = cell.image_width_px;
     x["image_height_px"] = cell.image_height_px;
@@ -396,6 +396,7 @@ std::vector<std::pair<int, int>> rowKeys(const CampaignInfo& c, const CsvTable& 
   const int cc = results.column("cell"), ic = results.column("index");
   if (!results.rows.empty() && (cc < 0 || ic < 0)) throw std::runtime_error(what + ": no cell/index columns");
   std::vector<std::pair<int, int>> keys;
+  std::map<std::pair<int, int>, std::size_t> first_row;  // a flight recorded twice is refused, never counted twice
   for (const auto& r : results.rows) {
     const int ci = c.cellIndex(r[static_cast<std::size_t>(cc)]);
     if (ci < 0) throw std::runtime_error(what + ": cell '" + r[static_cast<std::size_t>(cc)] + "' is not in the campaign");
@@ -407,6 +408,12 @@ std::vector<std::pair<int, int>> rowKeys(const CampaignInfo& c, const CsvTable& 
     if (idx < 0 || idx >= c.cells[static_cast<std::size_t>(ci)].flights) {
       throw std::runtime_error(what + ": cell " + c.cells[static_cast<std::size_t>(ci)].name + " has no flight index '" +
                                r[static_cast<std::size_t>(ic)] + "'");
+    }
+    const auto [it, fresh] = first_row.emplace(std::make_pair(ci, idx), keys.size());
+    if (!fresh) {
+      throw std::runtime_error(what + ": flight " + c.cells[static_cast<std::size_t>(ci)].name + "#" +
+                               std::to_string(idx) + " recorded twice (data rows " + std::to_string(it->second + 1) +
+                               " and " + std::to_string(keys.size() + 1) + ")");
     }
     keys.emplace_back(ci, idx);
   }
@@ -632,8 +639,19 @@ std::string utcNow() {
 
 MergeReport mergeCampaignDirs(const std::string& out, const std::vector<std::string>& dirs) {
   if (dirs.empty()) throw std::runtime_error("merge: no input folders");
-  if (fs::exists(out) && !fs::is_empty(out)) {
+  std::error_code mk;
+  fs::create_directories(out, mk);
+  if (mk) throw std::runtime_error(out + ": cannot create (" + mk.message() + ")");
+  // The output for writing, the inputs for reading: none of them may be in a
+  // campaign's hands meanwhile (a shard still flying would be merged half-done).
+  const std::unique_ptr<FileLock> out_lock = lockResultsFolder(out, FileLock::Mode::kExclusive);
+  if (!folderIsEmpty(out)) {
     throw std::runtime_error(out + ": output folder is not empty (merge never overwrites results)");
+  }
+  std::vector<std::unique_ptr<FileLock>> in_locks;
+  for (const auto& d : dirs) {
+    if (fs::equivalent(d, out, mk)) throw std::runtime_error("merge: " + d + " is both an input and the output");
+    in_locks.push_back(lockResultsFolder(d, FileLock::Mode::kShared));
   }
   nlohmann::json first;
   CampaignInfo info;
@@ -705,9 +723,6 @@ MergeReport mergeCampaignDirs(const std::string& out, const std::vector<std::str
       rep.missing.push_back(info.cells[static_cast<std::size_t>(f.cell)].name + "#" + std::to_string(f.index));
     }
   }
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw std::runtime_error(out + ": cannot create (" + ec.message() + ")");
   nlohmann::json doc;
   doc["campaign"] = first.at("campaign");
   doc["shard"] = "1/1";

@@ -201,6 +201,7 @@ struct WorkerJob {
   // the flight in the air must finish and be recorded.
   ::signal(SIGINT, SIG_IGN);
   ::signal(SIGTERM, SIG_IGN);
+  ::signal(SIGHUP, SIG_IGN);
   int code = 0;
   try {
     FlightResources resources;  // one renderer per worker, re-bound per flight
@@ -358,7 +359,13 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
   const std::string json_path = (dir / kCampaignFile).string();
 
   nlohmann::json doc;
-  const bool existing = fs::exists(dir) && !fs::is_empty(dir);
+  // One writer per folder for the campaign's whole life: a second campaign, a
+  // --resume beside a running one or a requeued cluster task fails here at once.
+  std::error_code mk;
+  fs::create_directories(dir, mk);
+  if (mk) throw std::runtime_error(opt.out_dir + ": cannot create (" + mk.message() + ")");
+  const std::unique_ptr<FileLock> lock = lockResultsFolder(opt.out_dir, FileLock::Mode::kExclusive);
+  const bool existing = !folderIsEmpty(opt.out_dir);
   if (existing && !opt.resume) {
     throw std::runtime_error(opt.out_dir + ": results folder is not empty; pass --resume to continue it or choose "
                              "another --out (results are never overwritten)");
@@ -379,9 +386,6 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
       throw std::runtime_error(opt.out_dir + ": was written as shard " + shard + ", not " + shardText(opt.shard));
     }
   } else {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw std::runtime_error(opt.out_dir + ": cannot create (" + ec.message() + ")");
     doc["campaign"] = campaignInfoJson(info);
     doc["shard"] = shardText(opt.shard);
     doc["runs"] = nlohmann::json::array();
@@ -399,13 +403,8 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
     if (!res.header.empty() && res.header != resultsHeader(info)) {
       throw std::runtime_error(results_path + ": header differs from this campaign's columns");
     }
-    const auto keys = rowKeys(info, res, results_path);
-    for (const auto& k : keys) {
-      if (!done.insert(k).second) {
-        throw std::runtime_error(results_path + ": flight " + info.cells[static_cast<std::size_t>(k.first)].name + "#" +
-                                 std::to_string(k.second) + " recorded twice");
-      }
-    }
+    const auto keys = rowKeys(info, res, results_path);  // refuses a flight recorded twice
+    done.insert(keys.begin(), keys.end());
     std::vector<std::vector<std::string>> kept;
     for (std::size_t i = 0; i < res.rows.size(); ++i) {
       if (isErrorRow(res, res.rows[i])) {
@@ -480,7 +479,7 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
   };
 
   const WorkerJob job{info, camp.scenarios, todo, faults};
-  WorkerPool pool(job, {results_file.fd(), series_file.fd()});
+  WorkerPool pool(job, {results_file.fd(), series_file.fd(), lock->fd()});
   using Worker = WorkerPool::Worker;
   std::size_t next = 0;
 

@@ -280,6 +280,8 @@ std::string movedKeyHint(const std::string& dotted_key) {
   static const std::pair<const char*, const char*> kMoved[] = {
       {"scenario.pilot", "moved to pilot.kind (planner is now rmp; waypoints, hover unchanged)"},
       {"detector.noise.seed_stream", "removed: the noise stream is fixed (common/seed_streams.hpp)"},
+      {"video.ffmpeg", "removed: a scenario may not choose a program to run; set the environment variable "
+                       "RMPCATCH_FFMPEG (default: ffmpeg on PATH)"},
   };
   for (const auto& [key, hint] : kMoved) {
     if (dotted_key == key) return hint;

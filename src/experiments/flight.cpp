@@ -9,13 +9,21 @@
 #include "rmpcatch/flight/csv_log.hpp"
 #include "rmpcatch/flight/video_observer.hpp"
 #include "rmpcatch/planner/params.hpp"
+#include "rmpcatch/sim/compiled_scene.hpp"
 
 namespace rmpcatch::experiments {
 
 FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, FlightResources* resources) {
   const auto wall_start = std::chrono::steady_clock::now();
-  if (!opt.out_dir.empty()) prepareOutputDir(opt.out_dir, opt.overwrite);
-  const bool want_video = opt.video && !opt.out_dir.empty();
+  // Declared first, destroyed last: the videos' encoders have exited before an
+  // uncommitted staging folder is removed.
+  std::unique_ptr<FlightFolder> own_folder;
+  FlightFolder* folder = opt.folder;
+  if (!folder && !opt.out_dir.empty()) {
+    own_folder = std::make_unique<FlightFolder>(opt.out_dir, opt.overwrite);
+    folder = own_folder.get();
+  }
+  const bool want_video = opt.video && folder;
 
   const std::unique_ptr<flight::Flight> made = makeFlight(s, want_video, nullptr, resources);
   flight::Flight& f = *made;
@@ -23,16 +31,18 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   flight::MetricsObserver metrics(opt.keep_series);
   f.attach(metrics);
   flight::CsvLogObserver log;
-  const bool logging = !opt.out_dir.empty() && opt.write_log;
+  const bool logging = folder && opt.write_log;
   if (logging || opt.log_csv) f.attach(log);
   std::unique_ptr<flight::VideoObserver> video;
   if (want_video) {
-    video = std::make_unique<flight::VideoObserver>(f, s.perception.video, opt.out_dir);
+    video = std::make_unique<flight::VideoObserver>(f, s.perception.video, folder->staging());
     f.attach(*video);
   }
 
   f.reset(s.seed);
-  f.run();
+  while (f.step()) {
+    if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) throw FlightCancelled("flight interrupted");
+  }
 
   FlightMetrics m = metrics.metrics();
   std::string video_error;
@@ -45,16 +55,49 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   m.real_time_factor = m.wall_time_s > 0 ? m.sim_time_s / m.wall_time_s : 0.0;
 
   if (opt.log_csv) *opt.log_csv = log.text();
-  if (!opt.out_dir.empty()) {
+  if (folder) {
     namespace fs = std::filesystem;
-    if (logging) writeFileAtomic((fs::path(opt.out_dir) / "log.csv").string(), log.text());
+    const fs::path dir(folder->staging());
     nlohmann::json j = summaryJson(s, m);
-    if (!video_error.empty()) j["video_error"] = video_error;
-    // summary.json last: its presence marks a complete flight folder.
-    writeFileAtomic((fs::path(opt.out_dir) / "summary.json").string(), j.dump(2) + "\n");
+    if (!video_error.empty()) {
+      // A video that failed is not kept, finished or not: the summary says why.
+      std::error_code ec;
+      for (const char* v : {"camera.mp4", "chase.mp4"}) fs::remove(dir / v, ec);
+      j["video_error"] = video_error;
+    }
+    try {
+      if (logging) writeFileAtomic((dir / "log.csv").string(), log.text());
+      writeFileAtomic((dir / "summary.json").string(), j.dump(2) + "\n");
+    } catch (const std::runtime_error& e) {
+      // The staging folder goes with the folder object: say what the user asked for.
+      std::string why = e.what();
+      const auto open = why.rfind(" (");
+      throw std::runtime_error(folder->dir() + ": cannot write the flight" +
+                               (open == std::string::npos ? std::string() : why.substr(open)) + "; nothing was written");
+    }
+    folder->commit();
   }
   if (!video_error.empty()) throw render::VideoError(video_error + " (the flight's summary.json was written)");
   return m;
+}
+
+namespace {
+
+/// The world parameters of the scene a scenario's flight compiles (before the pilot's own choices).
+sim::WorldParams modelParams(const ScenarioParams& s) {
+  sim::WorldParams w = s.world;
+  w.offscreen_width_px = s.perception.offscreenWidth(false);
+  w.offscreen_height_px = s.perception.offscreenHeight(false);
+  w.decoys = s.decoys.count;
+  return w;
+}
+
+}  // namespace
+
+std::string modelKey(const ScenarioParams& s) { return sim::sceneKey(modelParams(s)); }
+
+void checkModel(const ScenarioParams& s) {
+  const sim::CompiledScene scene(modelParams(s));  // throws sim::ModelError; makes no GL context
 }
 
 std::unique_ptr<flight::Flight> makeFlight(const ScenarioParams& s, bool with_video, std::unique_ptr<flight::Pilot> pilot,

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "rmpcatch/common/camera_model.hpp"
+#include "rmpcatch/render/video.hpp"
 
 namespace rmpcatch::experiments {
 
@@ -93,7 +94,7 @@ flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_prof
   c.video.chase_width_px = even("chase_width_px");
   c.video.chase_height_px = even("chase_height_px");
   c.video.fps = v.getDouble("fps", Range{0.0, 240.0, true, false});
-  c.video.encoder.ffmpeg = v.getString("ffmpeg");
+  c.video.encoder.ffmpeg = render::ffmpegProgram();  // never from a scenario: it would choose a program to run
   c.video.encoder.crf = v.getInt("crf", Range::closed(0, 51));
   c.video.encoder.preset = v.getEnum("preset", {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
                                                 "slow", "slower", "veryslow"});

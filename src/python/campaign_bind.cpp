@@ -14,6 +14,7 @@
 #include "rmpcatch/experiments/campaign.hpp"
 #include "rmpcatch/experiments/campaign_results.hpp"
 #include "rmpcatch/experiments/output.hpp"
+#include "rmpcatch/experiments/output.hpp"
 
 namespace rmpcatch::python {
 
@@ -68,8 +69,8 @@ py::dict campaign(const std::string& file, const std::optional<std::string>& out
   o.plots = plots;
   o.progress_period_s = progress_period_s;
   // The command line of the CLI that does the same (campaign.json, summary.md).
-  std::string cmd = "rmpcatch campaign " + word(file);
-  if (out) cmd += " --out " + word(*out);
+  std::string cmd = "rmpcatch campaign " + word(experiments::recordedPath(file));
+  if (out) cmd += " --out " + word(experiments::recordedPath(*out));
   cmd += " --jobs " + std::to_string(jobs);
   if (resume) cmd += " --resume";
   for (const auto& s : sets) cmd += " --set " + word(s);
@@ -114,8 +115,8 @@ py::dict campaign(const std::string& file, const std::optional<std::string>& out
 std::string report(const std::vector<std::string>& dirs, const std::optional<std::string>& out,
                    const std::optional<std::string>& notes) {
   std::string cmd = "rmpcatch report";
-  for (const auto& d : dirs) cmd += " " + word(d);
-  if (out) cmd += " --out " + word(*out);
+  for (const auto& d : dirs) cmd += " " + word(experiments::recordedPath(d));
+  if (out) cmd += " --out " + word(experiments::recordedPath(*out));
   if (notes) cmd += " --notes " + word(*notes);
   std::string md;
   {

@@ -55,6 +55,11 @@ bool writeAll(int fd, const std::uint8_t* p, std::size_t n) {
 
 }  // namespace
 
+std::string ffmpegProgram() {
+  const char* env = std::getenv("RMPCATCH_FFMPEG");
+  return env && *env ? std::string(env) : std::string("ffmpeg");
+}
+
 VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps, const EncoderParams& enc)
     : path_(path), width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width % 2 || height % 2) {
@@ -62,13 +67,17 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
                      std::to_string(height));
   }
   if (!(fps > 0)) throw VideoError(path + ": fps must be > 0");
+  // ffmpeg's messages go to a file that is unlinked at once: only the open
+  // descriptors keep it, so no exit path (a signal, kill -9) can leave it behind.
   char tmpl[] = "/tmp/rmpcatch-ffmpeg-XXXXXX";
   const int log_fd = mkostemp(tmpl, O_CLOEXEC);
   if (log_fd < 0) throw VideoError(path + ": cannot create a temporary file for ffmpeg's messages");
-  log_path_ = tmpl;
+  ::unlink(tmpl);
+  log_fd_ = log_fd;
   int pipe_fd[2];
   if (pipe2(pipe_fd, O_CLOEXEC) != 0) {  // dup2 onto stdin clears CLOEXEC in the child
-    ::close(log_fd);
+    ::close(log_fd_);
+    log_fd_ = -1;
     throw VideoError(path + ": pipe() failed: " + std::strerror(errno));
   }
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
@@ -90,10 +99,10 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   const int rc = posix_spawnp(&pid, enc.ffmpeg.c_str(), &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   ::close(pipe_fd[0]);
-  ::close(log_fd);
   if (rc != 0) {
     ::close(pipe_fd[1]);
-    std::remove(log_path_.c_str());
+    ::close(log_fd_);
+    log_fd_ = -1;
     throw VideoError(path + ": cannot start '" + enc.ffmpeg + "': " + std::strerror(rc) +
                      (rc == ENOENT ? " (is ffmpeg installed and on PATH?)" : ""));
   }
@@ -106,15 +115,30 @@ VideoWriter::~VideoWriter() {
     close();
   } catch (const VideoError&) {
   }
+  closeLog();
 }
 
 std::string VideoWriter::errorTail() const {
-  std::ifstream in(log_path_);
+  if (log_fd_ < 0) return "";
+  std::string text;
+  char buf[4096];
+  for (off_t off = 0;;) {
+    const ssize_t n = ::pread(log_fd_, buf, sizeof buf, off);
+    if (n <= 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    off += n;
+  }
+  std::istringstream in(text);
   std::string line, last;
   while (std::getline(in, line)) {
     if (!line.empty()) last = line;
   }
   return last;
+}
+
+void VideoWriter::closeLog() {
+  if (log_fd_ >= 0) ::close(log_fd_);
+  log_fd_ = -1;
 }
 
 void VideoWriter::fail(const std::string& what) {
@@ -124,7 +148,7 @@ void VideoWriter::fail(const std::string& what) {
   if (pid_ > 0) waitpid(pid_, &status, 0);
   pid_ = -1;
   const std::string tail = errorTail();
-  std::remove(log_path_.c_str());
+  closeLog();
   throw VideoError(path_ + ": " + what + (tail.empty() ? "" : ": ffmpeg: " + tail));
 }
 
@@ -157,7 +181,7 @@ void VideoWriter::close() {
   pid_ = -1;
   const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
   const std::string tail = ok ? std::string() : errorTail();
-  std::remove(log_path_.c_str());
+  closeLog();
   if (!ok) {
     throw VideoError(path_ + ": ffmpeg failed (" +
                      (WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status)) : std::string("killed")) +

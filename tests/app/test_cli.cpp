@@ -188,12 +188,15 @@ TEST_F(Cli, UnflyableRotorFailuresAreAOneLineErrorNamingTheKey) {
 
 TEST_F(Cli, MissingFfmpegIsAClearErrorAndTheFlightResultIsStillWritten) {
   const std::string out = (dir_ / "o").string();
+  ::setenv("RMPCATCH_FFMPEG", "/nonexistent/ffmpeg", 1);  // the encoder comes from the environment, never a scenario
   const CliRun r = rmpcatch("run " + std::string(RMPCATCH_SOURCE_DIR) +
                             "/config/scenarios/catch_stationary.yaml --video --set detector.kind=analytic"
-                            " --set scenario.duration_s=0.5 --set video.ffmpeg=/nonexistent/ffmpeg --out " + out);
+                            " --set scenario.duration_s=0.5 --out " + out);
+  ::unsetenv("RMPCATCH_FFMPEG");
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("ffmpeg"), std::string::npos) << r.out;
   const std::string summary = read(dir_ / "o" / "summary.json");
   EXPECT_NE(summary.find("\"outcome\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"video_error\""), std::string::npos) << summary;
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "camera.mp4")) << "a failed video is not kept";
 }

@@ -24,8 +24,13 @@ class VideoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The encoder to run: $RMPCATCH_FFMPEG when set and not empty, else "ffmpeg"
+/// looked up on PATH. Never a configuration key: a scenario or campaign file
+/// (shared, downloaded) must not choose an executable.
+std::string ffmpegProgram();
+
 struct EncoderParams {
-  std::string ffmpeg = "ffmpeg";  ///< executable, looked up on PATH
+  std::string ffmpeg = "ffmpeg";  ///< executable, looked up on PATH (ffmpegProgram())
   int crf = 23;                   ///< x264 quality (lower = better)
   std::string preset = "veryfast";
 };
@@ -48,11 +53,12 @@ class VideoWriter {
  private:
   [[noreturn]] void fail(const std::string& what);
   std::string errorTail() const;
+  void closeLog();
   std::string path_;
   int width_, height_;
   int pid_ = -1;
   int fd_ = -1;
-  std::string log_path_;
+  int log_fd_ = -1;  ///< ffmpeg's stderr: an unlinked temporary file
   int frames_ = 0;
   std::vector<std::uint8_t> flip_;
 };
