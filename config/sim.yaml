@@ -124,7 +124,7 @@ odometry:
 
 target:
   # stationary | linear | random | scripted (SPEC "The experiments") | zigzag | turn
-  # (evasive, ours: docs/CONFIG.md)
+  # (evasive, ours: docs/CONFIG.md) | recorded (a recorded real flight: target.recorded)
   path: linear
   speed_mps: 2.0             # m/s, [0, 20]
   # Start: relative = distance_m drawn U[distance_min_m, distance_max_m] from the
@@ -151,6 +151,15 @@ target:
   turn_angle_deg: 90.0       # turn: by this much, left or right (drawn), deg, [0, 180]
   max_accel_mps2: 0.0        # linear/random/zigzag/turn: the target's velocity follows the path's at most this fast, m/s², [0, 1000]; 0 = jumps with it
   waypoints: []              # scripted: list of {position: [x, y, z], speed_mps: s}
+  recorded:                  # path recorded (docs/CONFIG.md "Recorded flights"): a CSV flight placed on the start
+    file: ""                 # CSV file: absolute, else relative to the working directory, else to the repository
+    columns: "timestamp,tx,ty,tz,qx,qy,qz,qw"  # time (s), x, y, z (m)[, quaternion x, y, z, w]: 4 or 8 names
+    attitude_frame: flu      # the quaternion's frame: flu (x forward, y left, z up) | rdf (x right, y down, z forward: UZH-FPV)
+    yaw_deg: 0.0             # the recording turned about the vertical through the start, deg, [-360, 360]
+    time_offset_s: 0.0       # start this far into the recording (that point is placed on the start), s, [0, duration)
+    time_scale: 1.0          # recording seconds per flight second, (0, 10]: 2 = twice as fast
+    smoothing_hz: 2.0        # smoothing spline: gain 1/(1 + (f/smoothing_hz)^4) on a sine of frequency f, Hz, (0, 100]
+    max_gap_s: 0.5           # a longer step between consecutive samples is an error, s, (0, 60]
 
 scene:
   name: flat                 # flat | mountain (models/scene_<name>.xml)

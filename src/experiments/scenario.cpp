@@ -1,10 +1,12 @@
 #include "rmpcatch/experiments/scenario.hpp"
 
 #include <cmath>
+#include <filesystem>
 
 #include "rmpcatch/experiments/load_controller.hpp"
 #include "rmpcatch/experiments/load_perception.hpp"
 #include "rmpcatch/experiments/load_planner.hpp"
+#include "rmpcatch/experiments/recording.hpp"
 #include "rmpcatch/flight/clock.hpp"
 #include "rmpcatch/flight/pilot.hpp"
 
@@ -49,6 +51,55 @@ void loadEstimator(const ConfigNode& e, estimation::EstimatorParams& p) {
 }
 
 constexpr double kDeg = M_PI / 180.0;
+
+/// target.recorded.file: absolute; else relative to the working directory, else
+/// to the repository (first that exists).
+std::string resolveRecording(const ConfigNode& n, const std::string& key) {
+  namespace fs = std::filesystem;
+  const std::string p = n.getString(key);
+  if (p.empty()) n.fail(key, "must name a CSV file when target.path is recorded");
+  const fs::path path(p);
+  std::vector<fs::path> tried{path};
+#ifdef RMPCATCH_SOURCE_DIR
+  if (!path.is_absolute()) tried.push_back(fs::path(RMPCATCH_SOURCE_DIR) / path);
+#endif
+  for (const auto& t : tried) {
+    if (fs::is_regular_file(t)) return t.lexically_normal().string();
+  }
+  std::string list;
+  for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t.string();
+  n.fail(key, "file not found (tried " + list + ")");
+}
+
+// The recorded path's keys; the file is read and fitted only when the path is recorded.
+void loadRecorded(const ConfigNode& r, bool used, sim::TargetPathParams& tp) {
+  tp.recorded_yaw_rad = r.getDouble("yaw_deg", Range::closed(-360, 360)) * kDeg;
+  tp.recorded_time_offset_s = r.getDouble("time_offset_s", Range::closed(0, 1e6));
+  tp.recorded_time_scale = r.getDouble("time_scale", Range::openClosed(0, 10));
+  const double smoothing_hz = r.getDouble("smoothing_hz", Range::openClosed(0, 100));
+  const double max_gap_s = r.getDouble("max_gap_s", Range::openClosed(0, 60));
+  const sim::RecordedFrame frame =
+      r.getEnum("attitude_frame", {"flu", "rdf"}) == "flu" ? sim::RecordedFrame::kFlu : sim::RecordedFrame::kRdf;
+  RecordingColumns columns;
+  try {
+    columns = parseRecordingColumns(r.getString("columns"));
+  } catch (const std::invalid_argument& e) {
+    r.fail("columns", e.what());
+  }
+  if (!used) return;
+  const std::string file = resolveRecording(r, "file");
+  const sim::Recording rec = readRecordingCsv(file, columns, max_gap_s);
+  try {
+    tp.recorded = std::make_shared<const sim::RecordedTrack>(rec, smoothing_hz, frame);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
+  const double d = tp.recorded->duration();
+  if (!(tp.recorded_time_offset_s < d)) {
+    r.fail("time_offset_s", "must be in [0, " + std::to_string(d) + ") s (the duration of " + file + "), got " +
+                                std::to_string(tp.recorded_time_offset_s));
+  }
+}
 
 }  // namespace
 
@@ -167,7 +218,7 @@ ScenarioParams loadScenario(const Config& config) {
 
   const ConfigNode ta = root.child("target");
   auto& tp = s.target_path;
-  tp.kind = ta.getEnum("path", {"stationary", "linear", "random", "scripted", "zigzag", "turn"});
+  tp.kind = ta.getEnum("path", {"stationary", "linear", "random", "scripted", "zigzag", "turn", "recorded"});
   tp.speed_mps = ta.getDouble("speed_mps", Range::closed(0, 20));
   s.target_start = ta.getEnum("start", {"relative", "absolute"}) == "absolute" ? ScenarioParams::TargetStart::kAbsolute
                                                                                : ScenarioParams::TargetStart::kRelative;
@@ -201,6 +252,7 @@ ScenarioParams loadScenario(const Config& config) {
   if (tp.kind == "scripted" && tp.waypoints.empty()) {
     ta.fail("waypoints", "must list at least one {position, speed_mps} when target.path is scripted");
   }
+  loadRecorded(ta.child("recorded"), tp.kind == "recorded", tp);
 
   const ConfigNode scn = root.child("scene");
   s.world.scene = scn.getEnum("name", {"flat", "mountain"});

@@ -25,6 +25,7 @@ const char* outcomeName(Outcome o) {
     case Outcome::kDiverged: return "diverged";
     case Outcome::kError: return "error";
     case Outcome::kCollision: return "collision";
+    case Outcome::kEscaped: return "escaped";
   }
   return "?";
 }
@@ -272,6 +273,7 @@ void Flight::reset(std::uint64_t seed) {
   world_->setHoverThrust();  // the carrier starts hovering (SPEC)
   target_ = std::make_unique<sim::TargetPath>(params_.target_path, target0, streamSeed(seed, SeedStream::kTargetPath),
                                               [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); });
+  if (target_->hasAttitude()) world_->setTargetOrientation(target_->attitude());
   if (params_.wind.enabled()) {
     wind_ = std::make_unique<sim::WindField>(params_.wind, streamSeed(seed, SeedStream::kWind), dt_);
     drift_ = std::make_unique<sim::TargetDrift>(params_.target_wind);
@@ -485,6 +487,7 @@ bool Flight::step() {
   } else {
     world_->setTargetPosition(target_->position());
   }
+  if (target_->hasAttitude()) world_->setTargetOrientation(target_->attitude());
   for (std::size_t i = 0; i < decoy_paths_.size(); ++i) {
     decoy_paths_[i]->advance(dt_);
     world_->setDecoyPosition(static_cast<int>(i), decoy_paths_[i]->position());
@@ -507,6 +510,7 @@ bool Flight::step() {
       endWith(Outcome::kCaught, sim_time_s_);
     }
   }
+  if (!ended() && target_->ended()) endWith(catch_rule_ ? Outcome::kEscaped : Outcome::kFollowed, sim_time_s_);
   if (!ended() && tick_ >= n_ticks_) finish();
   return !ended();
 }

@@ -99,7 +99,7 @@ void EnvCore::step(const Action& action) {
   reward_ = -distance_m_ * flown_s;
   if (flight_->ended()) {
     const flight::Outcome o = flight_->outcome();
-    if (o == flight::Outcome::kTimeout || o == flight::Outcome::kFollowed) {
+    if (o == flight::Outcome::kTimeout || o == flight::Outcome::kFollowed || o == flight::Outcome::kEscaped) {
       truncated_ = true;
     } else {
       terminated_ = true;

@@ -4,16 +4,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace rmpcatch::sim {
 
 TargetPath::TargetPath(const TargetPathParams& params, const Vec3& start, std::uint64_t seed, HeightFn h)
     : p_params_(params),
-      bounded_(params.max_accel_mps2 > 0.0 && params.kind != "scripted"),
+      bounded_(params.max_accel_mps2 > 0.0 && params.kind != "scripted" && params.kind != "recorded"),
       height_(std::move(h)),
       rng_(seed),
       p_(start),
       start_(start) {
+  if (p_params_.kind == "recorded") {  // draws nothing
+    initRecorded();
+    return;
+  }
   phi_ = rng_.uniform(p_params_.phi_min_rad, p_params_.phi_max_rad);
   theta_ = rng_.uniform(p_params_.theta_min_rad, p_params_.theta_max_rad);
   // Evasive paths draw more (after the shared draws, so the other kinds keep their streams).
@@ -61,6 +66,10 @@ void TargetPath::followPathVelocity(double dt) {
 void TargetPath::advance(double dt) {
   const auto& k = p_params_.kind;
   if (k == "stationary") return;
+  if (k == "recorded") {
+    advanceRecorded(dt);
+    return;
+  }
   if (k == "scripted") {
     double left = dt;
     while (left > 0.0 && leg_ < p_params_.waypoints.size()) {
@@ -120,6 +129,42 @@ void TargetPath::advance(double dt) {
   if (bounded()) followPathVelocity(dt);
   p_ += v_ * dt;
   reflectOffFloor();
+}
+
+void TargetPath::initRecorded() {
+  const auto& r = p_params_.recorded;
+  if (!r) throw std::invalid_argument("target path recorded: no recording given");
+  if (!(p_params_.recorded_time_scale > 0.0)) throw std::invalid_argument("target path recorded: time_scale must be > 0");
+  if (!(p_params_.recorded_time_offset_s >= 0.0) || !(p_params_.recorded_time_offset_s < r->duration())) {
+    throw std::invalid_argument("target path recorded: time_offset_s must be in [0, " + std::to_string(r->duration()) + ")");
+  }
+  rec_t0_ = r->startTime() + p_params_.recorded_time_offset_s;
+  rec_p0_ = r->position(rec_t0_);
+  rec_yaw_ = Quat(Eigen::AngleAxisd(p_params_.recorded_yaw_rad, Vec3::UnitZ()));
+  has_attitude_ = r->hasAttitude();
+  rec_clock_s_ = 0.0;
+  advanceRecorded(0.0);
+}
+
+void TargetPath::advanceRecorded(double dt) {
+  const auto& r = *p_params_.recorded;
+  rec_clock_s_ += dt;
+  double tau = rec_t0_ + p_params_.recorded_time_scale * rec_clock_s_;
+  if (tau >= r.endTime()) {
+    tau = r.endTime();
+    ended_ = true;
+  }
+  p_ = start_ + rec_yaw_ * (r.position(tau) - rec_p0_);
+  v_ = ended_ ? Vec3::Zero() : Vec3(p_params_.recorded_time_scale * (rec_yaw_ * r.velocity(tau)));
+  phi_ = std::atan2(v_.y(), v_.x());
+  theta_ = v_.norm() > 1e-12 ? std::acos(std::clamp(v_.z() / v_.norm(), -1.0, 1.0)) : M_PI / 2.0;
+}
+
+Quat TargetPath::attitude() const {
+  if (!has_attitude_) return Quat::Identity();
+  const auto& r = *p_params_.recorded;
+  const double tau = std::min(rec_t0_ + p_params_.recorded_time_scale * rec_clock_s_, r.endTime());
+  return (rec_yaw_ * r.attitude(tau)).normalized();
 }
 
 Vec3 relativeStart(const Vec3& carrier_p, double yaw, double d, double e, double angle, const CameraIntrinsics& cam) {

@@ -182,6 +182,21 @@ void World::setTargetPosition(const Vec3& p) {
   d_->mocap_pos[3 * ids.target_mocap + 2] = p.z();
 }
 
+void World::setTargetOrientation(const Quat& q) {
+  const SceneIds& ids = scene_->ids();
+  const Quat n = q.normalized();
+  d_->mocap_quat[4 * ids.target_mocap + 0] = n.w();
+  d_->mocap_quat[4 * ids.target_mocap + 1] = n.x();
+  d_->mocap_quat[4 * ids.target_mocap + 2] = n.y();
+  d_->mocap_quat[4 * ids.target_mocap + 3] = n.z();
+}
+
+Quat World::targetOrientation() const {
+  const SceneIds& ids = scene_->ids();
+  const mjtNum* q = d_->mocap_quat + 4 * ids.target_mocap;
+  return Quat(q[0], q[1], q[2], q[3]);
+}
+
 DecoyKind decoyKind(int i) { return static_cast<DecoyKind>(((i % 3) + 3) % 3); }
 
 const char* decoyKindName(DecoyKind k) {

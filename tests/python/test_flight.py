@@ -6,7 +6,7 @@ import pytest
 import rmpcatch
 from conftest import ANALYTIC, WALL_FIELDS, scenario
 
-OUTCOMES = {"followed", "caught", "lost", "crashed", "timeout", "diverged"}
+OUTCOMES = {"followed", "caught", "lost", "crashed", "timeout", "diverged", "escaped"}
 
 
 def test_step_advances_one_physics_tick_and_exposes_the_state():

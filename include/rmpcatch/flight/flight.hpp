@@ -19,6 +19,9 @@
 //   5. physics step, target step; then the end rules on the new state:
 //      diverged, crashed, caught (pilots that use the camera, catching on).
 // At the time limit: `timeout` for a catching flight, `followed` otherwise.
+// A recorded target path (target.path recorded) whose recording ends first,
+// checked after those rules: `escaped` for a catching flight, `followed`
+// otherwise (the recording's end plays the time limit's part).
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -55,7 +58,7 @@ class ParamError : public std::invalid_argument {
 };
 
 /// How a flight ended (summary.json "outcome").
-enum class Outcome { kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError, kCollision };
+enum class Outcome { kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError, kCollision, kEscaped };
 
 /// The moment the target met the net or the carrier (net catch rule).
 struct CaptureEvent {

@@ -7,13 +7,16 @@
 // max_accel_mps2 > 0 the target follows its path's velocity at bounded
 // acceleration instead of jumping with it. Each path is seeded and advanced
 // with the physics step; linear and random paths reflect off a floor kept above
-// the terrain.
+// the terrain. Recorded (issue 23): a recorded real flight (RecordedTrack),
+// placed by a rigid transform; it ends when the recording does.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/common/types.hpp"
+#include "rmpcatch/sim/recorded_track.hpp"
 
 namespace rmpcatch::sim {
 
@@ -23,7 +26,7 @@ struct ScriptedWaypoint {
 };
 
 struct TargetPathParams {
-  std::string kind = "stationary";  ///< stationary | linear | random | scripted | zigzag | turn
+  std::string kind = "stationary";  ///< stationary | linear | random | scripted | zigzag | turn | recorded
   double speed_mps = 2.0;
   /// Direction: azimuth phi (from +x, counter-clockwise) and polar angle theta
   /// (from +z): theta < 90° climbs, > 90° descends. Drawn uniformly per flight.
@@ -50,6 +53,16 @@ struct TargetPathParams {
   /// velocity jumps with the path (the thesis's kinematic target). Scripted
   /// paths go through their waypoints exactly and ignore it.
   double max_accel_mps2 = 0.0;
+  /// Recorded: the fitted recording (shared, read-only). The curve's point at
+  /// recording time startTime() + recorded_time_offset_s is placed on the start;
+  /// the flight's time t plays recording time startTime() + offset + scale t;
+  /// the displacement from the placed point is turned by recorded_yaw_rad about
+  /// the vertical (z is kept relative: translation only). The attitude, when
+  /// recorded, is turned by the same yaw. Ignores max_accel_mps2 and the floor.
+  std::shared_ptr<const RecordedTrack> recorded;
+  double recorded_yaw_rad = 0.0;
+  double recorded_time_offset_s = 0.0;
+  double recorded_time_scale = 1.0;  ///< > 0; 2 = plays twice as fast
 };
 
 class TargetPath {
@@ -69,9 +82,16 @@ class TargetPath {
   double theta() const { return theta_; }
   /// Advances the path by dt (any step; the random walk ticks at its own rate).
   void advance(double dt_s);
+  /// Recorded: the recording has ended (the target stays at its last point). Other kinds: never.
+  bool ended() const { return ended_; }
+  /// Recorded with attitudes: the target body's attitude in the world; else upright (identity).
+  bool hasAttitude() const { return has_attitude_; }
+  Quat attitude() const;
 
  private:
   bool bounded() const { return bounded_; }
+  void initRecorded();
+  void advanceRecorded(double dt_s);
   void updateVelocity();
   void reflectOffFloor();
   /// Bounded acceleration: moves v_ towards v_path_ by at most max_accel dt.
@@ -93,6 +113,13 @@ class TargetPath {
   double clock_s_ = 0.0;             // turn: time since the start
   double turn_sign_ = 1.0;
   bool turned_ = false;
+  // Recorded: the placement and the clock.
+  bool ended_ = false;
+  bool has_attitude_ = false;
+  double rec_clock_s_ = 0.0;
+  double rec_t0_ = 0.0;  // recording time placed on the start
+  Vec3 rec_p0_ = Vec3::Zero();
+  Quat rec_yaw_ = Quat::Identity();
 };
 
 /// Start position relative to a carrier at `carrier_p` with yaw `carrier_yaw`:

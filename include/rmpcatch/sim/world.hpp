@@ -169,6 +169,9 @@ class World {
   void setHoverThrust();
 
   void setTargetPosition(const Vec3& p_world);
+  /// The target body's attitude (a recorded path's; reset() puts it back upright).
+  void setTargetOrientation(const Quat& q_world_body);
+  Quat targetOrientation() const;
   int decoyCount() const;
   void setDecoyPosition(int i, const Vec3& p_world);
   Vec3 decoyPosition(int i) const;
