@@ -3,12 +3,16 @@
 // flights on a recorded path.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
+#include <set>
 #include <sstream>
 
+#include "rmpcatch/experiments/campaign.hpp"
 #include "rmpcatch/experiments/flight.hpp"
 #include "rmpcatch/experiments/recording.hpp"
 #include "rmpcatch/experiments/scenario.hpp"
@@ -225,4 +229,46 @@ TEST_F(RecordedCsv, TheRepositoryRecordingsStayCloseToTheirSamples) {
     const Vec3 up = track.attitude(track.startTime()) * Vec3::UnitZ();
     EXPECT_GT(up.z(), 0.99) << name;
   }
+}
+
+TEST(RecordedCampaign, CoversEachRecordingEveryTwoSecondsWhileEightSecondsRemain) {
+  const Campaign c = loadCampaign(std::string(RMPCATCH_SOURCE_DIR) + "/config/campaigns/recorded.yaml");
+  ASSERT_EQ(c.info.cells.size(), c.scenarios.size());
+  // Per recording: the offsets flown, each with 2 heights x 4 yaws x 4 pilots.
+  std::map<std::string, std::set<double>> offsets;
+  std::map<std::string, double> duration;
+  std::set<double> yaws, heights;
+  std::set<std::string> pilots;
+  for (std::size_t i = 0; i < c.scenarios.size(); ++i) {
+    const ScenarioParams& s = c.scenarios[i];
+    ASSERT_EQ(s.target_path.kind, "recorded") << c.info.cells[i].name;
+    ASSERT_TRUE(s.target_path.recorded);
+    EXPECT_TRUE(s.target_path.recorded->hasAttitude());
+    EXPECT_TRUE(s.catch_enabled);
+    EXPECT_EQ(c.info.cells[i].success, SuccessCriterion::kCaught);
+    // The recording ends the flight, never the time limit.
+    EXPECT_GT(s.duration_s, s.target_path.recorded->duration() - s.target_path.recorded_time_offset_s);
+    const std::string file = std::to_string(s.target_path.recorded->samples());  // tells the three apart
+    offsets[file].insert(s.target_path.recorded_time_offset_s);
+    duration[file] = s.target_path.recorded->duration();
+    yaws.insert(s.target_path.recorded_yaw_rad);
+    heights.insert(s.target_distance_min_m);
+    EXPECT_EQ(s.target_distance_min_m, s.target_distance_max_m);
+    pilots.insert(s.pilot.kind);
+  }
+  EXPECT_EQ(offsets.size(), 3u);
+  EXPECT_EQ(yaws.size(), 4u);
+  EXPECT_EQ(heights.size(), 2u);
+  EXPECT_EQ(pilots, (std::set<std::string>{"rmp", "interceptor", "pn", "pursuit"}));
+  std::size_t n_offsets = 0;
+  for (const auto& [file, set] : offsets) {
+    // 0, 2, 4, ... up to the last start that leaves at least 8 s.
+    const int expected = static_cast<int>(std::floor((duration[file] - 8.0) / 2.0)) + 1;
+    EXPECT_EQ(static_cast<int>(set.size()), expected) << file << " samples";
+    int k = 0;
+    for (double o : set) EXPECT_EQ(o, 2.0 * k++);
+    n_offsets += set.size();
+  }
+  EXPECT_EQ(c.info.cells.size(), n_offsets * 2 * 4 * 4);
+  EXPECT_EQ(c.info.flightCount(), 2 * c.info.cells.size());
 }
