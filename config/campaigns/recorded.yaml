@@ -117,3 +117,12 @@ cells:
   - {name: fwd6_t20_h10, set: {target.recorded.file: data/trajectories/uzh_fpv_indoor_forward_6.csv, target.speed_mps: 6.9, target.recorded.time_offset_s: 20.0, target.distance_min_m: 10.0, target.distance_max_m: 10.0}}
   - {name: fwd6_t22_h6, set: {target.recorded.file: data/trajectories/uzh_fpv_indoor_forward_6.csv, target.speed_mps: 6.9, target.recorded.time_offset_s: 22.0, target.distance_min_m: 6.0, target.distance_max_m: 6.0}}
   - {name: fwd6_t22_h10, set: {target.recorded.file: data/trajectories/uzh_fpv_indoor_forward_6.csv, target.speed_mps: 6.9, target.recorded.time_offset_s: 22.0, target.distance_min_m: 10.0, target.distance_max_m: 10.0}}
+plots:
+  # 1248 cells are too many for one chart (summary.md lists them all): the
+  # success chart shows the starts at 0 s and 10 s without yaw, the time series
+  # the first start of each recording at 6 m without yaw.
+  successes: ["*_t00_*_yaw0_*", "*_t10_*_yaw0_*"]
+  pixel_error: ["*_t00_h6_yaw0_*"]
+  horizontal_error: ["*_t00_h6_yaw0_*"]
+  distance: ["*_t00_h6_yaw0_*"]
+  image_heatmap: all
