@@ -272,3 +272,32 @@ TEST(RecordedCampaign, CoversEachRecordingEveryTwoSecondsWhileEightSecondsRemain
   EXPECT_EQ(c.info.cells.size(), n_offsets * 2 * 4 * 4);
   EXPECT_EQ(c.info.flightCount(), 2 * c.info.cells.size());
 }
+
+TEST_F(RecordedCsv, TheTargetBodyFollowsTheRecordedAttitude) {
+  // A level recording whose quaternion turns 1 rad/s about z, placed with a
+  // 30° yaw: the world's target body turns with it; without quaternion
+  // columns it stays upright.
+  std::ostringstream os;
+  os.precision(17);
+  os << "timestamp,tx,ty,tz,qx,qy,qz,qw\n";
+  for (int i = 0; i <= 30; ++i) {
+    const double t = 0.1 * i, yaw = 1.0 * t;
+    os << 50.0 + t << "," << 0.5 * t << ",0,0,0,0," << std::sin(0.5 * yaw) << "," << std::cos(0.5 * yaw) << "\n";
+  }
+  const std::string f = write("turning.csv", os.str());
+  const std::string base = std::string(RMPCATCH_SOURCE_DIR) + "/config/scenarios/follow_linear_2ms.yaml";
+  const ScenarioParams s = loadScenario(base, {"detector.kind=analytic", "target.path=recorded",
+                                               "target.recorded.file=" + f, "target.recorded.yaw_deg=30"});
+  auto flight = makeFlight(s);
+  flight->reset(s.seed);
+  for (int k = 0; k < 1000; ++k) ASSERT_TRUE(flight->step());  // 2 s
+  const Quat expected(Eigen::AngleAxisd(30.0 * M_PI / 180.0 + 2.0, Vec3::UnitZ()));
+  EXPECT_NEAR(flight->world().targetOrientation().angularDistance(expected), 0.0, 1e-9);
+  const ScenarioParams bare = loadScenario(
+      base, {"detector.kind=analytic", "target.path=recorded", "target.recorded.file=" + write("bare.csv", lineCsv(1.0, Vec3(1, 0, 0), 3.0)),
+             "target.recorded.columns=t,x,y,z", "target.recorded.yaw_deg=30"});
+  auto upright = makeFlight(bare);
+  upright->reset(bare.seed);
+  for (int k = 0; k < 1000; ++k) ASSERT_TRUE(upright->step());
+  EXPECT_NEAR(upright->world().targetOrientation().angularDistance(Quat::Identity()), 0.0, 1e-12);
+}
