@@ -8,8 +8,9 @@
 # `escaped` when the recording ends uncaught (docs/CONFIG.md "Recorded
 # flights"). target.speed_mps is each recording's mean speed (it only sets the
 # thesis planner's Table 3.1 column; the recording decides the motion). The
-# interceptor campaign's world: thesis profile (box rule, no drag), analytic
-# detector. The recordings are deterministic: 2 seeds a cell (the seed still
+# field world for every pilot, chosen explicitly (the net rule and drag; the
+# thesis planner's profile would otherwise choose the thesis world for all),
+# analytic detector. The recordings are deterministic: 2 seeds a cell (the seed still
 # draws the start's image direction and the noise). Nothing was tuned on it.
 # 78 explicit cells x 4 yaws x 4 pilots = 1248 cells, 2496 flights.
 # rmpcatch campaign config/campaigns/recorded.yaml --jobs 2
@@ -19,8 +20,7 @@ description: >-
   quadrotor flights (UZH-FPV indoor_forward 3, 5 and 6, 10 Hz, up to 11.7 m/s),
   started every 2 s along each recording (while 8 s remain), at 4 yaws and 6 m
   or 10 m above the carrier; success = caught before the recording ends. 2
-  seeds a cell, analytic detector, the thesis profile's world (box rule, no
-  drag).
+  seeds a cell, analytic detector, the field world (net rule, drag).
 scenario: ../scenarios/catch_stationary.yaml
 seed: 9501
 seeds_per_cell: 2
@@ -30,7 +30,9 @@ set:
   scenario.duration_s: 60.0
   detector.kind: analytic
   planner.switches.catching_enabled: true
-  planner.profile: thesis
+  planner.profile: thesis          # the `rmp` pilot is the thesis planner
+  outcome.catch_rule: net          # the field world, explicitly
+  vehicle.aerodynamics: "on"
   target.path: recorded
   target.start: relative
   target.pixel_error_px: 200.0
