@@ -170,7 +170,8 @@ std::vector<std::string> resultsHeader(const CampaignInfo& c) {
   std::vector<std::string> h = {"cell", "index", "seed"};
   for (const auto& k : c.key_columns) h.push_back(k);
   for (const char* k : {"outcome", "success", "sim_time_s", "physics_steps", "time_to_catch_s",
-                        "capture_relative_speed_mps", "capture_horizontal_miss_m", "collision_relative_speed_mps"}) {
+                        "capture_relative_speed_mps", "capture_horizontal_miss_m", "collision_relative_speed_mps",
+                        "feasible", "earliest_feasible_s"}) {
     h.push_back(k);
   }
   for (const char* k : kModeColumns) h.push_back(k);
@@ -229,6 +230,8 @@ std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, c
   r.push_back(fmtDouble(m.capture_relative_speed_mps));
   r.push_back(fmtDouble(m.capture_horizontal_miss_m));
   r.push_back(fmtDouble(m.collision_relative_speed_mps));
+  r.push_back(m.feasibility_known ? (m.feasible ? "1" : "0") : "nan");
+  r.push_back(fmtDouble(m.earliest_feasible_s));
   for (double t : m.time_in_mode_s) r.push_back(fmtDouble(t));
   for (double x : {m.mean_pixel_error_px, pix.value(), m.mean_horizontal_error_m, hor.value(), m.mean_distance_m,
                    dist.value(), m.final_distance_m, m.min_ground_clearance_m, min_target, m.max_detection_gap_s,
@@ -435,6 +438,7 @@ std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results)
             mpc = col("max_planned_accel_mps2"), ofc = col("planned_outside_envelope_fraction");
   const bool tracking = p05c >= 0 && p1c >= 0 && trc >= 0 && acc >= 0 && tlc >= 0 && mpc >= 0 && ofc >= 0;
   const int csc = col("capture_relative_speed_mps"), cmc = col("capture_horizontal_miss_m");
+  const int fc = col("feasible");
   std::vector<std::vector<double>> capture_speeds(c.cells.size());
   std::vector<Mean> p05(c.cells.size()), p1(c.cells.size()), trk(c.cells.size()), acm(c.cells.size()),
       lim(c.cells.size()), outside(c.cells.size());
@@ -449,6 +453,10 @@ std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results)
       continue;
     }
     ++s.n;
+    if (fc >= 0 && get(fc) != "nan" && !get(fc).empty()) {
+      s.has_feasibility = true;
+      s.feasible += get(fc) == "1" ? 1 : 0;
+    }
     const bool ok = get(sc) == "1";
     s.successes += ok ? 1 : 0;
     ttc[ci].add(toDouble(get(tc)));
@@ -570,10 +578,10 @@ std::string summaryMarkdown(const CampaignInfo& c, const nlohmann::json& runs, c
         "each successful flight (10 Hz truth, as the real tilted camera images it, noise-free).\n\n";
   md << "| cell |";
   for (const auto& k : c.key_columns) md << " " << k << " |";
-  md << " success = | n | successes | rate | 95 % CI | thesis | outcomes | settled pixel error [px] | settled "
-        "horizontal error [m] | settled distance [m] | mean time to catch [s] | min clearance [m] |\n|---|";
+  md << " success = | n | successes | rate | 95 % CI | of feasible | thesis | outcomes | settled pixel error [px] | "
+        "settled horizontal error [m] | settled distance [m] | mean time to catch [s] | min clearance [m] |\n|---|";
   for (std::size_t i = 0; i < c.key_columns.size(); ++i) md << "---|";
-  md << "---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < c.cells.size(); ++i) {
     const auto& cell = c.cells[i];
     const auto& s = st[i];
@@ -582,6 +590,7 @@ std::string summaryMarkdown(const CampaignInfo& c, const nlohmann::json& runs, c
     md << " " << successName(cell.success) << " | " << s.n << " | " << s.successes << " | "
        << (s.n ? percent(static_cast<double>(s.successes) / static_cast<double>(s.n)) : "–") << " | "
        << (s.n ? "[" + fmt(100 * s.ci.lo, 0) + ", " + fmt(100 * s.ci.hi, 0) + "] %" : "–") << " | "
+       << (s.has_feasibility ? std::to_string(s.successes) + "/" + std::to_string(s.feasible) : "–") << " | "
        << (cell.thesis.success.empty() ? "–" : mdEscape(cell.thesis.success)) << " | " << outcomesText(s) << " | "
        << fmt(s.settled_pixel_error_px, 0) << " | " << fmt(s.settled_horizontal_error_m, 2) << " | "
        << fmt(s.settled_distance_m, 2) << " | " << fmt(s.mean_time_to_catch_s, 1) << " | "

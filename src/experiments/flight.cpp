@@ -128,6 +128,9 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
   j["physics_steps"] = m.physics_steps;
   j["min_ground_clearance_m"] = num(m.min_ground_clearance_m);
   j["time_to_catch_s"] = num(m.time_to_catch_s);
+  if (m.feasibility_known) {
+    j["feasibility"] = {{"feasible", m.feasible}, {"earliest_feasible_s", num(m.earliest_feasible_s)}};
+  }
   j["capture"] = {{"relative_speed_mps", num(m.capture_relative_speed_mps)},
                   {"horizontal_miss_m", num(m.capture_horizontal_miss_m)},
                   {"vertical_offset_m", num(m.capture_vertical_offset_m)},

@@ -1,5 +1,7 @@
 #include "rmpcatch/flight/flight.hpp"
 
+#include "rmpcatch/flight/feasibility.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include "rmpcatch/common/seed_streams.hpp"
 #include "rmpcatch/estimation/chi_square.hpp"
 #include "rmpcatch/estimation/measurement.hpp"
+#include "rmpcatch/flight/feasibility.hpp"
 #include "rmpcatch/perception/noise.hpp"
 
 namespace rmpcatch::flight {
@@ -363,6 +366,20 @@ void Flight::reset(std::uint64_t seed) {
   setup.capture_height_m = net_rule_ ? world_->net().height_m : params_.outcome.catch_vertical_m;
   setup.terrain = [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); };
   pilot_->reset(setup);
+  feasibility_known_ = catch_rule_;
+  if (catch_rule_) {
+    planner::CaptureSet cap;
+    if (net_rule_) {
+      cap = {world_->net().radius_m, {world_->net().height_m, world_->net().height_m},
+             params_.outcome.capture_speed_max_mps, true};
+    } else {
+      cap = {params_.outcome.catch_horizontal_m, {-params_.outcome.catch_vertical_m, params_.outcome.catch_vertical_m},
+             std::numeric_limits<double>::infinity(), false};
+    }
+    const planner::PointMassLimits limits = planner::limitsOf(
+        envelope_, boundTopSpeed_mps(params_, world_->vehicle(), envelope_), std::numeric_limits<double>::infinity());
+    feasibility_ = flightFeasibility(params_, target0, seed, setup.terrain, limits, cap);
+  }
 
   tick_ = 0;
   physics_steps_ = 0;

@@ -190,6 +190,11 @@ void MetricsObserver::onEnd(const Flight& f) {
   m_.sim_time_s = f.simTime_s();
   m_.physics_steps = f.physicsSteps();
   m_.time_to_catch_s = f.timeToCatch_s();
+  if (const planner::Feasibility* b = f.feasibility()) {
+    m_.feasibility_known = true;
+    m_.feasible = b->feasible;
+    m_.earliest_feasible_s = b->earliest_s;
+  }
   // The tick that found the target lost counts its gap.
   if (f.outcome() == Outcome::kLost) {
     m_.max_detection_gap_s = std::max(m_.max_detection_gap_s, f.simTime_s() - f.lastValidDetection_s());

@@ -58,22 +58,29 @@ PointMassLimits limitsOf(const AccelerationEnvelope& env, double horizontal_spee
   return l;
 }
 
+bool captureReachable(const PointMassLimits& limits, const CaptureSet& capture, double t0_s, const Vec3& p0,
+                      const Vec3& v0, const TargetSample& s) {
+  const double r = capture.radius_m, c = capture.relative_speed_max_mps;
+  const double T = s.t_s - t0_s;
+  if (!(T >= 0.0)) return false;
+  for (int i = 0; i < 2; ++i) {
+    if (!reachableAt(p0[i], v0[i], T, limits.horizontal, {s.p_world[i] - r, s.p_world[i] + r},
+                     {s.v_world[i] - c, s.v_world[i] + c})) {
+      return false;
+    }
+  }
+  const double vz = s.v_world.z();
+  return reachableAt(p0.z(), v0.z(), T, limits.vertical,
+                     {s.p_world.z() - capture.height_m.hi, s.p_world.z() - capture.height_m.lo},
+                     {capture.rising ? vz : vz - c, vz + c});
+}
+
 Feasibility captureFeasibility(const PointMassLimits& limits, const CaptureSet& capture, double t0_s, const Vec3& p0,
                                const Vec3& v0, const std::vector<TargetSample>& target) {
   Feasibility f;
   f.earliest_s = std::numeric_limits<double>::quiet_NaN();
-  const double r = capture.ring_radius_m, c = capture.capture_speed_max_mps;
   for (const TargetSample& s : target) {
-    if (s.t_s < t0_s) continue;
-    const double T = s.t_s - t0_s;
-    bool ok = true;
-    for (int i = 0; i < 2 && ok; ++i) {
-      ok = reachableAt(p0[i], v0[i], T, limits.horizontal, {s.p_world[i] - r, s.p_world[i] + r},
-                       {s.v_world[i] - c, s.v_world[i] + c});
-    }
-    const double z = s.p_world.z() - capture.capture_height_m;
-    ok = ok && reachableAt(p0.z(), v0.z(), T, limits.vertical, {z, z}, {s.v_world.z(), s.v_world.z() + c});
-    if (ok) {
+    if (s.t_s >= t0_s && captureReachable(limits, capture, t0_s, p0, v0, s)) {
       f.feasible = true;
       f.earliest_s = s.t_s;
       return f;

@@ -137,7 +137,7 @@ PointMassLimits airframe(double v_h = 15.0) {
 }
 
 TEST(Feasibility, ATargetAlreadyInTheRingAtCaptureHeightIsFeasibleAtOnce) {
-  const CaptureSet cap{0.32, 0.12, 3.0};
+  const CaptureSet cap{0.32, {0.12, 0.12}, 3.0, true};
   const auto f = captureFeasibility(airframe(), cap, 0.0, Vec3::Zero(), Vec3::Zero(),
                                     path(5.0, 0.01, Vec3(0.1, 0, 0.12), Vec3::Zero()));
   EXPECT_TRUE(f.feasible);
@@ -145,7 +145,7 @@ TEST(Feasibility, ATargetAlreadyInTheRingAtCaptureHeightIsFeasibleAtOnce) {
 }
 
 TEST(Feasibility, ATargetFasterThanTheAirframesTopSpeedIsNeverFeasible) {
-  const CaptureSet cap{0.32, 0.12, 3.0};
+  const CaptureSet cap{0.32, {0.12, 0.12}, 3.0, true};
   // 10 m ahead, flying away at 8 m/s from a carrier whose top speed is 5 m/s:
   // it can never be matched within 3 m/s and never be reached.
   const auto f = captureFeasibility(airframe(5.0), cap, 0.0, Vec3::Zero(), Vec3::Zero(),
@@ -168,12 +168,29 @@ TEST(Feasibility, AHoveringTargetOverheadIsReachedInTheHandSolvedClimbTime) {
   const double a = 2.0, d = 9.0, c = 3.0, H = 5.0;
   const double v_p = std::sqrt((H + c * c / (2 * d)) / (1 / (2 * a) + 1 / (2 * d)));
   const double t_star = v_p / a + (v_p - c) / d;
-  const CaptureSet cap{0.32, 0.12, c};
+  const CaptureSet cap{0.32, {0.12, 0.12}, c, true};
   const auto f = captureFeasibility(airframe(), cap, 0.0, Vec3::Zero(), Vec3::Zero(),
                                     path(10.0, 0.001, Vec3(0, 0, H + 0.12), Vec3::Zero()));
   ASSERT_TRUE(f.feasible);
   EXPECT_GE(f.earliest_s, t_star - 1e-9);
   EXPECT_LE(f.earliest_s, t_star + 0.001 + 1e-9);
+}
+
+TEST(Feasibility, TheBoxRuleAcceptsAnySpeedInsideTheBox) {
+  // A target passing 3 m overhead at 8 m/s: under the net rule's 3 m/s window
+  // from a 4.5 m/s airframe never (it cannot come within 3 m/s of 8), under the
+  // box rule (any speed) as soon as the carrier can climb into the box under its path.
+  const auto target = path(20.0, 0.01, Vec3(-20, 0, 3.0), Vec3(8, 0, 0));
+  EXPECT_FALSE(captureFeasibility(airframe(4.5), CaptureSet{0.32, {0.12, 0.12}, 3.0, true}, 0.0, Vec3::Zero(),
+                                  Vec3::Zero(), target)
+                   .feasible);
+  const auto box = captureFeasibility(airframe(4.5), CaptureSet{0.25, {-0.25, 0.25}, kInf, false}, 0.0, Vec3::Zero(),
+                                      Vec3::Zero(), target);
+  ASSERT_TRUE(box.feasible);
+  // It passes x = 0 at 2.5 s; the carrier needs sqrt(2 (2.75) (1/2 + 1/9)) = 1.83 s to climb
+  // 2.75 m and could wait there, so the box is reached when the target comes within
+  // 0.25 m of x = 0 - or earlier, met on the way: no later than 2.5 - 0.25/8 s.
+  EXPECT_LE(box.earliest_s, 2.5 - 0.25 / 8 + 0.01);
 }
 
 TEST(Feasibility, EnvelopeLimitsAreTheThrustAndTiltBounds) {

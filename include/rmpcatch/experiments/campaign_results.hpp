@@ -88,6 +88,10 @@ struct CellStats {
   std::size_t captures = 0;
   double median_capture_speed_mps = kNaN, max_capture_speed_mps = kNaN;
   std::size_t captures_within_net = 0;  ///< horizontal miss below kNetRadiusM
+  // The feasibility bound (results with the `feasible` column, catching cells):
+  // flights a point mass of the airframe knowing the target's future could catch.
+  bool has_feasibility = false;
+  std::size_t feasible = 0;
   // Tracking, means over all flights of the cell (docs/METRICS.md); NaN when
   // the results predate these columns.
   bool has_tracking = false;

@@ -38,6 +38,7 @@
 #include "rmpcatch/flight/observer.hpp"
 #include "rmpcatch/flight/params.hpp"
 #include "rmpcatch/flight/pilot.hpp"
+#include "rmpcatch/planner/feasibility.hpp"
 #include "rmpcatch/render/detector.hpp"
 #include "rmpcatch/render/renderer.hpp"
 #include "rmpcatch/sim/compiled_scene.hpp"
@@ -160,6 +161,9 @@ class Flight {
   const RandomDraw& randomDraw() const { return draw_; }
   /// Net catch rule: the capture or collision that ended the flight.
   const CaptureEvent& capture() const { return capture_; }
+  /// The feasibility bound of this flight (flight/feasibility.hpp), computed at
+  /// reset for catching flights; null otherwise.
+  const planner::Feasibility* feasibility() const { return feasibility_known_ ? &feasibility_ : nullptr; }
   const sim::TargetPath& targetPath() const { return *target_; }
   const Pilot& pilot() const { return *pilot_; }
   Pilot& mutablePilot() { return *pilot_; }
@@ -222,6 +226,8 @@ class Flight {
   bool have_prev_rel_ = false;
   Vec3 prev_rel_body_ = Vec3::Zero();        // target relative to the carrier, carrier frame, last tick
   CaptureEvent capture_;
+  planner::Feasibility feasibility_;
+  bool feasibility_known_ = false;
   RandomDraw draw_;
   std::vector<std::unique_ptr<sim::TargetPath>> decoy_paths_;
   std::vector<Detection> candidates_;

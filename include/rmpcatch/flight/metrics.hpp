@@ -40,6 +40,12 @@ struct FlightMetrics {
   double loop_wall_time_s = 0.0;   ///< wall time of the stepping loop alone (no model load, no file output)
   double min_ground_clearance_m = std::numeric_limits<double>::infinity();
   double time_to_catch_s = kNaN;
+  /// The feasibility bound (catching flights; METRICS.md): whether a point mass
+  /// of the airframe knowing the target's future could reach a capture state
+  /// before the flight's end, and the earliest time it could (NaN if none).
+  bool feasibility_known = false;
+  bool feasible = false;
+  double earliest_feasible_s = kNaN;
   /// At the catch (caught flights only): |v_target − v_carrier| and the target
   /// centre's horizontal and vertical offsets from the carrier's centre. Box
   /// rule: world-frame offsets at the catch; net rule: where the target's

@@ -63,14 +63,18 @@ struct PointMassLimits {
 PointMassLimits limitsOf(const AccelerationEnvelope& env, double horizontal_speed_max_mps,
                          double vertical_speed_max_mps);
 
-/// What a capture state is (outcome rules): the carrier's net plane at
-/// `capture_height_m` below the target, horizontally within `ring_radius_m`,
-/// rising relative to the target at most `capture_speed_max_mps` (each
-/// component of the relative velocity within it, the vertical one >= 0).
+/// What a capture state is (the flight's catch rule): the target horizontally
+/// within `radius_m` of the carrier (each axis, in the bound), its height above
+/// the carrier in `height_m`, and the carrier's velocity within
+/// `relative_speed_max_mps` of the target's in each component (infinite: any),
+/// rising relative to it when `rising`. Net rule: {ring radius, [net height,
+/// net height], capture_speed_max_mps, rising}; box rule: {catch_horizontal_m,
+/// [-catch_vertical_m, catch_vertical_m], any, not rising}.
 struct CaptureSet {
-  double ring_radius_m = 0.32;
-  double capture_height_m = 0.12;
-  double capture_speed_max_mps = 3.0;
+  double radius_m = 0.32;
+  Interval height_m{0.12, 0.12};
+  double relative_speed_max_mps = 3.0;
+  bool rising = true;
 };
 
 /// One sample of the target's (known) future.
@@ -84,6 +88,11 @@ struct Feasibility {
   bool feasible = false;
   double earliest_s = 0.0;  ///< first sample time at which a capture state is reachable (NaN if none)
 };
+
+/// Is a capture state of the target sample `s` reachable from the carrier's
+/// (p0, v0) at t0_s, at the sample's time (s.t_s >= t0_s)?
+bool captureReachable(const PointMassLimits& limits, const CaptureSet& capture, double t0_s, const Vec3& p0,
+                      const Vec3& v0, const TargetSample& s);
 
 /// Scans the target's samples (increasing t_s, from t0_s on) for the first time
 /// a capture state is reachable from the carrier's (p0, v0) at t0_s. The
