@@ -5,7 +5,7 @@
 # Tuned for the RotorS firefly airframe with motor lag (0.0125 s up / 0.025 s down).
 
 controller:
-  rate_hz: 500.0             # update rate, Hz, > 0; must divide the physics rate (sim.timestep_s)
+  rate_hz: 500.0             # update rate, Hz, [1, 1e5]; must divide the physics rate (sim.timestep_s)
 
   position:                  # a = -kp e_p - kv e_v - ki ∫e_p dt + a_ref (world frame, e = state - reference)
     kp_xy_per_s2: 7.5        # horizontal position gain, (m/s²)/m, >= 0

@@ -10,7 +10,7 @@ camera:
   height_px: 1536
   fx_px: 1140.0
   fy_px: 1140.0
-  rate_hz: 30.0              # camera frames per second, (0, 500]
+  rate_hz: 30.0              # camera frames per second, [0.1, 500]
   latency_s: 0.0             # frame → planner delay, s, [0, 1]
   # Random frame losses (docs/DYNAMICS.md): a long-run fraction dropout_rate of
   # frames is lost (no detection), in runs of dropout_mean_burst_frames on average.

@@ -165,7 +165,7 @@ scene:
     grid_points: 121         # samples per side, [3, 1001]
 
 sim:
-  timestep_s: 0.002          # physics step, s (500 Hz), (0, 0.01]
+  timestep_s: 0.002          # physics step, s (500 Hz), [1e-5, 0.01]
   planner_rate_hz: 10.0      # replanning rate (thesis: 10 Hz); must divide the physics rate
   log_rate_hz: 100.0         # log.csv rate; must divide the physics rate
 

@@ -229,6 +229,28 @@ void ConfigNode::checkKeys(const std::vector<std::string>& allowed) const {
   }
 }
 
+bool isDefaultOrigin(const std::string& origin) {
+  if (origin == "<defaults>") return true;
+  const std::string prefix = "config/", suffix = ".yaml";
+  return origin.size() > prefix.size() + suffix.size() && origin.compare(0, prefix.size(), prefix) == 0 &&
+         origin.compare(origin.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+         origin.find('/', prefix.size()) == std::string::npos;
+}
+
+void failAcross(std::initializer_list<KeyRef> keys, const std::string& message) {
+  std::vector<const KeyRef*> named;
+  for (const KeyRef& k : keys) {
+    if (!isDefaultOrigin(k.node->fileOf(k.key))) named.push_back(&k);
+  }
+  if (named.empty()) named.push_back(keys.begin());
+  std::string where;
+  for (const KeyRef* k : named) {
+    where += (where.empty() ? "" : " and ") + k->node->fileOf(k->key) + ": " + k->node->keyPath(k->key);
+  }
+  const bool first_alone = named.size() == 1 && named[0] == keys.begin();
+  throw ConfigError(where + ": " + (first_alone ? "" : keys.begin()->node->keyPath(keys.begin()->key) + " ") + message);
+}
+
 // ---------------------------------------------------------------------------
 
 YAML::Node parseYaml(const std::string& text, const std::string& origin) {

@@ -1,5 +1,7 @@
 #include "rmpcatch/experiments/load_controller.hpp"
 
+#include "rmpcatch/experiments/output.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -24,8 +26,12 @@ control::ControllerParams loadControllerParams(const ConfigNode& c) {
   const ConfigNode thrust = c.child("thrust");
   p.max_tilt_deg = thrust.getDouble("max_tilt_deg", limits::kMaxTilt);
   p.thrust_min_fraction = thrust.getDouble("min_fraction", limits::kThrustMinFraction);
-  p.thrust_max_fraction =
-      thrust.getDouble("max_fraction", limits::thrustMaxFraction(p.thrust_min_fraction));
+  p.thrust_max_fraction = thrust.getDouble("max_fraction", Range::closed(0.0, 1.0));
+  if (!limits::thrustMaxFraction(p.thrust_min_fraction).contains(p.thrust_max_fraction)) {
+    failAcross({{thrust, "max_fraction"}, {thrust, "min_fraction"}},
+               "must be in " + limits::thrustMaxFraction(p.thrust_min_fraction).str() +
+                   " (above controller.thrust.min_fraction), got " + fmtDouble(p.thrust_max_fraction));
+  }
 
   const ConfigNode att = c.child("attitude");
   p.attitude_gain_per_s = att.getVec3("gain_per_s", limits::kPositiveAxis);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "rmpcatch/common/camera_model.hpp"
+#include "rmpcatch/experiments/output.hpp"
 
 namespace rmpcatch::experiments {
 
@@ -16,27 +17,34 @@ flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_prof
   try {
     validateIntrinsics(c.intrinsics);
   } catch (const CameraError& e) {
-    cam.fail("fy_px", e.what());
+    failAcross({{cam, "fy_px"}, {cam, "fx_px"}}, e.what());
   }
-  c.timing.rate_hz = cam.getDouble("rate_hz", Range{0.0, 500.0, true, false});
+  // At least 0.1 frames per second: a slower camera is no camera (and a rate
+  // near 0 is a frame period of ~forever).
+  c.timing.rate_hz = cam.getDouble("rate_hz", Range::closed(0.1, 500.0));
   c.timing.latency_s = cam.getDouble("latency_s", Range::closed(0.0, 1.0));
   c.dropouts.rate = cam.getDouble("dropout_rate", Range::closed(0.0, 0.9));
   c.dropouts.mean_burst_frames = cam.getDouble("dropout_mean_burst_frames", Range::closed(1.0, 1000.0));
   if (c.dropouts.rate / (1.0 - c.dropouts.rate) > c.dropouts.mean_burst_frames) {
-    cam.fail("dropout_mean_burst_frames", "must be >= dropout_rate / (1 - dropout_rate) = " +
-                                              std::to_string(c.dropouts.rate / (1.0 - c.dropouts.rate)) + ", got " +
-                                              std::to_string(c.dropouts.mean_burst_frames));
+    failAcross({{cam, "dropout_mean_burst_frames"}, {cam, "dropout_rate"}},
+               "must be >= dropout_rate / (1 - dropout_rate) = " + fmtDouble(c.dropouts.rate / (1.0 - c.dropouts.rate)) +
+                   ", got " + fmtDouble(c.dropouts.mean_burst_frames));
   }
   c.exposure.exposure_s = cam.getDouble("exposure_s", Range::closed(0.0, 0.1));
   c.exposure.samples = cam.getInt("exposure_samples", Range::closed(2, 32));
   const int dw = cam.getInt("detection_width_px", Range::closed(0, 8192));
   const int dh = cam.getInt("detection_height_px", Range::closed(0, 8192));
-  if ((dw == 0) != (dh == 0)) cam.fail("detection_height_px", "detection_width_px and _height_px must both be 0 or both set");
+  if ((dw == 0) != (dh == 0)) {
+    failAcross({{cam, "detection_height_px"}, {cam, "detection_width_px"}},
+               "detection_width_px and _height_px must both be 0 or both set");
+  }
   if (dw > 0) {
     try {
       (void)CameraModel(c.intrinsics).scaled(dw, dh);
     } catch (const CameraError& e) {
-      cam.fail("detection_width_px", e.what());
+      failAcross({{cam, "detection_width_px"}, {cam, "detection_height_px"}, {cam, "width_px"}, {cam, "height_px"},
+                  {cam, "fx_px"}, {cam, "fy_px"}},
+                 e.what());
     }
   }
 
@@ -92,7 +100,7 @@ flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_prof
   c.video.camera_height_px = even("camera_height_px");
   c.video.chase_width_px = even("chase_width_px");
   c.video.chase_height_px = even("chase_height_px");
-  c.video.fps = v.getDouble("fps", Range{0.0, 240.0, true, false});
+  c.video.fps = v.getDouble("fps", Range::closed(1.0, 240.0));
   c.video.encoder.ffmpeg = v.getString("ffmpeg");
   c.video.encoder.crf = v.getInt("crf", Range::closed(0, 51));
   c.video.encoder.preset = v.getEnum("preset", {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",

@@ -1,5 +1,7 @@
 #include "rmpcatch/experiments/load_planner.hpp"
 
+#include "rmpcatch/experiments/output.hpp"
+
 #include <string>
 #include <vector>
 
@@ -41,7 +43,9 @@ planner::InterceptorParams loadInterceptor(const ConfigNode& n, int num_points, 
   for (const planner::InterceptorField& f : planner::interceptorFields()) p.*f.member = n.getDouble(f.key, f.range);
   p.ground_lookahead_samples = n.getInt("ground_lookahead_samples", planner::kLookaheadSamples);
   if (p.final_exit_radius_m < p.final_enter_radius_m) {
-    n.fail("final_exit_radius_m", "must be >= final_enter_radius_m (" + std::to_string(p.final_enter_radius_m) + ")");
+    failAcross({{n, "final_exit_radius_m"}, {n, "final_enter_radius_m"}},
+               "must be >= final_enter_radius_m (" + fmtDouble(p.final_enter_radius_m) + "), got " +
+                   fmtDouble(p.final_exit_radius_m));
   }
   p.num_points = num_points;  // the horizon is shared with the thesis planner (planner.horizon)
   p.dt_s = dt_s;
@@ -106,18 +110,28 @@ planner::PlannerParams loadPlannerParams(const ConfigNode& c) {
       sw.getDouble("follow_return_region_fraction", Range{0.0, 1.0, true, false});
   p.recover_region_fraction = sw.getDouble("recover_region_fraction", Range{0.0, 1.0, true, false});
   if (!(p.catch_region_fraction < p.follow_return_region_fraction)) {
-    sw.fail("follow_return_region_fraction", "must be larger than catch_region_fraction");
+    failAcross({{sw, "follow_return_region_fraction"}, {sw, "catch_region_fraction"}},
+               "must be larger than catch_region_fraction");
   }
   if (!(p.follow_return_region_fraction < p.recover_region_fraction)) {
-    sw.fail("recover_region_fraction", "must be larger than follow_return_region_fraction");
+    failAcross({{sw, "recover_region_fraction"}, {sw, "follow_return_region_fraction"}},
+               "must be larger than follow_return_region_fraction");
   }
   p.ground_enter_altitude_m = sw.getDouble("ground_enter_altitude_m", Range::closed(0.0, 1000.0));
   p.ground_braking_decel_mps2 = sw.getDouble("ground_braking_decel_mps2", Range::closed(0.0, 100.0));
-  p.ground_exit_altitude_m =
-      sw.getDouble("ground_exit_altitude_m", Range::closed(p.ground_enter_altitude_m, 1000.0));
+  p.ground_exit_altitude_m = sw.getDouble("ground_exit_altitude_m", Range::closed(0.0, 1000.0));
+  if (!(p.ground_exit_altitude_m >= p.ground_enter_altitude_m)) {
+    failAcross({{sw, "ground_exit_altitude_m"}, {sw, "ground_enter_altitude_m"}},
+               "must be in " + Range::closed(p.ground_enter_altitude_m, 1000.0).str() +
+                   " (>= ground_enter_altitude_m), got " + fmtDouble(p.ground_exit_altitude_m));
+  }
   p.recover_distance_enter_m = sw.getDouble("recover_distance_enter_m", Range::closed(0.0, 1e4));
-  p.recover_distance_exit_m =
-      sw.getDouble("recover_distance_exit_m", Range::closed(0.0, p.recover_distance_enter_m));
+  p.recover_distance_exit_m = sw.getDouble("recover_distance_exit_m", Range::closed(0.0, 1e4));
+  if (!(p.recover_distance_exit_m <= p.recover_distance_enter_m)) {
+    failAcross({{sw, "recover_distance_exit_m"}, {sw, "recover_distance_enter_m"}},
+               "must be in " + Range::closed(0.0, p.recover_distance_enter_m).str() +
+                   " (<= recover_distance_enter_m), got " + fmtDouble(p.recover_distance_exit_m));
+  }
   p.catch_no_recover_below_m = sw.getDouble("catch_no_recover_below_m", Range::closed(0.0, 1000.0));
 
   const ConfigNode num = c.child("numerics");

@@ -5,6 +5,7 @@
 #include "rmpcatch/experiments/load_controller.hpp"
 #include "rmpcatch/experiments/load_perception.hpp"
 #include "rmpcatch/experiments/load_planner.hpp"
+#include "rmpcatch/experiments/output.hpp"
 #include "rmpcatch/flight/clock.hpp"
 #include "rmpcatch/flight/pilot.hpp"
 
@@ -49,14 +50,20 @@ void loadEstimator(const ConfigNode& e, estimation::EstimatorParams& p) {
 }
 
 constexpr double kDeg = M_PI / 180.0;
+// The physics step: 10 us (100 kHz) to 10 ms. Below that a flight is billions
+// of silent steps (a hang), not a finer simulation.
+const Range kTimestep = Range::closed(1e-5, 0.01);
+// Replanning and log rates: 0.1 Hz to 1 kHz (each must divide the physics rate).
+const Range kRate = Range::closed(0.1, 1000.0);
 
 }  // namespace
 
-int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, const std::string& key) {
+int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, const std::string& key,
+                   const ConfigNode& sim) {
   const std::uint64_t n = flight::periodTicksOrZero(rate_hz, timestep_s);  // the flight's own rule
   if (n == 0) {
-    node.fail(key, "must divide the physics rate " + std::to_string(1.0 / timestep_s) + " Hz (1/sim.timestep_s), got " +
-                       std::to_string(rate_hz));
+    failAcross({{node, key}, {sim, "timestep_s"}}, "must divide the physics rate " + fmtDouble(1.0 / timestep_s) +
+                                                       " Hz (1/sim.timestep_s), got " + fmtDouble(rate_hz));
   }
   return static_cast<int>(n);
 }
@@ -95,7 +102,7 @@ ScenarioParams loadScenario(const Config& config) {
   s.hold_s = ca.getDouble("hold_s", Range::closed(0, 60));
   s.carrier_waypoints = ca.getVec3List("waypoints", Range::closed(-1e4, 1e4));
   if (s.pilot.kind == "waypoints" && s.carrier_waypoints.empty()) {
-    ca.fail("waypoints", "must list at least one [x, y, z] when pilot.kind is waypoints");
+    failAcross({{ca, "waypoints"}, {pi, "kind"}}, "must list at least one [x, y, z] when pilot.kind is waypoints");
   }
 
   const ConfigNode ve = root.child("vehicle");
@@ -138,7 +145,9 @@ ScenarioParams loadScenario(const Config& config) {
   s.decoys.distance_min_m = dc.getDouble("distance_min_m", Range::closed(0, 100));
   s.decoys.distance_max_m = dc.getDouble("distance_max_m", Range::closed(0, 100));
   if (s.decoys.distance_max_m < s.decoys.distance_min_m) {
-    dc.fail("distance_max_m", "must be >= decoys.distance_min_m (" + std::to_string(s.decoys.distance_min_m) + ")");
+    failAcross({{dc, "distance_max_m"}, {dc, "distance_min_m"}},
+               "must be >= decoys.distance_min_m (" + fmtDouble(s.decoys.distance_min_m) + "), got " +
+                   fmtDouble(s.decoys.distance_max_m));
   }
   s.decoys.designation_std_m = dc.getDouble("designation_std_m", Range::closed(0, 100));
   s.decoys.designation_period_s = dc.getDouble("designation_period_s", Range::closed(0, 60));
@@ -174,7 +183,9 @@ ScenarioParams loadScenario(const Config& config) {
   s.target_distance_min_m = ta.getDouble("distance_min_m", Range{0.0, 100.0, true, false});
   s.target_distance_max_m = ta.getDouble("distance_max_m", Range{0.0, 100.0, true, false});
   if (s.target_distance_max_m < s.target_distance_min_m) {
-    ta.fail("distance_max_m", "must be >= target.distance_min_m (" + std::to_string(s.target_distance_min_m) + ")");
+    failAcross({{ta, "distance_max_m"}, {ta, "distance_min_m"}},
+               "must be >= target.distance_min_m (" + fmtDouble(s.target_distance_min_m) + "), got " +
+                   fmtDouble(s.target_distance_max_m));
   }
   s.target_pixel_error_px = ta.getDouble("pixel_error_px", Range::closed(0, 5000));
   s.target_position = ta.getVec3("position", Range::closed(-1e4, 1e4));
@@ -182,8 +193,10 @@ ScenarioParams loadScenario(const Config& config) {
   tp.phi_max_rad = ta.getDouble("phi_max_deg", Range::closed(-360, 720)) * kDeg;
   tp.theta_min_rad = ta.getDouble("theta_min_deg", Range::closed(0, 180)) * kDeg;
   tp.theta_max_rad = ta.getDouble("theta_max_deg", Range::closed(0, 180)) * kDeg;
-  if (tp.phi_max_rad < tp.phi_min_rad) ta.fail("phi_max_deg", "must be >= target.phi_min_deg");
-  if (tp.theta_max_rad < tp.theta_min_rad) ta.fail("theta_max_deg", "must be >= target.theta_min_deg");
+  if (tp.phi_max_rad < tp.phi_min_rad) failAcross({{ta, "phi_max_deg"}, {ta, "phi_min_deg"}}, "must be >= target.phi_min_deg");
+  if (tp.theta_max_rad < tp.theta_min_rad) {
+    failAcross({{ta, "theta_max_deg"}, {ta, "theta_min_deg"}}, "must be >= target.theta_min_deg");
+  }
   tp.random_step_s = ta.getDouble("random_step_s", Range{0.0, 10.0, true, false});
   tp.random_dphi_rad = ta.getDouble("random_dphi_deg", Range::closed(0, 180)) * kDeg;
   tp.random_dtheta_rad = ta.getDouble("random_dtheta_deg", Range::closed(0, 180)) * kDeg;
@@ -199,7 +212,7 @@ ScenarioParams loadScenario(const Config& config) {
                             w.getDouble("speed_mps", Range{0.0, 50.0, true, false})});
   }
   if (tp.kind == "scripted" && tp.waypoints.empty()) {
-    ta.fail("waypoints", "must list at least one {position, speed_mps} when target.path is scripted");
+    failAcross({{ta, "waypoints"}, {ta, "path"}}, "must list at least one {position, speed_mps} when target.path is scripted");
   }
 
   const ConfigNode scn = root.child("scene");
@@ -217,16 +230,16 @@ ScenarioParams loadScenario(const Config& config) {
   tr.grid_points = te.getInt("grid_points", Range::closed(3, 1001));
 
   const ConfigNode si = root.child("sim");
-  s.world.timestep_s = si.getDouble("timestep_s", Range{0.0, 0.01, true, false});
+  s.world.timestep_s = si.getDouble("timestep_s", kTimestep);
   try {
     flight::ticksPerSecond(s.world.timestep_s);
   } catch (const std::invalid_argument& e) {
     si.fail("timestep_s", e.what());
   }
-  s.planner_rate_hz = si.getDouble("planner_rate_hz", Range{0.0, 1000.0, true, false});
-  s.log_rate_hz = si.getDouble("log_rate_hz", Range{0.0, 1000.0, true, false});
-  stepsPerPeriod(s.planner_rate_hz, s.world.timestep_s, si, "planner_rate_hz");
-  stepsPerPeriod(s.log_rate_hz, s.world.timestep_s, si, "log_rate_hz");
+  s.planner_rate_hz = si.getDouble("planner_rate_hz", kRate);
+  s.log_rate_hz = si.getDouble("log_rate_hz", kRate);
+  stepsPerPeriod(s.planner_rate_hz, s.world.timestep_s, si, "planner_rate_hz", si);
+  stepsPerPeriod(s.log_rate_hz, s.world.timestep_s, si, "log_rate_hz", si);
 
   const ConfigNode oc = root.child("outcome");
   const std::string rule = oc.getEnum("catch_rule", {"auto", "box", "net"});
@@ -240,7 +253,7 @@ ScenarioParams loadScenario(const Config& config) {
   s.outcome.max_speed_mps = oc.getDouble("max_speed_mps", Range{0.0, 1e4, true, false});
 
   s.controller = loadControllerParams(root.child("controller"));
-  stepsPerPeriod(s.controller.rate_hz, s.world.timestep_s, root.child("controller"), "rate_hz");
+  stepsPerPeriod(s.controller.rate_hz, s.world.timestep_s, root.child("controller"), "rate_hz", si);
 
   s.planner = loadPlannerParams(root.child("planner"));
   s.catch_enabled = s.planner.catching_enabled;

@@ -94,7 +94,7 @@ TEST_F(Cli, OutOfRangeExits2NamingRange) {
   const CliRun r = rmpcatch("run " + kHover + " --set sim.timestep_s=-0.001 --out " + (dir_ / "o").string());
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_EQ(lines(r.out), 1) << r.out;
-  EXPECT_NE(r.out.find("sim.timestep_s: must be in (0, 0.01], got -0.001"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sim.timestep_s: must be in [1e-05, 0.01], got -0.001"), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, ThrustLimitBelowTheAirframesWeightExits2NamingFileKeyAndRange) {

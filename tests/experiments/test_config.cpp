@@ -60,14 +60,14 @@ TEST(Config, WrongTypeIsRejected) {
   Config c = Config::defaults();
   c.overlayText("sim:\n  timestep_s: fast\n", "t.yaml");
   const std::string e = errorOf([&] { loadScenario(c); });
-  EXPECT_NE(e.find("t.yaml: sim.timestep_s: must be a number in (0, 0.01], got 'fast'"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.yaml: sim.timestep_s: must be a number in [1e-05, 0.01], got 'fast'"), std::string::npos) << e;
 }
 
 TEST(Config, NonPositiveTimestepIsRejected) {
   Config c = Config::defaults();
   c.overlaySet("sim.timestep_s=0");
   const std::string e = errorOf([&] { loadScenario(c); });
-  EXPECT_NE(e.find("sim.timestep_s: must be in (0, 0.01]"), std::string::npos) << e;
+  EXPECT_NE(e.find("sim.timestep_s: must be in [1e-05, 0.01]"), std::string::npos) << e;
   EXPECT_NE(e.find("--set"), std::string::npos) << e;
 }
 
@@ -444,3 +444,72 @@ TEST(Config, EstimatorKeysDefaultToTheEstimatorsOwnDefaultsAndAreChecked) {
   });
   EXPECT_NE(e.find("initial_probability"), std::string::npos) << e;
 }
+
+// --- rules across keys name the key the user set (issue 21) -----------------
+
+TEST(Config, CrossKeyErrorNamesTheTimestepTheUserSetNotTheDefaultRate) {
+  Config c = Config::defaults();
+  c.overlayText("sim:\n  timestep_s: 0.004\n", "my.yaml");  // 250 Hz: the default 100 Hz log rate does not divide it
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e.rfind("my.yaml: sim.timestep_s: sim.log_rate_hz must divide the physics rate 250 Hz", 0), 0u) << e;
+}
+
+TEST(Config, CrossKeyErrorNamesTheFocalLengthTheUserSet) {
+  Config c = Config::defaults();
+  c.overlayText("camera:\n  fx_px: 1000\n", "my.yaml");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e.rfind("my.yaml: camera.fx_px: camera.fy_px ", 0), 0u) << e;
+  EXPECT_NE(e.find("must equal fy"), std::string::npos) << e;
+}
+
+TEST(Config, CrossKeyErrorNamesBothKeysWithTheirFilesWhenTheUserSetBoth) {
+  Config c = Config::defaults();
+  c.overlayText("decoys:\n  distance_min_m: 9\n", "my.yaml");
+  c.overlaySet("decoys.distance_max_m=3");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e, "--set: decoys.distance_max_m and my.yaml: decoys.distance_min_m: decoys.distance_max_m must be >= "
+               "decoys.distance_min_m (9), got 3");
+}
+
+TEST(Config, CrossKeyErrorWithADefaultPartnerNamesOnlyTheUsersKey) {
+  Config c = Config::defaults();
+  c.overlayText("controller:\n  thrust:\n    min_fraction: 0.99\n", "my.yaml");  // above the default max_fraction
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e.rfind("my.yaml: controller.thrust.min_fraction: controller.thrust.max_fraction must be in (0.99, 1]", 0), 0u)
+      << e;
+  c = Config::defaults();
+  c.overlayText("planner:\n  switches:\n    recover_distance_enter_m: 0.5\n", "my.yaml");
+  const std::string e2 = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e2.rfind("my.yaml: planner.switches.recover_distance_enter_m: planner.switches.recover_distance_exit_m ", 0), 0u)
+      << e2;
+}
+
+TEST(Config, CrossKeyErrorWithNothingSetByTheUserNamesTheFirstKeyInItsDefaultFile) {
+  Config c = Config::defaults();
+  c.overlayText("sim:\n  planner_rate_hz: 30\n", "config/sim.yaml");  // as if the default were 30 Hz
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e, "config/sim.yaml: sim.planner_rate_hz: must divide the physics rate 500 Hz (1/sim.timestep_s), got 30");
+}
+
+// --- physical bounds (issue 21) ---------------------------------------------
+
+TEST(Config, TimestepHasAPhysicalLowerBoundOf10Microseconds) {
+  Config c = Config::defaults();
+  c.overlaySet("sim.timestep_s=1e-12");  // ~10^12 silent steps before
+  EXPECT_EQ(errorOf([&] { loadScenario(c); }), "--set: sim.timestep_s: must be in [1e-05, 0.01], got 1e-12");
+  c = Config::defaults();
+  c.overlaySet("sim.timestep_s=1e-5");
+  EXPECT_EQ(loadScenario(c).world.timestep_s, 1e-5);  // the bound itself is valid
+}
+
+TEST(Config, TinyValuesAreRejectedByTheirOwnRangeWithCompactNumbers) {
+  for (const char* key : {"sim.timestep_s", "sim.planner_rate_hz", "sim.log_rate_hz", "controller.rate_hz",
+                          "camera.rate_hz", "video.fps"}) {
+    Config c = Config::defaults();
+    c.overlaySet(std::string(key) + "=1e-300");
+    const std::string e = errorOf([&] { loadScenario(c); });
+    EXPECT_EQ(e.rfind(std::string("--set: ") + key + ": must be in [", 0), 0u) << e;
+    EXPECT_LT(e.size(), 120u) << e;
+  }
+}
+

@@ -50,7 +50,7 @@ struct ControllerParams {
 /// The allowed values, stated once: validate() checks them and the YAML loader
 /// (experiments/load_controller.cpp) reads every key against them.
 namespace limits {
-inline const Range kRate = Range::above(0.0);             ///< rate_hz
+inline const Range kRate = Range::closed(1.0, 1e5);      ///< rate_hz (at most the fastest physics rate, 1/10 us)
 inline const Range kGain = Range::atLeast(0.0);           ///< position/velocity/integral gains and limit
 inline const Range kMaxTilt = Range::open(0.0, 90.0);     ///< max_tilt_deg
 inline const Range kThrustMinFraction = Range::halfOpen(0.0, 1.0);

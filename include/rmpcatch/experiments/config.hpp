@@ -6,6 +6,7 @@
 // Errors are one line naming the file, the dotted key and the allowed range.
 #include <yaml-cpp/yaml.h>
 
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <memory>
@@ -66,6 +67,25 @@ class ConfigNode {
   std::string path_;
   std::shared_ptr<const Origins> origins_;
 };
+
+/// One key of a rule across keys: the node it is read from and its name there.
+struct KeyRef {
+  KeyRef(const ConfigNode& n, std::string k) : node(&n), key(std::move(k)) {}
+  const ConfigNode* node;
+  std::string key;
+};
+
+/// True for the origin of an embedded default ("<defaults>", "config/NAME.yaml").
+bool isDefaultOrigin(const std::string& origin);
+
+/// A ConfigError for a rule across keys. `message` is about keys[0] (e.g. "must
+/// be >= target.distance_min_m (3)"). The error names the key(s) the user set
+/// (origin not an embedded default) with their files, in the order given; keys[0]
+/// when none was set. When keys[0] is not the only one named, the message is
+/// prefixed by keys[0]'s dotted name, so the line still reads:
+///   "my.yaml: sim.timestep_s: sim.log_rate_hz must divide the physics rate ..."
+///   "my.yaml: sim.timestep_s and --set: sim.log_rate_hz: sim.log_rate_hz must ..."
+[[noreturn]] void failAcross(std::initializer_list<KeyRef> keys, const std::string& message);
 
 /// Parses YAML text; a syntax error is a one-line ConfigError naming `origin`,
 /// the line and the column.

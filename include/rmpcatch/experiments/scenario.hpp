@@ -23,8 +23,9 @@ ScenarioParams loadScenario(const Config& config);
 /// Defaults + optional scenario file + --set overrides, then loadScenario.
 ScenarioParams loadScenario(const std::string& scenario_file, const std::vector<std::string>& sets);
 
-/// Physics steps per period of a rate; throws ConfigError naming `key` when the
-/// rate does not divide the physics rate.
-int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, const std::string& key);
+/// Physics steps per period of a rate; throws ConfigError (failAcross: `key` of
+/// `node` and sim.timestep_s of `sim`) when the rate does not divide the physics rate.
+int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, const std::string& key,
+                   const ConfigNode& sim);
 
 }  // namespace rmpcatch::experiments
