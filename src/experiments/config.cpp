@@ -4,6 +4,8 @@
 #include <mutex>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+
 #include "rmpcatch/common/resources.hpp"
 #include "rmpcatch/experiments/output.hpp"
 
@@ -253,8 +255,150 @@ void failAcross(std::initializer_list<KeyRef> keys, const std::string& message) 
 
 // ---------------------------------------------------------------------------
 
+namespace {
+
+// A streaming pass over the YAML events (no node tree is built) that refuses,
+// before yaml-cpp's tree would amplify them: too many nodes (an alias counts as
+// the nodes it stands for), too many entries in one list or map, too deep a
+// nesting, a key given twice in one map, and a second document.
+class YamlPrePass : public YAML::EventHandler {
+ public:
+  YamlPrePass(const std::string& origin, const std::string& base) : origin_(origin), base_(base) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) fail(mark, "", "a second YAML document ('---') is not allowed");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor, nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    beginChild(mark, nullptr);
+    add(mark, anchor < anchor_size_.size() ? anchor_size_[anchor] : 1);
+    endChild();
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& value) override {
+    leaf(mark, anchor, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(mark, anchor, false);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    open(mark, anchor, true);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Frame {
+    bool map = false;
+    bool expect_key = true;  // maps: the next node is a key
+    std::size_t entries = 0;
+    std::size_t first_node = 0;  // nodes_ before this collection (its anchor's size)
+    YAML::anchor_t anchor = 0;
+    std::string key;  // maps: the key whose value is being read
+    std::map<std::string, std::size_t> key_lines;
+  };
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& path, const std::string& message) const {
+    throw ConfigError(origin_ + ": line " + std::to_string(mark.line + 1) + ": " + (path.empty() ? "" : path + ": ") +
+                      message);
+  }
+  // The dotted key of the node being read (frames [0, upto)).
+  std::string path(std::size_t upto) const {
+    std::string p = base_;
+    for (std::size_t i = 0; i < upto && i < stack_.size(); ++i) {
+      const Frame& f = stack_[i];
+      if (f.map) {
+        p += (p.empty() ? "" : ".") + f.key;
+      } else if (f.entries > 0) {
+        p += "[" + std::to_string(f.entries - 1) + "]";
+      }
+    }
+    return p;
+  }
+  void add(const YAML::Mark& mark, std::size_t n) {
+    nodes_ += n;
+    if (nodes_ > kMaxYamlNodes) {
+      fail(mark, path(stack_.size()), "more than " + std::to_string(kMaxYamlNodes) + " YAML nodes in one input");
+    }
+  }
+  // A node starts in the current collection: count it; a scalar map key is
+  // checked against the keys before it.
+  void beginChild(const YAML::Mark& mark, const std::string* scalar) {
+    if (stack_.empty()) return;
+    Frame& f = stack_.back();
+    if (f.map && !f.expect_key) return;  // a value: its key was counted
+    if (++f.entries > kMaxYamlEntries) {
+      fail(mark, path(stack_.size() - 1), "more than " + std::to_string(kMaxYamlEntries) + " entries in one " +
+                                              (f.map ? "map" : "list"));
+    }
+    if (!f.map) return;
+    f.key = scalar ? *scalar : "?";
+    if (!scalar) return;
+    const auto [it, fresh] = f.key_lines.emplace(*scalar, mark.line + 1);
+    if (!fresh) fail(mark, path(stack_.size()), "duplicate key (first at line " + std::to_string(it->second) + ")");
+  }
+  // A node ended in the current collection: in a map, a key is followed by its value.
+  void endChild() {
+    if (!stack_.empty() && stack_.back().map) stack_.back().expect_key = !stack_.back().expect_key;
+  }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string* scalar) {
+    beginChild(mark, scalar);
+    add(mark, 1);
+    if (anchor != 0) setAnchor(anchor, 1);
+    endChild();
+  }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
+    beginChild(mark, nullptr);
+    if (stack_.size() >= kMaxYamlDepth) {
+      fail(mark, path(stack_.size()), "nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+    }
+    Frame f;
+    f.map = map;
+    f.first_node = nodes_;
+    f.anchor = anchor;
+    add(mark, 1);
+    stack_.push_back(std::move(f));
+  }
+  void close() {
+    if (stack_.empty()) return;
+    if (stack_.back().anchor != 0) setAnchor(stack_.back().anchor, nodes_ - stack_.back().first_node);
+    stack_.pop_back();
+    endChild();
+  }
+  void setAnchor(YAML::anchor_t anchor, std::size_t size) {
+    if (anchor_size_.size() <= anchor) anchor_size_.resize(anchor + 1, 1);
+    anchor_size_[anchor] = size;
+  }
+
+  const std::string& origin_;
+  const std::string& base_;
+  int documents_ = 0;
+  std::size_t nodes_ = 0;
+  std::vector<Frame> stack_;
+  std::vector<std::size_t> anchor_size_;
+};
+
+// Throws ConfigError for input beyond the limits (kMaxYaml*), a duplicate key or
+// a second document; YAML::Exception for a syntax error. `base` prefixes the
+// keys in messages (the dotted key of a --set value).
+void checkYaml(const std::string& text, const std::string& origin, const std::string& base) {
+  if (text.size() > kMaxYamlBytes) {
+    throw ConfigError(origin + ": " + std::to_string(text.size()) + " bytes of YAML; at most " +
+                      std::to_string(kMaxYamlBytes) + " (" + std::to_string(kMaxYamlBytes >> 20) + " MiB) allowed");
+  }
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  YamlPrePass pass(origin, base);
+  while (parser.HandleNextDocument(pass)) {
+  }
+}
+
+}  // namespace
+
 YAML::Node parseYaml(const std::string& text, const std::string& origin) {
   try {
+    checkYaml(text, origin, "");
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(origin + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
@@ -368,6 +512,7 @@ void Config::overlaySet(const std::string& assignment) {
   const std::string value = assignment.substr(eq + 1);
   YAML::Node v;
   try {
+    checkYaml(value, "--set", key);
     v = YAML::Load(value);
   } catch (const YAML::Exception& e) {
     throw ConfigError("--set: " + key + ": malformed value '" + value + "': " + e.msg);

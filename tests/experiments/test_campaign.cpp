@@ -567,3 +567,8 @@ TEST_F(CampaignRun, ReportPutsTheThesisFigureBesideOurs) {
   const std::string row = "| linear | followed | 15/15 | " + std::to_string(st[0].successes) + "/3 |";
   EXPECT_NE(md.find(row), std::string::npos) << md;
 }
+
+TEST(Campaign, ADuplicateKeyInACampaignFileIsRefusedNotFirstWins) {
+  EXPECT_EQ(errorOf("name: a\nseed: 1\nname: b\n"), "bad.yaml: line 3: name: duplicate key (first at line 1)");
+  EXPECT_EQ(errorOf(kTiny + "---\nname: other\n"), "bad.yaml: line 14: a second YAML document ('---') is not allowed");
+}

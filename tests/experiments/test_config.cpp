@@ -513,3 +513,87 @@ TEST(Config, TinyValuesAreRejectedByTheirOwnRangeWithCompactNumbers) {
   }
 }
 
+// --- YAML limits, duplicate keys, one document (issue 21) --------------------
+
+TEST(ConfigYaml, ADuplicateKeyIsRefusedNamingTheLineTheKeyAndTheFirstLine) {
+  Config c = Config::defaults();
+  const std::string e =
+      errorOf([&] { c.overlayText("target:\n  speed_mps: 3\n  path: linear\n  speed_mps: 4\n", "my.yaml"); });
+  EXPECT_EQ(e, "my.yaml: line 4: target.speed_mps: duplicate key (first at line 2)");
+  // Inside a list entry, and in flow style.
+  EXPECT_EQ(errorOf([] { parseYaml("a:\n  - {x: 1, y: 2}\n  - {x: 1, x: 2}\n", "f.yaml"); }),
+            "f.yaml: line 3: a[1].x: duplicate key (first at line 3)");
+  // The same key in two different maps is fine.
+  EXPECT_NO_THROW(parseYaml("a: {x: 1}\nb: {x: 1}\n", "f.yaml"));
+}
+
+TEST(ConfigYaml, ASecondYamlDocumentIsRefused) {
+  Config c = Config::defaults();
+  const std::string e =
+      errorOf([&] { c.overlayText("target:\n  speed_mps: 3\n---\ntarget:\n  speed_mps: 4\n", "my.yaml"); });
+  EXPECT_EQ(e, "my.yaml: line 3: a second YAML document ('---') is not allowed");
+  EXPECT_NO_THROW(parseYaml("---\na: 1\n...\n", "f.yaml"));  // one explicit document is fine
+  EXPECT_TRUE(parseYaml("# only a comment\n", "f.yaml").IsNull());
+}
+
+TEST(ConfigYaml, AListLongerThanTheEntryLimitIsRefusedNamingItsKey) {
+  std::string text = "target:\n  waypoints: [";
+  for (std::size_t i = 0; i <= kMaxYamlEntries; ++i) text += "1, ";
+  text += "1]\n";
+  Config c = Config::defaults();
+  EXPECT_EQ(errorOf([&] { c.overlayText(text, "my.yaml"); }),
+            "my.yaml: line 2: target.waypoints: more than 10000 entries in one list");
+}
+
+TEST(ConfigYaml, AMapWithMoreKeysThanTheEntryLimitIsRefused) {
+  std::string text = "target:\n";
+  for (std::size_t i = 0; i <= kMaxYamlEntries; ++i) text += "  k" + std::to_string(i) + ": 1\n";
+  EXPECT_EQ(errorOf([&] { parseYaml(text, "my.yaml"); }), "my.yaml: line 10002: target: more than 10000 entries in one map");
+}
+
+TEST(ConfigYaml, MoreNodesThanTheLimitAreRefusedEvenWhenEachListIsShort) {
+  std::string text = "a:\n";
+  for (int l = 0; l < 20; ++l) {
+    text += "  - [";
+    for (int i = 0; i < 6000; ++i) text += "1,";
+    text += "1]\n";
+  }
+  const std::string e = errorOf([&] { parseYaml(text, "my.yaml"); });
+  EXPECT_NE(e.find("my.yaml: line 18: a[16][3964]: more than 100000 YAML nodes in one input"), std::string::npos) << e;
+}
+
+TEST(ConfigYaml, AnAliasCountsAsTheNodesItStandsFor) {
+  // "Billion laughs": 7 levels of 10 aliases each are 10^7 nodes once expanded (the
+  // overlay clones the tree), in 300 bytes of text.
+  std::string text = "l0: &l0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int l = 1; l <= 7; ++l) {
+    const std::string prev = "*l" + std::to_string(l - 1);
+    text += "l" + std::to_string(l) + ": &l" + std::to_string(l) + " [";
+    for (int i = 0; i < 10; ++i) text += prev + (i < 9 ? ", " : "]\n");
+  }
+  const std::string e = errorOf([&] { parseYaml(text, "my.yaml"); });
+  EXPECT_NE(e.find("more than 100000 YAML nodes"), std::string::npos) << e;
+  EXPECT_NO_THROW(parseYaml("a: &x [1, 2]\nb: *x\n", "f.yaml"));  // a small alias is fine
+}
+
+TEST(ConfigYaml, NestingDeeperThanTheLimitIsRefused) {
+  const std::string text = "a: " + std::string(40, '[') + std::string(40, ']') + "\n";
+  EXPECT_EQ(errorOf([&] { parseYaml(text, "my.yaml"); }), "my.yaml: line 1: a[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]: nested deeper than 32 levels");
+}
+
+TEST(ConfigYaml, InputLargerThan16MiBIsRefusedBeforeParsing) {
+  const std::string text = "# " + std::string(kMaxYamlBytes, 'x') + "\n";
+  EXPECT_EQ(errorOf([&] { parseYaml(text, "big.yaml"); }),
+            "big.yaml: " + std::to_string(text.size()) + " bytes of YAML; at most 16777216 (16 MiB) allowed");
+}
+
+TEST(ConfigYaml, SetValuesGoThroughTheSameLimits) {
+  std::string list = "[";
+  for (std::size_t i = 0; i <= kMaxYamlEntries; ++i) list += "[1,2,3],";
+  list += "[1,2,3]]";
+  Config c = Config::defaults();
+  EXPECT_EQ(errorOf([&] { c.overlaySet("carrier.waypoints=" + list); }),
+            "--set: line 1: carrier.waypoints: more than 10000 entries in one list");
+  EXPECT_EQ(errorOf([&] { c.overlaySet("carrier.start={x: 1, x: 2}"); }),
+            "--set: line 1: carrier.start.x: duplicate key (first at line 1)");
+}

@@ -87,8 +87,17 @@ bool isDefaultOrigin(const std::string& origin);
 ///   "my.yaml: sim.timestep_s and --set: sim.log_rate_hz: sim.log_rate_hz must ..."
 [[noreturn]] void failAcross(std::initializer_list<KeyRef> keys, const std::string& message);
 
+/// Limits of every YAML input (a file, a campaign, a --set value), checked by a
+/// streaming pass before a node tree is built (yaml-cpp's tree costs ~1 KB per
+/// node: a few MB of list would be GBs). docs/CONFIG.md#limits.
+inline constexpr std::size_t kMaxYamlBytes = std::size_t{16} << 20;  ///< 16 MiB of text per input
+inline constexpr std::size_t kMaxYamlNodes = 100000;                 ///< scalars + lists + maps (aliases expanded)
+inline constexpr std::size_t kMaxYamlEntries = 10000;                ///< entries of one list or map
+inline constexpr std::size_t kMaxYamlDepth = 32;                     ///< nested lists/maps
+
 /// Parses YAML text; a syntax error is a one-line ConfigError naming `origin`,
-/// the line and the column.
+/// the line and the column. Input beyond the limits above, a key given twice in
+/// one map and a second document ('---') are ConfigErrors naming the line.
 YAML::Node parseYaml(const std::string& text, const std::string& origin);
 /// The whole content of a file; ConfigError "FILE: cannot open file" if it cannot be read.
 std::string readConfigFile(const std::string& file);
