@@ -35,15 +35,7 @@ std::string joinList(const std::vector<std::string>& v) {
   return s;
 }
 
-bool validName(const std::string& s) {
-  if (s.empty()) return false;
-  for (char c : s) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-                    c == '_' || c == '+' || c == '-';
-    if (!ok) return false;
-  }
-  return true;
-}
+bool validName(const std::string& s) { return isValidName(s); }  // the rule of scenario.name (config.hpp)
 
 SuccessCriterion parseSuccess(const ConfigNode& n, const std::string& key) {
   const std::string s = n.getEnum(key, {"followed", "caught", "not_crashed"});
@@ -298,7 +290,7 @@ Campaign loadCampaignText(const std::string& text, const std::string& origin, co
   CampaignInfo& info = camp.info;
   info.file = origin;
   info.name = top.has("name") ? top.getString("name") : fs::path(origin).stem().string();
-  if (!validName(info.name)) top.fail("name", "must be a non-empty name of letters, digits, . _ + -");
+  if (!validName(info.name)) top.fail("name", "must be 1 to 100 letters, digits, . _ + - (not . or ..)");
   if (top.has("description")) info.description = top.getString("description");
   info.seed = top.has("seed") ? top.getUint64("seed") : 1;
   info.common_seeds = top.has("common_seeds") && top.getBool("common_seeds");
@@ -331,7 +323,7 @@ Campaign loadCampaignText(const std::string& text, const std::string& origin, co
       Explicit e;
       e.where = cn.path();
       e.name = cn.getString("name");
-      if (!validName(e.name)) cn.fail("name", "must be a non-empty name of letters, digits, . _ + -");
+      if (!validName(e.name)) cn.fail("name", "must be 1 to 100 letters, digits, . _ + - (not . or ..)");
       e.scenario = cn.has("scenario") ? resolveScenario(cn, "scenario", base_dir) : base_scenario;
       if (cn.has("set") && !cn.yaml()["set"].IsNull()) flattenSets(cn.child("set").yaml(), "", e.sets);
       e.seeds = cn.has("seeds") ? cn.getInt("seeds", Range::closed(1, 1e6)) : seeds_per_cell;

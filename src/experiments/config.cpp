@@ -231,6 +231,32 @@ void ConfigNode::checkKeys(const std::vector<std::string>& allowed) const {
   }
 }
 
+bool isValidName(const std::string& s) {
+  if (s.empty() || s.size() > 100 || s == "." || s == "..") return false;
+  for (char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                    c == '_' || c == '+' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+std::string quoteForMessage(const std::string& s) {
+  std::string out = "'";
+  for (std::size_t i = 0; i < s.size() && i < 40; ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      static const char* kHex = "0123456789abcdef";
+      out += std::string("\\x") + kHex[c >> 4] + kHex[c & 15];
+    }
+  }
+  out += "'";
+  if (s.size() > 40) out += "... (" + std::to_string(s.size()) + " characters)";
+  return out;
+}
+
 bool isDefaultOrigin(const std::string& origin) {
   if (origin == "<defaults>") return true;
   const std::string prefix = "config/", suffix = ".yaml";

@@ -75,7 +75,9 @@ ScenarioParams loadScenario(const Config& config) {
 
   const ConfigNode sc = root.child("scenario");
   s.name = sc.getString("name");
-  if (s.name.empty() || s.name.find('/') != std::string::npos) sc.fail("name", "must be a non-empty name without '/'");
+  if (!isValidName(s.name)) {
+    sc.fail("name", "must be 1 to 100 letters, digits, . _ + - (not . or ..), got " + quoteForMessage(s.name));
+  }
   s.seed = sc.getUint64("seed");
   s.duration_s = sc.getDouble("duration_s", Range{0.0, 3600.0, true, false});
 

@@ -197,3 +197,12 @@ TEST_F(Cli, MissingFfmpegIsAClearErrorAndTheFlightResultIsStillWritten) {
   EXPECT_NE(summary.find("\"outcome\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"video_error\""), std::string::npos) << summary;
 }
+
+TEST_F(Cli, AScenarioNameTooLongForAFolderExits2BeforeFlying) {
+  const CliRun r = rmpcatch("run " + kHover + " --set scenario.name=" + std::string(300, 'a'));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("--set: scenario.name: must be 1 to 100 letters, digits, . _ + - (not . or ..), got 'aaaa"),
+            std::string::npos)
+      << r.out;
+}

@@ -597,3 +597,29 @@ TEST(ConfigYaml, SetValuesGoThroughTheSameLimits) {
   EXPECT_EQ(errorOf([&] { c.overlaySet("carrier.start={x: 1, x: 2}"); }),
             "--set: line 1: carrier.start.x: duplicate key (first at line 1)");
 }
+
+// --- scenario.name (issue 21) ------------------------------------------------
+
+TEST(ConfigName, ScenarioNameIsOneTo100LettersDigitsDotUnderscorePlusMinus) {
+  auto nameError = [](const std::string& yaml_value) {
+    Config c = Config::defaults();
+    c.overlayText("scenario:\n  name: " + yaml_value + "\n", "my.yaml");
+    return errorOf([&] { loadScenario(c); });
+  };
+  const std::string prefix = "my.yaml: scenario.name: must be 1 to 100 letters, digits, . _ + - (not . or ..), got ";
+  EXPECT_EQ(nameError(std::string(300, 'a')), prefix + "'" + std::string(40, 'a') + "'... (300 characters)");
+  EXPECT_EQ(nameError("\"a\\0b\""), prefix + "'a\\x00b'");  // a NUL cut the folder name short
+  EXPECT_EQ(nameError("'..'"), prefix + "'..'");
+  EXPECT_EQ(nameError("'.'"), prefix + "'.'");
+  EXPECT_EQ(nameError("a/b"), prefix + "'a/b'");
+  EXPECT_EQ(nameError("''"), prefix + "''");
+  EXPECT_EQ(nameError("x_1.2+3-4"), "");
+  EXPECT_EQ(nameError(std::string(100, 'b')), "");
+}
+
+TEST(ConfigName, CampaignAndCellNamesFollowTheSameRule) {
+  EXPECT_TRUE(isValidName("lin2_decoys3_interceptor"));
+  EXPECT_FALSE(isValidName(std::string(101, 'c')));
+  EXPECT_FALSE(isValidName(".."));
+  EXPECT_FALSE(isValidName(std::string("a\0b", 3)));
+}

@@ -75,6 +75,13 @@ struct KeyRef {
   std::string key;
 };
 
+/// A name that can be a folder and a CSV field: 1 to 100 characters of
+/// [A-Za-z0-9._+-], not "." or ".." (scenario.name, campaign and cell names).
+bool isValidName(const std::string& name);
+/// `s` quoted for a one-line message: at most 40 characters, bytes outside
+/// printable ASCII as \xNN.
+std::string quoteForMessage(const std::string& s);
+
 /// True for the origin of an embedded default ("<defaults>", "config/NAME.yaml").
 bool isDefaultOrigin(const std::string& origin);
 
