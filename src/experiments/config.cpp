@@ -45,8 +45,49 @@ bool parseDouble(const std::string& s, double& out) {
 
 }  // namespace
 
-ConfigNode::ConfigNode(YAML::Node node, std::string path, std::shared_ptr<const Origins> origins)
-    : node_(std::move(node)), path_(std::move(path)), origins_(std::move(origins)) {}
+ConfigNode::ConfigNode(YAML::Node node, std::string path, std::shared_ptr<const Origins> origins,
+                       std::shared_ptr<nlohmann::json> record)
+    : node_(std::move(node)), path_(std::move(path)), origins_(std::move(origins)), record_(std::move(record)) {}
+
+nlohmann::json* ConfigNode::slot(const std::string& key) const {
+  if (!record_) return nullptr;
+  // "a.b[2][0].c": names between dots, each followed by any [index].
+  const std::string full = keyPath(key);
+  nlohmann::json* cur = record_.get();
+  std::size_t i = 0;
+  while (i < full.size()) {
+    const std::size_t end = full.find_first_of(".[", i);
+    const std::string name = full.substr(i, end == std::string::npos ? std::string::npos : end - i);
+    if (!name.empty()) {
+      if (!cur->is_object()) *cur = nlohmann::json::object();
+      cur = &(*cur)[name];
+    }
+    i = end == std::string::npos ? full.size() : end;
+    while (i < full.size() && full[i] == '[') {
+      const std::size_t close = full.find(']', i);
+      if (close == std::string::npos) return nullptr;
+      const std::size_t index = std::stoul(full.substr(i + 1, close - i - 1));
+      if (!cur->is_array()) *cur = nlohmann::json::array();
+      while (cur->size() <= index) cur->push_back(nullptr);
+      cur = &(*cur)[index];
+      i = close + 1;
+    }
+    if (i < full.size() && full[i] == '.') ++i;
+  }
+  return cur;
+}
+
+void ConfigNode::record(const std::string& key, nlohmann::json value) const {
+  if (nlohmann::json* s = slot(key)) *s = std::move(value);
+}
+
+namespace {
+// A double for the record: JSON has no infinities, the YAML spelling keeps them.
+nlohmann::json recordDouble(double x) {
+  if (std::isfinite(x)) return x;
+  return std::isnan(x) ? nlohmann::json(".nan") : nlohmann::json(x > 0 ? ".inf" : "-.inf");
+}
+}  // namespace
 
 std::string ConfigNode::keyPath(const std::string& key) const { return join(path_, key); }
 
@@ -91,7 +132,7 @@ YAML::Node ConfigNode::required(const std::string& key) const {
 ConfigNode ConfigNode::child(const std::string& key) const {
   YAML::Node n = required(key);
   if (!n.IsMap()) fail(key, std::string("must be a map, got ") + typeName(n));
-  return ConfigNode(n, keyPath(key), origins_);
+  return ConfigNode(n, keyPath(key), origins_, record_);
 }
 
 double ConfigNode::getDouble(const std::string& key, Range r) const {
@@ -102,6 +143,7 @@ double ConfigNode::getDouble(const std::string& key, Range r) const {
                   (n.IsScalar() ? "'" + n.Scalar() + "'" : std::string(typeName(n))));
   }
   if (!r.contains(x)) fail(key, "must be in " + r.str() + ", got " + n.Scalar());
+  record(key, recordDouble(x));
   return x;
 }
 
@@ -114,6 +156,7 @@ int ConfigNode::getInt(const std::string& key, Range r) const {
                   (n.IsScalar() ? "'" + n.Scalar() + "'" : std::string(typeName(n))));
   }
   if (!r.contains(x)) fail(key, "must be in " + r.str() + ", got " + n.Scalar());
+  record(key, static_cast<int>(x));
   return static_cast<int>(x);
 }
 
@@ -133,6 +176,7 @@ std::uint64_t ConfigNode::getUint64(const std::string& key) const {
     }
   }
   if (!ok) fail(key, "must be an integer in [0, 18446744073709551615], got '" + s + "'");
+  record(key, v);
   return v;
 }
 
@@ -140,8 +184,14 @@ bool ConfigNode::getBool(const std::string& key) const {
   YAML::Node n = required(key);
   if (n.IsScalar()) {
     const std::string& s = n.Scalar();
-    if (s == "true" || s == "True" || s == "yes" || s == "on") return true;
-    if (s == "false" || s == "False" || s == "no" || s == "off") return false;
+    if (s == "true" || s == "True" || s == "yes" || s == "on") {
+      record(key, true);
+      return true;
+    }
+    if (s == "false" || s == "False" || s == "no" || s == "off") {
+      record(key, false);
+      return false;
+    }
   }
   fail(key, "must be true or false, got " +
                 (n.IsScalar() ? "'" + n.Scalar() + "'" : std::string(typeName(n))));
@@ -150,6 +200,7 @@ bool ConfigNode::getBool(const std::string& key) const {
 std::string ConfigNode::getString(const std::string& key) const {
   YAML::Node n = required(key);
   if (!n.IsScalar()) fail(key, std::string("must be a string, got ") + typeName(n));
+  record(key, n.Scalar());
   return n.Scalar();
 }
 
@@ -180,17 +231,21 @@ std::vector<double> ConfigNode::getDoubles(const std::string& key, Range r, std:
     if (!r.contains(x)) fail(k, "must be in " + r.str() + ", got " + n[i].Scalar());
     out.push_back(x);
   }
+  nlohmann::json list = nlohmann::json::array();
+  for (double x : out) list.push_back(recordDouble(x));
+  record(key, std::move(list));
   return out;
 }
 
 std::vector<ConfigNode> ConfigNode::getList(const std::string& key) const {
   YAML::Node n = required(key);
   if (!n.IsSequence()) fail(key, std::string("must be a list, got ") + typeName(n));
+  if (nlohmann::json* s = slot(key); s && !s->is_array()) *s = nlohmann::json::array();  // entries fill it
   std::vector<ConfigNode> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string k = key + "[" + std::to_string(i) + "]";
     if (!n[i].IsMap()) fail(k, std::string("must be a map, got ") + typeName(n[i]));
-    out.emplace_back(n[i], keyPath(k), origins_);
+    out.emplace_back(n[i], keyPath(k), origins_, record_);
   }
   return out;
 }
@@ -203,6 +258,7 @@ Vec3 ConfigNode::getVec3(const std::string& key, Range r) const {
 std::vector<Vec3> ConfigNode::getVec3List(const std::string& key, Range r) const {
   YAML::Node n = required(key);
   if (!n.IsSequence()) fail(key, "must be a list of [x, y, z], got " + std::string(typeName(n)));
+  if (nlohmann::json* s = slot(key); s && !s->is_array()) *s = nlohmann::json::array();
   std::vector<Vec3> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     // Each entry read as the key "KEY[i]" of a one-entry map, so that errors name
@@ -210,7 +266,7 @@ std::vector<Vec3> ConfigNode::getVec3List(const std::string& key, Range r) const
     YAML::Node wrap(YAML::NodeType::Map);
     const std::string k = key + "[" + std::to_string(i) + "]";
     wrap[k] = n[i];
-    const ConfigNode entry(wrap, path_, origins_);
+    const ConfigNode entry(wrap, path_, origins_, record_);
     if (!n[i].IsSequence()) entry.fail(k, "must be [x, y, z], got " + std::string(typeName(n[i])));
     out.push_back(entry.getVec3(k, r));
   }
@@ -566,7 +622,7 @@ void Config::overlayKey(const std::string& key, const YAML::Node& value, const s
   overlay(root, origin);
 }
 
-ConfigNode Config::root() const { return ConfigNode(tree_, "", origins_); }
+ConfigNode Config::root() const { return ConfigNode(tree_, "", origins_, record_); }
 
 Config Config::clone() const {
   Config c;

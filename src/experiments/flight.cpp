@@ -155,7 +155,11 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
   j["replans"] = m.replans;
   j["mean_replan_us"] = m.mean_replan_us;
   j["video_frames"] = m.video_frames;
-  j["config"] = yamlToJson(s.config.tree());
+  // The configuration flown: every key in its declared type, each `auto` as
+  // resolved, the seed this flight used; and the tree as given (docs/CONFIG.md).
+  j["config"] = s.config.resolved();
+  j["config"]["scenario"]["seed"] = s.seed;
+  j["config_given"] = yamlToJson(s.config.tree());
   return j;
 }
 

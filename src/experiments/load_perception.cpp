@@ -75,6 +75,7 @@ flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_prof
   // auto: dropped unless the thesis profile flies (its rule: every blob measured).
   const std::string border = det.getEnum("border_blobs", {"auto", "keep", "drop"});
   r.drop_border_blobs = border == "drop" || (border == "auto" && !thesis_profile);
+  det.record("border_blobs", r.drop_border_blobs ? "drop" : "keep");
   r.shape.area_m2 = target.area_m2;
   const ConfigNode colour = det.child("colour");
   r.colour.min_r = colour.getInt("min_r", Range::closed(0, 255));

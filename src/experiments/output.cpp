@@ -70,6 +70,11 @@ nlohmann::json yamlToJson(const YAML::Node& n) {
       errno = 0;
       const long long i = std::strtoll(s.c_str(), &end, 10);
       if (!s.empty() && *end == '\0' && errno == 0) return i;
+      if (!s.empty() && s.find_first_not_of("0123456789") == std::string::npos) {
+        errno = 0;
+        const unsigned long long u = std::strtoull(s.c_str(), &end, 10);  // 2^63 ... 2^64 - 1: seeds
+        if (*end == '\0' && errno == 0) return static_cast<std::uint64_t>(u);
+      }
       const double d = std::strtod(s.c_str(), &end);
       if (!s.empty() && *end == '\0' && std::isfinite(d)) return d;
       return s;

@@ -49,6 +49,28 @@ void loadEstimator(const ConfigNode& e, estimation::EstimatorParams& p) {
   p.noise.white_depth_fraction = e.getDouble("white_depth_fraction", Range::closed(0, 10));
 }
 
+// The `auto` values the flight resolves from its pilot (flight.cpp: the net rule
+// and catching need a pilot on the camera, collective_raise asks the pilot, the
+// estimator runs for pilots that read it or with decoys), recorded as used. A
+// pilot that cannot be built leaves them as given: the flight reports why.
+void recordPilotChoices(const ScenarioParams& s, const ConfigNode& root) {
+  std::unique_ptr<flight::Pilot> pilot;
+  try {
+    pilot = flight::makePilot(s);
+  } catch (const std::exception&) {
+    return;
+  }
+  const bool camera = pilot->usesCamera();
+  const bool net = s.outcome.catch_rule == flight::OutcomeParams::CatchRule::kNet && camera;
+  root.child("outcome").record("catch_rule", net ? "net" : "box");
+  using Raise = control::ControllerParams::CollectiveRaise;
+  const Raise raise = s.controller.collective_raise;
+  const bool allow = raise == Raise::kAuto ? !pilot->forbidsCollectiveRaise() : raise == Raise::kAllow;
+  root.child("controller").child("allocation").record("collective_raise", allow ? "allow" : "forbid");
+  const bool estimator = camera && (s.estimator_always || pilot->readsTargetEstimate() || s.decoys.count > 0);
+  root.child("estimator").record("run", estimator ? "on" : "off");
+}
+
 constexpr double kDeg = M_PI / 180.0;
 // The physics step: 10 us (100 kHz) to 10 ms. Below that a flight is billions
 // of silent steps (a hang), not a finer simulation.
@@ -70,8 +92,8 @@ int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, co
 
 ScenarioParams loadScenario(const Config& config) {
   ScenarioParams s;
-  s.config = config.clone();
-  const ConfigNode root = config.root();
+  s.config = config.clone();  // a fresh resolved record, filled by the reads below
+  const ConfigNode root = s.config.root();
 
   const ConfigNode sc = root.child("scenario");
   s.name = sc.getString("name");
@@ -122,6 +144,7 @@ ScenarioParams loadScenario(const Config& config) {
   const std::string aero = ve.getEnum("aerodynamics", {"auto", "on", "off"});
   const bool thesis_profile = root.child("planner").getEnum("profile", {"thesis", "interceptor"}) == "thesis";
   s.world.aero.enabled = aero == "on" || (aero == "auto" && !thesis_profile);
+  ve.record("aerodynamics", s.world.aero.enabled ? "on" : "off");
   s.world.aero.rotor_drag_coeff = ve.getDouble("rotor_drag_coeff", Range::closed(0, 1e-2));
   s.world.aero.thrust_coeff = ve.getDouble("thrust_coeff", Range::openClosed(0, 1e-3));
   s.world.aero.body_drag_coeff = ve.getVec3("body_drag_coeff", Range::closed(0, 10));
@@ -224,6 +247,7 @@ ScenarioParams loadScenario(const Config& config) {
   auto& tr = s.world.terrain;
   tr.type = te.getEnum("type", {"hill", "ridge", "flat"});
   if (s.world.scene == "flat") tr.type = "flat";  // the flat scene has no height field
+  te.record("type", tr.type);
   tr.peak_height_m = te.getDouble("peak_height_m", Range::closed(0, 500));
   tr.sigma_m = te.getDouble("sigma_m", Range{0.0, 1000.0, true, false});
   tr.center_x_m = te.getDouble("center_x_m", Range::closed(-1e4, 1e4));
@@ -264,12 +288,14 @@ ScenarioParams loadScenario(const Config& config) {
   const ConfigNode pl = root.child("planner");
   if (pl.fileOf("target_speed_mps") == "config/planner.yaml") {
     s.planner.target_speed_mps = tp.kind == "stationary" ? 0.0 : tp.speed_mps;
+    pl.record("target_speed_mps", s.planner.target_speed_mps);
   }
 
   s.perception = loadPerception(root, thesis_profile);
   loadEstimator(root.child("estimator"), s.estimator);
   s.estimator_always = root.child("estimator").getEnum("run", {"auto", "always"}) == "always";
   s.world.camera_fovy_deg = s.perception.fovyDeg();
+  recordPilotChoices(s, root);
   return s;
 }
 

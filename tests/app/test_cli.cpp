@@ -6,6 +6,8 @@
 #include "sim/small_stack_scene.hpp"
 #include <sys/wait.h>
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -205,4 +207,23 @@ TEST_F(Cli, AScenarioNameTooLongForAFolderExits2BeforeFlying) {
   EXPECT_NE(r.out.find("--set: scenario.name: must be 1 to 100 letters, digits, . _ + - (not . or ..), got 'aaaa"),
             std::string::npos)
       << r.out;
+}
+
+TEST_F(Cli, SummaryConfigIsTheResolvedTypedConfigurationAndConfigGivenTheTreeAsWritten) {
+  const CliRun r = rmpcatch("run " + kHover + " --set scenario.duration_s=0.2 --set odometry.noise=yes" +
+                            " --seed 18446744073709551615 --out " + (dir_ / "o").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(read(dir_ / "o" / "summary.json"));
+  const nlohmann::json& c = j["config"];
+  const nlohmann::json& g = j["config_given"];
+  EXPECT_EQ(g["vehicle"]["aerodynamics"], "auto");
+  EXPECT_TRUE(c["vehicle"]["aerodynamics"] == "on" || c["vehicle"]["aerodynamics"] == "off") << c["vehicle"];
+  EXPECT_EQ(g["outcome"]["catch_rule"], "auto");
+  EXPECT_EQ(c["outcome"]["catch_rule"], "box");  // hover flies without the camera: no net rule
+  EXPECT_EQ(c["odometry"]["noise"], true);
+  EXPECT_EQ(g["odometry"]["noise"], "yes");
+  for (const nlohmann::json* seed : {&c["scenario"]["seed"], &g["scenario"]["seed"], &j["seed"]}) {
+    EXPECT_TRUE(seed->is_number_unsigned()) << seed->dump();
+    EXPECT_EQ(seed->dump(), "18446744073709551615");
+  }
 }

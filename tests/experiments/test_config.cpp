@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "rmpcatch/experiments/config.hpp"
+#include "rmpcatch/experiments/output.hpp"
 #include "rmpcatch/experiments/scenario.hpp"
 
 using namespace rmpcatch;
@@ -622,4 +623,103 @@ TEST(ConfigName, CampaignAndCellNamesFollowTheSameRule) {
   EXPECT_FALSE(isValidName(std::string(101, 'c')));
   EXPECT_FALSE(isValidName(".."));
   EXPECT_FALSE(isValidName(std::string("a\0b", 3)));
+}
+
+// --- the resolved, typed record (issue 21) -------------------------------------
+
+namespace {
+// Dotted paths of every leaf of a JSON document ("a.b[2]").
+void leaves(const nlohmann::json& j, const std::string& path, std::vector<std::string>& out) {
+  if (j.is_object() && !j.empty()) {
+    for (auto it = j.begin(); it != j.end(); ++it) leaves(it.value(), path.empty() ? it.key() : path + "." + it.key(), out);
+  } else {
+    out.push_back(path);
+  }
+}
+const nlohmann::json* at(const nlohmann::json& j, const std::string& dotted) {
+  const nlohmann::json* cur = &j;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = dotted.find('.', start);
+    const std::string part = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!cur->is_object() || !cur->contains(part)) return nullptr;
+    cur = &(*cur)[part];
+    if (dot == std::string::npos) return cur;
+    start = dot + 1;
+  }
+}
+bool hasAuto(const nlohmann::json& j) {
+  if (j.is_string()) return j == "auto";
+  if (!j.is_structured()) return false;  // (a number iterates as itself)
+  for (const auto& x : j) {
+    if (hasAuto(x)) return true;
+  }
+  return false;
+}
+}  // namespace
+
+TEST(ConfigResolved, TheResolvedRecordHasEveryKeyOfTheTreeAndNoAuto) {
+  for (const char* profile : {"thesis", "interceptor"}) {
+    Config c = Config::defaults();
+    c.overlaySet(std::string("planner.profile=") + profile);
+    const ScenarioParams s = loadScenario(c);
+    std::vector<std::string> keys;
+    leaves(yamlToJson(s.config.tree()), "", keys);
+    ASSERT_GT(keys.size(), 250u);
+    for (const std::string& k : keys) EXPECT_NE(at(s.config.resolved(), k), nullptr) << k << " (" << profile << ")";
+    EXPECT_FALSE(hasAuto(s.config.resolved())) << s.config.resolved().dump();
+    EXPECT_TRUE(hasAuto(yamlToJson(s.config.tree())));  // as given, the defaults say auto
+  }
+}
+
+TEST(ConfigResolved, EachAutoIsReplacedByWhatTheFlightUses) {
+  auto resolved = [](const std::vector<std::string>& sets) { return loadScenario("", sets).config.resolved(); };
+  const nlohmann::json t = resolved({"planner.profile=thesis"});
+  EXPECT_EQ(t["outcome"]["catch_rule"], "box");
+  EXPECT_EQ(t["vehicle"]["aerodynamics"], "off");
+  EXPECT_EQ(t["detector"]["border_blobs"], "keep");
+  EXPECT_EQ(t["controller"]["allocation"]["collective_raise"], "allow");
+  EXPECT_EQ(t["estimator"]["run"], "off");  // the thesis planner flies on detections
+  const nlohmann::json i = resolved({"planner.profile=interceptor"});
+  EXPECT_EQ(i["outcome"]["catch_rule"], "net");
+  EXPECT_EQ(i["vehicle"]["aerodynamics"], "on");
+  EXPECT_EQ(i["detector"]["border_blobs"], "drop");
+  EXPECT_EQ(i["controller"]["allocation"]["collective_raise"], "forbid");
+  EXPECT_EQ(i["estimator"]["run"], "on");
+  // A pilot without the camera: no net rule (the target is intangible), no estimator.
+  const nlohmann::json h = resolved({"planner.profile=interceptor", "pilot.kind=hover"});
+  EXPECT_EQ(h["outcome"]["catch_rule"], "box");
+  EXPECT_EQ(h["estimator"]["run"], "off");
+  EXPECT_EQ(h["controller"]["allocation"]["collective_raise"], "allow");
+  // What the user set explicitly is recorded as set.
+  EXPECT_EQ(resolved({"controller.allocation.collective_raise=forbid", "planner.profile=thesis"})["controller"]
+                    ["allocation"]["collective_raise"],
+            "forbid");
+  // A derived value is recorded as used: the damping column follows the target speed.
+  EXPECT_EQ(resolved({"target.speed_mps=3"})["planner"]["target_speed_mps"], 3.0);
+}
+
+TEST(ConfigResolved, ValuesAreStoredInTheirDeclaredTypeNotTheirSpelling) {
+  const ScenarioParams s = loadScenario("", {"odometry.noise=yes", "target.speed_mps=\"0.5\"", "decoys.count=2.0"});
+  const nlohmann::json& r = s.config.resolved();
+  EXPECT_TRUE(r["odometry"]["noise"].is_boolean() && r["odometry"]["noise"].get<bool>());
+  EXPECT_TRUE(r["target"]["speed_mps"].is_number_float());
+  EXPECT_EQ(r["target"]["speed_mps"], 0.5);
+  EXPECT_TRUE(r["decoys"]["count"].is_number_integer());
+  EXPECT_EQ(r["decoys"]["count"], 2);
+  EXPECT_TRUE(r["carrier"]["start"].is_array() && r["carrier"]["start"][2].is_number_float());
+  const nlohmann::json given = yamlToJson(s.config.tree());
+  EXPECT_EQ(given["odometry"]["noise"], "yes");  // as written
+  EXPECT_EQ(given["target"]["speed_mps"], "0.5");
+}
+
+TEST(ConfigResolved, SeedsAbove2To63AreExactIntegersInBothRecords) {
+  const ScenarioParams s = loadScenario("", {"scenario.seed=18446744073709551615"});
+  EXPECT_EQ(s.seed, 18446744073709551615ull);
+  const nlohmann::json& r = s.config.resolved()["scenario"]["seed"];
+  EXPECT_TRUE(r.is_number_unsigned());
+  EXPECT_EQ(r.get<std::uint64_t>(), 18446744073709551615ull);
+  const nlohmann::json g = yamlToJson(s.config.tree())["scenario"]["seed"];
+  EXPECT_TRUE(g.is_number_unsigned()) << g.dump();
+  EXPECT_EQ(g.dump(), "18446744073709551615");
 }

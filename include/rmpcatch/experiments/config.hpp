@@ -4,6 +4,7 @@
 // scenario file and then with --set overrides. The defaults are the schema: a
 // key that is not in them is an error, and every typed read checks its range.
 // Errors are one line naming the file, the dotted key and the allowed range.
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
@@ -29,9 +30,12 @@ class ConfigError : public std::runtime_error {
 using Origins = std::map<std::string, std::string>;
 
 /// A view of one map in the merged configuration, with typed, range-checked reads.
+/// Every typed read also records the value, in its declared type, at its dotted
+/// key in the configuration's resolved record (Config::resolved), when it has one.
 class ConfigNode {
  public:
-  ConfigNode(YAML::Node node, std::string path, std::shared_ptr<const Origins> origins);
+  ConfigNode(YAML::Node node, std::string path, std::shared_ptr<const Origins> origins,
+             std::shared_ptr<nlohmann::json> record = nullptr);
 
   const YAML::Node& yaml() const { return node_; }
   const std::string& path() const { return path_; }
@@ -56,6 +60,10 @@ class ConfigNode {
   /// Fails on the first key of this map that is not in `allowed`.
   void checkKeys(const std::vector<std::string>& allowed) const;
 
+  /// Records `value` at `key` in the resolved record (what was used: a loader
+  /// that resolves an `auto` records the concrete value here).
+  void record(const std::string& key, nlohmann::json value) const;
+
   /// A ConfigError "FILE: KEY: MESSAGE" for `key` of this node.
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   std::string keyPath(const std::string& key) const;
@@ -63,9 +71,11 @@ class ConfigNode {
 
  private:
   YAML::Node required(const std::string& key) const;
+  nlohmann::json* slot(const std::string& key) const;  ///< the record's entry for `key` (created), or null
   YAML::Node node_;
   std::string path_;
   std::shared_ptr<const Origins> origins_;
+  std::shared_ptr<nlohmann::json> record_;
 };
 
 /// One key of a rule across keys: the node it is read from and its name there.
@@ -127,13 +137,19 @@ class Config {
   ConfigNode section(const std::string& name) const { return root().child(name); }
   /// Deep copy (the YAML tree is shared by reference otherwise).
   Config clone() const;
+  /// The tree as given (defaults + overlays, scalars as written).
   const YAML::Node& tree() const { return tree_; }
+  /// The resolved record: every key a loader read through root(), in its declared
+  /// type, with each `auto` replaced by what was used (empty before a load; a
+  /// clone starts a fresh one).
+  const nlohmann::json& resolved() const { return *record_; }
   std::string dump() const;  ///< the resolved configuration as YAML text
 
  private:
   void overlay(const YAML::Node& src, const std::string& origin);
   YAML::Node tree_;
   std::shared_ptr<Origins> origins_ = std::make_shared<Origins>();
+  std::shared_ptr<nlohmann::json> record_ = std::make_shared<nlohmann::json>(nlohmann::json::object());
 };
 
 }  // namespace rmpcatch::experiments
