@@ -16,4 +16,7 @@ struct Command {
 /// `campaign`, `merge` and `report` (src/app/campaign_commands.cpp).
 std::vector<Command> addCampaignCommands(CLI::App& app);
 
+/// `config`: the resolved configuration, printed without flying (src/app/config_command.cpp).
+Command addConfigCommand(CLI::App& app);
+
 }  // namespace rmpcatch::app

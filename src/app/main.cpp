@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--no-log", run.no_log, "Do not write log.csv");
   run_cmd->add_flag("-q,--quiet", run.quiet, "Print nothing on success");
   const auto campaign_cmds = rmpcatch::app::addCampaignCommands(app);  // campaign, merge, report
+  const rmpcatch::app::Command config_cmd = rmpcatch::app::addConfigCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -113,6 +114,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run_cmd) return runCommand(run);
+    if (*config_cmd.sub) return config_cmd.run();
     for (const auto& c : campaign_cmds) {
       if (*c.sub) return c.run();
     }

@@ -227,3 +227,37 @@ TEST_F(Cli, SummaryConfigIsTheResolvedTypedConfigurationAndConfigGivenTheTreeAsW
     EXPECT_EQ(seed->dump(), "18446744073709551615");
   }
 }
+
+TEST_F(Cli, ConfigPrintsWhatRunWouldFlyWithoutFlying) {
+  const std::string args = kHover + " --set target.speed_mps=3 --set odometry.noise=yes --seed 18446744073709551615";
+  const CliRun c = rmpcatch("config " + args);
+  ASSERT_EQ(c.code, 0) << c.out;
+  const nlohmann::json j = nlohmann::json::parse(c.out);
+  EXPECT_EQ(j["target"]["speed_mps"], 3.0);
+  EXPECT_EQ(j["odometry"]["noise"], true);
+  EXPECT_EQ(j["scenario"]["seed"].dump(), "18446744073709551615");
+  EXPECT_EQ(j["outcome"]["catch_rule"], "box");
+  EXPECT_EQ(c.out.find("\"auto\""), std::string::npos) << c.out;
+  // The very configuration the flight records.
+  const CliRun r = rmpcatch("run " + args + " --set scenario.duration_s=0.2 --out " + (dir_ / "o").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  nlohmann::json flown = nlohmann::json::parse(read(dir_ / "o" / "summary.json"))["config"];
+  flown["scenario"]["duration_s"] = j["scenario"]["duration_s"];  // the one key set differently
+  EXPECT_EQ(flown, j);
+}
+
+TEST_F(Cli, ConfigOriginNamesTheFileEachValueCameFrom) {
+  const CliRun c = rmpcatch("config " + kHover + " --set target.speed_mps=3 --origin");
+  ASSERT_EQ(c.code, 0) << c.out;
+  for (const std::string& line : {"scenario.name: \"hover\"  # " + kHover, std::string("target.speed_mps: 3.0  # --set"),
+                                  std::string("sim.timestep_s: 0.002  # <defaults> config/sim.yaml"),
+                                  std::string("outcome.catch_rule: \"box\"  # <defaults> config/sim.yaml (auto)")}) {
+    EXPECT_NE(c.out.find("\n" + line + "\n"), std::string::npos) << line << "\n" << c.out;
+  }
+}
+
+TEST_F(Cli, ConfigWithBadInputExits2WithTheOneLineError) {
+  const CliRun c = rmpcatch("config " + kHover + " --set sim.timestep_s=1e-12");
+  EXPECT_EQ(c.code, 2) << c.out;
+  EXPECT_EQ(c.out, "rmpcatch: --set: sim.timestep_s: must be in [1e-05, 0.01], got 1e-12\n");
+}
