@@ -47,6 +47,23 @@ planner::InterceptorParams loadInterceptor(const ConfigNode& n, int num_points, 
                "must be >= final_enter_radius_m (" + fmtDouble(p.final_enter_radius_m) + "), got " +
                    fmtDouble(p.final_exit_radius_m));
   }
+  // The rest of planner::validate's rules across keys, here so that the error
+  // names the key the user set, with its file, and is bad input (exit 2).
+  if (!(p.final_view_open == 0.0 || p.final_view_open > p.final_view_slow)) {
+    failAcross({{n, "final_view_open"}, {n, "final_view_slow"}},
+               "must be 0 (off) or in (final_view_slow, 2] = (" + fmtDouble(p.final_view_slow) + ", 2], got " +
+                   fmtDouble(p.final_view_open));
+  }
+  if (!(p.final_abort_radius_m >= p.final_commit_radius_m)) {
+    failAcross({{n, "final_abort_radius_m"}, {n, "final_commit_radius_m"}},
+               "must be >= final_commit_radius_m (" + fmtDouble(p.final_commit_radius_m) + "), got " +
+                   fmtDouble(p.final_abort_radius_m));
+  }
+  if (!(p.capture_speed_margin_mps < p.capture_speed_mps)) {
+    failAcross({{n, "capture_speed_margin_mps"}, {n, "capture_speed_mps"}},
+               "must be below capture_speed_mps (" + fmtDouble(p.capture_speed_mps) + "), got " +
+                   fmtDouble(p.capture_speed_margin_mps));
+  }
   p.num_points = num_points;  // the horizon is shared with the thesis planner (planner.horizon)
   p.dt_s = dt_s;
   return p;

@@ -572,3 +572,15 @@ TEST(Campaign, ADuplicateKeyInACampaignFileIsRefusedNotFirstWins) {
   EXPECT_EQ(errorOf("name: a\nseed: 1\nname: b\n"), "bad.yaml: line 3: name: duplicate key (first at line 1)");
   EXPECT_EQ(errorOf(kTiny + "---\nname: other\n"), "bad.yaml: line 14: a second YAML document ('---') is not allowed");
 }
+
+TEST(CampaignFile, EveryShippedCampaignLoadsUnderTheLoadersLimitsAndRules) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(kSrc + "/config/campaigns")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    const Campaign c = loadCampaign(e.path().string());
+    EXPECT_GT(c.info.flightCount(), 0u);
+    ++n;
+  }
+  EXPECT_GE(n, 17);
+}

@@ -723,3 +723,17 @@ TEST(ConfigResolved, SeedsAbove2To63AreExactIntegersInBothRecords) {
   EXPECT_TRUE(g.is_number_unsigned()) << g.dump();
   EXPECT_EQ(g.dump(), "18446744073709551615");
 }
+
+TEST(Config, InterceptorRulesAcrossKeysAreConfigErrorsNamingTheKeyTheUserSet) {
+  // planner::validate's rules used to surface at flight time, without a file,
+  // naming the partner key (exit 1).
+  EXPECT_EQ(errorOf([] { loadScenario("", {"planner.interceptor.capture_speed_mps=0.05"}); }),
+            "--set: planner.interceptor.capture_speed_mps: planner.interceptor.capture_speed_margin_mps must be below "
+            "capture_speed_mps (0.05), got 0.1");
+  EXPECT_EQ(errorOf([] { loadScenario("", {"planner.interceptor.final_view_slow=1.5"}); }),
+            "--set: planner.interceptor.final_view_slow: planner.interceptor.final_view_open must be 0 (off) or in "
+            "(final_view_slow, 2] = (1.5, 2], got 1.2");
+  EXPECT_EQ(errorOf([] { loadScenario("", {"planner.interceptor.final_commit_radius_m=0.5"}); }),
+            "--set: planner.interceptor.final_commit_radius_m: planner.interceptor.final_abort_radius_m must be >= "
+            "final_commit_radius_m (0.5), got 0.3");
+}
