@@ -261,3 +261,15 @@ TEST_F(Cli, ConfigWithBadInputExits2WithTheOneLineError) {
   EXPECT_EQ(c.code, 2) << c.out;
   EXPECT_EQ(c.out, "rmpcatch: --set: sim.timestep_s: must be in [1e-05, 0.01], got 1e-12\n");
 }
+
+TEST_F(Cli, ADuplicateKeyOrASecondDocumentInAScenarioExits2NamingTheLine) {
+  const std::string dup = write("dup.yaml", "scenario:\n  duration_s: 1\ntarget:\n  speed_mps: 1\n  speed_mps: 3\n");
+  CliRun r = rmpcatch("run " + dup + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.out, "rmpcatch: " + dup + ": line 5: target.speed_mps: duplicate key (first at line 4)\n");
+  const std::string two = write("two.yaml", "scenario:\n  duration_s: 1\n---\nscenario:\n  duration_s: 2\n");
+  r = rmpcatch("run " + two + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.out, "rmpcatch: " + two + ": line 3: a second YAML document ('---') is not allowed\n");
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+}
