@@ -4,6 +4,8 @@
 #include <mutex>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+
 #include "rmpcatch/common/resources.hpp"
 #include "rmpcatch/experiments/output.hpp"
 
@@ -43,8 +45,49 @@ bool parseDouble(const std::string& s, double& out) {
 
 }  // namespace
 
-ConfigNode::ConfigNode(YAML::Node node, std::string path, std::shared_ptr<const Origins> origins)
-    : node_(std::move(node)), path_(std::move(path)), origins_(std::move(origins)) {}
+ConfigNode::ConfigNode(YAML::Node node, std::string path, std::shared_ptr<const Origins> origins,
+                       std::shared_ptr<nlohmann::json> record)
+    : node_(std::move(node)), path_(std::move(path)), origins_(std::move(origins)), record_(std::move(record)) {}
+
+nlohmann::json* ConfigNode::slot(const std::string& key) const {
+  if (!record_) return nullptr;
+  // "a.b[2][0].c": names between dots, each followed by any [index].
+  const std::string full = keyPath(key);
+  nlohmann::json* cur = record_.get();
+  std::size_t i = 0;
+  while (i < full.size()) {
+    const std::size_t end = full.find_first_of(".[", i);
+    const std::string name = full.substr(i, end == std::string::npos ? std::string::npos : end - i);
+    if (!name.empty()) {
+      if (!cur->is_object()) *cur = nlohmann::json::object();
+      cur = &(*cur)[name];
+    }
+    i = end == std::string::npos ? full.size() : end;
+    while (i < full.size() && full[i] == '[') {
+      const std::size_t close = full.find(']', i);
+      if (close == std::string::npos) return nullptr;
+      const std::size_t index = std::stoul(full.substr(i + 1, close - i - 1));
+      if (!cur->is_array()) *cur = nlohmann::json::array();
+      while (cur->size() <= index) cur->push_back(nullptr);
+      cur = &(*cur)[index];
+      i = close + 1;
+    }
+    if (i < full.size() && full[i] == '.') ++i;
+  }
+  return cur;
+}
+
+void ConfigNode::record(const std::string& key, nlohmann::json value) const {
+  if (nlohmann::json* s = slot(key)) *s = std::move(value);
+}
+
+namespace {
+// A double for the record: JSON has no infinities, the YAML spelling keeps them.
+nlohmann::json recordDouble(double x) {
+  if (std::isfinite(x)) return x;
+  return std::isnan(x) ? nlohmann::json(".nan") : nlohmann::json(x > 0 ? ".inf" : "-.inf");
+}
+}  // namespace
 
 std::string ConfigNode::keyPath(const std::string& key) const { return join(path_, key); }
 
@@ -89,7 +132,7 @@ YAML::Node ConfigNode::required(const std::string& key) const {
 ConfigNode ConfigNode::child(const std::string& key) const {
   YAML::Node n = required(key);
   if (!n.IsMap()) fail(key, std::string("must be a map, got ") + typeName(n));
-  return ConfigNode(n, keyPath(key), origins_);
+  return ConfigNode(n, keyPath(key), origins_, record_);
 }
 
 double ConfigNode::getDouble(const std::string& key, Range r) const {
@@ -100,6 +143,7 @@ double ConfigNode::getDouble(const std::string& key, Range r) const {
                   (n.IsScalar() ? "'" + n.Scalar() + "'" : std::string(typeName(n))));
   }
   if (!r.contains(x)) fail(key, "must be in " + r.str() + ", got " + n.Scalar());
+  record(key, recordDouble(x));
   return x;
 }
 
@@ -112,6 +156,7 @@ int ConfigNode::getInt(const std::string& key, Range r) const {
                   (n.IsScalar() ? "'" + n.Scalar() + "'" : std::string(typeName(n))));
   }
   if (!r.contains(x)) fail(key, "must be in " + r.str() + ", got " + n.Scalar());
+  record(key, static_cast<int>(x));
   return static_cast<int>(x);
 }
 
@@ -131,6 +176,7 @@ std::uint64_t ConfigNode::getUint64(const std::string& key) const {
     }
   }
   if (!ok) fail(key, "must be an integer in [0, 18446744073709551615], got '" + s + "'");
+  record(key, v);
   return v;
 }
 
@@ -138,8 +184,14 @@ bool ConfigNode::getBool(const std::string& key) const {
   YAML::Node n = required(key);
   if (n.IsScalar()) {
     const std::string& s = n.Scalar();
-    if (s == "true" || s == "True" || s == "yes" || s == "on") return true;
-    if (s == "false" || s == "False" || s == "no" || s == "off") return false;
+    if (s == "true" || s == "True" || s == "yes" || s == "on") {
+      record(key, true);
+      return true;
+    }
+    if (s == "false" || s == "False" || s == "no" || s == "off") {
+      record(key, false);
+      return false;
+    }
   }
   fail(key, "must be true or false, got " +
                 (n.IsScalar() ? "'" + n.Scalar() + "'" : std::string(typeName(n))));
@@ -148,6 +200,7 @@ bool ConfigNode::getBool(const std::string& key) const {
 std::string ConfigNode::getString(const std::string& key) const {
   YAML::Node n = required(key);
   if (!n.IsScalar()) fail(key, std::string("must be a string, got ") + typeName(n));
+  record(key, n.Scalar());
   return n.Scalar();
 }
 
@@ -178,17 +231,21 @@ std::vector<double> ConfigNode::getDoubles(const std::string& key, Range r, std:
     if (!r.contains(x)) fail(k, "must be in " + r.str() + ", got " + n[i].Scalar());
     out.push_back(x);
   }
+  nlohmann::json list = nlohmann::json::array();
+  for (double x : out) list.push_back(recordDouble(x));
+  record(key, std::move(list));
   return out;
 }
 
 std::vector<ConfigNode> ConfigNode::getList(const std::string& key) const {
   YAML::Node n = required(key);
   if (!n.IsSequence()) fail(key, std::string("must be a list, got ") + typeName(n));
+  if (nlohmann::json* s = slot(key); s && !s->is_array()) *s = nlohmann::json::array();  // entries fill it
   std::vector<ConfigNode> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string k = key + "[" + std::to_string(i) + "]";
     if (!n[i].IsMap()) fail(k, std::string("must be a map, got ") + typeName(n[i]));
-    out.emplace_back(n[i], keyPath(k), origins_);
+    out.emplace_back(n[i], keyPath(k), origins_, record_);
   }
   return out;
 }
@@ -201,6 +258,7 @@ Vec3 ConfigNode::getVec3(const std::string& key, Range r) const {
 std::vector<Vec3> ConfigNode::getVec3List(const std::string& key, Range r) const {
   YAML::Node n = required(key);
   if (!n.IsSequence()) fail(key, "must be a list of [x, y, z], got " + std::string(typeName(n)));
+  if (nlohmann::json* s = slot(key); s && !s->is_array()) *s = nlohmann::json::array();
   std::vector<Vec3> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     // Each entry read as the key "KEY[i]" of a one-entry map, so that errors name
@@ -208,7 +266,7 @@ std::vector<Vec3> ConfigNode::getVec3List(const std::string& key, Range r) const
     YAML::Node wrap(YAML::NodeType::Map);
     const std::string k = key + "[" + std::to_string(i) + "]";
     wrap[k] = n[i];
-    const ConfigNode entry(wrap, path_, origins_);
+    const ConfigNode entry(wrap, path_, origins_, record_);
     if (!n[i].IsSequence()) entry.fail(k, "must be [x, y, z], got " + std::string(typeName(n[i])));
     out.push_back(entry.getVec3(k, r));
   }
@@ -229,10 +287,200 @@ void ConfigNode::checkKeys(const std::vector<std::string>& allowed) const {
   }
 }
 
+bool isValidName(const std::string& s) {
+  if (s.empty() || s.size() > 100 || s == "." || s == "..") return false;
+  for (char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                    c == '_' || c == '+' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+std::string quoteForMessage(const std::string& s) {
+  std::string out = "'";
+  for (std::size_t i = 0; i < s.size() && i < 40; ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      static const char* kHex = "0123456789abcdef";
+      out += std::string("\\x") + kHex[c >> 4] + kHex[c & 15];
+    }
+  }
+  out += "'";
+  if (s.size() > 40) out += "... (" + std::to_string(s.size()) + " characters)";
+  return out;
+}
+
+bool isDefaultOrigin(const std::string& origin) {
+  if (origin == "<defaults>") return true;
+  const std::string prefix = "config/", suffix = ".yaml";
+  return origin.size() > prefix.size() + suffix.size() && origin.compare(0, prefix.size(), prefix) == 0 &&
+         origin.compare(origin.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+         origin.find('/', prefix.size()) == std::string::npos;
+}
+
+void failAcross(std::initializer_list<KeyRef> keys, const std::string& message) {
+  std::vector<const KeyRef*> named;
+  for (const KeyRef& k : keys) {
+    if (!isDefaultOrigin(k.node->fileOf(k.key))) named.push_back(&k);
+  }
+  if (named.empty()) named.push_back(keys.begin());
+  std::string where;
+  for (const KeyRef* k : named) {
+    where += (where.empty() ? "" : " and ") + k->node->fileOf(k->key) + ": " + k->node->keyPath(k->key);
+  }
+  const bool first_alone = named.size() == 1 && named[0] == keys.begin();
+  throw ConfigError(where + ": " + (first_alone ? "" : keys.begin()->node->keyPath(keys.begin()->key) + " ") + message);
+}
+
 // ---------------------------------------------------------------------------
+
+namespace {
+
+// A streaming pass over the YAML events (no node tree is built) that refuses,
+// before yaml-cpp's tree would amplify them: too many nodes (an alias counts as
+// the nodes it stands for), too many entries in one list or map, too deep a
+// nesting, a key given twice in one map, and a second document.
+class YamlPrePass : public YAML::EventHandler {
+ public:
+  YamlPrePass(const std::string& origin, const std::string& base) : origin_(origin), base_(base) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) fail(mark, "", "a second YAML document ('---') is not allowed");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor, nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    beginChild(mark, nullptr);
+    add(mark, anchor < anchor_size_.size() ? anchor_size_[anchor] : 1);
+    endChild();
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& value) override {
+    leaf(mark, anchor, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(mark, anchor, false);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    open(mark, anchor, true);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Frame {
+    bool map = false;
+    bool expect_key = true;  // maps: the next node is a key
+    std::size_t entries = 0;
+    std::size_t first_node = 0;  // nodes_ before this collection (its anchor's size)
+    YAML::anchor_t anchor = 0;
+    std::string key;  // maps: the key whose value is being read
+    std::map<std::string, std::size_t> key_lines;
+  };
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& path, const std::string& message) const {
+    throw ConfigError(origin_ + ": line " + std::to_string(mark.line + 1) + ": " + (path.empty() ? "" : path + ": ") +
+                      message);
+  }
+  // The dotted key of the node being read (frames [0, upto)).
+  std::string path(std::size_t upto) const {
+    std::string p = base_;
+    for (std::size_t i = 0; i < upto && i < stack_.size(); ++i) {
+      const Frame& f = stack_[i];
+      if (f.map) {
+        p += (p.empty() ? "" : ".") + f.key;
+      } else if (f.entries > 0) {
+        p += "[" + std::to_string(f.entries - 1) + "]";
+      }
+    }
+    return p;
+  }
+  void add(const YAML::Mark& mark, std::size_t n) {
+    nodes_ += n;
+    if (nodes_ > kMaxYamlNodes) {
+      fail(mark, path(stack_.size()), "more than " + std::to_string(kMaxYamlNodes) + " YAML nodes in one input");
+    }
+  }
+  // A node starts in the current collection: count it; a scalar map key is
+  // checked against the keys before it.
+  void beginChild(const YAML::Mark& mark, const std::string* scalar) {
+    if (stack_.empty()) return;
+    Frame& f = stack_.back();
+    if (f.map && !f.expect_key) return;  // a value: its key was counted
+    if (++f.entries > kMaxYamlEntries) {
+      fail(mark, path(stack_.size() - 1), "more than " + std::to_string(kMaxYamlEntries) + " entries in one " +
+                                              (f.map ? "map" : "list"));
+    }
+    if (!f.map) return;
+    f.key = scalar ? *scalar : "?";
+    if (!scalar) return;
+    const auto [it, fresh] = f.key_lines.emplace(*scalar, mark.line + 1);
+    if (!fresh) fail(mark, path(stack_.size()), "duplicate key (first at line " + std::to_string(it->second) + ")");
+  }
+  // A node ended in the current collection: in a map, a key is followed by its value.
+  void endChild() {
+    if (!stack_.empty() && stack_.back().map) stack_.back().expect_key = !stack_.back().expect_key;
+  }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string* scalar) {
+    beginChild(mark, scalar);
+    add(mark, 1);
+    if (anchor != 0) setAnchor(anchor, 1);
+    endChild();
+  }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
+    beginChild(mark, nullptr);
+    if (stack_.size() >= kMaxYamlDepth) {
+      fail(mark, path(stack_.size()), "nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+    }
+    Frame f;
+    f.map = map;
+    f.first_node = nodes_;
+    f.anchor = anchor;
+    add(mark, 1);
+    stack_.push_back(std::move(f));
+  }
+  void close() {
+    if (stack_.empty()) return;
+    if (stack_.back().anchor != 0) setAnchor(stack_.back().anchor, nodes_ - stack_.back().first_node);
+    stack_.pop_back();
+    endChild();
+  }
+  void setAnchor(YAML::anchor_t anchor, std::size_t size) {
+    if (anchor_size_.size() <= anchor) anchor_size_.resize(anchor + 1, 1);
+    anchor_size_[anchor] = size;
+  }
+
+  const std::string& origin_;
+  const std::string& base_;
+  int documents_ = 0;
+  std::size_t nodes_ = 0;
+  std::vector<Frame> stack_;
+  std::vector<std::size_t> anchor_size_;
+};
+
+// Throws ConfigError for input beyond the limits (kMaxYaml*), a duplicate key or
+// a second document; YAML::Exception for a syntax error. `base` prefixes the
+// keys in messages (the dotted key of a --set value).
+void checkYaml(const std::string& text, const std::string& origin, const std::string& base) {
+  if (text.size() > kMaxYamlBytes) {
+    throw ConfigError(origin + ": " + std::to_string(text.size()) + " bytes of YAML; at most " +
+                      std::to_string(kMaxYamlBytes) + " (" + std::to_string(kMaxYamlBytes >> 20) + " MiB) allowed");
+  }
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  YamlPrePass pass(origin, base);
+  while (parser.HandleNextDocument(pass)) {
+  }
+}
+
+}  // namespace
 
 YAML::Node parseYaml(const std::string& text, const std::string& origin) {
   try {
+    checkYaml(text, origin, "");
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(origin + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
@@ -348,6 +596,7 @@ void Config::overlaySet(const std::string& assignment) {
   const std::string value = assignment.substr(eq + 1);
   YAML::Node v;
   try {
+    checkYaml(value, "--set", key);
     v = YAML::Load(value);
   } catch (const YAML::Exception& e) {
     throw ConfigError("--set: " + key + ": malformed value '" + value + "': " + e.msg);
@@ -375,7 +624,7 @@ void Config::overlayKey(const std::string& key, const YAML::Node& value, const s
   overlay(root, origin);
 }
 
-ConfigNode Config::root() const { return ConfigNode(tree_, "", origins_); }
+ConfigNode Config::root() const { return ConfigNode(tree_, "", origins_, record_); }
 
 Config Config::clone() const {
   Config c;

@@ -7,6 +7,7 @@
 #include "rmpcatch/experiments/load_perception.hpp"
 #include "rmpcatch/experiments/load_planner.hpp"
 #include "rmpcatch/experiments/recording.hpp"
+#include "rmpcatch/experiments/output.hpp"
 #include "rmpcatch/flight/clock.hpp"
 #include "rmpcatch/flight/pilot.hpp"
 
@@ -50,7 +51,34 @@ void loadEstimator(const ConfigNode& e, estimation::EstimatorParams& p) {
   p.noise.white_depth_fraction = e.getDouble("white_depth_fraction", Range::closed(0, 10));
 }
 
+// The `auto` values the flight resolves from its pilot (flight.cpp: the net rule
+// and catching need a pilot on the camera, collective_raise asks the pilot, the
+// estimator runs for pilots that read it or with decoys), recorded as used. A
+// pilot that cannot be built leaves them as given: the flight reports why.
+void recordPilotChoices(const ScenarioParams& s, const ConfigNode& root) {
+  std::unique_ptr<flight::Pilot> pilot;
+  try {
+    pilot = flight::makePilot(s);
+  } catch (const std::exception&) {
+    return;
+  }
+  const bool camera = pilot->usesCamera();
+  const bool net = s.outcome.catch_rule == flight::OutcomeParams::CatchRule::kNet && camera;
+  root.child("outcome").record("catch_rule", net ? "net" : "box");
+  using Raise = control::ControllerParams::CollectiveRaise;
+  const Raise raise = s.controller.collective_raise;
+  const bool allow = raise == Raise::kAuto ? !pilot->forbidsCollectiveRaise() : raise == Raise::kAllow;
+  root.child("controller").child("allocation").record("collective_raise", allow ? "allow" : "forbid");
+  const bool estimator = camera && (s.estimator_always || pilot->readsTargetEstimate() || s.decoys.count > 0);
+  root.child("estimator").record("run", estimator ? "on" : "off");
+}
+
 constexpr double kDeg = M_PI / 180.0;
+// The physics step: 10 us (100 kHz) to 10 ms. Below that a flight is billions
+// of silent steps (a hang), not a finer simulation.
+const Range kTimestep = Range::closed(1e-5, 0.01);
+// Replanning and log rates: 0.1 Hz to 1 kHz (each must divide the physics rate).
+const Range kRate = Range::closed(0.1, 1000.0);
 
 /// target.recorded.file: absolute; else relative to the working directory, else
 /// to the repository (first that exists).
@@ -103,23 +131,26 @@ void loadRecorded(const ConfigNode& r, bool used, sim::TargetPathParams& tp) {
 
 }  // namespace
 
-int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, const std::string& key) {
+int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, const std::string& key,
+                   const ConfigNode& sim) {
   const std::uint64_t n = flight::periodTicksOrZero(rate_hz, timestep_s);  // the flight's own rule
   if (n == 0) {
-    node.fail(key, "must divide the physics rate " + std::to_string(1.0 / timestep_s) + " Hz (1/sim.timestep_s), got " +
-                       std::to_string(rate_hz));
+    failAcross({{node, key}, {sim, "timestep_s"}}, "must divide the physics rate " + fmtDouble(1.0 / timestep_s) +
+                                                       " Hz (1/sim.timestep_s), got " + fmtDouble(rate_hz));
   }
   return static_cast<int>(n);
 }
 
 ScenarioParams loadScenario(const Config& config) {
   ScenarioParams s;
-  s.config = config.clone();
-  const ConfigNode root = config.root();
+  s.config = config.clone();  // a fresh resolved record, filled by the reads below
+  const ConfigNode root = s.config.root();
 
   const ConfigNode sc = root.child("scenario");
   s.name = sc.getString("name");
-  if (s.name.empty() || s.name.find('/') != std::string::npos) sc.fail("name", "must be a non-empty name without '/'");
+  if (!isValidName(s.name)) {
+    sc.fail("name", "must be 1 to 100 letters, digits, . _ + - (not . or ..), got " + quoteForMessage(s.name));
+  }
   s.seed = sc.getUint64("seed");
   s.duration_s = sc.getDouble("duration_s", Range{0.0, 3600.0, true, false});
 
@@ -146,7 +177,7 @@ ScenarioParams loadScenario(const Config& config) {
   s.hold_s = ca.getDouble("hold_s", Range::closed(0, 60));
   s.carrier_waypoints = ca.getVec3List("waypoints", Range::closed(-1e4, 1e4));
   if (s.pilot.kind == "waypoints" && s.carrier_waypoints.empty()) {
-    ca.fail("waypoints", "must list at least one [x, y, z] when pilot.kind is waypoints");
+    failAcross({{ca, "waypoints"}, {pi, "kind"}}, "must list at least one [x, y, z] when pilot.kind is waypoints");
   }
 
   const ConfigNode ve = root.child("vehicle");
@@ -164,6 +195,7 @@ ScenarioParams loadScenario(const Config& config) {
   const std::string aero = ve.getEnum("aerodynamics", {"auto", "on", "off"});
   const bool thesis_profile = root.child("planner").getEnum("profile", {"thesis", "interceptor"}) == "thesis";
   s.world.aero.enabled = aero == "on" || (aero == "auto" && !thesis_profile);
+  ve.record("aerodynamics", s.world.aero.enabled ? "on" : "off");
   s.world.aero.rotor_drag_coeff = ve.getDouble("rotor_drag_coeff", Range::closed(0, 1e-2));
   s.world.aero.thrust_coeff = ve.getDouble("thrust_coeff", Range::openClosed(0, 1e-3));
   s.world.aero.body_drag_coeff = ve.getVec3("body_drag_coeff", Range::closed(0, 10));
@@ -189,7 +221,9 @@ ScenarioParams loadScenario(const Config& config) {
   s.decoys.distance_min_m = dc.getDouble("distance_min_m", Range::closed(0, 100));
   s.decoys.distance_max_m = dc.getDouble("distance_max_m", Range::closed(0, 100));
   if (s.decoys.distance_max_m < s.decoys.distance_min_m) {
-    dc.fail("distance_max_m", "must be >= decoys.distance_min_m (" + std::to_string(s.decoys.distance_min_m) + ")");
+    failAcross({{dc, "distance_max_m"}, {dc, "distance_min_m"}},
+               "must be >= decoys.distance_min_m (" + fmtDouble(s.decoys.distance_min_m) + "), got " +
+                   fmtDouble(s.decoys.distance_max_m));
   }
   s.decoys.designation_std_m = dc.getDouble("designation_std_m", Range::closed(0, 100));
   s.decoys.designation_period_s = dc.getDouble("designation_period_s", Range::closed(0, 60));
@@ -225,7 +259,9 @@ ScenarioParams loadScenario(const Config& config) {
   s.target_distance_min_m = ta.getDouble("distance_min_m", Range{0.0, 100.0, true, false});
   s.target_distance_max_m = ta.getDouble("distance_max_m", Range{0.0, 100.0, true, false});
   if (s.target_distance_max_m < s.target_distance_min_m) {
-    ta.fail("distance_max_m", "must be >= target.distance_min_m (" + std::to_string(s.target_distance_min_m) + ")");
+    failAcross({{ta, "distance_max_m"}, {ta, "distance_min_m"}},
+               "must be >= target.distance_min_m (" + fmtDouble(s.target_distance_min_m) + "), got " +
+                   fmtDouble(s.target_distance_max_m));
   }
   s.target_pixel_error_px = ta.getDouble("pixel_error_px", Range::closed(0, 5000));
   s.target_position = ta.getVec3("position", Range::closed(-1e4, 1e4));
@@ -233,8 +269,10 @@ ScenarioParams loadScenario(const Config& config) {
   tp.phi_max_rad = ta.getDouble("phi_max_deg", Range::closed(-360, 720)) * kDeg;
   tp.theta_min_rad = ta.getDouble("theta_min_deg", Range::closed(0, 180)) * kDeg;
   tp.theta_max_rad = ta.getDouble("theta_max_deg", Range::closed(0, 180)) * kDeg;
-  if (tp.phi_max_rad < tp.phi_min_rad) ta.fail("phi_max_deg", "must be >= target.phi_min_deg");
-  if (tp.theta_max_rad < tp.theta_min_rad) ta.fail("theta_max_deg", "must be >= target.theta_min_deg");
+  if (tp.phi_max_rad < tp.phi_min_rad) failAcross({{ta, "phi_max_deg"}, {ta, "phi_min_deg"}}, "must be >= target.phi_min_deg");
+  if (tp.theta_max_rad < tp.theta_min_rad) {
+    failAcross({{ta, "theta_max_deg"}, {ta, "theta_min_deg"}}, "must be >= target.theta_min_deg");
+  }
   tp.random_step_s = ta.getDouble("random_step_s", Range{0.0, 10.0, true, false});
   tp.random_dphi_rad = ta.getDouble("random_dphi_deg", Range::closed(0, 180)) * kDeg;
   tp.random_dtheta_rad = ta.getDouble("random_dtheta_deg", Range::closed(0, 180)) * kDeg;
@@ -250,7 +288,7 @@ ScenarioParams loadScenario(const Config& config) {
                             w.getDouble("speed_mps", Range{0.0, 50.0, true, false})});
   }
   if (tp.kind == "scripted" && tp.waypoints.empty()) {
-    ta.fail("waypoints", "must list at least one {position, speed_mps} when target.path is scripted");
+    failAcross({{ta, "waypoints"}, {ta, "path"}}, "must list at least one {position, speed_mps} when target.path is scripted");
   }
   loadRecorded(ta.child("recorded"), tp.kind == "recorded", tp);
 
@@ -261,6 +299,7 @@ ScenarioParams loadScenario(const Config& config) {
   auto& tr = s.world.terrain;
   tr.type = te.getEnum("type", {"hill", "ridge", "flat"});
   if (s.world.scene == "flat") tr.type = "flat";  // the flat scene has no height field
+  te.record("type", tr.type);
   tr.peak_height_m = te.getDouble("peak_height_m", Range::closed(0, 500));
   tr.sigma_m = te.getDouble("sigma_m", Range{0.0, 1000.0, true, false});
   tr.center_x_m = te.getDouble("center_x_m", Range::closed(-1e4, 1e4));
@@ -269,16 +308,16 @@ ScenarioParams loadScenario(const Config& config) {
   tr.grid_points = te.getInt("grid_points", Range::closed(3, 1001));
 
   const ConfigNode si = root.child("sim");
-  s.world.timestep_s = si.getDouble("timestep_s", Range{0.0, 0.01, true, false});
+  s.world.timestep_s = si.getDouble("timestep_s", kTimestep);
   try {
     flight::ticksPerSecond(s.world.timestep_s);
   } catch (const std::invalid_argument& e) {
     si.fail("timestep_s", e.what());
   }
-  s.planner_rate_hz = si.getDouble("planner_rate_hz", Range{0.0, 1000.0, true, false});
-  s.log_rate_hz = si.getDouble("log_rate_hz", Range{0.0, 1000.0, true, false});
-  stepsPerPeriod(s.planner_rate_hz, s.world.timestep_s, si, "planner_rate_hz");
-  stepsPerPeriod(s.log_rate_hz, s.world.timestep_s, si, "log_rate_hz");
+  s.planner_rate_hz = si.getDouble("planner_rate_hz", kRate);
+  s.log_rate_hz = si.getDouble("log_rate_hz", kRate);
+  stepsPerPeriod(s.planner_rate_hz, s.world.timestep_s, si, "planner_rate_hz", si);
+  stepsPerPeriod(s.log_rate_hz, s.world.timestep_s, si, "log_rate_hz", si);
 
   const ConfigNode oc = root.child("outcome");
   const std::string rule = oc.getEnum("catch_rule", {"auto", "box", "net"});
@@ -292,7 +331,7 @@ ScenarioParams loadScenario(const Config& config) {
   s.outcome.max_speed_mps = oc.getDouble("max_speed_mps", Range{0.0, 1e4, true, false});
 
   s.controller = loadControllerParams(root.child("controller"));
-  stepsPerPeriod(s.controller.rate_hz, s.world.timestep_s, root.child("controller"), "rate_hz");
+  stepsPerPeriod(s.controller.rate_hz, s.world.timestep_s, root.child("controller"), "rate_hz", si);
 
   s.planner = loadPlannerParams(root.child("planner"));
   s.catch_enabled = s.planner.catching_enabled;
@@ -301,12 +340,14 @@ ScenarioParams loadScenario(const Config& config) {
   const ConfigNode pl = root.child("planner");
   if (pl.fileOf("target_speed_mps") == "config/planner.yaml") {
     s.planner.target_speed_mps = tp.kind == "stationary" ? 0.0 : tp.speed_mps;
+    pl.record("target_speed_mps", s.planner.target_speed_mps);
   }
 
   s.perception = loadPerception(root, thesis_profile);
   loadEstimator(root.child("estimator"), s.estimator);
   s.estimator_always = root.child("estimator").getEnum("run", {"auto", "always"}) == "always";
   s.world.camera_fovy_deg = s.perception.fovyDeg();
+  recordPilotChoices(s, root);
   return s;
 }
 

@@ -6,6 +6,8 @@
 #include "sim/small_stack_scene.hpp"
 #include <sys/wait.h>
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -94,7 +96,7 @@ TEST_F(Cli, OutOfRangeExits2NamingRange) {
   const CliRun r = rmpcatch("run " + kHover + " --set sim.timestep_s=-0.001 --out " + (dir_ / "o").string());
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_EQ(lines(r.out), 1) << r.out;
-  EXPECT_NE(r.out.find("sim.timestep_s: must be in (0, 0.01], got -0.001"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sim.timestep_s: must be in [1e-05, 0.01], got -0.001"), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, ThrustLimitBelowTheAirframesWeightExits2NamingFileKeyAndRange) {
@@ -199,4 +201,78 @@ TEST_F(Cli, MissingFfmpegIsAClearErrorAndTheFlightResultIsStillWritten) {
   EXPECT_NE(summary.find("\"outcome\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"video_error\""), std::string::npos) << summary;
   EXPECT_FALSE(fs::exists(dir_ / "o" / "camera.mp4")) << "a failed video is not kept";
+}
+
+TEST_F(Cli, AScenarioNameTooLongForAFolderExits2BeforeFlying) {
+  const CliRun r = rmpcatch("run " + kHover + " --set scenario.name=" + std::string(300, 'a'));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("--set: scenario.name: must be 1 to 100 letters, digits, . _ + - (not . or ..), got 'aaaa"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST_F(Cli, SummaryConfigIsTheResolvedTypedConfigurationAndConfigGivenTheTreeAsWritten) {
+  const CliRun r = rmpcatch("run " + kHover + " --set scenario.duration_s=0.2 --set odometry.noise=yes" +
+                            " --seed 18446744073709551615 --out " + (dir_ / "o").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(read(dir_ / "o" / "summary.json"));
+  const nlohmann::json& c = j["config"];
+  const nlohmann::json& g = j["config_given"];
+  EXPECT_EQ(g["vehicle"]["aerodynamics"], "auto");
+  EXPECT_TRUE(c["vehicle"]["aerodynamics"] == "on" || c["vehicle"]["aerodynamics"] == "off") << c["vehicle"];
+  EXPECT_EQ(g["outcome"]["catch_rule"], "auto");
+  EXPECT_EQ(c["outcome"]["catch_rule"], "box");  // hover flies without the camera: no net rule
+  EXPECT_EQ(c["odometry"]["noise"], true);
+  EXPECT_EQ(g["odometry"]["noise"], "yes");
+  for (const nlohmann::json* seed : {&c["scenario"]["seed"], &g["scenario"]["seed"], &j["seed"]}) {
+    EXPECT_TRUE(seed->is_number_unsigned()) << seed->dump();
+    EXPECT_EQ(seed->dump(), "18446744073709551615");
+  }
+}
+
+TEST_F(Cli, ConfigPrintsWhatRunWouldFlyWithoutFlying) {
+  const std::string args = kHover + " --set target.speed_mps=3 --set odometry.noise=yes --seed 18446744073709551615";
+  const CliRun c = rmpcatch("config " + args);
+  ASSERT_EQ(c.code, 0) << c.out;
+  const nlohmann::json j = nlohmann::json::parse(c.out);
+  EXPECT_EQ(j["target"]["speed_mps"], 3.0);
+  EXPECT_EQ(j["odometry"]["noise"], true);
+  EXPECT_EQ(j["scenario"]["seed"].dump(), "18446744073709551615");
+  EXPECT_EQ(j["outcome"]["catch_rule"], "box");
+  EXPECT_EQ(c.out.find("\"auto\""), std::string::npos) << c.out;
+  // The very configuration the flight records.
+  const CliRun r = rmpcatch("run " + args + " --set scenario.duration_s=0.2 --out " + (dir_ / "o").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  nlohmann::json flown = nlohmann::json::parse(read(dir_ / "o" / "summary.json"))["config"];
+  flown["scenario"]["duration_s"] = j["scenario"]["duration_s"];  // the one key set differently
+  EXPECT_EQ(flown, j);
+}
+
+TEST_F(Cli, ConfigOriginNamesTheFileEachValueCameFrom) {
+  const CliRun c = rmpcatch("config " + kHover + " --set target.speed_mps=3 --origin");
+  ASSERT_EQ(c.code, 0) << c.out;
+  for (const std::string& line : {"scenario.name: \"hover\"  # " + kHover, std::string("target.speed_mps: 3.0  # --set"),
+                                  std::string("sim.timestep_s: 0.002  # <defaults> config/sim.yaml"),
+                                  std::string("outcome.catch_rule: \"box\"  # <defaults> config/sim.yaml (auto)")}) {
+    EXPECT_NE(c.out.find("\n" + line + "\n"), std::string::npos) << line << "\n" << c.out;
+  }
+}
+
+TEST_F(Cli, ConfigWithBadInputExits2WithTheOneLineError) {
+  const CliRun c = rmpcatch("config " + kHover + " --set sim.timestep_s=1e-12");
+  EXPECT_EQ(c.code, 2) << c.out;
+  EXPECT_EQ(c.out, "rmpcatch: --set: sim.timestep_s: must be in [1e-05, 0.01], got 1e-12\n");
+}
+
+TEST_F(Cli, ADuplicateKeyOrASecondDocumentInAScenarioExits2NamingTheLine) {
+  const std::string dup = write("dup.yaml", "scenario:\n  duration_s: 1\ntarget:\n  speed_mps: 1\n  speed_mps: 3\n");
+  CliRun r = rmpcatch("run " + dup + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.out, "rmpcatch: " + dup + ": line 5: target.speed_mps: duplicate key (first at line 4)\n");
+  const std::string two = write("two.yaml", "scenario:\n  duration_s: 1\n---\nscenario:\n  duration_s: 2\n");
+  r = rmpcatch("run " + two + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.out, "rmpcatch: " + two + ": line 3: a second YAML document ('---') is not allowed\n");
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
 }

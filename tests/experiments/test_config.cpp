@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "rmpcatch/experiments/config.hpp"
+#include "rmpcatch/experiments/output.hpp"
 #include "rmpcatch/experiments/scenario.hpp"
 
 using namespace rmpcatch;
@@ -60,14 +61,14 @@ TEST(Config, WrongTypeIsRejected) {
   Config c = Config::defaults();
   c.overlayText("sim:\n  timestep_s: fast\n", "t.yaml");
   const std::string e = errorOf([&] { loadScenario(c); });
-  EXPECT_NE(e.find("t.yaml: sim.timestep_s: must be a number in (0, 0.01], got 'fast'"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.yaml: sim.timestep_s: must be a number in [1e-05, 0.01], got 'fast'"), std::string::npos) << e;
 }
 
 TEST(Config, NonPositiveTimestepIsRejected) {
   Config c = Config::defaults();
   c.overlaySet("sim.timestep_s=0");
   const std::string e = errorOf([&] { loadScenario(c); });
-  EXPECT_NE(e.find("sim.timestep_s: must be in (0, 0.01]"), std::string::npos) << e;
+  EXPECT_NE(e.find("sim.timestep_s: must be in [1e-05, 0.01]"), std::string::npos) << e;
   EXPECT_NE(e.find("--set"), std::string::npos) << e;
 }
 
@@ -443,4 +444,296 @@ TEST(Config, EstimatorKeysDefaultToTheEstimatorsOwnDefaultsAndAreChecked) {
                       "initial_probability: 0}]"});
   });
   EXPECT_NE(e.find("initial_probability"), std::string::npos) << e;
+}
+
+// --- rules across keys name the key the user set (issue 21) -----------------
+
+TEST(Config, CrossKeyErrorNamesTheTimestepTheUserSetNotTheDefaultRate) {
+  Config c = Config::defaults();
+  c.overlayText("sim:\n  timestep_s: 0.004\n", "my.yaml");  // 250 Hz: the default 100 Hz log rate does not divide it
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e.rfind("my.yaml: sim.timestep_s: sim.log_rate_hz must divide the physics rate 250 Hz", 0), 0u) << e;
+}
+
+TEST(Config, CrossKeyErrorNamesTheFocalLengthTheUserSet) {
+  Config c = Config::defaults();
+  c.overlayText("camera:\n  fx_px: 1000\n", "my.yaml");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e.rfind("my.yaml: camera.fx_px: camera.fy_px ", 0), 0u) << e;
+  EXPECT_NE(e.find("must equal fy"), std::string::npos) << e;
+}
+
+TEST(Config, CrossKeyErrorNamesBothKeysWithTheirFilesWhenTheUserSetBoth) {
+  Config c = Config::defaults();
+  c.overlayText("decoys:\n  distance_min_m: 9\n", "my.yaml");
+  c.overlaySet("decoys.distance_max_m=3");
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e, "--set: decoys.distance_max_m and my.yaml: decoys.distance_min_m: decoys.distance_max_m must be >= "
+               "decoys.distance_min_m (9), got 3");
+}
+
+TEST(Config, CrossKeyErrorWithADefaultPartnerNamesOnlyTheUsersKey) {
+  Config c = Config::defaults();
+  c.overlayText("controller:\n  thrust:\n    min_fraction: 0.99\n", "my.yaml");  // above the default max_fraction
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e.rfind("my.yaml: controller.thrust.min_fraction: controller.thrust.max_fraction must be in (0.99, 1]", 0), 0u)
+      << e;
+  c = Config::defaults();
+  c.overlayText("planner:\n  switches:\n    recover_distance_enter_m: 0.5\n", "my.yaml");
+  const std::string e2 = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e2.rfind("my.yaml: planner.switches.recover_distance_enter_m: planner.switches.recover_distance_exit_m ", 0), 0u)
+      << e2;
+}
+
+TEST(Config, CrossKeyErrorWithNothingSetByTheUserNamesTheFirstKeyInItsDefaultFile) {
+  Config c = Config::defaults();
+  c.overlayText("sim:\n  planner_rate_hz: 30\n", "config/sim.yaml");  // as if the default were 30 Hz
+  const std::string e = errorOf([&] { loadScenario(c); });
+  EXPECT_EQ(e, "config/sim.yaml: sim.planner_rate_hz: must divide the physics rate 500 Hz (1/sim.timestep_s), got 30");
+}
+
+// --- physical bounds (issue 21) ---------------------------------------------
+
+TEST(Config, TimestepHasAPhysicalLowerBoundOf10Microseconds) {
+  Config c = Config::defaults();
+  c.overlaySet("sim.timestep_s=1e-12");  // ~10^12 silent steps before
+  EXPECT_EQ(errorOf([&] { loadScenario(c); }), "--set: sim.timestep_s: must be in [1e-05, 0.01], got 1e-12");
+  c = Config::defaults();
+  c.overlaySet("sim.timestep_s=1e-5");
+  EXPECT_EQ(loadScenario(c).world.timestep_s, 1e-5);  // the bound itself is valid
+}
+
+TEST(Config, TinyValuesAreRejectedByTheirOwnRangeWithCompactNumbers) {
+  for (const char* key : {"sim.timestep_s", "sim.planner_rate_hz", "sim.log_rate_hz", "controller.rate_hz",
+                          "camera.rate_hz", "video.fps"}) {
+    Config c = Config::defaults();
+    c.overlaySet(std::string(key) + "=1e-300");
+    const std::string e = errorOf([&] { loadScenario(c); });
+    EXPECT_EQ(e.rfind(std::string("--set: ") + key + ": must be in [", 0), 0u) << e;
+    EXPECT_LT(e.size(), 120u) << e;
+  }
+}
+
+// --- YAML limits, duplicate keys, one document (issue 21) --------------------
+
+TEST(ConfigYaml, ADuplicateKeyIsRefusedNamingTheLineTheKeyAndTheFirstLine) {
+  Config c = Config::defaults();
+  const std::string e =
+      errorOf([&] { c.overlayText("target:\n  speed_mps: 3\n  path: linear\n  speed_mps: 4\n", "my.yaml"); });
+  EXPECT_EQ(e, "my.yaml: line 4: target.speed_mps: duplicate key (first at line 2)");
+  // Inside a list entry, and in flow style.
+  EXPECT_EQ(errorOf([] { parseYaml("a:\n  - {x: 1, y: 2}\n  - {x: 1, x: 2}\n", "f.yaml"); }),
+            "f.yaml: line 3: a[1].x: duplicate key (first at line 3)");
+  // The same key in two different maps is fine.
+  EXPECT_NO_THROW(parseYaml("a: {x: 1}\nb: {x: 1}\n", "f.yaml"));
+}
+
+TEST(ConfigYaml, ASecondYamlDocumentIsRefused) {
+  Config c = Config::defaults();
+  const std::string e =
+      errorOf([&] { c.overlayText("target:\n  speed_mps: 3\n---\ntarget:\n  speed_mps: 4\n", "my.yaml"); });
+  EXPECT_EQ(e, "my.yaml: line 3: a second YAML document ('---') is not allowed");
+  EXPECT_NO_THROW(parseYaml("---\na: 1\n...\n", "f.yaml"));  // one explicit document is fine
+  EXPECT_TRUE(parseYaml("# only a comment\n", "f.yaml").IsNull());
+}
+
+TEST(ConfigYaml, AListLongerThanTheEntryLimitIsRefusedNamingItsKey) {
+  std::string text = "target:\n  waypoints: [";
+  for (std::size_t i = 0; i <= kMaxYamlEntries; ++i) text += "1, ";
+  text += "1]\n";
+  Config c = Config::defaults();
+  EXPECT_EQ(errorOf([&] { c.overlayText(text, "my.yaml"); }),
+            "my.yaml: line 2: target.waypoints: more than 10000 entries in one list");
+}
+
+TEST(ConfigYaml, AMapWithMoreKeysThanTheEntryLimitIsRefused) {
+  std::string text = "target:\n";
+  for (std::size_t i = 0; i <= kMaxYamlEntries; ++i) text += "  k" + std::to_string(i) + ": 1\n";
+  EXPECT_EQ(errorOf([&] { parseYaml(text, "my.yaml"); }), "my.yaml: line 10002: target: more than 10000 entries in one map");
+}
+
+TEST(ConfigYaml, MoreNodesThanTheLimitAreRefusedEvenWhenEachListIsShort) {
+  std::string text = "a:\n";
+  for (int l = 0; l < 20; ++l) {
+    text += "  - [";
+    for (int i = 0; i < 6000; ++i) text += "1,";
+    text += "1]\n";
+  }
+  const std::string e = errorOf([&] { parseYaml(text, "my.yaml"); });
+  EXPECT_NE(e.find("my.yaml: line 18: a[16][3964]: more than 100000 YAML nodes in one input"), std::string::npos) << e;
+}
+
+TEST(ConfigYaml, AnAliasCountsAsTheNodesItStandsFor) {
+  // "Billion laughs": 7 levels of 10 aliases each are 10^7 nodes once expanded (the
+  // overlay clones the tree), in 300 bytes of text.
+  std::string text = "l0: &l0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int l = 1; l <= 7; ++l) {
+    const std::string prev = "*l" + std::to_string(l - 1);
+    text += "l" + std::to_string(l) + ": &l" + std::to_string(l) + " [";
+    for (int i = 0; i < 10; ++i) text += prev + (i < 9 ? ", " : "]\n");
+  }
+  const std::string e = errorOf([&] { parseYaml(text, "my.yaml"); });
+  EXPECT_NE(e.find("more than 100000 YAML nodes"), std::string::npos) << e;
+  EXPECT_NO_THROW(parseYaml("a: &x [1, 2]\nb: *x\n", "f.yaml"));  // a small alias is fine
+}
+
+TEST(ConfigYaml, NestingDeeperThanTheLimitIsRefused) {
+  const std::string text = "a: " + std::string(40, '[') + std::string(40, ']') + "\n";
+  EXPECT_EQ(errorOf([&] { parseYaml(text, "my.yaml"); }), "my.yaml: line 1: a[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]: nested deeper than 32 levels");
+}
+
+TEST(ConfigYaml, InputLargerThan16MiBIsRefusedBeforeParsing) {
+  const std::string text = "# " + std::string(kMaxYamlBytes, 'x') + "\n";
+  EXPECT_EQ(errorOf([&] { parseYaml(text, "big.yaml"); }),
+            "big.yaml: " + std::to_string(text.size()) + " bytes of YAML; at most 16777216 (16 MiB) allowed");
+}
+
+TEST(ConfigYaml, SetValuesGoThroughTheSameLimits) {
+  std::string list = "[";
+  for (std::size_t i = 0; i <= kMaxYamlEntries; ++i) list += "[1,2,3],";
+  list += "[1,2,3]]";
+  Config c = Config::defaults();
+  EXPECT_EQ(errorOf([&] { c.overlaySet("carrier.waypoints=" + list); }),
+            "--set: line 1: carrier.waypoints: more than 10000 entries in one list");
+  EXPECT_EQ(errorOf([&] { c.overlaySet("carrier.start={x: 1, x: 2}"); }),
+            "--set: line 1: carrier.start.x: duplicate key (first at line 1)");
+}
+
+// --- scenario.name (issue 21) ------------------------------------------------
+
+TEST(ConfigName, ScenarioNameIsOneTo100LettersDigitsDotUnderscorePlusMinus) {
+  auto nameError = [](const std::string& yaml_value) {
+    Config c = Config::defaults();
+    c.overlayText("scenario:\n  name: " + yaml_value + "\n", "my.yaml");
+    return errorOf([&] { loadScenario(c); });
+  };
+  const std::string prefix = "my.yaml: scenario.name: must be 1 to 100 letters, digits, . _ + - (not . or ..), got ";
+  EXPECT_EQ(nameError(std::string(300, 'a')), prefix + "'" + std::string(40, 'a') + "'... (300 characters)");
+  EXPECT_EQ(nameError("\"a\\0b\""), prefix + "'a\\x00b'");  // a NUL cut the folder name short
+  EXPECT_EQ(nameError("'..'"), prefix + "'..'");
+  EXPECT_EQ(nameError("'.'"), prefix + "'.'");
+  EXPECT_EQ(nameError("a/b"), prefix + "'a/b'");
+  EXPECT_EQ(nameError("''"), prefix + "''");
+  EXPECT_EQ(nameError("x_1.2+3-4"), "");
+  EXPECT_EQ(nameError(std::string(100, 'b')), "");
+}
+
+TEST(ConfigName, CampaignAndCellNamesFollowTheSameRule) {
+  EXPECT_TRUE(isValidName("lin2_decoys3_interceptor"));
+  EXPECT_FALSE(isValidName(std::string(101, 'c')));
+  EXPECT_FALSE(isValidName(".."));
+  EXPECT_FALSE(isValidName(std::string("a\0b", 3)));
+}
+
+// --- the resolved, typed record (issue 21) -------------------------------------
+
+namespace {
+// Dotted paths of every leaf of a JSON document ("a.b[2]").
+void leaves(const nlohmann::json& j, const std::string& path, std::vector<std::string>& out) {
+  if (j.is_object() && !j.empty()) {
+    for (auto it = j.begin(); it != j.end(); ++it) leaves(it.value(), path.empty() ? it.key() : path + "." + it.key(), out);
+  } else {
+    out.push_back(path);
+  }
+}
+const nlohmann::json* at(const nlohmann::json& j, const std::string& dotted) {
+  const nlohmann::json* cur = &j;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = dotted.find('.', start);
+    const std::string part = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!cur->is_object() || !cur->contains(part)) return nullptr;
+    cur = &(*cur)[part];
+    if (dot == std::string::npos) return cur;
+    start = dot + 1;
+  }
+}
+bool hasAuto(const nlohmann::json& j) {
+  if (j.is_string()) return j == "auto";
+  if (!j.is_structured()) return false;  // (a number iterates as itself)
+  for (const auto& x : j) {
+    if (hasAuto(x)) return true;
+  }
+  return false;
+}
+}  // namespace
+
+TEST(ConfigResolved, TheResolvedRecordHasEveryKeyOfTheTreeAndNoAuto) {
+  for (const char* profile : {"thesis", "interceptor"}) {
+    Config c = Config::defaults();
+    c.overlaySet(std::string("planner.profile=") + profile);
+    const ScenarioParams s = loadScenario(c);
+    std::vector<std::string> keys;
+    leaves(yamlToJson(s.config.tree()), "", keys);
+    ASSERT_GT(keys.size(), 250u);
+    for (const std::string& k : keys) EXPECT_NE(at(s.config.resolved(), k), nullptr) << k << " (" << profile << ")";
+    EXPECT_FALSE(hasAuto(s.config.resolved())) << s.config.resolved().dump();
+    EXPECT_TRUE(hasAuto(yamlToJson(s.config.tree())));  // as given, the defaults say auto
+  }
+}
+
+TEST(ConfigResolved, EachAutoIsReplacedByWhatTheFlightUses) {
+  auto resolved = [](const std::vector<std::string>& sets) { return loadScenario("", sets).config.resolved(); };
+  const nlohmann::json t = resolved({"planner.profile=thesis"});
+  EXPECT_EQ(t["outcome"]["catch_rule"], "box");
+  EXPECT_EQ(t["vehicle"]["aerodynamics"], "off");
+  EXPECT_EQ(t["detector"]["border_blobs"], "keep");
+  EXPECT_EQ(t["controller"]["allocation"]["collective_raise"], "allow");
+  EXPECT_EQ(t["estimator"]["run"], "off");  // the thesis planner flies on detections
+  const nlohmann::json i = resolved({"planner.profile=interceptor"});
+  EXPECT_EQ(i["outcome"]["catch_rule"], "net");
+  EXPECT_EQ(i["vehicle"]["aerodynamics"], "on");
+  EXPECT_EQ(i["detector"]["border_blobs"], "drop");
+  EXPECT_EQ(i["controller"]["allocation"]["collective_raise"], "forbid");
+  EXPECT_EQ(i["estimator"]["run"], "on");
+  // A pilot without the camera: no net rule (the target is intangible), no estimator.
+  const nlohmann::json h = resolved({"planner.profile=interceptor", "pilot.kind=hover"});
+  EXPECT_EQ(h["outcome"]["catch_rule"], "box");
+  EXPECT_EQ(h["estimator"]["run"], "off");
+  EXPECT_EQ(h["controller"]["allocation"]["collective_raise"], "allow");
+  // What the user set explicitly is recorded as set.
+  EXPECT_EQ(resolved({"controller.allocation.collective_raise=forbid", "planner.profile=thesis"})["controller"]
+                    ["allocation"]["collective_raise"],
+            "forbid");
+  // A derived value is recorded as used: the damping column follows the target speed.
+  EXPECT_EQ(resolved({"target.speed_mps=3"})["planner"]["target_speed_mps"], 3.0);
+}
+
+TEST(ConfigResolved, ValuesAreStoredInTheirDeclaredTypeNotTheirSpelling) {
+  const ScenarioParams s = loadScenario("", {"odometry.noise=yes", "target.speed_mps=\"0.5\"", "decoys.count=2.0"});
+  const nlohmann::json& r = s.config.resolved();
+  EXPECT_TRUE(r["odometry"]["noise"].is_boolean() && r["odometry"]["noise"].get<bool>());
+  EXPECT_TRUE(r["target"]["speed_mps"].is_number_float());
+  EXPECT_EQ(r["target"]["speed_mps"], 0.5);
+  EXPECT_TRUE(r["decoys"]["count"].is_number_integer());
+  EXPECT_EQ(r["decoys"]["count"], 2);
+  EXPECT_TRUE(r["carrier"]["start"].is_array() && r["carrier"]["start"][2].is_number_float());
+  const nlohmann::json given = yamlToJson(s.config.tree());
+  EXPECT_EQ(given["odometry"]["noise"], "yes");  // as written
+  EXPECT_EQ(given["target"]["speed_mps"], "0.5");
+}
+
+TEST(ConfigResolved, SeedsAbove2To63AreExactIntegersInBothRecords) {
+  const ScenarioParams s = loadScenario("", {"scenario.seed=18446744073709551615"});
+  EXPECT_EQ(s.seed, 18446744073709551615ull);
+  const nlohmann::json& r = s.config.resolved()["scenario"]["seed"];
+  EXPECT_TRUE(r.is_number_unsigned());
+  EXPECT_EQ(r.get<std::uint64_t>(), 18446744073709551615ull);
+  const nlohmann::json g = yamlToJson(s.config.tree())["scenario"]["seed"];
+  EXPECT_TRUE(g.is_number_unsigned()) << g.dump();
+  EXPECT_EQ(g.dump(), "18446744073709551615");
+}
+
+TEST(Config, InterceptorRulesAcrossKeysAreConfigErrorsNamingTheKeyTheUserSet) {
+  // planner::validate's rules used to surface at flight time, without a file,
+  // naming the partner key (exit 1).
+  EXPECT_EQ(errorOf([] { loadScenario("", {"planner.interceptor.capture_speed_mps=0.05"}); }),
+            "--set: planner.interceptor.capture_speed_mps: planner.interceptor.capture_speed_margin_mps must be below "
+            "capture_speed_mps (0.05), got 0.1");
+  EXPECT_EQ(errorOf([] { loadScenario("", {"planner.interceptor.final_view_slow=1.5"}); }),
+            "--set: planner.interceptor.final_view_slow: planner.interceptor.final_view_open must be 0 (off) or in "
+            "(final_view_slow, 2] = (1.5, 2], got 1.2");
+  EXPECT_EQ(errorOf([] { loadScenario("", {"planner.interceptor.final_commit_radius_m=0.5"}); }),
+            "--set: planner.interceptor.final_commit_radius_m: planner.interceptor.final_abort_radius_m must be >= "
+            "final_commit_radius_m (0.5), got 0.3");
 }
