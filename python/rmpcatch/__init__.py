@@ -135,8 +135,10 @@ def campaign(file, out=None, jobs=None, overrides=None, resume=False, progress=N
     if progress is not None and not callable(progress):
         raise TypeError(f"progress: expected a callable progress(p, final) or None, got {progress!r}")
     path = os.fspath(file)
-    if not os.path.isfile(path):
+    if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: no such campaign file")
+    # Anything else that is not a regular file (a directory, a FIFO) is the
+    # loader's ConfigError "FILE: not a file (a directory)", as for run().
     r = _core.campaign(path, _path(out), jobs, set_args(overrides), bool(resume), progress, bool(plots),
                        float(progress_period_s))
     if r["failed"]:
@@ -164,6 +166,8 @@ def report(dirs, out=None, notes=None):
             raise FileNotFoundError(f"{d}: no such campaign results folder")
     if notes is not None and not os.path.isfile(os.fspath(notes)):
         raise FileNotFoundError(f"{os.fspath(notes)}: no such notes file")
+    if out is not None and not os.fspath(out):
+        raise ConfigError("out: an empty path ('') is not a file or folder (None writes nothing)")
     return _core.report(dirs, _path(out), _path(notes))
 
 

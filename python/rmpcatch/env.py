@@ -175,7 +175,7 @@ class CatchEnv(_CoreReadouts, _Base):
 
     def __init__(self, scenario=None, overrides=None, action_rate_hz=50, action="acceleration", max_episode_s=None):
         sets = _sets(overrides, action_rate_hz, action)
-        self._core = _core.Env(os.fspath(scenario) if scenario is not None else "", sets, _limit(max_episode_s), action)
+        self._core = _core.Env(os.fspath(scenario) if scenario is not None else None, sets, _limit(max_episode_s), action)
         self.action = action
         self.action_space, self.observation_space = _spaces_of(self._core)
         self.action_rate_hz = float(action_rate_hz)
@@ -238,7 +238,7 @@ class VecCatchEnv(_CoreReadouts):
         if isinstance(threads, bool) or not isinstance(threads, numbers.Integral) or not 1 <= threads <= 256:
             raise ValueError(f"threads: must be an integer in [1, 256], got {threads!r}")
         sets = _sets(overrides, action_rate_hz, action)
-        self._core = _core.VecEnv(int(n), int(threads), os.fspath(scenario) if scenario is not None else "", sets,
+        self._core = _core.VecEnv(int(n), int(threads), os.fspath(scenario) if scenario is not None else None, sets,
                                   _limit(max_episode_s), action)
         self.action = action
         self.num_envs = int(n)

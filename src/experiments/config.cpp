@@ -1,6 +1,12 @@
 #include "rmpcatch/experiments/config.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <mutex>
 #include <sstream>
 
@@ -241,8 +247,41 @@ YAML::Node parseYaml(const std::string& text, const std::string& origin) {
 }
 
 std::string readConfigFile(const std::string& file) {
+  // Opened first, then checked on the open descriptor (no window in which the
+  // path could change), without blocking: a FIFO would otherwise wait for a
+  // writer. Only a regular file is configuration; a directory would read as
+  // empty text, i.e. silently the embedded defaults.
+  const std::string name = file.empty() ? "''" : file;
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw ConfigError(name + ": cannot open file (" + std::strerror(errno) + ")");
+  struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw ConfigError(name + ": cannot open file (" + std::strerror(errno) + ")");
+  if (!S_ISREG(st.st_mode)) {
+    const char* what = S_ISDIR(st.st_mode)    ? "a directory"
+                       : S_ISFIFO(st.st_mode) ? "a FIFO"
+                       : S_ISSOCK(st.st_mode) ? "a socket"
+                       : S_ISCHR(st.st_mode)  ? "a character device"
+                       : S_ISBLK(st.st_mode)  ? "a block device"
+                                              : "not a regular file";
+    throw ConfigError(name + ": not a file (" + what + ")");
+  }
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags >= 0) ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
   std::string text;
-  if (!readWholeFile(file, text)) throw ConfigError(file + ": cannot open file");
+  char buf[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n == 0) break;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw ConfigError(name + ": cannot read file (" + std::strerror(errno) + ")");
+    }
+    text.append(buf, static_cast<std::size_t>(n));
+  }
   return text;
 }
 

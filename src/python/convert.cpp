@@ -8,7 +8,20 @@
 #include <stdexcept>
 #include <vector>
 
+#include "rmpcatch/experiments/config.hpp"
+
 namespace rmpcatch::python {
+
+std::string scenarioArg(const std::optional<std::string>& path) {
+  requireNonEmptyPath(path, "scenario", "None flies the embedded default");
+  return path.value_or("");
+}
+
+void requireNonEmptyPath(const std::optional<std::string>& path, const char* name, const char* none_means) {
+  if (path && path->empty()) {
+    throw experiments::ConfigError(std::string(name) + ": an empty path ('') is not a file or folder (" + none_means + ")");
+  }
+}
 
 py::object toPython(const nlohmann::json& j) {
   using T = nlohmann::json::value_t;

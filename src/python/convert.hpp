@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "rmpcatch/experiments/campaign_results.hpp"
@@ -11,6 +12,15 @@
 namespace rmpcatch::python {
 
 namespace py = pybind11;
+
+/// A scenario path from Python for experiments::loadScenario: None → "" (the
+/// embedded default); an empty path is a ConfigError, never the default (the
+/// CLI refuses it too). The file itself is checked by readConfigFile.
+std::string scenarioArg(const std::optional<std::string>& path);
+
+/// A folder or file argument `name` from Python that, when given, must not be
+/// empty (None is how to say "none"): ConfigError "NAME: an empty path (...)".
+void requireNonEmptyPath(const std::optional<std::string>& path, const char* name, const char* none_means);
 
 /// The JSON document as Python dict/list/str/int/float/bool/None, with
 /// non-finite numbers as None (summary.json writes them as null).

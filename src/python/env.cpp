@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "bindings.hpp"
+#include "convert.hpp"
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/sim/world.hpp"
 
@@ -49,9 +50,9 @@ const std::array<ObsElement, kObsSize>& observationLayout() {
 
 std::uint64_t nextEpisodeSeed(std::uint64_t seed) { return deriveSeed(seed, 1); }
 
-EnvCore::EnvCore(const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s,
-                 ActionKind action)
-    : scenario_(experiments::loadScenario(scenario, sets)) {
+EnvCore::EnvCore(const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
+                 double max_episode_s, ActionKind action)
+    : scenario_(experiments::loadScenario(scenarioArg(scenario), sets)) {
   auto pilot = std::make_unique<ActionPilot>(action, scenario_.controller.rate_limit_radps);
   pilot_ = pilot.get();
   scenario_.pilot.kind = pilot->kind();

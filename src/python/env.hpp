@@ -12,6 +12,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -37,10 +38,10 @@ inline constexpr double kFailurePenalty = -100.0;
 
 class EnvCore {
  public:
-  /// The scenario's flight with an ActionPilot of `action`; sets must already
+  /// The scenario's flight (None: the embedded default) with an ActionPilot of `action`; sets must already
   /// hold sim.planner_rate_hz (the action rate). max_episode_s <= 0: the
   /// scenario's duration only. Throws ConfigError.
-  EnvCore(const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s,
+  EnvCore(const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
           ActionKind action = ActionKind::kAcceleration);
 
   /// Starts an episode with `seed`; the observation is that at t = 0.

@@ -151,7 +151,7 @@ py::object outcomeName(const char* name) {
 /// is always on thread i % threads (each flight's OSMesa context stays on one thread).
 class VecEnv {
  public:
-  VecEnv(int n, int threads, const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s,
+  VecEnv(int n, int threads, const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
          ActionKind action)
       : team_(threads), action_(action) {
     if (n < 1) throw py::value_error("n: must be at least 1, got " + std::to_string(n));
@@ -343,7 +343,7 @@ void bindEnv(py::module_& m) {
   m.attr("FAILURE_PENALTY") = kFailurePenalty;
 
   py::class_<EnvCore>(m, "Env")
-      .def(py::init([](const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s,
+      .def(py::init([](const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
                        const std::string& action) {
              return std::make_unique<EnvCore>(scenario, sets, max_episode_s, actionKindArg(action));
            }), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"), py::arg("action") = "acceleration")
@@ -377,7 +377,7 @@ void bindEnv(py::module_& m) {
       .def_property_readonly("done", &EnvCore::done);
 
   py::class_<VecEnv>(m, "VecEnv")
-      .def(py::init([](int n, int threads, const std::string& scenario, const std::vector<std::string>& sets,
+      .def(py::init([](int n, int threads, const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
                        double max_episode_s, const std::string& action) {
              return std::make_unique<VecEnv>(n, threads, scenario, sets, max_episode_s, actionKindArg(action));
            }), py::arg("n"), py::arg("threads"), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"),

@@ -38,7 +38,8 @@ const char* statusName(estimation::TrackStatus s) {
 /// and log.csv's columns. The flight runs with the GIL released.
 py::tuple run(const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
               const std::optional<std::string>& out) {
-  const ScenarioParams s = experiments::loadScenario(scenario.value_or(""), sets);
+  requireNonEmptyPath(out, "out", "None writes nothing");
+  const ScenarioParams s = experiments::loadScenario(scenarioArg(scenario), sets);
   noteFlight(s);
   experiments::FlightOptions o;
   o.out_dir = out.value_or("");
@@ -57,7 +58,7 @@ py::tuple run(const std::optional<std::string>& scenario, const std::vector<std:
 class StepFlight {
  public:
   StepFlight(const std::optional<std::string>& scenario, const std::vector<std::string>& sets, py::object pilot)
-      : scenario_(experiments::loadScenario(scenario.value_or(""), sets)) {
+      : scenario_(experiments::loadScenario(scenarioArg(scenario), sets)) {
     std::unique_ptr<flight::Pilot> own;
     if (!pilot.is_none()) {
       own = std::make_unique<PythonPilot>(pilot);

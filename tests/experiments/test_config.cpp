@@ -1,12 +1,16 @@
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <functional>
 
+#include "rmpcatch/experiments/campaign.hpp"
 #include "rmpcatch/experiments/config.hpp"
 #include "rmpcatch/experiments/scenario.hpp"
 
+namespace fs = std::filesystem;
 using namespace rmpcatch;
 using namespace rmpcatch::experiments;
 
@@ -80,7 +84,26 @@ TEST(Config, MalformedYamlNamesLine) {
 TEST(Config, MissingFileIsAnError) {
   Config c = Config::defaults();
   const std::string e = errorOf([&] { c.overlayFile("/nonexistent/x.yaml"); });
-  EXPECT_EQ(e, "/nonexistent/x.yaml: cannot open file");
+  EXPECT_EQ(e, "/nonexistent/x.yaml: cannot open file (No such file or directory)");
+}
+
+TEST(Config, OnlyARegularFileIsAConfigFileNotADirectoryOrFifo) {
+  // A directory reads as empty text (= silently the embedded defaults) and a
+  // FIFO blocks until a writer comes: both must be refused, in one line, by
+  // every caller of the loader (run, campaign, Python).
+  const fs::path dir = fs::temp_directory_path() / ("rmpcatch_cfg_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string fifo = (dir / "fifo.yaml").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  Config c = Config::defaults();
+  EXPECT_EQ(errorOf([&] { c.overlayFile(dir.string()); }), dir.string() + ": not a file (a directory)");
+  EXPECT_EQ(errorOf([&] { readConfigFile(fifo); }), fifo + ": not a file (a FIFO)");
+  EXPECT_EQ(errorOf([&] { loadScenario(dir.string(), {}); }), dir.string() + ": not a file (a directory)");
+  EXPECT_EQ(errorOf([&] { loadCampaign(dir.string(), {}); }), dir.string() + ": not a file (a directory)");
+  const std::string file = (dir / "ok.yaml").string();
+  std::ofstream(file) << "target:\n  speed_mps: 3.5\n";
+  EXPECT_EQ(readConfigFile(file), "target:\n  speed_mps: 3.5\n");
+  fs::remove_all(dir);
 }
 
 TEST(Config, SetOverridesDottedKeyAndKeepsSiblings) {

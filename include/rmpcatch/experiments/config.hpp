@@ -70,7 +70,9 @@ class ConfigNode {
 /// Parses YAML text; a syntax error is a one-line ConfigError naming `origin`,
 /// the line and the column.
 YAML::Node parseYaml(const std::string& text, const std::string& origin);
-/// The whole content of a file; ConfigError "FILE: cannot open file" if it cannot be read.
+/// The whole content of a regular file. Anything else is a one-line ConfigError:
+/// "FILE: not a file (a directory)" (or a FIFO, a device, ...; never read, so a
+/// FIFO does not block), "FILE: cannot open file (REASON)", "FILE: cannot read file (REASON)".
 std::string readConfigFile(const std::string& file);
 
 /// A whole configuration: the merged tree plus where every leaf came from.
