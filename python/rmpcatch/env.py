@@ -193,16 +193,17 @@ class CatchEnv(_CoreReadouts, _Base):
         """
         if options:
             raise ValueError(f"options: CatchEnv.reset takes no options, got {options!r}")
-        if _gym is not None:  # pragma: no cover - seeds gymnasium's np_random
-            super().reset(seed=seed)
         if seed is not None:
             s = _seed(seed)
         elif self._seed is None:
             s = self._core.scenario_seed
         else:
             s = next_episode_seed(self._seed)
+        result = self._core.reset(s)  # first: a BusyError (another thread inside) changes nothing here
         self._seed = s
-        return self._core.reset(s)
+        if _gym is not None:  # pragma: no cover - seeds gymnasium's np_random
+            super().reset(seed=seed)
+        return result
 
     def step(self, action):
         """Fly one action period; returns (obs, reward, terminated, truncated, info)."""

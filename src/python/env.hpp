@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "action_pilot.hpp"
+#include "busy.hpp"
 #include "rmpcatch/experiments/flight.hpp"
 #include "rmpcatch/experiments/scenario.hpp"
 
@@ -77,6 +78,8 @@ class EnvCore {
   double episodeReturn() const { return return_; }
   const experiments::ScenarioParams& scenario() const { return scenario_; }
   const flight::Flight& flight() const { return *flight_; }
+  /// Claimed by the bindings' reset/step (CatchEnv; busy.hpp).
+  BusyFlag& busy() { return busy_; }
 
  private:
   void observe();
@@ -93,6 +96,7 @@ class EnvCore {
   double reward_ = 0.0, distance_m_ = 0.0, return_ = 0.0;
   long steps_ = 0;
   std::string error_;
+  BusyFlag busy_{"CatchEnv"};
 };
 
 /// Runs job(w) for w = 0..n-1 on n threads (w = 0 on the caller's), waits for

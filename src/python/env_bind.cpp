@@ -165,9 +165,15 @@ class VecEnv {
   int size() const { return static_cast<int>(envs_.size()); }
   int threads() const { return team_.size(); }
   EnvCore& env(int i) { return *envs_[static_cast<std::size_t>(i)]; }
+  /// Env 0 for a read-out `what` (refused while a call on another thread is inside).
+  EnvCore& readEnv(const char* what) {
+    busy_.checkRead(what);
+    return env(0);
+  }
 
   /// Resets env i with seeds[i]; returns (observations, info).
   py::tuple reset(const std::vector<std::uint64_t>& seeds) {
+    BusyGuard busy(busy_, "reset");
     if (seeds.size() != envs_.size()) {
       throw py::value_error("seeds: expected " + std::to_string(envs_.size()) + ", got " + std::to_string(seeds.size()));
     }
@@ -184,6 +190,7 @@ class VecEnv {
   }
 
   py::tuple step(const py::handle& actions_obj) {
+    BusyGuard busy(busy_, "step");  // before the actions are read: their conversion may run Python code
     const Array a = Array::ensure(actions_obj);
     const auto n = static_cast<py::ssize_t>(envs_.size());
     const int m = actionSize(action_);
@@ -328,6 +335,7 @@ class VecEnv {
   std::vector<char> final_;
   std::vector<std::atomic<bool>> claimed_;  // this call: env i taken by a thread
   bool pinned_ = false;
+  BusyFlag busy_{"VecCatchEnv"};
 };
 
 }  // namespace
@@ -348,6 +356,7 @@ void bindEnv(py::module_& m) {
              return std::make_unique<EnvCore>(scenario, sets, max_episode_s, actionKindArg(action));
            }), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"), py::arg("action") = "acceleration")
       .def("reset", [](EnvCore& e, std::uint64_t seed) {
+             BusyGuard busy(e.busy(), "reset");
              {
                py::gil_scoped_release nogil;
                e.reset(seed);
@@ -355,6 +364,7 @@ void bindEnv(py::module_& m) {
              return py::make_tuple(obsArray(e.obs()), infoDict(infoOf(e)));
            }, py::arg("seed"))
       .def("step", [](EnvCore& e, const py::handle& action) {
+             BusyGuard busy(e.busy(), "step");  // before the action is read: its conversion may run Python code
              const Action a = actionOf(action, e.actionKind());
              if (!e.started()) throw py::value_error("env: step() before reset()");
              if (e.done()) throw py::value_error("env: step() after the episode ended (terminated or truncated): call reset()");
@@ -364,7 +374,10 @@ void bindEnv(py::module_& m) {
              }
              return py::make_tuple(obsArray(e.obs()), e.reward(), e.terminated(), e.truncated(), infoDict(infoOf(e)));
            }, py::arg("action"))
-      .def_property_readonly("envelope", [](const EnvCore& e) { return envelopeDict(e.envelope()); })
+      .def_property_readonly("envelope", [](EnvCore& e) {
+             e.busy().checkRead("envelope");
+             return envelopeDict(e.envelope());
+           })
       .def_property_readonly("action", [](const EnvCore& e) { return actionKindName(e.actionKind()); })
       .def_property_readonly("action_low", [](const EnvCore& e) { return actionArray(e.actionLow(), e.actionSize()); })
       .def_property_readonly("action_high", [](const EnvCore& e) { return actionArray(e.actionHigh(), e.actionSize()); })
@@ -372,9 +385,18 @@ void bindEnv(py::module_& m) {
       .def_property_readonly("episode_limit_s", &EnvCore::episodeLimit_s)
       .def_property_readonly("scenario_seed", [](const EnvCore& e) { return e.scenario().seed; })
       .def_property_readonly("scenario_name", [](const EnvCore& e) { return e.scenario().name; })
-      .def_property_readonly("seed", &EnvCore::seed)
-      .def_property_readonly("time_s", &EnvCore::time_s)
-      .def_property_readonly("done", &EnvCore::done);
+      .def_property_readonly("seed", [](EnvCore& e) {
+             e.busy().checkRead("seed");
+             return e.seed();
+           })
+      .def_property_readonly("time_s", [](EnvCore& e) {
+             e.busy().checkRead("time_s");
+             return e.time_s();
+           })
+      .def_property_readonly("done", [](EnvCore& e) {
+             e.busy().checkRead("done");
+             return e.done();
+           });
 
   py::class_<VecEnv>(m, "VecEnv")
       .def(py::init([](int n, int threads, const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
@@ -386,7 +408,7 @@ void bindEnv(py::module_& m) {
       .def("step", &VecEnv::step, py::arg("actions"))
       .def_property_readonly("n", &VecEnv::size)
       .def_property_readonly("threads", &VecEnv::threads)
-      .def_property_readonly("envelope", [](VecEnv& v) { return envelopeDict(v.env(0).envelope()); })
+      .def_property_readonly("envelope", [](VecEnv& v) { return envelopeDict(v.readEnv("envelope").envelope()); })
       .def_property_readonly("action", [](VecEnv& v) { return actionKindName(v.env(0).actionKind()); })
       .def_property_readonly("action_low", [](VecEnv& v) { return actionArray(v.env(0).actionLow(), v.env(0).actionSize()); })
       .def_property_readonly("action_high",

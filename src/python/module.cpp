@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "busy.hpp"
 #include "convert.hpp"
 #include "python_pilot.hpp"
 #include "rmpcatch/experiments/flight.hpp"
@@ -71,6 +72,7 @@ class StepFlight {
 
   flight::Flight& f() { return *flight_; }
   const ScenarioParams& scenario() const { return scenario_; }
+  BusyFlag& busy() { return busy_; }
 
   /// summary.json's document for the flight so far; wall_time_s is the
   /// stepping loop's (no model load).
@@ -85,7 +87,17 @@ class StepFlight {
   ScenarioParams scenario_;
   flight::MetricsObserver metrics_;  // declared before flight_: outlives it
   std::unique_ptr<flight::Flight> flight_;
+  BusyFlag busy_{"Flight"};
 };
+
+/// A Flight read-out: refused while a call on another thread is inside the flight.
+template <class F>
+auto readout(const char* name, F get) {
+  return [name, get](StepFlight& s) {
+    s.busy().checkRead(name);
+    return get(s);
+  };
+}
 
 }  // namespace
 
@@ -95,6 +107,7 @@ void bind(py::module_& m) {
   py::register_exception<experiments::ConfigError>(m, "ConfigError", PyExc_ValueError);
   py::register_exception<sim::ModelError>(m, "ModelError", PyExc_ValueError);
   py::register_exception<sim::SimulationError>(m, "SimulationError", PyExc_RuntimeError);
+  py::register_exception<BusyError>(m, "BusyError", PyExc_RuntimeError);
 
   py::class_<CarrierState>(m, "Carrier", "The carrier's state (world frame ENU, body x forward, z up).")
       .def_property_readonly("position", [](const CarrierState& s) { return Vec3(s.p_world); }, "m, world")
@@ -150,29 +163,41 @@ void bind(py::module_& m) {
       .def(py::init<const std::optional<std::string>&, const std::vector<std::string>&, py::object>(),
            py::arg("scenario"), py::arg("sets"), py::arg("pilot"))
       .def("reset", [](StepFlight& s, std::optional<std::uint64_t> seed) {
+             BusyGuard busy(s.busy(), "reset");
              s.f().reset(seed.value_or(s.scenario().seed));
            }, py::arg("seed") = py::none(), "Start again from t = 0 (default: the scenario's seed).")
-      .def("step", [](StepFlight& s) { return s.f().step(); }, "One physics tick; False once the flight has ended.")
-      .def("run", [](StepFlight& s) { s.f().run(); }, py::call_guard<py::gil_scoped_release>(),
-           "Step until the flight ends (the GIL is released; a Python pilot takes it for its calls).")
-      .def("summary", &StepFlight::summary, "summary.json's document for the flight so far.")
-      .def_property_readonly("time_s", [](StepFlight& s) { return s.f().time_s(); })
-      .def_property_readonly("sim_time_s", [](StepFlight& s) { return s.f().simTime_s(); })
-      .def_property_readonly("timestep_s", [](StepFlight& s) { return s.f().timestep_s(); })
-      .def_property_readonly("seed", [](StepFlight& s) { return s.f().seed(); })
-      .def_property_readonly("ended", [](StepFlight& s) { return s.f().ended(); })
-      .def_property_readonly("outcome", [](StepFlight& s) { return std::string(flight::outcomeName(s.f().outcome())); })
-      .def_property_readonly("carrier", [](StepFlight& s) { return s.f().carrier(); },
+      .def("step", [](StepFlight& s) {
+             BusyGuard busy(s.busy(), "step");
+             return s.f().step();
+           }, "One physics tick; False once the flight has ended.")
+      .def("run", [](StepFlight& s) {
+             BusyGuard busy(s.busy(), "run");
+             py::gil_scoped_release nogil;
+             s.f().run();
+           }, "Step until the flight ends (the GIL is released; a Python pilot takes it for its calls).")
+      .def("summary", readout("summary", [](StepFlight& s) { return s.summary(); }),
+           "summary.json's document for the flight so far.")
+      .def_property_readonly("time_s", readout("time_s", [](StepFlight& s) { return s.f().time_s(); }))
+      .def_property_readonly("sim_time_s", readout("sim_time_s", [](StepFlight& s) { return s.f().simTime_s(); }))
+      .def_property_readonly("timestep_s", readout("timestep_s", [](StepFlight& s) { return s.f().timestep_s(); }))
+      .def_property_readonly("seed", readout("seed", [](StepFlight& s) { return s.f().seed(); }))
+      .def_property_readonly("ended", readout("ended", [](StepFlight& s) { return s.f().ended(); }))
+      .def_property_readonly("outcome", readout("outcome", [](StepFlight& s) {
+             return std::string(flight::outcomeName(s.f().outcome()));
+           }))
+      .def_property_readonly("carrier", readout("carrier", [](StepFlight& s) { return s.f().carrier(); }),
                              "The carrier at the start of the current tick.")
-      .def_property_readonly("target_position", [](StepFlight& s) { return s.f().targetPosition(); })
-      .def_property_readonly("detection", [](StepFlight& s) { return s.f().lastFrame(); },
+      .def_property_readonly("target_position",
+                             readout("target_position", [](StepFlight& s) { return s.f().targetPosition(); }))
+      .def_property_readonly("detection", readout("detection", [](StepFlight& s) { return s.f().lastFrame(); }),
                              "The camera's last frame as measured (valid False before the first one).")
-      .def_property_readonly("estimate", [](StepFlight& s) -> py::object {
+      .def_property_readonly("estimate", readout("estimate", [](StepFlight& s) -> py::object {
              const estimation::TargetTrack t = s.f().targetTrack(s.f().time_s());
              return t.status == estimation::TrackStatus::kNone ? py::none() : py::cast(t);
-           }, "The target estimate predicted to time_s, None without a track.")
-      .def_property_readonly("mode", [](StepFlight& s) { return s.f().pilot().modeName(); }, "The pilot's mode name.")
-      .def_property_readonly("pilot_kind", [](StepFlight& s) { return s.f().pilot().kind(); })
+           }), "The target estimate predicted to time_s, None without a track.")
+      .def_property_readonly("mode", readout("mode", [](StepFlight& s) { return s.f().pilot().modeName(); }),
+                             "The pilot's mode name.")
+      .def_property_readonly("pilot_kind", readout("pilot_kind", [](StepFlight& s) { return s.f().pilot().kind(); }))
       .def_property_readonly("scenario_name", [](StepFlight& s) { return s.scenario().name; });
 
   bindEnv(m);
