@@ -45,7 +45,7 @@ def run(scenario=None, seed=None, overrides=None, out=None):
     """Fly one scenario as ``rmpcatch run SCENARIO --seed SEED --set K=V ... [--out OUT]``.
 
     scenario: a scenario YAML path, or None for the embedded default (the demo).
-    seed: the flight seed (None: scenario.seed). overrides: {dotted key: value},
+    seed: the flight seed, an integer in [0, 2^64 - 1] (None: scenario.seed). overrides: {dotted key: value},
     the keys of ``--set`` (docs/CONFIG.md). out: a folder to write summary.json and
     log.csv into, as ``--out`` does (an existing flight there is never replaced:
     RuntimeError); None writes nothing.
@@ -55,7 +55,7 @@ def run(scenario=None, seed=None, overrides=None, out=None):
     Raises ConfigError (a ValueError) with the CLI's one-line message naming
     file and key for bad input.
     """
-    summary, log = _core.run(_path(scenario), set_args(overrides, seed), _path(out))
+    summary, log = _core.run(_path(scenario), set_args(overrides, seed, "rmpcatch.run"), _path(out))
     summary["log"] = _table(log)
     return summary
 
@@ -72,7 +72,7 @@ class Flight(_core.Flight):
     """
 
     def __init__(self, scenario=None, seed=None, overrides=None, pilot=None):
-        super().__init__(_path(scenario), set_args(overrides, seed), pilot)
+        super().__init__(_path(scenario), set_args(overrides, seed, "Flight"), pilot)
 
 
 def load_results(folder, file="results.csv"):
@@ -80,7 +80,7 @@ def load_results(folder, file="results.csv"):
 
     Read by the campaigns' own CSV reader (a truncated last line, from an
     interrupted write, is dropped). Columns are numpy arrays: the counts
-    index, seed, success, physics_steps, mode as int64 (seeds as uint64),
+    index, success, physics_steps, mode as int64, seed as uint64 (never float),
     bool for true/false, float64 for other numbers (empty and "nan" as NaN),
     str otherwise.
     A pandas DataFrame when pandas is importable.

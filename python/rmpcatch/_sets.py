@@ -34,15 +34,18 @@ def yaml_text(value):
     raise TypeError(f"override value {value!r}: expected a number, bool, str, None, list or dict")
 
 
-def set_args(overrides=None, seed=None):
-    """The ``--set`` list for ``overrides`` (dotted key -> value), then the seed as ``--seed`` adds it."""
+def set_args(overrides=None, seed=None, where="seed"):
+    """The ``--set`` list for ``overrides`` (dotted key -> value), then the seed as ``--seed`` adds it.
+
+    The seed is checked by the C++ rule of YAML's scenario.seed (_core.seed;
+    errors name ``where``): exactly an unsigned 64-bit integer or an error.
+    """
     sets = []
     for key, value in (overrides or {}).items():
         if not isinstance(key, str):
             raise TypeError(f"override key {key!r}: expected a dotted key such as 'target.speed_mps'")
         sets.append(f"{key}={yaml_text(value)}")
     if seed is not None:
-        if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
-            raise ValueError(f"seed: expected a non-negative integer, got {seed!r}")
-        sets.append(f"scenario.seed={int(seed)}")
+        from . import _core
+        sets.append(f"scenario.seed={_core.seed(seed, where)}")
     return sets

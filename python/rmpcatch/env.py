@@ -40,7 +40,7 @@ FAILURE_PENALTY = _core.FAILURE_PENALTY
 
 def next_episode_seed(seed):
     """The seed of the episode after one flown with ``seed`` (reset() without a seed, auto-reset)."""
-    return _core.next_episode_seed(_seed(seed))
+    return _core.next_episode_seed(_seed(seed, "next_episode_seed"))
 
 
 class Box:
@@ -127,10 +127,9 @@ def _limit(max_episode_s):
     return float(max_episode_s)
 
 
-def _seed(seed, name="seed"):
-    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or not 0 <= seed < 2**64:
-        raise ValueError(f"{name}: expected an integer in [0, 2^64), got {seed!r}")
-    return int(seed)
+def _seed(seed, where, key="seed"):
+    """The seed as YAML's scenario.seed is read (C++, one rule): the exact uint64, ConfigError or TypeError."""
+    return _core.seed(seed, where, key)
 
 
 def _spaces_of(core):
@@ -194,7 +193,7 @@ class CatchEnv(_CoreReadouts, _Base):
         if options:
             raise ValueError(f"options: CatchEnv.reset takes no options, got {options!r}")
         if seed is not None:
-            s = _seed(seed)
+            s = _seed(seed, "CatchEnv.reset")
         elif self._seed is None:
             s = self._core.scenario_seed
         else:
@@ -257,11 +256,11 @@ class VecCatchEnv(_CoreReadouts):
         if seed is None:
             seeds = [(self._core.scenario_seed + i) % 2**64 for i in range(self.num_envs)]
         elif isinstance(seed, (list, tuple, np.ndarray)):
-            seeds = [_seed(s, "seed") for s in seed]
+            seeds = [_seed(s, "VecCatchEnv.reset", f"seed[{i}]") for i, s in enumerate(seed)]
             if len(seeds) != self.num_envs:
                 raise ValueError(f"seed: expected {self.num_envs} seeds, got {len(seeds)}")
         else:
-            s = _seed(seed)
+            s = _seed(seed, "VecCatchEnv.reset")
             seeds = [(s + i) % 2**64 for i in range(self.num_envs)]
         return self._core.reset(seeds)
 

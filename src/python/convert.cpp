@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -21,6 +22,27 @@ void requireNonEmptyPath(const std::optional<std::string>& path, const char* nam
   if (path && path->empty()) {
     throw experiments::ConfigError(std::string(name) + ": an empty path ('') is not a file or folder (" + none_means + ")");
   }
+}
+
+std::uint64_t seedArg(const py::handle& value, const std::string& where, const std::string& key) {
+  auto type_error = [&] {
+    throw py::type_error(where + ": " + key + ": must be an integer in [0, 18446744073709551615], got " +
+                         std::string(py::repr(value)) + " (" + Py_TYPE(value.ptr())->tp_name + ")");
+  };
+  // bool is an int to Python (and numpy's bool_ has __index__), but True is no seed.
+  if (PyBool_Check(value.ptr())) type_error();
+  if (py::hasattr(value, "dtype") && py::str(value.attr("dtype").attr("kind")).cast<std::string>() == "b") type_error();
+  PyObject* index = PyNumber_Index(value.ptr());  // int, numpy integers; not float or str
+  if (!index) {
+    PyErr_Clear();
+    type_error();
+  }
+  const std::string text = py::str(py::reinterpret_steal<py::object>(index));
+  YAML::Node doc(YAML::NodeType::Map);
+  doc[key] = text;
+  auto origins = std::make_shared<experiments::Origins>();
+  (*origins)[""] = where;
+  return experiments::ConfigNode(doc, "", origins).getUint64(key);
 }
 
 py::object toPython(const nlohmann::json& j) {
@@ -120,8 +142,21 @@ py::dict tableColumns(const experiments::CsvTable& t) {
     const py::str name(t.header[c]);
     // Integers only where the campaign writes counts (resultsRow, seriesLines):
     // a metric such as time_catch_s stays float64 even when every value is "0".
-    const bool integer = t.header[c] == "index" || t.header[c] == "seed" || t.header[c] == "success" ||
+    const bool seed = t.header[c] == "seed";
+    const bool integer = t.header[c] == "index" || seed || t.header[c] == "success" ||
                          t.header[c] == "physics_steps" || t.header[c] == "mode";
+    // Seeds are uint64 whatever their size (never float64, which would round
+    // them above 2^53); a seed field that is not one keeps the column as text.
+    if (seed && !t.rows.empty()) {
+      if (parseAll(t.rows, c, uints)) {
+        out[name] = toArray(uints);
+      } else {
+        py::list l;
+        for (const auto& row : t.rows) l.append(py::str(row[c]));
+        out[name] = py::module_::import("numpy").attr("array")(l, py::arg("dtype") = "str");
+      }
+      continue;
+    }
     if (integer && !t.rows.empty() && parseAll(t.rows, c, ints)) {
       out[name] = toArray(ints);
       continue;

@@ -22,6 +22,14 @@ std::string scenarioArg(const std::optional<std::string>& path);
 /// empty (None is how to say "none"): ConfigError "NAME: an empty path (...)".
 void requireNonEmptyPath(const std::optional<std::string>& path, const char* name, const char* none_means);
 
+/// A seed from Python, by the rule YAML's scenario.seed is read with
+/// (ConfigNode::getUint64, one parser): an int-like object (int, numpy
+/// integer; not bool, float or str) is written as its decimal text and parsed
+/// there, so it is exactly that unsigned 64-bit value or a ConfigError
+/// (ValueError) "WHERE: KEY: must be an integer in [0, 18446744073709551615],
+/// got '-1'"; another type is a TypeError with the same rule.
+std::uint64_t seedArg(const py::handle& value, const std::string& where, const std::string& key = "seed");
+
 /// The JSON document as Python dict/list/str/int/float/bool/None, with
 /// non-finite numbers as None (summary.json writes them as null).
 py::object toPython(const nlohmann::json& j);
@@ -30,9 +38,9 @@ py::object toPython(const nlohmann::json& j);
 py::dict logColumns(const std::string& csv);
 
 /// A campaign CSV table (results.csv, series.csv; experiments::readCsv) as
-/// {column: 1-D array}: the count columns (index, seed, success,
-/// physics_steps, mode) int64 (uint64 when a seed needs it) when every field
-/// is an integer; bool where every field is true/false; float64 where every
+/// {column: 1-D array}: seed uint64 (str if a field is not a uint64: never
+/// float64), the count columns (index, success, physics_steps, mode) int64
+/// (uint64 when a value needs it) when every field is an integer; bool where every field is true/false; float64 where every
 /// field is a number, "nan" or empty (empty → NaN) and one is not empty; str otherwise.
 py::dict tableColumns(const experiments::CsvTable& table);
 

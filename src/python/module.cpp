@@ -74,6 +74,21 @@ class StepFlight {
   const ScenarioParams& scenario() const { return scenario_; }
   BusyFlag& busy() { return busy_; }
 
+  // A flight steps from a reset; step() and run() reset it first if none came yet.
+  void reset(std::uint64_t seed) {
+    flight_->reset(seed);
+    started_ = true;
+  }
+  bool step() {
+    started_ = true;
+    return flight_->step();
+  }
+  void run() {
+    started_ = true;
+    flight_->run();
+  }
+  std::uint64_t seed() const { return started_ ? flight_->seed() : scenario_.seed; }
+
   /// summary.json's document for the flight so far; wall_time_s is the
   /// stepping loop's (no model load).
   py::object summary() {
@@ -88,6 +103,7 @@ class StepFlight {
   flight::MetricsObserver metrics_;  // declared before flight_: outlives it
   std::unique_ptr<flight::Flight> flight_;
   BusyFlag busy_{"Flight"};
+  bool started_ = false;
 };
 
 /// A Flight read-out: refused while a call on another thread is inside the flight.
@@ -154,6 +170,10 @@ void bind(py::module_& m) {
                ", " + std::to_string(t.p_world.y()) + ", " + std::to_string(t.p_world.z()) + "])";
       });
 
+  m.def("seed", [](const py::handle& value, const std::string& where, const std::string& key) {
+          return seedArg(value, where, key);
+        }, py::arg("value"), py::arg("where"), py::arg("key") = "seed",
+        "A seed by the YAML's scenario.seed rule: the exact uint64, ConfigError (range) or TypeError.");
   m.def("read_table", [](const std::string& path) { return tableColumns(experiments::readCsv(path)); },
         py::arg("path"), "A campaign CSV table (experiments::readCsv) as columns of numpy arrays.");
   m.def("run", &run, py::arg("scenario"), py::arg("sets"), py::arg("out"),
@@ -162,25 +182,26 @@ void bind(py::module_& m) {
   py::class_<StepFlight>(m, "Flight", py::dynamic_attr())
       .def(py::init<const std::optional<std::string>&, const std::vector<std::string>&, py::object>(),
            py::arg("scenario"), py::arg("sets"), py::arg("pilot"))
-      .def("reset", [](StepFlight& s, std::optional<std::uint64_t> seed) {
+      .def("reset", [](StepFlight& s, const py::object& seed) {
              BusyGuard busy(s.busy(), "reset");
-             s.f().reset(seed.value_or(s.scenario().seed));
+             s.reset(seed.is_none() ? s.scenario().seed : seedArg(seed, "Flight.reset"));
            }, py::arg("seed") = py::none(), "Start again from t = 0 (default: the scenario's seed).")
       .def("step", [](StepFlight& s) {
              BusyGuard busy(s.busy(), "step");
-             return s.f().step();
+             return s.step();
            }, "One physics tick; False once the flight has ended.")
       .def("run", [](StepFlight& s) {
              BusyGuard busy(s.busy(), "run");
              py::gil_scoped_release nogil;
-             s.f().run();
+             s.run();
            }, "Step until the flight ends (the GIL is released; a Python pilot takes it for its calls).")
       .def("summary", readout("summary", [](StepFlight& s) { return s.summary(); }),
            "summary.json's document for the flight so far.")
       .def_property_readonly("time_s", readout("time_s", [](StepFlight& s) { return s.f().time_s(); }))
       .def_property_readonly("sim_time_s", readout("sim_time_s", [](StepFlight& s) { return s.f().simTime_s(); }))
       .def_property_readonly("timestep_s", readout("timestep_s", [](StepFlight& s) { return s.f().timestep_s(); }))
-      .def_property_readonly("seed", readout("seed", [](StepFlight& s) { return s.f().seed(); }))
+      .def_property_readonly("seed", readout("seed", [](StepFlight& s) { return s.seed(); }),
+                             "The flight's seed (before the first reset or step: the one it will fly, scenario.seed).")
       .def_property_readonly("ended", readout("ended", [](StepFlight& s) { return s.f().ended(); }))
       .def_property_readonly("outcome", readout("outcome", [](StepFlight& s) {
              return std::string(flight::outcomeName(s.f().outcome()));
