@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "convert.hpp"
 #include "rmpcatch/experiments/campaign.hpp"
 #include "rmpcatch/experiments/campaign_results.hpp"
 #include "rmpcatch/experiments/output.hpp"
@@ -95,10 +96,7 @@ py::dict campaign(const std::string& file, const std::optional<std::string>& out
     }
   };
   CampaignRunResult r;
-  {
-    py::gil_scoped_release nogil;
-    r = runCampaign(camp, o);
-  }
+  withoutGilPythonAdvice([&] { r = runCampaign(camp, o); });
   if (failure) throw std::move(*failure);
   py::dict d = progressDict(r.progress);
   d["out"] = o.out_dir;

@@ -45,6 +45,23 @@ std::uint64_t seedArg(const py::handle& value, const std::string& where, const s
   return experiments::ConfigNode(doc, "", origins).getUint64(key);
 }
 
+std::string pythonAdvice(const std::string& message) {
+  static const std::pair<const char*, const char*> kAdvice[] = {
+      // prepareOutputDir (run --out)
+      {"choose another --out or pass --force",
+       "choose another out folder (from Python a flight is never replaced: remove its summary.json to fly there again)"},
+      // runCampaign
+      {"pass --resume to continue it or choose another --out", "pass resume=True to continue it or choose another out"},
+      {"(the campaign file, --set or the defaults changed)", "(the campaign file, overrides or the defaults changed)"},
+  };
+  std::string m = message;
+  for (const auto& [cli, python] : kAdvice) {
+    const auto at = m.find(cli);
+    if (at != std::string::npos) m.replace(at, std::char_traits<char>::length(cli), python);
+  }
+  return m;
+}
+
 py::object toPython(const nlohmann::json& j) {
   using T = nlohmann::json::value_t;
   switch (j.type()) {

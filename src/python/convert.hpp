@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <typeinfo>
 
 #include "rmpcatch/experiments/campaign_results.hpp"
 
@@ -30,6 +32,17 @@ void requireNonEmptyPath(const std::optional<std::string>& path, const char* nam
 /// got '-1'"; another type is a TypeError with the same rule.
 std::uint64_t seedArg(const py::handle& value, const std::string& where, const std::string& key = "seed");
 
+/// An error text of the experiments layer with the CLI's advice ("pass
+/// --force", "pass --resume", "choose another --out", "--set") said as a
+/// Python caller follows it (out=, resume=True, overrides); other text unchanged.
+std::string pythonAdvice(const std::string& message);
+
+/// Runs `work` with the GIL released; a plain std::runtime_error it throws
+/// (not a subclass: ConfigError's text is the CLI's on purpose, "--set: ...")
+/// comes back with pythonAdvice() applied.
+template <class Work>
+void withoutGilPythonAdvice(const Work& work);
+
 /// The JSON document as Python dict/list/str/int/float/bool/None, with
 /// non-finite numbers as None (summary.json writes them as null).
 py::object toPython(const nlohmann::json& j);
@@ -43,5 +56,20 @@ py::dict logColumns(const std::string& csv);
 /// (uint64 when a value needs it) when every field is an integer; bool where every field is true/false; float64 where every
 /// field is a number, "nan" or empty (empty → NaN) and one is not empty; str otherwise.
 py::dict tableColumns(const experiments::CsvTable& table);
+
+template <class Work>
+void withoutGilPythonAdvice(const Work& work) {
+  std::string advised;
+  try {
+    py::gil_scoped_release nogil;
+    work();
+    return;
+  } catch (const std::runtime_error& e) {
+    if (typeid(e) != typeid(std::runtime_error)) throw;  // ConfigError etc.: the CLI's text, kept
+    advised = pythonAdvice(e.what());
+    if (advised == e.what()) throw;
+  }
+  throw std::runtime_error(advised);
+}
 
 }  // namespace rmpcatch::python

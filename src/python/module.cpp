@@ -47,10 +47,7 @@ py::tuple run(const std::optional<std::string>& scenario, const std::vector<std:
   std::string log;
   o.log_csv = &log;
   flight::FlightMetrics m;
-  {
-    py::gil_scoped_release nogil;
-    m = experiments::runFlight(s, o);
-  }
+  withoutGilPythonAdvice([&] { m = experiments::runFlight(s, o); });
   return py::make_tuple(toPython(experiments::summaryJson(s, m)), logColumns(log));
 }
 

@@ -90,8 +90,16 @@ def test_an_exception_in_progress_cancels_cleanly_and_resume_finishes(tiny, tmp_
 def test_campaign_errors_are_the_clis(tiny, tmp_path, rmpcatch_exe):
     out = str(tmp_path / "once")
     rmpcatch.campaign(tiny, out, plots=False)
-    with pytest.raises(RuntimeError, match="results folder is not empty; pass --resume"):
+    with pytest.raises(RuntimeError) as e:
         rmpcatch.campaign(tiny, out, plots=False)
+    # The CLI's text with its advice as Python follows it.
+    assert str(e.value) == (f"{out}: results folder is not empty; pass resume=True to continue it or choose another "
+                            "out (results are never overwritten)")
+    cli = run_cli(rmpcatch_exe, "campaign", tiny, "--out", out, "-q", "--no-plots", check=False)
+    assert cli.returncode == 1 and "pass --resume to continue it or choose another --out" in cli.stderr
+    with pytest.raises(RuntimeError, match=r"\(the campaign file, overrides or the defaults changed\): refusing to "
+                                           r"resume$"):
+        rmpcatch.campaign(tiny, out, overrides={"target.speed_mps": 3}, resume=True, plots=False)
     with pytest.raises(rmpcatch.ConfigError) as e:
         rmpcatch.campaign(tiny, str(tmp_path / "x"), overrides={"target.speed_mps": -1})
     cli = run_cli(rmpcatch_exe, "campaign", tiny, "--out", str(tmp_path / "y"), "--set", "target.speed_mps=-1",

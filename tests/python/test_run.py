@@ -97,3 +97,17 @@ def test_out_never_replaces_an_existing_flight(tmp_path):
     with pytest.raises(RuntimeError, match="summary.json"):
         rmpcatch.run(scenario("hover"), overrides={"scenario.duration_s": 1.0}, out=out)
     assert (out / "summary.json").read_bytes() == before
+
+
+def test_the_existing_flight_error_says_what_to_do_in_python_not_pass_force(tmp_path, rmpcatch_exe):
+    out = tmp_path / "flight"
+    rmpcatch.run(scenario("hover"), overrides={"scenario.duration_s": 0.2}, out=out)
+    with pytest.raises(RuntimeError) as e:
+        rmpcatch.run(scenario("hover"), overrides={"scenario.duration_s": 0.2}, out=out)
+    assert type(e.value) is RuntimeError
+    assert str(e.value) == (f"{out}: already holds a flight (summary.json); choose another out folder (from Python a "
+                            "flight is never replaced: remove its summary.json to fly there again)")
+    # The CLI keeps its own advice.
+    cli = run_cli(rmpcatch_exe, "run", scenario("hover"), "--set", "scenario.duration_s=0.2", "--out", str(out), "-q",
+                  check=False)
+    assert cli.returncode == 1 and "pass --force" in cli.stderr
