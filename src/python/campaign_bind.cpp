@@ -53,6 +53,7 @@ py::dict campaign(const std::string& file, const std::optional<std::string>& out
   if (!(progress_period_s > 0.0)) {
     throw ConfigError("progress_period_s: must be > 0, got " + std::to_string(progress_period_s));
   }
+  requireNonEmptyPath(out, "out", "None: renders/campaign-<name>");
   const Campaign camp = loadCampaign(file, sets);  // validates every cell first
   bool renders = false;
   for (const auto& sc : camp.scenarios) renders = renders || sc.perception.detector == flight::PerceptionParams::Detector::kRendered;

@@ -95,6 +95,8 @@ def test_an_empty_path_is_refused_not_taken_as_the_default_or_as_no_output(tmp_p
             load("")
     with pytest.raises(rmpcatch.ConfigError, match=r"^out: an empty path"):
         rmpcatch.run(scenario("hover"), overrides={"scenario.duration_s": 0.1}, out="")
+    with pytest.raises(rmpcatch.ConfigError, match=r"^out: an empty path .*\(None: renders/campaign-<name>\)$"):
+        rmpcatch.campaign(os.path.join(SOURCE_DIR, "config", "campaigns", "smoke.yaml"), out="", plots=False)
     with pytest.raises(rmpcatch.ConfigError, match=r"^out: an empty path"):
         rmpcatch.report(os.path.join(SOURCE_DIR, "docs", "results", "thesis_follow"), out="")
     assert os.listdir(tmp_path) == []
