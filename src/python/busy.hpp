@@ -5,6 +5,8 @@
 // pilot itself) could step the same flight at the same time. Every call that
 // changes the state claims the object's BusyFlag first, before it reads an
 // argument; a call that finds it claimed raises BusyError and touches nothing.
+// Claims are made with the GIL held (before it is released), so a read-out,
+// which holds the GIL throughout, that finds the flag free cannot be overtaken.
 #include <atomic>
 #include <stdexcept>
 #include <string>
