@@ -9,7 +9,7 @@ loaded, range-checked, flown and summarised by the same code as ``rmpcatch run``
 import os
 
 from . import _core
-from ._core import Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError
+from ._core import BusyError, Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError
 from ._sets import set_args
 
 
@@ -21,11 +21,11 @@ class CampaignError(RuntimeError):
         self.result = result
 
 
-for _cls in (Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError):
+for _cls in (BusyError, Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError):
     _cls.__module__ = __name__  # rmpcatch.ConfigError in messages, not rmpcatch._core.ConfigError
 
 __all__ = ["run", "Flight", "load_results", "load_summary", "campaign", "report", "env", "ConfigError", "ModelError", "SimulationError",
-           "CampaignError", "Carrier", "Detection", "Estimate"]
+           "BusyError", "CampaignError", "Carrier", "Detection", "Estimate"]
 
 
 def _path(p):
@@ -45,7 +45,7 @@ def run(scenario=None, seed=None, overrides=None, out=None):
     """Fly one scenario as ``rmpcatch run SCENARIO --seed SEED --set K=V ... [--out OUT]``.
 
     scenario: a scenario YAML path, or None for the embedded default (the demo).
-    seed: the flight seed (None: scenario.seed). overrides: {dotted key: value},
+    seed: the flight seed, an integer in [0, 2^64 - 1] (None: scenario.seed). overrides: {dotted key: value},
     the keys of ``--set`` (docs/CONFIG.md). out: a folder to write summary.json and
     log.csv into, as ``--out`` does (an existing flight there is never replaced:
     RuntimeError); None writes nothing.
@@ -55,7 +55,7 @@ def run(scenario=None, seed=None, overrides=None, out=None):
     Raises ConfigError (a ValueError) with the CLI's one-line message naming
     file and key for bad input.
     """
-    summary, log = _core.run(_path(scenario), set_args(overrides, seed), _path(out))
+    summary, log = _core.run(_path(scenario), set_args(overrides, seed, "rmpcatch.run"), _path(out))
     summary["log"] = _table(log)
     return summary
 
@@ -72,7 +72,7 @@ class Flight(_core.Flight):
     """
 
     def __init__(self, scenario=None, seed=None, overrides=None, pilot=None):
-        super().__init__(_path(scenario), set_args(overrides, seed), pilot)
+        super().__init__(_path(scenario), set_args(overrides, seed, "Flight"), pilot)
 
 
 def load_results(folder, file="results.csv"):
@@ -80,7 +80,7 @@ def load_results(folder, file="results.csv"):
 
     Read by the campaigns' own CSV reader (a truncated last line, from an
     interrupted write, is dropped). Columns are numpy arrays: the counts
-    index, seed, success, physics_steps, mode as int64 (seeds as uint64),
+    index, success, physics_steps, mode as int64, seed as uint64 (never float),
     bool for true/false, float64 for other numbers (empty and "nan" as NaN),
     str otherwise.
     A pandas DataFrame when pandas is importable.
@@ -135,8 +135,10 @@ def campaign(file, out=None, jobs=None, overrides=None, resume=False, progress=N
     if progress is not None and not callable(progress):
         raise TypeError(f"progress: expected a callable progress(p, final) or None, got {progress!r}")
     path = os.fspath(file)
-    if not os.path.isfile(path):
+    if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: no such campaign file")
+    # Anything else that is not a regular file (a directory, a FIFO) is the
+    # loader's ConfigError "FILE: not a file (a directory)", as for run().
     r = _core.campaign(path, _path(out), jobs, set_args(overrides), bool(resume), progress, bool(plots),
                        float(progress_period_s))
     if r["failed"]:
@@ -164,6 +166,8 @@ def report(dirs, out=None, notes=None):
             raise FileNotFoundError(f"{d}: no such campaign results folder")
     if notes is not None and not os.path.isfile(os.fspath(notes)):
         raise FileNotFoundError(f"{os.fspath(notes)}: no such notes file")
+    if out is not None and not os.fspath(out):
+        raise ConfigError("out: an empty path ('') is not a file or folder (None writes nothing)")
     return _core.report(dirs, _path(out), _path(notes))
 
 

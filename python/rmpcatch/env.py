@@ -40,7 +40,7 @@ FAILURE_PENALTY = _core.FAILURE_PENALTY
 
 def next_episode_seed(seed):
     """The seed of the episode after one flown with ``seed`` (reset() without a seed, auto-reset)."""
-    return _core.next_episode_seed(_seed(seed))
+    return _core.next_episode_seed(_seed(seed, "next_episode_seed"))
 
 
 class Box:
@@ -127,10 +127,9 @@ def _limit(max_episode_s):
     return float(max_episode_s)
 
 
-def _seed(seed, name="seed"):
-    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or not 0 <= seed < 2**64:
-        raise ValueError(f"{name}: expected an integer in [0, 2^64), got {seed!r}")
-    return int(seed)
+def _seed(seed, where, key="seed"):
+    """The seed as YAML's scenario.seed is read (C++, one rule): the exact uint64, ConfigError or TypeError."""
+    return _core.seed(seed, where, key)
 
 
 def _spaces_of(core):
@@ -175,7 +174,7 @@ class CatchEnv(_CoreReadouts, _Base):
 
     def __init__(self, scenario=None, overrides=None, action_rate_hz=50, action="acceleration", max_episode_s=None):
         sets = _sets(overrides, action_rate_hz, action)
-        self._core = _core.Env(os.fspath(scenario) if scenario is not None else "", sets, _limit(max_episode_s), action)
+        self._core = _core.Env(os.fspath(scenario) if scenario is not None else None, sets, _limit(max_episode_s), action)
         self.action = action
         self.action_space, self.observation_space = _spaces_of(self._core)
         self.action_rate_hz = float(action_rate_hz)
@@ -193,16 +192,17 @@ class CatchEnv(_CoreReadouts, _Base):
         """
         if options:
             raise ValueError(f"options: CatchEnv.reset takes no options, got {options!r}")
-        if _gym is not None:  # pragma: no cover - seeds gymnasium's np_random
-            super().reset(seed=seed)
         if seed is not None:
-            s = _seed(seed)
+            s = _seed(seed, "CatchEnv.reset")
         elif self._seed is None:
             s = self._core.scenario_seed
         else:
             s = next_episode_seed(self._seed)
+        result = self._core.reset(s)  # first: a BusyError (another thread inside) changes nothing here
         self._seed = s
-        return self._core.reset(s)
+        if _gym is not None:  # pragma: no cover - seeds gymnasium's np_random
+            super().reset(seed=seed)
+        return result
 
     def step(self, action):
         """Fly one action period; returns (obs, reward, terminated, truncated, info)."""
@@ -238,7 +238,7 @@ class VecCatchEnv(_CoreReadouts):
         if isinstance(threads, bool) or not isinstance(threads, numbers.Integral) or not 1 <= threads <= 256:
             raise ValueError(f"threads: must be an integer in [1, 256], got {threads!r}")
         sets = _sets(overrides, action_rate_hz, action)
-        self._core = _core.VecEnv(int(n), int(threads), os.fspath(scenario) if scenario is not None else "", sets,
+        self._core = _core.VecEnv(int(n), int(threads), os.fspath(scenario) if scenario is not None else None, sets,
                                   _limit(max_episode_s), action)
         self.action = action
         self.num_envs = int(n)
@@ -256,11 +256,11 @@ class VecCatchEnv(_CoreReadouts):
         if seed is None:
             seeds = [(self._core.scenario_seed + i) % 2**64 for i in range(self.num_envs)]
         elif isinstance(seed, (list, tuple, np.ndarray)):
-            seeds = [_seed(s, "seed") for s in seed]
+            seeds = [_seed(s, "VecCatchEnv.reset", f"seed[{i}]") for i, s in enumerate(seed)]
             if len(seeds) != self.num_envs:
                 raise ValueError(f"seed: expected {self.num_envs} seeds, got {len(seeds)}")
         else:
-            s = _seed(seed)
+            s = _seed(seed, "VecCatchEnv.reset")
             seeds = [(s + i) % 2**64 for i in range(self.num_envs)]
         return self._core.reset(seeds)
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "convert.hpp"
 #include "rmpcatch/experiments/campaign.hpp"
 #include "rmpcatch/experiments/campaign_results.hpp"
 #include "rmpcatch/experiments/output.hpp"
@@ -53,6 +54,7 @@ py::dict campaign(const std::string& file, const std::optional<std::string>& out
   if (!(progress_period_s > 0.0)) {
     throw ConfigError("progress_period_s: must be > 0, got " + std::to_string(progress_period_s));
   }
+  requireNonEmptyPath(out, "out", "None: renders/campaign-<name>");
   const Campaign camp = loadCampaign(file, sets);  // validates every cell first
   bool renders = false;
   for (const auto& sc : camp.scenarios) renders = renders || sc.perception.detector == flight::PerceptionParams::Detector::kRendered;
@@ -96,10 +98,7 @@ py::dict campaign(const std::string& file, const std::optional<std::string>& out
     }
   };
   CampaignRunResult r;
-  {
-    py::gil_scoped_release nogil;
-    r = runCampaign(camp, o);
-  }
+  withoutGilPythonAdvice([&] { r = runCampaign(camp, o); });
   if (failure) throw std::move(*failure);
   py::dict d = progressDict(r.progress);
   d["out"] = o.out_dir;

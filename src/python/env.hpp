@@ -12,11 +12,13 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "action_pilot.hpp"
+#include "busy.hpp"
 #include "rmpcatch/experiments/flight.hpp"
 #include "rmpcatch/experiments/scenario.hpp"
 
@@ -37,10 +39,10 @@ inline constexpr double kFailurePenalty = -100.0;
 
 class EnvCore {
  public:
-  /// The scenario's flight with an ActionPilot of `action`; sets must already
+  /// The scenario's flight (None: the embedded default) with an ActionPilot of `action`; sets must already
   /// hold sim.planner_rate_hz (the action rate). max_episode_s <= 0: the
   /// scenario's duration only. Throws ConfigError.
-  EnvCore(const std::string& scenario, const std::vector<std::string>& sets, double max_episode_s,
+  EnvCore(const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
           ActionKind action = ActionKind::kAcceleration);
 
   /// Starts an episode with `seed`; the observation is that at t = 0.
@@ -76,6 +78,8 @@ class EnvCore {
   double episodeReturn() const { return return_; }
   const experiments::ScenarioParams& scenario() const { return scenario_; }
   const flight::Flight& flight() const { return *flight_; }
+  /// Claimed by the bindings' reset/step (CatchEnv; busy.hpp).
+  BusyFlag& busy() { return busy_; }
 
  private:
   void observe();
@@ -92,6 +96,7 @@ class EnvCore {
   double reward_ = 0.0, distance_m_ = 0.0, return_ = 0.0;
   long steps_ = 0;
   std::string error_;
+  BusyFlag busy_{"CatchEnv"};
 };
 
 /// Runs job(w) for w = 0..n-1 on n threads (w = 0 on the caller's), waits for

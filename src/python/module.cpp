@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "busy.hpp"
 #include "convert.hpp"
 #include "python_pilot.hpp"
 #include "rmpcatch/experiments/flight.hpp"
@@ -38,17 +39,15 @@ const char* statusName(estimation::TrackStatus s) {
 /// and log.csv's columns. The flight runs with the GIL released.
 py::tuple run(const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
               const std::optional<std::string>& out) {
-  const ScenarioParams s = experiments::loadScenario(scenario.value_or(""), sets);
+  requireNonEmptyPath(out, "out", "None writes nothing");
+  const ScenarioParams s = experiments::loadScenario(scenarioArg(scenario), sets);
   noteFlight(s);
   experiments::FlightOptions o;
   o.out_dir = out.value_or("");
   std::string log;
   o.log_csv = &log;
   flight::FlightMetrics m;
-  {
-    py::gil_scoped_release nogil;
-    m = experiments::runFlight(s, o);
-  }
+  withoutGilPythonAdvice([&] { m = experiments::runFlight(s, o); });
   return py::make_tuple(toPython(experiments::summaryJson(s, m)), logColumns(log));
 }
 
@@ -57,7 +56,7 @@ py::tuple run(const std::optional<std::string>& scenario, const std::vector<std:
 class StepFlight {
  public:
   StepFlight(const std::optional<std::string>& scenario, const std::vector<std::string>& sets, py::object pilot)
-      : scenario_(experiments::loadScenario(scenario.value_or(""), sets)) {
+      : scenario_(experiments::loadScenario(scenarioArg(scenario), sets)) {
     std::unique_ptr<flight::Pilot> own;
     if (!pilot.is_none()) {
       own = std::make_unique<PythonPilot>(pilot);
@@ -70,6 +69,22 @@ class StepFlight {
 
   flight::Flight& f() { return *flight_; }
   const ScenarioParams& scenario() const { return scenario_; }
+  BusyFlag& busy() { return busy_; }
+
+  // A flight steps from a reset; step() and run() reset it first if none came yet.
+  void reset(std::uint64_t seed) {
+    flight_->reset(seed);
+    started_ = true;
+  }
+  bool step() {
+    started_ = true;
+    return flight_->step();
+  }
+  void run() {
+    started_ = true;
+    flight_->run();
+  }
+  std::uint64_t seed() const { return started_ ? flight_->seed() : scenario_.seed; }
 
   /// summary.json's document for the flight so far; wall_time_s is the
   /// stepping loop's (no model load).
@@ -84,7 +99,18 @@ class StepFlight {
   ScenarioParams scenario_;
   flight::MetricsObserver metrics_;  // declared before flight_: outlives it
   std::unique_ptr<flight::Flight> flight_;
+  BusyFlag busy_{"Flight"};
+  bool started_ = false;
 };
+
+/// A Flight read-out: refused while a call on another thread is inside the flight.
+template <class F>
+auto readout(const char* name, F get) {
+  return [name, get](StepFlight& s) {
+    s.busy().checkRead(name);
+    return get(s);
+  };
+}
 
 }  // namespace
 
@@ -94,6 +120,7 @@ void bind(py::module_& m) {
   py::register_exception<experiments::ConfigError>(m, "ConfigError", PyExc_ValueError);
   py::register_exception<sim::ModelError>(m, "ModelError", PyExc_ValueError);
   py::register_exception<sim::SimulationError>(m, "SimulationError", PyExc_RuntimeError);
+  py::register_exception<BusyError>(m, "BusyError", PyExc_RuntimeError);
 
   py::class_<CarrierState>(m, "Carrier", "The carrier's state (world frame ENU, body x forward, z up).")
       .def_property_readonly("position", [](const CarrierState& s) { return Vec3(s.p_world); }, "m, world")
@@ -140,6 +167,10 @@ void bind(py::module_& m) {
                ", " + std::to_string(t.p_world.y()) + ", " + std::to_string(t.p_world.z()) + "])";
       });
 
+  m.def("seed", [](const py::handle& value, const std::string& where, const std::string& key) {
+          return seedArg(value, where, key);
+        }, py::arg("value"), py::arg("where"), py::arg("key") = "seed",
+        "A seed by the YAML's scenario.seed rule: the exact uint64, ConfigError (range) or TypeError.");
   m.def("read_table", [](const std::string& path) { return tableColumns(experiments::readCsv(path)); },
         py::arg("path"), "A campaign CSV table (experiments::readCsv) as columns of numpy arrays.");
   m.def("run", &run, py::arg("scenario"), py::arg("sets"), py::arg("out"),
@@ -148,30 +179,43 @@ void bind(py::module_& m) {
   py::class_<StepFlight>(m, "Flight", py::dynamic_attr())
       .def(py::init<const std::optional<std::string>&, const std::vector<std::string>&, py::object>(),
            py::arg("scenario"), py::arg("sets"), py::arg("pilot"))
-      .def("reset", [](StepFlight& s, std::optional<std::uint64_t> seed) {
-             s.f().reset(seed.value_or(s.scenario().seed));
+      .def("reset", [](StepFlight& s, const py::object& seed) {
+             BusyGuard busy(s.busy(), "reset");
+             s.reset(seed.is_none() ? s.scenario().seed : seedArg(seed, "Flight.reset"));
            }, py::arg("seed") = py::none(), "Start again from t = 0 (default: the scenario's seed).")
-      .def("step", [](StepFlight& s) { return s.f().step(); }, "One physics tick; False once the flight has ended.")
-      .def("run", [](StepFlight& s) { s.f().run(); }, py::call_guard<py::gil_scoped_release>(),
-           "Step until the flight ends (the GIL is released; a Python pilot takes it for its calls).")
-      .def("summary", &StepFlight::summary, "summary.json's document for the flight so far.")
-      .def_property_readonly("time_s", [](StepFlight& s) { return s.f().time_s(); })
-      .def_property_readonly("sim_time_s", [](StepFlight& s) { return s.f().simTime_s(); })
-      .def_property_readonly("timestep_s", [](StepFlight& s) { return s.f().timestep_s(); })
-      .def_property_readonly("seed", [](StepFlight& s) { return s.f().seed(); })
-      .def_property_readonly("ended", [](StepFlight& s) { return s.f().ended(); })
-      .def_property_readonly("outcome", [](StepFlight& s) { return std::string(flight::outcomeName(s.f().outcome())); })
-      .def_property_readonly("carrier", [](StepFlight& s) { return s.f().carrier(); },
+      .def("step", [](StepFlight& s) {
+             BusyGuard busy(s.busy(), "step");
+             return s.step();
+           }, "One physics tick; False once the flight has ended.")
+      .def("run", [](StepFlight& s) {
+             BusyGuard busy(s.busy(), "run");
+             py::gil_scoped_release nogil;
+             s.run();
+           }, "Step until the flight ends (the GIL is released; a Python pilot takes it for its calls).")
+      .def("summary", readout("summary", [](StepFlight& s) { return s.summary(); }),
+           "summary.json's document for the flight so far.")
+      .def_property_readonly("time_s", readout("time_s", [](StepFlight& s) { return s.f().time_s(); }))
+      .def_property_readonly("sim_time_s", readout("sim_time_s", [](StepFlight& s) { return s.f().simTime_s(); }))
+      .def_property_readonly("timestep_s", readout("timestep_s", [](StepFlight& s) { return s.f().timestep_s(); }))
+      .def_property_readonly("seed", readout("seed", [](StepFlight& s) { return s.seed(); }),
+                             "The flight's seed (before the first reset or step: the one it will fly, scenario.seed).")
+      .def_property_readonly("ended", readout("ended", [](StepFlight& s) { return s.f().ended(); }))
+      .def_property_readonly("outcome", readout("outcome", [](StepFlight& s) {
+             return std::string(flight::outcomeName(s.f().outcome()));
+           }))
+      .def_property_readonly("carrier", readout("carrier", [](StepFlight& s) { return s.f().carrier(); }),
                              "The carrier at the start of the current tick.")
-      .def_property_readonly("target_position", [](StepFlight& s) { return s.f().targetPosition(); })
-      .def_property_readonly("detection", [](StepFlight& s) { return s.f().lastFrame(); },
+      .def_property_readonly("target_position",
+                             readout("target_position", [](StepFlight& s) { return s.f().targetPosition(); }))
+      .def_property_readonly("detection", readout("detection", [](StepFlight& s) { return s.f().lastFrame(); }),
                              "The camera's last frame as measured (valid False before the first one).")
-      .def_property_readonly("estimate", [](StepFlight& s) -> py::object {
+      .def_property_readonly("estimate", readout("estimate", [](StepFlight& s) -> py::object {
              const estimation::TargetTrack t = s.f().targetTrack(s.f().time_s());
              return t.status == estimation::TrackStatus::kNone ? py::none() : py::cast(t);
-           }, "The target estimate predicted to time_s, None without a track.")
-      .def_property_readonly("mode", [](StepFlight& s) { return s.f().pilot().modeName(); }, "The pilot's mode name.")
-      .def_property_readonly("pilot_kind", [](StepFlight& s) { return s.f().pilot().kind(); })
+           }), "The target estimate predicted to time_s, None without a track.")
+      .def_property_readonly("mode", readout("mode", [](StepFlight& s) { return s.f().pilot().modeName(); }),
+                             "The pilot's mode name.")
+      .def_property_readonly("pilot_kind", readout("pilot_kind", [](StepFlight& s) { return s.f().pilot().kind(); }))
       .def_property_readonly("scenario_name", [](StepFlight& s) { return s.scenario().name; });
 
   bindEnv(m);
