@@ -362,6 +362,7 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
   // One writer per folder for the campaign's whole life: a second campaign, a
   // --resume beside a running one or a requeued cluster task fails here at once.
   std::error_code mk;
+  if (fs::exists(dir, mk) && !fs::is_directory(dir, mk)) throw std::runtime_error(opt.out_dir + ": exists and is not a folder");
   fs::create_directories(dir, mk);
   if (mk) throw std::runtime_error(opt.out_dir + ": cannot create (" + mk.message() + ")");
   const std::unique_ptr<FileLock> lock = lockResultsFolder(opt.out_dir, FileLock::Mode::kExclusive);

@@ -114,6 +114,7 @@ void loadRecorded(const ConfigNode& r, bool used, sim::TargetPathParams& tp) {
   } catch (const std::invalid_argument& e) {
     r.fail("columns", e.what());
   }
+  (void)r.getString("file");  // read (and so recorded) whether used or not
   if (!used) return;
   const std::string file = resolveRecording(r, "file");
   const sim::Recording rec = readRecordingCsv(file, columns, max_gap_s);

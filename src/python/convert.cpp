@@ -47,9 +47,11 @@ std::uint64_t seedArg(const py::handle& value, const std::string& where, const s
 
 std::string pythonAdvice(const std::string& message) {
   static const std::pair<const char*, const char*> kAdvice[] = {
-      // prepareOutputDir (run --out)
+      // FlightFolder (run --out)
       {"choose another --out or pass --force",
-       "choose another out folder (from Python a flight is never replaced: remove its summary.json to fly there again)"},
+       "choose another out folder (from Python a flight is never replaced: remove the folder to fly there again)"},
+      {"choose another --out, or pass --force to replace it",
+       "choose another out folder (from Python nothing is replaced: remove the folder to fly there)"},
       // runCampaign
       {"pass --resume to continue it or choose another --out", "pass resume=True to continue it or choose another out"},
       {"(the campaign file, --set or the defaults changed)", "(the campaign file, overrides or the defaults changed)"},

@@ -10,6 +10,7 @@
 #include <typeinfo>
 
 #include "rmpcatch/experiments/campaign_results.hpp"
+#include "rmpcatch/experiments/output.hpp"
 
 namespace rmpcatch::python {
 
@@ -65,7 +66,8 @@ void withoutGilPythonAdvice(const Work& work) {
     work();
     return;
   } catch (const std::runtime_error& e) {
-    if (typeid(e) != typeid(std::runtime_error)) throw;  // ConfigError etc.: the CLI's text, kept
+    // ConfigError etc.: the CLI's text, kept; a flight folder's refusal gets the Python advice.
+    if (typeid(e) != typeid(std::runtime_error) && typeid(e) != typeid(experiments::FolderTaken)) throw;
     advised = pythonAdvice(e.what());
     if (advised == e.what()) throw;
   }

@@ -117,7 +117,7 @@ cells:
   const std::string summary = read(dir_ / "run" / "summary.md");
   EXPECT_NE(summary.find("2 flights ended in error"), std::string::npos) << summary;
   EXPECT_NE(summary.find(" | followed | 2 | 2 | 100 % | ["), std::string::npos) << summary;  // normal
-  EXPECT_NE(summary.find(" | followed | 0 | 0 | – | – | – | error 2 |"), std::string::npos) << summary;  // overflow
+  EXPECT_NE(summary.find(" | followed | 0 | 0 | – | – | – | – | error 2 |"), std::string::npos) << summary;  // overflow
 
   // --resume flies exactly the error rows again (they fail again): no row twice,
   // the normal rows untouched.

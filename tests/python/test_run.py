@@ -106,7 +106,7 @@ def test_the_existing_flight_error_says_what_to_do_in_python_not_pass_force(tmp_
         rmpcatch.run(scenario("hover"), overrides={"scenario.duration_s": 0.2}, out=out)
     assert type(e.value) is RuntimeError
     assert str(e.value) == (f"{out}: already holds a flight (summary.json); choose another out folder (from Python a "
-                            "flight is never replaced: remove its summary.json to fly there again)")
+                            "flight is never replaced: remove the folder to fly there again)")
     # The CLI keeps its own advice.
     cli = run_cli(rmpcatch_exe, "run", scenario("hover"), "--set", "scenario.duration_s=0.2", "--out", str(out), "-q",
                   check=False)
