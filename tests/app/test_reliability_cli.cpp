@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "app/cli_run.hpp"
+#include "util/temp_dir.hpp"
 #include <signal.h>
 #include <sys/mount.h>
 #include <sys/wait.h>
@@ -34,12 +35,8 @@ namespace {
 using cli_test::CliRun;
 CliRun rmpcatch(const std::string& args) { return cli_test::runCli(args); }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_util::readText;
+std::string read(const fs::path& p) { return readText(p); }
 
 int lineCount(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
@@ -136,21 +133,9 @@ std::string campaignText(double duration_s, int seeds = 5) {
          ", detector.kind: analytic}\naxes:\n  target.path: [linear, random]\n";
 }
 
-class Reliability : public ::testing::Test {
+class Reliability : public test_util::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("rmpcatch_reliability_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  fs::path dir_;
+  Reliability() : TempDirTest("rmpcatch_reliability_") {}
 };
 
 /// The pid an exclusive holder wrote into a lock file, or 0.

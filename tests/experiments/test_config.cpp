@@ -1,4 +1,6 @@
 #include <gtest/gtest.h>
+
+#include "util/config_error.hpp"
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -16,14 +18,7 @@ using namespace rmpcatch;
 using namespace rmpcatch::experiments;
 
 namespace {
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+const auto& errorOf = test_util::configErrorOf;
 }  // namespace
 
 TEST(Config, DefaultsLoadIntoAValidScenario) {

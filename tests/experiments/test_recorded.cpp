@@ -3,6 +3,10 @@
 // flights on a recorded path.
 #include <gtest/gtest.h>
 
+#include "util/config_error.hpp"
+
+#include "util/temp_dir.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -23,29 +27,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+const auto& errorOf = test_util::configErrorOf;
 
-class RecordedCsv : public ::testing::Test {
+class RecordedCsv : public test_util::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("rmpcatch_recorded_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
+  RecordedCsv() : TempDirTest("rmpcatch_recorded_") {}
   // The error of reading `text` with the default columns; it must be one line.
   std::string errorReading(const std::string& text, double max_gap_s = 0.5) {
     const std::string f = write("bad.csv", text);
@@ -54,7 +40,6 @@ class RecordedCsv : public ::testing::Test {
     return e;
   }
   std::string file() const { return (dir_ / "bad.csv").string(); }
-  fs::path dir_;
 };
 
 const std::string kHeader = "timestamp,tx,ty,tz,qx,qy,qz,qw\n";

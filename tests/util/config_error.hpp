@@ -1,0 +1,19 @@
+#pragma once
+// The one-line message of the ConfigError that `f` throws ("" when it throws none).
+#include <functional>
+#include <string>
+
+#include "rmpcatch/experiments/config.hpp"
+
+namespace test_util {
+
+inline std::string configErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const rmpcatch::experiments::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace test_util
