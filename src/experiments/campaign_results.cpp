@@ -540,6 +540,55 @@ std::string trackingMarkdown(const CampaignInfo& c, const std::vector<CellStats>
   return md.str();
 }
 
+/// Totals over cells by the value of each key column that takes 2 to 12
+/// values (split by pilot when pilot.kind is a key column): flights, successes,
+/// rate, Wilson interval and successes of feasible flights. "" when no key
+/// column qualifies.
+std::string totalsMarkdown(const CampaignInfo& c, const std::vector<CellStats>& st) {
+  constexpr std::size_t kMaxValues = 12;
+  const auto& keys = c.key_columns;
+  const auto pilot_at = std::find(keys.begin(), keys.end(), std::string("pilot.kind")) - keys.begin();
+  const bool by_pilot = static_cast<std::size_t>(pilot_at) < keys.size();
+  struct Total {
+    std::size_t n = 0, successes = 0, feasible = 0;
+    bool has_feasibility = false;
+  };
+  std::ostringstream md;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    // Values in order of first appearance, and (pilot, value) totals.
+    std::vector<std::string> values, pilots;
+    std::map<std::pair<std::string, std::string>, Total> totals;
+    for (std::size_t i = 0; i < c.cells.size(); ++i) {
+      const std::string& v = c.cells[i].key_values[k];
+      const std::string pilot = by_pilot && static_cast<long>(k) != pilot_at ? c.cells[i].key_values[pilot_at] : "";
+      if (std::find(values.begin(), values.end(), v) == values.end()) values.push_back(v);
+      if (std::find(pilots.begin(), pilots.end(), pilot) == pilots.end()) pilots.push_back(pilot);
+      Total& t = totals[{pilot, v}];
+      t.n += st[i].n, t.successes += st[i].successes, t.feasible += st[i].feasible;
+      t.has_feasibility = t.has_feasibility || st[i].has_feasibility;
+    }
+    if (values.size() < 2 || values.size() > kMaxValues) continue;
+    const bool split = by_pilot && static_cast<long>(k) != pilot_at;
+    md << "| " << (split ? "pilot.kind | " : "") << mdEscape(keys[k]) << " | n | successes | rate | 95 % CI | of feasible |\n|"
+       << (split ? "---|" : "") << "---|---|---|---|---|---|\n";
+    for (const auto& pilot : pilots) {
+      for (const auto& v : values) {
+        const auto it = totals.find({pilot, v});
+        if (it == totals.end()) continue;
+        const Total& t = it->second;
+        const Interval ci = wilsonInterval(t.successes, t.n);
+        md << "| " << (split ? mdEscape(pilot) + " | " : "") << mdEscape(v) << " | " << t.n << " | " << t.successes
+           << " | " << (t.n ? percent(static_cast<double>(t.successes) / static_cast<double>(t.n)) : "–") << " | "
+           << (t.n ? "[" + fmt(100 * ci.lo, 0) + ", " + fmt(100 * ci.hi, 0) + "] %" : "–") << " | "
+           << (t.has_feasibility ? std::to_string(t.successes) + "/" + std::to_string(t.feasible) : "–") << " |\n";
+      }
+    }
+    md << "\n";
+  }
+  const std::string tables = md.str();
+  return tables.empty() ? "" : "Totals over cells, by each varied key (split by pilot):\n\n" + tables;
+}
+
 std::string runsMarkdown(const nlohmann::json& runs) {
   std::string md;
   for (const auto& r : runs) {
@@ -596,7 +645,7 @@ std::string summaryMarkdown(const CampaignInfo& c, const nlohmann::json& runs, c
        << fmt(s.settled_distance_m, 2) << " | " << fmt(s.mean_time_to_catch_s, 1) << " | "
        << fmt(s.min_clearance_m, 2) << " |\n";
   }
-  md << "\n" << trackingMarkdown(c, st);
+  md << "\n" << totalsMarkdown(c, st) << trackingMarkdown(c, st);
   return md.str();
 }
 
@@ -781,20 +830,28 @@ std::string resultsReport(const std::vector<std::string>& dirs, const std::strin
        << (errors ? " (" + std::to_string(errors) + " ended in error, left out of the rates)" : std::string())
        << ". Written by:\n\n"
        << runsMarkdown(doc.value("runs", nlohmann::json::array())) << "\n";
+    // A campaign of very many cells (e.g. recorded: 1248) gives its totals
+    // here and its per-cell tables in its own summary.md.
+    constexpr std::size_t kReportCellsMax = 200;
+    const bool per_cell = c.cells.size() <= kReportCellsMax;
+    if (!per_cell) {
+      md << "Its " << c.cells.size() << " cells are listed in `" << d << "/" << kSummaryFile << "`.\n\n";
+    }
     bool any_pix = false, any_hor = false, any_dist = false;
     for (const auto& cell : c.cells) {
+      if (!per_cell) break;
       any_pix = any_pix || !cell.thesis.pixel_error_px.empty();
       any_hor = any_hor || !cell.thesis.horizontal_error_m.empty();
       any_dist = any_dist || !cell.thesis.distance_m.empty();
     }
-    md << "| cell | success = | thesis | ours | 95 % CI | outcomes |";
+    if (per_cell) md << "| cell | success = | thesis | ours | 95 % CI | outcomes |";
     if (any_pix) md << " pixel error, thesis [px] | ours |";
     if (any_hor) md << " horizontal error, thesis [m] | ours |";
     if (any_dist) md << " distance, thesis [m] | ours |";
-    md << " min clearance [m] |\n|---|---|---|---|---|---|";
+    if (per_cell) md << " min clearance [m] |\n|---|---|---|---|---|---|";
     for (int i = 0; i < 2 * (any_pix + any_hor + any_dist); ++i) md << "---|";
-    md << "---|\n";
-    for (std::size_t i = 0; i < c.cells.size(); ++i) {
+    if (per_cell) md << "---|\n";
+    for (std::size_t i = 0; per_cell && i < c.cells.size(); ++i) {
       const auto& cell = c.cells[i];
       const auto& s = st[i];
       auto th = [](const std::string& x) { return x.empty() ? std::string("–") : mdEscape(x); };
@@ -807,7 +864,7 @@ std::string resultsReport(const std::vector<std::string>& dirs, const std::strin
       if (any_dist) md << " " << th(cell.thesis.distance_m) << " | " << fmt(s.settled_distance_m, 2) << " |";
       md << " " << fmt(s.min_clearance_m, 2) << " |\n";
     }
-    md << "\n" << trackingMarkdown(c, st);
+    md << "\n" << totalsMarkdown(c, st) << (per_cell ? trackingMarkdown(c, st) : std::string());
     std::vector<std::string> notes;
     for (const auto& cell : c.cells) {
       if (!cell.thesis.note.empty()) notes.push_back("- " + cell.name + ": " + cell.thesis.note);
