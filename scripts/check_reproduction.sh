@@ -20,6 +20,9 @@ for c in "${names[@]}"; do
   file="config/campaigns/$c.yaml"
   sets=()
   if [ "$c" = thesis_catch_rendered ]; then file=config/campaigns/thesis_catch.yaml; sets=(--set detector.kind=rendered); fi
+  if [ "$c" = interceptor_field ]; then
+    file=config/campaigns/interceptor.yaml; sets=(--set outcome.catch_rule=net --set vehicle.aerodynamics=on)
+  fi
   start=$(date +%s.%N)
   build/rmpcatch campaign "$file" "${sets[@]}" --jobs "$JOBS" --out "$OUT/$c" --resume -q --no-plots
   end=$(date +%s.%N)

@@ -15,12 +15,18 @@ done
 echo "== thesis_catch with the rendered detector"
 build/rmpcatch campaign config/campaigns/thesis_catch.yaml --jobs "$JOBS" --set detector.kind=rendered \
   --out "$OUT/thesis_catch_rendered" --resume -q
+echo "== interceptor in the field world (net rule, drag), the same seeds"
+build/rmpcatch campaign config/campaigns/interceptor.yaml --jobs "$JOBS" --set outcome.catch_rule=net \
+  --set vehicle.aerodynamics=on --out "$OUT/interceptor_field" --resume -q
+echo "== recorded real flights"
+build/rmpcatch campaign config/campaigns/recorded.yaml --jobs "$JOBS" --out "$OUT/recorded" --resume -q
 
 # Keep what the report needs (definition, per-flight rows, summary, plots) in
 # docs/results/<campaign>/ — not series.csv, which stays in OUT — and write the
 # report from there so that its links and folders are inside the repository.
 CAMPAIGNS=(thesis_follow thesis_follow_rd ours_follow thesis_catch thesis_catch_rendered ours_catch
-           thesis_safety thesis_recover mountain_compare interceptor robustness decoys decoys_rendered exposure evasive_bounded)
+           thesis_safety thesis_recover mountain_compare interceptor interceptor_field robustness decoys decoys_rendered
+           exposure evasive_bounded recorded)
 dirs=()
 for c in "${CAMPAIGNS[@]}"; do
   rm -rf "docs/results/$c"  # only the campaign folders: docs/results/python_speed.md stays

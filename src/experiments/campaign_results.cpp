@@ -453,11 +453,13 @@ std::vector<CellStats> cellStats(const CampaignInfo& c, const CsvTable& results)
       continue;
     }
     ++s.n;
+    const bool ok = get(sc) == "1";
     if (fc >= 0 && get(fc) != "nan" && !get(fc).empty()) {
       s.has_feasibility = true;
-      s.feasible += get(fc) == "1" ? 1 : 0;
+      const bool feasible = get(fc) == "1";
+      s.feasible += feasible ? 1 : 0;
+      s.successes_feasible += feasible && ok ? 1 : 0;
     }
-    const bool ok = get(sc) == "1";
     s.successes += ok ? 1 : 0;
     ttc[ci].add(toDouble(get(tc)));
     if (ok) pix[ci].add(toDouble(get(pc))), hor[ci].add(toDouble(get(hc))), dist[ci].add(toDouble(get(dc)));
@@ -550,7 +552,7 @@ std::string totalsMarkdown(const CampaignInfo& c, const std::vector<CellStats>& 
   const auto pilot_at = std::find(keys.begin(), keys.end(), std::string("pilot.kind")) - keys.begin();
   const bool by_pilot = static_cast<std::size_t>(pilot_at) < keys.size();
   struct Total {
-    std::size_t n = 0, successes = 0, feasible = 0;
+    std::size_t n = 0, successes = 0, feasible = 0, successes_feasible = 0;
     bool has_feasibility = false;
   };
   std::ostringstream md;
@@ -565,6 +567,7 @@ std::string totalsMarkdown(const CampaignInfo& c, const std::vector<CellStats>& 
       if (std::find(pilots.begin(), pilots.end(), pilot) == pilots.end()) pilots.push_back(pilot);
       Total& t = totals[{pilot, v}];
       t.n += st[i].n, t.successes += st[i].successes, t.feasible += st[i].feasible;
+      t.successes_feasible += st[i].successes_feasible;
       t.has_feasibility = t.has_feasibility || st[i].has_feasibility;
     }
     if (values.size() < 2 || values.size() > kMaxValues) continue;
@@ -580,7 +583,8 @@ std::string totalsMarkdown(const CampaignInfo& c, const std::vector<CellStats>& 
         md << "| " << (split ? mdEscape(pilot) + " | " : "") << mdEscape(v) << " | " << t.n << " | " << t.successes
            << " | " << (t.n ? percent(static_cast<double>(t.successes) / static_cast<double>(t.n)) : "–") << " | "
            << (t.n ? "[" + fmt(100 * ci.lo, 0) + ", " + fmt(100 * ci.hi, 0) + "] %" : "–") << " | "
-           << (t.has_feasibility ? std::to_string(t.successes) + "/" + std::to_string(t.feasible) : "–") << " |\n";
+           << (t.has_feasibility ? std::to_string(t.successes_feasible) + "/" + std::to_string(t.feasible) : "–")
+           << " |\n";
       }
     }
     md << "\n";
@@ -639,7 +643,7 @@ std::string summaryMarkdown(const CampaignInfo& c, const nlohmann::json& runs, c
     md << " " << successName(cell.success) << " | " << s.n << " | " << s.successes << " | "
        << (s.n ? percent(static_cast<double>(s.successes) / static_cast<double>(s.n)) : "–") << " | "
        << (s.n ? "[" + fmt(100 * s.ci.lo, 0) + ", " + fmt(100 * s.ci.hi, 0) + "] %" : "–") << " | "
-       << (s.has_feasibility ? std::to_string(s.successes) + "/" + std::to_string(s.feasible) : "–") << " | "
+       << (s.has_feasibility ? std::to_string(s.successes_feasible) + "/" + std::to_string(s.feasible) : "–") << " | "
        << (cell.thesis.success.empty() ? "–" : mdEscape(cell.thesis.success)) << " | " << outcomesText(s) << " | "
        << fmt(s.settled_pixel_error_px, 0) << " | " << fmt(s.settled_horizontal_error_m, 2) << " | "
        << fmt(s.settled_distance_m, 2) << " | " << fmt(s.mean_time_to_catch_s, 1) << " | "

@@ -365,6 +365,34 @@ TEST(CampaignResults, ErrorRowsAreListedUnderOutcomesButLeftOutOfTheRates) {
   EXPECT_NE(md.find("| linear | linear | followed | 2 | 1 | 50 % |"), std::string::npos) << md;
 }
 
+TEST(CampaignResults, OfFeasibleCountsTheSuccessesOfFlightsTheBoundCallsFeasibleOnly) {
+  const Campaign c = tiny();  // success = followed
+  const auto flights = campaignFlights(c.info);
+  CsvTable t;
+  t.header = resultsHeader(c.info);
+  auto metrics = [](Outcome o, int feasibility) {  // -1: unknown, 0: infeasible, 1: feasible
+    FlightMetrics m;
+    m.outcome = o;
+    m.feasibility_known = feasibility >= 0;
+    m.feasible = feasibility == 1;
+    m.earliest_feasible_s = feasibility == 1 ? 1.5 : kNaN;
+    return m;
+  };
+  t.rows.push_back(resultsRow(c.info, flights[0], metrics(Outcome::kFollowed, 1)));  // success, feasible
+  t.rows.push_back(resultsRow(c.info, flights[1], metrics(Outcome::kLost, 1)));      // failure, feasible
+  t.rows.push_back(resultsRow(c.info, flights[2], metrics(Outcome::kLost, 0)));      // failure, infeasible
+  t.rows.push_back(resultsRow(c.info, flights[3], metrics(Outcome::kFollowed, -1))); // success, no bound
+  const auto st = cellStats(c.info, t);
+  EXPECT_EQ(st[0].n, 3u);
+  EXPECT_EQ(st[0].feasible, 2u);
+  EXPECT_EQ(st[0].successes_feasible, 1u);
+  EXPECT_TRUE(st[0].has_feasibility);
+  EXPECT_FALSE(st[1].has_feasibility) << "a cell whose flights have no bound";
+  EXPECT_EQ(st[1].successes, 1u);
+  const std::string md = summaryMarkdown(c.info, nlohmann::json::array(), t, 6);
+  EXPECT_NE(md.find("| linear | linear | followed | 3 | 1 | 33 % | [6, 79] % | 1/2 |"), std::string::npos) << md;
+}
+
 TEST(CampaignResults, ResultsWrittenBeforeTheErrorColumnGetAnEmptyOne) {
   const Campaign c = tiny();
   CsvTable t;

@@ -91,7 +91,8 @@ struct CellStats {
   // The feasibility bound (results with the `feasible` column, catching cells):
   // flights a point mass of the airframe knowing the target's future could catch.
   bool has_feasibility = false;
-  std::size_t feasible = 0;
+  std::size_t feasible = 0;             ///< flights the bound calls feasible
+  std::size_t successes_feasible = 0;   ///< of those, the successful ones ("k/feasible")
   // Tracking, means over all flights of the cell (docs/METRICS.md); NaN when
   // the results predate these columns.
   bool has_tracking = false;
