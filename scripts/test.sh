@@ -14,7 +14,8 @@ if [ "${RMPCATCH_SKIP_SANITIZE:-0}" != "1" ]; then
   scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRMPCATCH_SANITIZE=ON -DRMPCATCH_BUILD_BENCH=OFF \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
   # Mesa (OSMesa/llvmpipe) keeps a few one-time allocations until exit: suppressed
-  # by tests/lsan.supp; leaks in our own code still fail the run.
-  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp" \
+  # by tests/lsan.supp (its statistics not printed: the CLI tests count output lines);
+  # leaks in our own code still fail the run.
+  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp:print_suppressions=0" \
      ctest --output-on-failure -j"$jobs")
 fi
