@@ -39,7 +39,7 @@ detector:
   occlusion_margin_m: 0.5    # terrain drawn when the line of sight comes this close to it
   roi: true                  # render only the window the target can reach (bit-identical to the full frame); false: full frames
   calibrate: true            # calibrate the target's silhouette moments from renders
-  border_blobs: auto         # a blob touching the frame's border: drop (no detection) | keep (measured) | auto (keep under planner.profile thesis, else drop)
+  border_blobs: auto         # a blob touching the frame's border: drop (no detection) | keep (measured) | auto (keep in world.profile thesis, else drop)
   colour:                    # target-coloured pixel: r >= min_r, g <= max_g, b >= min_b
     min_r: 160
     max_g: 90

@@ -10,7 +10,7 @@ planner:
   #   thesis      - the thesis's planner, modes and Table 3.1 columns (reproduces docs/results)
   #   interceptor - the interceptor: intercept-point attractor on a target estimate,
   #                 final approach at capture speed, keep-in-view, terrain ahead, envelope
-  profile: interceptor       # default; the thesis campaigns set thesis
+  profile: interceptor       # default; the thesis campaigns set thesis (the pilot only: the world is world.profile)
 
   # The interceptor profile (ours; tuned on seeds 1000-1999 only). Never reads
   # target.speed_mps or planner.target_speed_mps.

@@ -9,6 +9,14 @@ scenario:
   duration_s: 40.0           # time limit, s, (0, 3600]
   # Catching on/off is planner.switches.catching_enabled (false = follow-only).
 
+world:
+  # The world the flight happens in, chosen on its own (never by the pilot):
+  # field - drag on the carrier and the net catch rule (the default);
+  # thesis - the SPEC's airless world and its catch box, which docs/results/
+  #          reproduces (thesis_* campaigns). Keys set to auto follow it:
+  #          vehicle.aerodynamics, outcome.catch_rule, detector.border_blobs.
+  profile: field
+
 pilot:
   # Who makes the carrier's reference trajectory, by name from the pilot
   # registry (docs/PILOTS.md):
@@ -58,8 +66,8 @@ vehicle:
   # rotor_failure_detect_delay_s later (s, [0, 10]; 0 = perfect fault detection).
   rotor_failures: []
   rotor_failure_detect_delay_s: 0.0
-  # Drag (docs/DYNAMICS.md): on | off | auto (= off under planner.profile thesis,
-  # the SPEC's airless world; on otherwise). Airspeed is relative to the wind.
+  # Drag (docs/DYNAMICS.md): on | off | auto (= off in world.profile thesis,
+  # the SPEC's airless world; on in the field world). Airspeed is relative to the wind.
   aerodynamics: auto
   rotor_drag_coeff: 8.06428e-5       # λ of F = -|ω| λ v⊥ per rotor, N/(rad/s · m/s), [0, 1e-2] (RotorS firefly)
   thrust_coeff: 8.54858e-6           # k_T of T = k_T ω², to get ω from thrust, N/(rad/s)², (0, 1e-3] (RotorS firefly)
@@ -182,8 +190,8 @@ outcome:
   # box: SPEC, caught inside the catch_horizontal_m x catch_vertical_m box; the
   # target touches nothing. net: caught when the target's centre passes down
   # through the carrier's net ring at most capture_speed_max_mps relative to it;
-  # faster, or touching the carrier's body, is `collision`. auto = box under
-  # planner.profile thesis, net otherwise.
+  # faster, or touching the carrier's body, is `collision`. auto = box in
+  # world.profile thesis, net in the field world.
   catch_rule: auto
   capture_speed_max_mps: 3.0 # net rule, m/s, (0, 50]
   lost_after_s: 1.0          # no valid detection this long -> lost

@@ -31,6 +31,7 @@ set:
   detector.kind: analytic
   planner.switches.catching_enabled: true
   planner.profile: thesis
+  world.profile: thesis            # the SPEC's airless world and catch box (docs/CONFIG.md "world")
   outcome.catch_rule: net
   vehicle.aerodynamics: "on"
   decoys.count: 3

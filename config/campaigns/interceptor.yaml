@@ -35,6 +35,7 @@ set:
   detector.kind: analytic
   planner.switches.catching_enabled: true
   planner.profile: thesis
+  world.profile: thesis            # the SPEC's airless world and catch box (docs/CONFIG.md "world")
 axes:
   pilot.kind: {values: [rmp, interceptor, pn, pursuit], labels: [thesis, interceptor, pn, pursuit]}
 cells:

@@ -27,6 +27,7 @@ common_seeds: true
 success: not_crashed
 set:
   planner.profile: thesis          # the thesis planner (the default profile is the interceptor)
+  world.profile: thesis            # the SPEC's airless world and catch box (docs/CONFIG.md "world")
   detector.kind: analytic
 cells:
   - {name: full_mountain, scenario: ../scenarios/mountain.yaml, group: mountain, label: full}

@@ -13,6 +13,7 @@ seeds_per_cell: 15
 success: followed
 set:
   planner.profile: thesis          # the thesis planner (the default profile is the interceptor)
+  world.profile: thesis            # the SPEC's airless world and catch box (docs/CONFIG.md "world")
   # Ours: the braking look-ahead of prevent ground crash (docs/SAFETY.md).
   planner.switches.ground_braking_decel_mps2: 3.0
   scenario.duration_s: 20.0

@@ -8,9 +8,7 @@
 # `escaped` when the recording ends uncaught (docs/CONFIG.md "Recorded
 # flights"). target.speed_mps is each recording's mean speed (it only sets the
 # thesis planner's Table 3.1 column; the recording decides the motion). The
-# field world for every pilot, chosen explicitly (the net rule and drag; the
-# thesis planner's profile would otherwise choose the thesis world for all),
-# analytic detector. The recordings are deterministic: 2 seeds a cell (the seed still
+# field world for every pilot (the net rule and drag), analytic detector. The recordings are deterministic: 2 seeds a cell (the seed still
 # draws the start's image direction and the noise). Nothing was tuned on it.
 # 78 explicit cells x 4 yaws x 4 pilots = 1248 cells, 2496 flights.
 # rmpcatch campaign config/campaigns/recorded.yaml --jobs 2
@@ -31,8 +29,7 @@ set:
   detector.kind: analytic
   planner.switches.catching_enabled: true
   planner.profile: thesis          # the `rmp` pilot is the thesis planner
-  outcome.catch_rule: net          # the field world, explicitly
-  vehicle.aerodynamics: "on"
+  world.profile: field             # drag and the net rule, for every pilot (docs/CONFIG.md "world")
   target.path: recorded
   target.start: relative
   target.pixel_error_px: 200.0

@@ -16,6 +16,7 @@ seeds_per_cell: 15
 success: followed
 set:
   planner.profile: thesis          # the thesis planner (the default profile is the interceptor)
+  world.profile: thesis            # the SPEC's airless world and catch box (docs/CONFIG.md "world")
   scenario.duration_s: 20.0
   detector.kind: analytic
   planner.switches.catching_enabled: false

@@ -16,6 +16,7 @@ common_seeds: true
 success: followed
 set:
   planner.profile: thesis          # the thesis planner (the default profile is the interceptor)
+  world.profile: thesis            # the SPEC's airless world and catch box (docs/CONFIG.md "world")
   detector.kind: analytic
 cells:
   - name: recover

@@ -26,6 +26,8 @@ target:
   phi_max_deg: 0.0
   theta_min_deg: 90.0
   theta_max_deg: 90.0
+world:
+  profile: thesis            # the thesis planner in the thesis's world (docs/SAFETY.md)
 planner:
   profile: thesis            # this scenario shows a mode of the thesis planner (docs/SAFETY.md)
   switches:

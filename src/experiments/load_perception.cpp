@@ -8,7 +8,7 @@
 
 namespace rmpcatch::experiments {
 
-flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_profile) {
+flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_world) {
   flight::PerceptionParams c;
   const ConfigNode cam = root.child("camera");
   c.intrinsics.width_px = cam.getInt("width_px", Range::closed(16, 8192));
@@ -73,9 +73,9 @@ flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_prof
   r.occlusion_margin_m = det.getDouble("occlusion_margin_m", Range::atLeast(0.0));
   r.roi = det.getBool("roi");
   r.calibrate = det.getBool("calibrate");
-  // auto: dropped unless the thesis profile flies (its rule: every blob measured).
+  // auto: dropped unless in the thesis's world (its rule: every blob measured).
   const std::string border = det.getEnum("border_blobs", {"auto", "keep", "drop"});
-  r.drop_border_blobs = border == "drop" || (border == "auto" && !thesis_profile);
+  r.drop_border_blobs = border == "drop" || (border == "auto" && !thesis_world);
   det.record("border_blobs", r.drop_border_blobs ? "drop" : "keep");
   r.shape.area_m2 = target.area_m2;
   const ConfigNode colour = det.child("colour");

@@ -181,6 +181,10 @@ ScenarioParams loadScenario(const Config& config) {
     failAcross({{ca, "waypoints"}, {pi, "kind"}}, "must list at least one [x, y, z] when pilot.kind is waypoints");
   }
 
+  // The one world switch: every `auto` of the world (drag, the catch rule,
+  // border blobs) follows it, never the pilot or its planner profile.
+  const bool thesis_world = root.child("world").getEnum("profile", {"field", "thesis"}) == "thesis";
+
   const ConfigNode ve = root.child("vehicle");
   s.world.motor.tau_up_s = ve.getDouble("motor_tau_up_s", Range{0.0, 1.0, true, false});
   s.world.motor.tau_down_s = ve.getDouble("motor_tau_down_s", Range{0.0, 1.0, true, false});
@@ -194,8 +198,7 @@ ScenarioParams loadScenario(const Config& config) {
   s.rotor_failure_detect_delay_s =
       ve.getDouble("rotor_failure_detect_delay_s", flight::FlightParams::kRotorFailureDetectDelay);
   const std::string aero = ve.getEnum("aerodynamics", {"auto", "on", "off"});
-  const bool thesis_profile = root.child("planner").getEnum("profile", {"thesis", "interceptor"}) == "thesis";
-  s.world.aero.enabled = aero == "on" || (aero == "auto" && !thesis_profile);
+  s.world.aero.enabled = aero == "on" || (aero == "auto" && !thesis_world);
   ve.record("aerodynamics", s.world.aero.enabled ? "on" : "off");
   s.world.aero.rotor_drag_coeff = ve.getDouble("rotor_drag_coeff", Range::closed(0, 1e-2));
   s.world.aero.thrust_coeff = ve.getDouble("thrust_coeff", Range::openClosed(0, 1e-3));
@@ -322,7 +325,7 @@ ScenarioParams loadScenario(const Config& config) {
 
   const ConfigNode oc = root.child("outcome");
   const std::string rule = oc.getEnum("catch_rule", {"auto", "box", "net"});
-  s.outcome.catch_rule = rule == "net" || (rule == "auto" && !thesis_profile) ? flight::OutcomeParams::CatchRule::kNet
+  s.outcome.catch_rule = rule == "net" || (rule == "auto" && !thesis_world) ? flight::OutcomeParams::CatchRule::kNet
                                                                               : flight::OutcomeParams::CatchRule::kBox;
   s.outcome.capture_speed_max_mps = oc.getDouble("capture_speed_max_mps", Range::openClosed(0, 50));
   s.outcome.lost_after_s = oc.getDouble("lost_after_s", Range{0.0, 3600.0, true, false});
@@ -344,7 +347,7 @@ ScenarioParams loadScenario(const Config& config) {
     pl.record("target_speed_mps", s.planner.target_speed_mps);
   }
 
-  s.perception = loadPerception(root, thesis_profile);
+  s.perception = loadPerception(root, thesis_world);
   loadEstimator(root.child("estimator"), s.estimator);
   s.estimator_always = root.child("estimator").getEnum("run", {"auto", "always"}) == "always";
   s.world.camera_fovy_deg = s.perception.fovyDeg();

@@ -305,25 +305,32 @@ TEST(Config, PilotKindIsOneOfTheRegisteredPilots) {
   EXPECT_EQ(e, "p.yaml: pilot.kind: must be one of {rmp, interceptor, waypoints, hover, pursuit, pn}, got 'autopilot'");
 }
 
-TEST(Config, CatchRuleAndDragFollowTheProfileUnlessSet) {
+TEST(Config, CatchRuleDragAndBorderBlobsFollowTheWorldNeverThePilot) {
   using Rule = flight::OutcomeParams::CatchRule;
   const ScenarioParams def = loadScenario("", {});
-  EXPECT_EQ(def.outcome.catch_rule, Rule::kNet);  // the interceptor profile's world
+  EXPECT_EQ(def.outcome.catch_rule, Rule::kNet);  // the field world, the default
   EXPECT_TRUE(def.world.aero.enabled);
   EXPECT_FALSE(def.wind.enabled());
-  const ScenarioParams thesis = loadScenario("", {"planner.profile=thesis"});
+  const ScenarioParams thesis = loadScenario("", {"world.profile=thesis"});
   EXPECT_EQ(thesis.outcome.catch_rule, Rule::kBox);  // the SPEC's
   EXPECT_FALSE(thesis.world.aero.enabled);
+  // The thesis planner alone does not choose the world: it flies the field world.
+  const ScenarioParams planner_only = loadScenario("", {"planner.profile=thesis"});
+  EXPECT_EQ(planner_only.outcome.catch_rule, Rule::kNet);
+  EXPECT_TRUE(planner_only.world.aero.enabled);
+  EXPECT_TRUE(planner_only.perception.rendered.drop_border_blobs);
   const ScenarioParams mixed =
-      loadScenario("", {"planner.profile=thesis", "outcome.catch_rule=net", "vehicle.aerodynamics=on"});
+      loadScenario("", {"world.profile=thesis", "outcome.catch_rule=net", "vehicle.aerodynamics=on"});
   EXPECT_EQ(mixed.outcome.catch_rule, Rule::kNet);
   EXPECT_TRUE(mixed.world.aero.enabled);
   EXPECT_FALSE(loadScenario("", {"vehicle.aerodynamics=off"}).world.aero.enabled);
   EXPECT_EQ(loadScenario("", {"outcome.catch_rule=box"}).outcome.catch_rule, Rule::kBox);
-  // Border-cut blobs: dropped in the interceptor profile's world, measured under the thesis's.
+  // Border-cut blobs: dropped in the field world, measured in the thesis's.
   EXPECT_TRUE(def.perception.rendered.drop_border_blobs);
   EXPECT_FALSE(thesis.perception.rendered.drop_border_blobs);
-  EXPECT_TRUE(loadScenario("", {"planner.profile=thesis", "detector.border_blobs=drop"}).perception.rendered.drop_border_blobs);
+  EXPECT_TRUE(loadScenario("", {"world.profile=thesis", "detector.border_blobs=drop"}).perception.rendered.drop_border_blobs);
+  EXPECT_EQ(errorOf([] { loadScenario("", {"world.profile=moon"}); }),
+            "--set: world.profile: must be one of {field, thesis}, got 'moon'");
   EXPECT_FALSE(loadScenario("", {"detector.border_blobs=keep"}).perception.rendered.drop_border_blobs);
   EXPECT_EQ(errorOf([] { loadScenario("", {"detector.border_blobs=cut"}); }),
             "--set: detector.border_blobs: must be one of {auto, keep, drop}, got 'cut'");
@@ -680,6 +687,7 @@ TEST(ConfigResolved, TheResolvedRecordHasEveryKeyOfTheTreeAndNoAuto) {
   for (const char* profile : {"thesis", "interceptor"}) {
     Config c = Config::defaults();
     c.overlaySet(std::string("planner.profile=") + profile);
+    c.overlaySet(std::string("world.profile=") + (std::string(profile) == "thesis" ? "thesis" : "field"));
     const ScenarioParams s = loadScenario(c);
     std::vector<std::string> keys;
     leaves(yamlToJson(s.config.tree()), "", keys);
@@ -692,7 +700,7 @@ TEST(ConfigResolved, TheResolvedRecordHasEveryKeyOfTheTreeAndNoAuto) {
 
 TEST(ConfigResolved, EachAutoIsReplacedByWhatTheFlightUses) {
   auto resolved = [](const std::vector<std::string>& sets) { return loadScenario("", sets).config.resolved(); };
-  const nlohmann::json t = resolved({"planner.profile=thesis"});
+  const nlohmann::json t = resolved({"planner.profile=thesis", "world.profile=thesis"});
   EXPECT_EQ(t["outcome"]["catch_rule"], "box");
   EXPECT_EQ(t["vehicle"]["aerodynamics"], "off");
   EXPECT_EQ(t["detector"]["border_blobs"], "keep");
@@ -710,6 +718,8 @@ TEST(ConfigResolved, EachAutoIsReplacedByWhatTheFlightUses) {
   EXPECT_EQ(h["estimator"]["run"], "off");
   EXPECT_EQ(h["controller"]["allocation"]["collective_raise"], "allow");
   // What the user set explicitly is recorded as set.
+  EXPECT_EQ(t["world"]["profile"], "thesis");
+  EXPECT_EQ(i["world"]["profile"], "field");
   EXPECT_EQ(resolved({"controller.allocation.collective_raise=forbid", "planner.profile=thesis"})["controller"]
                     ["allocation"]["collective_raise"],
             "forbid");

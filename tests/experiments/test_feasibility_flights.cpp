@@ -34,7 +34,7 @@ TEST(FeasibilityFlights, EveryCatchWasFeasibleNoLaterThanItHappened) {
       {"target.path=zigzag", "target.speed_mps=3"},
       {"target.path=turn", "target.speed_mps=4", "target.max_accel_mps2=5"},
       {"target.speed_mps=3", "wind.mean_mps=[3,0,0]"},
-      {"planner.profile=thesis", "target.speed_mps=2"},  // the box rule, no drag
+      {"planner.profile=thesis", "world.profile=thesis", "target.speed_mps=2"},  // the box rule, no drag
       {"pilot.kind=pn", "target.speed_mps=3"},
   };
   int caught = 0, feasible = 0;

@@ -18,11 +18,11 @@ namespace {
 
 constexpr const char* kPgcOff = "planner.switches.prevent_ground_crash_enabled=false";
 
-// These are the thesis planner's safety modes (thesis §4.1.4): its profile is set explicitly.
+// These are the thesis planner's safety modes (thesis §4.1.4), in the thesis's world: both set explicitly.
 FlightMetrics fly(const std::string& name, std::vector<std::string> sets = {}) {
   FlightOptions o;
   o.keep_series = true;
-  sets.insert(sets.begin(), "planner.profile=thesis");
+  sets.insert(sets.begin(), {"planner.profile=thesis", "world.profile=thesis"});
   return runFlight(
       loadScenario(std::string(RMPCATCH_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml", sets), o);
 }

@@ -20,6 +20,7 @@ seeds_per_cell: 2
 success: followed
 set:
   planner.profile: thesis
+  world.profile: thesis
   scenario.duration_s: 1.0
   detector.kind: analytic
 axes:

@@ -53,7 +53,7 @@ def test_a_campaign_row_is_the_flight_run_gives_for_its_seed(smoke):
     # smoke.yaml: follow_linear_2ms, thesis planner, 4 s, analytic; axis target.path.
     for i in range(len(r["seed"])):
         s = rmpcatch.run(scenario("follow_linear_2ms"), seed=int(r["seed"][i]),
-                         overrides={"planner.profile": "thesis", "scenario.duration_s": 4.0,
+                         overrides={"planner.profile": "thesis", "world.profile": "thesis", "scenario.duration_s": 4.0,
                                     "detector.kind": "analytic", "target.path": str(r["target.path"][i])})
         assert s["outcome"] == r["outcome"][i]
         assert s["physics_steps"] == r["physics_steps"][i]

@@ -7,8 +7,8 @@
 namespace rmpcatch::experiments {
 
 /// `root` is the configuration's root node; every key is required (the embedded
-/// defaults provide them). `thesis_profile`: planner.profile is thesis (the
+/// defaults provide them). `thesis_world`: world.profile is thesis (the
 /// `auto` keys follow it). Throws ConfigError naming file, key and range.
-flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_profile);
+flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_world);
 
 }  // namespace rmpcatch::experiments
