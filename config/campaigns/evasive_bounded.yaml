@@ -20,7 +20,7 @@ description: >-
   scripted evasive paths (a ±3 m zigzag at 3 m/s; a 90° turn at 4 m/s after
   4 s), with the target's acceleration unbounded (the velocity jumps), at most
   10 m/s² and at most 5 m/s². 50 seeds a cell, 40 s, analytic detector, the
-  thesis profile's world (box rule, no drag).
+  thesis's world (world.profile thesis: box rule, no drag).
 scenario: ../scenarios/catch_stationary.yaml
 seed: 9404
 seeds_per_cell: 50

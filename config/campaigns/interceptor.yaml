@@ -9,10 +9,11 @@
 # and commit; seed 9014 the seventh, before the interceptor forbade the
 # allocator's collective raise (docs/CONTROLLER.md); seed 9015 the eighth,
 # before its disturbance estimate (docs/PLANNER.md); docs/RESULTS.md says what they gave. A design change after an evaluation is
-# evaluated again on a fresh seed.) The common set flies the thesis profile's
-# world (box rule, no drag) for every pilot; the rendered cells drop
-# border-cut blobs (detector.border_blobs, which that profile keeps) for every
-# pilot.
+# evaluated again on a fresh seed.) The common set flies the thesis's world
+# (world.profile: thesis: box rule, no drag) for every pilot; the rendered
+# cells drop border-cut blobs (detector.border_blobs, which that world keeps)
+# for every pilot. docs/results/interceptor_field flies the same file and seed
+# in the field world (--set outcome.catch_rule=net --set vehicle.aerodynamics=on).
 # 50 seeds a cell, common seeds (paired comparisons), analytic detector.
 # rmpcatch campaign config/campaigns/interceptor.yaml --jobs 2
 name: interceptor
