@@ -144,22 +144,17 @@ std::string resolveScenario(const ConfigNode& n, const std::string& key, const s
   const std::string p = n.getString(key);
   if (p.empty()) return "";
   const fs::path path(p);
-  std::vector<fs::path> tried;
+  std::vector<std::string> tried;
   if (path.is_absolute()) {
-    tried.push_back(path);
+    tried.push_back(p);
   } else {
-    tried.push_back(fs::path(base_dir) / path);
-    tried.push_back(path);
+    tried.push_back((fs::path(base_dir) / path).string());
+    tried.push_back(p);
 #ifdef RMPCATCH_SOURCE_DIR
-    tried.push_back(fs::path(RMPCATCH_SOURCE_DIR) / path);
+    tried.push_back((fs::path(RMPCATCH_SOURCE_DIR) / path).string());
 #endif
   }
-  for (const auto& t : tried) {
-    if (fs::is_regular_file(t)) return t.lexically_normal().string();
-  }
-  std::string list;
-  for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t.string();
-  n.fail(key, "scenario file not found (tried " + list + ")");
+  return n.firstFile(key, tried, "scenario file");
 }
 
 struct Axis {

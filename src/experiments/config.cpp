@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <filesystem>
 #include <cstring>
 #include <mutex>
 #include <sstream>
@@ -277,6 +278,17 @@ std::vector<Vec3> ConfigNode::getVec3List(const std::string& key, Range r) const
     out.push_back(entry.getVec3(k, r));
   }
   return out;
+}
+
+std::string ConfigNode::firstFile(const std::string& key, const std::vector<std::string>& candidates,
+                                  const std::string& what) const {
+  namespace fs = std::filesystem;
+  std::string list;
+  for (const auto& c : candidates) {
+    if (fs::is_regular_file(c)) return fs::path(c).lexically_normal().string();
+    list += (list.empty() ? "" : ", ") + c;
+  }
+  fail(key, what + " not found (tried " + list + ")");
 }
 
 void ConfigNode::checkKeys(const std::vector<std::string>& allowed) const {

@@ -86,17 +86,11 @@ std::string resolveRecording(const ConfigNode& n, const std::string& key) {
   namespace fs = std::filesystem;
   const std::string p = n.getString(key);
   if (p.empty()) n.fail(key, "must name a CSV file when target.path is recorded");
-  const fs::path path(p);
-  std::vector<fs::path> tried{path};
+  std::vector<std::string> tried{p};
 #ifdef RMPCATCH_SOURCE_DIR
-  if (!path.is_absolute()) tried.push_back(fs::path(RMPCATCH_SOURCE_DIR) / path);
+  if (!fs::path(p).is_absolute()) tried.push_back((fs::path(RMPCATCH_SOURCE_DIR) / p).string());
 #endif
-  for (const auto& t : tried) {
-    if (fs::is_regular_file(t)) return t.lexically_normal().string();
-  }
-  std::string list;
-  for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t.string();
-  n.fail(key, "file not found (tried " + list + ")");
+  return n.firstFile(key, tried, "file");
 }
 
 // The recorded path's keys; the file is read and fitted only when the path is recorded.

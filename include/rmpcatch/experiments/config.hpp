@@ -57,6 +57,11 @@ class ConfigNode {
   Vec3 getVec3(const std::string& key, Range r = Range::any()) const;
   /// A list of [x, y, z] (errors name the entry, e.g. carrier.waypoints[2][1]).
   std::vector<Vec3> getVec3List(const std::string& key, Range r = Range::any()) const;
+  /// The first of `candidates` (paths for the file `key` names) that is a
+  /// regular file, normalised; else a ConfigError on `key` listing them all as
+  /// "WHAT not found (tried A, B, ...)".
+  std::string firstFile(const std::string& key, const std::vector<std::string>& candidates,
+                        const std::string& what) const;
   /// Fails on the first key of this map that is not in `allowed`.
   void checkKeys(const std::vector<std::string>& allowed) const;
 
