@@ -21,6 +21,7 @@ planner:
     closing_speed_gain: 0.5        # [0, 5]
     velocity_gain_per_s: 3.0       # acceleration per m/s of velocity error, 1/s, (0, 50]
     target_accel_feedforward: 1.0  # weight of the estimated target acceleration, [0, 1]
+    lead_max_s: 0.0                # the approach predicts the target at most this far ahead (0 = up to t_go), s, [0, 10]
     capture_speed_mps: 1.5         # bound on the relative speed at capture (the net's), m/s, (0, 10]
     capture_speed_margin_mps: 0.1  # the last gap is planned this much below the bound (tracking allowance), m/s, [0, capture_speed_mps)
     final_climb_fast_mps: 3.0      # final climb relative to the target far below it; <= the planned capture speed: that speed all the way, m/s, [0, 10]
@@ -50,6 +51,15 @@ planner:
     ground_lookahead_samples: 5    # ... at this many points, [1, 50]
     ground_gain_per_s: 4.0         # acceleration per m/s of descent-rate violation, 1/s, (0, 50]
     ground_metric: 50.0            # metric of the terrain barrier when active, [0, 1e4]
+    memory_s: 0.0                  # track memory: how much of the target's past is kept to predict it by what it did when last here; 0 = off, s, [0, 600] (docs/PLANNER.md "Track memory")
+    memory_min_age_s: 3.0          # ... a matched past state is at least this old, s, [0.1, 60]
+    memory_match_m: 1.5            # ... position radius of a match, m, (0, 20]
+    memory_match_mps: 2.0          # ... velocity radius of a match, m/s, (0, 20]
+    strike_horizon_s: 0.0          # strike: intercept-point re-planning with minimum-jerk primitives, latest time to the capture state looked at; 0 = off, s, [0, 5] (docs/PLANNER.md "Strike")
+    strike_min_s: 0.3              # ... earliest, s, [0.05, 5]
+    strike_step_s: 0.05            # ... spacing of the times tried, s, [0.01, 1]
+    strike_gap_m: 0.3              # ... the target this far above the capture height at that time, m, [0, 5]
+    strike_rise_mps: 1.0           # ... the carrier rising this fast relative to the target then, m/s, [0, 10]
     envelope_margin: 0.9           # plan within this fraction of the thrust range and tilt limit, (0, 1]
 
   initial_mode: follow       # mode before the first replanning: follow | catch | recover |

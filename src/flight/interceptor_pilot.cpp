@@ -55,7 +55,7 @@ std::vector<std::string> InterceptorPilot::logColumns() const {
   return {"est_x_m",   "est_y_m",   "est_z_m",   "est_vx_mps", "est_vy_mps", "est_vz_mps", "goal_x_m",
           "goal_y_m",  "goal_z_m",  "t_go_s",    "clear_ahead_m", "a_att_x", "a_att_y",  "a_att_z",
           "a_view_x",  "a_view_y",  "a_view_z",  "a_gnd_z",    "a_sum_x",   "a_sum_y",    "a_sum_z",
-          "committed", "dist_x_mps2", "dist_y_mps2"};
+          "committed", "dist_x_mps2", "dist_y_mps2", "replay_s"};
 }
 
 void InterceptorPilot::logValues(std::vector<double>& out) const {
@@ -77,6 +77,9 @@ void InterceptorPilot::logValues(std::vector<double>& out) const {
   // The disturbance estimate d̂ (docs/PLANNER.md "A steady push"), m/s².
   const Eigen::Vector2d d = planner_ ? planner_->disturbance() : Eigen::Vector2d::Zero();
   out.push_back(d.x()), out.push_back(d.y());
+  // The track memory's replay: how far ahead it predicts, s (0: none).
+  const planner::TargetPrediction* tp = planner_ ? &planner_->lastTarget() : nullptr;
+  out.push_back(tp && tp->replaying() ? tp->replay.span_s : 0.0);
 }
 
 }  // namespace rmpcatch::flight

@@ -36,6 +36,7 @@ const std::vector<InterceptorField>& interceptorFields() {
       {"closing_speed_gain", &P::closing_speed_gain, Range::closed(0.0, 5.0)},
       {"velocity_gain_per_s", &P::velocity_gain_per_s, Range::openClosed(0.0, 50.0)},
       {"target_accel_feedforward", &P::target_accel_feedforward, Range::closed(0.0, 1.0)},
+      {"lead_max_s", &P::lead_max_s, Range::closed(0.0, 10.0)},
       {"capture_speed_mps", &P::capture_speed_mps, Range::openClosed(0.0, 10.0)},
       {"capture_speed_margin_mps", &P::capture_speed_margin_mps, Range::closed(0.0, 5.0)},
       {"final_climb_fast_mps", &P::final_climb_fast_mps, Range::closed(0.0, 10.0)},
@@ -64,6 +65,15 @@ const std::vector<InterceptorField>& interceptorFields() {
       {"ground_lookahead_s", &P::ground_lookahead_s, Range::closed(0.0, 10.0)},
       {"ground_gain_per_s", &P::ground_gain_per_s, Range::openClosed(0.0, 50.0)},
       {"ground_metric", &P::ground_metric, Range::closed(0.0, 1e4)},
+      {"strike_horizon_s", &P::strike_horizon_s, Range::closed(0.0, 5.0)},
+      {"strike_min_s", &P::strike_min_s, Range::closed(0.05, 5.0)},
+      {"strike_step_s", &P::strike_step_s, Range::closed(0.01, 1.0)},
+      {"strike_gap_m", &P::strike_gap_m, Range::closed(0.0, 5.0)},
+      {"strike_rise_mps", &P::strike_rise_mps, Range::closed(0.0, 10.0)},
+      {"memory_s", &P::memory_s, Range::closed(0.0, 600.0)},
+      {"memory_min_age_s", &P::memory_min_age_s, Range::closed(0.1, 60.0)},
+      {"memory_match_m", &P::memory_match_m, Range::openClosed(0.0, 20.0)},
+      {"memory_match_mps", &P::memory_match_mps, Range::openClosed(0.0, 20.0)},
       {"envelope_margin", &P::envelope_margin, Range::openClosed(0.0, 1.0)},
   };
   return kFields;
@@ -80,19 +90,36 @@ void validate(const InterceptorParams& p) {
   require(p.capture_speed_margin_mps < p.capture_speed_mps, "capture_speed_margin_mps", "[0, capture_speed_mps)");
   require(kLookaheadSamples.contains(p.ground_lookahead_samples), "ground_lookahead_samples",
           "integers " + kLookaheadSamples.str());
+  require(p.strike_horizon_s == 0.0 || p.strike_horizon_s >= p.strike_min_s, "strike_horizon_s",
+          "0 (off) or [strike_min_s, 5]");
   require(p.num_points >= 2 && p.num_points <= 100000, "num_points", "integers [2, 100000]");
   require(p.dt_s > 0.0 && p.dt_s <= 1.0, "dt_s", "(0, 1]");
 }
 
 Vec3 TargetPrediction::positionAt(double t) const {
   const double tau = std::max(0.0, t - t_s);
+  if (replaying()) {
+    Vec3 p, v;
+    memory->at(replay.t_s + std::min(tau, replay.span_s), p, v);
+    return p + replay.offset + v * std::max(0.0, tau - replay.span_s);
+  }
   const double ta = std::min(tau, kAccelHorizonS);  // constant acceleration, then constant velocity
   return p_world + v_world * tau + a_world * (ta * (tau - 0.5 * ta));
 }
 
 Vec3 TargetPrediction::velocityAt(double t) const {
   const double tau = std::max(0.0, t - t_s);
+  if (replaying()) {
+    Vec3 p, v;
+    memory->at(replay.t_s + std::min(tau, replay.span_s), p, v);
+    return v;
+  }
   return v_world + a_world * std::min(tau, kAccelHorizonS);
+}
+
+Vec3 TargetPrediction::accelerationAt(double t) const {
+  if (replaying()) return (velocityAt(t + 0.05) - velocityAt(std::max(t_s, t - 0.05))) / 0.1;
+  return t - t_s < kAccelHorizonS ? a_world : Vec3::Zero();
 }
 
 const char* phaseName(InterceptPhase p) {
@@ -100,13 +127,16 @@ const char* phaseName(InterceptPhase p) {
     case InterceptPhase::kNoTarget: return "no_target";
     case InterceptPhase::kApproach: return "approach";
     case InterceptPhase::kFinal: return "final";
+    case InterceptPhase::kStrike: return "strike";
   }
   return "?";
 }
 
 InterceptorPlanner::InterceptorPlanner(const InterceptorParams& params, const CameraIntrinsics& camera,
                                        const AccelerationEnvelope& envelope, bool catching)
-    : p_(params), camera_(camera), catching_(catching) {
+    : p_(params), camera_(camera), catching_(catching),
+      memory_(TrackMemoryParams{params.memory_s, params.memory_min_age_s, params.memory_match_m,
+                                params.memory_match_mps, 0.1}) {
   validate(p_);
   setEnvelope(envelope);
 }
@@ -226,14 +256,19 @@ Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3
       // The intercept point: where the goal will be after t_go; the velocity
       // that gets there in t_go, which equals v_target + (goal − p)/t_go for a
       // constant-velocity target.
-      Vec3 aim = target.positionAt(t + t_go) - Vec3(0, 0, p_.follow_height_m);
+      const double lead = p_.lead_max_s > 0.0 ? std::min(t_go, p_.lead_max_s) : t_go;
+      Vec3 aim = target.positionAt(t + lead) - Vec3(0, 0, p_.follow_height_m);
       aim.z() = std::max(aim.z(), z_floor);
       const Vec3 v_des = (aim - p) / t_go;
       a_att = p_.velocity_gain_per_s * (v_des - v);
       lv.goal_world = aim;
       lv.time_to_go_s = t_go;
     }
-    if (t - target.t_s < kAccelHorizonS) a_att += p_.target_accel_feedforward * target.a_world;
+    if (target.replaying()) {
+      a_att += p_.target_accel_feedforward * target.accelerationAt(t);
+    } else if (t - target.t_s < kAccelHorizonS) {
+      a_att += p_.target_accel_feedforward * target.a_world;
+    }
   }
   sum.add(rmp::Rmp<3>{a_att, rmp::Mat<3>::Identity()});
   lv.a_attractor = a_att;
@@ -300,8 +335,16 @@ Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3
   return a;
 }
 
-void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const TargetPrediction& target,
+void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const TargetPrediction& estimate,
                               Trajectory& out) {
+  // The track memory: keep the estimate, and predict by the matched past when there is one.
+  TargetPrediction target = estimate;
+  if (memory_.enabled() && estimate.valid) {
+    memory_.add(estimate.t_s, estimate.p_world, estimate.v_world);
+    target.memory = &memory_;
+    target.replay = memory_.match(estimate.t_s, estimate.p_world, estimate.v_world);
+  }
+  last_target_ = target;
   // Phase switches, once per replanning, with hysteresis on the horizontal error.
   if (!target.valid) {
     phase_ = InterceptPhase::kNoTarget;
@@ -330,6 +373,8 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
     }
   }
   if (phase_ != InterceptPhase::kFinal) committed_ = false;
+  searchStrike(t_s, carrier, target);
+  if (strike_.found) phase_ = InterceptPhase::kStrike;
 
   // Disturbance: what the carrier's velocity did beyond the previous plan's prediction.
   const bool estimate_push = p_.disturbance_tau_s > 0.0;
@@ -352,7 +397,11 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
   out.dt_s = p_.dt_s;
   out.points.resize(static_cast<std::size_t>(p_.num_points));
   Vec3 p = carrier.p_world, v = carrier.v_world;
-  for (int i = 0; i < p_.num_points; ++i) {
+  if (phase_ == InterceptPhase::kStrike) {
+    for (TrajectoryPoint& tp : out.points) tp.yaw_rad = yaw;
+    writeStrike(out, d, estimate_push);
+  }
+  for (int i = 0; phase_ != InterceptPhase::kStrike && i < p_.num_points; ++i) {
     const double t = t_s + i * p_.dt_s;
     InterceptLeaves* lv = i == 0 ? &first_ : nullptr;
     const Vec3 a = acceleration(phase_, t, p, v, yaw, target, lv);
@@ -366,11 +415,65 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
     v += p_.dt_s * (estimate_push ? Vec3(tp.a_world + d) : a);
     p += p_.dt_s * v;
   }
-  if (estimate_push) {
-    prev_plan_t0_s_ = t_s;
-    prev_plan_v_.resize(out.points.size());
-    for (std::size_t i = 0; i < out.points.size(); ++i) prev_plan_v_[i] = out.points[i].v_world;
+  prev_plan_t0_s_ = t_s;
+  prev_plan_v_.resize(out.points.size());
+  prev_plan_a_.resize(out.points.size());
+  for (std::size_t i = 0; i < out.points.size(); ++i) {
+    prev_plan_v_[i] = out.points[i].v_world;
+    prev_plan_a_[i] = out.points[i].a_world;
   }
+}
+
+void InterceptorPlanner::searchStrike(double t_s, const CarrierState& carrier, const TargetPrediction& target) {
+  const Strike before = strike_;
+  strike_ = Strike{};
+  // The strike brings the carrier under the target; the final approach takes the last gap.
+  if (!catching_ || !target.valid || !(p_.strike_horizon_s > 0.0) || phase_ == InterceptPhase::kFinal) return;
+  // The strike starts from the acceleration the previous plan asks for now.
+  Vec3 a0 = Vec3::Zero();
+  if (!prev_plan_a_.empty()) {
+    const double k = std::round((t_s - prev_plan_t0_s_) / p_.dt_s);
+    if (k >= 0.0 && k < static_cast<double>(prev_plan_a_.size())) a0 = prev_plan_a_[static_cast<std::size_t>(k)];
+  }
+  const double clearance = clearanceAhead(carrier.p_world, carrier.v_world);
+  const double z_floor = std::isfinite(clearance) ? carrier.p_world.z() - clearance + p_.ground_band_m
+                                                  : -std::numeric_limits<double>::infinity();
+  const TargetFuture future = [&target](double t, Vec3& p, Vec3& v, Vec3& a) {
+    p = target.positionAt(t);
+    v = target.velocityAt(t);
+    a = target.accelerationAt(t);
+  };
+  StrikeSettings s;
+  s.horizon_s = p_.strike_horizon_s;
+  s.min_s = p_.strike_min_s;
+  // Striking already: keep to its time of capture (the search may end sooner
+  // than strike_min_s), so that the capture comes instead of receding.
+  if (before.found) {
+    const double left = before.primitive.T - (t_s - before.t0_s);
+    s.min_s = std::clamp(left - 2.0 * p_.strike_step_s, p_.strike_step_s, p_.strike_min_s);
+  }
+  s.step_s = p_.strike_step_s;
+  s.gap_m = p_.strike_gap_m;
+  s.rise_mps = p_.strike_rise_mps;
+  strike_ = findStrike(t_s, carrier.p_world, carrier.v_world, a0, future, capture_height_m_, z_floor, envelope_, s);
+}
+
+void InterceptorPlanner::writeStrike(Trajectory& out, const Vec3& d, bool estimate_push) {
+  const Primitive& prim = strike_.primitive;
+  const Vec3 p_end = prim.position(prim.T), v_end = prim.velocity(prim.T);
+  for (std::size_t i = 0; i < out.points.size(); ++i) {
+    const double tau = static_cast<double>(i) * p_.dt_s;
+    TrajectoryPoint& tp = out.points[i];
+    // After T: on at the target's velocity plus the rise, through the net.
+    tp.p_world = tau <= prim.T ? prim.position(tau) : Vec3(p_end + v_end * (tau - prim.T));
+    tp.v_world = tau <= prim.T ? prim.velocity(tau) : v_end;
+    const Vec3 a = tau <= prim.T ? prim.acceleration(tau) : Vec3::Zero();
+    tp.a_world = estimate_push ? envelope_.clamp(a - d) : a;
+  }
+  first_ = InterceptLeaves{};
+  first_.a_attractor = first_.a_sum = out.points.front().a_world;
+  first_.goal_world = p_end;
+  first_.time_to_go_s = prim.T;
 }
 
 }  // namespace rmpcatch::planner

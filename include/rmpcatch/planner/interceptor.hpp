@@ -24,6 +24,8 @@
 #include "rmpcatch/common/envelope.hpp"
 #include "rmpcatch/common/range.hpp"
 #include "rmpcatch/common/types.hpp"
+#include "rmpcatch/planner/strike.hpp"
+#include "rmpcatch/planner/track_memory.hpp"
 
 namespace rmpcatch::planner {
 
@@ -37,6 +39,9 @@ struct InterceptorParams {
   double closing_speed_gain = 0.5;
   double velocity_gain_per_s = 3.0;    ///< k_v: acceleration per m/s of error to the desired velocity
   double target_accel_feedforward = 1.0;  ///< weight of the estimated target acceleration (0 = none)
+  /// The approach predicts the target at most this far ahead: the aim is the
+  /// prediction at t + min(t_go, lead_max_s) (0: no cap, the prediction at t + t_go).
+  double lead_max_s = 0.0;
   // --- final approach (catching) ---
   double capture_speed_mps = 1.5;      ///< bound on the relative speed at capture (the net's)
   double capture_speed_margin_mps = 0.1;  ///< the last gap is planned this much below the bound (tracking allowance)
@@ -91,6 +96,21 @@ struct InterceptorParams {
   int ground_lookahead_samples = 5;    ///< ... at this many points (≥ 1; 1 = straight down only)
   double ground_gain_per_s = 4.0;      ///< acceleration per m/s of descent-rate violation
   double ground_metric = 50.0;         ///< metric of the barrier when active
+  // --- strike (docs/PLANNER.md "Strike"): intercept-point re-planning ---
+  // At each replanning, the earliest T in [strike_min_s, strike_horizon_s]
+  // (every strike_step_s) at which a minimum-jerk primitive from the carrier's
+  // state reaches the capture state below the predicted target inside the
+  // planning envelope; when there is one, the plan is that primitive.
+  double strike_horizon_s = 0.0;   ///< latest T, s (0: off)
+  double strike_min_s = 0.3;       ///< earliest T, s
+  double strike_step_s = 0.05;     ///< spacing of the T tried, s
+  double strike_gap_m = 0.3;       ///< the target this far above the capture height at T, m
+  double strike_rise_mps = 1.0;    ///< rising this fast relative to the target at T, m/s
+  // --- track memory (docs/PLANNER.md "Track memory"): the target's past as its prediction ---
+  double memory_s = 0.0;           ///< how much of the target's past is kept, s (0: off)
+  double memory_min_age_s = 3.0;   ///< a matched past state is at least this old, s
+  double memory_match_m = 1.5;     ///< position radius of a match, m
+  double memory_match_mps = 2.0;   ///< velocity radius of a match, m/s
   // --- envelope ---
   double envelope_margin = 0.9;        ///< plan within this fraction of the thrust and tilt limits
   // --- trajectory ---
@@ -121,12 +141,19 @@ struct TargetPrediction {
   Vec3 p_world = Vec3::Zero();
   Vec3 v_world = Vec3::Zero();
   Vec3 a_world = Vec3::Zero();
+  /// When `replay.found`: the track memory's replay of the matched past
+  /// (planner/track_memory.hpp) for replay.span_s, constant velocity after it.
+  const TrackMemory* memory = nullptr;
+  TrackMatch replay;
   /// The predicted target at time t (≥ t_s; the acceleration acts for at most 2 s).
   Vec3 positionAt(double t) const;
   Vec3 velocityAt(double t) const;
+  /// The predicted acceleration at t (the replay's: by central differences over ±0.05 s).
+  Vec3 accelerationAt(double t) const;
+  bool replaying() const { return memory != nullptr && replay.found; }
 };
 
-enum class InterceptPhase { kNoTarget = 0, kApproach, kFinal };
+enum class InterceptPhase { kNoTarget = 0, kApproach, kFinal, kStrike };
 const char* phaseName(InterceptPhase p);
 
 /// The acceleration at one point and where it came from, for the log.
@@ -196,7 +223,14 @@ class InterceptorPlanner {
     committed_ = false;
     disturbance_.setZero();
     prev_plan_v_.clear();
+    prev_plan_a_.clear();
+    strike_ = Strike{};
+    memory_.clear();
   }
+  /// The prediction the last replanning flew on (the estimate, with the track memory's replay).
+  const TargetPrediction& lastTarget() const { return last_target_; }
+  /// The strike of the last replanning (found = false: none).
+  const Strike& strike() const { return strike_; }
   /// The horizontal disturbance estimate d̂ (zero with disturbance_tau_s = 0).
   const Eigen::Vector2d& disturbance() const { return disturbance_; }
 
@@ -213,7 +247,16 @@ class InterceptorPlanner {
   bool committed_ = false;  ///< stage and commit: the climb to the capture has begun
   double capture_height_m_ = 0.25;
   Eigen::Vector2d disturbance_ = Eigen::Vector2d::Zero();
+  /// Looks for a strike at t_s (strike_horizon_s > 0, catching, a valid target).
+  void searchStrike(double t_s, const CarrierState& carrier, const TargetPrediction& target);
+  /// Writes the strike's primitive (then the target's velocity plus the rise) into `out`.
+  void writeStrike(Trajectory& out, const Vec3& d, bool estimate_push);
+
   std::vector<Vec3> prev_plan_v_;  ///< the previous plan's predicted velocities
+  std::vector<Vec3> prev_plan_a_;  ///< ... and accelerations (the strike starts from the one due now)
+  Strike strike_;
+  TrackMemory memory_;
+  TargetPrediction last_target_;  ///< the last plan's prediction (with its replay)
   double prev_plan_t0_s_ = 0.0;
   InterceptLeaves first_;
 };
