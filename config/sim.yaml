@@ -30,19 +30,10 @@ pilot:
   #               the target, plans kept in the airframe envelope (a baseline)
   # rmp flies planner.profile: interceptor (default) or thesis (the thesis's planner).
   kind: rmp
-  pursuit:
-    standoff_m: 5.0          # follow this far below the target, m
-    catch_radius_m: 0.5      # catching: climb into the target once horizontally this close, m
-    gain_per_s2: 1.5         # acceleration per metre of position error
-    damping_per_s: 2.5       # acceleration per m/s of velocity relative to the target
-    max_accel_mps2: 6.0      # bound on the commanded acceleration, m/s²
-    velocity_filter: 0.2     # weight of a new target-velocity sample, (0, 1]
-  pn:
-    navigation_constant: 3.0 # N of a = N V_c (Ω × r̂), [0, 10]
-    standoff_m: 4.0          # aim this far below the target, m, [0, 100] ...
-    catch_radius_m: 0.5      # ... until horizontally this close (catching): then at the target, m, [0, 10]
-    closing_speed_mps: 3.0   # wanted closing speed along the line of sight, m/s, (0, 30]
-    closing_gain_per_s: 2.0  # acceleration per m/s of closing-speed error, 1/s, (0, 50]
+  # Each pilot's own settings are the section pilot.<kind>, whose keys, ranges
+  # and defaults are in the pilot's file (docs/PILOTS.md), e.g.
+  # pilot.pursuit.standoff_m (src/flight/pursuit_pilot.cpp) and pilot.pn.*
+  # (src/flight/pn_pilot.cpp); `rmpcatch config FILE` lists them.
 
 carrier:
   start: [0.0, 0.0, 10.0]    # initial position, m, world ENU

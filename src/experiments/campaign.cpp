@@ -4,6 +4,7 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -72,6 +73,13 @@ std::string yamlText(const YAML::Node& n) {
   YAML::Emitter e;
   e << YAML::Flow << n;
   return e.c_str();
+}
+
+// The pilot's modes not yet in `modes`, appended (results.csv's mode columns).
+void addModes(const flight::Pilot& pilot, std::vector<std::string>& modes) {
+  for (const std::string& m : pilot.modeNames()) {
+    if (std::find(modes.begin(), modes.end(), m) == modes.end()) modes.push_back(m);
+  }
 }
 
 // The resolved tree as unambiguous text for the campaign hash (scalars
@@ -419,7 +427,9 @@ Campaign loadCampaignText(const std::string& text, const std::string& origin, co
       } else {
         throw ConfigError(origin + ": success: missing key (one of followed, caught, not_crashed; or per cell)");
       }
-      const bool planner = flight::makePilot(sp)->usesCamera();  // the catch rule needs a target-seeking pilot
+      const std::unique_ptr<flight::Pilot> pilot = flight::makePilot(sp);
+      addModes(*pilot, info.modes);
+      const bool planner = pilot->usesCamera();  // the catch rule needs a target-seeking pilot
       if (cell.success == SuccessCriterion::kCaught && !(planner && sp.catch_enabled)) {
         throw ConfigError(where + ": success: 'caught' needs a pilot that flies on the camera (pilot.kind rmp or "
                           "pursuit) and planner.switches.catching_enabled true");

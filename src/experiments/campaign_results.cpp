@@ -21,8 +21,10 @@ namespace rmpcatch::experiments {
 
 namespace {
 
-const char* const kModeColumns[planner::kModeCount] = {"time_follow_s", "time_catch_s", "time_recover_s",
-                                                         "time_prevent_ground_crash_s", "time_recover_distance_s"};
+// The mode columns of folders written before the pilots' own (CampaignInfo::
+// legacy_mode_columns): mode index 0..4 of whichever pilot flew.
+const char* const kLegacyModeColumns[] = {"time_follow_s", "time_catch_s", "time_recover_s",
+                                          "time_prevent_ground_crash_s", "time_recover_distance_s"};
 
 std::string readWhole(const std::string& path) {
   std::string text;
@@ -166,6 +168,8 @@ CsvTable readCsv(const std::string& path) {
 
 // --- rows --------------------------------------------------------------------
 
+std::string modeColumn(const std::string& mode) { return "time_in_mode_s." + mode; }
+
 std::vector<std::string> resultsHeader(const CampaignInfo& c) {
   std::vector<std::string> h = {"cell", "index", "seed"};
   for (const auto& k : c.key_columns) h.push_back(k);
@@ -174,7 +178,10 @@ std::vector<std::string> resultsHeader(const CampaignInfo& c) {
                         "feasible", "earliest_feasible_s"}) {
     h.push_back(k);
   }
-  for (const char* k : kModeColumns) h.push_back(k);
+  if (c.legacy_mode_columns) {
+    for (const char* k : kLegacyModeColumns) h.push_back(k);
+  }
+  for (const std::string& m : c.modes) h.push_back(modeColumn(m));
   for (const char* k : {"mean_pixel_error_px", "settled_pixel_error_px", "mean_horizontal_error_m",
                         "settled_horizontal_error_m", "mean_distance_m", "settled_distance_m", "final_distance_m",
                         "min_clearance_m", "min_target_clearance_m", "max_detection_gap_s",
@@ -232,7 +239,12 @@ std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, c
   r.push_back(fmtDouble(m.collision_relative_speed_mps));
   r.push_back(m.feasibility_known ? (m.feasible ? "1" : "0") : "nan");
   r.push_back(fmtDouble(m.earliest_feasible_s));
-  for (double t : m.time_in_mode_s) r.push_back(fmtDouble(t));
+  if (c.legacy_mode_columns) throw std::logic_error("results.csv: no new rows in the legacy mode columns");
+  // The flight's pilot's own modes; nan in the columns of other pilots' modes.
+  for (const std::string& mode : c.modes) {
+    const auto it = std::find(m.mode_names.begin(), m.mode_names.end(), mode);
+    r.push_back(fmtDouble(it == m.mode_names.end() ? kNaN : m.time_in_mode_s[static_cast<std::size_t>(it - m.mode_names.begin())]));
+  }
   for (double x : {m.mean_pixel_error_px, pix.value(), m.mean_horizontal_error_m, hor.value(), m.mean_distance_m,
                    dist.value(), m.final_distance_m, m.min_ground_clearance_m, min_target, m.max_detection_gap_s,
                    m.valid_detection_fraction, m.plan_error_0p5s_m, m.plan_error_1s_m, m.tracking_rms_vs_active_plan_m,
@@ -297,7 +309,7 @@ std::string seriesLines(const CampaignInfo& c, const FlightRef& f, const FlightM
   for (const auto& s : m.series) {
     out += prefix;
     out += fmtDouble(s.t_s) + ",";
-    out += planner::modeName(static_cast<planner::Mode>(s.mode));
+    if (s.mode >= 0 && s.mode < static_cast<int>(m.mode_names.size())) out += m.mode_names[static_cast<std::size_t>(s.mode)];
     for (double x : {s.pixel_error_px, s.horizontal_error_m, s.distance_m, s.altitude_m, s.target_clearance_m,
                      s.u_px, s.v_px}) {
       out += "," + fmtDouble(x);
@@ -318,6 +330,7 @@ nlohmann::json campaignInfoJson(const CampaignInfo& c) {
   j["common_seeds"] = c.common_seeds;
   j["hash"] = c.hash;
   j["key_columns"] = c.key_columns;
+  if (!c.legacy_mode_columns) j["modes"] = c.modes;
   j["plots"] = c.plots;
   j["flights"] = c.flightCount();
   nlohmann::json cells = nlohmann::json::array();
@@ -356,6 +369,8 @@ CampaignInfo campaignInfoFromJson(const nlohmann::json& j) {
     c.common_seeds = j.value("common_seeds", false);
     c.hash = j.at("hash").get<std::string>();
     c.key_columns = j.at("key_columns").get<std::vector<std::string>>();
+    c.legacy_mode_columns = !j.contains("modes");
+    if (!c.legacy_mode_columns) c.modes = j.at("modes").get<std::vector<std::string>>();
     c.plots = j.at("plots").get<std::map<std::string, std::vector<std::string>>>();
     for (const auto& x : j.at("cells")) {
       CampaignCell cell;

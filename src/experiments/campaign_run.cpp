@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -402,7 +403,11 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
     if (res.truncated) fs::resize_file(results_path, res.complete_bytes);
     bool rewrite = upgradeResultsTable(info, res);  // a folder written before the error column
     if (!res.header.empty() && res.header != resultsHeader(info)) {
-      throw std::runtime_error(results_path + ": header differs from this campaign's columns");
+      const bool legacy = std::find(res.header.begin(), res.header.end(), "time_follow_s") != res.header.end();
+      throw std::runtime_error(results_path + (legacy ? ": written before the pilots' own mode columns "
+                                                        "(time_follow_s ...; docs/METRICS.md): cannot be resumed, "
+                                                        "fly the campaign into a new folder (--out)"
+                                                      : ": header differs from this campaign's columns"));
     }
     const auto keys = rowKeys(info, res, results_path);  // refuses a flight recorded twice
     done.insert(keys.begin(), keys.end());

@@ -1,3 +1,4 @@
+#include "rmpcatch/experiments/load_pilot.hpp"
 #include "rmpcatch/experiments/config.hpp"
 
 #include <fcntl.h>
@@ -563,6 +564,16 @@ Config Config::defaults() {
         c.tree_[key] = it->second;
         (*c.origins_)[key] = name;
       }
+    }
+    // Each pilot's own section: its defaults are in its file (its loader), not in config/.
+    const YAML::Node pilots = pilotSectionDefaults();
+    for (auto it = pilots.begin(); it != pilots.end(); ++it) {
+      const std::string kind = it->first.as<std::string>();
+      if (c.tree_["pilot"][kind].IsDefined()) {
+        throw ConfigError((*c.origins_)["pilot"] + ": pilot." + kind + ": the pilot's own section (its defaults are in its file)");
+      }
+      c.tree_["pilot"][kind] = it->second;
+      (*c.origins_)["pilot." + kind] = "<defaults>";
     }
     (*c.origins_)[""] = "<defaults>";
     return c;

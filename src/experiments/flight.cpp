@@ -157,10 +157,8 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
   j["final_distance_m"] = m.final_distance_m;
   j["mean_horizontal_error_m"] = m.mean_horizontal_error_m;
   j["mean_pixel_error_px"] = num(m.mean_pixel_error_px);
-  nlohmann::json modes;
-  for (std::size_t i = 0; i < planner::kModeCount; ++i) {
-    modes[planner::modeName(static_cast<planner::Mode>(i))] = m.time_in_mode_s[i];
-  }
+  nlohmann::json modes = nlohmann::json::object();
+  for (std::size_t i = 0; i < m.mode_names.size(); ++i) modes[m.mode_names[i]] = m.time_in_mode_s[i];
   j["time_in_mode_s"] = modes;
   j["tracking"] = {{"plan_error_0p5s_m", num(m.plan_error_0p5s_m)},
                    {"plan_error_1s_m", num(m.plan_error_1s_m)},

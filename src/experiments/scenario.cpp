@@ -5,6 +5,7 @@
 
 #include "rmpcatch/experiments/load_controller.hpp"
 #include "rmpcatch/experiments/load_perception.hpp"
+#include "rmpcatch/experiments/load_pilot.hpp"
 #include "rmpcatch/experiments/load_planner.hpp"
 #include "rmpcatch/experiments/recording.hpp"
 #include "rmpcatch/experiments/output.hpp"
@@ -150,20 +151,7 @@ ScenarioParams loadScenario(const Config& config) {
   s.duration_s = sc.getDouble("duration_s", Range{0.0, 3600.0, true, false});
 
   const ConfigNode pi = root.child("pilot");
-  s.pilot.kind = pi.getEnum("kind", flight::pilotKinds());
-  const ConfigNode pu = pi.child("pursuit");
-  s.pilot.pursuit.standoff_m = pu.getDouble("standoff_m", Range::closed(0.0, 100.0));
-  s.pilot.pursuit.catch_radius_m = pu.getDouble("catch_radius_m", Range::closed(0.0, 10.0));
-  s.pilot.pursuit.velocity_filter = pu.getDouble("velocity_filter", Range::openClosed(0.0, 1.0));
-  s.pilot.pursuit.gain_per_s2 = pu.getDouble("gain_per_s2", Range::above(0.0));
-  s.pilot.pursuit.damping_per_s = pu.getDouble("damping_per_s", Range::atLeast(0.0));
-  s.pilot.pursuit.max_accel_mps2 = pu.getDouble("max_accel_mps2", Range::above(0.0));
-  const ConfigNode pn = pi.child("pn");
-  s.pilot.pn.navigation_constant = pn.getDouble("navigation_constant", Range::closed(0.0, 10.0));
-  s.pilot.pn.standoff_m = pn.getDouble("standoff_m", Range::closed(0.0, 100.0));
-  s.pilot.pn.catch_radius_m = pn.getDouble("catch_radius_m", Range::closed(0.0, 10.0));
-  s.pilot.pn.closing_speed_mps = pn.getDouble("closing_speed_mps", Range::openClosed(0.0, 30.0));
-  s.pilot.pn.closing_gain_per_s = pn.getDouble("closing_gain_per_s", Range::openClosed(0.0, 50.0));
+  s.pilot = loadPilotParams(pi);
 
   const ConfigNode ca = root.child("carrier");
   s.carrier_start = ca.getVec3("start", Range::closed(-1e4, 1e4));

@@ -25,6 +25,8 @@ class HoverPilot : public Pilot {
 
 }  // namespace
 
-std::unique_ptr<Pilot> makeHoverPilot(const FlightParams& params) { return std::make_unique<HoverPilot>(params); }
+PilotEntry hoverPilot() {
+  return {"hover", [](const FlightParams& params) { return std::make_unique<HoverPilot>(params); }, nullptr};
+}
 
 }  // namespace rmpcatch::flight

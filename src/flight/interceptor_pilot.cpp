@@ -16,10 +16,13 @@ planner::TargetPrediction predictionOf(const estimation::TargetTrack* track, dou
 }
 
 // Registered as "interceptor"; the rmp pilot's factory makes one too when
-// planner.profile is interceptor (its kind is then "rmp", as configured).
+// planner.profile is interceptor (its kind is then "rmp", as configured). Its
+// settings stay planner.interceptor.* (experiments/load_planner.cpp).
 std::unique_ptr<Pilot> makeInterceptorPilot(const FlightParams& params) {
   return std::make_unique<InterceptorPilot>(params);
 }
+
+PilotEntry interceptorPilot() { return {"interceptor", makeInterceptorPilot, nullptr}; }
 
 InterceptorPilot::InterceptorPilot(const FlightParams& params)
     : kind_(params.pilot.kind),
@@ -47,8 +50,10 @@ void InterceptorPilot::onEnvelopeChange(const AccelerationEnvelope& envelope) {
 
 int InterceptorPilot::mode() const { return planner_ ? static_cast<int>(planner_->phase()) : 0; }
 
-std::string InterceptorPilot::modeName() const {
-  return planner::phaseName(planner_ ? planner_->phase() : planner::InterceptPhase::kNoTarget);
+std::vector<std::string> InterceptorPilot::modeNames() const {
+  using planner::InterceptPhase;
+  return {planner::phaseName(InterceptPhase::kNoTarget), planner::phaseName(InterceptPhase::kApproach),
+          planner::phaseName(InterceptPhase::kFinal)};
 }
 
 std::vector<std::string> InterceptorPilot::logColumns() const {

@@ -22,6 +22,8 @@ void MetricsObserver::onStart(const Flight& f) {
   truth_.reset();
   const FlightParams& p = f.params();
   m_.detector = f.detectorName();
+  m_.mode_names = f.pilot().modeNames();
+  m_.time_in_mode_s.assign(m_.mode_names.size(), 0.0);
   // The rendered detector is compared frame by frame with the analytic one (noise-free).
   if (f.cameraOn() && p.perception.detector == PerceptionParams::Detector::kRendered) {
     truth_ = std::make_unique<render::AnalyticWorldDetector>(p.perception.intrinsics, p.perception.analytic);
@@ -135,7 +137,7 @@ void MetricsObserver::sample(const Flight& f) {
     const FlightParams& p = f.params();
     SeriesSample smp;
     smp.t_s = f.time_s();
-    smp.mode = std::max(0, f.pilot().mode());
+    smp.mode = f.pilot().mode();
     // Pixel error: the truth as the real, tilted camera images it (noise-free),
     // like the thesis's "pixel error on the actual image".
     const Vec3 p_cam = cameraFromWorld(state, tp);
@@ -169,7 +171,7 @@ void MetricsObserver::onTick(const Flight& f) {
   if (f.cameraOn()) {
     m_.max_detection_gap_s = std::max(m_.max_detection_gap_s, f.time_s() - f.lastValidDetection_s());
     const int mode = f.pilot().mode();
-    if (mode >= 0 && mode < static_cast<int>(planner::kModeCount)) {
+    if (mode >= 0 && mode < static_cast<int>(m_.time_in_mode_s.size())) {
       m_.time_in_mode_s[static_cast<std::size_t>(mode)] += f.timestep_s();
     }
     if (f.targetEstimator() && f.isAt(f.logPeriodTicks())) {

@@ -6,10 +6,15 @@ namespace rmpcatch::flight {
 
 std::unique_ptr<Pilot> makeInterceptorPilot(const FlightParams& params);
 
-// planner.profile picks the RMP planner: the thesis's or the interceptor.
-std::unique_ptr<Pilot> makeRmpPilot(const FlightParams& params) {
-  if (params.planner.profile == planner::Profile::kInterceptor) return makeInterceptorPilot(params);
-  return std::make_unique<RmpPilot>(params);
+// planner.profile picks the RMP planner: the thesis's or the interceptor. Its
+// settings are planner.* (experiments/load_planner.cpp), not a pilot section.
+PilotEntry rmpPilot() {
+  return {"rmp",
+          [](const FlightParams& params) -> std::unique_ptr<Pilot> {
+            if (params.planner.profile == planner::Profile::kInterceptor) return makeInterceptorPilot(params);
+            return std::make_unique<RmpPilot>(params);
+          },
+          nullptr};
 }
 
 namespace {
@@ -37,9 +42,15 @@ bool RmpPilot::plan(const PilotInput& in, Trajectory& out) {
   return planner_->replan(*in.carrier, det, in.t_s, out, &report_) == planner::PlanStatus::kPlanned;
 }
 
-int RmpPilot::mode() const { return static_cast<int>(planner_->mode()); }
+// The thesis's modes keep their names (planner::modeName), so thesis results
+// keep their meaning: follow, catch, recover, prevent_ground_crash, recover_distance.
+std::vector<std::string> RmpPilot::modeNames() const {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < planner::kModeCount; ++i) names.emplace_back(planner::modeName(static_cast<planner::Mode>(i)));
+  return names;
+}
 
-std::string RmpPilot::modeName() const { return planner::modeName(planner_->mode()); }
+int RmpPilot::mode() const { return static_cast<int>(planner_->mode()); }
 
 std::vector<std::string> RmpPilot::logColumns() const {
   return {"uv0_u_px", "uv0_v_px", "plan_d_m", "a_dist_x", "a_dist_y", "a_dist_z", "a_img_x", "a_img_y",

@@ -1,6 +1,7 @@
 #include "rmpcatch/flight/video_observer.hpp"
 
 #include "rmpcatch/flight/flight.hpp"
+#include "rmpcatch/flight/rmp_pilot.hpp"
 #include "rmpcatch/planner/mode_machine.hpp"
 
 namespace rmpcatch::flight {
@@ -8,8 +9,9 @@ namespace rmpcatch::flight {
 namespace {
 
 std::vector<render::Rgb> modeColours() {
-  // Indexed by planner::Mode: follow white, catch green, recover red (Fig. 3.2),
-  // prevent ground crash orange, recover distance blue.
+  // Indexed by the pilot's mode; for the thesis's pilot (planner::Mode):
+  // follow white, catch green, recover red (Fig. 3.2), prevent ground crash
+  // orange, recover distance blue.
   return {render::ModeColours::follow(), render::ModeColours::catching(), render::ModeColours::recover(),
           {255, 150, 0}, {60, 120, 255}};
 }
@@ -36,11 +38,13 @@ void VideoObserver::onTick(const Flight& f) {
   render::OverlayInfo ov;
   ov.nominal = f.params().perception.intrinsics;
   const int mode = f.pilot().mode();
-  if (mode >= 0) {
+  // The Fig. 3.2 grid is the thesis mode machine's switching rule: drawn for
+  // its pilot only; other pilots' modes are their own (name and colour only).
+  if (mode >= 0 && dynamic_cast<const RmpPilot*>(&f.pilot())) {
     ov.grid_modes = render::fig32Grid(mode, static_cast<int>(Mode::kFollow), static_cast<int>(Mode::kRecover),
                                       static_cast<int>(Mode::kCatch), f.params().catch_enabled);
   } else {
-    ov.grid_modes.fill(-1);  // a pilot without modes: no grid
+    ov.grid_modes.fill(-1);  // no grid
   }
   ov.mode_colours = modeColours();
   ov.mode_id = mode;

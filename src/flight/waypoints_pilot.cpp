@@ -27,6 +27,8 @@ class WaypointsPilot : public Pilot {
 
 }  // namespace
 
-std::unique_ptr<Pilot> makeWaypointsPilot(const FlightParams& params) { return std::make_unique<WaypointsPilot>(params); }
+PilotEntry waypointsPilot() {
+  return {"waypoints", [](const FlightParams& params) { return std::make_unique<WaypointsPilot>(params); }, nullptr};
+}
 
 }  // namespace rmpcatch::flight

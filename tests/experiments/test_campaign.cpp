@@ -332,7 +332,7 @@ TEST(CampaignResults, AnErrorRowHasNoMetricsAndItsMessageOnOneLineInTheLastColum
   EXPECT_EQ(v["target.path"], "random");
   EXPECT_EQ(v["outcome"], "error");
   EXPECT_EQ(v["success"], "0");
-  for (const char* k : {"sim_time_s", "time_to_catch_s", "time_follow_s", "mean_distance_m", "min_clearance_m",
+  for (const char* k : {"sim_time_s", "time_to_catch_s", "time_in_mode_s.approach", "mean_distance_m", "min_clearance_m",
                         "tracking_rms_vs_active_plan_m", "plan_error_1s_m"}) {
     EXPECT_EQ(v[k], "nan") << k;
   }

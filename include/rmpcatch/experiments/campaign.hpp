@@ -61,6 +61,14 @@ struct CampaignInfo {
   std::vector<CampaignCell> cells;
   /// Figure name → cells it shows (plots.py); see docs/CAMPAIGNS.md.
   std::map<std::string, std::vector<std::string>> plots;
+  /// The modes of the cells' pilots (Pilot::modeNames), each name once, in
+  /// order of first appearance: results.csv's time_in_mode_s.<mode> columns.
+  std::vector<std::string> modes;
+  /// A folder written before the pilots' own mode columns (campaign.json
+  /// without "modes"): its results.csv has the five columns time_follow_s ...
+  /// time_recover_distance_s, which held mode index 0..4 of any pilot.
+  /// Readable (summary, report, merge), never resumed or appended to.
+  bool legacy_mode_columns = false;
   /// Hash of everything that determines the flights (resolved configurations,
   /// seeds, criteria): resume and merge refuse folders of another campaign.
   std::string hash;

@@ -43,6 +43,12 @@ inline constexpr const char* kSeriesFile = "series.csv";
 inline constexpr const char* kCampaignFile = "campaign.json";
 inline constexpr const char* kSummaryFile = "summary.md";
 
+/// The column of the time in a pilot's mode: "time_in_mode_s.<mode>" (the
+/// dotted path of summary.json's time_in_mode_s.<mode>; docs/METRICS.md).
+std::string modeColumn(const std::string& mode);
+/// results.csv's columns: the key columns, the outcome and timings, one
+/// modeColumn per CampaignInfo::modes (the five legacy columns instead for an
+/// old folder), the metrics, detector, wall_time_s and error.
 std::vector<std::string> resultsHeader(const CampaignInfo& c);
 std::vector<std::string> seriesHeader();
 /// Success of a flight under the cell's criterion.

@@ -25,8 +25,9 @@ class InterceptorPilot : public Pilot {
   void reset(const PilotSetup& setup) override;
   bool plan(const PilotInput& input, Trajectory& out) override;
   void onEnvelopeChange(const AccelerationEnvelope& envelope) override;
+  /// The planner's phases (planner::phaseName): no_target, approach, final.
+  std::vector<std::string> modeNames() const override;
   int mode() const override;
-  std::string modeName() const override;
   std::vector<std::string> logColumns() const override;
   void logValues(std::vector<double>& out) const override;
 

@@ -22,7 +22,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// A 10 Hz sample of the quantities the campaign plots show over time.
 struct SeriesSample {
   double t_s = 0.0;
-  int mode = 0;                    ///< pilot mode (planner::Mode for the rmp pilot), 0 without modes
+  int mode = -1;                   ///< the pilot's mode, an index into FlightMetrics::mode_names; -1 without one
   double pixel_error_px = kNaN;    ///< |u, v| of the true target in the real (tilted) camera, noise-free
   double horizontal_error_m = 0.0; ///< carrier-target horizontal distance
   double distance_m = 0.0;
@@ -69,7 +69,10 @@ struct FlightMetrics {
   double final_distance_m = 0.0;
   double mean_pixel_error_px = kNaN;  ///< mean |u, v| of the valid detections (real camera)
   double mean_horizontal_error_m = 0.0;
-  std::array<double, planner::kModeCount> time_in_mode_s{};
+  /// The pilot's own modes (Pilot::modeNames) and the time spent in each,
+  /// ticks × timestep with the camera on (empty for a pilot without modes).
+  std::vector<std::string> mode_names;
+  std::vector<double> time_in_mode_s;
   std::uint64_t physics_steps = 0;
 
   // Tracking: how well the carrier did what it was told (docs/METRICS.md).

@@ -2,7 +2,9 @@
 // Everything one flight needs, as plain structs: no YAML, no files. The
 // experiments layer fills them from the configuration (experiments/scenario.cpp);
 // tests, benchmarks and the Python module may fill them from code.
+#include <any>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -65,30 +67,13 @@ struct PerceptionParams {
   int offscreenHeight(bool with_video) const;
 };
 
-/// The worked example pilot of docs/PILOTS.md (flight/pursuit_pilot.hpp).
-struct PursuitParams {
-  double standoff_m = 5.0;            ///< follow this far below the target
-  double catch_radius_m = 0.5;        ///< catching: horizontally this close, climb into the target
-  double gain_per_s2 = 1.5;           ///< acceleration per metre of position error
-  double damping_per_s = 2.5;         ///< acceleration per m/s of velocity relative to the target
-  double max_accel_mps2 = 6.0;        ///< bound on the commanded acceleration
-  double velocity_filter = 0.2;       ///< weight of a new target velocity sample (first-order filter), (0, 1]
-};
-
-/// Proportional navigation baseline (registry name "pn", flight/pn_pilot.cpp).
-struct PnParams {
-  double navigation_constant = 3.0;  ///< N of a = N V_c (Ω × r̂)
-  double standoff_m = 4.0;           ///< aim this far below the target ...
-  double catch_radius_m = 0.5;       ///< ... until horizontally this close (catching): then at the target
-  double closing_speed_mps = 3.0;    ///< wanted closing speed along the line of sight
-  double closing_gain_per_s = 2.0;   ///< acceleration per m/s of closing-speed error
-};
-
 /// Who makes the carrier's reference trajectory (flight/pilot_registry.cpp).
 struct PilotParams {
-  std::string kind = "rmp";  ///< a name of the pilot registry: rmp | waypoints | hover | pursuit | pn
-  PursuitParams pursuit;
-  PnParams pn;
+  std::string kind = "rmp";  ///< a name of the pilot registry (flight::pilotKinds())
+  /// Each pilot's own settings (its section pilot.<kind>) as its loader read
+  /// them, by kind; read with flight::pilotSettings<T>. A pilot without an
+  /// entry flies its defaults.
+  std::map<std::string, std::any> settings;
 };
 
 /// Domain randomisation (issue 10; docs/DYNAMICS.md): per flight seed, the

@@ -6,12 +6,16 @@
 // set point, which the controller's rate loop flies directly (no trajectory,
 // no position or attitude loop: docs/CONTROLLER.md "Direct rate path").
 // Pilots are chosen by name from one registry (pilot_registry.cpp); adding one
-// is a file with the class and one line there (docs/PILOTS.md).
+// is a file with the class, its settings, their loader, its mode names and its
+// registry entry, and one line there (docs/PILOTS.md).
+#include <any>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "rmpcatch/common/range.hpp"
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/control/envelope.hpp"
 #include "rmpcatch/control/tracking_controller.hpp"
@@ -89,10 +93,15 @@ class Pilot {
   /// plans inside PilotSetup::envelope take the new one; the default ignores it.
   virtual void onEnvelopeChange(const AccelerationEnvelope& envelope) { (void)envelope; }
 
-  /// The pilot's current mode (planner::Mode for the rmp pilot), or -1 when it
-  /// has no modes; mode names for logs and the video.
+  /// The pilot's own modes, by name, in index order (fixed for a pilot; empty:
+  /// no modes). Metrics (time_in_mode_s), the results columns
+  /// (time_in_mode_s.<name>), the log, the series and the video overlay read
+  /// mode() as an index into these, never as another pilot's mode.
+  virtual std::vector<std::string> modeNames() const { return {}; }
+  /// The current mode: an index into modeNames(), or -1 (no modes).
   virtual int mode() const { return -1; }
-  virtual std::string modeName() const { return kind(); }
+  /// modeNames()[mode()], or kind() when there is no mode.
+  std::string modeName() const;
   /// Extra per-sample columns for log.csv (names fixed for a pilot, values at
   /// the last call).
   virtual std::vector<std::string> logColumns() const { return {}; }
@@ -101,11 +110,55 @@ class Pilot {
 
 using PilotFactory = std::function<std::unique_ptr<Pilot>(const FlightParams& params)>;
 
+/// A pilot's own YAML section, pilot.<kind>, as its loader reads it. Each read
+/// gives the key, the pilot's own default and the allowed range; an error is
+/// the configuration's one line naming the file, the key and the range. The
+/// experiments layer implements it twice: to build the section's defaults (the
+/// schema: the default is returned and recorded) and to read a configuration.
+/// A loader reads every key of its section, unconditionally, in the order the
+/// section lists them.
+class PilotSection {
+ public:
+  virtual ~PilotSection() = default;
+  virtual double number(const std::string& key, double fallback, Range allowed) const = 0;
+  virtual int integer(const std::string& key, int fallback, Range allowed) const = 0;
+  virtual bool flag(const std::string& key, bool fallback) const = 0;
+  /// A rule across keys: "FILE: pilot.<kind>.KEY: MESSAGE".
+  [[noreturn]] virtual void fail(const std::string& key, const std::string& message) const = 0;
+};
+
+/// What a pilot's loader returns: its own settings struct (std::any of it),
+/// stored in PilotParams::settings under its kind.
+using PilotLoader = std::function<std::any(const PilotSection& section)>;
+
+/// One registry entry (pilot_registry.cpp): a pilot's name, factory and the
+/// loader of its own section (null: the pilot has no section). Its mode names
+/// are the pilot's own (Pilot::modeNames: the rmp pilot's depend on
+/// planner.profile).
+struct PilotEntry {
+  std::string kind;
+  PilotFactory make;
+  PilotLoader load;
+};
+
+/// The registered pilots, in registry order.
+const std::vector<PilotEntry>& pilotRegistry();
 /// The pilot named params.pilot.kind; throws std::invalid_argument listing the
 /// registered names when there is none.
 std::unique_ptr<Pilot> makePilot(const FlightParams& params);
 /// Registered names, in registry order.
 std::vector<std::string> pilotKinds();
 bool isPilotKind(const std::string& kind);
+
+/// The settings of pilot `kind` in `params` (what its loader read from
+/// pilot.<kind>), or T's defaults when there are none (FlightParams built in
+/// code). Throws std::invalid_argument when they are of another type.
+template <class T>
+T pilotSettings(const FlightParams& params, const std::string& kind) {
+  const auto it = params.pilot.settings.find(kind);
+  if (it == params.pilot.settings.end()) return T{};
+  if (const T* settings = std::any_cast<T>(&it->second)) return *settings;
+  throw std::invalid_argument("pilot." + kind + ": settings of another type than the pilot reads");
+}
 
 }  // namespace rmpcatch::flight

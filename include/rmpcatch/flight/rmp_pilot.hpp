@@ -16,8 +16,8 @@ class RmpPilot : public Pilot {
   bool readsTargetEstimate() const override { return false; }  // it flies on detections
   void reset(const PilotSetup& setup) override;
   bool plan(const PilotInput& input, Trajectory& out) override;
+  std::vector<std::string> modeNames() const override;
   int mode() const override;
-  std::string modeName() const override;
   std::vector<std::string> logColumns() const override;
   void logValues(std::vector<double>& out) const override;
 
