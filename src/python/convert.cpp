@@ -160,7 +160,7 @@ py::dict tableColumns(const experiments::CsvTable& t) {
   for (std::size_t c = 0; c < t.header.size(); ++c) {
     const py::str name(t.header[c]);
     // Integers only where the campaign writes counts (resultsRow, seriesLines):
-    // a metric such as time_catch_s stays float64 even when every value is "0".
+    // a metric such as time_in_mode_s.catch stays float64 even when every value is "0".
     const bool seed = t.header[c] == "seed";
     const bool integer = t.header[c] == "index" || seed || t.header[c] == "success" ||
                          t.header[c] == "physics_steps" || t.header[c] == "mode";

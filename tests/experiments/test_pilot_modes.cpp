@@ -37,6 +37,23 @@ std::string loadError(const std::string& yaml) {
   return errorOf([&] { loadScenario(c); });
 }
 
+// A campaign of one seed a cell from config/scenarios/SCENARIO.yaml; `rest` is
+// its set/axes block.
+Campaign oneSeedEach(const std::string& scenario, const std::string& success, const std::string& rest) {
+  return loadCampaignText("name: t\nscenario: config/scenarios/" + scenario + ".yaml\nseed: 5\nseeds_per_cell: 1\n"
+                          "success: " + success + "\n" + rest,
+                          "t.yaml", kSrc);
+}
+
+void flyInto(const Campaign& c, const fs::path& dir, bool resume = false) {
+  CampaignRunOptions o;
+  o.out_dir = dir.string();
+  o.resume = resume;
+  o.plots = false;
+  o.quiet = true;
+  runCampaign(c, o);
+}
+
 }  // namespace
 
 TEST(PilotSettings, EachSectionsDefaultsAreThePilotsOwnWrittenAsAFileWouldBe) {
@@ -113,20 +130,9 @@ TEST(PilotSettings, SettingsOfAnotherTypeAreRefused) {
 // Every pilot that flies on the camera files its time under its own mode names:
 // its own columns hold numbers, the other pilots' hold nan.
 TEST(PilotModes, EachPilotFillsItsOwnModeColumnsAndNoOther) {
-  const Campaign c = loadCampaignText(R"(
-name: modes
-scenario: config/scenarios/catch_stationary.yaml
-seed: 5
-seeds_per_cell: 1
-success: caught
-set:
-  scenario.duration_s: 3.0
-  detector.kind: analytic
-  planner.profile: thesis
-axes:
-  pilot.kind: [rmp, interceptor, pn, pursuit]
-)",
-                                      "modes.yaml", kSrc);
+  const Campaign c = oneSeedEach("catch_stationary", "caught",
+                                 "set: {scenario.duration_s: 3.0, detector.kind: analytic, planner.profile: thesis}\n"
+                                 "axes:\n  pilot.kind: [rmp, interceptor, pn, pursuit]\n");
   const std::vector<std::vector<std::string>> own = {
       {"follow", "catch", "recover", "prevent_ground_crash", "recover_distance"},
       {"no_target", "approach", "final"},
@@ -137,11 +143,7 @@ axes:
                                                     "standoff", "terminal", "climb"}));
   const fs::path dir = fs::temp_directory_path() / "rmpcatch_pilot_modes";
   fs::remove_all(dir);
-  CampaignRunOptions o;
-  o.out_dir = dir.string();
-  o.plots = false;
-  o.quiet = true;
-  runCampaign(c, o);
+  flyInto(c, dir);
   const CsvTable t = readCsv((dir / kResultsFile).string());
   ASSERT_EQ(t.rows.size(), 4u);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
@@ -175,22 +177,11 @@ TEST(PilotModes, TheInterceptorsSummaryNamesItsPhases) {
 // A folder written before the pilots' own mode columns stays readable (its
 // summary is written again) and is never resumed: one line says what to do.
 TEST(PilotModes, ALegacyFolderIsReadButNotResumed) {
-  const Campaign c = loadCampaignText(R"(
-name: legacy
-scenario: config/scenarios/follow_linear_2ms.yaml
-seed: 5
-seeds_per_cell: 1
-success: followed
-set: {scenario.duration_s: 1.0, detector.kind: analytic, planner.profile: thesis}
-)",
-                                      "legacy.yaml", kSrc);
+  const Campaign c = oneSeedEach("follow_linear_2ms", "followed",
+                                 "set: {scenario.duration_s: 1.0, detector.kind: analytic, planner.profile: thesis}\n");
   const fs::path dir = fs::temp_directory_path() / "rmpcatch_pilot_modes_legacy";
   fs::remove_all(dir);
-  CampaignRunOptions o;
-  o.out_dir = dir.string();
-  o.plots = false;
-  o.quiet = true;
-  runCampaign(c, o);
+  flyInto(c, dir);
   // Make it a folder of the earlier format: the five legacy columns, no "modes".
   std::string csv = readText(dir / kResultsFile);
   const std::string now = "time_in_mode_s.follow,time_in_mode_s.catch,time_in_mode_s.recover,"
@@ -205,9 +196,8 @@ set: {scenario.duration_s: 1.0, detector.kind: analytic, planner.profile: thesis
 
   writeSummary(dir.string());
   EXPECT_NE(readText(dir / kSummaryFile).find("Flights recorded: 1 of 1"), std::string::npos);
-  o.resume = true;
   try {
-    runCampaign(c, o);
+    flyInto(c, dir, true);
     ADD_FAILURE() << "no exception";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("written before the pilots' own mode columns (time_follow_s ...; "
