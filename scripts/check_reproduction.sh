@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Re-flies every campaign of docs/results/ and checks that each gives the same
-# results.csv rows as the committed folder (wall-clock columns aside; see
-# scripts/compare_results.py). The gate for any change under the thesis profile.
+# results.csv rows as the committed folder (wall-clock columns aside; a folder
+# with the five old mode columns is compared through each row's pilot's own
+# mode columns; see scripts/compare_results.py). The gate for any change under the thesis profile.
 # Usage: scripts/check_reproduction.sh [OUT_DIR] [JOBS] [CAMPAIGN...]
 #   OUT_DIR  where the campaigns are flown (default: a new temporary folder)
 #   JOBS     parallel flights (default 2)

@@ -754,7 +754,13 @@ MergeReport mergeCampaignDirs(const std::string& out, const std::vector<std::str
     upgradeResultsTable(info, t);  // a folder written before the error column
     if (t.rows.empty()) continue;
     if (merged.header.empty()) merged.header = t.header;
-    if (t.header != merged.header) throw std::runtime_error("merge: " + d + "/results.csv has another header");
+    if (t.header != merged.header) {
+      const bool legacy = (t.column("time_follow_s") >= 0) != (merged.column("time_follow_s") >= 0);
+      throw std::runtime_error("merge: " + d + "/results.csv has another header" +
+                               (legacy ? std::string(" (one folder has the mode columns of before the pilots' own, "
+                                                     "time_follow_s ...: fly its shards again)")
+                                       : std::string()));
+    }
     const auto k = rowKeys(info, t, d + "/" + kResultsFile);
     std::set<std::pair<int, int>> here;
     for (std::size_t i = 0; i < k.size(); ++i) {

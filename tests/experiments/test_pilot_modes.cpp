@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "rmpcatch/experiments/campaign.hpp"
@@ -52,6 +53,16 @@ void flyInto(const Campaign& c, const fs::path& dir, bool resume = false) {
   o.plots = false;
   o.quiet = true;
   runCampaign(c, o);
+}
+
+/// The message of what `f` throws, or "<no exception>".
+std::string whatOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "<no exception>";
 }
 
 }  // namespace
@@ -109,12 +120,7 @@ TEST(PilotSettings, ADefaultOutsideItsOwnRangeIsThePilotsBug) {
   flight::PilotEntry bad{"bad", nullptr, [](const flight::PilotSection& s) -> std::any {
                            return s.number("gain", 5.0, Range::closed(0.0, 1.0));
                          }};
-  try {
-    pilotSectionDefaults(bad);
-    FAIL() << "no exception";
-  } catch (const std::logic_error& e) {
-    EXPECT_EQ(std::string(e.what()), "pilot.bad.gain: the pilot's own default 5.0 is outside [0, 1]");
-  }
+  EXPECT_EQ(whatOf([&] { pilotSectionDefaults(bad); }), "pilot.bad.gain: the pilot's own default 5.0 is outside [0, 1]");
   flight::PilotEntry none{"none", nullptr, nullptr};
   EXPECT_TRUE(pilotSectionDefaults(none).IsNull());
 }
@@ -175,13 +181,17 @@ TEST(PilotModes, TheInterceptorsSummaryNamesItsPhases) {
 }
 
 // A folder written before the pilots' own mode columns stays readable (its
-// summary is written again) and is never resumed: one line says what to do.
+// summary is written again), is never resumed nor merged with a folder of
+// today's columns: one line says what to do.
 TEST(PilotModes, ALegacyFolderIsReadButNotResumed) {
   const Campaign c = oneSeedEach("follow_linear_2ms", "followed",
                                  "set: {scenario.duration_s: 1.0, detector.kind: analytic, planner.profile: thesis}\n");
   const fs::path dir = fs::temp_directory_path() / "rmpcatch_pilot_modes_legacy";
   fs::remove_all(dir);
   flyInto(c, dir);
+  const fs::path now_dir = dir.string() + "_now";
+  fs::remove_all(now_dir);
+  fs::copy(dir, now_dir);
   // Make it a folder of the earlier format: the five legacy columns, no "modes".
   std::string csv = readText(dir / kResultsFile);
   const std::string now = "time_in_mode_s.follow,time_in_mode_s.catch,time_in_mode_s.recover,"
@@ -196,16 +206,17 @@ TEST(PilotModes, ALegacyFolderIsReadButNotResumed) {
 
   writeSummary(dir.string());
   EXPECT_NE(readText(dir / kSummaryFile).find("Flights recorded: 1 of 1"), std::string::npos);
-  try {
-    flyInto(c, dir, true);
-    ADD_FAILURE() << "no exception";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("written before the pilots' own mode columns (time_follow_s ...; "
-                                         "docs/METRICS.md): cannot be resumed, fly the campaign into a new folder"),
-              std::string::npos)
-        << e.what();
-  }
-  fs::remove_all(dir);
+  const std::string merge = whatOf([&] { mergeCampaignDirs(dir.string() + "_merged", {now_dir.string(), dir.string()}); });
+  EXPECT_NE(merge.find("has another header (one folder has the mode columns of before the pilots' own, "
+                       "time_follow_s ...: fly its shards again)"),
+            std::string::npos)
+      << merge;
+  const std::string resume = whatOf([&] { flyInto(c, dir, true); });
+  EXPECT_NE(resume.find("written before the pilots' own mode columns (time_follow_s ...; docs/METRICS.md): cannot "
+                        "be resumed, fly the campaign into a new folder"),
+            std::string::npos)
+      << resume;
+  for (const char* suffix : {"", "_now", "_merged"}) fs::remove_all(dir.string() + suffix);
 }
 
 // docs/PILOTS.md's worked example is the compiled file itself: each block

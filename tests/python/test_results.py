@@ -39,6 +39,21 @@ def test_a_committed_campaign_loads_value_for_value():
         np.testing.assert_array_equal(r[name], want, err_msg=name)
 
 
+def test_a_committed_campaign_of_several_pilots_loads_each_pilots_mode_columns():
+    folder = os.path.join(SOURCE_DIR, "docs", "results", "interceptor")
+    r = columns(rmpcatch.load_results(folder))
+    kinds = list(r["pilot.kind"])
+    for pilot, modes in (("interceptor", ["no_target", "approach", "final"]), ("pursuit", ["no_target", "standoff", "climb"])):
+        rows = [i for i, k in enumerate(kinds) if k == pilot]
+        for m in modes:
+            col = r["time_in_mode_s." + m]
+            assert col.dtype == np.float64, m
+            assert not np.isnan(col[rows]).any(), (pilot, m)
+    approach = r["time_in_mode_s.approach"]
+    assert np.isnan(approach[[i for i, k in enumerate(kinds) if k == "pn"]]).all()  # not pn's mode
+    assert "time_catch_s" not in r
+
+
 @pytest.fixture(scope="module")
 def smoke(tmp_path_factory, rmpcatch_exe):
     out = tmp_path_factory.mktemp("campaign") / "smoke"
