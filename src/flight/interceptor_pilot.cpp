@@ -52,8 +52,12 @@ int InterceptorPilot::mode() const { return planner_ ? static_cast<int>(planner_
 
 std::vector<std::string> InterceptorPilot::modeNames() const {
   using planner::InterceptPhase;
-  return {planner::phaseName(InterceptPhase::kNoTarget), planner::phaseName(InterceptPhase::kApproach),
-          planner::phaseName(InterceptPhase::kFinal)};
+  std::vector<std::string> names = {planner::phaseName(InterceptPhase::kNoTarget),
+                                    planner::phaseName(InterceptPhase::kApproach),
+                                    planner::phaseName(InterceptPhase::kFinal)};
+  // The strike phase exists only with the strike on (planner.interceptor.strike_horizon_s > 0).
+  if (params_.strike_horizon_s > 0.0) names.emplace_back(planner::phaseName(InterceptPhase::kStrike));
+  return names;
 }
 
 std::vector<std::string> InterceptorPilot::logColumns() const {
