@@ -87,13 +87,23 @@ wind:
   target_hold_damping: 1.0   # ... and damping ratio, (0, 5]
 
 decoys:
-  # Clutter (docs/DYNAMICS.md): birds (0.25 m, random walk 5 m/s), a second drone
-  # (0.4 m, linear 2 m/s) and balloons (0.5 m, still), in turn, coloured close to
-  # the target, started around it. The detector reports each one it sees and the
-  # flight associates candidates with the target estimate (both detectors).
+  # Clutter (docs/DYNAMICS.md): decoys of the kinds below in turn (decoy i is
+  # kinds[i mod the number of kinds]), coloured close to the target, started
+  # around it. The detector reports each one it sees and the flight associates
+  # candidates with the target estimate (both detectors).
   count: 0                   # [0, 12]
   distance_min_m: 2.0        # start from the target's start, m, [0, 100]
   distance_max_m: 8.0        # m, [distance_min_m, 100]
+  # Each kind: look (bird 0.25 m | drone 0.4 m | balloon 0.5 m: size and colour
+  # in the model), path (stationary | linear | random | zigzag | turn, with the
+  # target's other path settings: direction band, floor, zigzag, turn), speed_mps
+  # (m/s, [0, 20]) and, optionally, random_dphi_deg (random: heading change per
+  # walk step, deg, [0, 180]; absent = target.random_dphi_deg). At least one
+  # kind when count > 0.
+  kinds:
+    - {look: bird, path: random, speed_mps: 5.0, random_dphi_deg: 4.0}
+    - {look: drone, path: linear, speed_mps: 2.0}
+    - {look: balloon, path: stationary, speed_mps: 0.0}
   # Designation by an external sensor (a ground radar tracking the target): its
   # position with this per-axis error, at t = 0 and every designation_period_s,
   # tracked by a constant-velocity filter. Before any camera track, candidates

@@ -88,7 +88,7 @@ sim::WorldParams modelParams(const ScenarioParams& s) {
   sim::WorldParams w = s.world;
   w.offscreen_width_px = s.perception.offscreenWidth(false);
   w.offscreen_height_px = s.perception.offscreenHeight(false);
-  w.decoys = s.decoys.count;
+  w.decoys = flight::targetSceneParams(s).decoyLooks();
   return w;
 }
 

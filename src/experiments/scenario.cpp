@@ -124,6 +124,36 @@ void loadRecorded(const ConfigNode& r, bool used, sim::TargetPathParams& tp) {
   }
 }
 
+// Decoys: how many, where they start, their kinds (look and motion, in turn)
+// and the designation that tells the target from them.
+void loadDecoys(const ConfigNode& dc, flight::DecoyParams& d) {
+  d.count = dc.getInt("count", Range::closed(0, 12));
+  d.distance_min_m = dc.getDouble("distance_min_m", Range::closed(0, 100));
+  d.distance_max_m = dc.getDouble("distance_max_m", Range::closed(0, 100));
+  if (d.distance_max_m < d.distance_min_m) {
+    failAcross({{dc, "distance_max_m"}, {dc, "distance_min_m"}},
+               "must be >= decoys.distance_min_m (" + fmtDouble(d.distance_min_m) + "), got " +
+                   fmtDouble(d.distance_max_m));
+  }
+  d.kinds.clear();
+  for (const ConfigNode& k : dc.getList("kinds")) {
+    k.checkKeys({"look", "path", "speed_mps", "random_dphi_deg"});
+    sim::DecoyKindParams kind;
+    kind.look = sim::parseDecoyLook(k.getEnum("look", sim::decoyLookNames()));
+    kind.path = sim::parsePathKind(k.getEnum("path", {"stationary", "linear", "random", "zigzag", "turn"}));
+    kind.speed_mps = k.getDouble("speed_mps", Range::closed(0, 20));
+    if (k.has("random_dphi_deg")) kind.random_dphi_rad = k.getDouble("random_dphi_deg", Range::closed(0, 180)) * kDeg;
+    d.kinds.push_back(kind);
+  }
+  if (d.count > 0 && d.kinds.empty()) {
+    failAcross({{dc, "kinds"}, {dc, "count"}}, "must list at least one {look, path, speed_mps} when decoys.count > 0");
+  }
+  d.designation_std_m = dc.getDouble("designation_std_m", Range::closed(0, 100));
+  d.designation_period_s = dc.getDouble("designation_period_s", Range::closed(0, 60));
+  d.designation_speed_std_mps = dc.getDouble("designation_speed_std_mps", Range::closed(0, 50));
+  d.designation_accel_std_mps2 = dc.getDouble("designation_accel_std_mps2", Range::closed(0, 50));
+}
+
 }  // namespace
 
 int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, const std::string& key,
@@ -214,19 +244,7 @@ ScenarioParams loadScenario(const Config& config) {
   s.target_wind.hold_omega_rad_s = wi.getDouble("target_hold_omega_rad_s", Range::openClosed(0, 20));
   s.target_wind.hold_damping = wi.getDouble("target_hold_damping", Range::openClosed(0, 5));
 
-  const ConfigNode dc = root.child("decoys");
-  s.decoys.count = dc.getInt("count", Range::closed(0, 12));
-  s.decoys.distance_min_m = dc.getDouble("distance_min_m", Range::closed(0, 100));
-  s.decoys.distance_max_m = dc.getDouble("distance_max_m", Range::closed(0, 100));
-  if (s.decoys.distance_max_m < s.decoys.distance_min_m) {
-    failAcross({{dc, "distance_max_m"}, {dc, "distance_min_m"}},
-               "must be >= decoys.distance_min_m (" + fmtDouble(s.decoys.distance_min_m) + "), got " +
-                   fmtDouble(s.decoys.distance_max_m));
-  }
-  s.decoys.designation_std_m = dc.getDouble("designation_std_m", Range::closed(0, 100));
-  s.decoys.designation_period_s = dc.getDouble("designation_period_s", Range::closed(0, 60));
-  s.decoys.designation_speed_std_mps = dc.getDouble("designation_speed_std_mps", Range::closed(0, 50));
-  s.decoys.designation_accel_std_mps2 = dc.getDouble("designation_accel_std_mps2", Range::closed(0, 50));
+  loadDecoys(root.child("decoys"), s.decoys);
 
   const ConfigNode rz = root.child("randomize");
   s.randomize.enabled = rz.getBool("enabled");
@@ -250,7 +268,7 @@ ScenarioParams loadScenario(const Config& config) {
 
   const ConfigNode ta = root.child("target");
   auto& tp = s.target_path;
-  tp.kind = ta.getEnum("path", {"stationary", "linear", "random", "scripted", "zigzag", "turn", "recorded"});
+  tp.kind = sim::parsePathKind(ta.getEnum("path", sim::pathKindNames()));
   tp.speed_mps = ta.getDouble("speed_mps", Range::closed(0, 20));
   s.target_start = ta.getEnum("start", {"relative", "absolute"}) == "absolute" ? ScenarioParams::TargetStart::kAbsolute
                                                                                : ScenarioParams::TargetStart::kRelative;
@@ -285,10 +303,10 @@ ScenarioParams loadScenario(const Config& config) {
     tp.waypoints.push_back({w.getVec3("position", Range::closed(-1e4, 1e4)),
                             w.getDouble("speed_mps", Range{0.0, 50.0, true, false})});
   }
-  if (tp.kind == "scripted" && tp.waypoints.empty()) {
+  if (tp.kind == sim::PathKind::kScripted && tp.waypoints.empty()) {
     failAcross({{ta, "waypoints"}, {ta, "path"}}, "must list at least one {position, speed_mps} when target.path is scripted");
   }
-  loadRecorded(ta.child("recorded"), tp.kind == "recorded", tp);
+  loadRecorded(ta.child("recorded"), tp.kind == sim::PathKind::kRecorded, tp);
 
   const ConfigNode scn = root.child("scene");
   s.world.scene = scn.getEnum("name", {"flat", "mountain"});
@@ -337,7 +355,7 @@ ScenarioParams loadScenario(const Config& config) {
   // stationary target) unless planner.target_speed_mps was set explicitly.
   const ConfigNode pl = root.child("planner");
   if (pl.fileOf("target_speed_mps") == "config/planner.yaml") {
-    s.planner.target_speed_mps = tp.kind == "stationary" ? 0.0 : tp.speed_mps;
+    s.planner.target_speed_mps = tp.kind == sim::PathKind::kStationary ? 0.0 : tp.speed_mps;
     pl.record("target_speed_mps", s.planner.target_speed_mps);
   }
 

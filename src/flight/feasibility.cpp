@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "rmpcatch/common/seed_streams.hpp"
+#include "rmpcatch/sim/target_scene.hpp"
 #include "rmpcatch/sim/wind.hpp"
 
 namespace rmpcatch::flight {
@@ -13,30 +14,26 @@ namespace rmpcatch::flight {
 void visitTargetFuture(const FlightParams& p, const Vec3& target0, std::uint64_t seed,
                        const sim::TargetPath::HeightFn& height, double period_s,
                        const std::function<bool(const planner::TargetSample&)>& visit) {
-  // The same objects, seeds and order of calls as Flight::reset and Flight::step.
+  // The flight's own target scene (without decoys), seeds and order of calls.
   const double dt = p.world.timestep_s;
-  sim::TargetPath path(p.target_path, target0, streamSeed(seed, SeedStream::kTargetPath), height);
+  sim::TargetSceneParams sp = targetSceneParams(p);
+  sp.decoy_count = 0;
+  sim::TargetScene scene(sp, height);
+  scene.reset(target0, seed);
   std::unique_ptr<sim::WindField> wind;
-  std::unique_ptr<sim::TargetDrift> drift;
-  if (p.wind.enabled()) {
-    wind = std::make_unique<sim::WindField>(p.wind, streamSeed(seed, SeedStream::kWind), dt);
-    drift = std::make_unique<sim::TargetDrift>(p.target_wind);
-  }
+  if (p.wind.enabled()) wind = std::make_unique<sim::WindField>(p.wind, streamSeed(seed, SeedStream::kWind), dt);
   const auto ticks = static_cast<std::uint64_t>(std::llround(p.duration_s / dt));
   const auto every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(period_s / dt)));
   auto sample = [&](std::uint64_t k) {
-    const Vec3 pos = drift ? Vec3(path.position() + drift->offset()) : path.position();
-    const Vec3 vel = drift ? Vec3(path.velocity() + drift->velocity()) : path.velocity();
-    return visit({static_cast<double>(k) * dt, pos, vel});
+    return visit({static_cast<double>(k) * dt, scene.targetPosition(), scene.targetVelocity()});
   };
   if (!sample(0)) return;
-  for (std::uint64_t k = 0; k < ticks && !path.ended(); ++k) {
-    path.advance(dt);
-    if (wind) {
-      drift->advance(wind->velocity(), dt);
-      wind->advance();
-    }
-    if (((k + 1) % every == 0 || path.ended()) && !sample(k + 1)) return;
+  for (std::uint64_t k = 0; k < ticks && !scene.ended(); ++k) {
+    sim::SceneInput in;
+    if (wind) in.wind_world = &wind->velocity();
+    scene.step(dt, in);
+    if (wind) wind->advance();
+    if (((k + 1) % every == 0 || scene.ended()) && !sample(k + 1)) return;
   }
 }
 

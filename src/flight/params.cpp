@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "rmpcatch/common/camera_model.hpp"
+#include "rmpcatch/common/rng.hpp"
+#include "rmpcatch/common/seed_streams.hpp"
 
 namespace rmpcatch::flight {
 
@@ -26,6 +28,32 @@ Quat RandomDraw::cameraMount() const {
   if (camera_tilt_rad == 0.0) return Quat::Identity();
   const Vec3 axis(std::cos(camera_tilt_azimuth_rad), std::sin(camera_tilt_azimuth_rad), 0.0);
   return Quat(Eigen::AngleAxisd(camera_tilt_rad, axis));
+}
+
+sim::TargetSceneParams targetSceneParams(const FlightParams& p) {
+  sim::TargetSceneParams s;
+  s.path = p.target_path;
+  s.wind = p.wind.enabled();
+  s.wind_response = p.target_wind;
+  s.decoy_count = p.decoys.count;
+  s.decoy_distance_min_m = p.decoys.distance_min_m;
+  s.decoy_distance_max_m = p.decoys.distance_max_m;
+  s.decoy_kinds = p.decoys.kinds;
+  return s;
+}
+
+RandomDraw drawRandomization(const RandomizeParams& r, std::uint64_t seed) {
+  RandomDraw d;
+  if (!r.enabled) return d;
+  Rng rng(streamSeed(seed, SeedStream::kRandomize));
+  auto around1 = [&](double f) { return rng.uniform(1.0 - f, 1.0 + f); };
+  d.physics.mass_scale = around1(r.mass_fraction);
+  for (int i = 0; i < 3; ++i) d.physics.inertia_scale[i] = around1(r.inertia_fraction);
+  for (double& t : d.physics.thrust_scale) t = around1(r.thrust_coeff_fraction);
+  d.physics.motor_tau_scale = around1(r.motor_tau_fraction);
+  d.camera_tilt_rad = rng.uniform(0.0, r.camera_tilt_max_rad);
+  d.camera_tilt_azimuth_rad = rng.uniform(0.0, 2.0 * M_PI);
+  return d;
 }
 
 }  // namespace rmpcatch::flight

@@ -95,7 +95,7 @@ void AnalyticWorldDetector::detectCandidates(const sim::World& world, double t_s
   const CarrierState s = cameraPose(world);
   const double target_size = analytic_.target().size_m;
   for (int i = 0; i < world.decoyCount(); ++i) {
-    const double size = sim::decoySize(sim::decoyKind(i));
+    const double size = sim::decoySize(world.decoyLook(i));
     perception::TargetGeometry g = analytic_.target();
     g.area_m2 *= (size / target_size) * (size / target_size);
     const perception::AnalyticDetector decoy(analytic_.camera(), analytic_.validity(), g);

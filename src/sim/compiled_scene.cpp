@@ -81,16 +81,16 @@ MjcfText embeddedText(const WorldParams& p, const Terrain& terrain) {
                             {"size", fmt(tp.half_size_m) + " " + fmt(tp.half_size_m) + " " +
                                          fmt(std::max(terrain.maxHeight(), 1e-3)) + " 0.5"}});
     }
-    if (base == "target.xml" && p.decoys > 0) {
+    if (base == "target.xml" && !p.decoys.empty()) {
       // Decoys: mocap spheres in the target's geom group (the rendered detector's
       // picture would hold them), emissive, a colour close to the target's.
       std::string bodies;
-      for (int i = 0; i < p.decoys; ++i) {
-        const DecoyKind k = decoyKind(i);
+      for (std::size_t i = 0; i < p.decoys.size(); ++i) {
+        const DecoyLook k = p.decoys[i];
         bodies += "    <body name=\"decoy" + std::to_string(i) + "\" mocap=\"true\" pos=\"0 0 -100\">\n"
                   "      <geom name=\"decoy" + std::to_string(i) + "_geom\" type=\"sphere\" size=\"" +
                   fmt(0.5 * decoySize(k)) + "\" contype=\"0\" conaffinity=\"0\" group=\"2\" density=\"0\" material=\"decoy_" +
-                  decoyKindName(k) + "\"/>\n    </body>\n";
+                  decoyLookName(k) + "\"/>\n    </body>\n";
       }
       const std::size_t end = text.rfind("</worldbody>");
       const std::size_t asset = text.find("<asset>");
@@ -407,7 +407,11 @@ std::string sceneKey(const WorldParams& p) {
   k += "offscreen_px=" + std::to_string(p.offscreen_width_px) + "x" + std::to_string(p.offscreen_height_px) + "\n";
   k += std::string("separate_render_model=") + (p.separate_render_model ? "1" : "0") + "\n";
   if (p.target_collision) k += "target_collision=1\n";
-  if (p.decoys > 0) k += "decoys=" + std::to_string(p.decoys) + "\n";  // absent when off: keys of older scenes unchanged
+  if (!p.decoys.empty()) {  // absent when off: keys of older scenes unchanged
+    k += "decoys=";
+    for (DecoyLook look : p.decoys) k += std::string(decoyLookName(look)) + " ";
+    k += "\n";
+  }
   return k;
 }
 

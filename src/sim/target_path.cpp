@@ -8,33 +8,47 @@
 
 namespace rmpcatch::sim {
 
+const std::vector<std::string>& pathKindNames() {
+  static const std::vector<std::string> names = {"stationary", "linear", "random", "scripted", "zigzag", "turn", "recorded"};
+  return names;
+}
+
+const char* pathKindName(PathKind kind) { return pathKindNames()[static_cast<std::size_t>(kind)].c_str(); }
+
+PathKind parsePathKind(const std::string& name) {
+  const auto& names = pathKindNames();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) throw std::invalid_argument("target path: unknown kind '" + name + "'");
+  return static_cast<PathKind>(it - names.begin());
+}
+
 TargetPath::TargetPath(const TargetPathParams& params, const Vec3& start, std::uint64_t seed, HeightFn h)
     : p_params_(params),
-      bounded_(params.max_accel_mps2 > 0.0 && params.kind != "scripted" && params.kind != "recorded"),
+      bounded_(params.max_accel_mps2 > 0.0 && params.kind != PathKind::kScripted && params.kind != PathKind::kRecorded),
       height_(std::move(h)),
       rng_(seed),
       p_(start),
       start_(start) {
-  if (p_params_.kind == "recorded") {  // draws nothing
+  if (p_params_.kind == PathKind::kRecorded) {  // draws nothing
     initRecorded();
     return;
   }
   phi_ = rng_.uniform(p_params_.phi_min_rad, p_params_.phi_max_rad);
   theta_ = rng_.uniform(p_params_.theta_min_rad, p_params_.theta_max_rad);
   // Evasive paths draw more (after the shared draws, so the other kinds keep their streams).
-  if (p_params_.kind == "zigzag") heading_offset_rad_ = rng_.uniform(0.0, 1.0) < 0.5 ? -p_params_.zigzag_angle_rad : p_params_.zigzag_angle_rad;
-  if (p_params_.kind == "turn") turn_sign_ = rng_.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
+  if (p_params_.kind == PathKind::kZigzag) heading_offset_rad_ = rng_.uniform(0.0, 1.0) < 0.5 ? -p_params_.zigzag_angle_rad : p_params_.zigzag_angle_rad;
+  if (p_params_.kind == PathKind::kTurn) turn_sign_ = rng_.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
   updateVelocity();
   if (bounded()) v_ = v_path_;  // it starts moving at the path's velocity
 }
 
 void TargetPath::updateVelocity() {
-  const auto& k = p_params_.kind;
-  if (k == "linear" || k == "random" || k == "zigzag" || k == "turn") {
+  const PathKind k = p_params_.kind;
+  if (k == PathKind::kLinear || k == PathKind::kRandom || k == PathKind::kZigzag || k == PathKind::kTurn) {
     const double s = p_params_.speed_mps;
     const double psi = phi_ + heading_offset_rad_;
     (bounded() ? v_path_ : v_) = Vec3(s * std::sin(theta_) * std::cos(psi), s * std::sin(theta_) * std::sin(psi), s * std::cos(theta_));
-  } else if (k == "scripted" && leg_ < p_params_.waypoints.size()) {
+  } else if (k == PathKind::kScripted && leg_ < p_params_.waypoints.size()) {
     const auto& wp = p_params_.waypoints[leg_];
     const Vec3 d = wp.p_world - p_;
     const double n = d.norm();
@@ -64,71 +78,77 @@ void TargetPath::followPathVelocity(double dt) {
 }
 
 void TargetPath::advance(double dt) {
-  const auto& k = p_params_.kind;
-  if (k == "stationary") return;
-  if (k == "recorded") {
-    advanceRecorded(dt);
-    return;
-  }
-  if (k == "scripted") {
-    double left = dt;
-    while (left > 0.0 && leg_ < p_params_.waypoints.size()) {
-      const auto& wp = p_params_.waypoints[leg_];
-      const double dist = (wp.p_world - p_).norm();
-      const double step = wp.speed_mps * left;
-      if (step >= dist) {
-        p_ = wp.p_world;
-        left -= wp.speed_mps > 0 ? dist / wp.speed_mps : left;
-        ++leg_;
-      } else {
-        p_ += (wp.p_world - p_) * (step / dist);
-        left = 0.0;
-      }
-      updateVelocity();
-    }
-    return;
-  }
-  if (k == "random") {
-    // The walk ticks at its own fixed rate, whatever the caller's step.
-    walk_clock_s_ += dt;
-    while (walk_clock_s_ >= p_params_.random_step_s - 1e-12) {
-      walk_clock_s_ -= p_params_.random_step_s;
-      phi_ += rng_.uniform(-p_params_.random_dphi_rad, p_params_.random_dphi_rad);
-      theta_ += rng_.uniform(-p_params_.random_dtheta_rad, p_params_.random_dtheta_rad);
-      theta_ = std::clamp(theta_, 0.0, M_PI);
-      updateVelocity();
-    }
-  }
-  if (k == "zigzag") {
-    const double a = p_params_.zigzag_amplitude_m;
-    // Where the lateral offset is heading: unbounded, the offset itself (the
-    // velocity reverses at once); bounded, where the target would stop if it
-    // reversed now (offset + w|w| / 2 a_max), so that it stays within ±a.
-    double reach = 0.0;
-    if (bounded()) {
-      const Vec3 side(-std::sin(phi_), std::cos(phi_), 0.0);
-      const double w = v_.dot(side);
-      reach = (p_ - start_).dot(side) + w * std::abs(w) / (2.0 * p_params_.max_accel_mps2);
-    } else {
-      lateral_m_ += p_params_.speed_mps * std::sin(theta_) * std::sin(heading_offset_rad_) * dt;
-      reach = lateral_m_;
-    }
-    if ((heading_offset_rad_ > 0.0 && reach >= a) || (heading_offset_rad_ < 0.0 && reach <= -a)) {
-      heading_offset_rad_ = -heading_offset_rad_;
-      updateVelocity();
-    }
-  }
-  if (k == "turn") {
-    clock_s_ += dt;
-    if (!turned_ && clock_s_ >= p_params_.turn_after_s - 1e-12) {
-      turned_ = true;
-      phi_ += turn_sign_ * p_params_.turn_angle_rad;
-      updateVelocity();
-    }
+  switch (p_params_.kind) {
+    case PathKind::kStationary: return;
+    case PathKind::kRecorded: advanceRecorded(dt); return;
+    case PathKind::kScripted: advanceScripted(dt); return;
+    case PathKind::kRandom: walk(dt); break;
+    case PathKind::kZigzag: zigzag(dt); break;
+    case PathKind::kTurn: turn(dt); break;
+    case PathKind::kLinear: break;
   }
   if (bounded()) followPathVelocity(dt);
   p_ += v_ * dt;
   reflectOffFloor();
+}
+
+void TargetPath::advanceScripted(double dt) {
+  double left = dt;
+  while (left > 0.0 && leg_ < p_params_.waypoints.size()) {
+    const auto& wp = p_params_.waypoints[leg_];
+    const double dist = (wp.p_world - p_).norm();
+    const double step = wp.speed_mps * left;
+    if (step >= dist) {
+      p_ = wp.p_world;
+      left -= wp.speed_mps > 0 ? dist / wp.speed_mps : left;
+      ++leg_;
+    } else {
+      p_ += (wp.p_world - p_) * (step / dist);
+      left = 0.0;
+    }
+    updateVelocity();
+  }
+}
+
+void TargetPath::walk(double dt) {
+  // The walk ticks at its own fixed rate, whatever the caller's step.
+  walk_clock_s_ += dt;
+  while (walk_clock_s_ >= p_params_.random_step_s - 1e-12) {
+    walk_clock_s_ -= p_params_.random_step_s;
+    phi_ += rng_.uniform(-p_params_.random_dphi_rad, p_params_.random_dphi_rad);
+    theta_ += rng_.uniform(-p_params_.random_dtheta_rad, p_params_.random_dtheta_rad);
+    theta_ = std::clamp(theta_, 0.0, M_PI);
+    updateVelocity();
+  }
+}
+
+void TargetPath::zigzag(double dt) {
+  const double a = p_params_.zigzag_amplitude_m;
+  // Where the lateral offset is heading: unbounded, the offset itself (the
+  // velocity reverses at once); bounded, where the target would stop if it
+  // reversed now (offset + w|w| / 2 a_max), so that it stays within ±a.
+  double reach = 0.0;
+  if (bounded()) {
+    const Vec3 side(-std::sin(phi_), std::cos(phi_), 0.0);
+    const double w = v_.dot(side);
+    reach = (p_ - start_).dot(side) + w * std::abs(w) / (2.0 * p_params_.max_accel_mps2);
+  } else {
+    lateral_m_ += p_params_.speed_mps * std::sin(theta_) * std::sin(heading_offset_rad_) * dt;
+    reach = lateral_m_;
+  }
+  if ((heading_offset_rad_ > 0.0 && reach >= a) || (heading_offset_rad_ < 0.0 && reach <= -a)) {
+    heading_offset_rad_ = -heading_offset_rad_;
+    updateVelocity();
+  }
+}
+
+void TargetPath::turn(double dt) {
+  clock_s_ += dt;
+  if (!turned_ && clock_s_ >= p_params_.turn_after_s - 1e-12) {
+    turned_ = true;
+    phi_ += turn_sign_ * p_params_.turn_angle_rad;
+    updateVelocity();
+  }
 }
 
 void TargetPath::initRecorded() {

@@ -197,18 +197,26 @@ Quat World::targetOrientation() const {
   return Quat(q[0], q[1], q[2], q[3]);
 }
 
-DecoyKind decoyKind(int i) { return static_cast<DecoyKind>(((i % 3) + 3) % 3); }
-
-const char* decoyKindName(DecoyKind k) {
-  switch (k) {
-    case DecoyKind::kBird: return "bird";
-    case DecoyKind::kDrone: return "drone";
-    case DecoyKind::kBalloon: return "balloon";
-  }
-  return "?";
+const std::vector<std::string>& decoyLookNames() {
+  static const std::vector<std::string> names = {"bird", "drone", "balloon"};
+  return names;
 }
 
-double decoySize(DecoyKind k) { return k == DecoyKind::kBird ? 0.25 : k == DecoyKind::kDrone ? 0.4 : 0.5; }
+const char* decoyLookName(DecoyLook look) { return decoyLookNames()[static_cast<std::size_t>(look)].c_str(); }
+
+DecoyLook parseDecoyLook(const std::string& name) {
+  const auto& names = decoyLookNames();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) throw std::invalid_argument("decoy: unknown look '" + name + "'");
+  return static_cast<DecoyLook>(it - names.begin());
+}
+
+double decoySize(DecoyLook k) { return k == DecoyLook::kBird ? 0.25 : k == DecoyLook::kDrone ? 0.4 : 0.5; }
+
+DecoyLook World::decoyLook(int i) const {
+  if (i >= 0 && static_cast<std::size_t>(i) < params_.decoys.size()) return params_.decoys[static_cast<std::size_t>(i)];
+  return static_cast<DecoyLook>(((i % 3) + 3) % 3);
+}
 
 int World::decoyCount() const { return static_cast<int>(scene_->ids().decoy_mocap.size()); }
 

@@ -114,7 +114,7 @@ TEST(CampaignFile, AxesExpandToNamedCellsWithKeyColumnsAndThesisFigures) {
   EXPECT_EQ(c.info.cells[0].thesis.success, "15/15");
   EXPECT_TRUE(c.info.cells[1].thesis.empty());
   EXPECT_EQ(c.info.flightCount(), 6u);
-  EXPECT_EQ(c.scenarios[1].target_path.kind, "random");
+  EXPECT_EQ(c.scenarios[1].target_path.kind, sim::PathKind::kRandom);
   EXPECT_DOUBLE_EQ(c.scenarios[0].duration_s, 2.0);
   EXPECT_EQ(c.scenarios[0].perception.detector, flight::PerceptionParams::Detector::kAnalytic);
   EXPECT_FALSE(c.scenarios[0].catch_enabled);  // from the base scenario
@@ -157,7 +157,7 @@ cells:
                                       "cells.yaml", kSrc);
   EXPECT_EQ(c.info.cells[0].success, SuccessCriterion::kFollowed);
   EXPECT_EQ(c.info.cells[1].success, SuccessCriterion::kCaught);
-  EXPECT_EQ(c.scenarios[1].target_path.kind, "stationary");
+  EXPECT_EQ(c.scenarios[1].target_path.kind, sim::PathKind::kStationary);
   EXPECT_TRUE(c.scenarios[1].catch_enabled);
   EXPECT_EQ(c.info.cells[1].thesis.success, "≥12/15");
   EXPECT_EQ(c.info.cells[1].thesis.note, "x");

@@ -109,7 +109,7 @@ TEST(Config, SetOverridesDottedKeyAndKeepsSiblings) {
   const ScenarioParams s = loadScenario(c);
   EXPECT_EQ(s.target_path.speed_mps, 4.0);
   EXPECT_EQ(s.carrier_start, Vec3(1, 2, 12));
-  EXPECT_EQ(s.target_path.kind, "linear");  // untouched sibling
+  EXPECT_EQ(s.target_path.kind, sim::PathKind::kLinear);  // untouched sibling
 }
 
 TEST(Config, SetRejectsUnknownKeyAndBadSyntax) {

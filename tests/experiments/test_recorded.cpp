@@ -226,7 +226,7 @@ TEST(RecordedCampaign, CoversEachRecordingEveryTwoSecondsWhileEightSecondsRemain
   std::set<std::string> pilots;
   for (std::size_t i = 0; i < c.scenarios.size(); ++i) {
     const ScenarioParams& s = c.scenarios[i];
-    ASSERT_EQ(s.target_path.kind, "recorded") << c.info.cells[i].name;
+    ASSERT_EQ(s.target_path.kind, sim::PathKind::kRecorded) << c.info.cells[i].name;
     ASSERT_TRUE(s.target_path.recorded);
     EXPECT_TRUE(s.target_path.recorded->hasAttitude());
     EXPECT_TRUE(s.catch_enabled);

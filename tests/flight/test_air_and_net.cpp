@@ -28,7 +28,7 @@ FlightParams interceptorParams(double duration_s = 20.0) {
   p.duration_s = duration_s;
   p.pilot.kind = "interceptor";
   p.perception.detector = PerceptionParams::Detector::kAnalytic;
-  p.target_path.kind = "linear";
+  p.target_path.kind = sim::PathKind::kLinear;
   p.target_path.speed_mps = 2.0;
   p.outcome.catch_rule = OutcomeParams::CatchRule::kNet;
   p.world.aero.enabled = true;
@@ -142,7 +142,7 @@ TEST(NetRule, TooFastIsACollision) {
 
 TEST(NetRule, TargetAgainstTheCarriersSideIsABodyContact) {
   FlightParams p = interceptorParams(2.0);
-  p.target_path.kind = "stationary";
+  p.target_path.kind = sim::PathKind::kStationary;
   p.target_start = FlightParams::TargetStart::kAbsolute;
   p.target_position = p.carrier_start + Vec3(0.4, 0, 0.02);  // discs of 0.32 m and 0.15 m overlap
   Flight f(p);
@@ -201,7 +201,7 @@ TEST(CollectiveRaise, AutoIsThePilotsChoiceAndAnExplicitValueOverridesIt) {
 TEST(NetRule, BoxRuleTargetTouchesNothing) {
   FlightParams p = interceptorParams(2.0);
   p.outcome.catch_rule = OutcomeParams::CatchRule::kBox;
-  p.target_path.kind = "stationary";
+  p.target_path.kind = sim::PathKind::kStationary;
   p.target_start = FlightParams::TargetStart::kAbsolute;
   p.target_position = p.carrier_start + Vec3(0.4, 0, 0.02);
   Flight f(p);
@@ -310,7 +310,7 @@ TEST(Randomize, CameraTiltMovesTheDetectionAndBothDetectorsAgree) {
     FlightParams p = interceptorParams(0.1);
     if (k == 1) useRenderedDetector(p);
     p.perception.noise.enabled = false;
-    p.target_path.kind = "stationary";
+    p.target_path.kind = sim::PathKind::kStationary;
     p.randomize.enabled = true;
     p.randomize.mass_fraction = p.randomize.inertia_fraction = p.randomize.thrust_coeff_fraction = 0.0;
     p.randomize.motor_tau_fraction = 0.0;

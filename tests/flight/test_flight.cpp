@@ -22,7 +22,7 @@ FlightParams demoParams(double duration_s = 20.0) {
   FlightParams p;
   p.duration_s = duration_s;
   p.perception.detector = PerceptionParams::Detector::kAnalytic;
-  p.target_path.kind = "linear";
+  p.target_path.kind = sim::PathKind::kLinear;
   p.target_path.speed_mps = 2.0;
   p.planner.target_speed_mps = 2.0;
   return p;
@@ -171,7 +171,7 @@ TEST(Pilots, HoverHoldsTheStartWithNegligibleErrors) {
 TEST(Pilots, PursuitExampleCatchesAStationaryTarget) {
   FlightParams p = demoParams(30.0);
   p.pilot.kind = "pursuit";
-  p.target_path.kind = "stationary";
+  p.target_path.kind = sim::PathKind::kStationary;
   int caught = 0;
   for (std::uint64_t seed = 1000; seed < 1005; ++seed) {  // tuning seeds (SPEC)
     Flight f(p);

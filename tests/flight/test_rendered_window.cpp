@@ -23,7 +23,7 @@ FlightParams renderedParams(double duration_s, const std::string& path, double s
   p.world.camera_fovy_deg = p.perception.fovyDeg();
   p.world.offscreen_width_px = p.perception.offscreenWidth(false);
   p.world.offscreen_height_px = p.perception.offscreenHeight(false);
-  p.target_path.kind = path;
+  p.target_path.kind = sim::parsePathKind(path);
   p.target_path.speed_mps = speed_mps;
   p.planner.target_speed_mps = speed_mps;
   return p;

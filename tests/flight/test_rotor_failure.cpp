@@ -108,7 +108,7 @@ TEST(RotorFailure, TheWorldAppliesItOnTheTickOfAtSAndTheControllerLearnsAfterThe
 
 TEST(RotorFailure, PilotIsToldTheReducedEnvelopeOnceWhenTheFailureIsDetected) {
   FlightParams p = hoverParams(2.0);
-  p.target_path.kind = "stationary";  // the recording pilot flies on the camera: keep the target in view
+  p.target_path.kind = sim::PathKind::kStationary;  // the recording pilot flies on the camera: keep the target in view
   p.perception.detector = PerceptionParams::Detector::kAnalytic;
   p.catch_enabled = false;
   p.rotor_failures = {{0, 1.0, 0.0}};
@@ -178,7 +178,7 @@ TEST(RotorFailure, FollowingWithTheInterceptorRotorZeroLostAtFiveSecondsKeepsThe
   p.pilot.kind = "interceptor";
   p.catch_enabled = false;  // following: the carrier must keep the target for the rest of the flight
   p.perception.detector = PerceptionParams::Detector::kAnalytic;
-  p.target_path.kind = "linear";
+  p.target_path.kind = sim::PathKind::kLinear;
   p.target_path.speed_mps = 2.0;
   p.outcome.catch_rule = OutcomeParams::CatchRule::kNet;
   p.world.aero.enabled = true;

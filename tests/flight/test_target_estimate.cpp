@@ -19,7 +19,7 @@ FlightParams followParams(const char* path, double speed, double duration_s) {
   p.duration_s = duration_s;
   p.catch_enabled = false;
   p.perception.detector = PerceptionParams::Detector::kAnalytic;
-  p.target_path.kind = path;
+  p.target_path.kind = sim::parsePathKind(path);
   p.target_path.speed_mps = speed;
   p.planner.target_speed_mps = speed;
   return p;

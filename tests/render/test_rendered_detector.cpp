@@ -301,7 +301,7 @@ TEST(RenderedDetector, RenderModelDetectionsEqualTheSingleFullModelOnes) {
 // is the largest; a decoy sphere's range is size-based, as if it were the target.
 TEST(RenderedDetector, ReportsEveryBlobAsACandidateTargetFirst) {
   sim::WorldParams wp = test::worldParams();
-  wp.decoys = 3;
+  wp.decoys = {sim::DecoyLook::kBird, sim::DecoyLook::kDrone, sim::DecoyLook::kBalloon};
   sim::World w(wp);
   Renderer& r = test::sharedRenderer(w.renderModel());
   RenderedDetector rendered(r, RenderedDetectorParams{});

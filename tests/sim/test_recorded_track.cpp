@@ -185,7 +185,7 @@ TEST(RecordedPath, FirstPointLandsOnTheStartAndTheYawTurnsIt) {
   // 3 m/s along +x, climbing 0.5 m/s, recorded far from the origin.
   auto track = std::make_shared<const RecordedTrack>(lineRecording(Vec3(50, -20, -0.7), Vec3(3, 0, 0.5), 10.0), 2.0);
   TargetPathParams p;
-  p.kind = "recorded";
+  p.kind = sim::PathKind::kRecorded;
   p.recorded = track;
   p.recorded_yaw_rad = M_PI / 2;
   const Vec3 start(1, 2, 15);
@@ -207,7 +207,7 @@ TEST(RecordedPath, TimeOffsetPlacesThatPointAndTimeScalePlaysFaster) {
   }
   auto track = std::make_shared<const RecordedTrack>(r, 50.0);  // nearly interpolating
   TargetPathParams p;
-  p.kind = "recorded";
+  p.kind = sim::PathKind::kRecorded;
   p.recorded = track;
   p.recorded_time_offset_s = 4.0;
   p.recorded_time_scale = 2.0;
@@ -222,7 +222,7 @@ TEST(RecordedPath, TimeOffsetPlacesThatPointAndTimeScalePlaysFaster) {
 TEST(RecordedPath, EndsWithTheRecordingAfterItsRemainingTimeOverTheScale) {
   auto track = std::make_shared<const RecordedTrack>(lineRecording(Vec3::Zero(), Vec3(1, 0, 0), 6.0), 2.0);
   TargetPathParams p;
-  p.kind = "recorded";
+  p.kind = sim::PathKind::kRecorded;
   p.recorded = track;
   p.recorded_time_offset_s = 2.0;
   p.recorded_time_scale = 2.0;  // 4 s left at twice the speed: ends after 2 s
@@ -237,7 +237,7 @@ TEST(RecordedPath, EndsWithTheRecordingAfterItsRemainingTimeOverTheScale) {
   EXPECT_EQ(path.velocity(), Vec3::Zero());
   // Other kinds never end.
   TargetPathParams lin;
-  lin.kind = "linear";
+  lin.kind = PathKind::kLinear;
   TargetPath l(lin, Vec3(0, 0, 30), 1);
   for (int i = 0; i < 5000; ++i) l.advance(0.002);
   EXPECT_FALSE(l.ended());
@@ -251,7 +251,7 @@ TEST(RecordedPath, AttitudeFollowsTheQuaternionTurnedByThePlacementYaw) {
   }
   auto track = std::make_shared<const RecordedTrack>(r, 2.0);
   TargetPathParams p;
-  p.kind = "recorded";
+  p.kind = sim::PathKind::kRecorded;
   p.recorded = track;
   p.recorded_yaw_rad = 0.5;
   TargetPath path(p, Vec3::Zero(), 1);

@@ -16,7 +16,7 @@ TEST(TargetPath, StationaryNeverMoves) {
 
 TEST(TargetPath, LinearMovesAtSpeedWithinThetaBand) {
   TargetPathParams p;
-  p.kind = "linear";
+  p.kind = sim::PathKind::kLinear;
   p.speed_mps = 4.0;
   for (std::uint64_t seed = 0; seed < 50; ++seed) {
     TargetPath path(p, Vec3(0, 0, 40), seed);
@@ -32,7 +32,7 @@ TEST(TargetPath, LinearMovesAtSpeedWithinThetaBand) {
 TEST(TargetPath, LinearAndRandomReflectOffTheFloor) {
   for (const char* kind : {"linear", "random"}) {
     TargetPathParams p;
-    p.kind = kind;
+    p.kind = parsePathKind(kind);
     p.speed_mps = 4.0;
     p.theta_min_rad = p.theta_max_rad = 2 * M_PI / 3;  // always descending
     p.floor_clearance_m = 8.0;
@@ -49,7 +49,7 @@ TEST(TargetPath, LinearAndRandomReflectOffTheFloor) {
 
 TEST(TargetPath, RandomWalkIsSeededAndIndependentOfCallerStep) {
   TargetPathParams p;
-  p.kind = "random";
+  p.kind = sim::PathKind::kRandom;
   TargetPath a(p, Vec3(0, 0, 30), 11), b(p, Vec3(0, 0, 30), 11), c(p, Vec3(0, 0, 30), 12);
   for (int i = 0; i < 5000; ++i) a.advance(0.002);
   for (int i = 0; i < 5000; ++i) b.advance(0.002);
@@ -61,7 +61,7 @@ TEST(TargetPath, RandomWalkIsSeededAndIndependentOfCallerStep) {
 
 TEST(TargetPath, ScriptedVisitsWaypointsAtTheirSpeeds) {
   TargetPathParams p;
-  p.kind = "scripted";
+  p.kind = sim::PathKind::kScripted;
   p.waypoints = {{Vec3(10, 0, 10), 2.0}, {Vec3(10, 10, 10), 5.0}};
   TargetPath path(p, Vec3(0, 0, 10), 0);
   for (int i = 0; i < 2500; ++i) path.advance(0.002);  // 5 s: end of leg 1
@@ -91,7 +91,7 @@ TEST(TargetPath, RelativeStartHasRequestedDistanceAndPixelError) {
 // both bounds; the speed is constant.
 TEST(TargetPath, ZigzagStaysWithinItsAmplitudeAndTurnsAtBothBounds) {
   TargetPathParams p;
-  p.kind = "zigzag";
+  p.kind = sim::PathKind::kZigzag;
   p.speed_mps = 3.0;
   p.theta_min_rad = p.theta_max_rad = M_PI / 2;  // level, so the lateral geometry is exact
   for (std::uint64_t seed = 0; seed < 10; ++seed) {
@@ -120,7 +120,7 @@ TEST(TargetPath, ZigzagStaysWithinItsAmplitudeAndTurnsAtBothBounds) {
 
 TEST(TargetPath, TurnChangesHeadingOnceByTheTurnAngle) {
   TargetPathParams p;
-  p.kind = "turn";
+  p.kind = sim::PathKind::kTurn;
   p.speed_mps = 4.0;
   p.turn_after_s = 4.0;
   int left = 0;
@@ -145,7 +145,7 @@ TEST(TargetPath, TurnChangesHeadingOnceByTheTurnAngle) {
 TEST(TargetPath, BoundedAccelerationNeverExceedsItsBound) {
   for (const char* kind : {"linear", "random", "zigzag", "turn"}) {
     TargetPathParams p;
-    p.kind = kind;
+    p.kind = parsePathKind(kind);
     p.speed_mps = 4.0;
     p.max_accel_mps2 = 5.0;
     int acted = 0;
@@ -170,7 +170,7 @@ TEST(TargetPath, BoundedAccelerationNeverExceedsItsBound) {
 TEST(TargetPath, AnUnreachableBoundGivesTheUnboundedPath) {
   for (const char* kind : {"linear", "random", "turn"}) {
     TargetPathParams p;
-    p.kind = kind;
+    p.kind = parsePathKind(kind);
     p.speed_mps = 4.0;
     TargetPathParams q = p;
     q.max_accel_mps2 = 1e9;
@@ -189,7 +189,7 @@ TEST(TargetPath, AnUnreachableBoundGivesTheUnboundedPath) {
 // is 4 cos 45° = 2.83 m/s.
 TEST(TargetPath, BoundedTurnTakesItsVelocityChangeOverTime) {
   TargetPathParams p;
-  p.kind = "turn";
+  p.kind = sim::PathKind::kTurn;
   p.speed_mps = 4.0;
   p.turn_after_s = 1.0;
   p.theta_min_rad = p.theta_max_rad = M_PI / 2;
@@ -213,7 +213,7 @@ TEST(TargetPath, BoundedTurnTakesItsVelocityChangeOverTime) {
 // reverses at the bound itself).
 TEST(TargetPath, BoundedZigzagStaysWithinItsAmplitude) {
   TargetPathParams p;
-  p.kind = "zigzag";
+  p.kind = sim::PathKind::kZigzag;
   p.speed_mps = 3.0;
   p.theta_min_rad = p.theta_max_rad = M_PI / 2;
   p.max_accel_mps2 = 5.0;

@@ -3,6 +3,7 @@
 // experiments layer fills them from the configuration (experiments/scenario.cpp);
 // tests, benchmarks and the Python module may fill them from code.
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,10 +16,22 @@
 #include "rmpcatch/render/detector.hpp"
 #include "rmpcatch/render/video.hpp"
 #include "rmpcatch/sim/target_path.hpp"
+#include "rmpcatch/sim/target_scene.hpp"
 #include "rmpcatch/sim/wind.hpp"
 #include "rmpcatch/sim/world.hpp"
 
 namespace rmpcatch::flight {
+
+/// A parameter that does not fit the loaded model (e.g. thrust limits below the
+/// airframe's weight); `key` is its configuration key, what() says the allowed range.
+class ParamError : public std::invalid_argument {
+ public:
+  ParamError(std::string key, const std::string& message) : std::invalid_argument(message), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
 
 /// The outcome rules (SPEC "The experiments"; the net rule is ours, issue 10).
 struct OutcomeParams {
@@ -111,12 +124,14 @@ struct RandomDraw {
   Quat cameraMount() const;  ///< body ← camera rotation of the drawn tilt
 };
 
-/// Decoys (issue 10; docs/DYNAMICS.md): birds, a second drone and balloons in
-/// turn, coloured close to the target, started around the target's start.
+/// Decoys (issue 10; docs/DYNAMICS.md): of the kinds in turn (by default a
+/// bird, a second drone and a balloon), coloured close to the target, started
+/// around the target's start.
 struct DecoyParams {
   int count = 0;                 ///< 0 = none
   double distance_min_m = 2.0;   ///< from the target's start, U[min, max], random direction
   double distance_max_m = 8.0;
+  std::vector<sim::DecoyKindParams> kinds = sim::defaultDecoyKinds();  ///< decoys.kinds
   /// Designation by an external sensor (a ground radar tracking the target):
   /// the target's true position plus white noise of this per-axis standard
   /// deviation, m, at t = 0 and then every designation_period_s (0 = only at
@@ -131,6 +146,12 @@ struct DecoyParams {
   double designation_speed_std_mps = 5.0;
   double designation_accel_std_mps2 = 2.0;
 };
+
+struct FlightParams;
+/// The target scene of a flight with `p` (target path, drift in the wind, decoys).
+sim::TargetSceneParams targetSceneParams(const FlightParams& p);
+/// What domain randomisation draws for a flight with `seed` (the identity when off).
+RandomDraw drawRandomization(const RandomizeParams& r, std::uint64_t seed);
 
 struct FlightParams {
   std::string name = "demo";

@@ -25,8 +25,16 @@ struct ScriptedWaypoint {
   double speed_mps = 2.0;  ///< speed on the leg that ends at this waypoint
 };
 
+/// The path kinds, parsed once from their names (target.path) at the edge.
+enum class PathKind { kStationary, kLinear, kRandom, kScripted, kZigzag, kTurn, kRecorded };
+/// "stationary", "linear", ...: the names of target.path, in PathKind's order.
+const std::vector<std::string>& pathKindNames();
+const char* pathKindName(PathKind kind);
+/// The kind of a name of pathKindNames(); std::invalid_argument for any other.
+PathKind parsePathKind(const std::string& name);
+
 struct TargetPathParams {
-  std::string kind = "stationary";  ///< stationary | linear | random | scripted | zigzag | turn | recorded
+  PathKind kind = PathKind::kStationary;
   double speed_mps = 2.0;
   /// Direction: azimuth phi (from +x, counter-clockwise) and polar angle theta
   /// (from +z): theta < 90° climbs, > 90° descends. Drawn uniformly per flight.
@@ -92,6 +100,10 @@ class TargetPath {
   bool bounded() const { return bounded_; }
   void initRecorded();
   void advanceRecorded(double dt_s);
+  void advanceScripted(double dt_s);
+  void walk(double dt_s);    // random: the heading's random walk
+  void zigzag(double dt_s);  // zigzag: reverses the leg at ±amplitude
+  void turn(double dt_s);    // turn: the one turn at turn_after_s
   void updateVelocity();
   void reflectOffFloor();
   /// Bounded acceleration: moves v_ towards v_path_ by at most max_accel dt.

@@ -12,6 +12,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "rmpcatch/common/range.hpp"
 #include "rmpcatch/common/types.hpp"
@@ -59,6 +60,16 @@ struct MotorParams {
   double tau_down_s = 0.025;   ///< ... and when it falls
 };
 
+/// How a decoy looks (its size and colour in the model): a bird (0.25 m), a
+/// second drone (0.4 m) or a balloon (0.5 m). How it moves is the target
+/// scene's (target_scene.hpp, decoys.kinds).
+enum class DecoyLook { kBird, kDrone, kBalloon };
+/// "bird", "drone", "balloon" (the model's materials decoy_<name>), in DecoyLook's order.
+const std::vector<std::string>& decoyLookNames();
+const char* decoyLookName(DecoyLook look);
+DecoyLook parseDecoyLook(const std::string& name);  ///< std::invalid_argument for another name
+double decoySize(DecoyLook look);  ///< across, m
+
 struct WorldParams {
   std::string scene = "flat";            ///< "flat" or "mountain" (models/scene_<name>.xml)
   std::string model_file;                ///< optional: a user MJCF file instead of the embedded scene
@@ -75,9 +86,9 @@ struct WorldParams {
   /// 0.05 m thick, touching carrier geoms only) so that contacts can decide a
   /// `collision` (the net catch rule). Off: the target touches nothing (SPEC).
   bool target_collision = false;
-  /// Decoys (issue 10): this many mocap bodies "decoy<i>" of decoySize(i),
-  /// coloured close to the target's magenta, touching nothing.
-  int decoys = 0;
+  /// Decoys (issue 10): one mocap body "decoy<i>" per entry, of the size and
+  /// colour of its look (decoySize), close to the target's magenta, touching nothing.
+  std::vector<DecoyLook> decoys;
   /// Drag on the carrier (aerodynamics.hpp); airspeed is relative to setWind().
   AeroParams aero;
   /// Time every mj_step with the steady clock (physicsWallTimeS()); for
@@ -85,11 +96,6 @@ struct WorldParams {
   bool time_physics = false;
 };
 
-/// Decoy i: a bird (0.25 m), a second drone (0.4 m) or a balloon (0.5 m), in turn.
-enum class DecoyKind { kBird, kDrone, kBalloon };
-DecoyKind decoyKind(int i);
-const char* decoyKindName(DecoyKind k);
-double decoySize(DecoyKind k);  ///< across, m
 
 /// The net on top of the carrier, from the model's "net_rim*" geoms: a ring of
 /// `radius_m` at `height_m` above the carrier's origin (body z).
@@ -173,6 +179,9 @@ class World {
   void setTargetOrientation(const Quat& q_world_body);
   Quat targetOrientation() const;
   int decoyCount() const;
+  /// Decoy i's look (WorldParams::decoys; a model's own decoy bodies beyond
+  /// them: bird, drone, balloon in turn).
+  DecoyLook decoyLook(int i) const;
   void setDecoyPosition(int i, const Vec3& p_world);
   Vec3 decoyPosition(int i) const;
   Vec3 targetPosition() const;

@@ -1,0 +1,51 @@
+#pragma once
+// How a flight ends (summary.json "outcome") and the end rules judged on the
+// state after each physics step (flight.hpp, step 5): diverged, crashed, then
+// the catch box (SPEC) or the net rule (ours, issue 10; docs/DYNAMICS.md).
+#include "rmpcatch/common/types.hpp"
+#include "rmpcatch/flight/params.hpp"
+#include "rmpcatch/sim/target_scene.hpp"
+#include "rmpcatch/sim/world.hpp"
+
+namespace rmpcatch::flight {
+
+enum class Outcome { kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError, kCollision, kEscaped };
+const char* outcomeName(Outcome o);
+
+/// The moment the target met the net or the carrier (net catch rule).
+struct CaptureEvent {
+  bool happened = false;
+  double t_s = 0.0;
+  /// Where the target's centre crossed the ring plane, in the carrier frame
+  /// (for a contact: the target's centre at the contact), m.
+  Vec3 point_body = Vec3::Zero();
+  double miss_m = 0.0;                          ///< distance of that point from the ring's axis, m
+  Vec3 relative_velocity_world = Vec3::Zero();  ///< target minus carrier velocity, m/s
+  bool contact = false;                         ///< ended by a contact with the carrier's body
+};
+
+class EndRules {
+ public:
+  /// `catching`: the catch rule may end the flight (catching on, a pilot that
+  /// uses the camera); `net_rule`: the net rule instead of the box (it also
+  /// judges contacts of a flight that only follows).
+  EndRules(const OutcomeParams& params, bool catching, bool net_rule) : p_(params), catching_(catching), net_(net_rule) {}
+  void reset();
+  /// The outcome of the state after a step that reached t_s; kRunning: the flight goes on.
+  Outcome judge(const sim::World& world, const sim::TargetScene& scene, double t_s);
+  /// At the time limit, and when a recorded target's recording ends.
+  Outcome atTimeLimit() const { return catching_ ? Outcome::kTimeout : Outcome::kFollowed; }
+  Outcome atRecordingEnd() const { return catching_ ? Outcome::kEscaped : Outcome::kFollowed; }
+  bool catching() const { return catching_; }
+  const CaptureEvent& capture() const { return capture_; }
+
+ private:
+  Outcome netRule(const sim::World& world, const CarrierState& after, const Vec3& target_velocity, double t_s);
+  OutcomeParams p_;
+  bool catching_, net_;
+  bool have_prev_rel_ = false;
+  Vec3 prev_rel_body_ = Vec3::Zero();  // target relative to the carrier, carrier frame, last step
+  CaptureEvent capture_;
+};
+
+}  // namespace rmpcatch::flight

@@ -1,0 +1,75 @@
+#include "rmpcatch/flight/outcome_rules.hpp"
+
+#include <cmath>
+
+namespace rmpcatch::flight {
+
+const char* outcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::kRunning: return "running";
+    case Outcome::kFollowed: return "followed";
+    case Outcome::kCaught: return "caught";
+    case Outcome::kLost: return "lost";
+    case Outcome::kCrashed: return "crashed";
+    case Outcome::kTimeout: return "timeout";
+    case Outcome::kDiverged: return "diverged";
+    case Outcome::kError: return "error";
+    case Outcome::kCollision: return "collision";
+    case Outcome::kEscaped: return "escaped";
+  }
+  return "?";
+}
+
+void EndRules::reset() {
+  capture_ = CaptureEvent{};
+  have_prev_rel_ = false;
+}
+
+Outcome EndRules::judge(const sim::World& world, const sim::TargetScene& scene, double t_s) {
+  const CarrierState after = world.carrierState();
+  if (world.diverged() || after.p_world.norm() > p_.max_distance_m || after.v_world.norm() > p_.max_speed_mps) {
+    return Outcome::kDiverged;
+  }
+  if (world.carrierTouchesTerrain()) return Outcome::kCrashed;
+  if (net_) return netRule(world, after, scene.targetVelocity(), t_s);
+  if (catching_) {
+    const Vec3 d = world.targetPosition() - after.p_world;
+    if (d.head<2>().norm() < p_.catch_horizontal_m && std::fabs(d.z()) < p_.catch_vertical_m) return Outcome::kCaught;
+  }
+  return Outcome::kRunning;
+}
+
+// A contact of the target with the carrier's body is a collision; the target's
+// centre passing down through the ring plane inside the ring is a capture, if
+// slow enough (else a collision).
+Outcome EndRules::netRule(const sim::World& world, const CarrierState& after, const Vec3& target_velocity, double t_s) {
+  const Mat3 R = after.q_world_body.toRotationMatrix();
+  const Vec3 rel = R.transpose() * (world.targetPosition() - after.p_world);
+  const Vec3 v_rel = target_velocity - after.v_world;
+  const sim::NetRing& net = world.net();
+  auto record = [&](const Vec3& point, bool contact) {
+    capture_.happened = true;
+    capture_.t_s = t_s;
+    capture_.point_body = point;
+    capture_.miss_m = point.head<2>().norm();
+    capture_.relative_velocity_world = v_rel;
+    capture_.contact = contact;
+  };
+  if (world.carrierTouchesTarget()) {
+    record(rel, true);
+    return Outcome::kCollision;
+  }
+  if (catching_ && have_prev_rel_ && prev_rel_body_.z() >= net.height_m && rel.z() < net.height_m) {
+    const double s = (prev_rel_body_.z() - net.height_m) / (prev_rel_body_.z() - rel.z());
+    const Vec3 cross = prev_rel_body_ + s * (rel - prev_rel_body_);
+    if (cross.head<2>().norm() < net.radius_m) {
+      record(cross, false);
+      return v_rel.norm() <= p_.capture_speed_max_mps ? Outcome::kCaught : Outcome::kCollision;
+    }
+  }
+  prev_rel_body_ = rel;
+  have_prev_rel_ = true;
+  return Outcome::kRunning;
+}
+
+}  // namespace rmpcatch::flight

@@ -1,0 +1,87 @@
+#include "rmpcatch/sim/target_scene.hpp"
+
+#include <cmath>
+
+#include "rmpcatch/common/rng.hpp"
+#include "rmpcatch/common/seed_streams.hpp"
+
+namespace rmpcatch::sim {
+
+std::vector<DecoyKindParams> defaultDecoyKinds() {
+  return {{DecoyLook::kBird, PathKind::kRandom, 5.0, 4.0 * M_PI / 180.0},
+          {DecoyLook::kDrone, PathKind::kLinear, 2.0, -1.0},
+          {DecoyLook::kBalloon, PathKind::kStationary, 0.0, -1.0}};
+}
+
+const DecoyKindParams& TargetSceneParams::decoyKind(int i) const {
+  const int n = static_cast<int>(decoy_kinds.size());
+  return decoy_kinds[static_cast<std::size_t>(((i % n) + n) % n)];
+}
+
+std::vector<DecoyLook> TargetSceneParams::decoyLooks() const {
+  std::vector<DecoyLook> looks;
+  for (int i = 0; i < decoy_count; ++i) looks.push_back(decoyKind(i).look);
+  return looks;
+}
+
+TargetScene::TargetScene(TargetSceneParams params, TargetPath::HeightFn terrain_height)
+    : params_(std::move(params)), height_(std::move(terrain_height)) {
+  if (params_.decoy_count > 0 && params_.decoy_kinds.empty()) {
+    throw std::invalid_argument("target scene: decoys need at least one kind");
+  }
+}
+
+void TargetScene::reset(const Vec3& target_start, std::uint64_t seed) {
+  target_ = std::make_unique<TargetPath>(params_.path, target_start, streamSeed(seed, SeedStream::kTargetPath), height_);
+  drift_ = params_.wind ? std::make_unique<TargetDrift>(params_.wind_response) : nullptr;
+  resetDecoys(target_start, seed);
+}
+
+// Each decoy draws its start (distance, azimuth, elevation) from the decoy
+// stream in decoy order, and its path from a stream of its own.
+void TargetScene::resetDecoys(const Vec3& target_start, std::uint64_t seed) {
+  decoys_.clear();
+  if (params_.decoy_count <= 0) return;
+  const std::uint64_t decoy_seed = streamSeed(seed, SeedStream::kDecoys);
+  Rng rng(decoy_seed);
+  for (int i = 0; i < params_.decoy_count; ++i) {
+    const DecoyKindParams& kind = params_.decoyKind(i);
+    TargetPathParams dp = params_.path;
+    dp.max_accel_mps2 = 0.0;
+    dp.kind = kind.path;
+    dp.speed_mps = kind.speed_mps;
+    if (kind.random_dphi_rad >= 0.0) dp.random_dphi_rad = kind.random_dphi_rad;
+    const double r = rng.uniform(params_.decoy_distance_min_m, params_.decoy_distance_max_m);
+    const double az = rng.uniform(0.0, 2.0 * M_PI), el = rng.uniform(-0.5, 0.5);
+    const Vec3 start = target_start + r * Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    decoys_.push_back(
+        std::make_unique<TargetPath>(dp, start, deriveSeed(decoy_seed, static_cast<std::uint64_t>(i) + 1), height_));
+  }
+}
+
+void TargetScene::step(double dt, const SceneInput& in) {
+  target_->advance(dt);
+  if (drift_ && in.wind_world) drift_->advance(*in.wind_world, dt);
+  for (auto& d : decoys_) d->advance(dt);
+}
+
+void TargetScene::place(World& world) const {
+  world.setTargetPosition(targetPosition());
+  if (target_->hasAttitude()) world.setTargetOrientation(target_->attitude());
+  for (std::size_t i = 0; i < decoys_.size(); ++i) world.setDecoyPosition(static_cast<int>(i), decoys_[i]->position());
+}
+
+Vec3 TargetScene::targetPosition() const {
+  return drift_ ? Vec3(target_->position() + drift_->offset()) : target_->position();
+}
+
+Vec3 TargetScene::targetVelocity() const {
+  return drift_ ? Vec3(target_->velocity() + drift_->velocity()) : target_->velocity();
+}
+
+void TargetScene::decoyVelocities(std::vector<Vec3>& out) const {
+  out.resize(decoys_.size());
+  for (std::size_t i = 0; i < decoys_.size(); ++i) out[i] = decoys_[i]->velocity();
+}
+
+}  // namespace rmpcatch::sim
