@@ -47,6 +47,12 @@ std::vector<planner::TargetSample> targetFuture(const FlightParams& p, const Vec
   return out;
 }
 
+planner::CaptureSet captureSetOf(const OutcomeParams& o, const sim::NetRing* net) {
+  if (net) return {net->radius_m, {net->height_m, net->height_m}, o.capture_speed_max_mps, true};
+  return {o.catch_horizontal_m, {-o.catch_vertical_m, o.catch_vertical_m}, std::numeric_limits<double>::infinity(),
+          false};
+}
+
 planner::Feasibility flightFeasibility(const FlightParams& p, const Vec3& target0, std::uint64_t seed,
                                        const sim::TargetPath::HeightFn& height, const planner::PointMassLimits& limits,
                                        const planner::CaptureSet& capture) {

@@ -6,38 +6,14 @@
 #include <limits>
 #include <stdexcept>
 
-#include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/common/seed_streams.hpp"
 #include "rmpcatch/flight/feasibility.hpp"
 
 namespace rmpcatch::flight {
 
-FlightResources::FlightResources() = default;
-FlightResources::~FlightResources() = default;
-
 void CallbackObserver::onTick(const Flight& flight) {
   if (flight.tick() % period_ == 0) on_tick_(flight);
 }
-
-namespace {
-
-Vec3 targetStart(const FlightParams& s, std::uint64_t seed) {
-  if (s.target_start == FlightParams::TargetStart::kAbsolute) return s.target_position;
-  Rng rng(streamSeed(seed, SeedStream::kTargetStart));
-  const double d = rng.uniform(s.target_distance_min_m, s.target_distance_max_m);
-  const double angle = rng.uniform(0.0, 2.0 * M_PI);
-  return sim::relativeStart(s.carrier_start, s.carrier_yaw_rad, d, s.target_pixel_error_px, angle,
-                            s.perception.intrinsics);
-}
-
-std::unique_ptr<render::Detector> makeDetector(const PerceptionParams& p, render::Renderer* renderer) {
-  if (p.detector == PerceptionParams::Detector::kAnalytic) {
-    return std::make_unique<render::AnalyticWorldDetector>(p.intrinsics, p.analytic);
-  }
-  return std::make_unique<render::RenderedDetector>(*renderer, p.rendered);
-}
-
-}  // namespace
 
 Flight::Flight(const FlightParams& params, FlightResources* resources)
     : params_(params), res_(resources ? resources : &local_resources_) {
@@ -73,10 +49,10 @@ void Flight::init() {
   if (net_rule_ && !world_->net().present) {
     throw ParamError("outcome.catch_rule", "net needs a carrier model with a net ring (geoms named net_rim*); use box");
   }
-  scene_ = std::make_unique<sim::TargetScene>(scene, [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); });
+  scene_ = std::make_unique<sim::TargetScene>(scene, terrain());
   rules_ = std::make_unique<EndRules>(params_.outcome, params_.catch_enabled && camera_on_, net_rule_);
   feed_ = std::make_unique<estimation::TargetFeed>(targetFeedParams(params_, false, false));
-  checkThrustLimits();
+  checkThrustLimits(params_.controller, world_->vehicle());
   controller_ = std::make_unique<control::TrackingController>(params_.controller, world_->vehicle());
   using Raise = control::ControllerParams::CollectiveRaise;
   const Raise raise = params_.controller.collective_raise;
@@ -97,42 +73,10 @@ void Flight::init() {
   plan_.points.reserve(static_cast<std::size_t>(std::max(params_.planner.num_points, 1)));
 }
 
-// The collective limits must bracket the weight of the model's airframe.
-void Flight::checkThrustLimits() const {
-  const VehicleParams& v = world_->vehicle();
-  const double capacity_n = static_cast<double>(v.rotors.size()) * v.rotor_thrust_max_n;
-  const double weight_fraction = v.mass_kg * v.gravity_mps2 / capacity_n;
-  const control::ControllerParams& c = params_.controller;
-  if (!(c.thrust_max_fraction > weight_fraction)) {
-    throw ParamError("controller.thrust.max_fraction",
-                     "must be above the hover fraction " + std::to_string(weight_fraction) + " of this airframe (" +
-                         std::to_string(v.mass_kg) + " kg, " + std::to_string(capacity_n) + " N), got " +
-                         std::to_string(c.thrust_max_fraction));
-  }
-  if (!(c.thrust_min_fraction < weight_fraction)) {
-    throw ParamError("controller.thrust.min_fraction",
-                     "must be below the hover fraction " + std::to_string(weight_fraction) + " of this airframe, got " +
-                         std::to_string(c.thrust_min_fraction));
-  }
-}
-
 Flight::~Flight() = default;
-
-void Flight::attach(FlightObserver& observer) { observers_.push_back(&observer); }
 
 void Flight::detach(FlightObserver& observer) {
   observers_.erase(std::remove(observers_.begin(), observers_.end(), &observer), observers_.end());
-}
-
-render::Renderer& Flight::renderer() {
-  const mjModel* m = world_->renderModel();  // pictures come from the full model
-  if (!res_->renderer) res_->renderer = std::make_unique<render::Renderer>(m);
-  else if (res_->renderer->model() != m) res_->renderer->bind(m);
-  return *res_->renderer;
-}
-
-double Flight::timeToCatch_s() const {
-  return outcome_ == Outcome::kCaught ? sim_time_s_ : std::numeric_limits<double>::quiet_NaN();
 }
 
 void Flight::reset(std::uint64_t seed) {
@@ -159,15 +103,13 @@ void Flight::reset(std::uint64_t seed) {
   controller_->setTrajectory(holdTrajectory(params_.carrier_start, params_.carrier_yaw_rad));
   resetSensors(seed);
   resetPilot(target0, seed);
-  tick_ = 0;
-  physics_steps_ = 0;
+  tick_ = physics_steps_ = 0;
   sim_time_s_ = 0.0;
   outcome_ = Outcome::kRunning;
   error_.clear();
   truth_ = world_->carrierState();
   odometry_->measure({0, 0.0, truth_, *world_, *scene_}, state_);
-  last_frame_ = Detection{};
-  last_delivered_ = Detection{};
+  last_frame_ = last_delivered_ = Detection{};
   have_fresh_ = false;
   last_valid_t_s_ = 0.0;
   started_ = true;
@@ -199,18 +141,11 @@ void Flight::resetPilot(const Vec3& target0, std::uint64_t seed) {
   setup.camera = params_.perception.intrinsics;
   setup.envelope = envelope_;
   setup.capture_height_m = net_rule_ ? world_->net().height_m : params_.outcome.catch_vertical_m;
-  setup.terrain = [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); };
+  setup.terrain = terrain();
   pilot_->reset(setup);
   feasibility_known_ = rules_->catching();
   if (!feasibility_known_) return;
-  planner::CaptureSet cap;
-  if (net_rule_) {
-    cap = {world_->net().radius_m, {world_->net().height_m, world_->net().height_m},
-           params_.outcome.capture_speed_max_mps, true};
-  } else {
-    cap = {params_.outcome.catch_horizontal_m, {-params_.outcome.catch_vertical_m, params_.outcome.catch_vertical_m},
-           std::numeric_limits<double>::infinity(), false};
-  }
+  const planner::CaptureSet cap = captureSetOf(params_.outcome, net_rule_ ? &world_->net() : nullptr);
   const planner::PointMassLimits limits = planner::limitsOf(
       envelope_, boundTopSpeed_mps(params_, world_->vehicle(), envelope_), std::numeric_limits<double>::infinity());
   feasibility_ = flightFeasibility(params_, target0, seed, setup.terrain, limits, cap);
@@ -331,12 +266,6 @@ bool Flight::physicsStep(std::uint64_t k) {
   if (!ended() && scene_->ended()) endWith(rules_->atRecordingEnd(), sim_time_s_);
   if (!ended() && tick_ >= n_ticks_) finish();
   return !ended();
-}
-
-void Flight::run() {
-  if (!started_) reset();
-  while (step()) {
-  }
 }
 
 void Flight::endWith(Outcome o, double sim_time_s) {

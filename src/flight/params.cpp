@@ -1,6 +1,8 @@
 #include "rmpcatch/flight/params.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "rmpcatch/common/camera_model.hpp"
 #include "rmpcatch/common/rng.hpp"
@@ -40,6 +42,31 @@ sim::TargetSceneParams targetSceneParams(const FlightParams& p) {
   s.decoy_distance_max_m = p.decoys.distance_max_m;
   s.decoy_kinds = p.decoys.kinds;
   return s;
+}
+
+Vec3 targetStart(const FlightParams& s, std::uint64_t seed) {
+  if (s.target_start == FlightParams::TargetStart::kAbsolute) return s.target_position;
+  Rng rng(streamSeed(seed, SeedStream::kTargetStart));
+  const double d = rng.uniform(s.target_distance_min_m, s.target_distance_max_m);
+  const double angle = rng.uniform(0.0, 2.0 * M_PI);
+  return sim::relativeStart(s.carrier_start, s.carrier_yaw_rad, d, s.target_pixel_error_px, angle,
+                            s.perception.intrinsics);
+}
+
+void checkThrustLimits(const control::ControllerParams& c, const VehicleParams& v) {
+  const double capacity_n = static_cast<double>(v.rotors.size()) * v.rotor_thrust_max_n;
+  const double weight_fraction = v.mass_kg * v.gravity_mps2 / capacity_n;
+  if (!(c.thrust_max_fraction > weight_fraction)) {
+    throw ParamError("controller.thrust.max_fraction",
+                     "must be above the hover fraction " + std::to_string(weight_fraction) + " of this airframe (" +
+                         std::to_string(v.mass_kg) + " kg, " + std::to_string(capacity_n) + " N), got " +
+                         std::to_string(c.thrust_max_fraction));
+  }
+  if (!(c.thrust_min_fraction < weight_fraction)) {
+    throw ParamError("controller.thrust.min_fraction",
+                     "must be below the hover fraction " + std::to_string(weight_fraction) + " of this airframe, got " +
+                         std::to_string(c.thrust_min_fraction));
+  }
 }
 
 RandomDraw drawRandomization(const RandomizeParams& r, std::uint64_t seed) {

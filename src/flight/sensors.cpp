@@ -73,6 +73,13 @@ bool CameraSensor::deliver(std::uint64_t tick, Delivery& out) {
   return true;
 }
 
+std::unique_ptr<render::Detector> makeDetector(const PerceptionParams& p, render::Renderer* renderer) {
+  if (p.detector == PerceptionParams::Detector::kAnalytic) {
+    return std::make_unique<render::AnalyticWorldDetector>(p.intrinsics, p.analytic);
+  }
+  return std::make_unique<render::RenderedDetector>(*renderer, p.rendered);
+}
+
 estimation::TargetFeedParams targetFeedParams(const FlightParams& params, bool run_estimator, bool designation) {
   estimation::TargetFeedParams fp;
   fp.run_estimator = run_estimator;

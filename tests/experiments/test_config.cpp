@@ -426,6 +426,54 @@ TEST(Config, DecoyKeys) {
   EXPECT_NE(e.find("decoys.designation_accel_std_mps2"), std::string::npos) << e;
 }
 
+TEST(Config, DecoyKindsAreDataTheEmbeddedOnesAreTheCodesDefaults) {
+  const auto kinds = loadScenario("", {}).decoys.kinds;
+  const auto code = sim::defaultDecoyKinds();
+  ASSERT_EQ(kinds.size(), code.size());
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    EXPECT_EQ(kinds[i].look, code[i].look) << i;
+    EXPECT_EQ(kinds[i].path, code[i].path) << i;
+    EXPECT_EQ(kinds[i].speed_mps, code[i].speed_mps) << i;
+    EXPECT_EQ(kinds[i].random_dphi_rad, code[i].random_dphi_rad) << i;  // bit for bit: the same flights
+  }
+  const auto two = loadScenario("", {"decoys.kinds=[{look: drone, path: zigzag, speed_mps: 3}, "
+                                     "{look: bird, path: random, speed_mps: 6, random_dphi_deg: 10}]"})
+                       .decoys.kinds;
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].look, sim::DecoyLook::kDrone);
+  EXPECT_EQ(two[0].path, sim::PathKind::kZigzag);
+  EXPECT_LT(two[0].random_dphi_rad, 0.0);  // absent: the target's
+  EXPECT_NEAR(two[1].random_dphi_rad, 10.0 * M_PI / 180.0, 1e-15);
+}
+
+TEST(Config, BadDecoyKindsAreOneLineErrorsNamingKeyAndAllowedValues) {
+  const struct {
+    const char* set;
+    const char* key;
+    const char* allowed;
+  } bad[] = {
+      {"decoys.kinds=[{look: kite, path: linear, speed_mps: 2}]", "decoys.kinds[0].look", "bird"},
+      {"decoys.kinds=[{look: bird, path: scripted, speed_mps: 2}]", "decoys.kinds[0].path", "stationary"},
+      {"decoys.kinds=[{look: bird, path: linear, speed_mps: 2}, {look: bird, path: linear, speed_mps: 25}]",
+       "decoys.kinds[1].speed_mps", "[0, 20], got 25"},
+      {"decoys.kinds=[{look: bird, path: random, speed_mps: 2, random_dphi_deg: 200}]",
+       "decoys.kinds[0].random_dphi_deg", "[0, 180]"},
+      {"decoys.kinds=[{look: bird, path: linear, speed_mps: 2, colour: red}]", "colour", ""},
+      {"decoys.kinds=[{look: bird, path: linear}]", "decoys.kinds[0].speed_mps", ""},
+  };
+  for (const auto& b : bad) {
+    const std::string e = errorOf([&] { loadScenario("", {b.set}); });
+    EXPECT_NE(e.find("--set"), std::string::npos) << b.set << " -> " << e;  // the file (here: the --set) ...
+    EXPECT_NE(e.find(b.key), std::string::npos) << b.set << " -> " << e;    // ... the key ...
+    EXPECT_NE(e.find(b.allowed), std::string::npos) << b.set << " -> " << e;  // ... and what it may be
+    EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
+  }
+  const std::string e = errorOf([] { loadScenario("", {"decoys.count=2", "decoys.kinds=[]"}); });
+  EXPECT_NE(e.find("decoys.kinds"), std::string::npos) << e;
+  EXPECT_NE(e.find("at least one"), std::string::npos) << e;
+  EXPECT_NO_THROW(loadScenario("", {"decoys.kinds=[]"}));  // no decoys, no kinds needed
+}
+
 TEST(Config, EstimatorKeysDefaultToTheEstimatorsOwnDefaultsAndAreChecked) {
   const estimation::EstimatorParams d;  // the C++ defaults
   const estimation::EstimatorParams p = loadScenario("", {}).estimator;

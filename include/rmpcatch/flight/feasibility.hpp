@@ -13,6 +13,7 @@
 #include "rmpcatch/flight/params.hpp"
 #include "rmpcatch/planner/feasibility.hpp"
 #include "rmpcatch/sim/target_path.hpp"
+#include "rmpcatch/sim/world.hpp"
 
 namespace rmpcatch::flight {
 
@@ -37,6 +38,10 @@ std::vector<planner::TargetSample> targetFuture(const FlightParams& p, const Vec
 planner::Feasibility flightFeasibility(const FlightParams& p, const Vec3& target0, std::uint64_t seed,
                                        const sim::TargetPath::HeightFn& height, const planner::PointMassLimits& limits,
                                        const planner::CaptureSet& capture);
+
+/// The capture state of the flight's catch rule: the net ring of `net` (null:
+/// the SPEC's catch box of `outcome`).
+planner::CaptureSet captureSetOf(const OutcomeParams& outcome, const sim::NetRing* net);
 
 /// The largest horizontal speed the bound allows: none (infinite) in the
 /// airless world or in wind (a tailwind adds to it); with drag, the speed at

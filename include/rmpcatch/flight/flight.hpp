@@ -1,12 +1,11 @@
 #pragma once
-// One closed-loop flight: it schedules, on one integer time base (clock.hpp),
-// objects that each live in their own file: the MuJoCo world (sim/world.hpp),
-// the target scene (sim/target_scene.hpp: target path, its wind drift,
-// decoys), the sensors (sensors.hpp: odometry, camera pipeline, designation)
-// feeding what the carrier knows of the target (estimation/target_feed.hpp),
-// a pilot (pilot.hpp), the tracking controller, rotor failures
-// (rotor_failures.hpp) and the end rules (outcome_rules.hpp). It knows nothing
-// of files or campaigns: metrics, logs and videos are observers (observer.hpp).
+// One closed-loop flight: the scheduler, on one integer time base (clock.hpp),
+// of objects in files of their own: the MuJoCo world (sim/world.hpp), the
+// target scene (sim/target_scene.hpp: path, wind drift, decoys), the sensors
+// (sensors.hpp) feeding what the carrier knows of the target
+// (estimation/target_feed.hpp), a pilot (pilot.hpp), the tracking controller,
+// rotor failures (rotor_failures.hpp) and the end rules (outcome_rules.hpp).
+// Metrics, logs and videos are observers (observer.hpp); no files, no campaigns.
 //
 // One tick k (t = k * timestep), in this order:
 //   0. odometry measures the carrier; rotor failures due at k: applied to the
@@ -29,6 +28,7 @@
 // checked after those rules: `escaped` for a catching flight, `followed`
 // otherwise (the recording's end plays the time limit's part).
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,28 +41,15 @@
 #include "rmpcatch/flight/outcome_rules.hpp"
 #include "rmpcatch/flight/params.hpp"
 #include "rmpcatch/flight/pilot.hpp"
+#include "rmpcatch/flight/resources.hpp"
 #include "rmpcatch/flight/rotor_failures.hpp"
 #include "rmpcatch/flight/sensors.hpp"
 #include "rmpcatch/planner/feasibility.hpp"
 #include "rmpcatch/render/detector.hpp"
-#include "rmpcatch/render/renderer.hpp"
-#include "rmpcatch/sim/compiled_scene.hpp"
 #include "rmpcatch/sim/target_scene.hpp"
 #include "rmpcatch/sim/world.hpp"
 
 namespace rmpcatch::flight {
-
-/// Kept across flights by a worker: compiling a scene costs ~25 ms and making a
-/// render context 0.2–0.5 s, so each worker compiles each scene once (the cache
-/// hands out read-only models) and re-binds one renderer to each flight's model.
-struct FlightResources {
-  FlightResources();
-  ~FlightResources();
-  FlightResources(const FlightResources&) = delete;
-  FlightResources& operator=(const FlightResources&) = delete;
-  sim::SceneCache scenes;
-  std::unique_ptr<render::Renderer> renderer;
-};
 
 class Flight {
  public:
@@ -79,7 +66,7 @@ class Flight {
 
   /// Attach before reset()/run(); not owned: it must outlive the flight or be
   /// detached first.
-  void attach(FlightObserver& observer);
+  void attach(FlightObserver& observer) { observers_.push_back(&observer); }
   void detach(FlightObserver& observer);
 
   /// Starts the flight again from t = 0 with `seed` (target start, path, noise).
@@ -88,7 +75,10 @@ class Flight {
   /// One physics tick (resets first if never reset). False once the flight has ended.
   bool step();
   /// Steps until the flight ends.
-  void run();
+  void run() {
+    while (step()) {
+    }
+  }
 
   // --- What observers, tests and front ends read -----------------------------
   const FlightParams& params() const { return params_; }
@@ -102,7 +92,9 @@ class Flight {
   /// Simulated time reached: after the last physics step, or the time of the tick that ended the flight.
   double simTime_s() const { return sim_time_s_; }
   std::uint64_t physicsSteps() const { return physics_steps_; }
-  double timeToCatch_s() const;
+  double timeToCatch_s() const {
+    return outcome_ == Outcome::kCaught ? sim_time_s_ : std::numeric_limits<double>::quiet_NaN();
+  }
   /// Outcome error: the MuJoCo error that ended the flight.
   const std::string& error() const { return error_; }
 
@@ -168,11 +160,10 @@ class Flight {
   std::uint64_t controlPeriodTicks() const { return ctrl_ticks_; }
   std::uint64_t pilotPeriodTicks() const { return pilot_ticks_; }
   /// The worker's renderer (made on first use), for the detector and the videos.
-  render::Renderer& renderer();
+  render::Renderer& renderer() { return res_->rendererFor(world_->renderModel()); }  // pictures: the full model
 
  private:
   void init();
-  void checkThrustLimits() const;
   void resetSensors(std::uint64_t seed);
   void resetPilot(const Vec3& target0, std::uint64_t seed);
   void rotorFailureTick(std::uint64_t k);
@@ -181,6 +172,9 @@ class Flight {
   void controlCall(double t);
   bool physicsStep(std::uint64_t k);
   void endWith(Outcome o, double sim_time_s);
+  sim::TargetPath::HeightFn terrain() const {
+    return [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); };
+  }
   void finish() { endWith(rules_->atTimeLimit(), sim_time_s_); }
 
   FlightParams params_;

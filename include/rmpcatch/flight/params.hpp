@@ -152,6 +152,11 @@ struct FlightParams;
 sim::TargetSceneParams targetSceneParams(const FlightParams& p);
 /// What domain randomisation draws for a flight with `seed` (the identity when off).
 RandomDraw drawRandomization(const RandomizeParams& r, std::uint64_t seed);
+/// The target's start for `seed`: absolute, or relative to the carrier (distance
+/// and image direction drawn from the target-start stream).
+Vec3 targetStart(const FlightParams& p, std::uint64_t seed);
+/// ParamError unless the collective limits bracket the weight of the airframe.
+void checkThrustLimits(const control::ControllerParams& c, const VehicleParams& vehicle);
 
 struct FlightParams {
   std::string name = "demo";

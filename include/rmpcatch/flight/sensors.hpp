@@ -125,6 +125,9 @@ class CameraSensor : public Sensor<CameraFrame> {
   long frames_ = 0;
 };
 
+/// The flight's detector (perception.detector); `renderer` for the rendered one.
+std::unique_ptr<render::Detector> makeDetector(const PerceptionParams& params, render::Renderer* renderer);
+
 /// The target feed's parameters for a flight: the estimator's noise model is
 /// the perception noise of the flight (with the noise off, the estimator keeps
 /// its SPEC model: conservative) and its odometry's pose noise.
