@@ -124,6 +124,50 @@ void loadRecorded(const ConfigNode& r, bool used, sim::TargetPathParams& tp) {
   }
 }
 
+// The target: where it starts and the path it flies (sim/target_path.hpp).
+void loadTarget(const ConfigNode& ta, ScenarioParams& s) {
+  auto& tp = s.target_path;
+  tp.kind = sim::parsePathKind(ta.getEnum("path", sim::pathKindNames()));
+  tp.speed_mps = ta.getDouble("speed_mps", Range::closed(0, 20));
+  s.target_start = ta.getEnum("start", {"relative", "absolute"}) == "absolute" ? ScenarioParams::TargetStart::kAbsolute
+                                                                               : ScenarioParams::TargetStart::kRelative;
+  s.target_distance_min_m = ta.getDouble("distance_min_m", Range{0.0, 100.0, true, false});
+  s.target_distance_max_m = ta.getDouble("distance_max_m", Range{0.0, 100.0, true, false});
+  if (s.target_distance_max_m < s.target_distance_min_m) {
+    failAcross({{ta, "distance_max_m"}, {ta, "distance_min_m"}},
+               "must be >= target.distance_min_m (" + fmtDouble(s.target_distance_min_m) + "), got " +
+                   fmtDouble(s.target_distance_max_m));
+  }
+  s.target_pixel_error_px = ta.getDouble("pixel_error_px", Range::closed(0, 5000));
+  s.target_position = ta.getVec3("position", Range::closed(-1e4, 1e4));
+  tp.phi_min_rad = ta.getDouble("phi_min_deg", Range::closed(-360, 720)) * kDeg;
+  tp.phi_max_rad = ta.getDouble("phi_max_deg", Range::closed(-360, 720)) * kDeg;
+  tp.theta_min_rad = ta.getDouble("theta_min_deg", Range::closed(0, 180)) * kDeg;
+  tp.theta_max_rad = ta.getDouble("theta_max_deg", Range::closed(0, 180)) * kDeg;
+  if (tp.phi_max_rad < tp.phi_min_rad) failAcross({{ta, "phi_max_deg"}, {ta, "phi_min_deg"}}, "must be >= target.phi_min_deg");
+  if (tp.theta_max_rad < tp.theta_min_rad) {
+    failAcross({{ta, "theta_max_deg"}, {ta, "theta_min_deg"}}, "must be >= target.theta_min_deg");
+  }
+  tp.random_step_s = ta.getDouble("random_step_s", Range{0.0, 10.0, true, false});
+  tp.random_dphi_rad = ta.getDouble("random_dphi_deg", Range::closed(0, 180)) * kDeg;
+  tp.random_dtheta_rad = ta.getDouble("random_dtheta_deg", Range::closed(0, 180)) * kDeg;
+  tp.floor_clearance_m = ta.getDouble("floor_clearance_m", Range::closed(0, 1000));
+  tp.zigzag_amplitude_m = ta.getDouble("zigzag_amplitude_m", Range::openClosed(0, 100));
+  tp.zigzag_angle_rad = ta.getDouble("zigzag_angle_deg", Range::open(0, 90)) * kDeg;
+  tp.turn_after_s = ta.getDouble("turn_after_s", Range::closed(0, 3600));
+  tp.turn_angle_rad = ta.getDouble("turn_angle_deg", Range::closed(0, 180)) * kDeg;
+  tp.max_accel_mps2 = ta.getDouble("max_accel_mps2", Range::closed(0, 1000));
+  for (const ConfigNode& w : ta.getList("waypoints")) {
+    w.checkKeys({"position", "speed_mps"});
+    tp.waypoints.push_back({w.getVec3("position", Range::closed(-1e4, 1e4)),
+                            w.getDouble("speed_mps", Range{0.0, 50.0, true, false})});
+  }
+  if (tp.kind == sim::PathKind::kScripted && tp.waypoints.empty()) {
+    failAcross({{ta, "waypoints"}, {ta, "path"}}, "must list at least one {position, speed_mps} when target.path is scripted");
+  }
+  loadRecorded(ta.child("recorded"), tp.kind == sim::PathKind::kRecorded, tp);
+}
+
 // Decoys: how many, where they start, their kinds (look and motion, in turn)
 // and the designation that tells the target from them.
 void loadDecoys(const ConfigNode& dc, flight::DecoyParams& d) {
@@ -266,47 +310,7 @@ ScenarioParams loadScenario(const Config& config) {
   o.attitude_walk_rad_per_sqrt_s = od.getDouble("attitude_walk_deg_per_sqrt_s", Range::closed(0, 45)) * kDeg;
   o.rate_walk_radps_per_sqrt_s = od.getDouble("rate_walk_radps_per_sqrt_s", Range::closed(0, 10));
 
-  const ConfigNode ta = root.child("target");
-  auto& tp = s.target_path;
-  tp.kind = sim::parsePathKind(ta.getEnum("path", sim::pathKindNames()));
-  tp.speed_mps = ta.getDouble("speed_mps", Range::closed(0, 20));
-  s.target_start = ta.getEnum("start", {"relative", "absolute"}) == "absolute" ? ScenarioParams::TargetStart::kAbsolute
-                                                                               : ScenarioParams::TargetStart::kRelative;
-  s.target_distance_min_m = ta.getDouble("distance_min_m", Range{0.0, 100.0, true, false});
-  s.target_distance_max_m = ta.getDouble("distance_max_m", Range{0.0, 100.0, true, false});
-  if (s.target_distance_max_m < s.target_distance_min_m) {
-    failAcross({{ta, "distance_max_m"}, {ta, "distance_min_m"}},
-               "must be >= target.distance_min_m (" + fmtDouble(s.target_distance_min_m) + "), got " +
-                   fmtDouble(s.target_distance_max_m));
-  }
-  s.target_pixel_error_px = ta.getDouble("pixel_error_px", Range::closed(0, 5000));
-  s.target_position = ta.getVec3("position", Range::closed(-1e4, 1e4));
-  tp.phi_min_rad = ta.getDouble("phi_min_deg", Range::closed(-360, 720)) * kDeg;
-  tp.phi_max_rad = ta.getDouble("phi_max_deg", Range::closed(-360, 720)) * kDeg;
-  tp.theta_min_rad = ta.getDouble("theta_min_deg", Range::closed(0, 180)) * kDeg;
-  tp.theta_max_rad = ta.getDouble("theta_max_deg", Range::closed(0, 180)) * kDeg;
-  if (tp.phi_max_rad < tp.phi_min_rad) failAcross({{ta, "phi_max_deg"}, {ta, "phi_min_deg"}}, "must be >= target.phi_min_deg");
-  if (tp.theta_max_rad < tp.theta_min_rad) {
-    failAcross({{ta, "theta_max_deg"}, {ta, "theta_min_deg"}}, "must be >= target.theta_min_deg");
-  }
-  tp.random_step_s = ta.getDouble("random_step_s", Range{0.0, 10.0, true, false});
-  tp.random_dphi_rad = ta.getDouble("random_dphi_deg", Range::closed(0, 180)) * kDeg;
-  tp.random_dtheta_rad = ta.getDouble("random_dtheta_deg", Range::closed(0, 180)) * kDeg;
-  tp.floor_clearance_m = ta.getDouble("floor_clearance_m", Range::closed(0, 1000));
-  tp.zigzag_amplitude_m = ta.getDouble("zigzag_amplitude_m", Range::openClosed(0, 100));
-  tp.zigzag_angle_rad = ta.getDouble("zigzag_angle_deg", Range::open(0, 90)) * kDeg;
-  tp.turn_after_s = ta.getDouble("turn_after_s", Range::closed(0, 3600));
-  tp.turn_angle_rad = ta.getDouble("turn_angle_deg", Range::closed(0, 180)) * kDeg;
-  tp.max_accel_mps2 = ta.getDouble("max_accel_mps2", Range::closed(0, 1000));
-  for (const ConfigNode& w : ta.getList("waypoints")) {
-    w.checkKeys({"position", "speed_mps"});
-    tp.waypoints.push_back({w.getVec3("position", Range::closed(-1e4, 1e4)),
-                            w.getDouble("speed_mps", Range{0.0, 50.0, true, false})});
-  }
-  if (tp.kind == sim::PathKind::kScripted && tp.waypoints.empty()) {
-    failAcross({{ta, "waypoints"}, {ta, "path"}}, "must list at least one {position, speed_mps} when target.path is scripted");
-  }
-  loadRecorded(ta.child("recorded"), tp.kind == sim::PathKind::kRecorded, tp);
+  loadTarget(root.child("target"), s);
 
   const ConfigNode scn = root.child("scene");
   s.world.scene = scn.getEnum("name", {"flat", "mountain"});
@@ -355,6 +359,7 @@ ScenarioParams loadScenario(const Config& config) {
   // stationary target) unless planner.target_speed_mps was set explicitly.
   const ConfigNode pl = root.child("planner");
   if (pl.fileOf("target_speed_mps") == "config/planner.yaml") {
+    const sim::TargetPathParams& tp = s.target_path;
     s.planner.target_speed_mps = tp.kind == sim::PathKind::kStationary ? 0.0 : tp.speed_mps;
     pl.record("target_speed_mps", s.planner.target_speed_mps);
   }

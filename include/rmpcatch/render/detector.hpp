@@ -5,7 +5,7 @@
 //     AnalyticDetector), optionally made invalid when terrain blocks the line of sight;
 //   - RenderedDetector: renders the upward camera, finds the magenta blob, and
 //     estimates (u, v, d) from its centroid and size.
-// Noise, rate and latency are the flight's camera pipeline (flight/flight.cpp), the same for both.
+// Noise, rate and latency are the flight's camera pipeline (flight/sensors.hpp), the same for both.
 #include <memory>
 #include <string>
 #include <vector>
