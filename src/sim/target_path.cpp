@@ -1,6 +1,7 @@
 #include "rmpcatch/sim/target_path.hpp"
 
 #include "rmpcatch/common/camera_model.hpp"
+#include "rmpcatch/common/names.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,10 +17,7 @@ const std::vector<std::string>& pathKindNames() {
 const char* pathKindName(PathKind kind) { return pathKindNames()[static_cast<std::size_t>(kind)].c_str(); }
 
 PathKind parsePathKind(const std::string& name) {
-  const auto& names = pathKindNames();
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw std::invalid_argument("target path: unknown kind '" + name + "'");
-  return static_cast<PathKind>(it - names.begin());
+  return static_cast<PathKind>(nameIndex(pathKindNames(), name, "target path kind"));
 }
 
 TargetPath::TargetPath(const TargetPathParams& params, const Vec3& start, std::uint64_t seed, HeightFn h)

@@ -1,6 +1,7 @@
 #include "rmpcatch/sim/target_scene.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/common/seed_streams.hpp"

@@ -1,5 +1,7 @@
 #include "rmpcatch/sim/world.hpp"
 
+#include "rmpcatch/common/names.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -205,10 +207,7 @@ const std::vector<std::string>& decoyLookNames() {
 const char* decoyLookName(DecoyLook look) { return decoyLookNames()[static_cast<std::size_t>(look)].c_str(); }
 
 DecoyLook parseDecoyLook(const std::string& name) {
-  const auto& names = decoyLookNames();
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw std::invalid_argument("decoy: unknown look '" + name + "'");
-  return static_cast<DecoyLook>(it - names.begin());
+  return static_cast<DecoyLook>(nameIndex(decoyLookNames(), name, "decoy look"));
 }
 
 double decoySize(DecoyLook k) { return k == DecoyLook::kBird ? 0.25 : k == DecoyLook::kDrone ? 0.4 : 0.5; }

@@ -361,6 +361,29 @@ TEST(Decoys, AreInTheSceneAndDetectedAsCandidates) {
   EXPECT_EQ(c.size(), 1u);
 }
 
+// Decoy kinds are data: their looks reach the model (size, hence the size-based
+// range) and their motion the scene.
+TEST(Decoys, KindsFromTheParametersGiveTheModelsLooksAndTheScenesPaths) {
+  FlightParams p = interceptorParams(0.5);
+  p.decoys.count = 2;
+  p.decoys.kinds = {{sim::DecoyLook::kBird, sim::PathKind::kLinear, 9.0, -1.0}};
+  Flight f(p);
+  f.reset(3);
+  ASSERT_EQ(f.world().decoyCount(), 2);
+  EXPECT_EQ(f.world().decoyLook(0), sim::DecoyLook::kBird);
+  EXPECT_EQ(f.world().decoyLook(1), sim::DecoyLook::kBird);  // the one kind, in turn
+  EXPECT_NEAR(f.scene().decoy(1).velocity().norm(), 9.0, 1e-12);
+  auto& world = const_cast<sim::World&>(f.world());
+  world.setDecoyPosition(1, f.world().carrierState().p_world + Vec3(0, 0, 6));
+  render::AnalyticWorldDetector det(p.perception.intrinsics, p.perception.analytic);
+  std::vector<Detection> c;
+  det.detectCandidates(f.world(), 0.0, c);
+  ASSERT_GE(c.size(), 2u);
+  EXPECT_NEAR(c.back().d_m, 6.0 * 0.4 / 0.25, 1e-9);  // a bird (0.25 m) looks farther than it is
+  p.decoys.kinds.clear();
+  EXPECT_THROW(Flight bad(p), ParamError);
+}
+
 TEST(Decoys, NoDecoyNoChange) {
   FlightParams p = interceptorParams();
   Flight a(p);

@@ -99,7 +99,8 @@ class CameraSensor : public Sensor<CameraFrame> {
   /// `detector` and `association` (null: no decoys) must outlive the sensor.
   CameraSensor(const PerceptionParams& params, double timestep_s, std::uint64_t flight_seed, render::Detector& detector,
                estimation::TargetFeed* association);
-  /// The frame due at this tick, queued for delivery; false when none is due.
+  /// The frame due at this tick, queued for delivery with the pose in.odometry
+  /// (which must be set); false when none is due.
   bool measure(const SensorInput& in, CameraFrame& out) override;
 
   struct Delivery {
