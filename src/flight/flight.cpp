@@ -41,9 +41,6 @@ void Flight::init() {
   net_rule_ = params_.outcome.catch_rule == OutcomeParams::CatchRule::kNet && camera_on_;
   params_.world.target_collision = net_rule_;  // contacts decide `collision`
   const sim::TargetSceneParams scene = targetSceneParams(params_);
-  if (params_.decoys.count > 0 && params_.decoys.kinds.empty()) {
-    throw ParamError("decoys.kinds", "must list at least one kind when decoys.count > 0");
-  }
   params_.world.decoys = scene.decoyLooks();
   world_ = std::make_unique<sim::World>(params_.world, res_->scenes);
   if (net_rule_ && !world_->net().present) {
@@ -62,13 +59,7 @@ void Flight::init() {
   failures_ = RotorFailureSchedule(params_.rotor_failures, params_.rotor_failure_detect_delay_s, dt_, world_->vehicle());
   if (camera_on_) {
     const bool rendered = params_.perception.detector == PerceptionParams::Detector::kRendered;
-    detector_ = makeDetector(params_.perception, rendered ? &renderer() : nullptr);
-    detector_->setExposure(params_.perception.exposure);
-    const RandomizeParams& rz = params_.randomize;
-    if (rz.enabled && rz.camera_tilt_max_rad > 0.0 && !detector_->supportsMount()) {
-      throw ParamError("randomize.camera_tilt_deg", std::string("must be 0 with detector.kind ") + detector_->kind() +
-                                                        " (it cannot tilt its camera)");
-    }
+    detector_ = makeDetector(params_.perception, params_.randomize, rendered ? &renderer() : nullptr);
   }
   plan_.points.reserve(static_cast<std::size_t>(std::max(params_.planner.num_points, 1)));
 }

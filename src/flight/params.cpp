@@ -33,6 +33,9 @@ Quat RandomDraw::cameraMount() const {
 }
 
 sim::TargetSceneParams targetSceneParams(const FlightParams& p) {
+  if (p.decoys.count > 0 && p.decoys.kinds.empty()) {
+    throw ParamError("decoys.kinds", "must list at least one kind when decoys.count > 0");
+  }
   sim::TargetSceneParams s;
   s.path = p.target_path;
   s.wind = p.wind.enabled();

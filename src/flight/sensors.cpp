@@ -73,11 +73,20 @@ bool CameraSensor::deliver(std::uint64_t tick, Delivery& out) {
   return true;
 }
 
-std::unique_ptr<render::Detector> makeDetector(const PerceptionParams& p, render::Renderer* renderer) {
+std::unique_ptr<render::Detector> makeDetector(const PerceptionParams& p, const RandomizeParams& rz,
+                                               render::Renderer* renderer) {
+  std::unique_ptr<render::Detector> d;
   if (p.detector == PerceptionParams::Detector::kAnalytic) {
-    return std::make_unique<render::AnalyticWorldDetector>(p.intrinsics, p.analytic);
+    d = std::make_unique<render::AnalyticWorldDetector>(p.intrinsics, p.analytic);
+  } else {
+    d = std::make_unique<render::RenderedDetector>(*renderer, p.rendered);
   }
-  return std::make_unique<render::RenderedDetector>(*renderer, p.rendered);
+  d->setExposure(p.exposure);
+  if (rz.enabled && rz.camera_tilt_max_rad > 0.0 && !d->supportsMount()) {
+    throw ParamError("randomize.camera_tilt_deg",
+                     std::string("must be 0 with detector.kind ") + d->kind() + " (it cannot tilt its camera)");
+  }
+  return d;
 }
 
 estimation::TargetFeedParams targetFeedParams(const FlightParams& params, bool run_estimator, bool designation) {

@@ -148,7 +148,8 @@ struct DecoyParams {
 };
 
 struct FlightParams;
-/// The target scene of a flight with `p` (target path, drift in the wind, decoys).
+/// The target scene of a flight with `p` (target path, drift in the wind,
+/// decoys); ParamError for decoys without kinds.
 sim::TargetSceneParams targetSceneParams(const FlightParams& p);
 /// What domain randomisation draws for a flight with `seed` (the identity when off).
 RandomDraw drawRandomization(const RandomizeParams& r, std::uint64_t seed);

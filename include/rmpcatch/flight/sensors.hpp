@@ -126,8 +126,10 @@ class CameraSensor : public Sensor<CameraFrame> {
   long frames_ = 0;
 };
 
-/// The flight's detector (perception.detector); `renderer` for the rendered one.
-std::unique_ptr<render::Detector> makeDetector(const PerceptionParams& params, render::Renderer* renderer);
+/// The flight's detector (perception.detector, with its exposure); `renderer`
+/// for the rendered one. ParamError when `randomize` tilts a camera it cannot tilt.
+std::unique_ptr<render::Detector> makeDetector(const PerceptionParams& params, const RandomizeParams& randomize,
+                                               render::Renderer* renderer);
 
 /// The target feed's parameters for a flight: the estimator's noise model is
 /// the perception noise of the flight (with the noise off, the estimator keeps
