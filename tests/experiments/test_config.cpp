@@ -369,6 +369,24 @@ TEST(Config, RandomizationKeys) {
   EXPECT_NE(e.find("[0, 0.5]"), std::string::npos) << e;
 }
 
+namespace {
+// A --set that must fail with one line naming the --set, its key and what the key may be.
+struct BadSet {
+  const char* set;
+  const char* key;
+  const char* allowed;
+};
+void expectOneLineErrors(const std::vector<BadSet>& bad) {
+  for (const BadSet& b : bad) {
+    const std::string e = errorOf([&] { loadScenario("", {b.set}); });
+    EXPECT_NE(e.find("--set"), std::string::npos) << b.set << " -> " << e;
+    EXPECT_NE(e.find(b.key), std::string::npos) << b.set << " -> " << e;
+    EXPECT_NE(e.find(b.allowed), std::string::npos) << b.set << " -> " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
+  }
+}
+}  // namespace
+
 TEST(Config, RotorFailureKeysLoadAndAreChecked) {
   const ScenarioParams none = loadScenario(Config::defaults());
   EXPECT_TRUE(none.rotor_failures.empty());
@@ -384,11 +402,7 @@ TEST(Config, RotorFailureKeysLoadAndAreChecked) {
   EXPECT_EQ(s.rotor_failures[1].efficiency, 0.0);
   EXPECT_EQ(s.rotor_failure_detect_delay_s, 0.05);
 
-  const struct {
-    const char* set;
-    const char* key;
-    const char* range;
-  } bad[] = {
+  expectOneLineErrors({
       {"vehicle.rotor_failures=[{rotor: 6, at_s: 1, efficiency: 0}]", "vehicle.rotor_failures[0].rotor", "[0, 5], got 6"},
       {"vehicle.rotor_failures=[{rotor: -1, at_s: 1, efficiency: 0}]", "vehicle.rotor_failures[0].rotor", "[0, 5]"},
       {"vehicle.rotor_failures=[{rotor: 0, at_s: 1, efficiency: 1}]", "vehicle.rotor_failures[0].efficiency",
@@ -400,13 +414,7 @@ TEST(Config, RotorFailureKeysLoadAndAreChecked) {
       {"vehicle.rotor_failures=[{rotor: 0, at_s: 1, efficiency: 0}, {rotor: 2, at_s: 1, efficency: 0}]",
        "vehicle.rotor_failures[1].efficency", "unknown key"},
       {"vehicle.rotor_failure_detect_delay_s=20", "vehicle.rotor_failure_detect_delay_s", "[0, 10], got 20"},
-  };
-  for (const auto& b : bad) {
-    const std::string e = errorOf([&] { loadScenario("", {b.set}); });
-    EXPECT_NE(e.find(b.key), std::string::npos) << b.set << " -> " << e;
-    EXPECT_NE(e.find(b.range), std::string::npos) << b.set << " -> " << e;
-    EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
-  }
+  });
 }
 
 TEST(Config, DecoyKeys) {
@@ -447,11 +455,7 @@ TEST(Config, DecoyKindsAreDataTheEmbeddedOnesAreTheCodesDefaults) {
 }
 
 TEST(Config, BadDecoyKindsAreOneLineErrorsNamingKeyAndAllowedValues) {
-  const struct {
-    const char* set;
-    const char* key;
-    const char* allowed;
-  } bad[] = {
+  expectOneLineErrors({
       {"decoys.kinds=[{look: kite, path: linear, speed_mps: 2}]", "decoys.kinds[0].look", "bird"},
       {"decoys.kinds=[{look: bird, path: scripted, speed_mps: 2}]", "decoys.kinds[0].path", "stationary"},
       {"decoys.kinds=[{look: bird, path: linear, speed_mps: 2}, {look: bird, path: linear, speed_mps: 25}]",
@@ -460,14 +464,7 @@ TEST(Config, BadDecoyKindsAreOneLineErrorsNamingKeyAndAllowedValues) {
        "decoys.kinds[0].random_dphi_deg", "[0, 180]"},
       {"decoys.kinds=[{look: bird, path: linear, speed_mps: 2, colour: red}]", "colour", ""},
       {"decoys.kinds=[{look: bird, path: linear}]", "decoys.kinds[0].speed_mps", ""},
-  };
-  for (const auto& b : bad) {
-    const std::string e = errorOf([&] { loadScenario("", {b.set}); });
-    EXPECT_NE(e.find("--set"), std::string::npos) << b.set << " -> " << e;  // the file (here: the --set) ...
-    EXPECT_NE(e.find(b.key), std::string::npos) << b.set << " -> " << e;    // ... the key ...
-    EXPECT_NE(e.find(b.allowed), std::string::npos) << b.set << " -> " << e;  // ... and what it may be
-    EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
-  }
+  });
   const std::string e = errorOf([] { loadScenario("", {"decoys.count=2", "decoys.kinds=[]"}); });
   EXPECT_NE(e.find("decoys.kinds"), std::string::npos) << e;
   EXPECT_NE(e.find("at least one"), std::string::npos) << e;
