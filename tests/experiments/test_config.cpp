@@ -109,7 +109,7 @@ TEST(Config, SetOverridesDottedKeyAndKeepsSiblings) {
   const ScenarioParams s = loadScenario(c);
   EXPECT_EQ(s.target_path.speed_mps, 4.0);
   EXPECT_EQ(s.carrier_start, Vec3(1, 2, 12));
-  EXPECT_EQ(s.target_path.kind, "linear");  // untouched sibling
+  EXPECT_EQ(s.target_path.kind, sim::PathKind::kLinear);  // untouched sibling
 }
 
 TEST(Config, SetRejectsUnknownKeyAndBadSyntax) {
@@ -369,6 +369,24 @@ TEST(Config, RandomizationKeys) {
   EXPECT_NE(e.find("[0, 0.5]"), std::string::npos) << e;
 }
 
+namespace {
+// A --set that must fail with one line naming the --set, its key and what the key may be.
+struct BadSet {
+  const char* set;
+  const char* key;
+  const char* allowed;
+};
+void expectOneLineErrors(const std::vector<BadSet>& bad) {
+  for (const BadSet& b : bad) {
+    const std::string e = errorOf([&] { loadScenario("", {b.set}); });
+    EXPECT_NE(e.find("--set"), std::string::npos) << b.set << " -> " << e;
+    EXPECT_NE(e.find(b.key), std::string::npos) << b.set << " -> " << e;
+    EXPECT_NE(e.find(b.allowed), std::string::npos) << b.set << " -> " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
+  }
+}
+}  // namespace
+
 TEST(Config, RotorFailureKeysLoadAndAreChecked) {
   const ScenarioParams none = loadScenario(Config::defaults());
   EXPECT_TRUE(none.rotor_failures.empty());
@@ -384,11 +402,7 @@ TEST(Config, RotorFailureKeysLoadAndAreChecked) {
   EXPECT_EQ(s.rotor_failures[1].efficiency, 0.0);
   EXPECT_EQ(s.rotor_failure_detect_delay_s, 0.05);
 
-  const struct {
-    const char* set;
-    const char* key;
-    const char* range;
-  } bad[] = {
+  expectOneLineErrors({
       {"vehicle.rotor_failures=[{rotor: 6, at_s: 1, efficiency: 0}]", "vehicle.rotor_failures[0].rotor", "[0, 5], got 6"},
       {"vehicle.rotor_failures=[{rotor: -1, at_s: 1, efficiency: 0}]", "vehicle.rotor_failures[0].rotor", "[0, 5]"},
       {"vehicle.rotor_failures=[{rotor: 0, at_s: 1, efficiency: 1}]", "vehicle.rotor_failures[0].efficiency",
@@ -400,13 +414,7 @@ TEST(Config, RotorFailureKeysLoadAndAreChecked) {
       {"vehicle.rotor_failures=[{rotor: 0, at_s: 1, efficiency: 0}, {rotor: 2, at_s: 1, efficency: 0}]",
        "vehicle.rotor_failures[1].efficency", "unknown key"},
       {"vehicle.rotor_failure_detect_delay_s=20", "vehicle.rotor_failure_detect_delay_s", "[0, 10], got 20"},
-  };
-  for (const auto& b : bad) {
-    const std::string e = errorOf([&] { loadScenario("", {b.set}); });
-    EXPECT_NE(e.find(b.key), std::string::npos) << b.set << " -> " << e;
-    EXPECT_NE(e.find(b.range), std::string::npos) << b.set << " -> " << e;
-    EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
-  }
+  });
 }
 
 TEST(Config, DecoyKeys) {
@@ -424,6 +432,43 @@ TEST(Config, DecoyKeys) {
   EXPECT_NE(e.find("[0, 100]"), std::string::npos) << e;
   e = errorOf([] { loadScenario("", {"decoys.designation_accel_std_mps2=60"}); });
   EXPECT_NE(e.find("decoys.designation_accel_std_mps2"), std::string::npos) << e;
+}
+
+TEST(Config, DecoyKindsAreDataTheEmbeddedOnesAreTheCodesDefaults) {
+  const auto kinds = loadScenario("", {}).decoys.kinds;
+  const auto code = sim::defaultDecoyKinds();
+  ASSERT_EQ(kinds.size(), code.size());
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    EXPECT_EQ(kinds[i].look, code[i].look) << i;
+    EXPECT_EQ(kinds[i].path, code[i].path) << i;
+    EXPECT_EQ(kinds[i].speed_mps, code[i].speed_mps) << i;
+    EXPECT_EQ(kinds[i].random_dphi_rad, code[i].random_dphi_rad) << i;  // bit for bit: the same flights
+  }
+  const auto two = loadScenario("", {"decoys.kinds=[{look: drone, path: zigzag, speed_mps: 3}, "
+                                     "{look: bird, path: random, speed_mps: 6, random_dphi_deg: 10}]"})
+                       .decoys.kinds;
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].look, sim::DecoyLook::kDrone);
+  EXPECT_EQ(two[0].path, sim::PathKind::kZigzag);
+  EXPECT_LT(two[0].random_dphi_rad, 0.0);  // absent: the target's
+  EXPECT_NEAR(two[1].random_dphi_rad, 10.0 * M_PI / 180.0, 1e-15);
+}
+
+TEST(Config, BadDecoyKindsAreOneLineErrorsNamingKeyAndAllowedValues) {
+  expectOneLineErrors({
+      {"decoys.kinds=[{look: kite, path: linear, speed_mps: 2}]", "decoys.kinds[0].look", "bird"},
+      {"decoys.kinds=[{look: bird, path: scripted, speed_mps: 2}]", "decoys.kinds[0].path", "stationary"},
+      {"decoys.kinds=[{look: bird, path: linear, speed_mps: 2}, {look: bird, path: linear, speed_mps: 25}]",
+       "decoys.kinds[1].speed_mps", "[0, 20], got 25"},
+      {"decoys.kinds=[{look: bird, path: random, speed_mps: 2, random_dphi_deg: 200}]",
+       "decoys.kinds[0].random_dphi_deg", "[0, 180]"},
+      {"decoys.kinds=[{look: bird, path: linear, speed_mps: 2, colour: red}]", "colour", ""},
+      {"decoys.kinds=[{look: bird, path: linear}]", "decoys.kinds[0].speed_mps", ""},
+  });
+  const std::string e = errorOf([] { loadScenario("", {"decoys.count=2", "decoys.kinds=[]"}); });
+  EXPECT_NE(e.find("decoys.kinds"), std::string::npos) << e;
+  EXPECT_NE(e.find("at least one"), std::string::npos) << e;
+  EXPECT_NO_THROW(loadScenario("", {"decoys.kinds=[]"}));  // no decoys, no kinds needed
 }
 
 TEST(Config, EstimatorKeysDefaultToTheEstimatorsOwnDefaultsAndAreChecked) {

@@ -28,7 +28,7 @@ FlightParams interceptorParams(double duration_s = 20.0) {
   p.duration_s = duration_s;
   p.pilot.kind = "interceptor";
   p.perception.detector = PerceptionParams::Detector::kAnalytic;
-  p.target_path.kind = "linear";
+  p.target_path.kind = sim::PathKind::kLinear;
   p.target_path.speed_mps = 2.0;
   p.outcome.catch_rule = OutcomeParams::CatchRule::kNet;
   p.world.aero.enabled = true;
@@ -142,7 +142,7 @@ TEST(NetRule, TooFastIsACollision) {
 
 TEST(NetRule, TargetAgainstTheCarriersSideIsABodyContact) {
   FlightParams p = interceptorParams(2.0);
-  p.target_path.kind = "stationary";
+  p.target_path.kind = sim::PathKind::kStationary;
   p.target_start = FlightParams::TargetStart::kAbsolute;
   p.target_position = p.carrier_start + Vec3(0.4, 0, 0.02);  // discs of 0.32 m and 0.15 m overlap
   Flight f(p);
@@ -201,7 +201,7 @@ TEST(CollectiveRaise, AutoIsThePilotsChoiceAndAnExplicitValueOverridesIt) {
 TEST(NetRule, BoxRuleTargetTouchesNothing) {
   FlightParams p = interceptorParams(2.0);
   p.outcome.catch_rule = OutcomeParams::CatchRule::kBox;
-  p.target_path.kind = "stationary";
+  p.target_path.kind = sim::PathKind::kStationary;
   p.target_start = FlightParams::TargetStart::kAbsolute;
   p.target_position = p.carrier_start + Vec3(0.4, 0, 0.02);
   Flight f(p);
@@ -310,7 +310,7 @@ TEST(Randomize, CameraTiltMovesTheDetectionAndBothDetectorsAgree) {
     FlightParams p = interceptorParams(0.1);
     if (k == 1) useRenderedDetector(p);
     p.perception.noise.enabled = false;
-    p.target_path.kind = "stationary";
+    p.target_path.kind = sim::PathKind::kStationary;
     p.randomize.enabled = true;
     p.randomize.mass_fraction = p.randomize.inertia_fraction = p.randomize.thrust_coeff_fraction = 0.0;
     p.randomize.motor_tau_fraction = 0.0;
@@ -359,6 +359,29 @@ TEST(Decoys, AreInTheSceneAndDetectedAsCandidates) {
   plain.reset(3);
   det.detectCandidates(plain.world(), 0.0, c);
   EXPECT_EQ(c.size(), 1u);
+}
+
+// Decoy kinds are data: their looks reach the model (size, hence the size-based
+// range) and their motion the scene.
+TEST(Decoys, KindsFromTheParametersGiveTheModelsLooksAndTheScenesPaths) {
+  FlightParams p = interceptorParams(0.5);
+  p.decoys.count = 2;
+  p.decoys.kinds = {{sim::DecoyLook::kBird, sim::PathKind::kLinear, 9.0, -1.0}};
+  Flight f(p);
+  f.reset(3);
+  ASSERT_EQ(f.world().decoyCount(), 2);
+  EXPECT_EQ(f.world().decoyLook(0), sim::DecoyLook::kBird);
+  EXPECT_EQ(f.world().decoyLook(1), sim::DecoyLook::kBird);  // the one kind, in turn
+  EXPECT_NEAR(f.scene().decoy(1).velocity().norm(), 9.0, 1e-12);
+  auto& world = const_cast<sim::World&>(f.world());
+  world.setDecoyPosition(1, f.world().carrierState().p_world + Vec3(0, 0, 6));
+  render::AnalyticWorldDetector det(p.perception.intrinsics, p.perception.analytic);
+  std::vector<Detection> c;
+  det.detectCandidates(f.world(), 0.0, c);
+  ASSERT_GE(c.size(), 2u);
+  EXPECT_NEAR(c.back().d_m, 6.0 * 0.4 / 0.25, 1e-9);  // a bird (0.25 m) looks farther than it is
+  p.decoys.kinds.clear();
+  EXPECT_THROW(Flight bad(p), ParamError);
 }
 
 TEST(Decoys, NoDecoyNoChange) {
