@@ -197,6 +197,129 @@ double InterceptorPlanner::finalStageSpeed(double dz, double* slope) const {
   return w;
 }
 
+// The final approach's attractor: horizontally onto the target's predicted
+// position, vertically the staged or committed climb relative to the target.
+Vec3 InterceptorPlanner::finalAttractor(double t, const Vec3& p, const Vec3& v, const TargetPrediction& target,
+                                        InterceptLeaves& lv) const {
+  const Vec3 pt = target.positionAt(t);
+  Vec3 a_att;
+  const double t_go = p_.time_to_go_min_s * 0.5;
+  // (aim − p)/t_go = v_target + (p_target − p)/t_go for a constant-velocity target.
+  const Vec3 aim = target.positionAt(t + t_go);
+  Vec3 v_des = (aim - p) / t_go;
+  // The view guard scales the climb; it opens the gap at the capture speed.
+  const double dz = pt.z() - p.z();
+  const double s = finalClimbScale(pt, p);
+  const Vec3 vt = target.velocityAt(t);
+  const double c = plannedCaptureSpeed();
+  if (committed()) {
+    const double climb = finalClimbSpeed(dz);
+    v_des.z() = vt.z() + (s >= 0.0 ? s * climb : s * c);
+    a_att = p_.final_velocity_gain_per_s * (v_des - v);
+    if (staging()) a_att.z() = p_.final_commit_gain_per_s * (v_des.z() - v.z());
+    // Braking feed-forward: d/dt of the profile sqrt(c² + 2 b (Δz − gap)) is
+    // (b / climb) dΔz/dt, with dΔz/dt = v_target,z − v_z.
+    if (s > 0.0 && climb > c && climb < p_.final_climb_fast_mps)
+      a_att.z() += s * p_.final_brake_mps2 / climb * (vt.z() - v.z());
+    lv.time_to_go_s = std::max(0.0, dz) / climb;
+  } else {
+    // Stage: close to the stage gap and hold there (the view guard may
+    // still hold or open it); the same feed-forward along the profile.
+    double slope = 0.0;
+    const double w = finalStageSpeed(dz, &slope);
+    // A carrier closer than the stage gap backs off whatever the guard says;
+    // a guard that opens the gap opens it at least at c.
+    const double scale = s >= 0.0 ? (w >= 0.0 ? s : 1.0) : (w < s * c ? 1.0 : 0.0);
+    v_des.z() = vt.z() + (scale > 0.0 ? scale * w : s * c);
+    a_att = p_.final_velocity_gain_per_s * (v_des - v);
+    a_att.z() += scale * slope * (vt.z() - v.z());
+    lv.time_to_go_s = std::max(0.0, dz) / c;
+  }
+  lv.goal_world = pt;
+  return a_att;
+}
+
+// The approach's attractor: to the intercept point `follow_height_m` below the
+// target, closing at most at the scheduled closing speed relative to it.
+Vec3 InterceptorPlanner::approachAttractor(double t, const Vec3& p, const Vec3& v, const TargetPrediction& target,
+                                           double z_floor, InterceptLeaves& lv) const {
+  const Vec3 pt = target.positionAt(t);
+  const double speed = target.v_world.norm();  // scheduled from the estimate, never from the scenario
+  const double v_close = p_.closing_speed_base_mps + p_.closing_speed_gain * speed;
+  Vec3 goal = pt - Vec3(0, 0, p_.follow_height_m);
+  goal.z() = std::max(goal.z(), z_floor);
+  const double range = (goal - p).norm();
+  const double t_go = std::max(p_.time_to_go_min_s, range / v_close);
+  // The intercept point: where the goal will be after t_go; the velocity
+  // that gets there in t_go, which equals v_target + (goal − p)/t_go for a
+  // constant-velocity target.
+  const double lead = p_.lead_max_s > 0.0 ? std::min(t_go, p_.lead_max_s) : t_go;
+  Vec3 aim = target.positionAt(t + lead) - Vec3(0, 0, p_.follow_height_m);
+  aim.z() = std::max(aim.z(), z_floor);
+  const Vec3 v_des = (aim - p) / t_go;
+  lv.goal_world = aim;
+  lv.time_to_go_s = t_go;
+  return p_.velocity_gain_per_s * (v_des - v);
+}
+
+// Keep in view: normalised image coordinates n = b / Δz (zero tilt); a
+// sideways leaf beyond view_margin of the half field of view.
+void InterceptorPlanner::addViewLeaf(double t, const Vec3& p, const Vec3& v, double yaw_rad,
+                                     const TargetPrediction& target, rmp::MetricSum<3>& sum,
+                                     InterceptLeaves& lv) const {
+  const Vec3 pt = target.positionAt(t);
+  const double dz = pt.z() - p.z();
+  if (dz > 0.5) {
+    const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+    const Vec3 d = pt - p;
+    const Eigen::Vector2d n((d.x() * c + d.y() * s) / dz, (-d.x() * s + d.y() * c) / dz);
+    const Eigen::Vector2d n_max(0.5 * camera_.width_px / camera_.fx_px, 0.5 * camera_.height_px / camera_.fy_px);
+    rmp::Jac<2, 3> J;
+    J << -c / dz, -s / dz, n.x() / dz, s / dz, -c / dz, n.y() / dz;
+    const Eigen::Vector2d n_dot = J * (v - target.velocityAt(t));
+    // The pullback sees only the horizontal columns: a target drifting to the
+    // edge is followed sideways, never by descending (the thesis's recover
+    // mode dives because its image leaf pulls along z; SPEC, issue 9).
+    J.col(2).setZero();
+    rmp::Rmp<2> leaf;
+    for (int i = 0; i < 2; ++i) {
+      const double edge = p_.view_margin * n_max(i);
+      const double excess = std::fabs(n(i)) - edge;
+      if (!(excess > 0.0)) continue;
+      const double sgn = n(i) > 0.0 ? 1.0 : -1.0;
+      const double outward_rate = std::max(0.0, sgn * n_dot(i));
+      // In metres: the lateral excess times the gain, the outward drift damped.
+      leaf.f(i) = -sgn * (p_.view_gain_per_s2 * excess + 2.0 * outward_rate);
+      const double w = std::min(4.0, excess / ((1.0 - p_.view_margin) * n_max(i)));
+      leaf.A(i, i) = p_.view_metric * w * w * dz * dz;  // ×Δz² so JᵀAJ is on the attractor's scale
+      lv.view_active = true;
+    }
+    if (lv.view_active) {
+      sum.add<2>(leaf, J);
+      lv.a_view = rmp::pulledAcceleration<2, 3>(leaf, J);
+    }
+  }
+}
+
+// Terrain barrier: bound the descent rate over the clearance ahead.
+void InterceptorPlanner::addGroundLeaf(double clearance, const Vec3& v, rmp::MetricSum<3>& sum,
+                                       InterceptLeaves& lv) const {
+  const double room = clearance - p_.ground_band_m;
+  const double v_min = room > 0.0 ? -std::sqrt(2.0 * p_.ground_decel_mps2 * room) : std::min(2.0, -room);
+  const double violation = v_min - v.z();  // > 0: descending faster than allowed
+  const double ramp = std::clamp((violation + 1.0) / 1.0, 0.0, 1.0);  // starts 1 m/s before the bound
+  if (ramp > 0.0) {
+    rmp::Rmp<1> leaf;
+    leaf.f(0) = std::max(0.0, p_.ground_gain_per_s * violation);
+    leaf.A(0, 0) = p_.ground_metric * ramp * ramp;
+    rmp::Jac<1, 3> J;
+    J << 0.0, 0.0, 1.0;
+    sum.add<1>(leaf, J);
+    lv.a_ground = Vec3(0, 0, leaf.f(0));
+    lv.ground_active = true;
+  }
+}
+
 Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3& p, const Vec3& v,
                                       double yaw_rad, const TargetPrediction& target,
                                       InterceptLeaves* leaves) const {
@@ -206,64 +329,11 @@ Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3
   const double z_floor = p.z() - clearance + p_.ground_band_m;  // lowest height a goal may have
   lv.clearance_ahead_m = clearance;
 
-  // --- attractor: to the intercept point, damping the velocity relative to the target ---
+  // Attractor: to the intercept point, damping the velocity relative to the target.
   Vec3 a_att = -p_.velocity_gain_per_s * v;  // no target: brake to rest
   if (target.valid && phase != InterceptPhase::kNoTarget) {
-    const Vec3 pt = target.positionAt(t);
-    const double speed = target.v_world.norm();  // scheduled from the estimate, never from the scenario
-    const double v_close = p_.closing_speed_base_mps + p_.closing_speed_gain * speed;
-    if (phase == InterceptPhase::kFinal) {
-      // Horizontally onto the target's predicted position; vertically a climb
-      // at capture speed relative to the target.
-      const double t_go = p_.time_to_go_min_s * 0.5;
-      // (aim − p)/t_go = v_target + (p_target − p)/t_go for a constant-velocity target.
-      const Vec3 aim = target.positionAt(t + t_go);
-      Vec3 v_des = (aim - p) / t_go;
-      // The view guard scales the climb; it opens the gap at the capture speed.
-      const double dz = pt.z() - p.z();
-      const double s = finalClimbScale(pt, p);
-      const Vec3 vt = target.velocityAt(t);
-      const double c = plannedCaptureSpeed();
-      if (committed()) {
-        const double climb = finalClimbSpeed(dz);
-        v_des.z() = vt.z() + (s >= 0.0 ? s * climb : s * c);
-        a_att = p_.final_velocity_gain_per_s * (v_des - v);
-        if (staging()) a_att.z() = p_.final_commit_gain_per_s * (v_des.z() - v.z());
-        // Braking feed-forward: d/dt of the profile sqrt(c² + 2 b (Δz − gap)) is
-        // (b / climb) dΔz/dt, with dΔz/dt = v_target,z − v_z.
-        if (s > 0.0 && climb > c && climb < p_.final_climb_fast_mps)
-          a_att.z() += s * p_.final_brake_mps2 / climb * (vt.z() - v.z());
-        lv.time_to_go_s = std::max(0.0, dz) / climb;
-      } else {
-        // Stage: close to the stage gap and hold there (the view guard may
-        // still hold or open it); the same feed-forward along the profile.
-        double slope = 0.0;
-        const double w = finalStageSpeed(dz, &slope);
-        // A carrier closer than the stage gap backs off whatever the guard says;
-        // a guard that opens the gap opens it at least at c.
-        const double scale = s >= 0.0 ? (w >= 0.0 ? s : 1.0) : (w < s * c ? 1.0 : 0.0);
-        v_des.z() = vt.z() + (scale > 0.0 ? scale * w : s * c);
-        a_att = p_.final_velocity_gain_per_s * (v_des - v);
-        a_att.z() += scale * slope * (vt.z() - v.z());
-        lv.time_to_go_s = std::max(0.0, dz) / c;
-      }
-      lv.goal_world = pt;
-    } else {
-      Vec3 goal = pt - Vec3(0, 0, p_.follow_height_m);
-      goal.z() = std::max(goal.z(), z_floor);
-      const double range = (goal - p).norm();
-      const double t_go = std::max(p_.time_to_go_min_s, range / v_close);
-      // The intercept point: where the goal will be after t_go; the velocity
-      // that gets there in t_go, which equals v_target + (goal − p)/t_go for a
-      // constant-velocity target.
-      const double lead = p_.lead_max_s > 0.0 ? std::min(t_go, p_.lead_max_s) : t_go;
-      Vec3 aim = target.positionAt(t + lead) - Vec3(0, 0, p_.follow_height_m);
-      aim.z() = std::max(aim.z(), z_floor);
-      const Vec3 v_des = (aim - p) / t_go;
-      a_att = p_.velocity_gain_per_s * (v_des - v);
-      lv.goal_world = aim;
-      lv.time_to_go_s = t_go;
-    }
+    a_att = phase == InterceptPhase::kFinal ? finalAttractor(t, p, v, target, lv)
+                                            : approachAttractor(t, p, v, target, z_floor, lv);
     if (target.replaying()) {
       a_att += p_.target_accel_feedforward * target.accelerationAt(t);
     } else if (t - target.t_s < kAccelHorizonS) {
@@ -273,59 +343,9 @@ Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3
   sum.add(rmp::Rmp<3>{a_att, rmp::Mat<3>::Identity()});
   lv.a_attractor = a_att;
 
-  // --- keep in view: normalised image coordinates n = b / Δz (zero tilt) ---
-  if (target.valid && phase == InterceptPhase::kApproach && p_.view_metric > 0.0) {
-    const Vec3 pt = target.positionAt(t);
-    const double dz = pt.z() - p.z();
-    if (dz > 0.5) {
-      const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
-      const Vec3 d = pt - p;
-      const Eigen::Vector2d n((d.x() * c + d.y() * s) / dz, (-d.x() * s + d.y() * c) / dz);
-      const Eigen::Vector2d n_max(0.5 * camera_.width_px / camera_.fx_px, 0.5 * camera_.height_px / camera_.fy_px);
-      rmp::Jac<2, 3> J;
-      J << -c / dz, -s / dz, n.x() / dz, s / dz, -c / dz, n.y() / dz;
-      const Eigen::Vector2d n_dot = J * (v - target.velocityAt(t));
-      // The pullback sees only the horizontal columns: a target drifting to the
-      // edge is followed sideways, never by descending (the thesis's recover
-      // mode dives because its image leaf pulls along z; SPEC, issue 9).
-      J.col(2).setZero();
-      rmp::Rmp<2> leaf;
-      for (int i = 0; i < 2; ++i) {
-        const double edge = p_.view_margin * n_max(i);
-        const double excess = std::fabs(n(i)) - edge;
-        if (!(excess > 0.0)) continue;
-        const double sgn = n(i) > 0.0 ? 1.0 : -1.0;
-        const double outward_rate = std::max(0.0, sgn * n_dot(i));
-        // In metres: the lateral excess times the gain, the outward drift damped.
-        leaf.f(i) = -sgn * (p_.view_gain_per_s2 * excess + 2.0 * outward_rate);
-        const double w = std::min(4.0, excess / ((1.0 - p_.view_margin) * n_max(i)));
-        leaf.A(i, i) = p_.view_metric * w * w * dz * dz;  // ×Δz² so JᵀAJ is on the attractor's scale
-        lv.view_active = true;
-      }
-      if (lv.view_active) {
-        sum.add<2>(leaf, J);
-        lv.a_view = rmp::pulledAcceleration<2, 3>(leaf, J);
-      }
-    }
-  }
-
-  // --- terrain barrier: bound the descent rate over the clearance ahead ---
-  if (std::isfinite(clearance) && p_.ground_metric > 0.0) {
-    const double room = clearance - p_.ground_band_m;
-    const double v_min = room > 0.0 ? -std::sqrt(2.0 * p_.ground_decel_mps2 * room) : std::min(2.0, -room);
-    const double violation = v_min - v.z();  // > 0: descending faster than allowed
-    const double ramp = std::clamp((violation + 1.0) / 1.0, 0.0, 1.0);  // starts 1 m/s before the bound
-    if (ramp > 0.0) {
-      rmp::Rmp<1> leaf;
-      leaf.f(0) = std::max(0.0, p_.ground_gain_per_s * violation);
-      leaf.A(0, 0) = p_.ground_metric * ramp * ramp;
-      rmp::Jac<1, 3> J;
-      J << 0.0, 0.0, 1.0;
-      sum.add<1>(leaf, J);
-      lv.a_ground = Vec3(0, 0, leaf.f(0));
-      lv.ground_active = true;
-    }
-  }
+  if (target.valid && phase == InterceptPhase::kApproach && p_.view_metric > 0.0)
+    addViewLeaf(t, p, v, yaw_rad, target, sum, lv);
+  if (std::isfinite(clearance) && p_.ground_metric > 0.0) addGroundLeaf(clearance, v, sum, lv);
 
   const Vec3 a_raw = sum.resolve(1e-9);
   Vec3 a = envelope_.clamp(a_raw.allFinite() ? a_raw : Vec3::Zero());

@@ -26,11 +26,12 @@
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/planner/strike.hpp"
 #include "rmpcatch/planner/track_memory.hpp"
+#include "rmpcatch/rmp/rmp.hpp"
 
 namespace rmpcatch::planner {
 
 /// Parameters (config/planner.yaml `interceptor:`); defaults are ours, tuned on
-/// seeds 1000–1999 only (docs/PLANNER.md).
+/// seeds 1000–1999 only. How each was chosen: docs/PLANNER.md.
 struct InterceptorParams {
   // --- intercept attractor ---
   double follow_height_m = 4.0;        ///< standoff below the target while approaching / following
@@ -48,29 +49,28 @@ struct InterceptorParams {
   // Final climb profile: with c = capture_speed_mps − capture_speed_margin_mps
   // and Δz the target's height above the carrier, the climb's speed relative to
   // the target is min(fast, sqrt(c² + 2 b max(0, Δz − gap))): the last `gap`
-  // metres at c, braking at b before them. fast ≤ c: c all the way (the
-  // design before 2026-12-20).
-  double final_climb_fast_mps = 3.0;   ///< fastest relative climb far below the target (tuning seeds 1710, 1711)
+  // metres at c, braking at b before them. fast ≤ c: c all the way.
+  double final_climb_fast_mps = 3.0;   ///< fastest relative climb far below the target, m/s
   double final_brake_mps2 = 2.0;       ///< b: braking from the fast climb to c
   double final_capture_gap_m = 0.5;    ///< the last gap flown at c
   double final_enter_radius_m = 0.5;   ///< horizontally within this of the target: final approach
-  double final_exit_radius_m = 2.5;    ///< ... and back to approach beyond this (tuning seeds: 1.2 lost every zigzag)
+  double final_exit_radius_m = 2.5;    ///< ... and back to approach beyond this, m
   double final_velocity_gain_per_s = 4.0;  ///< k_v in the final approach
   // View guard of the final climb: with n = max(0, e_h − tolerance) / Δz (the
   // target's off-axis tangent, the ring's tolerance taken off) and n_lim the
   // smaller half-field tangent, the climb runs at capture speed up to
   // slow·n_lim and turns linearly into an opening descent at −capture speed at
   // open·n_lim. open = 0: off (the climb ignores the view).
-  double final_view_slow = 0.9;        ///< fraction of n_lim where the climb starts to slow (tuning seeds 1700, 1701)
+  double final_view_slow = 0.9;        ///< fraction of n_lim where the climb starts to slow
   double final_view_open = 1.2;        ///< fraction of n_lim where it opens the gap at capture speed (0: off)
-  double final_view_tolerance_m = 0.05;  ///< horizontal error the guard ignores (0.15 before stage and commit)
+  double final_view_tolerance_m = 0.05;  ///< horizontal error the guard ignores, m
   // Stage and commit (docs/PLANNER.md "Stage and commit"): the final climb
   // first closes until the target is `final_stage_gap_m` above the capture
   // height (the net's plane, PilotSetup::capture_height_m) and holds there until
   // the predicted miss at contact, |e_h + u_h Δz / c|, is under the commit
   // radius; then it climbs to the capture as above. Beyond the abort radius it
   // falls back to the stage gap. 0: off (the climb goes straight on).
-  double final_stage_gap_m = 0.1;      ///< hold this far above the capture height until aligned (0: off; tuning seeds 1710-1722)
+  double final_stage_gap_m = 0.1;      ///< hold this far above the capture height until aligned, m (0: off)
   double final_stage_gain_per_s = 4.0; ///< relative climb per metre of height error near the stage gap
   double final_commit_radius_m = 0.2;  ///< commit to the capture when the predicted miss is under this
   double final_abort_radius_m = 0.3;   ///< ... and fall back to the stage gap when it exceeds this
@@ -82,7 +82,7 @@ struct InterceptorParams {
   // the one the previous plan predicted for now, over the time between (the
   // residual, at most its limit), is folded into d̂ with gain Δt/τ; plans then
   // ask for a − d̂ (within the envelope) and predict what that gives with d̂.
-  double disturbance_tau_s = 2.0;        ///< time constant of d̂, s (0: off; tuning seeds 1710-1732)
+  double disturbance_tau_s = 2.0;        ///< time constant of d̂, s (0: off)
   double disturbance_limit_mps2 = 3.0;   ///< |d̂| at most this
   double disturbance_residual_limit_mps2 = 1.0;  ///< each residual at most this (a manoeuvre's lag is not a push)
   // --- keep in view ---
@@ -237,6 +237,14 @@ class InterceptorPlanner {
  private:
   double terrainAt(double x, double y) const { return terrain_ ? terrain_(x, y) : 0.0; }
   double clearanceAhead(const Vec3& p, const Vec3& v) const;
+  // The stages of acceleration(), each adding its part (docs/PLANNER.md "Leaves").
+  Vec3 finalAttractor(double t, const Vec3& p, const Vec3& v, const TargetPrediction& target,
+                      InterceptLeaves& lv) const;
+  Vec3 approachAttractor(double t, const Vec3& p, const Vec3& v, const TargetPrediction& target, double z_floor,
+                         InterceptLeaves& lv) const;
+  void addViewLeaf(double t, const Vec3& p, const Vec3& v, double yaw_rad, const TargetPrediction& target,
+                   rmp::MetricSum<3>& sum, InterceptLeaves& lv) const;
+  void addGroundLeaf(double clearance, const Vec3& v, rmp::MetricSum<3>& sum, InterceptLeaves& lv) const;
 
   InterceptorParams p_;
   CameraIntrinsics camera_;
