@@ -398,11 +398,11 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
 
   // Disturbance: what the carrier's velocity did beyond the previous plan's prediction.
   const bool estimate_push = p_.disturbance_tau_s > 0.0;
-  if (estimate_push && !prev_plan_v_.empty()) {
+  if (estimate_push && !prev_plan_.empty()) {
     const double dt = t_s - prev_plan_t0_s_;
     const double k = std::round(dt / p_.dt_s);  // ≥ 1: at least one plan step since
-    if (k >= 1.0 && k < static_cast<double>(prev_plan_v_.size())) {
-      const Vec3& v_pred = prev_plan_v_[static_cast<std::size_t>(k)];
+    if (k >= 1.0 && k < static_cast<double>(prev_plan_.size())) {
+      const Vec3& v_pred = prev_plan_[static_cast<std::size_t>(k)].v_world;
       Eigen::Vector2d r = (carrier.v_world - v_pred).head<2>() / dt;
       // A steady push changes slowly; a large residual is the carrier's own lag in a manoeuvre.
       clampNorm(r, p_.disturbance_residual_limit_mps2);
@@ -435,12 +435,11 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
     v += p_.dt_s * (estimate_push ? Vec3(tp.a_world + d) : a);
     p += p_.dt_s * v;
   }
-  prev_plan_t0_s_ = t_s;
-  prev_plan_v_.resize(out.points.size());
-  prev_plan_a_.resize(out.points.size());
-  for (std::size_t i = 0; i < out.points.size(); ++i) {
-    prev_plan_v_[i] = out.points[i].v_world;
-    prev_plan_a_[i] = out.points[i].a_world;
+  // Kept for the next replanning: the disturbance residual reads its
+  // velocities, the strike its acceleration now.
+  if (estimate_push || p_.strike_horizon_s > 0.0) {
+    prev_plan_t0_s_ = t_s;
+    prev_plan_ = out.points;
   }
 }
 
@@ -451,9 +450,9 @@ void InterceptorPlanner::searchStrike(double t_s, const CarrierState& carrier, c
   if (!catching_ || !target.valid || !(p_.strike_horizon_s > 0.0) || phase_ == InterceptPhase::kFinal) return;
   // The strike starts from the acceleration the previous plan asks for now.
   Vec3 a0 = Vec3::Zero();
-  if (!prev_plan_a_.empty()) {
+  if (!prev_plan_.empty()) {
     const double k = std::round((t_s - prev_plan_t0_s_) / p_.dt_s);
-    if (k >= 0.0 && k < static_cast<double>(prev_plan_a_.size())) a0 = prev_plan_a_[static_cast<std::size_t>(k)];
+    if (k >= 0.0 && k < static_cast<double>(prev_plan_.size())) a0 = prev_plan_[static_cast<std::size_t>(k)].a_world;
   }
   const double clearance = clearanceAhead(carrier.p_world, carrier.v_world);
   const double z_floor = std::isfinite(clearance) ? carrier.p_world.z() - clearance + p_.ground_band_m

@@ -31,7 +31,6 @@ Quintic quinticBetween(double x0, double v0, double a0, double x1, double v1, do
   const double da = a1 - a0;
   const double T2 = T * T, T3 = T2 * T;
   Quintic q;
-  q.T = T;
   q.c = {x0,
          v0,
          0.5 * a0,

@@ -222,15 +222,12 @@ class InterceptorPlanner {
     phase_ = InterceptPhase::kNoTarget;
     committed_ = false;
     disturbance_.setZero();
-    prev_plan_v_.clear();
-    prev_plan_a_.clear();
+    prev_plan_.clear();
     strike_ = Strike{};
     memory_.clear();
   }
   /// The prediction the last replanning flew on (the estimate, with the track memory's replay).
   const TargetPrediction& lastTarget() const { return last_target_; }
-  /// The strike of the last replanning (found = false: none).
-  const Strike& strike() const { return strike_; }
   /// The horizontal disturbance estimate d̂ (zero with disturbance_tau_s = 0).
   const Eigen::Vector2d& disturbance() const { return disturbance_; }
 
@@ -260,8 +257,7 @@ class InterceptorPlanner {
   /// Writes the strike's primitive (then the target's velocity plus the rise) into `out`.
   void writeStrike(Trajectory& out, const Vec3& d, bool estimate_push);
 
-  std::vector<Vec3> prev_plan_v_;  ///< the previous plan's predicted velocities
-  std::vector<Vec3> prev_plan_a_;  ///< ... and accelerations (the strike starts from the one due now)
+  std::vector<TrajectoryPoint> prev_plan_;  ///< the previous plan (disturbance residual; the strike's start acceleration)
   Strike strike_;
   TrackMemory memory_;
   TargetPrediction last_target_;  ///< the last plan's prediction (with its replay)

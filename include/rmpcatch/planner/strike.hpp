@@ -22,7 +22,6 @@ namespace rmpcatch::planner {
 /// between the boundary states (x, v, a) at τ = 0 and at τ = T.
 struct Quintic {
   std::array<double, 6> c{};
-  double T = 0.0;
   double position(double tau) const;
   double velocity(double tau) const;
   double acceleration(double tau) const;
