@@ -134,6 +134,7 @@ odometry:
 target:
   # stationary | linear | random | scripted (SPEC "The experiments") | zigzag | turn
   # (evasive, ours: docs/CONFIG.md) | recorded (a recorded real flight: target.recorded)
+  # | evader (reacts to the carrier: target.evader)
   path: linear
   speed_mps: 2.0             # m/s, [0, 20]
   # Start: relative = distance_m drawn U[distance_min_m, distance_max_m] from the
@@ -153,7 +154,7 @@ target:
   random_step_s: 0.01        # random walk: update period, s
   random_dphi_deg: 1.5       # per update, phi += U[-dphi, dphi]
   random_dtheta_deg: 1.0     # per update, theta += U[-dtheta, dtheta]
-  floor_clearance_m: 8.0     # linear/random/evasive reflect off this clearance above terrain (ground dive: 3)
+  floor_clearance_m: 8.0     # linear/random/evasive reflect off this clearance above terrain (ground dive: 3); an evader never descends below it
   zigzag_amplitude_m: 3.0    # zigzag: lateral offset from the mean line within ±this, m, (0, 100]
   zigzag_angle_deg: 45.0     # zigzag: legs at ±this from the mean heading, deg, (0, 90)
   turn_after_s: 4.0          # turn: the sudden turn happens this long after the start, s, [0, 3600]
@@ -169,6 +170,23 @@ target:
     time_scale: 1.0          # recording seconds per flight second, (0, 10]: 2 = twice as fast
     smoothing_hz: 2.0        # smoothing spline: gain 1/(1 + (f/smoothing_hz)^4) on a sine of frequency f, Hz, (0, 100]
     max_gap_s: 0.5           # a longer step between consecutive samples is an error, s, (0, 60]
+  evader:                    # path evader (docs/CONFIG.md "Evaders"): cruises at speed_mps along the drawn heading until it notices the carrier
+    strategy: flee           # flee (away, tilted up) | jink (runs away, redrawing its direction ever faster as the carrier closes) | break (hard level turn when the time to go is short)
+    speed_max_mps: 5.0       # m/s, (0, 50]; >= target.speed_mps
+    accel_max_mps2: 5.0      # m/s², (0, 100]
+    velocity_gain_per_s: 4.0 # its velocity follows the strategy's at this rate (then clipped to accel_max), 1/s, (0, 100]
+    reaction_s: 0.3          # acts on the carrier's state this old, s, [0, 5]
+    sense_range_m: 15.0      # notices the carrier within this range, m, (0, 10000]
+    sense_half_angle_deg: 180.0  # ... inside this cone about straight down, deg, (0, 180] (180: all round)
+    flee_up_weight: 0.5      # flee: upward tilt of the escape direction (0 level, 1 = 45° up), [0, 10]
+    ceiling_m: 120.0         # flee: no climbing above this height over the ground at its start, m, (0, 10000]
+    jink_cone_deg: 60.0      # jink: runs within this angle of straight away, deg, [0, 180]
+    jink_rate_far_hz: 0.3    # jink: direction redraws per second with the carrier at jink_far_m or farther, [0, 50]
+    jink_rate_near_hz: 2.0   # ... and at jink_near_m or nearer, [0, 50]
+    jink_far_m: 10.0         # m, > jink_near_m
+    jink_near_m: 2.0         # m, [0, 10000]
+    break_time_to_go_s: 1.0  # break: when range / closing speed falls under this, s, (0, 30]
+    break_duration_s: 1.0    # ... for this long, s, (0, 30]
 
 scene:
   name: flat                 # flat | mountain (models/scene_<name>.xml)

@@ -125,6 +125,40 @@ void loadRecorded(const ConfigNode& r, bool used, sim::TargetPathParams& tp) {
   }
 }
 
+// The evader's keys (sim/evader.hpp); its cruise speed is target.speed_mps.
+void loadEvader(const ConfigNode& ta, bool used, double cruise_mps, sim::EvaderParams& ep) {
+  const ConfigNode e = ta.child("evader");
+  const std::string strategy = e.getEnum("strategy", {"flee", "jink", "break"});
+  ep.strategy = strategy == "flee" ? sim::EvadeStrategy::kFlee
+                : strategy == "jink" ? sim::EvadeStrategy::kJink
+                                     : sim::EvadeStrategy::kBreak;
+  ep.speed_max_mps = e.getDouble("speed_max_mps", Range::openClosed(0, 50));
+  ep.accel_max_mps2 = e.getDouble("accel_max_mps2", Range::openClosed(0, 100));
+  ep.velocity_gain_per_s = e.getDouble("velocity_gain_per_s", Range::openClosed(0, 100));
+  ep.reaction_s = e.getDouble("reaction_s", Range::closed(0, 5));
+  ep.sense_range_m = e.getDouble("sense_range_m", Range::openClosed(0, 1e4));
+  ep.sense_half_angle_rad = e.getDouble("sense_half_angle_deg", Range::openClosed(0, 180)) * kDeg;
+  ep.flee_up_weight = e.getDouble("flee_up_weight", Range::closed(0, 10));
+  ep.ceiling_above_ground_m = e.getDouble("ceiling_m", Range::openClosed(0, 1e4));
+  ep.jink_cone_rad = e.getDouble("jink_cone_deg", Range::closed(0, 180)) * kDeg;
+  ep.jink_rate_far_hz = e.getDouble("jink_rate_far_hz", Range::closed(0, 50));
+  ep.jink_rate_near_hz = e.getDouble("jink_rate_near_hz", Range::closed(0, 50));
+  ep.jink_near_m = e.getDouble("jink_near_m", Range::closed(0, 1e4));
+  ep.jink_far_m = e.getDouble("jink_far_m", Range::closed(0, 1e4));
+  if (!(ep.jink_far_m > ep.jink_near_m)) {
+    failAcross({{e, "jink_far_m"}, {e, "jink_near_m"}},
+               "must be > target.evader.jink_near_m (" + fmtDouble(ep.jink_near_m) + "), got " + fmtDouble(ep.jink_far_m));
+  }
+  ep.break_time_to_go_s = e.getDouble("break_time_to_go_s", Range::openClosed(0, 30));
+  ep.break_duration_s = e.getDouble("break_duration_s", Range::openClosed(0, 30));
+  ep.cruise_speed_mps = cruise_mps;
+  if (used && cruise_mps > ep.speed_max_mps) {
+    failAcross({{e, "speed_max_mps"}, {ta, "speed_mps"}},
+               "must be >= target.speed_mps (" + fmtDouble(cruise_mps) + ", the evader's cruise speed), got " +
+                   fmtDouble(ep.speed_max_mps));
+  }
+}
+
 // The target: where it starts and the path it flies (sim/target_path.hpp).
 void loadTarget(const ConfigNode& ta, ScenarioParams& s) {
   auto& tp = s.target_path;
@@ -167,6 +201,7 @@ void loadTarget(const ConfigNode& ta, ScenarioParams& s) {
     failAcross({{ta, "waypoints"}, {ta, "path"}}, "must list at least one {position, speed_mps} when target.path is scripted");
   }
   loadRecorded(ta.child("recorded"), tp.kind == sim::PathKind::kRecorded, tp);
+  loadEvader(ta, tp.kind == sim::PathKind::kEvader, tp.speed_mps, s.target_evader);
 }
 
 // Decoys: how many, where they start, their kinds (look and motion, in turn)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 
 #include "rmpcatch/common/seed_streams.hpp"
 #include "rmpcatch/sim/target_scene.hpp"
@@ -20,6 +21,7 @@ void visitTargetFuture(const FlightParams& p, const Vec3& target0, std::uint64_t
   sp.decoy_count = 0;
   sim::TargetScene scene(sp, height);
   scene.reset(target0, seed);
+  if (scene.reactive()) throw std::logic_error("feasibility: the future of a target that reacts to the carrier is not known");
   std::unique_ptr<sim::WindField> wind;
   if (p.wind.enabled()) wind = std::make_unique<sim::WindField>(p.wind, streamSeed(seed, SeedStream::kWind), dt);
   const auto ticks = static_cast<std::uint64_t>(std::llround(p.duration_s / dt));

@@ -134,7 +134,8 @@ void Flight::resetPilot(const Vec3& target0, std::uint64_t seed) {
   setup.capture_height_m = net_rule_ ? world_->net().height_m : params_.outcome.catch_vertical_m;
   setup.terrain = terrain();
   pilot_->reset(setup);
-  feasibility_known_ = rules_->catching();
+  // The bound needs the target's future: none for a target that reacts to the carrier.
+  feasibility_known_ = rules_->catching() && !scene_->reactive();
   if (!feasibility_known_) return;
   const planner::CaptureSet cap = captureSetOf(params_.outcome, net_rule_ ? &world_->net() : nullptr);
   const planner::PointMassLimits limits = planner::limitsOf(

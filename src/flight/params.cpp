@@ -38,6 +38,8 @@ sim::TargetSceneParams targetSceneParams(const FlightParams& p) {
   }
   sim::TargetSceneParams s;
   s.path = p.target_path;
+  s.evader = p.target_evader;
+  s.evader.cruise_speed_mps = p.target_path.speed_mps;
   s.wind = p.wind.enabled();
   s.wind_response = p.target_wind;
   s.decoy_count = p.decoys.count;

@@ -134,12 +134,19 @@ void Evader::step(double t_s, double dt, const Vec3& carrier_p, const Vec3& carr
   Vec3 v_des = desiredVelocity(dt, aware_ ? &seen : nullptr);
   if (break_left_s_ > 0.0) break_left_s_ = std::max(0.0, break_left_s_ - dt);
   // Above the floor: descend no faster than it can stop in (half its
-  // acceleration, and its velocity's lag: half the gain times the room).
+  // acceleration), and than the velocity's first-order lag allows without
+  // overshoot: v_des = -(gain / 4) room makes z'' + gain z' + gain²/4 z = 0,
+  // critically damped.
   const double room = std::max(0.0, p_.z() - prm_.floor_z_m);
-  v_des.z() = std::max(v_des.z(), -std::min(std::sqrt(prm_.accel_max_mps2 * room), 0.5 * prm_.velocity_gain_per_s * room));
+  v_des.z() = std::max(v_des.z(), -std::min(std::sqrt(prm_.accel_max_mps2 * room), 0.25 * prm_.velocity_gain_per_s * room));
   const Vec3 a = clampedNorm(prm_.velocity_gain_per_s * (v_des - v_), prm_.accel_max_mps2);
   v_ = clampedNorm(v_ + a * dt, prm_.speed_max_mps);
   p_ += v_ * dt;
+  // A dive faster than the braking can absorb stops on the floor.
+  if (p_.z() < prm_.floor_z_m) {
+    p_.z() = prm_.floor_z_m;
+    v_.z() = std::max(0.0, v_.z());
+  }
 }
 
 }  // namespace rmpcatch::sim

@@ -10,7 +10,7 @@
 namespace rmpcatch::sim {
 
 const std::vector<std::string>& pathKindNames() {
-  static const std::vector<std::string> names = {"stationary", "linear", "random", "scripted", "zigzag", "turn", "recorded"};
+  static const std::vector<std::string> names = {"stationary", "linear", "random", "scripted", "zigzag", "turn", "recorded", "evader"};
   return names;
 }
 
@@ -77,7 +77,8 @@ void TargetPath::followPathVelocity(double dt) {
 
 void TargetPath::advance(double dt) {
   switch (p_params_.kind) {
-    case PathKind::kStationary: return;
+    case PathKind::kStationary:
+    case PathKind::kEvader: return;
     case PathKind::kRecorded: advanceRecorded(dt); return;
     case PathKind::kScripted: advanceScripted(dt); return;
     case PathKind::kRandom: walk(dt); break;

@@ -33,7 +33,21 @@ TargetScene::TargetScene(TargetSceneParams params, TargetPath::HeightFn terrain_
 }
 
 void TargetScene::reset(const Vec3& target_start, std::uint64_t seed) {
-  target_ = std::make_unique<TargetPath>(params_.path, target_start, streamSeed(seed, SeedStream::kTargetPath), height_);
+  const std::uint64_t path_seed = streamSeed(seed, SeedStream::kTargetPath);
+  target_ = std::make_unique<TargetPath>(params_.path, target_start, path_seed, height_);
+  evader_.reset();
+  t_s_ = 0.0;
+  if (params_.path.kind == PathKind::kEvader) {
+    // It cruises along the heading its path drew (phi, theta), and jinks
+    // from a stream of its own derived from the path's.
+    const double th = target_->theta(), ph = target_->phi();
+    const Vec3 heading(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+    EvaderParams ep = params_.evader;
+    const double ground = height_ ? height_(target_start.x(), target_start.y()) : 0.0;
+    ep.floor_z_m = ground + params_.path.floor_clearance_m;
+    ep.ceiling_z_m = ground + ep.ceiling_above_ground_m;
+    evader_ = std::make_unique<Evader>(ep, target_start, heading, deriveSeed(path_seed, 1));
+  }
   drift_ = params_.wind ? std::make_unique<TargetDrift>(params_.wind_response) : nullptr;
   resetDecoys(target_start, seed);
 }
@@ -61,7 +75,13 @@ void TargetScene::resetDecoys(const Vec3& target_start, std::uint64_t seed) {
 }
 
 void TargetScene::step(double dt, const SceneInput& in) {
-  target_->advance(dt);
+  if (evader_) {
+    if (!in.carrier) throw std::logic_error("target scene: an evader needs the carrier's state each step");
+    evader_->step(t_s_, dt, in.carrier->p_world, in.carrier->v_world);
+  } else {
+    target_->advance(dt);
+  }
+  t_s_ += dt;
   if (drift_ && in.wind_world) drift_->advance(*in.wind_world, dt);
   for (auto& d : decoys_) d->advance(dt);
 }
@@ -73,11 +93,13 @@ void TargetScene::place(World& world) const {
 }
 
 Vec3 TargetScene::targetPosition() const {
-  return drift_ ? Vec3(target_->position() + drift_->offset()) : target_->position();
+  const Vec3& p = evader_ ? evader_->position() : target_->position();
+  return drift_ ? Vec3(p + drift_->offset()) : p;
 }
 
 Vec3 TargetScene::targetVelocity() const {
-  return drift_ ? Vec3(target_->velocity() + drift_->velocity()) : target_->velocity();
+  const Vec3& v = evader_ ? evader_->velocity() : target_->velocity();
+  return drift_ ? Vec3(v + drift_->velocity()) : v;
 }
 
 void TargetScene::decoyVelocities(std::vector<Vec3>& out) const {

@@ -122,7 +122,7 @@ TEST(Config, EnumListsAllowedValues) {
   Config c = Config::defaults();
   c.overlaySet("target.path=spiral");
   const std::string e = errorOf([&] { loadScenario(c); });
-  EXPECT_NE(e.find("target.path: must be one of {stationary, linear, random, scripted, zigzag, turn, recorded}, got 'spiral'"),
+  EXPECT_NE(e.find("target.path: must be one of {stationary, linear, random, scripted, zigzag, turn, recorded, evader}, got 'spiral'"),
             std::string::npos)
       << e;
 }

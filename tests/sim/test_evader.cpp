@@ -5,6 +5,7 @@
 // the threshold; the same seed gives the same flight.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -119,6 +120,17 @@ TEST(Evader, NeverBelowItsFloorAndTheSameSeedFliesTheSame) {
   fly(b, p, 0.0, 10.0, Vec3(0, 0, 9));
   fly(c, p, 0.0, 10.0, Vec3(0, 0, 9));
   EXPECT_EQ(a.position(), b.position());
+  // Diving straight at the floor from 4 m over it at its top speed: never under it.
+  EvaderParams d = p;
+  d.strategy = EvadeStrategy::kFlee, d.flee_up_weight = 0.0, d.cruise_speed_mps = d.speed_max_mps;
+  Evader diver(d, Vec3(0, 0, 12), -Vec3::UnitZ(), 1);
+  double lowest = 1e9;
+  for (int k = 0; k < 5000; ++k) {
+    diver.step(k * 0.002, 0.002, Vec3(0, 0, 14), Vec3::Zero());  // the carrier above: away is down
+    lowest = std::min(lowest, diver.position().z());
+  }
+  EXPECT_GE(lowest, 8.0);
+  EXPECT_LT(lowest, 8.2);
   EXPECT_NE(a.position(), c.position());
 }
 

@@ -2,6 +2,7 @@
 // positions, decoys of the configured kinds in turn, and path kinds parsed once.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -130,4 +131,76 @@ TEST(PathKind, NamesParseToTheirKindsAndBack) {
   EXPECT_THROW(parsePathKind("Linear"), std::invalid_argument);
   EXPECT_EQ(parseDecoyLook("balloon"), DecoyLook::kBalloon);
   EXPECT_THROW(parseDecoyLook("kite"), std::invalid_argument);
+}
+
+namespace {
+
+// An evader cruising level along +x at 2 m/s, noticing the carrier within 15 m
+// at once (no reaction delay), with a floor 8 m over flat ground.
+TargetSceneParams evaderAlongX(EvadeStrategy strategy) {
+  TargetSceneParams p = levelAlongX(2.0);
+  p.path.kind = PathKind::kEvader;
+  p.path.floor_clearance_m = 8.0;
+  p.evader.strategy = strategy;
+  p.evader.cruise_speed_mps = 2.0;
+  p.evader.reaction_s = 0.0;
+  p.evader.sense_range_m = 15.0;
+  return p;
+}
+
+}  // namespace
+
+TEST(TargetScene, EvaderCruisesAlongItsDrawnHeadingWhileTheCarrierIsOutOfRange) {
+  TargetScene scene(evaderAlongX(EvadeStrategy::kFlee), nullptr);
+  EXPECT_TRUE(TargetScene(levelAlongX(1.0), nullptr).params().path.kind != PathKind::kEvader);
+  const Vec3 start(0, 0, 20);
+  scene.reset(start, 3);
+  ASSERT_TRUE(scene.reactive());
+  ASSERT_NE(scene.evader(), nullptr);
+  CarrierState far;
+  far.p_world = Vec3(0, 0, -100);  // 120 m below: out of range
+  SceneInput in;
+  in.carrier = &far;
+  for (int k = 0; k < 1000; ++k) scene.step(0.002, in);  // 2 s at 2 m/s along +x
+  EXPECT_NEAR((scene.targetPosition() - Vec3(4, 0, 20)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((scene.targetVelocity() - Vec3(2, 0, 0)).norm(), 0.0, 1e-9);
+  EXPECT_FALSE(scene.evader()->aware());
+}
+
+TEST(TargetScene, EvaderFleesUpAndAwayFromTheCarrierBelowIt) {
+  TargetScene scene(evaderAlongX(EvadeStrategy::kFlee), nullptr);
+  const Vec3 start(0, 0, 20);
+  scene.reset(start, 3);
+  CarrierState below;
+  below.p_world = Vec3(-3, 0, 12);  // 8.5 m off, below and behind
+  SceneInput in;
+  in.carrier = &below;
+  for (int k = 0; k < 50; ++k) scene.step(0.002, in);
+  EXPECT_TRUE(scene.evader()->aware());
+  for (int k = 50; k < 1500; ++k) scene.step(0.002, in);  // 3 s
+  const Vec3 moved = scene.targetPosition() - start;
+  EXPECT_GT(moved.z(), 5.0);                   // climbing away
+  EXPECT_GT(moved.x(), 4.0);                   // and on, away from a carrier behind it
+  EXPECT_LE(scene.targetVelocity().norm(), 5.0 + 1e-9);  // its top speed (EvaderParams default)
+  EXPECT_GT((scene.targetPosition() - below.p_world).norm(), (start - below.p_world).norm() + 8.0);
+}
+
+TEST(TargetScene, EvaderNeedsTheCarrierAndNeverSinksUnderItsFloor) {
+  TargetSceneParams p = evaderAlongX(EvadeStrategy::kFlee);
+  p.evader.flee_up_weight = 0.0;  // level away: from a carrier above, straight down
+  TargetScene scene(p, [](double, double) { return 2.0; });
+  const Vec3 start(0, 0, 12);  // 10 m over the ground; the floor is 8 m over it (z = 10)
+  scene.reset(start, 1);
+  EXPECT_THROW(scene.step(0.002, {}), std::logic_error);
+  CarrierState above;
+  above.p_world = Vec3(0, 0, 14);
+  SceneInput in;
+  in.carrier = &above;
+  double lowest = 1e9;
+  for (int k = 0; k < 5000; ++k) {
+    scene.step(0.002, in);
+    lowest = std::min(lowest, scene.targetPosition().z());
+  }
+  EXPECT_GE(lowest, 10.0);
+  EXPECT_LT(lowest, 10.5);  // it did dive towards the floor
 }

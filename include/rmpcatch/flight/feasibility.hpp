@@ -2,7 +2,7 @@
 // The feasibility bound of one flight (docs/METRICS.md "Feasibility bound"):
 // the target's own future, flown from the flight's seeds exactly as the flight
 // flies it (its path and, in wind, its drift; none of it depends on the
-// carrier), against the point mass of the pilot's envelope from the carrier's
+// carrier: an evader, which reacts to it, has no bound), against the point mass of the pilot's envelope from the carrier's
 // start, with the capture state of the flight's catch rule.
 #include <cstdint>
 #include <functional>
@@ -24,7 +24,8 @@ inline constexpr double kFeasibilityPeriod_s = 0.02;
 /// Calls `visit` with the target's truth (path + wind drift) at t = 0, period,
 /// 2 period, ... up to the time limit or the recording's end, as the flight
 /// with `p` and `seed` will fly it from `target0` (`height`: the terrain below
-/// (x, y)), until `visit` returns false.
+/// (x, y)), until `visit` returns false. std::logic_error for a target that
+/// reacts to the carrier (target.path: evader): its future is not known.
 void visitTargetFuture(const FlightParams& p, const Vec3& target0, std::uint64_t seed,
                        const sim::TargetPath::HeightFn& height, double period_s,
                        const std::function<bool(const planner::TargetSample&)>& visit);

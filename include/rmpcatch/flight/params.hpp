@@ -167,6 +167,8 @@ struct FlightParams {
   double target_pixel_error_px = 200.0;
   Vec3 target_position = Vec3(3, 0, 16);
   sim::TargetPathParams target_path;
+  /// target.path: evader (target.evader.*): its cruise speed is target_path.speed_mps.
+  sim::EvaderParams target_evader;
 
   sim::WorldParams world;
   /// The air (issue 10; docs/DYNAMICS.md): the wind acts on the carrier through

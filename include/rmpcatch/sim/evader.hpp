@@ -1,5 +1,5 @@
 #pragma once
-// An intruder that evades (issue 23 item 3; to become target.path: evader): a point
+// An intruder that evades (issue 23 item 3; target.path: evader): a point
 // mass with bounded speed and acceleration that cruises until it notices the
 // carrier (within a range and a downward view cone, on the carrier's state one
 // reaction time old) and then follows one of three strategies from the
@@ -16,7 +16,8 @@
 //           perpendicular to the line of sight, away from the carrier's own
 //           sideways motion, for `break_duration_s`.
 // Its velocity follows the strategy's at most accel_max_mps2, its speed at most
-// speed_max_mps, and it never descends below floor_z_m. Deterministic for a seed.
+// speed_max_mps, and it never descends below floor_z_m (it brakes for it,
+// critically damped; a faster dive stops on it). Deterministic for a seed.
 // No MuJoCo: maths and one Rng.
 #include <cstdint>
 #include <deque>
@@ -48,6 +49,9 @@ struct EvaderParams {
   double break_time_to_go_s = 1.0;  ///< break: breaks when range / closing speed is under this, s
   double break_duration_s = 1.0;    ///< ... for this long, s
   double floor_z_m = -1e9;        ///< never below this height, m
+  /// In a TargetScene: floor_z_m and ceiling_z_m are these over the ground
+  /// below the start (the scene sets the heights; floor = target.floor_clearance_m).
+  double ceiling_above_ground_m = 120.0;
 };
 
 /// Throws std::invalid_argument naming the field (target.evader.<key>) and its range.

@@ -8,7 +8,9 @@
 // acceleration instead of jumping with it. Each path is seeded and advanced
 // with the physics step; linear and random paths reflect off a floor kept above
 // the terrain. Recorded (issue 23): a recorded real flight (RecordedTrack),
-// placed by a rigid transform; it ends when the recording does.
+// placed by a rigid transform; it ends when the recording does. Evader: not a
+// path (the scene flies sim::Evader); the TargetPath holds still after drawing
+// the heading the evader cruises along.
 #include <functional>
 #include <memory>
 #include <string>
@@ -26,7 +28,9 @@ struct ScriptedWaypoint {
 };
 
 /// The path kinds, parsed once from their names (target.path) at the edge.
-enum class PathKind { kStationary, kLinear, kRandom, kScripted, kZigzag, kTurn, kRecorded };
+/// kEvader: the target is sim::Evader (evader.hpp), flown by the TargetScene,
+/// which reacts to the carrier; its TargetPath only draws the start heading.
+enum class PathKind { kStationary, kLinear, kRandom, kScripted, kZigzag, kTurn, kRecorded, kEvader };
 /// "stationary", "linear", ...: the names of target.path, in PathKind's order.
 const std::vector<std::string>& pathKindNames();
 const char* pathKindName(PathKind kind);

@@ -5,13 +5,16 @@
 // It draws from two seed streams of the flight (target path, decoys) and knows
 // nothing of sensors, pilots or the flight's loop; place() writes its bodies'
 // poses into a world. Each step it is told what it may react to (SceneInput:
-// the wind of the step, the carrier's true state); no target reacts to the
-// carrier yet. The feasibility bound flies the same scene without a world.
+// the wind of the step, the carrier's true state): an evader (target.path:
+// evader, evader.hpp) reacts to the carrier, every other target flies its
+// path whatever the carrier does. The feasibility bound flies the same scene
+// without a world, for targets that do not react (reactive() false).
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "rmpcatch/common/types.hpp"
+#include "rmpcatch/sim/evader.hpp"
 #include "rmpcatch/sim/target_path.hpp"
 #include "rmpcatch/sim/wind.hpp"
 #include "rmpcatch/sim/world.hpp"
@@ -38,6 +41,9 @@ std::vector<DecoyKindParams> defaultDecoyKinds();
 
 struct TargetSceneParams {
   TargetPathParams path;
+  /// path.kind == kEvader: the evader's settings; it cruises at path.speed_mps
+  /// (= evader.cruise_speed_mps, set by the loader) along the path's drawn heading.
+  EvaderParams evader;
   bool wind = false;  ///< the target drifts in the wind (the flight's wind is on)
   TargetWindResponse wind_response;
   int decoy_count = 0;
@@ -74,6 +80,11 @@ class TargetScene {
   /// The target's true position and velocity: its path's, plus the drift's in the wind.
   Vec3 targetPosition() const;
   Vec3 targetVelocity() const;
+  /// The target reacts to the carrier (an evader): its future is not known
+  /// before the flight, and step() needs SceneInput::carrier.
+  bool reactive() const { return evader_ != nullptr; }
+  /// The evader, when reactive().
+  const Evader* evader() const { return evader_.get(); }
   /// A recorded target's recording has ended.
   bool ended() const { return target_->ended(); }
   int decoyCount() const { return static_cast<int>(decoys_.size()); }
@@ -85,7 +96,9 @@ class TargetScene {
   void resetDecoys(const Vec3& target_start, std::uint64_t flight_seed);
   TargetSceneParams params_;
   TargetPath::HeightFn height_;
-  std::unique_ptr<TargetPath> target_;
+  std::unique_ptr<TargetPath> target_;  // an evader's: its start and heading only
+  std::unique_ptr<Evader> evader_;      // path.kind == kEvader
+  double t_s_ = 0.0;                    // time since reset, s (the evader's clock)
   std::unique_ptr<TargetDrift> drift_;  // null in still air
   std::vector<std::unique_ptr<TargetPath>> decoys_;
 };
