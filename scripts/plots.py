@@ -22,6 +22,11 @@ writes DIR/plots/*.png:
   success_by_group.png  success rate per group (x) and label (one bar each, e.g.
                         a disturbance level by pilot), 95 % Wilson intervals
                         ("success_by_group"; ours, issue 10)
+  success_surface.png   with three or more axes: one heatmap per value of the
+                        last axis (rows, e.g. the pilot) and of the axes before
+                        the last three (columns), the two axes before the last
+                        as y and x, each square its success k/n and rate
+                        ("success_surface"; ours, issue 23)
 
 Image positions are the zero-roll/pitch projection of the true target (the
 planner's frame), not the tilted camera's. Exit codes: 0 ok, 2 bad input,
@@ -326,6 +331,63 @@ def plot_success_by_group(data, quiet):
     save(fig, data, "success_by_group.png", quiet)
 
 
+def plot_success_surface(data, quiet):
+    cells = data.cells_for("success_surface")
+    keys = data.campaign.get("key_columns", [])
+    if not cells or len(keys) < 3:
+        return
+    ky, kx = len(keys) - 3, len(keys) - 2  # y, x: the two axes before the last
+    def ordered(i):
+        out = []
+        for c in cells:
+            v = c["key_values"][i]
+            if v not in out:
+                out.append(v)
+        return out
+    def as_number(v):
+        try:
+            return float(v)
+        except ValueError:
+            return None
+    rows = ordered(len(keys) - 1)
+    row_label = {c["key_values"][-1]: c.get("label", c["key_values"][-1]) for c in cells}
+    cols = sorted({tuple(c["key_values"][:ky]) for c in cells}, key=lambda t: [ordered(i).index(t[i]) for i in range(ky)])
+    ys, xs = ordered(ky), ordered(kx)
+    stats = {}
+    for c in cells:
+        rs = [r for r in data.results if r["cell"] == c["name"] and r.get("outcome") != "error"]
+        stats[tuple(c["key_values"])] = (sum(r["success"] == "1" for r in rs), len(rs))
+    fig, axes = plt.subplots(len(rows), len(cols), figsize=(2.2 + 0.55 * len(xs) * len(cols), 0.9 + 0.5 * len(ys) * len(rows)),
+                             squeeze=False)
+    image = None
+    for i, row in enumerate(rows):
+        for j, col in enumerate(cols):
+            ax = axes[i][j]
+            rate = np.full((len(ys), len(xs)), np.nan)
+            for a, y in enumerate(ys):
+                for b, x in enumerate(xs):
+                    k, n = stats.get(col + (y, x, row), (0, 0))
+                    if n:
+                        rate[a, b] = 100.0 * k / n
+                        ax.text(b, a, "%d" % k, ha="center", va="center", fontsize=6,
+                                color="k" if rate[a, b] >= 50 else "w")
+            image = ax.imshow(rate, origin="lower", vmin=0, vmax=100, cmap="viridis", aspect="auto")
+            ax.set_xticks(range(len(xs)))
+            ax.set_yticks(range(len(ys)))
+            ax.set_xticklabels([x if as_number(x) is None else "%g" % as_number(x) for x in xs], fontsize=6)
+            ax.set_yticklabels([y if as_number(y) is None else "%g" % as_number(y) for y in ys], fontsize=6)
+            if i == 0:
+                ax.set_title(" ".join(col) if col else "", fontsize=8)
+            if j == 0:
+                ax.set_ylabel("%s\n%s" % (row_label[row], keys[ky].split(".")[-1]), fontsize=7)
+            if i == len(rows) - 1:
+                ax.set_xlabel(keys[kx].split(".")[-1], fontsize=7)
+    n_max = max((n for _, n in stats.values()), default=0)
+    fig.suptitle("%s: successes of %d a square (numbers: k)" % (data.campaign["name"], n_max), fontsize=9)
+    fig.colorbar(image, ax=axes, shrink=0.6, label="success [%]")
+    save(fig, data, "success_surface.png", quiet)
+
+
 def plot_heatmap(data, quiet):
     cells = data.cells_for("image_heatmap")
     if not cells:
@@ -412,6 +474,7 @@ def main(argv):
     plot_successes(data, quiet)
     plot_heatmap(data, quiet)
     plot_success_by_group(data, quiet)
+    plot_success_surface(data, quiet)
     plot_modes(data, "altitude_modes", "altitude_modes.png", [("altitude_m", "altitude above terrain [m]")], quiet)
     plot_modes(data, "recover_u", "recover_u.png",
                [("u_px", "u [px] (zero tilt)"), ("horizontal_error_m", "horizontal distance [m]")], quiet)

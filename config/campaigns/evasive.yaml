@@ -33,3 +33,10 @@ axes:
   target.evader.speed_max_mps: {values: [3.0, 4.0, 5.0, 6.0, 8.0], labels: [v3, v4, v5, v6, v8]}
   target.evader.accel_max_mps2: {values: [3.0, 5.0, 7.0, 10.0], labels: [a3, a5, a7, a10]}
   pilot.kind: {values: [rmp, interceptor, pn, pursuit], labels: [thesis, interceptor, pn, pursuit]}
+plots:                             # the success surface (scripts/plots.py): rows pilots, columns strategies, y top speed, x acceleration
+  pixel_error: []
+  horizontal_error: []
+  distance: []
+  successes: []
+  image_heatmap: []
+  success_surface: all

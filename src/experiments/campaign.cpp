@@ -30,7 +30,7 @@ const std::vector<std::string> kThesisKeys = {"success", "pixel_error_px", "hori
 /// Figures of scripts/plots.py (docs/CAMPAIGNS.md); the first five default to every cell.
 const std::vector<std::string> kFigures = {"pixel_error",    "horizontal_error", "distance",        "successes",
                                            "image_heatmap",  "altitude_modes",   "recover_u",       "recover_distance",
-                                           "success_by_group"};
+                                           "success_by_group", "success_surface"};
 constexpr std::size_t kDefaultFigures = 5;
 
 std::string joinList(const std::vector<std::string>& v) {

@@ -387,6 +387,9 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
     if (shard != shardText(opt.shard)) {
       throw std::runtime_error(opt.out_dir + ": was written as shard " + shard + ", not " + shardText(opt.shard));
     }
+    // The same flights (the hash): what is not part of it (description, thesis
+    // figures, plots) comes from the campaign file as it is now.
+    doc["campaign"] = campaignInfoJson(info);
   } else {
     doc["campaign"] = campaignInfoJson(info);
     doc["shard"] = shardText(opt.shard);

@@ -494,6 +494,18 @@ TEST_F(CampaignRun, ResumeAfterInterruptionFliesEachMissingFlightExactlyOnce) {
   // Both runs are recorded in campaign.json.
   const auto doc = readJsonFile((root_ / "run" / kCampaignFile).string());
   EXPECT_EQ(doc.at("runs").size(), 3u);
+  // What is not part of the hash (description, plots) comes from the campaign
+  // as it is at the resume; the flights stay.
+  Campaign retold = tiny();
+  retold.info.description = "told again";
+  retold.info.plots["distance"] = {};
+  ASSERT_EQ(retold.info.hash, c.info.hash);
+  EXPECT_EQ(runCampaign(retold, again).progress.done, 0u);
+  const auto doc2 = readJsonFile((root_ / "run" / kCampaignFile).string());
+  EXPECT_EQ(doc2.at("campaign").at("description"), "told again");
+  EXPECT_TRUE(doc2.at("campaign").at("plots").at("distance").empty());
+  EXPECT_EQ(doc2.at("runs").size(), 4u);
+  EXPECT_EQ(comparableRows(root_ / "run"), comparableRows(root_ / "ref"));
 }
 
 TEST_F(CampaignRun, ResumeFliesErrorRowsAgainAndUpgradesAnOlderResultsFile) {
