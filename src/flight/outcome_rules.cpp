@@ -55,7 +55,16 @@ Outcome EndRules::netRule(const sim::World& world, const CarrierState& after, co
     capture_.relative_velocity_world = v_rel;
     capture_.contact = contact;
   };
-  if (world.carrierTouchesTarget()) {
+  const sim::World::TargetContact contact = world.carrierTargetContact();
+  if (contact.touching) {
+    // A target meeting the net's pocket (every contact inside the ring, below
+    // its plane) with its centre over the ring has entered the net: a tilted
+    // target's lower edge reaches the pocket before its centre crosses the
+    // ring's plane. Judged as a capture, at the centre, by the same speed rule.
+    if (catching_ && contact.in_net_pocket && rel.head<2>().norm() < net.radius_m && rel.z() > 0.0) {
+      record(rel, false);
+      return v_rel.norm() <= p_.capture_speed_max_mps ? Outcome::kCaught : Outcome::kCollision;
+    }
     record(rel, true);
     return Outcome::kCollision;
   }

@@ -337,6 +337,28 @@ bool World::carrierTouchesTarget() const {
   return false;
 }
 
+World::TargetContact World::carrierTargetContact() const {
+  const SceneIds& ids = scene_->ids();
+  const NetRing& net = scene_->net();
+  const CarrierState c = carrierState();
+  const Mat3 R = c.q_world_body.toRotationMatrix();
+  TargetContact out;
+  bool all_in_pocket = true;
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& k = d_->contact[i];
+    const int b1 = m_->geom_bodyid[k.geom1];
+    const int b2 = m_->geom_bodyid[k.geom2];
+    const int r1 = m_->body_rootid[b1];
+    const int r2 = m_->body_rootid[b2];
+    if (!((r1 == ids.carrier_body && b2 == ids.target_body) || (r2 == ids.carrier_body && b1 == ids.target_body))) continue;
+    out.touching = true;
+    const Vec3 at = R.transpose() * (Vec3(k.pos[0], k.pos[1], k.pos[2]) - c.p_world);
+    all_in_pocket = all_in_pocket && net.present && at.head<2>().norm() < net.radius_m && at.z() < net.height_m;
+  }
+  out.in_net_pocket = out.touching && all_in_pocket;
+  return out;
+}
+
 const NetRing& World::net() const { return scene_->net(); }
 
 bool World::diverged() const {

@@ -286,3 +286,34 @@ TEST_F(RecordedCsv, TheTargetBodyFollowsTheRecordedAttitude) {
   for (int k = 0; k < 1000; ++k) ASSERT_TRUE(upright->step());
   EXPECT_NEAR(upright->world().targetOrientation().angularDistance(Quat::Identity()), 0.0, 1e-12);
 }
+
+TEST_F(RecordedCsv, ATiltedTargetMeetingTheNetsPocketOverTheRingIsCaught) {
+  // A still target tilted 40° about x (a racing quadrotor's attitude), its
+  // centre 0.16 m above the carrier's origin: its lower edge reaches below
+  // the ring's plane (0.12 m) into the net's pocket before its centre crosses
+  // the plane. Over the ring (0.05 m off the axis) that is the net catching
+  // it; beside the ring (0.40 m off, outside the 0.32 m radius) it is the
+  // carrier's body.
+  std::ostringstream os;
+  os.precision(17);
+  os << "timestamp,tx,ty,tz,qx,qy,qz,qw\n";
+  const double half = 20.0 * M_PI / 180.0;
+  for (int i = 0; i <= 20; ++i) os << 0.1 * i << ",0,0,0," << std::sin(half) << ",0,0," << std::cos(half) << "\n";
+  const std::string f = write("tilted.csv", os.str());
+  const std::string base = std::string(RMPCATCH_SOURCE_DIR) + "/config/scenarios/catch_stationary.yaml";
+  auto fly = [&](const std::string& where) {
+    return runFlight(loadScenario(base, {"detector.kind=analytic", "world.profile=field", "pilot.kind=interceptor",
+                                         "planner.switches.catching_enabled=true", "carrier.start=[0,0,10]",
+                                         "target.path=recorded", "target.recorded.file=" + f, "target.start=absolute",
+                                         "target.position=" + where}));
+  };
+  const FlightMetrics over = fly("[0.05,0,10.16]");
+  EXPECT_EQ(outcomeName(over.outcome), std::string("caught"));
+  EXPECT_LT(over.sim_time_s, 0.01);
+  EXPECT_NEAR(over.capture_horizontal_miss_m, 0.05, 0.01);
+  EXPECT_LT(over.capture_relative_speed_mps, 0.5);
+  const FlightMetrics beside = fly("[0.40,0,10.08]");
+  EXPECT_EQ(outcomeName(beside.outcome), std::string("collision"));
+  EXPECT_TRUE(beside.collision_contact);
+  EXPECT_LT(beside.sim_time_s, 0.01);
+}

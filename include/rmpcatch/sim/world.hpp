@@ -218,6 +218,14 @@ class World {
   bool carrierTouchesTerrain() const;
   /// Any contact of a carrier geom with a target geom (only with target_collision).
   bool carrierTouchesTarget() const;
+  /// The target's contacts with the carrier: any, and whether every contact
+  /// point lies in the net's pocket (carrier body frame: horizontally inside
+  /// the ring's radius, below the ring's plane), where a net would be.
+  struct TargetContact {
+    bool touching = false;
+    bool in_net_pocket = false;
+  };
+  TargetContact carrierTargetContact() const;
   /// The net ring of the carrier model (present = false when it has none).
   const NetRing& net() const;
   /// MuJoCo reported instability (bad qacc, NaN) or the state is not finite.
