@@ -32,15 +32,6 @@ def _path(p):
     return None if p is None else os.fspath(p)
 
 
-def _table(columns):
-    """log columns as a pandas DataFrame when pandas is importable, else the dict of arrays."""
-    try:
-        import pandas
-    except ImportError:
-        return columns
-    return pandas.DataFrame(columns)
-
-
 def run(scenario=None, seed=None, overrides=None, out=None):
     """Fly one scenario as ``rmpcatch run SCENARIO --seed SEED --set K=V ... [--out OUT]``.
 
@@ -51,12 +42,13 @@ def run(scenario=None, seed=None, overrides=None, out=None):
     RuntimeError); None writes nothing.
 
     Returns summary.json's content as a dict, plus "log": log.csv's columns as
-    {name: float64 array} (a pandas DataFrame when pandas is importable).
+    {name: float64 array}, whether or not pandas is installed
+    (``pandas.DataFrame(r["log"])`` makes a frame of them).
     Raises ConfigError (a ValueError) with the CLI's one-line message naming
     file and key for bad input.
     """
     summary, log = _core.run(_path(scenario), set_args(overrides, seed, "rmpcatch.run"), _path(out))
-    summary["log"] = _table(log)
+    summary["log"] = log
     return summary
 
 
@@ -82,13 +74,13 @@ def load_results(folder, file="results.csv"):
     interrupted write, is dropped). Columns are numpy arrays: the counts
     index, success, physics_steps, mode as int64, seed as uint64 (never float),
     bool for true/false, float64 for other numbers (empty and "nan" as NaN),
-    str otherwise.
-    A pandas DataFrame when pandas is importable.
+    str otherwise. Always this dict, whether or not pandas is installed
+    (``pandas.DataFrame(load_results(folder))`` makes a frame of it).
     """
     path = os.path.join(os.fspath(folder), file)
     if not os.path.isfile(path):
         raise FileNotFoundError(f"{path}: no such campaign file")
-    return _table(_core.read_table(path))
+    return _core.read_table(path)
 
 
 def load_summary(folder):

@@ -102,3 +102,27 @@ def test_load_summary_reads_a_flight_folder_and_a_campaign_folder(tmp_path):
     assert len(c["campaign"]["cells"]) == 30
     with pytest.raises(FileNotFoundError):
         rmpcatch.load_summary(tmp_path)
+
+
+def test_the_return_types_do_not_depend_on_pandas(tmp_path):
+    """With a pandas importable (a stand-in package first on a fresh interpreter's
+    path), load_results and run's log are still dicts of numpy arrays, so that
+    log["z_m"][-1] means the last value either way."""
+    import subprocess
+    import sys
+    import textwrap
+    (tmp_path / "pandas").mkdir()
+    (tmp_path / "pandas" / "__init__.py").write_text("class DataFrame(dict):\n    pass\n")
+    probe = textwrap.dedent(f"""
+        import numpy as np, pandas, rmpcatch
+        r = rmpcatch.load_results({os.path.join(SOURCE_DIR, "docs", "results", "thesis_follow")!r})
+        log = rmpcatch.run({scenario("hover")!r}, seed=1, overrides={{"scenario.duration_s": 0.5}})["log"]
+        assert type(r) is dict and type(log) is dict, (type(r), type(log))
+        assert isinstance(r["seed"], np.ndarray) and isinstance(log["z_m"], np.ndarray)
+        print(log["z_m"][-1] == log["z_m"][len(log["z_m"]) - 1])
+        """)
+    path = os.pathsep.join([str(tmp_path)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=300,
+                         env=dict(os.environ, PYTHONPATH=path))
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "True"
