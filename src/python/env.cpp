@@ -50,19 +50,58 @@ const std::array<ObsElement, kObsSize>& observationLayout() {
 
 std::uint64_t nextEpisodeSeed(std::uint64_t seed) { return deriveSeed(seed, 1); }
 
+RewardKind rewardKindOf(const std::string& name) {
+  if (name == "catch") return RewardKind::kCatch;
+  if (name == "distance") return RewardKind::kDistance;
+  throw std::invalid_argument("reward: must be 'catch' or 'distance' (or a reward_fn), got '" + name + "'");
+}
+
+const char* rewardKindName(RewardKind kind) { return kind == RewardKind::kCatch ? "catch" : "distance"; }
+
+const std::array<const char*, kRewardTerms>& rewardTermNames() {
+  static const std::array<const char*, kRewardTerms> names = {"progress", "distance", "tracking", "catch", "failure"};
+  return names;
+}
+
 EnvCore::EnvCore(const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
-                 double max_episode_s, ActionKind action)
-    : scenario_(experiments::loadScenario(scenarioArg(scenario), sets)) {
-  auto pilot = std::make_unique<ActionPilot>(action, scenario_.controller.rate_limit_radps);
-  pilot_ = pilot.get();
-  scenario_.pilot.kind = pilot->kind();
-  noteFlight(scenario_);
-  flight_ = experiments::makeFlight(scenario_, false, std::move(pilot));
-  period_ticks_ = flight_->pilotPeriodTicks();
-  pilot_->actionBounds(flight_->envelope(), action_low_, action_high_);
-  if (max_episode_s > 0.0) {
-    limit_ticks_ = static_cast<std::uint64_t>(std::ceil(max_episode_s / flight_->timestep_s() - 1e-9));
+                 double max_episode_s, ActionKind action, RewardKind reward, bool normalized_actions)
+    : scenario_file_(scenario), sets_(sets), max_episode_s_(max_episode_s), action_kind_(action),
+      reward_kind_(reward), normalized_(normalized_actions) {
+  build(sets_);
+}
+
+void EnvCore::build(const std::vector<std::string>& sets) {
+  experiments::ScenarioParams scenario = experiments::loadScenario(scenarioArg(scenario_file_), sets);
+  auto pilot = std::make_unique<ActionPilot>(action_kind_, scenario.controller.rate_limit_radps);
+  ActionPilot* p = pilot.get();
+  scenario.pilot.kind = pilot->kind();
+  noteFlight(scenario);
+  std::unique_ptr<flight::Flight> flight = experiments::makeFlight(scenario, false, std::move(pilot), &resources_);
+  Action low = Action::Zero(), high = Action::Zero();
+  p->actionBounds(flight->envelope(), low, high);
+  if (flight_ && (low != action_low_ || high != action_high_ || flight->pilotPeriodTicks() != period_ticks_)) {
+    throw std::invalid_argument(
+        "options: set changes the action space or the action period (an envelope, mass, thrust, rate limit or timestep "
+        "key); such keys can only be set when the env is made (overrides=)");
   }
+  scenario_ = std::move(scenario);
+  flight_ = std::move(flight);
+  pilot_ = p;
+  period_ticks_ = flight_->pilotPeriodTicks();
+  action_low_ = low, action_high_ = high;
+  limit_ticks_ = 0;
+  if (max_episode_s_ > 0.0) {
+    limit_ticks_ = static_cast<std::uint64_t>(std::ceil(max_episode_s_ / flight_->timestep_s() - 1e-9));
+  }
+  started_ = terminated_ = truncated_ = false;
+}
+
+void EnvCore::configure(const std::vector<std::string>& extra) {
+  if (extra == extra_) return;
+  std::vector<std::string> sets = sets_;
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  build(sets);  // throws before anything changes
+  extra_ = extra;
 }
 
 double EnvCore::episodeLimit_s() const {
@@ -77,14 +116,26 @@ void EnvCore::reset(std::uint64_t seed) {
   started_ = true;
   terminated_ = truncated_ = false;
   reward_ = return_ = 0.0;
+  terms_.fill(0.0);
   steps_ = 0;
   observe();
+  potential_ = -CatchReward::kProgressPerM * std::min(distance_m_, CatchReward::kScale_m);
 }
 
 void EnvCore::step(const Action& action) {
   if (!started_) throw std::logic_error("env: step() before reset()");
   if (done()) throw std::logic_error("env: step() after the episode ended (terminated or truncated): call reset()");
-  pilot_->setAction(action);
+  if (normalized_) {
+    // [-1, 1] per element onto the action box, affinely (0: the box's centre).
+    Action a = Action::Zero();
+    for (int i = 0; i < actionSize(); ++i) {
+      const double x = std::clamp(action[i], -1.0, 1.0);
+      a[i] = action_low_[i] + 0.5 * (x + 1.0) * (action_high_[i] - action_low_[i]);
+    }
+    pilot_->setAction(a);
+  } else {
+    pilot_->setAction(action);
+  }
   const std::uint64_t k0 = flight_->tick();
   std::uint64_t end = k0 + period_ticks_;
   if (limit_ticks_) end = std::min(end, limit_ticks_);  // the last step stops at max_episode_s
@@ -97,19 +148,49 @@ void EnvCore::step(const Action& action) {
   const double flown_s = static_cast<double>(flight_->tick() - k0) * flight_->timestep_s();
   observe();
   ++steps_;
-  reward_ = -distance_m_ * flown_s;
   if (flight_->ended()) {
     const flight::Outcome o = flight_->outcome();
     if (o == flight::Outcome::kTimeout || o == flight::Outcome::kFollowed || o == flight::Outcome::kEscaped) {
       truncated_ = true;
     } else {
       terminated_ = true;
-      reward_ += o == flight::Outcome::kCaught ? kCaughtBonus : kFailurePenalty;
     }
   } else if (limit_ticks_ && flight_->tick() >= limit_ticks_) {
     truncated_ = true;
   }
+  computeReward(flown_s);
   return_ += reward_;
+}
+
+void EnvCore::computeReward(double flown_s) {
+  terms_.fill(0.0);
+  double& progress = terms_[0];
+  double& distance = terms_[1];
+  double& tracking = terms_[2];
+  double& caught = terms_[3];
+  double& failure = terms_[4];
+  const bool was_caught = terminated_ && flight_->outcome() == flight::Outcome::kCaught;
+  const bool failed = terminated_ && !was_caught;
+  if (reward_kind_ == RewardKind::kDistance) {
+    distance = -distance_m_ * flown_s;
+    if (was_caught) caught = kCaughtBonus;
+    if (failed) failure = kFailurePenalty;
+  } else {
+    using W = CatchReward;
+    // The progress potential ends at its best (0) with a catch and at its worst (-w_p D) with a failure.
+    const double potential = was_caught ? 0.0
+                             : failed   ? -W::kProgressPerM * W::kScale_m
+                                        : -W::kProgressPerM * std::min(distance_m_, W::kScale_m);
+    progress = potential - potential_;
+    potential_ = potential;
+    distance = -W::kDistancePerS * std::min(distance_m_ / W::kScale_m, 1.0) * flown_s;
+    tracking = obs_[19] > 0.0 ? W::kTrackingPerS * flown_s : 0.0;
+    const double left_s = std::max(0.0, episodeLimit_s() - flight_->time_s());
+    if (was_caught) caught = W::kCatchBonus + W::kTimeLeftPerS * left_s;
+    if (failed) failure = -(W::kFailurePenalty + W::kTimeLeftPerS * left_s);
+  }
+  reward_ = 0.0;
+  for (double t : terms_) reward_ += t;
 }
 
 void EnvCore::observe() {

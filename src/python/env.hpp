@@ -21,6 +21,7 @@
 #include "busy.hpp"
 #include "rmpcatch/experiments/flight.hpp"
 #include "rmpcatch/experiments/scenario.hpp"
+#include "rmpcatch/flight/resources.hpp"
 
 namespace rmpcatch::python {
 
@@ -33,7 +34,31 @@ struct ObsElement {
 };
 const std::array<ObsElement, kObsSize>& observationLayout();
 
-/// Terminal rewards (docs/PYTHON.md "Reward").
+/// The named rewards (docs/PYTHON.md "Reward"): "catch" (the default) and
+/// "distance" (the first one, kept to compare against).
+enum class RewardKind { kCatch, kDistance };
+/// "catch" or "distance"; throws std::invalid_argument naming both otherwise.
+RewardKind rewardKindOf(const std::string& name);
+const char* rewardKindName(RewardKind kind);
+
+/// The reward's terms, in this order (info["reward_terms"]); the reward is their sum.
+inline constexpr int kRewardTerms = 5;
+const std::array<const char*, kRewardTerms>& rewardTermNames();
+using RewardTerms = std::array<double, kRewardTerms>;
+
+/// The "catch" reward's weights (docs/PYTHON.md "Reward").
+struct CatchReward {
+  static constexpr double kScale_m = 20.0;        ///< D: distances are clipped to it
+  static constexpr double kProgressPerM = 1.0;    ///< w_p: per metre closed (potential -w_p min(d, D))
+  static constexpr double kDistancePerS = 1.0;    ///< w_d: per second at d >= D (-w_d min(d/D, 1) dt)
+  static constexpr double kTrackingPerS = 1.0;    ///< w_v: per second while the estimator tracks
+  static constexpr double kCatchBonus = 100.0;    ///< B
+  static constexpr double kFailurePenalty = 100.0;  ///< P
+  /// c: the time left is paid (catch) or charged (failure) at the spread of the per-second terms.
+  static constexpr double kTimeLeftPerS = kDistancePerS + kTrackingPerS;
+};
+
+/// The "distance" reward's terminal rewards.
 inline constexpr double kCaughtBonus = 100.0;
 inline constexpr double kFailurePenalty = -100.0;
 
@@ -43,7 +68,15 @@ class EnvCore {
   /// hold sim.planner_rate_hz (the action rate). max_episode_s <= 0: the
   /// scenario's duration only. Throws ConfigError.
   EnvCore(const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
-          ActionKind action = ActionKind::kAcceleration);
+          ActionKind action = ActionKind::kAcceleration, RewardKind reward = RewardKind::kCatch,
+          bool normalized_actions = false);
+
+  /// Rebuilds the flight with the constructor's sets followed by `extra`
+  /// (reset options "set"), unless `extra` is what it flies already. Throws
+  /// ConfigError for a bad key or value, std::invalid_argument when the action
+  /// box would change (keys of the envelope or the rate limits).
+  void configure(const std::vector<std::string>& extra);
+  const std::vector<std::string>& extraSets() const { return extra_; }
 
   /// Starts an episode with `seed`; the observation is that at t = 0.
   void reset(std::uint64_t seed);
@@ -55,6 +88,9 @@ class EnvCore {
   bool done() const { return terminated_ || truncated_; }
   const std::array<double, kObsSize>& obs() const { return obs_; }
   double reward() const { return reward_; }
+  const RewardTerms& rewardTerms() const { return terms_; }
+  RewardKind rewardKind() const { return reward_kind_; }
+  bool normalizedActions() const { return normalized_; }
   bool terminated() const { return terminated_; }
   bool truncated() const { return truncated_; }
   std::uint64_t seed() const { return seed_; }
@@ -83,8 +119,20 @@ class EnvCore {
 
  private:
   void observe();
+  void build(const std::vector<std::string>& sets);
+  void computeReward(double flown_s);
 
+  std::optional<std::string> scenario_file_;
+  std::vector<std::string> sets_, extra_;
+  double max_episode_s_ = 0.0;
+  ActionKind action_kind_;
+  RewardKind reward_kind_;
+  bool normalized_ = false;
   experiments::ScenarioParams scenario_;
+  // The compiled scenes (and renderer) kept across rebuilds by configure(): a
+  // scenario key that leaves the model as it is does not compile it again.
+  // Declared before flight_, so it outlives it.
+  flight::FlightResources resources_;
   std::unique_ptr<flight::Flight> flight_;
   ActionPilot* pilot_ = nullptr;  // owned by flight_
   std::uint64_t period_ticks_ = 1;
@@ -94,6 +142,8 @@ class EnvCore {
   std::uint64_t seed_ = 0;
   std::array<double, kObsSize> obs_{};
   double reward_ = 0.0, distance_m_ = 0.0, return_ = 0.0;
+  RewardTerms terms_{};
+  double potential_ = 0.0;  // the catch reward's -w_p min(d, D) after the last step
   long steps_ = 0;
   std::string error_;
   BusyFlag busy_{"CatchEnv"};

@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <map>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "convert.hpp"
 #include "env.hpp"
 
 namespace rmpcatch::python {
@@ -44,6 +46,36 @@ ActionKind actionKindArg(const std::string& name) {
   }
 }
 
+RewardKind rewardKindArg(const std::string& name) {
+  try {
+    return rewardKindOf(name);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
+}
+
+/// A reset's "set" option: its errors name where they come from ("options['set']", not "--set").
+template <class F>
+void withSetOrigin(const F& f) {
+  try {
+    f();
+  } catch (const experiments::ConfigError& e) {
+    std::string m = e.what();
+    if (m.rfind("--set: ", 0) == 0) m.replace(0, 5, "reset options['set']");
+    throw experiments::ConfigError(m);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
+}
+
+/// A read-only bool array of n (Gymnasium's "_key" masks), shared by the keys it masks.
+py::array_t<bool> maskArray(const std::vector<char>& mask) {
+  py::array_t<bool> a(static_cast<py::ssize_t>(mask.size()));
+  for (std::size_t i = 0; i < mask.size(); ++i) a.mutable_data()[i] = mask[i] != 0;
+  a.attr("setflags")(py::arg("write") = false);
+  return a;
+}
+
 Action actionOf(const py::handle& h, ActionKind kind) {
   const int n = actionSize(kind);
   const Array a = Array::ensure(h);
@@ -71,6 +103,7 @@ struct EnvInfo {
   Action applied = Action::Zero();
   int action_size = 3;
   std::array<double, kObsSize> obs{};
+  RewardTerms terms{};
 };
 
 EnvInfo infoOf(const EnvCore& e) {
@@ -90,6 +123,7 @@ EnvInfo infoOf(const EnvCore& e) {
   i.applied = e.appliedAction();
   i.action_size = e.actionSize();
   i.obs = e.obs();
+  i.terms = e.rewardTerms();
   return i;
 }
 
@@ -104,6 +138,9 @@ py::dict infoDict(const EnvInfo& i) {
   d["seed"] = i.seed;
   d["episode_steps"] = i.episode_steps;
   d["episode_return"] = i.episode_return;
+  py::dict terms;
+  for (int k = 0; k < kRewardTerms; ++k) terms[rewardTermNames()[k]] = i.terms[k];
+  d["reward_terms"] = terms;
   if (!i.error.empty()) d["error"] = i.error;
   return d;
 }
@@ -143,23 +180,147 @@ py::object outcomeName(const char* name) {
   return it->second;
 }
 
+/// The arrays one reset/step returns (info as Gymnasium's vector envs give it:
+/// a dict of arrays over the envs). write() fills env i's row of each and
+/// holds no Python object, so the threads call it without the GIL.
+struct Rows {
+  Rows(std::size_t n_envs, int action_size)
+      : n(static_cast<py::ssize_t>(n_envs)), m(action_size),
+        obs({n, static_cast<py::ssize_t>(kObsSize)}), rewards(n), time_s(n), distance(n), ret(n),
+        target({n, py::ssize_t(3)}), carrier({n, py::ssize_t(3)}), applied({n, py::ssize_t(m)}),
+        terminated(n), truncated(n), seed(n), steps(n), outcome(n_envs, nullptr),
+        obs_p(obs.mutable_data()), rewards_p(rewards.mutable_data()), time_p(time_s.mutable_data()),
+        distance_p(distance.mutable_data()), ret_p(ret.mutable_data()), target_p(target.mutable_data()),
+        carrier_p(carrier.mutable_data()), applied_p(applied.mutable_data()),
+        terminated_p(terminated.mutable_data()), truncated_p(truncated.mutable_data()),
+        seed_p(seed.mutable_data()), steps_p(steps.mutable_data()) {
+    for (int k = 0; k < kRewardTerms; ++k) {
+      terms.emplace_back(n);
+      terms_p[k] = terms.back().mutable_data();
+    }
+  }
+
+  /// Zeros everywhere (a final info's rows of the envs that did not end).
+  void zero() {
+    for (auto* a : {&obs, &rewards, &time_s, &distance, &ret, &target, &carrier, &applied}) {
+      std::fill(a->mutable_data(), a->mutable_data() + a->size(), 0.0);
+    }
+    for (auto& t : terms) std::fill(t.mutable_data(), t.mutable_data() + t.size(), 0.0);
+    std::fill(terminated_p, terminated_p + n, false);
+    std::fill(truncated_p, truncated_p + n, false);
+    std::fill(seed_p, seed_p + n, 0);
+    std::fill(steps_p, steps_p + n, 0);
+  }
+
+  void write(std::size_t i, const EnvCore& e, double reward, bool term, bool trunc) {
+    std::copy(e.obs().begin(), e.obs().end(), obs_p + i * kObsSize);
+    rewards_p[i] = reward;
+    terminated_p[i] = term;
+    truncated_p[i] = trunc;
+    time_p[i] = e.time_s();
+    distance_p[i] = e.distance_m();
+    ret_p[i] = e.episodeReturn();
+    seed_p[i] = e.seed();
+    steps_p[i] = e.episodeSteps();
+    outcome[i] = e.outcome();
+    const Vec3 tp = e.targetPosition(), cp = e.carrierPosition();
+    for (int j = 0; j < 3; ++j) {
+      target_p[3 * i + j] = tp[j];
+      carrier_p[3 * i + j] = cp[j];
+    }
+    const Action ap = e.appliedAction();
+    for (int j = 0; j < m; ++j) applied_p[static_cast<std::size_t>(m) * i + static_cast<std::size_t>(j)] = ap[j];
+    const RewardTerms& rt = e.rewardTerms();
+    for (int k = 0; k < kRewardTerms; ++k) terms_p[k][i] = rt[k];
+  }
+
+  /// Env i's row from a kept info (an ended episode's last step).
+  void write(std::size_t i, const EnvInfo& e) {
+    std::copy(e.obs.begin(), e.obs.end(), obs_p + i * kObsSize);
+    rewards_p[i] = e.step_reward;
+    terminated_p[i] = e.terminated;
+    truncated_p[i] = e.truncated;
+    time_p[i] = e.time_s;
+    distance_p[i] = e.distance_m;
+    ret_p[i] = e.episode_return;
+    seed_p[i] = e.seed;
+    steps_p[i] = e.episode_steps;
+    outcome[i] = e.outcome.c_str();
+    for (int j = 0; j < 3; ++j) {
+      target_p[3 * i + j] = e.target[j];
+      carrier_p[3 * i + j] = e.carrier[j];
+    }
+    for (int j = 0; j < m; ++j) applied_p[static_cast<std::size_t>(m) * i + static_cast<std::size_t>(j)] = e.applied[j];
+    for (int k = 0; k < kRewardTerms; ++k) terms_p[k][i] = e.terms[k];
+  }
+
+  /// info's dict: every key paired with its "_key" mask (`mask`, read-only, one
+  /// array shared by all keys); outcome None where the mask is False.
+  py::dict info(const py::array_t<bool>& mask, const std::vector<char>& has) const {
+    py::array out = objectArray(n);
+    auto** slots = static_cast<PyObject**>(out.mutable_data());
+    for (std::size_t i = 0; i < outcome.size(); ++i) {
+      if (has[i] && outcome[i]) setObject(slots, i, outcomeName(outcome[i]));
+    }
+    py::dict d;
+    auto put = [&](const char* key, py::object value) {
+      d[key] = std::move(value);
+      d[(std::string("_") + key).c_str()] = mask;
+    };
+    put("outcome", out);
+    put("time_s", time_s);
+    put("target_position", target);
+    put("carrier_position", carrier);
+    put("distance_m", distance);
+    put("applied_action", applied);
+    put("seed", seed);
+    put("episode_steps", steps);
+    put("episode_return", ret);
+    py::dict t;
+    for (int k = 0; k < kRewardTerms; ++k) {
+      t[rewardTermNames()[k]] = terms[static_cast<std::size_t>(k)];
+      t[(std::string("_") + rewardTermNames()[k]).c_str()] = mask;
+    }
+    put("reward_terms", t);
+    return d;
+  }
+
+  py::ssize_t n;
+  int m;  // action size
+  py::array_t<double> obs, rewards, time_s, distance, ret, target, carrier, applied;
+  std::vector<py::array_t<double>> terms;
+  py::array_t<bool> terminated, truncated;
+  py::array_t<std::uint64_t> seed;
+  py::array_t<long> steps;
+  std::vector<const char*> outcome;
+  double *obs_p, *rewards_p, *time_p, *distance_p, *ret_p, *target_p, *carrier_p, *applied_p;
+  double* terms_p[kRewardTerms] = {};
+  bool *terminated_p, *truncated_p;
+  std::uint64_t* seed_p;
+  long* steps_p;
+};
+
 /// N environments stepped on a team of threads. Each env is independent, so
 /// which thread steps it changes nothing in its results. Thread w steps envs
 /// w, w + threads, ... (their state stays in its core's cache) and then, without
 /// rendering, takes any env the others have not started (a thread the machine
 /// preempts holds up one env, not its share); with the rendered detector env i
 /// is always on thread i % threads (each flight's OSMesa context stays on one thread).
+/// Auto-reset is Gymnasium 1.x's same-step mode (docs/PYTHON.md).
 class VecEnv {
  public:
-  VecEnv(int n, int threads, const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
-         ActionKind action)
-      : team_(threads), action_(action) {
+  VecEnv(int n, int threads, const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
+         double max_episode_s, ActionKind action, RewardKind reward, bool normalized)
+      : team_(threads), action_(action), scenario_(scenario), sets_(sets) {
     if (n < 1) throw py::value_error("n: must be at least 1, got " + std::to_string(n));
-    for (int i = 0; i < n; ++i) envs_.push_back(std::make_unique<EnvCore>(scenario, sets, max_episode_s, action));
+    for (int i = 0; i < n; ++i) {
+      envs_.push_back(std::make_unique<EnvCore>(scenario, sets, max_episode_s, action, reward, normalized));
+    }
     pinned_ = envs_.front()->scenario().perception.detector == flight::PerceptionParams::Detector::kRendered;
     finals_.resize(static_cast<std::size_t>(n));
     claimed_ = std::vector<std::atomic<bool>>(static_cast<std::size_t>(n));
     final_.assign(static_cast<std::size_t>(n), false);
+    all_ = maskArray(std::vector<char>(static_cast<std::size_t>(n), 1));
   }
 
   int size() const { return static_cast<int>(envs_.size()); }
@@ -171,22 +332,57 @@ class VecEnv {
     return env(0);
   }
 
-  /// Resets env i with seeds[i]; returns (observations, info).
-  py::tuple reset(const std::vector<std::uint64_t>& seeds) {
+  /// Resets env i with seeds[i] where mask[i] (an empty mask: every env),
+  /// first configured with sets[i] when given (reset options "set"); returns
+  /// (observations, info). Rows of envs not reset hold their current values, their masks are False.
+  py::tuple reset(const std::vector<std::uint64_t>& seeds, const std::vector<bool>& mask_arg,
+                  const std::optional<std::vector<std::vector<std::string>>>& sets) {
     BusyGuard busy(busy_, "reset");
-    if (seeds.size() != envs_.size()) {
-      throw py::value_error("seeds: expected " + std::to_string(envs_.size()) + ", got " + std::to_string(seeds.size()));
+    const std::size_t n = envs_.size();
+    if (seeds.size() != n) {
+      throw py::value_error("seeds: expected " + std::to_string(n) + ", got " + std::to_string(seeds.size()));
     }
-    Rows rows(envs_.size(), actionSize(action_));
+    std::vector<char> mask(n, 1);
+    if (!mask_arg.empty()) {
+      if (mask_arg.size() != n) throw py::value_error("reset_mask: expected " + std::to_string(n) + " entries");
+      for (std::size_t i = 0; i < n; ++i) mask[i] = mask_arg[i];
+    }
+    if (sets && sets->size() != n) throw py::value_error("options: set: expected one per env");
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!mask[i] && !envs_[i]->started()) {
+        throw py::value_error("reset_mask: env " + std::to_string(i) + " has never been reset: the first reset resets every env");
+      }
+    }
+    Rows rows(n, actionSize(action_));
     {
       py::gil_scoped_release nogil;
+      if (sets) {
+        withSetOrigin([&] {
+          // Checked for every env first: a bad key changes no env.
+          std::vector<std::vector<std::string>> seen;
+          for (std::size_t i = 0; i < n; ++i) {
+            if (!mask[i] || (*sets)[i] == envs_[i]->extraSets()) continue;
+            if (std::find(seen.begin(), seen.end(), (*sets)[i]) != seen.end()) continue;
+            std::vector<std::string> all = sets_;
+            all.insert(all.end(), (*sets)[i].begin(), (*sets)[i].end());
+            experiments::loadScenario(scenarioArg(scenario_), all);
+            seen.push_back((*sets)[i]);
+          }
+          for (std::size_t i = 0; i < n; ++i) {
+            if (mask[i]) envs_[i]->configure((*sets)[i]);
+          }
+        });
+      }
       forEachEnv([&](std::size_t i) {
-        envs_[i]->reset(seeds[i]);
-        final_[i] = false;
+        if (mask[i]) {
+          envs_[i]->reset(seeds[i]);
+          final_[i] = false;
+        }
         rows.write(i, *envs_[i], envs_[i]->reward(), false, false);
       });
     }
-    return py::make_tuple(rows.obs, info(rows, false));
+    const py::array_t<bool> m = mask_arg.empty() ? all_ : maskArray(mask);
+    return py::make_tuple(rows.obs, rows.info(m, mask));
   }
 
   py::tuple step(const py::handle& actions_obj) {
@@ -224,91 +420,47 @@ class VecEnv {
         rows.write(i, e, finals_[i].step_reward, finals_[i].terminated, finals_[i].truncated);
       });
     }
-    return py::make_tuple(rows.obs, rows.rewards, rows.terminated, rows.truncated, info(rows, true));
+    const std::vector<char> all(envs_.size(), 1);
+    py::dict d = rows.info(all_, all);
+    bool any = false;
+    for (char f : final_) any = any || f;
+    if (any) addFinals(d, m);
+    return py::make_tuple(rows.obs, rows.rewards, rows.terminated, rows.truncated, d);
   }
 
  private:
-  /// The arrays one reset/step returns; write() fills env i's row of each and
-  /// holds no Python object, so the threads call it without the GIL.
-  struct Rows {
-    Rows(std::size_t n_envs, int action_size)
-        : n(static_cast<py::ssize_t>(n_envs)), m(action_size),
-          obs({n, static_cast<py::ssize_t>(kObsSize)}), rewards(n), time_s(n), distance(n), ret(n),
-          target({n, py::ssize_t(3)}), carrier({n, py::ssize_t(3)}), applied({n, py::ssize_t(m)}),
-          terminated(n), truncated(n), seed(n), steps(n), outcome(n_envs, nullptr),
-          obs_p(obs.mutable_data()), rewards_p(rewards.mutable_data()), time_p(time_s.mutable_data()),
-          distance_p(distance.mutable_data()), ret_p(ret.mutable_data()), target_p(target.mutable_data()),
-          carrier_p(carrier.mutable_data()), applied_p(applied.mutable_data()),
-          terminated_p(terminated.mutable_data()), truncated_p(truncated.mutable_data()),
-          seed_p(seed.mutable_data()), steps_p(steps.mutable_data()) {}
-
-    void write(std::size_t i, const EnvCore& e, double reward, bool term, bool trunc) {
-      std::copy(e.obs().begin(), e.obs().end(), obs_p + i * kObsSize);
-      rewards_p[i] = reward;
-      terminated_p[i] = term;
-      truncated_p[i] = trunc;
-      time_p[i] = e.time_s();
-      distance_p[i] = e.distance_m();
-      ret_p[i] = e.episodeReturn();
-      seed_p[i] = e.seed();
-      steps_p[i] = e.episodeSteps();
-      outcome[i] = e.outcome();
-      const Vec3 tp = e.targetPosition(), cp = e.carrierPosition();
-      for (int j = 0; j < 3; ++j) {
-        target_p[3 * i + j] = tp[j];
-        carrier_p[3 * i + j] = cp[j];
-      }
-      const Action ap = e.appliedAction();
-      for (int j = 0; j < m; ++j) applied_p[static_cast<std::size_t>(m) * i + static_cast<std::size_t>(j)] = ap[j];
+  /// Gymnasium 1.x's same-step keys: "final_obs" (an object array: the final
+  /// observation, None for the envs that did not end) and "final_info" (a dict
+  /// of arrays as info, zeros where its mask is False), with their masks.
+  void addFinals(py::dict& d, int m) const {
+    const std::size_t n = envs_.size();
+    Rows f(n, m);
+    f.zero();
+    py::array fobs = objectArray(static_cast<py::ssize_t>(n));
+    auto** o = static_cast<PyObject**>(fobs.mutable_data());
+    bool any_error = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!final_[i]) continue;
+      f.write(i, finals_[i]);
+      setObject(o, i, obsArray(finals_[i].obs));
+      any_error = any_error || !finals_[i].error.empty();
     }
-
-    py::ssize_t n;
-    int m;  // action size
-    py::array_t<double> obs, rewards, time_s, distance, ret, target, carrier, applied;
-    py::array_t<bool> terminated, truncated;
-    py::array_t<std::uint64_t> seed;
-    py::array_t<long> steps;
-    std::vector<const char*> outcome;
-    double *obs_p, *rewards_p, *time_p, *distance_p, *ret_p, *target_p, *carrier_p, *applied_p;
-    bool *terminated_p, *truncated_p;
-    std::uint64_t* seed_p;
-    long* steps_p;
-  };
-
-  /// info as a dict of arrays (docs/PYTHON.md); with_finals adds the final
-  /// observation and info of the envs whose episode ended in this step.
-  py::dict info(const Rows& r, bool with_finals) const {
-    py::array outcome = objectArray(r.n);
-    auto** slots = static_cast<PyObject**>(outcome.mutable_data());
-    for (std::size_t i = 0; i < envs_.size(); ++i) setObject(slots, i, outcomeName(r.outcome[i]));
-    py::dict d;
-    d["outcome"] = outcome;
-    d["time_s"] = r.time_s;
-    d["target_position"] = r.target;
-    d["carrier_position"] = r.carrier;
-    d["distance_m"] = r.distance;
-    d["applied_action"] = r.applied;
-    d["seed"] = r.seed;
-    d["episode_steps"] = r.steps;
-    d["episode_return"] = r.ret;
-    bool any = false;
-    for (std::size_t i = 0; with_finals && i < envs_.size(); ++i) any = any || final_[i];
-    if (any) {
-      py::array_t<bool> mask(r.n);
-      py::array fobs = objectArray(r.n), finfo = objectArray(r.n);
-      auto** o = static_cast<PyObject**>(fobs.mutable_data());
-      auto** f = static_cast<PyObject**>(finfo.mutable_data());
-      for (std::size_t i = 0; i < envs_.size(); ++i) {
-        mask.mutable_data()[i] = final_[i];
-        setObject(o, i, final_[i] ? py::object(obsArray(finals_[i].obs)) : py::none());
-        setObject(f, i, final_[i] ? py::object(infoDict(finals_[i])) : py::none());
+    const py::array_t<bool> mask = maskArray(final_);
+    py::dict fi = f.info(mask, final_);
+    if (any_error) {  // a MuJoCo error's message, where there was one
+      py::array err = objectArray(static_cast<py::ssize_t>(n));
+      auto** e = static_cast<PyObject**>(err.mutable_data());
+      std::vector<char> has(n, 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (final_[i] && !finals_[i].error.empty()) setObject(e, i, py::str(finals_[i].error)), has[i] = 1;
       }
-      d["final_observation"] = fobs;
-      d["_final_observation"] = mask;
-      d["final_info"] = finfo;
-      d["_final_info"] = mask;
+      fi["error"] = err;
+      fi["_error"] = maskArray(has);
     }
-    return d;
+    d["final_obs"] = fobs;
+    d["_final_obs"] = mask;
+    d["final_info"] = fi;
+    d["_final_info"] = mask;
   }
 
   template <class Work>
@@ -330,11 +482,14 @@ class VecEnv {
 
   ThreadTeam team_;
   ActionKind action_;
+  std::optional<std::string> scenario_;
+  std::vector<std::string> sets_;
   std::vector<std::unique_ptr<EnvCore>> envs_;
   std::vector<EnvInfo> finals_;
   std::vector<char> final_;
   std::vector<std::atomic<bool>> claimed_;  // this call: env i taken by a thread
   bool pinned_ = false;
+  py::array_t<bool> all_;  // the all-True mask
   BusyFlag busy_{"VecCatchEnv"};
 };
 
@@ -349,20 +504,37 @@ void bindEnv(py::module_& m) {
   m.def("next_episode_seed", &nextEpisodeSeed, py::arg("seed"), "The seed of the episode after one flown with `seed`.");
   m.attr("CAUGHT_BONUS") = kCaughtBonus;
   m.attr("FAILURE_PENALTY") = kFailurePenalty;
+  {
+    py::list names;
+    for (const char* t : rewardTermNames()) names.append(t);
+    m.attr("REWARD_TERMS") = py::tuple(names);
+    py::dict w;
+    w["scale_m"] = CatchReward::kScale_m;
+    w["progress_per_m"] = CatchReward::kProgressPerM;
+    w["distance_per_s"] = CatchReward::kDistancePerS;
+    w["tracking_per_s"] = CatchReward::kTrackingPerS;
+    w["catch_bonus"] = CatchReward::kCatchBonus;
+    w["failure_penalty"] = CatchReward::kFailurePenalty;
+    w["time_left_per_s"] = CatchReward::kTimeLeftPerS;
+    m.attr("CATCH_REWARD") = w;
+  }
 
   py::class_<EnvCore>(m, "Env")
       .def(py::init([](const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
-                       const std::string& action) {
-             return std::make_unique<EnvCore>(scenario, sets, max_episode_s, actionKindArg(action));
-           }), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"), py::arg("action") = "acceleration")
-      .def("reset", [](EnvCore& e, std::uint64_t seed) {
+                       const std::string& action, const std::string& reward, bool normalized) {
+             return std::make_unique<EnvCore>(scenario, sets, max_episode_s, actionKindArg(action), rewardKindArg(reward),
+                                              normalized);
+           }), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"), py::arg("action") = "acceleration",
+           py::arg("reward") = "catch", py::arg("normalized_actions") = false)
+      .def("reset", [](EnvCore& e, std::uint64_t seed, const std::optional<std::vector<std::string>>& sets) {
              BusyGuard busy(e.busy(), "reset");
              {
                py::gil_scoped_release nogil;
+               if (sets) withSetOrigin([&] { e.configure(*sets); });
                e.reset(seed);
              }
              return py::make_tuple(obsArray(e.obs()), infoDict(infoOf(e)));
-           }, py::arg("seed"))
+           }, py::arg("seed"), py::arg("sets") = py::none())
       .def("step", [](EnvCore& e, const py::handle& action) {
              BusyGuard busy(e.busy(), "step");  // before the action is read: its conversion may run Python code
              const Action a = actionOf(action, e.actionKind());
@@ -379,12 +551,14 @@ void bindEnv(py::module_& m) {
              return envelopeDict(e.envelope());
            })
       .def_property_readonly("action", [](const EnvCore& e) { return actionKindName(e.actionKind()); })
+      .def_property_readonly("reward", [](const EnvCore& e) { return rewardKindName(e.rewardKind()); })
       .def_property_readonly("action_low", [](const EnvCore& e) { return actionArray(e.actionLow(), e.actionSize()); })
       .def_property_readonly("action_high", [](const EnvCore& e) { return actionArray(e.actionHigh(), e.actionSize()); })
       .def_property_readonly("action_period_s", &EnvCore::actionPeriod_s)
       .def_property_readonly("episode_limit_s", &EnvCore::episodeLimit_s)
       .def_property_readonly("scenario_seed", [](const EnvCore& e) { return e.scenario().seed; })
       .def_property_readonly("scenario_name", [](const EnvCore& e) { return e.scenario().name; })
+      .def_property_readonly("started", [](const EnvCore& e) { return e.started(); })
       .def_property_readonly("seed", [](EnvCore& e) {
              e.busy().checkRead("seed");
              return e.seed();
@@ -400,11 +574,13 @@ void bindEnv(py::module_& m) {
 
   py::class_<VecEnv>(m, "VecEnv")
       .def(py::init([](int n, int threads, const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
-                       double max_episode_s, const std::string& action) {
-             return std::make_unique<VecEnv>(n, threads, scenario, sets, max_episode_s, actionKindArg(action));
+                       double max_episode_s, const std::string& action, const std::string& reward, bool normalized) {
+             return std::make_unique<VecEnv>(n, threads, scenario, sets, max_episode_s, actionKindArg(action),
+                                             rewardKindArg(reward), normalized);
            }), py::arg("n"), py::arg("threads"), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"),
-           py::arg("action") = "acceleration")
-      .def("reset", &VecEnv::reset, py::arg("seeds"))
+           py::arg("action") = "acceleration", py::arg("reward") = "catch", py::arg("normalized_actions") = false)
+      .def("reset", &VecEnv::reset, py::arg("seeds"), py::arg("mask") = std::vector<bool>{},
+           py::arg("sets") = py::none())
       .def("step", &VecEnv::step, py::arg("actions"))
       .def_property_readonly("n", &VecEnv::size)
       .def_property_readonly("threads", &VecEnv::threads)
@@ -415,6 +591,12 @@ void bindEnv(py::module_& m) {
                              [](VecEnv& v) { return actionArray(v.env(0).actionHigh(), v.env(0).actionSize()); })
       .def_property_readonly("action_period_s", [](VecEnv& v) { return v.env(0).actionPeriod_s(); })
       .def_property_readonly("episode_limit_s", [](VecEnv& v) { return v.env(0).episodeLimit_s(); })
+      .def_property_readonly("seeds", [](VecEnv& v) {
+             v.readEnv("seeds");
+             std::vector<std::uint64_t> s;
+             for (int i = 0; i < v.size(); ++i) s.push_back(v.env(i).seed());
+             return s;
+           })
       .def_property_readonly("scenario_seed", [](VecEnv& v) { return v.env(0).scenario().seed; });
 }
 

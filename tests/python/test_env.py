@@ -4,15 +4,20 @@ import numpy as np
 import pytest
 
 import rmpcatch
-from rmpcatch.env import CatchEnv, VecCatchEnv, OBSERVATION_NAMES, CAUGHT_BONUS, FAILURE_PENALTY
+from rmpcatch.env import CatchEnv, VecCatchEnv, OBSERVATION_NAMES, CAUGHT_BONUS, FAILURE_PENALTY, CATCH_REWARD
 
 from conftest import ANALYTIC, scenario, single_envs_rollout
 
 LINEAR = scenario("catch_linear_2ms")
 
 
-def make(max_episode_s=None, name="catch_linear_2ms", **overrides):
-    return CatchEnv(scenario(name), overrides={**ANALYTIC, **overrides}, max_episode_s=max_episode_s)
+def make(max_episode_s=None, name="catch_linear_2ms", reward="catch", **overrides):
+    return CatchEnv(scenario(name), overrides={**ANALYTIC, **overrides}, max_episode_s=max_episode_s, reward=reward)
+
+
+def distance_term(d, dt):
+    """The catch reward's distance term of a step (docs/PYTHON.md "Reward")."""
+    return -CATCH_REWARD["distance_per_s"] * min(d / CATCH_REWARD["scale_m"], 1.0) * dt
 
 
 def chase(obs, gain=2.0, damping=2.5):
@@ -68,7 +73,9 @@ def test_observation_elements_match_the_flight():
     assert obs[24] == pytest.approx(np.linalg.norm(obs[13:16]), rel=0.2)
     assert 0.0 <= obs[20] < 0.2  # detections keep coming
     assert info["time_s"] == pytest.approx(1.0)
-    assert r == pytest.approx(-info["distance_m"] * env.dt)  # the dense reward: - true distance x dt
+    assert info["reward_terms"]["distance"] == pytest.approx(distance_term(info["distance_m"], env.dt))
+    assert info["reward_terms"]["tracking"] == pytest.approx(env.dt)  # tracking: + dt
+    assert r == sum(info["reward_terms"].values())
 
 
 def test_actions_are_clamped_into_the_envelope():
@@ -138,7 +145,7 @@ def test_truncation_at_max_episode_s_and_at_the_scenario_duration():
         if term or trunc:
             break
     assert (k, trunc, info["time_s"]) == (26, True, pytest.approx(0.51))
-    assert r == pytest.approx(-info["distance_m"] * 0.01)
+    assert info["reward_terms"]["distance"] == pytest.approx(distance_term(info["distance_m"], 0.01))
     env = make(**{"scenario.duration_s": 0.3})
     env.reset(seed=2)
     for k in range(1, 100):
@@ -150,30 +157,43 @@ def test_truncation_at_max_episode_s_and_at_the_scenario_duration():
 
 
 def test_crash_terminates_with_the_penalty():
-    env = make()
-    env.reset(seed=1)
-    down = -env.envelope["down_max_mps2"]
-    for _ in range(500):
-        obs, r, term, trunc, info = env.step([0.0, 0.0, down])
-        if term or trunc:
-            break
-    assert term and not trunc and info["outcome"] == "crashed", info
-    assert r < FAILURE_PENALTY + 0.0 and r > FAILURE_PENALTY - 1.0
-    assert info["episode_return"] < FAILURE_PENALTY
+    for reward in ("catch", "distance"):
+        env = make(reward=reward)
+        env.reset(seed=1)
+        down = -env.envelope["down_max_mps2"]
+        for _ in range(500):
+            obs, r, term, trunc, info = env.step([0.0, 0.0, down])
+            if term or trunc:
+                break
+        assert term and not trunc and info["outcome"] == "crashed", info
+        if reward == "distance":
+            assert r < FAILURE_PENALTY + 0.0 and r > FAILURE_PENALTY - 1.0
+            assert info["episode_return"] < FAILURE_PENALTY
+        else:
+            left = env.episode_limit_s - info["time_s"]
+            w = CATCH_REWARD
+            assert info["reward_terms"]["failure"] == pytest.approx(-(w["failure_penalty"] + w["time_left_per_s"] * left))
+            assert info["episode_return"] < -(w["failure_penalty"] + w["time_left_per_s"] * left) + 5
 
 
 def test_a_simple_policy_catches_the_stationary_target_for_the_bonus():
-    env = make(name="catch_stationary")
-    obs, info = env.reset(seed=3)
-    total = 0.0
-    for _ in range(2000):
-        obs, r, term, trunc, info = env.step(chase(obs))
-        total += r
-        if term or trunc:
-            break
-    assert term and info["outcome"] == "caught", info
-    assert CAUGHT_BONUS - 1.0 < r <= CAUGHT_BONUS
-    assert total == pytest.approx(info["episode_return"])
+    for reward in ("catch", "distance"):
+        env = make(name="catch_stationary", reward=reward)
+        obs, info = env.reset(seed=3)
+        total = 0.0
+        for _ in range(2000):
+            obs, r, term, trunc, info = env.step(chase(obs))
+            total += r
+            if term or trunc:
+                break
+        assert term and info["outcome"] == "caught", info
+        if reward == "distance":
+            assert CAUGHT_BONUS - 1.0 < r <= CAUGHT_BONUS
+        else:
+            left = env.episode_limit_s - info["time_s"]
+            w = CATCH_REWARD
+            assert info["reward_terms"]["catch"] == pytest.approx(w["catch_bonus"] + w["time_left_per_s"] * left)
+        assert total == pytest.approx(info["episode_return"])
 
 
 def rollout(env, seed, steps=40, actions_seed=0):
@@ -228,12 +248,15 @@ def test_vector_env_equals_single_envs_whatever_the_threads():
                 assert np.array_equal(o[i], wo) and r[i] == wr and term[i] == wterm and trunc[i] == wtrunc
                 if wfinal is not None:
                     finals += 1
-                    assert info["final_observation"].shape == (n,) == info["final_info"].shape
-                    assert info["_final_observation"][i]
-                    assert np.array_equal(info["final_observation"][i], wfinal)
-                    assert info["final_info"][i]["outcome"] == winfo["outcome"]
-                elif "_final_observation" in info:
-                    assert not info["_final_observation"][i] and info["final_observation"][i] is None
+                    assert info["final_obs"].shape == (n,) == info["final_info"]["outcome"].shape
+                    assert info["_final_obs"][i] and info["_final_info"][i]
+                    assert np.array_equal(info["final_obs"][i], wfinal)
+                    assert info["final_info"]["outcome"][i] == winfo["outcome"]
+                    assert info["final_info"]["episode_return"][i] == winfo["episode_return"]
+                    for k, t in winfo["reward_terms"].items():
+                        assert info["final_info"]["reward_terms"][k][i] == t
+                elif "_final_obs" in info:
+                    assert not info["_final_obs"][i] and info["final_obs"][i] is None
                 assert v.single_observation_space.contains(o[i])
         assert finals >= n * 2
 

@@ -2,10 +2,13 @@
 gymnasium is importable. gymnasium is not a Debian bookworm package, so the
 test puts a stand-in package first on the path of a fresh interpreter: the
 few names env.py uses (gymnasium.Env with reset(seed=...), gymnasium.register,
-gymnasium.spaces.Box), each recording how it was called. It checks that
-env.py takes that path (base class, space type, registration, reset seeding
-the base) and that the env still flies the same as without gymnasium. It does
-not check the real gymnasium's own behaviour (its env checker, wrappers)."""
+gymnasium.spaces.Box, gymnasium.vector.VectorEnv and AutoresetMode), each
+recording how it was called. It checks that env.py takes that path (base
+classes, space type, registration, reset seeding the base, the autoreset mode
+being gymnasium's enum) and that the env still flies the same as without
+gymnasium. It does not check the real gymnasium's own behaviour (its env
+checker, wrappers); tests/python/test_vector_contract.py checks the vector
+contract as Gymnasium 1.x documents it."""
 
 import json
 import os
@@ -15,6 +18,8 @@ import textwrap
 
 STAND_IN = {
     "__init__.py": textwrap.dedent("""
+        from . import vector
+
         REGISTERED = []
 
         def register(id, entry_point, **kwargs):
@@ -26,6 +31,27 @@ STAND_IN = {
             def reset(self, *, seed=None, options=None):
                 Env.reset_seeds.append(seed)
                 return None
+        """),
+    "vector.py": textwrap.dedent("""
+        from enum import Enum
+
+        class AutoresetMode(Enum):
+            NEXT_STEP = "NextStep"
+            SAME_STEP = "SameStep"
+            DISABLED = "Disabled"
+
+        class VectorEnv:
+            metadata = {}
+            closed = False
+
+            def close(self, **kwargs):
+                if self.closed:
+                    return
+                self.close_extras(**kwargs)
+                self.closed = True
+
+            def close_extras(self, **kwargs):
+                pass
         """),
     "spaces.py": textwrap.dedent("""
         import numpy as np
@@ -61,7 +87,13 @@ PROBE = textwrap.dedent("""
         return rows
 
     env = E.CatchEnv(overrides={"detector.kind": "analytic"})
+    vec = E.VecCatchEnv(2, overrides={"detector.kind": "analytic"}, threads=1)
+    vec.reset(seed=1)
+    vec.close()
     out = {
+        "is_vector_env": gymnasium is not None and isinstance(vec, gymnasium.vector.VectorEnv),
+        "autoreset_is_gym_enum": gymnasium is not None and vec.metadata["autoreset_mode"] is gymnasium.vector.AutoresetMode.SAME_STEP,
+        "vec_closed": vec.closed,
         "gym": E._gym is not None,
         "is_gym_env": gymnasium is not None and isinstance(env, gymnasium.Env),
         "registered": gymnasium.REGISTERED if gymnasium else [],
@@ -99,6 +131,7 @@ def test_with_gymnasium_catchenv_is_a_registered_gymnasium_env_with_box_spaces(t
     got = _probe([_package(tmp_path, STAND_IN)])
     assert got["gym"] is True
     assert got["is_gym_env"] is True
+    assert got["is_vector_env"] is True and got["autoreset_is_gym_enum"] is True and got["vec_closed"] is True
     assert got["registered"] == [["rmpcatch/Catch-v0", "rmpcatch.env:CatchEnv"]]
     assert got["action_box"] == "gymnasium.spaces.Box"
     assert got["obs_box"] == "gymnasium.spaces.Box"
