@@ -135,7 +135,10 @@ py::dict infoDict(const EnvInfo& i) {
   d["carrier_position"] = vec3(i.carrier);
   d["distance_m"] = i.distance_m;
   d["applied_action"] = actionArray(i.applied, i.action_size);
-  d["seed"] = i.seed;
+  // A numpy.uint64, not an int: exact, and Gymnasium's SyncVectorEnv batches it
+  // into a uint64 array (a Python int >= 2^63 overflows its int64 array).
+  static auto* uint64 = new py::object(py::module_::import("numpy").attr("uint64"));  // never freed, as outcomeName's
+  d["seed"] = (*uint64)(i.seed);
   d["episode_steps"] = i.episode_steps;
   d["episode_return"] = i.episode_return;
   py::dict terms;

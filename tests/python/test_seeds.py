@@ -81,7 +81,8 @@ def test_64_bit_seeds_come_back_exact_from_every_entry(objects, seed):
     objects["flight"].reset(seed)
     assert objects["flight"].seed == s
     _, info = objects["env"].reset(seed=seed)
-    assert type(info["seed"]) is int and info["seed"] == s
+    # numpy.uint64 (exact; Gymnasium's SyncVectorEnv batches it as uint64, where an int >= 2^63 overflowed)
+    assert type(info["seed"]) is np.uint64 and int(info["seed"]) == s
     _, info = objects["vec"].reset(seed=seed)
     assert info["seed"].dtype == np.uint64 and [int(x) for x in info["seed"]] == [s, (s + 1) % 2**64]
     _, info = objects["vec"].reset(seed=np.array([seed, 7], dtype=np.uint64))
