@@ -32,14 +32,16 @@ def _path(p):
     return None if p is None else os.fspath(p)
 
 
-def run(scenario=None, seed=None, overrides=None, out=None):
+def run(scenario=None, seed=None, overrides=None, out=None, pilot=None):
     """Fly one scenario as ``rmpcatch run SCENARIO --seed SEED --set K=V ... [--out OUT]``.
 
     scenario: a scenario YAML path, or None for the embedded default (the demo).
     seed: the flight seed, an integer in [0, 2^64 - 1] (None: scenario.seed). overrides: {dotted key: value},
     the keys of ``--set`` (docs/CONFIG.md). out: a folder to write summary.json and
     log.csv into, as ``--out`` does (an existing flight there is never replaced:
-    RuntimeError); None writes nothing.
+    RuntimeError); None writes nothing. pilot: None for the scenario's
+    pilot.kind, or a Python pilot as for Flight (its flight's summary says
+    pilot kind "python"), flown and written as any other.
 
     Returns summary.json's content as a dict, plus "log": log.csv's columns as
     {name: float64 array}, whether or not pandas is installed
@@ -47,7 +49,7 @@ def run(scenario=None, seed=None, overrides=None, out=None):
     Raises ConfigError (a ValueError) with the CLI's one-line message naming
     file and key for bad input.
     """
-    summary, log = _core.run(_path(scenario), set_args(overrides, seed, "rmpcatch.run"), _path(out))
+    summary, log = _core.run(_path(scenario), set_args(overrides, seed, "rmpcatch.run"), _path(out), pilot)
     summary["log"] = log
     return summary
 

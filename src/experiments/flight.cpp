@@ -13,7 +13,8 @@
 
 namespace rmpcatch::experiments {
 
-FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, FlightResources* resources) {
+FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, FlightResources* resources,
+                        std::unique_ptr<flight::Pilot> pilot) {
   const auto wall_start = std::chrono::steady_clock::now();
   // Declared first, destroyed last: the videos' encoders have exited before an
   // uncommitted staging folder is removed.
@@ -25,7 +26,7 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   }
   const bool want_video = opt.video && folder;
 
-  const std::unique_ptr<flight::Flight> made = makeFlight(s, want_video, nullptr, resources);
+  const std::unique_ptr<flight::Flight> made = makeFlight(s, want_video, std::move(pilot), resources);
   flight::Flight& f = *made;
 
   flight::MetricsObserver metrics(opt.keep_series);

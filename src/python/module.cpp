@@ -37,17 +37,23 @@ const char* statusName(estimation::TrackStatus s) {
 
 /// `rmpcatch run [scenario] --set ... [--out DIR]`: the summary.json document
 /// and log.csv's columns. The flight runs with the GIL released.
+/// With `pilot` (not None) a Python pilot flies (kind "python"), as in Flight(pilot=...).
 py::tuple run(const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
-              const std::optional<std::string>& out) {
+              const std::optional<std::string>& out, py::object pilot) {
   requireNonEmptyPath(out, "out", "None writes nothing");
-  const ScenarioParams s = experiments::loadScenario(scenarioArg(scenario), sets);
+  ScenarioParams s = experiments::loadScenario(scenarioArg(scenario), sets);
+  std::unique_ptr<flight::Pilot> own;
+  if (!pilot.is_none()) {
+    own = std::make_unique<PythonPilot>(pilot);
+    s.pilot.kind = own->kind();  // what summary.json reports
+  }
   noteFlight(s);
   experiments::FlightOptions o;
   o.out_dir = out.value_or("");
   std::string log;
   o.log_csv = &log;
   flight::FlightMetrics m;
-  withoutGilPythonAdvice([&] { m = experiments::runFlight(s, o); });
+  withoutGilPythonAdvice([&] { m = experiments::runFlight(s, o, nullptr, std::move(own)); });
   return py::make_tuple(toPython(experiments::summaryJson(s, m)), logColumns(log));
 }
 
@@ -173,7 +179,7 @@ void bind(py::module_& m) {
         "A seed by the YAML's scenario.seed rule: the exact uint64, ConfigError (range) or TypeError.");
   m.def("read_table", [](const std::string& path) { return tableColumns(experiments::readCsv(path)); },
         py::arg("path"), "A campaign CSV table (experiments::readCsv) as columns of numpy arrays.");
-  m.def("run", &run, py::arg("scenario"), py::arg("sets"), py::arg("out"),
+  m.def("run", &run, py::arg("scenario"), py::arg("sets"), py::arg("out"), py::arg("pilot") = py::none(),
         "Fly a scenario as `rmpcatch run` does: (summary dict, log columns).");
 
   py::class_<StepFlight>(m, "Flight", py::dynamic_attr())

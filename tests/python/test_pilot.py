@@ -110,3 +110,57 @@ def test_pn_example_runs_as_a_script():
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert "seed 1003: caught" in r.stdout, r.stdout
+
+
+def test_run_with_a_python_pilot_writes_the_cli_flight_folder(tmp_path, rmpcatch_exe):
+    """run(pilot=..., out=...) writes what `rmpcatch run --out` writes (summary.json
+    and log.csv, the same columns), the flight Flight(pilot=...) flies, bit for bit."""
+    import csv
+    import json
+    import os
+    from conftest import WALL_FIELDS, run_cli
+    pn = import_example("pn_pilot.py")
+    path, seed = scenario("catch_linear_2ms"), 1000
+    r = rmpcatch.run(path, seed=seed, overrides=ANALYTIC, out=tmp_path / "py", pilot=pn.PnPilot())
+    run_cli(rmpcatch_exe, "run", path, "--seed", str(seed), "--set", "detector.kind=analytic", "--set",
+            "pilot.kind=pn", "--out", str(tmp_path / "cli"), "-q")
+    assert sorted(os.listdir(tmp_path / "py")) == sorted(os.listdir(tmp_path / "cli")) == ["log.csv", "summary.json"]
+    with open(tmp_path / "py" / "summary.json") as f:
+        written = json.load(f)
+    with open(tmp_path / "cli" / "summary.json") as f:
+        cli = json.load(f)
+    assert set(written) == set(cli)  # the same document, other values
+    assert written["pilot"] == r["pilot"] == "python" and written["outcome"] == r["outcome"] == "caught"
+    with open(tmp_path / "py" / "log.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    with open(tmp_path / "cli" / "log.csv", newline="") as f:
+        assert rows[0] == next(csv.reader(f))  # the same columns
+    assert list(r["log"]) == rows[0]
+    np.testing.assert_array_equal(r["log"]["z_m"], [float(x[rows[0].index("z_m")]) for x in rows[1:]])
+    # The flight is Flight(pilot=...)'s, and a second run gives the same files byte for byte.
+    f = rmpcatch.Flight(path, seed=seed, overrides=ANALYTIC, pilot=pn.PnPilot())
+    f.run()
+    stepped = f.summary()
+    for k in written:
+        if k not in WALL_FIELDS and k not in ("mean_replan_us", "max_replan_us"):
+            assert written[k] == stepped[k], k
+    rmpcatch.run(path, seed=seed, overrides=ANALYTIC, out=tmp_path / "again", pilot=pn.PnPilot())
+    assert (tmp_path / "again" / "log.csv").read_bytes() == (tmp_path / "py" / "log.csv").read_bytes()
+    with pytest.raises(RuntimeError, match="already holds a flight"):
+        rmpcatch.run(path, seed=seed, overrides=ANALYTIC, out=tmp_path / "py", pilot=pn.PnPilot())
+
+
+def test_run_with_a_failing_python_pilot_writes_nothing(tmp_path):
+    import os
+
+    class Boom:
+        def plan(self, t, carrier, detection, estimate):
+            if t > 0.5:
+                raise KeyError("boom")
+            return None
+
+    with pytest.raises(KeyError, match="boom"):
+        rmpcatch.run(scenario("hover"), seed=1, out=tmp_path / "f", pilot=Boom())
+    assert sorted(os.listdir(tmp_path)) == []  # no folder, no staging folder left beside it
+    with pytest.raises(TypeError, match="plan"):
+        rmpcatch.run(scenario("hover"), seed=1, pilot=object())

@@ -64,8 +64,10 @@ std::string modelKey(const ScenarioParams& scenario);
 /// written. The folder receives the whole flight at the end or nothing. A
 /// failing video encoder does not stop the flight: the summary is written
 /// (without the failed videos), then the error is rethrown as render::VideoError.
+/// `pilot`, when given, flies instead of the registry's pilot.kind (e.g. a
+/// pilot written in Python); the scenario's pilot.kind should then name it.
 FlightMetrics runFlight(const ScenarioParams& scenario, const FlightOptions& options = {},
-                        FlightResources* resources = nullptr);
+                        FlightResources* resources = nullptr, std::unique_ptr<flight::Pilot> pilot = nullptr);
 
 /// The summary.json document of a flight.
 nlohmann::json summaryJson(const ScenarioParams& scenario, const FlightMetrics& m);
