@@ -5,6 +5,9 @@ import re
 import subprocess
 import sys
 
+import numpy as np
+import pytest
+
 from conftest import SOURCE_DIR, example_path, import_example
 
 
@@ -36,3 +39,29 @@ def test_compare_campaigns_runs_as_a_script(tmp_path):
     assert r.returncode == 0, r.stderr
     assert f"wrote {out}" in r.stdout and out.stat().st_size > 1000
     assert re.search(r"^\S+ +\d+/\d+ \[0\.\d\d, [01]\.\d\d\]", r.stdout, re.M), r.stdout
+
+
+def test_vec_transitions_stores_the_final_observation_and_sums_the_terms():
+    mod = import_example("vec_transitions.py")
+    transitions, episodes = mod.collect(envs=2, steps=300, seed=2, threads=2)
+    assert len(transitions) == 300 and len(episodes) >= 2
+    for seed, outcome, ret, terms in episodes:
+        assert outcome in ("caught", "lost", "timeout", "crashed", "collision")
+        assert sum(terms.values()) == pytest.approx(ret, abs=1e-6)  # the terms add up to the episode's return
+    # A transition stores the next step's observation, or, where the episode ended, its final one.
+    ended = 0
+    for k, (obs, a, r, next_obs, term, trunc) in enumerate(transitions[:-1]):
+        following = transitions[k + 1][0]
+        assert np.all(np.abs(a) <= 1.0)
+        for i in range(2):
+            if term[i] or trunc[i]:
+                ended += 1
+                assert not np.array_equal(next_obs[i], following[i])
+                assert following[i][20] == 0.0  # the new episode's first observation
+            else:
+                assert np.array_equal(next_obs[i], following[i])
+    assert ended >= 2
+    r = subprocess.run([sys.executable, example_path("vec_transitions.py"), "--envs", "2", "--steps", "120"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert re.match(r"240 transitions, \d+ finished episodes", r.stdout), r.stdout
