@@ -104,6 +104,61 @@ decoys:
   designation_period_s: 0.5  # s, [0, 60]; 0 = only at t = 0
   designation_speed_std_mps: 5.0   # the filter's velocity σ before the 2nd report, m/s, [0, 50]
   designation_accel_std_mps2: 2.0  # the target's white acceleration, m/s², [0, 50]
+  # Only among decoys (count > 0); for a designation without decoys use cue:.
+
+cue:
+  # A ground cue sensor (docs/FLIGHT.md "The cue sensor"; a radar at `site`):
+  # scans of range / azimuth / elevation reports of the target, of false
+  # targets (birds) and clutter, into a track manager that designates one
+  # track to the pilot (flown on while the camera has no target; a fresh
+  # designated track keeps the flight from `lost`). Camera pilots only.
+  enabled: false
+  site: [-30.0, 0.0, 2.0]      # m, world frame, each [-1e4, 1e4]
+  rate_hz: 2.0                 # scans per second, [0.1, 100]; the first at t = 0
+  latency_s: 0.2               # a scan is delivered this much later (rounded up to a tick), s, [0, 10]
+  detection_probability: 0.95  # each object, each scan, [0, 1]
+  max_range_m: 1500.0          # nothing farther is reported, m, (0, 1e5]
+  noise:
+    # white Gaussian, std = base + per_km * range / 1 km
+    range_std_m: 1.0               # m, [0, 1000]
+    range_std_per_km_m: 2.0        # m per km, [0, 1000]
+    azimuth_std_deg: 0.5           # deg, [0, 30]
+    azimuth_std_per_km_deg: 0.5    # deg per km, [0, 30]
+    elevation_std_deg: 0.5         # deg, [0, 30]
+    elevation_std_per_km_deg: 0.5  # deg per km, [0, 30]
+  false_targets:
+    # Birds seen by the cue only: start U[min, max] from the target's start in
+    # a random direction (±5 m in height), fly level at speed_mps, heading a
+    # random walk.
+    count: 0                       # [0, 100]
+    distance_min_m: 10.0           # m, [0, 1e4]
+    distance_max_m: 60.0           # m, [distance_min_m, 1e4]
+    speed_mps: 8.0                 # m/s, [0, 50]
+    turn_std_deg_per_sqrt_s: 20.0  # heading random walk, deg/sqrt(s), [0, 360]
+  acquire_timeout_s: 5.0       # until the first designation, at most this long, the flight is not lost for want of a detection, s, [0, 600]
+  clutter_per_scan: 0.0        # false reports per scan (Poisson mean), uniform in range [0, max_range_m], azimuth, elevation [0, 45 deg], [0, 100]
+  track:
+    # The track manager (estimation::CueTracker): constant-velocity Kalman
+    # tracks, chi-square gate, greedy nearest assignment, M-of-N confirmation.
+    gate_probability: 0.999        # (0, 1), 3 dof
+    confirm_hits: 3                # M, [1, confirm_window]
+    confirm_window: 5              # N scans from birth, [1, 32]
+    delete_after_misses: 4         # confirmed tracks: scans in a row without a report, [1, 1000]
+    delete_position_std_m: 50.0    # largest position std above this: deleted, m, (0, 1e4]
+    accel_std_mps2: 3.0            # white acceleration, m/s², [0, 100]
+    initial_speed_std_mps: 10.0    # velocity std at birth, m/s, (0, 100]
+  designate:
+    # handover: the track whose estimate flown back to t = 0 is nearest the
+    # hand-over point (the target's start plus N(0, handover_std_m^2 I): where
+    # the alarm put the intruder), within radius_m (+ speed_mps x its birth
+    # time), once confirmed and clearly nearest (distance <= ambiguity_ratio x
+    # the next track's); first: the first confirmed track. Kept while it
+    # lives; when it dies its last estimate is the next hand-over point.
+    rule: handover                 # handover | first
+    handover_std_m: 3.0            # m, [0, 1000]
+    radius_m: 20.0                 # m, [0, 1e4]
+    speed_mps: 15.0                # m/s, [0, 100]
+    ambiguity_ratio: 0.5           # [0, 1]
 
 randomize:
   # Domain randomisation for campaigns (docs/DYNAMICS.md): per flight seed the

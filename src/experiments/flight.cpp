@@ -140,6 +140,17 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
     j["decoys"] = {{"count", s.decoys.count}, {"frames_associated_to_a_decoy", m.decoy_frames}};
     if (s.decoys.designation_std_m > 0) j["decoys"]["tracks_dropped_by_designation"] = m.reacquisitions;
   }
+  if (m.cue) {
+    j["cue"] = {{"designated_s", m.cue_designated_s},
+                {"designated_target_fraction", num(m.cue_designated_target_fraction)},
+                {"first_designation_s", num(m.cue_first_designation_s)},
+                {"target_at_handover", m.cue_target_at_handover < 0 ? nlohmann::json(nullptr)
+                                                                    : nlohmann::json(m.cue_target_at_handover == 1)},
+                {"tracks_born", m.cue_tracks_born},
+                {"tracks_confirmed", m.cue_tracks_confirmed},
+                {"designations", m.cue_designations},
+                {"tracks_dropped_by_designation", m.reacquisitions}};
+  }
   if (m.randomized) {
     const sim::PhysicalVariation& v = m.random_draw.physics;
     j["randomized"] = {{"mass_scale", v.mass_scale},

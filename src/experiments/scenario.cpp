@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "rmpcatch/experiments/load_controller.hpp"
+#include "rmpcatch/experiments/load_cue.hpp"
 #include "rmpcatch/experiments/load_perception.hpp"
 #include "rmpcatch/experiments/load_pilot.hpp"
 #include "rmpcatch/experiments/load_planner.hpp"
@@ -277,6 +278,7 @@ ScenarioParams loadScenario(const Config& config) {
   s.target_wind.hold_damping = wi.getDouble("target_hold_damping", Range::openClosed(0, 5));
 
   loadDecoys(root.child("decoys"), s.decoys);
+  s.cue = loadCue(root.child("cue"));
 
   const ConfigNode rz = root.child("randomize");
   s.randomize.enabled = rz.getBool("enabled");

@@ -48,6 +48,17 @@ void Flight::init() {
   }
   scene_ = std::make_unique<sim::TargetScene>(scene, terrain());
   rules_ = std::make_unique<EndRules>(params_.outcome, params_.catch_enabled && camera_on_, net_rule_);
+  // The designation of decoys.designation_* is the old cue, used only among
+  // decoys; the cue sensor (cue.*) replaces it and designates without decoys.
+  if (params_.decoys.designation_std_m > 0.0 && params_.decoys.count == 0) {
+    throw ParamError("decoys.designation_std_m",
+                     "is used only among decoys (decoys.count > 0); for a ground sensor's designation without decoys "
+                     "set cue.enabled: true instead (docs/CONFIG.md \"cue\")");
+  }
+  if (params_.cue.enabled && params_.decoys.designation_std_m > 0.0) {
+    throw ParamError("cue.enabled", "cannot be combined with decoys.designation_std_m > 0 (two designations); set "
+                                    "decoys.designation_std_m: 0, the cue designates the target (docs/CONFIG.md \"cue\")");
+  }
   feed_ = std::make_unique<estimation::TargetFeed>(targetFeedParams(params_, false, false));
   checkThrustLimits(params_.controller, world_->vehicle());
   controller_ = std::make_unique<control::TrackingController>(params_.controller, world_->vehicle());
@@ -92,7 +103,7 @@ void Flight::reset(std::uint64_t seed) {
   }
   // Until the pilot's first trajectory: hold the start.
   controller_->setTrajectory(holdTrajectory(params_.carrier_start, params_.carrier_yaw_rad));
-  resetSensors(seed);
+  resetSensors(seed, target0);
   resetPilot(target0, seed);
   tick_ = physics_steps_ = 0;
   sim_time_s_ = 0.0;
@@ -109,11 +120,18 @@ void Flight::reset(std::uint64_t seed) {
 
 // Each sensor from its own seed stream; the estimator runs when the pilot reads
 // it, decoys need it (association, the designation's gate) or estimator.run says so.
-void Flight::resetSensors(std::uint64_t seed) {
+void Flight::resetSensors(std::uint64_t seed, const Vec3& target0) {
   const bool decoys = params_.decoys.count > 0;
   const bool designation = camera_on_ && decoys && params_.decoys.designation_std_m > 0.0;
   const bool estimator = camera_on_ && (params_.estimator_always || pilot_->readsTargetEstimate() || decoys);
-  feed_ = std::make_unique<estimation::TargetFeed>(targetFeedParams(params_, estimator, designation));
+  estimation::TargetFeedParams fp = targetFeedParams(params_, estimator, designation);
+  cue_ = camera_on_ && params_.cue.enabled ? std::make_unique<CueSensor>(params_.cue, dt_, seed, target0) : nullptr;
+  if (cue_) {
+    fp.cue = true;
+    fp.cue_tracker = cueTrackerParams(params_.cue, cue_->handover());
+    fp.cue_acquire_s = params_.cue.acquire_timeout_s;
+  }
+  feed_ = std::make_unique<estimation::TargetFeed>(fp);
   odometry_ = std::make_unique<OdometrySensor>(params_.odometry, dt_, seed);
   designation_ = designation ? std::make_unique<DesignationSensor>(params_.decoys, dt_, seed) : nullptr;
   camera_ = camera_on_ ? std::make_unique<CameraSensor>(params_.perception, dt_, seed, *detector_,
@@ -170,10 +188,11 @@ void Flight::rotorFailureTick(std::uint64_t k) {
   pilot_->onEnvelopeChange(envelope_);
 }
 
-// Step 1: designation, camera frame, deliveries; false when the target is lost.
+// Step 1: designation or cue, camera frame, deliveries; false when the target is lost.
 bool Flight::sense(const SensorInput& in) {
   DesignationReport report;
   if (designation_ && designation_->measure(in, report)) feed_->onDesignation(report.t_s, report.p_world);
+  if (cue_ && cue_->measure(in, cue_scan_)) feed_->onCueScan(cue_scan_);
   CameraFrame frame;
   if (camera_->measure(in, frame)) {
     last_frame_ = frame.measured;

@@ -174,6 +174,7 @@ void MetricsObserver::onTick(const Flight& f) {
     if (mode >= 0 && mode < static_cast<int>(m_.time_in_mode_s.size())) {
       m_.time_in_mode_s[static_cast<std::size_t>(mode)] += f.timestep_s();
     }
+    if (const estimation::CueTracker* cue = f.targetFeed().cue(); cue && f.isAt(f.logPeriodTicks())) cueSample(f, *cue);
     if (f.targetEstimator() && f.isAt(f.logPeriodTicks())) {
       const estimation::TargetTrack tr = f.targetTrackMean(f.time_s());
       if (tr.valid()) {
@@ -184,6 +185,21 @@ void MetricsObserver::onTick(const Flight& f) {
     }
   }
   sample(f);
+}
+
+// The designated cue track against the truth (the label of its last report).
+void MetricsObserver::cueSample(const Flight& f, const estimation::CueTracker& cue) {
+  const estimation::CueTrack* d = cue.designated();
+  if (d) {
+    ++sums_.cue_samples;
+    if (d->truth_id == 0) ++sums_.cue_target_samples;
+    if (std::isnan(m_.cue_first_designation_s)) m_.cue_first_designation_s = f.time_s();
+  }
+  if (!sums_.cue_handover_seen && !std::isnan(m_.cue_first_designation_s) &&
+      f.lastValidDetection_s() > m_.cue_first_designation_s) {
+    sums_.cue_handover_seen = true;
+    m_.cue_target_at_handover = d ? (d->truth_id == 0 ? 1 : 0) : -1;
+  }
 }
 
 void MetricsObserver::onEnd(const Flight& f) {
@@ -205,6 +221,18 @@ void MetricsObserver::onEnd(const Flight& f) {
   const CarrierState fin = world.carrierState();
   m_.decoy_frames = f.decoyFrames();
   m_.reacquisitions = f.reacquisitions();
+  if (const estimation::CueTracker* cue = f.targetFeed().cue()) {
+    m_.cue = true;
+    const double log_dt = static_cast<double>(f.logPeriodTicks()) * f.timestep_s();
+    m_.cue_designated_s = static_cast<double>(sums_.cue_samples) * log_dt;
+    if (sums_.cue_samples) {
+      m_.cue_designated_target_fraction =
+          static_cast<double>(sums_.cue_target_samples) / static_cast<double>(sums_.cue_samples);
+    }
+    m_.cue_tracks_born = cue->tracksBorn();
+    m_.cue_tracks_confirmed = cue->tracksConfirmed();
+    m_.cue_designations = cue->designations();
+  }
   m_.randomized = f.params().randomize.enabled;
   m_.random_draw = f.randomDraw();
   const CaptureEvent& cap = f.capture();

@@ -35,6 +35,110 @@ bool DesignationSensor::measure(const SensorInput& in, DesignationReport& out) {
   return true;
 }
 
+namespace {
+// Poisson draw (Knuth; the means here are small).
+int poisson(Rng& rng, double mean) {
+  if (!(mean > 0.0)) return 0;
+  const double l = std::exp(-mean);
+  int k = 0;
+  double p = rng.uniform01();
+  while (p > l && k < 10000) {
+    ++k;
+    p *= rng.uniform01();
+  }
+  return k;
+}
+}  // namespace
+
+CueSensor::CueSensor(const CueParams& p, double dt, std::uint64_t seed, const Vec3& target_start)
+    : params_(p),
+      rng_(streamSeed(seed, SeedStream::kCue)),
+      clock_(p.rate_hz, dt),
+      latency_ticks_(delayTicks(p.latency_s, dt)) {
+  const double hx = rng_.normal(), hy = rng_.normal(), hz = rng_.normal();
+  handover_ = target_start + p.handover_std_m * Vec3(hx, hy, hz);
+  for (int i = 0; i < p.false_targets; ++i) {
+    const double d = rng_.uniform(p.false_distance_min_m, p.false_distance_max_m);
+    const double a = rng_.uniform(0.0, 2.0 * M_PI);
+    const double h = rng_.uniform(-5.0, 5.0);
+    birds_.push_back(target_start + Vec3(d * std::cos(a), d * std::sin(a), h));
+    bird_heading_.push_back(rng_.uniform(0.0, 2.0 * M_PI));
+  }
+}
+
+estimation::CueReport CueSensor::report(const Vec3& p, int truth_id) {
+  const Vec3 d = p - params_.site;
+  const double r = d.norm();
+  const double km = r / 1000.0;
+  estimation::CueReport rep;
+  rep.range_std_m = params_.range_std_m + params_.range_std_per_km_m * km;
+  rep.azimuth_std_rad = params_.azimuth_std_rad + params_.azimuth_std_per_km_rad * km;
+  rep.elevation_std_rad = params_.elevation_std_rad + params_.elevation_std_per_km_rad * km;
+  const double nr = rng_.normal(), na = rng_.normal(), ne = rng_.normal();
+  rep.range_m = std::max(0.0, r + rep.range_std_m * nr);
+  rep.azimuth_rad = std::atan2(d.y(), d.x()) + rep.azimuth_std_rad * na;
+  rep.elevation_rad = std::atan2(d.z(), std::hypot(d.x(), d.y())) + rep.elevation_std_rad * ne;
+  rep.truth_id = truth_id;
+  return rep;
+}
+
+// One scan at the tick's truth: the target, then each false target (moved
+// since the last scan), each seen with the detection probability within the
+// maximum range; then the clutter.
+void CueSensor::scan(const SensorInput& in) {
+  const double dt = scanned_ ? in.t_s - last_scan_s_ : 0.0;
+  scanned_ = true;
+  last_scan_s_ = in.t_s;
+  estimation::CueScan sc;
+  sc.t_s = in.t_s;
+  auto observe = [&](const Vec3& p, int id) {
+    const bool seen = rng_.uniform01() < params_.detection_probability;
+    if (seen && (p - params_.site).norm() <= params_.max_range_m) sc.reports.push_back(report(p, id));
+  };
+  observe(in.world.targetPosition(), 0);
+  for (std::size_t i = 0; i < birds_.size(); ++i) {
+    if (dt > 0.0) {
+      bird_heading_[i] += params_.false_turn_std_rad_per_sqrt_s * std::sqrt(dt) * rng_.normal();
+      birds_[i] += params_.false_speed_mps * dt * Vec3(std::cos(bird_heading_[i]), std::sin(bird_heading_[i]), 0.0);
+    }
+    observe(birds_[i], static_cast<int>(i) + 1);
+  }
+  const int n = poisson(rng_, params_.clutter_per_scan);
+  for (int i = 0; i < n; ++i) {
+    estimation::CueReport rep;
+    rep.range_m = rng_.uniform(0.0, params_.max_range_m);
+    rep.azimuth_rad = rng_.uniform(-M_PI, M_PI);
+    rep.elevation_rad = rng_.uniform(0.0, M_PI / 4.0);
+    const double km = rep.range_m / 1000.0;
+    rep.range_std_m = params_.range_std_m + params_.range_std_per_km_m * km;
+    rep.azimuth_std_rad = params_.azimuth_std_rad + params_.azimuth_std_per_km_rad * km;
+    rep.elevation_std_rad = params_.elevation_std_rad + params_.elevation_std_per_km_rad * km;
+    rep.truth_id = -1;
+    sc.reports.push_back(rep);
+  }
+  queue_.push_back({in.tick + latency_ticks_, std::move(sc)});
+}
+
+bool CueSensor::measure(const SensorInput& in, estimation::CueScan& out) {
+  if (clock_.due(in.tick)) {
+    scan(in);
+    clock_.fired(in.tick);
+  }
+  if (queue_.empty() || queue_.front().first > in.tick) return false;
+  out = std::move(queue_.front().second);
+  queue_.pop_front();
+  return true;
+}
+
+estimation::CueTrackerParams cueTrackerParams(const CueParams& p, const Vec3& handover) {
+  estimation::CueTrackerParams tp = p.tracker;
+  tp.site = p.site;
+  tp.handover = p.designate == CueParams::Designate::kHandover;
+  tp.handover_p = handover;
+  tp.handover_t_s = 0.0;
+  return tp;
+}
+
 CameraSensor::CameraSensor(const PerceptionParams& p, double dt, std::uint64_t seed, render::Detector& detector,
                            estimation::TargetFeed* association)
     : detector_(detector),

@@ -18,6 +18,7 @@ enum class SeedStream : std::uint64_t {
   kRandomize = 8,    ///< domain randomisation of the airframe and camera mounting
   kDecoys = 9,       ///< decoy starts and paths
   kDesignation = 10, ///< the error of the target's designation (decoys.designation_std_m)
+  kCue = 11,         ///< the ground cue sensor: hand-over point, detections, noise, false targets, clutter
 };
 
 /// The seed of `stream` of the flight seeded with `flight_seed`.

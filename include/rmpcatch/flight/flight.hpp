@@ -12,9 +12,11 @@
 //      world; detected at k: the controller re-allocates and the pilot is told
 //      the reduced envelope;
 //   1. sensing (pilots that use the camera): a designation report due at k
-//      goes into the target feed; a camera frame due at k is measured and
+//      goes into the target feed, a cue scan delivered at k into its track
+//      manager (cue.enabled); a camera frame due at k is measured and
 //      queued; frames whose latency has passed are delivered (to the feed);
-//      no valid detection for outcome.lost_after_s (and no fresh designation)
+//      no valid detection for outcome.lost_after_s (and no fresh designation
+//      or designated cue track)
 //      → `lost`, the flight ends here;
 //   2. pilot, every pilot period: sees the freshest delivered detection and
 //      the feed's target track, and may replace the controller's trajectory;
@@ -117,6 +119,8 @@ class Flight {
   int decoyCount() const { return scene_->decoyCount(); }
   long decoyFrames() const { return feed_->decoyFrames(); }
   long reacquisitions() const { return feed_->reacquisitions(); }
+  /// The ground cue sensor (null without it) and its track manager (TargetFeed::cue).
+  const CueSensor* cueSensor() const { return cue_.get(); }
   /// Domain randomisation: what this flight drew (identity when off).
   const RandomDraw& randomDraw() const { return draw_; }
   /// Net catch rule: the capture or collision that ended the flight.
@@ -164,7 +168,7 @@ class Flight {
 
  private:
   void init();
-  void resetSensors(std::uint64_t seed);
+  void resetSensors(std::uint64_t seed, const Vec3& target0);
   void resetPilot(const Vec3& target0, std::uint64_t seed);
   void rotorFailureTick(std::uint64_t k);
   bool sense(const SensorInput& in);
@@ -196,6 +200,8 @@ class Flight {
   std::unique_ptr<OdometrySensor> odometry_;
   std::unique_ptr<CameraSensor> camera_;          // null when the camera is off
   std::unique_ptr<DesignationSensor> designation_;  // null without a designation
+  std::unique_ptr<CueSensor> cue_;                  // null without the cue (cue.enabled, a camera pilot)
+  estimation::CueScan cue_scan_;                    // the delivery buffer
   std::unique_ptr<estimation::TargetFeed> feed_;
   estimation::TargetTrack pilot_track_;  // what the last pilot call was given
   std::vector<FlightObserver*> observers_;

@@ -62,6 +62,19 @@ struct FlightMetrics {
   /// Decoys: camera frames in which the association chose a decoy (nan-free: 0 without decoys).
   long decoy_frames = 0;
   long reacquisitions = 0;  ///< tracks dropped by a disagreeing designation
+  /// The ground cue sensor (cue.enabled; docs/METRICS.md "Cue"): over log
+  /// samples, time with a designated track, the fraction of it on which that
+  /// track was the real target (its last report came from the target; NaN
+  /// when never designated), when it was first designated, and whether the
+  /// designated track was the target at the camera's hand-over (the first log
+  /// sample with a valid detection delivered after the first designation;
+  /// -1 unknown: no such sample or no designated track then, 0 no, 1 yes).
+  bool cue = false;
+  double cue_designated_s = 0.0;
+  double cue_designated_target_fraction = kNaN;
+  double cue_first_designation_s = kNaN;
+  int cue_target_at_handover = -1;
+  long cue_tracks_born = 0, cue_tracks_confirmed = 0, cue_designations = 0;
   /// Domain randomisation: whether it was on, and what the flight drew.
   bool randomized = false;
   RandomDraw random_draw;
@@ -151,6 +164,7 @@ class MetricsObserver : public FlightObserver {
   void recordPlan(const Flight& f, const Trajectory& tr, bool from_pilot);
   void sample(const Flight& f);
   void planErrors(const Flight& f);
+  void cueSample(const Flight& f, const estimation::CueTracker& cue);
 
   bool keep_series_;
   FlightMetrics m_;
@@ -176,6 +190,8 @@ class MetricsObserver : public FlightObserver {
     double est_p_sq = 0.0, est_v_sq = 0.0;
     long n_est = 0;
     double failure_z0_m = 0.0;  // altitude at the first rotor failure
+    long cue_samples = 0, cue_target_samples = 0;
+    bool cue_handover_seen = false;
   } sums_;
   // Plans issued, newest last, kept as long as a lag needs them.
   std::deque<Issued> issued_;

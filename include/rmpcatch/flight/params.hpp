@@ -11,6 +11,7 @@
 
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/control/controller_params.hpp"
+#include "rmpcatch/estimation/cue_tracker.hpp"
 #include "rmpcatch/estimation/params.hpp"
 #include "rmpcatch/perception/noise.hpp"
 #include "rmpcatch/perception/odometry.hpp"
@@ -132,6 +133,50 @@ struct DecoyParams {
   double designation_accel_std_mps2 = 2.0;
 };
 
+/// The ground cue sensor (issue 24; docs/FLIGHT.md "The cue sensor"): a
+/// sensor at `site` (a ground radar) scanning at rate_hz; each scan measures
+/// the truth at its tick and is delivered latency_s later (rounded up to a
+/// tick). Within max_range_m each object is reported with probability
+/// detection_probability as range / azimuth / elevation from the site with
+/// white Gaussian noise whose std grows with range: σ = σ0 + k · range / 1 km.
+/// False targets (birds, seen by the cue only) start around the target's
+/// start and fly level at their speed with a random-walk heading; clutter
+/// reports (Poisson, mean clutter_per_scan) are uniform in range [0, max],
+/// azimuth and elevation [0, 45°]. The scans feed estimation::CueTracker,
+/// whose designated track is what the pilot gets while the camera has no
+/// target, and keeps the flight from `lost` while it lives.
+struct CueParams {
+  bool enabled = false;
+  Vec3 site = Vec3(-30, 0, 2);
+  double rate_hz = 2.0;
+  double latency_s = 0.2;
+  double detection_probability = 0.95;
+  double max_range_m = 1500.0;
+  double range_std_m = 1.0;          ///< σ0 of range, m
+  double range_std_per_km_m = 2.0;   ///< k of range, m per km of range
+  double azimuth_std_rad = 0.5 * M_PI / 180.0;
+  double azimuth_std_per_km_rad = 0.5 * M_PI / 180.0;
+  double elevation_std_rad = 0.5 * M_PI / 180.0;
+  double elevation_std_per_km_rad = 0.5 * M_PI / 180.0;
+  int false_targets = 0;             ///< birds
+  double false_distance_min_m = 10.0;  ///< from the target's start, U[min, max], random direction, ±5 m in height
+  double false_distance_max_m = 60.0;
+  double false_speed_mps = 8.0;
+  double false_turn_std_rad_per_sqrt_s = 20.0 * M_PI / 180.0;  ///< heading random walk
+  double clutter_per_scan = 0.0;
+  /// Until the cue's first designation, at most until this time, the flight is
+  /// not `lost` for want of a detection (the cue confirms a track in a few scans), s.
+  double acquire_timeout_s = 5.0;
+  /// Designation: kHandover = the confirmed track nearest the hand-over point
+  /// (the target's start plus N(0, handover_std_m² I), drawn from the cue's
+  /// stream: where the alarm put the intruder), within tracker.handover_radius_m
+  /// (+ handover_speed_mps per second since); kFirst = the first confirmed track.
+  enum class Designate { kHandover, kFirst };
+  Designate designate = Designate::kHandover;
+  double handover_std_m = 3.0;
+  estimation::CueTrackerParams tracker;  ///< site and hand-over are set by the flight
+};
+
 struct FlightParams;
 /// The target scene of a flight with `p` (target path, drift in the wind,
 /// decoys); ParamError for decoys without kinds.
@@ -178,6 +223,7 @@ struct FlightParams {
   perception::OdometryNoiseParams odometry;
   RandomizeParams randomize;
   DecoyParams decoys;
+  CueParams cue;
   double motors_off_at_s = -1.0;  ///< failure injection; negative = never
   /// Rotor failures (docs/DYNAMICS.md "Rotor failure"): the world applies each
   /// on the first tick at or after at_s; the controller and the pilot's

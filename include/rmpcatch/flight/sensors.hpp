@@ -82,6 +82,41 @@ class DesignationSensor : public Sensor<DesignationReport> {
   Rng rng_;
 };
 
+/// The ground cue sensor (CueParams; docs/FLIGHT.md "The cue sensor"): scans on
+/// its own clock (cue.rate_hz, the first at t = 0), each measured on the truth
+/// of its tick (the target, the false targets it simulates itself, clutter) and
+/// delivered cue.latency_s later (rounded up to a tick), stamped with its
+/// measurement time. One stream of randomness (SeedStream::kCue).
+class CueSensor : public Sensor<estimation::CueScan> {
+ public:
+  /// `target_start`: the target's start (for the hand-over point and the false targets).
+  CueSensor(const CueParams& params, double timestep_s, std::uint64_t flight_seed, const Vec3& target_start);
+  /// Measures a scan when one is due at this tick; true when a scan is delivered now.
+  bool measure(const SensorInput& in, estimation::CueScan& out) override;
+  /// Where the alarm put the intruder at t = 0 (the target's start plus N(0, handover_std_m² I)).
+  const Vec3& handover() const { return handover_; }
+  /// The false targets' true positions now (as of the last scan).
+  const std::vector<Vec3>& falseTargets() const { return birds_; }
+  /// A report of the point `p` (truth) with the noise of its range.
+  estimation::CueReport report(const Vec3& p, int truth_id);
+
+ private:
+  void scan(const SensorInput& in);
+  CueParams params_;
+  Rng rng_;
+  EventClock clock_;
+  std::uint64_t latency_ticks_;
+  Vec3 handover_ = Vec3::Zero();
+  std::vector<Vec3> birds_;
+  std::vector<double> bird_heading_;
+  double last_scan_s_ = 0.0;
+  bool scanned_ = false;
+  std::deque<std::pair<std::uint64_t, estimation::CueScan>> queue_;  // (delivery tick, scan)
+};
+
+/// The track manager's parameters of a flight with the cue: its site and hand-over point.
+estimation::CueTrackerParams cueTrackerParams(const CueParams& params, const Vec3& handover);
+
 /// A camera frame: what the detector saw (with decoys, the candidate the
 /// association took) and the frame as measured (noised, maybe dropped).
 struct CameraFrame {
