@@ -130,7 +130,9 @@ if(RMPCATCH_WITH_MUJOCO)
   # `rmpcatch` runs from anywhere with no data files next to it.
   file(GLOB _models CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.xml)
   file(GLOB _configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/*.yaml)
-  rmpcatch_embed(rmpcatch_resources ${_models} ${_configs})
+  # The HTML report's CSS and JS (assets/report/, inlined into its pages).
+  file(GLOB _report_assets CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/report/*)
+  rmpcatch_embed(rmpcatch_resources ${_models} ${_configs} ${_report_assets})
 
   rmpcatch_layer(sim rmpcatch_common mujoco::mujoco)
   target_link_libraries(rmpcatch_sim PUBLIC rmpcatch_resources)
@@ -223,6 +225,12 @@ if(RMPCATCH_BUILD_TESTS)
                        -P ${PROJECT_SOURCE_DIR}/cmake/test_python_install.cmake)
       set_tests_properties(python_install PROPERTIES LABELS python ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
     endif()
+    # The HTML report in headless Chromium (tests/browser/; skipped, exit 77,
+    # only when chromium is not installed: scripts/setup.sh installs it).
+    add_test(NAME browser_report
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/test_report_browser.py
+                     $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(browser_report PROPERTIES LABELS browser TIMEOUT 300 SKIP_RETURN_CODE 77)
     if(TARGET test_app)
       add_dependencies(test_app rmpcatch)
       target_compile_definitions(test_app PRIVATE RMPCATCH_EXE="$<TARGET_FILE:rmpcatch>")

@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "rmpcatch/experiments/campaign.hpp"
 #include "rmpcatch/experiments/campaign_results.hpp"
+#include "rmpcatch/experiments/html_report.hpp"
 #include "rmpcatch/experiments/output.hpp"
 
 namespace fs = std::filesystem;
@@ -32,6 +33,7 @@ struct CampaignArgs {
   std::vector<std::string> sets;
   bool quiet = false;
   bool no_plots = false;
+  bool no_html = false;
 };
 
 struct MergeArgs {
@@ -39,6 +41,7 @@ struct MergeArgs {
   std::vector<std::string> dirs;
   bool quiet = false;
   bool no_plots = false;
+  bool no_html = false;
   bool allow_missing = false;
 };
 
@@ -46,6 +49,7 @@ struct ReportArgs {
   std::vector<std::string> dirs;
   std::string out;
   std::string notes;
+  std::string html;
 };
 
 std::atomic<bool> g_cancel{false};
@@ -78,6 +82,7 @@ int campaignCommand(const CampaignArgs& a) {
   o.shard = shard;
   o.quiet = a.quiet;
   o.plots = !a.no_plots;
+  o.html = !a.no_html;
   // As the records keep it: paths inside the repository relative to it.
   std::string cmd = "rmpcatch campaign " + word(recordedPath(a.file));
   if (!a.out.empty()) cmd += " --out " + word(recordedPath(a.out));
@@ -94,6 +99,7 @@ int campaignCommand(const CampaignArgs& a) {
   const CampaignRunResult r = runCampaign(camp, o);
   for (int s : kCancelSignals) ::signal(s, SIG_DFL);
   if (!r.plots_warning.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", r.plots_warning.c_str());
+  if (!r.html_warning.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", r.html_warning.c_str());
   const auto& p = r.progress;
   if (!a.quiet) {
     const std::string retried =
@@ -122,6 +128,10 @@ int mergeCommand(const MergeArgs& a) {
     const std::string w = runPlotsScript(a.out, a.quiet);
     if (!w.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", w.c_str());
   }
+  if (!a.no_html) {
+    const std::string w = writeCampaignHtml(a.out);
+    if (!w.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", w.c_str());
+  }
   if (!a.quiet) std::printf("merged %zu flights from %zu folders into %s\n", rep.rows, a.dirs.size(), a.out.c_str());
   auto listed = [](const std::vector<std::string>& v) {
     std::string list;
@@ -142,6 +152,13 @@ int mergeCommand(const MergeArgs& a) {
 }
 
 int reportCommand(const ReportArgs& a) {
+  if (!a.html.empty()) {
+    const HtmlReport r = writeHtmlReport(a.dirs, a.html);
+    if (!r.warning.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", r.warning.c_str());
+    std::printf("%s/index.html: %zu campaigns, %zu flights in the tables, %zu flight pages, %zu with a 3D replay\n",
+                a.html.c_str(), r.campaigns, r.flight_rows, r.flight_pages, r.replays);
+    if (a.out.empty()) return 0;  // the markdown page only when asked for with --out
+  }
   std::string cmd = "rmpcatch report";
   for (const auto& d : a.dirs) cmd += " " + word(recordedPath(d));
   if (!a.out.empty()) cmd += " --out " + word(recordedPath(a.out));
@@ -176,6 +193,7 @@ std::vector<Command> addCampaignCommands(CLI::App& app) {
       ->type_name("KEY=VALUE");
   c->add_flag("-q,--quiet", ca->quiet, "No progress and no final line");
   c->add_flag("--no-plots", ca->no_plots, "Do not run scripts/plots.py at the end");
+  c->add_flag("--no-html", ca->no_html, "Do not write the HTML report (DIR/report/index.html) at the end");
   cmds.push_back({c, [ca] { return campaignCommand(*ca); }});
 
   auto ma = std::make_shared<MergeArgs>();
@@ -184,6 +202,7 @@ std::vector<Command> addCampaignCommands(CLI::App& app) {
   m->add_option("dirs", ma->dirs, "Shard results folders")->required()->check(CLI::ExistingDirectory);
   m->add_flag("-q,--quiet", ma->quiet, "Print only problems");
   m->add_flag("--no-plots", ma->no_plots, "Do not run scripts/plots.py");
+  m->add_flag("--no-html", ma->no_html, "Do not write the HTML report (OUT/report/index.html)");
   m->add_flag("--allow-missing", ma->allow_missing, "Exit 0 even when flights are missing or ended in error");
   cmds.push_back({m, [ma] { return mergeCommand(*ma); }});
 
@@ -192,6 +211,10 @@ std::vector<Command> addCampaignCommands(CLI::App& app) {
   r->add_option("dirs", ra->dirs, "Campaign results folders")->required()->check(CLI::ExistingDirectory);
   r->add_option("--out", ra->out, "Markdown file to write (e.g. docs/RESULTS.md); default stdout");
   r->add_option("--notes", ra->notes, "Markdown appended verbatim (the discussion)")->check(CLI::ExistingFile);
+  r->add_option("--html", ra->html,
+                "Write the HTML report (static site: overview, flight table, flight pages, 3D replay) into this folder; "
+                "DIRs may be campaign folders or rmpcatch run folders")
+      ->type_name("SITE");
   cmds.push_back({r, [ra] { return reportCommand(*ra); }});
   return cmds;
 }

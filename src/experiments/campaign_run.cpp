@@ -26,6 +26,7 @@
 
 #include "rmpcatch/experiments/campaign.hpp"
 #include "rmpcatch/experiments/campaign_results.hpp"
+#include "rmpcatch/experiments/html_report.hpp"
 #include "rmpcatch/experiments/output.hpp"
 
 namespace fs = std::filesystem;
@@ -600,7 +601,18 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
   const bool complete = prog.done == prog.total;
   result.cancelled = !complete && opt.cancel && opt.cancel->load();
   if (opt.plots && opt.shard.whole() && complete) result.plots_warning = runPlotsScript(opt.out_dir, opt.quiet);
+  if (opt.html && opt.shard.whole() && complete) result.html_warning = writeCampaignHtml(opt.out_dir);
   return result;
+}
+
+std::string writeCampaignHtml(const std::string& dir) {
+  try {
+    const HtmlReport r = writeHtmlReport({dir}, defaultHtmlDir(dir));
+    return r.warning.empty() ? "" : "html: " + r.warning;
+  } catch (const std::exception& e) {
+    return std::string("html: ") + e.what() + "; results are complete (re-run: rmpcatch report " + dir + " --html " +
+           defaultHtmlDir(dir) + ")";
+  }
 }
 
 std::string runPlotsScript(const std::string& dir, bool quiet) {

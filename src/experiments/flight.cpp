@@ -160,6 +160,7 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
   nlohmann::json modes = nlohmann::json::object();
   for (std::size_t i = 0; i < m.mode_names.size(); ++i) modes[m.mode_names[i]] = m.time_in_mode_s[i];
   j["time_in_mode_s"] = modes;
+  j["modes"] = m.mode_names;  // in the pilot's order: log.csv's `mode` is an index into it
   j["tracking"] = {{"plan_error_0p5s_m", num(m.plan_error_0p5s_m)},
                    {"plan_error_1s_m", num(m.plan_error_1s_m)},
                    {"tracking_rms_vs_active_plan_m", num(m.tracking_rms_vs_active_plan_m)},

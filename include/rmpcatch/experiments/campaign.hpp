@@ -133,6 +133,7 @@ struct CampaignRunOptions {
   Shard shard;
   bool quiet = false;
   bool plots = true;            ///< run scripts/plots.py at the end (skipped for a shard)
+  bool html = true;             ///< write the HTML report into out_dir/report at the end (skipped for a shard)
   std::string command;          ///< the command line, for campaign.json / summary.md
   /// Called from the main thread about every `progress_period_s`, and once at the end.
   std::function<void(const CampaignProgress&, bool final)> on_progress;
@@ -150,6 +151,7 @@ struct CampaignRunResult {
   std::string first_error;      ///< "cell#index: message" of the first flight that ended in error
   std::size_t retried = 0;      ///< error rows of earlier runs dropped by --resume to be flown again
   std::string plots_warning;    ///< why plots were not made ("" = made or not asked)
+  std::string html_warning;     ///< why the HTML report was not (fully) written ("" = written or not asked)
   bool cancelled = false;       ///< stopped by options.cancel before every flight was flown
 };
 
@@ -162,6 +164,10 @@ struct CampaignRunResult {
 /// call it before the process has threads or a GL context. Throws ConfigError
 /// / runtime_error.
 CampaignRunResult runCampaign(const Campaign& campaign, const CampaignRunOptions& options);
+
+/// Writes DIR/report (the HTML report, experiments/html_report.hpp); returns ""
+/// or why it was not written (the results stay complete either way).
+std::string writeCampaignHtml(const std::string& dir);
 
 /// Runs scripts/plots.py on a results folder; returns "" or why no plots were made.
 std::string runPlotsScript(const std::string& dir, bool quiet);

@@ -1,0 +1,245 @@
+// A flight's page: flight.html#<id>[@t] loads data/flights/<id>.js on demand
+// (a <script>, which works from file://). A campaign flight has its 10 Hz
+// series; a `rmpcatch run` folder its log.csv: then a 3D replay (three.js) and
+// time plots with a cursor that follows the replay. "@t" starts paused at t s.
+(function () {
+  var h = RMP.h, fmt = RMP.fmt, app = document.getElementById('app');
+  var hash = decodeURIComponent(location.hash.slice(1)), at = hash.indexOf('@');
+  var id = at >= 0 ? hash.slice(0, at) : hash, startT = at >= 0 ? parseFloat(hash.slice(at + 1)) : null;
+  if (!/^[A-Za-z0-9._+\/-]+$/.test(id) || id.indexOf('..') >= 0) { app.textContent = 'flight.html#<flight id>: no flight named'; document.body.setAttribute('data-ready', '1'); return; }
+  var s = document.createElement('script');
+  s.src = 'data/flights/' + id + '.js';
+  s.onload = function () { render(window.RMP_FLIGHT); document.body.setAttribute('data-ready', '1'); };
+  s.onerror = function () { window.onerror('no data for flight ' + id + ' (data/flights/' + id + '.js)', 'flight.js', 0); app.textContent = ''; document.body.setAttribute('data-ready', '1'); };
+  document.head.appendChild(s);
+
+  var cursors = [];
+  function plot(parent, title, t, series, o) {
+    var f = RMP.lines(parent, series.map(function (x) { return {name: x[0], x: t, y: x[1], color: x[2]}; }), Object.assign({title: title, xlabel: 't [s]', width: 460, height: 170}, o || {}));
+    var c = RMP.el('line', {x1: 0, x2: 0, y1: 8, y2: f.H - 30, stroke: '#000', 'stroke-dasharray': '3 2', visibility: 'hidden'}, f.svg);
+    cursors.push({f: f, line: c});
+    return f;
+  }
+  function moveCursors(t) {
+    cursors.forEach(function (c) { var x = c.f.x(t); c.line.setAttribute('x1', x); c.line.setAttribute('x2', x); c.line.setAttribute('visibility', 'visible'); });
+  }
+  function kv(parent, pairs) {
+    var t = h('table');
+    pairs.forEach(function (p) { var tr = h('tr'); tr.appendChild(h('th', {class: 'l'}, p[0])); tr.appendChild(h('td', {class: 'l'}, fmt(p[1]))); t.appendChild(tr); });
+    parent.appendChild(t);
+  }
+  // A categorical mode as a step line of its index, names in the title.
+  function modeSeries(modes, names) {
+    var idx = {}, list = names ? names.slice() : [];
+    list.forEach(function (n, i) { idx[n] = i; });
+    var y = modes.map(function (m) {
+      var k = typeof m === 'number' && names ? names[m] : String(m);
+      if (idx[k] === undefined) { idx[k] = list.length; list.push(k); }
+      return idx[k];
+    });
+    return {y: y, names: list};
+  }
+
+  function render(F) {
+    app.textContent = '';
+    app.appendChild(h('p', null)).appendChild(h('a', {href: 'index.html'}, '← report'));
+    if (F.kind === 'series') return renderSeries(F);
+    return renderLog(F);
+  }
+
+  function renderSeries(F) {
+    app.appendChild(h('h1', null, F.campaign + ': ' + F.cell + ' #' + F.index + ' — ' + F.outcome));
+    var pairs = F.columns.map(function (k, i) { return [k, F.row[i]]; });
+    var side = h('div', {class: 'side'}); app.appendChild(side);
+    var left = h('div'); side.appendChild(left); kv(left, pairs);
+    var seedAt = F.columns.indexOf('seed');
+    left.appendChild(h('p', {class: 'muted'}, 'A campaign keeps the 10 Hz series of a flight, not its log: for the 3D replay fly it alone, from the cell\'s scenario ' +
+      (F.scenario_file || '(embedded defaults)') + ' with the campaign\'s set: block, ' + F.key_columns.map(function (k, i) { return '--set ' + k + '=' + F.key_values[i]; }).join(' ') +
+      ' --seed ' + (seedAt >= 0 ? F.row[seedAt] : '?') + '.'));
+    var S = F.series, plots = h('div', {class: 'plots'}); side.appendChild(plots);
+    var t = S.t_s;
+    plot(plots, 'distance to the target [m]', t, [['distance', S.distance_m], ['horizontal', S.horizontal_error_m]]);
+    plot(plots, 'pixel error |u, v| [px]', t, [['pixel error', S.pixel_error_px]]);
+    plot(plots, 'altitude above terrain [m]', t, [['carrier', S.altitude_m], ['target', S.target_clearance_m]]);
+    var m = modeSeries(S.mode, null);
+    plot(plots, 'mode: ' + m.names.map(function (n, i) { return i + ' ' + n; }).join(', '), t, [['mode', m.y]], {ymin: -0.5, ymax: m.names.length - 0.5});
+  }
+
+  function col(L, k) { return L[k] || null; }
+
+  function renderLog(F) {
+    var S = F.summary, L = F.log;
+    app.appendChild(h('h1', null, (S.scenario || 'flight') + ' (seed ' + S.seed + ', pilot ' + S.pilot + ') — ' + S.outcome + ' after ' + fmt(S.sim_time_s) + ' s'));
+    app.appendChild(h('p', {class: 'muted'}, F.dir));
+    if (!L) { kv(app, [['outcome', S.outcome], ['sim_time_s', S.sim_time_s]]); app.appendChild(h('p', null, 'This folder has no log.csv (flown with --no-log): no replay.')); return; }
+    var t = L.t_s, n = t.length;
+    var cfg = S.config || {}, modes = S.modes || null;
+    var side = h('div', {class: 'side'}); app.appendChild(side);
+    var left = h('div'); side.appendChild(left);
+    var view = h('div', {id: 'view3d'}); left.appendChild(view);
+    var ctl = h('div', {class: 'controls'}); left.appendChild(ctl);
+    var play = h('button', {id: 'play'}, 'pause');
+    var scrub = h('input', {id: 'scrub', type: 'range', min: 0, max: n - 1, step: 1, value: 0});
+    var speed = h('select', {id: 'speed'}); [0.25, 0.5, 1, 2, 4].forEach(function (v) { var o = h('option', {value: v}, v + 'x'); if (v === 1) o.selected = true; speed.appendChild(o); });
+    var camSel = h('select', {id: 'camera'}); [['follow', 'follow the carrier'], ['orbit', 'orbit (drag, wheel)']].forEach(function (o) { camSel.appendChild(h('option', {value: o[0]}, o[1])); });
+    var clock = h('span', {id: 'clock'});
+    [play, scrub, speed, camSel, clock].forEach(function (x) { ctl.appendChild(x); });
+    var info = h('div', {class: 'muted', id: 'frame-info'}); left.appendChild(info);
+    var facts = [['outcome', S.outcome], ['time to catch [s]', S.time_to_catch_s], ['detector', S.detector]];
+    if (S.capture) facts.push(['capture relative speed [m/s]', S.capture.relative_speed_mps], ['capture horizontal miss [m]', S.capture.horizontal_miss_m]);
+    if (S.feasibility) facts.push(['feasible (bound)', S.feasibility.feasible], ['earliest feasible [s]', S.feasibility.earliest_feasible_s]);
+    facts.push(['mean distance [m]', S.mean_distance_m], ['min ground clearance [m]', S.min_ground_clearance_m]);
+    kv(left, facts);
+
+    // Derived series.
+    function norm3(a, b, c, i) { return a && a[i] !== null ? Math.sqrt(a[i] * a[i] + b[i] * b[i] + c[i] * c[i]) : null; }
+    var cs = t.map(function (_, i) { return norm3(L.vx_mps, L.vy_mps, L.vz_mps, i); });
+    var tvx = [], tvy = [], tvz = [];
+    for (var i = 0; i < n; i++) {
+      var a = Math.max(0, i - 1), b = Math.min(n - 1, i + 1), dt = t[b] - t[a];
+      tvx.push(dt > 0 ? (L.target_x_m[b] - L.target_x_m[a]) / dt : 0);
+      tvy.push(dt > 0 ? (L.target_y_m[b] - L.target_y_m[a]) / dt : 0);
+      tvz.push(dt > 0 ? (L.target_z_m[b] - L.target_z_m[a]) / dt : 0);
+    }
+    var ts = t.map(function (_, i) { return Math.sqrt(tvx[i] * tvx[i] + tvy[i] * tvy[i] + tvz[i] * tvz[i]); });
+    var rs = L.vx_mps ? t.map(function (_, i) { var x = tvx[i] - L.vx_mps[i], y = tvy[i] - L.vy_mps[i], z = tvz[i] - L.vz_mps[i]; return Math.sqrt(x * x + y * y + z * z); }) : null;
+    var pix = L.det_u_px ? t.map(function (_, i) { return L.det_valid[i] ? Math.hypot(L.det_u_px[i], L.det_v_px[i]) : null; }) : null;
+    var plots = h('div', {class: 'plots'}); side.appendChild(plots);
+    plot(plots, 'distance to the target [m]', t, [['distance', L.distance_m]]);
+    var sp = [['carrier', cs], ['target', ts]]; if (rs) sp.push(['relative', rs]);
+    plot(plots, 'speeds [m/s] (target: differenced positions)', t, sp);
+    var m = modeSeries(L.mode, modes);
+    plot(plots, 'mode: ' + m.names.map(function (x, i) { return i + ' ' + x; }).join(', '), t, [['mode', m.y]], {ymin: -0.5, ymax: m.names.length - 0.5});
+    if (pix) plot(plots, 'pixel error of valid detections |u, v| [px]', t, [['pixel error', pix]]);
+    if (L.tilt_deg) {
+      var maxTilt = cfg.controller && cfg.controller.thrust ? cfg.controller.thrust.max_tilt_deg : null;
+      var ser = [['tilt', L.tilt_deg]]; if (maxTilt) ser.push(['tilt limit', t.map(function () { return maxTilt; }), '#999']);
+      plot(plots, 'tilt [deg]', t, ser, {ymin: 0});
+    }
+    if (L.thrust0_n) {
+      var tot = t.map(function (_, i) { var s = 0; for (var r = 0; r < 6; r++) { var v = L['thrust' + r + '_n']; if (v && v[i] !== null) s += v[i]; } return s; });
+      plot(plots, 'total rotor thrust [N]', t, [['thrust', tot]], {ymin: 0});
+    }
+    replay(view, F, {t: t, n: n, play: play, scrub: scrub, speed: speed, camSel: camSel, clock: clock, info: info, names: m.names, modeIdx: m.y});
+  }
+
+  function replay(view, F, U) {
+    var L = F.log, S = F.summary, t = U.t, n = U.n;
+    var T3 = window.THREE;
+    var renderer = null, scene, camera, controls, carrier, target, trailC, trailT, estimate = null;
+    var cfg = S.config || {};
+    var ringR = F.net_radius_m;  // the model's net_rim geoms (experiments::kNetRadiusM)
+    if (!T3) {
+      view.appendChild(h('p', {class: 'bad'}, 'three.js was not found when the report was written (Debian libjs-three: scripts/setup.sh): no 3D view; the plots still follow the scrub bar.'));
+    } else {
+      renderer = new T3.WebGLRenderer({antialias: true, preserveDrawingBuffer: true});
+      renderer.setSize(640, 480);
+      renderer.setClearColor(0xcfe3f5);
+      view.appendChild(renderer.domElement);
+      var rc = renderer.domElement.getBoundingClientRect();  // where the 3D view is (the browser test crops its screenshot)
+      document.body.setAttribute('data-canvas-rect', [rc.left, rc.top, rc.width, rc.height].map(Math.round).join(','));
+      scene = new T3.Scene();
+      camera = new T3.PerspectiveCamera(50, 640 / 480, 0.05, 2000);
+      camera.up.set(0, 0, 1);
+      scene.add(new T3.HemisphereLight(0xffffff, 0x667755, 0.9));
+      var sun = new T3.DirectionalLight(0xffffff, 0.6); sun.position.set(20, -30, 50); scene.add(sun);
+      // Ground (z = 0) with a 1 m grid around the flight.
+      var xs = L.x_m.concat(L.target_x_m), ys = L.y_m.concat(L.target_y_m);
+      var cx = (Math.min.apply(null, xs) + Math.max.apply(null, xs)) / 2, cy = (Math.min.apply(null, ys) + Math.max.apply(null, ys)) / 2;
+      var span = Math.max(20, Math.ceil(Math.max(Math.max.apply(null, xs) - Math.min.apply(null, xs), Math.max.apply(null, ys) - Math.min.apply(null, ys)) / 10) * 10 + 20);
+      var ground = new T3.Mesh(new T3.PlaneGeometry(span * 3, span * 3), new T3.MeshLambertMaterial({color: 0x9db58a}));
+      ground.position.set(cx, cy, 0); scene.add(ground);
+      var grid = new T3.GridHelper(span, span, 0x556644, 0x7f9470); grid.rotation.x = Math.PI / 2; grid.position.set(Math.round(cx), Math.round(cy), 0.01); scene.add(grid);
+      // Carrier: hexagonal body, six arms with rotors, the net ring (radius from the configuration) and the up camera.
+      carrier = new T3.Group();
+      var body = new T3.Mesh(new T3.CylinderGeometry(0.12, 0.12, 0.06, 6), new T3.MeshLambertMaterial({color: 0x333333}));
+      body.rotation.x = Math.PI / 2; carrier.add(body);
+      for (var r = 0; r < 6; r++) {
+        var ang = r * Math.PI / 3;
+        var arm = new T3.Mesh(new T3.BoxGeometry(0.22, 0.02, 0.02), new T3.MeshLambertMaterial({color: r < 2 ? 0xd62728 : 0x555555}));
+        arm.position.set(0.15 * Math.cos(ang), 0.15 * Math.sin(ang), 0); arm.rotation.z = ang; carrier.add(arm);
+        var rotor = new T3.Mesh(new T3.CylinderGeometry(0.1, 0.1, 0.005, 16), new T3.MeshLambertMaterial({color: 0x888888, transparent: true, opacity: 0.6}));
+        rotor.rotation.x = Math.PI / 2; rotor.position.set(0.26 * Math.cos(ang), 0.26 * Math.sin(ang), 0.03); carrier.add(rotor);
+      }
+      var ring = new T3.Mesh(new T3.TorusGeometry(ringR, 0.012, 8, 48), new T3.MeshLambertMaterial({color: 0xff8800}));
+      ring.position.z = 0.12; carrier.add(ring);
+      var net = new T3.Mesh(new T3.CircleGeometry(ringR, 32), new T3.MeshBasicMaterial({color: 0xffaa44, transparent: true, opacity: 0.25, side: T3.DoubleSide}));
+      net.position.z = 0.12; carrier.add(net);
+      var cam = new T3.Mesh(new T3.ConeGeometry(0.04, 0.08, 12), new T3.MeshLambertMaterial({color: 0x1f77b4}));
+      cam.rotation.x = Math.PI / 2; cam.position.z = 0.06; carrier.add(cam);
+      scene.add(carrier);
+      // Target: a small quadcopter-sized box with a red marker (the log has its position, not its attitude).
+      target = new T3.Group();
+      target.add(new T3.Mesh(new T3.BoxGeometry(0.3, 0.3, 0.08), new T3.MeshLambertMaterial({color: 0xc00000})));
+      target.add(new T3.Mesh(new T3.SphereGeometry(0.08, 12, 8), new T3.MeshLambertMaterial({color: 0xff4444})));
+      scene.add(target);
+      if (L.est_x_m) {
+        estimate = new T3.Mesh(new T3.SphereGeometry(0.15, 12, 8), new T3.MeshBasicMaterial({color: 0x2ca02c, wireframe: true}));
+        scene.add(estimate);
+      }
+      function trail(xa, ya, za, color) {
+        var pos = new Float32Array(n * 3);
+        for (var i = 0; i < n; i++) { pos[3 * i] = xa[i]; pos[3 * i + 1] = ya[i]; pos[3 * i + 2] = za[i]; }
+        var g = new T3.BufferGeometry(); g.setAttribute('position', new T3.BufferAttribute(pos, 3));
+        var l = new T3.Line(g, new T3.LineBasicMaterial({color: color})); scene.add(l); return g;
+      }
+      trailC = trail(L.x_m, L.y_m, L.z_m, 0x1f4e79);
+      trailT = trail(L.target_x_m, L.target_y_m, L.target_z_m, 0xc00000);
+      controls = new T3.OrbitControls(camera, renderer.domElement);
+      camera.position.set(L.x_m[0] - 4, L.y_m[0] - 5, L.z_m[0] + 2.5);
+      controls.target.set(L.x_m[0], L.y_m[0], L.z_m[0]);
+      controls.update();
+    }
+    var shown = false, k = 0, playing = startT === null, time = t[0], last = null;
+    function index(tt) { var lo = 0, hi = n - 1; while (lo < hi) { var mid = (lo + hi + 1) >> 1; if (t[mid] <= tt) lo = mid; else hi = mid - 1; } return lo; }
+    function show(i) {
+      k = i; U.scrub.value = i;
+      U.clock.textContent = ' t = ' + t[i].toFixed(2) + ' / ' + t[n - 1].toFixed(2) + ' s';
+      U.info.textContent = 'mode ' + U.names[U.modeIdx[i]] + ', distance ' + fmt(L.distance_m[i]) + ' m, carrier (' + fmt(L.x_m[i]) + ', ' + fmt(L.y_m[i]) + ', ' + fmt(L.z_m[i]) + ') m';
+      document.body.setAttribute('data-frame', i);
+      moveCursors(t[i]);
+      if (!renderer) return;
+      var prev = shown ? new T3.Vector3().copy(carrier.position) : null;
+      shown = true;
+      carrier.position.set(L.x_m[i], L.y_m[i], L.z_m[i]);
+      carrier.quaternion.set(L.qx[i], L.qy[i], L.qz[i], L.qw[i]).normalize();
+      target.position.set(L.target_x_m[i], L.target_y_m[i], L.target_z_m[i]);
+      if (estimate) { var ok = L.est_x_m[i] !== null; estimate.visible = ok; if (ok) estimate.position.set(L.est_x_m[i], L.est_y_m[i], L.est_z_m[i]); }
+      trailC.setDrawRange(0, i + 1); trailT.setDrawRange(0, i + 1);
+      if (U.camSel.value === 'follow') {
+        // Behind and above the carrier, looking at the pair; closer as they close.
+        var mid = new T3.Vector3().addVectors(carrier.position, target.position).multiplyScalar(0.5);
+        var d = Math.max(2.5, Math.min(25, 1.6 * L.distance_m[i] + 2));
+        var vx = L.vx_mps ? L.vx_mps[i] : 0, vy = L.vy_mps ? L.vy_mps[i] : 0, vn = Math.hypot(vx, vy);
+        var bx = vn > 0.3 ? -vx / vn : -1, by = vn > 0.3 ? -vy / vn : 0;
+        camera.position.set(carrier.position.x + bx * d, carrier.position.y + by * d, carrier.position.z + 0.25 * d);
+        controls.target.copy(mid);
+      } else {
+        // Orbit: the view moves with the carrier, the user's angle and zoom stay.
+        if (prev) {
+          var delta = new T3.Vector3().subVectors(carrier.position, prev);
+          camera.position.add(delta); controls.target.add(delta);
+        }
+      }
+      controls.update();
+      renderer.render(scene, camera);
+    }
+    function setPlaying(p) { playing = p; U.play.textContent = p ? 'pause' : 'play'; last = null; }
+    U.play.addEventListener('click', function () { if (!playing && k >= n - 1) { time = t[0]; } setPlaying(!playing); });
+    U.scrub.addEventListener('input', function () { setPlaying(false); time = t[+U.scrub.value]; show(+U.scrub.value); });
+    U.camSel.addEventListener('change', function () { show(k); });
+    if (controls) controls.addEventListener('change', function () { if (!playing) renderer.render(scene, camera); });
+    function tick(now) {
+      if (playing) {
+        if (last !== null) time += (now - last) / 1000 * parseFloat(U.speed.value);
+        last = now;
+        if (time >= t[n - 1]) { time = t[n - 1]; setPlaying(false); }
+        var i = index(time); if (i !== k || !renderer) show(i);
+      }
+      requestAnimationFrame(tick);
+    }
+    if (startT !== null) { time = startT; setPlaying(false); }
+    show(index(time));
+    requestAnimationFrame(tick);
+  }
+})();

@@ -1,0 +1,186 @@
+// The report's index: one section per campaign folder (overview, plots, flight
+// table) and a table of single flights (rmpcatch run folders).
+(function () {
+  var D = window.RMP_INDEX, h = RMP.h, fmt = RMP.fmt, pct = RMP.pct;
+  var app = document.getElementById('app');
+  app.textContent = '';
+  app.appendChild(h('h1', null, 'rmpcatch report'));
+  app.appendChild(h('p', {class: 'muted'}, 'Generated ' + D.generated_utc + ' by rmpcatch report --html. Success rates are k/n with 95 % Wilson intervals; flights that ended in error are left out of n (docs/CAMPAIGNS.md).'));
+
+  function ciBar(lo, hi, rate) {
+    var svg = RMP.el('svg', {width: 120, height: 12});
+    RMP.el('rect', {x: 0, y: 3, width: 120, height: 6, fill: '#eee'}, svg);
+    RMP.el('rect', {x: 120 * lo, y: 3, width: Math.max(1, 120 * (hi - lo)), height: 6, fill: '#9cc3e6'}, svg);
+    RMP.el('rect', {x: 120 * rate - 1, y: 0, width: 2, height: 12, fill: '#1f4e79'}, svg);
+    return svg;
+  }
+  function td(text, cls) { return h('td', cls ? {class: cls} : null, text); }
+  function ofFeasible(x) {
+    return x.feasible === undefined ? '–' : x.k_feasible + '/' + x.feasible + (x.feasible ? ' [' + pct(x.lo_feasible) + ', ' + pct(x.hi_feasible) + ']' : '');
+  }
+  function outcomesText(o) { return Object.keys(o).map(function (k) { return k + ' ' + o[k]; }).join(', '); }
+
+  // A table whose headers sort it (click again: reverse).
+  function sortable(table, rows, render) {
+    var state = {col: -1, dir: 1};
+    table.querySelectorAll('th').forEach(function (th, i) {
+      th.addEventListener('click', function () {
+        state.dir = state.col === i ? -state.dir : 1; state.col = i;
+        rows.sort(function (a, b) {
+          var x = a.sort[i], y = b.sort[i];
+          var nx = x === null || x === undefined || x === '', ny = y === null || y === undefined || y === '';
+          if (nx || ny) return nx === ny ? 0 : (nx ? 1 : -1);
+          return (x < y ? -1 : x > y ? 1 : 0) * state.dir;
+        });
+        render();
+      });
+    });
+  }
+
+  D.campaigns.forEach(function (c, ci) {
+    var sec = h('section', {id: 'campaign-' + ci, class: 'campaign'});
+    app.appendChild(sec);
+    sec.appendChild(h('h2', null, 'Campaign ' + c.name));
+    if (c.description) sec.appendChild(h('p', null, c.description));
+    var recorded = c.rows.length;
+    sec.appendChild(h('p', {class: 'muted'}, c.dir + ': ' + recorded + ' of ' + c.expected_flights + ' flights recorded' +
+      (c.truncated_results ? '; results.csv ends in a truncated line (dropped)' : '') + '. ' +
+      c.runs.map(function (r) { return r.command + ' (commit ' + r.commit + ', ' + r.started_utc + ')'; }).join('; ')));
+
+    // Pilots.
+    sec.appendChild(h('h3', null, 'Per pilot (all cells)'));
+    var pt = h('table', {class: 'pilots'});
+    pt.innerHTML = '<tr><th class="l">pilot</th><th>n</th><th>successes</th><th>rate</th><th>95 % CI</th><th class="l"></th><th>of feasible</th><th class="l">outcomes</th></tr>';
+    c.pilots.forEach(function (p) {
+      var tr = h('tr');
+      var rate = p.n ? p.k / p.n : 0;
+      [td(p.name, 'l'), td(p.n), td(p.k), td(p.n ? pct(rate) : '–'), td('[' + pct(p.lo) + ', ' + pct(p.hi) + ']')].forEach(function (x) { tr.appendChild(x); });
+      var b = td('', 'l'); b.appendChild(ciBar(p.lo, p.hi, rate)); tr.appendChild(b);
+      tr.appendChild(td(ofFeasible(p))); tr.appendChild(td(outcomesText(p.outcomes) + (p.errors ? ' (errors left out of n)' : ''), 'l'));
+      pt.appendChild(tr);
+    });
+    sec.appendChild(pt);
+
+    var plots = h('div', {class: 'plots'});
+    sec.appendChild(plots);
+    // Success against target speed, one panel per path, one line per pilot.
+    var paths = [];
+    c.speed_curves.forEach(function (s) { if (paths.indexOf(s.path) < 0) paths.push(s.path); });
+    paths.forEach(function (path) {
+      var series = c.speed_curves.filter(function (s) { return s.path === path; }).map(function (s) {
+        return {name: s.pilot, points: s.points.map(function (p) { return {x: p.speed, k: p.k, n: p.n, lo: p.lo, hi: p.hi, rate: p.n ? p.k / p.n : 0}; })};
+      });
+      var xs = []; series.forEach(function (s) { s.points.forEach(function (p) { xs.push(p.x); }); });
+      var f = RMP.ciPoints(plots, series, {title: 'success against target speed' + (path ? ' (' + path + ')' : ''), xlabel: 'target speed [m/s]', ylabel: 'success rate',
+        xmin: Math.min.apply(null, xs) - 0.3, xmax: Math.max.apply(null, xs) + 0.3, connect: true});
+      f.box.classList.add('speed-curve');
+    });
+    // Outcomes per pilot.
+    var okeys = [];
+    c.pilots.forEach(function (p) { Object.keys(p.outcomes).forEach(function (k) { if (okeys.indexOf(k) < 0) okeys.push(k); }); });
+    RMP.stacked(plots, c.pilots.map(function (p) { return {name: p.name, parts: p.outcomes}; }), okeys, {title: 'outcomes per pilot'});
+    // Capture speed and miss distributions.
+    var col = {}; c.columns.forEach(function (k, i) { col[k] = i; });
+    function valuesOf(pilot, key) {
+      if (col[key] === undefined) return [];
+      return c.rows.filter(function (r) { return r[col.pilot] === pilot && r[col.outcome] === 'caught'; }).map(function (r) { return r[col[key]]; });
+    }
+    var names = c.pilots.map(function (p) { return p.name; });
+    RMP.histograms(plots, names.map(function (n) { return {name: n, values: valuesOf(n, 'capture_relative_speed_mps')}; }),
+      {title: 'capture relative speed (caught flights)', xlabel: 'm/s', xmin: 0});
+    RMP.histograms(plots, names.map(function (n) { return {name: n, values: valuesOf(n, 'capture_horizontal_miss_m')}; }),
+      {title: 'capture horizontal miss (caught flights; net radius ' + c.net_radius_m + ' m)', xlabel: 'm', xmin: 0});
+
+    // Cells.
+    sec.appendChild(h('h3', null, 'Per cell (click a header to sort; the worst cells first with "rate")'));
+    var ct = h('table', {class: 'cells'});
+    var hdr = ['cell', 'pilot'].concat(c.key_columns).concat(['criterion', 'n', 'successes', 'rate', '95 % CI', '', 'of feasible', 'capture speed median', 'outcomes', 'thesis']);
+    var head = h('tr'); hdr.forEach(function (x, i) { head.appendChild(h('th', i < 2 ? {class: 'l'} : null, x)); });
+    var cellRows = c.cells.map(function (x) {
+      var rate = x.n ? x.k / x.n : null;
+      return {x: x, rate: rate, sort: [x.name, x.pilot].concat(x.key_values).concat([x.success, x.n, x.k, rate, x.lo, rate, x.feasible ? x.k_feasible / x.feasible : null, x.median_capture_speed_mps, outcomesText(x.outcomes), x.thesis || ''])};
+    });
+    var ctb = h('tbody');
+    function renderCells() {
+      ctb.textContent = '';
+      cellRows.forEach(function (r) {
+        var x = r.x, tr = h('tr');
+        var a = h('a', {href: '#flights-' + ci}, x.name);
+        a.addEventListener('click', function () { var f = document.getElementById('filter-' + ci); f.value = '^' + x.name + '$'; f.dispatchEvent(new Event('input')); });
+        var tn = td('', 'l'); tn.appendChild(a); tr.appendChild(tn); tr.appendChild(td(x.pilot, 'l'));
+        x.key_values.forEach(function (v) { tr.appendChild(td(v)); });
+        [x.success, x.n, x.k, r.rate === null ? '–' : pct(r.rate), '[' + pct(x.lo) + ', ' + pct(x.hi) + ']'].forEach(function (v) { tr.appendChild(td(v)); });
+        var b = td('', 'l'); b.appendChild(ciBar(x.lo, x.hi, r.rate || 0)); tr.appendChild(b);
+        tr.appendChild(td(ofFeasible(x))); tr.appendChild(td(fmt(x.median_capture_speed_mps)));
+        tr.appendChild(td(outcomesText(x.outcomes), 'l')); tr.appendChild(td(x.thesis || ''));
+        ctb.appendChild(tr);
+      });
+    }
+    var cth = h('thead'); cth.appendChild(head); ct.appendChild(cth); ct.appendChild(ctb);
+    sortable(ct, cellRows, renderCells); renderCells();
+    var cs = h('div', {class: 'scroll'}); cs.appendChild(ct); sec.appendChild(cs);
+
+    // Flights.
+    sec.appendChild(h('h3', {id: 'flights-' + ci}, 'Flights'));
+    var fl = h('div', {class: 'filters'});
+    var q = h('input', {id: 'filter-' + ci, placeholder: 'cell (regular expression)', size: 28});
+    var ps = h('select'); ps.appendChild(h('option', {value: ''}, 'every pilot'));
+    names.forEach(function (n) { ps.appendChild(h('option', {value: n}, n)); });
+    var os = h('select'); os.appendChild(h('option', {value: ''}, 'every outcome'));
+    okeys.forEach(function (n) { os.appendChild(h('option', {value: n}, n)); });
+    var ss = h('select'); [['', 'success or not'], ['1', 'successes'], ['0', 'failures']].forEach(function (o) { ss.appendChild(h('option', {value: o[0]}, o[1])); });
+    var count = h('span', {class: 'muted count'});
+    [q, ps, os, ss, count].forEach(function (x) { fl.appendChild(x); });
+    sec.appendChild(fl);
+    if (!c.has_series) sec.appendChild(h('p', {class: 'muted'}, 'This folder has no series.csv: no flight pages (a campaign keeps no per-flight log; fly one flight with rmpcatch run --seed SEED for its 3D replay).'));
+    var LIMIT = 1000;
+    var ft = h('table', {class: 'flights', 'data-campaign': c.name});
+    var fth = h('thead'), fhr = h('tr');
+    c.columns.forEach(function (k) { fhr.appendChild(h('th', k === 'cell' || k === 'outcome' || k === 'pilot' ? {class: 'l'} : null, k)); });
+    fth.appendChild(fhr); ft.appendChild(fth);
+    var ftb = h('tbody'); ft.appendChild(ftb);
+    var frows = c.rows.map(function (r) { return {r: r, sort: r}; });
+    function renderFlights() {
+      var re = null;
+      try { re = q.value ? new RegExp(q.value) : null; q.classList.remove('bad'); } catch (e) { q.classList.add('bad'); }
+      var shown = frows.filter(function (x) {
+        var r = x.r;
+        return (!re || re.test(r[col.cell])) && (!ps.value || r[col.pilot] === ps.value) &&
+               (!os.value || r[col.outcome] === os.value) && (ss.value === '' || String(r[col.success]) === ss.value);
+      });
+      ftb.textContent = '';
+      shown.slice(0, LIMIT).forEach(function (x) {
+        var r = x.r, tr = h('tr', r[col.success] === 0 ? {class: 'fail'} : null);
+        c.columns.forEach(function (k, i) {
+          var v = r[i], cell;
+          if (k === 'cell' && c.has_series) {
+            cell = td('', 'l'); cell.appendChild(h('a', {href: 'flight.html#' + c.flight_prefix + r[col.cell] + '.' + r[col.index]}, v));
+          } else {
+            cell = td(fmt(v), k === 'cell' || k === 'outcome' || k === 'pilot' || k === 'error' ? 'l' : null);
+          }
+          tr.appendChild(cell);
+        });
+        ftb.appendChild(tr);
+      });
+      ft.setAttribute('data-shown', Math.min(LIMIT, shown.length));
+      count.textContent = shown.length + ' of ' + frows.length + ' flights' + (shown.length > LIMIT ? ' (the first ' + LIMIT + ' shown)' : '');
+    }
+    [q, ps, os, ss].forEach(function (x) { x.addEventListener('input', renderFlights); x.addEventListener('change', renderFlights); });
+    sortable(ft, frows, renderFlights); renderFlights();
+    var fs = h('div', {class: 'scroll'}); fs.appendChild(ft); sec.appendChild(fs);
+  });
+
+  if (D.flights.length) {
+    app.appendChild(h('h2', null, 'Single flights'));
+    var t = h('table', {class: 'runs'});
+    t.innerHTML = '<tr><th class="l">folder</th><th class="l">scenario</th><th>seed</th><th class="l">pilot</th><th class="l">outcome</th><th>sim time [s]</th><th class="l">page</th></tr>';
+    D.flights.forEach(function (f) {
+      var tr = h('tr');
+      [td(f.dir, 'l'), td(f.scenario, 'l'), td(fmt(f.seed)), td(f.pilot, 'l'), td(f.outcome, 'l'), td(fmt(f.sim_time_s))].forEach(function (x) { tr.appendChild(x); });
+      var l = td('', 'l'); l.appendChild(h('a', {href: 'flight.html#' + f.id}, f.has_log ? '3D replay and plots' : 'summary')); tr.appendChild(l);
+      t.appendChild(tr);
+    });
+    app.appendChild(t);
+  }
+  document.body.setAttribute('data-ready', '1');
+})();

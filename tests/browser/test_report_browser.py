@@ -1,0 +1,160 @@
+#!/usr/bin/python3
+"""The HTML report (rmpcatch report --html) in a real browser: headless Chromium
+loads the index and flight pages from disk (file://, no network) and the test
+checks the DOM it rendered (no page errors, the flight table's rows, the plots'
+series) and screenshots (the 3D view is not blank, and scrubbing changes it).
+
+Also the report's bad input (one line, exit 2, nothing written). Registered in
+ctest (CMakeLists.txt, test `browser_report`); skipped (exit 77) only when
+chromium is not installed (scripts/setup.sh installs it).
+
+usage: test_report_browser.py RMPCATCH_EXE SOURCE_DIR
+"""
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+EXE, SRC = sys.argv[1], sys.argv[2]
+FAILURES = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what, flush=True)
+    if not ok:
+        FAILURES.append(what)
+
+
+def rmp(*args, expect=0):
+    r = subprocess.run([EXE, *args], capture_output=True, text=True, timeout=120, cwd=SRC)
+    if r.returncode != expect:
+        print(r.stdout, r.stderr)
+    check(r.returncode == expect, "rmpcatch " + " ".join(args) + " exits " + str(expect))
+    return r
+
+
+tmp = tempfile.mkdtemp(prefix="rmpcatch-browser-")
+try:
+    # --- the data: a small campaign (its report is written at its end), one run, one committed campaign.
+    camp = os.path.join(tmp, "smoke")
+    rmp("campaign", "config/campaigns/smoke.yaml", "--out", camp, "--jobs", "2", "--no-plots", "-q")
+    check(os.path.isfile(os.path.join(camp, "report", "index.html")), "the campaign wrote report/index.html at its end")
+    run = os.path.join(tmp, "run")
+    rmp("run", "config/scenarios/catch_linear_2ms.yaml", "--set", "pilot.kind=interceptor", "--set",
+        "detector.kind=analytic", "--out", run, "-q")
+    committed = os.path.join(SRC, "docs", "results", "thesis_catch")
+    site = os.path.join(tmp, "site")
+    r = rmp("report", camp, committed, run, "--html", site)
+    check(re.search(r"2 campaigns, 80 flights in the tables, 5 flight pages, 1 with a 3D replay", r.stdout) is not None,
+          "report line counts campaigns, rows and pages: " + r.stdout.strip())
+    check(os.path.isfile(os.path.join(site, "vendor", "three.min.js")) and
+          os.path.isfile(os.path.join(site, "vendor", "three-LICENSE.txt")), "three.js and its licence beside the pages")
+    # A second report replaces the first whole (it is ours).
+    rmp("report", camp, committed, run, "--html", site)
+
+    # --- bad input: one line naming the file, exit 2, nothing written.
+    r = rmp("report", os.path.join(SRC, "config"), "--html", os.path.join(tmp, "bad1"), expect=2)
+    check(len(r.stderr.strip().splitlines()) == 1 and "not a campaign results folder" in r.stderr and
+          not os.path.exists(os.path.join(tmp, "bad1")), "a folder that is neither: one line, nothing written")
+    trunc = os.path.join(tmp, "trunc")
+    shutil.copytree(run, trunc)
+    with open(os.path.join(trunc, "log.csv"), "rb+") as f:
+        f.truncate(os.path.getsize(os.path.join(trunc, "log.csv")) - 7)
+    r = rmp("report", trunc, "--html", os.path.join(tmp, "bad2"), expect=2)
+    check(len(r.stderr.strip().splitlines()) == 1 and "log.csv" in r.stderr and "truncated" in r.stderr and
+          not os.path.exists(os.path.join(tmp, "bad2")), "a truncated log.csv: one line naming it")
+    r = rmp("report", camp, "--html", camp, expect=2)
+    check("not an HTML report folder" in r.stderr and os.path.isfile(os.path.join(camp, "results.csv")),
+          "the report refuses to write into a folder that is not a report (the campaign folder)")
+
+    chromium = shutil.which("chromium")
+    if not chromium:
+        print("SKIP: chromium is not installed (scripts/setup.sh installs the Debian package chromium); "
+              "the browser checks did not run")
+        sys.exit(1 if FAILURES else 77)
+
+    profile = os.path.join(tmp, "profile")
+    base = [chromium, "--headless", "--disable-gpu", "--no-sandbox", "--enable-unsafe-swiftshader",
+            "--hide-scrollbars", "--no-first-run", "--user-data-dir=" + profile, "--enable-logging=stderr", "--v=0"]
+
+    def browse(url, *extra):
+        r = subprocess.run(base + list(extra) + [url], capture_output=True, text=True, timeout=60)
+        console = [l for l in r.stderr.splitlines() if "CONSOLE" in l and re.search(r"error|uncaught", l, re.I)]
+        check(not console, url + ": no console errors " + " | ".join(console)[:500])
+        return r
+
+    SIZE = "--window-size=1400,1000"
+
+    def dom(url, png=None):
+        """The DOM after rendering (and a screenshot into png, in the same browser run)."""
+        extra = ["--virtual-time-budget=2000", "--dump-dom", SIZE] + (["--screenshot=" + png] if png else [])
+        d = browse(url, *extra).stdout
+        check('data-ready="1"' in d, url + ": rendered (body data-ready)")
+        m = re.search(r'<pre id="errors"[^>]*>(.*?)</pre>', d, re.S)
+        check(m is not None and m.group(1).strip() == "", url + ": no page errors " + (m.group(1)[:300] if m else "(no errors element)"))
+        return d
+
+    def image(png):
+        import matplotlib.image
+        return matplotlib.image.imread(png)
+
+    def table_rows(d, cls, campaign):
+        m = re.search(r'<table class="%s" data-campaign="%s" data-shown="(\d+)">(.*?)</table>' % (cls, campaign), d, re.S)
+        if not m:
+            return None, None
+        body = m.group(2).split("<tbody>", 1)[1]
+        return int(m.group(1)), body.count("<tr")
+
+    # --- index: both campaigns, every flight in the tables, one speed curve per path with >= 2 speeds.
+    index = "file://" + os.path.join(site, "index.html")
+    d = dom(index)
+    shown, rows = table_rows(d, "flights", "smoke")
+    check(shown == 4 and rows == 4, "smoke: 4 flight rows (shown %s, rows %s)" % (shown, rows))
+    with open(os.path.join(committed, "results.csv")) as f:
+        n_committed = sum(1 for _ in f) - 1
+    shown, rows = table_rows(d, "flights", "thesis_catch")
+    check(shown == n_committed and rows == n_committed, "thesis_catch: %d flight rows (shown %s, rows %s)" % (n_committed, shown, rows))
+    cj = json.load(open(os.path.join(committed, "campaign.json")))["campaign"]
+    kp, ks = cj["key_columns"].index("target.path"), cj["key_columns"].index("target.speed_mps")
+    speeds = {}
+    for c in cj["cells"]:
+        speeds.setdefault(c["key_values"][kp], set()).add(c["key_values"][ks])
+    panels = sum(1 for s in speeds.values() if len(s) >= 2)
+    curves = re.findall(r'<div class="plot speed-curve">(.*?)</svg>', d, re.S)
+    check(len(curves) == panels and panels > 0, "thesis_catch: %d speed-curve panels (found %d)" % (panels, len(curves)))
+    # One pilot (no pilot.kind column): one line and one dot per speed in each panel.
+    for path, panel in zip([p for p, s in speeds.items() if len(s) >= 2], curves):
+        check(panel.count('class="series"') == 1 and panel.count('class="series-point"') == len(speeds[path]),
+              "speed curve %s: 1 series, %d points" % (path, len(speeds[path])))
+    check('href="flight.html#c0/linear.0"' in d, "smoke's rows link to their flight pages")
+
+    # --- a campaign flight's page (series): four plots, each with its series.
+    d = dom("file://" + os.path.join(site, "flight.html") + "#c0/linear.0")
+    check(d.count('class="plot"') == 4 and d.count('class="series"') == 6, "series page: 4 plots, 6 series (found %d, %d)" %
+          (d.count('class="plot"'), d.count('class="series"')))
+
+    # --- the run's page: 3D replay and time plots; the canvas is not blank and scrubbing changes it.
+    flight = "file://" + os.path.join(site, "flight.html")
+    d = dom(flight + "#r0@1", os.path.join(tmp, "t1.png"))
+    check("<canvas" in d, "flight page has the 3D canvas")
+    check('data-frame="' in d, "flight page shows a frame")
+    m = re.search(r'data-canvas-rect="(\d+),(\d+),(\d+),(\d+)"', d)
+    check(m is not None, "flight page reports where its canvas is")
+    if m:
+        x, y, w, h = map(int, m.groups())
+        browse(flight + "#r0@4.5", "--virtual-time-budget=2000", SIZE, "--screenshot=" + os.path.join(tmp, "t4.png"))
+        a = image(os.path.join(tmp, "t1.png"))[y:y + h, x:x + w, :3]
+        b = image(os.path.join(tmp, "t4.png"))[y:y + h, x:x + w, :3]
+        var = float(a.var())
+        check(a.shape[0] == h and a.shape[1] == w, "screenshot holds the canvas")
+        check(var > 0.002, "3D view is not blank (pixel variance %.4f > 0.002)" % var)
+        diff = float(abs(a - b).mean())
+        check(diff > 0.002, "scrubbing from 1 s to 4.5 s changes the frame (mean difference %.4f)" % diff)
+finally:
+    shutil.rmtree(tmp, ignore_errors=True)
+
+print("%d failures" % len(FAILURES))
+sys.exit(1 if FAILURES else 0)
