@@ -32,7 +32,7 @@ var RMP = (function () {
   }
   // A plot frame: returns {svg, x(v), y(v), g} with axes drawn.
   function frame(parent, o) {
-    var W = o.width || 420, H = o.height || 220, L = 46, R = 10, T = 8, B = 30;
+    var W = o.width || 420, H = o.height || 220, L = 46, R = 10, T = 16, B = 30;
     var box = h('div', {class: 'plot'});
     if (o.title) box.appendChild(h('div', {class: 'title'}, o.title));
     var svg = el('svg', {width: W, height: H, viewBox: '0 0 ' + W + ' ' + H}, box);
@@ -53,13 +53,14 @@ var RMP = (function () {
       el('text', {x: L - 4, y: f.y(t) + 4, 'text-anchor': 'end'}, svg).textContent = fmt(t);
     });
     if (o.xlabel) el('text', {x: (L + W - R) / 2, y: H - 3, 'text-anchor': 'middle'}, svg).textContent = o.xlabel;
-    if (o.ylabel) el('text', {x: 10, y: T + 10, 'text-anchor': 'start', fill: '#444'}, svg).textContent = o.ylabel;
+    if (o.ylabel) el('text', {x: 4, y: 11, 'text-anchor': 'start', fill: '#444'}, svg).textContent = o.ylabel;
     return f;
   }
-  function legend(parent, names) {
+  function color(s, i) { return s && s.color ? s.color : COLORS[i % COLORS.length]; }
+  function legend(parent, names, colors) {
     var d = h('div', {class: 'legend'});
     names.forEach(function (n, i) {
-      var s = h('span'); var c = h('i'); c.style.background = COLORS[i % COLORS.length];
+      var s = h('span'); var c = h('i'); c.style.background = colors ? colors[i] : COLORS[i % COLORS.length];
       s.appendChild(c); s.appendChild(document.createTextNode(n)); d.appendChild(s);
     });
     parent.appendChild(d);
@@ -80,14 +81,14 @@ var RMP = (function () {
       }
       el('path', {d: d, fill: 'none', stroke: s.color || COLORS[si % COLORS.length], 'stroke-width': 1.5, 'class': 'series'}, f.svg);
     });
-    if (series.length > 1 || o.legend) legend(f.box, series.map(function (s) { return s.name; }));
+    if (series.length > 1 || o.legend) legend(f.box, series.map(function (s) { return s.name; }), series.map(color));
     return f;
   }
   // Rates with intervals: groups [{name, items:[{label, k, n, lo, hi}]}] drawn as dots with whiskers.
   function ciPoints(parent, s, o) {
     var f = frame(parent, Object.assign({ymin: 0, ymax: 1}, o));
     s.forEach(function (c, ci) {
-      var col = COLORS[ci % COLORS.length], d = '';
+      var col = color(c, ci), d = '';
       c.points.forEach(function (p, i) {
         var x = f.x(p.x), off = (ci - (s.length - 1) / 2) * 3;
         el('line', {x1: x + off, x2: x + off, y1: f.y(p.lo), y2: f.y(p.hi), stroke: col, 'stroke-width': 1.5}, f.svg);
@@ -97,7 +98,7 @@ var RMP = (function () {
       });
       if (o.connect) el('path', {d: d, fill: 'none', stroke: col, 'stroke-width': 1, 'class': 'series'}, f.svg);
     });
-    legend(f.box, s.map(function (c) { return c.name; }));
+    legend(f.box, s.map(function (c) { return c.name; }), s.map(color));
     return f;
   }
   // Horizontal stacked bars: rows [{name, parts:{key: count}}].
@@ -139,9 +140,9 @@ var RMP = (function () {
       var d = 'M' + f.x(lo) + ' ' + f.y(0);
       c.forEach(function (v, b) { d += 'L' + f.x(lo + b * bw).toFixed(1) + ' ' + f.y(v).toFixed(1) + 'L' + f.x(lo + (b + 1) * bw).toFixed(1) + ' ' + f.y(v).toFixed(1); });
       d += 'L' + f.x(hi) + ' ' + f.y(0);
-      el('path', {d: d, fill: 'none', stroke: COLORS[si % COLORS.length], 'stroke-width': 1.5, 'class': 'series'}, f.svg);
+      el('path', {d: d, fill: 'none', stroke: color(samples[si], si), 'stroke-width': 1.5, 'class': 'series'}, f.svg);
     });
-    legend(f.box, samples.map(function (s) { return s.name + ' (' + s.values.filter(function (v) { return v !== null; }).length + ')'; }));
+    legend(f.box, samples.map(function (s) { return s.name + ' (' + s.values.filter(function (v) { return v !== null; }).length + ')'; }), samples.map(color));
     return f;
   }
   return {el: el, h: h, fmt: fmt, pct: pct, frame: frame, lines: lines, ciPoints: ciPoints, stacked: stacked,

@@ -15,7 +15,7 @@
 
   var cursors = [];
   function plot(parent, title, t, series, o) {
-    var f = RMP.lines(parent, series.map(function (x) { return {name: x[0], x: t, y: x[1], color: x[2]}; }), Object.assign({title: title, xlabel: 't [s]', width: 460, height: 170}, o || {}));
+    var f = RMP.lines(parent, series.map(function (x) { return {name: x[0], x: t, y: x[1], color: x[2]}; }), Object.assign({title: title, xlabel: 't [s]', width: 400, height: 160}, o || {}));
     var c = RMP.el('line', {x1: 0, x2: 0, y1: 8, y2: f.H - 30, stroke: '#000', 'stroke-dasharray': '3 2', visibility: 'hidden'}, f.svg);
     cursors.push({f: f, line: c});
     return f;

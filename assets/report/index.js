@@ -1,7 +1,7 @@
 // The report's index: one section per campaign folder (overview, plots, flight
 // table) and a table of single flights (rmpcatch run folders).
 (function () {
-  var D = window.RMP_INDEX, h = RMP.h, fmt = RMP.fmt, pct = RMP.pct;
+  var t0 = performance.now(), D = window.RMP_INDEX, h = RMP.h, fmt = RMP.fmt, pct = RMP.pct;
   var app = document.getElementById('app');
   app.textContent = '';
   app.appendChild(h('h1', null, 'rmpcatch report'));
@@ -63,12 +63,14 @@
 
     var plots = h('div', {class: 'plots'});
     sec.appendChild(plots);
+    var names = c.pilots.map(function (p) { return p.name; });
+    function pilotColor(n) { return RMP.COLORS[Math.max(0, names.indexOf(n)) % RMP.COLORS.length]; }
     // Success against target speed, one panel per path, one line per pilot.
     var paths = [];
     c.speed_curves.forEach(function (s) { if (paths.indexOf(s.path) < 0) paths.push(s.path); });
     paths.forEach(function (path) {
       var series = c.speed_curves.filter(function (s) { return s.path === path; }).map(function (s) {
-        return {name: s.pilot, points: s.points.map(function (p) { return {x: p.speed, k: p.k, n: p.n, lo: p.lo, hi: p.hi, rate: p.n ? p.k / p.n : 0}; })};
+        return {name: s.pilot, color: pilotColor(s.pilot), points: s.points.map(function (p) { return {x: p.speed, k: p.k, n: p.n, lo: p.lo, hi: p.hi, rate: p.n ? p.k / p.n : 0}; })};
       });
       var xs = []; series.forEach(function (s) { s.points.forEach(function (p) { xs.push(p.x); }); });
       var f = RMP.ciPoints(plots, series, {title: 'success against target speed' + (path ? ' (' + path + ')' : ''), xlabel: 'target speed [m/s]', ylabel: 'success rate',
@@ -85,10 +87,9 @@
       if (col[key] === undefined) return [];
       return c.rows.filter(function (r) { return r[col.pilot] === pilot && r[col.outcome] === 'caught'; }).map(function (r) { return r[col[key]]; });
     }
-    var names = c.pilots.map(function (p) { return p.name; });
-    RMP.histograms(plots, names.map(function (n) { return {name: n, values: valuesOf(n, 'capture_relative_speed_mps')}; }),
+    RMP.histograms(plots, names.map(function (n) { return {name: n, color: pilotColor(n), values: valuesOf(n, 'capture_relative_speed_mps')}; }),
       {title: 'capture relative speed (caught flights)', xlabel: 'm/s', xmin: 0});
-    RMP.histograms(plots, names.map(function (n) { return {name: n, values: valuesOf(n, 'capture_horizontal_miss_m')}; }),
+    RMP.histograms(plots, names.map(function (n) { return {name: n, color: pilotColor(n), values: valuesOf(n, 'capture_horizontal_miss_m')}; }),
       {title: 'capture horizontal miss (caught flights; net radius ' + c.net_radius_m + ' m)', xlabel: 'm', xmin: 0});
 
     // Cells.
@@ -182,5 +183,6 @@
     });
     app.appendChild(t);
   }
+  document.body.setAttribute('data-render-ms', Math.round(performance.now() - t0));
   document.body.setAttribute('data-ready', '1');
 })();
