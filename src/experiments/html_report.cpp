@@ -398,7 +398,10 @@ std::string defaultHtmlDir(const std::string& results_dir) { return (fs::path(re
 
 HtmlReport writeHtmlReport(const std::vector<std::string>& dirs, const std::string& site) {
   if (dirs.empty()) throw ConfigError("report --html: no folder given");
-  const fs::path out(site);
+  // "out/" and "out/." name the folder out (its staging folder goes beside it, not into it).
+  fs::path out = fs::path(site).lexically_normal();
+  if (out.filename().empty() || out.filename() == ".") out = out.parent_path();
+  if (out.empty() || out.filename() == "..") throw ConfigError(site + ": not a folder name for the report");
   if (fs::exists(out)) {
     if (!fs::is_directory(out)) throw ConfigError(site + ": exists and is not a folder");
     if (!fs::exists(out / kHtmlReportMarker) && !folderIsEmpty(site)) {

@@ -52,8 +52,12 @@ try:
           "report line counts campaigns, rows and pages: " + r.stdout.strip())
     check(os.path.isfile(os.path.join(site, "vendor", "three.min.js")) and
           os.path.isfile(os.path.join(site, "vendor", "three-LICENSE.txt")), "three.js and its licence beside the pages")
-    # A second report replaces the first whole (it is ours).
-    rmp("report", camp, committed, run, "--html", site)
+    # A second report replaces the first whole (it is ours), here named with a trailing slash.
+    with open(os.path.join(site, "stale.txt"), "w") as f:
+        f.write("from an earlier report")
+    rmp("report", camp, committed, run, "--html", site + "/")
+    check(sorted(os.listdir(tmp)) == sorted(["smoke", "run", "site"]) and not os.path.exists(os.path.join(site, "stale.txt"))
+          and os.path.isfile(os.path.join(site, "index.html")), "a second report replaces the first whole, nothing left beside it")
 
     # --- bad input: one line naming the file, exit 2, nothing written.
     r = rmp("report", os.path.join(SRC, "config"), "--html", os.path.join(tmp, "bad1"), expect=2)
