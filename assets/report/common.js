@@ -46,11 +46,11 @@ var RMP = (function () {
     el('rect', {x: L, y: T, width: W - L - R, height: H - T - B, fill: '#fff', stroke: '#999'}, svg);
     if (!o.noXTicks) niceTicks(x0, x1, 6).forEach(function (t) {
       el('line', {x1: f.x(t), x2: f.x(t), y1: H - B, y2: H - B + 4, stroke: '#666'}, svg);
-      el('text', {x: f.x(t), y: H - B + 15, 'text-anchor': 'middle'}, svg).textContent = fmt(t);
+      el('text', {x: f.x(t), y: H - B + 15, 'text-anchor': 'middle'}, svg).textContent = String(parseFloat(t.toFixed(6)));
     });
     niceTicks(y0, y1, 5).forEach(function (t) {
       el('line', {x1: L, x2: W - R, y1: f.y(t), y2: f.y(t), stroke: '#eee'}, svg);
-      el('text', {x: L - 4, y: f.y(t) + 4, 'text-anchor': 'end'}, svg).textContent = fmt(t);
+      el('text', {x: L - 4, y: f.y(t) + 4, 'text-anchor': 'end'}, svg).textContent = String(parseFloat(t.toFixed(6)));
     });
     if (o.xlabel) el('text', {x: (L + W - R) / 2, y: H - 3, 'text-anchor': 'middle'}, svg).textContent = o.xlabel;
     if (o.ylabel) el('text', {x: 4, y: 11, 'text-anchor': 'start', fill: '#444'}, svg).textContent = o.ylabel;

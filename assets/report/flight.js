@@ -50,13 +50,12 @@
   function renderSeries(F) {
     app.appendChild(h('h1', null, F.campaign + ': ' + F.cell + ' #' + F.index + ' — ' + F.outcome));
     var pairs = F.columns.map(function (k, i) { return [k, F.row[i]]; });
-    var side = h('div', {class: 'side'}); app.appendChild(side);
-    var left = h('div'); side.appendChild(left); kv(left, pairs);
+    var S = F.series, plots = h('div', {class: 'plots'}); app.appendChild(plots);
     var seedAt = F.columns.indexOf('seed');
-    left.appendChild(h('p', {class: 'muted'}, 'A campaign keeps the 10 Hz series of a flight, not its log: for the 3D replay fly it alone, from the cell\'s scenario ' +
+    app.appendChild(h('p', {class: 'muted'}, 'A campaign keeps the 10 Hz series of a flight, not its log: for the 3D replay fly it alone, from the cell\'s scenario ' +
       (F.scenario_file || '(embedded defaults)') + ' with the campaign\'s set: block, ' + F.key_columns.map(function (k, i) { return '--set ' + k + '=' + F.key_values[i]; }).join(' ') +
       ' --seed ' + (seedAt >= 0 ? F.row[seedAt] : '?') + '.'));
-    var S = F.series, plots = h('div', {class: 'plots'}); side.appendChild(plots);
+    kv(app, pairs);
     var t = S.t_s;
     plot(plots, 'distance to the target [m]', t, [['distance', S.distance_m], ['horizontal', S.horizontal_error_m]]);
     plot(plots, 'pixel error |u, v| [px]', t, [['pixel error', S.pixel_error_px]]);
