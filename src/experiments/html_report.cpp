@@ -57,6 +57,32 @@ json rounded(double v, int decimals) {
   return std::round(v * f) / f;
 }
 
+/// One line of a CSV file (RFC 4180 quotes; no newline inside a field).
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted) {
+      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        out.back() += '"';
+        ++i;
+      } else if (ch == '"') {
+        quoted = false;
+      } else {
+        out.back() += ch;
+      }
+    } else if (ch == '"') {
+      quoted = true;
+    } else if (ch == ',') {
+      out.emplace_back();
+    } else {
+      out.back() += ch;
+    }
+  }
+  return out;
+}
+
 CsvTable readTable(const std::string& path, bool refuse_truncated) {
   CsvTable t;
   try {
@@ -266,41 +292,9 @@ json campaignData(const std::string& dir, std::size_t ci, const fs::path& flight
   present.push_back("pilot");
   j["columns"] = present;
 
-  // Series, per flight (10 Hz), if the folder has series.csv.
-  std::map<std::pair<int, int>, json> series;
-  const std::string spath = (fs::path(dir) / kSeriesFile).string();
-  if (fs::exists(spath)) {
-    const CsvTable s = readTable(spath, false);
-    const int sc = s.column("cell"), si = s.column("index");
-    std::vector<int> sat;
-    for (const auto& k : kSeriesColumns) sat.push_back(s.column(k));
-    if (sc < 0 || si < 0) throw ConfigError(spath + ": no cell/index columns");
-    for (const auto& r : s.rows) {
-      const int cell = c.cellIndex(r[static_cast<std::size_t>(sc)]);
-      if (cell < 0) continue;
-      const int idx = std::atoi(r[static_cast<std::size_t>(si)].c_str());
-      json& f = series[{cell, idx}];
-      if (f.is_null()) {
-        f = json::object();
-        for (const auto& k : kSeriesColumns) f[k] = json::array();
-      }
-      for (std::size_t k = 0; k < kSeriesColumns.size(); ++k) {
-        const int a = sat[k];
-        if (a < 0) continue;
-        const std::string& v = r[static_cast<std::size_t>(a)];
-        if (kSeriesColumns[k] == "mode") {
-          f[kSeriesColumns[k]].push_back(v);
-        } else {
-          const json x = cellValue(v);
-          f[kSeriesColumns[k]].push_back(x.is_number() ? rounded(x.get<double>(), 3) : json(nullptr));
-        }
-      }
-    }
-  }
-  const fs::path cdir = flights_dir / ("c" + std::to_string(ci));
-  if (!series.empty()) fs::create_directories(cdir);
+  // The table's rows, and which row each flight has.
   json rows = json::array();
-  const int oc = results.column("outcome");
+  std::map<std::pair<int, int>, std::size_t> row_of;
   for (std::size_t r = 0; r < results.rows.size(); ++r) {
     json row = json::array();
     for (int a : at) {
@@ -311,25 +305,90 @@ json campaignData(const std::string& dir, std::size_t ci, const fs::path& flight
                         ? json(v)
                         : cellValue(v));
     }
-    const auto [cell, idx] = keys[r];
-    row.push_back(cellPilot(c, c.cells[static_cast<std::size_t>(cell)]));
+    row.push_back(cellPilot(c, c.cells[static_cast<std::size_t>(keys[r].first)]));
     rows.push_back(row);
-    const auto it = series.find({cell, idx});
-    if (it != series.end()) {
-      const std::string id = "c" + std::to_string(ci) + "/" + c.cells[static_cast<std::size_t>(cell)].name + "." +
-                             std::to_string(idx);
-      json fd = {{"kind", "series"}, {"id", id}, {"campaign", c.name}, {"cell", c.cells[static_cast<std::size_t>(cell)].name},
-                 {"index", idx}, {"columns", present}, {"row", row}, {"series", it->second},
-                 {"scenario_file", c.cells[static_cast<std::size_t>(cell)].scenario_file},
-                 {"key_columns", c.key_columns}, {"key_values", c.cells[static_cast<std::size_t>(cell)].key_values},
-                 {"outcome", oc >= 0 ? results.rows[r][static_cast<std::size_t>(oc)] : ""}};
-      writeText(cdir / (c.cells[static_cast<std::size_t>(cell)].name + "." + std::to_string(idx) + ".js"),
-                dataScript("RMP_FLIGHT", fd));
-      ++rep.flight_pages;
+    row_of[keys[r]] = r;
+  }
+
+  // Series (10 Hz), if the folder has series.csv: read line by line (a large
+  // campaign's is hundreds of MB), one data file per recorded flight. A
+  // flight's lines are contiguous (the campaign appends them in one write);
+  // lines of a flight without a results row (an interrupted write) are skipped.
+  const std::string spath = (fs::path(dir) / kSeriesFile).string();
+  const int oc = results.column("outcome");
+  bool has_series = false;
+  if (fs::exists(spath)) {
+    std::ifstream in(spath, std::ios::binary);
+    if (!in) throw ConfigError(spath + ": cannot be read");
+    std::string line;
+    std::vector<std::string> header;
+    if (std::getline(in, line)) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      header = splitCsvLine(line);
     }
+    auto column = [&header](const std::string& k) {
+      const auto it = std::find(header.begin(), header.end(), k);
+      return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+    };
+    const int sc = column("cell"), si = column("index");
+    if (!header.empty() && (sc < 0 || si < 0)) throw ConfigError(spath + ": no cell/index columns");
+    std::vector<int> sat;
+    for (const auto& k : kSeriesColumns) sat.push_back(column(k));
+    const fs::path cdir = flights_dir / ("c" + std::to_string(ci));
+    std::pair<int, int> cur_key{-1, -1};
+    json cur;
+    std::set<std::pair<int, int>> written;
+    auto flush = [&] {
+      const auto it = row_of.find(cur_key);
+      if (cur.is_null() || it == row_of.end()) return;
+      const auto& cell = c.cells[static_cast<std::size_t>(cur_key.first)];
+      const std::size_t r = it->second;
+      const std::string name = cell.name + "." + std::to_string(cur_key.second);
+      json fd = {{"kind", "series"}, {"id", "c" + std::to_string(ci) + "/" + name}, {"campaign", c.name},
+                 {"cell", cell.name}, {"index", cur_key.second}, {"columns", present}, {"row", rows[r]},
+                 {"series", cur}, {"scenario_file", cell.scenario_file}, {"key_columns", c.key_columns},
+                 {"key_values", cell.key_values},
+                 {"outcome", oc >= 0 ? results.rows[r][static_cast<std::size_t>(oc)] : ""}};
+      if (written.empty()) fs::create_directories(cdir);
+      writeText(cdir / (name + ".js"), dataScript("RMP_FLIGHT", fd));  // a later block of the same flight wins
+      written.insert(cur_key);
+    };
+    std::size_t line_no = 1;
+    while (std::getline(in, line)) {
+      ++line_no;
+      if (in.eof()) break;  // no newline: a truncated last line, dropped (as readCsv does)
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      const std::vector<std::string> f = splitCsvLine(line);
+      if (f.size() != header.size()) {
+        throw ConfigError(spath + ": line " + std::to_string(line_no) + " has " + std::to_string(f.size()) +
+                          " fields, the header " + std::to_string(header.size()));
+      }
+      const std::pair<int, int> key{c.cellIndex(f[static_cast<std::size_t>(sc)]),
+                                    std::atoi(f[static_cast<std::size_t>(si)].c_str())};
+      if (key != cur_key) {
+        flush();
+        cur_key = key;
+        cur = json::object();
+        for (const auto& k : kSeriesColumns) cur[k] = json::array();
+      }
+      for (std::size_t k = 0; k < kSeriesColumns.size(); ++k) {
+        const int a = sat[k];
+        if (a < 0) continue;
+        const std::string& v = f[static_cast<std::size_t>(a)];
+        if (kSeriesColumns[k] == "mode") {
+          cur[kSeriesColumns[k]].push_back(v);
+        } else {
+          const json x = cellValue(v);
+          cur[kSeriesColumns[k]].push_back(x.is_number() ? rounded(x.get<double>(), 3) : json(nullptr));
+        }
+      }
+    }
+    flush();
+    rep.flight_pages += written.size();
+    has_series = !written.empty();
   }
   j["rows"] = rows;
-  j["has_series"] = !series.empty();
+  j["has_series"] = has_series;
   j["flight_prefix"] = "c" + std::to_string(ci) + "/";
   rep.flight_rows += results.rows.size();
   return j;
