@@ -112,6 +112,13 @@ double ChaseFraming::requiredDistance(const FreeCamera& camera, const Vec3& carr
   return need_m;
 }
 
+double ChaseFraming::fillDistance(const FreeCamera& camera, const Vec3& carrier_world, const Vec3& target_world,
+                                  double fill) const {
+  // Extent along up (both spheres) over the frame's height at the lookat's depth.
+  const double extent_m = std::fabs((target_world - carrier_world).dot(camera.upWorld())) + 2.0 * p_.body_radius_m;
+  return extent_m / (2.0 * fill * projection_.tanHalfY());
+}
+
 double ChaseFraming::goalElevationDeg(const Vec3& carrier_world, const Vec3& target_world) const {
   // A vertical pair is seen (90° - |elevation|) off the viewing direction, so
   // |elevation| <= 90° - min_side_angle keeps it seen from the side. The limit
@@ -134,8 +141,16 @@ FreeCamera ChaseFraming::at(const Vec3& carrier_world, const Vec3& target_world,
   cam.azimuth_deg = p_.azimuth_deg;
   cam.lookat_world = previous ? lag(previous->lookat_world, midpoint, gain) : midpoint;
   cam.elevation_deg = previous ? lag(previous->elevation_deg, goal_elevation_deg, gain) : goal_elevation_deg;
-  const double aim_m = std::max(p_.min_distance_m, requiredDistance(cam, carrier_world, target_world, p_.aim_box_ndc));
-  cam.distance_m = previous ? lag(previous->distance_m, aim_m, gain) : aim_m;
+  // Preferred: min_distance_m, closer while the pair would look small from there
+  // (closing in as they close); never nearer than the aim box allows.
+  double near_m = p_.min_distance_m;
+  if (p_.min_fill > 0.0) near_m = std::min(near_m, fillDistance(cam, carrier_world, target_world, p_.min_fill));
+  near_m = std::max(near_m, p_.closest_distance_m);
+  const double aim_m = std::max(near_m, requiredDistance(cam, carrier_world, target_world, p_.aim_box_ndc));
+  const double closing_gain =
+      previous ? 1.0 - std::exp(-std::max(dt_s, 0.0) / p_.closing_time_constant_s) : 1.0;
+  cam.distance_m = previous ? lag(previous->distance_m, aim_m, aim_m < previous->distance_m ? closing_gain : gain)
+                            : aim_m;
   // The filter lags a growing separation; the bound from the positions of this
   // very frame, from the lookat and direction just chosen, keeps both in the box.
   cam.distance_m = std::max(cam.distance_m, requiredDistance(cam, carrier_world, target_world, p_.box_ndc));

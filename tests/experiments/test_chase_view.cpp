@@ -99,6 +99,8 @@ TEST(ChaseView, ChaseViewKeepsCarrierAndTargetInMiddle80PercentOfDemo) {
   std::optional<render::FreeCamera> cam;
   double max_separation_m = 0.0, max_vertical_m = 0.0;
   int frames = 0;
+  constexpr double kBig = 1e9;
+  double min_fill_last_2s = kBig, min_fill_t_s = 0.0, worst_reach_last_2s = 0.0;
   for (int k = 0; k / vp.fps <= log.back().t_s + 1e-9; ++k, ++frames) {
     const PairSample p = sampleAt(log, k / vp.fps);
     cam = framing.at(p.carrier_world, p.target_world, cam, 1.0 / vp.fps);
@@ -106,6 +108,23 @@ TEST(ChaseView, ChaseViewKeepsCarrierAndTargetInMiddle80PercentOfDemo) {
     const Eigen::Vector2d t = framing.projection().ndcReach(*cam, p.target_world, r_m);
     const double reach = std::max(c.maxCoeff(), t.maxCoeff());
     if (reach > worst.reach) worst = {reach, k, p, *cam, c, t};
+    // The pair's vertical extent on screen: both bodies' spheres, from the lowest
+    // point either reaches to the highest, as a fraction of the frame's height.
+    if (p.t_s >= m.sim_time_s - 2.0) {
+      double top = -kBig, bottom = kBig;
+      for (const Vec3& b : {p.carrier_world, p.target_world}) {
+        const Vec3 q = framing.projection().cameraFromWorld(*cam, b);
+        const double y = framing.projection().ndc(*cam, b).y();
+        const double r_ndc = q.z() > r_m ? r_m / (std::sqrt(q.z() * q.z() - r_m * r_m) *
+                                                   framing.projection().tanHalfY())
+                                         : kBig;
+        top = std::max(top, y + r_ndc);
+        bottom = std::min(bottom, y - r_ndc);
+      }
+      const double fill = 0.5 * (top - bottom);
+      if (fill < min_fill_last_2s) min_fill_last_2s = fill, min_fill_t_s = p.t_s;
+      worst_reach_last_2s = std::max(worst_reach_last_2s, reach);
+    }
     max_separation_m = std::max(max_separation_m, (p.target_world - p.carrier_world).norm());
     max_vertical_m = std::max(max_vertical_m, p.target_world.z() - p.carrier_world.z());
   }
@@ -118,7 +137,14 @@ TEST(ChaseView, ChaseViewKeepsCarrierAndTargetInMiddle80PercentOfDemo) {
               worst.at.carrier_world.z(), worst.carrier_ndc.x(), worst.carrier_ndc.y(), worst.at.target_world.x(),
               worst.at.target_world.y(), worst.at.target_world.z(), worst.target_ndc.x(), worst.target_ndc.y(),
               worst.cam.distance_m, worst.cam.elevation_deg, 0.8 - worst.reach);
+  std::printf("  last 2 s before capture: the pair fills at least %.3f of the frame height (t %.3f s), "
+              "reaches ndc %.3f at most\n",
+              min_fill_last_2s, min_fill_t_s, worst_reach_last_2s);
   EXPECT_GT(frames, 30);
+  EXPECT_EQ(m.outcome, flight::Outcome::kCaught);
+  EXPECT_GE(min_fill_last_2s, 0.25) << "pair fills " << min_fill_last_2s << " of the frame height at t "
+                                    << min_fill_t_s << " s (capture at " << m.sim_time_s << " s)";
+  EXPECT_LE(worst_reach_last_2s, 0.8);
   EXPECT_LE(worst.reach, 0.8) << "frame " << worst.frame << " at t " << worst.at.t_s << " s: carrier ndc reach ("
                               << worst.carrier_ndc.transpose() << "), target (" << worst.target_ndc.transpose()
                               << ")";

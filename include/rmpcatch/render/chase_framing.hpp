@@ -61,7 +61,15 @@ class FreeCameraProjection {
 };
 
 struct ChaseFramingParams {
-  double min_distance_m = 5.0;   ///< VideoParams::chase_distance_m: closest the camera comes
+  /// VideoParams::chase_distance_m: the distance the camera keeps while the pair is
+  /// small on screen at it; it comes closer as the pair closes (min_fill).
+  double min_distance_m = 5.0;
+  /// The camera comes closer than min_distance_m until carrier and target together
+  /// (both spheres, their extent along the frame's up) fill this fraction of the
+  /// frame's height; the box_ndc bound still wins. 0 = never closer than min_distance_m.
+  double min_fill = 0.4;
+  /// Closest the camera ever comes (eye to lookat).
+  double closest_distance_m = 1.5;
   double azimuth_deg = 225.0;    ///< VideoParams::chase_azimuth_deg: the viewing direction
   double elevation_deg = -10.0;  ///< VideoParams::chase_elevation_deg (adapted for steep pairs)
   /// Hard bound: every point of both bodies has |x_ndc|, |y_ndc| <= box_ndc
@@ -69,11 +77,14 @@ struct ChaseFramingParams {
   double box_ndc = 0.8;
   /// The smoothed camera aims at this smaller box, so that following a growing
   /// separation rarely reaches the hard bound (where the distance is clamped, not smoothed).
-  double aim_box_ndc = 0.65;
+  double aim_box_ndc = 0.72;
   /// Bounding sphere of either body about its origin: the carrier's net rim
   /// (0.326 m at 0.12 m above the origin) reaches 0.348 m; the target 0.2 m.
   double body_radius_m = 0.35;
-  double time_constant_s = 0.5;  ///< first-order filter of lookat, distance and elevation
+  double time_constant_s = 0.3;  ///< first-order filter of lookat, distance and elevation
+  /// The distance's filter while it shrinks (the pair closing): faster, so the
+  /// camera keeps up with a closing pair; growth stays on time_constant_s (and the box bound).
+  double closing_time_constant_s = 0.1;
   /// A steep carrier→target line is seen at least this far off the viewing
   /// direction (elevation is brought towards the horizon), so the pair is seen
   /// from the side, not one body behind the other.
@@ -98,6 +109,10 @@ class ChaseFraming {
   /// lie inside the box_ndc box (closed form, per body and frame edge).
   double requiredDistance(const FreeCamera& camera, const Vec3& carrier_world, const Vec3& target_world,
                           double box_ndc) const;
+  /// Distance at which, from camera's lookat and direction, the pair fills
+  /// `fill` of the frame's height (their extent along up, spheres included).
+  double fillDistance(const FreeCamera& camera, const Vec3& carrier_world, const Vec3& target_world,
+                      double fill) const;
   /// The elevation the filter moves towards for this pair (configured, or closer
   /// to the horizon when the pair is steep).
   double goalElevationDeg(const Vec3& carrier_world, const Vec3& target_world) const;
