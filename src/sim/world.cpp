@@ -322,26 +322,14 @@ bool World::carrierTouchesTerrain() const {
   return false;
 }
 
-bool World::carrierTouchesTarget() const {
-  const SceneIds& ids = scene_->ids();
-  for (int i = 0; i < d_->ncon; ++i) {
-    const mjContact& c = d_->contact[i];
-    const int b1 = m_->geom_bodyid[c.geom1];
-    const int b2 = m_->geom_bodyid[c.geom2];
-    const int r1 = m_->body_rootid[b1];
-    const int r2 = m_->body_rootid[b2];
-    if ((r1 == ids.carrier_body && b2 == ids.target_body) || (r2 == ids.carrier_body && b1 == ids.target_body)) {
-      return true;
-    }
-  }
-  return false;
-}
+bool World::carrierTouchesTarget() const { return carrierTargetContact().touching; }
 
 World::TargetContact World::carrierTargetContact() const {
   const SceneIds& ids = scene_->ids();
   const NetRing& net = scene_->net();
-  const CarrierState c = carrierState();
-  const Mat3 R = c.q_world_body.toRotationMatrix();
+  // The carrier's pose only when there is a contact (most steps have none).
+  CarrierState c;
+  Mat3 R = Mat3::Identity();
   TargetContact out;
   bool all_in_pocket = true;
   for (int i = 0; i < d_->ncon; ++i) {
@@ -351,6 +339,10 @@ World::TargetContact World::carrierTargetContact() const {
     const int r1 = m_->body_rootid[b1];
     const int r2 = m_->body_rootid[b2];
     if (!((r1 == ids.carrier_body && b2 == ids.target_body) || (r2 == ids.carrier_body && b1 == ids.target_body))) continue;
+    if (!out.touching) {
+      c = carrierState();
+      R = c.q_world_body.toRotationMatrix();
+    }
     out.touching = true;
     const Vec3 at = R.transpose() * (Vec3(k.pos[0], k.pos[1], k.pos[2]) - c.p_world);
     all_in_pocket = all_in_pocket && net.present && at.head<2>().norm() < net.radius_m && at.z() < net.height_m;
