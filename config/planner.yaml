@@ -60,6 +60,14 @@ planner:
     strike_step_s: 0.05            # ... spacing of the times tried, s, [0.01, 1]
     strike_gap_m: 0.3              # ... the target this far above the capture height at that time, m, [0, 5]
     strike_rise_mps: 1.0           # ... the carrier rising this fast relative to the target then, m/s, [0, 10]
+    # Watch (docs/PLANNER.md "Watch"): hold below the centre of a fast target's
+    # recent track, deep enough to see all of it, and catch by the strike.
+    watch_window_s: 0.0            # the track the watch is centred on, s (0 = off: the approach chases), [0, 60]
+    watch_speed_min_mps: 4.0       # ... only when that track's mean speed is above this, m/s, [0, 50]
+    watch_view_fraction: 0.7       # ... its spread filling at most this of the half field of view, (0, 1]
+    watch_depth_max_m: 12.0        # ... at most this far below its mean height (at least follow_height_m), m, [0.5, 50]
+    watch_accel_max_mps2: 2.0      # ... its horizontal acceleration at most this inside the view cone (the cone may ask for more), m/s², (0, 20]
+    strike_horizon_free_s: 5.0     # the strike's horizon without a track-memory replay, s, [0, 5]
     envelope_margin: 0.9           # plan within this fraction of the thrust range and tilt limit, (0, 1]
 
   initial_mode: follow       # mode before the first replanning: follow | catch | recover |

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -74,6 +75,12 @@ const std::vector<InterceptorField>& interceptorFields() {
       {"memory_min_age_s", &P::memory_min_age_s, Range::closed(0.1, 60.0)},
       {"memory_match_m", &P::memory_match_m, Range::openClosed(0.0, 20.0)},
       {"memory_match_mps", &P::memory_match_mps, Range::openClosed(0.0, 20.0)},
+      {"watch_window_s", &P::watch_window_s, Range::closed(0.0, 60.0)},
+      {"watch_speed_min_mps", &P::watch_speed_min_mps, Range::closed(0.0, 50.0)},
+      {"watch_view_fraction", &P::watch_view_fraction, Range::openClosed(0.0, 1.0)},
+      {"watch_depth_max_m", &P::watch_depth_max_m, Range::closed(0.5, 50.0)},
+      {"watch_accel_max_mps2", &P::watch_accel_max_mps2, Range::openClosed(0.0, 20.0)},
+      {"strike_horizon_free_s", &P::strike_horizon_free_s, Range::closed(0.0, 5.0)},
       {"envelope_margin", &P::envelope_margin, Range::openClosed(0.0, 1.0)},
   };
   return kFields;
@@ -243,6 +250,17 @@ Vec3 InterceptorPlanner::finalAttractor(double t, const Vec3& p, const Vec3& v, 
 // target, closing at most at the scheduled closing speed relative to it.
 Vec3 InterceptorPlanner::approachAttractor(double t, const Vec3& p, const Vec3& v, const TargetPrediction& target,
                                            double z_floor, InterceptLeaves& lv) const {
+  if (watch_.active) {
+    // Watch: to the fixed goal under the track's centre, at most the closing speed.
+    Vec3 goal = watch_.goal;
+    goal.z() = std::max(goal.z(), z_floor);
+    const double range = (goal - p).norm();
+    const double v_close = p_.closing_speed_base_mps + p_.closing_speed_gain * target.v_world.norm();
+    const double t_go = std::max(p_.time_to_go_min_s, range / v_close);
+    lv.goal_world = goal;
+    lv.time_to_go_s = t_go;
+    return p_.velocity_gain_per_s * ((goal - p) / t_go - v);
+  }
   const Vec3 pt = target.positionAt(t);
   const double speed = target.v_world.norm();  // scheduled from the estimate, never from the scenario
   const double v_close = p_.closing_speed_base_mps + p_.closing_speed_gain * speed;
@@ -334,7 +352,9 @@ Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3
   if (target.valid && phase != InterceptPhase::kNoTarget) {
     a_att = phase == InterceptPhase::kFinal ? finalAttractor(t, p, v, target, lv)
                                             : approachAttractor(t, p, v, target, z_floor, lv);
-    if (target.replaying()) {
+    if (watch_.active && phase != InterceptPhase::kFinal) {
+      // The watch holds its own goal: no feed-forward of the target's manoeuvres.
+    } else if (target.replaying()) {
       a_att += p_.target_accel_feedforward * target.accelerationAt(t);
     } else if (t - target.t_s < kAccelHorizonS) {
       a_att += p_.target_accel_feedforward * target.a_world;
@@ -343,11 +363,14 @@ Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3
   sum.add(rmp::Rmp<3>{a_att, rmp::Mat<3>::Identity()});
   lv.a_attractor = a_att;
 
-  if (target.valid && phase == InterceptPhase::kApproach && p_.view_metric > 0.0)
+  // Watching, the depth keeps the track in view: no sideways pull toward the target.
+  if (target.valid && phase == InterceptPhase::kApproach && p_.view_metric > 0.0 && !watch_.active)
     addViewLeaf(t, p, v, yaw_rad, target, sum, lv);
   if (std::isfinite(clearance) && p_.ground_metric > 0.0) addGroundLeaf(clearance, v, sum, lv);
 
-  const Vec3 a_raw = sum.resolve(1e-9);
+  Vec3 a_raw = sum.resolve(1e-9);
+  if (watch_.active && target.valid && phase == InterceptPhase::kApproach && a_raw.allFinite())
+    a_raw = watchViewClamp(t, p, yaw_rad, target, a_raw);
   Vec3 a = envelope_.clamp(a_raw.allFinite() ? a_raw : Vec3::Zero());
   lv.clamped = (a - a_raw).norm() > 1e-12;
   lv.a_sum = a;
@@ -365,13 +388,16 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
     target.replay = memory_.match(estimate.t_s, estimate.p_world, estimate.v_world);
   }
   last_target_ = target;
+  updateWatch(t_s, yawOf(carrier.q_world_body), target);
   // Phase switches, once per replanning, with hysteresis on the horizontal error.
   if (!target.valid) {
     phase_ = InterceptPhase::kNoTarget;
   } else {
     const Vec3 pt = target.positionAt(t_s);
     const double e_h = (pt - carrier.p_world).head<2>().norm();
-    const bool above = pt.z() > carrier.p_world.z() - 0.3;
+    // Watching, the final approach starts only from the follow height (the strike brings it there).
+    const bool above = pt.z() > carrier.p_world.z() - 0.3 &&
+                       (!watch_.active || pt.z() - carrier.p_world.z() < p_.follow_height_m + 1.0);
     if (phase_ != InterceptPhase::kFinal) {
       phase_ = catching_ && above && e_h < p_.final_enter_radius_m ? InterceptPhase::kFinal : InterceptPhase::kApproach;
     } else if (!above || e_h > p_.final_exit_radius_m) {
@@ -463,7 +489,8 @@ void InterceptorPlanner::searchStrike(double t_s, const CarrierState& carrier, c
     a = target.accelerationAt(t);
   };
   StrikeSettings s;
-  s.horizon_s = p_.strike_horizon_s;
+  s.horizon_s = target.replaying() ? p_.strike_horizon_s : std::min(p_.strike_horizon_s, p_.strike_horizon_free_s);
+  if (s.horizon_s < p_.strike_min_s) return;
   s.min_s = p_.strike_min_s;
   // Striking already: keep to its time of capture (the search may end sooner
   // than strike_min_s), so that the capture comes instead of receding.
@@ -475,13 +502,82 @@ void InterceptorPlanner::searchStrike(double t_s, const CarrierState& carrier, c
   s.gap_m = p_.strike_gap_m;
   s.rise_mps = p_.strike_rise_mps;
   strike_ = findStrike(t_s, carrier.p_world, carrier.v_world, a0, future, capture_height_m_, z_floor, envelope_, s);
+  // Watching, a strike under way is flown to its end when the new prediction
+  // has no strike of its own (the track memory's replay jumps between laps);
+  // the final approach takes the last gap.
+  if (!strike_.found && before.found && watch_.active) {
+    const double left = before.primitive.T - (t_s - before.t0_s);
+    if (left > p_.strike_step_s) strike_ = before;
+  }
+}
+
+// The watch's view cone: the thrust direction a + g e_z tilts the upward
+// camera; per camera axis the target's angle from the optical axis, atan(d_i /
+// Δz) − atan(a_i / (g + a_z)), is kept within watch_view_fraction of the half
+// field (one-axis tilts; exact for each axis alone), and inside it the
+// horizontal acceleration is at most watch_accel_max_mps2.
+Vec3 InterceptorPlanner::watchViewClamp(double t, const Vec3& p, double yaw_rad, const TargetPrediction& target,
+                                        const Vec3& a) const {
+  const Vec3 d = target.positionAt(t) - p;
+  if (!(d.z() > 0.5)) return a;
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  const double g = std::max(1.0, envelope_.gravity_mps2 + a.z());
+  Eigen::Vector2d a_cam(a.x() * c + a.y() * s, -a.x() * s + a.y() * c);
+  clampNorm(a_cam, p_.watch_accel_max_mps2);
+  const double d_cam[2] = {d.x() * c + d.y() * s, -d.x() * s + d.y() * c};
+  const double n_lim[2] = {0.5 * camera_.width_px / camera_.fx_px, 0.5 * camera_.height_px / camera_.fy_px};
+  constexpr double kMaxAngle = 1.4;  // rad: the interval's ends stay finite
+  for (int i = 0; i < 2; ++i) {
+    const double phi = std::atan2(d_cam[i], d.z());
+    const double theta = p_.watch_view_fraction * std::atan(n_lim[i]);
+    const double lo = g * std::tan(std::clamp(phi - theta, -kMaxAngle, kMaxAngle));
+    const double hi = g * std::tan(std::clamp(phi + theta, -kMaxAngle, kMaxAngle));
+    a_cam(i) = std::clamp(a_cam(i), lo, hi);
+  }
+  return Vec3(a_cam.x() * c - a_cam.y() * s, a_cam.x() * s + a_cam.y() * c, a.z());
+}
+
+void InterceptorPlanner::updateWatch(double t_s, double yaw_rad, const TargetPrediction& target) {
+  watch_.active = false;
+  if (!(p_.watch_window_s > 0.0)) return;
+  if (!target.valid) {
+    watch_track_.clear();
+    return;
+  }
+  if (watch_track_.empty() || t_s >= watch_track_.back().t_s + 0.1 - 1e-9)
+    watch_track_.push_back({target.t_s, target.p_world, target.v_world});
+  std::size_t old = 0;
+  while (old < watch_track_.size() && watch_track_[old].t_s < t_s - p_.watch_window_s) ++old;
+  if (old > 0) watch_track_.erase(watch_track_.begin(), watch_track_.begin() + static_cast<std::ptrdiff_t>(old));
+  // The track's centre, mean height and mean speed.
+  Vec3 c = Vec3::Zero();
+  double speed = 0.0;
+  for (const TrackPoint& k : watch_track_) c += k.p, speed += k.v.norm();
+  const double n = static_cast<double>(watch_track_.size());
+  c /= n;
+  speed /= n;
+  if (!(speed > p_.watch_speed_min_mps)) return;
+  // Its spread in the camera's axes (the carrier's yaw; the plan holds it).
+  const double cy = std::cos(yaw_rad), sy = std::sin(yaw_rad);
+  double ex = 0.0, ey = 0.0;
+  for (const TrackPoint& k : watch_track_) {
+    const Vec3 d = k.p - c;
+    ex = std::max(ex, std::fabs(d.x() * cy + d.y() * sy));
+    ey = std::max(ey, std::fabs(-d.x() * sy + d.y() * cy));
+  }
+  const double nx = p_.watch_view_fraction * 0.5 * camera_.width_px / camera_.fx_px;
+  const double ny = p_.watch_view_fraction * 0.5 * camera_.height_px / camera_.fy_px;
+  const double depth = std::clamp(std::max(ex / nx, ey / ny), p_.follow_height_m,
+                                  std::max(p_.follow_height_m, p_.watch_depth_max_m));
+  watch_.active = true;
+  watch_.goal = Vec3(c.x(), c.y(), c.z() - depth);
 }
 
 void InterceptorPlanner::writeStrike(Trajectory& out, const Vec3& d, bool estimate_push) {
   const Primitive& prim = strike_.primitive;
   const Vec3 p_end = prim.position(prim.T), v_end = prim.velocity(prim.T);
   for (std::size_t i = 0; i < out.points.size(); ++i) {
-    const double tau = static_cast<double>(i) * p_.dt_s;
+    const double tau = static_cast<double>(i) * p_.dt_s + (out.t_start_s - strike_.t0_s);  // a kept strike: on along it
     TrajectoryPoint& tp = out.points[i];
     // After T: on at the target's velocity plus the rise, through the net.
     tp.p_world = tau <= prim.T ? prim.position(tau) : Vec3(p_end + v_end * (tau - prim.T));
@@ -492,7 +588,7 @@ void InterceptorPlanner::writeStrike(Trajectory& out, const Vec3& d, bool estima
   first_ = InterceptLeaves{};
   first_.a_attractor = first_.a_sum = out.points.front().a_world;
   first_.goal_world = p_end;
-  first_.time_to_go_s = prim.T;
+  first_.time_to_go_s = prim.T - (out.t_start_s - strike_.t0_s);
 }
 
 }  // namespace rmpcatch::planner

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 
 namespace rmpcatch::planner {
 
@@ -19,12 +20,13 @@ TrackMatch TrackMemory::match(double t_s, const Vec3& p, const Vec3& v) const {
   TrackMatch best;
   if (samples_.size() < 2) return best;
   const double r2 = p_.match_m * p_.match_m, w2 = p_.match_mps * p_.match_mps;
-  double best_cost = 2.0;  // cost = |Δp|²/r² + |Δv|²/w²: a match has both terms below 1
+  double best_cost = std::numeric_limits<double>::infinity();  // a match has both terms below 1
   for (const Sample& s : samples_) {
     if (s.t_s > t_s - p_.min_age_s) break;
     const double dp = (s.p - p).squaredNorm() / r2, dv = (s.v - v).squaredNorm() / w2;
     if (dp > 1.0 || dv > 1.0) continue;
-    const double cost = dp + dv;
+    // The more recent lap is the better guess (a racing line drifts from lap to lap).
+    const double cost = dp + dv + 0.1 * (t_s - s.t_s) / p_.min_age_s;
     if (cost < best_cost) {
       best_cost = cost;
       best.found = true;

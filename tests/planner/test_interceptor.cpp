@@ -536,3 +536,74 @@ TEST(Interceptor, PointMassStageAndCommitKeepsASideSteppingTargetInTheRing) {
 
 }  // namespace
 }  // namespace rmpcatch::planner
+
+namespace rmpcatch::planner {
+namespace {
+
+// A target lapping a circle of radius r about (cx, cy) at height 16 m, two
+// laps in the watch's 7 s window, fed to plan() every 0.1 s from a hovering carrier.
+InterceptorPlanner watchingACircle(double r, InterceptorParams p = {}) {
+  p.watch_window_s = 7.0;
+  InterceptorPlanner planner(p, kCam, airframe(), true);
+  const double w = 2.0 * M_PI / 3.5, cx = 3.0, cy = -2.0;
+  Trajectory out;
+  for (int k = 0; k <= 80; ++k) {
+    const double t = 0.1 * k;
+    const Vec3 pt(cx + r * std::cos(w * t), cy + r * std::sin(w * t), 16.0);
+    const Vec3 vt(-r * w * std::sin(w * t), r * w * std::cos(w * t), 0.0);
+    planner.plan(t, carrier(Vec3(0, 0, 4)), target(pt, vt, t), out);
+  }
+  return planner;
+}
+
+TEST(InterceptorWatch, HoldsUnderTheTracksCentreDeepEnoughToSeeAllOfIt) {
+  const InterceptorPlanner planner = watchingACircle(5.0);  // 9 m/s
+  ASSERT_TRUE(planner.watching());
+  // The centre of two whole laps; the depth by hand: the spread 5 m over
+  // 0.7 of the smaller half-field tangent 768/1140 is 10.60 m below 16 m.
+  EXPECT_NEAR(planner.watchGoal().x(), 3.0, 0.15);
+  EXPECT_NEAR(planner.watchGoal().y(), -2.0, 0.15);
+  // (The window's 71 samples over-weight one point: the centre is off by up
+  // to 0.15 m, the spread by as much, the depth by that over 0.47.)
+  EXPECT_NEAR(planner.watchGoal().z(), 16.0 - 5.0 / (0.7 * 768.0 / 1140.0), 0.35);
+  // A wider track is watched from deeper, never beyond watch_depth_max_m.
+  EXPECT_NEAR(watchingACircle(8.0).watchGoal().z(), 16.0 - 12.0, 1e-9);
+}
+
+TEST(InterceptorWatch, OnlyForAFastTrackAndOnlyWhenOn) {
+  EXPECT_FALSE(watchingACircle(1.0).watching()) << "1.8 m/s is below watch_speed_min_mps";
+  InterceptorParams off;
+  InterceptorPlanner chase(off, kCam, airframe(), true);
+  Trajectory out;
+  for (int k = 0; k <= 80; ++k)
+    chase.plan(0.1 * k, carrier(Vec3(0, 0, 4)), target(Vec3(0.9 * k, 0, 16), Vec3(9, 0, 0), 0.1 * k), out);
+  EXPECT_FALSE(chase.watching()) << "watch_window_s = 0 chases";
+}
+
+TEST(InterceptorWatch, ViewConeTiltsTowardATargetAtTheEdgeAndCapsTheAccelerationInside) {
+  const InterceptorPlanner planner = watchingACircle(5.0);
+  ASSERT_TRUE(planner.watching());
+  const InterceptorParams& p = planner.params();
+  const double g = 9.81;
+  // The target 8 m ahead and 8 m up (45° off the axis, beyond 0.7 of the 41.9°
+  // half-field): whatever the goal asks, the thrust leans toward it so that it
+  // is at most 0.7 of the half-field off the optical axis.
+  const double theta_x = p.watch_view_fraction * std::atan(0.5 * 2048.0 / 1140.0);
+  for (const Vec3& v : {Vec3(0, 0, 0), Vec3(-4, 0, 0), Vec3(0, 3, 0)}) {
+    const Vec3 c(0, 0, 8);
+    const Vec3 a = planner.acceleration(InterceptPhase::kApproach, 8.0, c, v, 0.0,
+                                        target(Vec3(8, 0, 16), Vec3::Zero(), 8.0));
+    const double tilt_x = std::atan2(a.x(), g + a.z());
+    EXPECT_GE(tilt_x, std::atan2(8.0, 8.0) - theta_x - 1e-9) << v.transpose();
+    EXPECT_LE(std::fabs(std::atan2(a.y(), g + a.z())), std::atan(0.5 * 1536.0 / 1140.0) * 0.7 + 1e-9);
+  }
+  // The target straight above: inside the cone, the sideways pull to the
+  // far goal is at most watch_accel_max_mps2.
+  const Vec3 a = planner.acceleration(InterceptPhase::kApproach, 8.0, Vec3(-20, 15, 5), Vec3::Zero(), 0.0,
+                                      target(Vec3(-20, 15, 16), Vec3::Zero(), 8.0));
+  EXPECT_LE(a.head<2>().norm(), p.watch_accel_max_mps2 + 1e-9);
+  EXPECT_GT(a.head<2>().norm(), 0.5 * p.watch_accel_max_mps2) << "the goal is 25 m away: it pulls";
+}
+
+}  // namespace
+}  // namespace rmpcatch::planner

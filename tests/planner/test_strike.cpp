@@ -198,3 +198,28 @@ TEST(TrackMemory, NoMatchFarFromThePastOrTooRecent) {
 }
 
 }  // namespace
+
+namespace rmpcatch::planner {
+namespace {
+
+TEST(TrackMemory, PrefersTheMoreRecentLap) {
+  TrackMemoryParams mp;
+  mp.length_s = 60.0, mp.min_age_s = 3.0, mp.match_m = 1.0, mp.match_mps = 1.0;
+  TrackMemory mem(mp);
+  const double lap = 2.0 * M_PI;
+  const double t_now = 2.0 * lap + 1.0;
+  for (double t = 0.0; t < t_now; t += 0.1) {
+    Vec3 p, v;
+    circle(t, p, v);
+    mem.add(t, p, v);
+  }
+  // The same place was flown one and two laps ago, equally well: the match is the last lap.
+  Vec3 p, v;
+  circle(t_now, p, v);
+  const TrackMatch m = mem.match(t_now, p, v);
+  ASSERT_TRUE(m.found);
+  EXPECT_NEAR(m.t_s, lap + 1.0, 0.11);
+}
+
+}  // namespace
+}  // namespace rmpcatch::planner

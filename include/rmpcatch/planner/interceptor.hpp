@@ -111,6 +111,20 @@ struct InterceptorParams {
   double memory_min_age_s = 3.0;   ///< a matched past state is at least this old, s
   double memory_match_m = 1.5;     ///< position radius of a match, m
   double memory_match_mps = 2.0;   ///< velocity radius of a match, m/s
+  // --- watch (docs/PLANNER.md "Watch"): hold below the target's recent track ---
+  // With watch_window_s > 0 the approach does not chase a target whose track
+  // over the last watch_window_s is fast (mean speed above watch_speed_min_mps):
+  // it holds under the centre of that track, deep enough that the whole track
+  // fills at most watch_view_fraction of the half field of view (at least
+  // follow_height_m, at most watch_depth_max_m below the track's mean height),
+  // and leaves the catch to the strike.
+  double watch_window_s = 0.0;       ///< the track the watch is centred on, s (0: off, the approach chases)
+  double watch_speed_min_mps = 4.0;  ///< watch only a track whose mean speed is above this, m/s
+  double watch_view_fraction = 0.7;  ///< the track's spread fills at most this of the half field
+  double watch_depth_max_m = 12.0;   ///< the deepest watch below the track's mean height, m
+  double watch_accel_max_mps2 = 2.0; ///< inside the view cone, the watch's horizontal acceleration at most this, m/s²
+  /// Without the track memory's replay the strike looks at most this far ahead, s.
+  double strike_horizon_free_s = 5.0;
   // --- envelope ---
   double envelope_margin = 0.9;        ///< plan within this fraction of the thrust and tilt limits
   // --- trajectory ---
@@ -218,7 +232,12 @@ class InterceptorPlanner {
   const InterceptorParams& params() const { return p_; }
   /// The envelope the plans are kept inside (the airframe's, shrunk by envelope_margin).
   const AccelerationEnvelope& planningEnvelope() const { return envelope_; }
+  /// The watch's goal now (valid when watching(): the track is fast and watch is on).
+  bool watching() const { return watch_.active; }
+  const Vec3& watchGoal() const { return watch_.goal; }
   void reset() {
+    watch_ = Watch{};
+    watch_track_.clear();
     phase_ = InterceptPhase::kNoTarget;
     committed_ = false;
     disturbance_.setZero();
@@ -257,6 +276,19 @@ class InterceptorPlanner {
   /// Writes the strike's primitive (then the target's velocity plus the rise) into `out`.
   void writeStrike(Trajectory& out, const Vec3& d, bool estimate_push);
 
+  /// The watch: its goal from the target's recent track (updated once per replanning).
+  struct Watch {
+    bool active = false;
+    Vec3 goal = Vec3::Zero();
+  };
+  struct TrackPoint {
+    double t_s;
+    Vec3 p, v;
+  };
+  void updateWatch(double t_s, double yaw_rad, const TargetPrediction& target);
+  Vec3 watchViewClamp(double t, const Vec3& p, double yaw_rad, const TargetPrediction& target, const Vec3& a) const;
+  Watch watch_;
+  std::vector<TrackPoint> watch_track_;  ///< the estimates of the last watch_window_s, every 0.1 s
   std::vector<TrajectoryPoint> prev_plan_;  ///< the previous plan (disturbance residual; the strike's start acceleration)
   Strike strike_;
   TrackMemory memory_;

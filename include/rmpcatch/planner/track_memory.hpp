@@ -4,7 +4,9 @@
 // far better by what it did the last time it was here than by extrapolating
 // its present velocity. The memory keeps the estimated target states of the
 // last `length_s`; a query with the present (p, v) looks for the past state,
-// at least `min_age_s` old, nearest in position and velocity; when one is
+// at least `min_age_s` old, nearest in position and velocity (and, of equal
+// ones, the more recent: a match's cost grows by 0.1 per min_age_s of age,
+// as a racing line drifts from lap to lap); when one is
 // within the match radii, the prediction replays what followed it, shifted by
 // the present offset, for as long as the memory goes on (never into the last
 // `min_age_s`' own future). Maths only, no allocation after the first fill.
