@@ -231,6 +231,22 @@ if(RMPCATCH_BUILD_TESTS)
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/test_report_browser.py
                      $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
     set_tests_properties(browser_report PROPERTIES LABELS browser TIMEOUT 300 SKIP_RETURN_CODE 77)
+    # scripts/slurm/ without a cluster: arguments, SIGTERM mid-shard, resume, lock.
+    add_test(NAME slurm_scripts
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/slurm/test_slurm_scripts.py
+                     $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(slurm_scripts PROPERTIES LABELS slurm TIMEOUT 300)
+    # A campaign on a private one-node Slurm cluster: sharded, requeued, timed
+    # out, resumed and merged (tests/slurm/; scripts/slurm/). Skipped, exit 77,
+    # only where slurm-wlm and munge cannot be installed or started. Not in the
+    # sanitizer build: it tests the scripts and Slurm, and the engine it drives
+    # is the one the other campaign tests check under the sanitizers.
+    if(NOT RMPCATCH_SANITIZE)
+      add_test(NAME slurm_campaign
+               COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/slurm/test_slurm_campaign.py
+                       $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
+      set_tests_properties(slurm_campaign PROPERTIES LABELS slurm TIMEOUT 900 SKIP_RETURN_CODE 77)
+    endif()
     if(TARGET test_app)
       add_dependencies(test_app rmpcatch)
       target_compile_definitions(test_app PRIVATE RMPCATCH_EXE="$<TARGET_FILE:rmpcatch>")
