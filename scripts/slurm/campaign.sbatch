@@ -14,6 +14,7 @@
 # (scripts/slurm/submit.sh does both, waits, and resubmits failed tasks).
 #
 # Flights in parallel per task: --jobs $SLURM_CPUS_PER_TASK (1 when unset).
+# No plots or HTML report per shard (even a 1/1 shard): merge writes them.
 # Binary: $RMPCATCH, else build/rmpcatch under the folder sbatch was run from
 # (sbatch copies this script into its spool, so it cannot find the repository
 # by its own path). Relative CAMPAIGN and OUT are relative to that folder too.
@@ -53,7 +54,7 @@ mkdir -p "$out/tasks"
 trap 'echo "campaign.sbatch: shard $task/$shards: SIGTERM (time limit, requeue or cancel): rmpcatch records its flights in the air and stops" >&2' TERM
 echo "campaign.sbatch: shard $task/$shards of $campaign into $out/shard-$task on $(hostname), job ${SLURM_JOB_ID:-?}, restart ${SLURM_RESTART_COUNT:-0}, $(date -u +%FT%TZ)"
 "$exe" campaign "$campaign" --jobs "${SLURM_CPUS_PER_TASK:-1}" --shard "$task/$shards" \
-  --out "$out/shard-$task" --resume -q "$@" &
+  --out "$out/shard-$task" --resume -q --no-plots --no-html "$@" &
 child=$!
 # `wait` returns early when the trap runs; wait again until rmpcatch has ended.
 while :; do
