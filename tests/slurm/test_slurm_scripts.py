@@ -13,7 +13,12 @@ Usage: test_slurm_scripts.py RMPCATCH_EXE SOURCE_DIR
   OUT/tasks/shard-K.rc, the rows so far complete; run again, it resumes the
   shard and completes it, every flight once, the earlier rows unchanged;
 - a second run of the same task while the first still runs (a requeue beside a
-  live task) fails at once on the folder's lock and records nothing.
+  live task) fails at once on the folder's lock and records nothing;
+- submit.sh against stand-in sbatch and squeue (FAKE_SBATCH below: each task run
+  at once, task 2 of the first submission stopped by SIGTERM after its third
+  row, as at a time limit): with --retries 1 it resubmits task 2 alone and
+  merges every flight once (exit 0); with --retries 0 it names task 2, exits 1
+  and merges nothing.
 """
 import os
 import signal
@@ -24,6 +29,48 @@ import time
 import shutil
 
 PER_SHARD = 40  # tests/slurm/slurm_test.yaml: 80 flights, 2 shards
+
+# A stand-in for sbatch: runs every task of --array at once, in order, as Slurm
+# would (SLURM_ARRAY_TASK_ID, SLURM_CPUS_PER_TASK, SLURM_SUBMIT_DIR, the output
+# file); task $FAKE_KILL_TASK of the first submission gets SIGTERM on its
+# process group after its third row. Prints the job id (--parsable).
+FAKE_SBATCH = r"""#!/usr/bin/python3
+import os, signal, subprocess, sys, time
+args = sys.argv[1:]
+opts = {}
+while args and args[0].startswith("--"):
+    k, _, v = args.pop(0)[2:].partition("=")
+    opts[k] = v
+script, script_args = args[0], args[1:]
+counter = os.path.join(os.environ["FAKE_STATE"], "jobs")
+jid = (int(open(counter).read()) if os.path.exists(counter) else 0) + 1
+open(counter, "w").write(str(jid))
+spec = opts["array"]
+tasks = []
+for part in spec.split(","):
+    a, _, b = part.partition("-")
+    tasks += list(range(int(a), int(b or a) + 1))
+kill = int(os.environ.get("FAKE_KILL_TASK", "0"))
+out_root = script_args[2]
+for k in tasks:
+    env = dict(os.environ, SLURM_ARRAY_TASK_ID=str(k), SLURM_CPUS_PER_TASK=opts.get("cpus-per-task", "1"),
+               SLURM_JOB_ID=str(jid), SLURM_SUBMIT_DIR=os.getcwd())
+    log = open(opts["output"].replace("%A", str(jid)).replace("%a", str(k)), "a")
+    p = subprocess.Popen([script] + script_args, env=env, stdout=log, stderr=log, start_new_session=True)
+    if jid == 1 and k == kill:
+        res = os.path.join(out_root, f"shard-{k}", "results.csv")
+        while p.poll() is None:
+            try:
+                n = open(res).read().count("\n") - 1
+            except FileNotFoundError:
+                n = 0
+            if n >= 3:
+                os.killpg(p.pid, signal.SIGTERM)
+                break
+            time.sleep(0.005)
+    p.wait()
+print(jid)
+"""
 
 
 def fail(msg):
@@ -129,8 +176,40 @@ def main(argv):
     lost = [r for r in before if r not in after]
     if lost:
         fail(f"{len(lost)} rows recorded before the SIGTERM are gone or changed")
+    # submit.sh's resubmission and its failure path, against the stand-ins.
+    fake = os.path.join(tmp, "fakebin")
+    os.makedirs(fake)
+    with open(os.path.join(fake, "sbatch"), "w") as f:
+        f.write(FAKE_SBATCH)
+    with open(os.path.join(fake, "squeue"), "w") as f:
+        f.write("#!/bin/sh\nexit 0\n")  # every job already ended
+    for name in ("sbatch", "squeue"):
+        os.chmod(os.path.join(fake, name), 0o755)
+    for retries, want_rc in (("1", 0), ("0", 1)):
+        state = os.path.join(tmp, f"fake-state-{retries}")
+        os.makedirs(state)
+        fenv = dict(env, PATH=fake + os.pathsep + env.get("PATH", ""), FAKE_STATE=state, FAKE_KILL_TASK="2")
+        sout = os.path.join(tmp, f"submit-{retries}")
+        p = subprocess.run([submit, "--tasks", "2", "--cpus-per-task", "1", "--retries", retries, "--poll", "1",
+                            "--rmpcatch", exe, "--no-plots", "--no-html", "--out", sout, campaign],
+                           env=fenv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+        merged = os.path.join(sout, "merged", "results.csv")
+        if p.returncode != want_rc:
+            fail(f"submit.sh --retries {retries}: exit {p.returncode} (want {want_rc})\n{p.stdout}")
+        if "task 2 did not finish its shard: stopped by SIGTERM" not in p.stdout:
+            fail(f"submit.sh --retries {retries} did not name the stopped task 2:\n{p.stdout}")
+        if want_rc == 0:
+            got = rows(merged)
+            keys = {tuple(r.split(",")[:2]) for r in got}
+            if "resubmitting task(s) 2 " not in p.stdout or len(got) != 2 * PER_SHARD or len(keys) != 2 * PER_SHARD:
+                fail(f"submit.sh --retries 1: {len(got)} merged rows, {len(keys)} distinct (want {2 * PER_SHARD})\n"
+                     f"{p.stdout}")
+        else:
+            if "task(s) 2 still unfinished after 0 resubmission(s)" not in p.stdout or os.path.exists(merged):
+                fail(f"submit.sh --retries 0: want 'task(s) 2 still unfinished' and no merged folder\n{p.stdout}")
+
     print(f"slurm scripts test: PASSED (SIGTERM at {len(before)} of {PER_SHARD} rows: exit 130; resumed to "
-          f"{PER_SHARD}, every flight once; a second run beside a live one refused)")
+          f"{PER_SHARD}, every flight once; a second run beside a live one refused; submit.sh resubmits a stopped task, or fails naming it)")
     shutil.rmtree(tmp, ignore_errors=True)
     return 0
 
