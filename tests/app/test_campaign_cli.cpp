@@ -99,7 +99,8 @@ class CampaignCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("rmpcatch_campaign_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("rmpcatch_campaign_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     file_ = (dir_ / "c.yaml").string();

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include <unistd.h>
 
 #include "app/cli_run.hpp"
 #include "rmpcatch/experiments/campaign_results.hpp"
@@ -62,7 +63,8 @@ class CampaignErrorsCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("rmpcatch_errors_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("rmpcatch_errors_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     scene_ = test_util::writeSmallStackScene(dir_ / "models");

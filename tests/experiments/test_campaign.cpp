@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/experiments/campaign.hpp"
@@ -83,7 +84,8 @@ class CampaignRun : public ::testing::Test {
  protected:
   void SetUp() override {
     root_ = fs::temp_directory_path() /
-            ("rmpcatch_campaign_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            ("rmpcatch_campaign_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+             std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
   }
@@ -410,7 +412,7 @@ TEST(CampaignResults, ResultsWrittenBeforeTheErrorColumnGetAnEmptyOne) {
 }
 
 TEST(CampaignResults, CsvQuotingRoundTripsAndATruncatedLastLineIsDropped) {
-  const fs::path p = fs::temp_directory_path() / "rmpcatch_csv_roundtrip.csv";
+  const fs::path p = fs::temp_directory_path() / ("rmpcatch_csv_roundtrip_" + std::to_string(::getpid()) + ".csv");
   {
     std::ofstream out(p);
     out << csvLine({"a", "b", "c"}) << csvLine({"[0, 0, 10]", "say \"hi\"", ""}) << "x,y";

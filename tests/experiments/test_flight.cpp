@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "rmpcatch/experiments/flight.hpp"
 
@@ -60,7 +61,7 @@ TEST(Flight, LinearTargetIsFollowedAtFiveMetres) {
 }
 
 TEST(Flight, SameSeedGivesIdenticalLogs) {
-  const fs::path dir = fs::temp_directory_path() / "rmpcatch_determinism";
+  const fs::path dir = fs::temp_directory_path() / ("rmpcatch_determinism_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const ScenarioParams s = scenario("catch_random_2ms", {"detector.kind=analytic", "scenario.duration_s=8"});
   FlightOptions a, b;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <unistd.h>
 
 #include "rmpcatch/experiments/campaign.hpp"
 #include "rmpcatch/experiments/campaign_results.hpp"
@@ -147,7 +148,7 @@ TEST(PilotModes, EachPilotFillsItsOwnModeColumnsAndNoOther) {
   EXPECT_EQ(c.info.modes, (std::vector<std::string>{"follow", "catch", "recover", "prevent_ground_crash",
                                                     "recover_distance", "no_target", "approach", "final",
                                                     "standoff", "terminal", "climb"}));
-  const fs::path dir = fs::temp_directory_path() / "rmpcatch_pilot_modes";
+  const fs::path dir = fs::temp_directory_path() / ("rmpcatch_pilot_modes_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   flyInto(c, dir);
   const CsvTable t = readCsv((dir / kResultsFile).string());
@@ -186,7 +187,7 @@ TEST(PilotModes, TheInterceptorsSummaryNamesItsPhases) {
 TEST(PilotModes, ALegacyFolderIsReadButNotResumed) {
   const Campaign c = oneSeedEach("follow_linear_2ms", "followed",
                                  "set: {scenario.duration_s: 1.0, detector.kind: analytic, planner.profile: thesis}\n");
-  const fs::path dir = fs::temp_directory_path() / "rmpcatch_pilot_modes_legacy";
+  const fs::path dir = fs::temp_directory_path() / ("rmpcatch_pilot_modes_legacy_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   flyInto(c, dir);
   const fs::path now_dir = dir.string() + "_now";
