@@ -337,4 +337,55 @@ void BM_RenderedCatchFlight(benchmark::State& st) {
 }
 BENCHMARK(BM_RenderedCatchFlight)->Arg(1)->Arg(0)->ArgName("roi")->Unit(benchmark::kMillisecond)->Iterations(2);
 
+// Net physics (issue 24 goal: a step with the net active costs <= 2x a step
+// without it). `plain`: the field world's World as a catching flight has it
+// (the net rule's target disc, listed contact pairs), hovering, no contact.
+// `net`: net physics on, the 1 kg target resting in the pocket (its motors
+// cut) after a 0.5 s settle, so every step solves its contacts. Both step
+// the World (motor lag + mj_step) 2000 times per round, alternately, so that
+// machine load affects both alike; the ratio is of one run.
+double timedSteps(sim::World& w, int n) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < n; ++k) w.step();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void BM_NetPhysicsStep(benchmark::State& st) {
+  sim::WorldParams plain_p;
+  plain_p.target_collision = true;
+  plain_p.aero.enabled = true;
+  sim::WorldParams net_p = plain_p;
+  net_p.target_collision = false;
+  net_p.net_physics.enabled = true;
+  sim::World plain(plain_p), net(net_p);
+  auto start = [](sim::World& w, bool in_net) {
+    w.reset(Vec3(0, 0, 10), 0.0, Vec3(0, 0, in_net ? 10.3 : 20.0));
+    if (!in_net && w.netPhysics()) w.setTargetBehaviour(sim::TargetBehaviour::kFly);  // holds at 20 m
+    w.setHoverThrust();
+    if (in_net) {
+      w.setTargetBehaviour(sim::TargetBehaviour::kCut);
+      for (int k = 0; k < 250; ++k) w.step();  // falls into the pocket and settles
+    }
+  };
+  double plain_s = 0, net_s = 0;
+  int contacts = 0;
+  constexpr int kSteps = 2000;
+  for (auto _ : st) {
+    st.PauseTiming();
+    start(plain, false);
+    start(net, st.range(0) == 1);
+    st.ResumeTiming();
+    plain_s += timedSteps(plain, kSteps);
+    net_s += timedSteps(net, kSteps);
+    contacts = net.targetNetContact().contacts;
+    if (st.range(0) == 1 && !net.targetNetContact().net) st.SkipWithError("the target is not in the net");
+  }
+  const double n = static_cast<double>(st.iterations()) * kSteps;
+  st.counters["plain_us_per_step"] = 1e6 * plain_s / n;
+  st.counters["net_us_per_step"] = 1e6 * net_s / n;
+  st.counters["net_over_plain"] = net_s / plain_s;
+  st.counters["net_contacts"] = contacts;
+}
+BENCHMARK(BM_NetPhysicsStep)->Arg(1)->Arg(0)->ArgName("in_net")->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
 BENCHMARK_MAIN();

@@ -192,6 +192,13 @@ target:
   # | evader (reacts to the carrier: target.evader)
   path: linear
   speed_mps: 2.0             # m/s, [0, 20]
+  # The target as a body (net.physics true only): its mass, its largest thrust
+  # (a PD on its path, |F| <= thrust_max_n, > its weight), and what it does
+  # once it has met the net: fly (keeps flying its path) | cut (motors off) |
+  # fight (hovers and pulls away horizontally at full thrust).
+  mass_kg: 1.0               # kg, [0.1, 10]
+  thrust_max_n: 25.0         # N, (0, 500]
+  after_capture: cut
   # Start: relative = distance_m drawn U[distance_min_m, distance_max_m] from the
   # carrier and image radius pixel_error_px in a random image direction;
   # absolute = position.
@@ -242,6 +249,24 @@ target:
     jink_near_m: 2.0         # m, [0, 10000]
     break_time_to_go_s: 1.0  # break: when range / closing speed falls under this, s, (0, 30]
     break_duration_s: 1.0    # ... for this long, s, (0, 30]
+
+net:
+  # Net physics (issue 24; docs/DYNAMICS.md "Net physics"): false = the net rule
+  # as before (a kinematic target, a ring crossing judged by speed). true = the
+  # target is a MuJoCo body of target.mass_kg flying its path with bounded
+  # thrust, the net a colliding ring and a spring-damper pocket on the carrier;
+  # `caught` when the target stays in the pocket hold_s, `bounced` when it left
+  # the net. Needs the net catch rule and a pilot on the camera.
+  physics: false
+  hold_s: 1.0                # s, [0, 60]: caught after this long in the pocket
+  escape_m: 0.3              # m, (0, 10]: bounced this far outside the ring / above its plane
+  ring_height_m: 0.40        # m above the carrier's origin, [0.25, 1]
+  pocket_mass_kg: 0.1        # kg, [0.01, 1]
+  pocket_stiffness_n_per_m: 400.0          # slide spring (z), [10, 1e5]
+  pocket_damping_n_s_per_m: 30.0           # slide damper, [0, 1e4]
+  pocket_tilt_stiffness_n_m_per_rad: 20.0  # hinge springs (x, y), [0.1, 1e4]
+  pocket_tilt_damping_n_m_s_per_rad: 1.0   # hinge dampers, [0, 1e3]
+  friction: 0.8              # sliding friction of the net and the target body, [0, 3]
 
 scene:
   name: flat                 # flat | mountain (models/scene_<name>.xml)

@@ -137,6 +137,11 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
                   {"vertical_offset_m", num(m.capture_vertical_offset_m)},
                   {"relative_velocity_mps", {num(m.capture_relative_velocity_mps.x()), num(m.capture_relative_velocity_mps.y()),
                                              num(m.capture_relative_velocity_mps.z())}}};
+  if (m.net_physics) {
+    j["net"] = {{"entry_time_s", num(m.net_entry_time_s)},       {"capture_impulse_ns", num(m.capture_impulse_ns)},
+                {"peak_force_n", num(m.capture_peak_force_n)},     {"altitude_loss_m", num(m.capture_altitude_loss_m)},
+                {"peak_tilt_deg", num(m.capture_peak_tilt_deg)},   {"retention_s", num(m.net_retention_s)}};
+  }
   if (s.decoys.count > 0) {
     j["decoys"] = {{"count", s.decoys.count}, {"frames_associated_to_a_decoy", m.decoy_frames}};
     if (s.decoys.designation_std_m > 0) j["decoys"]["tracks_dropped_by_designation"] = m.reacquisitions;

@@ -247,6 +247,31 @@ int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, co
   return static_cast<int>(n);
 }
 
+// Net physics (docs/DYNAMICS.md "Net physics"): net.* and the target body's target.* keys.
+static void loadNetPhysics(const ConfigNode& root, ScenarioParams& s) {
+  const ConfigNode ta = root.child("target");
+  sim::NetPhysicsParams& n = s.world.net_physics;
+  n.target_mass_kg = ta.getDouble("mass_kg", Range::closed(0.1, 10));
+  n.target_thrust_max_n = ta.getDouble("thrust_max_n", Range::openClosed(0, 500));
+  s.target_after_capture = sim::parseTargetBehaviour(ta.getEnum("after_capture", sim::targetBehaviourNames()));
+  const ConfigNode ne = root.child("net");
+  n.enabled = ne.getBool("physics");
+  if (n.enabled && !(n.target_thrust_max_n > n.target_mass_kg * 9.81)) {
+    failAcross({{ta, "thrust_max_n"}, {ta, "mass_kg"}},
+               "target.thrust_max_n must exceed the target's weight (mass_kg x 9.81 = " +
+                   fmtDouble(n.target_mass_kg * 9.81) + " N) when net.physics is true");
+  }
+  s.outcome.net_hold_s = ne.getDouble("hold_s", Range::closed(0, 60));
+  s.outcome.net_escape_m = ne.getDouble("escape_m", Range::openClosed(0, 10));
+  n.ring_height_m = ne.getDouble("ring_height_m", Range::closed(0.25, 1.0));
+  n.pocket_mass_kg = ne.getDouble("pocket_mass_kg", Range::closed(0.01, 1.0));
+  n.pocket_stiffness_n_per_m = ne.getDouble("pocket_stiffness_n_per_m", Range::closed(10, 1e5));
+  n.pocket_damping_n_s_per_m = ne.getDouble("pocket_damping_n_s_per_m", Range::closed(0, 1e4));
+  n.pocket_tilt_stiffness_n_m_per_rad = ne.getDouble("pocket_tilt_stiffness_n_m_per_rad", Range::closed(0.1, 1e4));
+  n.pocket_tilt_damping_n_m_s_per_rad = ne.getDouble("pocket_tilt_damping_n_m_s_per_rad", Range::closed(0, 1e3));
+  n.friction = ne.getDouble("friction", Range::closed(0, 3));
+}
+
 ScenarioParams loadScenario(const Config& config) {
   ScenarioParams s;
   s.config = config.clone();  // a fresh resolved record, filled by the reads below
@@ -336,6 +361,7 @@ ScenarioParams loadScenario(const Config& config) {
   o.rate_walk_radps_per_sqrt_s = od.getDouble("rate_walk_radps_per_sqrt_s", Range::closed(0, 10));
 
   loadTarget(root.child("target"), s);
+  loadNetPhysics(root, s);
 
   const ConfigNode scn = root.child("scene");
   s.world.scene = scn.getEnum("name", {"flat", "mountain"});

@@ -39,7 +39,16 @@ void Flight::init() {
   // The net rule is an interception rule: pilots without the camera (hover,
   // waypoints) fly past an intangible target, as under the box rule.
   net_rule_ = params_.outcome.catch_rule == OutcomeParams::CatchRule::kNet && camera_on_;
-  params_.world.target_collision = net_rule_;  // contacts decide `collision`
+  net_physics_ = params_.world.net_physics.enabled;
+  if (net_physics_ && !net_rule_) {
+    throw ParamError("net.physics", "needs the net catch rule (outcome.catch_rule: net) and a pilot that uses the camera");
+  }
+  if (net_physics_ && !(params_.world.net_physics.target_thrust_max_n >
+                        params_.world.net_physics.target_mass_kg * 9.81)) {
+    throw ParamError("target.thrust_max_n", "must exceed the target's weight (target.mass_kg x 9.81 N)");
+  }
+  // Contacts decide `collision`: the mocap target's disc, or under net physics the target body's box.
+  params_.world.target_collision = net_rule_ && !net_physics_;
   const sim::TargetSceneParams scene = targetSceneParams(params_);
   params_.world.decoys = scene.decoyLooks();
   world_ = std::make_unique<sim::World>(params_.world, res_->scenes);
@@ -47,7 +56,7 @@ void Flight::init() {
     throw ParamError("outcome.catch_rule", "net needs a carrier model with a net ring (geoms named net_rim*); use box");
   }
   scene_ = std::make_unique<sim::TargetScene>(scene, terrain());
-  rules_ = std::make_unique<EndRules>(params_.outcome, params_.catch_enabled && camera_on_, net_rule_);
+  rules_ = std::make_unique<EndRules>(params_.outcome, params_.catch_enabled && camera_on_, net_rule_, net_physics_);
   // The designation of decoys.designation_* is the old cue, used only among
   // decoys; the cue sensor (cue.*) replaces it and designates without decoys.
   if (params_.decoys.designation_std_m > 0.0 && params_.decoys.count == 0) {
@@ -91,6 +100,8 @@ void Flight::reset(std::uint64_t seed) {
   world_->setHoverThrust();  // the carrier starts hovering (SPEC)
   scene_->reset(target0, seed);
   scene_->place(*world_);
+  if (net_physics_) world_->placeTargetBody(scene_->targetPosition(), scene_->targetVelocity());
+  after_capture_ = false;
   wind_ = params_.wind.enabled() ? std::make_unique<sim::WindField>(params_.wind, streamSeed(seed, SeedStream::kWind), dt_)
                                  : nullptr;
   world_->setWind(wind());
@@ -176,7 +187,7 @@ bool Flight::step() {
   in.odometry = &state_;
   if (failures_.pending()) rotorFailureTick(k);
   if (camera_on_ && !sense(in)) return false;  // 1.
-  if (k % pilot_ticks_ == 0) pilotCall(t);      // 2.
+  if (k % pilot_ticks_ == 0 && !after_capture_) pilotCall(t);  // 2. (net physics: none after the capture)
   if (k % ctrl_ticks_ == 0) controlCall(t);     // 3.
   for (FlightObserver* o : observers_) o->onTick(*this);  // 4.
   return physicsStep(k);                        // 5.
@@ -208,7 +219,7 @@ bool Flight::sense(const SensorInput& in) {
     if (d.det.valid) last_valid_t_s_ = in.t_s;
     feed_->onDetection(d.det, d.pose);
   }
-  if (in.t_s - last_valid_t_s_ >= params_.outcome.lost_after_s && !feed_->designationFresh(in.t_s)) {
+  if (in.t_s - last_valid_t_s_ >= params_.outcome.lost_after_s && !feed_->designationFresh(in.t_s) && !after_capture_) {
     endWith(Outcome::kLost, in.t_s);
     return false;
   }
@@ -274,9 +285,50 @@ bool Flight::physicsStep(std::uint64_t k) {
   tick_ = k + 1;
   const Outcome o = rules_->judge(*world_, *scene_, sim_time_s_);
   if (o != Outcome::kRunning) endWith(o, sim_time_s_);
+  if (net_physics_ && !after_capture_ && rules_->netCapture().entered) onNetEntry();
   if (!ended() && scene_->ended()) endWith(rules_->atRecordingEnd(), sim_time_s_);
   if (!ended() && tick_ >= n_ticks_) finish();
   return !ended();
+}
+
+namespace {
+
+// From p0 at v0, decelerating at `decel` along -v0 to rest, then holding there.
+Trajectory brakingTrajectory(const Vec3& p0, const Vec3& v0, double yaw, double t0, double decel) {
+  Trajectory tr = holdTrajectory(p0, yaw, t0);
+  const double speed = v0.norm();
+  if (speed < 1e-6) return tr;
+  const Vec3 u = v0 / speed;
+  const double T = speed / decel;
+  const int n = static_cast<int>(std::ceil(T / tr.dt_s));
+  tr.points.clear();
+  for (int i = 0; i <= n; ++i) {
+    const double t = std::min(static_cast<double>(i) * tr.dt_s, T);
+    TrajectoryPoint pt;
+    pt.p_world = p0 + v0 * t - 0.5 * decel * t * t * u;
+    pt.v_world = v0 - decel * t * u;
+    pt.a_world = i < n ? Vec3(-decel * u) : Vec3::Zero();
+    pt.yaw_rad = yaw;
+    tr.points.push_back(pt);
+  }
+  return tr;
+}
+
+}  // namespace
+
+// Net physics: the target has met the net. It switches to its behaviour after
+// capture (target.after_capture), and the carrier stops pursuing: the pilot is
+// no longer called, and the controller brakes from the carrier's velocity at
+// the entry at kPostCaptureDecel to rest, then holds there with the entry's
+// heading (carrying the target home is not modelled yet).
+void Flight::onNetEntry() {
+  constexpr double kPostCaptureDecel = 2.0;  // m/s²
+  after_capture_ = true;
+  world_->setTargetBehaviour(params_.target_after_capture);
+  const CarrierState c = world_->carrierState();
+  const Quat& q = c.q_world_body;
+  const double yaw = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+  controller_->setTrajectory(brakingTrajectory(c.p_world, c.v_world, yaw, sim_time_s_, kPostCaptureDecel));
 }
 
 void Flight::endWith(Outcome o, double sim_time_s) {

@@ -251,6 +251,15 @@ void MetricsObserver::onEnd(const Flight& f) {
     m_.collision_relative_speed_mps = cap.relative_velocity_world.norm();
     m_.collision_contact = cap.contact;
   }
+  m_.net_physics = f.netPhysics();
+  if (const NetCapture& nc = f.netCapture(); f.netPhysics() && nc.entered) {
+    m_.net_entry_time_s = nc.entry_t_s;
+    m_.capture_impulse_ns = nc.impulse_ns;
+    m_.capture_peak_force_n = nc.peak_force_n;
+    m_.capture_altitude_loss_m = nc.altitude_loss_m;
+    m_.capture_peak_tilt_deg = nc.peak_tilt_rad * 180.0 / M_PI;
+    m_.net_retention_s = nc.retention_s;
+  }
   m_.final_distance_m = (world.targetPosition() - fin.p_world).norm();
   m_.min_ground_clearance_m = std::min(m_.min_ground_clearance_m, world.groundClearance());
   m_.tracking_rms_vs_active_plan_m = sums_.n_ctrl ? std::sqrt(sums_.sq_err / static_cast<double>(sums_.n_ctrl)) : 0.0;

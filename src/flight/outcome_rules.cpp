@@ -1,5 +1,6 @@
 #include "rmpcatch/flight/outcome_rules.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rmpcatch::flight {
@@ -16,6 +17,7 @@ const char* outcomeName(Outcome o) {
     case Outcome::kError: return "error";
     case Outcome::kCollision: return "collision";
     case Outcome::kEscaped: return "escaped";
+    case Outcome::kBounced: return "bounced";
   }
   return "?";
 }
@@ -23,6 +25,10 @@ const char* outcomeName(Outcome o) {
 void EndRules::reset() {
   capture_ = CaptureEvent{};
   have_prev_rel_ = false;
+  net_capture_ = NetCapture{};
+  last_t_s_ = 0.0;
+  inside_ = false;
+  inside_since_s_ = 0.0;
 }
 
 Outcome EndRules::judge(const sim::World& world, const sim::TargetScene& scene, double t_s) {
@@ -31,6 +37,7 @@ Outcome EndRules::judge(const sim::World& world, const sim::TargetScene& scene, 
     return Outcome::kDiverged;
   }
   if (world.carrierTouchesTerrain()) return Outcome::kCrashed;
+  if (net_ && physics_) return netPhysicsRule(world, after, t_s);
   if (net_) return netRule(world, after, scene.targetVelocity(), t_s);
   if (catching_) {
     const Vec3 d = world.targetPosition() - after.p_world;
@@ -78,6 +85,66 @@ Outcome EndRules::netRule(const sim::World& world, const CarrierState& after, co
   }
   prev_rel_body_ = rel;
   have_prev_rel_ = true;
+  return Outcome::kRunning;
+}
+
+// Net physics: a contact of the target body with the carrier's body is a
+// collision; its first contact with the net (or its centre inside the pocket)
+// is the entry. After it: caught once the centre has stayed inside the pocket
+// (carrier frame: within the ring's radius, below its plane) for net_hold_s;
+// bounced once it is out of every net contact and more than net_escape_m
+// outside the ring (horizontally) or above its plane.
+Outcome EndRules::netPhysicsRule(const sim::World& world, const CarrierState& after, double t_s) {
+  const double dt = t_s - last_t_s_;
+  last_t_s_ = t_s;
+  const sim::World::NetContact contact = world.targetNetContact();
+  const Mat3 R = after.q_world_body.toRotationMatrix();
+  const Vec3 rel = R.transpose() * (world.targetPosition() - after.p_world);
+  const Vec3 v_rel = world.targetBodyVelocity() - after.v_world;
+  const sim::NetRing& net = world.net();
+  if (contact.body) {
+    capture_.happened = true;
+    capture_.t_s = t_s;
+    capture_.point_body = rel;
+    capture_.miss_m = rel.head<2>().norm();
+    capture_.relative_velocity_world = v_rel;
+    capture_.contact = true;
+    return Outcome::kCollision;
+  }
+  if (!catching_) return Outcome::kRunning;
+  const double horizontal = rel.head<2>().norm();
+  const bool inside = horizontal < net.radius_m && rel.z() < net.height_m && rel.z() > 0.0;
+  NetCapture& n = net_capture_;
+  if (!n.entered) {
+    if (!contact.net && !inside) return Outcome::kRunning;
+    n.entered = true;
+    n.entry_t_s = t_s;
+    capture_.happened = true;
+    capture_.t_s = t_s;
+    capture_.point_body = rel;
+    capture_.miss_m = horizontal;
+    capture_.relative_velocity_world = v_rel;
+    capture_.contact = false;
+    entry_z_m_ = after.p_world.z();
+  }
+  const double f = contact.force_world.norm();
+  n.impulse_ns += f * dt;
+  n.peak_force_n = std::max(n.peak_force_n, f);
+  n.altitude_loss_m = std::max(n.altitude_loss_m, entry_z_m_ - after.p_world.z());
+  n.peak_tilt_rad = std::max(n.peak_tilt_rad, std::acos(std::clamp(R(2, 2), -1.0, 1.0)));
+  if (inside) {
+    if (!inside_) {
+      inside_ = true;
+      inside_since_s_ = t_s;
+    }
+    n.retention_s += dt;
+    if (t_s - inside_since_s_ >= p_.net_hold_s - 1e-9) return Outcome::kCaught;
+    return Outcome::kRunning;
+  }
+  inside_ = false;
+  if (!contact.net && (horizontal > net.radius_m + p_.net_escape_m || rel.z() > net.height_m + p_.net_escape_m)) {
+    return Outcome::kBounced;
+  }
   return Outcome::kRunning;
 }
 

@@ -87,7 +87,11 @@ void TargetScene::step(double dt, const SceneInput& in) {
 }
 
 void TargetScene::place(World& world) const {
-  world.setTargetPosition(targetPosition());
+  if (world.netPhysics()) {
+    world.setTargetReference(targetPosition(), targetVelocity());  // the body steers to its path
+  } else {
+    world.setTargetPosition(targetPosition());
+  }
   if (target_->hasAttitude()) world.setTargetOrientation(target_->attitude());
   for (std::size_t i = 0; i < decoys_.size(); ++i) world.setDecoyPosition(static_cast<int>(i), decoys_[i]->position());
 }

@@ -167,8 +167,133 @@ void World::reset(const Vec3& p, double yaw, const Vec3& target_p) {
   thrust_state_.fill(0.0);
   efficiency_.fill(1.0);
   thrust_cap_.fill(vehicle().rotor_thrust_max_n);
+  behaviour_ = TargetBehaviour::kFly;
+  target_force_ = Vec3::Zero();
+  target_ref_q_ = Quat::Identity();
   setTargetPosition(target_p);
+  if (netPhysics()) {
+    target_ref_p_ = target_p;
+    target_ref_v_ = Vec3::Zero();
+    placeTargetBody(target_p, Vec3::Zero());
+  }
   guarded([this] { mj_forward(m_, d_); });
+}
+
+void World::setTargetReference(const Vec3& p, const Vec3& v) {
+  target_ref_p_ = p;
+  target_ref_v_ = v;
+}
+
+void World::placeTargetBody(const Vec3& p, const Vec3& v) {
+  const SceneIds& ids = scene_->ids();
+  if (ids.target_phys_body < 0) return;
+  mjtNum* q = d_->qpos + ids.target_phys_qpos_adr;
+  mjtNum* w = d_->qvel + ids.target_phys_qvel_adr;
+  const Quat r = target_ref_q_;
+  for (int k = 0; k < 3; ++k) {
+    q[k] = p[k];
+    w[k] = v[k];
+    w[3 + k] = 0.0;
+  }
+  q[3] = r.w();
+  q[4] = r.x();
+  q[5] = r.y();
+  q[6] = r.z();
+  target_ref_p_ = p;
+  target_ref_v_ = v;
+  syncTargetMocap();
+}
+
+Vec3 World::targetBodyVelocity() const {
+  const SceneIds& ids = scene_->ids();
+  if (ids.target_phys_body < 0) return Vec3::Zero();
+  const mjtNum* w = d_->qvel + ids.target_phys_qvel_adr;
+  return Vec3(w[0], w[1], w[2]);
+}
+
+double World::targetMass() const {
+  const int b = scene_->ids().target_phys_body;
+  return b < 0 ? 0.0 : m_->body_mass[b];
+}
+
+// The mocap target (what the cameras and the videos see) at the body's pose.
+void World::syncTargetMocap() {
+  const SceneIds& ids = scene_->ids();
+  const mjtNum* q = d_->qpos + ids.target_phys_qpos_adr;
+  for (int k = 0; k < 3; ++k) d_->mocap_pos[3 * ids.target_mocap + k] = q[k];
+  for (int k = 0; k < 4; ++k) d_->mocap_quat[4 * ids.target_mocap + k] = q[3 + k];
+}
+
+// The target's own thrust: a PD on its path with gravity compensation, its
+// norm at most thrust_max (fly); nothing (cut); or hovering with the rest of
+// the thrust pulling away from the carrier horizontally (fight). An attitude
+// hold (a PD to the path's attitude) keeps it level while it has thrust.
+void World::applyTargetForce() {
+  const SceneIds& ids = scene_->ids();
+  const NetPhysicsParams& n = params_.net_physics;
+  const mjtNum* q = d_->qpos + ids.target_phys_qpos_adr;
+  const mjtNum* w = d_->qvel + ids.target_phys_qvel_adr;
+  const Vec3 p(q[0], q[1], q[2]), v(w[0], w[1], w[2]), omega_body(w[3], w[4], w[5]);
+  const double m = m_->body_mass[ids.target_phys_body];
+  const double g = -m_->opt.gravity[2];
+  const double fmax = n.target_thrust_max_n;
+  Vec3 f = Vec3::Zero();
+  if (behaviour_ == TargetBehaviour::kFly) {
+    f = m * (n.target_kp_per_s2 * (target_ref_p_ - p) + n.target_kd_per_s * (target_ref_v_ - v) + Vec3(0, 0, g));
+    if (f.norm() > fmax) f *= fmax / f.norm();
+  } else if (behaviour_ == TargetBehaviour::kFight) {
+    Vec3 away = p - Vec3(d_->qpos[ids.carrier_qpos_adr], d_->qpos[ids.carrier_qpos_adr + 1], 0.0);
+    away.z() = 0.0;
+    if (away.norm() < 1e-6) away = Vec3(target_ref_v_.x(), target_ref_v_.y(), 0.0);
+    if (away.norm() < 1e-6) away = Vec3::UnitX();
+    const double lift = std::min(m * g, fmax);
+    f = lift * Vec3::UnitZ() + std::sqrt(std::max(fmax * fmax - lift * lift, 0.0)) * away.normalized();
+  }
+  Vec3 tau = Vec3::Zero();
+  if (behaviour_ != TargetBehaviour::kCut) {
+    const Quat qb = Quat(q[3], q[4], q[5], q[6]).normalized();
+    const Quat e = target_ref_q_.conjugate() * qb;  // q = q_ref * e: the error in the body frame
+    const Vec3 ev = (e.w() < 0 ? -2.0 : 2.0) * Vec3(e.x(), e.y(), e.z());
+    const Vec3 inertia(m_->body_inertia[3 * ids.target_phys_body], m_->body_inertia[3 * ids.target_phys_body + 1],
+                       m_->body_inertia[3 * ids.target_phys_body + 2]);
+    // omega_n 15 rad/s, damping ratio 0.7, in the body frame; the torque to the world frame.
+    const Vec3 tau_body = -(inertia.array() * (225.0 * ev.array() + 21.0 * omega_body.array())).matrix();
+    tau = qb * tau_body;
+  }
+  target_force_ = f;
+  mjtNum* x = d_->xfrc_applied + 6 * ids.target_phys_body;
+  for (int k = 0; k < 3; ++k) {
+    x[k] = f[k];
+    x[3 + k] = tau[k];
+  }
+}
+
+World::NetContact World::targetNetContact() const {
+  const SceneIds& ids = scene_->ids();
+  NetContact out;
+  if (ids.target_phys_body < 0) return out;
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    const int b1 = m_->geom_bodyid[c.geom1], b2 = m_->geom_bodyid[c.geom2];
+    const int other = b1 == ids.target_phys_body ? b2 : b2 == ids.target_phys_body ? b1 : -1;
+    if (other < 0 || m_->body_rootid[other] != ids.carrier_body) continue;
+    const int other_geom = b1 == ids.target_phys_body ? c.geom2 : c.geom1;
+    const char* name = mj_id2name(m_, mjOBJ_GEOM, other_geom);
+    const bool net = other == ids.net_pocket_body || (name && std::strncmp(name, "net_", 4) == 0);
+    (net ? out.net : out.body) = true;
+    ++out.contacts;
+    // mj_contactForce: in the contact frame (normal first, from geom1 to geom2),
+    // the force on geom2; geom1 gets its opposite.
+    mjtNum f6[6];
+    mj_contactForce(m_, d_, i, f6);
+    const Vec3 f_frame(f6[0], f6[1], f6[2]);
+    Mat3 frame;  // rows: normal, tangent 1, tangent 2
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) frame(r, k) = c.frame[3 * r + k];
+    const Vec3 f_world = frame.transpose() * f_frame;
+    out.force_world += (b2 == ids.target_phys_body ? 1.0 : -1.0) * f_world;
+  }
+  return out;
 }
 
 void World::setHoverThrust() {
@@ -179,6 +304,10 @@ void World::setHoverThrust() {
 
 void World::setTargetPosition(const Vec3& p) {
   const SceneIds& ids = scene_->ids();
+  if (netPhysics() && ids.target_phys_body >= 0) {  // a body: only its reference moves
+    target_ref_p_ = p;
+    return;
+  }
   d_->mocap_pos[3 * ids.target_mocap + 0] = p.x();
   d_->mocap_pos[3 * ids.target_mocap + 1] = p.y();
   d_->mocap_pos[3 * ids.target_mocap + 2] = p.z();
@@ -187,6 +316,10 @@ void World::setTargetPosition(const Vec3& p) {
 void World::setTargetOrientation(const Quat& q) {
   const SceneIds& ids = scene_->ids();
   const Quat n = q.normalized();
+  if (netPhysics()) {  // the body's attitude hold steers to it; the mocap copies the body
+    target_ref_q_ = n;
+    return;
+  }
   d_->mocap_quat[4 * ids.target_mocap + 0] = n.w();
   d_->mocap_quat[4 * ids.target_mocap + 1] = n.x();
   d_->mocap_quat[4 * ids.target_mocap + 2] = n.y();
@@ -197,6 +330,17 @@ Quat World::targetOrientation() const {
   const SceneIds& ids = scene_->ids();
   const mjtNum* q = d_->mocap_quat + 4 * ids.target_mocap;
   return Quat(q[0], q[1], q[2], q[3]);
+}
+
+const std::vector<std::string>& targetBehaviourNames() {
+  static const std::vector<std::string> names = {"fly", "cut", "fight"};
+  return names;
+}
+
+const char* targetBehaviourName(TargetBehaviour b) { return targetBehaviourNames()[static_cast<std::size_t>(b)].c_str(); }
+
+TargetBehaviour parseTargetBehaviour(const std::string& name) {
+  return static_cast<TargetBehaviour>(nameIndex(targetBehaviourNames(), name, "target behaviour"));
 }
 
 const std::vector<std::string>& decoyLookNames() {
@@ -274,12 +418,15 @@ void World::step() {
       f[3 + i] = aero_.torque_world[i];
     }
   }
+  if (netPhysics()) applyTargetForce();
   if (!params_.time_physics) {
     guarded([this] { mj_step(m_, d_); });
+    if (netPhysics()) syncTargetMocap();
     return;
   }
   const auto t0 = std::chrono::steady_clock::now();
   guarded([this] { mj_step(m_, d_); });
+  if (netPhysics()) syncTargetMocap();
   physics_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++physics_steps_;
 }

@@ -110,8 +110,9 @@ class Flight {
   /// The true carrier state at the start of the current tick (for metrics).
   const CarrierState& trueCarrier() const { return truth_; }
   Vec3 targetPosition() const { return world_->targetPosition(); }
-  /// The target's true velocity (its path's, plus the wind's push when the wind is on).
-  Vec3 targetVelocity() const { return scene_->targetVelocity(); }
+  /// The target's true velocity (its path's, plus the wind's push when the wind
+  /// is on; under net physics the target body's).
+  Vec3 targetVelocity() const { return net_physics_ ? world_->targetBodyVelocity() : scene_->targetVelocity(); }
   /// The wind now (zero in still air).
   Vec3 wind() const { return wind_ ? wind_->velocity() : Vec3::Zero(); }
   /// Decoys, the camera frames in which the association chose a decoy over the
@@ -125,6 +126,11 @@ class Flight {
   const RandomDraw& randomDraw() const { return draw_; }
   /// Net catch rule: the capture or collision that ended the flight.
   const CaptureEvent& capture() const { return rules_->capture(); }
+  /// Net physics (world.net_physics): the target body in the net, since it met it.
+  bool netPhysics() const { return net_physics_; }
+  const NetCapture& netCapture() const { return rules_->netCapture(); }
+  /// Since the target met the net (net physics): no pilot calls, the controller holds.
+  bool afterCapture() const { return after_capture_; }
   /// The feasibility bound of this flight (flight/feasibility.hpp), computed at
   /// reset for catching flights; null otherwise.
   const planner::Feasibility* feasibility() const { return feasibility_known_ ? &feasibility_ : nullptr; }
@@ -176,6 +182,7 @@ class Flight {
   void controlCall(double t);
   bool physicsStep(std::uint64_t k);
   void endWith(Outcome o, double sim_time_s);
+  void onNetEntry();
   sim::TargetPath::HeightFn terrain() const {
     return [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); };
   }
@@ -209,6 +216,7 @@ class Flight {
   double dt_ = 0.002;
   std::uint64_t n_ticks_ = 0, ctrl_ticks_ = 1, pilot_ticks_ = 1, log_ticks_ = 1;
   bool camera_on_ = false, net_rule_ = false, started_ = false;
+  bool net_physics_ = false, after_capture_ = false;
   std::uint64_t seed_ = 0, tick_ = 0, physics_steps_ = 0;
   double sim_time_s_ = 0.0;
   Outcome outcome_ = Outcome::kRunning;

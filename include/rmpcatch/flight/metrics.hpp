@@ -55,6 +55,15 @@ struct FlightMetrics {
   double capture_horizontal_miss_m = kNaN;
   double capture_vertical_offset_m = kNaN;
   Vec3 capture_relative_velocity_mps = Vec3::Constant(kNaN);  ///< target − carrier velocity at the catch (world)
+  /// Net physics (docs/METRICS.md "Net physics"): from the target's first
+  /// contact with the net (entry) to the flight's end; nan without an entry.
+  bool net_physics = false;
+  double net_entry_time_s = kNaN;
+  double capture_impulse_ns = kNaN;       ///< ∫ |net contact force on the target| dt (mj_contactForce), N s
+  double capture_peak_force_n = kNaN;     ///< largest net contact force on the target, N
+  double capture_altitude_loss_m = kNaN;  ///< carrier height at entry minus its lowest since, m
+  double capture_peak_tilt_deg = kNaN;    ///< the carrier's largest tilt since entry, deg
+  double net_retention_s = kNaN;          ///< time with the target's centre in the pocket since entry, s
   /// Outcome collision only: |v_target − v_carrier| when the target hit the
   /// carrier or passed the ring too fast, and whether it was a body contact.
   double collision_relative_speed_mps = kNaN;

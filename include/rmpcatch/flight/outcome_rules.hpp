@@ -9,7 +9,8 @@
 
 namespace rmpcatch::flight {
 
-enum class Outcome { kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError, kCollision, kEscaped };
+/// kBounced (net physics): the target met the net and left it again.
+enum class Outcome { kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError, kCollision, kEscaped, kBounced };
 const char* outcomeName(Outcome o);
 
 /// The moment the target met the net or the carrier (net catch rule).
@@ -24,12 +25,28 @@ struct CaptureEvent {
   bool contact = false;                         ///< ended by a contact with the carrier's body
 };
 
+/// Net physics (docs/DYNAMICS.md "Net physics"): what happened from the moment
+/// the target met the net (a contact with the ring or the pocket, or its centre
+/// inside the pocket) to the end of the flight.
+struct NetCapture {
+  bool entered = false;
+  double entry_t_s = 0.0;
+  double impulse_ns = 0.0;          ///< ∫ |net contact force on the target| dt since entry, N s
+  double altitude_loss_m = 0.0;     ///< carrier height at entry minus its lowest since, m (>= 0)
+  double peak_tilt_rad = 0.0;       ///< the carrier's largest tilt (body z from vertical) since entry
+  double retention_s = 0.0;         ///< time with the target's centre inside the pocket since entry
+  double peak_force_n = 0.0;        ///< largest |net contact force| on the target in one step, N
+};
+
 class EndRules {
  public:
   /// `catching`: the catch rule may end the flight (catching on, a pilot that
   /// uses the camera); `net_rule`: the net rule instead of the box (it also
   /// judges contacts of a flight that only follows).
-  EndRules(const OutcomeParams& params, bool catching, bool net_rule) : p_(params), catching_(catching), net_(net_rule) {}
+  /// `net_physics`: the net rule judged from the target body's contacts
+  /// (world.netPhysics()) instead of the ring crossing and speed limit.
+  EndRules(const OutcomeParams& params, bool catching, bool net_rule, bool net_physics = false)
+      : p_(params), catching_(catching), net_(net_rule), physics_(net_physics) {}
   void reset();
   /// The outcome of the state after a step that reached t_s; kRunning: the flight goes on.
   Outcome judge(const sim::World& world, const sim::TargetScene& scene, double t_s);
@@ -38,11 +55,18 @@ class EndRules {
   Outcome atRecordingEnd() const { return catching_ ? Outcome::kEscaped : Outcome::kFollowed; }
   bool catching() const { return catching_; }
   const CaptureEvent& capture() const { return capture_; }
+  const NetCapture& netCapture() const { return net_capture_; }
 
  private:
+  Outcome netPhysicsRule(const sim::World& world, const CarrierState& after, double t_s);
   Outcome netRule(const sim::World& world, const CarrierState& after, const Vec3& target_velocity, double t_s);
   OutcomeParams p_;
-  bool catching_, net_;
+  bool catching_, net_, physics_;
+  NetCapture net_capture_;
+  double last_t_s_ = 0.0;
+  bool inside_ = false;     // net physics: the target's centre in the pocket since inside_since_s_
+  double inside_since_s_ = 0.0;
+  double entry_z_m_ = 0.0;
   bool have_prev_rel_ = false;
   Vec3 prev_rel_body_ = Vec3::Zero();  // target relative to the carrier, carrier frame, last step
   CaptureEvent capture_;

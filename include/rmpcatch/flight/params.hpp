@@ -51,6 +51,10 @@ struct OutcomeParams {
   double catch_vertical_m = 0.25;   ///< ... and vertical distance below this
   double max_distance_m = 1000.0;   ///< diverged: carrier farther than this from the origin
   double max_speed_mps = 100.0;     ///< diverged: carrier faster than this
+  /// Net physics (world.net_physics): caught once the target has stayed in the
+  /// pocket this long; bounced once it is this far outside the ring or above it.
+  double net_hold_s = 1.0;
+  double net_escape_m = 0.3;
 };
 
 /// When camera frames are taken and when their detections reach the pilot.
@@ -212,6 +216,8 @@ struct FlightParams {
   double target_pixel_error_px = 200.0;
   Vec3 target_position = Vec3(3, 0, 16);
   sim::TargetPathParams target_path;
+  /// Net physics: what the target body does once it has met the net.
+  sim::TargetBehaviour target_after_capture = sim::TargetBehaviour::kCut;
   /// target.path: evader (target.evader.*): its cruise speed is target_path.speed_mps.
   sim::EvaderParams target_evader;
 

@@ -41,6 +41,11 @@ struct SceneIds {
   int carrier_qpos_adr = 0;
   int carrier_qvel_adr = 0;
   std::array<int, kNumRotors> rotor_actuators{};
+  // Net physics only (-1 otherwise): the target's free body and the pocket.
+  int target_phys_body = -1;
+  int target_phys_qpos_adr = 0;
+  int target_phys_qvel_adr = 0;
+  int net_pocket_body = -1;
 };
 
 class CompiledScene {

@@ -70,6 +70,42 @@ const char* decoyLookName(DecoyLook look);
 DecoyLook parseDecoyLook(const std::string& name);  ///< std::invalid_argument for another name
 double decoySize(DecoyLook look);  ///< across, m
 
+/// What the target does once it has met the net (net physics): keeps flying its
+/// path, cuts its motors (falls into the pocket), or fights: holds its altitude
+/// and puts the rest of its thrust into pulling away horizontally.
+enum class TargetBehaviour { kFly, kCut, kFight };
+/// "fly", "cut", "fight", in TargetBehaviour's order.
+const std::vector<std::string>& targetBehaviourNames();
+const char* targetBehaviourName(TargetBehaviour b);
+TargetBehaviour parseTargetBehaviour(const std::string& name);  ///< std::invalid_argument for another name
+
+/// Net physics (issue 24 item 3; docs/DYNAMICS.md "Net physics"): off by
+/// default. On: the target is a free MuJoCo body "target_body" of mass
+/// target_mass_kg driven along its path by a bounded force (a PD on the path,
+/// |F| <= target_thrust_max_n), whose pose the mocap body "target" (the one the
+/// cameras see) copies after every step; the carrier's net is a rigid ring of
+/// colliding capsules (net_rim*) at ring_height_m and a pocket body
+/// ("net_pocket": a floor and eight sloped wall panels) hung from the carrier by
+/// a spring-damper slide (z) and two spring-damper hinges (x, y).
+struct NetPhysicsParams {
+  bool enabled = false;
+  double target_mass_kg = 1.0;
+  double target_thrust_max_n = 25.0;  ///< must exceed the target's weight
+  double target_kp_per_s2 = 25.0;     ///< the target's position gain on its path (omega 5 rad/s)
+  double target_kd_per_s = 10.0;      ///< ... and velocity gain (damping ratio 1)
+  double ring_radius_m = 0.32;
+  double ring_height_m = 0.40;        ///< the ring's plane above the carrier's origin
+  double pocket_floor_m = 0.16;       ///< the pocket floor's top above the carrier's origin
+  double pocket_mass_kg = 0.1;
+  double pocket_stiffness_n_per_m = 400.0;   ///< slide spring (z)
+  double pocket_damping_n_s_per_m = 30.0;    ///< slide damper
+  double pocket_tilt_stiffness_n_m_per_rad = 20.0;  ///< hinge springs (x, y)
+  double pocket_tilt_damping_n_m_s_per_rad = 1.0;
+  /// Sliding friction of the net's and the target's geoms. The physics model
+  /// runs MuJoCo's dynamic collision (two moving bodies touch: no pair list).
+  double friction = 0.8;
+};
+
 struct WorldParams {
   std::string scene = "flat";            ///< "flat" or "mountain" (models/scene_<name>.xml)
   std::string model_file;                ///< optional: a user MJCF file instead of the embedded scene
@@ -89,6 +125,8 @@ struct WorldParams {
   /// Decoys (issue 10): one mocap body "decoy<i>" per entry, of the size and
   /// colour of its look (decoySize), close to the target's magenta, touching nothing.
   std::vector<DecoyLook> decoys;
+  /// The target as a body with mass and the net as a structure of contacts.
+  NetPhysicsParams net_physics;
   /// Drag on the carrier (aerodynamics.hpp); airspeed is relative to setWind().
   AeroParams aero;
   /// Time every mj_step with the steady clock (physicsWallTimeS()); for
@@ -228,6 +266,34 @@ class World {
   TargetContact carrierTargetContact() const;
   /// The net ring of the carrier model (present = false when it has none).
   const NetRing& net() const;
+
+  // --- Net physics (WorldParams::net_physics.enabled) ---------------------
+  bool netPhysics() const { return params_.net_physics.enabled; }
+  /// Where the target's own autopilot steers it (its path's position and
+  /// velocity, set each step by the target scene).
+  void setTargetReference(const Vec3& p_world, const Vec3& v_world);
+  /// Puts the target body at p_world moving at v_world (flight start).
+  void placeTargetBody(const Vec3& p_world, const Vec3& v_world);
+  /// From now on (reset() sets kFly).
+  void setTargetBehaviour(TargetBehaviour b) { behaviour_ = b; }
+  TargetBehaviour targetBehaviour() const { return behaviour_; }
+  /// The target body's velocity (net physics) or zero.
+  Vec3 targetBodyVelocity() const;
+  /// The target's mass (net physics: the body's; else 0: it has none).
+  double targetMass() const;
+  /// The force the target's thrust applied in the last step (world frame, N).
+  const Vec3& targetThrust() const { return target_force_; }
+  /// The target body's contacts after the last step: with the net (ring or
+  /// pocket), with the carrier's body (rotor disc, skids), and the sum of the
+  /// contact forces the carrier's side exerts on the target (world frame, N,
+  /// from mj_contactForce).
+  struct NetContact {
+    bool net = false;
+    bool body = false;
+    int contacts = 0;
+    Vec3 force_world = Vec3::Zero();
+  };
+  NetContact targetNetContact() const;
   /// MuJoCo reported instability (bad qacc, NaN) or the state is not finite.
   bool diverged() const;
   /// A MuJoCo error ended this world (SimulationError was thrown): its data is
@@ -266,6 +332,13 @@ class World {
   double lag_up_ = 0.0, lag_down_ = 0.0;
   std::int64_t physics_steps_ = 0;
   std::string error_;  ///< the SimulationError text once failed
+  // Net physics: the target's autopilot and behaviour.
+  void applyTargetForce();
+  void syncTargetMocap();
+  Vec3 target_ref_p_ = Vec3::Zero(), target_ref_v_ = Vec3::Zero();
+  Quat target_ref_q_ = Quat::Identity();
+  TargetBehaviour behaviour_ = TargetBehaviour::kFly;
+  Vec3 target_force_ = Vec3::Zero();
 };
 
 }  // namespace rmpcatch::sim
