@@ -343,11 +343,18 @@ BENCHMARK(BM_RenderedCatchFlight)->Arg(1)->Arg(0)->ArgName("roi")->Unit(benchmar
 // `net`: net physics on, the 1 kg target resting in the pocket (its motors
 // cut) after a 0.5 s settle, so every step solves its contacts. Both step
 // the World (motor lag + mj_step) 2000 times per round, alternately, so that
-// machine load affects both alike; the ratio is of one run.
+// machine load affects both alike; the ratio is of one run, in thread CPU time.
+// Thread CPU time: on a loaded machine wall time also counts other processes' turns.
+double threadCpuS() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double timedSteps(sim::World& w, int n) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = threadCpuS();
   for (int k = 0; k < n; ++k) w.step();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return threadCpuS() - t0;
 }
 
 void BM_NetPhysicsStep(benchmark::State& st) {
