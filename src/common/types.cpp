@@ -45,4 +45,24 @@ Trajectory holdTrajectory(const Vec3& p_world, double yaw_rad, double t_start_s)
   return tr;
 }
 
+Trajectory brakingTrajectory(const Vec3& p0, const Vec3& v0, double yaw_rad, double t_start_s, double decel_mps2) {
+  Trajectory tr = holdTrajectory(p0, yaw_rad, t_start_s);
+  const double speed = v0.norm();
+  if (speed < 1e-6) return tr;
+  const Vec3 u = v0 / speed;
+  const double T = speed / decel_mps2;
+  const int n = static_cast<int>(std::ceil(T / tr.dt_s));
+  tr.points.clear();
+  for (int i = 0; i <= n; ++i) {
+    const double t = std::min(static_cast<double>(i) * tr.dt_s, T);
+    TrajectoryPoint pt;
+    pt.p_world = p0 + v0 * t - 0.5 * decel_mps2 * t * t * u;
+    pt.v_world = v0 - decel_mps2 * t * u;
+    pt.a_world = i < n ? Vec3(-decel_mps2 * u) : Vec3::Zero();
+    pt.yaw_rad = yaw_rad;
+    tr.points.push_back(pt);
+  }
+  return tr;
+}
+
 }  // namespace rmpcatch

@@ -8,6 +8,7 @@
 
 #include "rmpcatch/common/seed_streams.hpp"
 #include "rmpcatch/flight/feasibility.hpp"
+#include "rmpcatch/planner/planner.hpp"
 
 namespace rmpcatch::flight {
 
@@ -291,31 +292,6 @@ bool Flight::physicsStep(std::uint64_t k) {
   return !ended();
 }
 
-namespace {
-
-// From p0 at v0, decelerating at `decel` along -v0 to rest, then holding there.
-Trajectory brakingTrajectory(const Vec3& p0, const Vec3& v0, double yaw, double t0, double decel) {
-  Trajectory tr = holdTrajectory(p0, yaw, t0);
-  const double speed = v0.norm();
-  if (speed < 1e-6) return tr;
-  const Vec3 u = v0 / speed;
-  const double T = speed / decel;
-  const int n = static_cast<int>(std::ceil(T / tr.dt_s));
-  tr.points.clear();
-  for (int i = 0; i <= n; ++i) {
-    const double t = std::min(static_cast<double>(i) * tr.dt_s, T);
-    TrajectoryPoint pt;
-    pt.p_world = p0 + v0 * t - 0.5 * decel * t * t * u;
-    pt.v_world = v0 - decel * t * u;
-    pt.a_world = i < n ? Vec3(-decel * u) : Vec3::Zero();
-    pt.yaw_rad = yaw;
-    tr.points.push_back(pt);
-  }
-  return tr;
-}
-
-}  // namespace
-
 // Net physics: the target has met the net. It switches to its behaviour after
 // capture (target.after_capture), and the carrier stops pursuing: the pilot is
 // no longer called, and the controller brakes from the carrier's velocity at
@@ -326,9 +302,8 @@ void Flight::onNetEntry() {
   after_capture_ = true;
   world_->setTargetBehaviour(params_.target_after_capture);
   const CarrierState c = world_->carrierState();
-  const Quat& q = c.q_world_body;
-  const double yaw = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-  controller_->setTrajectory(brakingTrajectory(c.p_world, c.v_world, yaw, sim_time_s_, kPostCaptureDecel));
+  controller_->setTrajectory(
+      brakingTrajectory(c.p_world, c.v_world, planner::yawOf(c.q_world_body), sim_time_s_, kPostCaptureDecel));
 }
 
 void Flight::endWith(Outcome o, double sim_time_s) {

@@ -46,6 +46,10 @@ struct Trajectory {
 /// A single trajectory point held forever (e.g. hover at a position).
 Trajectory holdTrajectory(const Vec3& p_world, double yaw_rad, double t_start_s = 0.0);
 
+/// From p0 at v0, decelerating at `decel_mps2` along −v0 to rest, then holding
+/// there (points every 0.01 s; a hold when v0 is zero).
+Trajectory brakingTrajectory(const Vec3& p0, const Vec3& v0, double yaw_rad, double t_start_s, double decel_mps2);
+
 /// Pinhole intrinsics in the thesis convention: principal point at the image
 /// centre (u0 = v0 = 0), u along body +x, v along body +y.
 struct CameraIntrinsics {
