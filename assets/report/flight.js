@@ -4,7 +4,10 @@
 // time plots with a cursor that follows the replay. "@t" starts paused at t s.
 (function () {
   var h = RMP.h, fmt = RMP.fmt, app = document.getElementById('app');
-  var hash = decodeURIComponent(location.hash.slice(1)), at = hash.indexOf('@');
+  // "!hide=plan,frustum" after the id (and time) starts with those replay layers off.
+  var hash = decodeURIComponent(location.hash.slice(1)), bang = hash.indexOf('!'), hidden = [];
+  if (bang >= 0) { var opt = hash.slice(bang + 1); hash = hash.slice(0, bang); if (opt.indexOf('hide=') === 0) hidden = opt.slice(5).split(','); }
+  var at = hash.indexOf('@');
   var id = at >= 0 ? hash.slice(0, at) : hash, startT = at >= 0 ? parseFloat(hash.slice(at + 1)) : null;
   if (!/^[A-Za-z0-9._+\/-]+$/.test(id) || id.indexOf('..') >= 0) { app.textContent = 'flight.html#<flight id>: no flight named'; document.body.setAttribute('data-ready', '1'); return; }
   var s = document.createElement('script');
@@ -83,6 +86,7 @@
     var camSel = h('select', {id: 'camera'}); [['follow', 'follow the carrier'], ['orbit', 'orbit (drag, wheel)']].forEach(function (o) { camSel.appendChild(h('option', {value: o[0]}, o[1])); });
     var clock = h('span', {id: 'clock'});
     [play, scrub, speed, camSel, clock].forEach(function (x) { ctl.appendChild(x); });
+    var layerBox = h('div', {class: 'controls', id: 'layers'}); left.appendChild(layerBox);
     var info = h('div', {class: 'muted', id: 'frame-info'}); left.appendChild(info);
     var facts = [['outcome', S.outcome], ['time to catch [s]', S.time_to_catch_s], ['detector', S.detector]];
     if (S.capture) facts.push(['capture relative speed [m/s]', S.capture.relative_speed_mps], ['capture horizontal miss [m]', S.capture.horizontal_miss_m]);
@@ -119,13 +123,29 @@
       var tot = t.map(function (_, i) { var s = 0; for (var r = 0; r < 6; r++) { var v = L['thrust' + r + '_n']; if (v && v[i] !== null) s += v[i]; } return s; });
       plot(plots, 'total rotor thrust [N]', t, [['thrust', tot]], {ymin: 0});
     }
-    replay(view, F, {t: t, n: n, play: play, scrub: scrub, speed: speed, camSel: camSel, clock: clock, info: info, names: m.names, modeIdx: m.y});
+    replay(view, F, {t: t, n: n, play: play, scrub: scrub, speed: speed, camSel: camSel, clock: clock, info: info, layers: layerBox, names: m.names, modeIdx: m.y});
   }
 
   function replay(view, F, U) {
     var L = F.log, S = F.summary, t = U.t, n = U.n;
     var T3 = window.THREE;
     var renderer = null, scene, camera, controls, carrier, target, trailC, trailT, estimate = null;
+    var R = F.replay || null, planLine = null, planDots = [], covMesh = null, decoys = [], trailLines = [];
+    var drawn = [];  // the layers drawn, for the page (and the browser test)
+    function layer(key, label, objs) {
+      var on = hidden.indexOf(key) < 0;
+      objs.forEach(function (o) { o.visible = on; });
+      var cb = h('input', {type: 'checkbox', id: 'layer-' + key}); cb.checked = on;
+      cb.addEventListener('change', function () { objs.forEach(function (o) { o.visible = cb.checked; }); show(k); });
+      var lab = h('label'); lab.appendChild(cb); lab.appendChild(document.createTextNode(' ' + label + ' ')); U.layers.appendChild(lab);
+      drawn.push(key); document.body.setAttribute('data-layers', drawn.join(','));
+    }
+    function findCamera(c) {
+      var cand = [c.camera, c.perception && c.perception.camera];
+      for (var i = 0; i < cand.length; i++) { var x = cand[i]; if (x && x.width_px && x.fx_px) return x; }
+      return null;
+    }
+    function rIndex(tt) { if (!R) return -1; var rt = R.t_s, lo = 0, hi = rt.length - 1; if (hi < 0 || rt[0] > tt + 1e-9) return -1; while (lo < hi) { var mid = (lo + hi + 1) >> 1; if (rt[mid] <= tt + 1e-9) lo = mid; else hi = mid - 1; } return lo; }
     var cfg = S.config || {};
     var ringR = F.net_radius_m;  // the model's net_rim geoms (experiments::kNetRadiusM)
     if (!T3) {
@@ -180,10 +200,56 @@
         var pos = new Float32Array(n * 3);
         for (var i = 0; i < n; i++) { pos[3 * i] = xa[i]; pos[3 * i + 1] = ya[i]; pos[3 * i + 2] = za[i]; }
         var g = new T3.BufferGeometry(); g.setAttribute('position', new T3.BufferAttribute(pos, 3));
-        var l = new T3.Line(g, new T3.LineBasicMaterial({color: color})); scene.add(l); return g;
+        var l = new T3.Line(g, new T3.LineBasicMaterial({color: color})); scene.add(l); trailLines.push(l); return g;
       }
       trailC = trail(L.x_m, L.y_m, L.z_m, 0x1f4e79);
       trailT = trail(L.target_x_m, L.target_y_m, L.target_z_m, 0xc00000);
+      layer('trails', 'trails', [trailLines[0], trailLines[1]]);
+      if (estimate) layer('estimate', 'estimate', [estimate]);
+      // The up camera's frustum: it looks along body +z, image right = body +x,
+      // image down = body +y (models/hexacopter.xml up_camera); nominal mount
+      // (the flight's random mounting tilt is not drawn), 4 m deep.
+      var camCfg = findCamera(cfg);
+      if (camCfg) {
+        var tx = camCfg.width_px / (2 * camCfg.fx_px), ty = camCfg.height_px / (2 * camCfg.fy_px), D = 4;
+        var fr = new T3.Group();
+        var apex = new T3.Vector3(0, 0, 0.06), cs4 = [[-1, -1], [1, -1], [1, 1], [-1, 1]].map(function (c) { return new T3.Vector3(c[0] * tx * D, c[1] * ty * D, 0.06 + D); });
+        var ep = [];
+        cs4.forEach(function (c, i) { var d = cs4[(i + 1) % 4]; ep.push(apex.x, apex.y, apex.z, c.x, c.y, c.z, c.x, c.y, c.z, d.x, d.y, d.z); });
+        var eg = new T3.BufferGeometry(); eg.setAttribute('position', new T3.BufferAttribute(new Float32Array(ep), 3));
+        fr.add(new T3.LineSegments(eg, new T3.LineBasicMaterial({color: 0xffd000})));
+        var fp = [];
+        cs4.forEach(function (c, i) { var d = cs4[(i + 1) % 4]; fp.push(apex.x, apex.y, apex.z, c.x, c.y, c.z, d.x, d.y, d.z); });
+        var fg = new T3.BufferGeometry(); fg.setAttribute('position', new T3.BufferAttribute(new Float32Array(fp), 3));
+        fr.add(new T3.Mesh(fg, new T3.MeshBasicMaterial({color: 0xffd000, transparent: true, opacity: 0.18, side: T3.DoubleSide, depthWrite: false})));
+        carrier.add(fr);
+        layer('frustum', 'camera frustum', [fr]);
+      }
+      if (R) {
+        // The active plan (replay.csv: the controller's trajectory sampled ahead of now).
+        var planN = 0; while (R['plan' + planN + '_x_m']) planN++;
+        if (planN >= 2) {
+          var pp = new Float32Array(planN * 3), pg = new T3.BufferGeometry(); pg.setAttribute('position', new T3.BufferAttribute(pp, 3));
+          planLine = new T3.Line(pg, new T3.LineBasicMaterial({color: 0x8000ff}));
+          var planGroup = new T3.Group(); planGroup.add(planLine);
+          for (var q = 0; q < planN; q++) { var dot = new T3.Mesh(new T3.SphereGeometry(0.05, 8, 6), new T3.MeshBasicMaterial({color: 0x8000ff})); planDots.push(dot); planGroup.add(dot); }
+          scene.add(planGroup); planLine.userData.n = planN;
+          layer('plan', 'active plan', [planGroup]);
+        }
+        // The estimate's position covariance: an ellipsoid on its 1-sigma principal axes.
+        if (R.est_axis0_x_m) {
+          covMesh = new T3.Mesh(new T3.SphereGeometry(1, 16, 12), new T3.MeshBasicMaterial({color: 0x00c060, transparent: true, opacity: 0.35, depthWrite: false}));
+          covMesh.matrixAutoUpdate = false; scene.add(covMesh);
+          layer('covariance', 'estimate 1-sigma ellipsoid', [covMesh]);
+        }
+        var nd = 0; while (R['decoy' + nd + '_x_m']) nd++;
+        if (nd) {
+          var dg = new T3.Group();
+          for (var j = 0; j < nd; j++) { var dm = new T3.Mesh(new T3.SphereGeometry(0.15, 12, 8), new T3.MeshLambertMaterial({color: 0x00a0ff})); decoys.push(dm); dg.add(dm); }
+          scene.add(dg);
+          layer('decoys', nd + ' decoys', [dg]);
+        }
+      }
       controls = new T3.OrbitControls(camera, renderer.domElement);
       camera.position.set(L.x_m[0] - 4, L.y_m[0] - 5, L.z_m[0] + 2.5);
       controls.target.set(L.x_m[0], L.y_m[0], L.z_m[0]);
@@ -203,8 +269,32 @@
       carrier.position.set(L.x_m[i], L.y_m[i], L.z_m[i]);
       carrier.quaternion.set(L.qx[i], L.qy[i], L.qz[i], L.qw[i]).normalize();
       target.position.set(L.target_x_m[i], L.target_y_m[i], L.target_z_m[i]);
-      if (estimate) { var ok = L.est_x_m[i] !== null; estimate.visible = ok; if (ok) estimate.position.set(L.est_x_m[i], L.est_y_m[i], L.est_z_m[i]); }
+      if (estimate) { var ok = L.est_x_m[i] !== null; estimate.visible = ok && document.getElementById('layer-estimate').checked; if (ok) estimate.position.set(L.est_x_m[i], L.est_y_m[i], L.est_z_m[i]); }
       trailC.setDrawRange(0, i + 1); trailT.setDrawRange(0, i + 1);
+      var ri = rIndex(t[i]);
+      if (planLine) {
+        var pa = planLine.geometry.attributes.position, cnt = 0;
+        for (var q = 0; q < planLine.userData.n; q++) {
+          var px = ri >= 0 ? R['plan' + q + '_x_m'][ri] : null;
+          planDots[q].visible = px !== null;
+          if (px === null) continue;
+          var py = R['plan' + q + '_y_m'][ri], pz = R['plan' + q + '_z_m'][ri];
+          pa.setXYZ(cnt++, px, py, pz); planDots[q].position.set(px, py, pz);
+        }
+        pa.needsUpdate = true; planLine.geometry.setDrawRange(0, cnt);
+      }
+      if (covMesh) {
+        var ok2 = ri >= 0 && R.est_valid[ri] === 1 && R.est_axis0_x_m[ri] !== null;
+        covMesh.userData.ok = ok2;
+        covMesh.visible = ok2 && document.getElementById('layer-covariance').checked;
+        if (ok2) {
+          var A = [0, 1, 2].map(function (a) { return ['x', 'y', 'z'].map(function (c) { return R['est_axis' + a + '_' + c + '_m'][ri] || 0; }); });
+          // A degenerate axis (a known direction) is drawn 1 mm thick, not flat.
+          A = A.map(function (v) { var l = Math.hypot(v[0], v[1], v[2]); return l > 1e-3 ? v : [v[0] + 1e-3, v[1], v[2]]; });
+          covMesh.matrix.set(A[0][0], A[1][0], A[2][0], R.est_x_m[ri], A[0][1], A[1][1], A[2][1], R.est_y_m[ri], A[0][2], A[1][2], A[2][2], R.est_z_m[ri], 0, 0, 0, 1);
+        }
+      }
+      decoys.forEach(function (dm, j) { var x = ri >= 0 ? R['decoy' + j + '_x_m'][ri] : null; if (x !== null) dm.position.set(x, R['decoy' + j + '_y_m'][ri], R['decoy' + j + '_z_m'][ri]); });
       if (U.camSel.value === 'follow') {
         // Behind and above the carrier, looking at the pair; closer as they close.
         var mid = new T3.Vector3().addVectors(carrier.position, target.position).multiplyScalar(0.5);

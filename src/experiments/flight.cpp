@@ -7,6 +7,7 @@
 
 #include "rmpcatch/experiments/output.hpp"
 #include "rmpcatch/flight/csv_log.hpp"
+#include "rmpcatch/flight/replay_log.hpp"
 #include "rmpcatch/flight/video_observer.hpp"
 #include "rmpcatch/planner/params.hpp"
 #include "rmpcatch/sim/compiled_scene.hpp"
@@ -34,6 +35,8 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
   flight::CsvLogObserver log;
   const bool logging = folder && opt.write_log;
   if (logging || opt.log_csv) f.attach(log);
+  flight::ReplayLogObserver replay_log;  // replay.csv beside log.csv: what the 3D replay draws (10 Hz)
+  if (logging) f.attach(replay_log);
   std::unique_ptr<flight::VideoObserver> video;
   if (want_video) {
     video = std::make_unique<flight::VideoObserver>(f, s.perception.video, folder->staging());
@@ -68,6 +71,7 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
     }
     try {
       if (logging) writeFileAtomic((dir / "log.csv").string(), log.text());
+      if (logging) writeFileAtomic((dir / "replay.csv").string(), replay_log.text());
       writeFileAtomic((dir / "summary.json").string(), j.dump(2) + "\n");
     } catch (const std::runtime_error& e) {
       // The staging folder goes with the folder object: say what the user asked for.

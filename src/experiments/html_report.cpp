@@ -428,6 +428,23 @@ json runData(const std::string& dir, std::size_t ri, const fs::path& flights_dir
     }
     fd["log"] = cols;
     fd["log_stride"] = stride;
+    // replay.csv (10 Hz: plan, estimate and its covariance axes, decoys), when
+    // the folder has one; older folders have none and replay without them.
+    const std::string rp = (fs::path(dir) / "replay.csv").string();
+    if (fs::exists(rp)) {
+      const CsvTable rt = readTable(rp, true);
+      if (rt.column("t_s") < 0) throw ConfigError(rp + ": no column t_s (not a replay.csv of rmpcatch run?)");
+      json rc = json::object();
+      for (std::size_t a = 0; a < rt.header.size(); ++a) {
+        json v = json::array();
+        for (const auto& row : rt.rows) {
+          const json x = cellValue(row[a]);
+          v.push_back(x.is_number() ? rounded(x.get<double>(), 3) : json(nullptr));
+        }
+        rc[rt.header[a]] = v;
+      }
+      fd["replay"] = rc;
+    }
     entry["has_log"] = true;
     ++rep.replays;
   }

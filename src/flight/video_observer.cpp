@@ -53,6 +53,7 @@ void VideoObserver::onTick(const Flight& f) {
   ov.detection_valid = det.valid;
   ov.u_px = det.u_px, ov.v_px = det.v_px, ov.d_m = det.d_m;
   ov.t_s = f.time_s();
+  ov.relative_speed_mps = (f.scene().targetVelocity() - f.trueCarrier().v_world).norm();
   try {
     video_->addFrame(f.world(), ov);
     frames_ = video_->frames();

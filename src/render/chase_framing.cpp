@@ -119,6 +119,36 @@ double ChaseFraming::fillDistance(const FreeCamera& camera, const Vec3& carrier_
   return extent_m / (2.0 * fill * projection_.tanHalfY());
 }
 
+double ChaseFraming::requiredDistance(const FreeCamera& camera, const DrawnPair& drawn, double box_ndc) const {
+  // A point (lateral x, depth z) is inside the frustum plane x = k z iff |x| <= k z,
+  // and z = q·forward + distance: a lower bound on the distance per point and edge.
+  const Vec3 f = camera.forwardWorld(), up = camera.upWorld(), right = camera.rightWorld();
+  const double kx = box_ndc * projection_.tanHalfX(), ky = box_ndc * projection_.tanHalfY();
+  double need_m = 0.0;
+  for (const std::vector<Vec3>* body : {&drawn.carrier_world, &drawn.target_world}) {
+    for (const Vec3& p : *body) {
+      const Vec3 q = p - camera.lookat_world;
+      const double along = q.dot(f);
+      need_m = std::max(need_m, std::fabs(q.dot(right)) / kx - along);
+      need_m = std::max(need_m, std::fabs(q.dot(up)) / ky - along);
+    }
+  }
+  return need_m;
+}
+
+double ChaseFraming::fillDistance(const FreeCamera& camera, const DrawnPair& drawn, double fill) const {
+  const Vec3 up = camera.upWorld();
+  double top = -kInf, bottom = kInf;
+  for (const std::vector<Vec3>* body : {&drawn.carrier_world, &drawn.target_world}) {
+    for (const Vec3& p : *body) {
+      const double h = p.dot(up);
+      top = std::max(top, h);
+      bottom = std::min(bottom, h);
+    }
+  }
+  return (top - bottom) / (2.0 * fill * projection_.tanHalfY());
+}
+
 double ChaseFraming::goalElevationDeg(const Vec3& carrier_world, const Vec3& target_world) const {
   // A vertical pair is seen (90° - |elevation|) off the viewing direction, so
   // |elevation| <= 90° - min_side_angle keeps it seen from the side. The limit
@@ -132,6 +162,15 @@ double ChaseFraming::goalElevationDeg(const Vec3& carrier_world, const Vec3& tar
 
 FreeCamera ChaseFraming::at(const Vec3& carrier_world, const Vec3& target_world,
                             const std::optional<FreeCamera>& previous, double dt_s) const {
+  return at(carrier_world, target_world, DrawnPair{}, previous, dt_s);
+}
+
+FreeCamera ChaseFraming::at(const Vec3& carrier_world, const Vec3& target_world, const DrawnPair& drawn,
+                            const std::optional<FreeCamera>& previous, double dt_s) const {
+  const bool points = !drawn.empty();
+  const auto required = [&](const FreeCamera& c, double box) {
+    return points ? requiredDistance(c, drawn, box) : requiredDistance(c, carrier_world, target_world, box);
+  };
   const Vec3 midpoint = 0.5 * (carrier_world + target_world);
   const double goal_elevation_deg = goalElevationDeg(carrier_world, target_world);
   // First-order lag over dt (exact for an input held over the step); the first
@@ -139,22 +178,58 @@ FreeCamera ChaseFraming::at(const Vec3& carrier_world, const Vec3& target_world,
   const double gain = previous ? 1.0 - std::exp(-std::max(dt_s, 0.0) / p_.time_constant_s) : 1.0;
   FreeCamera cam;
   cam.azimuth_deg = p_.azimuth_deg;
-  cam.lookat_world = previous ? lag(previous->lookat_world, midpoint, gain) : midpoint;
+  // The lookat moves with the midpoint (feed-forward), then lags towards it: a
+  // pair moving steadily is looked at, not trailed by velocity x time constant.
+  cam.midpoint_world = midpoint;
+  cam.lookat_world =
+      previous ? lag(Vec3(previous->lookat_world + (midpoint - previous->midpoint_world)), midpoint, gain) : midpoint;
   cam.elevation_deg = previous ? lag(previous->elevation_deg, goal_elevation_deg, gain) : goal_elevation_deg;
   // Preferred: min_distance_m, closer while the pair would look small from there
   // (closing in as they close); never nearer than the aim box allows.
   double near_m = p_.min_distance_m;
-  if (p_.min_fill > 0.0) near_m = std::min(near_m, fillDistance(cam, carrier_world, target_world, p_.min_fill));
+  if (p_.min_fill > 0.0) {
+    near_m = std::min(near_m, points ? fillDistance(cam, drawn, p_.min_fill)
+                                     : fillDistance(cam, carrier_world, target_world, p_.min_fill));
+  }
   near_m = std::max(near_m, p_.closest_distance_m);
-  const double aim_m = std::max(near_m, requiredDistance(cam, carrier_world, target_world, p_.aim_box_ndc));
+  const double aim_m = std::max(near_m, required(cam, p_.aim_box_ndc));
   const double closing_gain =
       previous ? 1.0 - std::exp(-std::max(dt_s, 0.0) / p_.closing_time_constant_s) : 1.0;
   cam.distance_m = previous ? lag(previous->distance_m, aim_m, aim_m < previous->distance_m ? closing_gain : gain)
                             : aim_m;
   // The filter lags a growing separation; the bound from the positions of this
   // very frame, from the lookat and direction just chosen, keeps both in the box.
-  cam.distance_m = std::max(cam.distance_m, requiredDistance(cam, carrier_world, target_world, p_.box_ndc));
+  cam.distance_m = std::max(cam.distance_m, required(cam, p_.box_ndc));
   return cam;
+}
+
+std::vector<Vec3> drawnPoints(const mjModel* m, const mjData* d, int body_id, int group) {
+  std::vector<Vec3> out;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_group[g] != group) continue;
+    int b = m->geom_bodyid[g];
+    while (b > 0 && b != body_id) b = m->body_parentid[b];
+    if (b != body_id) continue;
+    const mjtNum* s = m->geom_size + 3 * g;
+    Vec3 half;
+    switch (m->geom_type[g]) {
+      case mjGEOM_BOX:
+      case mjGEOM_ELLIPSOID: half = Vec3(s[0], s[1], s[2]); break;
+      case mjGEOM_SPHERE: half = Vec3(s[0], s[0], s[0]); break;
+      case mjGEOM_CAPSULE: half = Vec3(s[0], s[0], s[1] + s[0]); break;
+      case mjGEOM_CYLINDER: half = Vec3(s[0], s[0], s[1]); break;
+      default: half = Vec3::Constant(m->geom_rbound[g]); break;
+    }
+    const mjtNum* x = d->geom_xpos + 3 * g;
+    const mjtNum* R = d->geom_xmat + 9 * g;  // row-major, local → world
+    for (int c = 0; c < 8; ++c) {
+      const Vec3 l((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(), (c & 4 ? 1 : -1) * half.z());
+      out.emplace_back(x[0] + R[0] * l.x() + R[1] * l.y() + R[2] * l.z(),
+                       x[1] + R[3] * l.x() + R[4] * l.y() + R[5] * l.z(),
+                       x[2] + R[6] * l.x() + R[7] * l.y() + R[8] * l.z());
+    }
+  }
+  return out;
 }
 
 }  // namespace rmpcatch::render

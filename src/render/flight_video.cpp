@@ -1,5 +1,6 @@
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -7,6 +8,10 @@
 #include "rmpcatch/render/video.hpp"
 
 namespace rmpcatch::render {
+
+namespace {
+constexpr int kInsetMargin = 8;  // pixels from the chase frame's top and right edges
+}  // namespace
 
 ChaseFraming chaseFraming(const VideoParams& p, const mjModel* m) {
   ChaseFramingParams f;
@@ -31,29 +36,68 @@ FlightVideo::FlightVideo(Renderer& renderer, const VideoParams& params, const st
   }
 }
 
+int FlightVideo::insetWidthPx() const {
+  return std::max(1, static_cast<int>(p_.chase_inset_fraction * p_.chase_width_px));
+}
+
+Roi FlightVideo::insetRect() const {
+  if (!(p_.chase_inset_fraction > 0.0)) return {};
+  const int want = insetWidthPx();
+  const int k = std::max(1, (p_.camera_width_px + want - 1) / want);  // as pasteInset
+  const int w = p_.camera_width_px / k, h = p_.camera_height_px / k;
+  return Roi{p_.chase_width_px - kInsetMargin - w, kInsetMargin, w, h};
+}
+
 void FlightVideo::addFrame(const sim::World& world, const OverlayInfo& overlay) {
   if (renderer_.model() != world.renderModel()) renderer_.bind(world.renderModel());
   const mjData* d = mirror_.update(world);
-  if (camera_writer_) {
+  const bool inset = chase_writer_ && p_.chase_inset_fraction > 0.0;
+  if (camera_writer_ || inset) {
     renderer_.render(d, fixedCamera(world.upCameraId()), p_.camera_width_px, p_.camera_height_px,
                      RenderOptions::full(), &camera_);
     camera_.toTopDown();
     drawCameraOverlay(camera_, overlay);
-    camera_writer_->write(camera_);
+    if (camera_writer_) camera_writer_->write(camera_);
   }
   if (chase_writer_) {
+    const Vec3 carrier = world.carrierState().p_world, target = world.targetPosition();
     const int chase_id = mj_name2id(world.renderModel(), mjOBJ_CAMERA, "chase");
     mjvCamera cam;
     if (chase_id >= 0) {
       cam = fixedCamera(chase_id);
     } else {
       const double dt_s = chase_camera_ ? world.time() - chase_t_s_ : 0.0;
-      chase_camera_ = chaseFraming(p_, world.model())
-                          .at(world.carrierState().p_world, world.targetPosition(), chase_camera_, dt_s);
+      const mjModel* rm = world.renderModel();
+      DrawnPair drawn;
+      drawn.carrier_world = drawnPoints(rm, d, world.carrierBodyId(), 1);
+      drawn.target_world = drawnPoints(rm, d, world.targetBodyId(), 2);
+      chase_camera_ = chaseFraming(p_, world.model()).at(carrier, target, drawn, chase_camera_, dt_s);
       chase_t_s_ = world.time();
       cam = chase_camera_->toMjv();
     }
-    renderer_.render(d, cam, p_.chase_width_px, p_.chase_height_px, RenderOptions::full(), &chase_);
+    RenderOptions opt = RenderOptions::full();
+    if (p_.chase_trail_s > 0.0) {
+      trail_.push_back({world.time(), carrier, target});
+      while (!trail_.empty() && trail_.front().t_s < world.time() - p_.chase_trail_s - 1e-9) trail_.pop_front();
+      trails_.resize(2);
+      trails_[0].points_world.clear();
+      trails_[1].points_world.clear();
+      for (const TrailSample& s : trail_) {
+        trails_[0].points_world.push_back(s.carrier_world);
+        trails_[1].points_world.push_back(s.target_world);
+      }
+      const float carrier_rgba[4] = {0.1f, 0.75f, 1.0f, 1.0f}, target_rgba[4] = {1.0f, 0.6f, 0.05f, 1.0f};
+      std::copy(carrier_rgba, carrier_rgba + 4, trails_[0].rgba);
+      std::copy(target_rgba, target_rgba + 4, trails_[1].rgba);
+      opt.decorate = [this](mjvScene* scn) { addTrails(scn, trails_); };
+    }
+    renderer_.render(d, cam, p_.chase_width_px, p_.chase_height_px, opt, &chase_);
+    if (inset) {
+      pasteInset(chase_, camera_, insetWidthPx(), kInsetMargin, Rgb{230, 230, 230});
+    }
+    if (p_.chase_telemetry) {
+      drawTelemetry(chase_, world.time(), (target - carrier).norm(), overlay.relative_speed_mps, overlay.mode_name);
+    }
     chase_writer_->write(chase_);  // the writer flips bottom-up rows itself
   }
   ++frames_;

@@ -275,6 +275,7 @@ void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int h
   mjvCamera cam = camera;
   // mjv_updateScene only reads mjData (its pointer is not const in 2.2.2).
   mjv_updateScene(m_, const_cast<mjData*>(d), &opt, nullptr, &cam, mjCAT_ALL, &scn_);
+  if (options.decorate) options.decorate(&scn_);
   scn_.flags[mjRND_SKYBOX] = options.skybox;
   scn_.flags[mjRND_SHADOW] = options.shadows;
   scn_.flags[mjRND_REFLECTION] = options.reflections;

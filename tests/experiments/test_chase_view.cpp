@@ -10,12 +10,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "rmpcatch/experiments/flight.hpp"
+#include "rmpcatch/flight/flight.hpp"
+#include "rmpcatch/flight/video_observer.hpp"
 #include "rmpcatch/render/video.hpp"
 #include "rmpcatch/sim/world.hpp"
 
@@ -148,4 +151,125 @@ TEST(ChaseView, ChaseViewKeepsCarrierAndTargetInMiddle80PercentOfDemo) {
   EXPECT_LE(worst.reach, 0.8) << "frame " << worst.frame << " at t " << worst.at.t_s << " s: carrier ndc reach ("
                               << worst.carrier_ndc.transpose() << "), target (" << worst.target_ndc.transpose()
                               << ")";
+}
+
+namespace {
+
+/// After the video observer (attach order), on each new chase frame: renders the
+/// carrier's and the target's geom groups alone (no sky, no terrain) from the
+/// very camera of that frame and segments them by depth (a drawn pixel is
+/// nearer than the far plane), so that what is measured is what is drawn.
+class DrawnPairProbe : public flight::FlightObserver {
+ public:
+  struct Frame {
+    double t_s;
+    render::Roi carrier, target;  // drawn pixel boxes (width 0 = not drawn)
+    double distance_m;            // the chase camera's
+  };
+  DrawnPairProbe(flight::Flight& f, const flight::VideoObserver& video, const render::VideoParams& vp)
+      : flight_(f), video_(video), vp_(vp) {}
+  void onTick(const flight::Flight& f) override {
+    const render::FlightVideo* v = video_.video();
+    if (!v || v->frames() == seen_ || !v->lastChaseCamera()) return;
+    seen_ = v->frames();
+    const mjData* d = mirror_.update(f.world());
+    Frame fr{f.time_s(), box(d, *v->lastChaseCamera(), 1), box(d, *v->lastChaseCamera(), 2),
+             v->lastChaseCamera()->distance_m};
+    frames.push_back(fr);
+  }
+  std::vector<Frame> frames;
+
+ private:
+  render::Roi box(const mjData* d, const render::FreeCamera& cam, int group) {
+    render::RenderOptions o;
+    o.geom_groups.fill(false);
+    o.geom_groups[static_cast<std::size_t>(group)] = true;
+    o.skybox = false;
+    flight_.renderer().render(d, cam.toMjv(), vp_.chase_width_px, vp_.chase_height_px, o, &rgb_, &depth_);
+    int x0 = depth_.width, x1 = -1, y0 = depth_.height, y1 = -1;
+    for (int r = 0; r < depth_.height; ++r) {
+      for (int c = 0; c < depth_.width; ++c) {
+        if (!(depth_.z_m[static_cast<std::size_t>(r * depth_.width + c)] < 50.0f)) continue;  // zfar 60 m
+        const int y = depth_.bottom_up ? depth_.height - 1 - r : r;
+        x0 = std::min(x0, c), x1 = std::max(x1, c), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    }
+    if (x1 < 0) return {};
+    return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+  }
+  flight::Flight& flight_;
+  const flight::VideoObserver& video_;
+  render::VideoParams vp_;
+  render::KinematicsMirror mirror_;
+  render::Image rgb_;
+  render::DepthImage depth_;
+  int seen_ = 0;
+};
+
+bool inside(const render::Roi& b, int w, int h, double box) {
+  const double mx = 0.5 * (1.0 - box) * w, my = 0.5 * (1.0 - box) * h;
+  return b.width > 0 && b.col0 >= mx && b.row0 >= my && b.col0 + b.width <= w - mx && b.row0 + b.height <= h - my;
+}
+
+bool overlaps(const render::Roi& a, const render::Roi& b) {
+  return a.width > 0 && b.width > 0 && a.col0 < b.col0 + b.width && b.col0 < a.col0 + a.width &&
+         a.row0 < b.row0 + b.height && b.row0 < a.row0 + a.height;
+}
+
+}  // namespace
+
+// Issue item (chase video that shows the catch), measured on what is drawn:
+// the demo flown with its chase video; every chase frame's camera re-renders
+// carrier and target alone and their drawn pixels are segmented. In the last
+// 2 s before capture the pair (from the topmost to the lowest drawn pixel of
+// either) fills >= 25 % of the frame's height; both stay inside the middle
+// 80 % (their whole drawn boxes) all flight; neither is under the inset.
+TEST(ChaseView, DrawnPairFillsAQuarterOfTheHeightInTheLast2sOfTheDemo) {
+  const ScenarioParams s = loadScenario("", {"detector.kind=analytic"});
+  const fs::path dir = fs::temp_directory_path() / ("rmpcatch_chase_drawn_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  render::VideoParams vp = s.perception.video;
+  vp.camera_enabled = false;  // the chase video alone (its inset still renders the upward camera)
+  const std::unique_ptr<flight::Flight> f = makeFlight(s, true);
+  flight::VideoObserver video(*f, vp, dir.string());
+  f->attach(video);
+  DrawnPairProbe probe(*f, video, vp);
+  f->attach(probe);
+  f->reset(s.seed);
+  f->run();
+  video.close();
+  EXPECT_TRUE(video.error().empty()) << video.error();
+  EXPECT_TRUE(fs::exists(dir / "chase.mp4"));
+  EXPECT_FALSE(fs::exists(dir / "camera.mp4"));
+  fs::remove_all(dir);
+  ASSERT_EQ(f->outcome(), flight::Outcome::kCaught);
+  ASSERT_GT(probe.frames.size(), 60u);
+
+  const int w = vp.chase_width_px, h = vp.chase_height_px;
+  const render::Roi inset = video.video() ? video.video()->insetRect() : render::Roi{};
+  double min_fill = 1e9, min_fill_t = 0.0, min_fill_distance_m = 0.0;
+  int outside = 0, under_inset = 0, last2 = 0;
+  double first_outside_t = -1.0;
+  for (const DrawnPairProbe::Frame& fr : probe.frames) {
+    const bool in = inside(fr.carrier, w, h, 0.8) && inside(fr.target, w, h, 0.8);
+    if (!in && outside++ == 0) first_outside_t = fr.t_s;
+    if (overlaps(fr.carrier, inset) || overlaps(fr.target, inset)) ++under_inset;
+    if (fr.t_s < f->simTime_s() - 2.0) continue;
+    ++last2;
+    const int top = std::min(fr.carrier.row0, fr.target.row0);
+    const int bottom = std::max(fr.carrier.row0 + fr.carrier.height, fr.target.row0 + fr.target.height);
+    const double fill = static_cast<double>(bottom - top) / h;
+    if (fill < min_fill) min_fill = fill, min_fill_t = fr.t_s, min_fill_distance_m = fr.distance_m;
+  }
+  const DrawnPairProbe::Frame& last = probe.frames.back();
+  std::printf("  %zu chase frames, %d in the last 2 s before capture (%.2f s): drawn pair fills >= %.3f of the "
+              "height (t %.3f s, camera %.2f m away); at the last frame carrier %dx%d px, target %dx%d px; frames with a drone "
+              "outside the middle 80 %%: %d (first t %.3f s); under the inset: %d\n",
+              probe.frames.size(), last2, f->simTime_s(), min_fill, min_fill_t, min_fill_distance_m, last.carrier.width,
+              last.carrier.height, last.target.width, last.target.height, outside, first_outside_t, under_inset);
+  EXPECT_GE(last2, 55);
+  EXPECT_GE(min_fill, 0.25) << "at t " << min_fill_t << " s";
+  EXPECT_EQ(outside, 0) << "first at t " << first_outside_t << " s";
+  EXPECT_EQ(under_inset, 0);
 }

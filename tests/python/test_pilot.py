@@ -124,7 +124,7 @@ def test_run_with_a_python_pilot_writes_the_cli_flight_folder(tmp_path, rmpcatch
     r = rmpcatch.run(path, seed=seed, overrides=ANALYTIC, out=tmp_path / "py", pilot=pn.PnPilot())
     run_cli(rmpcatch_exe, "run", path, "--seed", str(seed), "--set", "detector.kind=analytic", "--set",
             "pilot.kind=pn", "--out", str(tmp_path / "cli"), "-q")
-    assert sorted(os.listdir(tmp_path / "py")) == sorted(os.listdir(tmp_path / "cli")) == ["log.csv", "summary.json"]
+    assert sorted(os.listdir(tmp_path / "py")) == sorted(os.listdir(tmp_path / "cli")) == ["log.csv", "replay.csv", "summary.json"]
     with open(tmp_path / "py" / "summary.json") as f:
         written = json.load(f)
     with open(tmp_path / "cli" / "summary.json") as f:

@@ -191,16 +191,33 @@ TEST(ChaseFraming, KeepsBothBodiesInsideTheMiddle80PercentForAnySeparation) {
 }
 
 TEST(ChaseFraming, SettlesOnTheMidpointWithAFirstOrderLag) {
-  const ChaseFraming f = defaultFraming();
+  ChaseFramingParams p;
+  p.min_fill = 0.0;  // never closer than min_distance_m
+  const ChaseFraming f(p, FreeCameraProjection(kWidth, kHeight, kFovyDeg));
   const Vec3 carrier(0, 0, 10), target(0, 0, 11);
   std::optional<FreeCamera> cam = f.at(carrier, target, std::nullopt, 0.0);
   EXPECT_NEAR((cam->lookat_world - Vec3(0, 0, 10.5)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(cam->distance_m, 5.0, 1e-12) << "close pair: the configured distance";
+  EXPECT_NEAR(cam->distance_m, 5.0, 1e-12) << "close pair, min_fill 0: the configured distance";
   cam->lookat_world += Vec3(1.0, 0, 0);
   // One time constant in 30 steps leaves e^-1 of the offset.
   const double tau_s = f.params().time_constant_s;
   for (int k = 0; k < 30; ++k) cam = f.at(carrier, target, cam, tau_s / 30.0);
   EXPECT_NEAR(cam->lookat_world.x(), std::exp(-1.0), 1e-9);
+}
+
+// The lookat filter is fed forward with the midpoint's motion: a pair moving at
+// a steady velocity is looked at, not trailed by velocity x time constant.
+TEST(ChaseFraming, ASteadilyMovingPairIsLookedAtWithoutLag) {
+  const ChaseFraming f = defaultFraming();
+  const Vec3 v(4.0, -3.0, 2.0);
+  std::optional<FreeCamera> cam;
+  Vec3 mid = Vec3::Zero();
+  for (int k = 0; k <= 60; ++k) {
+    const Vec3 carrier = Vec3(0, 0, 10) + v * (k / 30.0);
+    mid = carrier + Vec3(0, 0, 0.5);
+    cam = f.at(carrier, carrier + Vec3(0, 0, 1), cam, 1.0 / 30.0);
+  }
+  EXPECT_NEAR((cam->lookat_world - mid).norm(), 0.0, 1e-9);
 }
 
 TEST(ChaseFraming, SuddenSeparationZoomsOutAtOnceInsteadOfLeavingTheBox) {
@@ -267,7 +284,13 @@ TEST(FlightVideo, ChaseFramesKeepTheRenderedTargetInTheMiddle80Percent) {
       video.addFrame(w, OverlayInfo{});
       ASSERT_TRUE(video.lastChaseCamera().has_value());
       const FreeCamera cam = *video.lastChaseCamera();
-      EXPECT_LE(worstReach(f, cam, w.carrierState().p_world, w.targetPosition()), 0.8 + 1e-9) << "t " << t;
+      // Framed on what is drawn: every corner of every drawn geom's box inside the 0.8 box.
+      const mjData* md = mirror.update(w);
+      for (int group : {1, 2}) {
+        for (const Vec3& p : drawnPoints(w.renderModel(), md, group == 1 ? w.carrierBodyId() : w.targetBodyId(), group)) {
+          EXPECT_LE(f.projection().ndc(cam, p).cwiseAbs().maxCoeff(), 0.8 + 1e-9) << "t " << t;
+        }
+      }
       if (video.frames() % 10 == 1) {  // every tenth frame: render the same view and find the target
         Image img;
         r.render(mirror.update(w), cam.toMjv(), vp.chase_width_px, vp.chase_height_px, RenderOptions::targetOnly(), &img);

@@ -23,6 +23,8 @@ class VideoObserver : public FlightObserver {
   void close();
   int frames() const { return frames_; }
   const std::string& error() const { return error_; }
+  /// The videos being written (null once closed or failed): tests read its last chase camera.
+  const render::FlightVideo* video() const { return video_.get(); }
 
  private:
   render::VideoParams p_;

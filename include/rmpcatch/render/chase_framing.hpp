@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/common/camera_model.hpp"
@@ -20,6 +21,10 @@ struct FreeCamera {
   double distance_m = 5.0;
   double azimuth_deg = 0.0;
   double elevation_deg = 0.0;
+  /// ChaseFraming's state: the carrier–target midpoint this frame aimed at (its
+  /// change to the next frame feeds the lookat filter forward: no lag on a
+  /// steadily moving pair). Not part of the view.
+  Vec3 midpoint_world = Vec3::Zero();
 
   Vec3 forwardWorld() const;
   Vec3 upWorld() const;
@@ -65,11 +70,12 @@ struct ChaseFramingParams {
   /// small on screen at it; it comes closer as the pair closes (min_fill).
   double min_distance_m = 5.0;
   /// The camera comes closer than min_distance_m until carrier and target together
-  /// (both spheres, their extent along the frame's up) fill this fraction of the
-  /// frame's height; the box_ndc bound still wins. 0 = never closer than min_distance_m.
-  double min_fill = 0.4;
+  /// (their drawn geoms when the caller gives them, DrawnPair, else both spheres;
+  /// their extent along the frame's up) fill this fraction of the frame's height;
+  /// the box_ndc bound still wins. 0 = never closer than min_distance_m.
+  double min_fill = 0.65;
   /// Closest the camera ever comes (eye to lookat).
-  double closest_distance_m = 1.5;
+  double closest_distance_m = 1.0;
   double azimuth_deg = 225.0;    ///< VideoParams::chase_azimuth_deg: the viewing direction
   double elevation_deg = -10.0;  ///< VideoParams::chase_elevation_deg (adapted for steep pairs)
   /// Hard bound: every point of both bodies has |x_ndc|, |y_ndc| <= box_ndc
@@ -91,9 +97,24 @@ struct ChaseFramingParams {
   double min_side_angle_deg = 45.0;
 };
 
+/// What is drawn of carrier and target: the corners of every visual geom's
+/// bounding box (world frame), from the render model's kinematics (drawnPoints).
+/// Empty: the bodies are the spheres of body_radius_m about their origins.
+struct DrawnPair {
+  std::vector<Vec3> carrier_world, target_world;
+  bool empty() const { return carrier_world.empty() || target_world.empty(); }
+};
+
+/// The 8 corners of the bounding box, in its own frame, of every geom of
+/// `group` whose body is `body_id` or one of its descendants, in world
+/// coordinates from d's geom_xpos/geom_xmat (after mj_kinematics). Boxes,
+/// spheres, capsules, cylinders and ellipsoids exactly; other types by their
+/// bounding sphere (geom_rbound) as a cube.
+std::vector<Vec3> drawnPoints(const mjModel* m, const mjData* d, int body_id, int group);
+
 /// Places the chase camera for carrier and target positions, frame by frame:
 /// looks at their midpoint from the configured direction, smoothed by a first-order
-/// filter, and never closer than the distance that keeps both bodies (spheres of
+/// filter fed forward with the midpoint's motion (no lag at a steady velocity), and never closer than the distance that keeps both bodies (spheres of
 /// body_radius_m) inside the box_ndc box from the camera's actual lookat. A value type:
 /// the previous camera goes in, the next comes out.
 class ChaseFraming {
@@ -104,15 +125,24 @@ class ChaseFraming {
   /// the first frame, which is then framed without smoothing), dt_s the time since it.
   FreeCamera at(const Vec3& carrier_world, const Vec3& target_world, const std::optional<FreeCamera>& previous,
                 double dt_s) const;
+  /// The same framing measured on what is drawn: the box bound and the fill
+  /// use the drawn points (exact for them) instead of spheres; `drawn` empty
+  /// is the sphere framing above.
+  FreeCamera at(const Vec3& carrier_world, const Vec3& target_world, const DrawnPair& drawn,
+                const std::optional<FreeCamera>& previous, double dt_s) const;
 
   /// Smallest distance at which, from camera's lookat and direction, both bodies
   /// lie inside the box_ndc box (closed form, per body and frame edge).
   double requiredDistance(const FreeCamera& camera, const Vec3& carrier_world, const Vec3& target_world,
                           double box_ndc) const;
+  /// The same for points (every drawn point inside the box; exact).
+  double requiredDistance(const FreeCamera& camera, const DrawnPair& drawn, double box_ndc) const;
   /// Distance at which, from camera's lookat and direction, the pair fills
   /// `fill` of the frame's height (their extent along up, spheres included).
   double fillDistance(const FreeCamera& camera, const Vec3& carrier_world, const Vec3& target_world,
                       double fill) const;
+  /// The same for the drawn points (their extent along up at the lookat's depth).
+  double fillDistance(const FreeCamera& camera, const DrawnPair& drawn, double fill) const;
   /// The elevation the filter moves towards for this pair (configured, or closer
   /// to the horizon when the pair is steep).
   double goalElevationDeg(const Vec3& carrier_world, const Vec3& target_world) const;

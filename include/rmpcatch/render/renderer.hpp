@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <functional>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
@@ -46,6 +47,8 @@ struct RenderOptions {
   bool skybox = true;
   bool shadows = false;      ///< NOTES: shadows dominate llvmpipe cost
   bool reflections = false;
+  /// Called after mjv_updateScene, before drawing: adds decoration geoms (trails).
+  std::function<void(mjvScene*)> decorate;
   /// Everything visible (the chase view / camera video).
   static RenderOptions full() { return {}; }
   /// Only the target group, no sky: the detector's picture when nothing can occlude.

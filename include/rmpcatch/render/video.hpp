@@ -4,6 +4,8 @@
 // mode and distance as text) and FlightVideo, which renders and writes the
 // camera and chase videos frame by frame.
 #include <array>
+#include <deque>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -86,6 +88,8 @@ struct OverlayInfo {
   double u_px = 0.0, v_px = 0.0;    ///< detection in nominal pixels
   double d_m = 0.0;
   double t_s = 0.0;
+  /// |target velocity - carrier velocity| (the truth), for the chase video's telemetry strip.
+  double relative_speed_mps = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The Fig. 3.2 grid for the current mode: in follow the outer ring leads to
@@ -116,8 +120,36 @@ struct VideoParams {
   double chase_distance_m = 5.0;
   double chase_azimuth_deg = 225.0;
   double chase_elevation_deg = -10.0;
+  /// Chase-video decorations (none changes a flight): trails of carrier and
+  /// target over the last chase_trail_s (0 = none), the upward camera's frame
+  /// (with its overlay) as an inset in the top-right corner, chase_inset_fraction
+  /// of the chase width (0 = none), and a telemetry strip along the bottom edge
+  /// (time, distance, relative speed, mode).
+  double chase_trail_s = 3.0;
+  double chase_inset_fraction = 0.2;
+  bool chase_telemetry = true;
   EncoderParams encoder;
 };
+
+/// Trails for the chase view: capsules between successive positions of each
+/// body (oldest first), appended to a scene as decoration; nothing collides.
+struct Trail {
+  std::vector<Vec3> points_world;
+  float rgba[4] = {1.f, 1.f, 1.f, 1.f};
+  double radius_m = 0.012;
+};
+/// Adds the trails' segments to `scn` (as many as it has room for, newest kept).
+void addTrails(mjvScene* scn, const std::vector<Trail>& trails);
+
+/// Pastes `inset` (either row order), shrunk by an integer box filter to at most
+/// `width` pixels wide, into `frame` with its top-right corner at
+/// (frame.width - margin, margin) and a 2-pixel border of `border`.
+void pasteInset(Image& frame, const Image& inset, int width, int margin, Rgb border);
+
+/// The telemetry strip along the bottom of `frame`: darkened band, one line of
+/// text (time, distance, relative speed, mode name).
+void drawTelemetry(Image& frame, double t_s, double distance_m, double relative_speed_mps,
+                   const std::string& mode_name);
 
 /// The chase framing these parameters give in a model (its free-camera fovy,
 /// m->vis.global.fovy, and the chase video's aspect).
@@ -137,6 +169,15 @@ class FlightVideo {
   const Image& lastCameraFrame() const { return camera_; }
   /// The free camera of the last chase frame (none yet, or the model's own "chase" camera).
   const std::optional<FreeCamera>& lastChaseCamera() const { return chase_camera_; }
+  /// The last chase frame as written (bottom-up rows), decorations included.
+  const Image& lastChaseFrame() const { return chase_; }
+  /// Where the inset sits in the chase frame (top-left origin; width 0 = none).
+  Roi insetRect() const;
+
+ private:
+  int insetWidthPx() const;
+
+ public:
 
  private:
   Renderer& renderer_;
@@ -148,6 +189,13 @@ class FlightVideo {
   int frames_ = 0;
   std::optional<FreeCamera> chase_camera_;  // the framing's filter state
   double chase_t_s_ = 0.0;                  // time of chase_camera_
+  struct TrailSample {
+    double t_s;
+    Vec3 carrier_world, target_world;
+  };
+  std::deque<TrailSample> trail_;  // chase frames within chase_trail_s
+  std::vector<Trail> trails_;
+  Image inset_;
 };
 
 }  // namespace rmpcatch::render
