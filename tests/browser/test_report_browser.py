@@ -44,7 +44,8 @@ try:
     check(os.path.isfile(os.path.join(camp, "report", "index.html")), "the campaign wrote report/index.html at its end")
     run = os.path.join(tmp, "run")
     rmp("run", "config/scenarios/catch_linear_2ms.yaml", "--set", "pilot.kind=interceptor", "--set",
-        "detector.kind=analytic", "--out", run, "-q")
+        "detector.kind=analytic", "--set", "decoys.count=2", "--out", run, "-q")
+    check(os.path.isfile(os.path.join(run, "replay.csv")), "the run wrote replay.csv beside log.csv")
     committed = os.path.join(SRC, "docs", "results", "thesis_catch")
     site = os.path.join(tmp, "site")
     r = rmp("report", camp, committed, run, "--html", site)
@@ -157,6 +158,29 @@ try:
         check(var > 0.002, "3D view is not blank (pixel variance %.4f > 0.002)" % var)
         diff = float(abs(a - b).mean())
         check(diff > 0.002, "scrubbing from 1 s to 4.5 s changes the frame (mean difference %.4f)" % diff)
+
+        # --- replay extras (replay.csv): every layer is drawn, and each one's pixels are its colour:
+        # the same frame with the layer hidden differs where the layer was, and there the
+        # shown frame has the layer's hue (frustum gold, plan violet, covariance green).
+        lm = re.search(r'data-layers="([^"]*)"', d)
+        layers = lm.group(1).split(",") if lm else []
+        check(set(["trails", "estimate", "frustum", "plan", "covariance", "decoys"]) <= set(layers),
+              "the replay draws trails, estimate, frustum, plan, covariance and decoys (%s)" % ",".join(layers))
+        check("2 decoys" in d, "the layer list names the 2 decoys")
+        # One more screenshot at 1 s with the three hidden; the pixels that change are the
+        # layers', and each layer's share has its hue in the shown frame (t1.png).
+        browse(flight + "#r0@1!hide=frustum,plan,covariance", "--virtual-time-budget=2000", SIZE,
+               "--screenshot=" + os.path.join(tmp, "t1_bare.png"))
+        c = image(os.path.join(tmp, "t1_bare.png"))[y:y + h, x:x + w, :3]
+        changed = abs(a - c).max(axis=2) > 0.05
+        px = a[changed]
+        r_, g_, b_ = px[:, 0], px[:, 1], px[:, 2]
+        counts = {"frustum (gold)": int(((r_ - b_ > 0.1) & (g_ - b_ > 0.05)).sum()),
+                  "plan (violet)": int(((b_ - g_ > 0.3) & (r_ < b_)).sum()),
+                  "covariance (green)": int(((g_ - r_ > 0.1) & (g_ > b_)).sum())}
+        least = {"frustum (gold)": 1000, "plan (violet)": 100, "covariance (green)": 20}
+        for k_, n_ in counts.items():
+            check(n_ >= least[k_], "at 1 s the %s layer owns %d changed pixels (>= %d)" % (k_, n_, least[k_]))
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
 
