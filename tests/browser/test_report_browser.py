@@ -181,6 +181,16 @@ try:
         least = {"frustum (gold)": 1000, "plan (violet)": 100, "covariance (green)": 20}
         for k_, n_ in counts.items():
             check(n_ >= least[k_], "at 1 s the %s layer owns %d changed pixels (>= %d)" % (k_, n_, least[k_]))
+
+    # --- an older run folder (no replay.csv): its page replays without the extra layers, no errors.
+    old = os.path.join(tmp, "old_run")
+    shutil.copytree(run, old)
+    os.remove(os.path.join(old, "replay.csv"))
+    rmp("report", old, "--html", os.path.join(tmp, "site_old"))
+    d = dom("file://" + os.path.join(tmp, "site_old", "flight.html") + "#r0@1")
+    lm = re.search(r'data-layers="([^"]*)"', d)
+    check("<canvas" in d and lm is not None and "plan" not in lm.group(1).split(",") and "trails" in lm.group(1),
+          "a folder without replay.csv replays without its layers (%s)" % (lm.group(1) if lm else None))
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
 
