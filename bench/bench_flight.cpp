@@ -301,8 +301,7 @@ void BM_RenderedCatchFlight(benchmark::State& st) {
                                                          "planner.switches.catching_enabled=true",
                                                          std::string("detector.roi=") + (roi ? "true" : "false")});
   flight::FlightParams params = s;
-  params.world.offscreen_width_px = s.perception.offscreenWidth(false);
-  params.world.offscreen_height_px = s.perception.offscreenHeight(false);
+  params.world = flight::cameraWorld(s, false);
   flight::FlightResources res;
   {
     flight::Flight warm(params, &res);

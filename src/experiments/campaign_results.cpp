@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rmpcatch/common/number_format.hpp"
+
 #include "rmpcatch/experiments/output.hpp"
 
 namespace fs = std::filesystem;
@@ -38,12 +40,7 @@ double toDouble(const std::string& s) {
   return (end && *end == '\0') ? x : kNaN;
 }
 
-std::string fmt(double x, int decimals) {
-  if (!std::isfinite(x)) return "–";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-  return buf;
-}
+std::string fmt(double x, int decimals) { return std::isfinite(x) ? formatFixed(x, decimals) : "–"; }
 
 /// Mean of the finite values (NaN when there are none).
 struct Mean {
@@ -231,31 +228,31 @@ std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, c
   for (const auto& v : cell.key_values) r.push_back(v);
   r.push_back(outcomeName(m.outcome));
   r.push_back(flightSucceeded(cell.success, m.outcome) ? "1" : "0");
-  r.push_back(fmtDouble(m.sim_time_s));
+  r.push_back(formatNumber(m.sim_time_s));
   r.push_back(std::to_string(m.physics_steps));
-  r.push_back(fmtDouble(m.time_to_catch_s));
-  r.push_back(fmtDouble(m.capture_relative_speed_mps));
-  r.push_back(fmtDouble(m.capture_horizontal_miss_m));
-  r.push_back(fmtDouble(m.collision_relative_speed_mps));
+  r.push_back(formatNumber(m.time_to_catch_s));
+  r.push_back(formatNumber(m.capture_relative_speed_mps));
+  r.push_back(formatNumber(m.capture_horizontal_miss_m));
+  r.push_back(formatNumber(m.collision_relative_speed_mps));
   r.push_back(m.feasibility_known ? (m.feasible ? "1" : "0") : "nan");
-  r.push_back(fmtDouble(m.earliest_feasible_s));
+  r.push_back(formatNumber(m.earliest_feasible_s));
   if (c.legacy_mode_columns) throw std::logic_error("results.csv: no new rows in the legacy mode columns");
   // The flight's pilot's own modes; nan in the columns of other pilots' modes.
   for (const std::string& mode : c.modes) {
     const auto it = std::find(m.mode_names.begin(), m.mode_names.end(), mode);
-    r.push_back(fmtDouble(it == m.mode_names.end() ? kNaN : m.time_in_mode_s[static_cast<std::size_t>(it - m.mode_names.begin())]));
+    r.push_back(formatNumber(it == m.mode_names.end() ? kNaN : m.time_in_mode_s[static_cast<std::size_t>(it - m.mode_names.begin())]));
   }
   for (double x : {m.mean_pixel_error_px, pix.value(), m.mean_horizontal_error_m, hor.value(), m.mean_distance_m,
                    dist.value(), m.final_distance_m, m.min_ground_clearance_m, min_target, m.max_detection_gap_s,
                    m.valid_detection_fraction, m.plan_error_0p5s_m, m.plan_error_1s_m, m.tracking_rms_vs_active_plan_m,
                    m.accel_cmd_vs_achieved_rms_mps2, m.time_at_limit_s, m.max_planned_accel_mps2,
                    m.max_planned_up_accel_mps2, m.planned_outside_envelope_fraction}) {
-    r.push_back(fmtDouble(x));
+    r.push_back(formatNumber(x));
   }
   r.push_back(std::to_string(m.decoy_frames));
   {
     const flight::RandomDraw& d = m.random_draw;
-    auto put = [&](double x) { r.push_back(fmtDouble(m.randomized ? x : kNaN)); };
+    auto put = [&](double x) { r.push_back(formatNumber(m.randomized ? x : kNaN)); };
     put(d.physics.mass_scale);
     for (int i = 0; i < 3; ++i) put(d.physics.inertia_scale[i]);
     for (double t : d.physics.thrust_scale) put(t);
@@ -264,7 +261,7 @@ std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, c
     put(d.camera_tilt_azimuth_rad * 180.0 / M_PI);
   }
   r.push_back(m.detector);
-  r.push_back(fmtDouble(m.wall_time_s));
+  r.push_back(formatNumber(m.wall_time_s));
   r.push_back("");  // error
   return r;
 }
@@ -278,9 +275,9 @@ std::vector<std::string> errorRow(const CampaignInfo& c, const FlightRef& f, con
   r.push_back("0");
   // Nothing was measured: every column up to detector, wall_time_s and error.
   const std::size_t measured = resultsHeader(c).size() - r.size() - 3;
-  for (std::size_t i = 0; i < measured; ++i) r.push_back(fmtDouble(kNaN));
+  for (std::size_t i = 0; i < measured; ++i) r.push_back(formatNumber(kNaN));
   r.push_back("");  // detector
-  r.push_back(fmtDouble(wall_time_s));
+  r.push_back(formatNumber(wall_time_s));
   std::string line = message.empty() ? std::string("unknown error") : message;
   std::replace(line.begin(), line.end(), '\n', ' ');
   std::replace(line.begin(), line.end(), '\r', ' ');
@@ -308,11 +305,11 @@ std::string seriesLines(const CampaignInfo& c, const FlightRef& f, const FlightM
   out.reserve(m.series.size() * 96);
   for (const auto& s : m.series) {
     out += prefix;
-    out += fmtDouble(s.t_s) + ",";
+    out += formatNumber(s.t_s) + ",";
     if (s.mode >= 0 && s.mode < static_cast<int>(m.mode_names.size())) out += m.mode_names[static_cast<std::size_t>(s.mode)];
     for (double x : {s.pixel_error_px, s.horizontal_error_m, s.distance_m, s.altitude_m, s.target_clearance_m,
                      s.u_px, s.v_px}) {
-      out += "," + fmtDouble(x);
+      out += "," + formatNumber(x);
     }
     out += "\n";
   }

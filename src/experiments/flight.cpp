@@ -86,9 +86,7 @@ namespace {
 
 /// The world parameters of the scene a scenario's flight compiles (before the pilot's own choices).
 sim::WorldParams modelParams(const ScenarioParams& s) {
-  sim::WorldParams w = s.world;
-  w.offscreen_width_px = s.perception.offscreenWidth(false);
-  w.offscreen_height_px = s.perception.offscreenHeight(false);
+  sim::WorldParams w = flight::cameraWorld(s, false);
   w.decoys = flight::targetSceneParams(s).decoyLooks();
   return w;
 }
@@ -104,8 +102,7 @@ void checkModel(const ScenarioParams& s) {
 std::unique_ptr<flight::Flight> makeFlight(const ScenarioParams& s, bool with_video, std::unique_ptr<flight::Pilot> pilot,
                                            FlightResources* resources) {
   flight::FlightParams params = s;
-  params.world.offscreen_width_px = s.perception.offscreenWidth(with_video);
-  params.world.offscreen_height_px = s.perception.offscreenHeight(with_video);
+  params.world = flight::cameraWorld(s, with_video);
   try {
     if (pilot) return std::make_unique<flight::Flight>(params, std::move(pilot), resources);
     return std::make_unique<flight::Flight>(params, resources);

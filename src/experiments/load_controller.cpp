@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "rmpcatch/common/number_format.hpp"
+
 namespace rmpcatch::experiments {
 
 control::ControllerParams loadControllerParams(const ConfigNode& c) {
@@ -30,7 +32,7 @@ control::ControllerParams loadControllerParams(const ConfigNode& c) {
   if (!limits::thrustMaxFraction(p.thrust_min_fraction).contains(p.thrust_max_fraction)) {
     failAcross({{thrust, "max_fraction"}, {thrust, "min_fraction"}},
                "must be in " + limits::thrustMaxFraction(p.thrust_min_fraction).str() +
-                   " (above controller.thrust.min_fraction), got " + fmtDouble(p.thrust_max_fraction));
+                   " (above controller.thrust.min_fraction), got " + formatNumber(p.thrust_max_fraction));
   }
 
   const ConfigNode att = c.child("attitude");

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "rmpcatch/common/number_format.hpp"
+
 #include "rmpcatch/common/camera_model.hpp"
 #include "rmpcatch/render/video.hpp"
 #include "rmpcatch/experiments/output.hpp"
@@ -28,8 +30,8 @@ flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_worl
   c.dropouts.mean_burst_frames = cam.getDouble("dropout_mean_burst_frames", Range::closed(1.0, 1000.0));
   if (c.dropouts.rate / (1.0 - c.dropouts.rate) > c.dropouts.mean_burst_frames) {
     failAcross({{cam, "dropout_mean_burst_frames"}, {cam, "dropout_rate"}},
-               "must be >= dropout_rate / (1 - dropout_rate) = " + fmtDouble(c.dropouts.rate / (1.0 - c.dropouts.rate)) +
-                   ", got " + fmtDouble(c.dropouts.mean_burst_frames));
+               "must be >= dropout_rate / (1 - dropout_rate) = " + formatNumber(c.dropouts.rate / (1.0 - c.dropouts.rate)) +
+                   ", got " + formatNumber(c.dropouts.mean_burst_frames));
   }
   c.exposure.exposure_s = cam.getDouble("exposure_s", Range::closed(0.0, 0.1));
   c.exposure.samples = cam.getInt("exposure_samples", Range::closed(2, 32));

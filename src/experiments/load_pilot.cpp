@@ -3,6 +3,8 @@
 #include <charconv>
 #include <stdexcept>
 
+#include "rmpcatch/common/number_format.hpp"
+
 
 namespace rmpcatch::experiments {
 
@@ -26,9 +28,7 @@ class ConfigSection : public flight::PilotSection {
 // config/*.yaml writes them): the tree, and so the campaign hash, of a section
 // is the same as if it were written in a file.
 std::string yamlNumber(double x) {
-  char buf[64];
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, x);
-  std::string s(buf, r.ptr);
+  std::string s = formatShortest(x);
   if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
   return s;
 }

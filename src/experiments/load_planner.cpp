@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "rmpcatch/common/number_format.hpp"
+
 namespace rmpcatch::experiments {
 
 namespace {
@@ -44,25 +46,25 @@ planner::InterceptorParams loadInterceptor(const ConfigNode& n, int num_points, 
   p.ground_lookahead_samples = n.getInt("ground_lookahead_samples", planner::kLookaheadSamples);
   if (p.final_exit_radius_m < p.final_enter_radius_m) {
     failAcross({{n, "final_exit_radius_m"}, {n, "final_enter_radius_m"}},
-               "must be >= final_enter_radius_m (" + fmtDouble(p.final_enter_radius_m) + "), got " +
-                   fmtDouble(p.final_exit_radius_m));
+               "must be >= final_enter_radius_m (" + formatNumber(p.final_enter_radius_m) + "), got " +
+                   formatNumber(p.final_exit_radius_m));
   }
   // The rest of planner::validate's rules across keys, here so that the error
   // names the key the user set, with its file, and is bad input (exit 2).
   if (!(p.final_view_open == 0.0 || p.final_view_open > p.final_view_slow)) {
     failAcross({{n, "final_view_open"}, {n, "final_view_slow"}},
-               "must be 0 (off) or in (final_view_slow, 2] = (" + fmtDouble(p.final_view_slow) + ", 2], got " +
-                   fmtDouble(p.final_view_open));
+               "must be 0 (off) or in (final_view_slow, 2] = (" + formatNumber(p.final_view_slow) + ", 2], got " +
+                   formatNumber(p.final_view_open));
   }
   if (!(p.final_abort_radius_m >= p.final_commit_radius_m)) {
     failAcross({{n, "final_abort_radius_m"}, {n, "final_commit_radius_m"}},
-               "must be >= final_commit_radius_m (" + fmtDouble(p.final_commit_radius_m) + "), got " +
-                   fmtDouble(p.final_abort_radius_m));
+               "must be >= final_commit_radius_m (" + formatNumber(p.final_commit_radius_m) + "), got " +
+                   formatNumber(p.final_abort_radius_m));
   }
   if (!(p.capture_speed_margin_mps < p.capture_speed_mps)) {
     failAcross({{n, "capture_speed_margin_mps"}, {n, "capture_speed_mps"}},
-               "must be below capture_speed_mps (" + fmtDouble(p.capture_speed_mps) + "), got " +
-                   fmtDouble(p.capture_speed_margin_mps));
+               "must be below capture_speed_mps (" + formatNumber(p.capture_speed_mps) + "), got " +
+                   formatNumber(p.capture_speed_margin_mps));
   }
   p.num_points = num_points;  // the horizon is shared with the thesis planner (planner.horizon)
   p.dt_s = dt_s;
@@ -140,14 +142,14 @@ planner::PlannerParams loadPlannerParams(const ConfigNode& c) {
   if (!(p.ground_exit_altitude_m >= p.ground_enter_altitude_m)) {
     failAcross({{sw, "ground_exit_altitude_m"}, {sw, "ground_enter_altitude_m"}},
                "must be in " + Range::closed(p.ground_enter_altitude_m, 1000.0).str() +
-                   " (>= ground_enter_altitude_m), got " + fmtDouble(p.ground_exit_altitude_m));
+                   " (>= ground_enter_altitude_m), got " + formatNumber(p.ground_exit_altitude_m));
   }
   p.recover_distance_enter_m = sw.getDouble("recover_distance_enter_m", Range::closed(0.0, 1e4));
   p.recover_distance_exit_m = sw.getDouble("recover_distance_exit_m", Range::closed(0.0, 1e4));
   if (!(p.recover_distance_exit_m <= p.recover_distance_enter_m)) {
     failAcross({{sw, "recover_distance_exit_m"}, {sw, "recover_distance_enter_m"}},
                "must be in " + Range::closed(0.0, p.recover_distance_enter_m).str() +
-                   " (<= recover_distance_enter_m), got " + fmtDouble(p.recover_distance_exit_m));
+                   " (<= recover_distance_enter_m), got " + formatNumber(p.recover_distance_exit_m));
   }
   p.catch_no_recover_below_m = sw.getDouble("catch_no_recover_below_m", Range::closed(0.0, 1000.0));
 

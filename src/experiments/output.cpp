@@ -99,14 +99,6 @@ nlohmann::json yamlToJson(const YAML::Node& n) {
   }
 }
 
-std::string fmtDouble(double x) {
-  if (std::isnan(x)) return "nan";
-  // printf's %.10g, by the standard's definition of to_chars with a precision
-  // (a test compares the two), without printf's format parsing and locale.
-  char buf[32];
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 10);
-  return std::string(buf, r.ptr);
-}
 
 
 // --- locks and flight folders ---------------------------------------------------

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rmpcatch/common/number_format.hpp"
+
 #include "rmpcatch/experiments/config.hpp"
 
 namespace rmpcatch::experiments {
@@ -32,13 +34,7 @@ std::vector<std::string> splitComma(const std::string& s) {
   return out;
 }
 
-std::string fmt(double x) {
-  std::ostringstream os;
-  os.imbue(std::locale::classic());
-  os.precision(12);
-  os << x;
-  return os.str();
-}
+std::string fmt(double x) { return formatNumber(x, 12); }
 
 }  // namespace
 

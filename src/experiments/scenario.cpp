@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "rmpcatch/common/number_format.hpp"
+
 #include "rmpcatch/experiments/load_controller.hpp"
 #include "rmpcatch/experiments/load_cue.hpp"
 #include "rmpcatch/experiments/load_perception.hpp"
@@ -148,15 +150,15 @@ void loadEvader(const ConfigNode& ta, bool used, double cruise_mps, sim::EvaderP
   ep.jink_far_m = e.getDouble("jink_far_m", Range::closed(0, 1e4));
   if (!(ep.jink_far_m > ep.jink_near_m)) {
     failAcross({{e, "jink_far_m"}, {e, "jink_near_m"}},
-               "must be > target.evader.jink_near_m (" + fmtDouble(ep.jink_near_m) + "), got " + fmtDouble(ep.jink_far_m));
+               "must be > target.evader.jink_near_m (" + formatNumber(ep.jink_near_m) + "), got " + formatNumber(ep.jink_far_m));
   }
   ep.break_time_to_go_s = e.getDouble("break_time_to_go_s", Range::openClosed(0, 30));
   ep.break_duration_s = e.getDouble("break_duration_s", Range::openClosed(0, 30));
   ep.cruise_speed_mps = cruise_mps;
   if (used && cruise_mps > ep.speed_max_mps) {
     failAcross({{e, "speed_max_mps"}, {ta, "speed_mps"}},
-               "must be >= target.speed_mps (" + fmtDouble(cruise_mps) + ", the evader's cruise speed), got " +
-                   fmtDouble(ep.speed_max_mps));
+               "must be >= target.speed_mps (" + formatNumber(cruise_mps) + ", the evader's cruise speed), got " +
+                   formatNumber(ep.speed_max_mps));
   }
 }
 
@@ -171,8 +173,8 @@ void loadTarget(const ConfigNode& ta, ScenarioParams& s) {
   s.target_distance_max_m = ta.getDouble("distance_max_m", Range{0.0, 100.0, true, false});
   if (s.target_distance_max_m < s.target_distance_min_m) {
     failAcross({{ta, "distance_max_m"}, {ta, "distance_min_m"}},
-               "must be >= target.distance_min_m (" + fmtDouble(s.target_distance_min_m) + "), got " +
-                   fmtDouble(s.target_distance_max_m));
+               "must be >= target.distance_min_m (" + formatNumber(s.target_distance_min_m) + "), got " +
+                   formatNumber(s.target_distance_max_m));
   }
   s.target_pixel_error_px = ta.getDouble("pixel_error_px", Range::closed(0, 5000));
   s.target_position = ta.getVec3("position", Range::closed(-1e4, 1e4));
@@ -213,8 +215,8 @@ void loadDecoys(const ConfigNode& dc, flight::DecoyParams& d) {
   d.distance_max_m = dc.getDouble("distance_max_m", Range::closed(0, 100));
   if (d.distance_max_m < d.distance_min_m) {
     failAcross({{dc, "distance_max_m"}, {dc, "distance_min_m"}},
-               "must be >= decoys.distance_min_m (" + fmtDouble(d.distance_min_m) + "), got " +
-                   fmtDouble(d.distance_max_m));
+               "must be >= decoys.distance_min_m (" + formatNumber(d.distance_min_m) + "), got " +
+                   formatNumber(d.distance_max_m));
   }
   d.kinds.clear();
   for (const ConfigNode& k : dc.getList("kinds")) {
@@ -241,29 +243,26 @@ int stepsPerPeriod(double rate_hz, double timestep_s, const ConfigNode& node, co
                    const ConfigNode& sim) {
   const std::uint64_t n = flight::periodTicksOrZero(rate_hz, timestep_s);  // the flight's own rule
   if (n == 0) {
-    failAcross({{node, key}, {sim, "timestep_s"}}, "must divide the physics rate " + fmtDouble(1.0 / timestep_s) +
-                                                       " Hz (1/sim.timestep_s), got " + fmtDouble(rate_hz));
+    failAcross({{node, key}, {sim, "timestep_s"}}, "must divide the physics rate " + formatNumber(1.0 / timestep_s) +
+                                                       " Hz (1/sim.timestep_s), got " + formatNumber(rate_hz));
   }
   return static_cast<int>(n);
 }
 
-ScenarioParams loadScenario(const Config& config) {
-  ScenarioParams s;
-  s.config = config.clone();  // a fresh resolved record, filled by the reads below
-  const ConfigNode root = s.config.root();
+namespace {
 
-  const ConfigNode sc = root.child("scenario");
+// scenario: name, seed, duration.
+void loadRun(const ConfigNode& sc, ScenarioParams& s) {
   s.name = sc.getString("name");
   if (!isValidName(s.name)) {
     sc.fail("name", "must be 1 to 100 letters, digits, . _ + - (not . or ..), got " + quoteForMessage(s.name));
   }
   s.seed = sc.getUint64("seed");
   s.duration_s = sc.getDouble("duration_s", Range{0.0, 3600.0, true, false});
+}
 
-  const ConfigNode pi = root.child("pilot");
-  s.pilot = loadPilotParams(pi);
-
-  const ConfigNode ca = root.child("carrier");
+// carrier: where the catcher starts and the waypoints pilot's route.
+void loadCarrier(const ConfigNode& ca, const ConfigNode& pi, ScenarioParams& s) {
   s.carrier_start = ca.getVec3("start", Range::closed(-1e4, 1e4));
   s.carrier_yaw_rad = ca.getDouble("yaw_deg", Range::closed(-180, 180)) * kDeg;
   s.cruise_speed_mps = ca.getDouble("cruise_speed_mps", Range{0.0, 20.0, true, false});
@@ -272,12 +271,10 @@ ScenarioParams loadScenario(const Config& config) {
   if (s.pilot.kind == "waypoints" && s.carrier_waypoints.empty()) {
     failAcross({{ca, "waypoints"}, {pi, "kind"}}, "must list at least one [x, y, z] when pilot.kind is waypoints");
   }
+}
 
-  // The one world switch: every `auto` of the world (drag, the catch rule,
-  // border blobs) follows it, never the pilot or its planner profile.
-  const bool thesis_world = root.child("world").getEnum("profile", {"field", "thesis"}) == "thesis";
-
-  const ConfigNode ve = root.child("vehicle");
+// vehicle: motor lag, motor and rotor failures, rotor and body drag.
+void loadVehicle(const ConfigNode& ve, bool thesis_world, ScenarioParams& s) {
   s.world.motor.tau_up_s = ve.getDouble("motor_tau_up_s", Range{0.0, 1.0, true, false});
   s.world.motor.tau_down_s = ve.getDouble("motor_tau_down_s", Range{0.0, 1.0, true, false});
   s.motors_off_at_s = ve.getDouble("motors_off_at_s", Range::closed(-1, 3600));
@@ -295,8 +292,10 @@ ScenarioParams loadScenario(const Config& config) {
   s.world.aero.rotor_drag_coeff = ve.getDouble("rotor_drag_coeff", Range::closed(0, 1e-2));
   s.world.aero.thrust_coeff = ve.getDouble("thrust_coeff", Range::openClosed(0, 1e-3));
   s.world.aero.body_drag_coeff = ve.getVec3("body_drag_coeff", Range::closed(0, 10));
+}
 
-  const ConfigNode wi = root.child("wind");
+// wind: mean, gusts, turbulence, and how the target drifts in it.
+void loadWind(const ConfigNode& wi, ScenarioParams& s) {
   s.wind.mean_mps = wi.getVec3("mean_mps", Range::closed(-50, 50));
   for (const ConfigNode& g : wi.getList("gusts")) {
     g.checkKeys({"start_s", "duration_s", "peak_mps"});
@@ -311,19 +310,20 @@ ScenarioParams loadScenario(const Config& config) {
   s.target_wind.drag_per_s = wi.getDouble("target_drag_per_s", Range::closed(0, 10));
   s.target_wind.hold_omega_rad_s = wi.getDouble("target_hold_omega_rad_s", Range::openClosed(0, 20));
   s.target_wind.hold_damping = wi.getDouble("target_hold_damping", Range::openClosed(0, 5));
+}
 
-  loadDecoys(root.child("decoys"), s.decoys);
-  s.cue = loadCue(root.child("cue"));
-
-  const ConfigNode rz = root.child("randomize");
+// randomize: domain randomisation of the vehicle.
+void loadRandomize(const ConfigNode& rz, ScenarioParams& s) {
   s.randomize.enabled = rz.getBool("enabled");
   s.randomize.mass_fraction = rz.getDouble("mass_fraction", Range::closed(0, 0.5));
   s.randomize.inertia_fraction = rz.getDouble("inertia_fraction", Range::closed(0, 0.5));
   s.randomize.thrust_coeff_fraction = rz.getDouble("thrust_coeff_fraction", Range::closed(0, 0.3));
   s.randomize.motor_tau_fraction = rz.getDouble("motor_tau_fraction", Range::closed(0, 0.9));
   s.randomize.camera_tilt_max_rad = rz.getDouble("camera_tilt_deg", Range::closed(0, 20)) * kDeg;
+}
 
-  const ConfigNode od = root.child("odometry");
+// odometry: white noise and random walks of the state estimate.
+void loadOdometry(const ConfigNode& od, ScenarioParams& s) {
   auto& o = s.odometry;
   o.enabled = od.getBool("noise");
   o.position_std_m = od.getDouble("position_std_m", Range::closed(0, 10));
@@ -334,10 +334,10 @@ ScenarioParams loadScenario(const Config& config) {
   o.velocity_walk_mps_per_sqrt_s = od.getDouble("velocity_walk_mps_per_sqrt_s", Range::closed(0, 10));
   o.attitude_walk_rad_per_sqrt_s = od.getDouble("attitude_walk_deg_per_sqrt_s", Range::closed(0, 45)) * kDeg;
   o.rate_walk_radps_per_sqrt_s = od.getDouble("rate_walk_radps_per_sqrt_s", Range::closed(0, 10));
+}
 
-  loadTarget(root.child("target"), s);
-
-  const ConfigNode scn = root.child("scene");
+// scene: the model file and the terrain's height field.
+void loadScene(const ConfigNode& scn, ScenarioParams& s) {
   s.world.scene = scn.getEnum("name", {"flat", "mountain"});
   s.world.model_file = scn.getString("model_file");
   const ConfigNode te = scn.child("terrain");
@@ -351,8 +351,10 @@ ScenarioParams loadScenario(const Config& config) {
   tr.center_y_m = te.getDouble("center_y_m", Range::closed(-1e4, 1e4));
   tr.half_size_m = te.getDouble("half_size_m", Range{0.0, 1e4, true, false});
   tr.grid_points = te.getInt("grid_points", Range::closed(3, 1001));
+}
 
-  const ConfigNode si = root.child("sim");
+// sim: the physics step and the rates that must divide it.
+void loadSim(const ConfigNode& si, ScenarioParams& s) {
   s.world.timestep_s = si.getDouble("timestep_s", kTimestep);
   try {
     flight::ticksPerSecond(s.world.timestep_s);
@@ -363,8 +365,10 @@ ScenarioParams loadScenario(const Config& config) {
   s.log_rate_hz = si.getDouble("log_rate_hz", kRate);
   stepsPerPeriod(s.planner_rate_hz, s.world.timestep_s, si, "planner_rate_hz", si);
   stepsPerPeriod(s.log_rate_hz, s.world.timestep_s, si, "log_rate_hz", si);
+}
 
-  const ConfigNode oc = root.child("outcome");
+// outcome: the catch rule (the world's `auto`) and the limits that end a flight.
+void loadOutcome(const ConfigNode& oc, bool thesis_world, ScenarioParams& s) {
   const std::string rule = oc.getEnum("catch_rule", {"auto", "box", "net"});
   s.outcome.catch_rule = rule == "net" || (rule == "auto" && !thesis_world) ? flight::OutcomeParams::CatchRule::kNet
                                                                               : flight::OutcomeParams::CatchRule::kBox;
@@ -374,25 +378,51 @@ ScenarioParams loadScenario(const Config& config) {
   s.outcome.catch_vertical_m = oc.getDouble("catch_vertical_m", Range{0.0, 10.0, true, false});
   s.outcome.max_distance_m = oc.getDouble("max_distance_m", Range{0.0, 1e6, true, false});
   s.outcome.max_speed_mps = oc.getDouble("max_speed_mps", Range{0.0, 1e4, true, false});
+}
 
-  s.controller = loadControllerParams(root.child("controller"));
-  stepsPerPeriod(s.controller.rate_hz, s.world.timestep_s, root.child("controller"), "rate_hz", si);
-
-  s.planner = loadPlannerParams(root.child("planner"));
+// planner: its parameters, with the Table 3.1 column following the configured
+// target speed (SPEC; 0 for a stationary target) unless
+// planner.target_speed_mps was set explicitly.
+void loadPlanner(const ConfigNode& pl, ScenarioParams& s) {
+  s.planner = loadPlannerParams(pl);
   s.catch_enabled = s.planner.catching_enabled;
-  // The Table 3.1 column follows the configured target speed (SPEC; 0 for a
-  // stationary target) unless planner.target_speed_mps was set explicitly.
-  const ConfigNode pl = root.child("planner");
   if (pl.fileOf("target_speed_mps") == "config/planner.yaml") {
     const sim::TargetPathParams& tp = s.target_path;
     s.planner.target_speed_mps = tp.kind == sim::PathKind::kStationary ? 0.0 : tp.speed_mps;
     pl.record("target_speed_mps", s.planner.target_speed_mps);
   }
+}
 
+}  // namespace
+
+ScenarioParams loadScenario(const Config& config) {
+  ScenarioParams s;
+  s.config = config.clone();  // a fresh resolved record, filled by the reads below
+  const ConfigNode root = s.config.root();
+  loadRun(root.child("scenario"), s);
+  const ConfigNode pi = root.child("pilot");
+  s.pilot = loadPilotParams(pi);
+  loadCarrier(root.child("carrier"), pi, s);
+  // The one world switch: every `auto` of the world (drag, the catch rule,
+  // border blobs) follows it, never the pilot or its planner profile.
+  const bool thesis_world = root.child("world").getEnum("profile", {"field", "thesis"}) == "thesis";
+  loadVehicle(root.child("vehicle"), thesis_world, s);
+  loadWind(root.child("wind"), s);
+  loadDecoys(root.child("decoys"), s.decoys);
+  s.cue = loadCue(root.child("cue"));
+  loadRandomize(root.child("randomize"), s);
+  loadOdometry(root.child("odometry"), s);
+  loadTarget(root.child("target"), s);
+  loadScene(root.child("scene"), s);
+  const ConfigNode si = root.child("sim");
+  loadSim(si, s);
+  loadOutcome(root.child("outcome"), thesis_world, s);
+  s.controller = loadControllerParams(root.child("controller"));
+  stepsPerPeriod(s.controller.rate_hz, s.world.timestep_s, root.child("controller"), "rate_hz", si);
+  loadPlanner(root.child("planner"), s);
   s.perception = loadPerception(root, thesis_world);
   loadEstimator(root.child("estimator"), s.estimator);
   s.estimator_always = root.child("estimator").getEnum("run", {"auto", "always"}) == "always";
-  s.world.camera_fovy_deg = s.perception.fovyDeg();
   recordPilotChoices(s, root);
   return s;
 }

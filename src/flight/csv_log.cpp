@@ -1,22 +1,14 @@
 #include "rmpcatch/flight/csv_log.hpp"
 
-#include <charconv>
 #include <cmath>
 
+#include "rmpcatch/common/number_format.hpp"
 #include "rmpcatch/flight/flight.hpp"
 #include "rmpcatch/planner/planner.hpp"
 
 namespace rmpcatch::flight {
 
-void appendDouble(std::string& out, double x) {
-  if (std::isnan(x)) {
-    out += "nan";
-    return;
-  }
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 10);
-  out.append(buf, r.ptr);
-}
+void appendDouble(std::string& out, double x) { appendNumber(out, x, kTableDigits); }
 
 namespace {
 double tiltDeg(const Quat& q) {

@@ -32,6 +32,14 @@ Quat RandomDraw::cameraMount() const {
   return Quat(Eigen::AngleAxisd(camera_tilt_rad, axis));
 }
 
+sim::WorldParams cameraWorld(const FlightParams& p, bool with_video) {
+  sim::WorldParams w = p.world;
+  w.camera_fovy_deg = p.perception.fovyDeg();
+  w.offscreen_width_px = p.perception.offscreenWidth(with_video);
+  w.offscreen_height_px = p.perception.offscreenHeight(with_video);
+  return w;
+}
+
 sim::TargetSceneParams targetSceneParams(const FlightParams& p) {
   if (p.decoys.count > 0 && p.decoys.kinds.empty()) {
     throw ParamError("decoys.kinds", "must list at least one kind when decoys.count > 0");

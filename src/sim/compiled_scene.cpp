@@ -11,6 +11,8 @@
 #include <sstream>
 #include <vector>
 
+#include "rmpcatch/common/number_format.hpp"
+
 #include "rmpcatch/common/resources.hpp"
 #include "rmpcatch/sim/mjcf_text.hpp"
 
@@ -18,18 +20,10 @@ namespace rmpcatch::sim {
 
 namespace {
 
-std::string fmt(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
-}
+std::string fmt(double x) { return formatNumber(x, 9); }
 
 // Round-trips: two keys are equal only for bit-equal parameters.
-std::string exact(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
+std::string exact(double x) { return formatNumber(x, kExactDigits); }
 
 struct VfsDeleter {
   void operator()(mjVFS* v) const {

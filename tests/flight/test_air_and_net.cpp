@@ -18,9 +18,7 @@ namespace {
 // The rendered detector, with the camera's fovy and an off-screen buffer for it.
 void useRenderedDetector(FlightParams& p) {
   p.perception.detector = PerceptionParams::Detector::kRendered;
-  p.world.camera_fovy_deg = p.perception.fovyDeg();
-  p.world.offscreen_width_px = p.perception.offscreenWidth(false);
-  p.world.offscreen_height_px = p.perception.offscreenHeight(false);
+  p.world = cameraWorld(p, false);
 }
 
 FlightParams interceptorParams(double duration_s = 20.0) {

@@ -20,9 +20,7 @@ FlightParams renderedParams(double duration_s, const std::string& path, double s
   FlightParams p;
   p.duration_s = duration_s;
   p.perception.detector = PerceptionParams::Detector::kRendered;
-  p.world.camera_fovy_deg = p.perception.fovyDeg();
-  p.world.offscreen_width_px = p.perception.offscreenWidth(false);
-  p.world.offscreen_height_px = p.perception.offscreenHeight(false);
+  p.world = cameraWorld(p, false);
   p.target_path.kind = sim::parsePathKind(path);
   p.target_path.speed_mps = speed_mps;
   p.planner.target_speed_mps = speed_mps;

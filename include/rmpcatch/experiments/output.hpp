@@ -108,7 +108,4 @@ std::string recordedPath(const std::string& path);
 /// YAML → JSON with typed scalars (numbers, booleans, null, strings).
 nlohmann::json yamlToJson(const YAML::Node& node);
 
-/// Formats a double for CSV/JSON with round-trip precision ("nan" for NaN).
-std::string fmtDouble(double x);
-
 }  // namespace rmpcatch::experiments

@@ -181,6 +181,10 @@ struct FlightParams;
 /// The target scene of a flight with `p` (target path, drift in the wind,
 /// decoys); ParamError for decoys without kinds.
 sim::TargetSceneParams targetSceneParams(const FlightParams& p);
+/// The world a flight with `p` compiles: p.world with what the camera decides,
+/// the up camera's fovy and the smallest off-screen buffer the detector (and,
+/// with `with_video`, the videos) needs. The one place these are derived.
+sim::WorldParams cameraWorld(const FlightParams& p, bool with_video);
 /// What domain randomisation draws for a flight with `seed` (the identity when off).
 RandomDraw drawRandomization(const RandomizeParams& r, std::uint64_t seed);
 /// The target's start for `seed`: absolute, or relative to the carrier (distance
