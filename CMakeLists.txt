@@ -14,7 +14,7 @@ option(RMPCATCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RMPCATCH_BUILD_BENCH "Build the Google Benchmark executables" ON)
 # The math layers (rmp/, planner/, control/, estimation/) need only Eigen; turning this off
 # builds and tests them on a machine without MuJoCo/OSMesa.
-option(RMPCATCH_WITH_MUJOCO "Build the MuJoCo-based layers (sim, render, experiments, app)" ON)
+option(RMPCATCH_WITH_MUJOCO "Build the MuJoCo-based layers (sim, render, flight, config, runner, campaign, app)" ON)
 
 # The Python module `rmpcatch` (python/, src/python/; docs/PYTHON.md): pybind11 and
 # the interpreter from Debian (scripts/setup.sh), nothing downloaded. Default ON
@@ -69,9 +69,11 @@ set(RMPCATCH_LAYER_DEPS
   "sim:common"
   "render:sim,perception,common"
   "flight:planner,control,perception,estimation,sim,render,rmp,common"
-  "experiments:flight,planner,control,perception,estimation,sim,render,rmp,common"
-  "app:experiments,flight,planner,control,perception,estimation,sim,render,rmp,common"
-  "python:experiments,flight,planner,control,perception,estimation,sim,render,rmp,common")
+  "config:flight,planner,control,perception,estimation,sim,render,rmp,common"
+  "runner:config,flight,planner,control,perception,estimation,sim,render,rmp,common"
+  "campaign:runner,config,flight,planner,control,perception,estimation,sim,render,rmp,common"
+  "app:campaign,runner,config,flight,planner,control,perception,estimation,sim,render,rmp,common"
+  "python:campaign,runner,config,flight,planner,control,perception,estimation,sim,render,rmp,common")
 foreach(_entry ${RMPCATCH_LAYER_DEPS})
   string(REPLACE ":" ";" _parts "${_entry}")
   list(GET _parts 0 _layer)
@@ -139,14 +141,21 @@ if(RMPCATCH_WITH_MUJOCO)
   target_link_libraries(rmpcatch_resources PUBLIC rmpcatch_common)
   rmpcatch_layer(render rmpcatch_sim rmpcatch_perception PkgConfig::OSMESA Threads::Threads)
   rmpcatch_layer(flight rmpcatch_planner rmpcatch_control rmpcatch_perception rmpcatch_estimation rmpcatch_sim rmpcatch_render)
-  rmpcatch_layer(experiments rmpcatch_flight yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
-  target_compile_definitions(rmpcatch_experiments PUBLIC
+  # config: the YAML configuration -> the flight's parameter structs (scenarios).
+  # runner: one flight of a scenario into its results folder (summary.json,
+  # log.csv, videos; atomic files and folder locks). campaign: grids of
+  # flights (worker pool, results tables, statistics, summary.md, HTML report,
+  # the launcher the CLI and Python share). Each links only the layers below it.
+  rmpcatch_layer(config rmpcatch_flight yaml-cpp nlohmann_json::nlohmann_json)
+  target_compile_definitions(rmpcatch_config PUBLIC
     RMPCATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RMPCATCH_PYTHON="/usr/bin/python3")
+  rmpcatch_layer(runner rmpcatch_config)
+  rmpcatch_layer(campaign rmpcatch_runner Threads::Threads)
 
   file(GLOB _app_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
   add_executable(rmpcatch ${_app_srcs})
-  target_link_libraries(rmpcatch PRIVATE rmpcatch_experiments CLI11::CLI11)
+  target_link_libraries(rmpcatch PRIVATE rmpcatch_campaign CLI11::CLI11)
 
   if(RMPCATCH_PYTHON)
     # The package as Python imports it: build/python/rmpcatch/ holds the .py
@@ -156,7 +165,7 @@ if(RMPCATCH_WITH_MUJOCO)
     file(GLOB _py_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/rmpcatch/*.py)
     file(GLOB _pyext_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/python/*.cpp)
     pybind11_add_module(rmpcatch_python MODULE ${_pyext_srcs})
-    target_link_libraries(rmpcatch_python PRIVATE rmpcatch_experiments)
+    target_link_libraries(rmpcatch_python PRIVATE rmpcatch_campaign)
     target_include_directories(rmpcatch_python PRIVATE ${PROJECT_SOURCE_DIR}/include)
     set_target_properties(rmpcatch_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${RMPCATCH_PY_DIR})
     set(_py_copies)
@@ -211,8 +220,11 @@ if(RMPCATCH_BUILD_TESTS)
     rmpcatch_tests(sim rmpcatch_sim rmpcatch_control)
     rmpcatch_tests(render rmpcatch_render)
     rmpcatch_tests(flight rmpcatch_flight)
-    rmpcatch_tests(experiments rmpcatch_experiments)
-    rmpcatch_tests(app rmpcatch_experiments)
+    # Config tests also load campaign files and build flights from scenarios.
+    rmpcatch_tests(config rmpcatch_campaign)
+    rmpcatch_tests(runner rmpcatch_runner)
+    rmpcatch_tests(campaign rmpcatch_campaign)
+    rmpcatch_tests(app rmpcatch_campaign)
     if(RMPCATCH_PYTHON)
       # tests/python (pytest) against the build tree's package.
       add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python
@@ -246,15 +258,15 @@ if(RMPCATCH_BUILD_BENCH)
     # bench_<layer>.cpp links the layer named after it (and everything below).
     string(REPLACE "bench_" "" _layer ${_bn})
     if(TARGET rmpcatch_${_layer} AND RMPCATCH_WITH_MUJOCO AND NOT _layer MATCHES "^(rmp|planner|control|perception|estimation|common)$")
-      # MuJoCo layers' benchmarks also load scenarios (experiments).
+      # MuJoCo layers' benchmarks also load scenarios and campaigns and fly them.
       add_executable(${_bn} ${_b})
-      target_link_libraries(${_bn} PRIVATE rmpcatch_${_layer} rmpcatch_experiments benchmark::benchmark)
+      target_link_libraries(${_bn} PRIVATE rmpcatch_${_layer} rmpcatch_campaign benchmark::benchmark)
     elseif(TARGET rmpcatch_${_layer})
       add_executable(${_bn} ${_b})
       target_link_libraries(${_bn} PRIVATE rmpcatch_${_layer} benchmark::benchmark)
     elseif(RMPCATCH_WITH_MUJOCO)
       add_executable(${_bn} ${_b})
-      target_link_libraries(${_bn} PRIVATE rmpcatch_experiments benchmark::benchmark)
+      target_link_libraries(${_bn} PRIVATE rmpcatch_campaign benchmark::benchmark)
     endif()
   endforeach()
 endif()

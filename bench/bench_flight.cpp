@@ -14,15 +14,17 @@
 #include <stdexcept>
 #include <string>
 
-#include "rmpcatch/experiments/campaign.hpp"
-#include "rmpcatch/experiments/flight.hpp"
+#include "rmpcatch/campaign/campaign.hpp"
+#include "rmpcatch/runner/flight.hpp"
 #include "rmpcatch/flight/flight.hpp"
 #include "rmpcatch/flight/metrics.hpp"
 #include "rmpcatch/sim/compiled_scene.hpp"
 #include "rmpcatch/sim/world.hpp"
 
 using namespace rmpcatch;
-using namespace rmpcatch::experiments;
+using namespace rmpcatch::config;
+using namespace rmpcatch::runner;
+using namespace rmpcatch::campaign;
 
 namespace {
 

@@ -1,5 +1,6 @@
 // `rmpcatch campaign`, `rmpcatch merge` and `rmpcatch report`: argument parsing
-// and printing only; the work is in experiments/campaign*.
+// and printing only; the work is the campaign layer's (launchCampaign, the
+// launcher rmpcatch.campaign() shares; mergeCampaignDirs; resultsReport).
 #include <signal.h>
 #include <unistd.h>
 
@@ -11,16 +12,19 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "rmpcatch/experiments/campaign.hpp"
-#include "rmpcatch/experiments/campaign_results.hpp"
-#include "rmpcatch/experiments/html_report.hpp"
-#include "rmpcatch/experiments/output.hpp"
+#include "rmpcatch/campaign/campaign.hpp"
+#include "rmpcatch/campaign/campaign_results.hpp"
+#include "rmpcatch/campaign/html_report.hpp"
+#include "rmpcatch/campaign/launch.hpp"
+#include "rmpcatch/runner/output.hpp"
 
 namespace fs = std::filesystem;
 
 namespace rmpcatch::app {
 
-using namespace rmpcatch::experiments;
+using namespace rmpcatch::config;
+using namespace rmpcatch::runner;
+using namespace rmpcatch::campaign;
 
 namespace {
 
@@ -64,40 +68,20 @@ void onCancelSignal(int) {
   for (int s : kCancelSignals) ::signal(s, SIG_DFL);
 }
 
-/// A shell word for the recorded command line.
-std::string word(const std::string& s) {
-  if (!s.empty() && s.find_first_of(" \t'\"$`\\[]{}*?;&|<>()") == std::string::npos) return s;
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 int campaignCommand(const CampaignArgs& a) {
-  const Shard shard = a.shard.empty() ? Shard{} : parseShard(a.shard);
-  const Campaign camp = loadCampaign(a.file, a.sets);  // validates every cell first
-  CampaignRunOptions o;
-  o.out_dir = a.out.empty() ? "renders/campaign-" + camp.info.name : a.out;
-  o.jobs = a.jobs;
-  o.resume = a.resume;
-  o.shard = shard;
-  o.quiet = a.quiet;
-  o.plots = !a.no_plots;
-  o.html = !a.no_html;
-  // As the records keep it: paths inside the repository relative to it.
-  std::string cmd = "rmpcatch campaign " + word(recordedPath(a.file));
-  if (!a.out.empty()) cmd += " --out " + word(recordedPath(a.out));
-  cmd += " --jobs " + std::to_string(a.jobs);
-  if (a.resume) cmd += " --resume";
-  if (!a.shard.empty()) cmd += " --shard " + a.shard;
-  for (const auto& s : a.sets) cmd += " --set " + word(s);
-  o.command = cmd;
-  if (!a.quiet) o.on_progress = makeProgressPrinter(camp.info.name, ::isatty(::fileno(stderr)) != 0);
-  if (!a.quiet && !::isatty(::fileno(stderr))) o.progress_period_s = 2.0;
-
-  o.cancel = &g_cancel;
-  for (int s : kCancelSignals) ::signal(s, onCancelSignal);
-  const CampaignRunResult r = runCampaign(camp, o);
+  const CampaignRequest request{a.file, a.out, a.jobs, a.resume, a.shard, a.sets};
+  const CampaignLaunch launch = launchCampaign(request, [&a](const Campaign& camp, CampaignRunOptions& o) {
+    o.quiet = a.quiet;
+    o.plots = !a.no_plots;
+    o.html = !a.no_html;
+    if (!a.quiet) o.on_progress = makeProgressPrinter(camp.info.name, ::isatty(::fileno(stderr)) != 0);
+    if (!a.quiet && !::isatty(::fileno(stderr))) o.progress_period_s = 2.0;
+    o.cancel = &g_cancel;
+    for (int s : kCancelSignals) ::signal(s, onCancelSignal);
+  });
   for (int s : kCancelSignals) ::signal(s, SIG_DFL);
+  const CampaignRunResult& r = launch.result;
+  const CampaignRunOptions& o = launch.options;
   if (!r.plots_warning.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", r.plots_warning.c_str());
   if (!r.html_warning.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", r.html_warning.c_str());
   const auto& p = r.progress;
@@ -105,7 +89,7 @@ int campaignCommand(const CampaignArgs& a) {
     const std::string retried =
         r.retried ? ", " + std::to_string(r.retried) + " of them flown again after an error" : std::string();
     std::printf("%s: %zu flights flown this run%s (%zu were already recorded), %zu of %zu recorded successes; %s/%s\n",
-                camp.info.name.c_str(), p.done, retried.c_str(), p.already_done, p.successes, p.done + p.already_done,
+                launch.name.c_str(), p.done, retried.c_str(), p.already_done, p.successes, p.done + p.already_done,
                 o.out_dir.c_str(), kSummaryFile);
   }
   if (r.cancelled) {
@@ -159,10 +143,7 @@ int reportCommand(const ReportArgs& a) {
                 a.html.c_str(), r.campaigns, r.flight_rows, r.flight_pages, r.replays);
     if (a.out.empty()) return 0;  // the markdown page only when asked for with --out
   }
-  std::string cmd = "rmpcatch report";
-  for (const auto& d : a.dirs) cmd += " " + word(recordedPath(d));
-  if (!a.out.empty()) cmd += " --out " + word(recordedPath(a.out));
-  if (!a.notes.empty()) cmd += " --notes " + word(recordedPath(a.notes));
+  const std::string cmd = reportCommandLine(a.dirs, a.out, a.notes);
   const std::string md = resultsReport(a.dirs, a.out.empty() ? "RESULTS.md" : a.out, cmd, a.notes);
   if (a.out.empty()) {
     std::fputs(md.c_str(), stdout);

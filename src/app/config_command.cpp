@@ -8,12 +8,13 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "rmpcatch/experiments/output.hpp"
-#include "rmpcatch/experiments/scenario.hpp"
+#include "rmpcatch/runner/output.hpp"
+#include "rmpcatch/config/scenario.hpp"
 
 namespace rmpcatch::app {
 
-using namespace rmpcatch::experiments;
+using namespace rmpcatch::config;
+using namespace rmpcatch::runner;
 
 namespace {
 

@@ -11,8 +11,8 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "rmpcatch/experiments/flight.hpp"
-#include "rmpcatch/experiments/scenario.hpp"
+#include "rmpcatch/runner/flight.hpp"
+#include "rmpcatch/config/scenario.hpp"
 #include "rmpcatch/sim/world.hpp"
 
 namespace {
@@ -42,25 +42,25 @@ void onRunSignal(int) {
 }
 
 int runCommand(const RunArgs& a) {
-  rmpcatch::experiments::Config c = rmpcatch::experiments::Config::defaults();
+  rmpcatch::config::Config c = rmpcatch::config::Config::defaults();
   if (!a.scenario.empty()) c.overlayFile(a.scenario);
   for (const auto& set : a.sets) c.overlaySet(set);
   if (a.seed_given) c.overlayKey("scenario.seed", YAML::Node(a.seed), "--seed");
-  const rmpcatch::experiments::ScenarioParams s = rmpcatch::experiments::loadScenario(c);
-  rmpcatch::experiments::FlightOptions o;
-  std::unique_ptr<rmpcatch::experiments::FlightFolder> folder;
+  const rmpcatch::config::ScenarioParams s = rmpcatch::config::loadScenario(c);
+  rmpcatch::runner::FlightOptions o;
+  std::unique_ptr<rmpcatch::runner::FlightFolder> folder;
   if (a.out.empty()) {
     // The default folder never replaces an earlier flight, nor one another
     // process is writing: renders/<name>-<seed>, then -<seed>.2, -<seed>.3, ...
     // (an explicit --out refuses instead, unless --force).
     const std::string base = "renders/" + s.name + "-" + std::to_string(s.seed);
-    if (a.force) folder = std::make_unique<rmpcatch::experiments::FlightFolder>(base, true);
+    if (a.force) folder = std::make_unique<rmpcatch::runner::FlightFolder>(base, true);
     for (int i = 1; !folder; ++i) {
       if (i > 100000) throw std::runtime_error(base + ": no free folder name");
-      folder = rmpcatch::experiments::FlightFolder::tryClaim(i == 1 ? base : base + "." + std::to_string(i));
+      folder = rmpcatch::runner::FlightFolder::tryClaim(i == 1 ? base : base + "." + std::to_string(i));
     }
   } else {
-    folder = std::make_unique<rmpcatch::experiments::FlightFolder>(a.out, a.force);
+    folder = std::make_unique<rmpcatch::runner::FlightFolder>(a.out, a.force);
   }
   o.folder = folder.get();
   o.write_log = !a.no_log;
@@ -69,8 +69,8 @@ int runCommand(const RunArgs& a) {
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::signal(sig, onRunSignal);
   rmpcatch::flight::FlightMetrics m;
   try {
-    m = rmpcatch::experiments::runFlight(s, o);
-  } catch (const rmpcatch::experiments::FlightCancelled&) {
+    m = rmpcatch::runner::runFlight(s, o);
+  } catch (const rmpcatch::runner::FlightCancelled&) {
     const std::string dir = folder->dir();
     folder.reset();  // the staging folder goes
     std::fprintf(stderr, "rmpcatch: interrupted: nothing written to %s\n", dir.c_str());
@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
     for (const auto& c : campaign_cmds) {
       if (*c.sub) return c.run();
     }
-  } catch (const rmpcatch::experiments::ConfigError& e) {
+  } catch (const rmpcatch::config::ConfigError& e) {
     std::fprintf(stderr, "rmpcatch: %s\n", e.what());
     return kExitBadInput;
   } catch (const rmpcatch::sim::ModelError& e) {

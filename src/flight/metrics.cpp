@@ -202,6 +202,31 @@ void MetricsObserver::cueSample(const Flight& f, const estimation::CueTracker& c
   }
 }
 
+namespace {
+
+/// The relative state at the catch (net rule: the capture event; box rule: the
+/// final states) or at a collision, from the flight's end state `fin`.
+void recordCapture(const Flight& f, const CarrierState& fin, FlightMetrics& m) {
+  const CaptureEvent& cap = f.capture();
+  if (f.outcome() == Outcome::kCaught && cap.happened) {  // net rule
+    m.capture_relative_velocity_mps = cap.relative_velocity_world;
+    m.capture_relative_speed_mps = cap.relative_velocity_world.norm();
+    m.capture_horizontal_miss_m = cap.miss_m;
+    m.capture_vertical_offset_m = cap.point_body.z();
+  } else if (f.outcome() == Outcome::kCaught) {  // box rule
+    const Vec3 d = f.world().targetPosition() - fin.p_world;
+    m.capture_relative_velocity_mps = f.targetVelocity() - fin.v_world;
+    m.capture_relative_speed_mps = m.capture_relative_velocity_mps.norm();
+    m.capture_horizontal_miss_m = d.head<2>().norm();
+    m.capture_vertical_offset_m = d.z();
+  } else if (f.outcome() == Outcome::kCollision) {
+    m.collision_relative_speed_mps = cap.relative_velocity_world.norm();
+    m.collision_contact = cap.contact;
+  }
+}
+
+}  // namespace
+
 void MetricsObserver::onEnd(const Flight& f) {
   m_.loop_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start_).count();
   m_.outcome = f.outcome();
@@ -235,22 +260,7 @@ void MetricsObserver::onEnd(const Flight& f) {
   }
   m_.randomized = f.params().randomize.enabled;
   m_.random_draw = f.randomDraw();
-  const CaptureEvent& cap = f.capture();
-  if (f.outcome() == Outcome::kCaught && cap.happened) {  // net rule
-    m_.capture_relative_velocity_mps = cap.relative_velocity_world;
-    m_.capture_relative_speed_mps = cap.relative_velocity_world.norm();
-    m_.capture_horizontal_miss_m = cap.miss_m;
-    m_.capture_vertical_offset_m = cap.point_body.z();
-  } else if (f.outcome() == Outcome::kCaught) {  // box rule
-    const Vec3 d = world.targetPosition() - fin.p_world;
-    m_.capture_relative_velocity_mps = f.targetVelocity() - fin.v_world;
-    m_.capture_relative_speed_mps = m_.capture_relative_velocity_mps.norm();
-    m_.capture_horizontal_miss_m = d.head<2>().norm();
-    m_.capture_vertical_offset_m = d.z();
-  } else if (f.outcome() == Outcome::kCollision) {
-    m_.collision_relative_speed_mps = cap.relative_velocity_world.norm();
-    m_.collision_contact = cap.contact;
-  }
+  recordCapture(f, fin, m_);
   m_.final_distance_m = (world.targetPosition() - fin.p_world).norm();
   m_.min_ground_clearance_m = std::min(m_.min_ground_clearance_m, world.groundClearance());
   m_.tracking_rms_vs_active_plan_m = sums_.n_ctrl ? std::sqrt(sums_.sq_err / static_cast<double>(sums_.n_ctrl)) : 0.0;

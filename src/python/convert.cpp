@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "rmpcatch/experiments/config.hpp"
+#include "rmpcatch/config/config.hpp"
 
 namespace rmpcatch::python {
 
@@ -20,7 +20,7 @@ std::string scenarioArg(const std::optional<std::string>& path) {
 
 void requireNonEmptyPath(const std::optional<std::string>& path, const char* name, const char* none_means) {
   if (path && path->empty()) {
-    throw experiments::ConfigError(std::string(name) + ": an empty path ('') is not a file or folder (" + none_means + ")");
+    throw config::ConfigError(std::string(name) + ": an empty path ('') is not a file or folder (" + none_means + ")");
   }
 }
 
@@ -40,9 +40,9 @@ std::uint64_t seedArg(const py::handle& value, const std::string& where, const s
   const std::string text = py::str(py::reinterpret_steal<py::object>(index));
   YAML::Node doc(YAML::NodeType::Map);
   doc[key] = text;
-  auto origins = std::make_shared<experiments::Origins>();
+  auto origins = std::make_shared<config::Origins>();
   (*origins)[""] = where;
-  return experiments::ConfigNode(doc, "", origins).getUint64(key);
+  return config::ConfigNode(doc, "", origins).getUint64(key);
 }
 
 std::string pythonAdvice(const std::string& message) {
@@ -152,7 +152,7 @@ py::array_t<T> toArray(const std::vector<T>& v) {
 
 }  // namespace
 
-py::dict tableColumns(const experiments::CsvTable& t) {
+py::dict tableColumns(const campaign::CsvTable& t) {
   py::dict out;
   std::vector<std::int64_t> ints;
   std::vector<std::uint64_t> uints;

@@ -9,14 +9,14 @@
 #include <string>
 #include <typeinfo>
 
-#include "rmpcatch/experiments/campaign_results.hpp"
-#include "rmpcatch/experiments/output.hpp"
+#include "rmpcatch/campaign/campaign_results.hpp"
+#include "rmpcatch/runner/output.hpp"
 
 namespace rmpcatch::python {
 
 namespace py = pybind11;
 
-/// A scenario path from Python for experiments::loadScenario: None → "" (the
+/// A scenario path from Python for config::loadScenario: None → "" (the
 /// embedded default); an empty path is a ConfigError, never the default (the
 /// CLI refuses it too). The file itself is checked by readConfigFile.
 std::string scenarioArg(const std::optional<std::string>& path);
@@ -51,12 +51,12 @@ py::object toPython(const nlohmann::json& j);
 /// log.csv's text as {column name: 1-D float64 array}, in the file's column order.
 py::dict logColumns(const std::string& csv);
 
-/// A campaign CSV table (results.csv, series.csv; experiments::readCsv) as
+/// A campaign CSV table (results.csv, series.csv; campaign::readCsv) as
 /// {column: 1-D array}: seed uint64 (str if a field is not a uint64: never
 /// float64), the count columns (index, success, physics_steps, mode) int64
 /// (uint64 when a value needs it) when every field is an integer; bool where every field is true/false; float64 where every
 /// field is a number, "nan" or empty (empty → NaN) and one is not empty; str otherwise.
-py::dict tableColumns(const experiments::CsvTable& table);
+py::dict tableColumns(const campaign::CsvTable& table);
 
 template <class Work>
 void withoutGilPythonAdvice(const Work& work) {
@@ -67,7 +67,7 @@ void withoutGilPythonAdvice(const Work& work) {
     return;
   } catch (const std::runtime_error& e) {
     // ConfigError etc.: the CLI's text, kept; a flight folder's refusal gets the Python advice.
-    if (typeid(e) != typeid(std::runtime_error) && typeid(e) != typeid(experiments::FolderTaken)) throw;
+    if (typeid(e) != typeid(std::runtime_error) && typeid(e) != typeid(runner::FolderTaken)) throw;
     advised = pythonAdvice(e.what());
     if (advised == e.what()) throw;
   }

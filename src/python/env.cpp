@@ -71,12 +71,12 @@ EnvCore::EnvCore(const std::optional<std::string>& scenario, const std::vector<s
 }
 
 void EnvCore::build(const std::vector<std::string>& sets) {
-  experiments::ScenarioParams scenario = experiments::loadScenario(scenarioArg(scenario_file_), sets);
+  config::ScenarioParams scenario = config::loadScenario(scenarioArg(scenario_file_), sets);
   auto pilot = std::make_unique<ActionPilot>(action_kind_, scenario.controller.rate_limit_radps);
   ActionPilot* p = pilot.get();
   scenario.pilot.kind = pilot->kind();
   noteFlight(scenario);
-  std::unique_ptr<flight::Flight> flight = experiments::makeFlight(scenario, false, std::move(pilot), &resources_);
+  std::unique_ptr<flight::Flight> flight = runner::makeFlight(scenario, false, std::move(pilot), &resources_);
   Action low = Action::Zero(), high = Action::Zero();
   p->actionBounds(flight->envelope(), low, high);
   if (flight_ && (low != action_low_ || high != action_high_ || flight->pilotPeriodTicks() != period_ticks_)) {

@@ -19,8 +19,8 @@
 
 #include "action_pilot.hpp"
 #include "busy.hpp"
-#include "rmpcatch/experiments/flight.hpp"
-#include "rmpcatch/experiments/scenario.hpp"
+#include "rmpcatch/runner/flight.hpp"
+#include "rmpcatch/config/scenario.hpp"
 #include "rmpcatch/flight/resources.hpp"
 
 namespace rmpcatch::python {
@@ -112,7 +112,7 @@ class EnvCore {
   double episodeLimit_s() const;
   long episodeSteps() const { return steps_; }
   double episodeReturn() const { return return_; }
-  const experiments::ScenarioParams& scenario() const { return scenario_; }
+  const config::ScenarioParams& scenario() const { return scenario_; }
   const flight::Flight& flight() const { return *flight_; }
   /// Claimed by the bindings' reset/step (CatchEnv; busy.hpp).
   BusyFlag& busy() { return busy_; }
@@ -128,7 +128,7 @@ class EnvCore {
   ActionKind action_kind_;
   RewardKind reward_kind_;
   bool normalized_ = false;
-  experiments::ScenarioParams scenario_;
+  config::ScenarioParams scenario_;
   // The compiled scenes (and renderer) kept across rebuilds by configure(): a
   // scenario key that leaves the model as it is does not compile it again.
   // Declared before flight_, so it outlives it.

@@ -59,10 +59,10 @@ template <class F>
 void withSetOrigin(const F& f) {
   try {
     f();
-  } catch (const experiments::ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     std::string m = e.what();
     if (m.rfind("--set: ", 0) == 0) m.replace(0, 5, "reset options['set']");
-    throw experiments::ConfigError(m);
+    throw config::ConfigError(m);
   } catch (const std::invalid_argument& e) {
     throw py::value_error(e.what());
   }
@@ -368,7 +368,7 @@ class VecEnv {
             if (std::find(seen.begin(), seen.end(), (*sets)[i]) != seen.end()) continue;
             std::vector<std::string> all = sets_;
             all.insert(all.end(), (*sets)[i].begin(), (*sets)[i].end());
-            experiments::loadScenario(scenarioArg(scenario_), all);
+            config::loadScenario(scenarioArg(scenario_), all);
             seen.push_back((*sets)[i]);
           }
           for (std::size_t i = 0; i < n; ++i) {
@@ -498,30 +498,10 @@ class VecEnv {
 
 }  // namespace
 
-void bindEnv(py::module_& m) {
-  m.def("observation_layout", [] {
-    py::list l;
-    for (const auto& e : observationLayout()) l.append(py::make_tuple(e.name, e.unit, e.low, e.high));
-    return l;
-  }, "The observation vector's elements: (name, unit, low, high).");
-  m.def("next_episode_seed", &nextEpisodeSeed, py::arg("seed"), "The seed of the episode after one flown with `seed`.");
-  m.attr("CAUGHT_BONUS") = kCaughtBonus;
-  m.attr("FAILURE_PENALTY") = kFailurePenalty;
-  {
-    py::list names;
-    for (const char* t : rewardTermNames()) names.append(t);
-    m.attr("REWARD_TERMS") = py::tuple(names);
-    py::dict w;
-    w["scale_m"] = CatchReward::kScale_m;
-    w["progress_per_m"] = CatchReward::kProgressPerM;
-    w["distance_per_s"] = CatchReward::kDistancePerS;
-    w["tracking_per_s"] = CatchReward::kTrackingPerS;
-    w["catch_bonus"] = CatchReward::kCatchBonus;
-    w["failure_penalty"] = CatchReward::kFailurePenalty;
-    w["time_left_per_s"] = CatchReward::kTimeLeftPerS;
-    m.attr("CATCH_REWARD") = w;
-  }
+namespace {
 
+/// Env: one environment (gymnasium's reset/step).
+void bindOneEnv(py::module_& m) {
   py::class_<EnvCore>(m, "Env")
       .def(py::init([](const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
                        const std::string& action, const std::string& reward, bool normalized) {
@@ -574,7 +554,10 @@ void bindEnv(py::module_& m) {
              e.busy().checkRead("done");
              return e.done();
            });
+}
 
+/// VecEnv: n environments stepped in threads.
+void bindVecEnv(py::module_& m) {
   py::class_<VecEnv>(m, "VecEnv")
       .def(py::init([](int n, int threads, const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
                        double max_episode_s, const std::string& action, const std::string& reward, bool normalized) {
@@ -601,6 +584,36 @@ void bindEnv(py::module_& m) {
              return s;
            })
       .def_property_readonly("scenario_seed", [](VecEnv& v) { return v.env(0).scenario().seed; });
+}
+
+}  // namespace
+
+void bindEnv(py::module_& m) {
+  m.def("observation_layout", [] {
+    py::list l;
+    for (const auto& e : observationLayout()) l.append(py::make_tuple(e.name, e.unit, e.low, e.high));
+    return l;
+  }, "The observation vector's elements: (name, unit, low, high).");
+  m.def("next_episode_seed", &nextEpisodeSeed, py::arg("seed"), "The seed of the episode after one flown with `seed`.");
+  m.attr("CAUGHT_BONUS") = kCaughtBonus;
+  m.attr("FAILURE_PENALTY") = kFailurePenalty;
+  {
+    py::list names;
+    for (const char* t : rewardTermNames()) names.append(t);
+    m.attr("REWARD_TERMS") = py::tuple(names);
+    py::dict w;
+    w["scale_m"] = CatchReward::kScale_m;
+    w["progress_per_m"] = CatchReward::kProgressPerM;
+    w["distance_per_s"] = CatchReward::kDistancePerS;
+    w["tracking_per_s"] = CatchReward::kTrackingPerS;
+    w["catch_bonus"] = CatchReward::kCatchBonus;
+    w["failure_penalty"] = CatchReward::kFailurePenalty;
+    w["time_left_per_s"] = CatchReward::kTimeLeftPerS;
+    m.attr("CATCH_REWARD") = w;
+  }
+
+  bindOneEnv(m);
+  bindVecEnv(m);
 }
 
 }  // namespace rmpcatch::python

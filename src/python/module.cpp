@@ -16,8 +16,9 @@
 #include "busy.hpp"
 #include "convert.hpp"
 #include "python_pilot.hpp"
-#include "rmpcatch/experiments/flight.hpp"
-#include "rmpcatch/experiments/scenario.hpp"
+#include "rmpcatch/common/number_format.hpp"
+#include "rmpcatch/runner/flight.hpp"
+#include "rmpcatch/config/scenario.hpp"
 #include "rmpcatch/flight/metrics.hpp"
 #include "rmpcatch/sim/world.hpp"
 
@@ -25,7 +26,7 @@ namespace rmpcatch::python {
 
 namespace {
 
-using experiments::ScenarioParams;
+using config::ScenarioParams;
 
 const char* statusName(estimation::TrackStatus s) {
   switch (s) {
@@ -41,20 +42,20 @@ const char* statusName(estimation::TrackStatus s) {
 py::tuple run(const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
               const std::optional<std::string>& out, py::object pilot) {
   requireNonEmptyPath(out, "out", "None writes nothing");
-  ScenarioParams s = experiments::loadScenario(scenarioArg(scenario), sets);
+  ScenarioParams s = config::loadScenario(scenarioArg(scenario), sets);
   std::unique_ptr<flight::Pilot> own;
   if (!pilot.is_none()) {
     own = std::make_unique<PythonPilot>(pilot);
     s.pilot.kind = own->kind();  // what summary.json reports
   }
   noteFlight(s);
-  experiments::FlightOptions o;
+  runner::FlightOptions o;
   o.out_dir = out.value_or("");
   std::string log;
   o.log_csv = &log;
   flight::FlightMetrics m;
-  withoutGilPythonAdvice([&] { m = experiments::runFlight(s, o, nullptr, std::move(own)); });
-  return py::make_tuple(toPython(experiments::summaryJson(s, m)), logColumns(log));
+  withoutGilPythonAdvice([&] { m = runner::runFlight(s, o, nullptr, std::move(own)); });
+  return py::make_tuple(toPython(runner::summaryJson(s, m)), logColumns(log));
 }
 
 /// A flight to step from Python: the scenario's flight with the metrics
@@ -62,14 +63,14 @@ py::tuple run(const std::optional<std::string>& scenario, const std::vector<std:
 class StepFlight {
  public:
   StepFlight(const std::optional<std::string>& scenario, const std::vector<std::string>& sets, py::object pilot)
-      : scenario_(experiments::loadScenario(scenarioArg(scenario), sets)) {
+      : scenario_(config::loadScenario(scenarioArg(scenario), sets)) {
     std::unique_ptr<flight::Pilot> own;
     if (!pilot.is_none()) {
       own = std::make_unique<PythonPilot>(pilot);
       scenario_.pilot.kind = own->kind();  // what summary() reports
     }
     noteFlight(scenario_);
-    flight_ = experiments::makeFlight(scenario_, false, std::move(own));
+    flight_ = runner::makeFlight(scenario_, false, std::move(own));
     flight_->attach(metrics_);
   }
 
@@ -98,7 +99,7 @@ class StepFlight {
     flight::FlightMetrics m = metrics_.metrics();
     m.wall_time_s = m.loop_wall_time_s;
     m.real_time_factor = m.wall_time_s > 0 ? m.sim_time_s / m.wall_time_s : 0.0;
-    return toPython(experiments::summaryJson(scenario_, m));
+    return toPython(runner::summaryJson(scenario_, m));
   }
 
  private:
@@ -120,14 +121,10 @@ auto readout(const char* name, F get) {
 
 }  // namespace
 
-void bind(py::module_& m) {
-  m.doc() = "rmpcatch C++ core (use the package rmpcatch, docs/PYTHON.md)";
+namespace {
 
-  py::register_exception<experiments::ConfigError>(m, "ConfigError", PyExc_ValueError);
-  py::register_exception<sim::ModelError>(m, "ModelError", PyExc_ValueError);
-  py::register_exception<sim::SimulationError>(m, "SimulationError", PyExc_RuntimeError);
-  py::register_exception<BusyError>(m, "BusyError", PyExc_RuntimeError);
-
+/// Carrier, Detection and Estimate: the values a flight reports.
+void bindValues(py::module_& m) {
   py::class_<CarrierState>(m, "Carrier", "The carrier's state (world frame ENU, body x forward, z up).")
       .def_property_readonly("position", [](const CarrierState& s) { return Vec3(s.p_world); }, "m, world")
       .def_property_readonly("velocity", [](const CarrierState& s) { return Vec3(s.v_world); }, "m/s, world")
@@ -141,8 +138,8 @@ void bind(py::module_& m) {
       .def_property_readonly("angular_velocity", [](const CarrierState& s) { return Vec3(s.omega_body); },
                              "rad/s, body frame")
       .def("__repr__", [](const CarrierState& s) {
-        return "Carrier(position=[" + std::to_string(s.p_world.x()) + ", " + std::to_string(s.p_world.y()) + ", " +
-               std::to_string(s.p_world.z()) + "])";
+        return "Carrier(position=[" + formatNumber(s.p_world.x()) + ", " + formatNumber(s.p_world.y()) + ", " +
+               formatNumber(s.p_world.z()) + "])";
       });
 
   py::class_<Detection>(m, "Detection", "One camera frame's detection, in the real (tilted) camera.")
@@ -152,8 +149,8 @@ void bind(py::module_& m) {
       .def_readonly("distance", &Detection::d_m, "m")
       .def_readonly("t_s", &Detection::t_s, "time of the frame")
       .def("__repr__", [](const Detection& d) {
-        return "Detection(valid=" + std::string(d.valid ? "True" : "False") + ", u=" + std::to_string(d.u_px) +
-               ", v=" + std::to_string(d.v_px) + ", distance=" + std::to_string(d.d_m) + ", t_s=" + std::to_string(d.t_s) + ")";
+        return "Detection(valid=" + std::string(d.valid ? "True" : "False") + ", u=" + formatNumber(d.u_px) +
+               ", v=" + formatNumber(d.v_px) + ", distance=" + formatNumber(d.d_m) + ", t_s=" + formatNumber(d.t_s) + ")";
       });
 
   py::class_<estimation::TargetTrack>(m, "Estimate", "The target estimator's track predicted to t_s (docs/ESTIMATION.md).")
@@ -169,19 +166,13 @@ void bind(py::module_& m) {
       .def_readonly("position_std_m", &estimation::TargetTrack::position_std_m)
       .def_readonly("time_since_update_s", &estimation::TargetTrack::time_since_update_s)
       .def("__repr__", [](const estimation::TargetTrack& t) {
-        return std::string("Estimate(status='") + statusName(t.status) + "', position=[" + std::to_string(t.p_world.x()) +
-               ", " + std::to_string(t.p_world.y()) + ", " + std::to_string(t.p_world.z()) + "])";
+        return std::string("Estimate(status='") + statusName(t.status) + "', position=[" + formatNumber(t.p_world.x()) +
+               ", " + formatNumber(t.p_world.y()) + ", " + formatNumber(t.p_world.z()) + "])";
       });
+}
 
-  m.def("seed", [](const py::handle& value, const std::string& where, const std::string& key) {
-          return seedArg(value, where, key);
-        }, py::arg("value"), py::arg("where"), py::arg("key") = "seed",
-        "A seed by the YAML's scenario.seed rule: the exact uint64, ConfigError (range) or TypeError.");
-  m.def("read_table", [](const std::string& path) { return tableColumns(experiments::readCsv(path)); },
-        py::arg("path"), "A campaign CSV table (experiments::readCsv) as columns of numpy arrays.");
-  m.def("run", &run, py::arg("scenario"), py::arg("sets"), py::arg("out"), py::arg("pilot") = py::none(),
-        "Fly a scenario as `rmpcatch run` does: (summary dict, log columns).");
-
+/// Flight: a scenario flown tick by tick from Python.
+void bindStepFlight(py::module_& m) {
   py::class_<StepFlight>(m, "Flight", py::dynamic_attr())
       .def(py::init<const std::optional<std::string>&, const std::vector<std::string>&, py::object>(),
            py::arg("scenario"), py::arg("sets"), py::arg("pilot"))
@@ -223,7 +214,29 @@ void bind(py::module_& m) {
                              "The pilot's mode name.")
       .def_property_readonly("pilot_kind", readout("pilot_kind", [](StepFlight& s) { return s.f().pilot().kind(); }))
       .def_property_readonly("scenario_name", [](StepFlight& s) { return s.scenario().name; });
+}
 
+}  // namespace
+
+void bind(py::module_& m) {
+  m.doc() = "rmpcatch C++ core (use the package rmpcatch, docs/PYTHON.md)";
+
+  py::register_exception<config::ConfigError>(m, "ConfigError", PyExc_ValueError);
+  py::register_exception<sim::ModelError>(m, "ModelError", PyExc_ValueError);
+  py::register_exception<sim::SimulationError>(m, "SimulationError", PyExc_RuntimeError);
+  py::register_exception<BusyError>(m, "BusyError", PyExc_RuntimeError);
+
+  bindValues(m);
+  m.def("seed", [](const py::handle& value, const std::string& where, const std::string& key) {
+          return seedArg(value, where, key);
+        }, py::arg("value"), py::arg("where"), py::arg("key") = "seed",
+        "A seed by the YAML's scenario.seed rule: the exact uint64, ConfigError (range) or TypeError.");
+  m.def("read_table", [](const std::string& path) { return tableColumns(campaign::readCsv(path)); },
+        py::arg("path"), "A campaign CSV table (campaign::readCsv) as columns of numpy arrays.");
+  m.def("run", &run, py::arg("scenario"), py::arg("sets"), py::arg("out"), py::arg("pilot") = py::none(),
+        "Fly a scenario as `rmpcatch run` does: (summary dict, log columns).");
+
+  bindStepFlight(m);
   bindEnv(m);
   bindCampaign(m);
 }

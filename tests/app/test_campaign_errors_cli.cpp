@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "app/cli_run.hpp"
-#include "rmpcatch/experiments/campaign_results.hpp"
+#include "rmpcatch/campaign/campaign_results.hpp"
 #include "sim/small_stack_scene.hpp"
 
 namespace fs = std::filesystem;
-using rmpcatch::experiments::CsvTable;
+using rmpcatch::campaign::CsvTable;
 
 namespace {
 
@@ -42,7 +42,7 @@ std::string read(const fs::path& p) {
 
 /// results.csv as "cell#index" → column → value.
 std::map<std::string, std::map<std::string, std::string>> results(const fs::path& dir, std::size_t* row_count = nullptr) {
-  const CsvTable t = rmpcatch::experiments::readCsv((dir / "results.csv").string());
+  const CsvTable t = rmpcatch::campaign::readCsv((dir / "results.csv").string());
   if (row_count) *row_count = t.rows.size();
   std::map<std::string, std::map<std::string, std::string>> out;
   for (const auto& r : t.rows) {

@@ -54,7 +54,8 @@ def test_campaign_calls_progress_and_matches_the_cli(tiny, tmp_path, rmpcatch_ex
     r = rmpcatch.campaign(tiny, out, jobs=2, progress=progress, plots=False, progress_period_s=0.05)
     assert threads == {threading.get_ident()}  # on the calling thread
     assert (r["total"], r["done"], r["failed"], r["cancelled"]) == (4, 4, 0, False)
-    assert r["command"] == f"rmpcatch campaign {tiny} --out {out} --jobs 2 --no-plots"
+    # the CLI's command line, as the CLI records it: what decides the results (not --no-plots)
+    assert r["command"] == f"rmpcatch campaign {tiny} --out {out} --jobs 2"
     assert calls and calls[-1][1] is True and calls[-1][0]["done"] == 4 and calls[-1][0]["total"] == 4
     assert all(not final for _, final in calls[:-1])
     assert [p["done"] for p, _ in calls] == sorted(p["done"] for p, _ in calls)

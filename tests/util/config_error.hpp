@@ -3,14 +3,14 @@
 #include <functional>
 #include <string>
 
-#include "rmpcatch/experiments/config.hpp"
+#include "rmpcatch/config/config.hpp"
 
 namespace test_util {
 
 inline std::string configErrorOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const rmpcatch::experiments::ConfigError& e) {
+  } catch (const rmpcatch::config::ConfigError& e) {
     return e.what();
   }
   return "";

@@ -1,0 +1,96 @@
+#include "rmpcatch/config/load_pilot.hpp"
+
+#include <charconv>
+#include <stdexcept>
+
+#include "rmpcatch/common/number_format.hpp"
+
+
+namespace rmpcatch::config {
+
+namespace {
+
+// A section read from a configuration: the typed, range-checked reads of
+// ConfigNode (the defaults in the tree are the pilot's own).
+class ConfigSection : public flight::PilotSection {
+ public:
+  explicit ConfigSection(ConfigNode node) : node_(std::move(node)) {}
+  double number(const std::string& key, double, Range allowed) const override { return node_.getDouble(key, allowed); }
+  int integer(const std::string& key, int, Range allowed) const override { return node_.getInt(key, allowed); }
+  bool flag(const std::string& key, bool) const override { return node_.getBool(key); }
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const override { node_.fail(key, message); }
+
+ private:
+  ConfigNode node_;
+};
+
+// The shortest text that reads back as `x`, with a ".0" on whole numbers (as
+// config/*.yaml writes them): the tree, and so the campaign hash, of a section
+// is the same as if it were written in a file.
+std::string yamlNumber(double x) {
+  std::string s = formatShortest(x);
+  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
+  return s;
+}
+
+// A section's defaults: every read returns the pilot's own default and writes
+// it into `out`, in the order read.
+class DefaultsSection : public flight::PilotSection {
+ public:
+  DefaultsSection(std::string path, YAML::Node out) : path_(std::move(path)), out_(std::move(out)) {}
+  double number(const std::string& key, double fallback, Range allowed) const override {
+    check(key, fallback, allowed);
+    out_[key] = yamlNumber(fallback);
+    return fallback;
+  }
+  int integer(const std::string& key, int fallback, Range allowed) const override {
+    check(key, fallback, allowed);
+    out_[key] = std::to_string(fallback);
+    return fallback;
+  }
+  bool flag(const std::string& key, bool fallback) const override {
+    out_[key] = fallback ? "true" : "false";
+    return fallback;
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const override {
+    throw std::logic_error(path_ + "." + key + ": the pilot's own defaults break its rule: " + message);
+  }
+
+ private:
+  void check(const std::string& key, double fallback, Range allowed) const {
+    if (!allowed.contains(fallback)) {
+      throw std::logic_error(path_ + "." + key + ": the pilot's own default " + yamlNumber(fallback) +
+                             " is outside " + allowed.str());
+    }
+  }
+  std::string path_;
+  mutable YAML::Node out_;
+};
+
+}  // namespace
+
+YAML::Node pilotSectionDefaults(const flight::PilotEntry& entry) {
+  if (!entry.load) return YAML::Node();
+  YAML::Node section(YAML::NodeType::Map);
+  entry.load(DefaultsSection("pilot." + entry.kind, section));
+  return section;
+}
+
+YAML::Node pilotSectionDefaults() {
+  YAML::Node sections(YAML::NodeType::Map);
+  for (const flight::PilotEntry& e : flight::pilotRegistry()) {
+    if (e.load) sections[e.kind] = pilotSectionDefaults(e);
+  }
+  return sections;
+}
+
+flight::PilotParams loadPilotParams(const ConfigNode& pilot) {
+  flight::PilotParams p;
+  p.kind = pilot.getEnum("kind", flight::pilotKinds());
+  for (const flight::PilotEntry& e : flight::pilotRegistry()) {
+    if (e.load) p.settings[e.kind] = e.load(ConfigSection(pilot.child(e.kind)));
+  }
+  return p;
+}
+
+}  // namespace rmpcatch::config
