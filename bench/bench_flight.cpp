@@ -14,15 +14,17 @@
 #include <stdexcept>
 #include <string>
 
-#include "rmpcatch/experiments/campaign.hpp"
-#include "rmpcatch/experiments/flight.hpp"
+#include "rmpcatch/campaign/campaign.hpp"
+#include "rmpcatch/runner/flight.hpp"
 #include "rmpcatch/flight/flight.hpp"
 #include "rmpcatch/flight/metrics.hpp"
 #include "rmpcatch/sim/compiled_scene.hpp"
 #include "rmpcatch/sim/world.hpp"
 
 using namespace rmpcatch;
-using namespace rmpcatch::experiments;
+using namespace rmpcatch::config;
+using namespace rmpcatch::runner;
+using namespace rmpcatch::campaign;
 
 namespace {
 
@@ -301,8 +303,7 @@ void BM_RenderedCatchFlight(benchmark::State& st) {
                                                          "planner.switches.catching_enabled=true",
                                                          std::string("detector.roi=") + (roi ? "true" : "false")});
   flight::FlightParams params = s;
-  params.world.offscreen_width_px = s.perception.offscreenWidth(false);
-  params.world.offscreen_height_px = s.perception.offscreenHeight(false);
+  params.world = flight::cameraWorld(s, false);
   flight::FlightResources res;
   {
     flight::Flight warm(params, &res);
