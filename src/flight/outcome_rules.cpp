@@ -46,6 +46,21 @@ Outcome EndRules::judge(const sim::World& world, const sim::TargetScene& scene, 
   return Outcome::kRunning;
 }
 
+namespace {
+
+// The capture or collision at t_s: where the target's centre was in the
+// carrier's frame, and the relative velocity.
+void recordEvent(CaptureEvent& e, double t_s, const Vec3& point_body, const Vec3& v_rel, bool contact) {
+  e.happened = true;
+  e.t_s = t_s;
+  e.point_body = point_body;
+  e.miss_m = point_body.head<2>().norm();
+  e.relative_velocity_world = v_rel;
+  e.contact = contact;
+}
+
+}  // namespace
+
 // A contact of the target with the carrier's body is a collision; the target's
 // centre passing down through the ring plane inside the ring is a capture, if
 // slow enough (else a collision).
@@ -54,14 +69,7 @@ Outcome EndRules::netRule(const sim::World& world, const CarrierState& after, co
   const Vec3 rel = R.transpose() * (world.targetPosition() - after.p_world);
   const Vec3 v_rel = target_velocity - after.v_world;
   const sim::NetRing& net = world.net();
-  auto record = [&](const Vec3& point, bool contact) {
-    capture_.happened = true;
-    capture_.t_s = t_s;
-    capture_.point_body = point;
-    capture_.miss_m = point.head<2>().norm();
-    capture_.relative_velocity_world = v_rel;
-    capture_.contact = contact;
-  };
+  auto record = [&](const Vec3& point, bool contact) { recordEvent(capture_, t_s, point, v_rel, contact); };
   const sim::World::TargetContact contact = world.carrierTargetContact();
   if (contact.touching) {
     // A target meeting the net's pocket (every contact inside the ring, below
@@ -103,12 +111,7 @@ Outcome EndRules::netPhysicsRule(const sim::World& world, const CarrierState& af
   const Vec3 v_rel = world.targetBodyVelocity() - after.v_world;
   const sim::NetRing& net = world.net();
   if (contact.body) {
-    capture_.happened = true;
-    capture_.t_s = t_s;
-    capture_.point_body = rel;
-    capture_.miss_m = rel.head<2>().norm();
-    capture_.relative_velocity_world = v_rel;
-    capture_.contact = true;
+    recordEvent(capture_, t_s, rel, v_rel, true);
     return Outcome::kCollision;
   }
   if (!catching_) return Outcome::kRunning;
@@ -119,12 +122,7 @@ Outcome EndRules::netPhysicsRule(const sim::World& world, const CarrierState& af
     if (!contact.net && !inside) return Outcome::kRunning;
     n.entered = true;
     n.entry_t_s = t_s;
-    capture_.happened = true;
-    capture_.t_s = t_s;
-    capture_.point_body = rel;
-    capture_.miss_m = horizontal;
-    capture_.relative_velocity_world = v_rel;
-    capture_.contact = false;
+    recordEvent(capture_, t_s, rel, v_rel, false);
     entry_z_m_ = after.p_world.z();
   }
   const double f = contact.force_world.norm();

@@ -22,6 +22,11 @@ void clampNorm(Eigen::Vector2d& v, double limit) {
   if (n > limit) v *= limit / n;
 }
 
+// The tangents of the camera's half fields of view along image x and y.
+Eigen::Vector2d halfFieldTangents(const CameraIntrinsics& k) {
+  return {0.5 * k.width_px / k.fx_px, 0.5 * k.height_px / k.fy_px};
+}
+
 void require(bool ok, const std::string& field, const std::string& range) {
   if (!ok) throw std::invalid_argument("planner.interceptor." + field + ": must be in " + range);
 }
@@ -173,7 +178,7 @@ double InterceptorPlanner::finalClimbScale(const Vec3& target_p, const Vec3& p) 
   if (p_.final_view_open <= 0.0) return 1.0;
   const double dz = std::max(target_p.z() - p.z(), 0.05);
   const double e = std::max(0.0, (target_p - p).head<2>().norm() - p_.final_view_tolerance_m);
-  const double n_lim = 0.5 * std::min(camera_.width_px / camera_.fx_px, camera_.height_px / camera_.fy_px);
+  const double n_lim = halfFieldTangents(camera_).minCoeff();
   const double n = e / dz;
   const double lo = p_.final_view_slow * n_lim, hi = p_.final_view_open * n_lim;
   return 1.0 - 2.0 * std::clamp((n - lo) / (hi - lo), 0.0, 1.0);
@@ -291,7 +296,7 @@ void InterceptorPlanner::addViewLeaf(double t, const Vec3& p, const Vec3& v, dou
     const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
     const Vec3 d = pt - p;
     const Eigen::Vector2d n((d.x() * c + d.y() * s) / dz, (-d.x() * s + d.y() * c) / dz);
-    const Eigen::Vector2d n_max(0.5 * camera_.width_px / camera_.fx_px, 0.5 * camera_.height_px / camera_.fy_px);
+    const Eigen::Vector2d n_max = halfFieldTangents(camera_);
     rmp::Jac<2, 3> J;
     J << -c / dz, -s / dz, n.x() / dz, s / dz, -c / dz, n.y() / dz;
     const Eigen::Vector2d n_dot = J * (v - target.velocityAt(t));
@@ -525,7 +530,7 @@ Vec3 InterceptorPlanner::watchViewClamp(double t, const Vec3& p, double yaw_rad,
   Eigen::Vector2d a_cam(a.x() * c + a.y() * s, -a.x() * s + a.y() * c);
   clampNorm(a_cam, p_.watch_accel_max_mps2);
   const double d_cam[2] = {d.x() * c + d.y() * s, -d.x() * s + d.y() * c};
-  const double n_lim[2] = {0.5 * camera_.width_px / camera_.fx_px, 0.5 * camera_.height_px / camera_.fy_px};
+  const Eigen::Vector2d n_lim = halfFieldTangents(camera_);
   constexpr double kMaxAngle = 1.4;  // rad: the interval's ends stay finite
   for (int i = 0; i < 2; ++i) {
     const double phi = std::atan2(d_cam[i], d.z());
@@ -565,9 +570,8 @@ void InterceptorPlanner::updateWatch(double t_s, double yaw_rad, const TargetPre
     ex = std::max(ex, std::fabs(d.x() * cy + d.y() * sy));
     ey = std::max(ey, std::fabs(-d.x() * sy + d.y() * cy));
   }
-  const double nx = p_.watch_view_fraction * 0.5 * camera_.width_px / camera_.fx_px;
-  const double ny = p_.watch_view_fraction * 0.5 * camera_.height_px / camera_.fy_px;
-  const double depth = std::clamp(std::max(ex / nx, ey / ny), p_.follow_height_m,
+  const Eigen::Vector2d n_view = p_.watch_view_fraction * halfFieldTangents(camera_);
+  const double depth = std::clamp(std::max(ex / n_view.x(), ey / n_view.y()), p_.follow_height_m,
                                   std::max(p_.follow_height_m, p_.watch_depth_max_m));
   watch_.active = true;
   watch_.goal = Vec3(c.x(), c.y(), c.z() - depth);
