@@ -67,6 +67,7 @@ planner:
     watch_view_fraction: 0.7       # ... its spread filling at most this of the half field of view, (0, 1]
     watch_depth_max_m: 12.0        # ... at most this far below its mean height (at least follow_height_m), m, [0.5, 50]
     watch_accel_max_mps2: 2.0      # ... its horizontal acceleration at most this inside the view cone (the cone may ask for more), m/s², (0, 20]
+    watch_cone_fraction: 0.7       # ... the view cone keeps the target within this fraction of the half field (0 = no cone: a track that does not need the camera, e.g. the cue's), [0, 1]
     strike_horizon_free_s: 5.0     # the strike's horizon without a track-memory replay, s, [0, 5]
     envelope_margin: 0.9           # plan within this fraction of the thrust range and tilt limit, (0, 1]
 

@@ -85,6 +85,7 @@ const std::vector<InterceptorField>& interceptorFields() {
       {"watch_view_fraction", &P::watch_view_fraction, Range::openClosed(0.0, 1.0)},
       {"watch_depth_max_m", &P::watch_depth_max_m, Range::closed(0.5, 50.0)},
       {"watch_accel_max_mps2", &P::watch_accel_max_mps2, Range::openClosed(0.0, 20.0)},
+      {"watch_cone_fraction", &P::watch_cone_fraction, Range::closed(0.0, 1.0)},
       {"strike_horizon_free_s", &P::strike_horizon_free_s, Range::closed(0.0, 5.0)},
       {"envelope_margin", &P::envelope_margin, Range::openClosed(0.0, 1.0)},
   };
@@ -374,7 +375,8 @@ Vec3 InterceptorPlanner::acceleration(InterceptPhase phase, double t, const Vec3
   if (std::isfinite(clearance) && p_.ground_metric > 0.0) addGroundLeaf(clearance, v, sum, lv);
 
   Vec3 a_raw = sum.resolve(1e-9);
-  if (watch_.active && target.valid && phase == InterceptPhase::kApproach && a_raw.allFinite())
+  if (watch_.active && p_.watch_cone_fraction > 0.0 && target.valid && phase == InterceptPhase::kApproach &&
+      a_raw.allFinite())
     a_raw = watchViewClamp(t, p, yaw_rad, target, a_raw);
   Vec3 a = envelope_.clamp(a_raw.allFinite() ? a_raw : Vec3::Zero());
   lv.clamped = (a - a_raw).norm() > 1e-12;
@@ -518,7 +520,7 @@ void InterceptorPlanner::searchStrike(double t_s, const CarrierState& carrier, c
 
 // The watch's view cone: the thrust direction a + g e_z tilts the upward
 // camera; per camera axis the target's angle from the optical axis, atan(d_i /
-// Δz) − atan(a_i / (g + a_z)), is kept within watch_view_fraction of the half
+// Δz) − atan(a_i / (g + a_z)), is kept within watch_cone_fraction of the half
 // field (one-axis tilts; exact for each axis alone), and inside it the
 // horizontal acceleration is at most watch_accel_max_mps2.
 Vec3 InterceptorPlanner::watchViewClamp(double t, const Vec3& p, double yaw_rad, const TargetPrediction& target,
@@ -534,7 +536,7 @@ Vec3 InterceptorPlanner::watchViewClamp(double t, const Vec3& p, double yaw_rad,
   constexpr double kMaxAngle = 1.4;  // rad: the interval's ends stay finite
   for (int i = 0; i < 2; ++i) {
     const double phi = std::atan2(d_cam[i], d.z());
-    const double theta = p_.watch_view_fraction * std::atan(n_lim[i]);
+    const double theta = p_.watch_cone_fraction * std::atan(n_lim[i]);
     const double lo = g * std::tan(std::clamp(phi - theta, -kMaxAngle, kMaxAngle));
     const double hi = g * std::tan(std::clamp(phi + theta, -kMaxAngle, kMaxAngle));
     a_cam(i) = std::clamp(a_cam(i), lo, hi);

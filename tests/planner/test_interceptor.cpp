@@ -588,7 +588,7 @@ TEST(InterceptorWatch, ViewConeTiltsTowardATargetAtTheEdgeAndCapsTheAcceleration
   // The target 8 m ahead and 8 m up (45° off the axis, beyond 0.7 of the 41.9°
   // half-field): whatever the goal asks, the thrust leans toward it so that it
   // is at most 0.7 of the half-field off the optical axis.
-  const double theta_x = p.watch_view_fraction * std::atan(0.5 * 2048.0 / 1140.0);
+  const double theta_x = p.watch_cone_fraction * std::atan(0.5 * 2048.0 / 1140.0);
   for (const Vec3& v : {Vec3(0, 0, 0), Vec3(-4, 0, 0), Vec3(0, 3, 0)}) {
     const Vec3 c(0, 0, 8);
     const Vec3 a = planner.acceleration(InterceptPhase::kApproach, 8.0, c, v, 0.0,
@@ -603,6 +603,27 @@ TEST(InterceptorWatch, ViewConeTiltsTowardATargetAtTheEdgeAndCapsTheAcceleration
                                       target(Vec3(-20, 15, 16), Vec3::Zero(), 8.0));
   EXPECT_LE(a.head<2>().norm(), p.watch_accel_max_mps2 + 1e-9);
   EXPECT_GT(a.head<2>().norm(), 0.5 * p.watch_accel_max_mps2) << "the goal is 25 m away: it pulls";
+}
+
+TEST(InterceptorWatch, WithoutTheConeNeitherTiltsTowardTheTargetNorCapsThePull) {
+  InterceptorParams p;
+  p.watch_cone_fraction = 0.0;
+  const InterceptorPlanner planner = watchingACircle(5.0, p);
+  ASSERT_TRUE(planner.watching());
+  const InterceptorPlanner with_cone = watchingACircle(5.0);  // the same watch with the default cone
+  // The target 45° off the axis, the carrier at rest on the watch goal: with
+  // the cone the thrust leans towards the target; without it the attractor
+  // alone acts (it holds the goal: almost no horizontal acceleration).
+  const Vec3 c = planner.watchGoal();
+  const TargetPrediction off_axis = target(c + Vec3(8, 0, 8), Vec3::Zero(), 8.0);
+  const Vec3 a_free = planner.acceleration(InterceptPhase::kApproach, 8.0, c, Vec3::Zero(), 0.0, off_axis);
+  const Vec3 a_cone = with_cone.acceleration(InterceptPhase::kApproach, 8.0, c, Vec3::Zero(), 0.0, off_axis);
+  EXPECT_LT(a_free.head<2>().norm(), 0.5) << a_free.transpose();
+  EXPECT_GT(a_cone.x(), 2.0) << a_cone.transpose();
+  // The goal 25 m away with the target overhead: no watch_accel_max_mps2 cap.
+  const Vec3 far = planner.acceleration(InterceptPhase::kApproach, 8.0, c + Vec3(-20, 15, 0), Vec3::Zero(), 0.0,
+                                        target(c + Vec3(-20, 15, 11), Vec3::Zero(), 8.0));
+  EXPECT_GT(far.head<2>().norm(), 2.0 * p.watch_accel_max_mps2) << far.transpose();
 }
 
 }  // namespace

@@ -123,6 +123,10 @@ struct InterceptorParams {
   double watch_view_fraction = 0.7;  ///< the track's spread fills at most this of the half field
   double watch_depth_max_m = 12.0;   ///< the deepest watch below the track's mean height, m
   double watch_accel_max_mps2 = 2.0; ///< inside the view cone, the watch's horizontal acceleration at most this, m/s²
+  /// The view cone on the thrust direction keeps the target within this
+  /// fraction of the half field (0: no cone, for a track that does not need
+  /// the camera, e.g. the cue's designation).
+  double watch_cone_fraction = 0.7;
   /// Without the track memory's replay the strike looks at most this far ahead, s.
   double strike_horizon_free_s = 5.0;
   // --- envelope ---
