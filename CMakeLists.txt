@@ -140,6 +140,25 @@ if(RMPCATCH_WITH_MUJOCO)
   target_link_libraries(rmpcatch_sim PUBLIC rmpcatch_resources)
   target_link_libraries(rmpcatch_resources PUBLIC rmpcatch_common)
   rmpcatch_layer(render rmpcatch_sim rmpcatch_perception PkgConfig::OSMESA Threads::Threads)
+  # The EGL render backend (render.backend: egl | auto; src/render/gl_context.hpp)
+  # is built when EGL's headers are found (Debian: libegl-dev). libEGL itself is
+  # opened at run time (dlopen), never linked: linked, it would be global from
+  # the start and MuJoCo would load its GL entry points from it even in a
+  # process that renders with OSMesa. Without EGL, render.backend: egl is a
+  # one-line error and auto takes OSMesa.
+  option(RMPCATCH_EGL "Build the EGL render backend when EGL is found" ON)
+  if(RMPCATCH_EGL)
+    pkg_check_modules(EGL egl)
+  endif()
+  if(RMPCATCH_EGL AND EGL_FOUND)
+    target_sources(rmpcatch_render PRIVATE ${PROJECT_SOURCE_DIR}/src/render/egl/egl_context.cpp)
+    target_include_directories(rmpcatch_render PRIVATE ${EGL_INCLUDE_DIRS})
+    target_link_libraries(rmpcatch_render PRIVATE ${CMAKE_DL_LIBS})
+    message(STATUS "rmpcatch: EGL render backend: on")
+  else()
+    target_sources(rmpcatch_render PRIVATE ${PROJECT_SOURCE_DIR}/src/render/egl/no_egl.cpp)
+    message(STATUS "rmpcatch: EGL render backend: off (no EGL found, or -DRMPCATCH_EGL=OFF)")
+  endif()
   rmpcatch_layer(flight rmpcatch_planner rmpcatch_control rmpcatch_perception rmpcatch_estimation rmpcatch_sim rmpcatch_render)
   # config: the YAML configuration -> the flight's parameter structs (scenarios).
   # runner: one flight of a scenario into its results folder (summary.json,

@@ -64,3 +64,11 @@ video:
   chase_distance_m: 5.0      # closest; farther as needed to keep both in the middle 80 %
   chase_azimuth_deg: 225.0
   chase_elevation_deg: -10.0
+
+render:
+  # The GL context the rendered detector and the videos draw in (docs/PERCEPTION.md
+  # "Render backends"): osmesa (Mesa's off-screen llvmpipe) | egl (a surfaceless
+  # EGL context: the GPU's EGL device where there is one, else Mesa's llvmpipe)
+  # | auto (egl when a context can be made, else osmesa). One backend per process.
+  # summary.json's render.backend is the one used.
+  backend: osmesa

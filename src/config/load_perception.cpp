@@ -5,6 +5,7 @@
 #include "rmpcatch/common/number_format.hpp"
 
 #include "rmpcatch/common/camera_model.hpp"
+#include "rmpcatch/render/gl_context.hpp"
 #include "rmpcatch/render/video.hpp"
 
 namespace rmpcatch::config {
@@ -126,6 +127,7 @@ flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_worl
   loadCamera(root.child("camera"), c);
   loadDetector(root.child("detector"), thesis_world, c);
   loadVideo(root.child("video"), c);
+  c.render_backend = render::backendFromName(root.child("render").getEnum("backend", {"osmesa", "egl", "auto"}));
   return c;
 }
 

@@ -237,6 +237,10 @@ void recordCapture(const Flight& f, const CarrierState& fin, FlightMetrics& m) {
 }  // namespace
 
 void MetricsObserver::onEnd(const Flight& f) {
+  if (const render::Renderer* r = f.drewWith()) {
+    m_.render_backend = render::backendName(r->backend());
+    m_.render_device = r->device();
+  }
   m_.loop_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start_).count();
   m_.outcome = f.outcome();
   m_.sim_time_s = f.simTime_s();

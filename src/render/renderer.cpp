@@ -1,8 +1,7 @@
 #include "rmpcatch/render/renderer.hpp"
 
-// GL entry points come from libOSMesa itself (NOTES: never link OpenGL::GL).
-#define GL_GLEXT_PROTOTYPES
-#include <GL/osmesa.h>
+// Types and enums only: the renderer's own GL calls go through GlFunctions,
+// loaded from the context's platform (NOTES: never link OpenGL::GL).
 #include <GL/gl.h>
 #include <GL/glext.h>
 
@@ -28,10 +27,48 @@ struct Hasher {
   void value(const T& v) { bytes(&v, sizeof v); }
 };
 
-// Every window-system buffer is unused: MuJoCo draws into its off-screen FBO.
-constexpr int kWindowSize = 16;
-
 }  // namespace
+
+// The GL calls the renderer makes itself (MuJoCo loads its own): from the
+// context's GetProcAddress, so they reach whichever backend drew.
+struct Renderer::GlFunctions {
+  PFNGLGENFRAMEBUFFERSPROC genFramebuffers = nullptr;
+  PFNGLGENRENDERBUFFERSPROC genRenderbuffers = nullptr;
+  PFNGLBINDRENDERBUFFERPROC bindRenderbuffer = nullptr;
+  PFNGLRENDERBUFFERSTORAGEPROC renderbufferStorage = nullptr;
+  PFNGLBINDFRAMEBUFFERPROC bindFramebuffer = nullptr;
+  PFNGLFRAMEBUFFERRENDERBUFFERPROC framebufferRenderbuffer = nullptr;
+  PFNGLCHECKFRAMEBUFFERSTATUSPROC checkFramebufferStatus = nullptr;
+  PFNGLDELETEFRAMEBUFFERSPROC deleteFramebuffers = nullptr;
+  PFNGLDELETERENDERBUFFERSPROC deleteRenderbuffers = nullptr;
+  void(APIENTRY* drawBuffer)(GLenum) = nullptr;
+  void(APIENTRY* readBuffer)(GLenum) = nullptr;
+  void(APIENTRY* getIntegerv)(GLenum, GLint*) = nullptr;
+  void(APIENTRY* pixelStorei)(GLenum, GLint) = nullptr;
+  void(APIENTRY* readPixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*) = nullptr;
+
+  explicit GlFunctions(const GlContext& c) {
+    load(c, &genFramebuffers, "glGenFramebuffers");
+    load(c, &genRenderbuffers, "glGenRenderbuffers");
+    load(c, &bindRenderbuffer, "glBindRenderbuffer");
+    load(c, &renderbufferStorage, "glRenderbufferStorage");
+    load(c, &bindFramebuffer, "glBindFramebuffer");
+    load(c, &framebufferRenderbuffer, "glFramebufferRenderbuffer");
+    load(c, &checkFramebufferStatus, "glCheckFramebufferStatus");
+    load(c, &deleteFramebuffers, "glDeleteFramebuffers");
+    load(c, &deleteRenderbuffers, "glDeleteRenderbuffers");
+    load(c, &drawBuffer, "glDrawBuffer");
+    load(c, &readBuffer, "glReadBuffer");
+    load(c, &getIntegerv, "glGetIntegerv");
+    load(c, &pixelStorei, "glPixelStorei");
+    load(c, &readPixels, "glReadPixels");
+  }
+  template <class F>
+  static void load(const GlContext& c, F* f, const char* name) {
+    *f = reinterpret_cast<F>(c.procAddress(name));
+    if (!*f) throw RenderError(std::string("render: ") + backendName(c.backend()) + " has no " + name);
+  }
+};
 
 void Image::toTopDown() {
   if (!bottom_up) return;
@@ -74,13 +111,11 @@ mjvCamera trackingCamera(int body_id, double distance_m, double azimuth_deg, dou
   return c;
 }
 
-Renderer::Renderer(const mjModel* m) {
+Renderer::Renderer(const mjModel* m, Backend backend) {
   if (!m) throw RenderError("render: no model");
   sim::installMujocoHandlers();
-  // Compatibility profile (NOTES: a core profile lacks what MuJoCo 2.2.2 needs).
-  osmesa_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-  if (!osmesa_) throw RenderError("render: OSMesaCreateContextExt failed (is libOSMesa installed?)");
-  window_buffer_.assign(static_cast<std::size_t>(4 * kWindowSize * kWindowSize), 0);
+  gl_ = render::makeGlContext(backend);
+  fn_ = std::make_unique<GlFunctions>(*gl_);
   makeCurrent();
   mjr_defaultContext(&con_);
   mjv_defaultScene(&scn_);
@@ -89,20 +124,14 @@ Renderer::Renderer(const mjModel* m) {
 }
 
 Renderer::~Renderer() {
-  if (osmesa_) {
+  if (gl_) {
     makeCurrent();
     freeGlContext();
-    OSMesaDestroyContext(static_cast<OSMesaContext>(osmesa_));
+    gl_.reset();  // after MuJoCo's objects, which need it current
   }
 }
 
-void Renderer::makeCurrent() {
-  auto* ctx = static_cast<OSMesaContext>(osmesa_);
-  if (OSMesaGetCurrentContext() == ctx) return;
-  if (!OSMesaMakeCurrent(ctx, window_buffer_.data(), GL_UNSIGNED_BYTE, kWindowSize, kWindowSize)) {
-    throw RenderError("render: OSMesaMakeCurrent failed");
-  }
-}
+void Renderer::makeCurrent() { gl_->makeCurrent(); }
 
 void Renderer::makeGlContext() {
   mjr_makeContext(m_, &con_, mjFONTSCALE_100);
@@ -221,17 +250,17 @@ Renderer::WindowBuffer& Renderer::windowBuffer(int width, int height) {
   WindowBuffer b;
   b.width = w;
   b.height = h;
-  glGenFramebuffers(1, &b.fbo);
-  glGenRenderbuffers(1, &b.colour);
-  glBindRenderbuffer(GL_RENDERBUFFER, b.colour);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_R8, w, h);
-  glBindFramebuffer(GL_FRAMEBUFFER, b.fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, b.colour);
-  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  fn_->genFramebuffers(1, &b.fbo);
+  fn_->genRenderbuffers(1, &b.colour);
+  fn_->bindRenderbuffer(GL_RENDERBUFFER, b.colour);
+  fn_->renderbufferStorage(GL_RENDERBUFFER, GL_R8, w, h);
+  fn_->bindFramebuffer(GL_FRAMEBUFFER, b.fbo);
+  fn_->framebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, b.colour);
+  const GLenum status = fn_->checkFramebufferStatus(GL_FRAMEBUFFER);
   mjr_restoreBuffer(&con_);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    glDeleteFramebuffers(1, &b.fbo);
-    glDeleteRenderbuffers(1, &b.colour);
+    fn_->deleteFramebuffers(1, &b.fbo);
+    fn_->deleteRenderbuffers(1, &b.colour);
     throw RenderError("render: window framebuffer incomplete (status " + std::to_string(status) + ")");
   }
   window_fbos_.push_back(b);
@@ -240,8 +269,8 @@ Renderer::WindowBuffer& Renderer::windowBuffer(int width, int height) {
 
 void Renderer::freeWindowBuffers() {
   for (WindowBuffer& b : window_fbos_) {
-    glDeleteFramebuffers(1, &b.fbo);
-    glDeleteRenderbuffers(1, &b.colour);
+    fn_->deleteFramebuffers(1, &b.fbo);
+    fn_->deleteRenderbuffers(1, &b.colour);
   }
   window_fbos_.clear();
 }
@@ -301,8 +330,8 @@ void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int h
   if (prof) t1 = Clock::now();
   if (fast) {
     const WindowBuffer& b = windowBuffer(gl_left + vw, gl_bottom + vh);
-    glBindFramebuffer(GL_FRAMEBUFFER, b.fbo);
-    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    fn_->bindFramebuffer(GL_FRAMEBUFFER, b.fbo);
+    fn_->drawBuffer(GL_COLOR_ATTACHMENT0);
     mjr_render(full_viewport, &scn_, &con_);  // ends by re-binding MuJoCo's buffer
     if (prof) {
       mjr_finish();
@@ -314,12 +343,12 @@ void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int h
     red_.resize(static_cast<std::size_t>(vw * vh));
     rgb->rgb.resize(static_cast<std::size_t>(3 * vw * vh));
     GLint pack = 4;
-    glGetIntegerv(GL_PACK_ALIGNMENT, &pack);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, b.fbo);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(gl_left, gl_bottom, vw, vh, GL_RED, GL_UNSIGNED_BYTE, red_.data());
-    glPixelStorei(GL_PACK_ALIGNMENT, pack);
+    fn_->getIntegerv(GL_PACK_ALIGNMENT, &pack);
+    fn_->pixelStorei(GL_PACK_ALIGNMENT, 1);
+    fn_->bindFramebuffer(GL_READ_FRAMEBUFFER, b.fbo);
+    fn_->readBuffer(GL_COLOR_ATTACHMENT0);
+    fn_->readPixels(gl_left, gl_bottom, vw, vh, GL_RED, GL_UNSIGNED_BYTE, red_.data());
+    fn_->pixelStorei(GL_PACK_ALIGNMENT, pack);
     mjr_restoreBuffer(&con_);
     std::uint8_t* out = rgb->rgb.data();
     for (std::size_t i = 0; i < red_.size(); ++i, out += 3) {

@@ -186,6 +186,8 @@ void addPlanTracking(nlohmann::json& j, const FlightMetrics& m) {
 /// The camera, the detector and the target estimate.
 void addSensing(nlohmann::json& j, const FlightMetrics& m) {
   j["detector"] = m.detector;
+  j["render"] = {{"backend", m.render_backend}};
+  if (!m.render_device.empty()) j["render"]["device"] = m.render_device;
   j["camera_frames"] = m.camera_frames;
   j["detection_rate_hz"] = m.detection_rate_hz;
   j["valid_detection_fraction"] = m.valid_detection_fraction;

@@ -170,7 +170,14 @@ class Flight {
   std::uint64_t controlPeriodTicks() const { return ctrl_ticks_; }
   std::uint64_t pilotPeriodTicks() const { return pilot_ticks_; }
   /// The worker's renderer (made on first use), for the detector and the videos.
-  render::Renderer& renderer() { return res_->rendererFor(world_->renderModel()); }  // pictures: the full model
+  render::Renderer& renderer() {  // pictures: the full model, in a context of render.backend
+    render::Renderer& r = res_->rendererFor(world_->renderModel(), params_.perception.render_backend);
+    drew_with_ = &r;
+    return r;
+  }
+  /// The renderer this flight drew with (null when it drew nothing: analytic
+  /// detector, no video), for summary.json's render record.
+  const render::Renderer* drewWith() const { return drew_with_; }
 
  private:
   void init();
@@ -191,6 +198,7 @@ class Flight {
   FlightParams params_;
   FlightResources local_resources_;
   FlightResources* res_;
+  const render::Renderer* drew_with_ = nullptr;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::TargetScene> scene_;
   std::unique_ptr<sim::WindField> wind_;  // null in still air

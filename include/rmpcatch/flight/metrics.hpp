@@ -120,6 +120,10 @@ struct FlightMetrics {
 
   // Camera and detector.
   std::string detector = "analytic";
+  /// The render backend the flight drew with (osmesa | egl; none: it drew
+  /// nothing) and its GL_RENDERER (render::GlContext::device; empty for none).
+  std::string render_backend = "none";
+  std::string render_device;
   long camera_frames = 0;
   double detection_rate_hz = 0.0;     ///< camera frames per simulated second
   double valid_detection_fraction = 0.0;

@@ -75,6 +75,8 @@ struct PerceptionParams {
   render::RenderedDetectorParams rendered;  ///< includes intrinsics and detection size
   render::AnalyticWorldDetectorParams analytic;
   render::VideoParams video;
+  /// render.backend: the GL context pictures are drawn in (render/gl_context.hpp).
+  render::Backend render_backend = render::Backend::kOsmesa;
 
   const char* detectorName() const { return detector == Detector::kRendered ? "rendered" : "analytic"; }
   /// fovy for sim::WorldParams::camera_fovy_deg.

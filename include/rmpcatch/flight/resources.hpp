@@ -14,8 +14,10 @@ struct FlightResources {
   ~FlightResources();
   FlightResources(const FlightResources&) = delete;
   FlightResources& operator=(const FlightResources&) = delete;
-  /// The renderer (made on first use) bound to `model`.
-  render::Renderer& rendererFor(const mjModel* model);
+  /// The renderer (made on first use, in a context of `backend`) bound to `model`.
+  /// A worker keeps one renderer: a later request for another backend is the
+  /// RenderError of render::makeGlContext (one backend per process).
+  render::Renderer& rendererFor(const mjModel* model, render::Backend backend = render::Backend::kOsmesa);
   sim::SceneCache scenes;
   std::unique_ptr<render::Renderer> renderer;
 };

@@ -1,17 +1,20 @@
 #pragma once
-// Off-screen MuJoCo rendering through OSMesa (llvmpipe), headless: no display,
-// no environment variables. One Renderer per thread; it owns an OSMesa context,
-// the mjrContext and an mjvScene. Making one costs 0.2–0.5 s (mjr_makeContext),
+// Off-screen MuJoCo rendering, headless: no display, no environment variables,
+// in a GL context of render.backend (gl_context.hpp: OSMesa or surfaceless EGL).
+// One Renderer per thread; it owns its GL context, the mjrContext and an mjvScene. Making one costs 0.2–0.5 s (mjr_makeContext),
 // so keep it across flights and re-bind it to each new model with bind().
 #include <mujoco/mujoco.h>
 
 #include <array>
 #include <functional>
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <stdexcept>
 #include <vector>
 
 #include "rmpcatch/perception/blob_detector.hpp"
+#include "rmpcatch/render/gl_context.hpp"
 
 namespace rmpcatch::render {
 
@@ -83,8 +86,10 @@ mjvCamera trackingCamera(int body_id, double distance_m, double azimuth_deg, dou
 class Renderer {
  public:
   /// Creates the GL context for `m`; the off-screen buffer is m's
-  /// <visual><global offwidth offheight> (sim::WorldParams::offscreen_*_px).
-  explicit Renderer(const mjModel* m);
+  /// <visual><global offwidth offheight> (sim::WorldParams::offscreen_*_px),
+  /// in a context of `backend` (makeGlContext: RenderError naming render.backend
+  /// when it cannot be had).
+  explicit Renderer(const mjModel* m, Backend backend = Backend::kOsmesa);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -97,6 +102,9 @@ class Renderer {
   const mjModel* model() const { return m_; }
   int maxWidth() const { return con_.offWidth; }
   int maxHeight() const { return con_.offHeight; }
+  /// The backend drawing (kOsmesa or kEgl) and its GL_RENDERER (GlContext::device).
+  Backend backend() const { return gl_->backend(); }
+  const std::string& device() const { return gl_->device(); }
 
   /// Renders `camera` of (m, d) at w x h and reads RGB and/or depth back; with
   /// `roi`, only that window of the w x h image, whose pixels are bit for bit
@@ -134,8 +142,9 @@ class Renderer {
   WindowBuffer& windowBuffer(int width, int height);
   void freeWindowBuffers();
 
-  void* osmesa_ = nullptr;  // OSMesaContext
-  std::vector<std::uint8_t> window_buffer_;
+  std::unique_ptr<GlContext> gl_;
+  struct GlFunctions;  // the renderer's own GL calls, from gl_->procAddress
+  std::unique_ptr<GlFunctions> fn_;
   const mjModel* m_ = nullptr;
   std::uint64_t asset_hash_ = 0;
   mjrContext con_;
