@@ -262,6 +262,13 @@ if(RMPCATCH_BUILD_TESTS)
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/test_report_browser.py
                      $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
     set_tests_properties(browser_report PROPERTIES LABELS browser TIMEOUT 300 SKIP_RETURN_CODE 77)
+    # render.backend: osmesa and egl fly a small rendered campaign grid to the
+    # same rows and per-frame detections (tests/render_backends/). Skipped, exit
+    # 77, only where no EGL context can be made.
+    add_test(NAME render_backends
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/render_backends/test_backend_campaign.py
+                     $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(render_backends PROPERTIES LABELS render TIMEOUT 300 SKIP_RETURN_CODE 77)
     # scripts/slurm/ without a cluster: arguments, SIGTERM mid-shard, resume, lock.
     add_test(NAME slurm_scripts
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/slurm/test_slurm_scripts.py

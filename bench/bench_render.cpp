@@ -1,10 +1,14 @@
 // Camera-frame cost: a bare render + read-back versus a full rendered detection
 // (render, segmentation, moments) at 640x480 and 2048x1536; plus the full scene
 // (sky, ground) as the camera video draws it, ROI detection and the analytic detector.
-// Run: build/bench_render --benchmark_min_time=2
+// Run: build/bench_render --benchmark_min_time=2 [--backend=osmesa|egl|auto]
+// (render.backend; one backend per process, so each backend is its own run:
+// scripts/bench_render_backends.sh alternates them and prints the ratios).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdio>
+#include <string>
 #include <ctime>
 #include <memory>
 
@@ -15,6 +19,8 @@ using namespace rmpcatch;
 using namespace rmpcatch::render;
 
 namespace {
+
+Backend g_backend = Backend::kOsmesa;  // --backend=
 
 struct Fixture {
   std::unique_ptr<sim::World> world;
@@ -27,7 +33,7 @@ struct Fixture {
     p.offscreen_width_px = 2048;
     p.offscreen_height_px = 1536;
     world = std::make_unique<sim::World>(p);
-    renderer = std::make_unique<Renderer>(world->renderModel());
+    renderer = std::make_unique<Renderer>(world->renderModel(), g_backend);
     // A typical follow pose: 6 m below and a little aside, small tilt.
     world->reset(Vec3(0, 0, 10), 0.3, Vec3(1.0, 0.5, 16.0));
     mjData* d = world->mutableData();
@@ -188,4 +194,32 @@ BENCHMARK(BM_FullSceneRenderReadback)->Args({640, 480})->Args({2048, 1536})->Uni
 BENCHMARK(BM_SegmentAndEstimate)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AnalyticDetection)->Unit(benchmark::kMicrosecond);
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // --backend=NAME is ours; everything else goes to Google Benchmark.
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--backend=", 0) == 0) {
+      try {
+        g_backend = backendFromName(a.substr(10));
+      } catch (const RenderError& e) {
+        std::fprintf(stderr, "bench_render: %s\n", e.what());
+        return 2;
+      }
+    } else {
+      argv[kept++] = argv[i];
+    }
+  }
+  argc = kept;
+  try {
+    benchmark::AddCustomContext("render_device", fixture().renderer->device());
+  } catch (const RenderError& e) {
+    std::fprintf(stderr, "bench_render: %s\n", e.what());
+    return 2;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

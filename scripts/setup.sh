@@ -8,6 +8,7 @@ PACKAGES=(cmake g++ make pkg-config libmujoco-dev libqhull-dev libosmesa6-dev li
           libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev ffmpeg
           python3-matplotlib python3-numpy pybind11-dev python3-pybind11 python3-pytest
           libjs-three chromium)   # the HTML report's 3D replay (three.js) and its browser test
+PACKAGES+=(libegl-dev libegl-mesa0 libgl1-mesa-dri)  # render.backend: egl (surfaceless EGL; llvmpipe without a GPU)
 PACKAGES+=(slurm-wlm munge)       # the Slurm test's private cluster (scripts/slurm/, docs/CAMPAIGNS.md)
 
 missing=()

@@ -127,7 +127,11 @@ flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_worl
   loadCamera(root.child("camera"), c);
   loadDetector(root.child("detector"), thesis_world, c);
   loadVideo(root.child("video"), c);
-  c.render_backend = render::backendFromName(root.child("render").getEnum("backend", {"osmesa", "egl", "auto"}));
+  const ConfigNode rnd = root.child("render");
+  c.render_backend = render::backendFromName(rnd.getEnum("backend", {"osmesa", "egl", "auto"}));
+  if (c.render_backend == render::Backend::kEgl && !render::eglBuilt()) {
+    rnd.fail("backend", "egl: this build has no EGL backend (CMake found no EGL: install libegl-dev and rebuild); use osmesa or auto");
+  }
   return c;
 }
 
