@@ -263,6 +263,8 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
   // resolved, the seed this flight used; and the tree as given (docs/CONFIG.md).
   j["config"] = s.config.resolved();
   j["config"]["scenario"]["seed"] = s.seed;
+  // render.backend: auto resolved to the backend that drew (kept as given when nothing was drawn).
+  if (m.render_backend != "none") j["config"]["render"]["backend"] = m.render_backend;
   j["config_given"] = yamlToJson(s.config.tree());
   return j;
 }

@@ -67,6 +67,7 @@ TEST(RenderBackend, SummaryRecordsWhatAutoChose) {
   const nlohmann::json j = flySummary(with(kRendered, "render.backend=auto"), "auto");
   EXPECT_EQ(j["render"]["backend"], render::eglAvailable() ? "egl" : "osmesa") << j["render"];
   EXPECT_EQ(j["render"]["backend"], render::backendName(render::processBackend()));
+  EXPECT_EQ(j["config"]["render"]["backend"], j["render"]["backend"]);  // auto resolved, as every auto in `config`
   EXPECT_EQ(j["config_given"]["render"]["backend"], "auto");
 }
 
