@@ -140,6 +140,25 @@ if(RMPCATCH_WITH_MUJOCO)
   target_link_libraries(rmpcatch_sim PUBLIC rmpcatch_resources)
   target_link_libraries(rmpcatch_resources PUBLIC rmpcatch_common)
   rmpcatch_layer(render rmpcatch_sim rmpcatch_perception PkgConfig::OSMESA Threads::Threads)
+  # The EGL render backend (render.backend: egl | auto; src/render/gl_context.hpp)
+  # is built when EGL's headers are found (Debian: libegl-dev). libEGL itself is
+  # opened at run time (dlopen), never linked: linked, it would be global from
+  # the start and MuJoCo would load its GL entry points from it even in a
+  # process that renders with OSMesa. Without EGL, render.backend: egl is a
+  # one-line error and auto takes OSMesa.
+  option(RMPCATCH_EGL "Build the EGL render backend when EGL is found" ON)
+  if(RMPCATCH_EGL)
+    pkg_check_modules(EGL egl)
+  endif()
+  if(RMPCATCH_EGL AND EGL_FOUND)
+    target_sources(rmpcatch_render PRIVATE ${PROJECT_SOURCE_DIR}/src/render/egl/egl_context.cpp)
+    target_include_directories(rmpcatch_render PRIVATE ${EGL_INCLUDE_DIRS})
+    target_link_libraries(rmpcatch_render PRIVATE ${CMAKE_DL_LIBS})
+    message(STATUS "rmpcatch: EGL render backend: on")
+  else()
+    target_sources(rmpcatch_render PRIVATE ${PROJECT_SOURCE_DIR}/src/render/egl/no_egl.cpp)
+    message(STATUS "rmpcatch: EGL render backend: off (no EGL found, or -DRMPCATCH_EGL=OFF)")
+  endif()
   rmpcatch_layer(flight rmpcatch_planner rmpcatch_control rmpcatch_perception rmpcatch_estimation rmpcatch_sim rmpcatch_render)
   # config: the YAML configuration -> the flight's parameter structs (scenarios).
   # runner: one flight of a scenario into its results folder (summary.json,
@@ -243,6 +262,13 @@ if(RMPCATCH_BUILD_TESTS)
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/test_report_browser.py
                      $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
     set_tests_properties(browser_report PROPERTIES LABELS browser TIMEOUT 300 SKIP_RETURN_CODE 77)
+    # render.backend: osmesa and egl fly a small rendered campaign grid to the
+    # same rows and per-frame detections (tests/render_backends/). Skipped, exit
+    # 77, only where no EGL context can be made.
+    add_test(NAME render_backends
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/render_backends/test_backend_campaign.py
+                     $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(render_backends PROPERTIES LABELS render TIMEOUT 300 SKIP_RETURN_CODE 77)
     # scripts/slurm/ without a cluster: arguments, SIGTERM mid-shard, resume, lock.
     add_test(NAME slurm_scripts
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/slurm/test_slurm_scripts.py

@@ -5,6 +5,7 @@
 #include "rmpcatch/common/number_format.hpp"
 
 #include "rmpcatch/common/camera_model.hpp"
+#include "rmpcatch/render/gl_context.hpp"
 #include "rmpcatch/render/video.hpp"
 
 namespace rmpcatch::config {
@@ -126,6 +127,11 @@ flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_worl
   loadCamera(root.child("camera"), c);
   loadDetector(root.child("detector"), thesis_world, c);
   loadVideo(root.child("video"), c);
+  const ConfigNode rnd = root.child("render");
+  c.render_backend = render::backendFromName(rnd.getEnum("backend", {"osmesa", "egl", "auto"}));
+  if (c.render_backend == render::Backend::kEgl && !render::eglBuilt()) {
+    rnd.fail("backend", "egl: this build has no EGL backend (CMake found no EGL: install libegl-dev and rebuild); use osmesa or auto");
+  }
   return c;
 }
 

@@ -186,6 +186,8 @@ void addPlanTracking(nlohmann::json& j, const FlightMetrics& m) {
 /// The camera, the detector and the target estimate.
 void addSensing(nlohmann::json& j, const FlightMetrics& m) {
   j["detector"] = m.detector;
+  j["render"] = {{"backend", m.render_backend}};
+  if (!m.render_device.empty()) j["render"]["device"] = m.render_device;
   j["camera_frames"] = m.camera_frames;
   j["detection_rate_hz"] = m.detection_rate_hz;
   j["valid_detection_fraction"] = m.valid_detection_fraction;
@@ -261,6 +263,8 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
   // resolved, the seed this flight used; and the tree as given (docs/CONFIG.md).
   j["config"] = s.config.resolved();
   j["config"]["scenario"]["seed"] = s.seed;
+  // render.backend: auto resolved to the backend that drew (kept as given when nothing was drawn).
+  if (m.render_backend != "none") j["config"]["render"]["backend"] = m.render_backend;
   j["config_given"] = yamlToJson(s.config.tree());
   return j;
 }
