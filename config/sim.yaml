@@ -28,8 +28,14 @@ pilot:
   #   interceptor - the interceptor planner (as rmp with planner.profile: interceptor)
   #   pn        - proportional navigation on a tracked estimate, aimed below
   #               the target, plans kept in the airframe envelope (a baseline)
+  #   python    - a pilot written in Python, pilot.python below; flown only from
+  #               Python (rmpcatch.run/campaign, python3 -m rmpcatch; the rmpcatch
+  #               executable refuses it: docs/PYTHON.md)
   # rmp flies planner.profile: interceptor (default) or thesis (the thesis's planner).
   kind: rmp
+  # pilot.kind python: the pilot's import path module:Class, the module found on
+  # sys.path / PYTHONPATH; Class() is made afresh for every flight (docs/PYTHON.md).
+  python: ""
   # Each pilot's own settings are the section pilot.<kind>, whose keys, ranges
   # and defaults are in the pilot's file (docs/PILOTS.md), e.g.
   # pilot.pursuit.standoff_m (src/flight/pursuit_pilot.cpp) and pilot.pn.*

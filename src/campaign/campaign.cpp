@@ -10,6 +10,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/runner/flight.hpp"
@@ -492,7 +493,14 @@ void checkCellSuccess(const ExplicitCell& e, const CampaignCommon& common, const
   } else {
     throw ConfigError(common.origin + ": success: missing key (one of followed, caught, not_crashed; or per cell)");
   }
-  const std::unique_ptr<flight::Pilot> pilot = flight::makePilot(sp);
+  std::unique_ptr<flight::Pilot> pilot;
+  try {
+    pilot = flight::makePilot(sp);
+  } catch (const std::invalid_argument& e) {  // e.g. a Python pilot outside Python
+    throw ConfigError(where + ": " + e.what());
+  } catch (const ConfigError& e) {  // e.g. a Python pilot's bad import path
+    throw ConfigError(where + ": " + e.what());
+  }
   addModes(*pilot, info.modes);
   const bool planner = pilot->usesCamera();  // the catch rule needs a target-seeking pilot
   if (cell.success == SuccessCriterion::kCaught && !(planner && sp.catch_enabled)) {

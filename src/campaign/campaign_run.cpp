@@ -198,6 +198,7 @@ struct WorkerJob {
   const std::vector<ScenarioParams>& scenarios;
   const std::vector<FlightRef>& todo;
   const std::vector<Fault>& faults;
+  const CampaignRunOptions& options;  ///< its fork hooks
 };
 
 /// A worker's life: flight indices in, one report per flight out, until the
@@ -320,7 +321,10 @@ class WorkerPool {
       throw std::runtime_error(std::string("campaign: socketpair failed (") + std::strerror(errno) + ")");
     }
     const pid_t parent = ::getpid();
+    const CampaignRunOptions& o = job_.options;
+    if (o.before_fork) o.before_fork();
     const pid_t pid = ::fork();
+    if (pid != 0 && o.after_fork_parent) o.after_fork_parent();
     if (pid < 0) {
       const int e = errno;
       ::close(sv[0]);
@@ -328,6 +332,7 @@ class WorkerPool {
       throw std::runtime_error(std::string("campaign: cannot start a worker process (") + std::strerror(e) + ")");
     }
     if (pid == 0) {
+      if (o.after_fork_child) o.after_fork_child();
       ::close(sv[0]);
       // Only the parent writes results; another worker's socket held open here
       // would hide that worker's end from the parent.
@@ -468,7 +473,7 @@ class FlightDispatcher {
         results_file_(results_file),
         series_file_(series_file),
         result_(result),
-        job_{camp.info, camp.scenarios, todo, faults},
+        job_{camp.info, camp.scenarios, todo, faults, opt},
         pool_(job_, {results_file.fd(), series_file.fd(), lock_fd}) {}
 
   /// Until every flight is recorded or the campaign stops (cancel, stop_after,

@@ -1,5 +1,6 @@
 #include "rmpcatch/config/load_pilot.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <stdexcept>
 
@@ -67,6 +68,29 @@ class DefaultsSection : public flight::PilotSection {
   mutable YAML::Node out_;
 };
 
+// "module:Class": dotted Python identifiers on both sides of one colon.
+bool isImportPath(const std::string& path) {
+  const std::size_t colon = path.find(':');
+  if (colon == std::string::npos || path.find(':', colon + 1) != std::string::npos) return false;
+  auto dotted = [](const std::string& s) {
+    if (s.empty() || s.front() == '.' || s.back() == '.' || s.find("..") != std::string::npos) return false;
+    bool start = true;
+    for (const char c : s) {
+      const bool letter = std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+      const bool digit = std::isdigit(static_cast<unsigned char>(c));
+      if (c == '.') {
+        start = true;
+      } else if (letter || (digit && !start)) {
+        start = false;
+      } else {
+        return false;
+      }
+    }
+    return true;
+  };
+  return dotted(path.substr(0, colon)) && dotted(path.substr(colon + 1));
+}
+
 }  // namespace
 
 YAML::Node pilotSectionDefaults(const flight::PilotEntry& entry) {
@@ -87,6 +111,15 @@ YAML::Node pilotSectionDefaults() {
 flight::PilotParams loadPilotParams(const ConfigNode& pilot) {
   flight::PilotParams p;
   p.kind = pilot.getEnum("kind", flight::pilotKinds());
+  p.python = pilot.getString("python");
+  const bool python = p.kind == flight::kHostedPilotKind;
+  if (python && p.python.empty()) {
+    pilot.fail("kind", "python needs pilot.python, the pilot's import path module:Class (e.g. my_pilots:Chase)");
+  }
+  if (!python && !p.python.empty()) pilot.fail("python", "set only with pilot.kind python (pilot.kind is " + p.kind + ")");
+  if (python && !isImportPath(p.python)) {
+    pilot.fail("python", "'" + p.python + "' is not an import path module:Class (dotted names, e.g. my_pilots:Chase)");
+  }
   for (const flight::PilotEntry& e : flight::pilotRegistry()) {
     if (e.load) p.settings[e.kind] = e.load(ConfigSection(pilot.child(e.kind)));
   }

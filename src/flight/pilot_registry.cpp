@@ -1,6 +1,7 @@
 // The pilot registry: name → factory and settings loader. A new pilot is one
 // file with its class, settings, loader, mode names and entry (see
 // pursuit_pilot.cpp) and one line in kPilots below (docs/PILOTS.md).
+#include <mutex>
 #include <stdexcept>
 
 #include "rmpcatch/flight/pilot.hpp"
@@ -15,6 +16,47 @@ PilotEntry hoverPilot();
 PilotEntry pursuitPilot();
 PilotEntry pnPilot();
 
+namespace {
+
+std::mutex& hostedMutex() {
+  static std::mutex m;
+  return m;
+}
+
+PilotFactory& hostedFactory() {
+  static PilotFactory f;
+  return f;
+}
+
+// Kind "python": made by the host's factory (the Python module's), refused
+// without one. No section of its own: its one key is pilot.python.
+PilotEntry hostedPilot() {
+  PilotEntry e;
+  e.kind = kHostedPilotKind;
+  e.make = [](const FlightParams& params) -> std::unique_ptr<Pilot> {
+    PilotFactory f;
+    {
+      const std::lock_guard<std::mutex> lock(hostedMutex());
+      f = hostedFactory();
+    }
+    if (!f) {
+      throw std::invalid_argument(
+          "pilot.kind: python (pilot.python: " + (params.pilot.python.empty() ? std::string("unset") : params.pilot.python) +
+          ") flies only inside a Python interpreter, which the rmpcatch executable does not host: fly it with "
+          "/usr/bin/python3 -m rmpcatch run|campaign ARGS, or rmpcatch.run()/rmpcatch.campaign() (docs/PYTHON.md)");
+    }
+    return f(params);
+  };
+  return e;
+}
+
+}  // namespace
+
+void setHostedPilotFactory(PilotFactory factory) {
+  const std::lock_guard<std::mutex> lock(hostedMutex());
+  hostedFactory() = std::move(factory);
+}
+
 const std::vector<PilotEntry>& pilotRegistry() {
   static const std::vector<PilotEntry> kPilots = {
       rmpPilot(),          // the RMP planner of planner.profile (rmp_pilot.cpp)
@@ -23,6 +65,7 @@ const std::vector<PilotEntry>& pilotRegistry() {
       hoverPilot(),        // hold the start
       pursuitPilot(),      // docs/PILOTS.md's worked example
       pnPilot(),           // proportional navigation baseline (pn_pilot.cpp)
+      hostedPilot(),       // a Python pilot, pilot.python: module:Class (docs/PYTHON.md)
   };
   return kPilots;
 }

@@ -13,6 +13,7 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "python_pilot.hpp"
 #include "rmpcatch/campaign/campaign.hpp"
 #include "rmpcatch/campaign/campaign_results.hpp"
 #include "rmpcatch/campaign/launch.hpp"
@@ -69,6 +70,11 @@ py::dict flyCampaign(const std::string& file, const std::optional<std::string>& 
           "cannot render; fly this campaign from a fresh process (e.g. subprocess or multiprocessing's spawn "
           "context)");
     }
+    bool python = false;
+    for (const auto& sc : camp.scenarios) python = python || sc.pilot.kind == flight::kHostedPilotKind;
+    // The workers are forks of this interpreter: fork as os.fork does, so a
+    // Python pilot runs in each worker under that worker's own GIL.
+    if (python) setPythonForkHooks(o.before_fork, o.after_fork_parent, o.after_fork_child);
     o.quiet = true;
     o.plots = plots;
     o.progress_period_s = progress_period_s;

@@ -226,6 +226,7 @@ void bind(py::module_& m) {
   py::register_exception<sim::SimulationError>(m, "SimulationError", PyExc_RuntimeError);
   py::register_exception<BusyError>(m, "BusyError", PyExc_RuntimeError);
 
+  installHostedPilots();  // pilot.kind python (pilot.python: module:Class) from here on
   bindValues(m);
   m.def("seed", [](const py::handle& value, const std::string& where, const std::string& key) {
           return seedArg(value, where, key);

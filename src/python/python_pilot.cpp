@@ -3,7 +3,11 @@
 #include <pybind11/numpy.h>
 
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 #include <string>
+
+#include "rmpcatch/config/config.hpp"
 
 #include "rmpcatch/flight/point_mass.hpp"
 #include "rmpcatch/planner/planner.hpp"
@@ -42,7 +46,89 @@ void requireFinite(double x, const char* what) {
   if (!std::isfinite(x)) throw py::value_error(std::string("python pilot: ") + what + " is not finite");
 }
 
+// A Python exception as one line: "TypeName: message".
+std::string oneLine(const py::error_already_set& e) {
+  std::string text = py::str(e.type().attr("__name__")).cast<std::string>();
+  const std::string message = py::str(e.value()).cast<std::string>();
+  if (!message.empty()) text += ": " + message;
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return text;
+}
+
+// pilot.python's class (or any callable making the pilot), imported.
+py::object importPilotClass(const std::string& path) {
+  const std::size_t colon = path.find(':');
+  const std::string module = path.substr(0, colon), name = path.substr(colon + 1);
+  py::object obj;
+  try {
+    obj = py::module_::import("importlib").attr("import_module")(module);
+  } catch (py::error_already_set& e) {
+    throw config::ConfigError("pilot.python: cannot import module '" + module + "' of '" + path + "' (" + oneLine(e) +
+                              "; the module is looked for on sys.path / PYTHONPATH)");
+  }
+  std::string at = module;
+  std::size_t start = 0;
+  while (start <= name.size()) {
+    const std::size_t dot = name.find('.', start);
+    const std::string part = name.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!py::hasattr(obj, part.c_str())) {
+      throw config::ConfigError("pilot.python: module '" + module + "' has no '" + name + "' ('" + path + "': " + at +
+                                " has no attribute '" + part + "')");
+    }
+    obj = obj.attr(part.c_str());
+    at += "." + part;
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (!PyCallable_Check(obj.ptr())) throw config::ConfigError("pilot.python: '" + path + "' is not a class (not callable)");
+  return obj;
+}
+
+std::unique_ptr<flight::Pilot> makeHostedPilot(const flight::FlightParams& params) {
+  const std::string& path = params.pilot.python;
+  py::gil_scoped_acquire gil;
+  const py::object cls = importPilotClass(path);
+  py::object pilot;
+  try {
+    pilot = cls();
+  } catch (py::error_already_set& e) {
+    throw std::runtime_error("pilot.python: " + path + "() raised " + oneLine(e));
+  }
+  if (!py::hasattr(pilot, "plan")) {
+    throw config::ConfigError("pilot.python: '" + path + "' makes an object without a plan(t, carrier, detection, estimate) method");
+  }
+  try {
+    return std::make_unique<PythonPilot>(std::move(pilot), path);
+  } catch (py::error_already_set& e) {
+    throw std::runtime_error("pilot.python: " + path + ": " + oneLine(e));
+  }
+}
+
 }  // namespace
+
+void installHostedPilots() { flight::setHostedPilotFactory(&makeHostedPilot); }
+
+void setPythonForkHooks(std::function<void()>& before, std::function<void()>& parent, std::function<void()>& child) {
+  auto state = std::make_shared<PyGILState_STATE>();
+  before = [state] {
+    *state = PyGILState_Ensure();
+    PyOS_BeforeFork();
+  };
+  parent = [state] {
+    PyOS_AfterFork_Parent();
+    PyGILState_Release(*state);
+  };
+  child = [state] {
+    PyOS_AfterFork_Child();
+    PyGILState_Release(*state);
+  };
+}
+
+PythonPilot::PythonPilot(py::object pilot, std::string import_path) : PythonPilot(std::move(pilot)) {
+  import_path_ = std::move(import_path);
+}
 
 PythonPilot::PythonPilot(py::object pilot) : pilot_(std::move(pilot)) {
   if (!py::hasattr(pilot_, "plan")) throw py::type_error("python pilot: the object has no plan(t, carrier, detection, estimate) method");
@@ -80,15 +166,33 @@ void PythonPilot::reset(const flight::PilotSetup& setup) {
   s["start"] = py::cast(setup.start);
   s["camera"] = camera;
   s["envelope"] = envelope;
-  pilot_.attr("reset")(s);
+  if (import_path_.empty()) {
+    pilot_.attr("reset")(s);
+    return;
+  }
+  try {
+    pilot_.attr("reset")(s);
+  } catch (py::error_already_set& e) {
+    throw std::runtime_error("python pilot " + import_path_ + ": reset() raised " + oneLine(e));
+  }
 }
 
 bool PythonPilot::plan(const flight::PilotInput& in, Trajectory& out) {
   py::gil_scoped_acquire gil;
   const py::object detection = in.detection ? py::cast(*in.detection) : py::none();
   const py::object estimate = in.target ? py::cast(*in.target) : py::none();
-  const py::object result = plan_(in.t_s, py::cast(*in.carrier), detection, estimate);
-  return trajectoryFromPython(result, in.t_s, *in.carrier, envelope_, out);
+  if (import_path_.empty()) {
+    const py::object result = plan_(in.t_s, py::cast(*in.carrier), detection, estimate);
+    return trajectoryFromPython(result, in.t_s, *in.carrier, envelope_, out);
+  }
+  try {
+    const py::object result = plan_(in.t_s, py::cast(*in.carrier), detection, estimate);
+    return trajectoryFromPython(result, in.t_s, *in.carrier, envelope_, out);
+  } catch (py::error_already_set& e) {
+    throw std::runtime_error("python pilot " + import_path_ + ": plan() raised " + oneLine(e));
+  } catch (const py::builtin_exception& e) {  // the return rule's TypeError / ValueError
+    throw std::runtime_error("python pilot " + import_path_ + ": " + e.what());
+  }
 }
 
 bool trajectoryFromPython(const py::handle& result, double t_s, const CarrierState& now,

@@ -304,7 +304,24 @@ TEST(Config, PilotKindIsOneOfTheRegisteredPilots) {
   Config c = Config::defaults();
   c.overlayText("pilot:\n  kind: autopilot\n", "p.yaml");
   const std::string e = errorOf([&] { loadScenario(c); });
-  EXPECT_EQ(e, "p.yaml: pilot.kind: must be one of {rmp, interceptor, waypoints, hover, pursuit, pn}, got 'autopilot'");
+  EXPECT_EQ(e, "p.yaml: pilot.kind: must be one of {rmp, interceptor, waypoints, hover, pursuit, pn, python}, got 'autopilot'");
+}
+
+TEST(Config, PilotPythonIsAnImportPathGivenWithKindPythonOnly) {
+  EXPECT_EQ(loadScenario("", {}).pilot.python, "");
+  const ScenarioParams s = loadScenario("", {"pilot.kind=python", "pilot.python=my_pilots.chase:Chase.Inner"});
+  EXPECT_EQ(s.pilot.kind, "python");
+  EXPECT_EQ(s.pilot.python, "my_pilots.chase:Chase.Inner");
+  EXPECT_EQ(errorOf([] { loadScenario("", {"pilot.kind=python"}); }),
+            "--set: pilot.kind: python needs pilot.python, the pilot's import path module:Class (e.g. my_pilots:Chase)");
+  EXPECT_EQ(errorOf([] { loadScenario("", {"pilot.python=a:B"}); }),
+            "--set: pilot.python: set only with pilot.kind python (pilot.kind is rmp)");
+  for (const char* bad : {"mod", "'mod:'", ":Cls", "a:b:c", "1mod:C", "mod:C()", "a..b:C", "mod.:C", "mod:C-x", "m od:C"}) {
+    const std::string e = errorOf([bad] { loadScenario("", {"pilot.kind=python", std::string("pilot.python=") + bad}); });
+    std::string text = bad;
+    if (text.front() == '\'') text = text.substr(1, text.size() - 2);  // YAML quotes
+    EXPECT_NE(e.find("pilot.python: '" + text + "' is not an import path module:Class"), std::string::npos) << e;
+  }
 }
 
 TEST(Config, CatchRuleDragAndBorderBlobsFollowTheWorldNeverThePilot) {

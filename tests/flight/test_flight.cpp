@@ -142,8 +142,36 @@ TEST(Pilots, TheRegistryListsEveryPilotAndRejectsUnknownNames) {
     makePilot(p);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("registered: rmp, interceptor, waypoints, hover, pursuit, pn"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("registered: rmp, interceptor, waypoints, hover, pursuit, pn, python"), std::string::npos) << e.what();
   }
+}
+
+TEST(Pilots, KindPythonIsMadeByTheHostsFactoryAndRefusedWithoutOne) {
+  FlightParams p;
+  p.pilot.kind = kHostedPilotKind;
+  p.pilot.python = "my_pilots:Chase";
+  try {
+    makePilot(p);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_NE(what.find("pilot.kind: python (pilot.python: my_pilots:Chase) flies only inside a Python interpreter"),
+              std::string::npos) << what;
+    EXPECT_NE(what.find("python3 -m rmpcatch"), std::string::npos) << what;
+  }
+  std::string asked;
+  setHostedPilotFactory([&asked](const FlightParams& params) -> std::unique_ptr<Pilot> {
+    asked = params.pilot.python;
+    FlightParams hover = params;
+    hover.pilot.kind = "hover";
+    return makePilot(hover);
+  });
+  const std::unique_ptr<Pilot> made = makePilot(p);
+  setHostedPilotFactory({});
+  EXPECT_EQ(asked, "my_pilots:Chase");
+  EXPECT_EQ(made->kind(), "hover");
+  EXPECT_THROW(makePilot(p), std::invalid_argument);  // removed again
 }
 
 TEST(Pilots, RmpPilotIsTheThesisPlannerAndReportsItsModes) {

@@ -146,6 +146,11 @@ struct CampaignRunOptions {
   /// When set (e.g. by SIGINT/SIGTERM), no new flight starts; running flights
   /// finish and are recorded, then the summary is written.
   const std::atomic<bool>* cancel = nullptr;
+  /// A host interpreter's fork hooks, called on the main thread around each
+  /// worker's fork (the Python module's: the GIL and PyOS_BeforeFork /
+  /// PyOS_AfterFork_*, as os.fork does, so a Python pilot can run in the
+  /// worker); empty: none.
+  std::function<void()> before_fork, after_fork_parent, after_fork_child;
 };
 
 struct CampaignRunResult {

@@ -92,6 +92,9 @@ struct PilotParams {
   /// them, by kind; read with flight::pilotSettings<T>. A pilot without an
   /// entry flies its defaults.
   std::map<std::string, std::any> settings;
+  /// pilot.python: the import path "module:Class" of a Python pilot (kind
+  /// "python"; docs/PYTHON.md), empty for every other kind.
+  std::string python;
 };
 
 /// Domain randomisation (issue 10; docs/DYNAMICS.md): per flight seed, the

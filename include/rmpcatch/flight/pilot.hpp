@@ -150,6 +150,15 @@ std::unique_ptr<Pilot> makePilot(const FlightParams& params);
 std::vector<std::string> pilotKinds();
 bool isPilotKind(const std::string& kind);
 
+/// The registry's kind "python" (pilot.python: module:Class): a pilot the
+/// registry cannot make itself, only a host interpreter can (the Python module
+/// installs the factory when imported; docs/PYTHON.md "Python pilots in
+/// campaigns"). Without one, makePilot refuses the kind with a one-line
+/// std::invalid_argument saying where it flies (from Python).
+inline constexpr const char* kHostedPilotKind = "python";
+/// Installs (or, with an empty function, removes) the host's factory for kind "python".
+void setHostedPilotFactory(PilotFactory factory);
+
 /// The settings of pilot `kind` in `params` (what its loader read from
 /// pilot.<kind>), or T's defaults when there are none (FlightParams built in
 /// code). Throws std::invalid_argument when they are of another type.
