@@ -126,6 +126,77 @@ def _box(low, high):
     return Box(low, high)
 
 
+class Dict:
+    """A dict of spaces (what the image observation needs of ``gymnasium.spaces.Dict``): ``spaces``, ``[key]``, ``sample()``, ``contains()``."""
+
+    def __init__(self, spaces):
+        self.spaces = dict(spaces)
+
+    def __getitem__(self, key):
+        return self.spaces[key]
+
+    def keys(self):
+        return self.spaces.keys()
+
+    def seed(self, seed=None):
+        for i, space in enumerate(self.spaces.values()):
+            space.seed(None if seed is None else seed + i)
+        return [seed]
+
+    def sample(self):
+        return {k: space.sample() for k, space in self.spaces.items()}
+
+    def contains(self, x):
+        return isinstance(x, dict) and x.keys() == self.spaces.keys() and all(
+            space.contains(x[k]) for k, space in self.spaces.items())
+
+    __contains__ = contains
+
+    def __repr__(self):
+        return "Dict(" + ", ".join(f"{k!r}: {v!r}" for k, v in self.spaces.items()) + ")"
+
+
+def _image_space(size):
+    shape = (size, size, 3)
+    if _spaces is not None:
+        return _spaces.Box(low=0, high=255, shape=shape, dtype=np.uint8)
+    return Box(np.zeros(shape), np.full(shape, 255.0), dtype=np.uint8)
+
+
+def _dict_space(spaces):
+    return _spaces.Dict(spaces) if _spaces is not None else Dict(spaces)
+
+
+#: render()'s views: the chase video's third-person view, the upward camera (with the camera video's overlay).
+RENDER_VIEWS = ("chase", "camera")
+#: render()'s default (width, height) per view.
+RENDER_SIZES = {"chase": (480, 270), "camera": (320, 240)}
+
+
+def _render_args(render_mode, render_view, render_size, image_observation):
+    if render_mode is not None and render_mode != "rgb_array":
+        raise ValueError(f"render_mode: must be None or 'rgb_array', got {render_mode!r}")
+    if not isinstance(render_view, str) or render_view not in RENDER_VIEWS:
+        raise ValueError(f"render_view: must be 'chase' or 'camera', got {render_view!r}")
+    if render_size is None:
+        size = RENDER_SIZES[render_view]
+    else:
+        try:
+            size = tuple(render_size)
+        except TypeError:
+            size = ()
+        if len(size) != 2 or not all(isinstance(v, (int, np.integer)) and not isinstance(v, bool) and 16 <= v <= 2048
+                                     for v in size):
+            raise ValueError(f"render_size: must be (width, height), integers in [16, 2048], got {render_size!r}")
+        size = (int(size[0]), int(size[1]))
+    if image_observation is not None and (isinstance(image_observation, bool) or
+                                          not isinstance(image_observation, (int, np.integer)) or
+                                          not 8 <= image_observation <= 256):
+        raise ValueError(f"image_observation: must be None or the image's side in pixels, an integer in [8, 256], "
+                         f"got {image_observation!r}")
+    return size
+
+
 #: The action types: the set point's layout for each (docs/PYTHON.md "Action space").
 ACTIONS = ("acceleration", "body_rate")
 
@@ -267,29 +338,49 @@ class CatchEnv(_CoreReadouts, _Base):
     time left, so giving up never beats following) or "distance" (the first
     reward); reward_fn(obs, info) -> float replaces it; info["reward_terms"]
     has the named reward's terms. normalize_actions: actions in [-1, 1] mapped
-    onto the action box. docs/PYTHON.md documents spaces and reward.
+    onto the action box. render_mode: None or "rgb_array" (render() returns
+    the picture of render_view, "chase" or "camera", at render_size (width,
+    height) as an (height, width, 3) uint8 array). image_observation: None, or
+    a size S: observations are then {"state": the vector, "image": the upward
+    camera box-filtered to (S, S, 3) uint8}. docs/PYTHON.md documents spaces,
+    reward and pixels.
     """
 
-    metadata = {"render_modes": []}
-    render_mode = None
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
     def __init__(self, scenario=None, overrides=None, action_rate_hz=50, action="acceleration", max_episode_s=None,
-                 reward="catch", reward_fn=None, normalize_actions=False):
+                 reward="catch", reward_fn=None, normalize_actions=False, render_mode=None, render_view="chase",
+                 render_size=None, image_observation=None):
         sets = _sets(overrides, action_rate_hz, action)
         _reward_args(reward, reward_fn, normalize_actions)
+        self.render_size = _render_args(render_mode, render_view, render_size, image_observation)
         self._args = dict(scenario=scenario, overrides=overrides, action_rate_hz=action_rate_hz, action=action,
                           max_episode_s=max_episode_s, reward=reward, reward_fn=reward_fn,
-                          normalize_actions=normalize_actions)
+                          normalize_actions=normalize_actions, render_mode=render_mode, render_view=render_view,
+                          render_size=render_size, image_observation=image_observation)
         self._c = _core.Env(os.fspath(scenario) if scenario is not None else None, sets, _limit(max_episode_s), action,
                             reward, normalize_actions)
+        self.render_mode = render_mode
+        self.render_view = render_view
+        self.image_observation = None if image_observation is None else int(image_observation)
+        if self.image_observation is not None:
+            self._c.set_image_observation(self.image_observation)
         self.action = action
         self.reward = reward
         self.reward_fn = reward_fn
         self.normalize_actions = normalize_actions
         self.action_space, self.observation_space = _spaces_of(self._c, normalize_actions)
+        if self.image_observation is not None:
+            self.observation_space = _dict_space({"state": self.observation_space,
+                                                  "image": _image_space(self.image_observation)})
         self.action_rate_hz = float(action_rate_hz)
         self._seed = None
         self._fn_return = 0.0
+
+    def _obs(self, result):
+        if self.image_observation is None:
+            return result
+        return ({"state": result[0], "image": self._c.image},) + tuple(result[1:])
 
     def _started(self):
         return self._c is not None and self._c.started
@@ -318,7 +409,7 @@ class CatchEnv(_CoreReadouts, _Base):
             s = c.scenario_seed
         else:
             s = next_episode_seed(self._seed)
-        result = c.reset(s, sets)  # first: a BusyError (another thread inside) changes nothing here
+        result = self._obs(c.reset(s, sets))  # first: a BusyError (another thread inside) changes nothing here
         self._seed = s
         self._fn_return = 0.0
         if _gym is not None:  # pragma: no cover - seeds gymnasium's np_random
@@ -331,15 +422,22 @@ class CatchEnv(_CoreReadouts, _Base):
         if c is None:
             raise self._closed_error("step")
         if self.reward_fn is None:
-            return c.step(action)
-        obs, _, term, trunc, info = c.step(action)
+            return self._obs(c.step(action))
+        obs, _, term, trunc, info = self._obs(c.step(action))
         r = _reward_of(self.reward_fn(obs, info), "")
         self._fn_return += r
         info["episode_return"] = self._fn_return
         return obs, r, term, trunc, info
 
     def render(self):
-        return None
+        """None without render_mode; with "rgb_array", the picture of render_view now, (height, width, 3) uint8."""
+        if self.render_mode is None:
+            return None
+        c = self._c
+        if c is None:
+            raise self._closed_error("render")
+        width, height = self.render_size
+        return c.picture(self.render_view, width, height)
 
 
 class VecCatchEnv(_CoreReadouts, _VecBase):

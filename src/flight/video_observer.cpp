@@ -31,9 +31,7 @@ VideoObserver::~VideoObserver() = default;
 
 void VideoObserver::onStart(const Flight& f) { clock_ = EventClock(p_.fps, f.timestep_s()); }
 
-void VideoObserver::onTick(const Flight& f) {
-  if (!video_ || !clock_.due(f.tick())) return;
-  clock_.fired(f.tick());
+render::OverlayInfo videoOverlay(const Flight& f) {
   using planner::Mode;
   render::OverlayInfo ov;
   ov.nominal = f.params().perception.intrinsics;
@@ -54,6 +52,13 @@ void VideoObserver::onTick(const Flight& f) {
   ov.u_px = det.u_px, ov.v_px = det.v_px, ov.d_m = det.d_m;
   ov.t_s = f.time_s();
   ov.relative_speed_mps = (f.scene().targetVelocity() - f.trueCarrier().v_world).norm();
+  return ov;
+}
+
+void VideoObserver::onTick(const Flight& f) {
+  if (!video_ || !clock_.due(f.tick())) return;
+  clock_.fired(f.tick());
+  const render::OverlayInfo ov = videoOverlay(f);
   try {
     video_->addFrame(f.world(), ov);
     frames_ = video_->frames();

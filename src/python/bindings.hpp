@@ -20,5 +20,7 @@ namespace rmpcatch::python {
 /// A flight of `params` is about to fly in this process: remembers whether it
 /// may render (OSMesa), after which campaign() refuses to fork rendering workers.
 void noteFlight(const flight::FlightParams& params);
+/// This process has rendered (an env's render() or image observation): as noteFlight for a rendering flight.
+void noteRendered();
 
 }  // namespace rmpcatch::python

@@ -120,6 +120,8 @@ std::string report(const std::vector<std::string>& dirs, const std::optional<std
 
 }  // namespace
 
+void noteRendered() { g_rendered.store(true); }
+
 void noteFlight(const flight::FlightParams& params) {
   if (params.perception.detector == flight::PerceptionParams::Detector::kRendered) g_rendered.store(true);
 }

@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "rmpcatch/common/rng.hpp"
+#include "rmpcatch/flight/video_observer.hpp"
 #include "rmpcatch/sim/world.hpp"
 
 namespace rmpcatch::python {
@@ -85,6 +86,7 @@ void EnvCore::build(const std::vector<std::string>& sets) {
         "key); such keys can only be set when the env is made (overrides=)");
   }
   scenario_ = std::move(scenario);
+  pictures_.reset();
   flight_ = std::move(flight);
   pilot_ = p;
   period_ticks_ = flight_->pilotPeriodTicks();
@@ -118,6 +120,7 @@ void EnvCore::reset(std::uint64_t seed) {
   reward_ = return_ = 0.0;
   terms_.fill(0.0);
   steps_ = 0;
+  pictures_.reset();
   observe();
   potential_ = -CatchReward::kProgressPerM * std::min(distance_m_, CatchReward::kScale_m);
 }
@@ -193,7 +196,51 @@ void EnvCore::computeReward(double flown_s) {
   for (double t : terms_) reward_ += t;
 }
 
+const render::Image& EnvCore::picture(View view, int width, int height) {
+  render::VideoParams vp = scenario_.perception.video;
+  const bool chase = view == View::kChase;
+  int& w = chase ? vp.chase_width_px : vp.camera_width_px;
+  int& h = chase ? vp.chase_height_px : vp.camera_height_px;
+  if (!pictures_ || w != width || h != height) {
+    w = width, h = height;
+    pictures_ = std::make_unique<render::FlightVideo>(flight_->renderer(), vp);
+  }
+  pictures_->draw(flight_->world(), flight::videoOverlay(*flight_), !chase, chase);
+  picture_ = chase ? pictures_->lastChaseFrame() : pictures_->lastCameraFrame();
+  picture_.toTopDown();
+  return picture_;
+}
+
+void EnvCore::setImageObservation(int size) {
+  image_size_ = size;
+  image_.assign(static_cast<std::size_t>(size) * static_cast<std::size_t>(size) * 3, 0);
+}
+
+void EnvCore::observeImage() {
+  if (image_size_ <= 0) return;
+  const sim::World& world = flight_->world();
+  render::Renderer& r = flight_->renderer();
+  if (r.model() != world.renderModel()) r.bind(world.renderModel());
+  const int k = kImageSupersample, n = image_size_ * k;
+  r.render(image_mirror_.update(world), render::fixedCamera(world.upCameraId()), n, n, render::RenderOptions::full(),
+           &image_raw_);
+  image_raw_.toTopDown();
+  const int area = k * k;
+  for (int row = 0; row < image_size_; ++row) {
+    for (int col = 0; col < image_size_; ++col) {
+      int sum[3] = {0, 0, 0};
+      for (int dy = 0; dy < k; ++dy) {
+        const std::uint8_t* src = &image_raw_.rgb[(static_cast<std::size_t>(row * k + dy) * n + col * k) * 3];
+        for (int dx = 0; dx < k * 3; ++dx) sum[dx % 3] += src[dx];
+      }
+      std::uint8_t* dst = &image_[(static_cast<std::size_t>(row) * image_size_ + col) * 3];
+      for (int c = 0; c < 3; ++c) dst[c] = static_cast<std::uint8_t>((sum[c] + area / 2) / area);
+    }
+  }
+}
+
 void EnvCore::observe() {
+  observeImage();
   const flight::Flight& f = *flight_;
   const CarrierState c = f.world().carrierState();  // the true state at time_s()
   double* o = obs_.data();

@@ -22,6 +22,7 @@
 #include "rmpcatch/runner/flight.hpp"
 #include "rmpcatch/config/scenario.hpp"
 #include "rmpcatch/flight/resources.hpp"
+#include "rmpcatch/render/video.hpp"
 
 namespace rmpcatch::python {
 
@@ -61,6 +62,11 @@ struct CatchReward {
 /// The "distance" reward's terminal rewards.
 inline constexpr double kCaughtBonus = 100.0;
 inline constexpr double kFailurePenalty = -100.0;
+
+/// What render() draws: the chase video's view or the upward camera (with the camera video's overlay).
+enum class View { kChase, kCamera };
+/// The image observation renders the upward camera at this many times its size and box-filters it down.
+inline constexpr int kImageSupersample = 2;
 
 class EnvCore {
  public:
@@ -114,11 +120,23 @@ class EnvCore {
   double episodeReturn() const { return return_; }
   const config::ScenarioParams& scenario() const { return scenario_; }
   const flight::Flight& flight() const { return *flight_; }
+  /// The picture of `view` now, `width` x `height` RGB8, top row first (the
+  /// chase view decorated as chase.mp4, the upward camera with camera.mp4's
+  /// overlay; video.* keys as for videos). The chase framing's filter starts
+  /// again at each reset, so a seed gives the same pictures. Throws RenderError.
+  const render::Image& picture(View view, int width, int height);
+  /// The image observation from the next reset on: the upward camera, no
+  /// overlay, rendered at (size·kImageSupersample)² and box-filtered to
+  /// size x size (top row first, RGB8) at every observation; 0: none.
+  void setImageObservation(int size);
+  int imageSize() const { return image_size_; }
+  const std::vector<std::uint8_t>& image() const { return image_; }
   /// Claimed by the bindings' reset/step (CatchEnv; busy.hpp).
   BusyFlag& busy() { return busy_; }
 
  private:
   void observe();
+  void observeImage();
   void build(const std::vector<std::string>& sets);
   void computeReward(double flown_s);
 
@@ -146,6 +164,13 @@ class EnvCore {
   double potential_ = 0.0;  // the catch reward's -w_p min(d, D) after the last step
   long steps_ = 0;
   std::string error_;
+  // Pictures (render()) and the image observation.
+  std::unique_ptr<render::FlightVideo> pictures_;  // remade at each reset (the chase framing's state)
+  render::Image picture_;
+  int image_size_ = 0;
+  render::KinematicsMirror image_mirror_;
+  render::Image image_raw_;
+  std::vector<std::uint8_t> image_;
   BusyFlag busy_{"CatchEnv"};
 };
 

@@ -553,7 +553,31 @@ void bindOneEnv(py::module_& m) {
       .def_property_readonly("done", [](EnvCore& e) {
              e.busy().checkRead("done");
              return e.done();
-           });
+           })
+      .def("picture", [](EnvCore& e, const std::string& view, int width, int height) {
+             BusyGuard busy(e.busy(), "render");
+             if (!e.started()) throw py::value_error("env: render() before reset()");
+             noteRendered();
+             py::array_t<std::uint8_t> out({height, width, 3});
+             {
+               py::gil_scoped_release nogil;
+               const render::Image& img = e.picture(view == "chase" ? View::kChase : View::kCamera, width, height);
+               std::copy(img.rgb.begin(), img.rgb.end(), out.mutable_data());
+             }
+             return out;
+           }, py::arg("view"), py::arg("width"), py::arg("height"),
+           "The chase view or the upward camera now: (height, width, 3) uint8.")
+      .def("set_image_observation", [](EnvCore& e, int size) {
+             if (size > 0) noteRendered();
+             e.setImageObservation(size);
+           }, py::arg("size"))
+      .def_property_readonly("image", [](EnvCore& e) {
+             e.busy().checkRead("image");
+             const int n = e.imageSize();
+             py::array_t<std::uint8_t> out({n, n, 3});
+             std::copy(e.image().begin(), e.image().end(), out.mutable_data());
+             return out;
+           }, "The image observation (size, size, 3) uint8 of the last reset/step.");
 }
 
 /// VecEnv: n environments stepped in threads.

@@ -48,18 +48,29 @@ Roi FlightVideo::insetRect() const {
   return Roi{p_.chase_width_px - kInsetMargin - w, kInsetMargin, w, h};
 }
 
+FlightVideo::FlightVideo(Renderer& renderer, const VideoParams& params) : renderer_(renderer), p_(params) {}
+
 void FlightVideo::addFrame(const sim::World& world, const OverlayInfo& overlay) {
+  draw(world, overlay, camera_writer_ != nullptr, chase_writer_ != nullptr);
+  if (camera_writer_) camera_writer_->write(camera_);
+  if (chase_writer_) chase_writer_->write(chase_);  // the writer flips bottom-up rows itself
+  ++frames_;
+  // Next frame index after this time (frames skipped by a coarse clock stay skipped).
+  next_t_s_ = (std::floor(world.time() * p_.fps + 1e-6) + 1.0) / p_.fps;
+}
+
+void FlightVideo::draw(const sim::World& world, const OverlayInfo& overlay, bool camera, bool chase,
+                       bool camera_overlay) {
   if (renderer_.model() != world.renderModel()) renderer_.bind(world.renderModel());
   const mjData* d = mirror_.update(world);
-  const bool inset = chase_writer_ && p_.chase_inset_fraction > 0.0;
-  if (camera_writer_ || inset) {
+  const bool inset = chase && p_.chase_inset_fraction > 0.0;
+  if (camera || inset) {
     renderer_.render(d, fixedCamera(world.upCameraId()), p_.camera_width_px, p_.camera_height_px,
                      RenderOptions::full(), &camera_);
     camera_.toTopDown();
-    drawCameraOverlay(camera_, overlay);
-    if (camera_writer_) camera_writer_->write(camera_);
+    if (camera_overlay || inset) drawCameraOverlay(camera_, overlay);
   }
-  if (chase_writer_) {
+  if (chase) {
     const Vec3 carrier = world.carrierState().p_world, target = world.targetPosition();
     const int chase_id = mj_name2id(world.renderModel(), mjOBJ_CAMERA, "chase");
     mjvCamera cam;
@@ -98,11 +109,7 @@ void FlightVideo::addFrame(const sim::World& world, const OverlayInfo& overlay) 
     if (p_.chase_telemetry) {
       drawTelemetry(chase_, world.time(), (target - carrier).norm(), overlay.relative_speed_mps, overlay.mode_name);
     }
-    chase_writer_->write(chase_);  // the writer flips bottom-up rows itself
   }
-  ++frames_;
-  // Next frame index after this time (frames skipped by a coarse clock stay skipped).
-  next_t_s_ = (std::floor(world.time() * p_.fps + 1e-6) + 1.0) / p_.fps;
 }
 
 void FlightVideo::close() {

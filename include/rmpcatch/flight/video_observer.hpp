@@ -11,6 +11,10 @@
 
 namespace rmpcatch::flight {
 
+/// The camera video's overlay for the flight now: the pilot's mode (and the
+/// Fig. 3.2 grid for the thesis's pilot), the last detection, the relative speed.
+render::OverlayInfo videoOverlay(const Flight& f);
+
 class VideoObserver : public FlightObserver {
  public:
   /// Opens DIR/camera.mp4 and DIR/chase.mp4 (as params enable) with the

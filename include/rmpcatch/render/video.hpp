@@ -160,9 +160,16 @@ ChaseFraming chaseFraming(const VideoParams& params, const mjModel* m);
 class FlightVideo {
  public:
   FlightVideo(Renderer& renderer, const VideoParams& params, const std::string& dir);
+  /// Pictures without files (rmpcatch.env's render()): draw() only.
+  FlightVideo(Renderer& renderer, const VideoParams& params);
   bool frameDue(double t_s) const { return t_s >= next_t_s_ - 1e-9; }
   /// Renders and writes one frame of each enabled video at world.time().
   void addFrame(const sim::World& world, const OverlayInfo& overlay);
+  /// Renders, without writing, the upward camera's frame (`camera`; with the
+  /// overlay when `camera_overlay`) and/or the chase frame (`chase`, decorated
+  /// as in the video: trails, inset, telemetry) at world.time(), into
+  /// lastCameraFrame() (top row first) and lastChaseFrame() (bottom-up).
+  void draw(const sim::World& world, const OverlayInfo& overlay, bool camera, bool chase, bool camera_overlay = true);
   /// Closes both files; throws VideoError if ffmpeg failed on either.
   void close();
   int frames() const { return frames_; }
