@@ -44,6 +44,29 @@ carrier:
   hold_s: 1.0
   waypoints: []              # list of [x, y, z] in m
 
+# The landing pad (issue 24 item 2; docs/CONFIG.md "pad"): in the scene only
+# with carrier.start: pad (the carrier then starts on it at rest, motors idle).
+pad:
+  position: [0.0, 0.0, 0.0]  # centre of the pad's base, m, world ENU, each [-1e4, 1e4]
+  radius_m: 0.75             # m, [0.3, 10]
+  height_m: 0.1              # m, [0.01, 10]
+
+# The engagement from the pad (carrier.start: pad only; docs/FLIGHT.md "Pad,
+# take-off and landing"): launch, take-off, outward flight to the designated
+# track, hand-over to the pilot, and (return: true) the way home and the landing.
+mission:
+  launch_at_s: -1.0          # s, [-1, 3600]; < 0: take off on the cue's first designation
+  takeoff_height_m: 3.0      # climbed straight up over the pad first, m, [0.5, 100]
+  cruise_speed_mps: 0.0      # outward speed, m/s, [0, 50]; 0 = auto: the drag-limited top speed
+  accel_max_mps2: 4.0        # the outward, return and landing references' acceleration bound, m/s^2, (0, 20]
+  climb_speed_mps: 3.0       # their vertical speed bound (up and down), m/s, (0, 10]
+  standoff_m: 4.0            # the outward flight aims this far under the designated track, m, [0, 50]
+  handover_range_m: 10.0     # ... and hands over to the pilot within this of that point (or when the camera has the target), m, [0, 1000]
+  return: false              # after the capture (net.physics: true) fly home and land: outcome landed
+  return_speed_mps: 5.0      # m/s, (0, 50]
+  return_height_m: 6.0       # over the pad's top, m, [1, 500]
+  landing_speed_mps: 0.5     # descent speed onto the pad, m/s, [0.1, 3]
+
 vehicle:
   # The airframe itself (mass, inertia, rotor layout, thrust limits) is the MJCF
   # model models/hexacopter.xml. These are the parts the model cannot express.

@@ -288,7 +288,14 @@ void loadRun(const ConfigNode& sc, ScenarioParams& s) {
 
 // carrier: where the catcher starts and the waypoints pilot's route.
 void loadCarrier(const ConfigNode& ca, const ConfigNode& pi, ScenarioParams& s) {
-  s.carrier_start = ca.getVec3("start", Range::closed(-1e4, 1e4));
+  // [x, y, z], or pad: at rest on the landing pad (the flight puts it there).
+  s.mission.start_on_pad = ca.has("start") && ca.yaml()["start"].IsScalar();
+  if (s.mission.start_on_pad) {
+    const std::string start = ca.getString("start");
+    if (start != "pad") ca.fail("start", "must be [x, y, z] (each in [-10000, 10000]) or pad, got '" + start + "'");
+  } else {
+    s.carrier_start = ca.getVec3("start", Range::closed(-1e4, 1e4));
+  }
   s.carrier_yaw_rad = ca.getDouble("yaw_deg", Range::closed(-180, 180)) * kDeg;
   s.cruise_speed_mps = ca.getDouble("cruise_speed_mps", Range{0.0, 20.0, true, false});
   s.hold_s = ca.getDouble("hold_s", Range::closed(0, 60));
@@ -296,6 +303,26 @@ void loadCarrier(const ConfigNode& ca, const ConfigNode& pi, ScenarioParams& s) 
   if (s.pilot.kind == "waypoints" && s.carrier_waypoints.empty()) {
     failAcross({{ca, "waypoints"}, {pi, "kind"}}, "must list at least one [x, y, z] when pilot.kind is waypoints");
   }
+}
+
+// pad: the landing pad's place and size; mission: the engagement from it.
+void loadPadAndMission(const ConfigNode& pa, const ConfigNode& mi, ScenarioParams& s) {
+  s.world.pad.position = pa.getVec3("position", Range::closed(-1e4, 1e4));
+  s.world.pad.radius_m = pa.getDouble("radius_m", Range::closed(0.3, 10));
+  s.world.pad.height_m = pa.getDouble("height_m", Range::closed(0.01, 10));
+  flight::MissionParams& m = s.mission;
+  m.launch_at_s = mi.getDouble("launch_at_s", Range::closed(-1, 3600));
+  m.takeoff_height_m = mi.getDouble("takeoff_height_m", Range::closed(0.5, 100));
+  m.cruise_speed_mps = mi.getDouble("cruise_speed_mps", Range::closed(0, 50));
+  m.accel_max_mps2 = mi.getDouble("accel_max_mps2", Range::openClosed(0, 20));
+  m.climb_speed_mps = mi.getDouble("climb_speed_mps", Range::openClosed(0, 10));
+  m.standoff_m = mi.getDouble("standoff_m", Range::closed(0, 50));
+  m.handover_range_m = mi.getDouble("handover_range_m", Range::closed(0, 1000));
+  m.return_home = mi.getBool("return");
+  m.return_speed_mps = mi.getDouble("return_speed_mps", Range::openClosed(0, 50));
+  m.return_height_m = mi.getDouble("return_height_m", Range::closed(1, 500));
+  m.landing_speed_mps = mi.getDouble("landing_speed_mps", Range::closed(0.1, 3));
+  s.world.pad.enabled = m.start_on_pad;  // the pad is in the scene only then
 }
 
 // vehicle: motor lag, motor and rotor failures, rotor and body drag.
@@ -428,6 +455,7 @@ ScenarioParams loadScenario(const Config& config) {
   const ConfigNode pi = root.child("pilot");
   s.pilot = loadPilotParams(pi);
   loadCarrier(root.child("carrier"), pi, s);
+  loadPadAndMission(root.child("pad"), root.child("mission"), s);
   // The one world switch: every `auto` of the world (drag, the catch rule,
   // border blobs) follows it, never the pilot or its planner profile.
   const bool thesis_world = root.child("world").getEnum("profile", {"field", "thesis"}) == "thesis";

@@ -52,6 +52,7 @@ void Flight::init() {
   params_.world.target_collision = net_rule_ && !net_physics_;
   const sim::TargetSceneParams scene = targetSceneParams(params_);
   params_.world.decoys = scene.decoyLooks();
+  prepareEngagement();  // flight_engagement.cpp: the pad in the world
   world_ = std::make_unique<sim::World>(params_.world, res_->scenes);
   if (net_rule_ && !world_->net().present) {
     throw ParamError("outcome.catch_rule", "net needs a carrier model with a net ring (geoms named net_rim*); use box");
@@ -77,6 +78,7 @@ void Flight::init() {
   controller_->setCollectiveRaise(raise == Raise::kAuto ? !pilot_->forbidsCollectiveRaise() : raise == Raise::kAllow);
   envelope_ = control::envelopeOf(world_->vehicle(), controller_->thrustLimits());
   nominal_envelope_ = envelope_;
+  initEngagement();  // the carrier's start on the pad, the top speed
   failures_ = RotorFailureSchedule(params_.rotor_failures, params_.rotor_failure_detect_delay_s, dt_, world_->vehicle());
   if (camera_on_) {
     const bool rendered = params_.perception.detector == PerceptionParams::Detector::kRendered;
@@ -98,7 +100,8 @@ void Flight::reset(std::uint64_t seed) {
   if (detector_ && detector_->supportsMount()) detector_->setMount(draw_.cameraMount());
   const Vec3 target0 = targetStart(params_, seed);
   world_->reset(params_.carrier_start, params_.carrier_yaw_rad, target0);
-  world_->setHoverThrust();  // the carrier starts hovering (SPEC)
+  if (engagement_) engagement_->reset(params_.carrier_yaw_rad);  // on the pad, motors idle
+  else world_->setHoverThrust();  // the carrier starts hovering (SPEC)
   scene_->reset(target0, seed);
   scene_->place(*world_);
   if (net_physics_) world_->placeTargetBody(scene_->targetPosition(), scene_->targetVelocity());
@@ -156,13 +159,7 @@ void Flight::resetPilot(const Vec3& target0, std::uint64_t seed) {
   // A rate pilot that gives no set point at its first call hovers level.
   rate_cmd_ = control::RateThrustCommand{};
   rate_cmd_.collective_thrust_n = world_->vehicle().mass_kg * world_->vehicle().gravity_mps2;
-  PilotSetup setup;
-  setup.t_s = 0.0;
-  setup.start = world_->carrierState();
-  setup.camera = params_.perception.intrinsics;
-  setup.envelope = envelope_;
-  setup.capture_height_m = net_rule_ ? world_->net().height_m : params_.outcome.catch_vertical_m;
-  setup.terrain = terrain();
+  const PilotSetup setup = pilotSetup(0.0);
   pilot_->reset(setup);
   // The bound needs the target's future: none for a target that reacts to the carrier.
   feasibility_known_ = rules_->catching() && !scene_->reactive();
@@ -188,7 +185,7 @@ bool Flight::step() {
   in.odometry = &state_;
   if (failures_.pending()) rotorFailureTick(k);
   if (camera_on_ && !sense(in)) return false;  // 1.
-  if (k % pilot_ticks_ == 0 && !after_capture_) pilotCall(t);  // 2. (net physics: none after the capture)
+  if (k % pilot_ticks_ == 0 && !engagementSteers(t) && !after_capture_) pilotCall(t);  // 2. (none after the capture)
   if (k % ctrl_ticks_ == 0) controlCall(t);     // 3.
   for (FlightObserver* o : observers_) o->onTick(*this);  // 4.
   return physicsStep(k);                        // 5.
@@ -220,7 +217,8 @@ bool Flight::sense(const SensorInput& in) {
     if (d.det.valid) last_valid_t_s_ = in.t_s;
     feed_->onDetection(d.det, d.pose);
   }
-  if (in.t_s - last_valid_t_s_ >= params_.outcome.lost_after_s && !feed_->designationFresh(in.t_s) && !after_capture_) {
+  if (in.t_s - last_valid_t_s_ >= params_.outcome.lost_after_s && !feed_->designationFresh(in.t_s) && !after_capture_ &&
+      !(engagement_ && engagement_->onPad())) {
     endWith(Outcome::kLost, in.t_s);
     return false;
   }
@@ -253,7 +251,8 @@ void Flight::pilotCall(double t) {
 
 void Flight::controlCall(double t) {
   const control::ControlOutput& u = rates_ ? controller_->updateRates(state_, rate_cmd_) : controller_->update(state_, t);
-  const bool motors_off = params_.motors_off_at_s >= 0.0 && t >= params_.motors_off_at_s;
+  const bool motors_off =
+      (params_.motors_off_at_s >= 0.0 && t >= params_.motors_off_at_s) || (engagement_ && engagement_->onPad());
   sim::RotorArray cmd;
   for (int i = 0; i < sim::kNumRotors; ++i) cmd[i] = motors_off ? 0.0 : u.rotor_thrust_n[i];
   world_->setRotorCommands(cmd);
@@ -284,7 +283,7 @@ bool Flight::physicsStep(std::uint64_t k) {
   physics_steps_ = k + 1;
   sim_time_s_ = static_cast<double>(k + 1) * dt_;
   tick_ = k + 1;
-  const Outcome o = rules_->judge(*world_, *scene_, sim_time_s_);
+  const Outcome o = engagementJudge(rules_->judge(*world_, *scene_, sim_time_s_));
   if (o != Outcome::kRunning) endWith(o, sim_time_s_);
   if (net_physics_ && !after_capture_ && rules_->netCapture().entered) onNetEntry();
   if (!ended() && scene_->ended()) endWith(rules_->atRecordingEnd(), sim_time_s_);
@@ -296,10 +295,11 @@ bool Flight::physicsStep(std::uint64_t k) {
 // capture (target.after_capture), and the carrier stops pursuing: the pilot is
 // no longer called, and the controller brakes from the carrier's velocity at
 // the entry at kPostCaptureDecel to rest, then holds there with the entry's
-// heading (carrying the target home is not modelled yet).
+// heading (with mission.return the engagement then flies it home).
 void Flight::onNetEntry() {
   constexpr double kPostCaptureDecel = 2.0;  // m/s²
   after_capture_ = true;
+  if (engagement_) engagement_->onNetEntry();
   world_->setTargetBehaviour(params_.target_after_capture);
   const CarrierState c = world_->carrierState();
   controller_->setTrajectory(

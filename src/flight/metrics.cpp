@@ -208,7 +208,8 @@ namespace {
 /// final states) or at a collision, from the flight's end state `fin`.
 void recordCapture(const Flight& f, const CarrierState& fin, FlightMetrics& m) {
   const CaptureEvent& cap = f.capture();
-  if (f.outcome() == Outcome::kCaught && cap.happened) {  // net rule
+  const bool caught = f.outcome() == Outcome::kCaught || f.outcome() == Outcome::kLanded;
+  if (caught && cap.happened) {  // net rule
     m.capture_relative_velocity_mps = cap.relative_velocity_world;
     m.capture_relative_speed_mps = cap.relative_velocity_world.norm();
     m.capture_horizontal_miss_m = cap.miss_m;
@@ -242,6 +243,12 @@ void MetricsObserver::onEnd(const Flight& f) {
   m_.sim_time_s = f.simTime_s();
   m_.physics_steps = f.physicsSteps();
   m_.time_to_catch_s = f.timeToCatch_s();
+  if (const Engagement* e = f.engagement()) {
+    m_.engagement = true;
+    m_.engagement_record = e->record();
+    m_.engagement_phase = engagementPhaseName(e->phase());
+    if (f.outcome() == Outcome::kLanded) m_.time_to_catch_s = e->record().capture_s;
+  }
   if (const planner::Feasibility* b = f.feasibility()) {
     m_.feasibility_known = true;
     m_.feasible = b->feasible;

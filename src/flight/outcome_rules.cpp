@@ -18,6 +18,7 @@ const char* outcomeName(Outcome o) {
     case Outcome::kCollision: return "collision";
     case Outcome::kEscaped: return "escaped";
     case Outcome::kBounced: return "bounced";
+    case Outcome::kLanded: return "landed";
   }
   return "?";
 }
@@ -29,6 +30,7 @@ void EndRules::reset() {
   last_t_s_ = 0.0;
   inside_ = false;
   inside_since_s_ = 0.0;
+  held_ = false;
 }
 
 Outcome EndRules::judge(const sim::World& world, const sim::TargetScene& scene, double t_s) {
@@ -128,15 +130,20 @@ Outcome EndRules::netPhysicsRule(const sim::World& world, const CarrierState& af
   const double f = contact.force_world.norm();
   n.impulse_ns += f * dt;
   n.peak_force_n = std::max(n.peak_force_n, f);
-  n.altitude_loss_m = std::max(n.altitude_loss_m, entry_z_m_ - after.p_world.z());
-  n.peak_tilt_rad = std::max(n.peak_tilt_rad, std::acos(std::clamp(R(2, 2), -1.0, 1.0)));
+  if (!held_) {
+    n.altitude_loss_m = std::max(n.altitude_loss_m, entry_z_m_ - after.p_world.z());
+    n.peak_tilt_rad = std::max(n.peak_tilt_rad, std::acos(std::clamp(R(2, 2), -1.0, 1.0)));
+  }
   if (inside) {
     if (!inside_) {
       inside_ = true;
       inside_since_s_ = t_s;
     }
     n.retention_s += dt;
-    if (t_s - inside_since_s_ >= p_.net_hold_s - 1e-9) return Outcome::kCaught;
+    if (held_ || t_s - inside_since_s_ >= p_.net_hold_s - 1e-9) {
+      held_ = true;
+      return Outcome::kCaught;
+    }
     return Outcome::kRunning;
   }
   inside_ = false;

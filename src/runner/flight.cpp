@@ -150,6 +150,26 @@ nlohmann::json cueJson(const FlightMetrics& m) {
           {"tracks_dropped_by_designation", m.reacquisitions}};
 }
 
+/// The engagement from the pad: its times (from t = 0 unless named "from"), the cruise and top speeds, the touchdown.
+nlohmann::json engagementJson(const FlightMetrics& m) {
+  const flight::EngagementRecord& e = m.engagement_record;
+  const double cue0 = e.first_designation_s;
+  return {{"phase", m.engagement_phase},
+          {"top_speed_mps", num(e.top_speed_mps)},
+          {"cruise_speed_mps", num(e.cruise_speed_mps)},
+          {"first_designation_s", num(e.first_designation_s)},
+          {"launch_s", num(e.launch_s)},
+          {"handover_s", num(e.handover_s)},
+          {"handover_on_camera", e.handover_on_camera},
+          {"capture_s", num(e.capture_s)},
+          {"cue_to_capture_s", num(e.capture_s - cue0)},
+          {"touchdown_s", num(e.touchdown_s)},
+          {"time_to_land_s", num(e.touchdown_s - e.capture_s)},
+          {"touchdown_speed_mps", num(e.touchdown_speed_mps)},
+          {"touchdown_vertical_speed_mps", num(e.touchdown_vertical_speed_mps)},
+          {"pad_error_m", num(e.pad_error_m)}};
+}
+
 /// What domain randomisation drew for this flight.
 nlohmann::json randomizedJson(const FlightMetrics& m) {
   const sim::PhysicalVariation& v = m.random_draw.physics;
@@ -240,6 +260,7 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
     if (s.decoys.designation_std_m > 0) j["decoys"]["tracks_dropped_by_designation"] = m.reacquisitions;
   }
   if (m.cue) j["cue"] = cueJson(m);
+  if (m.engagement) j["engagement"] = engagementJson(m);
   if (m.randomized) j["randomized"] = randomizedJson(m);
   if (m.outcome == Outcome::kCollision) {
     j["collision"] = {{"relative_speed_mps", num(m.collision_relative_speed_mps)},

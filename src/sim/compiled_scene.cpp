@@ -173,6 +173,18 @@ MjcfText embeddedText(const WorldParams& p, const Terrain& terrain) {
                   "\n    <material name=\"decoy_drone\" rgba=\"1 0.15 0.9 1\" emission=\"1\" specular=\"0\"/>"
                   "\n    <material name=\"decoy_balloon\" rgba=\"0.9 0.05 0.95 1\" emission=\"1\" specular=\"0\"/>");
     }
+    if (p.pad.enabled && base == scene_file) {
+      // The landing pad: a static body (not the world's: touching it is no
+      // crash), in the terrain's group and contact class (the carrier touches it).
+      const PadParams& pad = p.pad;
+      const std::size_t end = text.rfind("</worldbody>");
+      if (end == std::string::npos) throw ModelError("scene '" + p.scene + "': " + scene_file + " has no <worldbody>");
+      const Vec3 c = pad.position + Vec3(0, 0, 0.5 * pad.height_m);
+      text.insert(end, "    <body name=\"pad\" pos=\"" + fmt(c.x()) + " " + fmt(c.y()) + " " + fmt(c.z()) +
+                           "\">\n      <geom name=\"pad\" type=\"cylinder\" size=\"" + fmt(pad.radius_m) + " " +
+                           fmt(0.5 * pad.height_m) +
+                           "\" contype=\"0\" conaffinity=\"1\" group=\"0\" rgba=\"0.95 0.55 0.1 1\"/>\n    </body>\n");
+    }
     if (p.net_physics.enabled && base == "hexacopter.xml") {
       // The visual net goes; the physical one takes its place in the carrier body.
       std::set<std::string> net_geoms;
@@ -500,6 +512,10 @@ std::string sceneKey(const WorldParams& p) {
          exact(n.pocket_damping_n_s_per_m) + " " + exact(n.pocket_tilt_stiffness_n_m_per_rad) + " " +
          exact(n.pocket_tilt_damping_n_m_s_per_rad) + " " + exact(n.friction) + "\n";
   }
+  if (p.pad.enabled) {  // absent when off: keys of older scenes unchanged
+    k += "pad=" + exact(p.pad.position.x()) + " " + exact(p.pad.position.y()) + " " + exact(p.pad.position.z()) + " " +
+         exact(p.pad.radius_m) + " " + exact(p.pad.height_m) + "\n";
+  }
   if (!p.decoys.empty()) {  // absent when off: keys of older scenes unchanged
     k += "decoys=";
     for (DecoyLook look : p.decoys) k += std::string(decoyLookName(look)) + " ";
@@ -586,6 +602,9 @@ void CompiledScene::compile(const WorldParams& params) {
   }
 
   findIds(what);
+  if (params.pad.enabled && ids_.pad_geom < 0) {
+    throw ModelError(what + ": carrier.start: pad needs an embedded scene (scene.name; a scene.model_file has no pad)");
+  }
   if (params.net_physics.enabled && (ids_.target_phys_body < 0 || ids_.net_pocket_body < 0)) {
     throw ModelError(what + ": net.physics needs bodies 'target_body' and 'net_pocket' (the embedded scenes make them); "
                             "set net.physics: false");
@@ -666,6 +685,7 @@ void CompiledScene::findIds(const std::string& what) {
   }
   ids.target_phys_body = mj_name2id(m, mjOBJ_BODY, "target_body");
   ids.net_pocket_body = mj_name2id(m, mjOBJ_BODY, "net_pocket");
+  ids.pad_geom = mj_name2id(m, mjOBJ_GEOM, "pad");
   if (ids.target_phys_body >= 0) {
     const int tj = m->body_jntadr[ids.target_phys_body];
     if (tj < 0 || m->jnt_type[tj] != mjJNT_FREE) throw ModelError(what + ": body 'target_body' needs a free joint");

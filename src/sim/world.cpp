@@ -469,6 +469,37 @@ bool World::carrierTouchesTerrain() const {
   return false;
 }
 
+bool World::carrierTouchesPad() const {
+  const SceneIds& ids = scene_->ids();
+  if (ids.pad_geom < 0) return false;
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    const int other = c.geom1 == ids.pad_geom ? c.geom2 : c.geom2 == ids.pad_geom ? c.geom1 : -1;
+    if (other >= 0 && m_->body_rootid[m_->geom_bodyid[other]] == ids.carrier_body) return true;
+  }
+  return false;
+}
+
+double World::carrierRestHeight() const {
+  // The carrier body's own colliding geoms (upright: boxes, cylinders, capsules, spheres).
+  const int b = scene_->ids().carrier_body;
+  double depth = 0.0;
+  for (int g = m_->body_geomadr[b]; g < m_->body_geomadr[b] + m_->body_geomnum[b]; ++g) {
+    if (m_->geom_contype[g] == 0 && m_->geom_conaffinity[g] == 0) continue;
+    const mjtNum* size = m_->geom_size + 3 * g;
+    double below = 0.0;
+    switch (m_->geom_type[g]) {
+      case mjGEOM_BOX: below = size[2]; break;
+      case mjGEOM_CYLINDER: below = size[1]; break;
+      case mjGEOM_CAPSULE: below = size[1] + size[0]; break;
+      case mjGEOM_SPHERE: below = size[0]; break;
+      default: below = m_->geom_rbound[g]; break;
+    }
+    depth = std::max(depth, below - m_->geom_pos[3 * g + 2]);
+  }
+  return depth;
+}
+
 bool World::carrierTouchesTarget() const { return carrierTargetContact().touching; }
 
 World::TargetContact World::carrierTargetContact() const {

@@ -39,6 +39,7 @@
 #include "rmpcatch/control/tracking_controller.hpp"
 #include "rmpcatch/estimation/target_feed.hpp"
 #include "rmpcatch/flight/clock.hpp"
+#include "rmpcatch/flight/engagement.hpp"
 #include "rmpcatch/flight/observer.hpp"
 #include "rmpcatch/flight/outcome_rules.hpp"
 #include "rmpcatch/flight/params.hpp"
@@ -134,6 +135,8 @@ class Flight {
   /// The feasibility bound of this flight (flight/feasibility.hpp), computed at
   /// reset for catching flights; null otherwise.
   const planner::Feasibility* feasibility() const { return feasibility_known_ ? &feasibility_ : nullptr; }
+  /// The engagement from the pad (carrier.start: pad; engagement.hpp), null otherwise.
+  const Engagement* engagement() const { return engagement_.get(); }
   const Pilot& pilot() const { return *pilot_; }
   Pilot& mutablePilot() { return *pilot_; }
   const control::TrackingController& controller() const { return *controller_; }
@@ -183,6 +186,12 @@ class Flight {
   bool physicsStep(std::uint64_t k);
   void endWith(Outcome o, double sim_time_s);
   void onNetEntry();
+  // The engagement from the pad (flight_engagement.cpp).
+  PilotSetup pilotSetup(double t_s) const;
+  void prepareEngagement();
+  void initEngagement();
+  bool engagementSteers(double t);
+  Outcome engagementJudge(Outcome o);
   sim::TargetPath::HeightFn terrain() const {
     return [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); };
   }
@@ -200,6 +209,7 @@ class Flight {
   bool feasibility_known_ = false;
   RandomDraw draw_;
   std::unique_ptr<Pilot> pilot_;
+  std::unique_ptr<Engagement> engagement_;  // null unless params.mission.start_on_pad
   std::unique_ptr<control::TrackingController> controller_;
   AccelerationEnvelope envelope_, nominal_envelope_;
   // Sensors, made at each reset from the seed, and what they feed.

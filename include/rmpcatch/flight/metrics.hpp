@@ -84,6 +84,11 @@ struct FlightMetrics {
   double cue_first_designation_s = kNaN;
   int cue_target_at_handover = -1;
   long cue_tracks_born = 0, cue_tracks_confirmed = 0, cue_designations = 0;
+  /// The engagement from the pad (carrier.start: pad; docs/METRICS.md
+  /// "Engagement"): its record and the phase it ended in.
+  bool engagement = false;
+  EngagementRecord engagement_record;
+  std::string engagement_phase;
   /// Domain randomisation: whether it was on, and what the flight drew.
   bool randomized = false;
   RandomDraw random_draw;

@@ -10,7 +10,10 @@
 namespace rmpcatch::flight {
 
 /// kBounced (net physics): the target met the net and left it again.
-enum class Outcome { kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError, kCollision, kEscaped, kBounced };
+/// kLanded (mission.return): caught, carried home and landed on the pad.
+enum class Outcome {
+  kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError, kCollision, kEscaped, kBounced, kLanded
+};
 const char* outcomeName(Outcome o);
 
 /// The moment the target met the net or the carrier (net catch rule).
@@ -32,8 +35,11 @@ struct NetCapture {
   bool entered = false;
   double entry_t_s = 0.0;
   double impulse_ns = 0.0;          ///< ∫ |net contact force on the target| dt since entry, N s
-  double altitude_loss_m = 0.0;     ///< carrier height at entry minus its lowest since, m (>= 0)
-  double peak_tilt_rad = 0.0;       ///< the carrier's largest tilt (body z from vertical) since entry
+  /// Carrier height at entry minus its lowest since, m (>= 0), and its largest
+  /// tilt (body z from vertical) since entry; both up to the `caught` verdict
+  /// (a flight that carries the target home goes on: its descent home is not a loss).
+  double altitude_loss_m = 0.0;
+  double peak_tilt_rad = 0.0;
   double retention_s = 0.0;         ///< time with the target's centre inside the pocket since entry
   double peak_force_n = 0.0;        ///< largest |net contact force| on the target in one step, N
 };
@@ -67,6 +73,7 @@ class EndRules {
   bool inside_ = false;     // net physics: the target's centre in the pocket since inside_since_s_
   double inside_since_s_ = 0.0;
   double entry_z_m_ = 0.0;
+  bool held_ = false;       // net physics: `caught` was said (the flight may go on: mission.return)
   bool have_prev_rel_ = false;
   Vec3 prev_rel_body_ = Vec3::Zero();  // target relative to the carrier, carrier frame, last step
   CaptureEvent capture_;

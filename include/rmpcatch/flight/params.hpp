@@ -181,6 +181,30 @@ struct CueParams {
   estimation::CueTrackerParams tracker;  ///< site and hand-over are set by the flight
 };
 
+/// The engagement from a pad (issue 24 item 2; docs/FLIGHT.md "Pad, take-off
+/// and landing"): with start_on_pad (carrier.start: pad) the carrier starts at
+/// rest on the pad (world.pad) with its motors idle, takes off on the cue's
+/// first designation (or at launch_at_s >= 0), climbs takeoff_height_m, flies
+/// out at cruise_speed_mps (0: the drag-limited top speed, levelTopSpeed_mps)
+/// to standoff_m under the designated track and hands over to the pilot once
+/// the camera has the target or within handover_range_m of that aim point.
+/// With return_home (needs net physics) it flies the caught target back at
+/// return_speed_mps, return_height_m over the pad, and lands at landing_speed_mps.
+struct MissionParams {
+  bool start_on_pad = false;
+  double launch_at_s = -1.0;       ///< < 0: on the cue's first designation
+  double takeoff_height_m = 3.0;   ///< climbed straight up over the pad first
+  double cruise_speed_mps = 0.0;   ///< 0 = auto: the drag-limited top speed
+  double accel_max_mps2 = 4.0;
+  double climb_speed_mps = 3.0;
+  double standoff_m = 4.0;
+  double handover_range_m = 10.0;
+  bool return_home = false;
+  double return_speed_mps = 5.0;
+  double return_height_m = 6.0;    ///< above the pad's top
+  double landing_speed_mps = 0.5;
+};
+
 struct FlightParams;
 /// The target scene of a flight with `p` (target path, drift in the wind,
 /// decoys); ParamError for decoys without kinds.
@@ -236,6 +260,7 @@ struct FlightParams {
   RandomizeParams randomize;
   DecoyParams decoys;
   CueParams cue;
+  MissionParams mission;
   double motors_off_at_s = -1.0;  ///< failure injection; negative = never
   /// Rotor failures (docs/DYNAMICS.md "Rotor failure"): the world applies each
   /// on the first tick at or after at_s; the controller and the pilot's

@@ -46,6 +46,7 @@ struct SceneIds {
   int target_phys_qpos_adr = 0;
   int target_phys_qvel_adr = 0;
   int net_pocket_body = -1;
+  int pad_geom = -1;  ///< the landing pad's geom "pad" (WorldParams::pad), -1 without one
 };
 
 class CompiledScene {

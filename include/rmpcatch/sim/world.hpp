@@ -106,6 +106,19 @@ struct NetPhysicsParams {
   double friction = 0.8;
 };
 
+/// A landing pad (issue 24 item 2; docs/CONFIG.md "pad"): a static disc of
+/// radius_m and height_m standing on `position` (the centre of its base, world
+/// frame), drawn orange, which the carrier's collision geoms touch (it is not
+/// terrain: touching it is no crash). Off: absent, and the scene as before.
+struct PadParams {
+  bool enabled = false;
+  Vec3 position = Vec3::Zero();
+  double radius_m = 0.75;
+  double height_m = 0.1;
+  /// The world height of the pad's top.
+  double topZ() const { return position.z() + height_m; }
+};
+
 struct WorldParams {
   std::string scene = "flat";            ///< "flat" or "mountain" (models/scene_<name>.xml)
   std::string model_file;                ///< optional: a user MJCF file instead of the embedded scene
@@ -129,6 +142,8 @@ struct WorldParams {
   NetPhysicsParams net_physics;
   /// Drag on the carrier (aerodynamics.hpp); airspeed is relative to setWind().
   AeroParams aero;
+  /// The landing pad (embedded scenes only; body and geom "pad").
+  PadParams pad;
   /// Time every mj_step with the steady clock (physicsWallTimeS()); for
   /// benchmarks: ~40 ns a step, off by default.
   bool time_physics = false;
@@ -254,6 +269,11 @@ class World {
   double terrainHeight(double x, double y) const;
   /// Any contact of a carrier geom with the ground or terrain.
   bool carrierTouchesTerrain() const;
+  /// Any contact of a carrier geom with the landing pad (WorldParams::pad).
+  bool carrierTouchesPad() const;
+  /// How far the carrier's origin stands above flat ground it rests on upright:
+  /// the depth of its lowest collision geom below the origin (body frame), m.
+  double carrierRestHeight() const;
   /// Any contact of a carrier geom with a target geom (only with target_collision).
   bool carrierTouchesTarget() const;
   /// The target's contacts with the carrier: any, and whether every contact
