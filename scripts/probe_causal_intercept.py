@@ -69,6 +69,7 @@ def defaults():
         t_min=0.3, t_final=0.2, t_step=0.05, horizon=2.5, horizon_free=1.5,
         short_s=1.0, rise=1.0,
         noise_m=0.0, noise_mps=0.0,  # white observation noise per replanning, per axis (0: the exact present state)
+        filter_q=0.0,  # > 0: observe the position only (noise_m) through a constant-velocity Kalman filter, white-acceleration PSD q, m^2/s^3
         watch_window=7.0, depth=2.5, loiter_speed=6.0, kv=3.0)
 
 
@@ -176,6 +177,27 @@ def predict(model, po, vo, ao, taus, short_s):
     return P, V
 
 
+class CvFilter:
+    """Per axis, a constant-velocity Kalman filter on position measurements
+    (std r) every dt, white-acceleration PSD q; starts at rest at the first one."""
+
+    def __init__(self, p0, q, r, dt):
+        self.x = np.zeros((3, 2))
+        self.x[:, 0] = p0
+        self.P = np.array([[r * r, 0.0], [0.0, 25.0]])
+        self.F = np.array([[1.0, dt], [0.0, 1.0]])
+        self.Q = q * np.array([[dt ** 3 / 3, dt ** 2 / 2], [dt ** 2 / 2, dt]])
+        self.R = r * r
+
+    def update(self, z):
+        self.x = self.x @ self.F.T
+        self.P = self.F @ self.P @ self.F.T + self.Q
+        k = self.P[:, 0] / (self.P[0, 0] + self.R)
+        self.x = self.x + np.outer(z - self.x[:, 0], k)
+        self.P = self.P - np.outer(k, self.P[0, :])
+        return self.x[:, 0].copy(), self.x[:, 1].copy()
+
+
 def cubic_end_accels(p0, v0, pf, vf, Ts):
     """Per row of Ts: the accelerations at t = 0 and t = T of the minimum-energy
     (cubic) path from (p0, v0) to (pf[i], vf[i]) in time Ts[i]; the acceleration
@@ -192,6 +214,7 @@ def fly(Q, V, a, rng=None):
     rng = rng if rng is not None else np.random.default_rng(0)
     mem = Memory(a)
     last_seen, strike_T, prev_rel, vprev, ao = 0.0, None, None, None, np.zeros(3)
+    kf = None
     every = int(round(a["replan_dt"] / DT))
     limits = np.array([a["plan_h"], a["plan_up"], a["plan_down"]])
     for k in range(len(Q)):
@@ -212,6 +235,9 @@ def fly(Q, V, a, rng=None):
         if k % every == 0:
             po = pt + rng.normal(0, a["noise_m"], 3) if a["noise_m"] > 0 else pt
             vo = vt + rng.normal(0, a["noise_mps"], 3) if a["noise_mps"] > 0 else vt
+            if a["filter_q"] > 0:
+                kf = kf if kf is not None else CvFilter(po, a["filter_q"], max(a["noise_m"], 1e-3), a["replan_dt"])
+                po, vo = kf.update(po)
             mem.add(t, po, vo)
             if vprev is not None:
                 ao = ao + 0.3 * ((vo - vprev) / a["replan_dt"] - ao)

@@ -63,3 +63,19 @@ def test_catches_a_hovering_target_overhead_and_loses_one_out_of_view():
     V = np.tile([12.0, 0, 0], (300, 1))
     assert probe.fly(Q, V, dict(a, view=1)) == "lost"
     assert probe.fly(Q, V, a) == "escaped"
+
+
+def test_cv_filter_tracks_a_constant_velocity_and_averages_noise():
+    # A target at 3 m/s along x, measured with 0.3 m noise at 50 Hz: after 5 s
+    # the filter's velocity is within 0.3 m/s and its position error well under
+    # the measurement noise (hand check of the filter's steady state).
+    rng = np.random.default_rng(7)
+    kf = probe.CvFilter(np.zeros(3), 30.0, 0.3, 0.02)
+    errs = []
+    for k in range(1, 251):
+        truth = np.array([3.0 * 0.02 * k, 0.0, 0.0])
+        p, v = kf.update(truth + rng.normal(0, 0.3, 3))
+        if k > 150:
+            errs.append(np.linalg.norm(p - truth))
+    assert abs(v[0] - 3.0) < 0.3 and abs(v[1]) < 0.3
+    assert np.sqrt(np.mean(np.square(errs))) < 0.3
