@@ -24,6 +24,14 @@ camera:
   # intrinsics are scaled, output stays in nominal pixels). 0 = nominal.
   detection_width_px: 0
   detection_height_px: 0
+  # A pointed camera (docs/PERCEPTION.md "Gimbal"): the same camera on a gimbal
+  # that turns its optical axis towards the target estimate (the camera track,
+  # else the cue's or the designation's), its angles known. Off: fixed upward.
+  # Pilots that fly on the camera's pixels in the body frame (rmp) refuse it.
+  gimbal:
+    enabled: false
+    max_angle_deg: 80.0      # optical axis from the body's up axis, deg, (0, 90]
+    rate_dps: 360.0          # slew rate along the great circle, deg/s, (0, 3600]
 
 detector:
   kind: rendered             # rendered | analytic

@@ -70,6 +70,9 @@ def defaults():
         short_s=1.0, rise=1.0,
         noise_m=0.0, noise_mps=0.0,  # white observation noise per replanning, per axis (0: the exact present state)
         filter_q=0.0,  # > 0: observe the position only (noise_m) through a constant-velocity Kalman filter, white-acceleration PSD q, m^2/s^3
+        filter_ca=0,  # 1: the filter is constant-acceleration (filter_q then a white-jerk PSD, m^2/s^5)
+        noise_frac=0.0,  # position noise grows with range: std = noise_m + noise_frac * range (a camera's)
+        coast=0, lost_s=1.0,  # coast: observed only while in the camera's view, else predicted from the last observation; lost after lost_s out of view (with view)
         watch_window=7.0, depth=2.5, loiter_speed=6.0, kv=3.0)
 
 
@@ -189,13 +192,42 @@ class CvFilter:
         self.Q = q * np.array([[dt ** 3 / 3, dt ** 2 / 2], [dt ** 2 / 2, dt]])
         self.R = r * r
 
-    def update(self, z):
+    def update(self, z, r=None):
+        """One step; z None predicts only (no measurement); r overrides the measurement std."""
         self.x = self.x @ self.F.T
         self.P = self.F @ self.P @ self.F.T + self.Q
-        k = self.P[:, 0] / (self.P[0, 0] + self.R)
+        if z is None:
+            return self.x[:, 0].copy(), self.x[:, 1].copy()
+        R = self.R if r is None else r * r
+        k = self.P[:, 0] / (self.P[0, 0] + R)
         self.x = self.x + np.outer(z - self.x[:, 0], k)
         self.P = self.P - np.outer(k, self.P[0, :])
         return self.x[:, 0].copy(), self.x[:, 1].copy()
+
+
+class CaFilter:
+    """Per axis, a constant-acceleration Kalman filter on position measurements
+    (std r) every dt, white-jerk PSD q (m^2/s^5); starts at rest at the first one."""
+
+    def __init__(self, p0, q, r, dt):
+        self.x = np.zeros((3, 3))
+        self.x[:, 0] = p0
+        self.P = np.diag([r * r, 25.0, 100.0])
+        self.F = np.array([[1.0, dt, dt * dt / 2], [0.0, 1.0, dt], [0.0, 0.0, 1.0]])
+        self.Q = q * np.array([[dt ** 5 / 20, dt ** 4 / 8, dt ** 3 / 6], [dt ** 4 / 8, dt ** 3 / 3, dt ** 2 / 2],
+                               [dt ** 3 / 6, dt ** 2 / 2, dt]])
+        self.R = r * r
+
+    def update(self, z, r=None):
+        """One step; z None predicts only; returns position, velocity, acceleration."""
+        self.x = self.x @ self.F.T
+        self.P = self.F @ self.P @ self.F.T + self.Q
+        if z is not None:
+            R = self.R if r is None else r * r
+            k = self.P[:, 0] / (self.P[0, 0] + R)
+            self.x = self.x + np.outer(z - self.x[:, 0], k)
+            self.P = self.P - np.outer(k, self.P[0, :])
+        return self.x[:, 0].copy(), self.x[:, 1].copy(), self.x[:, 2].copy()
 
 
 def cubic_end_accels(p0, v0, pf, vf, Ts):
@@ -214,14 +246,14 @@ def fly(Q, V, a, rng=None):
     rng = rng if rng is not None else np.random.default_rng(0)
     mem = Memory(a)
     last_seen, strike_T, prev_rel, vprev, ao = 0.0, None, None, None, np.zeros(3)
-    kf = None
+    kf, last_obs = None, None
     every = int(round(a["replan_dt"] / DT))
     limits = np.array([a["plan_h"], a["plan_up"], a["plan_down"]])
     for k in range(len(Q)):
         t, pt, vt = k * DT, Q[k], V[k]
         if in_view(pc, ac, pt, a["half_tan"]):
             last_seen = t
-        elif a["view"] and t - last_seen > 1.0:
+        elif a["view"] and t - last_seen > a["lost_s"]:
             return "lost"
         rel = pt - (pc + np.array([0, 0, 0.12]))
         if prev_rel is not None and prev_rel[2] > 0 >= rel[2]:
@@ -233,13 +265,28 @@ def fly(Q, V, a, rng=None):
                 return "collision"
         prev_rel = rel
         if k % every == 0:
-            po = pt + rng.normal(0, a["noise_m"], 3) if a["noise_m"] > 0 else pt
+            seen = last_seen == t or not a["coast"]
+            sd = a["noise_m"] + a["noise_frac"] * np.linalg.norm(pt - pc)
+            po = pt + rng.normal(0, sd, 3) if sd > 0 else pt
             vo = vt + rng.normal(0, a["noise_mps"], 3) if a["noise_mps"] > 0 else vt
-            if a["filter_q"] > 0:
-                kf = kf if kf is not None else CvFilter(po, a["filter_q"], max(a["noise_m"], 1e-3), a["replan_dt"])
-                po, vo = kf.update(po)
+            af = None
+            if a["filter_q"] > 0 and a["filter_ca"]:
+                kf = kf if kf is not None else CaFilter(po, a["filter_q"], max(sd, 1e-3), a["replan_dt"])
+                po, vo, af = kf.update(po if seen else None, max(sd, 1e-3))
+            elif a["filter_q"] > 0:
+                kf = kf if kf is not None else CvFilter(po, a["filter_q"], max(sd, 1e-3), a["replan_dt"])
+                po, vo = kf.update(po if seen else None, max(sd, 1e-3))
+            elif not seen:
+                if last_obs is not None:  # (None only before the first look: every start is in view)
+                    tl, pl, vl, ml = last_obs
+                    PP, VV = predict(ml, pl, vl, np.zeros(3), np.array([t - tl]), 0.0)
+                    po, vo = PP[0], VV[0]
+            if seen and a["filter_q"] <= 0:
+                last_obs = (t, po.copy(), vo.copy(), mem.replay(t, po, vo) if a["memory"] else None)
             mem.add(t, po, vo)
-            if vprev is not None:
+            if af is not None:
+                ao = af
+            elif vprev is not None:
                 ao = ao + 0.3 * ((vo - vprev) / a["replan_dt"] - ao)
             vprev = vo.copy()
             model = mem.replay(t, po, vo) if a["memory"] else None

@@ -53,6 +53,10 @@ void loadCamera(const ConfigNode& cam, flight::PerceptionParams& c) {
   }
   c.rendered.width_px = dw;
   c.rendered.height_px = dh;
+  const ConfigNode gim = cam.child("gimbal");
+  c.gimbal.enabled = gim.getBool("enabled");
+  c.gimbal.max_angle_rad = gim.getDouble("max_angle_deg", Range::openClosed(0.0, 90.0)) * M_PI / 180.0;
+  c.gimbal.rate_rad_s = gim.getDouble("rate_dps", Range::openClosed(0.0, 3600.0)) * M_PI / 180.0;
 }
 
 // detector: the analytic and the rendered detector (border blobs: the world's

@@ -48,6 +48,10 @@ void Flight::init() {
                         params_.world.net_physics.target_mass_kg * 9.81)) {
     throw ParamError("target.thrust_max_n", "must exceed the target's weight (target.mass_kg x 9.81 N)");
   }
+  if (params_.perception.gimbal.enabled && camera_on_ && !pilot_->readsTargetEstimate()) {
+    throw ParamError("camera.gimbal.enabled", "must be false with pilot.kind " + pilot_->kind() +
+                                                  " (it flies on the camera's pixels in the body frame)");
+  }
   // Contacts decide `collision`: the mocap target's disc, or under net physics the target body's box.
   params_.world.target_collision = net_rule_ && !net_physics_;
   const sim::TargetSceneParams scene = targetSceneParams(params_);
@@ -128,6 +132,7 @@ void Flight::reset(std::uint64_t seed) {
   odometry_->measure({0, 0.0, truth_, *world_, *scene_}, state_);
   last_frame_ = last_delivered_ = Detection{};
   have_fresh_ = false;
+  fresh_mount_ = Quat::Identity();
   last_valid_t_s_ = 0.0;
   started_ = true;
   for (FlightObserver* o : observers_) o->onStart(*this);
@@ -138,7 +143,8 @@ void Flight::reset(std::uint64_t seed) {
 void Flight::resetSensors(std::uint64_t seed, const Vec3& target0) {
   const bool decoys = params_.decoys.count > 0;
   const bool designation = camera_on_ && decoys && params_.decoys.designation_std_m > 0.0;
-  const bool estimator = camera_on_ && (params_.estimator_always || pilot_->readsTargetEstimate() || decoys);
+  const bool estimator = camera_on_ && (params_.estimator_always || pilot_->readsTargetEstimate() || decoys ||
+                                        params_.perception.gimbal.enabled);  // a gimbal aims at the estimate
   estimation::TargetFeedParams fp = targetFeedParams(params_, estimator, designation);
   cue_ = camera_on_ && params_.cue.enabled ? std::make_unique<CueSensor>(params_.cue, dt_, seed, target0) : nullptr;
   if (cue_) {
@@ -150,7 +156,7 @@ void Flight::resetSensors(std::uint64_t seed, const Vec3& target0) {
   odometry_ = std::make_unique<OdometrySensor>(params_.odometry, dt_, seed);
   designation_ = designation ? std::make_unique<DesignationSensor>(params_.decoys, dt_, seed) : nullptr;
   camera_ = camera_on_ ? std::make_unique<CameraSensor>(params_.perception, dt_, seed, *detector_,
-                                                        decoys ? feed_.get() : nullptr)
+                                                        decoys ? feed_.get() : nullptr, draw_.cameraMount())
                        : nullptr;
 }
 
@@ -183,6 +189,8 @@ bool Flight::step() {
   SensorInput in{k, t, truth_, *world_, *scene_};
   odometry_->measure(in, state_);  // 0.
   in.odometry = &state_;
+  Vec3 aim;
+  if (params_.perception.gimbal.enabled && camera_on_ && gimbalAim(*feed_, t, aim)) in.aim_world = &aim;
   if (failures_.pending()) rotorFailureTick(k);
   if (camera_on_ && !sense(in)) return false;  // 1.
   if (k % pilot_ticks_ == 0 && !engagementSteers(t) && !after_capture_) pilotCall(t);  // 2. (none after the capture)
@@ -213,6 +221,7 @@ bool Flight::sense(const SensorInput& in) {
   CameraSensor::Delivery d;
   while (camera_->deliver(in.tick, d)) {
     fresh_ = last_delivered_ = d.det;
+    fresh_mount_ = d.mount;
     have_fresh_ = true;
     if (d.det.valid) last_valid_t_s_ = in.t_s;
     feed_->onDetection(d.det, d.pose);
@@ -230,6 +239,7 @@ void Flight::pilotCall(double t) {
   in.t_s = t;
   in.carrier = &state_;
   in.detection = camera_on_ && have_fresh_ ? &fresh_ : nullptr;
+  in.camera_mount = fresh_mount_;
   in.clearance_below_m = world_->groundClearance();
   if (feed_->estimator()) {
     pilot_track_ = targetTrack(t);

@@ -11,6 +11,7 @@ PilotSetup Flight::pilotSetup(double t_s) const {
   setup.t_s = t_s;
   setup.start = world_->carrierState();
   setup.camera = params_.perception.intrinsics;
+  setup.camera_pointed = params_.perception.gimbal.enabled;
   setup.envelope = envelope_;
   setup.capture_height_m = net_rule_ ? world_->net().height_m : params_.outcome.catch_vertical_m;
   setup.terrain = terrain();

@@ -32,7 +32,13 @@ InterceptorPilot::InterceptorPilot(const FlightParams& params)
 }
 
 void InterceptorPilot::reset(const PilotSetup& setup) {
-  planner_ = std::make_unique<planner::InterceptorPlanner>(params_, setup.camera, setup.envelope, catching_);
+  planner::InterceptorParams p = params_;
+  if (setup.camera_pointed) {  // the gimbal keeps the view: no body-fixed view terms
+    p.view_metric = 0.0;          // the keep-in-view leaf
+    p.final_view_open = 0.0;      // the final climb's view guard
+    p.watch_cone_fraction = 0.0;  // the watch's view cone
+  }
+  planner_ = std::make_unique<planner::InterceptorPlanner>(p, setup.camera, setup.envelope, catching_);
   planner_->setTerrain(setup.terrain);
   planner_->setCaptureHeight(setup.capture_height_m);
   prediction_ = planner::TargetPrediction{};

@@ -65,7 +65,7 @@ class PursuitPilot : public Pilot {
     const Detection& det = *in.detection;
     const CarrierState& s = *in.carrier;
     // The target in the world: the detection's ray in the real, tilted camera.
-    const Vec3 target = s.p_world + s.q_world_body.normalized() *
+    const Vec3 target = s.p_world + (s.q_world_body * in.camera_mount).normalized() *
                                         backProjectPinhole(camera_, Eigen::Vector2d(det.u_px, det.v_px), det.d_m);
     if (have_target_ && det.t_s > target_t_s_) {
       const Vec3 v_sample = (target - target_p_) / (det.t_s - target_t_s_);

@@ -140,31 +140,43 @@ estimation::CueTrackerParams cueTrackerParams(const CueParams& p, const Vec3& ha
 }
 
 CameraSensor::CameraSensor(const PerceptionParams& p, double dt, std::uint64_t seed, render::Detector& detector,
-                           estimation::TargetFeed* association)
+                           estimation::TargetFeed* association, const Quat& mount_error)
     : detector_(detector),
       association_(association),
       exposure_(p.exposure.enabled()),
       clock_(p.timing.rate_hz, dt),
       latency_ticks_(delayTicks(p.timing.latency_s, dt)),
       noise_(p.noise, CameraModel(p.intrinsics), streamSeed(seed, SeedStream::kCameraNoise)),
-      dropouts_(p.dropouts, streamSeed(seed, SeedStream::kDropouts)) {}
+      dropouts_(p.dropouts, streamSeed(seed, SeedStream::kDropouts)),
+      mount_error_(mount_error),
+      dt_s_(dt) {
+  if (p.gimbal.enabled) gimbal_.emplace(p.gimbal);
+}
 
-Detection CameraSensor::detect(const SensorInput& in) {
+Detection CameraSensor::detect(const SensorInput& in, const CarrierState& camera_pose) {
   if (exposure_) {  // the blur needs the targets' motion
     in.scene.decoyVelocities(decoy_velocities_);
     detector_.setSceneMotion(in.scene.targetVelocity(), decoy_velocities_);
   }
   if (!association_ || in.scene.decoyCount() == 0) return detector_.detect(in.world, in.t_s);
   detector_.detectCandidates(in.world, in.t_s, candidates_);
-  return association_->associate(candidates_, *in.odometry, in.t_s);
+  return association_->associate(candidates_, camera_pose, in.t_s);
 }
 
 bool CameraSensor::measure(const SensorInput& in, CameraFrame& out) {
+  if (gimbal_ && in.aim_world) gimbal_->point(in.odometry->q_world_body, *in.aim_world - in.odometry->p_world, dt_s_);
   if (!clock_.due(in.tick)) return false;
-  out.raw = detect(in);
+  CarrierState pose = *in.odometry;
+  Quat mount = Quat::Identity();
+  if (gimbal_) {
+    mount = gimbal_->mount();
+    pose.q_world_body = pose.q_world_body * mount;  // what the carrier knows: its odometry and the gimbal's angles
+    detector_.setMount(mount * mount_error_);       // what the camera really looks through
+  }
+  out.raw = detect(in, pose);
   out.measured = noise_.apply(out.raw);
   if (dropouts_.drop()) out.measured.valid = false;  // lost: as a frame without the target
-  queue_.push_back({in.tick + latency_ticks_, {out.measured, *in.odometry}});
+  queue_.push_back({in.tick + latency_ticks_, {out.measured, pose, mount}});
   ++frames_;
   clock_.fired(in.tick);
   return true;
@@ -177,6 +189,13 @@ bool CameraSensor::deliver(std::uint64_t tick, Delivery& out) {
   return true;
 }
 
+bool gimbalAim(const estimation::TargetFeed& feed, double t_s, Vec3& aim_world) {
+  const estimation::TargetTrack tr = feed.trackMean(t_s);
+  if (tr.status == estimation::TrackStatus::kNone) return false;
+  aim_world = tr.p_world;
+  return true;
+}
+
 std::unique_ptr<render::Detector> makeDetector(const PerceptionParams& p, const RandomizeParams& rz,
                                                render::Renderer* renderer) {
   std::unique_ptr<render::Detector> d;
@@ -186,6 +205,10 @@ std::unique_ptr<render::Detector> makeDetector(const PerceptionParams& p, const 
     d = std::make_unique<render::RenderedDetector>(*renderer, p.rendered);
   }
   d->setExposure(p.exposure);
+  if (p.gimbal.enabled && !d->supportsMount()) {
+    throw ParamError("camera.gimbal.enabled", std::string("must be false with detector.kind ") + d->kind() +
+                                                  " (it cannot turn its camera)");
+  }
   if (rz.enabled && rz.camera_tilt_max_rad > 0.0 && !d->supportsMount()) {
     throw ParamError("randomize.camera_tilt_deg",
                      std::string("must be 0 with detector.kind ") + d->kind() + " (it cannot tilt its camera)");

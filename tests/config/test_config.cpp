@@ -241,6 +241,25 @@ TEST(Config, PerceptionDefaultsGiveTheSpecCamera) {
   EXPECT_EQ(p.noise.correlation_time_s, 0.5);
 }
 
+TEST(Config, GimbalKeysLoadInDegreesAndAreChecked) {
+  const flight::PerceptionParams d = loadPerception(Config::defaults().root(), false);
+  EXPECT_FALSE(d.gimbal.enabled);  // the fixed upward camera by default
+  Config c = Config::defaults();
+  c.overlaySet("camera.gimbal.enabled=true");
+  c.overlaySet("camera.gimbal.max_angle_deg=60");
+  c.overlaySet("camera.gimbal.rate_dps=180");
+  const flight::PerceptionParams p = loadPerception(c.root(), false);
+  EXPECT_TRUE(p.gimbal.enabled);
+  EXPECT_NEAR(p.gimbal.max_angle_rad, M_PI / 3.0, 1e-15);
+  EXPECT_NEAR(p.gimbal.rate_rad_s, M_PI, 1e-15);
+  Config bad = Config::defaults();
+  bad.overlaySet("camera.gimbal.max_angle_deg=95");
+  EXPECT_EQ(errorOf([&] { loadScenario(bad); }), "--set: camera.gimbal.max_angle_deg: must be in (0, 90], got 95");
+  bad = Config::defaults();
+  bad.overlaySet("camera.gimbal.rate_dps=0");
+  EXPECT_EQ(errorOf([&] { loadScenario(bad); }).rfind("--set: camera.gimbal.rate_dps: must be in (0, 3600]", 0), 0u);
+}
+
 TEST(Config, NonSquarePixelsAreRejected) {
   Config c = Config::defaults();
   c.overlaySet("camera.fy_px=1000");

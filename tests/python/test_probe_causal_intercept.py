@@ -79,3 +79,35 @@ def test_cv_filter_tracks_a_constant_velocity_and_averages_noise():
             errs.append(np.linalg.norm(p - truth))
     assert abs(v[0] - 3.0) < 0.3 and abs(v[1]) < 0.3
     assert np.sqrt(np.mean(np.square(errs))) < 0.3
+
+
+def test_ca_filter_locks_onto_a_constant_acceleration_and_predicts_without_a_measurement():
+    # Noise-free positions of p = p0 + v0 t + a t^2 / 2 every 20 ms: the
+    # constant-acceleration filter converges to the true (p, v, a) (its model is
+    # exact), and a step without a measurement is the kinematic prediction.
+    dt, a = 0.02, np.array([3.0, -2.0, 1.0])
+    p0, v0 = np.array([1.0, 2.0, 3.0]), np.array([0.5, 0.0, -1.0])
+    f = probe.CaFilter(p0, 100.0, 1e-3, dt)
+    for k in range(1, 400):
+        t = k * dt
+        p, v, acc = f.update(p0 + v0 * t + 0.5 * a * t * t)
+    assert np.allclose(acc, a, atol=1e-3) and np.allclose(v, v0 + a * t, atol=1e-3)
+    p1, v1, a1 = f.update(None)
+    t += dt
+    assert np.allclose(p1, p0 + v0 * t + 0.5 * a * t * t, atol=1e-3) and np.allclose(a1, a, atol=1e-3)
+
+
+def test_coasting_out_of_view_loses_the_track_a_real_camera_loses():
+    # A target 2 m above and drifting sideways at 2 m/s leaves the camera's
+    # 0.67 half field after ~1 s: with the view rule it is lost 1 s later;
+    # with lost_s = 100 the rule waits, and the carrier flies on what it
+    # predicts from its last look.
+    a = probe.defaults()
+    a.update(view=1, coast=1, horizon=0.3, horizon_free=0.3)  # strikes only 0.3 s ahead: none fits
+    n = 400
+    t = np.arange(n) * probe.DT
+    Q = np.c_[0.3 + 2.0 * t, np.zeros(n), np.full(n, 2.0)]
+    V = np.tile([2.0, 0.0, 0.0], (n, 1))
+    assert probe.fly(Q, V, a) == "lost"
+    a.update(lost_s=100.0)
+    assert probe.fly(Q, V, a) != "lost"

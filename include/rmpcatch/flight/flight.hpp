@@ -247,6 +247,7 @@ class Flight {
   Detection last_frame_;
   bool have_fresh_ = false;
   Detection fresh_;           // delivered since the last pilot call
+  Quat fresh_mount_ = Quat::Identity();  // its frame's camera mount (a gimbal's turn)
   Detection last_delivered_;  // the newest delivered, kept across pilot calls
   double last_valid_t_s_ = 0.0;  // the start counts as a valid detection
 };

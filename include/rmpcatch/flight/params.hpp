@@ -13,6 +13,7 @@
 #include "rmpcatch/control/controller_params.hpp"
 #include "rmpcatch/estimation/cue_tracker.hpp"
 #include "rmpcatch/estimation/params.hpp"
+#include "rmpcatch/perception/gimbal.hpp"
 #include "rmpcatch/perception/noise.hpp"
 #include "rmpcatch/perception/odometry.hpp"
 #include "rmpcatch/planner/params.hpp"
@@ -70,6 +71,7 @@ struct PerceptionParams {
   perception::NoiseParams noise;
   perception::DropoutParams dropouts;       ///< frames lost at random (after the detector and noise)
   perception::ExposureParams exposure;      ///< exposure blur (off by default)
+  perception::GimbalParams gimbal;          ///< camera.gimbal: a pointed camera (off: fixed upward)
   enum class Detector { kRendered, kAnalytic };
   Detector detector = Detector::kRendered;
   render::RenderedDetectorParams rendered;  ///< includes intrinsics and detection size

@@ -32,6 +32,9 @@ struct PilotSetup {
   double t_s = 0.0;
   CarrierState start;                   ///< the carrier at rest before the first tick
   CameraIntrinsics camera;              ///< the upward camera detections are reported in
+  /// The camera is on a gimbal (camera.gimbal) that keeps pointing it at the
+  /// target estimate: a pilot need not keep the target in a body-fixed view.
+  bool camera_pointed = false;
   AccelerationEnvelope envelope;  ///< what the airframe and controller can deliver
   TerrainMap terrain;                   ///< never null; flat ground gives 0
   /// Height above the carrier's origin at which a target coming down counts as
@@ -48,6 +51,9 @@ struct PilotInput {
   /// in detection->t_s; may be `valid == false`: a frame without the target), or
   /// null when no frame arrived since then.
   const Detection* detection = nullptr;
+  /// body <- camera of `detection`'s frame: identity for the fixed upward camera,
+  /// the gimbal's known turn for a pointed one (camera.gimbal; docs/PERCEPTION.md).
+  Quat camera_mount = Quat::Identity();
   double clearance_below_m = 0.0;  ///< downward range to the terrain
   /// The target estimate predicted to t_s (docs/ESTIMATION.md), or null when
   /// there is no track (before the first detection; pilots without camera).

@@ -36,6 +36,9 @@ struct SensorInput {
   const sim::World& world;
   const sim::TargetScene& scene;
   const CarrierState* odometry = nullptr;
+  /// Where the carrier believes the target is (world), for a pointed camera;
+  /// null: no belief yet (the gimbal holds its pointing).
+  const Vec3* aim_world = nullptr;
 };
 
 /// One sensor: a reading of the tick, when it gives one then.
@@ -132,22 +135,30 @@ struct CameraFrame {
 class CameraSensor : public Sensor<CameraFrame> {
  public:
   /// `detector` and `association` (null: no decoys) must outlive the sensor.
+  /// `mount_error`: the camera's unknown mounting error (body <- camera, the
+  /// domain randomisation's tilt), composed with a gimbal's known turn.
   CameraSensor(const PerceptionParams& params, double timestep_s, std::uint64_t flight_seed, render::Detector& detector,
-               estimation::TargetFeed* association);
-  /// The frame due at this tick, queued for delivery with the pose in.odometry
-  /// (which must be set); false when none is due.
+               estimation::TargetFeed* association, const Quat& mount_error = Quat::Identity());
+  /// Every tick: a gimbal turns towards in.aim_world. The frame due at this
+  /// tick is queued for delivery with the pose in.odometry (which must be set;
+  /// turned by the gimbal's known mount); false when none is due.
   bool measure(const SensorInput& in, CameraFrame& out) override;
 
   struct Delivery {
     Detection det;
-    CarrierState pose;  ///< the carrier (= camera) at the frame time, as its odometry had it
+    /// The camera at the frame time, as the carrier's odometry had it: the
+    /// carrier's pose, its attitude turned by the gimbal's known mount.
+    CarrierState pose;
+    Quat mount = Quat::Identity();  ///< body <- camera of the frame (the gimbal's; identity when fixed)
   };
+  /// The gimbal (null: a fixed camera).
+  const perception::Gimbal* gimbal() const { return gimbal_ ? &*gimbal_ : nullptr; }
   /// The oldest frame whose latency has passed by `tick`; false when none is.
   bool deliver(std::uint64_t tick, Delivery& out);
   long frames() const { return frames_; }
 
  private:
-  Detection detect(const SensorInput& in);
+  Detection detect(const SensorInput& in, const CarrierState& camera_pose);
   render::Detector& detector_;
   estimation::TargetFeed* association_;
   bool exposure_;
@@ -159,7 +170,15 @@ class CameraSensor : public Sensor<CameraFrame> {
   std::vector<Detection> candidates_;
   std::vector<Vec3> decoy_velocities_;
   long frames_ = 0;
+  std::optional<perception::Gimbal> gimbal_;
+  Quat mount_error_;
+  double dt_s_;
 };
+
+/// Where a pointed camera aims (camera.gimbal): the target estimate predicted
+/// to t_s (the camera track, else the cue's or the designation's); false
+/// while there is none.
+bool gimbalAim(const estimation::TargetFeed& feed, double t_s, Vec3& aim_world);
 
 /// The flight's detector (perception.detector, with its exposure); `renderer`
 /// for the rendered one. ParamError when `randomize` tilts a camera it cannot tilt.
