@@ -8,6 +8,7 @@ namespace py = pybind11;
 
 void bindEnv(py::module_& m);       ///< Env, VecEnv, observation_layout (env_bind.cpp)
 void bindCampaign(py::module_& m);  ///< campaign, report (campaign_bind.cpp)
+void bindPursuitEvasion(py::module_& m);  ///< PursuitEvasion (pe_bind.cpp)
 
 }  // namespace rmpcatch::python
 

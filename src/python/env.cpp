@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -16,6 +17,11 @@ namespace rmpcatch::python {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+std::string formatHz(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
 }
 
 const std::array<ObsElement, kObsSize>& observationLayout() {
@@ -65,22 +71,37 @@ const std::array<const char*, kRewardTerms>& rewardTermNames() {
 }
 
 EnvCore::EnvCore(const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
-                 double max_episode_s, ActionKind action, RewardKind reward, bool normalized_actions)
+                 double max_episode_s, ActionKind action, RewardKind reward, bool normalized_actions,
+                 double step_rate_hz)
     : scenario_file_(scenario), sets_(sets), max_episode_s_(max_episode_s), action_kind_(action),
-      reward_kind_(reward), normalized_(normalized_actions) {
+      reward_kind_(reward), normalized_(normalized_actions), step_rate_hz_(step_rate_hz) {
   build(sets_);
 }
 
 void EnvCore::build(const std::vector<std::string>& sets) {
   config::ScenarioParams scenario = config::loadScenario(scenarioArg(scenario_file_), sets);
-  auto pilot = std::make_unique<ActionPilot>(action_kind_, scenario.controller.rate_limit_radps);
+  std::unique_ptr<ActionPilot> pilot;
+  std::uint64_t period = 0;
+  if (builtinPilot()) {
+    // The scenario's pilot at its own rate; a step is 1/step_rate_hz.
+    const double ticks = 1.0 / (step_rate_hz_ * scenario.world.timestep_s);
+    if (!(ticks >= 1.0 - 1e-9) || std::abs(ticks - std::round(ticks)) > 1e-6 * ticks) {
+      throw std::invalid_argument("action_rate_hz: must divide the physics rate (" +
+                                  formatHz(1.0 / scenario.world.timestep_s) + " Hz, 1/sim.timestep_s), got " +
+                                  formatHz(step_rate_hz_));
+    }
+    period = static_cast<std::uint64_t>(std::llround(ticks));
+  } else {
+    pilot = std::make_unique<ActionPilot>(action_kind_, scenario.controller.rate_limit_radps);
+    scenario.pilot.kind = pilot->kind();
+  }
   ActionPilot* p = pilot.get();
-  scenario.pilot.kind = pilot->kind();
   noteFlight(scenario);
   std::unique_ptr<flight::Flight> flight = runner::makeFlight(scenario, false, std::move(pilot), &resources_);
+  if (p) period = flight->pilotPeriodTicks();
   Action low = Action::Zero(), high = Action::Zero();
-  p->actionBounds(flight->envelope(), low, high);
-  if (flight_ && (low != action_low_ || high != action_high_ || flight->pilotPeriodTicks() != period_ticks_)) {
+  if (p) p->actionBounds(flight->envelope(), low, high);
+  if (flight_ && (low != action_low_ || high != action_high_ || period != period_ticks_)) {
     throw std::invalid_argument(
         "options: set changes the action space or the action period (an envelope, mass, thrust, rate limit or timestep "
         "key); such keys can only be set when the env is made (overrides=)");
@@ -89,7 +110,7 @@ void EnvCore::build(const std::vector<std::string>& sets) {
   pictures_.reset();
   flight_ = std::move(flight);
   pilot_ = p;
-  period_ticks_ = flight_->pilotPeriodTicks();
+  period_ticks_ = period;
   action_low_ = low, action_high_ = high;
   limit_ticks_ = 0;
   if (max_episode_s_ > 0.0) {
@@ -128,7 +149,9 @@ void EnvCore::reset(std::uint64_t seed) {
 void EnvCore::step(const Action& action) {
   if (!started_) throw std::logic_error("env: step() before reset()");
   if (done()) throw std::logic_error("env: step() after the episode ended (terminated or truncated): call reset()");
-  if (normalized_) {
+  if (!pilot_) {
+    // A built-in pilot flies: no action.
+  } else if (normalized_) {
     // [-1, 1] per element onto the action box, affinely (0: the box's centre).
     Action a = Action::Zero();
     for (int i = 0; i < actionSize(); ++i) {

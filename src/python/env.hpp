@@ -73,9 +73,14 @@ class EnvCore {
   /// The scenario's flight (None: the embedded default) with an ActionPilot of `action`; sets must already
   /// hold sim.planner_rate_hz (the action rate). max_episode_s <= 0: the
   /// scenario's duration only. Throws ConfigError.
+  ///
+  /// step_rate_hz > 0 (PursuitEvasionEnv's built-in pursuer): the scenario's
+  /// own pilot (pilot.kind) flies instead of an ActionPilot, at its own rate,
+  /// and a step is 1/step_rate_hz (which must divide the physics rate, else
+  /// std::invalid_argument naming action_rate_hz); the action is ignored.
   EnvCore(const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
           ActionKind action = ActionKind::kAcceleration, RewardKind reward = RewardKind::kCatch,
-          bool normalized_actions = false);
+          bool normalized_actions = false, double step_rate_hz = 0.0);
 
   /// Rebuilds the flight with the constructor's sets followed by `extra`
   /// (reset options "set"), unless `extra` is what it flies already. Throws
@@ -106,8 +111,10 @@ class EnvCore {
   Vec3 targetPosition() const { return flight_->targetPosition(); }
   Vec3 carrierPosition() const { return flight_->world().carrierState().p_world; }
   double distance_m() const { return distance_m_; }
-  Action appliedAction() const { return pilot_->appliedAction(); }
-  ActionKind actionKind() const { return pilot_->actionKind(); }
+  Action appliedAction() const { return pilot_ ? pilot_->appliedAction() : Action::Zero(); }
+  ActionKind actionKind() const { return action_kind_; }
+  /// The scenario's own pilot flies (step_rate_hz > 0), not the action.
+  bool builtinPilot() const { return step_rate_hz_ > 0.0; }
   int actionSize() const { return python::actionSize(actionKind()); }
   /// The action space's box (first actionSize() elements), from the nominal envelope.
   const Action& actionLow() const { return action_low_; }
@@ -120,6 +127,8 @@ class EnvCore {
   double episodeReturn() const { return return_; }
   const config::ScenarioParams& scenario() const { return scenario_; }
   const flight::Flight& flight() const { return *flight_; }
+  /// The same, for PursuitEvasionEnv's evader command (between steps only).
+  flight::Flight& mutableFlight() { return *flight_; }
   /// The picture of `view` now, `width` x `height` RGB8, top row first (the
   /// chase view decorated as chase.mp4, the upward camera with camera.mp4's
   /// overlay; video.* keys as for videos). The chase framing's filter starts
@@ -146,13 +155,14 @@ class EnvCore {
   ActionKind action_kind_;
   RewardKind reward_kind_;
   bool normalized_ = false;
+  double step_rate_hz_ = 0.0;  // > 0: the scenario's pilot flies, a step is 1/step_rate_hz_
   config::ScenarioParams scenario_;
   // The compiled scenes (and renderer) kept across rebuilds by configure(): a
   // scenario key that leaves the model as it is does not compile it again.
   // Declared before flight_, so it outlives it.
   flight::FlightResources resources_;
   std::unique_ptr<flight::Flight> flight_;
-  ActionPilot* pilot_ = nullptr;  // owned by flight_
+  ActionPilot* pilot_ = nullptr;  // owned by flight_; null with a built-in pilot
   std::uint64_t period_ticks_ = 1;
   Action action_low_ = Action::Zero(), action_high_ = Action::Zero();
   std::uint64_t limit_ticks_ = 0;  // 0: none but the scenario's

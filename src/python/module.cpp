@@ -240,6 +240,7 @@ void bind(py::module_& m) {
   bindStepFlight(m);
   bindEnv(m);
   bindCampaign(m);
+  bindPursuitEvasion(m);
 }
 
 }  // namespace rmpcatch::python

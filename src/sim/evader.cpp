@@ -131,15 +131,31 @@ void Evader::step(double t_s, double dt, const Vec3& carrier_p, const Vec3& carr
     const double below = range > 1e-9 ? std::acos(std::clamp(-d.z() / range, -1.0, 1.0)) : 0.0;
     aware_ = range <= prm_.sense_range_m && below <= prm_.sense_half_angle_rad;
   }
-  Vec3 v_des = desiredVelocity(dt, aware_ ? &seen : nullptr);
+  Vec3 v_des = commanded_ ? command_ : desiredVelocity(dt, aware_ ? &seen : nullptr);
   if (break_left_s_ > 0.0) break_left_s_ = std::max(0.0, break_left_s_ - dt);
   // Above the floor: descend no faster than it can stop in (half its
   // acceleration), and than the velocity's first-order lag allows without
   // overshoot: v_des = -(gain / 4) room makes z'' + gain z' + gain²/4 z = 0,
   // critically damped.
   const double room = std::max(0.0, p_.z() - prm_.floor_z_m);
-  v_des.z() = std::max(v_des.z(), -std::min(std::sqrt(prm_.accel_max_mps2 * room), 0.25 * prm_.velocity_gain_per_s * room));
-  const Vec3 a = clampedNorm(prm_.velocity_gain_per_s * (v_des - v_), prm_.accel_max_mps2);
+  const double floor_vz = -std::min(std::sqrt(prm_.accel_max_mps2 * room), 0.25 * prm_.velocity_gain_per_s * room);
+  const bool floor_bound = v_des.z() < floor_vz || v_.z() < floor_vz;
+  v_des.z() = std::max(v_des.z(), floor_vz);
+  Vec3 a = clampedNorm(prm_.velocity_gain_per_s * (v_des - v_), prm_.accel_max_mps2);
+  if (commanded_ && floor_bound) {
+    // An agent's command against the floor: the vertical braking takes the
+    // acceleration it needs first and the horizontal part what is left, so
+    // that a saturated horizontal command cannot starve the braking and the
+    // evader never stops on the floor faster than accel_max_mps2 allows.
+    // (The scripted strategies keep the shared clip above: their flights do
+    // not change.)
+    const double amax = prm_.accel_max_mps2;
+    const double az = std::clamp(prm_.velocity_gain_per_s * (v_des.z() - v_.z()), -amax, amax);
+    Vec3 h = prm_.velocity_gain_per_s * (v_des - v_);
+    h.z() = 0.0;
+    h = clampedNorm(h, std::sqrt(std::max(0.0, amax * amax - az * az)));
+    a = Vec3(h.x(), h.y(), az);
+  }
   v_ = clampedNorm(v_ + a * dt, prm_.speed_max_mps);
   p_ += v_ * dt;
   // A dive faster than the braking can absorb stops on the floor.
@@ -147,6 +163,32 @@ void Evader::step(double t_s, double dt, const Vec3& carrier_p, const Vec3& carr
     p_.z() = prm_.floor_z_m;
     v_.z() = std::max(0.0, v_.z());
   }
+}
+
+void Evader::setCommand(const Vec3& v_des) {
+  const double n = v_des.norm();
+  // Shortened only when longer than the top speed by more than rounding, so a
+  // strategy's velocity (unit vector x speed_max_mps) is flown bit for bit.
+  command_ = n > prm_.speed_max_mps * (1.0 + 1e-12) ? Vec3(v_des * (prm_.speed_max_mps / n)) : v_des;
+  commanded_ = true;
+}
+
+bool Evader::sense(double t_s, const Vec3& carrier_p, const Vec3& carrier_v, Vec3& seen_p, Vec3& seen_v) const {
+  // As step(): the newest state at least reaction_s old, the one step() would push included.
+  const Seen* seen = nullptr;
+  for (const Seen& s : history_) {
+    if (s.t_s > t_s - prm_.reaction_s + 1e-12) break;
+    seen = &s;
+  }
+  Seen now{t_s, carrier_p, carrier_v};
+  if (now.t_s <= t_s - prm_.reaction_s + 1e-12) seen = &now;
+  if (!seen) return false;  // nothing old enough yet (the start): step() stays unaware
+  const Vec3 d = seen->p - p_;
+  const double range = d.norm();
+  const double below = range > 1e-9 ? std::acos(std::clamp(-d.z() / range, -1.0, 1.0)) : 0.0;
+  const bool aware = range <= prm_.sense_range_m && below <= prm_.sense_half_angle_rad;
+  if (aware) seen_p = seen->p, seen_v = seen->v;
+  return aware;
 }
 
 }  // namespace rmpcatch::sim

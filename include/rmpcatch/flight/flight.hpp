@@ -104,6 +104,8 @@ class Flight {
   const sim::World& world() const { return *world_; }
   /// The target's side of the truth: its path, its drift, the decoys.
   const sim::TargetScene& scene() const { return *scene_; }
+  /// The same, for a front end that commands an evader (rmpcatch's PursuitEvasionEnv).
+  sim::TargetScene& mutableScene() { return *scene_; }
   const sim::TargetPath& targetPath() const { return scene_->targetPath(); }
   /// The carrier at the start of the current tick as pilot, controller and
   /// estimator saw it (the odometry: the truth unless odometry noise is on).

@@ -72,6 +72,22 @@ class Evader {
   bool breaking() const { return break_left_s_ > 0.0; }
   /// Jink: how many times it has redrawn its direction.
   int jinks() const { return jinks_; }
+  const EvaderParams& params() const { return prm_; }
+
+  /// An agent's command (PursuitEvasionEnv, docs/PYTHON.md): from the next
+  /// step on, the desired velocity is `v_des` instead of the strategy's, flown
+  /// by the same kinematics (the floor's braking, then accel_max_mps2 and
+  /// speed_max_mps). A command longer than speed_max_mps is shortened to it
+  /// (a strategy's velocity, at most speed_max_mps, passes unchanged). The
+  /// sensing still runs (aware()); the strategy does not (no jink draws).
+  void setCommand(const Vec3& v_des);
+  bool commanded() const { return commanded_; }
+  /// The command as flown (after the shortening).
+  const Vec3& command() const { return command_; }
+  /// What step(t_s, ...) would sense, without stepping: whether it is aware of
+  /// the carrier then and, if so, the carrier's state it acts on (one reaction
+  /// time old) in seen_p, seen_v.
+  bool sense(double t_s, const Vec3& carrier_p, const Vec3& carrier_v, Vec3& seen_p, Vec3& seen_v) const;
 
  private:
   struct Seen {
@@ -93,6 +109,8 @@ class Evader {
   double break_left_s_ = 0.0;
   Vec3 break_dir_ = Vec3::Zero();
   bool broke_ = false;
+  bool commanded_ = false;
+  Vec3 command_ = Vec3::Zero();
 };
 
 }  // namespace rmpcatch::sim

@@ -85,6 +85,10 @@ class TargetScene {
   bool reactive() const { return evader_ != nullptr; }
   /// The evader, when reactive().
   const Evader* evader() const { return evader_.get(); }
+  /// The same, to command it (an evader agent: Evader::setCommand), null otherwise.
+  Evader* mutableEvader() { return evader_.get(); }
+  /// Time since reset, s: the evader's clock (what its next step is told).
+  double time_s() const { return t_s_; }
   /// A recorded target's recording has ended.
   bool ended() const { return target_->ended(); }
   int decoyCount() const { return static_cast<int>(decoys_.size()); }
