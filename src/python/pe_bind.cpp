@@ -47,6 +47,12 @@ auto argErrors(const F& f) {
   }
 }
 
+/// A numpy.uint64 (exact; as CatchEnv's info["seed"]).
+py::object uint64Of(std::uint64_t v) {
+  static auto* uint64 = new py::object(py::module_::import("numpy").attr("uint64"));  // never freed, as env_bind's
+  return (*uint64)(v);
+}
+
 py::dict termsDict(const std::vector<const char*>& names, const double* values) {
   py::dict d;
   for (std::size_t k = 0; k < names.size(); ++k) d[names[k]] = values[k];
@@ -63,7 +69,7 @@ py::dict pursuerInfo(const EnvCore& e) {
   d["distance_m"] = e.distance_m();
   const Action a = e.appliedAction();
   d["applied_action"] = py::array_t<double>(e.actionSize(), a.data());
-  d["seed"] = py::module_::import("numpy").attr("uint64")(e.seed());
+  d["seed"] = uint64Of(e.seed());
   d["episode_steps"] = e.episodeSteps();
   d["episode_return"] = e.episodeReturn();
   std::vector<const char*> names(rewardTermNames().begin(), rewardTermNames().end());
@@ -84,7 +90,7 @@ py::dict evaderInfo(const PursuitEvasionCore& c) {
   d["applied_action"] = vec3(c.evaderCommand());
   d["commanded"] = c.evaderCommanded();
   d["aware"] = c.evaderAware();
-  d["seed"] = py::module_::import("numpy").attr("uint64")(e.seed());
+  d["seed"] = uint64Of(e.seed());
   d["episode_steps"] = e.episodeSteps();
   d["episode_return"] = c.evaderReturn();
   d["reward_terms"] = termsDict(evaderTermNames(c.evaderRewardKind()), c.evaderTerms().data());

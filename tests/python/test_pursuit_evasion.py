@@ -315,3 +315,26 @@ def test_bad_input():
     obs, _, _, _, _ = env.step({"pursuer": [0, 0, 0], "evader": [0, 0, 0]})
     obs, _ = env.reset(seed=1, options={"set": {"target.evader.accel_max_mps2": 9.0}})
     assert env.agents == ["pursuer", "evader"]
+
+
+def test_example(tmp_path):
+    """examples/python/pursuit_evasion.py: the flee policy against the interceptor, and both agents; runs as a script."""
+    import os
+    import subprocess
+    import sys
+
+    from conftest import EXAMPLES
+    sys.path.insert(0, EXAMPLES)
+    try:
+        import pursuit_evasion as example
+    finally:
+        sys.path.remove(EXAMPLES)
+    (seed, outcome, t, returns), = example.play(episodes=1, seed=1, max_episode_s=10.0)
+    assert (seed, outcome) == (1, "caught") and 3.0 < t < 10.0 and returns["evader"] < -100
+    (_, outcome, t, returns), = example.play(episodes=1, seed=1, pursuer="agent", max_episode_s=10.0)
+    assert outcome == "running" and t == 10.0 and returns["pursuer"] == pytest.approx(-returns["evader"], abs=1e-9)
+    r = subprocess.run([sys.executable, os.path.join(EXAMPLES, "pursuit_evasion.py"), "--episodes", "1",
+                        "--max-episode-s", "10", "--pursuer", "agent", "--evader", "random"],
+                       capture_output=True, text=True, timeout=300, env={**os.environ})
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith("seed 1: ") and "returns: pursuer" in r.stdout

@@ -134,6 +134,62 @@ TEST(Evader, NeverBelowItsFloorAndTheSameSeedFliesTheSame) {
   EXPECT_NE(a.position(), c.position());
 }
 
+// An agent's command (PursuitEvasionEnv): sense() tells what the next step
+// acts on; the strategy's own velocity as a command flies the same path bit for
+// bit; any command keeps the bounds, also reversing at full acceleration on the
+// way down to the floor (the vertical braking is served first there).
+TEST(Evader, SenseIsWhatTheNextStepActsOn) {
+  EvaderParams p;
+  p.reaction_s = 0.1, p.sense_range_m = 10.0;
+  Evader e(p, Vec3(0, 0, 10), Vec3::UnitX(), 1);
+  Vec3 sp, sv;
+  for (int k = 0; k < 400; ++k) {
+    const double t = k * kDt;
+    const Vec3 carrier(-20.0 + 0.05 * k, 0.0, 5.0), cv(25.0, 0.0, 0.0);  // comes into range, passes by
+    const bool will = e.sense(t, carrier, cv, sp, sv);
+    e.step(t, kDt, carrier, cv);
+    ASSERT_EQ(will, e.aware()) << k;
+    if (will) ASSERT_LE((sp - carrier).norm(), 0.05 * (0.1 / kDt) + 1e-9);  // one reaction time old
+  }
+}
+
+TEST(Evader, TheStrategysVelocityAsACommandFliesTheSamePath) {
+  EvaderParams p;
+  p.strategy = EvadeStrategy::kFlee;
+  p.sense_range_m = 100.0, p.reaction_s = 0.0, p.flee_up_weight = 0.5;
+  Evader scripted(p, Vec3(0, 0, 10), Vec3::UnitY(), 3), agent(p, Vec3(0, 0, 10), Vec3::UnitY(), 3);
+  const Vec3 carrier(-5, 1, 5);
+  for (int k = 0; k < 1000; ++k) {
+    Vec3 sp, sv;
+    ASSERT_TRUE(agent.sense(k * kDt, carrier, Vec3::Zero(), sp, sv));
+    const Vec3 away = (agent.position() - sp).normalized();
+    agent.setCommand((away + p.flee_up_weight * Vec3::UnitZ()).normalized() * p.speed_max_mps);
+    scripted.step(k * kDt, kDt, carrier, Vec3::Zero());
+    agent.step(k * kDt, kDt, carrier, Vec3::Zero());
+    ASSERT_EQ(scripted.position(), agent.position()) << k;
+    ASSERT_EQ(scripted.velocity(), agent.velocity()) << k;
+  }
+  agent.setCommand(Vec3(100, 0, 0));
+  EXPECT_DOUBLE_EQ(agent.command().norm(), p.speed_max_mps);
+}
+
+TEST(Evader, AnyCommandKeepsTheBoundsDownToTheFloor) {
+  EvaderParams p;
+  p.speed_max_mps = 4.0, p.accel_max_mps2 = 3.0, p.floor_z_m = 2.0;
+  Evader e(p, Vec3(0, 0, 12), Vec3::UnitX(), 1);
+  Vec3 v_prev = e.velocity();
+  for (int k = 0; k < 8000; ++k) {
+    const double sx = ((k / 40) % 2) ? 1e3 : -1e3;  // reverse every 0.08 s while diving
+    e.setCommand(Vec3(sx, -sx, -1e3));
+    e.step(k * kDt, kDt, Vec3(50, 50, 50), Vec3::Zero());
+    ASSERT_LE(e.velocity().norm(), p.speed_max_mps * (1 + 1e-12)) << k;
+    ASSERT_LE((e.velocity() - v_prev).norm(), p.accel_max_mps2 * kDt * (1 + 1e-9)) << k;
+    ASSERT_GE(e.position().z(), p.floor_z_m) << k;
+    v_prev = e.velocity();
+  }
+  EXPECT_LT(e.position().z(), p.floor_z_m + 0.05);  // it got down there
+}
+
 TEST(Evader, OutOfRangeParametersNameTheirKey) {
   EvaderParams p;
   p.speed_max_mps = 0.0;
