@@ -200,6 +200,20 @@ void bindPursuitEvasion(py::module_& m) {
       .def_property_readonly("action_high", [](const PursuitEvasionCore& c) {
              return py::array_t<double>(c.env().actionSize(), c.env().actionHigh().data());
            })
+      .def_property_readonly("envelope", [](PursuitEvasionCore& c) {
+             c.busy().checkRead("envelope");
+             const AccelerationEnvelope& e = c.env().envelope();  // the pursuer's, as CatchEnv.envelope
+             py::dict d;
+             d["up_max_mps2"] = e.up_max_mps2();
+             d["down_max_mps2"] = e.down_max_mps2();
+             d["horizontal_max_mps2"] = e.horizontal_max_mps2();
+             d["max_tilt_rad"] = e.max_tilt_rad;
+             d["mass_kg"] = e.mass_kg;
+             d["gravity_mps2"] = e.gravity_mps2;
+             d["thrust_min_n"] = e.thrust_min_n;
+             d["thrust_max_n"] = e.thrust_max_n;
+             return d;
+           })
       .def_property_readonly("action", [](const PursuitEvasionCore& c) { return actionKindName(c.env().actionKind()); })
       .def_property_readonly("action_period_s", [](const PursuitEvasionCore& c) { return c.env().actionPeriod_s(); })
       .def_property_readonly("episode_limit_s", [](const PursuitEvasionCore& c) { return c.env().episodeLimit_s(); })

@@ -52,6 +52,7 @@ def test_parallel_api_contract():
         assert env.observation_space(a).contains(obs[a]), a
         assert isinstance(infos[a], dict)
     assert env.state().shape == env.state_space.shape == (len(STATE_NAMES),)
+    assert env.envelope["horizontal_max_mps2"] == env.action_space("pursuer").high[0]  # CatchEnv's box
     for a in env.possible_agents:
         env.action_space(a).seed(7)
     steps = 0
