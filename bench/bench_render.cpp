@@ -157,6 +157,31 @@ void BM_WindowRenderComposition(benchmark::State& st) {
   st.counters["cpu_ms"] = 1e3 * cpu / static_cast<double>(st.iterations());
 }
 
+// A small full-scene picture of the upward camera, as CatchEnv's image
+// observation draws it (image_observation=64: 128x128, box-filtered after):
+// arg 0 the side, arg 1 the scene: 0 whole (every geom), 1 culled
+// (RenderOptions::cull, the same pixels), 2 culled without the skybox (what the
+// sky costs), 3 the target alone (targetOnly: the floor of one mjr_render).
+// Wall per picture, and the process CPU (llvmpipe's raster threads included).
+void BM_SmallPicture(benchmark::State& st) {
+  Fixture& f = fixture();
+  const int n = static_cast<int>(st.range(0));
+  RenderOptions o = st.range(1) == 3 ? RenderOptions::targetOnly() : RenderOptions::full();
+  o.cull = st.range(1) == 1 || st.range(1) == 2;
+  if (st.range(1) == 2) o.skybox = false;
+  const mjvCamera cam = fixedCamera(f.world->upCameraId());
+  Image img;
+  f.renderer->render(f.pose, cam, n, n, o, &img);
+  double cpu = 0.0;
+  for (auto _ : st) {
+    const double c0 = processCpu();
+    f.renderer->render(f.pose, cam, n, n, o, &img);
+    cpu += processCpu() - c0;
+  }
+  st.counters["cpu_ms"] = 1e3 * cpu / static_cast<double>(st.iterations());
+  st.counters["culled"] = f.renderer->lastCulledGeoms();
+}
+
 void BM_RenderedDetection(benchmark::State& st) { detectAt(st, false); }
 void BM_RenderedDetectionRoi(benchmark::State& st) { detectAt(st, true); }
 
@@ -191,6 +216,7 @@ BENCHMARK(BM_RenderedDetectionRoi)->Args({640, 480})->Args({2048, 1536})->Unit(b
 BENCHMARK(BM_DetectionBreakdown)->Args({2048, 1536, 0})->Args({2048, 1536, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WindowRenderComposition)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullSceneRenderReadback)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SmallPicture)->ArgsProduct({{128, 64}, {0, 1, 2, 3}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SegmentAndEstimate)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AnalyticDetection)->Unit(benchmark::kMicrosecond);
 

@@ -87,6 +87,8 @@ void EnvCore::build(const std::vector<std::string>& sets) {
   }
   scenario_ = std::move(scenario);
   pictures_.reset();
+  frame_mirror_.env = this;
+  flight->attach(frame_mirror_);
   flight_ = std::move(flight);
   pilot_ = p;
   period_ticks_ = flight_->pilotPeriodTicks();
@@ -121,6 +123,8 @@ void EnvCore::reset(std::uint64_t seed) {
   terms_.fill(0.0);
   steps_ = 0;
   pictures_.reset();
+  image_frame_due_ = false;
+  image_now_ = true;  // the picture at t = 0
   observe();
   potential_ = -CatchReward::kProgressPerM * std::min(distance_m_, CatchReward::kScale_m);
 }
@@ -216,14 +220,27 @@ void EnvCore::setImageObservation(int size) {
   image_.assign(static_cast<std::size_t>(size) * static_cast<std::size_t>(size) * 3, 0);
 }
 
+void EnvCore::FrameMirror::onCameraFrame(const flight::Flight& f, const Detection& raw, const Detection& measured) {
+  (void)raw, (void)measured;
+  if (env->image_size_ <= 0) return;
+  env->image_mirror_.update(f.world());  // the pose of this frame (a copy and kinematics: microseconds)
+  env->image_frame_due_ = true;
+}
+
 void EnvCore::observeImage() {
   if (image_size_ <= 0) return;
   const sim::World& world = flight_->world();
+  const bool now = image_now_ || !flight_->cameraOn();
+  if (!now && !image_frame_due_) return;  // no new camera frame: the image is held
+  const mjData* pose = now ? image_mirror_.update(world) : image_mirror_.data(world.renderModel());
+  image_frame_due_ = image_now_ = false;
   render::Renderer& r = flight_->renderer();
   if (r.model() != world.renderModel()) r.bind(world.renderModel());
   const int k = kImageSupersample, n = image_size_ * k;
-  r.render(image_mirror_.update(world), render::fixedCamera(world.upCameraId()), n, n, render::RenderOptions::full(),
-           &image_raw_);
+  render::RenderOptions options = render::RenderOptions::full();
+  options.cull = true;
+  r.render(pose, render::fixedCamera(world.upCameraId()), n, n, options, &image_raw_);
+  ++image_renders_;
   image_raw_.toTopDown();
   const int area = k * k;
   for (int row = 0; row < image_size_; ++row) {

@@ -21,6 +21,7 @@
 #include "busy.hpp"
 #include "rmpcatch/runner/flight.hpp"
 #include "rmpcatch/config/scenario.hpp"
+#include "rmpcatch/flight/observer.hpp"
 #include "rmpcatch/flight/resources.hpp"
 #include "rmpcatch/render/video.hpp"
 
@@ -127,8 +128,14 @@ class EnvCore {
   const render::Image& picture(View view, int width, int height);
   /// The image observation from the next reset on: the upward camera, no
   /// overlay, rendered at (size·kImageSupersample)² and box-filtered to
-  /// size x size (top row first, RGB8) at every observation; 0: none.
+  /// size x size (top row first, RGB8); 0: none. The picture is that of the
+  /// newest camera frame (the pose when the frame was taken), drawn once per
+  /// observation that has a new frame and held between frames; at reset, and
+  /// when the flight has no camera, the pose now at every observation. Geoms
+  /// outside the view are culled (RenderOptions::cull: the same pixels).
   void setImageObservation(int size);
+  /// Pictures drawn for the image observation since the env was made.
+  long imageRenders() const { return image_renders_; }
   int imageSize() const { return image_size_; }
   const std::vector<std::uint8_t>& image() const { return image_; }
   /// Claimed by the bindings' reset/step (CatchEnv; busy.hpp).
@@ -169,6 +176,14 @@ class EnvCore {
   render::Image picture_;
   int image_size_ = 0;
   render::KinematicsMirror image_mirror_;
+  // Poses image_mirror_ at each camera frame (attached to every flight built).
+  struct FrameMirror : flight::FlightObserver {
+    EnvCore* env = nullptr;
+    void onCameraFrame(const flight::Flight& f, const Detection& raw, const Detection& measured) override;
+  } frame_mirror_;
+  bool image_frame_due_ = false;  // a camera frame posed image_mirror_ since the last picture
+  bool image_now_ = false;        // reset: draw the pose now
+  long image_renders_ = 0;
   render::Image image_raw_;
   std::vector<std::uint8_t> image_;
   BusyFlag busy_{"CatchEnv"};

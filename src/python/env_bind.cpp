@@ -577,7 +577,11 @@ void bindOneEnv(py::module_& m) {
              py::array_t<std::uint8_t> out({n, n, 3});
              std::copy(e.image().begin(), e.image().end(), out.mutable_data());
              return out;
-           }, "The image observation (size, size, 3) uint8 of the last reset/step.");
+           }, "The image observation (size, size, 3) uint8 of the last reset/step.")
+      .def_property_readonly("image_renders", [](EnvCore& e) {
+             e.busy().checkRead("image_renders");
+             return e.imageRenders();
+           }, "Pictures drawn for the image observation since the env was made (one per new camera frame).");
 }
 
 /// VecEnv: n environments stepped in threads.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -275,8 +276,104 @@ void Renderer::freeWindowBuffers() {
   window_fbos_.clear();
 }
 
-void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int height, const RenderOptions& options,
-                      Image* rgb, DepthImage* depth, const Roi* roi) {
+namespace {
+
+// The view frustum of the scene's (mono-averaged) camera for a width x height
+// viewport, as mjr_render sets it up: glFrustum(center ± halfwidth, bottom,
+// top, near, far) with halfwidth = aspect · (top − bottom)/2, looking along
+// `forward` with `up`, in world coordinates.
+struct Frustum {
+  std::array<double, 3> pos{}, fwd{}, up{}, right{};
+  double near = 0, far = 0, left = 0, rightx = 0, bottom = 0, top = 0;  // at the near plane
+
+  Frustum(const mjvScene& scn, int width, int height) {
+    const mjvGLCamera cam = mjv_averageCamera(&scn.camera[0], &scn.camera[1]);
+    for (int k = 0; k < 3; ++k) pos[k] = cam.pos[k], fwd[k] = cam.forward[k], up[k] = cam.up[k];
+    right = {fwd[1] * up[2] - fwd[2] * up[1], fwd[2] * up[0] - fwd[0] * up[2], fwd[0] * up[1] - fwd[1] * up[0]};
+    const double half = 0.5 * static_cast<double>(width) / height * (cam.frustum_top - cam.frustum_bottom);
+    near = cam.frustum_near, far = cam.frustum_far;
+    left = cam.frustum_center - half, rightx = cam.frustum_center + half;
+    bottom = cam.frustum_bottom, top = cam.frustum_top;
+  }
+  // A world point in camera coordinates: x right, y up, z along the view.
+  std::array<double, 3> local(const float* p) const {
+    const double d[3] = {p[0] - pos[0], p[1] - pos[1], p[2] - pos[2]};
+    auto dot = [&d](const std::array<double, 3>& a) { return d[0] * a[0] + d[1] * a[1] + d[2] * a[2]; };
+    return {dot(right), dot(up), dot(fwd)};
+  }
+  // True when a sphere (centre, radius) lies wholly outside one of the six planes.
+  bool sphereOutside(const float* centre, double radius) const {
+    const std::array<double, 3> c = local(centre);
+    if (c[2] < near - radius || c[2] > far + radius) return true;
+    // Side planes through the eye: n·(x, z) >= 0 inside, n normalised.
+    auto out = [radius](double a, double b, double x, double z) { return (a * x + b * z) / std::hypot(a, b) < -radius; };
+    return out(near, -left, c[0], c[2]) || out(-near, rightx, c[0], c[2]) || out(near, -bottom, c[1], c[2]) ||
+           out(-near, top, c[1], c[2]);
+  }
+  // True when the infinite plane through `point` with `normal` misses the
+  // frustum: all eight corners lie strictly on one side of it.
+  bool planeMisses(const float* point, const float* normal, double margin) const {
+    int above = 0, below = 0;
+    for (double z : {near, far}) {
+      const double s = z / near;
+      for (double x : {left * s, rightx * s}) {
+        for (double y : {bottom * s, top * s}) {
+          double side = 0;
+          for (int k = 0; k < 3; ++k) side += (pos[k] + fwd[k] * z + right[k] * x + up[k] * y - point[k]) * normal[k];
+          above += side > margin;
+          below += side < -margin;
+        }
+      }
+    }
+    return above == 8 || below == 8;
+  }
+};
+
+// The radius of a sphere about the geom's frame holding all of it: geom_rbound,
+// except for a height field, whose geom_rbound does not cover the heights
+// filled in at run time (tested: culling by it removed visible terrain); its
+// box (radius_x, radius_y, elevation_z above and base_z below the frame) instead.
+double boundingRadius(const mjModel* m, const mjvGeom& g) {
+  const int id = g.objid;
+  if (g.type == mjGEOM_HFIELD && m->geom_dataid[id] >= 0) {
+    const mjtNum* s = m->hfield_size + 4 * m->geom_dataid[id];
+    return std::sqrt(s[0] * s[0] + s[1] * s[1] + std::pow(std::max(s[2], s[3]), 2));
+  }
+  return m->geom_rbound[id];
+}
+
+// Removes the model geoms that cannot reach the viewport (their bounding
+// sphere, geom_rbound about the geom's frame, outside the frustum; a plane
+// missing it altogether), keeping the order of the rest. Decoration geoms
+// (not model geoms) are kept. No fragment of a removed geom would have landed
+// in the picture, so without shadows and reflections the pixels are the same.
+int cullOutsideFrustum(const mjModel* m, mjvScene* scn, int width, int height) {
+  const Frustum f(*scn, width, height);
+  int kept = 0;
+  for (int i = 0; i < scn->ngeom; ++i) {
+    const mjvGeom& g = scn->geoms[i];
+    bool outside = false;
+    if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < m->ngeom) {
+      const double dist = std::sqrt(std::pow(g.pos[0] - f.pos[0], 2) + std::pow(g.pos[1] - f.pos[1], 2) +
+                                    std::pow(g.pos[2] - f.pos[2], 2));
+      const double margin = 1e-3 + 1e-4 * dist;  // float rounding in the GL transform, with room to spare
+      if (g.type == mjGEOM_PLANE) {
+        const float normal[3] = {g.mat[2], g.mat[5], g.mat[8]};  // the geom frame's z axis
+        outside = f.planeMisses(g.pos, normal, margin);
+      } else {
+        outside = f.sphereOutside(g.pos, boundingRadius(m, g) + margin);
+      }
+    }
+    if (!outside) scn->geoms[kept++] = g;
+  }
+  const int removed = scn->ngeom - kept;
+  scn->ngeom = kept;
+  return removed;
+}
+
+}  // namespace
+
+void Renderer::checkRenderArgs(int width, int height, const Roi* roi) const {
   if (width <= 0 || height <= 0) throw RenderError("render: image size must be positive");
   if (width > con_.offWidth || height > con_.offHeight) {
     throw RenderError("render: " + std::to_string(width) + "x" + std::to_string(height) +
@@ -288,13 +385,10 @@ void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int h
               roi->col0 + roi->width > width || roi->row0 + roi->height > height)) {
     throw RenderError("render: region of interest outside the image");
   }
-  const int vw = roi ? roi->width : width;
-  const int vh = roi ? roi->height : height;
-  makeCurrent();
-  using Clock = std::chrono::steady_clock;
-  const bool prof = profile_.enabled;
-  Clock::time_point t0;
-  if (prof) t0 = Clock::now();
+}
+
+void Renderer::updateScene(const mjData* d, const mjvCamera& camera, int width, int height,
+                           const RenderOptions& options) {
   mjvOption opt;
   mjv_defaultOption(&opt);
   for (int g = 0; g < mjNGROUP; ++g) {
@@ -308,6 +402,76 @@ void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int h
   scn_.flags[mjRND_SKYBOX] = options.skybox;
   scn_.flags[mjRND_SHADOW] = options.shadows;
   scn_.flags[mjRND_REFLECTION] = options.reflections;
+  // Culling is exact only where nothing off screen shows: no shadows, no reflections.
+  last_culled_ = options.cull && !options.shadows && !options.reflections ? cullOutsideFrustum(m_, &scn_, width, height)
+                                                                          : 0;
+}
+
+void Renderer::drawWindowFast(int width, int height, int gl_left, int gl_bottom, int vw, int vh,
+                              const std::array<std::uint8_t, 3>& flat, Image* rgb, double* drawn_s) {
+  const WindowBuffer& b = windowBuffer(gl_left + vw, gl_bottom + vh);
+  fn_->bindFramebuffer(GL_FRAMEBUFFER, b.fbo);
+  fn_->drawBuffer(GL_COLOR_ATTACHMENT0);
+  mjr_render(mjrRect{0, 0, width, height}, &scn_, &con_);  // ends by re-binding MuJoCo's buffer
+  if (drawn_s) *drawn_s = finishForProfile();
+  rgb->width = vw;
+  rgb->height = vh;
+  rgb->bottom_up = true;
+  red_.resize(static_cast<std::size_t>(vw * vh));
+  rgb->rgb.resize(static_cast<std::size_t>(3 * vw * vh));
+  GLint pack = 4;
+  fn_->getIntegerv(GL_PACK_ALIGNMENT, &pack);
+  fn_->pixelStorei(GL_PACK_ALIGNMENT, 1);
+  fn_->bindFramebuffer(GL_READ_FRAMEBUFFER, b.fbo);
+  fn_->readBuffer(GL_COLOR_ATTACHMENT0);
+  fn_->readPixels(gl_left, gl_bottom, vw, vh, GL_RED, GL_UNSIGNED_BYTE, red_.data());
+  fn_->pixelStorei(GL_PACK_ALIGNMENT, pack);
+  mjr_restoreBuffer(&con_);
+  std::uint8_t* out = rgb->rgb.data();
+  for (std::size_t i = 0; i < red_.size(); ++i, out += 3) {
+    if (red_[i]) {
+      out[0] = flat[0];
+      out[1] = flat[1];
+      out[2] = flat[2];
+    } else {
+      out[0] = out[1] = out[2] = 0;
+    }
+  }
+}
+
+void Renderer::drawAndRead(int width, int height, int gl_left, int gl_bottom, int vw, int vh, Image* rgb,
+                           DepthImage* depth, double* drawn_s) {
+  mjr_render(mjrRect{0, 0, width, height}, &scn_, &con_);
+  if (drawn_s) *drawn_s = finishForProfile();
+  if (rgb) {
+    rgb->width = vw;
+    rgb->height = vh;
+    rgb->bottom_up = true;
+    rgb->rgb.resize(static_cast<std::size_t>(3 * vw * vh));
+  }
+  float* raw = nullptr;
+  if (depth) {
+    depth_raw_.resize(static_cast<std::size_t>(vw * vh));
+    raw = depth_raw_.data();
+  }
+  mjr_readPixels(rgb ? rgb->rgb.data() : nullptr, raw, mjrRect{gl_left, gl_bottom, vw, vh}, &con_);
+}
+
+double Renderer::finishForProfile() {
+  mjr_finish();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int height, const RenderOptions& options,
+                      Image* rgb, DepthImage* depth, const Roi* roi) {
+  checkRenderArgs(width, height, roi);
+  const int vw = roi ? roi->width : width;
+  const int vh = roi ? roi->height : height;
+  makeCurrent();
+  const bool prof = profile_.enabled;
+  auto now = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
+  const double t0 = prof ? now() : 0.0;
+  updateScene(d, camera, width, height, options);
   // A window is drawn with the full image's viewport and projection, so every
   // vertex lands on the same (fixed-point) window coordinates and each pixel of
   // the window is the full render's pixel, bit for bit; only the rectangle read
@@ -325,69 +489,22 @@ void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int h
   // and red alone tells the colour from the black background.
   const bool fast = roi && !depth && rgb && !options.skybox && !options.shadows && !options.reflections &&
                     flatEmissiveColour(scn_, &flat);
-  const mjrRect full_viewport{0, 0, width, height};
-  Clock::time_point t1, t2;
-  if (prof) t1 = Clock::now();
+  const double t1 = prof ? now() : 0.0;
+  double t2 = 0.0;
   if (fast) {
-    const WindowBuffer& b = windowBuffer(gl_left + vw, gl_bottom + vh);
-    fn_->bindFramebuffer(GL_FRAMEBUFFER, b.fbo);
-    fn_->drawBuffer(GL_COLOR_ATTACHMENT0);
-    mjr_render(full_viewport, &scn_, &con_);  // ends by re-binding MuJoCo's buffer
-    if (prof) {
-      mjr_finish();
-      t2 = Clock::now();
-    }
-    rgb->width = vw;
-    rgb->height = vh;
-    rgb->bottom_up = true;
-    red_.resize(static_cast<std::size_t>(vw * vh));
-    rgb->rgb.resize(static_cast<std::size_t>(3 * vw * vh));
-    GLint pack = 4;
-    fn_->getIntegerv(GL_PACK_ALIGNMENT, &pack);
-    fn_->pixelStorei(GL_PACK_ALIGNMENT, 1);
-    fn_->bindFramebuffer(GL_READ_FRAMEBUFFER, b.fbo);
-    fn_->readBuffer(GL_COLOR_ATTACHMENT0);
-    fn_->readPixels(gl_left, gl_bottom, vw, vh, GL_RED, GL_UNSIGNED_BYTE, red_.data());
-    fn_->pixelStorei(GL_PACK_ALIGNMENT, pack);
-    mjr_restoreBuffer(&con_);
-    std::uint8_t* out = rgb->rgb.data();
-    for (std::size_t i = 0; i < red_.size(); ++i, out += 3) {
-      if (red_[i]) {
-        out[0] = flat[0];
-        out[1] = flat[1];
-        out[2] = flat[2];
-      } else {
-        out[0] = out[1] = out[2] = 0;
-      }
-    }
+    drawWindowFast(width, height, gl_left, gl_bottom, vw, vh, flat, rgb, prof ? &t2 : nullptr);
   } else {
-    mjr_render(full_viewport, &scn_, &con_);
-    if (prof) {
-      mjr_finish();
-      t2 = Clock::now();
-    }
-    if (rgb) {
-      rgb->width = vw;
-      rgb->height = vh;
-      rgb->bottom_up = true;
-      rgb->rgb.resize(static_cast<std::size_t>(3 * vw * vh));
-    }
-    float* raw = nullptr;
-    if (depth) {
-      depth_raw_.resize(static_cast<std::size_t>(vw * vh));
-      raw = depth_raw_.data();
-    }
-    mjr_readPixels(rgb ? rgb->rgb.data() : nullptr, raw, mjrRect{gl_left, gl_bottom, vw, vh}, &con_);
+    drawAndRead(width, height, gl_left, gl_bottom, vw, vh, rgb, depth, prof ? &t2 : nullptr);
   }
   last_fast_ = fast;
   if (prof) {
-    const Clock::time_point t3 = Clock::now();
     ++profile_.frames;
     profile_.fast_frames += fast ? 1 : 0;
-    profile_.scene_s += std::chrono::duration<double>(t1 - t0).count();
-    profile_.draw_s += std::chrono::duration<double>(t2 - t1).count();
-    profile_.readback_s += std::chrono::duration<double>(t3 - t2).count();
+    profile_.scene_s += t1 - t0;
+    profile_.draw_s += t2 - t1;
+    profile_.readback_s += now() - t2;
     profile_.pixels += static_cast<long>(vw) * vh;
+    profile_.culled_geoms += last_culled_;
   }
   if (depth) {
     toMetricDepth(vw, vh, depth);

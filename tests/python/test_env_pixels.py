@@ -112,3 +112,33 @@ def test_render_before_reset_and_after_close():
     env.close()
     with pytest.raises(ClosedEnvError):
         env.render()
+
+
+def test_image_is_drawn_at_camera_frames_and_held_between():
+    # 50 Hz steps, a 30 Hz camera: one picture per step with a new frame (and one at reset),
+    # the image unchanged on the steps without one.
+    env = CatchEnv(CATCH, overrides=ANALYTIC, image_observation=32)
+    obs, _ = env.reset(seed=5)
+    renders0 = env._c.image_renders
+    assert renders0 == 1
+    images, changed_steps = [obs["image"]], 0
+    for _ in range(50):
+        before = env._c.image_renders
+        obs, *_ = env.step(chase_pd(obs["state"]))
+        drawn = env._c.image_renders - before
+        assert drawn in (0, 1)
+        if drawn == 0:
+            assert np.array_equal(obs["image"], images[-1])  # held
+        changed_steps += drawn
+        images.append(obs["image"])
+    assert 28 <= changed_steps <= 32, changed_steps  # 30 frames in 1 s
+    assert not np.array_equal(images[0], images[-1])
+
+
+def test_image_at_a_low_action_rate_is_one_picture_per_step():
+    # 10 Hz steps hold three 30 Hz frames each: only the newest is drawn.
+    env = CatchEnv(CATCH, overrides=ANALYTIC, action_rate_hz=10, image_observation=16)
+    obs, _ = env.reset(seed=5)
+    for _ in range(10):
+        obs, *_ = env.step(np.zeros(3))
+    assert env._c.image_renders == 11

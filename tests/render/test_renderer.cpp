@@ -167,3 +167,68 @@ TEST(RenderedDetector, FovyMismatchIsAClearError) {
   RenderedDetector det(test::sharedRenderer(w.renderModel()), RenderedDetectorParams{});
   EXPECT_THROW(det.detect(w, 0.0), RenderError);
 }
+
+// RenderOptions::cull leaves out the geoms that cannot reach the picture: the
+// same RGB and depth bit for bit, over random attitudes (up to ~80° of tilt, so
+// that the ground or the mountain comes into the upward camera's view in some),
+// picture sizes and the chase camera, in the flat and the mountain scene.
+TEST(Renderer, CulledPicturesAreBitIdenticalToTheWholeScene) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int pictures = 0, culled_some = 0, terrain_in_view = 0, differing = 0;
+  for (const char* scene : {"flat", "mountain"}) {
+    sim::World w(test::worldParams(scene));
+    Renderer& r = test::sharedRenderer(w.renderModel());
+    KinematicsMirror mirror;
+    Image a, b;
+    DepthImage da, db;
+    for (int i = 0; i < 24; ++i) {
+      const double tilt = 1.4 * (0.5 + 0.5 * u(rng));
+      const Quat q = Quat(Eigen::AngleAxisd(3.0 * u(rng), Vec3::UnitZ())) *
+                     Quat(Eigen::AngleAxisd(tilt, Vec3(u(rng), u(rng), 0.0).normalized()));
+      const Vec3 p(20.0 * u(rng), 20.0 * u(rng), 3.0 + 10.0 * (0.5 + 0.5 * u(rng)));
+      test::setPose(w, p, q, p + Vec3(2.0 * u(rng), 2.0 * u(rng), 3.0 + 4.0 * (0.5 + 0.5 * u(rng))));
+      const mjData* d = mirror.update(w);
+      const bool chase = i % 4 == 3;
+      const mjvCamera cam = chase ? trackingCamera(w.carrierBodyId(), 4.0, 360.0 * u(rng), -20.0 + 10.0 * u(rng))
+                                  : fixedCamera(w.upCameraId());
+      const int width = i % 2 ? 128 : 320, height = i % 2 ? 128 : 240;
+      RenderOptions whole = RenderOptions::full(), cull = RenderOptions::full();
+      cull.cull = true;
+      const bool with_depth = i % 3 == 0;
+      r.render(d, cam, width, height, whole, &a, with_depth ? &da : nullptr);
+      r.render(d, cam, width, height, cull, &b, with_depth ? &db : nullptr);
+      ++pictures;
+      culled_some += r.lastCulledGeoms() > 0 ? 1 : 0;
+      differing += a.rgb != b.rgb ? 1 : 0;
+      if (with_depth) differing += da.z_m != db.z_m ? 1 : 0;
+      // Pictures where the terrain shows (hiding group 0 changes them): the
+      // culled render had to keep it.
+      RenderOptions no_terrain = whole;
+      no_terrain.geom_groups[0] = false;
+      Image c;
+      r.render(d, cam, width, height, no_terrain, &c);
+      terrain_in_view += c.rgb != a.rgb ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(pictures, 48);
+  EXPECT_GE(culled_some, 40);
+  EXPECT_GE(terrain_in_view, 8);
+  EXPECT_EQ(differing, 0);
+}
+
+TEST(Renderer, CullIsIgnoredWithShadowsOrReflections) {
+  sim::World w(test::worldParams());
+  Renderer& r = test::sharedRenderer(w.renderModel());
+  KinematicsMirror mirror;
+  test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(0, 0, 15));
+  const mjData* d = mirror.update(w);
+  RenderOptions o = RenderOptions::full();
+  o.cull = true;
+  Image img;
+  r.render(d, fixedCamera(w.upCameraId()), 128, 128, o, &img);
+  EXPECT_GT(r.lastCulledGeoms(), 0);
+  o.reflections = true;
+  r.render(d, fixedCamera(w.upCameraId()), 128, 128, o, &img);
+  EXPECT_EQ(r.lastCulledGeoms(), 0);
+}

@@ -50,6 +50,12 @@ struct RenderOptions {
   bool skybox = true;
   bool shadows = false;      ///< NOTES: shadows dominate llvmpipe cost
   bool reflections = false;
+  /// Leave out the model geoms that cannot reach the picture (bounding sphere
+  /// outside the view frustum; a plane that misses it): the same pixels bit for
+  /// bit (none of their fragments would land; tested), less vertex work, which
+  /// is most of a small full-scene picture's cost on llvmpipe. Ignored with
+  /// shadows or reflections (an off-screen geom can show through them).
+  bool cull = false;
   /// Called after mjv_updateScene, before drawing: adds decoration geoms (trails).
   std::function<void(mjvScene*)> decorate;
   /// Everything visible (the chase view / camera video).
@@ -78,6 +84,7 @@ struct RenderProfile {
   double readback_s = 0.0;  ///< read-back (and, for windows, colour expansion)
   long fast_frames = 0;     ///< windows drawn into the small one-channel buffer
   long pixels = 0;          ///< pixels read back
+  long culled_geoms = 0;    ///< geoms left out by RenderOptions::cull
 };
 
 mjvCamera fixedCamera(int camera_id);
@@ -125,10 +132,21 @@ class Renderer {
   RenderProfile& profile() { return profile_; }
   /// Whether the last render() took the small-buffer window path.
   bool lastWindowWasFast() const { return last_fast_; }
+  /// How many geoms RenderOptions::cull left out of the last render().
+  int lastCulledGeoms() const { return last_culled_; }
 
  private:
   /// depth_raw_ (window depth of a width x height read) → metres into `depth`.
   void toMetricDepth(int width, int height, DepthImage* depth) const;
+  // render()'s steps.
+  void checkRenderArgs(int width, int height, const Roi* roi) const;
+  void updateScene(const mjData* d, const mjvCamera& camera, int width, int height, const RenderOptions& options);
+  void drawWindowFast(int width, int height, int gl_left, int gl_bottom, int vw, int vh,
+                      const std::array<std::uint8_t, 3>& flat, Image* rgb, double* drawn_s);
+  void drawAndRead(int width, int height, int gl_left, int gl_bottom, int vw, int vh, Image* rgb, DepthImage* depth,
+                   double* drawn_s);
+  /// glFinish, then the time (profiling: the drawing is done).
+  static double finishForProfile();
   void makeCurrent();
   void makeGlContext();
   void freeGlContext();
@@ -155,6 +173,7 @@ class Renderer {
   std::vector<WindowBuffer> window_fbos_;
   std::vector<std::uint8_t> red_;
   bool last_fast_ = false;
+  int last_culled_ = 0;
 };
 
 }  // namespace rmpcatch::render
