@@ -4,7 +4,7 @@
 Simulated seconds per wall second (x real time) of CatchEnv.step at 50 Hz on
 catch_linear_2ms with the analytic detector: (a) the state vector alone, (b)
 image_observation=S for each --sizes S (the upward camera rendered at 2S x 2S,
-box-filtered), (c) the state vector plus render() of each view after every
+box-filtered; and the same with image_sky=False), (c) the state vector plus render() of each view after every
 step. Runs of the cases are interleaved and each figure is the best of
 --repeats, to take out some of a shared machine's noise; the ratio to (a) is
 the number to read. The actions follow the target (a chase PD on the
@@ -61,6 +61,11 @@ def main():
     cases = {"state vector (analytic step)": (CatchEnv(SCENARIO, overrides=ANALYTIC), False)}
     for s in args.sizes:
         cases[f"image_observation={s}"] = (CatchEnv(SCENARIO, overrides=ANALYTIC, image_observation=s), False)
+        try:
+            cases[f"image_observation={s}, image_sky=False"] = (
+                CatchEnv(SCENARIO, overrides=ANALYTIC, image_observation=s, image_sky=False), False)
+        except TypeError:  # a module from before image_sky (comparing builds)
+            pass
     for view in ("camera", "chase"):
         env = CatchEnv(SCENARIO, overrides=ANALYTIC, render_mode="rgb_array", render_view=view)
         cases[f"render() {view} {env.render_size[0]}x{env.render_size[1]} every step"] = (env, True)

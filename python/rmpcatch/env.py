@@ -342,7 +342,8 @@ class CatchEnv(_CoreReadouts, _Base):
     the picture of render_view, "chase" or "camera", at render_size (width,
     height) as an (height, width, 3) uint8 array). image_observation: None, or
     a size S: observations are then {"state": the vector, "image": the upward
-    camera box-filtered to (S, S, 3) uint8}. docs/PYTHON.md documents spaces,
+    camera box-filtered to (S, S, 3) uint8}; image_sky=False leaves the sky
+    black in it (about half the picture's cost). docs/PYTHON.md documents spaces,
     reward and pixels.
     """
 
@@ -350,21 +351,25 @@ class CatchEnv(_CoreReadouts, _Base):
 
     def __init__(self, scenario=None, overrides=None, action_rate_hz=50, action="acceleration", max_episode_s=None,
                  reward="catch", reward_fn=None, normalize_actions=False, render_mode=None, render_view="chase",
-                 render_size=None, image_observation=None):
+                 render_size=None, image_observation=None, image_sky=True):
         sets = _sets(overrides, action_rate_hz, action)
+        if not isinstance(image_sky, (bool, np.bool_)):
+            raise ValueError(f"image_sky: must be True (the skybox drawn) or False (the sky left black), "
+                             f"got {image_sky!r}")
         _reward_args(reward, reward_fn, normalize_actions)
         self.render_size = _render_args(render_mode, render_view, render_size, image_observation)
         self._args = dict(scenario=scenario, overrides=overrides, action_rate_hz=action_rate_hz, action=action,
                           max_episode_s=max_episode_s, reward=reward, reward_fn=reward_fn,
                           normalize_actions=normalize_actions, render_mode=render_mode, render_view=render_view,
-                          render_size=render_size, image_observation=image_observation)
+                          render_size=render_size, image_observation=image_observation, image_sky=bool(image_sky))
         self._c = _core.Env(os.fspath(scenario) if scenario is not None else None, sets, _limit(max_episode_s), action,
                             reward, normalize_actions)
         self.render_mode = render_mode
         self.render_view = render_view
         self.image_observation = None if image_observation is None else int(image_observation)
+        self.image_sky = bool(image_sky)
         if self.image_observation is not None:
-            self._c.set_image_observation(self.image_observation)
+            self._c.set_image_observation(self.image_observation, self.image_sky)
         self.action = action
         self.reward = reward
         self.reward_fn = reward_fn

@@ -215,8 +215,9 @@ const render::Image& EnvCore::picture(View view, int width, int height) {
   return picture_;
 }
 
-void EnvCore::setImageObservation(int size) {
+void EnvCore::setImageObservation(int size, bool sky) {
   image_size_ = size;
+  image_sky_ = sky;
   image_.assign(static_cast<std::size_t>(size) * static_cast<std::size_t>(size) * 3, 0);
 }
 
@@ -239,6 +240,7 @@ void EnvCore::observeImage() {
   const int k = kImageSupersample, n = image_size_ * k;
   render::RenderOptions options = render::RenderOptions::full();
   options.cull = true;
+  options.skybox = image_sky_;
   r.render(pose, render::fixedCamera(world.upCameraId()), n, n, options, &image_raw_);
   ++image_renders_;
   image_raw_.toTopDown();

@@ -133,7 +133,9 @@ class EnvCore {
   /// observation that has a new frame and held between frames; at reset, and
   /// when the flight has no camera, the pose now at every observation. Geoms
   /// outside the view are culled (RenderOptions::cull: the same pixels).
-  void setImageObservation(int size);
+  /// sky false: no skybox (the sky is the clear colour, black; about half
+  /// of a small picture's cost on llvmpipe).
+  void setImageObservation(int size, bool sky = true);
   /// Pictures drawn for the image observation since the env was made.
   long imageRenders() const { return image_renders_; }
   int imageSize() const { return image_size_; }
@@ -175,6 +177,7 @@ class EnvCore {
   std::unique_ptr<render::FlightVideo> pictures_;  // remade at each reset (the chase framing's state)
   render::Image picture_;
   int image_size_ = 0;
+  bool image_sky_ = true;
   render::KinematicsMirror image_mirror_;
   // Poses image_mirror_ at each camera frame (attached to every flight built).
   struct FrameMirror : flight::FlightObserver {

@@ -567,10 +567,10 @@ void bindOneEnv(py::module_& m) {
              return out;
            }, py::arg("view"), py::arg("width"), py::arg("height"),
            "The chase view or the upward camera now: (height, width, 3) uint8.")
-      .def("set_image_observation", [](EnvCore& e, int size) {
+      .def("set_image_observation", [](EnvCore& e, int size, bool sky) {
              if (size > 0) noteRendered();
-             e.setImageObservation(size);
-           }, py::arg("size"))
+             e.setImageObservation(size, sky);
+           }, py::arg("size"), py::arg("sky") = true)
       .def_property_readonly("image", [](EnvCore& e) {
              e.busy().checkRead("image");
              const int n = e.imageSize();

@@ -142,3 +142,19 @@ def test_image_at_a_low_action_rate_is_one_picture_per_step():
     for _ in range(10):
         obs, *_ = env.step(np.zeros(3))
     assert env._c.image_renders == 11
+
+
+def test_image_without_the_sky_is_black_around_the_target():
+    def image(sky, start):
+        env = CatchEnv(scenario("catch_stationary"), overrides={**ANALYTIC, "target.start": "absolute", "target.position": start},
+                       image_observation=32, image_sky=sky)
+        obs, _ = env.reset(seed=1)
+        return obs["image"].astype(int)
+
+    with_sky, black = image(True, [0.0, 0.0, 16.0]), image(False, [0.0, 0.0, 16.0])
+    assert with_sky[0, 0].sum() > 100 and black[0, 0].sum() == 0  # a corner: sky / none
+    rows, cols = np.nonzero(black.sum(axis=2) > 30)
+    assert len(rows) >= 1 and abs(rows.mean() - 15.5) < 5 and abs(cols.mean() - 15.5) < 5  # the target
+    assert np.array_equal(image(False, [200.0, 0.0, 16.0]), np.zeros_like(black))  # nothing in view: all black
+    with pytest.raises(ValueError, match=r"image_sky: must be True"):
+        CatchEnv(CATCH, overrides=ANALYTIC, image_observation=16, image_sky="no")
