@@ -500,10 +500,12 @@ class VecEnv {
 
 namespace {
 
+void bindOneEnvPixels(py::class_<EnvCore>& env);
+
 /// Env: one environment (gymnasium's reset/step).
 void bindOneEnv(py::module_& m) {
-  py::class_<EnvCore>(m, "Env")
-      .def(py::init([](const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
+  py::class_<EnvCore> env(m, "Env");
+  env.def(py::init([](const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
                        const std::string& action, const std::string& reward, bool normalized) {
              return std::make_unique<EnvCore>(scenario, sets, max_episode_s, actionKindArg(action), rewardKindArg(reward),
                                               normalized);
@@ -553,8 +555,13 @@ void bindOneEnv(py::module_& m) {
       .def_property_readonly("done", [](EnvCore& e) {
              e.busy().checkRead("done");
              return e.done();
-           })
-      .def("picture", [](EnvCore& e, const std::string& view, int width, int height) {
+           });
+  bindOneEnvPixels(env);
+}
+
+/// Env's pixels: render() pictures and the image observation.
+void bindOneEnvPixels(py::class_<EnvCore>& env) {
+  env.def("picture", [](EnvCore& e, const std::string& view, int width, int height) {
              BusyGuard busy(e.busy(), "render");
              if (!e.started()) throw py::value_error("env: render() before reset()");
              noteRendered();
