@@ -500,10 +500,12 @@ class VecEnv {
 
 namespace {
 
+void bindOneEnvPixels(py::class_<EnvCore>& env);
+
 /// Env: one environment (gymnasium's reset/step).
 void bindOneEnv(py::module_& m) {
-  py::class_<EnvCore>(m, "Env")
-      .def(py::init([](const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
+  py::class_<EnvCore> env(m, "Env");
+  env.def(py::init([](const std::optional<std::string>& scenario, const std::vector<std::string>& sets, double max_episode_s,
                        const std::string& action, const std::string& reward, bool normalized) {
              return std::make_unique<EnvCore>(scenario, sets, max_episode_s, actionKindArg(action), rewardKindArg(reward),
                                               normalized);
@@ -553,8 +555,13 @@ void bindOneEnv(py::module_& m) {
       .def_property_readonly("done", [](EnvCore& e) {
              e.busy().checkRead("done");
              return e.done();
-           })
-      .def("picture", [](EnvCore& e, const std::string& view, int width, int height) {
+           });
+  bindOneEnvPixels(env);
+}
+
+/// Env's pixels: render() pictures and the image observation.
+void bindOneEnvPixels(py::class_<EnvCore>& env) {
+  env.def("picture", [](EnvCore& e, const std::string& view, int width, int height) {
              BusyGuard busy(e.busy(), "render");
              if (!e.started()) throw py::value_error("env: render() before reset()");
              noteRendered();
@@ -567,17 +574,21 @@ void bindOneEnv(py::module_& m) {
              return out;
            }, py::arg("view"), py::arg("width"), py::arg("height"),
            "The chase view or the upward camera now: (height, width, 3) uint8.")
-      .def("set_image_observation", [](EnvCore& e, int size) {
+      .def("set_image_observation", [](EnvCore& e, int size, bool sky) {
              if (size > 0) noteRendered();
-             e.setImageObservation(size);
-           }, py::arg("size"))
+             e.setImageObservation(size, sky);
+           }, py::arg("size"), py::arg("sky") = true)
       .def_property_readonly("image", [](EnvCore& e) {
              e.busy().checkRead("image");
              const int n = e.imageSize();
              py::array_t<std::uint8_t> out({n, n, 3});
              std::copy(e.image().begin(), e.image().end(), out.mutable_data());
              return out;
-           }, "The image observation (size, size, 3) uint8 of the last reset/step.");
+           }, "The image observation (size, size, 3) uint8 of the last reset/step.")
+      .def_property_readonly("image_renders", [](EnvCore& e) {
+             e.busy().checkRead("image_renders");
+             return e.imageRenders();
+           }, "Pictures drawn for the image observation since the env was made (one per new camera frame).");
 }
 
 /// VecEnv: n environments stepped in threads.

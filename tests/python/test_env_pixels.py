@@ -112,3 +112,49 @@ def test_render_before_reset_and_after_close():
     env.close()
     with pytest.raises(ClosedEnvError):
         env.render()
+
+
+def test_image_is_drawn_at_camera_frames_and_held_between():
+    # 50 Hz steps, a 30 Hz camera: one picture per step with a new frame (and one at reset),
+    # the image unchanged on the steps without one.
+    env = CatchEnv(CATCH, overrides=ANALYTIC, image_observation=32)
+    obs, _ = env.reset(seed=5)
+    renders0 = env._c.image_renders
+    assert renders0 == 1
+    images, changed_steps = [obs["image"]], 0
+    for _ in range(50):
+        before = env._c.image_renders
+        obs, *_ = env.step(chase_pd(obs["state"]))
+        drawn = env._c.image_renders - before
+        assert drawn in (0, 1)
+        if drawn == 0:
+            assert np.array_equal(obs["image"], images[-1])  # held
+        changed_steps += drawn
+        images.append(obs["image"])
+    assert 28 <= changed_steps <= 32, changed_steps  # 30 frames in 1 s
+    assert not np.array_equal(images[0], images[-1])
+
+
+def test_image_at_a_low_action_rate_is_one_picture_per_step():
+    # 10 Hz steps hold three 30 Hz frames each: only the newest is drawn.
+    env = CatchEnv(CATCH, overrides=ANALYTIC, action_rate_hz=10, image_observation=16)
+    obs, _ = env.reset(seed=5)
+    for _ in range(10):
+        obs, *_ = env.step(np.zeros(3))
+    assert env._c.image_renders == 11
+
+
+def test_image_without_the_sky_is_black_around_the_target():
+    def image(sky, start):
+        env = CatchEnv(scenario("catch_stationary"), overrides={**ANALYTIC, "target.start": "absolute", "target.position": start},
+                       image_observation=32, image_sky=sky)
+        obs, _ = env.reset(seed=1)
+        return obs["image"].astype(int)
+
+    with_sky, black = image(True, [0.0, 0.0, 16.0]), image(False, [0.0, 0.0, 16.0])
+    assert with_sky[0, 0].sum() > 100 and black[0, 0].sum() == 0  # a corner: sky / none
+    rows, cols = np.nonzero(black.sum(axis=2) > 30)
+    assert len(rows) >= 1 and abs(rows.mean() - 15.5) < 5 and abs(cols.mean() - 15.5) < 5  # the target
+    assert np.array_equal(image(False, [200.0, 0.0, 16.0]), np.zeros_like(black))  # nothing in view: all black
+    with pytest.raises(ValueError, match=r"image_sky: must be True"):
+        CatchEnv(CATCH, overrides=ANALYTIC, image_observation=16, image_sky="no")
