@@ -82,6 +82,27 @@ void checkThrustLimits(const control::ControllerParams& c, const VehicleParams& 
   }
 }
 
+void checkAcrossKeys(const FlightParams& p, bool net_rule) {
+  const sim::NetPhysicsParams& net = p.world.net_physics;
+  if (net.enabled && !net_rule) {
+    throw ParamError("net.physics", "needs the net catch rule (outcome.catch_rule: net) and a pilot that uses the camera");
+  }
+  if (net.enabled && !(net.target_thrust_max_n > net.target_mass_kg * 9.81)) {
+    throw ParamError("target.thrust_max_n", "must exceed the target's weight (target.mass_kg x 9.81 N)");
+  }
+  // The designation of decoys.designation_* is the old cue, used only among
+  // decoys; the cue sensor (cue.*) replaces it and designates without decoys.
+  if (p.decoys.designation_std_m > 0.0 && p.decoys.count == 0) {
+    throw ParamError("decoys.designation_std_m",
+                     "is used only among decoys (decoys.count > 0); for a ground sensor's designation without decoys "
+                     "set cue.enabled: true instead (docs/CONFIG.md \"cue\")");
+  }
+  if (p.cue.enabled && p.decoys.designation_std_m > 0.0) {
+    throw ParamError("cue.enabled", "cannot be combined with decoys.designation_std_m > 0 (two designations); set "
+                                    "decoys.designation_std_m: 0, the cue designates the target (docs/CONFIG.md \"cue\")");
+  }
+}
+
 RandomDraw drawRandomization(const RandomizeParams& r, std::uint64_t seed) {
   RandomDraw d;
   if (!r.enabled) return d;

@@ -4,8 +4,10 @@
 // target scene (sim/target_scene.hpp: path, wind drift, decoys), the sensors
 // (sensors.hpp) feeding what the carrier knows of the target
 // (estimation/target_feed.hpp), a pilot (pilot.hpp), the tracking controller,
-// rotor failures (rotor_failures.hpp) and the end rules (outcome_rules.hpp).
-// Metrics, logs and videos are observers (observer.hpp); no files, no campaigns.
+// rotor failures (rotor_failures.hpp), the end rules (outcome_rules.hpp) and the
+// engagement from a pad (pad_mission.hpp). Metrics, logs and videos are
+// observers (observer.hpp); no files, no campaigns. Steps 1 and 2 are written in
+// flight_sensing.cpp and flight_pilots.cpp, the rest in flight.cpp.
 //
 // One tick k (t = k * timestep), in this order:
 //   0. odometry measures the carrier; rotor failures due at k: applied to the
@@ -16,15 +18,17 @@
 //      manager (cue.enabled); a camera frame due at k is measured and
 //      queued; frames whose latency has passed are delivered (to the feed);
 //      no valid detection for outcome.lost_after_s (and no fresh designation
-//      or designated cue track)
-//      → `lost`, the flight ends here;
-//   2. pilot, every pilot period: sees the freshest delivered detection and
-//      the feed's target track, and may replace the controller's trajectory;
+//      or designated cue track; not on the pad) → `lost`, the flight ends here;
+//   2. every pilot period: the engagement's turn (carrier.start: pad), which
+//      may fly this period itself; else the pilot (none after a net capture):
+//      it sees the freshest delivered detection and the feed's target track,
+//      and may replace the controller's trajectory;
 //   3. controller, every control period: rotor commands from the state at k
 //      (a rate pilot's set point through the rate loop only: Pilot::fliesRates);
 //   4. observers' onTick;
 //   5. physics step, target scene and wind step; then the end rules on the new
-//      state: diverged, crashed, caught (pilots that use the camera, catching on).
+//      state: diverged, crashed, caught (pilots that use the camera, catching on),
+//      and the engagement's word on them (landed, the return home).
 // At the time limit: `timeout` for a catching flight, `followed` otherwise.
 // A recorded target path (target.path recorded) whose recording ends first,
 // checked after those rules: `escaped` for a catching flight, `followed`
@@ -39,9 +43,9 @@
 #include "rmpcatch/control/tracking_controller.hpp"
 #include "rmpcatch/estimation/target_feed.hpp"
 #include "rmpcatch/flight/clock.hpp"
-#include "rmpcatch/flight/engagement.hpp"
 #include "rmpcatch/flight/observer.hpp"
 #include "rmpcatch/flight/outcome_rules.hpp"
+#include "rmpcatch/flight/pad_mission.hpp"
 #include "rmpcatch/flight/params.hpp"
 #include "rmpcatch/flight/pilot.hpp"
 #include "rmpcatch/flight/resources.hpp"
@@ -136,7 +140,7 @@ class Flight {
   /// reset for catching flights; null otherwise.
   const planner::Feasibility* feasibility() const { return feasibility_known_ ? &feasibility_ : nullptr; }
   /// The engagement from the pad (carrier.start: pad; engagement.hpp), null otherwise.
-  const Engagement* engagement() const { return engagement_.get(); }
+  const Engagement* engagement() const { return mission_.engagement(); }
   const Pilot& pilot() const { return *pilot_; }
   Pilot& mutablePilot() { return *pilot_; }
   const control::TrackingController& controller() const { return *controller_; }
@@ -184,21 +188,20 @@ class Flight {
 
  private:
   void init();
-  void resetSensors(std::uint64_t seed, const Vec3& target0);
-  void resetPilot(const Vec3& target0, std::uint64_t seed);
   void rotorFailureTick(std::uint64_t k);
+  // Step 1 (flight_sensing.cpp): the sensors made at each reset; false when the target is lost.
+  void resetSensors(std::uint64_t seed, const Vec3& target0);
   bool sense(const SensorInput& in);
+  // Step 2 (flight_pilots.cpp): the engagement's turn, else the pilot's.
+  PilotSetup pilotSetup(double t_s) const;
+  void resetPilot(const Vec3& target0, std::uint64_t seed);
+  void pilotPeriod(double t);
   void pilotCall(double t);
+  void notifyPilotCall(double t, bool new_trajectory, double wall_us);
   void controlCall(double t);
   bool physicsStep(std::uint64_t k);
   void endWith(Outcome o, double sim_time_s);
   void onNetEntry();
-  // The engagement from the pad (flight_engagement.cpp).
-  PilotSetup pilotSetup(double t_s) const;
-  void prepareEngagement();
-  void initEngagement();
-  bool engagementSteers(double t);
-  Outcome engagementJudge(Outcome o);
   sim::TargetPath::HeightFn terrain() const {
     return [w = world_.get()](double x, double y) { return w->terrainHeight(x, y); };
   }
@@ -217,7 +220,7 @@ class Flight {
   bool feasibility_known_ = false;
   RandomDraw draw_;
   std::unique_ptr<Pilot> pilot_;
-  std::unique_ptr<Engagement> engagement_;  // null unless params.mission.start_on_pad
+  PadMission mission_;  // the engagement from the pad (idle unless params.mission.start_on_pad)
   std::unique_ptr<control::TrackingController> controller_;
   AccelerationEnvelope envelope_, nominal_envelope_;
   // Sensors, made at each reset from the seed, and what they feed.

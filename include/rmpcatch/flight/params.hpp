@@ -223,6 +223,11 @@ RandomDraw drawRandomization(const RandomizeParams& r, std::uint64_t seed);
 /// The target's start for `seed`: absolute, or relative to the carrier (distance
 /// and image direction drawn from the target-start stream).
 Vec3 targetStart(const FlightParams& p, std::uint64_t seed);
+/// ParamError for keys that contradict each other once the pilot is known
+/// (`net_rule`: the net catch rule applies, i.e. a pilot that uses the camera):
+/// net physics without the net rule or with a target that cannot lift itself,
+/// the decoys' designation without decoys or together with the cue.
+void checkAcrossKeys(const FlightParams& p, bool net_rule);
 /// ParamError unless the collective limits bracket the weight of the airframe.
 void checkThrustLimits(const control::ControllerParams& c, const VehicleParams& vehicle);
 
