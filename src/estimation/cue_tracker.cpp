@@ -189,73 +189,85 @@ void CueTracker::onScan(const CueScan& scan) {
     ++tr.scans;
     if (report_of[i] >= 0) {
       const std::size_t j = static_cast<std::size_t>(report_of[i]);
-      const Mat6& P = pP[i];
-      const Mat3 S = P.topLeftCorner<3, 3>() + R[j];
-      const Eigen::Matrix<double, 6, 3> K = P.leftCols<3>() * S.inverse();
-      Eigen::Matrix<double, 6, 1> x;
-      x << pp[i], pv[i];
-      x += K * (z[j] - pp[i]);
-      Mat6 IKH = Mat6::Identity();
-      IKH.leftCols<3>() -= K;
-      tr.P = IKH * P * IKH.transpose() + K * R[j] * K.transpose();  // Joseph form
-      tr.p = x.head<3>();
-      tr.v = x.tail<3>();
-      tr.t_s = t;
-      ++tr.hits;
-      tr.misses = 0;
+      update(tr, pp[i], pv[i], pP[i], z[j], R[j], t);
       tr.truth_id = scan.reports[j].truth_id;
     } else {
       ++tr.misses;
     }
-    if (!tr.confirmed && tr.hits >= params_.confirm_hits) {
-      tr.confirmed = true;
-      ++confirmed_;
-    }
-    bool drop = false;
-    if (!tr.confirmed) {
-      // Tentative: deleted once it can no longer reach M hits within N scans.
-      drop = tr.hits + (params_.confirm_window - tr.scans) < params_.confirm_hits;
-    } else {
-      Vec3 p, v;
-      Mat6 P;
-      predict(tr, t, p, v, P);
-      const double var = Eigen::SelfAdjointEigenSolver<Mat3>(P.topLeftCorner<3, 3>(), Eigen::EigenvaluesOnly)
-                             .eigenvalues()
-                             .maxCoeff();
-      drop = tr.misses >= params_.delete_after_misses ||
-             var > params_.delete_position_std_m * params_.delete_position_std_m;
-    }
-    if (drop) {
-      if (tr.id == designated_id_) {  // its last estimate hands over to the next designation
-        params_.handover = true;
-        params_.handover_p = tr.position(t);
-        params_.handover_t_s = t;
-        designated_id_ = 0;
-      }
-      continue;
-    }
-    kept.push_back(tr);
+    if (!dropAfterScan(tr, t)) kept.push_back(tr);
   }
   for (std::size_t j = 0; j < nr; ++j) {
-    if (used[j]) continue;
-    CueTrack tr;
-    tr.id = next_id_++;
-    tr.t_s = tr.born_s = t;
-    tr.p = tr.born_p = z[j];
-    tr.v.setZero();
-    tr.P.setZero();
-    tr.P.topLeftCorner<3, 3>() = R[j];
-    tr.P.bottomRightCorner<3, 3>() =
-        params_.initial_speed_std_mps * params_.initial_speed_std_mps * Mat3::Identity();
-    tr.scans = tr.hits = 1;
-    tr.truth_id = scan.reports[j].truth_id;
-    tr.confirmed = params_.confirm_hits <= 1;
-    if (tr.confirmed) ++confirmed_;
-    ++born_;
-    kept.push_back(tr);
+    if (!used[j]) kept.push_back(birth(z[j], R[j], scan.reports[j].truth_id, t));
   }
   tracks_ = std::move(kept);
   designate(t);
+}
+
+// The Kalman update of `tr` with the report (z, R) from its prediction (p, v, P) at t.
+void CueTracker::update(CueTrack& tr, const Vec3& p, const Vec3& v, const Mat6& P, const Vec3& z, const Mat3& R,
+                        double t) {
+  const Mat3 S = P.topLeftCorner<3, 3>() + R;
+  const Eigen::Matrix<double, 6, 3> K = P.leftCols<3>() * S.inverse();
+  Eigen::Matrix<double, 6, 1> x;
+  x << p, v;
+  x += K * (z - p);
+  Mat6 IKH = Mat6::Identity();
+  IKH.leftCols<3>() -= K;
+  tr.P = IKH * P * IKH.transpose() + K * R * K.transpose();  // Joseph form
+  tr.p = x.head<3>();
+  tr.v = x.tail<3>();
+  tr.t_s = t;
+  ++tr.hits;
+  tr.misses = 0;
+}
+
+// Confirmation (M hits) and deletion after a scan; true when `tr` is deleted
+// (the designated track's last estimate then hands over to the next designation).
+bool CueTracker::dropAfterScan(CueTrack& tr, double t) {
+  if (!tr.confirmed && tr.hits >= params_.confirm_hits) {
+    tr.confirmed = true;
+    ++confirmed_;
+  }
+  bool drop = false;
+  if (!tr.confirmed) {
+    // Tentative: deleted once it can no longer reach M hits within N scans.
+    drop = tr.hits + (params_.confirm_window - tr.scans) < params_.confirm_hits;
+  } else {
+    Vec3 p, v;
+    Mat6 P;
+    predict(tr, t, p, v, P);
+    const double var = Eigen::SelfAdjointEigenSolver<Mat3>(P.topLeftCorner<3, 3>(), Eigen::EigenvaluesOnly)
+                           .eigenvalues()
+                           .maxCoeff();
+    drop = tr.misses >= params_.delete_after_misses ||
+           var > params_.delete_position_std_m * params_.delete_position_std_m;
+  }
+  if (drop && tr.id == designated_id_) {
+    params_.handover = true;
+    params_.handover_p = tr.position(t);
+    params_.handover_t_s = t;
+    designated_id_ = 0;
+  }
+  return drop;
+}
+
+// A new track from a report no track took: at the report, still, tentative
+// (confirmed at once when confirm_hits is 1).
+CueTrack CueTracker::birth(const Vec3& z, const Mat3& R, int truth_id, double t) {
+  CueTrack tr;
+  tr.id = next_id_++;
+  tr.t_s = tr.born_s = t;
+  tr.p = tr.born_p = z;
+  tr.v.setZero();
+  tr.P.setZero();
+  tr.P.topLeftCorner<3, 3>() = R;
+  tr.P.bottomRightCorner<3, 3>() = params_.initial_speed_std_mps * params_.initial_speed_std_mps * Mat3::Identity();
+  tr.scans = tr.hits = 1;
+  tr.truth_id = truth_id;
+  tr.confirmed = params_.confirm_hits <= 1;
+  if (tr.confirmed) ++confirmed_;
+  ++born_;
+  return tr;
 }
 
 void CueTracker::designate(double t) {

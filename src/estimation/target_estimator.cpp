@@ -29,6 +29,41 @@ Mat3x12 measurementJacobian(const Mat3& G) {
 
 void symmetrise(StateCov& P) { P = 0.5 * (P + P.transpose()).eval(); }
 
+/// One model's Kalman update of (x, P) with z = H x + white noise of covariance
+/// W (Joseph form: stays symmetric positive definite in floating point); returns
+/// the measurement's log-likelihood under that model.
+double kalmanUpdate(StateVec& x, StateCov& P, const Vec3& z, const Mat3x12& H, const Mat3& W) {
+  const Vec3 nu = z - H * x;
+  const Mat3 S = H * P * H.transpose() + W;
+  const Eigen::LLT<Mat3> llt(S);
+  const Mat12x3 PHt = P * H.transpose();
+  const Mat12x3 K = llt.solve(PHt.transpose()).transpose();
+  x += K * nu;
+  const StateCov IKH = StateCov::Identity() - K * H;
+  P = IKH * P * IKH.transpose() + K * W * K.transpose();
+  symmetrise(P);
+  const Mat3 L = llt.matrixL();
+  const double log_det = 2.0 * L.diagonal().array().log().sum();
+  return -0.5 * (nu.dot(llt.solve(nu)) + log_det + 3.0 * std::log(2.0 * M_PI));
+}
+
+/// The M model probabilities after an update: mu_j ∝ Λ_j c_j (shifted by the
+/// largest log-likelihood), each floored at 1e-12 (a floor keeps every model
+/// reachable after a long quiet stretch), normalised.
+void modelProbabilities(const double* c, const double* log_like, int M, double* mu) {
+  double max_ll = -std::numeric_limits<double>::infinity();
+  for (int j = 0; j < M; ++j) max_ll = std::max(max_ll, log_like[j]);
+  double sum = 0.0;
+  for (int j = 0; j < M; ++j) {
+    mu[j] = c[j] * std::exp(log_like[j] - max_ll);
+    sum += mu[j];
+  }
+  for (int j = 0; j < M; ++j) mu[j] = std::max(sum > 0.0 ? mu[j] / sum : 1.0 / M, 1e-12);
+  sum = 0.0;
+  for (int j = 0; j < M; ++j) sum += mu[j];
+  for (int j = 0; j < M; ++j) mu[j] /= sum;
+}
+
 }  // namespace
 
 TargetEstimator::TargetEstimator(const EstimatorParams& params, const CameraIntrinsics& intrinsics)
@@ -181,44 +216,12 @@ UpdateResult TargetEstimator::process(FilterState& s, const Detection& det, cons
     return UpdateResult::kGated;
   }
 
-  // Model-conditioned Kalman updates and likelihoods.
+  // Model-conditioned Kalman updates and likelihoods, then the model probabilities.
   const int M = n_models_;
   double log_like[kMaxModels];
-  for (int j = 0; j < M; ++j) {
-    ModelFilter& m = pred.models[j];
-    const Vec3 nu = z.z_world - H * m.x;
-    const Mat3 S = H * m.P * H.transpose() + W;
-    const Eigen::LLT<Mat3> llt(S);
-    const Mat12x3 PHt = m.P * H.transpose();
-    const Mat12x3 K = llt.solve(PHt.transpose()).transpose();
-    m.x += K * nu;
-    // Joseph form: stays symmetric positive definite in floating point.
-    const StateCov IKH = StateCov::Identity() - K * H;
-    m.P = IKH * m.P * IKH.transpose() + K * W * K.transpose();
-    symmetrise(m.P);
-    const Mat3 L = llt.matrixL();
-    const double log_det = 2.0 * L.diagonal().array().log().sum();
-    log_like[j] = -0.5 * (nu.dot(llt.solve(nu)) + log_det + 3.0 * std::log(2.0 * M_PI));
-  }
-  // Model probabilities: μ_j ∝ Λ_j c_j (shifted by the largest log-likelihood).
-  double max_ll = -std::numeric_limits<double>::infinity();
-  for (int j = 0; j < M; ++j) max_ll = std::max(max_ll, log_like[j]);
-  double sum = 0.0;
-  for (int j = 0; j < M; ++j) {
-    s.mu[j] = pred.c[j] * std::exp(log_like[j] - max_ll);
-    sum += s.mu[j];
-  }
-  for (int j = 0; j < M; ++j) {
-    s.mu[j] = sum > 0.0 ? s.mu[j] / sum : 1.0 / M;
-    // A floor keeps every model reachable after a long quiet stretch.
-    s.mu[j] = std::max(s.mu[j], 1e-12);
-  }
-  sum = 0.0;
-  for (int j = 0; j < M; ++j) sum += s.mu[j];
-  for (int j = 0; j < M; ++j) {
-    s.mu[j] /= sum;
-    s.models[j] = pred.models[j];
-  }
+  for (int j = 0; j < M; ++j) log_like[j] = kalmanUpdate(pred.models[j].x, pred.models[j].P, z.z_world, H, W);
+  modelProbabilities(pred.c.data(), log_like, M, s.mu.data());
+  for (int j = 0; j < M; ++j) s.models[j] = pred.models[j];
   s.t_s = z.t_s;
   s.t_last_accept_s = z.t_s;
   s.consecutive_rejections = 0;

@@ -134,6 +134,75 @@ std::string netPhysicsTargetText(const NetPhysicsParams& n) {
          "    </body>\n";
 }
 
+// The scene file: the height field sized for `terrain`, the landing pad.
+void editSceneFile(std::string& text, const WorldParams& p, const Terrain& terrain, const std::string& scene_file) {
+  if (!terrain.flat()) {
+    const auto& tp = p.terrain;
+    const std::string n = std::to_string(tp.grid_points);
+    text = setAttributes(text, "hfield", "terrain",
+                         {{"nrow", n}, {"ncol", n},
+                          {"size", fmt(tp.half_size_m) + " " + fmt(tp.half_size_m) + " " +
+                                       fmt(std::max(terrain.maxHeight(), 1e-3)) + " 0.5"}});
+  }
+  if (p.pad.enabled) {
+    // The landing pad: a static body (not the world's: touching it is no
+    // crash), in the terrain's group and contact class (the carrier touches it).
+    const PadParams& pad = p.pad;
+    const std::size_t end = text.rfind("</worldbody>");
+    if (end == std::string::npos) throw ModelError("scene '" + p.scene + "': " + scene_file + " has no <worldbody>");
+    const Vec3 c = pad.position + Vec3(0, 0, 0.5 * pad.height_m);
+    text.insert(end, "    <body name=\"pad\" pos=\"" + fmt(c.x()) + " " + fmt(c.y()) + " " + fmt(c.z()) +
+                         "\">\n      <geom name=\"pad\" type=\"cylinder\" size=\"" + fmt(pad.radius_m) + " " +
+                         fmt(0.5 * pad.height_m) +
+                         "\" contype=\"0\" conaffinity=\"1\" group=\"0\" rgba=\"0.95 0.55 0.1 1\"/>\n    </body>\n");
+  }
+}
+
+// Decoys: mocap spheres in the target's geom group (the rendered detector's
+// picture would hold them), emissive, a colour close to the target's.
+void insertDecoys(std::string& text, const WorldParams& p) {
+  std::string bodies;
+  for (std::size_t i = 0; i < p.decoys.size(); ++i) {
+    const DecoyLook k = p.decoys[i];
+    bodies += "    <body name=\"decoy" + std::to_string(i) + "\" mocap=\"true\" pos=\"0 0 -100\">\n"
+              "      <geom name=\"decoy" + std::to_string(i) + "_geom\" type=\"sphere\" size=\"" +
+              fmt(0.5 * decoySize(k)) + "\" contype=\"0\" conaffinity=\"0\" group=\"2\" density=\"0\" material=\"decoy_" +
+              decoyLookName(k) + "\"/>\n    </body>\n";
+  }
+  const std::size_t end = text.rfind("</worldbody>");
+  const std::size_t asset = text.find("<asset>");
+  if (end == std::string::npos || asset == std::string::npos) {
+    throw ModelError("scene '" + p.scene + "': target.xml has no <asset> or <worldbody>");
+  }
+  text.insert(end, bodies);
+  text.insert(asset + 7,
+              "\n    <material name=\"decoy_bird\" rgba=\"0.85 0.1 0.8 1\" emission=\"1\" specular=\"0\"/>"
+              "\n    <material name=\"decoy_drone\" rgba=\"1 0.15 0.9 1\" emission=\"1\" specular=\"0\"/>"
+              "\n    <material name=\"decoy_balloon\" rgba=\"0.9 0.05 0.95 1\" emission=\"1\" specular=\"0\"/>");
+}
+
+// target.xml: the decoys, the net physics' target body, the net catch rule's contact disc.
+void editTargetFile(std::string& text, const WorldParams& p) {
+  if (!p.decoys.empty()) insertDecoys(text, p);
+  if (p.net_physics.enabled) {
+    const std::size_t end = text.rfind("</worldbody>");
+    if (end == std::string::npos) throw ModelError("scene '" + p.scene + "': target.xml has no <worldbody>");
+    text.insert(end, netPhysicsTargetText(p.net_physics));
+  }
+  if (p.target_collision) {
+    // The net catch rule's contacts: a disc over the target's rotors, hidden
+    // (group 3), touching what has contype 1 (the carrier's collision geoms)
+    // and nothing else (contype 0: not the terrain, conaffinity 1 only).
+    const std::string open = "<body name=\"target\"";
+    const std::size_t at = text.find(open);
+    const std::size_t end = at == std::string::npos ? at : text.find('>', at);
+    if (end == std::string::npos) throw ModelError("scene '" + p.scene + "': target.xml has no body 'target'");
+    text.insert(end + 1,
+                "\n      <geom name=\"target_collision\" type=\"cylinder\" size=\"0.15 0.025\" contype=\"0\" "
+                "conaffinity=\"1\" group=\"3\" density=\"0\" rgba=\"1 0 1 0.3\"/>");
+  }
+}
+
 // The embedded scene with the height field sized for `terrain`.
 MjcfText embeddedText(const WorldParams& p, const Terrain& terrain) {
   const std::string scene_file = "scene_" + p.scene + ".xml";
@@ -143,48 +212,8 @@ MjcfText embeddedText(const WorldParams& p, const Terrain& terrain) {
   for (const auto& name : resourceNames("models/")) {
     std::string text(*resource(name));
     const std::string base = name.substr(std::strlen("models/"));
-    if (base == scene_file && !terrain.flat()) {
-      const auto& tp = p.terrain;
-      const std::string n = std::to_string(tp.grid_points);
-      text = setAttributes(text, "hfield", "terrain",
-                           {{"nrow", n}, {"ncol", n},
-                            {"size", fmt(tp.half_size_m) + " " + fmt(tp.half_size_m) + " " +
-                                         fmt(std::max(terrain.maxHeight(), 1e-3)) + " 0.5"}});
-    }
-    if (base == "target.xml" && !p.decoys.empty()) {
-      // Decoys: mocap spheres in the target's geom group (the rendered detector's
-      // picture would hold them), emissive, a colour close to the target's.
-      std::string bodies;
-      for (std::size_t i = 0; i < p.decoys.size(); ++i) {
-        const DecoyLook k = p.decoys[i];
-        bodies += "    <body name=\"decoy" + std::to_string(i) + "\" mocap=\"true\" pos=\"0 0 -100\">\n"
-                  "      <geom name=\"decoy" + std::to_string(i) + "_geom\" type=\"sphere\" size=\"" +
-                  fmt(0.5 * decoySize(k)) + "\" contype=\"0\" conaffinity=\"0\" group=\"2\" density=\"0\" material=\"decoy_" +
-                  decoyLookName(k) + "\"/>\n    </body>\n";
-      }
-      const std::size_t end = text.rfind("</worldbody>");
-      const std::size_t asset = text.find("<asset>");
-      if (end == std::string::npos || asset == std::string::npos) {
-        throw ModelError("scene '" + p.scene + "': target.xml has no <asset> or <worldbody>");
-      }
-      text.insert(end, bodies);
-      text.insert(asset + 7,
-                  "\n    <material name=\"decoy_bird\" rgba=\"0.85 0.1 0.8 1\" emission=\"1\" specular=\"0\"/>"
-                  "\n    <material name=\"decoy_drone\" rgba=\"1 0.15 0.9 1\" emission=\"1\" specular=\"0\"/>"
-                  "\n    <material name=\"decoy_balloon\" rgba=\"0.9 0.05 0.95 1\" emission=\"1\" specular=\"0\"/>");
-    }
-    if (p.pad.enabled && base == scene_file) {
-      // The landing pad: a static body (not the world's: touching it is no
-      // crash), in the terrain's group and contact class (the carrier touches it).
-      const PadParams& pad = p.pad;
-      const std::size_t end = text.rfind("</worldbody>");
-      if (end == std::string::npos) throw ModelError("scene '" + p.scene + "': " + scene_file + " has no <worldbody>");
-      const Vec3 c = pad.position + Vec3(0, 0, 0.5 * pad.height_m);
-      text.insert(end, "    <body name=\"pad\" pos=\"" + fmt(c.x()) + " " + fmt(c.y()) + " " + fmt(c.z()) +
-                           "\">\n      <geom name=\"pad\" type=\"cylinder\" size=\"" + fmt(pad.radius_m) + " " +
-                           fmt(0.5 * pad.height_m) +
-                           "\" contype=\"0\" conaffinity=\"1\" group=\"0\" rgba=\"0.95 0.55 0.1 1\"/>\n    </body>\n");
-    }
+    if (base == scene_file) editSceneFile(text, p, terrain, scene_file);
+    if (base == "target.xml") editTargetFile(text, p);
     if (p.net_physics.enabled && base == "hexacopter.xml") {
       // The visual net goes; the physical one takes its place in the carrier body.
       std::set<std::string> net_geoms;
@@ -195,23 +224,6 @@ MjcfText embeddedText(const WorldParams& p, const Terrain& terrain) {
       if (at == std::string::npos) throw ModelError("scene '" + p.scene + "': hexacopter.xml has no site rotor0");
       const std::size_t line = text.rfind('\n', at);
       text.insert(line + 1, netPhysicsCarrierText(p.net_physics));
-    }
-    if (p.net_physics.enabled && base == "target.xml") {
-      const std::size_t end = text.rfind("</worldbody>");
-      if (end == std::string::npos) throw ModelError("scene '" + p.scene + "': target.xml has no <worldbody>");
-      text.insert(end, netPhysicsTargetText(p.net_physics));
-    }
-    if (base == "target.xml" && p.target_collision) {
-      // The net catch rule's contacts: a disc over the target's rotors, hidden
-      // (group 3), touching what has contype 1 (the carrier's collision geoms)
-      // and nothing else (contype 0: not the terrain, conaffinity 1 only).
-      const std::string open = "<body name=\"target\"";
-      const std::size_t at = text.find(open);
-      const std::size_t end = at == std::string::npos ? at : text.find('>', at);
-      if (end == std::string::npos) throw ModelError("scene '" + p.scene + "': target.xml has no body 'target'");
-      text.insert(end + 1,
-                  "\n      <geom name=\"target_collision\" type=\"cylinder\" size=\"0.15 0.025\" contype=\"0\" "
-                  "conaffinity=\"1\" group=\"3\" density=\"0\" rgba=\"1 0 1 0.3\"/>");
     }
     t.files.emplace_back(base, std::move(text));
   }
@@ -491,6 +503,60 @@ std::optional<MjcfText> withContactPairs(MjcfText text, const std::vector<NamePa
   return std::nullopt;
 }
 
+// The physics model: the render model without the geoms that only draw
+// (separate_render_model), with the contact pairs listed when MuJoCo agrees
+// they are the dynamic ones; `why` says why one model serves both.
+// `physics` is the scene's member itself (== render on entry), so that the scene's
+// constructor frees what it holds whatever throws.
+void splitPhysics(const WorldParams& params, std::optional<MjcfText>& text, bool user, const std::string& what,
+                  mjModel* render, mjModel*& physics, std::string& why) {
+  if (!params.separate_render_model) {
+    why = "separate_render_model is off";
+  } else if (const std::set<std::string> strip = strippableGeoms(render); strip.empty()) {
+    why = "no geom to leave out";
+  } else if (user && !(text = fileText(params.model_file, &why))) {
+    // `why` says what failed: one model serves both.
+  } else {
+    std::set<std::string> removed;
+    for (auto& [name, xml] : text->files) xml = removeGeoms(xml, strip, &removed);
+    const auto pairs = worldContactPairs(render);
+    const auto listed = pairs ? withContactPairs(*text, *pairs) : std::nullopt;
+    std::string mismatch;
+    try {
+      bool pairs_ok = false;
+      if (listed) {
+        try {
+          physics = compileText(*listed, what + " (physics model)");
+          pairs_ok = listsPairsAsDynamic(physics, *pairs);
+        } catch (const ModelError&) {
+          physics = render;
+        }
+      }
+      if (!pairs_ok) {  // dynamic collision then, compiled again without the list
+        if (physics != render) mj_deleteModel(physics);
+        physics = render;  // until the compilation below succeeds
+        physics = compileText(*text, what + " (physics model)");
+      }
+      mismatch = splitMismatch(render, physics, removed.size());
+      if (pairs_ok) physics->opt.collision = mjCOL_PAIR;  // after the comparison of options
+    } catch (const ModelError& e) {
+      mismatch = e.what();
+    }
+    if (!mismatch.empty()) {
+      if (physics != render) mj_deleteModel(physics);
+      physics = render;
+      // Our own scenes must split: a failure there is a modelling mistake to fix.
+      if (!user) throw ModelError(what + ": physics model without visual geoms: " + mismatch);
+      why = mismatch;
+    } else {
+      // Statistics other than meaninertia (checked equal) are never read by the
+      // physics; mjr_makeContext reads extent, and the renderer may be made from
+      // either model (see render::Renderer::bind).
+      physics->stat = render->stat;
+    }
+  }
+}
+
 }  // namespace
 
 std::string sceneKey(const WorldParams& p) {
@@ -555,51 +621,7 @@ void CompiledScene::compile(const WorldParams& params) {
   }
   physics_ = render_;
 
-  if (!params.separate_render_model) {
-    why_not_split_ = "separate_render_model is off";
-  } else if (const std::set<std::string> strip = strippableGeoms(render_); strip.empty()) {
-    why_not_split_ = "no geom to leave out";
-  } else if (user && !(text = fileText(params.model_file, &why_not_split_))) {
-    // why_not_split_ says what failed: one model serves both.
-  } else {
-    std::set<std::string> removed;
-    for (auto& [name, xml] : text->files) xml = removeGeoms(xml, strip, &removed);
-    const auto pairs = worldContactPairs(render_);
-    const auto listed = pairs ? withContactPairs(*text, *pairs) : std::nullopt;
-    std::string mismatch;
-    try {
-      bool pairs_ok = false;
-      if (listed) {
-        try {
-          physics_ = compileText(*listed, what + " (physics model)");
-          pairs_ok = listsPairsAsDynamic(physics_, *pairs);
-        } catch (const ModelError&) {
-          physics_ = render_;
-        }
-      }
-      if (!pairs_ok) {  // dynamic collision then, compiled again without the list
-        if (physics_ != render_) mj_deleteModel(physics_);
-        physics_ = render_;  // until the compilation below succeeds
-        physics_ = compileText(*text, what + " (physics model)");
-      }
-      mismatch = splitMismatch(render_, physics_, removed.size());
-      if (pairs_ok) physics_->opt.collision = mjCOL_PAIR;  // after the comparison of options
-    } catch (const ModelError& e) {
-      mismatch = e.what();
-    }
-    if (!mismatch.empty()) {
-      if (physics_ != render_) mj_deleteModel(physics_);
-      physics_ = render_;
-      // Our own scenes must split: a failure there is a modelling mistake to fix.
-      if (!user) throw ModelError(what + ": physics model without visual geoms: " + mismatch);
-      why_not_split_ = mismatch;
-    } else {
-      // Statistics other than meaninertia (checked equal) are never read by the
-      // physics; mjr_makeContext reads extent, and the renderer may be made from
-      // either model (see render::Renderer::bind).
-      physics_->stat = render_->stat;
-    }
-  }
+  splitPhysics(params, text, user, what, render_, physics_, why_not_split_);
 
   findIds(what);
   if (params.pad.enabled && ids_.pad_geom < 0) {

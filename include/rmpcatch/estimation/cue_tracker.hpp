@@ -113,6 +113,9 @@ class CueTracker {
   long reports() const { return reports_; }
 
  private:
+  static void update(CueTrack& tr, const Vec3& p, const Vec3& v, const Mat6& P, const Vec3& z, const Mat3& R, double t);
+  bool dropAfterScan(CueTrack& tr, double t);
+  CueTrack birth(const Vec3& z, const Mat3& R, int truth_id, double t);
   void designate(double t);
   void assign(std::size_t nt, std::size_t nr, const std::vector<std::tuple<double, std::size_t, std::size_t>>& pairs,
               std::vector<int>& report_of, std::vector<bool>& used) const;
