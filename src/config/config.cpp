@@ -14,6 +14,7 @@
 
 #include <yaml-cpp/eventhandler.h>
 
+#include "rmpcatch/common/number_format.hpp"
 #include "rmpcatch/common/resources.hpp"
 
 namespace rmpcatch::config {
@@ -351,6 +352,14 @@ void failAcross(std::initializer_list<KeyRef> keys, const std::string& message) 
   }
   const bool first_alone = named.size() == 1 && named[0] == keys.begin();
   throw ConfigError(where + ": " + (first_alone ? "" : keys.begin()->node->keyPath(keys.begin()->key) + " ") + message);
+}
+
+void requireAtLeast(const KeyRef& max_key, double max, const KeyRef& min_key, double min,
+                    const std::string& min_name, const std::string& note, bool values) {
+  if (!(max < min)) return;
+  const std::string name = min_name.empty() ? min_key.node->keyPath(min_key.key) : min_name;
+  failAcross({max_key, min_key}, "must be >= " + name +
+                                     (values ? " (" + formatNumber(min) + note + "), got " + formatNumber(max) : ""));
 }
 
 // ---------------------------------------------------------------------------

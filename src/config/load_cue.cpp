@@ -27,11 +27,7 @@ flight::CueParams loadCue(const ConfigNode& c) {
   p.false_targets = f.getInt("count", Range::closed(0, 100));
   p.false_distance_min_m = f.getDouble("distance_min_m", Range::closed(0, 1e4));
   p.false_distance_max_m = f.getDouble("distance_max_m", Range::closed(0, 1e4));
-  if (p.false_distance_max_m < p.false_distance_min_m) {
-    failAcross({{f, "distance_max_m"}, {f, "distance_min_m"}},
-               "must be >= cue.false_targets.distance_min_m (" + formatNumber(p.false_distance_min_m) + "), got " +
-                   formatNumber(p.false_distance_max_m));
-  }
+  requireAtLeast({f, "distance_max_m"}, p.false_distance_max_m, {f, "distance_min_m"}, p.false_distance_min_m);
   p.false_speed_mps = f.getDouble("speed_mps", Range::closed(0, 50));
   p.false_turn_std_rad_per_sqrt_s = f.getDouble("turn_std_deg_per_sqrt_s", Range::closed(0, 360)) * kDeg;
   p.clutter_per_scan = c.getDouble("clutter_per_scan", Range::closed(0, 100));

@@ -43,11 +43,8 @@ planner::InterceptorParams loadInterceptor(const ConfigNode& n, int num_points, 
   planner::InterceptorParams p;
   for (const planner::InterceptorField& f : planner::interceptorFields()) p.*f.member = n.getDouble(f.key, f.range);
   p.ground_lookahead_samples = n.getInt("ground_lookahead_samples", planner::kLookaheadSamples);
-  if (p.final_exit_radius_m < p.final_enter_radius_m) {
-    failAcross({{n, "final_exit_radius_m"}, {n, "final_enter_radius_m"}},
-               "must be >= final_enter_radius_m (" + formatNumber(p.final_enter_radius_m) + "), got " +
-                   formatNumber(p.final_exit_radius_m));
-  }
+  requireAtLeast({n, "final_exit_radius_m"}, p.final_exit_radius_m, {n, "final_enter_radius_m"}, p.final_enter_radius_m,
+                 "final_enter_radius_m");
   // The rest of planner::validate's rules across keys, here so that the error
   // names the key the user set, with its file, and is bad input (exit 2).
   if (!(p.final_view_open == 0.0 || p.final_view_open > p.final_view_slow)) {
@@ -55,11 +52,8 @@ planner::InterceptorParams loadInterceptor(const ConfigNode& n, int num_points, 
                "must be 0 (off) or in (final_view_slow, 2] = (" + formatNumber(p.final_view_slow) + ", 2], got " +
                    formatNumber(p.final_view_open));
   }
-  if (!(p.final_abort_radius_m >= p.final_commit_radius_m)) {
-    failAcross({{n, "final_abort_radius_m"}, {n, "final_commit_radius_m"}},
-               "must be >= final_commit_radius_m (" + formatNumber(p.final_commit_radius_m) + "), got " +
-                   formatNumber(p.final_abort_radius_m));
-  }
+  requireAtLeast({n, "final_abort_radius_m"}, p.final_abort_radius_m, {n, "final_commit_radius_m"},
+                 p.final_commit_radius_m, "final_commit_radius_m");
   if (!(p.capture_speed_margin_mps < p.capture_speed_mps)) {
     failAcross({{n, "capture_speed_margin_mps"}, {n, "capture_speed_mps"}},
                "must be below capture_speed_mps (" + formatNumber(p.capture_speed_mps) + "), got " +

@@ -154,10 +154,9 @@ void loadEvader(const ConfigNode& ta, bool used, double cruise_mps, sim::EvaderP
   ep.break_time_to_go_s = e.getDouble("break_time_to_go_s", Range::openClosed(0, 30));
   ep.break_duration_s = e.getDouble("break_duration_s", Range::openClosed(0, 30));
   ep.cruise_speed_mps = cruise_mps;
-  if (used && cruise_mps > ep.speed_max_mps) {
-    failAcross({{e, "speed_max_mps"}, {ta, "speed_mps"}},
-               "must be >= target.speed_mps (" + formatNumber(cruise_mps) + ", the evader's cruise speed), got " +
-                   formatNumber(ep.speed_max_mps));
+  if (used) {
+    requireAtLeast({e, "speed_max_mps"}, ep.speed_max_mps, {ta, "speed_mps"}, cruise_mps, "",
+                   ", the evader's cruise speed");
   }
 }
 
@@ -170,21 +169,15 @@ void loadTarget(const ConfigNode& ta, ScenarioParams& s) {
                                                                                : ScenarioParams::TargetStart::kRelative;
   s.target_distance_min_m = ta.getDouble("distance_min_m", Range{0.0, 100.0, true, false});
   s.target_distance_max_m = ta.getDouble("distance_max_m", Range{0.0, 100.0, true, false});
-  if (s.target_distance_max_m < s.target_distance_min_m) {
-    failAcross({{ta, "distance_max_m"}, {ta, "distance_min_m"}},
-               "must be >= target.distance_min_m (" + formatNumber(s.target_distance_min_m) + "), got " +
-                   formatNumber(s.target_distance_max_m));
-  }
+  requireAtLeast({ta, "distance_max_m"}, s.target_distance_max_m, {ta, "distance_min_m"}, s.target_distance_min_m);
   s.target_pixel_error_px = ta.getDouble("pixel_error_px", Range::closed(0, 5000));
   s.target_position = ta.getVec3("position", Range::closed(-1e4, 1e4));
   tp.phi_min_rad = ta.getDouble("phi_min_deg", Range::closed(-360, 720)) * kDeg;
   tp.phi_max_rad = ta.getDouble("phi_max_deg", Range::closed(-360, 720)) * kDeg;
   tp.theta_min_rad = ta.getDouble("theta_min_deg", Range::closed(0, 180)) * kDeg;
   tp.theta_max_rad = ta.getDouble("theta_max_deg", Range::closed(0, 180)) * kDeg;
-  if (tp.phi_max_rad < tp.phi_min_rad) failAcross({{ta, "phi_max_deg"}, {ta, "phi_min_deg"}}, "must be >= target.phi_min_deg");
-  if (tp.theta_max_rad < tp.theta_min_rad) {
-    failAcross({{ta, "theta_max_deg"}, {ta, "theta_min_deg"}}, "must be >= target.theta_min_deg");
-  }
+  requireAtLeast({ta, "phi_max_deg"}, tp.phi_max_rad, {ta, "phi_min_deg"}, tp.phi_min_rad, "", "", false);
+  requireAtLeast({ta, "theta_max_deg"}, tp.theta_max_rad, {ta, "theta_min_deg"}, tp.theta_min_rad, "", "", false);
   tp.random_step_s = ta.getDouble("random_step_s", Range{0.0, 10.0, true, false});
   tp.random_dphi_rad = ta.getDouble("random_dphi_deg", Range::closed(0, 180)) * kDeg;
   tp.random_dtheta_rad = ta.getDouble("random_dtheta_deg", Range::closed(0, 180)) * kDeg;
@@ -212,11 +205,7 @@ void loadDecoys(const ConfigNode& dc, flight::DecoyParams& d) {
   d.count = dc.getInt("count", Range::closed(0, 12));
   d.distance_min_m = dc.getDouble("distance_min_m", Range::closed(0, 100));
   d.distance_max_m = dc.getDouble("distance_max_m", Range::closed(0, 100));
-  if (d.distance_max_m < d.distance_min_m) {
-    failAcross({{dc, "distance_max_m"}, {dc, "distance_min_m"}},
-               "must be >= decoys.distance_min_m (" + formatNumber(d.distance_min_m) + "), got " +
-                   formatNumber(d.distance_max_m));
-  }
+  requireAtLeast({dc, "distance_max_m"}, d.distance_max_m, {dc, "distance_min_m"}, d.distance_min_m);
   d.kinds.clear();
   for (const ConfigNode& k : dc.getList("kinds")) {
     k.checkKeys({"look", "path", "speed_mps", "random_dphi_deg"});

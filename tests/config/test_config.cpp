@@ -561,6 +561,39 @@ TEST(Config, CrossKeyErrorNamesBothKeysWithTheirFilesWhenTheUserSetBoth) {
                "decoys.distance_min_m (9), got 3");
 }
 
+// Every "max >= min" rule goes through requireAtLeast (config.hpp); its texts
+// are those the hand-built messages gave before it (2026-12-24, ee7cc5a).
+TEST(Config, AtLeastRulesKeepTheirMessages) {
+  const std::pair<std::vector<std::string>, std::string> cases[] = {
+      {{"cue.false_targets.distance_min_m=50", "cue.false_targets.distance_max_m=10"},
+       "--set: cue.false_targets.distance_max_m and --set: cue.false_targets.distance_min_m: "
+       "cue.false_targets.distance_max_m must be >= cue.false_targets.distance_min_m (50), got 10"},
+      {{"target.distance_min_m=20", "target.distance_max_m=10"},
+       "--set: target.distance_max_m and --set: target.distance_min_m: target.distance_max_m must be >= "
+       "target.distance_min_m (20), got 10"},
+      {{"target.phi_min_deg=50", "target.phi_max_deg=10"},
+       "--set: target.phi_max_deg and --set: target.phi_min_deg: target.phi_max_deg must be >= target.phi_min_deg"},
+      {{"target.theta_min_deg=50", "target.theta_max_deg=10"},
+       "--set: target.theta_max_deg and --set: target.theta_min_deg: target.theta_max_deg must be >= "
+       "target.theta_min_deg"},
+      {{"decoys.distance_min_m=50", "decoys.distance_max_m=10"},
+       "--set: decoys.distance_max_m and --set: decoys.distance_min_m: decoys.distance_max_m must be >= "
+       "decoys.distance_min_m (50), got 10"},
+      {{"target.path=evader", "target.speed_mps=8", "target.evader.speed_max_mps=4"},
+       "--set: target.evader.speed_max_mps and --set: target.speed_mps: target.evader.speed_max_mps must be >= "
+       "target.speed_mps (8, the evader's cruise speed), got 4"},
+      {{"planner.interceptor.final_enter_radius_m=3", "planner.interceptor.final_exit_radius_m=2.5"},
+       "--set: planner.interceptor.final_exit_radius_m and --set: planner.interceptor.final_enter_radius_m: "
+       "planner.interceptor.final_exit_radius_m must be >= final_enter_radius_m (3), got 2.5"},
+      {{"planner.interceptor.final_commit_radius_m=1", "planner.interceptor.final_abort_radius_m=0.5"},
+       "--set: planner.interceptor.final_abort_radius_m and --set: planner.interceptor.final_commit_radius_m: "
+       "planner.interceptor.final_abort_radius_m must be >= final_commit_radius_m (1), got 0.5"},
+  };
+  for (const auto& [sets, message] : cases) EXPECT_EQ(errorOf([&] { loadScenario("", sets); }), message);
+  // Equal bounds are allowed.
+  EXPECT_EQ(errorOf([] { loadScenario("", {"target.distance_min_m=10", "target.distance_max_m=10"}); }), "");
+}
+
 TEST(Config, CrossKeyErrorWithADefaultPartnerNamesOnlyTheUsersKey) {
   Config c = Config::defaults();
   c.overlayText("controller:\n  thrust:\n    min_fraction: 0.99\n", "my.yaml");  // above the default max_fraction

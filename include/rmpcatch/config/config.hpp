@@ -109,6 +109,14 @@ bool isDefaultOrigin(const std::string& origin);
 ///   "my.yaml: sim.timestep_s and --set: sim.log_rate_hz: sim.log_rate_hz must ..."
 [[noreturn]] void failAcross(std::initializer_list<KeyRef> keys, const std::string& message);
 
+/// The rule "max >= min" across two keys, written once: unless max >= min,
+/// failAcross({max_key, min_key}) with "must be >= MIN (min NOTE), got max",
+/// MIN being `min_name` or, when empty, min_key's dotted path; with `values`
+/// false just "must be >= MIN". `max` and `min` are the values compared (in
+/// the struct's units; the message shows them as given).
+void requireAtLeast(const KeyRef& max_key, double max, const KeyRef& min_key, double min,
+                    const std::string& min_name = {}, const std::string& note = {}, bool values = true);
+
 /// Limits of every YAML input (a file, a campaign, a --set value), checked by a
 /// streaming pass before a node tree is built (yaml-cpp's tree costs ~1 KB per
 /// node: a few MB of list would be GBs). docs/CONFIG.md#limits.
