@@ -38,10 +38,7 @@ TrajectoryPoint Trajectory::sample(double t_s) const {
 Trajectory holdTrajectory(const Vec3& p_world, double yaw_rad, double t_start_s) {
   Trajectory tr;
   tr.t_start_s = t_start_s;
-  TrajectoryPoint pt;
-  pt.p_world = p_world;
-  pt.yaw_rad = yaw_rad;
-  tr.points.push_back(pt);
+  tr.points.push_back(trajectoryPoint(p_world, Vec3::Zero(), Vec3::Zero(), yaw_rad));
   return tr;
 }
 
@@ -55,12 +52,8 @@ Trajectory brakingTrajectory(const Vec3& p0, const Vec3& v0, double yaw_rad, dou
   tr.points.clear();
   for (int i = 0; i <= n; ++i) {
     const double t = std::min(static_cast<double>(i) * tr.dt_s, T);
-    TrajectoryPoint pt;
-    pt.p_world = p0 + v0 * t - 0.5 * decel_mps2 * t * t * u;
-    pt.v_world = v0 - decel_mps2 * t * u;
-    pt.a_world = i < n ? Vec3(-decel_mps2 * u) : Vec3::Zero();
-    pt.yaw_rad = yaw_rad;
-    tr.points.push_back(pt);
+    const Vec3 a = i < n ? Vec3(-decel_mps2 * u) : Vec3::Zero();
+    tr.points.push_back(trajectoryPoint(p0 + v0 * t - 0.5 * decel_mps2 * t * t * u, v0 - decel_mps2 * t * u, a, yaw_rad));
   }
   return tr;
 }

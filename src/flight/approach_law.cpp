@@ -82,12 +82,7 @@ Trajectory approachTrajectory(const ApproachLimits& lim, const Vec3& p0, const V
     if (want.norm() > lim.speed_max_mps) want *= lim.speed_max_mps / want.norm();
     Vec3 a = (want - v) / lim.tau_s;
     if (a.norm() > lim.accel_max_mps2) a *= lim.accel_max_mps2 / a.norm();
-    TrajectoryPoint pt;
-    pt.p_world = p;
-    pt.v_world = v;
-    pt.a_world = a;
-    pt.yaw_rad = yaw_rad;
-    tr.points.push_back(pt);
+    tr.points.push_back(trajectoryPoint(p, v, a, yaw_rad));
     v += a * dt_s;
     p += v * dt_s;
   }

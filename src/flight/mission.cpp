@@ -8,14 +8,7 @@ Trajectory waypointMission(const Vec3& start, const std::vector<Vec3>& waypoints
                            double yaw, double dt) {
   Trajectory tr;
   tr.dt_s = dt;
-  auto push = [&](const Vec3& p, const Vec3& v, const Vec3& a) {
-    TrajectoryPoint pt;
-    pt.p_world = p;
-    pt.v_world = v;
-    pt.a_world = a;
-    pt.yaw_rad = yaw;
-    tr.points.push_back(pt);
-  };
+  auto push = [&](const Vec3& p, const Vec3& v, const Vec3& a) { tr.points.push_back(trajectoryPoint(p, v, a, yaw)); };
   auto hold = [&](const Vec3& p) {
     const int n = static_cast<int>(std::lround(hold_s / dt));
     for (int i = 0; i < n; ++i) push(p, Vec3::Zero(), Vec3::Zero());

@@ -43,6 +43,16 @@ struct Trajectory {
   TrajectoryPoint sample(double t_s) const;
 };
 
+/// A trajectory point from its parts (world frame).
+inline TrajectoryPoint trajectoryPoint(const Vec3& p_world, const Vec3& v_world, const Vec3& a_world, double yaw_rad) {
+  TrajectoryPoint pt;
+  pt.p_world = p_world;
+  pt.v_world = v_world;
+  pt.a_world = a_world;
+  pt.yaw_rad = yaw_rad;
+  return pt;
+}
+
 /// A single trajectory point held forever (e.g. hover at a position).
 Trajectory holdTrajectory(const Vec3& p_world, double yaw_rad, double t_start_s = 0.0);
 
