@@ -1,7 +1,11 @@
 #!/usr/bin/python3
 """Lists C++ functions longer than a limit (default 80 lines), longest first.
 
-Usage: /usr/bin/python3 scripts/long_functions.py [--limit N] [PATH ...]  (default: src)
+Usage: /usr/bin/python3 scripts/long_functions.py [--limit N] [--allow NAME ...] [PATH ...]  (default: src)
+
+Exit status: 0 when every function over the limit is allowed (--allow, a
+qualified name such as Renderer::render; may be repeated), 1 when any other is
+over it, 2 for bad arguments. The ctest `long_functions` runs it on src/.
 
 A simple brace counter, not a parser: comments, strings and character
 literals are blanked first; a function is a top-level-in-its-scope brace block
@@ -133,16 +137,35 @@ def classify(text, brace):
 
 def main(argv):
     limit = 80
-    paths = []
+    paths, allowed = [], set()
     it = iter(argv)
     for a in it:
-        if a == "--limit":
-            limit = int(next(it))
+        if a in ("--limit", "--allow"):
+            value = next(it, None)
+            if value is None:
+                print(f"long_functions: {a} needs a value", file=sys.stderr)
+                return 2
+            if a == "--allow":
+                allowed.add(value)
+                continue
+            try:
+                limit = int(value)
+            except ValueError:
+                limit = -1
+            if limit < 1:
+                print(f"long_functions: --limit must be a whole number >= 1, got {value!r}", file=sys.stderr)
+                return 2
+        elif a.startswith("-"):
+            print(f"long_functions: unknown option {a!r} (--limit N, --allow NAME)", file=sys.stderr)
+            return 2
         else:
             paths.append(a)
     paths = paths or ["src"]
     rows = []
     for root in paths:
+        if not os.path.exists(root):
+            print(f"long_functions: {root}: no such file or folder", file=sys.stderr)
+            return 2
         files = [root] if os.path.isfile(root) else [
             os.path.join(d, f) for d, _, fs in os.walk(root) for f in fs if f.endswith((".cpp", ".cc", ".hpp", ".h"))]
         for path in sorted(files):
@@ -152,10 +175,15 @@ def main(argv):
                 n = b - a + 1
                 if n > limit:
                     rows.append((n, path, a, name))
+    over = 0
     for n, path, a, name in sorted(rows, key=lambda r: (-r[0], r[1], r[2])):
-        print(f"{n:5d}  {path}:{a}  {name}")
-    print(f"{len(rows)} function(s) over {limit} lines")
-    return 0
+        mark = "  (allowed)" if name in allowed else ""
+        over += not mark
+        print(f"{n:5d}  {path}:{a}  {name}{mark}")
+    print(f"{len(rows)} function(s) over {limit} lines, {over} not allowed")
+    for name in sorted(allowed - {r[3] for r in rows}):
+        print(f"note: {name} is allowed but not over {limit} lines: take it off the allow-list")
+    return 1 if over else 0
 
 
 if __name__ == "__main__":
