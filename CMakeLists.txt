@@ -236,7 +236,7 @@ if(RMPCATCH_BUILD_TESTS)
   # SPEC noise (perception), which the estimation layer itself does not use.
   rmpcatch_tests(estimation rmpcatch_estimation rmpcatch_perception)
   # No function in src/ over 80 lines (scripts/long_functions.py; README "Layout"),
-  # except the allow-listed ones below.
+  # (an allow-list, --allow NAME, is empty today).
   find_program(RMPCATCH_PYTHON3 NAMES python3 HINTS /usr/bin NO_DEFAULT_PATH)
   if(NOT RMPCATCH_PYTHON3)
     find_program(RMPCATCH_PYTHON3 NAMES python3)
@@ -244,7 +244,7 @@ if(RMPCATCH_BUILD_TESTS)
   if(RMPCATCH_PYTHON3)
     add_test(NAME long_functions
              COMMAND ${RMPCATCH_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/long_functions.py
-                     --allow InterceptorPlanner::plan --allow Renderer::render ${PROJECT_SOURCE_DIR}/src)
+                     ${PROJECT_SOURCE_DIR}/src)
     set_tests_properties(long_functions PROPERTIES LABELS layout)
   endif()
   if(RMPCATCH_WITH_MUJOCO)

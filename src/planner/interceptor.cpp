@@ -396,53 +396,12 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
   }
   last_target_ = target;
   updateWatch(t_s, yawOf(carrier.q_world_body), target);
-  // Phase switches, once per replanning, with hysteresis on the horizontal error.
-  if (!target.valid) {
-    phase_ = InterceptPhase::kNoTarget;
-  } else {
-    const Vec3 pt = target.positionAt(t_s);
-    const double e_h = (pt - carrier.p_world).head<2>().norm();
-    // Watching, the final approach starts only from the follow height (the strike brings it there).
-    const bool above = pt.z() > carrier.p_world.z() - 0.3 &&
-                       (!watch_.active || pt.z() - carrier.p_world.z() < p_.follow_height_m + 1.0);
-    if (phase_ != InterceptPhase::kFinal) {
-      phase_ = catching_ && above && e_h < p_.final_enter_radius_m ? InterceptPhase::kFinal : InterceptPhase::kApproach;
-    } else if (!above || e_h > p_.final_exit_radius_m) {
-      phase_ = InterceptPhase::kApproach;
-    }
-    if (phase_ == InterceptPhase::kFinal && staging()) {
-      // Stage and commit: the predicted miss when the centres are level, if
-      // both kept their velocities and the carrier climbed at capture speed.
-      const Vec3 d = pt - carrier.p_world;
-      const Vec3 u = target.velocityAt(t_s) - carrier.v_world;
-      const double t_contact = std::max(0.0, d.z()) / plannedCaptureSpeed();
-      const double miss = (d + u * t_contact).head<2>().norm();
-      if (!committed_) {
-        committed_ = d.z() <= stageHeight() + p_.final_commit_band_m && e_h < p_.final_commit_radius_m &&
-                     miss < p_.final_commit_radius_m;
-      } else if (miss > p_.final_abort_radius_m) {
-        committed_ = false;
-      }
-    }
-  }
-  if (phase_ != InterceptPhase::kFinal) committed_ = false;
+  updatePhase(t_s, carrier, target);
   searchStrike(t_s, carrier, target);
   if (strike_.found) phase_ = InterceptPhase::kStrike;
 
-  // Disturbance: what the carrier's velocity did beyond the previous plan's prediction.
   const bool estimate_push = p_.disturbance_tau_s > 0.0;
-  if (estimate_push && !prev_plan_.empty()) {
-    const double dt = t_s - prev_plan_t0_s_;
-    const double k = std::round(dt / p_.dt_s);  // ≥ 1: at least one plan step since
-    if (k >= 1.0 && k < static_cast<double>(prev_plan_.size())) {
-      const Vec3& v_pred = prev_plan_[static_cast<std::size_t>(k)].v_world;
-      Eigen::Vector2d r = (carrier.v_world - v_pred).head<2>() / dt;
-      // A steady push changes slowly; a large residual is the carrier's own lag in a manoeuvre.
-      clampNorm(r, p_.disturbance_residual_limit_mps2);
-      disturbance_ += std::min(1.0, dt / p_.disturbance_tau_s) * r;
-      clampNorm(disturbance_, p_.disturbance_limit_mps2);
-    }
-  }
+  if (estimate_push) updateDisturbance(t_s, carrier);
   const Vec3 d(disturbance_.x(), disturbance_.y(), 0.0);
 
   const double yaw = yawOf(carrier.q_world_body);
@@ -473,6 +432,57 @@ void InterceptorPlanner::plan(double t_s, const CarrierState& carrier, const Tar
   if (estimate_push || p_.strike_horizon_s > 0.0) {
     prev_plan_t0_s_ = t_s;
     prev_plan_ = out.points;
+  }
+}
+
+// Phase switches, once per replanning, with hysteresis on the horizontal
+// error; in the final approach, stage and commit.
+void InterceptorPlanner::updatePhase(double t_s, const CarrierState& carrier, const TargetPrediction& target) {
+  if (!target.valid) {
+    phase_ = InterceptPhase::kNoTarget;
+  } else {
+    const Vec3 pt = target.positionAt(t_s);
+    const double e_h = (pt - carrier.p_world).head<2>().norm();
+    // Watching, the final approach starts only from the follow height (the strike brings it there).
+    const bool above = pt.z() > carrier.p_world.z() - 0.3 &&
+                       (!watch_.active || pt.z() - carrier.p_world.z() < p_.follow_height_m + 1.0);
+    if (phase_ != InterceptPhase::kFinal) {
+      phase_ = catching_ && above && e_h < p_.final_enter_radius_m ? InterceptPhase::kFinal : InterceptPhase::kApproach;
+    } else if (!above || e_h > p_.final_exit_radius_m) {
+      phase_ = InterceptPhase::kApproach;
+    }
+    if (phase_ == InterceptPhase::kFinal && staging()) {
+      // Stage and commit: the predicted miss when the centres are level, if
+      // both kept their velocities and the carrier climbed at capture speed.
+      const Vec3 d = pt - carrier.p_world;
+      const Vec3 u = target.velocityAt(t_s) - carrier.v_world;
+      const double t_contact = std::max(0.0, d.z()) / plannedCaptureSpeed();
+      const double miss = (d + u * t_contact).head<2>().norm();
+      if (!committed_) {
+        committed_ = d.z() <= stageHeight() + p_.final_commit_band_m && e_h < p_.final_commit_radius_m &&
+                     miss < p_.final_commit_radius_m;
+      } else if (miss > p_.final_abort_radius_m) {
+        committed_ = false;
+      }
+    }
+  }
+  if (phase_ != InterceptPhase::kFinal) committed_ = false;
+}
+
+// The disturbance estimate: what the carrier's velocity did beyond the previous
+// plan's prediction.
+void InterceptorPlanner::updateDisturbance(double t_s, const CarrierState& carrier) {
+  if (!prev_plan_.empty()) {
+    const double dt = t_s - prev_plan_t0_s_;
+    const double k = std::round(dt / p_.dt_s);  // ≥ 1: at least one plan step since
+    if (k >= 1.0 && k < static_cast<double>(prev_plan_.size())) {
+      const Vec3& v_pred = prev_plan_[static_cast<std::size_t>(k)].v_world;
+      Eigen::Vector2d r = (carrier.v_world - v_pred).head<2>() / dt;
+      // A steady push changes slowly; a large residual is the carrier's own lag in a manoeuvre.
+      clampNorm(r, p_.disturbance_residual_limit_mps2);
+      disturbance_ += std::min(1.0, dt / p_.disturbance_tau_s) * r;
+      clampNorm(disturbance_, p_.disturbance_limit_mps2);
+    }
   }
 }
 

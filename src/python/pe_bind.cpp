@@ -103,9 +103,8 @@ py::array_t<double> evaderObs(const PursuitEvasionCore& c) {
   return py::array_t<double>(kEvaderObsSize, c.evaderObs().data());
 }
 
-}  // namespace
-
-void bindPursuitEvasion(py::module_& m) {
+// The module's constants: the evader's observation layout and reward terms.
+void bindConstants(py::module_& m) {
   m.def("evader_observation_layout", [] {
     py::list l;
     for (const auto& e : evaderObservationLayout()) l.append(py::make_tuple(e.name, e.unit, e.low, e.high));
@@ -124,59 +123,11 @@ void bindPursuitEvasion(py::module_& m) {
     w["caught_penalty"] = SurvivalReward::kCaughtPenalty;
     m.attr("SURVIVAL_REWARD") = w;
   }
+}
 
-  py::class_<PursuitEvasionCore>(m, "PursuitEvasion")
-      .def(py::init([](const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
-                       double max_episode_s, const std::string& action, const std::string& reward, bool normalized,
-                       double step_rate_hz, const std::string& evader_reward) {
-             return argErrors([&] {
-               return std::make_unique<PursuitEvasionCore>(scenario, sets, max_episode_s, actionKindOf(action),
-                                                           rewardKindOf(reward), normalized, step_rate_hz,
-                                                           evaderRewardOf(evader_reward));
-             });
-           }), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"), py::arg("action"), py::arg("reward"),
-           py::arg("normalized_actions"), py::arg("step_rate_hz"), py::arg("evader_reward"))
-      .def("reset", [](PursuitEvasionCore& c, std::uint64_t seed, const std::optional<std::vector<std::string>>& sets) {
-             BusyGuard busy(c.busy(), "reset");
-             {
-               py::gil_scoped_release nogil;
-               if (sets) {
-                 try {
-                   c.configure(*sets);
-                 } catch (const config::ConfigError& e) {
-                   std::string msg = e.what();
-                   if (msg.rfind("--set: ", 0) == 0) msg.replace(0, 5, "reset options['set']");
-                   throw config::ConfigError(msg);
-                 } catch (const std::invalid_argument& e) {
-                   throw py::value_error(e.what());
-                 }
-               }
-               c.reset(seed);
-             }
-             return py::make_tuple(pursuerObs(c.env()), evaderObs(c), pursuerInfo(c.env()), evaderInfo(c));
-           }, py::arg("seed"), py::arg("sets") = py::none())
-      .def("step", [](PursuitEvasionCore& c, const py::handle& pursuer, const py::handle& evader) {
-             BusyGuard busy(c.busy(), "step");
-             Action pa = Action::Zero();
-             if (!c.builtinPursuer()) {
-               const int n = c.env().actionSize();
-               const Eigen::VectorXd v = vectorOf(pursuer, n, "actions['pursuer']");
-               for (int i = 0; i < n; ++i) pa(i) = v(i);
-             }
-             const Eigen::VectorXd ev = vectorOf(evader, 3, "actions['evader']");
-             if (!c.env().started()) throw py::value_error("PursuitEvasionEnv: step() before reset()");
-             if (c.env().done()) {
-               throw py::value_error("PursuitEvasionEnv: step() after the episode ended (terminated or truncated): call reset()");
-             }
-             {
-               py::gil_scoped_release nogil;
-               c.step(pa, Vec3(ev(0), ev(1), ev(2)));
-             }
-             const EnvCore& e = c.env();
-             return py::make_tuple(pursuerObs(e), evaderObs(c), e.reward(), c.evaderReward(), e.terminated(),
-                                   e.truncated(), pursuerInfo(e), evaderInfo(c));
-           }, py::arg("pursuer"), py::arg("evader"))
-      .def_property_readonly("builtin_pursuer", &PursuitEvasionCore::builtinPursuer)
+// The read-only properties of PursuitEvasion.
+void bindProperties(py::class_<PursuitEvasionCore>& cls) {
+  cls.def_property_readonly("builtin_pursuer", &PursuitEvasionCore::builtinPursuer)
       .def_property_readonly("evader_speed_max", &PursuitEvasionCore::evaderSpeedMax)
       .def_property_readonly("evader_params", [](const PursuitEvasionCore& c) {
              const sim::EvaderParams& p = c.evaderParams();
@@ -238,6 +189,64 @@ void bindPursuitEvasion(py::module_& m) {
              o[12] = e.time_s();
              return a;
            });
+}
+
+}  // namespace
+
+void bindPursuitEvasion(py::module_& m) {
+  bindConstants(m);
+  py::class_<PursuitEvasionCore> cls(m, "PursuitEvasion");
+  cls.def(py::init([](const std::optional<std::string>& scenario, const std::vector<std::string>& sets,
+                       double max_episode_s, const std::string& action, const std::string& reward, bool normalized,
+                       double step_rate_hz, const std::string& evader_reward) {
+             return argErrors([&] {
+               return std::make_unique<PursuitEvasionCore>(scenario, sets, max_episode_s, actionKindOf(action),
+                                                           rewardKindOf(reward), normalized, step_rate_hz,
+                                                           evaderRewardOf(evader_reward));
+             });
+           }), py::arg("scenario"), py::arg("sets"), py::arg("max_episode_s"), py::arg("action"), py::arg("reward"),
+           py::arg("normalized_actions"), py::arg("step_rate_hz"), py::arg("evader_reward"))
+      .def("reset", [](PursuitEvasionCore& c, std::uint64_t seed, const std::optional<std::vector<std::string>>& sets) {
+             BusyGuard busy(c.busy(), "reset");
+             {
+               py::gil_scoped_release nogil;
+               if (sets) {
+                 try {
+                   c.configure(*sets);
+                 } catch (const config::ConfigError& e) {
+                   std::string msg = e.what();
+                   if (msg.rfind("--set: ", 0) == 0) msg.replace(0, 5, "reset options['set']");
+                   throw config::ConfigError(msg);
+                 } catch (const std::invalid_argument& e) {
+                   throw py::value_error(e.what());
+                 }
+               }
+               c.reset(seed);
+             }
+             return py::make_tuple(pursuerObs(c.env()), evaderObs(c), pursuerInfo(c.env()), evaderInfo(c));
+           }, py::arg("seed"), py::arg("sets") = py::none())
+      .def("step", [](PursuitEvasionCore& c, const py::handle& pursuer, const py::handle& evader) {
+             BusyGuard busy(c.busy(), "step");
+             Action pa = Action::Zero();
+             if (!c.builtinPursuer()) {
+               const int n = c.env().actionSize();
+               const Eigen::VectorXd v = vectorOf(pursuer, n, "actions['pursuer']");
+               for (int i = 0; i < n; ++i) pa(i) = v(i);
+             }
+             const Eigen::VectorXd ev = vectorOf(evader, 3, "actions['evader']");
+             if (!c.env().started()) throw py::value_error("PursuitEvasionEnv: step() before reset()");
+             if (c.env().done()) {
+               throw py::value_error("PursuitEvasionEnv: step() after the episode ended (terminated or truncated): call reset()");
+             }
+             {
+               py::gil_scoped_release nogil;
+               c.step(pa, Vec3(ev(0), ev(1), ev(2)));
+             }
+             const EnvCore& e = c.env();
+             return py::make_tuple(pursuerObs(e), evaderObs(c), e.reward(), c.evaderReward(), e.terminated(),
+                                   e.truncated(), pursuerInfo(e), evaderInfo(c));
+           }, py::arg("pursuer"), py::arg("evader"));
+  bindProperties(cls);
 }
 
 }  // namespace rmpcatch::python

@@ -276,6 +276,8 @@ class InterceptorPlanner {
   double capture_height_m_ = 0.25;
   Eigen::Vector2d disturbance_ = Eigen::Vector2d::Zero();
   /// Looks for a strike at t_s (strike_horizon_s > 0, catching, a valid target).
+  void updatePhase(double t_s, const CarrierState& carrier, const TargetPrediction& target);
+  void updateDisturbance(double t_s, const CarrierState& carrier);
   void searchStrike(double t_s, const CarrierState& carrier, const TargetPrediction& target);
   /// Writes the strike's primitive (then the target's velocity plus the rise) into `out`.
   void writeStrike(Trajectory& out, const Vec3& d, bool estimate_push);
