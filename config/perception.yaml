@@ -64,6 +64,28 @@ video:
   chase_distance_m: 5.0      # closest; farther as needed to keep both in the middle 80 %
   chase_azimuth_deg: 225.0
   chase_elevation_deg: -10.0
+  # Chase-video decorations (none changes a flight):
+  chase_trail_s: 3.0         # trails of carrier and target over the last s, [0, 60]; 0 = none
+  chase_inset_fraction: 0.2  # the upward camera's inset, fraction of the chase width, [0, 0.5]; 0 = none
+  chase_telemetry: true      # the strip of time, distance, relative speed, mode
+  chase_framing:             # how the chase camera frames the pair (docs/PERCEPTION.md "Chase view")
+    min_fill: 0.65           # come closer than chase_distance_m until the pair fills this of the height, [0, 0.95]; 0 = never
+    closest_distance_m: 1.0  # closest the camera comes, (0, 100], <= chase_distance_m
+    box_ndc: 0.8             # both bodies inside the middle box_ndc of the frame, (0, 1]
+    aim_box_ndc: 0.72        # the smoothed camera aims at this smaller box, (0, box_ndc]
+    body_radius_m: 0.35      # bounding sphere of either body when no drawn geoms are given, (0, 5]
+    time_constant_s: 0.3     # filter of lookat, distance, elevation, [0, 10]
+    closing_time_constant_s: 0.1  # the distance's filter while it shrinks, [0, 10]
+    min_side_angle_deg: 45.0 # a steep pair is seen at least this far off the viewing direction, [0, 90]
+
+# The HTML report's 3D replay of this flight (rmpcatch report --html; read by the
+# page from summary.json, never by the flight: docs/CAMPAIGNS.md "HTML report").
+replay:
+  trail_s: 0.0               # trails over the last s of the replay, [0, 3600]; 0 = the whole flight so far
+  frustum_depth_m: 4.0       # the up camera's frustum drawn this deep, (0, 100]
+  follow_min_distance_m: 2.5 # follow view: behind the carrier at 1.6 x distance + 2 m, within [min, max]
+  follow_max_distance_m: 25.0  # (follow_min_distance_m, 1000]
+  hidden_layers: []          # layers that start hidden: trails, estimate, frustum, plan, covariance, decoys, terrain
 
 render:
   # The GL context the rendered detector and the videos draw in (docs/PERCEPTION.md

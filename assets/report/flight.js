@@ -55,9 +55,11 @@
     var pairs = F.columns.map(function (k, i) { return [k, F.row[i]]; });
     var S = F.series, plots = h('div', {class: 'plots'}); app.appendChild(plots);
     var seedAt = F.columns.indexOf('seed');
-    app.appendChild(h('p', {class: 'muted'}, 'A campaign keeps the 10 Hz series of a flight, not its log: for the 3D replay fly it alone, from the cell\'s scenario ' +
-      (F.scenario_file || '(embedded defaults)') + ' with the campaign\'s set: block, ' + F.key_columns.map(function (k, i) { return '--set ' + k + '=' + F.key_values[i]; }).join(' ') +
-      ' --seed ' + (seedAt >= 0 ? F.row[seedAt] : '?') + '.'));
+    var cmd = F.replay_command ? h('code', {class: 'replay-command', id: 'replay-command'}, F.replay_command) : null;
+    var note = h('p', {class: 'muted'}, 'A campaign keeps the 10 Hz series of a flight, not its log. For its 3D replay, fly it again, alone (it must reproduce its results row bit for bit), then write the report again: ');
+    if (cmd) note.appendChild(cmd);
+    note.appendChild(document.createTextNode(' (seed ' + (seedAt >= 0 ? F.row[seedAt] : '?') + ', cell scenario ' + (F.scenario_file || '(embedded defaults)') + ').'));
+    app.appendChild(note);
     kv(app, pairs);
     var t = S.t_s;
     plot(plots, 'distance to the target [m]', t, [['distance', S.distance_m], ['horizontal', S.horizontal_error_m]]);
@@ -71,8 +73,15 @@
 
   function renderLog(F) {
     var S = F.summary, L = F.log;
-    app.appendChild(h('h1', null, (S.scenario || 'flight') + ' (seed ' + S.seed + ', pilot ' + S.pilot + ') — ' + S.outcome + ' after ' + fmt(S.sim_time_s) + ' s'));
-    app.appendChild(h('p', {class: 'muted'}, F.dir));
+    var CF = F.campaign_flight || null;
+    if (CF) {
+      app.appendChild(h('h1', null, CF.campaign + ': ' + CF.flight + ' (pilot ' + S.pilot + ', seed ' + S.seed + ') — ' + S.outcome + ' after ' + fmt(S.sim_time_s) + ' s'));
+      app.appendChild(h('p', {class: 'replay-note', id: 'replay-note'}, 'Flown again from the campaign ' + CF.campaign_dir + ' by "' + CF.command +
+        '": it reproduces its results.csv row (' + CF.columns_compared + ' columns, wall time aside). Replay folder ' + F.dir + '.'));
+    } else {
+      app.appendChild(h('h1', null, (S.scenario || 'flight') + ' (seed ' + S.seed + ', pilot ' + S.pilot + ') — ' + S.outcome + ' after ' + fmt(S.sim_time_s) + ' s'));
+      app.appendChild(h('p', {class: 'muted'}, F.dir));
+    }
     if (!L) { kv(app, [['outcome', S.outcome], ['sim_time_s', S.sim_time_s]]); app.appendChild(h('p', null, 'This folder has no log.csv (flown with --no-log): no replay.')); return; }
     var t = L.t_s, n = t.length;
     var cfg = S.config || {}, modes = S.modes || null;
@@ -93,6 +102,10 @@
     if (S.feasibility) facts.push(['feasible (bound)', S.feasibility.feasible], ['earliest feasible [s]', S.feasibility.earliest_feasible_s]);
     facts.push(['mean distance [m]', S.mean_distance_m], ['min ground clearance [m]', S.min_ground_clearance_m]);
     kv(left, facts);
+    if (CF) {
+      var det = h('details'); det.appendChild(h('summary', null, 'its results.csv row'));
+      kv(det, CF.columns.map(function (k, i) { return [k, CF.row[i]]; })); left.appendChild(det);
+    }
 
     // Derived series.
     function norm3(a, b, c, i) { return a && a[i] !== null ? Math.sqrt(a[i] * a[i] + b[i] * b[i] + c[i] * c[i]) : null; }
@@ -132,8 +145,11 @@
     var renderer = null, scene, camera, controls, carrier, target, trailC, trailT, estimate = null;
     var R = F.replay || null, planLine = null, planDots = [], covMesh = null, decoys = [], trailLines = [];
     var drawn = [];  // the layers drawn, for the page (and the browser test)
+    // The replay's settings (the flight's replay: section, summary.json config; older folders: these defaults).
+    var RS = Object.assign({trail_s: 0, frustum_depth_m: 4, follow_min_distance_m: 2.5, follow_max_distance_m: 25, hidden_layers: []}, (S.config || {}).replay || {});
+    var hideNow = bang >= 0 ? hidden : (RS.hidden_layers || []);
     function layer(key, label, objs) {
-      var on = hidden.indexOf(key) < 0;
+      var on = hideNow.indexOf(key) < 0;
       objs.forEach(function (o) { o.visible = on; });
       var cb = h('input', {type: 'checkbox', id: 'layer-' + key}); cb.checked = on;
       cb.addEventListener('change', function () { objs.forEach(function (o) { o.visible = cb.checked; }); show(k); });
@@ -168,6 +184,20 @@
       var span = Math.max(20, Math.ceil(Math.max(Math.max.apply(null, xs) - Math.min.apply(null, xs), Math.max.apply(null, ys) - Math.min.apply(null, ys)) / 10) * 10 + 20);
       var ground = new T3.Mesh(new T3.PlaneGeometry(span * 3, span * 3), new T3.MeshLambertMaterial({color: 0x9db58a}));
       ground.position.set(cx, cy, 0); scene.add(ground);
+      // The terrain the flight flew over (terrain.json: the height field's samples, MuJoCo's layout:
+      // row i at y = -h + 2h i/(n-1), column j at x likewise), drawn as its triangles.
+      var terrainMesh = null;
+      if (F.terrain && F.terrain.n >= 2 && F.terrain.heights_m && F.terrain.heights_m.length === F.terrain.n * F.terrain.n) {
+        var TN = F.terrain.n, TH = F.terrain.half_size_m, tg = new (T3.PlaneBufferGeometry || T3.PlaneGeometry)(2 * TH, 2 * TH, TN - 1, TN - 1), tp = tg.attributes.position;
+        // PlaneGeometry's vertices run row by row from +y to -y, x from -h to +h.
+        for (var vi = 0; vi < tp.count; vi++) { var row = TN - 1 - Math.floor(vi / TN), colj = vi % TN; tp.setZ(vi, F.terrain.heights_m[row * TN + colj] + 0.02); }
+        tg.computeVertexNormals();
+        terrainMesh = new T3.Mesh(tg, new T3.MeshLambertMaterial({color: 0x8a7a5c}));
+        scene.add(terrainMesh);
+        var maxH = Math.max.apply(null, F.terrain.heights_m);
+        document.body.setAttribute('data-terrain', TN + 'x' + TN + ',' + maxH.toFixed(2));
+        layer('terrain', 'terrain (' + F.terrain.type + ', peak ' + maxH.toFixed(1) + ' m)', [terrainMesh]);
+      }
       var grid = new T3.GridHelper(span, span, 0x556644, 0x7f9470); grid.rotation.x = Math.PI / 2; grid.position.set(Math.round(cx), Math.round(cy), 0.01); scene.add(grid);
       // Carrier: hexagonal body, six arms with rotors, the net ring (radius from the configuration) and the up camera.
       carrier = new T3.Group();
@@ -188,10 +218,15 @@
       cam.rotation.x = Math.PI / 2; cam.position.z = 0.06; carrier.add(cam);
       scene.add(carrier);
       // Target: a small quadcopter-sized box with a red marker (the log has its position, not its attitude).
+      // Target: a small quadcopter-sized box with a red marker and a yellow nose on its body +x, so its
+      // attitude shows (replay.csv's target_q*: a recorded flight's quaternions; upright otherwise).
       target = new T3.Group();
       target.add(new T3.Mesh(new T3.BoxGeometry(0.3, 0.3, 0.08), new T3.MeshLambertMaterial({color: 0xc00000})));
       target.add(new T3.Mesh(new T3.SphereGeometry(0.08, 12, 8), new T3.MeshLambertMaterial({color: 0xff4444})));
+      var nose = new T3.Mesh(new T3.BoxGeometry(0.16, 0.06, 0.06), new T3.MeshLambertMaterial({color: 0xffe000}));
+      nose.position.x = 0.22; target.add(nose);
       scene.add(target);
+      var targetAttitude = !!(R && R.target_qw);
       if (L.est_x_m) {
         estimate = new T3.Mesh(new T3.SphereGeometry(0.15, 12, 8), new T3.MeshBasicMaterial({color: 0x2ca02c, wireframe: true}));
         scene.add(estimate);
@@ -211,7 +246,7 @@
       // (the flight's random mounting tilt is not drawn), 4 m deep.
       var camCfg = findCamera(cfg);
       if (camCfg) {
-        var tx = camCfg.width_px / (2 * camCfg.fx_px), ty = camCfg.height_px / (2 * camCfg.fy_px), D = 4;
+        var tx = camCfg.width_px / (2 * camCfg.fx_px), ty = camCfg.height_px / (2 * camCfg.fy_px), D = RS.frustum_depth_m;
         var fr = new T3.Group();
         var apex = new T3.Vector3(0, 0, 0.06), cs4 = [[-1, -1], [1, -1], [1, 1], [-1, 1]].map(function (c) { return new T3.Vector3(c[0] * tx * D, c[1] * ty * D, 0.06 + D); });
         var ep = [];
@@ -269,8 +304,14 @@
       carrier.position.set(L.x_m[i], L.y_m[i], L.z_m[i]);
       carrier.quaternion.set(L.qx[i], L.qy[i], L.qz[i], L.qw[i]).normalize();
       target.position.set(L.target_x_m[i], L.target_y_m[i], L.target_z_m[i]);
+      var rq = rIndex(t[i]);
+      if (targetAttitude && rq >= 0 && R.target_qw[rq] !== null) {
+        target.quaternion.set(R.target_qx[rq], R.target_qy[rq], R.target_qz[rq], R.target_qw[rq]).normalize();
+        document.body.setAttribute('data-target-quat', [R.target_qw[rq], R.target_qx[rq], R.target_qy[rq], R.target_qz[rq]].join(','));
+      }
       if (estimate) { var ok = L.est_x_m[i] !== null; estimate.visible = ok && document.getElementById('layer-estimate').checked; if (ok) estimate.position.set(L.est_x_m[i], L.est_y_m[i], L.est_z_m[i]); }
-      trailC.setDrawRange(0, i + 1); trailT.setDrawRange(0, i + 1);
+      var t0i = RS.trail_s > 0 ? index(t[i] - RS.trail_s) : 0;
+      trailC.setDrawRange(t0i, i + 1 - t0i); trailT.setDrawRange(t0i, i + 1 - t0i);
       var ri = rIndex(t[i]);
       if (planLine) {
         var pa = planLine.geometry.attributes.position, cnt = 0;
@@ -298,7 +339,7 @@
       if (U.camSel.value === 'follow') {
         // Behind and above the carrier, looking at the pair; closer as they close.
         var mid = new T3.Vector3().addVectors(carrier.position, target.position).multiplyScalar(0.5);
-        var d = Math.max(2.5, Math.min(25, 1.6 * L.distance_m[i] + 2));
+        var d = Math.max(RS.follow_min_distance_m, Math.min(RS.follow_max_distance_m, 1.6 * L.distance_m[i] + 2));
         var vx = L.vx_mps ? L.vx_mps[i] : 0, vy = L.vy_mps ? L.vy_mps[i] : 0, vn = Math.hypot(vx, vy);
         var bx = vn > 0.3 ? -vx / vn : -1, by = vn > 0.3 ? -vy / vn : 0;
         camera.position.set(carrier.position.x + bx * d, carrier.position.y + by * d, carrier.position.z + 0.25 * d);

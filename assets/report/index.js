@@ -133,11 +133,19 @@
     var count = h('span', {class: 'muted count'});
     [q, ps, os, ss, count].forEach(function (x) { fl.appendChild(x); });
     sec.appendChild(fl);
-    if (!c.has_series) sec.appendChild(h('p', {class: 'muted'}, 'This folder has no series.csv: no flight pages (a campaign keeps no per-flight log; fly one flight with rmpcatch run --seed SEED for its 3D replay).'));
+    // Replays: the flights flown again into DIR/replays (a link to the 3D replay), else the command that makes one.
+    var replays = {}; (c.replays || []).forEach(function (id) { replays[id] = true; });
+    var rerr = c.replay_errors || {};
+    sec.appendChild(h('p', {class: 'muted'}, (c.replays || []).length + ' flights have a 3D replay (the "replay" column). A campaign keeps no per-flight log: ' +
+      'the replay of any other flight is one command, "' + c.replay_command + 'CELL.INDEX" (it flies the flight again, alone, and checks that it reproduces its row), ' +
+      'then the report again; or "rmpcatch report ' + c.dir + ' --html SITE --replay-failures N" flies N failed flights, worst cell first.' +
+      (c.has_series ? '' : ' This folder has no series.csv: flights without a replay have no page.')));
+    Object.keys(rerr).forEach(function (id) { sec.appendChild(h('p', {class: 'bad replay-error'}, 'no replay of ' + id + ': ' + rerr[id])); });
     var LIMIT = 1000;
     var ft = h('table', {class: 'flights', 'data-campaign': c.name});
     var fth = h('thead'), fhr = h('tr');
     c.columns.forEach(function (k) { fhr.appendChild(h('th', k === 'cell' || k === 'outcome' || k === 'pilot' ? {class: 'l'} : null, k)); });
+    fhr.appendChild(h('th', {class: 'l'}, 'replay'));
     fth.appendChild(fhr); ft.appendChild(fth);
     var ftb = h('tbody'); ft.appendChild(ftb);
     var frows = c.rows.map(function (r) { return {r: r, sort: r}; });
@@ -152,15 +160,20 @@
       ftb.textContent = '';
       shown.slice(0, LIMIT).forEach(function (x) {
         var r = x.r, tr = h('tr', r[col.success] === 0 ? {class: 'fail'} : null);
+        var fid = r[col.cell] + '.' + r[col.index], page = 'flight.html#' + c.flight_prefix + fid;
         c.columns.forEach(function (k, i) {
           var v = r[i], cell;
-          if (k === 'cell' && c.has_series) {
-            cell = td('', 'l'); cell.appendChild(h('a', {href: 'flight.html#' + c.flight_prefix + r[col.cell] + '.' + r[col.index]}, v));
+          if (k === 'cell' && (c.has_series || replays[fid])) {
+            cell = td('', 'l'); cell.appendChild(h('a', {href: page}, v));
           } else {
             cell = td(fmt(v), k === 'cell' || k === 'outcome' || k === 'pilot' || k === 'error' ? 'l' : null);
           }
           tr.appendChild(cell);
         });
+        var rc = td('', 'l replay');
+        if (replays[fid]) rc.appendChild(h('a', {href: page, class: 'replay-link'}, '3D replay'));
+        else if (r[col.outcome] !== 'error') rc.appendChild(h('code', {class: 'replay-command'}, c.replay_command + fid));
+        tr.appendChild(rc);
         ftb.appendChild(tr);
       });
       ft.setAttribute('data-shown', Math.min(LIMIT, shown.length));

@@ -16,6 +16,7 @@
 #include "rmpcatch/campaign/campaign_results.hpp"
 #include "rmpcatch/campaign/html_report.hpp"
 #include "rmpcatch/campaign/launch.hpp"
+#include "rmpcatch/campaign/replay.hpp"
 #include "rmpcatch/runner/output.hpp"
 
 namespace fs = std::filesystem;
@@ -38,6 +39,8 @@ struct CampaignArgs {
   bool quiet = false;
   bool no_plots = false;
   bool no_html = false;
+  std::size_t replay_failures = 0;
+  std::size_t replay_successes = 0;
 };
 
 struct MergeArgs {
@@ -54,6 +57,16 @@ struct ReportArgs {
   std::string out;
   std::string notes;
   std::string html;
+  std::size_t replay_failures = 0;
+  std::size_t replay_successes = 0;
+};
+
+struct ReplayArgs {
+  std::string dir;
+  std::string flight;
+  std::string out;
+  bool force = false;
+  bool quiet = false;
 };
 
 std::atomic<bool> g_cancel{false};
@@ -74,6 +87,8 @@ int campaignCommand(const CampaignArgs& a) {
     o.quiet = a.quiet;
     o.plots = !a.no_plots;
     o.html = !a.no_html;
+    o.replay_failures = a.replay_failures;
+    o.replay_successes = a.replay_successes;
     if (!a.quiet) o.on_progress = makeProgressPrinter(camp.info.name, ::isatty(::fileno(stderr)) != 0);
     if (!a.quiet && !::isatty(::fileno(stderr))) o.progress_period_s = 2.0;
     o.cancel = &g_cancel;
@@ -137,10 +152,18 @@ int mergeCommand(const MergeArgs& a) {
 
 int reportCommand(const ReportArgs& a) {
   if (!a.html.empty()) {
-    const HtmlReport r = writeHtmlReport(a.dirs, a.html);
+    HtmlReportOptions ho;
+    ho.replay_failures = a.replay_failures;
+    ho.replay_successes = a.replay_successes;
+    const HtmlReport r = writeHtmlReport(a.dirs, a.html, ho);
     if (!r.warning.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", r.warning.c_str());
-    std::printf("%s/index.html: %zu campaigns, %zu flights in the tables, %zu flight pages, %zu with a 3D replay\n",
-                a.html.c_str(), r.campaigns, r.flight_rows, r.flight_pages, r.replays);
+    for (const auto& e : r.replay_errors) std::fprintf(stderr, "rmpcatch: %s\n", e.c_str());
+    std::printf("%s/index.html: %zu campaigns, %zu flights in the tables, %zu flight pages, %zu with a 3D replay"
+                "%s\n",
+                a.html.c_str(), r.campaigns, r.flight_rows, r.flight_pages, r.replays,
+                r.reflown ? (" (" + std::to_string(r.reflown) + " flown again, each reproducing its row)").c_str() : "");
+    // A flight that did not reproduce its row: the site is written, without its replay; exit 1.
+    if (!r.replay_errors.empty()) return 1;
     if (a.out.empty()) return 0;  // the markdown page only when asked for with --out
   }
   const std::string cmd = reportCommandLine(a.dirs, a.out, a.notes);
@@ -149,6 +172,23 @@ int reportCommand(const ReportArgs& a) {
     std::fputs(md.c_str(), stdout);
   } else {
     writeFileAtomic(a.out, md);
+  }
+  return 0;
+}
+
+int replayCommand(const ReplayArgs& a) {
+  const ReplayResult r = replayCampaignFlight(a.dir, a.flight, a.out, a.force);
+  if (!a.quiet) {
+    if (r.reused) {
+      std::printf("%s: the replay of %s is there already (%s); open it with rmpcatch report %s --html SITE\n",
+                  r.dir.c_str(), r.id.c_str(), r.outcome.c_str(), shellWord(a.dir).c_str());
+    } else {
+      std::printf("%s: %s flown again (%s), its results.csv row reproduced (%zu columns)%s; "
+                  "its 3D replay: rmpcatch report %s --html SITE\n",
+                  r.dir.c_str(), r.id.c_str(), r.outcome.c_str(), r.columns_compared,
+                  r.hash_differs ? " although the campaign file now hashes differently" : "",
+                  shellWord(a.dir).c_str());
+    }
   }
   return 0;
 }
@@ -175,6 +215,12 @@ std::vector<Command> addCampaignCommands(CLI::App& app) {
   c->add_flag("-q,--quiet", ca->quiet, "No progress and no final line");
   c->add_flag("--no-plots", ca->no_plots, "Do not run scripts/plots.py at the end");
   c->add_flag("--no-html", ca->no_html, "Do not write the HTML report (DIR/report/index.html) at the end");
+  c->add_option("--replay-failures", ca->replay_failures,
+                "The end report flies this many failed flights again (one per cell in turn, worst cell first) into "
+                "DIR/replays for their 3D replay")
+      ->check(CLI::Range(0, 100000));
+  c->add_option("--replay-successes", ca->replay_successes, "... and this many successful ones")
+      ->check(CLI::Range(0, 100000));
   cmds.push_back({c, [ca] { return campaignCommand(*ca); }});
 
   auto ma = std::make_shared<MergeArgs>();
@@ -196,7 +242,26 @@ std::vector<Command> addCampaignCommands(CLI::App& app) {
                 "Write the HTML report (static site: overview, flight table, flight pages, 3D replay) into this folder; "
                 "DIRs may be campaign folders or rmpcatch run folders")
       ->type_name("SITE");
+  r->add_option("--replay-failures", ra->replay_failures,
+                "With --html: fly this many failed flights of each campaign again (one per cell in turn, worst cell "
+                "first) into DIR/replays for their 3D replay; each must reproduce its results.csv row")
+      ->check(CLI::Range(0, 100000));
+  r->add_option("--replay-successes", ra->replay_successes, "With --html: ... and this many successful ones")
+      ->check(CLI::Range(0, 100000));
   cmds.push_back({r, [ra] { return reportCommand(*ra); }});
+
+  auto pa = std::make_shared<ReplayArgs>();
+  CLI::App* p = app.add_subcommand(
+      "replay", "Fly one campaign flight again, alone, into a folder with log.csv and replay.csv for its 3D replay "
+                "(it must reproduce its results.csv row)");
+  p->add_option("dir", pa->dir, "Campaign results folder")->required()->check(CLI::ExistingDirectory);
+  p->add_option("--flight", pa->flight, "The flight: CELL.INDEX, as the report's flight table names it")
+      ->required()
+      ->type_name("CELL.INDEX");
+  p->add_option("--out", pa->out, "Flight folder to write (default DIR/replays/CELL.INDEX)");
+  p->add_flag("--force", pa->force, "Fly it again even when the folder holds its replay (or replace what it holds)");
+  p->add_flag("-q,--quiet", pa->quiet, "No final line");
+  cmds.push_back({p, [pa] { return replayCommand(*pa); }});
   return cmds;
 }
 

@@ -677,14 +677,23 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
   const bool complete = prog.done == prog.total;
   result.cancelled = !complete && opt.cancel && opt.cancel->load();
   if (opt.plots && opt.shard.whole() && complete) result.plots_warning = runPlotsScript(opt.out_dir, opt.quiet);
-  if (opt.html && opt.shard.whole() && complete) result.html_warning = writeCampaignHtml(opt.out_dir);
+  if (opt.html && opt.shard.whole() && complete) {
+    result.html_warning = writeCampaignHtml(opt.out_dir, opt.replay_failures, opt.replay_successes, false);
+  }
   return result;
 }
 
-std::string writeCampaignHtml(const std::string& dir) {
+std::string writeCampaignHtml(const std::string& dir, std::size_t replay_failures, std::size_t replay_successes,
+                              bool lock) {
   try {
-    const HtmlReport r = writeHtmlReport({dir}, defaultHtmlDir(dir));
-    return r.warning.empty() ? "" : "html: " + r.warning;
+    HtmlReportOptions ho;
+    ho.replay_failures = replay_failures;
+    ho.replay_successes = replay_successes;
+    ho.lock = lock;
+    const HtmlReport r = writeHtmlReport({dir}, defaultHtmlDir(dir), ho);
+    std::string w = r.warning.empty() ? "" : "html: " + r.warning;
+    for (const auto& e : r.replay_errors) w += (w.empty() ? "replay: " : "\nrmpcatch: warning: replay: ") + e;
+    return w;
   } catch (const std::exception& e) {
     return std::string("html: ") + e.what() + "; results are complete (re-run: rmpcatch report " + dir + " --html " +
            defaultHtmlDir(dir) + ")";

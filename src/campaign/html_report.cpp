@@ -15,6 +15,8 @@
 
 #include "rmpcatch/common/resources.hpp"
 #include "rmpcatch/campaign/campaign_results.hpp"
+#include "rmpcatch/campaign/launch.hpp"
+#include "rmpcatch/campaign/replay.hpp"
 #include "rmpcatch/config/config.hpp"
 #include "rmpcatch/runner/output.hpp"
 
@@ -338,6 +340,7 @@ std::ifstream in(spath, std::ios::binary);
   std::vector<int> sat;
   for (const auto& k : kSeriesColumns) sat.push_back(column(k));
   const fs::path cdir = flights_dir / ("c" + std::to_string(ci));
+  const std::string replay_prefix = "rmpcatch replay " + shellWord(recordedPath(dir)) + " --flight ";
   std::pair<int, int> cur_key{-1, -1};
   json cur;
   std::set<std::pair<int, int>> written;
@@ -350,6 +353,7 @@ std::ifstream in(spath, std::ios::binary);
     json fd = {{"kind", "series"}, {"id", "c" + std::to_string(ci) + "/" + name}, {"campaign", c.name},
                {"cell", cell.name}, {"index", cur_key.second}, {"columns", present}, {"row", rows[r]},
                {"series", cur}, {"scenario_file", cell.scenario_file}, {"key_columns", c.key_columns},
+               {"replay_command", replay_prefix + name},
                {"key_values", cell.key_values},
                {"outcome", oc >= 0 ? results.rows[r][static_cast<std::size_t>(oc)] : ""}};
     if (written.empty()) fs::create_directories(cdir);
@@ -382,8 +386,164 @@ std::ifstream in(spath, std::ios::binary);
 
 }  // namespace
 
+/// A flight folder's data for its page (summary.json, log.csv and replay.csv
+/// when present): `fd["log"]` is set when it has a log (a 3D replay).
+json logFlightData(const std::string& dir, const std::string& id) {
+  const std::string sp = (fs::path(dir) / "summary.json").string();
+  json summary = readJson(sp);
+  if (!summary.is_object() || !summary.contains("outcome")) throw ConfigError(sp + ": not a flight summary (no outcome)");
+  // A seed beyond 2^53 stays exact as text (a JS number would round it).
+  if (summary.contains("seed") && summary["seed"].is_number_unsigned()) {
+    summary["seed"] = std::to_string(summary["seed"].get<std::uint64_t>());
+  }
+  json fd = {{"kind", "log"}, {"id", id}, {"dir", dir}, {"summary", summary}, {"net_radius_m", kNetRadiusM}};
+  const std::string lp = (fs::path(dir) / "log.csv").string();
+  if (!fs::exists(lp)) return fd;
+  const CsvTable log = readTable(lp, true);
+  for (const auto& k : kLogRequired) {
+    if (log.column(k) < 0) throw ConfigError(lp + ": no column " + k + " (not a log.csv of rmpcatch run?)");
+  }
+  if (log.rows.empty()) throw ConfigError(lp + ": no samples");
+  // At most ~12 000 samples in the page (a 2-minute flight at 100 Hz).
+  const std::size_t stride = std::max<std::size_t>(1, (log.rows.size() + 11999) / 12000);
+  json cols = json::object();
+  for (const auto& k : kLogColumns) {
+    const int a = log.column(k);
+    if (a < 0) continue;
+    json v = json::array();
+    const bool quat = k.size() == 2 && k[0] == 'q';
+    for (std::size_t r = 0; r < log.rows.size(); r += stride) {
+      const json x = cellValue(log.rows[r][static_cast<std::size_t>(a)]);
+      v.push_back(x.is_number() ? rounded(x.get<double>(), quat ? 5 : 3) : json(nullptr));
+    }
+    cols[k] = v;
+  }
+  fd["log"] = cols;
+  fd["log_stride"] = stride;
+  // replay.csv (10 Hz: plan, estimate and its covariance axes, decoys, the
+  // target's attitude), when the folder has one; older folders have none and
+  // replay without them.
+  const std::string rp = (fs::path(dir) / "replay.csv").string();
+  if (fs::exists(rp)) {
+    const CsvTable rt = readTable(rp, true);
+    if (rt.column("t_s") < 0) throw ConfigError(rp + ": no column t_s (not a replay.csv of rmpcatch run?)");
+    json rc = json::object();
+    for (std::size_t a = 0; a < rt.header.size(); ++a) {
+      const bool quat = rt.header[a].rfind("target_q", 0) == 0;
+      json v = json::array();
+      for (const auto& row : rt.rows) {
+        const json x = cellValue(row[a]);
+        v.push_back(x.is_number() ? rounded(x.get<double>(), quat ? 5 : 3) : json(nullptr));
+      }
+      rc[rt.header[a]] = v;
+    }
+    fd["replay"] = rc;
+  }
+  // terrain.json (the heightfield the flight flew over), when the folder has one.
+  const std::string tp = (fs::path(dir) / "terrain.json").string();
+  if (fs::exists(tp)) fd["terrain"] = readJson(tp);
+  return fd;
+}
+
+/// The flights the report flies again for a replay: up to `failures` failed
+/// flights, one per cell in turn with the worst cell (lowest success rate)
+/// first, then up to `successes` successful ones in the same order (what does
+/// work in the cells that fail most). Flights that ended in error have no
+/// result and are never chosen.
+std::vector<std::pair<int, int>> replaySelection(const CampaignInfo& c, const std::vector<CellStats>& st,
+                                                 const CsvTable& results, const std::vector<std::pair<int, int>>& keys,
+                                                 std::size_t failures, std::size_t successes) {
+  std::vector<std::size_t> order(c.cells.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto rate = [&st](std::size_t i) { return st[i].n ? static_cast<double>(st[i].successes) / static_cast<double>(st[i].n) : 2.0; };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return rate(a) < rate(b); });
+  const int sc = results.column("success");
+  std::vector<std::vector<std::size_t>> failed(c.cells.size()), ok(c.cells.size());
+  for (std::size_t r = 0; r < results.rows.size(); ++r) {
+    if (isErrorRow(results, results.rows[r])) continue;
+    const bool success = sc >= 0 && results.rows[r][static_cast<std::size_t>(sc)] == "1";
+    (success ? ok : failed)[static_cast<std::size_t>(keys[r].first)].push_back(r);
+  }
+  std::vector<std::pair<int, int>> chosen;
+  auto take = [&](std::vector<std::vector<std::size_t>>& from, std::size_t limit) {
+    std::size_t taken = 0;
+    for (std::size_t round = 0; taken < limit; ++round) {
+      bool any = false;
+      for (std::size_t cell : order) {
+        if (round >= from[cell].size() || taken >= limit) continue;
+        any = true;
+        chosen.push_back(keys[from[cell][round]]);
+        ++taken;
+      }
+      if (!any) break;
+    }
+  };
+  take(failed, failures);
+  take(ok, successes);
+  return chosen;
+}
+
+/// The replays of a campaign's flights: those asked for are flown again
+/// (replay.hpp: each must reproduce its row), then every replay folder in
+/// DIR/replays of this campaign (its record has the campaign's hash) gets a
+/// flight page with the 3D replay, in place of the series page. Adds to `j`
+/// which flights have one, the errors of those that could not be made, and
+/// the command that makes the others'.
+void addReplays(const std::string& dir, std::size_t ci, const CampaignInfo& c, const CsvTable& results,
+                const std::vector<CellStats>& st, const std::vector<std::pair<int, int>>& keys,
+                const FlightTable& table, const fs::path& flights_dir, const HtmlReportOptions& opt, HtmlReport& rep,
+                json& j) {
+  json errors = json::object();
+  if (opt.replay_failures || opt.replay_successes) {
+    for (const auto& k : replaySelection(c, st, results, keys, opt.replay_failures, opt.replay_successes)) {
+      const std::string id = c.cells[static_cast<std::size_t>(k.first)].name + "." + std::to_string(k.second);
+      try {
+        const ReplayResult r = replayCampaignFlight(dir, id, "", false, opt.lock);
+        if (!r.reused) ++rep.reflown;
+      } catch (const std::exception& e) {
+        errors[id] = e.what();
+        rep.replay_errors.push_back(e.what());
+      }
+    }
+  }
+  json ids = json::array();
+  const fs::path rdir(replaysDir(dir));
+  std::error_code ec;
+  if (fs::is_directory(rdir, ec)) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(rdir, ec)) {
+      if (e.is_directory() && e.path().filename().string()[0] != '.') names.push_back(e.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    const fs::path cdir = flights_dir / ("c" + std::to_string(ci));
+    for (const auto& name : names) {
+      const fs::path folder = rdir / name;
+      if (!fs::is_regular_file(folder / kReplayRecordFile) || !fs::is_regular_file(folder / "log.csv")) continue;
+      const json record = readJson((folder / kReplayRecordFile).string());
+      if (record.value("hash", "") != c.hash || record.value("flight", "") != name) continue;
+      const std::size_t dot = name.rfind('.');
+      const auto it = table.row_of.find({c.cellIndex(name.substr(0, dot)), std::atoi(name.c_str() + dot + 1)});
+      if (it == table.row_of.end()) continue;
+      json fd = logFlightData(folder.string(), "c" + std::to_string(ci) + "/" + name);
+      fd["campaign_flight"] = {{"campaign", c.name}, {"campaign_dir", dir}, {"flight", name},
+                               {"columns", table.columns}, {"row", table.rows[it->second]},
+                               {"columns_compared", record.value("columns_compared", 0)},
+                               {"command", record.value("command", "")}};
+      fs::create_directories(cdir);
+      if (!fs::exists(cdir / (name + ".js"))) ++rep.flight_pages;
+      writeText(cdir / (name + ".js"), dataScript("RMP_FLIGHT", fd));
+      ids.push_back(name);
+      ++rep.replays;
+    }
+  }
+  j["replays"] = ids;
+  j["replay_errors"] = errors;
+  j["replay_command"] = "rmpcatch replay " + shellWord(recordedPath(dir)) + " --flight ";
+}
+
 /// One campaign folder: its overview data, and one data file per flight with series.
-json campaignData(const std::string& dir, std::size_t ci, const fs::path& flights_dir, HtmlReport& rep) {
+json campaignData(const std::string& dir, std::size_t ci, const fs::path& flights_dir, const HtmlReportOptions& opt,
+                  HtmlReport& rep) {
   const std::string cj = (fs::path(dir) / kCampaignFile).string();
   const json root = readJson(cj);
   CampaignInfo c;
@@ -426,63 +586,20 @@ json campaignData(const std::string& dir, std::size_t ci, const fs::path& flight
   j["has_series"] = pages > 0;
   j["flight_prefix"] = "c" + std::to_string(ci) + "/";
   rep.flight_rows += results.rows.size();
+  addReplays(dir, ci, c, results, st, keys, table, flights_dir, opt, rep, j);
   return j;
 }
 
 /// One `rmpcatch run` folder: its entry in the index and its flight data file (with the log).
 json runData(const std::string& dir, std::size_t ri, const fs::path& flights_dir, HtmlReport& rep) {
-  const std::string sp = (fs::path(dir) / "summary.json").string();
-  const json summary = readJson(sp);
-  if (!summary.is_object() || !summary.contains("outcome")) throw ConfigError(sp + ": not a flight summary (no outcome)");
   const std::string id = "r" + std::to_string(ri);
+  const json fd = logFlightData(dir, id);
+  const json& summary = fd["summary"];
   json entry = {{"id", id}, {"dir", dir}, {"outcome", summary.value("outcome", "")},
                 {"scenario", summary.value("scenario", "")}, {"pilot", summary.value("pilot", "")},
                 {"sim_time_s", summary.value("sim_time_s", 0.0)}, {"seed", summary.contains("seed") ? summary["seed"] : json()},
-                {"has_log", false}};
-  json fd = {{"kind", "log"}, {"id", id}, {"dir", dir}, {"summary", summary}, {"net_radius_m", kNetRadiusM}};
-  const std::string lp = (fs::path(dir) / "log.csv").string();
-  if (fs::exists(lp)) {
-    const CsvTable log = readTable(lp, true);
-    for (const auto& k : kLogRequired) {
-      if (log.column(k) < 0) throw ConfigError(lp + ": no column " + k + " (not a log.csv of rmpcatch run?)");
-    }
-    if (log.rows.empty()) throw ConfigError(lp + ": no samples");
-    // At most ~12 000 samples in the page (a 2-minute flight at 100 Hz).
-    const std::size_t stride = std::max<std::size_t>(1, (log.rows.size() + 11999) / 12000);
-    json cols = json::object();
-    for (const auto& k : kLogColumns) {
-      const int a = log.column(k);
-      if (a < 0) continue;
-      json v = json::array();
-      const bool quat = k.size() == 2 && k[0] == 'q';
-      for (std::size_t r = 0; r < log.rows.size(); r += stride) {
-        const json x = cellValue(log.rows[r][static_cast<std::size_t>(a)]);
-        v.push_back(x.is_number() ? rounded(x.get<double>(), quat ? 5 : 3) : json(nullptr));
-      }
-      cols[k] = v;
-    }
-    fd["log"] = cols;
-    fd["log_stride"] = stride;
-    // replay.csv (10 Hz: plan, estimate and its covariance axes, decoys), when
-    // the folder has one; older folders have none and replay without them.
-    const std::string rp = (fs::path(dir) / "replay.csv").string();
-    if (fs::exists(rp)) {
-      const CsvTable rt = readTable(rp, true);
-      if (rt.column("t_s") < 0) throw ConfigError(rp + ": no column t_s (not a replay.csv of rmpcatch run?)");
-      json rc = json::object();
-      for (std::size_t a = 0; a < rt.header.size(); ++a) {
-        json v = json::array();
-        for (const auto& row : rt.rows) {
-          const json x = cellValue(row[a]);
-          v.push_back(x.is_number() ? rounded(x.get<double>(), 3) : json(nullptr));
-        }
-        rc[rt.header[a]] = v;
-      }
-      fd["replay"] = rc;
-    }
-    entry["has_log"] = true;
-    ++rep.replays;
-  }
+                {"has_log", fd.contains("log")}};
+  if (fd.contains("log")) ++rep.replays;
   writeText(flights_dir / (id + ".js"), dataScript("RMP_FLIGHT", fd));
   ++rep.flight_pages;
   ++rep.flight_rows;
@@ -507,7 +624,7 @@ std::string page(const char* title, const std::string& head_scripts, const char*
 
 std::string defaultHtmlDir(const std::string& results_dir) { return (fs::path(results_dir) / "report").string(); }
 
-HtmlReport writeHtmlReport(const std::vector<std::string>& dirs, const std::string& site) {
+HtmlReport writeHtmlReport(const std::vector<std::string>& dirs, const std::string& site, const HtmlReportOptions& opt) {
   if (dirs.empty()) throw ConfigError("report --html: no folder given");
   // "out/" and "out/." name the folder out (its staging folder goes beside it, not into it).
   fs::path out = fs::path(site).lexically_normal();
@@ -539,7 +656,7 @@ HtmlReport writeHtmlReport(const std::vector<std::string>& dirs, const std::stri
     std::size_t ci = 0, ri = 0;
     for (const auto& d : dirs) {
       if (fs::exists(fs::path(d) / kCampaignFile)) {
-        index["campaigns"].push_back(campaignData(d, ci++, stage / "data" / "flights", rep));
+        index["campaigns"].push_back(campaignData(d, ci++, stage / "data" / "flights", opt, rep));
       } else {
         index["flights"].push_back(runData(d, ri++, stage / "data" / "flights", rep));
       }

@@ -118,6 +118,45 @@ void loadVideo(const ConfigNode& v, flight::PerceptionParams& c) {
   c.video.chase_distance_m = v.getDouble("chase_distance_m", Range::above(0.0));
   c.video.chase_azimuth_deg = v.getDouble("chase_azimuth_deg", Range::closed(-360.0, 360.0));
   c.video.chase_elevation_deg = v.getDouble("chase_elevation_deg", Range::closed(-90.0, 90.0));
+  c.video.chase_trail_s = v.getDouble("chase_trail_s", Range::closed(0.0, 60.0));
+  c.video.chase_inset_fraction = v.getDouble("chase_inset_fraction", Range::closed(0.0, 0.5));
+  c.video.chase_telemetry = v.getBool("chase_telemetry");
+  const ConfigNode f = v.child("chase_framing");
+  render::ChaseFramingParams& cf = c.video.chase_framing;
+  cf.min_fill = f.getDouble("min_fill", Range::closed(0.0, 0.95));
+  cf.closest_distance_m = f.getDouble("closest_distance_m", Range::openClosed(0.0, 100.0));
+  if (cf.closest_distance_m > c.video.chase_distance_m) {
+    f.fail("closest_distance_m", "must be at most video.chase_distance_m (" + formatNumber(c.video.chase_distance_m) +
+                                     "), got " + formatNumber(cf.closest_distance_m));
+  }
+  cf.box_ndc = f.getDouble("box_ndc", Range::openClosed(0.0, 1.0));
+  cf.aim_box_ndc = f.getDouble("aim_box_ndc", Range::openClosed(0.0, cf.box_ndc));
+  cf.body_radius_m = f.getDouble("body_radius_m", Range::openClosed(0.0, 5.0));
+  cf.time_constant_s = f.getDouble("time_constant_s", Range::closed(0.0, 10.0));
+  cf.closing_time_constant_s = f.getDouble("closing_time_constant_s", Range::closed(0.0, 10.0));
+  cf.min_side_angle_deg = f.getDouble("min_side_angle_deg", Range::closed(0.0, 90.0));
+}
+
+// replay: the HTML report's 3D replay settings. The flight does not use them
+// (the report's page reads them from summary.json's config); checked here so a
+// bad value is the same one-line error as any other key.
+void checkReplay(const ConfigNode& r) {
+  r.getDouble("trail_s", Range::closed(0.0, 3600.0));
+  r.getDouble("frustum_depth_m", Range::openClosed(0.0, 100.0));
+  const double lo = r.getDouble("follow_min_distance_m", Range::openClosed(0.0, 1000.0));
+  r.getDouble("follow_max_distance_m", Range::openClosed(lo, 1000.0));
+  static const std::vector<std::string> kLayers = {"trails", "estimate", "frustum", "plan",
+                                                   "covariance", "decoys", "terrain"};
+  const YAML::Node h = r.yaml()["hidden_layers"];
+  if (h && !h.IsNull()) {
+    if (!h.IsSequence()) r.fail("hidden_layers", "must be a list of layer names (allowed: trails, estimate, frustum, plan, covariance, decoys, terrain)");
+    for (const auto& x : h) {
+      const std::string name = x.IsScalar() ? x.as<std::string>() : std::string("(not a name)");
+      if (std::find(kLayers.begin(), kLayers.end(), name) == kLayers.end()) {
+        r.fail("hidden_layers", "unknown layer '" + name + "' (allowed: trails, estimate, frustum, plan, covariance, decoys, terrain)");
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -127,6 +166,7 @@ flight::PerceptionParams loadPerception(const ConfigNode& root, bool thesis_worl
   loadCamera(root.child("camera"), c);
   loadDetector(root.child("detector"), thesis_world, c);
   loadVideo(root.child("video"), c);
+  checkReplay(root.child("replay"));
   const ConfigNode rnd = root.child("render");
   c.render_backend = render::backendFromName(rnd.getEnum("backend", {"osmesa", "egl", "auto"}));
   if (c.render_backend == render::Backend::kEgl && !render::eglBuilt()) {

@@ -24,7 +24,21 @@ void ReplayLogObserver::onStart(const Flight& f) {
   for (int i = 0; i < decoys_; ++i) {
     for (const char* a : {"x", "y", "z"}) text_ += ",decoy" + std::to_string(i) + "_" + a + "_m";
   }
-  text_ += '\n';
+  text_ += ",target_qw,target_qx,target_qy,target_qz\n";
+  terrain_.clear();
+  const sim::Terrain& terrain = f.world().terrain();
+  if (!terrain.flat()) {
+    const auto& p = terrain.params();
+    terrain_ = "{\"type\": \"" + p.type + "\", \"half_size_m\": ";
+    appendDouble(terrain_, p.half_size_m);
+    terrain_ += ", \"n\": " + std::to_string(p.grid_points) + ", \"heights_m\": [";
+    const std::vector<float>& g = terrain.grid();
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      if (i) terrain_ += ',';
+      appendDouble(terrain_, std::round(static_cast<double>(g[i]) * 1000.0) / 1000.0);
+    }
+    terrain_ += "]}\n";
+  }
 }
 
 void ReplayLogObserver::onTick(const Flight& f) {
@@ -63,6 +77,8 @@ void ReplayLogObserver::onTick(const Flight& f) {
     const Vec3 p = f.world().decoyPosition(i);
     add(p.x()), add(p.y()), add(p.z());
   }
+  const Quat q = f.world().targetOrientation();
+  add(q.w()), add(q.x()), add(q.y()), add(q.z());
   text_ += '\n';
 }
 

@@ -14,7 +14,7 @@ constexpr int kInsetMargin = 8;  // pixels from the chase frame's top and right 
 }  // namespace
 
 ChaseFraming chaseFraming(const VideoParams& p, const mjModel* m) {
-  ChaseFramingParams f;
+  ChaseFramingParams f = p.chase_framing;
   f.min_distance_m = p.chase_distance_m;
   f.azimuth_deg = p.chase_azimuth_deg;
   f.elevation_deg = p.chase_elevation_deg;

@@ -74,6 +74,9 @@ FlightMetrics runFlight(const ScenarioParams& s, const FlightOptions& opt, Fligh
     try {
       if (logging) writeFileAtomic((dir / "log.csv").string(), log.text());
       if (logging) writeFileAtomic((dir / "replay.csv").string(), replay_log.text());
+      if (logging && !replay_log.terrainJson().empty()) {
+        writeFileAtomic((dir / "terrain.json").string(), replay_log.terrainJson());
+      }
       writeFileAtomic((dir / "summary.json").string(), j.dump(2) + "\n");
     } catch (const std::runtime_error& e) {
       // The staging folder goes with the folder object: say what the user asked for.

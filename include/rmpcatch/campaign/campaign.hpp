@@ -136,6 +136,9 @@ struct CampaignRunOptions {
   bool quiet = false;
   bool plots = true;            ///< run scripts/plots.py at the end (skipped for a shard)
   bool html = true;             ///< write the HTML report into out_dir/report at the end (skipped for a shard)
+  /// The end report flies again this many failed / successful flights into
+  /// out_dir/replays for their 3D replay (campaign/replay.hpp; 0: none).
+  std::size_t replay_failures = 0, replay_successes = 0;
   std::string command;          ///< the command line, for campaign.json / summary.md
   /// Called from the main thread about every `progress_period_s`, and once at the end.
   std::function<void(const CampaignProgress&, bool final)> on_progress;
@@ -172,9 +175,13 @@ struct CampaignRunResult {
 /// / runtime_error.
 CampaignRunResult runCampaign(const Campaign& campaign, const CampaignRunOptions& options);
 
-/// Writes DIR/report (the HTML report, experiments/html_report.hpp); returns ""
-/// or why it was not written (the results stay complete either way).
-std::string writeCampaignHtml(const std::string& dir);
+/// Writes DIR/report (the HTML report, campaign/html_report.hpp), flying
+/// `replay_failures` failed and `replay_successes` successful flights again for
+/// their replay (`lock`: take DIR's shared lock for that; false when the caller
+/// holds its lock); returns "" or why it was not (fully) written (the results
+/// stay complete either way).
+std::string writeCampaignHtml(const std::string& dir, std::size_t replay_failures = 0,
+                              std::size_t replay_successes = 0, bool lock = true);
 
 /// Runs scripts/plots.py on a results folder; returns "" or why no plots were made.
 std::string runPlotsScript(const std::string& dir, bool quiet);

@@ -18,7 +18,18 @@ struct HtmlReport {
   std::size_t flight_rows = 0;    ///< rows of the flight tables
   std::size_t flight_pages = 0;   ///< flights with a page (series or log)
   std::size_t replays = 0;        ///< flights with a 3D replay (a log.csv)
+  std::size_t reflown = 0;        ///< campaign flights flown again for a replay by this report
+  std::vector<std::string> replay_errors;  ///< one line per campaign flight whose replay could not be made
   std::string warning;            ///< e.g. three.js not installed: pages without the 3D view ("" = none)
+};
+
+/// What the report flies again (campaign/replay.hpp). With both 0, the report
+/// flies nothing: it shows the replays already in DIR/replays and, for every
+/// other flight, the one-line command that makes its replay.
+struct HtmlReportOptions {
+  std::size_t replay_failures = 0;   ///< failed flights to replay per campaign, one per cell in turn, worst cell first
+  std::size_t replay_successes = 0;  ///< successful ones, in the same order
+  bool lock = true;                  ///< take each campaign folder's shared lock while flying (false: the caller holds it)
 };
 
 /// Where a campaign writes its site: DIR/report.
@@ -32,7 +43,8 @@ std::string defaultHtmlDir(const std::string& results_dir);
 /// this function wrote (it holds the marker file `.rmpcatch-report`), never
 /// another folder. Bad input (a folder that is neither, a malformed or
 /// truncated file) throws ConfigError naming the file.
-HtmlReport writeHtmlReport(const std::vector<std::string>& dirs, const std::string& site);
+HtmlReport writeHtmlReport(const std::vector<std::string>& dirs, const std::string& site,
+                           const HtmlReportOptions& options = {});
 
 /// The report's marker file inside a site folder.
 inline constexpr const char* kHtmlReportMarker = ".rmpcatch-report";

@@ -128,6 +128,9 @@ struct VideoParams {
   double chase_trail_s = 3.0;
   double chase_inset_fraction = 0.2;
   bool chase_telemetry = true;
+  /// video.chase_framing: the rest of the framing (its min_distance_m,
+  /// azimuth_deg, elevation_deg come from the chase_* keys above).
+  ChaseFramingParams chase_framing;
   EncoderParams encoder;
 };
 
