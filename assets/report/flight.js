@@ -5,8 +5,15 @@
 (function () {
   var h = RMP.h, fmt = RMP.fmt, app = document.getElementById('app');
   // "!hide=plan,frustum" after the id (and time) starts with those replay layers off.
-  var hash = decodeURIComponent(location.hash.slice(1)), bang = hash.indexOf('!'), hidden = [];
-  if (bang >= 0) { var opt = hash.slice(bang + 1); hash = hash.slice(0, bang); if (opt.indexOf('hide=') === 0) hidden = opt.slice(5).split(','); }
+  // "!view=estimate" (or ";view=..." after a hide list) starts in that camera view.
+  var hash = decodeURIComponent(location.hash.slice(1)), bang = hash.indexOf('!'), hidden = null, startView = null;
+  if (bang >= 0) {
+    hash.slice(bang + 1).split(';').forEach(function (opt) {
+      if (opt.indexOf('hide=') === 0) hidden = opt.slice(5).split(',');
+      if (opt.indexOf('view=') === 0) startView = opt.slice(5);
+    });
+    hash = hash.slice(0, bang);
+  }
   var at = hash.indexOf('@');
   var id = at >= 0 ? hash.slice(0, at) : hash, startT = at >= 0 ? parseFloat(hash.slice(at + 1)) : null;
   if (!/^[A-Za-z0-9._+\/-]+$/.test(id) || id.indexOf('..') >= 0) { app.textContent = 'flight.html#<flight id>: no flight named'; document.body.setAttribute('data-ready', '1'); return; }
@@ -147,7 +154,7 @@
     var drawn = [];  // the layers drawn, for the page (and the browser test)
     // The replay's settings (the flight's replay: section, summary.json config; older folders: these defaults).
     var RS = Object.assign({trail_s: 0, frustum_depth_m: 4, follow_min_distance_m: 2.5, follow_max_distance_m: 25, hidden_layers: []}, (S.config || {}).replay || {});
-    var hideNow = bang >= 0 ? hidden : (RS.hidden_layers || []);
+    var hideNow = hidden !== null ? hidden : (RS.hidden_layers || []);  // the page's "!hide=" wins over the flight's replay.hidden_layers
     function layer(key, label, objs) {
       var on = hideNow.indexOf(key) < 0;
       objs.forEach(function (o) { o.visible = on; });
@@ -276,6 +283,7 @@
           covMesh = new T3.Mesh(new T3.SphereGeometry(1, 16, 12), new T3.MeshBasicMaterial({color: 0x00c060, transparent: true, opacity: 0.35, depthWrite: false}));
           covMesh.matrixAutoUpdate = false; scene.add(covMesh);
           layer('covariance', 'estimate 1-sigma ellipsoid', [covMesh]);
+          U.camSel.appendChild(h('option', {value: 'estimate'}, 'close-up on the estimate'));
         }
         var nd = 0; while (R['decoy' + nd + '_x_m']) nd++;
         if (nd) {
@@ -336,7 +344,16 @@
         }
       }
       decoys.forEach(function (dm, j) { var x = ri >= 0 ? R['decoy' + j + '_x_m'][ri] : null; if (x !== null) dm.position.set(x, R['decoy' + j + '_y_m'][ri], R['decoy' + j + '_z_m'][ri]); });
-      if (U.camSel.value === 'follow') {
+      if (U.camSel.value === 'estimate' && covMesh && covMesh.userData.ok) {
+        // Side-on to the ellipsoid's largest axis, near enough that it fills about half the view.
+        var ax = new T3.Vector3(R.est_axis0_x_m[ri] || 0, R.est_axis0_y_m[ri] || 0, R.est_axis0_z_m[ri] || 0), l0 = Math.max(ax.length(), 0.05);
+        var side = new T3.Vector3().crossVectors(ax, new T3.Vector3(0, 0, 1));
+        if (side.length() < 1e-6 * l0) side.set(1, 0, 0);
+        side.normalize();
+        var ep = new T3.Vector3(R.est_x_m[ri], R.est_y_m[ri], R.est_z_m[ri]);
+        camera.position.copy(ep).addScaledVector(side, Math.max(0.4, 2.2 * l0 / Math.tan(25 * Math.PI / 180)));
+        controls.target.copy(ep);
+      } else if (U.camSel.value === 'follow' || U.camSel.value === 'estimate') {
         // Behind and above the carrier, looking at the pair; closer as they close.
         var mid = new T3.Vector3().addVectors(carrier.position, target.position).multiplyScalar(0.5);
         var d = Math.max(RS.follow_min_distance_m, Math.min(RS.follow_max_distance_m, 1.6 * L.distance_m[i] + 2));
@@ -353,6 +370,31 @@
       }
       controls.update();
       renderer.render(scene, camera);
+      if (covMesh) covGeometry();
+    }
+    // Where the covariance ellipsoid is on the canvas: the convex hull of its
+    // projected surface (area in px) and its bounding box (the browser test
+    // checks the drawn pixels against both).
+    function covGeometry() {
+      if (!covMesh.visible) { document.body.setAttribute('data-cov-area', '0'); return; }
+      camera.updateMatrixWorld(); covMesh.updateMatrixWorld(true);
+      var W = renderer.domElement.width, H = renderer.domElement.height, pts = [];
+      for (var a = 0; a <= 24; a++) for (var b = 0; b <= 12; b++) {
+        var th = a / 24 * 2 * Math.PI, ph = b / 12 * Math.PI;
+        var v = new T3.Vector3(Math.sin(ph) * Math.cos(th), Math.sin(ph) * Math.sin(th), Math.cos(ph)).applyMatrix4(covMesh.matrixWorld).project(camera);
+        if (v.z < -1 || v.z > 1) return document.body.setAttribute('data-cov-area', '-1');  // not wholly in view depth
+        pts.push([(v.x + 1) / 2 * W, (1 - v.y) / 2 * H]);
+      }
+      pts.sort(function (p, q) { return p[0] - q[0] || p[1] - q[1]; });
+      function cross(o, p, q) { return (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]); }
+      var lo = [], hi = [];
+      pts.forEach(function (p) { while (lo.length >= 2 && cross(lo[lo.length - 2], lo[lo.length - 1], p) <= 0) lo.pop(); lo.push(p); });
+      for (var i = pts.length - 1; i >= 0; i--) { var p = pts[i]; while (hi.length >= 2 && cross(hi[hi.length - 2], hi[hi.length - 1], p) <= 0) hi.pop(); hi.push(p); }
+      var hull = lo.slice(0, -1).concat(hi.slice(0, -1)), area = 0;
+      for (var j = 0; j < hull.length; j++) { var A = hull[j], B = hull[(j + 1) % hull.length]; area += A[0] * B[1] - B[0] * A[1]; }
+      var xs = hull.map(function (p) { return p[0]; }), ys = hull.map(function (p) { return p[1]; });
+      document.body.setAttribute('data-cov-area', Math.abs(area / 2).toFixed(1));
+      document.body.setAttribute('data-cov-bbox', [Math.min.apply(null, xs), Math.min.apply(null, ys), Math.max.apply(null, xs), Math.max.apply(null, ys)].map(function (x) { return x.toFixed(1); }).join(','));
     }
     function setPlaying(p) { playing = p; U.play.textContent = p ? 'pause' : 'play'; last = null; }
     U.play.addEventListener('click', function () { if (!playing && k >= n - 1) { time = t[0]; } setPlaying(!playing); });
@@ -368,6 +410,7 @@
       }
       requestAnimationFrame(tick);
     }
+    if (startView && [].some.call(U.camSel.options, function (o) { return o.value === startView; })) U.camSel.value = startView;
     if (startT !== null) { time = startT; setPlaying(false); }
     show(index(time));
     requestAnimationFrame(tick);

@@ -10,6 +10,7 @@ chromium is not installed (scripts/setup.sh installs it).
 
 usage: test_report_browser.py RMPCATCH_EXE SOURCE_DIR
 """
+import csv
 import json
 import os
 import re
@@ -74,6 +75,51 @@ try:
     r = rmp("report", camp, "--html", camp, expect=2)
     check("not an HTML report folder" in r.stderr and os.path.isfile(os.path.join(camp, "results.csv")),
           "the report refuses to write into a folder that is not a report (the campaign folder)")
+
+    # --- a campaign flight's replay: flown again, it reproduces its row; a row it does not is one line, no folder.
+    r = rmp("replay", camp, "--flight", "random.1")
+    check("row reproduced" in r.stdout and os.path.isfile(os.path.join(camp, "replays", "random.1", "log.csv")) and
+          os.path.isfile(os.path.join(camp, "replays", "random.1", "replay.csv")), "rmpcatch replay: random.1 reproduced into DIR/replays")
+    r = rmp("replay", camp, "--flight", "random.1")
+    check("there already" in r.stdout, "a second replay of the same flight reuses it")
+    bad = os.path.join(tmp, "smoke_changed")
+    shutil.copytree(camp, bad, ignore=shutil.ignore_patterns("replays", "report", ".rmpcatch.lock"))
+    with open(os.path.join(bad, "results.csv")) as f:
+        lines = f.read().split("\n")
+    hdr = lines[0].split(",")
+    md = hdr.index("mean_distance_m")
+    for i, l in enumerate(lines[1:], 1):
+        fl = l.split(",")
+        if len(fl) == len(hdr) and fl[0] == "linear" and fl[1] == "0":
+            fl[md] = "1234.5"
+            lines[i] = ",".join(fl)
+    with open(os.path.join(bad, "results.csv"), "w") as f:
+        f.write("\n".join(lines))
+    r = rmp("replay", bad, "--flight", "linear.0", expect=1)
+    check(len(r.stderr.strip().splitlines()) == 1 and "does not reproduce" in r.stderr and "mean_distance_m" in r.stderr and
+          not os.path.exists(os.path.join(bad, "replays", "linear.0")), "a row the flight does not reproduce: one line, no replay folder")
+    r = rmp("replay", camp, "--flight", "linear", expect=2)
+    check(len(r.stderr.strip().splitlines()) == 1 and "CELL.INDEX" in r.stderr, "a flight id that is not CELL.INDEX: one line, exit 2")
+    site2 = os.path.join(tmp, "site2")
+    r = rmp("report", camp, "--html", site2, "--replay-successes", "1")
+    check("2 with a 3D replay (1 flown again" in r.stdout, "report --replay-successes 1 flies one more flight: " + r.stdout.strip())
+    r = rmp("config", "config/scenarios/hover.yaml", "--set", "replay.hidden_layers=[bogus]", expect=2)
+    check(len(r.stderr.strip().splitlines()) == 1 and "replay.hidden_layers" in r.stderr and "allowed" in r.stderr,
+          "replay.hidden_layers with an unknown layer: one line naming the key and what is allowed")
+    # --- terrain and the target's attitude: a flight over the hill, a recorded target with quaternions.
+    mtn = os.path.join(tmp, "mountain")
+    rmp("run", "config/scenarios/mountain.yaml", "--set", "detector.kind=analytic", "--set", "scenario.duration_s=3", "--out", mtn, "-q")
+    check(os.path.isfile(os.path.join(mtn, "terrain.json")), "a flight over terrain writes terrain.json")
+    rec = os.path.join(tmp, "recorded")
+    rmp("run", "config/scenarios/catch_stationary.yaml", "--set", "pilot.kind=interceptor", "--set", "target.path=recorded",
+        "--set", "target.recorded.file=data/trajectories/uzh_fpv_indoor_forward_5.csv", "--set",
+        "target.recorded.attitude_frame=rdf", "--set", "detector.kind=analytic", "--set", "scenario.duration_s=3", "--out", rec, "-q")
+    with open(os.path.join(rec, "replay.csv")) as f:
+        rrows = list(csv.DictReader(f))
+    tilted = [r_ for r_ in rrows if abs(float(r_["target_qw"])) < 0.99]
+    check(len(rrows) > 10 and len(tilted) > len(rrows) // 2, "replay.csv has the recorded target's attitude (%d of %d samples tilted)" % (len(tilted), len(rrows)))
+    site3 = os.path.join(tmp, "site3")
+    rmp("report", mtn, rec, "--html", site3)
 
     chromium = shutil.which("chromium")
     if not chromium:
@@ -176,11 +222,71 @@ try:
         px = a[changed]
         r_, g_, b_ = px[:, 0], px[:, 1], px[:, 2]
         counts = {"frustum (gold)": int(((r_ - b_ > 0.1) & (g_ - b_ > 0.05)).sum()),
-                  "plan (violet)": int(((b_ - g_ > 0.3) & (r_ < b_)).sum()),
-                  "covariance (green)": int(((g_ - r_ > 0.1) & (g_ > b_)).sum())}
-        least = {"frustum (gold)": 1000, "plan (violet)": 100, "covariance (green)": 20}
+                  "plan (violet)": int(((b_ - g_ > 0.3) & (r_ < b_)).sum())}
+        least = {"frustum (gold)": 1000, "plan (violet)": 100}
         for k_, n_ in counts.items():
             check(n_ >= least[k_], "at 1 s the %s layer owns %d changed pixels (>= %d)" % (k_, n_, least[k_]))
+
+        # The covariance ellipsoid, in the close-up on the estimate: the pixels it changes are where the
+        # page projects it (the convex hull of its projected surface: data-cov-area, data-cov-bbox), as many
+        # as that area, and green.
+        dc = dom(flight + "#r0@1!hide=frustum,plan;view=estimate", os.path.join(tmp, "cov.png"))
+        am = re.search(r'data-cov-area="([-\d.]+)"', dc)
+        bm = re.search(r'data-cov-bbox="([-\d.,]+)"', dc)
+        browse(flight + "#r0@1!hide=frustum,plan,covariance;view=estimate", "--virtual-time-budget=2000", SIZE,
+               "--screenshot=" + os.path.join(tmp, "cov_bare.png"))
+        check(am is not None and bm is not None, "the page reports where the covariance ellipsoid is")
+        if am and bm:
+            area = float(am.group(1))
+            x0, y0, x1, y1 = map(float, bm.group(1).split(","))
+            e = image(os.path.join(tmp, "cov.png"))[y:y + h, x:x + w, :3]
+            f_ = image(os.path.join(tmp, "cov_bare.png"))[y:y + h, x:x + w, :3]
+            ch = abs(e - f_).max(axis=2) > 0.03
+            ys_, xs_ = ch.nonzero()
+            n_ch = int(ch.sum())
+            check(area >= 500, "the close-up shows the ellipsoid large (projected area %.0f px >= 500)" % area)
+            check(0.75 * area <= n_ch <= 1.3 * area,
+                  "the covariance layer changes %d pixels, its projected area is %.0f px (within 0.75-1.3x)" % (n_ch, area))
+            if n_ch:
+                inside = ((xs_ >= x0 - 3) & (xs_ <= x1 + 3) & (ys_ >= y0 - 3) & (ys_ <= y1 + 3)).mean()
+                check(inside >= 0.97, "%.1f %% of them inside its projected box (%.0f,%.0f)-(%.0f,%.0f) (>= 97 %%)" % (100 * inside, x0, y0, x1, y1))
+                spans = (xs_.min() - x0, xs_.max() - x1, ys_.min() - y0, ys_.max() - y1)
+                check(max(abs(v) for v in spans) <= 4, "the changed pixels span the projected box to 4 px (%s)" % (spans,))
+                px_ = e[ch]
+                green = float(((px_[:, 1] > px_[:, 0]) & (px_[:, 1] >= px_[:, 2] - 0.02)).mean())
+                check(green >= 0.9, "%.0f %% of them green (the ellipsoid's colour, >= 90 %%)" % (100 * green))
+
+    # --- a campaign's flight table: every row reaches its replay (a link) or shows the command that makes it.
+    d = dom("file://" + os.path.join(site2, "index.html"))
+    links = re.findall(r'<a href="flight.html#c0/([^"]+)" class="replay-link">', d)
+    cmds = re.findall(r'<code class="replay-command">([^<]*)</code>', d)
+    check(sorted(links) == ["linear.0", "random.1"] and len(cmds) == 2 and all(re.match(r"rmpcatch replay \S+ --flight (linear|random)\.\d$", c_) for c_ in cmds),
+          "smoke: 2 rows link to their 3D replay, 2 show their replay command (%s; %s)" % (links, cmds))
+    d = dom("file://" + os.path.join(site, "index.html"))
+    check(len(re.findall(r'<code class="replay-command">', d)) >= 1 and 'class="replay-command">rmpcatch replay docs/results/thesis_catch --flight ' in d,
+          "the committed campaign's rows show the command that makes their replay")
+    d = dom("file://" + os.path.join(site2, "flight.html") + "#c0/random.1@1")
+    check("<canvas" in d and 'id="replay-note"' in d and "reproduces its results.csv row" in d,
+          "a campaign flight's replay page: the 3D view and the note that it reproduces its row")
+    # Terrain: drawn from terrain.json (the hill's 121 x 121 samples, 10 m peak), and its pixels are there.
+    d = dom("file://" + os.path.join(site3, "flight.html") + "#r0@1.5", os.path.join(tmp, "mtn.png"))
+    check('data-terrain="121x121,10.00"' in d, "the mountain flight's page draws its terrain (121 x 121, peak 10 m)")
+    m3 = re.search(r'data-canvas-rect="(\d+),(\d+),(\d+),(\d+)"', d)
+    if m3:
+        x3, y3, w3, h3 = map(int, m3.groups())
+        browse("file://" + os.path.join(site3, "flight.html") + "#r0@1.5!hide=terrain", "--virtual-time-budget=2000", SIZE,
+               "--screenshot=" + os.path.join(tmp, "mtn_bare.png"))
+        a3 = image(os.path.join(tmp, "mtn.png"))[y3:y3 + h3, x3:x3 + w3, :3]
+        b3 = image(os.path.join(tmp, "mtn_bare.png"))[y3:y3 + h3, x3:x3 + w3, :3]
+        ch3 = abs(a3 - b3).max(axis=2) > 0.05
+        px3 = a3[ch3]
+        brown = int(((px3[:, 0] > px3[:, 2] + 0.08) & (px3[:, 1] > px3[:, 2])).sum()) if len(px3) else 0
+        check(brown > 0.1 * w3 * h3, "the terrain covers %d pixels of the view in its brown (> 10 %%)" % brown)
+    # The target's attitude: the page turns the target by replay.csv's quaternion.
+    d = dom("file://" + os.path.join(site3, "flight.html") + "#r1@2")
+    qm = re.search(r'data-target-quat="([^"]+)"', d)
+    check(qm is not None and abs(float(qm.group(1).split(",")[0])) < 0.99,
+          "the recorded target is drawn with its attitude (q = %s)" % (qm.group(1) if qm else None))
 
     # --- an older run folder (no replay.csv): its page replays without the extra layers, no errors.
     old = os.path.join(tmp, "old_run")
