@@ -24,7 +24,7 @@ class CampaignError(RuntimeError):
 for _cls in (BusyError, Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError):
     _cls.__module__ = __name__  # rmpcatch.ConfigError in messages, not rmpcatch._core.ConfigError
 
-__all__ = ["run", "Flight", "load_results", "load_summary", "campaign", "report", "env", "ConfigError", "ModelError", "SimulationError",
+__all__ = ["run", "Flight", "load_results", "load_summary", "campaign", "report", "replay", "env", "ConfigError", "ModelError", "SimulationError",
            "BusyError", "CampaignError", "Carrier", "Detection", "Estimate"]
 
 
@@ -163,6 +163,24 @@ def report(dirs, out=None, notes=None):
     if out is not None and not os.fspath(out):
         raise ConfigError("out: an empty path ('') is not a file or folder (None writes nothing)")
     return _core.report(dirs, _path(out), _path(notes))
+
+
+def replay(dir, flight, out=None, force=False):
+    """Flies one campaign flight again, alone, for its 3D replay, as ``rmpcatch replay DIR --flight FLIGHT``.
+
+    dir: the campaign results folder. flight: "CELL.INDEX" (as the HTML
+    report's flight table names it). out: the flight folder (None:
+    DIR/replays/CELL.INDEX). The re-flown flight must reproduce its results.csv
+    row bit for bit (else RuntimeError, one line, nothing written). Returns a
+    dict: dir, flight, outcome, columns_compared, reused (the folder held this
+    replay already), hash_differs.
+    """
+    d = os.fspath(dir)
+    if not os.path.isdir(d):
+        raise FileNotFoundError(f"{d}: no such campaign results folder")
+    if out is not None and not os.fspath(out):
+        raise ConfigError("out: an empty path ('') is not a folder (None: DIR/replays/CELL.INDEX)")
+    return _core.replay(d, str(flight), _path(out), bool(force))
 
 
 from . import env  # noqa: E402  (rmpcatch.env needs the package above)

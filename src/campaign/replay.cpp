@@ -239,7 +239,9 @@ ReplayResult replayCampaignFlight(const std::string& dir, const std::string& id,
   const fs::path target(res.dir);
   if (!force && holdsReplay(target, recorded, id, ref.seed)) {
     res.reused = true;
-    res.outcome = readJsonFile((target / "summary.json").string()).value("outcome", "");
+    const nlohmann::json summary = readJsonFile((target / "summary.json").string());
+    res.outcome = summary.value("outcome", "");
+    res.detector = summary.value("detector", "");
     res.columns_compared = readJsonFile((target / kReplayRecordFile).string()).value("columns_compared", std::size_t{0});
     return res;
   }
@@ -260,6 +262,7 @@ ReplayResult replayCampaignFlight(const std::string& dir, const std::string& id,
     const runner::FlightMetrics m = runner::runFlight(sp, fo);
     res.columns_compared = compareRows(rec, resultsHeader(camp.info), resultsRow(camp.info, ref, m), dir, id);
     res.outcome = runner::outcomeName(m.outcome);
+    res.detector = m.detector;
     runner::writeFileAtomic((tmp / kReplayRecordFile).string(),
                             replayRecord(dir, recorded, id, ref.seed, res.columns_compared).dump(2) + "\n");
     for (const auto& e : fs::directory_iterator(tmp)) fs::rename(e.path(), fs::path(claim.staging()) / e.path().filename());

@@ -17,6 +17,7 @@
 #include "rmpcatch/campaign/campaign.hpp"
 #include "rmpcatch/campaign/campaign_results.hpp"
 #include "rmpcatch/campaign/launch.hpp"
+#include "rmpcatch/campaign/replay.hpp"
 #include "rmpcatch/common/number_format.hpp"
 #include "rmpcatch/runner/output.hpp"
 
@@ -118,6 +119,23 @@ std::string report(const std::vector<std::string>& dirs, const std::optional<std
   return md;
 }
 
+py::dict replay(const std::string& dir, const std::string& flight, const std::optional<std::string>& out, bool force) {
+  ReplayResult r;
+  {
+    py::gil_scoped_release nogil;
+    r = replayCampaignFlight(dir, flight, out.value_or(""), force);
+  }
+  if (r.detector == "rendered") noteRendered();  // this process now has a GL context: no campaign may fork after it
+  py::dict d;
+  d["dir"] = r.dir;
+  d["flight"] = r.id;
+  d["outcome"] = r.outcome;
+  d["columns_compared"] = r.columns_compared;
+  d["reused"] = r.reused;
+  d["hash_differs"] = r.hash_differs;
+  return d;
+}
+
 }  // namespace
 
 void noteRendered() { g_rendered.store(true); }
@@ -132,6 +150,8 @@ void bindCampaign(py::module_& m) {
         "Fly a campaign as `rmpcatch campaign` does; returns the run's counts.");
   m.def("report", &report, py::arg("dirs"), py::arg("out"), py::arg("notes"),
         "The results page of campaign folders as `rmpcatch report` writes it.");
+  m.def("replay", &replay, py::arg("dir"), py::arg("flight"), py::arg("out"), py::arg("force"),
+        "Fly one campaign flight again into a folder for its 3D replay, as `rmpcatch replay` does.");
 }
 
 }  // namespace rmpcatch::python

@@ -173,3 +173,20 @@ def test_a_rendering_campaign_is_refused_after_a_rendered_flight_here(tiny, tmp_
     with pytest.raises(RuntimeError, match="already flown a rendered-detector flight"):
         rmpcatch.campaign(tiny, str(tmp_path / "r"), overrides={"detector.kind": "rendered"})
     assert not os.path.exists(tmp_path / "r")
+
+
+def test_replay_matches_the_cli_and_reproduces_the_row(tiny, tmp_path, rmpcatch_exe):
+    out = str(tmp_path / "c")
+    rmpcatch.campaign(tiny, out, jobs=1, plots=False)
+    r = rmpcatch.replay(out, "random.1")
+    assert r["flight"] == "random.1" and not r["reused"] and not r["hash_differs"] and r["columns_compared"] > 50
+    assert r["dir"] == os.path.join(out, "replays", "random.1")
+    assert rmpcatch.replay(out, "random.1")["reused"]
+    # The CLI's replay of the same flight: the same log, bit for bit.
+    run_cli(rmpcatch_exe, "replay", out, "--flight", "random.1", "--out", str(tmp_path / "cli"), "-q")
+    for f in ("log.csv", "replay.csv"):
+        assert open(os.path.join(r["dir"], f)).read() == open(str(tmp_path / "cli" / f)).read()
+    with pytest.raises(rmpcatch.ConfigError, match="CELL.INDEX"):
+        rmpcatch.replay(out, "random")
+    with pytest.raises(rmpcatch.ConfigError, match="not recorded"):
+        rmpcatch.replay(out, "random.5")

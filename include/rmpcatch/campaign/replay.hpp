@@ -45,6 +45,7 @@ struct ReplayResult {
   std::string dir;             ///< the replay folder (summary.json, log.csv, replay.csv, campaign_flight.json)
   std::string id;              ///< CELL.INDEX
   std::string outcome;         ///< the re-flown flight's (= the row's) outcome
+  std::string detector;        ///< its detector as flown ("rendered": the process made a GL context)
   std::size_t columns_compared = 0;  ///< results.csv columns found equal
   bool reused = false;         ///< the folder held this flight's replay already: not flown again
   bool hash_differs = false;   ///< the campaign file as it is now hashes differently than the record (the row still matched)
