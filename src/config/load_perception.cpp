@@ -126,11 +126,16 @@ void loadVideo(const ConfigNode& v, flight::PerceptionParams& c) {
   cf.min_fill = f.getDouble("min_fill", Range::closed(0.0, 0.95));
   cf.closest_distance_m = f.getDouble("closest_distance_m", Range::openClosed(0.0, 100.0));
   if (cf.closest_distance_m > c.video.chase_distance_m) {
-    f.fail("closest_distance_m", "must be at most video.chase_distance_m (" + formatNumber(c.video.chase_distance_m) +
-                                     "), got " + formatNumber(cf.closest_distance_m));
+    failAcross({{f, "closest_distance_m"}, {v, "chase_distance_m"}},
+               "must be at most video.chase_distance_m (" + formatNumber(c.video.chase_distance_m) + "), got " +
+                   formatNumber(cf.closest_distance_m));
   }
   cf.box_ndc = f.getDouble("box_ndc", Range::openClosed(0.0, 1.0));
-  cf.aim_box_ndc = f.getDouble("aim_box_ndc", Range::openClosed(0.0, cf.box_ndc));
+  cf.aim_box_ndc = f.getDouble("aim_box_ndc", Range::openClosed(0.0, 1.0));
+  if (cf.aim_box_ndc > cf.box_ndc) {
+    failAcross({{f, "aim_box_ndc"}, {f, "box_ndc"}},
+               "must be at most box_ndc (" + formatNumber(cf.box_ndc) + "), got " + formatNumber(cf.aim_box_ndc));
+  }
   cf.body_radius_m = f.getDouble("body_radius_m", Range::openClosed(0.0, 5.0));
   cf.time_constant_s = f.getDouble("time_constant_s", Range::closed(0.0, 10.0));
   cf.closing_time_constant_s = f.getDouble("closing_time_constant_s", Range::closed(0.0, 10.0));
@@ -144,7 +149,11 @@ void checkReplay(const ConfigNode& r) {
   r.getDouble("trail_s", Range::closed(0.0, 3600.0));
   r.getDouble("frustum_depth_m", Range::openClosed(0.0, 100.0));
   const double lo = r.getDouble("follow_min_distance_m", Range::openClosed(0.0, 1000.0));
-  r.getDouble("follow_max_distance_m", Range::openClosed(lo, 1000.0));
+  const double hi = r.getDouble("follow_max_distance_m", Range::openClosed(0.0, 1000.0));
+  if (!(hi > lo)) {
+    failAcross({{r, "follow_max_distance_m"}, {r, "follow_min_distance_m"}},
+               "must be above follow_min_distance_m (" + formatNumber(lo) + "), got " + formatNumber(hi));
+  }
   static const std::vector<std::string> kLayers = {"trails", "estimate", "frustum", "plan",
                                                    "covariance", "decoys", "terrain"};
   const YAML::Node h = r.yaml()["hidden_layers"];

@@ -829,3 +829,37 @@ TEST(Config, InterceptorRulesAcrossKeysAreConfigErrorsNamingTheKeyTheUserSet) {
             "--set: planner.interceptor.final_commit_radius_m: planner.interceptor.final_abort_radius_m must be >= "
             "final_commit_radius_m (0.5), got 0.3");
 }
+
+TEST(Config, ChaseFramingAndReplayKeysDefaultToTheStructsAndAreRangeChecked) {
+  const flight::PerceptionParams p = loadPerception(Config::defaults().root(), false);
+  const render::ChaseFramingParams d;  // the framing's own defaults: the keys change no video
+  EXPECT_EQ(p.video.chase_framing.min_fill, d.min_fill);
+  EXPECT_EQ(p.video.chase_framing.closest_distance_m, d.closest_distance_m);
+  EXPECT_EQ(p.video.chase_framing.box_ndc, d.box_ndc);
+  EXPECT_EQ(p.video.chase_framing.aim_box_ndc, d.aim_box_ndc);
+  EXPECT_EQ(p.video.chase_framing.body_radius_m, d.body_radius_m);
+  EXPECT_EQ(p.video.chase_framing.time_constant_s, d.time_constant_s);
+  EXPECT_EQ(p.video.chase_framing.closing_time_constant_s, d.closing_time_constant_s);
+  EXPECT_EQ(p.video.chase_framing.min_side_angle_deg, d.min_side_angle_deg);
+  const render::VideoParams v;
+  EXPECT_EQ(p.video.chase_trail_s, v.chase_trail_s);
+  EXPECT_EQ(p.video.chase_inset_fraction, v.chase_inset_fraction);
+  EXPECT_EQ(p.video.chase_telemetry, v.chase_telemetry);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"video:\n  chase_inset_fraction: 0.7\n", "my.yaml: video.chase_inset_fraction: must be in [0, 0.5], got 0.7"},
+      {"video:\n  chase_framing:\n    box_ndc: 0.5\n",
+       "my.yaml: video.chase_framing.box_ndc: video.chase_framing.aim_box_ndc must be at most box_ndc (0.5), got 0.72"},
+      {"replay:\n  frustum_depth_m: 0\n", "my.yaml: replay.frustum_depth_m: must be in (0, 100], got 0"},
+      {"replay:\n  hidden_layers: [plan, nets]\n",
+       "my.yaml: replay.hidden_layers: unknown layer 'nets' (allowed: trails, estimate, frustum, plan, covariance, "
+       "decoys, terrain)"},
+  };
+  for (const auto& [text, want] : cases) {
+    Config c = Config::defaults();
+    c.overlayText(text, "my.yaml");
+    EXPECT_EQ(errorOf([&] { loadScenario(c); }), want);
+  }
+  Config ok = Config::defaults();
+  ok.overlayText("replay:\n  hidden_layers: [plan, frustum]\n", "my.yaml");
+  EXPECT_NO_THROW(loadScenario(ok));
+}
