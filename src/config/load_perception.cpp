@@ -157,6 +157,7 @@ void checkReplay(const ConfigNode& r) {
   static const std::vector<std::string> kLayers = {"trails", "estimate", "frustum", "plan",
                                                    "covariance", "decoys", "terrain"};
   const YAML::Node h = r.yaml()["hidden_layers"];
+  nlohmann::json names = nlohmann::json::array();
   if (h && !h.IsNull()) {
     if (!h.IsSequence()) r.fail("hidden_layers", "must be a list of layer names (allowed: trails, estimate, frustum, plan, covariance, decoys, terrain)");
     for (const auto& x : h) {
@@ -164,8 +165,10 @@ void checkReplay(const ConfigNode& r) {
       if (std::find(kLayers.begin(), kLayers.end(), name) == kLayers.end()) {
         r.fail("hidden_layers", "unknown layer '" + name + "' (allowed: trails, estimate, frustum, plan, covariance, decoys, terrain)");
       }
+      names.push_back(name);
     }
   }
+  r.record("hidden_layers", names);  // summary.json's config has it, as every key read
 }
 
 }  // namespace
