@@ -5,8 +5,15 @@
 (function () {
   var h = RMP.h, fmt = RMP.fmt, app = document.getElementById('app');
   // "!hide=plan,frustum" after the id (and time) starts with those replay layers off.
-  var hash = decodeURIComponent(location.hash.slice(1)), bang = hash.indexOf('!'), hidden = [];
-  if (bang >= 0) { var opt = hash.slice(bang + 1); hash = hash.slice(0, bang); if (opt.indexOf('hide=') === 0) hidden = opt.slice(5).split(','); }
+  // "!view=estimate" (or ";view=..." after a hide list) starts in that camera view.
+  var hash = decodeURIComponent(location.hash.slice(1)), bang = hash.indexOf('!'), hidden = null, startView = null;
+  if (bang >= 0) {
+    hash.slice(bang + 1).split(';').forEach(function (opt) {
+      if (opt.indexOf('hide=') === 0) hidden = opt.slice(5).split(',');
+      if (opt.indexOf('view=') === 0) startView = opt.slice(5);
+    });
+    hash = hash.slice(0, bang);
+  }
   var at = hash.indexOf('@');
   var id = at >= 0 ? hash.slice(0, at) : hash, startT = at >= 0 ? parseFloat(hash.slice(at + 1)) : null;
   if (!/^[A-Za-z0-9._+\/-]+$/.test(id) || id.indexOf('..') >= 0) { app.textContent = 'flight.html#<flight id>: no flight named'; document.body.setAttribute('data-ready', '1'); return; }
@@ -55,9 +62,11 @@
     var pairs = F.columns.map(function (k, i) { return [k, F.row[i]]; });
     var S = F.series, plots = h('div', {class: 'plots'}); app.appendChild(plots);
     var seedAt = F.columns.indexOf('seed');
-    app.appendChild(h('p', {class: 'muted'}, 'A campaign keeps the 10 Hz series of a flight, not its log: for the 3D replay fly it alone, from the cell\'s scenario ' +
-      (F.scenario_file || '(embedded defaults)') + ' with the campaign\'s set: block, ' + F.key_columns.map(function (k, i) { return '--set ' + k + '=' + F.key_values[i]; }).join(' ') +
-      ' --seed ' + (seedAt >= 0 ? F.row[seedAt] : '?') + '.'));
+    var cmd = F.replay_command ? h('code', {class: 'replay-command', id: 'replay-command'}, F.replay_command) : null;
+    var note = h('p', {class: 'muted'}, 'A campaign keeps the 10 Hz series of a flight, not its log. For its 3D replay, fly it again, alone (it must reproduce its results row bit for bit), then write the report again: ');
+    if (cmd) note.appendChild(cmd);
+    note.appendChild(document.createTextNode(' (seed ' + (seedAt >= 0 ? F.row[seedAt] : '?') + ', cell scenario ' + (F.scenario_file || '(embedded defaults)') + ').'));
+    app.appendChild(note);
     kv(app, pairs);
     var t = S.t_s;
     plot(plots, 'distance to the target [m]', t, [['distance', S.distance_m], ['horizontal', S.horizontal_error_m]]);
@@ -71,8 +80,15 @@
 
   function renderLog(F) {
     var S = F.summary, L = F.log;
-    app.appendChild(h('h1', null, (S.scenario || 'flight') + ' (seed ' + S.seed + ', pilot ' + S.pilot + ') — ' + S.outcome + ' after ' + fmt(S.sim_time_s) + ' s'));
-    app.appendChild(h('p', {class: 'muted'}, F.dir));
+    var CF = F.campaign_flight || null;
+    if (CF) {
+      app.appendChild(h('h1', null, CF.campaign + ': ' + CF.flight + ' (pilot ' + S.pilot + ', seed ' + S.seed + ') — ' + S.outcome + ' after ' + fmt(S.sim_time_s) + ' s'));
+      app.appendChild(h('p', {class: 'replay-note', id: 'replay-note'}, 'Flown again from the campaign ' + CF.campaign_dir + ' by "' + CF.command +
+        '": it reproduces its results.csv row (' + CF.columns_compared + ' columns, wall time aside). Replay folder ' + F.dir + '.'));
+    } else {
+      app.appendChild(h('h1', null, (S.scenario || 'flight') + ' (seed ' + S.seed + ', pilot ' + S.pilot + ') — ' + S.outcome + ' after ' + fmt(S.sim_time_s) + ' s'));
+      app.appendChild(h('p', {class: 'muted'}, F.dir));
+    }
     if (!L) { kv(app, [['outcome', S.outcome], ['sim_time_s', S.sim_time_s]]); app.appendChild(h('p', null, 'This folder has no log.csv (flown with --no-log): no replay.')); return; }
     var t = L.t_s, n = t.length;
     var cfg = S.config || {}, modes = S.modes || null;
@@ -93,6 +109,10 @@
     if (S.feasibility) facts.push(['feasible (bound)', S.feasibility.feasible], ['earliest feasible [s]', S.feasibility.earliest_feasible_s]);
     facts.push(['mean distance [m]', S.mean_distance_m], ['min ground clearance [m]', S.min_ground_clearance_m]);
     kv(left, facts);
+    if (CF) {
+      var det = h('details'); det.appendChild(h('summary', null, 'its results.csv row'));
+      kv(det, CF.columns.map(function (k, i) { return [k, CF.row[i]]; })); left.appendChild(det);
+    }
 
     // Derived series.
     function norm3(a, b, c, i) { return a && a[i] !== null ? Math.sqrt(a[i] * a[i] + b[i] * b[i] + c[i] * c[i]) : null; }
@@ -132,8 +152,11 @@
     var renderer = null, scene, camera, controls, carrier, target, trailC, trailT, estimate = null;
     var R = F.replay || null, planLine = null, planDots = [], covMesh = null, decoys = [], trailLines = [];
     var drawn = [];  // the layers drawn, for the page (and the browser test)
+    // The replay's settings (the flight's replay: section, summary.json config; older folders: these defaults).
+    var RS = Object.assign({trail_s: 0, frustum_depth_m: 4, follow_min_distance_m: 2.5, follow_max_distance_m: 25, hidden_layers: []}, (S.config || {}).replay || {});
+    var hideNow = hidden !== null ? hidden : (RS.hidden_layers || []);  // the page's "!hide=" wins over the flight's replay.hidden_layers
     function layer(key, label, objs) {
-      var on = hidden.indexOf(key) < 0;
+      var on = hideNow.indexOf(key) < 0;
       objs.forEach(function (o) { o.visible = on; });
       var cb = h('input', {type: 'checkbox', id: 'layer-' + key}); cb.checked = on;
       cb.addEventListener('change', function () { objs.forEach(function (o) { o.visible = cb.checked; }); show(k); });
@@ -168,6 +191,20 @@
       var span = Math.max(20, Math.ceil(Math.max(Math.max.apply(null, xs) - Math.min.apply(null, xs), Math.max.apply(null, ys) - Math.min.apply(null, ys)) / 10) * 10 + 20);
       var ground = new T3.Mesh(new T3.PlaneGeometry(span * 3, span * 3), new T3.MeshLambertMaterial({color: 0x9db58a}));
       ground.position.set(cx, cy, 0); scene.add(ground);
+      // The terrain the flight flew over (terrain.json: the height field's samples, MuJoCo's layout:
+      // row i at y = -h + 2h i/(n-1), column j at x likewise), drawn as its triangles.
+      var terrainMesh = null;
+      if (F.terrain && F.terrain.n >= 2 && F.terrain.heights_m && F.terrain.heights_m.length === F.terrain.n * F.terrain.n) {
+        var TN = F.terrain.n, TH = F.terrain.half_size_m, tg = new (T3.PlaneBufferGeometry || T3.PlaneGeometry)(2 * TH, 2 * TH, TN - 1, TN - 1), tp = tg.attributes.position;
+        // PlaneGeometry's vertices run row by row from +y to -y, x from -h to +h.
+        for (var vi = 0; vi < tp.count; vi++) { var row = TN - 1 - Math.floor(vi / TN), colj = vi % TN; tp.setZ(vi, F.terrain.heights_m[row * TN + colj] + 0.02); }
+        tg.computeVertexNormals();
+        terrainMesh = new T3.Mesh(tg, new T3.MeshLambertMaterial({color: 0x8a7a5c}));
+        scene.add(terrainMesh);
+        var maxH = Math.max.apply(null, F.terrain.heights_m);
+        document.body.setAttribute('data-terrain', TN + 'x' + TN + ',' + maxH.toFixed(2));
+        layer('terrain', 'terrain (' + F.terrain.type + ', peak ' + maxH.toFixed(1) + ' m)', [terrainMesh]);
+      }
       var grid = new T3.GridHelper(span, span, 0x556644, 0x7f9470); grid.rotation.x = Math.PI / 2; grid.position.set(Math.round(cx), Math.round(cy), 0.01); scene.add(grid);
       // Carrier: hexagonal body, six arms with rotors, the net ring (radius from the configuration) and the up camera.
       carrier = new T3.Group();
@@ -188,10 +225,15 @@
       cam.rotation.x = Math.PI / 2; cam.position.z = 0.06; carrier.add(cam);
       scene.add(carrier);
       // Target: a small quadcopter-sized box with a red marker (the log has its position, not its attitude).
+      // Target: a small quadcopter-sized box with a red marker and a yellow nose on its body +x, so its
+      // attitude shows (replay.csv's target_q*: a recorded flight's quaternions; upright otherwise).
       target = new T3.Group();
       target.add(new T3.Mesh(new T3.BoxGeometry(0.3, 0.3, 0.08), new T3.MeshLambertMaterial({color: 0xc00000})));
       target.add(new T3.Mesh(new T3.SphereGeometry(0.08, 12, 8), new T3.MeshLambertMaterial({color: 0xff4444})));
+      var nose = new T3.Mesh(new T3.BoxGeometry(0.16, 0.06, 0.06), new T3.MeshLambertMaterial({color: 0xffe000}));
+      nose.position.x = 0.22; target.add(nose);
       scene.add(target);
+      var targetAttitude = !!(R && R.target_qw);
       if (L.est_x_m) {
         estimate = new T3.Mesh(new T3.SphereGeometry(0.15, 12, 8), new T3.MeshBasicMaterial({color: 0x2ca02c, wireframe: true}));
         scene.add(estimate);
@@ -211,7 +253,7 @@
       // (the flight's random mounting tilt is not drawn), 4 m deep.
       var camCfg = findCamera(cfg);
       if (camCfg) {
-        var tx = camCfg.width_px / (2 * camCfg.fx_px), ty = camCfg.height_px / (2 * camCfg.fy_px), D = 4;
+        var tx = camCfg.width_px / (2 * camCfg.fx_px), ty = camCfg.height_px / (2 * camCfg.fy_px), D = RS.frustum_depth_m;
         var fr = new T3.Group();
         var apex = new T3.Vector3(0, 0, 0.06), cs4 = [[-1, -1], [1, -1], [1, 1], [-1, 1]].map(function (c) { return new T3.Vector3(c[0] * tx * D, c[1] * ty * D, 0.06 + D); });
         var ep = [];
@@ -241,6 +283,7 @@
           covMesh = new T3.Mesh(new T3.SphereGeometry(1, 16, 12), new T3.MeshBasicMaterial({color: 0x00c060, transparent: true, opacity: 0.35, depthWrite: false}));
           covMesh.matrixAutoUpdate = false; scene.add(covMesh);
           layer('covariance', 'estimate 1-sigma ellipsoid', [covMesh]);
+          U.camSel.appendChild(h('option', {value: 'estimate'}, 'close-up on the estimate'));
         }
         var nd = 0; while (R['decoy' + nd + '_x_m']) nd++;
         if (nd) {
@@ -269,8 +312,14 @@
       carrier.position.set(L.x_m[i], L.y_m[i], L.z_m[i]);
       carrier.quaternion.set(L.qx[i], L.qy[i], L.qz[i], L.qw[i]).normalize();
       target.position.set(L.target_x_m[i], L.target_y_m[i], L.target_z_m[i]);
+      var rq = rIndex(t[i]);
+      if (targetAttitude && rq >= 0 && R.target_qw[rq] !== null) {
+        target.quaternion.set(R.target_qx[rq], R.target_qy[rq], R.target_qz[rq], R.target_qw[rq]).normalize();
+        document.body.setAttribute('data-target-quat', [R.target_qw[rq], R.target_qx[rq], R.target_qy[rq], R.target_qz[rq]].join(','));
+      }
       if (estimate) { var ok = L.est_x_m[i] !== null; estimate.visible = ok && document.getElementById('layer-estimate').checked; if (ok) estimate.position.set(L.est_x_m[i], L.est_y_m[i], L.est_z_m[i]); }
-      trailC.setDrawRange(0, i + 1); trailT.setDrawRange(0, i + 1);
+      var t0i = RS.trail_s > 0 ? index(t[i] - RS.trail_s) : 0;
+      trailC.setDrawRange(t0i, i + 1 - t0i); trailT.setDrawRange(t0i, i + 1 - t0i);
       var ri = rIndex(t[i]);
       if (planLine) {
         var pa = planLine.geometry.attributes.position, cnt = 0;
@@ -295,10 +344,19 @@
         }
       }
       decoys.forEach(function (dm, j) { var x = ri >= 0 ? R['decoy' + j + '_x_m'][ri] : null; if (x !== null) dm.position.set(x, R['decoy' + j + '_y_m'][ri], R['decoy' + j + '_z_m'][ri]); });
-      if (U.camSel.value === 'follow') {
+      if (U.camSel.value === 'estimate' && covMesh && covMesh.userData.ok) {
+        // Side-on to the ellipsoid's largest axis, near enough that it fills about half the view.
+        var ax = new T3.Vector3(R.est_axis0_x_m[ri] || 0, R.est_axis0_y_m[ri] || 0, R.est_axis0_z_m[ri] || 0), l0 = Math.max(ax.length(), 0.05);
+        var side = new T3.Vector3().crossVectors(ax, new T3.Vector3(0, 0, 1));
+        if (side.length() < 1e-6 * l0) side.set(1, 0, 0);
+        side.normalize();
+        var ep = new T3.Vector3(R.est_x_m[ri], R.est_y_m[ri], R.est_z_m[ri]);
+        camera.position.copy(ep).addScaledVector(side, Math.max(0.4, 2.2 * l0 / Math.tan(25 * Math.PI / 180)));
+        controls.target.copy(ep);
+      } else if (U.camSel.value === 'follow' || U.camSel.value === 'estimate') {
         // Behind and above the carrier, looking at the pair; closer as they close.
         var mid = new T3.Vector3().addVectors(carrier.position, target.position).multiplyScalar(0.5);
-        var d = Math.max(2.5, Math.min(25, 1.6 * L.distance_m[i] + 2));
+        var d = Math.max(RS.follow_min_distance_m, Math.min(RS.follow_max_distance_m, 1.6 * L.distance_m[i] + 2));
         var vx = L.vx_mps ? L.vx_mps[i] : 0, vy = L.vy_mps ? L.vy_mps[i] : 0, vn = Math.hypot(vx, vy);
         var bx = vn > 0.3 ? -vx / vn : -1, by = vn > 0.3 ? -vy / vn : 0;
         camera.position.set(carrier.position.x + bx * d, carrier.position.y + by * d, carrier.position.z + 0.25 * d);
@@ -312,6 +370,31 @@
       }
       controls.update();
       renderer.render(scene, camera);
+      if (covMesh) covGeometry();
+    }
+    // Where the covariance ellipsoid is on the canvas: the convex hull of its
+    // projected surface (area in px) and its bounding box (the browser test
+    // checks the drawn pixels against both).
+    function covGeometry() {
+      if (!covMesh.visible) { document.body.setAttribute('data-cov-area', '0'); return; }
+      camera.updateMatrixWorld(); covMesh.updateMatrixWorld(true);
+      var W = renderer.domElement.width, H = renderer.domElement.height, pts = [];
+      for (var a = 0; a <= 24; a++) for (var b = 0; b <= 12; b++) {
+        var th = a / 24 * 2 * Math.PI, ph = b / 12 * Math.PI;
+        var v = new T3.Vector3(Math.sin(ph) * Math.cos(th), Math.sin(ph) * Math.sin(th), Math.cos(ph)).applyMatrix4(covMesh.matrixWorld).project(camera);
+        if (v.z < -1 || v.z > 1) return document.body.setAttribute('data-cov-area', '-1');  // not wholly in view depth
+        pts.push([(v.x + 1) / 2 * W, (1 - v.y) / 2 * H]);
+      }
+      pts.sort(function (p, q) { return p[0] - q[0] || p[1] - q[1]; });
+      function cross(o, p, q) { return (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]); }
+      var lo = [], hi = [];
+      pts.forEach(function (p) { while (lo.length >= 2 && cross(lo[lo.length - 2], lo[lo.length - 1], p) <= 0) lo.pop(); lo.push(p); });
+      for (var i = pts.length - 1; i >= 0; i--) { var p = pts[i]; while (hi.length >= 2 && cross(hi[hi.length - 2], hi[hi.length - 1], p) <= 0) hi.pop(); hi.push(p); }
+      var hull = lo.slice(0, -1).concat(hi.slice(0, -1)), area = 0;
+      for (var j = 0; j < hull.length; j++) { var A = hull[j], B = hull[(j + 1) % hull.length]; area += A[0] * B[1] - B[0] * A[1]; }
+      var xs = hull.map(function (p) { return p[0]; }), ys = hull.map(function (p) { return p[1]; });
+      document.body.setAttribute('data-cov-area', Math.abs(area / 2).toFixed(1));
+      document.body.setAttribute('data-cov-bbox', [Math.min.apply(null, xs), Math.min.apply(null, ys), Math.max.apply(null, xs), Math.max.apply(null, ys)].map(function (x) { return x.toFixed(1); }).join(','));
     }
     function setPlaying(p) { playing = p; U.play.textContent = p ? 'pause' : 'play'; last = null; }
     U.play.addEventListener('click', function () { if (!playing && k >= n - 1) { time = t[0]; } setPlaying(!playing); });
@@ -327,6 +410,7 @@
       }
       requestAnimationFrame(tick);
     }
+    if (startView && [].some.call(U.camSel.options, function (o) { return o.value === startView; })) U.camSel.value = startView;
     if (startT !== null) { time = startT; setPlaying(false); }
     show(index(time));
     requestAnimationFrame(tick);
