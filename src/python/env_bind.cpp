@@ -14,19 +14,12 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "env_values.hpp"
 #include "env.hpp"
 
 namespace rmpcatch::python {
 
 namespace {
-
-using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-py::array_t<double> vec3(const Vec3& v) {
-  py::array_t<double> a(3);
-  for (int i = 0; i < 3; ++i) a.mutable_data()[i] = v[i];
-  return a;
-}
 
 /// The first `size` elements of an action as a Python array.
 py::array_t<double> actionArray(const Action& a, int size) { return py::array_t<double>(size, a.data()); }
@@ -150,19 +143,6 @@ py::dict infoDict(const EnvInfo& i) {
 
 py::array_t<double> obsArray(const std::array<double, kObsSize>& o) {
   return py::array_t<double>(kObsSize, o.data());
-}
-
-py::dict envelopeDict(const AccelerationEnvelope& e) {
-  py::dict d;
-  d["up_max_mps2"] = e.up_max_mps2();
-  d["down_max_mps2"] = e.down_max_mps2();
-  d["horizontal_max_mps2"] = e.horizontal_max_mps2();
-  d["max_tilt_rad"] = e.max_tilt_rad;
-  d["mass_kg"] = e.mass_kg;
-  d["gravity_mps2"] = e.gravity_mps2;
-  d["thrust_min_n"] = e.thrust_min_n;  // collective limits of the controller, N
-  d["thrust_max_n"] = e.thrust_max_n;
-  return d;
 }
 
 /// A 1-D numpy array of n Python objects (each None).

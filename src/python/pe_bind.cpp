@@ -10,19 +10,12 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "env_values.hpp"
 #include "pe_env.hpp"
 
 namespace rmpcatch::python {
 
 namespace {
-
-using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-py::array_t<double> vec3(const Vec3& v) {
-  py::array_t<double> a(3);
-  for (int i = 0; i < 3; ++i) a.mutable_data()[i] = v[i];
-  return a;
-}
 
 /// n finite numbers from `h`, or a ValueError naming the agent and the layout.
 Eigen::VectorXd vectorOf(const py::handle& h, int n, const std::string& what) {
@@ -153,17 +146,7 @@ void bindProperties(py::class_<PursuitEvasionCore>& cls) {
            })
       .def_property_readonly("envelope", [](PursuitEvasionCore& c) {
              c.busy().checkRead("envelope");
-             const AccelerationEnvelope& e = c.env().envelope();  // the pursuer's, as CatchEnv.envelope
-             py::dict d;
-             d["up_max_mps2"] = e.up_max_mps2();
-             d["down_max_mps2"] = e.down_max_mps2();
-             d["horizontal_max_mps2"] = e.horizontal_max_mps2();
-             d["max_tilt_rad"] = e.max_tilt_rad;
-             d["mass_kg"] = e.mass_kg;
-             d["gravity_mps2"] = e.gravity_mps2;
-             d["thrust_min_n"] = e.thrust_min_n;
-             d["thrust_max_n"] = e.thrust_max_n;
-             return d;
+             return envelopeDict(c.env().envelope());  // the pursuer's, as CatchEnv.envelope
            })
       .def_property_readonly("action", [](const PursuitEvasionCore& c) { return actionKindName(c.env().actionKind()); })
       .def_property_readonly("action_period_s", [](const PursuitEvasionCore& c) { return c.env().actionPeriod_s(); })
