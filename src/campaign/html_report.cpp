@@ -448,8 +448,8 @@ json logFlightData(const std::string& dir, const std::string& id) {
 /// The flights the report flies again for a replay: up to `failures` failed
 /// flights, one per cell in turn with the worst cell (lowest success rate)
 /// first, then up to `successes` successful ones in the same order (what does
-/// work in the cells that fail most). Flights that ended in error have no
-/// result and are never chosen.
+/// work in the cells that fail most), each cell's by flight index. Flights that
+/// ended in error have no result and are never chosen.
 std::vector<std::pair<int, int>> replaySelection(const CampaignInfo& c, const std::vector<CellStats>& st,
                                                  const CsvTable& results, const std::vector<std::pair<int, int>>& keys,
                                                  std::size_t failures, std::size_t successes) {
@@ -463,6 +463,12 @@ std::vector<std::pair<int, int>> replaySelection(const CampaignInfo& c, const st
     if (isErrorRow(results, results.rows[r])) continue;
     const bool success = sc >= 0 && results.rows[r][static_cast<std::size_t>(sc)] == "1";
     (success ? ok : failed)[static_cast<std::size_t>(keys[r].first)].push_back(r);
+  }
+  // Within a cell by flight index, not by the row order (which is the order
+  // flights finished in with --jobs > 1): the same flights whatever the jobs.
+  auto byIndex = [&keys](std::size_t a, std::size_t b) { return keys[a].second < keys[b].second; };
+  for (auto* v : {&failed, &ok}) {
+    for (auto& cell : *v) std::sort(cell.begin(), cell.end(), byIndex);
   }
   std::vector<std::pair<int, int>> chosen;
   auto take = [&](std::vector<std::vector<std::size_t>>& from, std::size_t limit) {
