@@ -1,13 +1,10 @@
 #include "rmpcatch/flight/flight.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "rmpcatch/common/seed_streams.hpp"
-#include "rmpcatch/flight/feasibility.hpp"
 #include "rmpcatch/planner/planner.hpp"
 
 namespace rmpcatch::flight {

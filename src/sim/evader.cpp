@@ -125,12 +125,7 @@ void Evader::step(double t_s, double dt, const Vec3& carrier_p, const Vec3& carr
   while (history_.size() > 1 && history_[1].t_s <= t_s - prm_.reaction_s + 1e-12) history_.pop_front();
   Seen seen{};
   const bool have = seenCarrier(t_s, seen);
-  if (have) {
-    const Vec3 d = seen.p - p_;  // from the evader to the carrier
-    const double range = d.norm();
-    const double below = range > 1e-9 ? std::acos(std::clamp(-d.z() / range, -1.0, 1.0)) : 0.0;
-    aware_ = range <= prm_.sense_range_m && below <= prm_.sense_half_angle_rad;
-  }
+  if (have) aware_ = senses(seen.p);
   Vec3 v_des = commanded_ ? command_ : desiredVelocity(dt, aware_ ? &seen : nullptr);
   if (break_left_s_ > 0.0) break_left_s_ = std::max(0.0, break_left_s_ - dt);
   // Above the floor: descend no faster than it can stop in (half its
@@ -183,12 +178,16 @@ bool Evader::sense(double t_s, const Vec3& carrier_p, const Vec3& carrier_v, Vec
   Seen now{t_s, carrier_p, carrier_v};
   if (now.t_s <= t_s - prm_.reaction_s + 1e-12) seen = &now;
   if (!seen) return false;  // nothing old enough yet (the start): step() stays unaware
-  const Vec3 d = seen->p - p_;
-  const double range = d.norm();
-  const double below = range > 1e-9 ? std::acos(std::clamp(-d.z() / range, -1.0, 1.0)) : 0.0;
-  const bool aware = range <= prm_.sense_range_m && below <= prm_.sense_half_angle_rad;
+  const bool aware = senses(seen->p);
   if (aware) seen_p = seen->p, seen_v = seen->v;
   return aware;
+}
+
+bool Evader::senses(const Vec3& carrier_p) const {
+  const Vec3 d = carrier_p - p_;  // from the evader to the carrier
+  const double range = d.norm();
+  const double below = range > 1e-9 ? std::acos(std::clamp(-d.z() / range, -1.0, 1.0)) : 0.0;
+  return range <= prm_.sense_range_m && below <= prm_.sense_half_angle_rad;
 }
 
 }  // namespace rmpcatch::sim

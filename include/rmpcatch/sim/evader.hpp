@@ -96,6 +96,8 @@ class Evader {
   };
   /// The carrier as the evader sees it now (one reaction time old), false before that.
   bool seenCarrier(double t_s, Seen& out) const;
+  /// The sensing rule: is a carrier at `carrier_p` within the range and the cone below?
+  bool senses(const Vec3& carrier_p) const;
   Vec3 desiredVelocity(double dt, const Seen* carrier);
   Vec3 jinkDirection(const Vec3& away);
 
