@@ -274,6 +274,12 @@ if(RMPCATCH_BUILD_TESTS)
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/test_report_browser.py
                      $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
     set_tests_properties(browser_report PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77)
+    # The newcomer's walk (README): the default campaign command, the report's
+    # worst cell, the link to a failed flight's replay and why it failed.
+    add_test(NAME browser_walk
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/test_report_walk.py
+                     $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(browser_walk PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77)
     # render.backend: osmesa and egl fly a small rendered campaign grid to the
     # same rows and per-frame detections (tests/render_backends/). Skipped, exit
     # 77, only where no EGL context can be made.

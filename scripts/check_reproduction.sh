@@ -25,7 +25,7 @@ for c in "${names[@]}"; do
     file=config/campaigns/interceptor.yaml; sets=(--set outcome.catch_rule=net --set vehicle.aerodynamics=on)
   fi
   start=$(date +%s.%N)
-  build/rmpcatch campaign "$file" "${sets[@]}" --jobs "$JOBS" --out "$OUT/$c" --resume -q --no-plots
+  build/rmpcatch campaign "$file" "${sets[@]}" --jobs "$JOBS" --out "$OUT/$c" --resume -q --no-plots --replay-failures 0
   end=$(date +%s.%N)
   printf '== %s (%.1f s wall)\n' "$c" "$(echo "$end - $start" | bc)"
   /usr/bin/python3 scripts/compare_results.py "$ref" "$OUT/$c" || status=1

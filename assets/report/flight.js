@@ -78,6 +78,64 @@
 
   function col(L, k) { return L[k] || null; }
 
+  // Why the flight ended as it did: the outcome's rule (docs/METRICS.md), and
+  // what the log shows of it (closest approach, the last valid detection, the
+  // final mode), with buttons that take the replay there.
+  var REASONS = {
+    caught: 'the target entered the net and was caught (the catch rule)',
+    landed: 'caught, carried home in the net and landed on the pad',
+    followed: 'the time limit passed in a follow-only flight, the target never lost',
+    lost: 'no valid detection for outcome.lost_after_s ({lost} s): the target left the up camera\'s view (the gold frustum) and was not found again',
+    crashed: 'a carrier geom touched the ground or the terrain',
+    collision: 'the target touched the carrier\'s body, or passed the net ring faster than outcome.capture_speed_max_mps ({cap} m/s)',
+    timeout: 'the time limit (scenario.duration_s, {dur} s) passed while catching: the target never came into the net',
+    escaped: 'the recorded target\'s recording ended before it was caught',
+    bounced: 'the target met the net and left it again (net physics)',
+    diverged: 'the simulation left sane bounds (a MuJoCo warning, a non-finite state, or beyond outcome.max_distance_m / max_speed_mps)',
+    error: 'the simulation itself failed (the row holds the message)'
+  };
+  function whyBox(F, S, L, CF, nav) {
+    var cfg = S.config || {}, oc = cfg.outcome || {}, sc = cfg.scenario || {};
+    var success = null;
+    if (CF) { var si = CF.columns.indexOf('success'); if (si >= 0) success = CF.row[si] === 1; }
+    if (success === null) success = ['caught', 'landed', 'followed'].indexOf(S.outcome) >= 0;
+    var box = h('div', {class: 'why' + (success ? ' ok' : ''), id: 'why'});
+    document.body.setAttribute('data-outcome', S.outcome);
+    var reason = (REASONS[S.outcome] || 'outcome ' + S.outcome).replace('{lost}', fmt(oc.lost_after_s)).replace('{cap}', fmt(oc.capture_speed_max_mps)).replace('{dur}', fmt(sc.duration_s));
+    var p = h('p');
+    p.appendChild(h('b', null, (success ? 'Succeeded: ' : 'Failed: ') + S.outcome + ' after ' + fmt(S.sim_time_s) + ' s'));
+    p.appendChild(document.createTextNode(' — ' + reason + '.'));
+    box.appendChild(p);
+    function jump(parent, label, tt, playIt) {
+      var b = h('button', {class: 'jump'}, label);
+      b.addEventListener('click', function () { if (nav.seek) nav.seek(tt, playIt); });
+      parent.appendChild(b);
+    }
+    if (L && L.t_s && L.t_s.length) {
+      var t = L.t_s, n = t.length, dmin = Infinity, imin = 0;
+      for (var i = 0; i < n; i++) if (L.distance_m[i] !== null && L.distance_m[i] < dmin) { dmin = L.distance_m[i]; imin = i; }
+      var facts = h('p');
+      facts.appendChild(document.createTextNode('Closest approach ' + fmt(dmin) + ' m at ' + fmt(t[imin]) + ' s (net radius ' + fmt(F.net_radius_m) + ' m).'));
+      jump(facts, 'show it', t[imin], false);
+      if (L.det_valid) {
+        var lastValid = -1;
+        for (var j = n - 1; j >= 0; j--) if (L.det_valid[j] === 1) { lastValid = j; break; }
+        facts.appendChild(document.createTextNode(lastValid < 0 ? ' No valid detection in the whole flight.' :
+          ' Last valid detection at ' + fmt(t[lastValid]) + ' s' + (t[n - 1] - t[lastValid] > 0.2 ? ' (none for the last ' + fmt(t[n - 1] - t[lastValid]) + ' s).' : ' (detected to the end).')));
+        if (lastValid >= 0) jump(facts, 'show it', t[lastValid], false);
+      }
+      if (S.modes && L.mode) { var mi = L.mode[n - 1]; facts.appendChild(document.createTextNode(' Final mode: ' + (typeof mi === 'number' ? S.modes[mi] : mi) + '.')); }
+      box.appendChild(facts);
+      var p3 = h('p');
+      jump(p3, 'play the last 2 s', t[n - 1] - 2, true);
+      jump(p3, 'play from the start', t[0], true);
+      box.appendChild(p3);
+    }
+    if (S.collision) box.appendChild(h('p', null, 'Collision: relative speed ' + fmt(S.collision.relative_speed_mps) + ' m/s, ' + (S.collision.body_contact ? 'the target touched the carrier\'s body.' : 'a pass through the ring too fast.')));
+    if (S.error) box.appendChild(h('p', {class: 'bad'}, S.error));
+    app.appendChild(box);
+  }
+
   function renderLog(F) {
     var S = F.summary, L = F.log;
     var CF = F.campaign_flight || null;
@@ -89,6 +147,8 @@
       app.appendChild(h('h1', null, (S.scenario || 'flight') + ' (seed ' + S.seed + ', pilot ' + S.pilot + ') — ' + S.outcome + ' after ' + fmt(S.sim_time_s) + ' s'));
       app.appendChild(h('p', {class: 'muted'}, F.dir));
     }
+    var nav = {seek: null};  // the replay's seek(t, play), once it is drawn
+    whyBox(F, S, L, CF, nav);
     if (!L) { kv(app, [['outcome', S.outcome], ['sim_time_s', S.sim_time_s]]); app.appendChild(h('p', null, 'This folder has no log.csv (flown with --no-log): no replay.')); return; }
     var t = L.t_s, n = t.length;
     var cfg = S.config || {}, modes = S.modes || null;
@@ -143,7 +203,7 @@
       var tot = t.map(function (_, i) { var s = 0; for (var r = 0; r < 6; r++) { var v = L['thrust' + r + '_n']; if (v && v[i] !== null) s += v[i]; } return s; });
       plot(plots, 'total rotor thrust [N]', t, [['thrust', tot]], {ymin: 0});
     }
-    replay(view, F, {t: t, n: n, play: play, scrub: scrub, speed: speed, camSel: camSel, clock: clock, info: info, layers: layerBox, names: m.names, modeIdx: m.y});
+    replay(view, F, {nav: nav, t: t, n: n, play: play, scrub: scrub, speed: speed, camSel: camSel, clock: clock, info: info, layers: layerBox, names: m.names, modeIdx: m.y});
   }
 
   function replay(view, F, U) {
@@ -411,6 +471,7 @@
       requestAnimationFrame(tick);
     }
     if (startView && [].some.call(U.camSel.options, function (o) { return o.value === startView; })) U.camSel.value = startView;
+    U.nav.seek = function (tt, playIt) { time = Math.max(t[0], Math.min(t[n - 1], tt)); setPlaying(!!playIt); show(index(time)); };
     if (startT !== null) { time = startT; setPlaying(false); }
     show(index(time));
     requestAnimationFrame(tick);

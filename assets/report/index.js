@@ -21,21 +21,36 @@
   function outcomesText(o) { return Object.keys(o).map(function (k) { return k + ' ' + o[k]; }).join(', '); }
 
   // A table whose headers sort it (click again: reverse).
+  // Every row is sorted (not only those drawn); empty values last. Returns
+  // sortBy(i, dir), the same sort from code (the page's #...&sort=KEY).
   function sortable(table, rows, render) {
     var state = {col: -1, dir: 1};
-    table.querySelectorAll('th').forEach(function (th, i) {
-      th.addEventListener('click', function () {
-        state.dir = state.col === i ? -state.dir : 1; state.col = i;
-        rows.sort(function (a, b) {
-          var x = a.sort[i], y = b.sort[i];
-          var nx = x === null || x === undefined || x === '', ny = y === null || y === undefined || y === '';
-          if (nx || ny) return nx === ny ? 0 : (nx ? 1 : -1);
-          return (x < y ? -1 : x > y ? 1 : 0) * state.dir;
-        });
-        render();
+    function sortBy(i, dir) {
+      state.col = i; state.dir = dir;
+      rows.sort(function (a, b) {
+        var x = a.sort[i], y = b.sort[i];
+        var nx = x === null || x === undefined || x === '', ny = y === null || y === undefined || y === '';
+        if (nx || ny) return nx === ny ? 0 : (nx ? 1 : -1);
+        return (x < y ? -1 : x > y ? 1 : 0) * state.dir;
       });
+    }
+    table.querySelectorAll('th').forEach(function (th, i) {
+      th.addEventListener('click', function () { sortBy(i, state.col === i ? -state.dir : 1); render(true); });
     });
+    return sortBy;
   }
+
+  // The page's address may hold a flight table's state: index.html#flights-CI&page=P&sort=[-]COLUMN
+  // &cell=REGEX&pilot=P&outcome=O&success=0|1 (the table CI opens so, and the page scrolls to it).
+  function parseHash() {
+    var parts = location.hash.slice(1).split('&'), o = {anchor: parts[0]};
+    parts.slice(1).forEach(function (p) { var e = p.indexOf('='); if (e > 0) o[p.slice(0, e)] = decodeURIComponent(p.slice(e + 1)); });
+    return o;
+  }
+  var HASH = parseHash();
+
+  var hashTables = [];  // each campaign's applyHash: the address names a table's state
+  window.addEventListener('hashchange', function () { hashTables.forEach(function (f) { f(); }); });
 
   D.campaigns.forEach(function (c, ci) {
     var sec = h('section', {id: 'campaign-' + ci, class: 'campaign'});
@@ -46,6 +61,48 @@
     sec.appendChild(h('p', {class: 'muted'}, c.dir + ': ' + recorded + ' of ' + c.expected_flights + ' flights recorded' +
       (c.truncated_results ? '; results.csv ends in a truncated line (dropped)' : '') + '. ' +
       c.runs.map(function (r) { return r.command + ' (commit ' + r.commit + ', ' + r.started_utc + ')'; }).join('; ')));
+
+    var col = {}; c.columns.forEach(function (k, i) { col[k] = i; });
+    var replays = {}; (c.replays || []).forEach(function (id) { replays[id] = true; });
+
+    // Start here: the worst cell (lowest success rate, the first of equals) and its failed flights with a replay.
+    var worst = null;
+    c.cells.forEach(function (x) { if (x.n && x.k < x.n && (!worst || x.k / x.n < worst.k / worst.n)) worst = x; });
+    var box = h('div', {class: 'worst', id: 'worst-' + ci});
+    if (!worst) {
+      box.appendChild(h('p', null, 'Every recorded flight succeeded: no failing cell.'));
+    } else {
+      box.setAttribute('data-cell', worst.name);
+      var p1 = h('p');
+      p1.appendChild(h('b', null, 'Worst cell: '));
+      var wa = h('a', {href: '#flights-' + ci + '&cell=' + encodeURIComponent('^' + worst.name + '$'), class: 'worst-cell'}, worst.name);
+      p1.appendChild(wa);
+      p1.appendChild(document.createTextNode(' (pilot ' + worst.pilot + '): ' + worst.k + ' of ' + worst.n + ' succeeded (' + pct(worst.k / worst.n) +
+        ', 95 % CI [' + pct(worst.lo) + ', ' + pct(worst.hi) + ']); outcomes ' + outcomesText(worst.outcomes) + '.'));
+      box.appendChild(p1);
+      var failed = c.rows.filter(function (r) { return r[col.cell] === worst.name && r[col.success] === 0; })
+        .sort(function (a, b) { return a[col.index] - b[col.index]; });  // by flight index (rows are in the order flights finished)
+      var withReplay = failed.filter(function (r) { return replays[r[col.cell] + '.' + r[col.index]]; });
+      var p2 = h('p');
+      if (withReplay.length) {
+        p2.appendChild(document.createTextNode('Why its flights fail: '));
+        withReplay.forEach(function (r, i) {
+          var fid = r[col.cell] + '.' + r[col.index], te = col.sim_time_s !== undefined && r[col.sim_time_s] !== null ? Math.max(0, r[col.sim_time_s] - 2) : 0;
+          if (i) p2.appendChild(document.createTextNode(', '));
+          p2.appendChild(h('a', {href: 'flight.html#' + c.flight_prefix + fid + '@' + te.toFixed(1), class: 'worst-replay'}, fid + ' (' + r[col.outcome] + ')'));
+        });
+        p2.appendChild(document.createTextNode(': the 3D replay, opened 2 s before the flight ended, with the reason it ended so.'));
+      } else {
+        var first = failed.length ? failed[0][col.cell] + '.' + failed[0][col.index] : null;
+        p2.appendChild(document.createTextNode('None of its failed flights has a 3D replay' + (first ? ': make one with ' : '.')));
+        if (first) {
+          p2.appendChild(h('code', {class: 'replay-command'}, c.replay_command + first));
+          p2.appendChild(document.createTextNode(', then write the report again.'));
+        }
+      }
+      box.appendChild(p2);
+    }
+    sec.appendChild(box);
 
     // Pilots.
     sec.appendChild(h('h3', null, 'Per pilot (all cells)'));
@@ -82,7 +139,6 @@
     c.pilots.forEach(function (p) { Object.keys(p.outcomes).forEach(function (k) { if (okeys.indexOf(k) < 0) okeys.push(k); }); });
     RMP.stacked(plots, c.pilots.map(function (p) { return {name: p.name, parts: p.outcomes}; }), okeys, {title: 'outcomes per pilot'});
     // Capture speed and miss distributions.
-    var col = {}; c.columns.forEach(function (k, i) { col[k] = i; });
     function valuesOf(pilot, key) {
       if (col[key] === undefined) return [];
       return c.rows.filter(function (r) { return r[col.pilot] === pilot && r[col.outcome] === 'caught'; }).map(function (r) { return r[col[key]]; });
@@ -105,7 +161,7 @@
     function renderCells() {
       ctb.textContent = '';
       cellRows.forEach(function (r) {
-        var x = r.x, tr = h('tr');
+        var x = r.x, tr = h('tr', worst && x.name === worst.name ? {class: 'worst-row'} : null);
         var a = h('a', {href: '#flights-' + ci}, x.name);
         a.addEventListener('click', function () { var f = document.getElementById('filter-' + ci); f.value = '^' + x.name + '$'; f.dispatchEvent(new Event('input')); });
         var tn = td('', 'l'); tn.appendChild(a); tr.appendChild(tn); tr.appendChild(td(x.pilot, 'l'));
@@ -134,14 +190,23 @@
     [q, ps, os, ss, count].forEach(function (x) { fl.appendChild(x); });
     sec.appendChild(fl);
     // Replays: the flights flown again into DIR/replays (a link to the 3D replay), else the command that makes one.
-    var replays = {}; (c.replays || []).forEach(function (id) { replays[id] = true; });
     var rerr = c.replay_errors || {};
-    sec.appendChild(h('p', {class: 'muted'}, (c.replays || []).length + ' flights have a 3D replay (the "replay" column). A campaign keeps no per-flight log: ' +
+    var asked = c.replay_failures_asked === null || c.replay_failures_asked === undefined
+      ? 'This report flew again by default one failed flight per failing cell, worst cell first, at most ' + c.replay_default_cap + ' (--replay-failures N asks for N, 0 for none). '
+      : 'This report was asked for ' + c.replay_failures_asked + ' failed flights (--replay-failures). ';
+    sec.appendChild(h('p', {class: 'muted'}, (c.replays || []).length + ' flights have a 3D replay (the "replay" column). ' + asked + 'A campaign keeps no per-flight log: ' +
       'the replay of any other flight is one command, "' + c.replay_command + 'CELL.INDEX" (it flies the flight again, alone, and checks that it reproduces its row), ' +
       'then the report again; or "rmpcatch report ' + c.dir + ' --html SITE --replay-failures N" flies N failed flights, worst cell first.' +
       (c.has_series ? '' : ' This folder has no series.csv: flights without a replay have no page.')));
     Object.keys(rerr).forEach(function (id) { sec.appendChild(h('p', {class: 'bad replay-error'}, 'no replay of ' + id + ': ' + rerr[id])); });
-    var LIMIT = 1000;
+    // The table draws one page of PAGE rows; sorting and filtering act on every row.
+    var PAGE = 500, page = 0;
+    var pager = h('div', {class: 'pager', id: 'pager-' + ci});
+    var bFirst = h('button', {class: 'first'}, '« first'), bPrev = h('button', {class: 'prev'}, '‹ previous');
+    var pageIn = h('input', {type: 'number', min: 1, value: 1, class: 'page', style: 'width:5em'}), pageOf = h('span');
+    var bNext = h('button', {class: 'next'}, 'next ›'), bLast = h('button', {class: 'last'}, 'last »');
+    [bFirst, bPrev, h('span', null, ' page '), pageIn, pageOf, bNext, bLast].forEach(function (x) { pager.appendChild(x); });
+    sec.appendChild(pager);
     var ft = h('table', {class: 'flights', 'data-campaign': c.name});
     var fth = h('thead'), fhr = h('tr');
     c.columns.forEach(function (k) { fhr.appendChild(h('th', k === 'cell' || k === 'outcome' || k === 'pilot' ? {class: 'l'} : null, k)); });
@@ -149,38 +214,76 @@
     fth.appendChild(fhr); ft.appendChild(fth);
     var ftb = h('tbody'); ft.appendChild(ftb);
     var frows = c.rows.map(function (r) { return {r: r, sort: r}; });
-    function renderFlights() {
+    var shown = frows;
+    function filterFlights() {
       var re = null;
       try { re = q.value ? new RegExp(q.value) : null; q.classList.remove('bad'); } catch (e) { q.classList.add('bad'); }
-      var shown = frows.filter(function (x) {
+      shown = frows.filter(function (x) {
         var r = x.r;
         return (!re || re.test(r[col.cell])) && (!ps.value || r[col.pilot] === ps.value) &&
                (!os.value || r[col.outcome] === os.value) && (ss.value === '' || String(r[col.success]) === ss.value);
       });
+    }
+    function drawPage() {
+      var pages = Math.max(1, Math.ceil(shown.length / PAGE));
+      page = Math.max(0, Math.min(pages - 1, page));
+      var from = page * PAGE, to = Math.min(shown.length, from + PAGE);
       ftb.textContent = '';
-      shown.slice(0, LIMIT).forEach(function (x) {
+      shown.slice(from, to).forEach(function (x) {
         var r = x.r, tr = h('tr', r[col.success] === 0 ? {class: 'fail'} : null);
-        var fid = r[col.cell] + '.' + r[col.index], page = 'flight.html#' + c.flight_prefix + fid;
+        var fid = r[col.cell] + '.' + r[col.index], pg = 'flight.html#' + c.flight_prefix + fid;
         c.columns.forEach(function (k, i) {
           var v = r[i], cell;
           if (k === 'cell' && (c.has_series || replays[fid])) {
-            cell = td('', 'l'); cell.appendChild(h('a', {href: page}, v));
+            cell = td('', 'l'); cell.appendChild(h('a', {href: pg}, v));
           } else {
             cell = td(fmt(v), k === 'cell' || k === 'outcome' || k === 'pilot' || k === 'error' ? 'l' : null);
           }
           tr.appendChild(cell);
         });
         var rc = td('', 'l replay');
-        if (replays[fid]) rc.appendChild(h('a', {href: page, class: 'replay-link'}, '3D replay'));
+        if (replays[fid]) rc.appendChild(h('a', {href: pg, class: 'replay-link'}, '3D replay'));
         else if (r[col.outcome] !== 'error') rc.appendChild(h('code', {class: 'replay-command'}, c.replay_command + fid));
         tr.appendChild(rc);
         ftb.appendChild(tr);
       });
-      ft.setAttribute('data-shown', Math.min(LIMIT, shown.length));
-      count.textContent = shown.length + ' of ' + frows.length + ' flights' + (shown.length > LIMIT ? ' (the first ' + LIMIT + ' shown)' : '');
+      ft.setAttribute('data-shown', to - from);
+      ft.setAttribute('data-matching', shown.length);
+      ft.setAttribute('data-page', page + 1);
+      ft.setAttribute('data-pages', pages);
+      pageIn.value = page + 1; pageIn.max = pages; pageOf.textContent = ' of ' + pages + ' ';
+      bFirst.disabled = bPrev.disabled = page === 0; bNext.disabled = bLast.disabled = page >= pages - 1;
+      count.textContent = shown.length + ' of ' + frows.length + ' flights' + (shown.length ? ' (rows ' + (from + 1) + '–' + to + ' on this page)' : '');
     }
+    function renderFlights() { filterFlights(); page = 0; drawPage(); }
     [q, ps, os, ss].forEach(function (x) { x.addEventListener('input', renderFlights); x.addEventListener('change', renderFlights); });
-    sortable(ft, frows, renderFlights); renderFlights();
+    bFirst.addEventListener('click', function () { page = 0; drawPage(); });
+    bPrev.addEventListener('click', function () { page--; drawPage(); });
+    bNext.addEventListener('click', function () { page++; drawPage(); });
+    bLast.addEventListener('click', function () { page = 1e9; drawPage(); });
+    pageIn.addEventListener('change', function () { page = (parseInt(pageIn.value, 10) || 1) - 1; drawPage(); });
+    var sortFlights = sortable(ft, frows, function () { renderFlights(); });
+    // The table's state from the page's address (#flights-CI&...), else every row, page 1.
+    function applyHash() {
+      var H = parseHash();
+      if (H.anchor !== 'flights-' + ci) return false;
+      if (H.sort) {
+        var desc = H.sort.charAt(0) === '-', key = desc ? H.sort.slice(1) : H.sort, at = c.columns.indexOf(key);
+        if (at >= 0) sortFlights(at, desc ? -1 : 1);
+      }
+      if (H.cell !== undefined) q.value = H.cell;
+      if (H.pilot !== undefined) ps.value = H.pilot;
+      if (H.outcome !== undefined) os.value = H.outcome;
+      if (H.success !== undefined) ss.value = H.success;
+      filterFlights();
+      page = H.page ? (parseInt(H.page, 10) || 1) - 1 : 0;
+      drawPage();
+      var anchor = document.getElementById('flights-' + ci);
+      if (anchor) anchor.scrollIntoView();
+      return true;
+    }
+    hashTables.push(applyHash);
+    if (!applyHash()) renderFlights();
     var fs = h('div', {class: 'scroll'}); fs.appendChild(ft); sec.appendChild(fs);
   });
 
@@ -196,6 +299,8 @@
     });
     app.appendChild(t);
   }
+  // An address naming a section or a table's state (#flights-0&page=3): scroll to it once drawn.
+  if (HASH.anchor) { var target = document.getElementById(HASH.anchor); if (target) target.scrollIntoView(); }
   document.body.setAttribute('data-render-ms', Math.round(performance.now() - t0));
   document.body.setAttribute('data-ready', '1');
 })();

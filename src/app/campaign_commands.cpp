@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,7 @@ struct CampaignArgs {
   bool no_plots = false;
   bool no_html = false;
   std::size_t replay_failures = 0;
+  const CLI::Option* replay_failures_given = nullptr;  ///< count() 0: the report's default
   std::size_t replay_successes = 0;
 };
 
@@ -58,8 +60,14 @@ struct ReportArgs {
   std::string notes;
   std::string html;
   std::size_t replay_failures = 0;
+  const CLI::Option* replay_failures_given = nullptr;  ///< count() 0: the report's default
   std::size_t replay_successes = 0;
 };
+
+/// --replay-failures as given, or unset (the report's default: one failed flight per failing cell, up to a cap).
+std::optional<std::size_t> givenFailures(const CLI::Option* o, std::size_t v) {
+  return o && o->count() ? std::optional<std::size_t>(v) : std::nullopt;
+}
 
 struct ReplayArgs {
   std::string dir;
@@ -87,7 +95,7 @@ int campaignCommand(const CampaignArgs& a) {
     o.quiet = a.quiet;
     o.plots = !a.no_plots;
     o.html = !a.no_html;
-    o.replay_failures = a.replay_failures;
+    o.replay_failures = givenFailures(a.replay_failures_given, a.replay_failures);
     o.replay_successes = a.replay_successes;
     if (!a.quiet) o.on_progress = makeProgressPrinter(camp.info.name, ::isatty(::fileno(stderr)) != 0);
     if (!a.quiet && !::isatty(::fileno(stderr))) o.progress_period_s = 2.0;
@@ -106,6 +114,13 @@ int campaignCommand(const CampaignArgs& a) {
     std::printf("%s: %zu flights flown this run%s (%zu were already recorded), %zu of %zu recorded successes; %s/%s\n",
                 launch.name.c_str(), p.done, retried.c_str(), p.already_done, p.successes, p.done + p.already_done,
                 o.out_dir.c_str(), kSummaryFile);
+    if (r.html_written) {
+      const std::string flown =
+          r.html_reflown ? "; " + std::to_string(r.html_reflown) +
+                               " flights flown again for their 3D replay (failed ones, worst cell first)"
+                         : std::string();
+      std::printf("open %s/index.html in a browser%s\n", defaultHtmlDir(o.out_dir).c_str(), flown.c_str());
+    }
   }
   if (r.cancelled) {
     std::fprintf(stderr, "rmpcatch: interrupted: %zu flights recorded in %s; --resume continues\n",
@@ -153,17 +168,19 @@ int mergeCommand(const MergeArgs& a) {
 int reportCommand(const ReportArgs& a) {
   if (!a.html.empty()) {
     HtmlReportOptions ho;
-    ho.replay_failures = a.replay_failures;
+    ho.replay_failures = givenFailures(a.replay_failures_given, a.replay_failures);
     ho.replay_successes = a.replay_successes;
     const HtmlReport r = writeHtmlReport(a.dirs, a.html, ho);
+    // Replays asked for and not made fail the command; the default's are best effort (a warning).
+    const bool asked = ho.replay_failures.has_value() || ho.replay_successes;
     if (!r.warning.empty()) std::fprintf(stderr, "rmpcatch: warning: %s\n", r.warning.c_str());
-    for (const auto& e : r.replay_errors) std::fprintf(stderr, "rmpcatch: %s\n", e.c_str());
+    for (const auto& e : r.replay_errors) std::fprintf(stderr, "rmpcatch: %s%s\n", asked ? "" : "warning: ", e.c_str());
     std::printf("%s/index.html: %zu campaigns, %zu flights in the tables, %zu flight pages, %zu with a 3D replay"
                 "%s\n",
                 a.html.c_str(), r.campaigns, r.flight_rows, r.flight_pages, r.replays,
                 r.reflown ? (" (" + std::to_string(r.reflown) + " flown again, each reproducing its row)").c_str() : "");
     // A flight that did not reproduce its row: the site is written, without its replay; exit 1.
-    if (!r.replay_errors.empty()) return 1;
+    if (!r.replay_errors.empty() && asked) return 1;
     if (a.out.empty()) return 0;  // the markdown page only when asked for with --out
   }
   const std::string cmd = reportCommandLine(a.dirs, a.out, a.notes);
@@ -215,10 +232,12 @@ std::vector<Command> addCampaignCommands(CLI::App& app) {
   c->add_flag("-q,--quiet", ca->quiet, "No progress and no final line");
   c->add_flag("--no-plots", ca->no_plots, "Do not run scripts/plots.py at the end");
   c->add_flag("--no-html", ca->no_html, "Do not write the HTML report (DIR/report/index.html) at the end");
-  c->add_option("--replay-failures", ca->replay_failures,
-                "The end report flies this many failed flights again (one per cell in turn, worst cell first) into "
-                "DIR/replays for their 3D replay")
-      ->check(CLI::Range(0, 100000));
+  ca->replay_failures_given =
+      c->add_option("--replay-failures", ca->replay_failures,
+                    "The end report flies this many failed flights again (one per cell in turn, worst cell first) into "
+                    "DIR/replays for their 3D replay (default: one per failing cell, at most " +
+                        std::to_string(kDefaultReplayFailures) + "; 0: none)")
+          ->check(CLI::Range(0, 100000));
   c->add_option("--replay-successes", ca->replay_successes, "... and this many successful ones")
       ->check(CLI::Range(0, 100000));
   cmds.push_back({c, [ca] { return campaignCommand(*ca); }});
@@ -242,10 +261,13 @@ std::vector<Command> addCampaignCommands(CLI::App& app) {
                 "Write the HTML report (static site: overview, flight table, flight pages, 3D replay) into this folder; "
                 "DIRs may be campaign folders or rmpcatch run folders")
       ->type_name("SITE");
-  r->add_option("--replay-failures", ra->replay_failures,
-                "With --html: fly this many failed flights of each campaign again (one per cell in turn, worst cell "
-                "first) into DIR/replays for their 3D replay; each must reproduce its results.csv row")
-      ->check(CLI::Range(0, 100000));
+  ra->replay_failures_given =
+      r->add_option("--replay-failures", ra->replay_failures,
+                    "With --html: fly this many failed flights of each campaign again (one per cell in turn, worst "
+                    "cell first) into DIR/replays for their 3D replay; each must reproduce its results.csv row "
+                    "(default: one per failing cell, at most " +
+                        std::to_string(kDefaultReplayFailures) + "; 0: none)")
+          ->check(CLI::Range(0, 100000));
   r->add_option("--replay-successes", ra->replay_successes, "With --html: ... and this many successful ones")
       ->check(CLI::Range(0, 100000));
   cmds.push_back({r, [ra] { return reportCommand(*ra); }});

@@ -678,19 +678,22 @@ CampaignRunResult runCampaign(const Campaign& camp, const CampaignRunOptions& op
   result.cancelled = !complete && opt.cancel && opt.cancel->load();
   if (opt.plots && opt.shard.whole() && complete) result.plots_warning = runPlotsScript(opt.out_dir, opt.quiet);
   if (opt.html && opt.shard.whole() && complete) {
-    result.html_warning = writeCampaignHtml(opt.out_dir, opt.replay_failures, opt.replay_successes, false);
+    result.html_warning =
+        writeCampaignHtml(opt.out_dir, opt.replay_failures, opt.replay_successes, false, &result.html_reflown);
+    result.html_written = fs::exists(fs::path(defaultHtmlDir(opt.out_dir)) / "index.html");
   }
   return result;
 }
 
-std::string writeCampaignHtml(const std::string& dir, std::size_t replay_failures, std::size_t replay_successes,
-                              bool lock) {
+std::string writeCampaignHtml(const std::string& dir, std::optional<std::size_t> replay_failures, std::size_t replay_successes,
+                              bool lock, std::size_t* reflown) {
   try {
     HtmlReportOptions ho;
     ho.replay_failures = replay_failures;
     ho.replay_successes = replay_successes;
     ho.lock = lock;
     const HtmlReport r = writeHtmlReport({dir}, defaultHtmlDir(dir), ho);
+    if (reflown) *reflown = r.reflown;
     std::string w = r.warning.empty() ? "" : "html: " + r.warning;
     for (const auto& e : r.replay_errors) w += (w.empty() ? "replay: " : "\nrmpcatch: warning: replay: ") + e;
     return w;

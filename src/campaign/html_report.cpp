@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -449,10 +450,11 @@ json logFlightData(const std::string& dir, const std::string& id) {
 /// flights, one per cell in turn with the worst cell (lowest success rate)
 /// first, then up to `successes` successful ones in the same order (what does
 /// work in the cells that fail most), each cell's by flight index. Flights that
-/// ended in error have no result and are never chosen.
+/// ended in error have no result and are never chosen. `failures` unset: one
+/// per failing cell, at most kDefaultReplayFailures.
 std::vector<std::pair<int, int>> replaySelection(const CampaignInfo& c, const std::vector<CellStats>& st,
                                                  const CsvTable& results, const std::vector<std::pair<int, int>>& keys,
-                                                 std::size_t failures, std::size_t successes) {
+                                                 std::optional<std::size_t> failures, std::size_t successes) {
   std::vector<std::size_t> order(c.cells.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   auto rate = [&st](std::size_t i) { return st[i].n ? static_cast<double>(st[i].successes) / static_cast<double>(st[i].n) : 2.0; };
@@ -484,7 +486,13 @@ std::vector<std::pair<int, int>> replaySelection(const CampaignInfo& c, const st
       if (!any) break;
     }
   };
-  take(failed, failures);
+  if (!failures) {
+    // The default: one failed flight per failing cell, worst cell first, up to the cap.
+    std::size_t failing = 0;
+    for (const auto& cell : failed) failing += cell.empty() ? 0 : 1;
+    failures = std::min(kDefaultReplayFailures, failing);
+  }
+  take(failed, *failures);
   take(ok, successes);
   return chosen;
 }
@@ -500,7 +508,7 @@ void addReplays(const std::string& dir, std::size_t ci, const CampaignInfo& c, c
                 const FlightTable& table, const fs::path& flights_dir, const HtmlReportOptions& opt, HtmlReport& rep,
                 json& j) {
   json errors = json::object();
-  if (opt.replay_failures || opt.replay_successes) {
+  if (!opt.replay_failures || *opt.replay_failures || opt.replay_successes) {
     for (const auto& k : replaySelection(c, st, results, keys, opt.replay_failures, opt.replay_successes)) {
       const std::string id = c.cells[static_cast<std::size_t>(k.first)].name + "." + std::to_string(k.second);
       try {
@@ -544,6 +552,9 @@ void addReplays(const std::string& dir, std::size_t ci, const CampaignInfo& c, c
   }
   j["replays"] = ids;
   j["replay_errors"] = errors;
+  // What this report asked for: null = the default (one failed flight per failing cell, up to the cap).
+  j["replay_failures_asked"] = opt.replay_failures ? json(*opt.replay_failures) : json(nullptr);
+  j["replay_default_cap"] = kDefaultReplayFailures;
   j["replay_command"] = "rmpcatch replay " + shellWord(recordedPath(dir)) + " --flight ";
 }
 

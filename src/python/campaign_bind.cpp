@@ -78,6 +78,11 @@ py::dict flyCampaign(const std::string& file, const std::optional<std::string>& 
     if (python) setPythonForkHooks(o.before_fork, o.after_fork_parent, o.after_fork_child);
     o.quiet = true;
     o.plots = plots;
+    // The end report's default re-flights fly in this process: a rendered one
+    // would give the interpreter a GL context, after which no campaign could
+    // fork renderers; so a rendered campaign's report flies none here
+    // (rmpcatch.replay() or `rmpcatch report DIR --html SITE` make them).
+    if (renders) o.replay_failures = 0;
     o.progress_period_s = progress_period_s;
     o.cancel = &cancel;
     o.on_progress = [&](const CampaignProgress& p, bool final) {
@@ -102,6 +107,8 @@ py::dict flyCampaign(const std::string& file, const std::optional<std::string>& 
   d["first_error"] = r.first_error;
   d["retried"] = r.retried;
   d["plots_warning"] = r.plots_warning;
+  d["html_warning"] = r.html_warning;
+  d["replays_flown"] = r.html_reflown;
   d["cancelled"] = r.cancelled;
   d["command"] = launch.options.command;
   return d;

@@ -49,7 +49,8 @@ try:
     check(os.path.isfile(os.path.join(run, "replay.csv")), "the run wrote replay.csv beside log.csv")
     committed = os.path.join(SRC, "docs", "results", "thesis_catch")
     site = os.path.join(tmp, "site")
-    r = rmp("report", camp, committed, run, "--html", site)
+    # --replay-failures 0: the committed folder's failures are not flown again into docs/results (replays are tested below).
+    r = rmp("report", camp, committed, run, "--html", site, "--replay-failures", "0")
     check(re.search(r"2 campaigns, 80 flights in the tables, 5 flight pages, 1 with a 3D replay", r.stdout) is not None,
           "report line counts campaigns, rows and pages: " + r.stdout.strip())
     check(os.path.isfile(os.path.join(site, "vendor", "three.min.js")) and
@@ -57,7 +58,7 @@ try:
     # A second report replaces the first whole (it is ours), here named with a trailing slash.
     with open(os.path.join(site, "stale.txt"), "w") as f:
         f.write("from an earlier report")
-    rmp("report", camp, committed, run, "--html", site + "/")
+    rmp("report", camp, committed, run, "--html", site + "/", "--replay-failures", "0")
     check(sorted(os.listdir(tmp)) == sorted(["smoke", "run", "site"]) and not os.path.exists(os.path.join(site, "stale.txt"))
           and os.path.isfile(os.path.join(site, "index.html")), "a second report replaces the first whole, nothing left beside it")
 
@@ -152,12 +153,18 @@ try:
         import matplotlib.image
         return matplotlib.image.imread(png)
 
-    def table_rows(d, cls, campaign):
-        m = re.search(r'<table class="%s" data-campaign="%s" data-shown="(\d+)">(.*?)</table>' % (cls, campaign), d, re.S)
+    def table_attrs(d, cls, campaign):
+        """The flight table's data-* attributes (shown, matching, page, pages) and its tbody."""
+        m = re.search(r'<table class="%s" data-campaign="%s"([^>]*)>(.*?)</table>' % (cls, campaign), d, re.S)
         if not m:
+            return {}, ""
+        return dict(re.findall(r'data-([a-z]+)="([^"]*)"', m.group(1))), m.group(2).split("<tbody>", 1)[1]
+
+    def table_rows(d, cls, campaign):
+        a, body = table_attrs(d, cls, campaign)
+        if "shown" not in a:
             return None, None
-        body = m.group(2).split("<tbody>", 1)[1]
-        return int(m.group(1)), body.count("<tr")
+        return int(a["shown"]), body.count("<tr")
 
     # --- index: both campaigns, every flight in the tables, one speed curve per path with >= 2 speeds.
     index = "file://" + os.path.join(site, "index.html")
@@ -181,6 +188,50 @@ try:
         check(panel.count('class="series"') == 1 and panel.count('class="series-point"') == len(speeds[path]),
               "speed curve %s: 1 series, %d points" % (path, len(speeds[path])))
     check('href="flight.html#c0/linear.0"' in d, "smoke's rows link to their flight pages")
+
+    # --- the 4 000 flights of docs/results/interceptor: pages of 500 rows, every row reachable; sorting
+    # and filtering act on all rows. (--replay-failures 0: nothing is flown into docs/results.)
+    big = os.path.join(SRC, "docs", "results", "interceptor")
+    site4 = os.path.join(tmp, "site4")
+    rmp("report", big, "--html", site4, "--replay-failures", "0")
+    with open(os.path.join(big, "results.csv")) as f:
+        big_rows = list(csv.DictReader(f))
+    idx4 = "file://" + os.path.join(site4, "index.html")
+    d = dom(idx4)
+    a, body = table_attrs(d, "flights", "interceptor")
+    rm = re.search(r'data-render-ms="(\d+)"', d)
+    print("interceptor index rendered in %s ms (data-render-ms)" % (rm.group(1) if rm else "?"))
+    check(a.get("matching") == str(len(big_rows)) and a.get("shown") == "500" and body.count("<tr") == 500 and
+          a.get("pages") == str((len(big_rows) + 499) // 500),
+          "interceptor: all %d rows in the table, 500 drawn a page (%s)" % (len(big_rows), a))
+    first = re.compile(r'<tr[^>]*><td class="l">(?:<a [^>]*>)?([^<]+)(?:</a>)?</td><td>([^<]+)</td>')
+
+    def first_row(body):
+        m_ = first.search(body)
+        return (m_.group(1), m_.group(2)) if m_ else None
+    d = dom(idx4 + "#flights-0&page=5")
+    a, body = table_attrs(d, "flights", "interceptor")
+    want = (big_rows[2000]["cell"], big_rows[2000]["index"])
+    check(a.get("page") == "5" and first_row(body) == want,
+          "page 5 starts at results.csv's row 2001 %s (found %s, %s)" % (want, first_row(body), a))
+    d = dom(idx4 + "#flights-0&page=%d" % ((len(big_rows) + 499) // 500))
+    a, body = table_attrs(d, "flights", "interceptor")
+    last = (big_rows[-1]["cell"], big_rows[-1]["index"])
+    check(("<td class=\"l\">%s</td><td>%s</td>" % last) in body and int(a.get("shown", 0)) == len(big_rows) - 500 * (int(a.get("pages", 1)) - 1),
+          "the last page holds the last row %s" % (last,))
+    by = {(r_["cell"], r_["index"]): float(r_["mean_distance_m"]) for r_ in big_rows if r_["mean_distance_m"] not in ("", "nan")}
+    ranked = sorted(by.values())
+    d = dom(idx4 + "#flights-0&sort=mean_distance_m&page=3")
+    a, body = table_attrs(d, "flights", "interceptor")
+    fr = first_row(body)
+    check(fr in by and abs(by[fr] - ranked[1000]) < 1e-9,
+          "sorted by mean_distance_m over all rows, page 3 starts with the 1001st smallest (%s: %s, want %s)" %
+          (fr, by.get(fr), ranked[1000]))
+    n_lost = sum(1 for r_ in big_rows if r_["outcome"] == "lost")
+    d = dom(idx4 + "#flights-0&outcome=lost")
+    a, body = table_attrs(d, "flights", "interceptor")
+    check(n_lost > 0 and a.get("matching") == str(n_lost) and body.count("<tr") == min(500, n_lost),
+          "filtered to outcome lost: %d rows over all pages (%s)" % (n_lost, a))
 
     # --- a campaign flight's page (series): four plots, each with its series.
     d = dom("file://" + os.path.join(site, "flight.html") + "#c0/linear.0")

@@ -4,6 +4,7 @@
 // report's selection of flights to fly again; the command words round trip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -172,4 +173,60 @@ TEST_F(Replay, TheReportFliesTheAskedFlightsAndLinksEveryReplayOfTheCampaign) {
   const HtmlReport again = writeHtmlReport({dir.string()}, (root_ / "site").string());
   EXPECT_EQ(again.reflown, 0u);
   EXPECT_EQ(again.replays, 1u);
+}
+
+// The report's default (no replay_failures given): the first failed flight
+// (by index) of each failing cell, worst cell first, at most
+// kDefaultReplayFailures; replay_failures = 0 flies none.
+TEST_F(Replay, TheDefaultFliesTheFirstFailureOfEachFailingCellUpToTheCap) {
+  // Six cells of catching flights too short to catch (1 s): every flight fails (outcome timeout).
+  const fs::path file = root_ / "fail.yaml";
+  std::ofstream(file) << "name: fail\nscenario: " << kSrc << "/config/scenarios/catch_stationary.yaml\n"
+                      << "seed: 7\nseeds_per_cell: 2\nsuccess: caught\n"
+                      << "set: {planner.profile: thesis, world.profile: thesis, scenario.duration_s: 1.0, "
+                         "detector.kind: analytic, planner.switches.catching_enabled: true}\n"
+                      << "axes:\n  target.path: [linear, random]\n  target.speed_mps: [1.0, 2.0, 3.0]\n";
+  const Campaign c = loadCampaign(file.string());
+  ASSERT_EQ(c.info.cells.size(), 6u);
+  ASSERT_GT(6u, kDefaultReplayFailures);
+  CampaignRunOptions o;
+  o.out_dir = (root_ / "c").string();
+  o.jobs = 2;
+  o.plots = false;
+  o.html = false;
+  o.quiet = true;
+  CampaignRequest req;
+  req.file = file.string();
+  req.out = o.out_dir;
+  o.command = campaignCommandLine(req);
+  const auto run = runCampaign(c, o);
+  ASSERT_EQ(run.progress.done, 12u);
+  ASSERT_EQ(run.progress.successes, 0u);
+
+  HtmlReportOptions none;
+  none.replay_failures = 0;
+  const HtmlReport r0 = writeHtmlReport({o.out_dir}, (root_ / "site").string(), none);
+  EXPECT_EQ(r0.reflown, 0u);
+  EXPECT_FALSE(fs::exists(fs::path(o.out_dir) / "replays"));
+
+  const HtmlReport r = writeHtmlReport({o.out_dir}, (root_ / "site").string());
+  EXPECT_TRUE(r.replay_errors.empty()) << (r.replay_errors.empty() ? "" : r.replay_errors[0]);
+  EXPECT_EQ(r.reflown, kDefaultReplayFailures);
+  // All cells 0/2: worst first is the campaign's order; each cell's flight 0.
+  std::vector<std::string> want, got;
+  for (std::size_t i = 0; i < kDefaultReplayFailures; ++i) want.push_back(c.info.cells[i].name + ".0");
+  for (const auto& e : fs::directory_iterator(fs::path(o.out_dir) / "replays")) got.push_back(e.path().filename().string());
+  std::sort(want.begin(), want.end());
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, want);
+  const std::string index = read(root_ / "site" / "data" / "index.js");
+  EXPECT_NE(index.find("\"replay_failures_asked\":null"), std::string::npos);
+  // The end report of a campaign flies the same by default.
+  CampaignRunOptions again = o;
+  again.resume = true;
+  again.html = true;
+  const auto second = runCampaign(c, again);
+  EXPECT_EQ(second.html_reflown, 0u);  // all five there already: reused
+  EXPECT_TRUE(second.html_written);
+  EXPECT_TRUE(second.html_warning.empty()) << second.html_warning;
 }

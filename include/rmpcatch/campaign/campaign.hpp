@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -137,8 +138,11 @@ struct CampaignRunOptions {
   bool plots = true;            ///< run scripts/plots.py at the end (skipped for a shard)
   bool html = true;             ///< write the HTML report into out_dir/report at the end (skipped for a shard)
   /// The end report flies again this many failed / successful flights into
-  /// out_dir/replays for their 3D replay (campaign/replay.hpp; 0: none).
-  std::size_t replay_failures = 0, replay_successes = 0;
+  /// out_dir/replays for their 3D replay (campaign/replay.hpp; 0: none);
+  /// replay_failures unset: one per failing cell, worst cell first, at most
+  /// kDefaultReplayFailures (html_report.hpp).
+  std::optional<std::size_t> replay_failures;
+  std::size_t replay_successes = 0;
   std::string command;          ///< the command line, for campaign.json / summary.md
   /// Called from the main thread about every `progress_period_s`, and once at the end.
   std::function<void(const CampaignProgress&, bool final)> on_progress;
@@ -162,6 +166,8 @@ struct CampaignRunResult {
   std::size_t retried = 0;      ///< error rows of earlier runs dropped by --resume to be flown again
   std::string plots_warning;    ///< why plots were not made ("" = made or not asked)
   std::string html_warning;     ///< why the HTML report was not (fully) written ("" = written or not asked)
+  bool html_written = false;    ///< the end report DIR/report was written
+  std::size_t html_reflown = 0; ///< flights its replays flew again (the default: failed ones, worst cell first)
   bool cancelled = false;       ///< stopped by options.cancel before every flight was flown
 };
 
@@ -176,12 +182,13 @@ struct CampaignRunResult {
 CampaignRunResult runCampaign(const Campaign& campaign, const CampaignRunOptions& options);
 
 /// Writes DIR/report (the HTML report, campaign/html_report.hpp), flying
-/// `replay_failures` failed and `replay_successes` successful flights again for
+/// `replay_failures` failed (unset: the report's default) and `replay_successes` successful flights again for
 /// their replay (`lock`: take DIR's shared lock for that; false when the caller
 /// holds its lock); returns "" or why it was not (fully) written (the results
-/// stay complete either way).
-std::string writeCampaignHtml(const std::string& dir, std::size_t replay_failures = 0,
-                              std::size_t replay_successes = 0, bool lock = true);
+/// stay complete either way); `reflown` (when given): how many flights it flew.
+std::string writeCampaignHtml(const std::string& dir, std::optional<std::size_t> replay_failures = std::nullopt,
+                              std::size_t replay_successes = 0, bool lock = true,
+                              std::size_t* reflown = nullptr);
 
 /// Runs scripts/plots.py on a results folder; returns "" or why no plots were made.
 std::string runPlotsScript(const std::string& dir, bool quiet);

@@ -7,6 +7,7 @@
 // a campaign flight; for a `rmpcatch run` folder with log.csv also a 3D replay
 // drawn with Debian's three.js). docs/CAMPAIGNS.md "HTML report".
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,11 +24,19 @@ struct HtmlReport {
   std::string warning;            ///< e.g. three.js not installed: pages without the 3D view ("" = none)
 };
 
-/// What the report flies again (campaign/replay.hpp). With both 0, the report
-/// flies nothing: it shows the replays already in DIR/replays and, for every
-/// other flight, the one-line command that makes its replay.
+/// The report's re-flights when `replay_failures` is not given: one failed
+/// flight per failing cell, worst cell first, at most this many per campaign
+/// (so that a newcomer's report has a failed flight's 3D replay without asking
+/// for one; docs/CAMPAIGNS.md "Replaying a campaign flight").
+inline constexpr std::size_t kDefaultReplayFailures = 5;
+
+/// What the report flies again (campaign/replay.hpp). `replay_failures` unset:
+/// the default above; 0 and no successes: the report flies nothing, it shows
+/// the replays already in DIR/replays and, for every other flight, the
+/// one-line command that makes its replay.
 struct HtmlReportOptions {
-  std::size_t replay_failures = 0;   ///< failed flights to replay per campaign, one per cell in turn, worst cell first
+  /// failed flights to replay per campaign, one per cell in turn, worst cell first (unset: kDefaultReplayFailures, one per cell)
+  std::optional<std::size_t> replay_failures;
   std::size_t replay_successes = 0;  ///< successful ones, in the same order
   bool lock = true;                  ///< take each campaign folder's shared lock while flying (false: the caller holds it)
 };
