@@ -160,6 +160,8 @@ if(RMPCATCH_WITH_MUJOCO)
     message(STATUS "rmpcatch: EGL render backend: off (no EGL found, or -DRMPCATCH_EGL=OFF)")
   endif()
   rmpcatch_layer(flight rmpcatch_planner rmpcatch_control rmpcatch_perception rmpcatch_estimation rmpcatch_sim rmpcatch_render)
+  # The learned pilot reads its policy file (JSON; learned_pilot.cpp).
+  target_link_libraries(rmpcatch_flight PRIVATE nlohmann_json::nlohmann_json)
   # config: the YAML configuration -> the flight's parameter structs (scenarios).
   # runner: one flight of a scenario into its results folder (summary.json,
   # log.csv, videos; atomic files and folder locks). campaign: grids of

@@ -10,6 +10,7 @@ PACKAGES=(cmake g++ make pkg-config libmujoco-dev libqhull-dev libosmesa6-dev li
           libjs-three chromium)   # the HTML report's 3D replay (three.js) and its browser test
 PACKAGES+=(libegl-dev libegl-mesa0 libgl1-mesa-dri)  # render.backend: egl (surfaceless EGL; llvmpipe without a GPU)
 PACKAGES+=(slurm-wlm munge)       # the Slurm test's private cluster (scripts/slurm/, docs/CAMPAIGNS.md)
+PACKAGES+=(python3-torch)         # examples/python/train_ppo.py: the learned pilot's training (CPU; docs/PILOTS.md "learned")
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -9,7 +9,7 @@ loaded, range-checked, flown and summarised by the same code as ``rmpcatch run``
 import os
 
 from . import _core
-from ._core import BusyError, Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError
+from ._core import BusyError, Carrier, ConfigError, Detection, Estimate, LearnedPolicy, ModelError, SimulationError
 from ._sets import set_args
 
 
@@ -21,11 +21,11 @@ class CampaignError(RuntimeError):
         self.result = result
 
 
-for _cls in (BusyError, Carrier, ConfigError, Detection, Estimate, ModelError, SimulationError):
+for _cls in (BusyError, Carrier, ConfigError, Detection, Estimate, LearnedPolicy, ModelError, SimulationError):
     _cls.__module__ = __name__  # rmpcatch.ConfigError in messages, not rmpcatch._core.ConfigError
 
 __all__ = ["run", "Flight", "load_results", "load_summary", "campaign", "report", "replay", "env", "ConfigError", "ModelError", "SimulationError",
-           "BusyError", "CampaignError", "Carrier", "Detection", "Estimate"]
+           "BusyError", "CampaignError", "Carrier", "Detection", "Estimate", "LearnedPolicy"]
 
 
 def _path(p):

@@ -496,6 +496,8 @@ void checkCellSuccess(const ExplicitCell& e, const CampaignCommon& common, const
   std::unique_ptr<flight::Pilot> pilot;
   try {
     pilot = flight::makePilot(sp);
+  } catch (const flight::ParamError& e) {  // e.g. the learned pilot at another rate than its policy's
+    throw ConfigError(where + ": " + e.key() + ": " + e.what());
   } catch (const std::invalid_argument& e) {  // e.g. a Python pilot outside Python
     throw ConfigError(where + ": " + e.what());
   } catch (const ConfigError& e) {  // e.g. a Python pilot's bad import path

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <filesystem>
 #include <stdexcept>
 
 #include "rmpcatch/common/number_format.hpp"
@@ -15,14 +16,26 @@ namespace {
 // ConfigNode (the defaults in the tree are the pilot's own).
 class ConfigSection : public flight::PilotSection {
  public:
-  explicit ConfigSection(ConfigNode node) : node_(std::move(node)) {}
+  ConfigSection(ConfigNode node, bool chosen) : node_(std::move(node)), chosen_(chosen) {}
   double number(const std::string& key, double, Range allowed) const override { return node_.getDouble(key, allowed); }
   int integer(const std::string& key, int, Range allowed) const override { return node_.getInt(key, allowed); }
   bool flag(const std::string& key, bool) const override { return node_.getBool(key); }
+  std::string text(const std::string& key, const std::string&) const override { return node_.getString(key); }
+  bool chosen() const override { return chosen_; }
+  std::string file(const std::string& key) const override {
+    namespace fs = std::filesystem;
+    const std::string p = node_.getString(key);
+    std::vector<std::string> tried{p};
+#ifdef RMPCATCH_SOURCE_DIR
+    if (!p.empty() && !fs::path(p).is_absolute()) tried.push_back((fs::path(RMPCATCH_SOURCE_DIR) / p).string());
+#endif
+    return node_.firstFile(key, tried, "file");
+  }
   [[noreturn]] void fail(const std::string& key, const std::string& message) const override { node_.fail(key, message); }
 
  private:
   ConfigNode node_;
+  bool chosen_;
 };
 
 // The shortest text that reads back as `x`, with a ".0" on whole numbers (as
@@ -52,6 +65,14 @@ class DefaultsSection : public flight::PilotSection {
   bool flag(const std::string& key, bool fallback) const override {
     out_[key] = fallback ? "true" : "false";
     return fallback;
+  }
+  std::string text(const std::string& key, const std::string& fallback) const override {
+    out_[key] = fallback;
+    return fallback;
+  }
+  bool chosen() const override { return false; }  // the defaults name no file to read
+  std::string file(const std::string& key) const override {
+    throw std::logic_error(path_ + "." + key + ": a pilot's loader read a file while its defaults were built");
   }
   [[noreturn]] void fail(const std::string& key, const std::string& message) const override {
     throw std::logic_error(path_ + "." + key + ": the pilot's own defaults break its rule: " + message);
@@ -121,7 +142,7 @@ flight::PilotParams loadPilotParams(const ConfigNode& pilot) {
     pilot.fail("python", "'" + p.python + "' is not an import path module:Class (dotted names, e.g. my_pilots:Chase)");
   }
   for (const flight::PilotEntry& e : flight::pilotRegistry()) {
-    if (e.load) p.settings[e.kind] = e.load(ConfigSection(pilot.child(e.kind)));
+    if (e.load) p.settings[e.kind] = e.load(ConfigSection(pilot.child(e.kind), e.kind == p.kind));
   }
   return p;
 }

@@ -34,6 +34,7 @@ void Flight::init() {
 
   camera_on_ = pilot_->usesCamera();
   rates_ = pilot_->fliesRates();
+  policy_obs_on_ = pilot_->readsPolicyObservation();
   // The net rule is an interception rule: pilots without the camera (hover,
   // waypoints) fly past an intangible target, as under the box rule.
   net_rule_ = params_.outcome.catch_rule == OutcomeParams::CatchRule::kNet && camera_on_;
@@ -134,6 +135,7 @@ bool Flight::step() {
   Vec3 aim;
   if (params_.perception.gimbal.enabled && camera_on_ && gimbalAim(*feed_, t, aim)) in.aim_world = &aim;
   if (failures_.pending()) rotorFailureTick(k);
+  if (policy_obs_on_ && k % pilot_ticks_ == 0) policy_obs_ = policyObservation(*this);  // what rmpcatch.env observes
   if (camera_on_ && !sense(in)) return false;  // 1.
   if (k % pilot_ticks_ == 0) pilotPeriod(t);     // 2.
   if (k % ctrl_ticks_ == 0) controlCall(t);     // 3.

@@ -60,6 +60,7 @@ void Flight::pilotCall(double t) {
   in.detection = camera_on_ && have_fresh_ ? &fresh_ : nullptr;
   in.camera_mount = fresh_mount_;
   in.clearance_below_m = world_->groundClearance();
+  in.observation = policy_obs_on_ ? &policy_obs_ : nullptr;
   if (feed_->estimator()) {
     pilot_track_ = targetTrack(t);
     in.target = pilot_track_.status != estimation::TrackStatus::kNone ? &pilot_track_ : nullptr;

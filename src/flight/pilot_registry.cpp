@@ -15,6 +15,7 @@ PilotEntry waypointsPilot();
 PilotEntry hoverPilot();
 PilotEntry pursuitPilot();
 PilotEntry pnPilot();
+PilotEntry learnedPilot();
 
 namespace {
 
@@ -65,6 +66,7 @@ const std::vector<PilotEntry>& pilotRegistry() {
       hoverPilot(),        // hold the start
       pursuitPilot(),      // docs/PILOTS.md's worked example
       pnPilot(),           // proportional navigation baseline (pn_pilot.cpp)
+      learnedPilot(),      // a policy trained on rmpcatch.env (learned_pilot.cpp)
       hostedPilot(),       // a Python pilot, pilot.python: module:Class (docs/PYTHON.md)
   };
   return kPilots;

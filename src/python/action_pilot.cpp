@@ -4,9 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "python_pilot.hpp"  // kSetpointHorizon_s: the same hold as a Python pilot's set point
-#include "rmpcatch/flight/point_mass.hpp"
-#include "rmpcatch/planner/planner.hpp"
+#include "rmpcatch/flight/policy_io.hpp"
 
 namespace rmpcatch::python {
 
@@ -44,9 +42,10 @@ void ActionPilot::actionBounds(const AccelerationEnvelope& e, Action& low, Actio
   low.setZero();
   high.setZero();
   if (kind_ == ActionKind::kAcceleration) {
-    const double h = e.horizontal_max_mps2();
-    low.head<3>() = Vec3(-h, -h, -e.down_max_mps2());
-    high.head<3>() = Vec3(h, h, e.up_max_mps2());
+    Vec3 lo, hi;
+    flight::accelerationActionBox(e, lo, hi);  // the learned pilot's box too
+    low.head<3>() = lo;
+    high.head<3>() = hi;
     return;
   }
   low.head<3>() = -rate_limit_;
@@ -55,11 +54,7 @@ void ActionPilot::actionBounds(const AccelerationEnvelope& e, Action& low, Actio
 }
 
 bool ActionPilot::plan(const flight::PilotInput& in, Trajectory& out) {
-  constexpr double kDt_s = 0.01;
-  const Vec3 a = appliedAction().head<3>();
-  const int n = static_cast<int>(std::lround(kSetpointHorizon_s / kDt_s)) + 1;
-  flight::rolloutPointMass(in.t_s, in.carrier->p_world, in.carrier->v_world, planner::yawOf(in.carrier->q_world_body), n,
-                           kDt_s, [&a](double, const Vec3&, const Vec3&) { return a; }, out);
+  flight::holdAcceleration(in.t_s, *in.carrier, appliedAction().head<3>(), out);  // the learned pilot's hold too
   return true;
 }
 

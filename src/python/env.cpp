@@ -24,36 +24,7 @@ std::string formatHz(double v) {
 }
 }
 
-const std::array<ObsElement, kObsSize>& observationLayout() {
-  static const std::array<ObsElement, kObsSize> layout = {{
-      {"carrier_x", "m", -kInf, kInf},
-      {"carrier_y", "m", -kInf, kInf},
-      {"carrier_z", "m", -kInf, kInf},
-      {"carrier_vx", "m/s", -kInf, kInf},
-      {"carrier_vy", "m/s", -kInf, kInf},
-      {"carrier_vz", "m/s", -kInf, kInf},
-      {"carrier_qw", "1", -1.0, 1.0},
-      {"carrier_qx", "1", -1.0, 1.0},
-      {"carrier_qy", "1", -1.0, 1.0},
-      {"carrier_qz", "1", -1.0, 1.0},
-      {"carrier_wx", "rad/s", -kInf, kInf},
-      {"carrier_wy", "rad/s", -kInf, kInf},
-      {"carrier_wz", "rad/s", -kInf, kInf},
-      {"target_rel_x", "m", -kInf, kInf},
-      {"target_rel_y", "m", -kInf, kInf},
-      {"target_rel_z", "m", -kInf, kInf},
-      {"target_rel_vx", "m/s", -kInf, kInf},
-      {"target_rel_vy", "m/s", -kInf, kInf},
-      {"target_rel_vz", "m/s", -kInf, kInf},
-      {"estimate_valid", "1", 0.0, 1.0},
-      {"time_since_detection_s", "s", 0.0, kInf},
-      {"detection_valid", "1", 0.0, 1.0},
-      {"detection_u", "1", -1.0, 1.0},
-      {"detection_v", "1", -1.0, 1.0},
-      {"detection_distance_m", "m", 0.0, kInf},
-  }};
-  return layout;
-}
+const std::array<ObsElement, kObsSize>& observationLayout() { return flight::policyObservationLayout(); }
 
 std::uint64_t nextEpisodeSeed(std::uint64_t seed) { return deriveSeed(seed, 1); }
 
@@ -158,10 +129,7 @@ void EnvCore::step(const Action& action) {
   } else if (normalized_) {
     // [-1, 1] per element onto the action box, affinely (0: the box's centre).
     Action a = Action::Zero();
-    for (int i = 0; i < actionSize(); ++i) {
-      const double x = std::clamp(action[i], -1.0, 1.0);
-      a[i] = action_low_[i] + 0.5 * (x + 1.0) * (action_high_[i] - action_low_[i]);
-    }
+    for (int i = 0; i < actionSize(); ++i) a[i] = flight::fromNormalizedAction(action[i], action_low_[i], action_high_[i]);
     pilot_->setAction(a);
   } else {
     pilot_->setAction(action);
@@ -283,32 +251,9 @@ void EnvCore::observeImage() {
 
 void EnvCore::observe() {
   observeImage();
+  obs_ = flight::policyObservation(*flight_);  // the learned pilot's observation too (flight/policy_io.hpp)
   const flight::Flight& f = *flight_;
-  const CarrierState c = f.world().carrierState();  // the true state at time_s()
-  double* o = obs_.data();
-  for (int i = 0; i < 3; ++i) o[i] = c.p_world[i], o[3 + i] = c.v_world[i], o[10 + i] = c.omega_body[i];
-  const Quat& q = c.q_world_body;
-  o[6] = std::clamp(q.w(), -1.0, 1.0), o[7] = std::clamp(q.x(), -1.0, 1.0);
-  o[8] = std::clamp(q.y(), -1.0, 1.0), o[9] = std::clamp(q.z(), -1.0, 1.0);
-  const double t = f.time_s();
-  const estimation::TargetTrack tr = f.targetTrackMean(t);  // the mean and status; no covariance needed
-  const bool est = tr.valid();
-  for (int i = 0; i < 3; ++i) {
-    o[13 + i] = est ? tr.p_world[i] - c.p_world[i] : 0.0;
-    o[16 + i] = est ? tr.v_world[i] - c.v_world[i] : 0.0;
-  }
-  o[19] = est ? 1.0 : 0.0;
-  o[20] = std::max(0.0, t - f.lastValidDetection_s());
-  const Detection& d = f.lastDelivered();
-  const CameraIntrinsics& cam = f.params().perception.intrinsics;
-  o[21] = d.valid ? 1.0 : 0.0;
-  o[22] = d.valid ? std::clamp(d.u_px / (0.5 * cam.width_px), -1.0, 1.0) : 0.0;
-  o[23] = d.valid ? std::clamp(d.v_px / (0.5 * cam.height_px), -1.0, 1.0) : 0.0;
-  o[24] = d.valid ? std::max(0.0, d.d_m) : 0.0;
-  for (int i = 0; i < kObsSize; ++i) {
-    if (!std::isfinite(o[i])) o[i] = 0.0;  // a diverged flight's state; it has ended
-  }
-  distance_m_ = (f.targetPosition() - c.p_world).norm();
+  distance_m_ = (f.targetPosition() - f.world().carrierState().p_world).norm();
   if (!std::isfinite(distance_m_)) distance_m_ = 0.0;
 }
 

@@ -22,18 +22,16 @@
 #include "rmpcatch/runner/flight.hpp"
 #include "rmpcatch/config/scenario.hpp"
 #include "rmpcatch/flight/observer.hpp"
+#include "rmpcatch/flight/policy_io.hpp"
 #include "rmpcatch/flight/resources.hpp"
 #include "rmpcatch/render/video.hpp"
 
 namespace rmpcatch::python {
 
-/// Observation layout (docs/PYTHON.md has the table).
-inline constexpr int kObsSize = 25;
-struct ObsElement {
-  const char* name;
-  const char* unit;
-  double low, high;
-};
+/// Observation layout (docs/PYTHON.md has the table): the flight layer's
+/// policy observation (flight/policy_io.hpp), which the learned pilot reads too.
+inline constexpr int kObsSize = flight::kPolicyObservationSize;
+using ObsElement = flight::PolicyObservationElement;
 const std::array<ObsElement, kObsSize>& observationLayout();
 
 /// The named rewards (docs/PYTHON.md "Reward"): "catch" (the default) and

@@ -19,6 +19,7 @@
 #include "rmpcatch/common/number_format.hpp"
 #include "rmpcatch/runner/flight.hpp"
 #include "rmpcatch/config/scenario.hpp"
+#include "rmpcatch/flight/learned_pilot.hpp"
 #include "rmpcatch/flight/metrics.hpp"
 #include "rmpcatch/sim/world.hpp"
 
@@ -236,6 +237,26 @@ void bind(py::module_& m) {
         py::arg("path"), "A campaign CSV table (campaign::readCsv) as columns of numpy arrays.");
   m.def("run", &run, py::arg("scenario"), py::arg("sets"), py::arg("out"), py::arg("pilot") = py::none(),
         "Fly a scenario as `rmpcatch run` does: (summary dict, log columns).");
+
+  py::class_<flight::LearnedPolicy>(m, "LearnedPolicy",
+                                    "The learned pilot's policy file (pilot.kind: learned), evaluated by the pilot's C++ code.")
+      .def(py::init([](const std::string& file) { return flight::readLearnedPolicy(file); }), py::arg("file"))
+      .def("act", [](const flight::LearnedPolicy& p, const std::vector<double>& obs) {
+             if (obs.size() != static_cast<std::size_t>(flight::kPolicyObservationSize)) {
+               throw py::value_error("LearnedPolicy.act: expected " + std::to_string(flight::kPolicyObservationSize) +
+                                     " observation elements, got " + std::to_string(obs.size()));
+             }
+             flight::PolicyObservation o{};
+             std::copy(obs.begin(), obs.end(), o.begin());
+             return Vec3(p.act(o));
+           }, py::arg("observation"), "The network's output (the normalised action) for one observation.")
+      .def_readonly("action_rate_hz", &flight::LearnedPolicy::action_rate_hz)
+      .def_readonly("file", &flight::LearnedPolicy::file)
+      .def_property_readonly("checks", [](const flight::LearnedPolicy& p) {
+        py::list out;
+        for (const auto& c : p.checks) out.append(py::make_tuple(std::vector<double>(c.first.begin(), c.first.end()), Vec3(c.second)));
+        return out;
+      }, "The file's recorded (observation, action) pairs.");
 
   bindStepFlight(m);
   bindEnv(m);

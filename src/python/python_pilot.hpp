@@ -10,6 +10,7 @@
 #include <string>
 
 #include "rmpcatch/flight/pilot.hpp"
+#include "rmpcatch/flight/policy_io.hpp"
 
 namespace rmpcatch::python {
 
@@ -58,6 +59,6 @@ bool trajectoryFromPython(const py::handle& result, double t_s, const CarrierSta
                           const AccelerationEnvelope& envelope, Trajectory& out);
 
 /// How long an acceleration set point is held (the next call replaces it at the pilot rate).
-constexpr double kSetpointHorizon_s = 0.5;
+constexpr double kSetpointHorizon_s = flight::kSetpointHorizon_s;
 
 }  // namespace rmpcatch::python

@@ -13,6 +13,8 @@
 //   0. odometry measures the carrier; rotor failures due at k: applied to the
 //      world; detected at k: the controller re-allocates and the pilot is told
 //      the reduced envelope;
+//      (a pilot that reads the policy observation, pilot.hpp, gets it taken
+//      here, at a pilot tick, before the sensing)
 //   1. sensing (pilots that use the camera): a designation report due at k
 //      goes into the target feed, a cue scan delivered at k into its track
 //      manager (cue.enabled); a camera frame due at k is measured and
@@ -255,6 +257,8 @@ class Flight {
   Quat fresh_mount_ = Quat::Identity();  // its frame's camera mount (a gimbal's turn)
   Detection last_delivered_;  // the newest delivered, kept across pilot calls
   double last_valid_t_s_ = 0.0;  // the start counts as a valid detection
+  bool policy_obs_on_ = false;    // the pilot reads PilotInput::observation
+  PolicyObservation policy_obs_{};  // taken at the pilot tick's start, before sensing
 };
 
 }  // namespace rmpcatch::flight

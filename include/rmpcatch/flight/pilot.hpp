@@ -21,6 +21,7 @@
 #include "rmpcatch/control/tracking_controller.hpp"
 #include "rmpcatch/estimation/target_estimator.hpp"
 #include "rmpcatch/flight/params.hpp"
+#include "rmpcatch/flight/policy_io.hpp"
 
 namespace rmpcatch::flight {
 
@@ -59,6 +60,11 @@ struct PilotInput {
   /// there is no track (before the first detection; pilots without camera).
   /// A lost track is passed with status kLost: check target->valid().
   const estimation::TargetTrack* target = nullptr;
+  /// Pilots that read it (Pilot::readsPolicyObservation): the observation of
+  /// rmpcatch.env (policy_io.hpp) taken at the start of this tick, before its
+  /// sensing, as the env hands it to a policy before the tick its action is
+  /// flown at; else null.
+  const PolicyObservation* observation = nullptr;
 };
 
 class Pilot {
@@ -73,6 +79,9 @@ class Pilot {
   /// Under estimator.run: auto the flight runs the estimator only when it does
   /// (or decoys need it for association); the thesis's rmp pilot does not.
   virtual bool readsTargetEstimate() const { return usesCamera(); }
+  /// Does this pilot read PilotInput::observation (a policy trained on
+  /// rmpcatch.env: the learned pilot)? Then the flight takes it at each pilot tick.
+  virtual bool readsPolicyObservation() const { return false; }
   /// A new flight begins (also after Flight::reset).
   virtual void reset(const PilotSetup& setup) = 0;
   /// One call at input.t_s. Returns true when `out` holds a new trajectory for
@@ -129,6 +138,15 @@ class PilotSection {
   virtual double number(const std::string& key, double fallback, Range allowed) const = 0;
   virtual int integer(const std::string& key, int fallback, Range allowed) const = 0;
   virtual bool flag(const std::string& key, bool fallback) const = 0;
+  /// A text value (a file name, say), recorded as given.
+  virtual std::string text(const std::string& key, const std::string& fallback) const = 0;
+  /// Is this section's pilot the one pilot.kind names? A loader reads the
+  /// files its keys name only then (every pilot's section is read in every scenario).
+  virtual bool chosen() const = 0;
+  /// The file the text key `key` names: absolute, else relative to the working
+  /// directory, else to the repository (the first that exists), or the
+  /// configuration's one-line error on `key` listing what was tried.
+  virtual std::string file(const std::string& key) const = 0;
   /// A rule across keys: "FILE: pilot.<kind>.KEY: MESSAGE".
   [[noreturn]] virtual void fail(const std::string& key, const std::string& message) const = 0;
 };
