@@ -132,7 +132,7 @@ TEST(Flight, TheTargetLostForOneSecondEndsTheFlightAsLost) {
 
 TEST(Pilots, TheRegistryListsEveryPilotAndRejectsUnknownNames) {
   const std::vector<std::string> kinds = pilotKinds();
-  for (const char* k : {"rmp", "interceptor", "waypoints", "hover", "pursuit", "pn"}) {
+  for (const char* k : {"rmp", "interceptor", "waypoints", "hover", "pursuit", "pn", "learned"}) {
     EXPECT_TRUE(isPilotKind(k)) << k;
   }
   EXPECT_EQ(kinds.front(), "rmp");
@@ -142,7 +142,7 @@ TEST(Pilots, TheRegistryListsEveryPilotAndRejectsUnknownNames) {
     makePilot(p);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("registered: rmp, interceptor, waypoints, hover, pursuit, pn, python"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("registered: rmp, interceptor, waypoints, hover, pursuit, pn, learned, python"), std::string::npos) << e.what();
   }
 }
 
