@@ -46,9 +46,10 @@ std::string joinList(const std::vector<std::string>& v) {
 bool validName(const std::string& s) { return isValidName(s); }  // the rule of scenario.name (config.hpp)
 
 SuccessCriterion parseSuccess(const ConfigNode& n, const std::string& key) {
-  const std::string s = n.getEnum(key, {"followed", "caught", "not_crashed"});
+  const std::string s = n.getEnum(key, {"followed", "caught", "not_crashed", "landed"});
   if (s == "followed") return SuccessCriterion::kFollowed;
   if (s == "caught") return SuccessCriterion::kCaught;
+  if (s == "landed") return SuccessCriterion::kLanded;
   return SuccessCriterion::kNotCrashed;
 }
 
@@ -231,6 +232,7 @@ const char* successName(SuccessCriterion c) {
     case SuccessCriterion::kFollowed: return "followed";
     case SuccessCriterion::kCaught: return "caught";
     case SuccessCriterion::kNotCrashed: return "not_crashed";
+    case SuccessCriterion::kLanded: return "landed";
   }
   return "?";
 }
@@ -491,7 +493,7 @@ void checkCellSuccess(const ExplicitCell& e, const CampaignCommon& common, const
   } else if (common.has_success) {
     cell.success = common.success;
   } else {
-    throw ConfigError(common.origin + ": success: missing key (one of followed, caught, not_crashed; or per cell)");
+    throw ConfigError(common.origin + ": success: missing key (one of followed, caught, not_crashed, landed; or per cell)");
   }
   std::unique_ptr<flight::Pilot> pilot;
   try {
@@ -502,10 +504,14 @@ void checkCellSuccess(const ExplicitCell& e, const CampaignCommon& common, const
     throw ConfigError(where + ": " + e.what());
   }
   addModes(*pilot, info.modes);
+  if (sp.mission.start_on_pad) info.engagement_columns = true;
   const bool planner = pilot->usesCamera();  // the catch rule needs a target-seeking pilot
   if (cell.success == SuccessCriterion::kCaught && !(planner && sp.catch_enabled)) {
     throw ConfigError(where + ": success: 'caught' needs a pilot that flies on the camera (pilot.kind rmp or "
                       "pursuit) and planner.switches.catching_enabled true");
+  }
+  if (cell.success == SuccessCriterion::kLanded && !(sp.mission.start_on_pad && sp.mission.return_home)) {
+    throw ConfigError(where + ": success: 'landed' needs carrier.start: pad and mission.return: true");
   }
   if (cell.success == SuccessCriterion::kFollowed && planner && sp.catch_enabled) {
     throw ConfigError(where + ": success: 'followed' needs planner.switches.catching_enabled false "

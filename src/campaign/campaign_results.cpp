@@ -165,6 +165,42 @@ CsvTable readCsv(const std::string& path) {
 
 std::string modeColumn(const std::string& mode) { return "time_in_mode_s." + mode; }
 
+// The engagement's columns (CampaignInfo::engagement_columns; docs/METRICS.md
+// "Engagement", "Net physics", "Cue"), in this order (engagementCells).
+constexpr const char* kEngagementColumns[] = {
+    "net_entry_time_s", "capture_impulse_ns", "capture_altitude_loss_m", "capture_peak_tilt_deg",
+    "net_retention_s", "cue_first_designation_s", "cue_designated_target_fraction", "cue_target_at_handover",
+    "engagement_phase", "top_speed_mps", "launch_s", "handover_s", "handover_on_camera", "capture_s",
+    "cue_to_capture_s", "touchdown_s", "time_to_land_s", "touchdown_speed_mps", "touchdown_vertical_speed_mps",
+    "pad_error_m", "max_speed_mps"};
+
+void engagementCells(const FlightMetrics& m, std::vector<std::string>& r) {
+  const auto& e = m.engagement_record;
+  const bool on = m.engagement;
+  auto put = [&](double x) { r.push_back(formatNumber(x)); };
+  put(m.net_entry_time_s);
+  put(m.capture_impulse_ns);
+  put(m.capture_altitude_loss_m);
+  put(m.capture_peak_tilt_deg);
+  put(m.net_retention_s);
+  put(m.cue ? m.cue_first_designation_s : kNaN);
+  put(m.cue ? m.cue_designated_target_fraction : kNaN);
+  r.push_back(m.cue && m.cue_target_at_handover >= 0 ? std::to_string(m.cue_target_at_handover) : "nan");
+  r.push_back(on ? m.engagement_phase : "");
+  put(on ? e.top_speed_mps : kNaN);
+  put(on ? e.launch_s : kNaN);
+  put(on ? e.handover_s : kNaN);
+  r.push_back(on && !std::isnan(e.handover_s) ? (e.handover_on_camera ? "1" : "0") : "nan");
+  put(on ? e.capture_s : kNaN);
+  put(on ? e.capture_s - e.first_designation_s : kNaN);
+  put(on ? e.touchdown_s : kNaN);
+  put(on ? e.touchdown_s - e.capture_s : kNaN);
+  put(on ? e.touchdown_speed_mps : kNaN);
+  put(on ? e.touchdown_vertical_speed_mps : kNaN);
+  put(on ? e.pad_error_m : kNaN);
+  put(m.max_speed_mps);
+}
+
 std::vector<std::string> resultsHeader(const CampaignInfo& c) {
   std::vector<std::string> h = {"cell", "index", "seed"};
   for (const auto& k : c.key_columns) h.push_back(k);
@@ -188,8 +224,13 @@ std::vector<std::string> resultsHeader(const CampaignInfo& c) {
                         "rand_mass_scale", "rand_inertia_scale_x", "rand_inertia_scale_y", "rand_inertia_scale_z",
                         "rand_thrust_scale_0", "rand_thrust_scale_1", "rand_thrust_scale_2", "rand_thrust_scale_3",
                         "rand_thrust_scale_4", "rand_thrust_scale_5", "rand_motor_tau_scale", "rand_camera_tilt_deg",
-                        "rand_camera_tilt_azimuth_deg",
-                        // Last, in this order (errorRow, upgradeResultsTable).
+                        "rand_camera_tilt_azimuth_deg"}) {
+    h.push_back(k);
+  }
+  if (c.engagement_columns) {
+    for (const char* k : kEngagementColumns) h.push_back(k);
+  }
+  for (const char* k : {// Last, in this order (errorRow, upgradeResultsTable).
                         "detector", "wall_time_s", "error"}) {
     h.push_back(k);
   }
@@ -205,6 +246,7 @@ bool flightSucceeded(SuccessCriterion c, Outcome o) {
   switch (c) {
     case SuccessCriterion::kFollowed: return o == Outcome::kFollowed;
     case SuccessCriterion::kCaught: return o == Outcome::kCaught;
+    case SuccessCriterion::kLanded: return o == Outcome::kLanded;
     case SuccessCriterion::kNotCrashed:
       return o != Outcome::kCrashed && o != Outcome::kDiverged && o != Outcome::kError && o != Outcome::kCollision;
   }
@@ -258,6 +300,7 @@ std::vector<std::string> resultsRow(const CampaignInfo& c, const FlightRef& f, c
     put(d.camera_tilt_rad * 180.0 / M_PI);
     put(d.camera_tilt_azimuth_rad * 180.0 / M_PI);
   }
+  if (c.engagement_columns) engagementCells(m, r);
   r.push_back(m.detector);
   r.push_back(formatNumber(m.wall_time_s));
   r.push_back("");  // error
@@ -326,6 +369,7 @@ nlohmann::json campaignInfoJson(const CampaignInfo& c) {
   j["hash"] = c.hash;
   j["key_columns"] = c.key_columns;
   if (!c.legacy_mode_columns) j["modes"] = c.modes;
+  if (c.engagement_columns) j["engagement_columns"] = true;  // absent before (and in every other campaign)
   j["plots"] = c.plots;
   j["flights"] = c.flightCount();
   nlohmann::json cells = nlohmann::json::array();
@@ -366,6 +410,7 @@ CampaignInfo campaignInfoFromJson(const nlohmann::json& j) {
     c.key_columns = j.at("key_columns").get<std::vector<std::string>>();
     c.legacy_mode_columns = !j.contains("modes");
     if (!c.legacy_mode_columns) c.modes = j.at("modes").get<std::vector<std::string>>();
+    c.engagement_columns = j.value("engagement_columns", false);
     c.plots = j.at("plots").get<std::map<std::string, std::vector<std::string>>>();
     for (const auto& x : j.at("cells")) {
       CampaignCell cell;
@@ -374,8 +419,10 @@ CampaignInfo campaignInfoFromJson(const nlohmann::json& j) {
       cell.label = x.value("label", cell.name);
       cell.flights = x.at("flights").get<int>();
       const std::string s = x.at("success").get<std::string>();
-      cell.success = s == "caught" ? SuccessCriterion::kCaught
-                                   : (s == "not_crashed" ? SuccessCriterion::kNotCrashed : SuccessCriterion::kFollowed);
+      cell.success = s == "caught"        ? SuccessCriterion::kCaught
+                     : s == "not_crashed" ? SuccessCriterion::kNotCrashed
+                     : s == "landed"      ? SuccessCriterion::kLanded
+                                          : SuccessCriterion::kFollowed;
       cell.scenario_file = x.value("scenario_file", "");
       cell.key_values = x.at("key_values").get<std::vector<std::string>>();
       cell.image_width_px = x.value("image_width_px", 2048);

@@ -125,6 +125,7 @@ void MetricsObserver::sample(const Flight& f) {
   const CarrierState& state = f.trueCarrier();
   const double clearance = world.groundClearance();
   m_.min_ground_clearance_m = std::min(m_.min_ground_clearance_m, clearance);
+  m_.max_speed_mps = std::max(m_.max_speed_mps, state.v_world.norm());
   const Vec3 tp = f.targetPosition();
   const double dist = (tp - state.p_world).norm();
   const double horiz = (tp - state.p_world).head<2>().norm();

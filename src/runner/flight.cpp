@@ -170,7 +170,8 @@ nlohmann::json engagementJson(const FlightMetrics& m) {
           {"time_to_land_s", num(e.touchdown_s - e.capture_s)},
           {"touchdown_speed_mps", num(e.touchdown_speed_mps)},
           {"touchdown_vertical_speed_mps", num(e.touchdown_vertical_speed_mps)},
-          {"pad_error_m", num(e.pad_error_m)}};
+          {"pad_error_m", num(e.pad_error_m)},
+          {"max_speed_mps", num(m.max_speed_mps)}};
 }
 
 /// What domain randomisation drew for this flight.

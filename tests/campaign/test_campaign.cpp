@@ -183,6 +183,36 @@ TEST(CampaignFile, CommandLineSetsApplyToEveryCellLastAndChangeTheHash) {
   EXPECT_NE(c.info.hash, d.info.hash);
 }
 
+TEST(CampaignFile, LandedNeedsThePadAndReturnAndPadCampaignsGetTheEngagementColumns) {
+  EXPECT_NE(errorOf("success: landed\nscenario: config/scenarios/catch_stationary.yaml\n").find("'landed' needs"),
+            std::string::npos);
+  const Campaign e = loadCampaignText(R"(
+scenario: config/scenarios/engagement_pad.yaml
+success: landed
+cells:
+  - {name: near}
+)",
+                                      "pad.yaml", kSrc);
+  EXPECT_EQ(e.info.cells[0].success, SuccessCriterion::kLanded);
+  EXPECT_TRUE(e.info.engagement_columns);
+  const auto h = resultsHeader(e.info);
+  for (const char* k : {"touchdown_speed_mps", "capture_altitude_loss_m", "cue_designated_target_fraction",
+                        "engagement_phase", "max_speed_mps"}) {
+    EXPECT_NE(std::find(h.begin(), h.end(), k), h.end()) << k;
+  }
+  EXPECT_EQ(h.back(), "error");
+  EXPECT_EQ(h[h.size() - 3], "detector");
+  // campaign.json keeps the flag; a campaign without a pad neither has it nor the columns.
+  EXPECT_TRUE(campaignInfoFromJson(campaignInfoJson(e.info)).engagement_columns);
+  const Campaign t = tiny();
+  EXPECT_FALSE(t.info.engagement_columns);
+  EXPECT_FALSE(campaignInfoJson(t.info).contains("engagement_columns"));
+  const auto th = resultsHeader(t.info);
+  EXPECT_EQ(std::find(th.begin(), th.end(), "touchdown_speed_mps"), th.end());
+  EXPECT_EQ(h.size() - e.info.modes.size() - e.info.key_columns.size(),
+            th.size() - t.info.modes.size() - t.info.key_columns.size() + 21);
+}
+
 TEST(CampaignFile, ShippedCampaignsLoad) {
   for (const char* f : {"smoke", "thesis_follow", "thesis_follow_rd", "thesis_catch"}) {
     SCOPED_TRACE(f);
@@ -209,7 +239,7 @@ TEST(CampaignFile, ErrorsAreOneLineNamingFileKeyAndWhatIsAllowed) {
   const std::string range = errorOf("success: not_crashed\naxes:\n  target.speed_mps: [2, 45]\n");
   EXPECT_NE(range.find("target.speed_mps: must be in [0, 20], got 45"), std::string::npos) << range;
 
-  EXPECT_NE(errorOf("success: nope\n").find("success: must be one of {followed, caught, not_crashed}"),
+  EXPECT_NE(errorOf("success: nope\n").find("success: must be one of {followed, caught, not_crashed, landed}"),
             std::string::npos);
   EXPECT_NE(errorOf("success: caught\nscenario: config/scenarios/follow_linear_2ms.yaml\n").find("'caught' needs"),
             std::string::npos);

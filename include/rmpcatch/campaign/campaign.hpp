@@ -22,8 +22,10 @@ namespace rmpcatch::campaign {
 using config::ScenarioParams;
 
 /// What counts as a successful flight (SPEC "The experiments").
-enum class SuccessCriterion { kFollowed, kCaught, kNotCrashed };
-const char* successName(SuccessCriterion c);  ///< "followed", "caught", "not_crashed"
+/// kLanded: the engagement from the pad's success (outcome `landed`: caught,
+/// carried home and landed; carrier.start: pad with mission.return).
+enum class SuccessCriterion { kFollowed, kCaught, kNotCrashed, kLanded };
+const char* successName(SuccessCriterion c);  ///< "followed", "caught", "not_crashed", "landed"
 
 /// The thesis's figures for one cell, as text (e.g. "15/15", "≥12/15", "≈300").
 struct ThesisFigures {
@@ -71,6 +73,10 @@ struct CampaignInfo {
   /// time_recover_distance_s, which held mode index 0..4 of any pilot.
   /// Readable (summary, report, merge), never resumed or appended to.
   bool legacy_mode_columns = false;
+  /// A cell flies the engagement from the pad (carrier.start: pad): results.csv
+  /// then has the engagement, net and cue columns (kEngagementColumns) before
+  /// `detector`; every other campaign's header is as before.
+  bool engagement_columns = false;
   /// Hash of everything that determines the flights (resolved configurations,
   /// seeds, criteria): resume and merge refuse folders of another campaign.
   std::string hash;

@@ -39,6 +39,7 @@ struct FlightMetrics {
   double real_time_factor = 0.0;   ///< sim time / wall time
   double loop_wall_time_s = 0.0;   ///< wall time of the stepping loop alone (no model load, no file output)
   double min_ground_clearance_m = std::numeric_limits<double>::infinity();
+  double max_speed_mps = 0.0;      ///< the carrier's largest true ground speed over log samples
   double time_to_catch_s = kNaN;
   /// The feasibility bound (catching flights; METRICS.md): whether a point mass
   /// of the airframe knowing the target's future could reach a capture state
