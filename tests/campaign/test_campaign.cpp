@@ -486,6 +486,38 @@ TEST_F(CampaignRun, SmokeResultsDoNotDependOnJobs) {
   EXPECT_NE(summary.find("15/15"), std::string::npos);
 }
 
+// A campaign cell from the pad (config/scenarios/engagement_pad.yaml, 60 m,
+// ~45 s simulated): success `landed`, and the engagement columns filled.
+TEST_F(CampaignRun, APadCellFliesToLandedAndFillsTheEngagementColumns) {
+  const Campaign c = loadCampaignText(R"(
+scenario: config/scenarios/engagement_pad.yaml
+seed: 7
+seeds_per_cell: 1
+success: landed
+cells:
+  - {name: pad, set: {camera.gimbal.enabled: true}}
+)",
+                                      "pad.yaml", kSrc);
+  const auto r = runCampaign(c, opts("pad", 1));
+  EXPECT_EQ(r.progress.failed, 0u) << r.first_error;
+  const CsvTable t = readCsv((root_ / "pad" / kResultsFile).string());
+  ASSERT_EQ(t.rows.size(), 1u);
+  const auto& row = t.rows[0];
+  auto col = [&](const char* k) { return row[static_cast<std::size_t>(t.column(k))]; };
+  EXPECT_EQ(col("outcome"), "landed");
+  EXPECT_EQ(col("success"), "1");
+  EXPECT_EQ(col("engagement_phase"), "landed");
+  const double td = std::stod(col("touchdown_speed_mps"));
+  EXPECT_GT(td, 0.0);
+  EXPECT_LT(td, 1.0);
+  EXPECT_GT(std::stod(col("capture_s")), std::stod(col("handover_s")));
+  EXPECT_GT(std::stod(col("time_to_land_s")), 0.0);
+  EXPECT_GT(std::stod(col("max_speed_mps")), 2.0);
+  EXPECT_LT(std::stod(col("max_speed_mps")), std::stod(col("top_speed_mps")) + 1.0);
+  EXPECT_EQ(col("cue_target_at_handover"), "1");
+  EXPECT_GT(std::stod(col("net_retention_s")), 1.0);
+}
+
 TEST_F(CampaignRun, ResumeAfterInterruptionFliesEachMissingFlightExactlyOnce) {
   const Campaign c = tiny();
   runCampaign(c, opts("ref", 2));
