@@ -6,7 +6,7 @@ results.csv has the engagement columns: docs/CAMPAIGNS.md "Engagement columns")
 
 Per cell (flights that ended in error are left out of n): landed k/n with the 95 %
 Wilson interval; feasible flights (the feasibility bound) and landed of feasible;
-the outcome counts; net entries and how many of them were retained (the flight
+the outcome counts (the bound is unknown for an evader, which reacts to the carrier); net entries and how many of them were retained (the flight
 did not end `bounced`); of the flights caught (held in the net): altitude loss
 <= 1.5 m and peak tilt <= 35 deg after the entry; of the landed: touchdown speed
 <= 1 m/s and its largest value; with the cue: the designated track the target at
@@ -77,6 +77,7 @@ def main(argv):
         n = len(rs)
         landed = sum(r["outcome"] == "landed" for r in rs)
         feas = [r for r in rs if r.get("feasible") == "1"]
+        known = sum(r.get("feasible") in ("0", "1") for r in rs)
         feas_landed = sum(r["outcome"] == "landed" for r in feas)
         oc = Counter(r["outcome"] for r in rs)
         entries = [r for r in rs if not math.isnan(num(r["net_entry_time_s"]))]
@@ -92,8 +93,9 @@ def main(argv):
         fr = [num(r["cue_designated_target_fraction"]) for r in rs]
         fr = [x for x in fr if not math.isnan(x)]
         frs = f"; fraction {statistics.mean(fr):.3f}" if fr else ""
+        fs = f"{len(feas)}/{known}" if known else "unknown"
         outs = ", ".join(f"{k} {v}" for k, v in oc.most_common())
-        print(f"| {name} | {frac(landed, n)} | {len(feas)}/{n} | {frac(feas_landed, len(feas))} | {outs} |"
+        print(f"| {name} | {frac(landed, n)} | {fs} | {frac(feas_landed, len(feas))} | {outs} |"
               f" {frac(retained, len(entries))} | {frac(alt, len(caught))} | {frac(tilt, len(caught))} |"
               f" {frac(tdok, len(lr))}{f' ({max(td):.2f})' if td else ''} | {frac(right, len(cue))}{frs} |"
               f" {median([num(r['cue_to_capture_s']) for r in rs])}, "
