@@ -183,6 +183,36 @@ TEST(CampaignFile, CommandLineSetsApplyToEveryCellLastAndChangeTheHash) {
   EXPECT_NE(c.info.hash, d.info.hash);
 }
 
+TEST(CampaignFile, LandedNeedsThePadAndReturnAndPadCampaignsGetTheEngagementColumns) {
+  EXPECT_NE(errorOf("success: landed\nscenario: config/scenarios/catch_stationary.yaml\n").find("'landed' needs"),
+            std::string::npos);
+  const Campaign e = loadCampaignText(R"(
+scenario: config/scenarios/engagement_pad.yaml
+success: landed
+cells:
+  - {name: near}
+)",
+                                      "pad.yaml", kSrc);
+  EXPECT_EQ(e.info.cells[0].success, SuccessCriterion::kLanded);
+  EXPECT_TRUE(e.info.engagement_columns);
+  const auto h = resultsHeader(e.info);
+  for (const char* k : {"touchdown_speed_mps", "capture_altitude_loss_m", "cue_designated_target_fraction",
+                        "engagement_phase", "max_speed_mps"}) {
+    EXPECT_NE(std::find(h.begin(), h.end(), k), h.end()) << k;
+  }
+  EXPECT_EQ(h.back(), "error");
+  EXPECT_EQ(h[h.size() - 3], "detector");
+  // campaign.json keeps the flag; a campaign without a pad neither has it nor the columns.
+  EXPECT_TRUE(campaignInfoFromJson(campaignInfoJson(e.info)).engagement_columns);
+  const Campaign t = tiny();
+  EXPECT_FALSE(t.info.engagement_columns);
+  EXPECT_FALSE(campaignInfoJson(t.info).contains("engagement_columns"));
+  const auto th = resultsHeader(t.info);
+  EXPECT_EQ(std::find(th.begin(), th.end(), "touchdown_speed_mps"), th.end());
+  EXPECT_EQ(h.size() - e.info.modes.size() - e.info.key_columns.size(),
+            th.size() - t.info.modes.size() - t.info.key_columns.size() + 21);
+}
+
 TEST(CampaignFile, ShippedCampaignsLoad) {
   for (const char* f : {"smoke", "thesis_follow", "thesis_follow_rd", "thesis_catch"}) {
     SCOPED_TRACE(f);
@@ -209,7 +239,7 @@ TEST(CampaignFile, ErrorsAreOneLineNamingFileKeyAndWhatIsAllowed) {
   const std::string range = errorOf("success: not_crashed\naxes:\n  target.speed_mps: [2, 45]\n");
   EXPECT_NE(range.find("target.speed_mps: must be in [0, 20], got 45"), std::string::npos) << range;
 
-  EXPECT_NE(errorOf("success: nope\n").find("success: must be one of {followed, caught, not_crashed}"),
+  EXPECT_NE(errorOf("success: nope\n").find("success: must be one of {followed, caught, not_crashed, landed}"),
             std::string::npos);
   EXPECT_NE(errorOf("success: caught\nscenario: config/scenarios/follow_linear_2ms.yaml\n").find("'caught' needs"),
             std::string::npos);
@@ -454,6 +484,38 @@ TEST_F(CampaignRun, SmokeResultsDoNotDependOnJobs) {
   EXPECT_NE(summary.find("Flights recorded: 4 of 4."), std::string::npos) << summary;
   EXPECT_NE(summary.find("| linear | linear | followed | 2 |"), std::string::npos) << summary;
   EXPECT_NE(summary.find("15/15"), std::string::npos);
+}
+
+// A campaign cell from the pad (config/scenarios/engagement_pad.yaml, 60 m,
+// ~45 s simulated): success `landed`, and the engagement columns filled.
+TEST_F(CampaignRun, APadCellFliesToLandedAndFillsTheEngagementColumns) {
+  const Campaign c = loadCampaignText(R"(
+scenario: config/scenarios/engagement_pad.yaml
+seed: 7
+seeds_per_cell: 1
+success: landed
+cells:
+  - {name: pad, set: {camera.gimbal.enabled: true}}
+)",
+                                      "pad.yaml", kSrc);
+  const auto r = runCampaign(c, opts("pad", 1));
+  EXPECT_EQ(r.progress.failed, 0u) << r.first_error;
+  const CsvTable t = readCsv((root_ / "pad" / kResultsFile).string());
+  ASSERT_EQ(t.rows.size(), 1u);
+  const auto& row = t.rows[0];
+  auto col = [&](const char* k) { return row[static_cast<std::size_t>(t.column(k))]; };
+  EXPECT_EQ(col("outcome"), "landed");
+  EXPECT_EQ(col("success"), "1");
+  EXPECT_EQ(col("engagement_phase"), "landed");
+  const double td = std::stod(col("touchdown_speed_mps"));
+  EXPECT_GT(td, 0.0);
+  EXPECT_LT(td, 1.0);
+  EXPECT_GT(std::stod(col("capture_s")), std::stod(col("handover_s")));
+  EXPECT_GT(std::stod(col("time_to_land_s")), 0.0);
+  EXPECT_GT(std::stod(col("max_speed_mps")), 2.0);
+  EXPECT_LT(std::stod(col("max_speed_mps")), std::stod(col("top_speed_mps")) + 1.0);
+  EXPECT_EQ(col("cue_target_at_handover"), "1");
+  EXPECT_GT(std::stod(col("net_retention_s")), 1.0);
 }
 
 TEST_F(CampaignRun, ResumeAfterInterruptionFliesEachMissingFlightExactlyOnce) {
