@@ -9,16 +9,31 @@ with no other key changed). Every episode is seeded from the tuning seeds:
 training episodes cycle through 1000-1949, the evaluations during training use
 1950-1999 (VecCatchEnv's auto-reset seeds are replaced by a reset_mask reset).
 
+Two stages. --warm-start pd (the default): behaviour cloning with DAgger of a
+scripted expert written here on the env's own observation (expert_actions: a
+clipped PD chase that holds 3 m under the target, matches its velocity and
+climbs at 1 m/s relative to it once within 0.3 m horizontally), then PPO with
+the default reward from that policy (its first --critic-warmup iterations fit
+only the value network). --warm-start none: PPO from scratch (which, in 549
+iterations, learnt to follow 5-7 m below the target and never caught:
+docs/PILOTS.md "The learned pilot").
+
 Writes into --out:
   policy.json  the policy (the network's weights, its input scaling and
                recorded observation -> action pairs of the torch model) in the
                format the C++ pilot reads (pilot.kind: learned,
                pilot.learned.weights; docs/PILOTS.md "learned");
-  curve.csv    one row per iteration: CPU seconds, env steps, episodes, the
+  curve.csv    one row per DAgger round (stage bc: the episodes flown in
+               the round, by the expert in round 1 and by the policy's mean
+               after, the fit's mean squared error and the deterministic
+               policy's success on the evaluation seeds) and per PPO
+               iteration (stage ppo): CPU seconds, env steps, episodes, the
                success rate and mean return of the episodes that ended in the
                iteration (stochastic policy), and every --eval-every iterations
                the deterministic policy's success on the 50 evaluation seeds;
-  train.json   the arguments, the final numbers and the fresh-seed evaluation.
+  train.json   the arguments, the final numbers and the fresh-seed evaluation;
+  best.pt      the kept checkpoint (the best evaluation; ties go to the later),
+  bc.pt        with --warm-start pd, the policy at the end of the warm start.
 
   PYTHONPATH=build/python /usr/bin/python3 examples/python/train_ppo.py --out renders/train_ppo
 
@@ -108,6 +123,91 @@ class SeedCycle:
         return s
 
 
+def physical_box(env):
+    """The acceleration box the normalised actions map onto (docs/PYTHON.md "Action space")."""
+    e = env.envelope
+    h = e["horizontal_max_mps2"]
+    return np.array([-h, -h, -e["down_max_mps2"]]), np.array([h, h, e["up_max_mps2"]])
+
+
+def expert_actions(obs, low, high, kp=2.0, kd=2.5, kz=2.0, hold_m=3.0, aligned_m=0.3, climb_mps=1.0):
+    """The scripted expert of --warm-start pd, on the env's own observation (rows of (n, 25)), in the
+    normalised action box: a clipped PD chase that aims under the target and matches its velocity
+    (horizontal: kp * rel + kd * rel_v), holds hold_m below it while the horizontal error is above
+    aligned_m and climbs at climb_mps relative to it once within it; without a track it brakes
+    (-2 * carrier velocity). Written for this script (on tuning seeds 1900-1999 it caught 100/100)."""
+    rel, rel_v = obs[:, 13:16], obs[:, 16:19]
+    a = np.zeros((len(obs), 3))
+    a[:, :2] = kp * rel[:, :2] + kd * rel_v[:, :2]
+    aligned = np.hypot(rel[:, 0], rel[:, 1]) < aligned_m
+    a[:, 2] = np.where(aligned, kd * (rel_v[:, 2] + climb_mps), kz * (rel[:, 2] - hold_m) + kd * rel_v[:, 2])
+    a = np.where(obs[:, 19:20] > 0, a, -2.0 * obs[:, 3:6])
+    a = np.clip(a, low, high)
+    return np.clip(2.0 * (a - low) / (high - low) - 1.0, -1.0, 1.0)
+
+
+def behaviour_cloning(model, args, seeds, eval_seeds, curve, curve_f, cpu0, wall0, gen):
+    """--warm-start pd: DAgger on the scripted expert. Round 0 the expert flies; in rounds 1.. the policy's
+    mean flies and the expert labels what it sees. Every round's (observation, expert action) pairs join
+    one data set, and the policy's mean network is fitted to all of it (mean squared error in the
+    normalised box, --bc-epochs epochs). Episodes from the tuning seeds. Returns env steps flown."""
+    env = make_env(args.envs, args.threads, args.max_episode_s)
+    low, high = physical_box(env)
+    n = args.envs
+    obs, _ = env.reset(seed=[seeds.take() for _ in range(n)])
+    opt = torch.optim.Adam(model.pi.parameters(), lr=args.bc_lr)
+    data_obs, data_act = [], []
+    env_steps = 0
+    for rnd in range(args.bc_rounds):
+        ep_count = ep_caught = 0
+        for t in range(args.bc_steps):
+            label = expert_actions(obs, low, high)
+            data_obs.append(obs.copy())
+            data_act.append(label)
+            if rnd == 0:
+                a = label
+            else:
+                with torch.no_grad():
+                    a = model.mean(torch.as_tensor(obs, dtype=torch.float32)).double().numpy()
+            obs, _, term, trunc, info = env.step(a)
+            env_steps += n
+            ended = term | trunc
+            if ended.any():
+                fi = info["final_info"]
+                idx = np.flatnonzero(ended)
+                ep_count += len(idx)
+                ep_caught += sum(fi["outcome"][i] == "caught" for i in idx)
+                seed_list = [0] * n
+                for i in idx:
+                    seed_list[i] = seeds.take()
+                obs, _ = env.reset(seed=seed_list, options={"reset_mask": ended.copy()})
+        X = torch.as_tensor(np.concatenate(data_obs), dtype=torch.float32)
+        Y = torch.as_tensor(np.concatenate(data_act), dtype=torch.float32)
+        N = X.shape[0]
+        for _ in range(args.bc_epochs):
+            perm = torch.randperm(N, generator=gen)
+            for k in range(0, N, args.minibatch):
+                mb = perm[k:k + args.minibatch]
+                loss = ((model.mean(X[mb]) - Y[mb]) ** 2).mean()
+                opt.zero_grad()
+                loss.backward()
+                opt.step()
+        with torch.no_grad():
+            fit = float(((model.mean(X) - Y) ** 2).mean())
+        caught, _, _, _ = evaluate(model, eval_seeds, args.threads)
+        eval_rate = caught / len(eval_seeds)
+        cpu = time.process_time() - cpu0
+        rate = ep_caught / ep_count if ep_count else float("nan")
+        curve.writerow(["bc", rnd + 1, f"{cpu:.1f}", f"{time.time() - wall0:.1f}", env_steps, ep_count, ep_caught,
+                        f"{rate:.3f}", "", f"{eval_rate:.2f}", f"{model.log_std.mean().item():.3f}", f"{fit:.5f}"])
+        curve_f.flush()
+        print(f"bc round {rnd + 1:3d} cpu {cpu:7.1f} s steps {env_steps:8d} samples {N:7d} mse {fit:.5f} "
+              f"flown by {'expert' if rnd == 0 else 'policy'}: caught {ep_caught}/{ep_count} "
+              f"eval({args.eval_seeds}) {eval_rate:.2f}", flush=True)
+    env.close()
+    return env_steps, eval_rate
+
+
 def make_env(n, threads, max_episode_s):
     from rmpcatch.env import VecCatchEnv
     return VecCatchEnv(n, SCENARIO, overrides=OVERRIDES, action_rate_hz=ACTION_RATE_HZ, normalize_actions=True,
@@ -177,7 +277,7 @@ def export(model, path, meta, check_obs):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--out", required=True, help="folder for policy.json, curve.csv, train.json")
-    p.add_argument("--iterations", type=int, default=400)
+    p.add_argument("--iterations", type=int, default=400, help="PPO iterations (after the warm start)")
     p.add_argument("--cpu-minutes", type=float, default=60.0, help="stop once this much CPU time is spent")
     p.add_argument("--envs", type=int, default=16)
     p.add_argument("--steps", type=int, default=64, help="steps per env per iteration")
@@ -194,9 +294,20 @@ def main(argv=None):
     p.add_argument("--max-episode-s", type=float, default=20.0, help="training episodes' limit (s)")
     p.add_argument("--eval-every", type=int, default=20, help="iterations between evaluations (0: none)")
     p.add_argument("--eval-seeds", default="1950-1999", help="the evaluations' tuning seeds during training, LO-HI")
-    p.add_argument("--fresh-seeds", default="9701-9750", help="the final evaluation's seeds, LO-HI ('' for none)")
+    p.add_argument("--fresh-seeds", default="9751-9800", help="the final evaluation's seeds, LO-HI ('' for none)")
     p.add_argument("--init-log-std", type=float, default=-0.7, help="the Gaussian's initial log std (normalised units)")
     p.add_argument("--torch-seed", type=int, default=0)
+    p.add_argument("--warm-start", choices=["pd", "none"], default="pd",
+                   help="pd: behaviour cloning with DAgger of the scripted expert (expert_actions) before PPO; "
+                        "none: PPO from scratch")
+    p.add_argument("--bc-rounds", type=int, default=6, help="DAgger rounds (round 1 flown by the expert)")
+    p.add_argument("--bc-steps", type=int, default=200, help="steps per env per DAgger round")
+    p.add_argument("--bc-epochs", type=int, default=20, help="epochs over the aggregated data per round")
+    p.add_argument("--bc-lr", type=float, default=1e-3)
+    p.add_argument("--finetune-log-std", type=float, default=-1.6,
+                   help="after the warm start: the Gaussian's log std for PPO (normalised units)")
+    p.add_argument("--critic-warmup", type=int, default=10,
+                   help="after the warm start: PPO iterations that fit only the value network")
     p.add_argument("--export-from", default="", help="no training: write policy.json from this checkpoint (best.pt)")
     args = p.parse_args(argv)
     if torch is None:
@@ -224,11 +335,23 @@ def main(argv=None):
     curve_path = os.path.join(args.out, "curve.csv")
     curve_f = open(curve_path, "w", newline="")
     curve = csv.writer(curve_f)
-    curve.writerow(["iteration", "cpu_s", "wall_s", "env_steps", "episodes", "caught", "success_rate", "mean_return",
-                    "eval_success_rate", "log_std_mean"])
+    curve.writerow(["stage", "iteration", "cpu_s", "wall_s", "env_steps", "episodes", "caught", "success_rate",
+                    "mean_return", "eval_success_rate", "log_std_mean", "bc_mse"])
     env_steps = 0
     best_eval = -1.0
     last_eval = None
+    bc_meta = {}
+    if args.warm_start == "pd":
+        bc_steps, bc_eval = behaviour_cloning(model, args, seeds, eval_seeds, curve, curve_f, cpu0, wall0, gen)
+        env_steps += bc_steps
+        with torch.no_grad():
+            model.log_std.fill_(args.finetune_log_std)
+        best_eval = bc_eval
+        torch.save(model.state_dict(), os.path.join(args.out, "best.pt"))
+        bc_meta = {"warm_start": "pd", "bc_env_steps": bc_steps, "bc_cpu_s": round(time.process_time() - cpu0, 1),
+                   "bc_eval_success": bc_eval}
+        torch.save(model.state_dict(), os.path.join(args.out, "bc.pt"))
+        obs, _ = env.reset(seed=[seeds.take() for _ in range(n)])
     it = 0
     for it in range(1, args.iterations + 1):
         b_obs = np.zeros((T, n, OBS_SIZE))
@@ -302,7 +425,10 @@ def main(argv=None):
                 pg = -torch.min(ratio * a_mb, ratio.clamp(1 - args.clip, 1 + args.clip) * a_mb).mean()
                 vloss = 0.5 * ((model.value(f_obs[mb]) - f_ret[mb]) ** 2).mean()
                 ent = model.log_std.sum()  # the Gaussian's entropy up to a constant
-                loss = pg + vloss - args.entropy * ent
+                if args.warm_start == "pd" and it <= args.critic_warmup:
+                    loss = vloss  # the warm-started policy waits until the critic has learnt its values
+                else:
+                    loss = pg + vloss - args.entropy * ent
                 opt.zero_grad()
                 loss.backward()
                 nn.utils.clip_grad_norm_(model.parameters(), 0.5)
@@ -318,9 +444,9 @@ def main(argv=None):
         cpu = time.process_time() - cpu0
         rate = ep_caught / ep_count if ep_count else float("nan")
         mret = float(np.mean(ep_returns)) if ep_returns else float("nan")
-        curve.writerow([it, f"{cpu:.1f}", f"{time.time() - wall0:.1f}", env_steps, ep_count, ep_caught,
+        curve.writerow(["ppo", it, f"{cpu:.1f}", f"{time.time() - wall0:.1f}", env_steps, ep_count, ep_caught,
                         f"{rate:.3f}", f"{mret:.1f}", "" if eval_rate == "" else f"{eval_rate:.2f}",
-                        f"{model.log_std.mean().item():.3f}"])
+                        f"{model.log_std.mean().item():.3f}", ""])
         curve_f.flush()
         print(f"it {it:4d} cpu {cpu:7.1f} s steps {env_steps:8d} episodes {ep_count:4d} caught {rate:.2f} "
               f"return {mret:8.1f} {ep_outcomes}" + ("" if eval_rate == "" else f" eval({args.eval_seeds}) {eval_rate:.2f}"),
@@ -333,7 +459,7 @@ def main(argv=None):
     best_path = os.path.join(args.out, "best.pt")
     if os.path.exists(best_path):
         model.load_state_dict(torch.load(best_path))
-    meta = {"iterations": it, "env_steps": env_steps, "cpu_s": round(time.process_time() - cpu0, 1),
+    meta = {**bc_meta, "iterations": it, "env_steps": env_steps, "cpu_s": round(time.process_time() - cpu0, 1),
             "best_eval_success": best_eval}
     return finish(model, args, meta)
 

@@ -8,8 +8,9 @@ env it was trained on and the trainer:
   bit for bit: the same observation (one function, taken at the same moment)
   and the same action mapping and hold;
 - `rmpcatch run` with it is deterministic; bad weights are one-line errors;
-- examples/python/train_ppo.py runs (a few iterations) and writes a policy the
-  C++ pilot reads.
+- examples/python/train_ppo.py runs (a few iterations, with the warm start by
+  imitation and without it) and writes a policy the C++ pilot reads; its
+  scripted expert (the warm start's teacher) catches on tuning seeds.
 """
 
 import json
@@ -139,18 +140,47 @@ def test_bad_weights_are_one_line_errors(rmpcatch_exe, tmp_path):
         rmpcatch.LearnedPolicy(str(tmp_path / "missing.json"))
 
 
-def test_the_training_script_runs_and_its_policy_flies(tmp_path):
+def test_the_scripted_expert_catches_on_tuning_seeds():
+    torch_or_skip()
+    sys.path.insert(0, os.path.dirname(example_path("train_ppo.py")))
+    try:
+        import train_ppo
+    finally:
+        sys.path.pop(0)
+    from rmpcatch.env import VecCatchEnv
+    seeds = [1950, 1951, 1952, 1953]
+    env = VecCatchEnv(len(seeds), LINEAR, overrides=ANALYTIC, action_rate_hz=10, normalize_actions=True, threads=1)
+    low, high = train_ppo.physical_box(env)
+    obs, _ = env.reset(seed=seeds)
+    live = np.ones(len(seeds), dtype=bool)
+    outcomes = [None] * len(seeds)
+    while live.any():
+        a = train_ppo.expert_actions(obs, low, high)
+        assert np.all(np.abs(a) <= 1.0)
+        obs, _, term, trunc, info = env.step(a)
+        for i in np.flatnonzero((term | trunc) & live):
+            outcomes[i] = info["final_info"]["outcome"][i]
+        live &= ~(term | trunc)
+    env.close()
+    assert outcomes == ["caught"] * len(seeds)
+
+
+@pytest.mark.parametrize("warm_start", ["pd", "none"])
+def test_the_training_script_runs_and_its_policy_flies(tmp_path, warm_start):
     torch_or_skip()
     out = tmp_path / "train"
     r = subprocess.run([sys.executable, example_path("train_ppo.py"), "--out", str(out), "--iterations", "2",
                         "--envs", "4", "--steps", "16", "--eval-every", "2", "--eval-seeds", "1950-1951",
-                        "--fresh-seeds", "", "--max-episode-s", "2"],
+                        "--fresh-seeds", "", "--max-episode-s", "2", "--warm-start", warm_start,
+                        "--bc-rounds", "2", "--bc-steps", "10", "--bc-epochs", "1", "--critic-warmup", "1"],
                        capture_output=True, text=True, timeout=300,
                        env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
     assert r.returncode == 0, r.stderr
     rows = (out / "curve.csv").read_text().strip().splitlines()
-    assert rows[0].startswith("iteration,cpu_s,")
-    assert len(rows) == 3
+    assert rows[0].startswith("stage,iteration,cpu_s,")
+    stages = [row.split(",")[0] for row in rows[1:]]
+    assert stages == (["bc", "bc"] if warm_start == "pd" else []) + ["ppo", "ppo"]
+    assert (out / "bc.pt").exists() == (warm_start == "pd")
     p = rmpcatch.LearnedPolicy(str(out / "policy.json"))
     assert len(p.checks) > 0
     for obs, action in p.checks:  # the C++ network = the trainer's torch model
