@@ -511,7 +511,8 @@ def finish(model, args, meta):
 
 
 def export_checkpoint(args):
-    """--export-from: a checkpoint of a run (its best.pt) as policy.json, with the run's curve for the numbers."""
+    """--export-from: a checkpoint of a run (its best.pt, or bc.pt: the policy the warm start ended with) as
+    policy.json, with the run's curve for the numbers."""
     sd = torch.load(args.export_from)
     model = ActorCritic(sd["pi.0.weight"].shape[0])
     model.load_state_dict(sd)
@@ -519,6 +520,9 @@ def export_checkpoint(args):
     curve = os.path.join(os.path.dirname(os.path.abspath(args.export_from)), "curve.csv")
     if os.path.exists(curve):
         rows = list(csv.DictReader(open(curve)))
+        if os.path.basename(args.export_from) == "bc.pt":  # the warm start's end: its rows only
+            rows = [r for r in rows if r.get("stage") == "bc"]
+            meta["stage"] = "bc"
         evals = [r for r in rows if r["eval_success_rate"]]
         # The last of the best (the training keeps a checkpoint at every evaluation at least as good as the best).
         best = max(reversed(evals), key=lambda r: float(r["eval_success_rate"])) if evals else None
