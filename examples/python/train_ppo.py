@@ -208,6 +208,46 @@ def behaviour_cloning(model, args, seeds, eval_seeds, curve, curve_f, cpu0, wall
     return env_steps, eval_rate
 
 
+PROTOCOL_CELLS = [("stationary", 0.0), ("linear", 1.0), ("linear", 2.0), ("linear", 3.0), ("linear", 4.0),
+                  ("linear", 5.0), ("random", 2.0), ("random", 3.0), ("random", 4.0)]
+
+
+def evaluate_expert(args):
+    """--evaluate-expert: no training; the scripted expert alone on the protocol cells (target.path and
+    target.speed_mps of config/campaigns/learned.yaml), one episode per --fresh-seeds seed in each, 40 s.
+    Writes DIR/expert.json."""
+    from rmpcatch.env import VecCatchEnv
+    lo, hi = (int(x) for x in args.fresh_seeds.split("-"))
+    seeds = list(range(lo, hi + 1))
+    result = {"seeds": args.fresh_seeds, "cells": []}
+    total = 0
+    for path, speed in PROTOCOL_CELLS:
+        env = VecCatchEnv(len(seeds), SCENARIO, overrides={**OVERRIDES, "target.path": path, "target.speed_mps": speed},
+                          action_rate_hz=ACTION_RATE_HZ, normalize_actions=True, threads=args.threads)
+        low, high = physical_box(env)
+        obs, _ = env.reset(seed=seeds)
+        live = np.ones(len(seeds), dtype=bool)
+        outcomes = [None] * len(seeds)
+        while live.any():
+            obs, _, term, trunc, info = env.step(expert_actions(obs, low, high))
+            for i in np.flatnonzero((term | trunc) & live):
+                outcomes[i] = info["final_info"]["outcome"][i]
+            live &= ~(term | trunc)
+        env.close()
+        counts = {o: outcomes.count(o) for o in sorted(set(outcomes))}
+        total += counts.get("caught", 0)
+        result["cells"].append({"target.path": path, "target.speed_mps": speed, "episodes": len(seeds),
+                                "caught": counts.get("caught", 0), "outcomes": counts})
+        print(f"expert {path} {speed} m/s: caught {counts.get('caught', 0)}/{len(seeds)} {counts}", flush=True)
+    result["caught"] = total
+    result["episodes"] = len(seeds) * len(PROTOCOL_CELLS)
+    print(f"expert: caught {total}/{result['episodes']}", flush=True)
+    with open(os.path.join(args.out, "expert.json"), "w") as f:
+        json.dump(result, f, indent=2)
+        f.write("\n")
+    return 0
+
+
 def make_env(n, threads, max_episode_s):
     from rmpcatch.env import VecCatchEnv
     return VecCatchEnv(n, SCENARIO, overrides=OVERRIDES, action_rate_hz=ACTION_RATE_HZ, normalize_actions=True,
@@ -309,6 +349,8 @@ def main(argv=None):
     p.add_argument("--critic-warmup", type=int, default=10,
                    help="after the warm start: PPO iterations that fit only the value network")
     p.add_argument("--export-from", default="", help="no training: write policy.json from this checkpoint (best.pt)")
+    p.add_argument("--evaluate-expert", action="store_true",
+                   help="no training: fly the scripted expert on the protocol cells (--fresh-seeds), write expert.json")
     args = p.parse_args(argv)
     if torch is None:
         print("train_ppo.py: torch is not importable (Debian: apt-get install python3-torch; scripts/setup.sh installs it)",
@@ -320,6 +362,8 @@ def main(argv=None):
     os.makedirs(args.out, exist_ok=True)
     if args.export_from:
         return export_checkpoint(args)
+    if args.evaluate_expert:
+        return evaluate_expert(args)
     cpu0 = time.process_time()
     wall0 = time.time()
 

@@ -165,6 +165,21 @@ def test_the_scripted_expert_catches_on_tuning_seeds():
     assert outcomes == ["caught"] * len(seeds)
 
 
+def test_the_training_script_evaluates_its_expert_on_the_protocol_cells(tmp_path):
+    torch_or_skip()
+    r = subprocess.run([sys.executable, example_path("train_ppo.py"), "--out", str(tmp_path), "--evaluate-expert",
+                        "--fresh-seeds", "1950-1951"], capture_output=True, text=True, timeout=300,
+                       env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
+    assert r.returncode == 0, r.stderr
+    doc = json.loads((tmp_path / "expert.json").read_text())
+    assert [(c["target.path"], c["target.speed_mps"]) for c in doc["cells"]] == [
+        ("stationary", 0.0), ("linear", 1.0), ("linear", 2.0), ("linear", 3.0), ("linear", 4.0), ("linear", 5.0),
+        ("random", 2.0), ("random", 3.0), ("random", 4.0)]
+    assert all(sum(c["outcomes"].values()) == c["episodes"] == 2 for c in doc["cells"])
+    assert doc["episodes"] == 18 and doc["caught"] == sum(c["caught"] for c in doc["cells"])
+    assert doc["cells"][2]["caught"] == 2  # linear 2 m/s, the training scenario's target: both caught
+
+
 @pytest.mark.parametrize("warm_start", ["pd", "none"])
 def test_the_training_script_runs_and_its_policy_flies(tmp_path, warm_start):
     torch_or_skip()
