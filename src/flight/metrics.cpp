@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rmpcatch/common/camera_model.hpp"
+#include "rmpcatch/control/rotor_power.hpp"
 #include "rmpcatch/planner/planner.hpp"
 
 namespace rmpcatch::flight {
@@ -158,6 +159,13 @@ void MetricsObserver::sample(const Flight& f) {
 }
 
 void MetricsObserver::onTick(const Flight& f) {
+  {
+    static const control::RotorPowerModel kRotorPower;
+    double p_w = 0.0;
+    for (double th : f.world().rotorThrusts()) p_w += kRotorPower.power_w(th);
+    m_.rotor_energy_j += p_w * f.timestep_s();
+    m_.peak_rotor_power_w = std::max(m_.peak_rotor_power_w, p_w);
+  }
   if (!m_.rotor_failures.empty() && f.tick() >= m_.rotor_failures.front().tick) {
     const CarrierState& s = f.carrier();
     if (f.tick() == m_.rotor_failures.front().tick) {

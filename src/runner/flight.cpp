@@ -256,6 +256,9 @@ nlohmann::json summaryJson(const ScenarioParams& s, const FlightMetrics& m) {
   j["physics_steps"] = m.physics_steps;
   j["min_ground_clearance_m"] = num(m.min_ground_clearance_m);
   j["time_to_catch_s"] = num(m.time_to_catch_s);
+  j["energy"] = {{"rotor_energy_j", m.rotor_energy_j},
+                 {"mean_rotor_power_w", m.sim_time_s > 0.0 ? m.rotor_energy_j / m.sim_time_s : 0.0},
+                 {"peak_rotor_power_w", m.peak_rotor_power_w}};
   if (m.feasibility_known) {
     j["feasibility"] = {{"feasible", m.feasible}, {"earliest_feasible_s", num(m.earliest_feasible_s)}};
   }

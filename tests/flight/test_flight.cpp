@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "rmpcatch/control/rotor_power.hpp"
 #include "rmpcatch/flight/flight.hpp"
 #include "rmpcatch/flight/metrics.hpp"
 #include "rmpcatch/flight/rmp_pilot.hpp"
@@ -194,6 +195,20 @@ TEST(Pilots, HoverHoldsTheStartWithNegligibleErrors) {
   EXPECT_LT(m.accel_cmd_vs_achieved_rms_mps2, 0.05);
   EXPECT_EQ(m.time_at_limit_s, 0.0);
   EXPECT_LT((f.world().carrierState().p_world - p.carrier_start).norm(), 1e-3);
+}
+
+// Rotor energy (METRICS.md): hovering, each rotor gives mg/6, so the energy
+// is 6 P(mg/6) t by the power model, to the hover's small thrust wobble.
+TEST(Pilots, HoverRotorEnergyIsTheHoverPowerTimesTheFlightsDuration) {
+  FlightParams p = demoParams(5.0);
+  p.pilot.kind = "hover";
+  Flight f(p);
+  const FlightMetrics m = fly(f, 1);
+  const double weight_n = f.world().vehicle().mass_kg * f.world().vehicle().gravity_mps2;
+  const double hover_w = 6.0 * control::RotorPowerModel{}.power_w(weight_n / 6.0);
+  EXPECT_NEAR(m.rotor_energy_j, hover_w * m.sim_time_s, 0.01 * hover_w * m.sim_time_s);
+  EXPECT_NEAR(m.peak_rotor_power_w, hover_w, 0.02 * hover_w);
+  EXPECT_GT(m.rotor_energy_j, 0.0);
 }
 
 TEST(Pilots, PursuitExampleCatchesAStationaryTarget) {

@@ -40,6 +40,11 @@ struct FlightMetrics {
   double loop_wall_time_s = 0.0;   ///< wall time of the stepping loop alone (no model load, no file output)
   double min_ground_clearance_m = std::numeric_limits<double>::infinity();
   double max_speed_mps = 0.0;      ///< the carrier's largest true ground speed over log samples
+  /// Rotor energy (docs/METRICS.md "Rotor energy"): the six rotors' shaft power
+  /// by momentum theory (control::RotorPowerModel) on their thrusts after the
+  /// motor lag, summed over every physics step of the flight, J; and its peak, W.
+  double rotor_energy_j = 0.0;
+  double peak_rotor_power_w = 0.0;
   double time_to_catch_s = kNaN;
   /// The feasibility bound (catching flights; METRICS.md): whether a point mass
   /// of the airframe knowing the target's future could reach a capture state
