@@ -20,13 +20,8 @@ import sys
 import tempfile
 
 EXE, SRC = sys.argv[1], sys.argv[2]
-FAILURES = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        FAILURES.append(what)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from browser_checks import check, chromium_or_skip, finish, run_browser  # noqa: E402
 
 
 def rmp(*args, expect=0):
@@ -122,21 +117,10 @@ try:
     site3 = os.path.join(tmp, "site3")
     rmp("report", mtn, rec, "--html", site3)
 
-    chromium = shutil.which("chromium")
-    if not chromium:
-        print("SKIP: chromium is not installed (scripts/setup.sh installs the Debian package chromium); "
-              "the browser checks did not run")
-        sys.exit(1 if FAILURES else 77)
-
-    profile = os.path.join(tmp, "profile")
-    base = [chromium, "--headless", "--disable-gpu", "--no-sandbox", "--enable-unsafe-swiftshader",
-            "--hide-scrollbars", "--no-first-run", "--user-data-dir=" + profile, "--enable-logging=stderr", "--v=0"]
+    base = chromium_or_skip(tmp)
 
     def browse(url, *extra):
-        r = subprocess.run(base + list(extra) + [url], capture_output=True, text=True, timeout=60)
-        console = [l for l in r.stderr.splitlines() if "CONSOLE" in l and re.search(r"error|uncaught", l, re.I)]
-        check(not console, url + ": no console errors " + " | ".join(console)[:500])
-        return r
+        return run_browser(base, url, *extra)
 
     SIZE = "--window-size=1400,1000"
 
@@ -351,5 +335,4 @@ try:
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
 
-print("%d failures" % len(FAILURES))
-sys.exit(1 if FAILURES else 0)
+finish()

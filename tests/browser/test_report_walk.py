@@ -30,13 +30,8 @@ import sys
 import tempfile
 
 EXE, SRC = sys.argv[1], sys.argv[2]
-FAILURES = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        FAILURES.append(what)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from browser_checks import check, chromium_or_skip, finish, run_browser  # noqa: E402
 
 
 class Tables(html.parser.HTMLParser):
@@ -108,22 +103,11 @@ try:
     check(got == expect and m is not None and int(m.group(2)) == len(expect),
           "by default the end report flew the first failed flight of each failing cell, at most 5: %s (expected %s)" % (got, expect))
 
-    chromium = shutil.which("chromium")
-    if not chromium:
-        print("SKIP: chromium is not installed (scripts/setup.sh installs the Debian package chromium); "
-              "the browser checks did not run")
-        sys.exit(1 if FAILURES else 77)
-    profile = os.path.join(tmp, "profile")
-    base = [chromium, "--headless", "--disable-gpu", "--no-sandbox", "--enable-unsafe-swiftshader",
-            "--hide-scrollbars", "--no-first-run", "--user-data-dir=" + profile, "--enable-logging=stderr", "--v=0",
-            "--window-size=1400,1000", "--virtual-time-budget=2000"]
+    base = chromium_or_skip(tmp, "--window-size=1400,1000", "--virtual-time-budget=2000")
 
     def dom(url, png=None):
         """The DOM after rendering (and a screenshot into png, in the same browser run)."""
-        b = subprocess.run(base + ["--dump-dom"] + (["--screenshot=" + png] if png else []) + [url],
-                           capture_output=True, text=True, timeout=60)
-        console = [l for l in b.stderr.splitlines() if "CONSOLE" in l and re.search(r"error|uncaught", l, re.I)]
-        check(not console, url + ": no console errors " + " | ".join(console)[:500])
+        b = run_browser(base, url, "--dump-dom", *(["--screenshot=" + png] if png else []))
         d = b.stdout
         check('data-ready="1"' in d, url + ": rendered")
         e = re.search(r'<pre id="errors"[^>]*>(.*?)</pre>', d, re.S)
@@ -194,5 +178,4 @@ try:
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
 
-print("%d failures" % len(FAILURES))
-sys.exit(1 if FAILURES else 0)
+finish()
