@@ -113,7 +113,9 @@ TEST_F(Replay, AReflownFlightReproducesItsRowAndIsReusedTheSecondTime) {
   const nlohmann::json s = readJsonFile((out / "summary.json").string());
   const CsvTable t = readCsv((dir / kResultsFile).string());
   for (const auto& row : t.rows) {
-    if (row[0] == "random" && row[1] == "1") EXPECT_EQ(std::to_string(s["seed"].get<std::uint64_t>()), row[2]);
+    if (row[0] == "random" && row[1] == "1") {
+      EXPECT_EQ(std::to_string(s["seed"].get<std::uint64_t>()), row[2]);
+    }
   }
   EXPECT_DOUBLE_EQ(s["config"]["scenario"]["duration_s"].get<double>(), 2.0);
   const auto again = replayCampaignFlight(dir.string(), "random.1");
