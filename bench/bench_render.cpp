@@ -14,6 +14,7 @@
 
 #include "rmpcatch/common/camera_model.hpp"
 #include "rmpcatch/render/detector.hpp"
+#include "rmpcatch/render/small_picture.hpp"
 
 using namespace rmpcatch;
 using namespace rmpcatch::render;
@@ -182,6 +183,34 @@ void BM_SmallPicture(benchmark::State& st) {
   st.counters["culled"] = f.renderer->lastCulledGeoms();
 }
 
+// CatchEnv's image observation as drawn now (render::SmallPicture: its own
+// small context, drawn at 2S x 2S and box-filtered, coarse tessellation 8/4/1,
+// culled, the CPU sky): arg 0 the side S, arg 1 the sky (0 black, 1 the CPU
+// sky), arg 2 the tessellation's slices (stacks half of it; 28: the scene's own
+// 28/16/4), arg 3 the supersampling (2: as CatchEnv; 1: drawn at S x S).
+// Same fixture pose and counters as BM_SmallPicture.
+void BM_ObservationPicture(benchmark::State& st) {
+  Fixture& f = fixture();
+  SmallPictureParams p;
+  p.size_px = static_cast<int>(st.range(0));
+  p.sky = st.range(1) != 0;
+  p.slices = static_cast<int>(st.range(2));
+  p.stacks = p.slices / 2;
+  p.quads = p.slices == 28 ? 4 : 1;
+  p.supersample = static_cast<int>(st.range(3));
+  SmallPicture pic(p, g_backend);
+  std::vector<std::uint8_t> rgb;
+  pic.draw(f.world->renderModel(), f.pose, f.world->upCameraId(), &rgb);
+  double cpu = 0.0;
+  for (auto _ : st) {
+    const double c0 = processCpu();
+    pic.draw(f.world->renderModel(), f.pose, f.world->upCameraId(), &rgb);
+    cpu += processCpu() - c0;
+  }
+  st.counters["cpu_ms"] = 1e3 * cpu / static_cast<double>(st.iterations());
+  st.counters["culled"] = pic.renderer()->lastCulledGeoms();
+}
+
 void BM_RenderedDetection(benchmark::State& st) { detectAt(st, false); }
 void BM_RenderedDetectionRoi(benchmark::State& st) { detectAt(st, true); }
 
@@ -217,6 +246,7 @@ BENCHMARK(BM_DetectionBreakdown)->Args({2048, 1536, 0})->Args({2048, 1536, 1})->
 BENCHMARK(BM_WindowRenderComposition)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FullSceneRenderReadback)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SmallPicture)->ArgsProduct({{128, 64}, {0, 1, 2, 3}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ObservationPicture)->ArgsProduct({{64}, {0, 1}, {8, 28}, {2, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SegmentAndEstimate)->Args({640, 480})->Args({2048, 1536})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AnalyticDetection)->Unit(benchmark::kMicrosecond);
 

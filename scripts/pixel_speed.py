@@ -3,8 +3,9 @@
 
 Simulated seconds per wall second (x real time) of CatchEnv.step at 50 Hz on
 catch_linear_2ms with the analytic detector: (a) the state vector alone, (b)
-image_observation=S for each --sizes S (the upward camera rendered at 2S x 2S,
-box-filtered; and the same with image_sky=False), (c) the state vector plus render() of each view after every
+image_observation=S for each --sizes S (render::SmallPicture: the upward
+camera in its own small context at 2S x 2S, coarse tessellation, box-filtered,
+the sky painted on the CPU; and the same with image_sky=False), (c) the state vector plus render() of each view after every
 step. Runs of the cases are interleaved and each figure is the best of
 --repeats, to take out some of a shared machine's noise; the ratio to (a) is
 the number to read. The actions follow the target (a chase PD on the

@@ -82,6 +82,7 @@ void EnvCore::build(const std::vector<std::string>& sets) {
   frame_mirror_.env = this;
   flight->attach(frame_mirror_);
   flight_ = std::move(flight);
+  if (image_picture_) image_picture_->invalidate();  // a new model may sit where the old one was
   pilot_ = p;
   period_ticks_ = period;
   action_low_ = low, action_high_ = high;
@@ -210,6 +211,14 @@ void EnvCore::setImageObservation(int size, bool sky) {
   image_size_ = size;
   image_sky_ = sky;
   image_.assign(static_cast<std::size_t>(size) * static_cast<std::size_t>(size) * 3, 0);
+  image_picture_.reset();
+  if (size > 0) {
+    render::SmallPictureParams p;
+    p.size_px = size;
+    p.sky = sky;
+    p.slices = kImageSlices, p.stacks = kImageStacks, p.quads = kImageQuads;
+    image_picture_ = std::make_unique<render::SmallPicture>(p, scenario_.perception.render_backend);
+  }
 }
 
 void EnvCore::FrameMirror::onCameraFrame(const flight::Flight& f, const Detection& raw, const Detection& measured) {
@@ -226,27 +235,8 @@ void EnvCore::observeImage() {
   if (!now && !image_frame_due_) return;  // no new camera frame: the image is held
   const mjData* pose = now ? image_mirror_.update(world) : image_mirror_.data(world.renderModel());
   image_frame_due_ = image_now_ = false;
-  render::Renderer& r = flight_->renderer();
-  if (r.model() != world.renderModel()) r.bind(world.renderModel());
-  const int k = kImageSupersample, n = image_size_ * k;
-  render::RenderOptions options = render::RenderOptions::full();
-  options.cull = true;
-  options.skybox = image_sky_;
-  r.render(pose, render::fixedCamera(world.upCameraId()), n, n, options, &image_raw_);
+  image_picture_->draw(world.renderModel(), pose, world.upCameraId(), &image_);
   ++image_renders_;
-  image_raw_.toTopDown();
-  const int area = k * k;
-  for (int row = 0; row < image_size_; ++row) {
-    for (int col = 0; col < image_size_; ++col) {
-      int sum[3] = {0, 0, 0};
-      for (int dy = 0; dy < k; ++dy) {
-        const std::uint8_t* src = &image_raw_.rgb[(static_cast<std::size_t>(row * k + dy) * n + col * k) * 3];
-        for (int dx = 0; dx < k * 3; ++dx) sum[dx % 3] += src[dx];
-      }
-      std::uint8_t* dst = &image_[(static_cast<std::size_t>(row) * image_size_ + col) * 3];
-      for (int c = 0; c < 3; ++c) dst[c] = static_cast<std::uint8_t>((sum[c] + area / 2) / area);
-    }
-  }
 }
 
 void EnvCore::observe() {

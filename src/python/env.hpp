@@ -24,6 +24,7 @@
 #include "rmpcatch/flight/observer.hpp"
 #include "rmpcatch/flight/policy_io.hpp"
 #include "rmpcatch/flight/resources.hpp"
+#include "rmpcatch/render/small_picture.hpp"
 #include "rmpcatch/render/video.hpp"
 
 namespace rmpcatch::python {
@@ -64,8 +65,8 @@ inline constexpr double kFailurePenalty = -100.0;
 
 /// What render() draws: the chase video's view or the upward camera (with the camera video's overlay).
 enum class View { kChase, kCamera };
-/// The image observation renders the upward camera at this many times its size and box-filters it down.
-inline constexpr int kImageSupersample = 2;
+/// The image observation's tessellation (render::SmallPictureParams; the scene's own is 28/16/4).
+inline constexpr int kImageSlices = 8, kImageStacks = 4, kImageQuads = 1;
 
 class EnvCore {
  public:
@@ -134,14 +135,14 @@ class EnvCore {
   /// again at each reset, so a seed gives the same pictures. Throws RenderError.
   const render::Image& picture(View view, int width, int height);
   /// The image observation from the next reset on: the upward camera, no
-  /// overlay, rendered at (size·kImageSupersample)² and box-filtered to
-  /// size x size (top row first, RGB8); 0: none. The picture is that of the
-  /// newest camera frame (the pose when the frame was taken), drawn once per
-  /// observation that has a new frame and held between frames; at reset, and
-  /// when the flight has no camera, the pose now at every observation. Geoms
-  /// outside the view are culled (RenderOptions::cull: the same pixels).
-  /// sky false: no skybox (the sky is the clear colour, black; about half
-  /// of a small picture's cost on llvmpipe).
+  /// overlay, size x size (top row first, RGB8; 0: none), drawn by a
+  /// render::SmallPicture (its own small context: directly at size x size, coarse
+  /// tessellation kImageSlices/kImageStacks/kImageQuads, geoms outside the view
+  /// culled, the sky painted on the CPU from the skybox texture where nothing was
+  /// drawn). The picture is that of the newest camera frame (the pose when the
+  /// frame was taken), drawn once per observation that has a new frame and held
+  /// between frames; at reset, and when the flight has no camera, the pose now at
+  /// every observation. sky false: black where nothing was drawn.
   void setImageObservation(int size, bool sky = true);
   /// Pictures drawn for the image observation since the env was made.
   long imageRenders() const { return image_renders_; }
@@ -195,7 +196,7 @@ class EnvCore {
   bool image_frame_due_ = false;  // a camera frame posed image_mirror_ since the last picture
   bool image_now_ = false;        // reset: draw the pose now
   long image_renders_ = 0;
-  render::Image image_raw_;
+  std::unique_ptr<render::SmallPicture> image_picture_;  // made with the image observation
   std::vector<std::uint8_t> image_;
   BusyFlag busy_{"CatchEnv"};
 };

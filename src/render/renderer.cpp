@@ -511,6 +511,27 @@ void Renderer::render(const mjData* d, const mjvCamera& camera, int width, int h
   }
 }
 
+void Renderer::renderRgba(const mjData* d, const mjvCamera& camera, int width, int height,
+                          const RenderOptions& options, std::vector<std::uint8_t>* rgba) {
+  checkRenderArgs(width, height, nullptr);
+  if (con_.offSamples > 0) {
+    throw RenderError("render: an RGBA read-back needs a context without multisampling (offsamples 0), got " +
+                      std::to_string(con_.offSamples));
+  }
+  makeCurrent();
+  updateScene(d, camera, width, height, options);
+  mjr_render(mjrRect{0, 0, width, height}, &scn_, &con_);
+  rgba->resize(static_cast<std::size_t>(4) * static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+  GLint pack = 4;
+  fn_->getIntegerv(GL_PACK_ALIGNMENT, &pack);
+  fn_->pixelStorei(GL_PACK_ALIGNMENT, 1);
+  fn_->bindFramebuffer(GL_READ_FRAMEBUFFER, con_.offFBO);
+  fn_->readBuffer(GL_COLOR_ATTACHMENT0);
+  fn_->readPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba->data());
+  fn_->pixelStorei(GL_PACK_ALIGNMENT, pack);
+  mjr_restoreBuffer(&con_);
+}
+
 void Renderer::readDepth(int left, int bottom, int width, int height, DepthImage* depth) {
   makeCurrent();
   depth_raw_.resize(static_cast<std::size_t>(width * height));

@@ -122,6 +122,15 @@ class Renderer {
   void render(const mjData* d, const mjvCamera& camera, int width, int height, const RenderOptions& options,
               Image* rgb, DepthImage* depth = nullptr, const Roi* roi = nullptr);
 
+  /// Renders `camera` of (m, d) at w x h and reads RGBA back (bottom-up rows,
+  /// 4 bytes a pixel): alpha 0 where nothing was drawn (mjr_render clears to
+  /// 0, 0, 0, 0), 255 over opaque geoms. Needs a context without multisampling
+  /// (<quality offsamples="0">; RenderError otherwise). SmallPicture's read.
+  void renderRgba(const mjData* d, const mjvCamera& camera, int width, int height, const RenderOptions& options,
+                  std::vector<std::uint8_t>* rgba);
+  /// The scene of the last render (its cameras: the view's frustum).
+  const mjvScene& scene() const { return scn_; }
+
   /// Reads depth (metric) of a sub-rectangle of the last render (bottom-up rows,
   /// rect in GL coordinates: left, bottom, width, height).
   void readDepth(int left, int bottom, int width, int height, DepthImage* depth);
