@@ -342,8 +342,9 @@ class CatchEnv(_CoreReadouts, _Base):
     the picture of render_view, "chase" or "camera", at render_size (width,
     height) as an (height, width, 3) uint8 array). image_observation: None, or
     a size S: observations are then {"state": the vector, "image": the upward
-    camera box-filtered to (S, S, 3) uint8}; image_sky=False leaves the sky
-    black in it (about half the picture's cost). docs/PYTHON.md documents spaces,
+    camera, (S, S, 3) uint8, from a small renderer of its own (2S x 2S
+    box-filtered, coarse tessellation, the sky painted on the CPU from the
+    skybox texture)}; image_sky=False leaves the sky black in it. docs/PYTHON.md documents spaces,
     reward and pixels.
     """
 
@@ -354,7 +355,7 @@ class CatchEnv(_CoreReadouts, _Base):
                  render_size=None, image_observation=None, image_sky=True):
         sets = _sets(overrides, action_rate_hz, action)
         if not isinstance(image_sky, (bool, np.bool_)):
-            raise ValueError(f"image_sky: must be True (the skybox drawn) or False (the sky left black), "
+            raise ValueError(f"image_sky: must be True (the sky painted) or False (the sky left black), "
                              f"got {image_sky!r}")
         _reward_args(reward, reward_fn, normalize_actions)
         self.render_size = _render_args(render_mode, render_view, render_size, image_observation)
