@@ -158,8 +158,9 @@ void BM_WindowRenderComposition(benchmark::State& st) {
   st.counters["cpu_ms"] = 1e3 * cpu / static_cast<double>(st.iterations());
 }
 
-// A small full-scene picture of the upward camera, as CatchEnv's image
-// observation draws it (image_observation=64: 128x128, box-filtered after):
+// A small full-scene picture of the upward camera in the flight's renderer, as
+// CatchEnv's image observation drew it before render::SmallPicture
+// (image_observation=64: 128x128, box-filtered after; BM_ObservationPicture: now):
 // arg 0 the side, arg 1 the scene: 0 whole (every geom), 1 culled
 // (RenderOptions::cull, the same pixels), 2 culled without the skybox (what the
 // sky costs), 3 the target alone (targetOnly: the floor of one mjr_render).

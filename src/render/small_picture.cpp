@@ -170,7 +170,11 @@ void SmallPicture::draw(const mjModel* m, const mjData* d, int camera_id, std::v
       for (int q = 0; q < 3; ++q) rgb->data()[3 * i + q] = static_cast<std::uint8_t>((sum[q] + area / 2) / area);
     }
   }
-  if (!params_.sky || !sky_->valid() || !any_sky) return;
+  if (params_.sky && sky_->valid() && any_sky) paintSky(rgb);
+}
+
+void SmallPicture::paintSky(std::vector<std::uint8_t>* rgb) {
+  const int s = params_.size_px;
   // The sky behind each output pixel: looked up at a grid of pixel centres (the
   // view's frustum as mjr_render sets it up), bilinear in between, so that a
   // smooth sky costs a few hundred look-ups; added with the pixel's weight.

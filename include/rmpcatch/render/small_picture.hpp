@@ -67,6 +67,8 @@ class SmallPicture {
 
  private:
   void prepare(const mjModel* m);
+  /// Adds the sky behind each pixel of `rgb` with its weight (sky_weight_).
+  void paintSky(std::vector<std::uint8_t>* rgb);
   SmallPictureParams params_;
   Backend backend_;
   const mjModel* source_ = nullptr;
