@@ -62,7 +62,7 @@ class SmallPicture {
   const SmallPictureParams& params() const { return params_; }
   /// The renderer (made at the first draw(); null before).
   Renderer* renderer() { return renderer_.get(); }
-  /// How many pictures were drawn; how many geoms the last one left out.
+  /// How many pictures were drawn.
   long pictures() const { return pictures_; }
 
  private:
