@@ -4,6 +4,8 @@ estimator:
   # Its sensor-noise model follows detector.noise (and the odometry noise when
   # on); these are the filter's own choices. Defaults: three nearly
   # constant-velocity models (straight flight, the SPEC random path, a manoeuvre).
+  oracle: false              # true: the pilots get the target's truth (p, v, a) instead of the estimate
+                             # whenever the estimator has a track: an ablation (docs/ESTIMATION.md "Oracle")
   run: auto                  # auto: only when the pilot flies on the estimate (interceptor, pn, pursuit,
                              # Python pilots) or decoys are present; always: in every flight with the
                              # camera (the estimate metrics for the thesis planner too). auto | always

@@ -466,6 +466,7 @@ ScenarioParams loadScenario(const Config& config) {
   s.perception = loadPerception(root, thesis_world);
   loadEstimator(root.child("estimator"), s.estimator);
   s.estimator_always = root.child("estimator").getEnum("run", {"auto", "always"}) == "always";
+  s.estimator_oracle = root.child("estimator").getBool("oracle");
   recordPilotChoices(s, root);
   return s;
 }

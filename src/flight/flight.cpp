@@ -115,6 +115,8 @@ void Flight::reset(std::uint64_t seed) {
   have_fresh_ = false;
   fresh_mount_ = Quat::Identity();
   last_valid_t_s_ = 0.0;
+  oracle_v_prev_ = targetVelocity();
+  oracle_a_ = Vec3::Zero();
   started_ = true;
   for (FlightObserver* o : observers_) o->onStart(*this);
 }
@@ -181,6 +183,11 @@ bool Flight::physicsStep(std::uint64_t k) {
     world_->setWind(wind_->velocity());
   }
   scene_->place(*world_);
+  if (params_.estimator_oracle) {
+    const Vec3 v = targetVelocity();
+    oracle_a_ = (v - oracle_v_prev_) / dt_;
+    oracle_v_prev_ = v;
+  }
   physics_steps_ = k + 1;
   sim_time_s_ = static_cast<double>(k + 1) * dt_;
   tick_ = k + 1;

@@ -63,6 +63,13 @@ void Flight::pilotCall(double t) {
   in.observation = policy_obs_on_ ? &policy_obs_ : nullptr;
   if (feed_->estimator()) {
     pilot_track_ = targetTrack(t);
+    if (params_.estimator_oracle && pilot_track_.status != estimation::TrackStatus::kNone) {
+      pilot_track_.t_s = t;  // the truth now, in place of the estimate (an ablation)
+      pilot_track_.p_world = targetPosition();
+      pilot_track_.v_world = targetVelocity();
+      pilot_track_.a_world = oracle_a_;
+      pilot_track_.time_since_update_s = 0.0;
+    }
     in.target = pilot_track_.status != estimation::TrackStatus::kNone ? &pilot_track_ : nullptr;
   }
   const auto t0 = std::chrono::steady_clock::now();

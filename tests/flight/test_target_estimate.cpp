@@ -156,3 +156,45 @@ TEST(TargetEstimate, TheThesisPilotRunsNoEstimatorUnlessAskedAndFliesTheSame) {
   fi.reset(11);
   EXPECT_NE(fi.targetEstimator(), nullptr);
 }
+
+// estimator.oracle: once the estimator has a track, the pilot is handed the
+// target's truth at the call time instead of the estimate (an ablation); the
+// estimator itself still runs on the detections.
+TEST(TargetEstimate, TheOracleHandsThePilotTheTruthWhileTheEstimatorTracks) {
+  for (const bool oracle : {false, true}) {
+    FlightParams p = followParams("linear", 4.0, 3.0);
+    p.estimator_oracle = oracle;
+    auto pilot = std::make_unique<EstimateRecordingPilot>();
+    EstimateRecordingPilot* rec = pilot.get();
+    Flight f(p, std::move(pilot));
+    f.reset(5);
+    std::size_t seen = 0, compared = 0;
+    double worst_p = 0.0, worst_v = 0.0, worst_a = 0.0;
+    // The pilot is called at a tick's start, before its physics step: the
+    // truth of that moment is the one before the step that follows.
+    Vec3 p_before = f.targetPosition(), v_before = f.targetVelocity();
+    while (f.step()) {
+      if (rec->calls.size() > seen) {
+        seen = rec->calls.size();
+        const auto& c = rec->calls.back();
+        if (c.has_target && c.t_s > 0.5) {
+          ++compared;
+          worst_p = std::max(worst_p, (c.track.p_world - p_before).norm());
+          worst_v = std::max(worst_v, (c.track.v_world - v_before).norm());
+          worst_a = std::max(worst_a, c.track.a_world.norm());
+          EXPECT_EQ(c.track.t_s, c.t_s);
+        }
+      }
+      p_before = f.targetPosition(), v_before = f.targetVelocity();
+    }
+    ASSERT_GT(compared, 10u);
+    EXPECT_GT(f.targetEstimator()->counters().accepted, 10u) << "the estimator runs either way";
+    if (oracle) {
+      EXPECT_LT(worst_p, 1e-9);
+      EXPECT_LT(worst_v, 1e-9);
+      EXPECT_LT(worst_a, 1e-6) << "a straight line at constant speed";
+    } else {
+      EXPECT_GT(worst_p, 0.01) << "the estimate is not the truth";
+    }
+  }
+}

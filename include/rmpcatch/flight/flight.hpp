@@ -259,6 +259,10 @@ class Flight {
   double last_valid_t_s_ = 0.0;  // the start counts as a valid detection
   bool policy_obs_on_ = false;    // the pilot reads PilotInput::observation
   PolicyObservation policy_obs_{};  // taken at the pilot tick's start, before sensing
+  // estimator.oracle: the target's true acceleration, by differences of its
+  // velocity over each physics step (the path's own, the drift's and a net
+  // body's alike).
+  Vec3 oracle_v_prev_ = Vec3::Zero(), oracle_a_ = Vec3::Zero();
 };
 
 }  // namespace rmpcatch::flight

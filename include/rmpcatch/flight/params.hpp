@@ -296,6 +296,12 @@ struct FlightParams {
   /// designation's gate); true (always) = in every flight with the camera, for
   /// its estimate metrics with any pilot.
   bool estimator_always = false;
+  /// estimator.oracle: the pilots are handed the target's true position,
+  /// velocity and acceleration instead of the estimate, whenever the estimator
+  /// has a track (an ablation: what the pilot would do with a perfect
+  /// estimate; the estimator, the camera's `lost` rule and the metrics are
+  /// unchanged). Off by default.
+  bool estimator_oracle = false;
 };
 
 }  // namespace rmpcatch::flight
