@@ -65,3 +65,26 @@ def test_vec_transitions_stores_the_final_observation_and_sums_the_terms():
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert re.match(r"240 transitions, \d+ finished episodes", r.stdout), r.stdout
+
+
+def test_ambush_pilot_catches_a_recorded_start_with_the_oracle():
+    # One start of the recorded tuning set (forward_3 from 10 s, 6 m below, yaw 0,
+    # its tuning seed) that the ambush law catches with the truth in place of the
+    # estimate (docs/PLANNER.md "The probe's law in the flight"): it loiters,
+    # strikes and meets the target in the net's ring.
+    import rmpcatch
+    mod = import_example("ambush_pilot.py")
+    pilot = mod.AmbushPilot()
+    over = {"scenario.duration_s": 60.0, "detector.kind": "analytic", "planner.switches.catching_enabled": True,
+            "world.profile": "field", "target.path": "recorded", "target.start": "relative",
+            "target.pixel_error_px": 200.0, "target.recorded.attitude_frame": "rdf",
+            "target.recorded.file": os.path.join(SOURCE_DIR, "data", "trajectories", "uzh_fpv_indoor_forward_3.csv"),
+            "target.speed_mps": 5.6, "target.recorded.time_offset_s": 10.0, "target.recorded.yaw_deg": 0.0,
+            "target.distance_min_m": 6.0, "target.distance_max_m": 6.0, "pilot.kind": "interceptor",
+            "sim.planner_rate_hz": 50.0, "camera.gimbal.enabled": True, "camera.gimbal.max_angle_deg": 90.0,
+            "estimator.oracle": True}
+    f = rmpcatch.Flight(os.path.join(SOURCE_DIR, "config", "scenarios", "catch_stationary.yaml"),
+                        seed=11163393174627276174, overrides=over, pilot=pilot)
+    f.run()
+    assert pilot.strikes >= 1 and pilot.calls > 100
+    assert f.outcome == "caught", f.outcome
