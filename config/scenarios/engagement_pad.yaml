@@ -28,5 +28,11 @@ target:
   theta_max_deg: 90.0
 net:
   physics: true
+  # A slippery pocket (net.friction 0.3, the default 0.8): the carried target
+  # slides to the pocket's bottom instead of staying wedged off its centre,
+  # whose torque (~0.15 m off: ~1.5 N m) left the rotors too little collective
+  # on the way home (docs/FLIGHT.md "The way home"; tuning seeds 1000-1024 of
+  # the cells v12, wind, random8, pn_v4: crashed 17 of 100 at 0.8, 4 at 0.3).
+  friction: 0.3
 mission:
   return: true

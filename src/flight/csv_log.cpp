@@ -28,6 +28,16 @@ void CsvLogObserver::onStart(const Flight& f) {
   // The air, only when there is any (logs of the airless thesis world unchanged).
   air_ = f.params().wind.enabled() || f.params().world.aero.enabled;
   if (air_) text_ += ",wind_x_mps,wind_y_mps,wind_z_mps,aero_fx_n,aero_fy_n,aero_fz_n";
+  // The net's pocket, only with net physics (every other log unchanged): the
+  // target's centre in the carrier's body frame (from its origin), its distance
+  // off the carrier's z axis, the horizontal arm of its weight about the
+  // carrier's origin (world frame), the collective demanded and the fraction
+  // of the roll/pitch torque the mixer kept.
+  net_ = f.netPhysics();
+  if (net_)
+    text_ +=
+        ",net_target_x_m,net_target_y_m,net_target_z_m,net_target_off_axis_m,net_target_arm_m,"
+        "collective_demand_n,torque_x_nm,torque_y_nm,roll_pitch_scale";
   for (const std::string& c : f.pilot().logColumns()) text_ += "," + c;
   text_ += '\n';
 }
@@ -58,6 +68,14 @@ void CsvLogObserver::onTick(const Flight& f) {
   add(det.valid ? 1.0 : 0.0);
   add(det.valid ? det.u_px : nan), add(det.valid ? det.v_px : nan), add(det.valid ? det.d_m : nan);
   if (air_) add(f.wind()), add(f.world().aeroWrench().force_world);
+  if (net_) {
+    const Vec3 rel = tp - state.p_world;
+    const Vec3 body = q.conjugate() * rel;
+    add(body), add(std::hypot(body.x(), body.y())), add(std::hypot(rel.x(), rel.y()));
+    const control::ControlOutput& c = f.control();
+    add(c.collective_thrust_n), add(c.torque_cmd_body.x()), add(c.torque_cmd_body.y());
+    add(c.allocation.roll_pitch_scale);
+  }
   pilot_values_.clear();
   f.pilot().logValues(pilot_values_);
   for (double x : pilot_values_) add(x);

@@ -24,6 +24,7 @@ class CsvLogObserver : public FlightObserver {
   std::vector<double> pilot_values_;
   bool first_ = true;
   bool air_ = false;  // wind / drag columns
+  bool net_ = false;  // net physics: the target in the pocket
 };
 
 /// `x` as "%.10g" (round-trip enough for logs), "nan" for NaN, appended to `out`.
