@@ -3,8 +3,11 @@
 // errors, and config/scenarios/engagement_pad.yaml flown to `landed`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "rmpcatch/config/scenario.hpp"
 #include "rmpcatch/flight/flight.hpp"
@@ -113,4 +116,89 @@ TEST(EngagementFlight, TakesOffOnTheCueCatchesASlowTargetAndLandsOnThePad) {
   EXPECT_DOUBLE_EQ(m.time_to_catch_s, e.capture_s);
   EXPECT_GT(m.net_retention_s, e.touchdown_s - e.capture_s);  // held in the pocket all the way home
   EXPECT_NEAR(e.top_speed_mps, 20.86, 0.01);  // the airframe with the net's pocket, 1.63 kg
+}
+
+namespace {
+
+/// A log.csv column's values from time `from_s` on (by name; empty when absent).
+std::vector<double> logColumn(const std::string& csv, const std::string& name, double from_s) {
+  std::vector<double> out;
+  std::size_t eol = csv.find('\n');
+  const std::string header = csv.substr(0, eol);
+  int col = -1, i = 0;
+  for (std::size_t a = 0; a <= header.size(); ++i) {
+    std::size_t b = header.find(',', a);
+    if (b == std::string::npos) b = header.size();
+    if (header.compare(a, b - a, name) == 0) col = i;
+    a = b + 1;
+  }
+  if (col < 0) return out;
+  for (std::size_t row = eol + 1; row < csv.size(); row = eol + 1) {
+    eol = csv.find('\n', row);
+    if (eol == std::string::npos) eol = csv.size();
+    const std::string line = csv.substr(row, eol - row);
+    std::size_t a = 0;
+    for (int k = 0; k < col; ++k) a = line.find(',', a) + 1;
+    if (std::stod(line.substr(0, line.find(','))) >= from_s) out.push_back(std::stod(line.substr(a)));
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? std::nan("") : v[v.size() / 2];
+}
+
+// The campaign's v12 cell (config/campaigns/engagement.yaml): 200 m out, 40 m up, 12 m/s.
+std::vector<std::string> v12Cell(std::uint64_t seed, const std::string& friction) {
+  return {"scenario.duration_s=180", "scenario.seed=" + std::to_string(seed), "camera.gimbal.enabled=true",
+          "target.position=[200,0,40]", "target.speed_mps=12", "target.phi_min_deg=135",
+          "target.phi_max_deg=225", "target.mass_kg=1", "net.friction=" + friction};
+}
+
+}  // namespace
+
+TEST(EngagementFlight, LogsTheCarriedTargetsPlaceInThePocketOnlyWithNetPhysics) {
+  std::string without;
+  FlightOptions o;
+  o.log_csv = &without;
+  runFlight(loadScenario("", {"scenario.duration_s=0.2"}), o);
+  EXPECT_EQ(without.find("net_target"), std::string::npos);
+  EXPECT_EQ(without.find("roll_pitch_scale"), std::string::npos);
+  std::string with;
+  o.log_csv = &with;
+  runFlight(loadScenario(kPadScenario, {"scenario.duration_s=0.2"}), o);
+  for (const char* c : {"net_target_x_m", "net_target_y_m", "net_target_z_m", "net_target_off_axis_m",
+                        "net_target_arm_m", "collective_demand_n", "torque_x_nm", "torque_y_nm", "roll_pitch_scale"}) {
+    EXPECT_EQ(logColumn(with, c, 0.0).size(), 20u) << c;
+  }
+}
+
+// The way home (docs/FLIGHT.md "The way home"), tuning seed 1013 of the v12 cell:
+// with the net's default friction (0.8) the 1 kg target stays wedged ~0.14 m off the
+// pocket's centre after the capture (the median from `caught` on), the roll/pitch torque it asks takes the rotors'
+// collective and the carrier sinks to the ground; in the engagement's slippery pocket
+// (engagement_pad.yaml: 0.3) it slides to the bottom and the carrier lands with it.
+TEST(EngagementFlight, ATargetWedgedOffThePocketsCentreCrashesOnTheWayHomeAndASlipperyPocketLandsIt) {
+  for (const char* friction : {"0.8", "0.3"}) {
+    std::string log;
+    FlightOptions o;
+    o.log_csv = &log;
+    const flight::FlightMetrics m = runFlight(loadScenario(kPadScenario, v12Cell(1013, friction)), o);
+    ASSERT_TRUE(m.engagement);
+    const double caught = m.engagement_record.capture_s;
+    ASSERT_TRUE(std::isfinite(caught)) << friction;
+    const std::vector<double> off = logColumn(log, "net_target_off_axis_m", caught);
+    ASSERT_GT(off.size(), 100u);
+    // where the target lay from `caught` to the end (the crash or the touchdown)
+    const double settled = median(off);
+    if (std::string(friction) == "0.8") {
+      EXPECT_EQ(m.outcome, flight::Outcome::kCrashed) << flight::outcomeName(m.outcome);
+      EXPECT_GT(settled, 0.1);
+    } else {
+      EXPECT_EQ(m.outcome, flight::Outcome::kLanded) << flight::outcomeName(m.outcome);
+      EXPECT_LT(settled, 0.07);
+      EXPECT_LT(m.engagement_record.touchdown_speed_mps, 1.0);
+    }
+  }
 }
