@@ -22,6 +22,9 @@ for c in "${names[@]}"; do
   file="config/campaigns/$c.yaml"
   sets=()
   if [ "$c" = thesis_catch_rendered ]; then file=config/campaigns/thesis_catch.yaml; sets=(--set detector.kind=rendered); fi
+  if [ "$c" = learned_bc_only ]; then  # the learned campaign with the imitation-only policy
+    file=config/campaigns/learned.yaml; sets=(--set pilot.learned.weights=data/policies/catch_linear_2ms.bc_only.json)
+  fi
   if [ "$c" = interceptor_field ]; then
     file=config/campaigns/interceptor.yaml; sets=(--set outcome.catch_rule=net --set vehicle.aerodynamics=on)
   fi
