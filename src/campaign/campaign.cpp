@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/runner/flight.hpp"
 #include "rmpcatch/flight/pilot.hpp"
+#include "rmpcatch/sim/compiled_scene.hpp"
 #include "rmpcatch/sim/world.hpp"
 
 namespace fs = std::filesystem;
@@ -459,13 +461,35 @@ struct CampaignCommon {
   SuccessCriterion success = SuccessCriterion::kFollowed;
 };
 
+/// What every cell of one scenario file starts from: defaults → the scenario
+/// file → the campaign's set, built once per scenario file (when its first
+/// cell needs it, so errors come in the order they always did) and derived per
+/// cell (Config::derive: the cells share what they do not change).
+class CellBases {
+ public:
+  explicit CellBases(const CampaignCommon& common) : common_(common) {}
+  Config copyFor(const std::string& scenario) {
+    auto it = bases_.find(scenario);
+    if (it == bases_.end()) {
+      Config cfg = Config::defaults();
+      if (!scenario.empty()) cfg.overlayFile(scenario);
+      for (const auto& s : common_.sets) overlayDotted(cfg, s.first, s.second, common_.origin + ": set");
+      it = bases_.emplace(scenario, std::move(cfg)).first;
+    }
+    return it->second.derive();  // shares the base's tree: the cell's overlays copy what they change
+  }
+
+ private:
+  const CampaignCommon& common_;
+  std::map<std::string, Config> bases_;
+};
+
 /// A cell's configuration: defaults → base scenario → campaign set → cell set
 /// → axis values → --set.
 Config cellConfig(const ExplicitCell& e, const std::vector<Axis>& axes, const std::vector<std::size_t>& idx,
-                  const CampaignCommon& common, const std::vector<std::string>& sets, const std::string& where) {
-  Config cfg = Config::defaults();
-  if (!e.scenario.empty()) cfg.overlayFile(e.scenario);
-  for (const auto& s : common.sets) overlayDotted(cfg, s.first, s.second, common.origin + ": set");
+                  const CampaignCommon& common, const std::vector<std::string>& sets, const std::string& where,
+                  CellBases& bases) {
+  Config cfg = bases.copyFor(e.scenario);
   for (const auto& s : e.sets) overlayDotted(cfg, s.first, s.second, where + ": set");
   for (std::size_t a = 0; a < axes.size(); ++a) overlayDotted(cfg, axes[a].key, axes[a].values[idx[a]], common.origin + ": axes");
   for (const auto& s : sets) cfg.overlaySet(s);
@@ -474,11 +498,13 @@ Config cellConfig(const ExplicitCell& e, const std::vector<Axis>& axes, const st
 
 // --- validation --------------------------------------------------------------------
 
-/// Compiles the cell's model before anything flies (each distinct one once).
-void checkCellModel(const ScenarioParams& sp, const std::string& where, std::set<std::string>& checked_models) {
+/// Compiles the cell's model before anything flies (each distinct one once),
+/// into `scenes`: the campaign's workers start with them.
+void checkCellModel(const ScenarioParams& sp, const std::string& where, std::set<std::string>& checked_models,
+                    sim::SceneCache& scenes) {
   if (!checked_models.insert(modelKey(sp)).second) return;
   try {
-    checkModel(sp);
+    checkModel(sp, scenes);
   } catch (const sim::ModelError& e) {
     throw ConfigError(where + ": " + e.what());
   }
@@ -567,23 +593,25 @@ Campaign loadCampaignText(const std::string& text, const std::string& origin, co
   for (const auto& a : axes) grid_points *= a.values.size();
 
   std::set<std::string> checked_models;
+  camp.scenes = std::make_shared<sim::SceneCache>(kCampaignScenes);
+  CellBases bases(common);
   std::string hash_text = "seed=" + std::to_string(info.seed) + ";common=" + std::to_string(info.common_seeds) + "\n";
   for (const ExplicitCell& e : explicit_cells) {
     for (std::size_t g = 0; g < grid_points; ++g) {
       const std::vector<std::size_t> idx = gridPoint(axes, g);
       CampaignCell cell = namedCell(e, axes, idx, info, origin);
       const std::string where = origin + " (cell " + cell.name + ")";
-      Config cfg = cellConfig(e, axes, idx, common, sets, where);
-      ScenarioParams sp = loadScenario(cfg);
-      checkCellModel(sp, where, checked_models);
+      ScenarioParams sp = loadScenario(cellConfig(e, axes, idx, common, sets, where, bases));
+      checkCellModel(sp, where, checked_models, *camp.scenes);
       checkCellSuccess(e, common, sp, where, cell, info);
+      const Config& cfg = sp.config;  // the cell's configuration tree, as built
       for (const auto& k : info.key_columns) cell.key_values.push_back(yamlText(lookupDotted(cfg.tree(), k)));
       cell.image_width_px = sp.perception.intrinsics.width_px;
       cell.image_height_px = sp.perception.intrinsics.height_px;
       cell.duration_s = sp.duration_s;
       hashCell(cell, cfg, hash_text);
       info.cells.push_back(std::move(cell));
-      camp.scenarios.push_back(std::move(sp));
+      camp.scenarios.push_back(std::move(sp));  // after its last use as `cfg`
     }
   }
   parseThesisByCell(top, info);

@@ -199,6 +199,7 @@ struct WorkerJob {
   const std::vector<FlightRef>& todo;
   const std::vector<Fault>& faults;
   const CampaignRunOptions& options;  ///< its fork hooks
+  const sim::SceneCache* scenes;      ///< the scenes checked when the campaign was loaded (may be null)
 };
 
 /// A worker's life: flight indices in, one report per flight out, until the
@@ -212,6 +213,9 @@ struct WorkerJob {
   int code = 0;
   try {
     FlightResources resources;  // one renderer per worker, re-bound per flight
+    // The scenes the parent compiled to check the models, inherited by the
+    // fork: a flight of one of them compiles nothing.
+    if (job.scenes) resources.scenes.adopt(*job.scenes);
     FlightOptions fo;
     fo.keep_series = true;
     std::uint32_t i = 0;
@@ -473,7 +477,7 @@ class FlightDispatcher {
         results_file_(results_file),
         series_file_(series_file),
         result_(result),
-        job_{camp.info, camp.scenarios, todo, faults, opt},
+        job_{camp.info, camp.scenarios, todo, faults, opt, camp.scenes.get()},
         pool_(job_, {results_file.fd(), series_file.fd(), lock_fd}) {}
 
   /// Until every flight is recorded or the campaign stops (cancel, stop_after,

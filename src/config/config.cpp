@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
@@ -554,6 +555,12 @@ std::string readConfigFile(const std::string& file) {
   return text;
 }
 
+namespace {
+std::atomic<std::size_t> g_tree_copies{0};
+}  // namespace
+
+std::size_t Config::treeCopies() { return g_tree_copies.load(); }
+
 Config Config::defaults() {
   // Parsed once per process (a campaign builds one configuration per cell:
   // parsing every embedded file again was most of a campaign's start-up), then
@@ -588,7 +595,7 @@ Config Config::defaults() {
   }();
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
-  return kParsed.clone();
+  return kParsed.clone();  // counted there
 }
 
 namespace {
@@ -644,10 +651,99 @@ void overlayNode(YAML::Node dst, const YAML::Node& src, const std::string& path,
 
 }  // namespace
 
+/// The node store of derived configurations. yaml-cpp keeps the nodes of a
+/// tree in one store, and putting a node into a node of another store copies
+/// the giver's whole list of nodes into the receiver's: putting the shared
+/// nodes into a new map would copy every node of the tree. So the new maps of
+/// an overlay are made inside the shared store (as entries of a hidden list in
+/// it), and what goes into them is either of it already or a small new value.
+struct Config::NodePool {
+  explicit NodePool(const YAML::Node& tree) : made(YAML::NodeType::Sequence) { made.push_back(tree); }
+
+  /// A new, empty map in the store, styled and tagged like `like`.
+  YAML::Node newMap(const YAML::Node& like) {
+    made.push_back(YAML::Node(YAML::NodeType::Map));
+    YAML::Node n = made[count++];
+    n.SetStyle(like.Style());
+    n.SetTag(like.Tag());
+    return n;
+  }
+
+  /// overlayNode's result as a new map: `dst` (never changed) overlaid with
+  /// `src`; what src leaves alone is shared. The same checks in the same order,
+  /// the same messages, origins and key order as overlayNode in place.
+  YAML::Node overlaid(const YAML::Node& dst, const YAML::Node& src, const std::string& path, const std::string& origin,
+                      Origins& origins) {
+    std::vector<std::pair<std::string, YAML::Node>> changed;  // key → new value, in src order
+    std::vector<std::string> added;                           // keys dst did not have, in src order
+    for (auto it = src.begin(); it != src.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      const std::string kp = join(path, key);
+      const YAML::Node d = dst[key];  // const: never inserts
+      if (!d.IsDefined()) {
+        if (dst.size() + added.size() > 0) {
+          std::string allowed;
+          for (auto jt = dst.begin(); jt != dst.end(); ++jt) {
+            allowed += (allowed.empty() ? "" : ", ") + jt->first.as<std::string>();
+          }
+          for (const auto& a : added) allowed += (allowed.empty() ? "" : ", ") + a;
+          const std::string moved = movedKeyHint(kp);
+          throw ConfigError(origin + ": " + kp + ": " +
+                            (moved.empty() ? "unknown key (allowed here: " + allowed + ")" : moved));
+        }
+        changed.emplace_back(key, YAML::Clone(it->second));
+        added.push_back(key);
+        origins[kp] = origin;
+        continue;
+      }
+      if (d.IsMap() && d.size() > 0) {
+        if (!it->second.IsMap()) {
+          throw ConfigError(origin + ": " + kp + ": must be a map, got " + typeName(it->second));
+        }
+        changed.emplace_back(key, overlaid(d, it->second, kp, origin, origins));
+      } else {
+        changed.emplace_back(key, YAML::Clone(it->second));
+        origins[kp] = origin;
+      }
+    }
+    YAML::Node out = newMap(dst);
+    for (auto it = dst.begin(); it != dst.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      YAML::Node value = it->second;
+      for (const auto& c : changed) {
+        if (c.first == key) value.reset(c.second);  // reset rebinds; operator= would write into the shared node
+      }
+      out.force_insert(it->first, value);
+    }
+    for (const auto& a : added) {
+      for (const auto& c : changed) {
+        if (c.first == a) out.force_insert(a, c.second);
+      }
+    }
+    return out;
+  }
+
+  YAML::Node made;  ///< the maps made so far (after the first tree), which keeps them in the store
+  std::size_t count = 1;
+};
+
 void Config::overlay(const YAML::Node& src, const std::string& origin) {
   if (src.IsNull()) return;  // empty file
   if (!src.IsMap()) throw ConfigError(origin + ": must be a map of sections, got " + typeName(src));
-  overlayNode(tree_, src, "", origin, *origins_);
+  if (pool_) {
+    tree_.reset(pool_->overlaid(tree_, src, "", origin, *origins_));
+  } else {
+    overlayNode(tree_, src, "", origin, *origins_);
+  }
+}
+
+Config Config::derive() {
+  if (!pool_) pool_ = std::make_shared<NodePool>(tree_);
+  Config c;
+  c.tree_.reset(tree_);
+  c.origins_ = std::make_shared<Origins>(*origins_);
+  c.pool_ = pool_;
+  return c;
 }
 
 void Config::overlayText(const std::string& text, const std::string& origin) {
@@ -697,9 +793,20 @@ void Config::overlayKey(const std::string& key, const YAML::Node& value, const s
 ConfigNode Config::root() const { return ConfigNode(tree_, "", origins_, record_); }
 
 Config Config::clone() const {
+  ++g_tree_copies;
   Config c;
   c.tree_.reset(YAML::Clone(tree_));
   c.origins_ = std::make_shared<Origins>(*origins_);
+  return c;
+}
+
+Config Config::withFreshRecord() && {
+  Config c;
+  c.tree_.reset(tree_);
+  c.origins_ = std::move(origins_);
+  c.pool_ = std::move(pool_);
+  origins_ = std::make_shared<Origins>();
+  tree_.reset(YAML::Node());
   return c;
 }
 

@@ -436,9 +436,10 @@ void loadPlanner(const ConfigNode& pl, ScenarioParams& s) {
 
 }  // namespace
 
-ScenarioParams loadScenario(const Config& config) {
-  ScenarioParams s;
-  s.config = config.clone();  // a fresh resolved record, filled by the reads below
+namespace {
+
+/// Every section into `s`, from s.config (a fresh resolved record, filled by the reads).
+void loadSections(ScenarioParams& s) {
   const ConfigNode root = s.config.root();
   loadRun(root.child("scenario"), s);
   const ConfigNode pi = root.child("pilot");
@@ -467,6 +468,21 @@ ScenarioParams loadScenario(const Config& config) {
   loadEstimator(root.child("estimator"), s.estimator);
   s.estimator_always = root.child("estimator").getEnum("run", {"auto", "always"}) == "always";
   recordPilotChoices(s, root);
+}
+
+}  // namespace
+
+ScenarioParams loadScenario(const Config& config) {
+  ScenarioParams s;
+  s.config = config.clone();
+  loadSections(s);
+  return s;
+}
+
+ScenarioParams loadScenario(Config&& config) {
+  ScenarioParams s;
+  s.config = std::move(config).withFreshRecord();
+  loadSections(s);
   return s;
 }
 
@@ -474,7 +490,7 @@ ScenarioParams loadScenario(const std::string& file, const std::vector<std::stri
   Config c = Config::defaults();
   if (!file.empty()) c.overlayFile(file);
   for (const auto& a : sets) c.overlaySet(a);
-  return loadScenario(c);
+  return loadScenario(std::move(c));
 }
 
 }  // namespace rmpcatch::config

@@ -108,6 +108,8 @@ void checkModel(const ScenarioParams& s) {
   const sim::CompiledScene scene(modelParams(s));  // throws sim::ModelError; makes no GL context
 }
 
+void checkModel(const ScenarioParams& s, sim::SceneCache& scenes) { scenes.get(modelParams(s)); }
+
 std::unique_ptr<flight::Flight> makeFlight(const ScenarioParams& s, bool with_video, std::unique_ptr<flight::Pilot> pilot,
                                            FlightResources* resources) {
   flight::FlightParams params = s;

@@ -782,6 +782,19 @@ std::size_t SceneCache::size() const {
   return scenes_.size();
 }
 
+void SceneCache::adopt(const SceneCache& other) {
+  if (&other == this) return;
+  std::scoped_lock lock(mutex_, other.mutex_);
+  std::list<std::pair<std::string, std::shared_ptr<const CompiledScene>>> merged = other.scenes_;
+  for (const auto& entry : scenes_) {
+    bool held = false;
+    for (const auto& m : merged) held = held || m.first == entry.first;
+    if (!held) merged.push_back(entry);
+  }
+  while (merged.size() > capacity_) merged.pop_back();
+  scenes_ = std::move(merged);
+}
+
 std::size_t SceneCache::compilations() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return compilations_;

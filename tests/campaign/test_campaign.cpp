@@ -15,6 +15,8 @@
 #include "rmpcatch/common/rng.hpp"
 #include "rmpcatch/campaign/campaign.hpp"
 #include "rmpcatch/campaign/campaign_results.hpp"
+#include "rmpcatch/runner/flight.hpp"
+#include "rmpcatch/sim/compiled_scene.hpp"
 
 namespace fs = std::filesystem;
 using namespace rmpcatch;
@@ -211,6 +213,57 @@ cells:
   EXPECT_EQ(std::find(th.begin(), th.end(), "touchdown_speed_mps"), th.end());
   EXPECT_EQ(h.size() - e.info.modes.size() - e.info.key_columns.size(),
             th.size() - t.info.modes.size() - t.info.key_columns.size() + 21);
+}
+
+// Loading a campaign copies the whole configuration tree once per scenario
+// file, not once per cell (cells derive from it: Config::derive), and compiles
+// each distinct model once; a worker that adopts those scenes compiles none.
+TEST(CampaignFile, LoadingCopiesTheTreeOncePerScenarioFileAndCompilesEachModelOnce) {
+  const std::string grid = R"(
+name: grid
+scenario: config/scenarios/follow_linear_2ms.yaml
+seeds_per_cell: 1
+success: followed
+set: {scenario.duration_s: 1.0, detector.kind: analytic, world.profile: thesis}
+axes:
+  target.path: [linear, random, zigzag, stationary]
+  target.speed_mps: [1.0, 2.0, 3.0]
+cells:
+  - {name: a}
+  - {name: b, set: {target.distance_max_m: 9.0}}
+  - {name: c, scenario: config/scenarios/catch_stationary.yaml, success: caught}
+)";
+  const std::size_t before = Config::treeCopies();
+  const Campaign c = loadCampaignText(grid, "grid.yaml", kSrc);
+  ASSERT_EQ(c.info.cells.size(), 36u);
+  EXPECT_EQ(Config::treeCopies() - before, 2u);  // two scenario files
+  ASSERT_TRUE(c.scenes);
+  std::set<std::string> models;
+  for (const auto& sp : c.scenarios) models.insert(modelKey(sp));
+  EXPECT_EQ(c.scenes->compilations(), models.size());
+  EXPECT_EQ(c.scenes->size(), std::min(models.size(), kCampaignScenes));
+  // Each cell is its own configuration: a cell's overlay shows in no other.
+  EXPECT_EQ(c.scenarios[0].target_path.kind, sim::PathKind::kLinear);
+  EXPECT_DOUBLE_EQ(c.scenarios[0].target_path.speed_mps, 1.0);
+  EXPECT_EQ(c.scenarios[11].target_path.kind, sim::PathKind::kStationary);
+  EXPECT_DOUBLE_EQ(c.scenarios[11].target_path.speed_mps, 3.0);
+  EXPECT_EQ(c.scenarios[12].config.root().child("target").fileOf("distance_max_m"), "grid.yaml (cell b_linear_1.0): set");
+  EXPECT_NE(c.scenarios[0].config.root().child("target").fileOf("distance_max_m"),
+            c.scenarios[12].config.root().child("target").fileOf("distance_max_m"));
+  EXPECT_EQ(loadCampaignText(grid, "grid.yaml", kSrc).info.hash, c.info.hash);
+
+  FlightResources worker;
+  worker.scenes.adopt(*c.scenes);
+  ScenarioParams sp = c.scenarios[5];
+  sp.seed = 3;
+  runFlight(sp, FlightOptions{}, &worker);
+  EXPECT_EQ(worker.scenes.compilations(), 0u);  // the checked scene, inherited
+  // Under the net rule (the field world) a camera pilot's flight makes the
+  // target collide: another scene than the one checked, compiled by the worker.
+  ScenarioParams net = sp;
+  net.outcome.catch_rule = flight::OutcomeParams::CatchRule::kNet;
+  runFlight(net, FlightOptions{}, &worker);
+  EXPECT_EQ(worker.scenes.compilations(), 1u);
 }
 
 TEST(CampaignFile, ShippedCampaignsLoad) {

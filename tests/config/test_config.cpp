@@ -44,6 +44,63 @@ TEST(Config, EveryDefaultsCallIsAnIndependentCopy) {
   EXPECT_EQ(a.root().child("target").fileOf("speed_mps"), "my.yaml");
 }
 
+// A derived configuration shares its base's nodes; overlays copy what they
+// change. It must be the clone it stands for: the same tree (dump and the
+// resolved scenario), origins and errors, and neither sees the other's overlays.
+TEST(Config, ADerivedConfigurationIsTheCloneItStandsFor) {
+  Config base = Config::defaults();
+  base.overlayText("target:\n  speed_mps: 3\ncarrier:\n  start: [1, 2, 9]\n", "scene.yaml");
+  const std::string base_dump = base.dump();
+  const std::vector<std::pair<std::string, std::string>> overlays = {
+      {"target:\n  path: random\n", "cell.yaml"},
+      {"scenario:\n  duration_s: 4\ntarget:\n  speed_mps: 1.5\n", "axes"},
+      {"controller: {rate_hz: 250}\n", "--set"},
+      {"target:\n  speed_mps: 2.5\n", "later.yaml"},
+  };
+  Config cloned = base.clone();
+  Config derived = base.derive();
+  for (const auto& [text, origin] : overlays) {
+    cloned.overlayText(text, origin);
+    derived.overlayText(text, origin);
+    EXPECT_EQ(derived.dump(), cloned.dump()) << origin;
+  }
+  EXPECT_EQ(yamlToJson(derived.tree()), yamlToJson(cloned.tree()));
+  for (const char* key : {"speed_mps", "path", "start"}) {
+    for (const char* section : {"target", "carrier"}) {
+      if (!cloned.root().child(section).has(key)) continue;
+      EXPECT_EQ(derived.root().child(section).fileOf(key), cloned.root().child(section).fileOf(key)) << key;
+    }
+  }
+  EXPECT_EQ(derived.root().child("scenario").fileOf("duration_s"), "axes");
+  const ScenarioParams from_clone = loadScenario(cloned);
+  const ScenarioParams from_derived = loadScenario(std::move(derived));
+  EXPECT_EQ(from_derived.config.resolved(), from_clone.config.resolved());
+  EXPECT_EQ(from_derived.config.dump(), cloned.dump());
+  EXPECT_EQ(from_derived.target_path.speed_mps, 2.5);
+  EXPECT_EQ(base.dump(), base_dump);  // the base never sees a derived overlay
+
+  // ... nor a derived one a later overlay of the base; and errors are the clone's.
+  Config second = base.derive();
+  base.overlayText("target:\n  speed_mps: 4\n", "base-later.yaml");
+  EXPECT_EQ(second.dump(), base_dump);
+  EXPECT_EQ(loadScenario(base).target_path.speed_mps, 4.0);
+  for (const std::string bad : {"target:\n  sped_mps: 3\n", "target: 3\n", "scenario:\n  pilot: rmp\n",
+                                "target:\n  path: linear\n  nope: 1\n"}) {
+    Config c = Config::defaults().clone();
+    Config d = Config::defaults().derive();
+    const std::string want = errorOf([&] { c.overlayText(bad, "bad.yaml"); });
+    EXPECT_NE(want.find("bad.yaml: "), std::string::npos) << want;
+    EXPECT_EQ(errorOf([&] { d.overlayText(bad, "bad.yaml"); }), want);
+  }
+  // A map open to any key (here the empty root) takes new keys in the same way.
+  Config open_in_place;
+  Config open_base;
+  Config open_derived = open_base.derive();
+  const std::string open_error = errorOf([&] { open_in_place.overlayText("a: 1\nb: 2\n", "open.yaml"); });
+  EXPECT_NE(open_error.find("open.yaml: b: unknown key (allowed here: a)"), std::string::npos) << open_error;
+  EXPECT_EQ(errorOf([&] { open_derived.overlayText("a: 1\nb: 2\n", "open.yaml"); }), open_error);
+}
+
 TEST(Config, UnknownKeyNamesFileKeyAndAllowedKeys) {
   Config c = Config::defaults();
   const std::string e = errorOf([&] { c.overlayText("target:\n  sped_mps: 3\n", "my.yaml"); });

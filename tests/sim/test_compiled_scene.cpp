@@ -256,6 +256,28 @@ TEST(SceneCache, KeepsTheScenesUsedLastAndDroppedOnesLiveOnInTheirWorlds) {
   EXPECT_EQ(cache.compilations(), 5u);
 }
 
+TEST(SceneCache, AdoptedScenesAreSharedNotCompiledAgainAndComeFirst) {
+  SceneCache checked;
+  WorldParams a = sceneParams("mountain");
+  WorldParams b = a;
+  b.terrain.peak_height_m = 6.0;
+  const auto sa = checked.get(a);
+  checked.get(b);  // b used last
+  SceneCache worker(2);
+  WorldParams own = a;
+  own.terrain.peak_height_m = 7.0;
+  worker.get(own);
+  worker.adopt(checked);
+  EXPECT_EQ(worker.compilations(), 1u);  // only its own
+  EXPECT_EQ(worker.size(), 2u);          // the capacity holds: b, a (its own one dropped, used before)
+  EXPECT_EQ(worker.get(a).get(), sa.get());
+  EXPECT_EQ(worker.compilations(), 1u);
+  EXPECT_EQ(checked.compilations(), 2u);  // the source is unchanged
+  EXPECT_EQ(checked.size(), 2u);
+  worker.get(own);  // dropped: compiled anew
+  EXPECT_EQ(worker.compilations(), 2u);
+}
+
 TEST(SceneCache, AWorldFromTheCacheFliesLikeOneThatCompiledItsOwn) {
   SceneCache cache;
   const WorldParams p = sceneParams("flat");

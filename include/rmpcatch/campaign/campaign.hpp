@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,10 @@
 #include <nlohmann/json.hpp>
 
 #include "rmpcatch/config/scenario.hpp"
+
+namespace rmpcatch::sim {
+class SceneCache;
+}  // namespace rmpcatch::sim
 
 namespace rmpcatch::campaign {
 
@@ -86,9 +91,17 @@ struct CampaignInfo {
   int cellIndex(const std::string& name) const;  ///< -1 if unknown
 };
 
+/// Scenes the campaign keeps of those compiled to check its cells' models
+/// (the last ones checked, when there are more).
+inline constexpr std::size_t kCampaignScenes = 8;
+
 struct Campaign {
   CampaignInfo info;
   std::vector<ScenarioParams> scenarios;  ///< one per cell, validated; seed set per flight
+  /// The scenes compiled to check the cells' models (at most kCampaignScenes):
+  /// each worker starts its scene cache with them, so a flight whose scene was
+  /// checked does not compile it again (a forked worker shares the parent's).
+  std::shared_ptr<sim::SceneCache> scenes;
 };
 
 /// Loads and validates a campaign file: every cell's scenario is loaded (and

@@ -152,6 +152,21 @@ class Config {
   ConfigNode section(const std::string& name) const { return root().child(name); }
   /// Deep copy (the YAML tree is shared by reference otherwise).
   Config clone() const;
+  /// This configuration with a fresh, empty resolved record and nothing
+  /// copied: what clone() gives, for a caller that hands its configuration
+  /// over (loadScenario(Config&&)) and keeps no other handle to it.
+  Config withFreshRecord() &&;
+  /// A configuration that starts as this one without copying its tree: the
+  /// two share every node, and an overlay on either (from then on) copies only
+  /// the maps it changes, so neither sees the other's later overlays. The
+  /// same tree, origins and dump as clone(), at the cost of the overlaid maps
+  /// instead of the whole tree (a campaign derives one per cell). Configurations
+  /// derived from one another share a node store: overlay them from one thread.
+  /// A copy (Config b = a) of a derived one shares its origins, not its later tree.
+  Config derive();
+  /// Whole trees copied so far in this process (clone() and defaults(), each
+  /// one copy): what loading a campaign costs grows with it (tests count it).
+  static std::size_t treeCopies();
   /// The tree as given (defaults + overlays, scalars as written).
   const YAML::Node& tree() const { return tree_; }
   /// The resolved record: every key a loader read through root(), in its declared
@@ -162,7 +177,9 @@ class Config {
 
  private:
   void overlay(const YAML::Node& src, const std::string& origin);
+  struct NodePool;  ///< where derived configurations make their new nodes (config.cpp)
   YAML::Node tree_;
+  std::shared_ptr<NodePool> pool_;  ///< set once derived from or derived: overlays copy on write
   std::shared_ptr<Origins> origins_ = std::make_shared<Origins>();
   std::shared_ptr<nlohmann::json> record_ = std::make_shared<nlohmann::json>(nlohmann::json::object());
 };

@@ -19,6 +19,10 @@ struct ScenarioParams : flight::FlightParams {
 
 /// Loads and checks every section. Throws ConfigError (one line) on bad input.
 ScenarioParams loadScenario(const Config& config);
+/// The same for a configuration the caller hands over: its tree is kept as it
+/// is (not copied; the caller keeps no handle to it), with a fresh resolved
+/// record. The result is that of loadScenario(const Config&).
+ScenarioParams loadScenario(Config&& config);
 
 /// Defaults + optional scenario file + --set overrides, then loadScenario.
 ScenarioParams loadScenario(const std::string& scenario_file, const std::vector<std::string>& sets);

@@ -107,6 +107,10 @@ class SceneCache {
   std::shared_ptr<const CompiledScene> get(const WorldParams& params);
   std::size_t size() const;
   std::size_t compilations() const;  ///< scenes compiled so far (misses)
+  /// Takes in the scenes `other` holds (shared, not compiled again: not counted
+  /// in compilations()), as if used in their order there, then this cache's
+  /// own; the capacity still holds.
+  void adopt(const SceneCache& other);
 
  private:
   mutable std::mutex mutex_;
