@@ -419,14 +419,7 @@ void Renderer::drawWindowFast(int width, int height, int gl_left, int gl_bottom,
   rgb->bottom_up = true;
   red_.resize(static_cast<std::size_t>(vw * vh));
   rgb->rgb.resize(static_cast<std::size_t>(3 * vw * vh));
-  GLint pack = 4;
-  fn_->getIntegerv(GL_PACK_ALIGNMENT, &pack);
-  fn_->pixelStorei(GL_PACK_ALIGNMENT, 1);
-  fn_->bindFramebuffer(GL_READ_FRAMEBUFFER, b.fbo);
-  fn_->readBuffer(GL_COLOR_ATTACHMENT0);
-  fn_->readPixels(gl_left, gl_bottom, vw, vh, GL_RED, GL_UNSIGNED_BYTE, red_.data());
-  fn_->pixelStorei(GL_PACK_ALIGNMENT, pack);
-  mjr_restoreBuffer(&con_);
+  readColour(b.fbo, gl_left, gl_bottom, vw, vh, GL_RED, red_.data());
   std::uint8_t* out = rgb->rgb.data();
   for (std::size_t i = 0; i < red_.size(); ++i, out += 3) {
     if (red_[i]) {
@@ -522,12 +515,16 @@ void Renderer::renderRgba(const mjData* d, const mjvCamera& camera, int width, i
   updateScene(d, camera, width, height, options);
   mjr_render(mjrRect{0, 0, width, height}, &scn_, &con_);
   rgba->resize(static_cast<std::size_t>(4) * static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+  readColour(con_.offFBO, 0, 0, width, height, GL_RGBA, rgba->data());
+}
+
+void Renderer::readColour(unsigned fbo, int left, int bottom, int width, int height, unsigned format, void* out) {
   GLint pack = 4;
   fn_->getIntegerv(GL_PACK_ALIGNMENT, &pack);
   fn_->pixelStorei(GL_PACK_ALIGNMENT, 1);
-  fn_->bindFramebuffer(GL_READ_FRAMEBUFFER, con_.offFBO);
+  fn_->bindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
   fn_->readBuffer(GL_COLOR_ATTACHMENT0);
-  fn_->readPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba->data());
+  fn_->readPixels(left, bottom, width, height, format, GL_UNSIGNED_BYTE, out);
   fn_->pixelStorei(GL_PACK_ALIGNMENT, pack);
   mjr_restoreBuffer(&con_);
 }

@@ -154,6 +154,9 @@ class Renderer {
                       const std::array<std::uint8_t, 3>& flat, Image* rgb, double* drawn_s);
   void drawAndRead(int width, int height, int gl_left, int gl_bottom, int vw, int vh, Image* rgb, DepthImage* depth,
                    double* drawn_s);
+  /// Reads a rectangle of framebuffer `fbo`'s colour attachment as `format`
+  /// bytes, tightly packed, into `out`, then re-binds MuJoCo's buffer.
+  void readColour(unsigned fbo, int left, int bottom, int width, int height, unsigned format, void* out);
   /// glFinish, then the time (profiling: the drawing is done).
   static double finishForProfile();
   void makeCurrent();
