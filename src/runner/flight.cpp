@@ -104,10 +104,6 @@ sim::WorldParams modelParams(const ScenarioParams& s) {
 
 std::string modelKey(const ScenarioParams& s) { return sim::sceneKey(modelParams(s)); }
 
-void checkModel(const ScenarioParams& s) {
-  const sim::CompiledScene scene(modelParams(s));  // throws sim::ModelError; makes no GL context
-}
-
 void checkModel(const ScenarioParams& s, sim::SceneCache& scenes) { scenes.get(modelParams(s)); }
 
 std::unique_ptr<flight::Flight> makeFlight(const ScenarioParams& s, bool with_video, std::unique_ptr<flight::Pilot> pilot,

@@ -55,10 +55,9 @@ std::unique_ptr<flight::Flight> makeFlight(const ScenarioParams& scenario, bool 
                                            FlightResources* resources = nullptr);
 
 /// Compiles the scene the scenario flies (its model file, terrain, decoys),
-/// without flying or rendering: throws sim::ModelError for a model MuJoCo refuses.
-void checkModel(const ScenarioParams& scenario);
-/// The same through `scenes`: the checked scene stays in the cache (compiled
-/// there unless it holds one of the same key), for flights to reuse.
+/// without flying or rendering, into `scenes`: throws sim::ModelError for a
+/// model MuJoCo refuses; the checked scene stays in the cache (compiled there
+/// unless it holds one of the same key), for flights to reuse.
 void checkModel(const ScenarioParams& scenario, sim::SceneCache& scenes);
 /// What checkModel compiles, as a key: equal keys, the same model.
 std::string modelKey(const ScenarioParams& scenario);
