@@ -16,6 +16,7 @@ PilotEntry hoverPilot();
 PilotEntry pursuitPilot();
 PilotEntry pnPilot();
 PilotEntry learnedPilot();
+PilotEntry ambushPilot();
 
 namespace {
 
@@ -67,6 +68,7 @@ const std::vector<PilotEntry>& pilotRegistry() {
       pursuitPilot(),      // docs/PILOTS.md's worked example
       pnPilot(),           // proportional navigation baseline (pn_pilot.cpp)
       learnedPilot(),      // a policy trained on rmpcatch.env (learned_pilot.cpp)
+      ambushPilot(),       // loiter under a repeated path, strike with the cubic (ambush_pilot.cpp)
       hostedPilot(),       // a Python pilot, pilot.python: module:Class (docs/PYTHON.md)
   };
   return kPilots;

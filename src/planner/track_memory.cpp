@@ -39,6 +39,21 @@ TrackMatch TrackMemory::match(double t_s, const Vec3& p, const Vec3& v) const {
   return best;
 }
 
+std::size_t TrackMemory::recentMean(double t_s, double window_s, Vec3& p, double& speed_mps) const {
+  Vec3 sum = Vec3::Zero();
+  double speed = 0.0;
+  std::size_t n = 0;
+  for (auto it = samples_.rbegin(); it != samples_.rend() && t_s - it->t_s <= window_s; ++it, ++n) {
+    sum += it->p;
+    speed += it->v.norm();
+  }
+  if (n > 0) {
+    p = sum / static_cast<double>(n);
+    speed_mps = speed / static_cast<double>(n);
+  }
+  return n;
+}
+
 void TrackMemory::at(double t_s, Vec3& p, Vec3& v) const {
   if (samples_.empty()) {
     p.setZero(), v.setZero();

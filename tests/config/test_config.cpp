@@ -380,7 +380,7 @@ TEST(Config, PilotKindIsOneOfTheRegisteredPilots) {
   Config c = Config::defaults();
   c.overlayText("pilot:\n  kind: autopilot\n", "p.yaml");
   const std::string e = errorOf([&] { loadScenario(c); });
-  EXPECT_EQ(e, "p.yaml: pilot.kind: must be one of {rmp, interceptor, waypoints, hover, pursuit, pn, learned, python}, got 'autopilot'");
+  EXPECT_EQ(e, "p.yaml: pilot.kind: must be one of {rmp, interceptor, waypoints, hover, pursuit, pn, learned, ambush, python}, got 'autopilot'");
 }
 
 TEST(Config, PilotPythonIsAnImportPathGivenWithKindPythonOnly) {

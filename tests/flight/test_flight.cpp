@@ -143,7 +143,7 @@ TEST(Pilots, TheRegistryListsEveryPilotAndRejectsUnknownNames) {
     makePilot(p);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("registered: rmp, interceptor, waypoints, hover, pursuit, pn, learned, python"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("registered: rmp, interceptor, waypoints, hover, pursuit, pn, learned, ambush, python"), std::string::npos) << e.what();
   }
 }
 

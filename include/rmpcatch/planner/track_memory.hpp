@@ -47,6 +47,9 @@ class TrackMemory {
   /// linear), plus nothing: callers add the match's offset.
   void at(double t_s, Vec3& p, Vec3& v) const;
   std::size_t size() const { return samples_.size(); }
+  /// The mean position and mean speed of the kept states at most window_s
+  /// older than t_s; returns how many there were (0: p and speed untouched).
+  std::size_t recentMean(double t_s, double window_s, Vec3& p, double& speed_mps) const;
 
  private:
   struct Sample {

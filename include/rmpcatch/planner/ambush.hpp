@@ -1,0 +1,106 @@
+#pragma once
+// The ambush law (docs/PLANNER.md "The ambush pilot"): the offline probe's
+// causal pilot (scripts/probe_causal_intercept.py) in C++, for a target that
+// repeats its path. It keeps the target's estimated states (a track memory),
+// loiters under the centre of the recent track, and at every call looks for
+// the earliest time T in [min_s, horizon] for which the minimum-energy cubic
+// per axis from the carrier's state to the capture state (the net's plane at
+// the predicted target, matched in velocity, rising `rise_mps` relative)
+// keeps its end accelerations within the planning limits; it then flies the
+// cubic's initial acceleration (the zero-effort-miss / zero-effort-velocity
+// law of optimal guidance). The prediction is the memory's replay of the last
+// lap after its best match, blended into constant acceleration from the
+// present estimate below short_s (constant velocity when there is no match).
+// Maths only (Eigen), no MuJoCo; allocates only while the memory fills.
+#include <vector>
+
+#include "rmpcatch/common/range.hpp"
+#include "rmpcatch/common/types.hpp"
+#include "rmpcatch/planner/track_memory.hpp"
+
+namespace rmpcatch::planner {
+
+struct AmbushParams {
+  // --- the strike's search ---
+  double horizon_s = 2.5;       ///< latest T with a memory match, s
+  double horizon_free_s = 1.5;  ///< latest T without one, s
+  double min_s = 0.3;           ///< earliest T, s
+  double step_s = 0.05;         ///< spacing of the T tried, s
+  double final_s = 0.2;         ///< a strike counting down never plans T below half this, s
+  double short_s = 1.0;         ///< below this T the prediction blends into constant acceleration, s
+  double rise_mps = 1.0;        ///< rising this fast relative to the target at T, m/s
+  double accel_h_mps2 = 11.0;   ///< the cubic's end accelerations: horizontal at most this, m/s²
+  double accel_up_mps2 = 10.0;  ///< ... vertical at most this up, m/s²
+  double accel_down_mps2 = 8.0; ///< ... and this down, m/s²
+  double target_accel_weight = 1.0;  ///< weight of the estimate's acceleration in the short prediction
+  // --- the loiter (no strike fits) ---
+  double watch_window_s = 7.0;  ///< loiter under the centre of this much of the recent track, s
+  double depth_m = 2.5;         ///< ... this far below it, m
+  double loiter_speed_mps = 6.0;  ///< wanted speed towards the loiter point at most this, m/s
+  double loiter_gain_per_s = 3.0;  ///< acceleration per m/s of velocity error
+  // --- the track memory (planner/track_memory.hpp) ---
+  double memory_s = 60.0;        ///< how much of the target's past is kept, s
+  double memory_min_age_s = 3.0; ///< a matched past state is at least this old, s
+  double memory_match_m = 4.0;   ///< position radius of a match, m
+  double memory_match_mps = 4.0; ///< velocity radius of a match, m/s
+};
+
+/// Every parameter with its key (pilot.ambush.<key>) and allowed range, stated
+/// once: the pilot's loader reads the YAML against it, validate() checks
+/// values set from code.
+struct AmbushField {
+  const char* key;
+  double AmbushParams::*member;
+  Range range;
+};
+const std::vector<AmbushField>& ambushFields();
+
+/// Throws std::invalid_argument naming the field and its allowed range
+/// (and horizon_s, horizon_free_s ≥ min_s).
+void validate(const AmbushParams& p);
+
+/// Per row: the accelerations at τ = 0 and τ = T of the minimum-energy
+/// (cubic) path from (p0, v0) to (p1, v1) in time T > 0 (linear in between).
+void cubicEndAccelerations(const Vec3& p0, const Vec3& v0, const Vec3& p1, const Vec3& v1, double T, Vec3& a0,
+                           Vec3& a1);
+
+enum class AmbushMode { kNoTarget = 0, kLoiter, kStrike };
+
+class AmbushLaw {
+ public:
+  explicit AmbushLaw(const AmbushParams& p = {});
+  const AmbushParams& params() const { return p_; }
+  void reset();
+  /// The acceleration set point at t_s for the carrier at (pc, vc), the target
+  /// estimated at (po, vo, ao); capture_height_m is the net's plane above the
+  /// carrier's origin. Without a valid estimate: brake to rest.
+  Vec3 command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, const Vec3& po, const Vec3& vo,
+               const Vec3& ao, double capture_height_m);
+  /// The target's predicted state τ ≥ 0 after the last command (the memory's
+  /// replay when it matched, blended below short_s).
+  void predict(double tau, Vec3& p, Vec3& v) const;
+
+  AmbushMode mode() const { return mode_; }
+  bool replaying() const { return match_.found; }
+  double strikeTime() const { return strike_T_; }  ///< the strike's T (0: none)
+  const Vec3& goal() const { return goal_; }       ///< the strike's end point or the loiter point
+  int strikes() const { return strikes_; }         ///< strikes begun since reset
+  /// The mean estimated speed over the watch window (0 with fewer than 2 states).
+  double recentSpeed() const { return recent_speed_; }
+
+ private:
+  AmbushParams p_;
+  TrackMemory memory_;
+  TrackMatch match_;
+  Vec3 po_ = Vec3::Zero(), vo_ = Vec3::Zero(), ao_ = Vec3::Zero();
+  Vec3 goal_ = Vec3::Zero();
+  double t_s_ = 0.0;
+  double strike_T_ = 0.0;
+  double last_t_s_ = 0.0;
+  bool have_last_ = false;
+  double recent_speed_ = 0.0;
+  int strikes_ = 0;
+  AmbushMode mode_ = AmbushMode::kNoTarget;
+};
+
+}  // namespace rmpcatch::planner

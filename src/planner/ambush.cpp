@@ -1,0 +1,149 @@
+#include "rmpcatch/planner/ambush.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace rmpcatch::planner {
+
+const std::vector<AmbushField>& ambushFields() {
+  using P = AmbushParams;
+  static const std::vector<AmbushField> fields = {
+      {"horizon_s", &P::horizon_s, Range::openClosed(0.0, 10.0)},
+      {"horizon_free_s", &P::horizon_free_s, Range::openClosed(0.0, 10.0)},
+      {"min_s", &P::min_s, Range::openClosed(0.0, 5.0)},
+      {"step_s", &P::step_s, Range::closed(0.005, 1.0)},
+      {"final_s", &P::final_s, Range::openClosed(0.0, 2.0)},
+      {"short_s", &P::short_s, Range::closed(0.0, 10.0)},
+      {"rise_mps", &P::rise_mps, Range::closed(0.0, 5.0)},
+      {"accel_h_mps2", &P::accel_h_mps2, Range::openClosed(0.0, 50.0)},
+      {"accel_up_mps2", &P::accel_up_mps2, Range::openClosed(0.0, 50.0)},
+      {"accel_down_mps2", &P::accel_down_mps2, Range::openClosed(0.0, 50.0)},
+      {"target_accel_weight", &P::target_accel_weight, Range::closed(0.0, 1.0)},
+      {"watch_window_s", &P::watch_window_s, Range::openClosed(0.0, 120.0)},
+      {"depth_m", &P::depth_m, Range::closed(0.0, 50.0)},
+      {"loiter_speed_mps", &P::loiter_speed_mps, Range::openClosed(0.0, 30.0)},
+      {"loiter_gain_per_s", &P::loiter_gain_per_s, Range::openClosed(0.0, 50.0)},
+      {"memory_s", &P::memory_s, Range::closed(0.0, 600.0)},
+      {"memory_min_age_s", &P::memory_min_age_s, Range::openClosed(0.0, 60.0)},
+      {"memory_match_m", &P::memory_match_m, Range::openClosed(0.0, 50.0)},
+      {"memory_match_mps", &P::memory_match_mps, Range::openClosed(0.0, 50.0)},
+  };
+  return fields;
+}
+
+namespace {
+void require(bool ok, const std::string& field, const std::string& range) {
+  if (!ok) throw std::invalid_argument("pilot.ambush." + field + ": must be in " + range);
+}
+}  // namespace
+
+void validate(const AmbushParams& p) {
+  for (const AmbushField& f : ambushFields()) require(f.range.contains(p.*f.member), f.key, f.range.str());
+  require(p.horizon_s >= p.min_s, "horizon_s", "[min_s, 10]");
+  require(p.horizon_free_s >= p.min_s, "horizon_free_s", "[min_s, 10]");
+}
+
+void cubicEndAccelerations(const Vec3& p0, const Vec3& v0, const Vec3& p1, const Vec3& v1, double T, Vec3& a0,
+                           Vec3& a1) {
+  // x(τ) = x0 + v0 τ + c2 τ² + c3 τ³ through (x1, v1) at T: with A = x1 − x0 − v0 T
+  // and B = v1 − v0, a(0) = (6A − 2BT)/T² and a(T) = a(0) + 6(BT − 2A)/T².
+  const Vec3 A = p1 - p0 - T * v0;
+  const Vec3 B = v1 - v0;
+  a0 = (6.0 * A - 2.0 * T * B) / (T * T);
+  a1 = a0 + 6.0 * (T * B - 2.0 * A) / (T * T);
+}
+
+AmbushLaw::AmbushLaw(const AmbushParams& p)
+    : p_(p), memory_(TrackMemoryParams{p.memory_s, p.memory_min_age_s, p.memory_match_m, p.memory_match_mps, 0.1}) {
+  validate(p_);
+}
+
+void AmbushLaw::reset() {
+  memory_.clear();
+  match_ = TrackMatch{};
+  strike_T_ = 0.0;
+  have_last_ = false;
+  recent_speed_ = 0.0;
+  strikes_ = 0;
+  mode_ = AmbushMode::kNoTarget;
+  goal_.setZero();
+}
+
+void AmbushLaw::predict(double tau, Vec3& p, Vec3& v) const {
+  if (match_.found) {
+    memory_.at(match_.t_s + std::min(tau, match_.span_s), p, v);
+    p += match_.offset + v * std::max(0.0, tau - match_.span_s);
+  } else {
+    p = po_ + tau * vo_;
+    v = vo_;
+  }
+  if (tau < p_.short_s) {  // blend into constant acceleration: all of it below short_s/2
+    const double w = std::clamp(2.0 - 2.0 * tau / p_.short_s, 0.0, 1.0);
+    p = w * (po_ + tau * vo_ + 0.5 * tau * tau * ao_) + (1.0 - w) * p;
+    v = w * (vo_ + tau * ao_) + (1.0 - w) * v;
+  }
+}
+
+Vec3 AmbushLaw::command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, const Vec3& po, const Vec3& vo,
+                        const Vec3& ao, double capture_height_m) {
+  const double dt = have_last_ ? t_s - last_t_s_ : 0.0;
+  last_t_s_ = t_s;
+  have_last_ = true;
+  if (!valid) {
+    mode_ = AmbushMode::kNoTarget;
+    return -2.0 * vc;  // no track: brake to rest
+  }
+  t_s_ = t_s;
+  po_ = po, vo_ = vo, ao_ = p_.target_accel_weight * ao;
+  memory_.add(t_s, po, vo);
+  match_ = memory_.enabled() ? memory_.match(t_s, po, vo) : TrackMatch{};
+  Vec3 centre = po;
+  recent_speed_ = vo.norm();
+  memory_.recentMean(t_s, p_.watch_window_s, centre, recent_speed_);
+
+  const Vec3 below(0.0, 0.0, capture_height_m);
+  const Vec3 rise(0.0, 0.0, p_.rise_mps);
+  const auto fits = [this](const Vec3& a0, const Vec3& a1) {
+    return std::max(a0.head<2>().norm(), a1.head<2>().norm()) <= p_.accel_h_mps2 &&
+           std::max(a0.z(), a1.z()) <= p_.accel_up_mps2 && std::min(a0.z(), a1.z()) >= -p_.accel_down_mps2;
+  };
+  const auto tryT = [&](double T, Vec3& a_out) {
+    Vec3 pt, vt, a0, a1;
+    predict(T, pt, vt);
+    cubicEndAccelerations(pc, vc, pt - below, vt + rise, T, a0, a1);
+    if (!fits(a0, a1)) return false;
+    a_out = a0;
+    goal_ = pt - below;
+    return true;
+  };
+  Vec3 a;
+  // A strike counts its own T down first, then the search runs from min_s.
+  if (strike_T_ > 0.0 && tryT(std::max(strike_T_ - dt, 0.5 * p_.final_s), a)) {
+    strike_T_ = std::max(strike_T_ - dt, 0.5 * p_.final_s);
+    mode_ = AmbushMode::kStrike;
+    return a;
+  }
+  const double horizon = match_.found ? p_.horizon_s : p_.horizon_free_s;
+  const int n = static_cast<int>(std::floor((horizon - p_.min_s) / p_.step_s + 1e-9));
+  for (int k = 0; k <= n; ++k) {
+    const double T = p_.min_s + k * p_.step_s;
+    if (tryT(T, a)) {
+      if (strike_T_ == 0.0) ++strikes_;
+      strike_T_ = T;
+      mode_ = AmbushMode::kStrike;
+      return a;
+    }
+  }
+  // No strike fits: loiter under the recent track's centre.
+  strike_T_ = 0.0;
+  mode_ = AmbushMode::kLoiter;
+  goal_ = centre - Vec3(0.0, 0.0, p_.depth_m);
+  const Vec3 e = goal_ - pc;
+  const double ne = e.norm();
+  const Vec3 v_des = e / std::max(ne, 1e-9) * std::min(ne, p_.loiter_speed_mps) * std::min(1.0, ne);
+  return p_.loiter_gain_per_s * (v_des - vc);
+}
+
+}  // namespace rmpcatch::planner

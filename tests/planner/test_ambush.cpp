@@ -1,0 +1,175 @@
+// The ambush law (planner/ambush.hpp): the cubic against its own integral and
+// a hand-solved case, the law against the Python pilot it ports
+// (examples/python/ambush_pilot.py, via a fixture written by
+// scripts/ambush_parity.py), and closed loops on a point mass: a hovering
+// target caught from below, a repeated lap replayed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rmpcatch/planner/ambush.hpp"
+
+namespace rmpcatch::planner {
+namespace {
+
+TEST(AmbushCubic, ItsEndAccelerationsIntegrateToTheEndState) {
+  const Vec3 p0(1.0, -2.0, 3.0), v0(0.5, 2.0, -1.0), p1(4.0, 1.0, 5.5), v1(-1.0, 3.0, 0.5);
+  for (double T : {0.3, 1.0, 2.7}) {
+    Vec3 a0, a1;
+    cubicEndAccelerations(p0, v0, p1, v1, T, a0, a1);
+    // The acceleration is linear in time: integrate it by hand.
+    const Vec3 v = v0 + 0.5 * T * (a0 + a1);
+    const Vec3 p = p0 + T * v0 + T * T * (a0 / 3.0 + a1 / 6.0);
+    EXPECT_LT((v - v1).norm(), 1e-12) << T;
+    EXPECT_LT((p - p1).norm(), 1e-12) << T;
+  }
+}
+
+TEST(AmbushCubic, RestToRestIsSixOverTSquaredEachWay) {
+  Vec3 a0, a1;
+  cubicEndAccelerations(Vec3::Zero(), Vec3::Zero(), Vec3(1.0, 0.0, 0.0), Vec3::Zero(), 1.0, a0, a1);
+  EXPECT_NEAR(a0.x(), 6.0, 1e-12);
+  EXPECT_NEAR(a1.x(), -6.0, 1e-12);
+  EXPECT_NEAR(a0.tail<2>().norm() + a1.tail<2>().norm(), 0.0, 1e-12);
+}
+
+TEST(AmbushLaw, RejectsParametersOutOfRangeNamingTheKey) {
+  AmbushParams p;
+  p.depth_m = -1.0;
+  try {
+    AmbushLaw law(p);
+    FAIL() << "accepted depth_m = -1";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "pilot.ambush.depth_m: must be in [0, 50]");
+  }
+  p = AmbushParams{};
+  p.horizon_free_s = 0.2;  // below min_s
+  EXPECT_THROW(AmbushLaw{p}, std::invalid_argument);
+}
+
+std::vector<std::vector<double>> readRows(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> r;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) r.push_back(std::stod(cell));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+TEST(AmbushLaw, GivesThePythonPilotsCommands) {
+  const auto rows = readRows(std::string(RMPCATCH_SOURCE_DIR) + "/tests/planner/data/ambush_parity.csv");
+  ASSERT_EQ(rows.size(), 700u);
+  AmbushParams p;
+  p.memory_s = 600.0;  // the Python memory keeps everything
+  AmbushLaw law(p);
+  law.reset();
+  int strikes = 0, loiters = 0, replays = 0;
+  for (const auto& r : rows) {
+    ASSERT_EQ(r.size(), 21u);
+    const auto v3 = [&r](int i) { return Vec3(r[i], r[i + 1], r[i + 2]); };
+    const Vec3 a = law.command(r[0], v3(1), v3(4), r[7] > 0.5, v3(8), v3(11), v3(14), 0.12);
+    ASSERT_LT((a - v3(17)).norm(), 1e-7 * (1.0 + a.norm())) << "t = " << r[0];
+    EXPECT_NEAR(law.strikeTime(), r[20], 1e-9) << "t = " << r[0];
+    strikes += law.mode() == AmbushMode::kStrike;
+    loiters += law.mode() == AmbushMode::kLoiter;
+    replays += law.replaying();
+  }
+  // The fixture exercises every branch: the loiter, the strike, the replay.
+  EXPECT_GT(strikes, 50);
+  EXPECT_GT(loiters, 50);
+  EXPECT_GT(replays, 50);
+}
+
+/// A point mass (|a| ≤ a_max) flying the law at 50 Hz against a target.
+template <class Target>
+double closestCapture(AmbushLaw& law, const Target& target, Vec3 pc, double seconds, double a_max, double& rel_speed) {
+  Vec3 vc = Vec3::Zero();
+  const double dt = 0.02, cap_h = 0.12;
+  double best = 1e9;
+  law.reset();
+  for (int k = 0; k * dt < seconds; ++k) {
+    const double t = k * dt;
+    Vec3 p, v, a;
+    target(t, p, v, a);
+    Vec3 cmd = law.command(t, pc, vc, true, p, v, a, cap_h);
+    if (cmd.norm() > a_max) cmd *= a_max / cmd.norm();
+    // Substeps of 1 ms: the capture plane is crossed between calls.
+    for (int s = 0; s < 20; ++s) {
+      vc += 0.001 * cmd;
+      pc += 0.001 * vc;
+      Vec3 pt, vt, at;
+      target(t + 0.001 * (s + 1), pt, vt, at);
+      const Vec3 e = pt - (pc + Vec3(0, 0, cap_h));
+      if (std::fabs(e.z()) < 0.02 && e.head<2>().norm() < best) {
+        best = e.head<2>().norm();
+        rel_speed = (vc - vt).norm();
+      }
+    }
+  }
+  return best;
+}
+
+TEST(AmbushLaw, CatchesAHoveringTargetFromBelowRisingAtTheRiseSpeed) {
+  AmbushLaw law;
+  const auto hover = [](double, Vec3& p, Vec3& v, Vec3& a) {
+    p = Vec3(3.0, -2.0, 10.0), v.setZero(), a.setZero();
+  };
+  double rel = 0.0;
+  const double miss = closestCapture(law, hover, Vec3(0.0, 0.0, 4.0), 6.0, 12.0, rel);
+  EXPECT_LT(miss, 0.05);
+  EXPECT_NEAR(rel, law.params().rise_mps, 0.3);
+  EXPECT_GE(law.strikes(), 1);
+}
+
+TEST(AmbushLaw, ReplaysARepeatedLapAndPredictsItBetterThanConstantVelocity) {
+  AmbushParams p;
+  AmbushLaw law(p);
+  law.reset();
+  const double w = 7.0 / 5.0, r = 5.0;  // a lap of 4.5 s at 7 m/s
+  const auto lap = [&](double t, Vec3& q, Vec3& v, Vec3& a) {
+    q = Vec3(r * std::cos(w * t), r * std::sin(w * t), 8.0);
+    v = Vec3(-r * w * std::sin(w * t), r * w * std::cos(w * t), 0.0);
+    a = Vec3(-r * w * w * std::cos(w * t), -r * w * w * std::sin(w * t), 0.0);
+  };
+  const Vec3 pc(0.0, 0.0, 2.0), vc = Vec3::Zero();
+  double t = 0.0;
+  for (; t < 8.0; t += 0.02) {
+    Vec3 q, v, a;
+    lap(t, q, v, a);
+    law.command(t, pc, vc, true, q, v, a, 0.12);
+  }
+  ASSERT_TRUE(law.replaying());
+  // 2 s ahead the replay is on the circle; constant velocity is metres off it.
+  Vec3 q, v, a, pred, vpred;
+  t -= 0.02;
+  lap(t + 2.0, q, v, a);
+  law.predict(2.0, pred, vpred);
+  EXPECT_LT((pred - q).norm(), 0.3);
+  Vec3 q0, v0, a0;
+  lap(t, q0, v0, a0);
+  EXPECT_GT((q0 + 2.0 * v0 - q).norm(), 5.0);
+}
+
+TEST(AmbushLaw, BrakesWithoutATrack) {
+  AmbushLaw law;
+  law.reset();
+  const Vec3 a = law.command(0.0, Vec3::Zero(), Vec3(1.0, -2.0, 0.5), false, Vec3::Zero(), Vec3::Zero(),
+                             Vec3::Zero(), 0.12);
+  EXPECT_LT((a - Vec3(-2.0, 4.0, -1.0)).norm(), 1e-12);
+  EXPECT_EQ(law.mode(), AmbushMode::kNoTarget);
+}
+
+}  // namespace
+}  // namespace rmpcatch::planner
