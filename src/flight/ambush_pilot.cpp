@@ -57,6 +57,7 @@ class AmbushPilot : public Pilot {
     law_.reset();
     mode_ = kNoTarget;
     a_cmd_.setZero();
+    est_valid_ = false;
   }
 
   void onEnvelopeChange(const AccelerationEnvelope& envelope) override {
@@ -69,6 +70,8 @@ class AmbushPilot : public Pilot {
     const CarrierState& s = *in.carrier;
     const estimation::TargetTrack* tr = in.target;
     const bool valid = tr && tr->valid();
+    est_valid_ = valid;
+    if (valid) est_p_ = tr->p_world, est_v_ = tr->v_world;
     const Vec3 zero = Vec3::Zero();
     const Vec3 a = law_.command(in.t_s, s.p_world, s.v_world, valid, valid ? tr->p_world : zero,
                                 valid ? tr->v_world : zero, valid ? tr->a_world : zero, setup_.capture_height_m);
@@ -91,12 +94,18 @@ class AmbushPilot : public Pilot {
 
   std::vector<std::string> logColumns() const override {
     return {"ambush_goal_x_m", "ambush_goal_y_m", "ambush_goal_z_m", "ambush_strike_T_s", "ambush_replaying",
-            "ambush_recent_speed_mps", "ambush_ax_mps2", "ambush_ay_mps2", "ambush_az_mps2"};
+            "ambush_recent_speed_mps", "ambush_ax_mps2", "ambush_ay_mps2", "ambush_az_mps2",
+            "ambush_est_x_m", "ambush_est_y_m", "ambush_est_z_m", "ambush_est_vx_mps", "ambush_est_vy_mps",
+            "ambush_est_vz_mps"};
   }
   void logValues(std::vector<double>& out) const override {
     const Vec3& g = law_.goal();
     out.insert(out.end(), {g.x(), g.y(), g.z(), law_.strikeTime(), law_.replaying() ? 1.0 : 0.0,
                            law_.recentSpeed(), a_cmd_.x(), a_cmd_.y(), a_cmd_.z()});
+    // The estimate the last call flew on (NaN without a valid one).
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (int i = 0; i < 3; ++i) out.push_back(est_valid_ ? est_p_(i) : nan);
+    for (int i = 0; i < 3; ++i) out.push_back(est_valid_ ? est_v_(i) : nan);
   }
 
  private:
@@ -107,6 +116,8 @@ class AmbushPilot : public Pilot {
   AccelerationEnvelope envelope_;
   Mode mode_ = kNoTarget;
   Vec3 a_cmd_ = Vec3::Zero();
+  bool est_valid_ = false;
+  Vec3 est_p_ = Vec3::Zero(), est_v_ = Vec3::Zero();
   static constexpr double kDt = 0.01;
 };
 

@@ -21,6 +21,7 @@ const std::vector<AmbushField>& ambushFields() {
       {"accel_up_mps2", &P::accel_up_mps2, Range::openClosed(0.0, 50.0)},
       {"accel_down_mps2", &P::accel_down_mps2, Range::openClosed(0.0, 50.0)},
       {"target_accel_weight", &P::target_accel_weight, Range::closed(0.0, 1.0)},
+      {"end_match_h_mps2", &P::end_match_h_mps2, Range::closed(0.0, 50.0)},
       {"watch_window_s", &P::watch_window_s, Range::openClosed(0.0, 120.0)},
       {"depth_m", &P::depth_m, Range::closed(0.0, 50.0)},
       {"loiter_speed_mps", &P::loiter_speed_mps, Range::openClosed(0.0, 30.0)},
@@ -114,6 +115,13 @@ Vec3 AmbushLaw::command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, 
     predict(T, pt, vt);
     cubicEndAccelerations(pc, vc, pt - below, vt + rise, T, a0, a1);
     if (!fits(a0, a1)) return false;
+    if (p_.end_match_h_mps2 > 0.0) {  // the target's acceleration at T, by central differences
+      Vec3 p_a, v_a, p_b, v_b;
+      predict(T + 0.05, p_a, v_a);
+      predict(std::max(0.0, T - 0.05), p_b, v_b);
+      const Vec3 at = (v_a - v_b) / (T + 0.05 - std::max(0.0, T - 0.05));
+      if ((a1 - at).head<2>().norm() > p_.end_match_h_mps2) return false;
+    }
     a_out = a0;
     goal_ = pt - below;
     return true;

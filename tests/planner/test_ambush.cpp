@@ -162,6 +162,52 @@ TEST(AmbushLaw, ReplaysARepeatedLapAndPredictsItBetterThanConstantVelocity) {
   EXPECT_GT((q0 + 2.0 * v0 - q).norm(), 5.0);
 }
 
+TEST(AmbushLaw, AnEndAccelerationBoundTakesOnlyStrikesThatMoveWithTheTarget) {
+  // A target circling at 7 m/s (9.8 m/s² towards the centre) struck from
+  // 2 m below its start, moving with it at 5 m/s: without the bound the first strike is found at once; with
+  // a bound of 3 m/s² on the cubic's end acceleration against the target's,
+  // the strike found is a later one, whose end acceleration is the
+  // target's to within the bound.
+  const double w = 7.0 / 5.0, r = 5.0;
+  const auto lap = [&](double t, Vec3& q, Vec3& v, Vec3& a) {
+    q = Vec3(r * std::cos(w * t), r * std::sin(w * t), 8.0);
+    v = Vec3(-r * w * std::sin(w * t), r * w * std::cos(w * t), 0.0);
+    a = Vec3(-r * w * w * std::cos(w * t), -r * w * w * std::sin(w * t), 0.0);
+  };
+  Vec3 q, v, a;
+  lap(0.0, q, v, a);
+  const Vec3 pc(4.0, 1.0, 6.0), vc(0.0, 5.0, 0.0);
+  AmbushLaw free_law;
+  free_law.reset();
+  free_law.command(0.0, pc, vc, true, q, v, a, 0.12);
+  ASSERT_EQ(free_law.mode(), AmbushMode::kStrike);
+  {  // the free strike ends accelerating otherwise than the target: the bound excludes it
+    Vec3 pt, vt, a0, a1, pa, va, pb, vb;
+    free_law.predict(free_law.strikeTime(), pt, vt);
+    cubicEndAccelerations(pc, vc, pt - Vec3(0, 0, 0.12), vt + Vec3(0, 0, 1.0), free_law.strikeTime(), a0, a1);
+    free_law.predict(free_law.strikeTime() + 0.05, pa, va);
+    free_law.predict(free_law.strikeTime() - 0.05, pb, vb);
+    EXPECT_GT((a1 - (va - vb) / 0.1).head<2>().norm(), 3.0);
+  }
+  AmbushParams p;
+  p.end_match_h_mps2 = 3.0;
+  AmbushLaw bound(p);
+  bound.reset();
+  const Vec3 a_cmd = bound.command(0.0, pc, vc, true, q, v, a, 0.12);
+  ASSERT_EQ(bound.mode(), AmbushMode::kStrike);
+  {
+    EXPECT_GT(bound.strikeTime(), free_law.strikeTime());
+    // Recompute the strike's end acceleration from its T and check the bound.
+    Vec3 pt, vt, a0, a1, pa, va, pb, vb;
+    bound.predict(bound.strikeTime(), pt, vt);
+    cubicEndAccelerations(pc, vc, pt - Vec3(0, 0, 0.12), vt + Vec3(0, 0, p.rise_mps), bound.strikeTime(), a0, a1);
+    EXPECT_LT((a0 - a_cmd).norm(), 1e-9);
+    bound.predict(bound.strikeTime() + 0.05, pa, va);
+    bound.predict(bound.strikeTime() - 0.05, pb, vb);
+    EXPECT_LE((a1 - (va - vb) / 0.1).head<2>().norm(), 3.0 + 1e-9);
+  }
+}
+
 TEST(AmbushLaw, BrakesWithoutATrack) {
   AmbushLaw law;
   law.reset();

@@ -33,6 +33,11 @@ struct AmbushParams {
   double accel_up_mps2 = 10.0;  ///< ... vertical at most this up, m/s²
   double accel_down_mps2 = 8.0; ///< ... and this down, m/s²
   double target_accel_weight = 1.0;  ///< weight of the estimate's acceleration in the short prediction
+  /// The cubic's horizontal end acceleration within this of the predicted
+  /// target's (by central differences over ±0.05 s), m/s² (0: no such bound).
+  /// Near its end the carrier then moves with the target horizontally and
+  /// closes from below, instead of sweeping in beside it.
+  double end_match_h_mps2 = 0.0;
   // --- the loiter (no strike fits) ---
   double watch_window_s = 7.0;  ///< loiter under the centre of this much of the recent track, s
   double depth_m = 2.5;         ///< ... this far below it, m
