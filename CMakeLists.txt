@@ -139,7 +139,24 @@ if(RMPCATCH_WITH_MUJOCO)
   rmpcatch_layer(sim rmpcatch_common mujoco::mujoco)
   target_link_libraries(rmpcatch_sim PUBLIC rmpcatch_resources)
   target_link_libraries(rmpcatch_resources PUBLIC rmpcatch_common)
-  rmpcatch_layer(render rmpcatch_sim rmpcatch_perception PkgConfig::OSMESA Threads::Threads)
+  rmpcatch_layer(render rmpcatch_sim rmpcatch_perception Threads::Threads)
+  # libOSMesa is opened at run time (dlopen) by the first OSMesa context
+  # (src/render/osmesa_context.cpp), never linked: a process that does not render
+  # (an analytic campaign and its workers) then never maps it and its LLVM, whose
+  # relocation was ~15 % of a one-flight campaign's start-up (docs/PERFORMANCE.md).
+  # Its soname (the target of the development symlink) and that symlink's path
+  # are baked in; the soname is tried first.
+  target_include_directories(rmpcatch_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_link_libraries(rmpcatch_render PRIVATE ${CMAKE_DL_LIBS})
+  set(_osmesa_path "${pkgcfg_lib_OSMESA_OSMesa}")
+  set(_osmesa_soname "libOSMesa.so.8")
+  if(_osmesa_path AND IS_SYMLINK "${_osmesa_path}")
+    file(READ_SYMLINK "${_osmesa_path}" _osmesa_link)
+    get_filename_component(_osmesa_soname "${_osmesa_link}" NAME)
+  endif()
+  set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/render/osmesa_context.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+               RMPCATCH_OSMESA_SONAME="${_osmesa_soname}" RMPCATCH_OSMESA_PATH="${_osmesa_path}")
+  message(STATUS "rmpcatch: OSMesa opened at run time: ${_osmesa_soname} (else ${_osmesa_path})")
   # The EGL render backend (render.backend: egl | auto; src/render/gl_context.hpp)
   # is built when EGL's headers are found (Debian: libegl-dev). libEGL itself is
   # opened at run time (dlopen), never linked: linked, it would be global from

@@ -1,6 +1,7 @@
 #include "rmpcatch/sim/compiled_scene.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -261,6 +262,81 @@ std::optional<MjcfText> fileText(const std::string& path, std::string* why) {
   return t;
 }
 
+std::atomic<std::size_t>& mjcfCompilationCount() {
+  static std::atomic<std::size_t> n{0};
+  return n;
+}
+void countMjcfCompilation() { ++mjcfCompilationCount(); }
+
+// An embedded scene's two models as compiled from its MJCF text, before
+// CompiledScene::configure: what a scene of the same text starts from, copied
+// (mj_copyModel: every array and option as compiled), instead of compiling the
+// same text again. Scenes whose keys differ only in what configure sets
+// (timestep, camera fovy, off-screen size, the height field's data) share one
+// text; so do a campaign's model check and the flights of its workers.
+struct MjcfModels {
+  mjModel* render = nullptr;
+  mjModel* physics = nullptr;  ///< == render when one model serves both
+  std::string why_not_split;
+  MjcfModels(const mjModel* r, const mjModel* p, std::string why) : why_not_split(std::move(why)) {
+    render = mj_copyModel(nullptr, r);
+    physics = p == r ? render : mj_copyModel(nullptr, p);
+  }
+  ~MjcfModels() {
+    if (physics != render) mj_deleteModel(physics);
+    mj_deleteModel(render);
+  }
+  MjcfModels(const MjcfModels&) = delete;
+  MjcfModels& operator=(const MjcfModels&) = delete;
+};
+
+// The models of the texts compiled last in this process (a few: each holds
+// two models of a few MB), keyed on the whole text and the split switch.
+class MjcfModelCache {
+ public:
+  static constexpr std::size_t kCapacity = 4;
+  std::shared_ptr<const MjcfModels> find(const std::string& key) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->first == key) {
+        entries_.splice(entries_.begin(), entries_, it);
+        return entries_.front().second;
+      }
+    }
+    return nullptr;
+  }
+  void put(const std::string& key, std::shared_ptr<const MjcfModels> models) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& e : entries_) {
+      if (e.first == key) return;  // another thread compiled it meanwhile
+    }
+    entries_.emplace_front(key, std::move(models));
+    if (entries_.size() > kCapacity) entries_.pop_back();
+  }
+  std::size_t clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::size_t n = entries_.size();
+    entries_.clear();
+    return n;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::list<std::pair<std::string, std::shared_ptr<const MjcfModels>>> entries_;  ///< most recent first
+};
+
+MjcfModelCache& mjcfModelCache() {
+  static MjcfModelCache* cache = new MjcfModelCache;  // never destroyed: no model freed at exit
+  return *cache;
+}
+
+// The cache key of an embedded scene's text: every file, whole, and the split switch.
+std::string mjcfKey(const MjcfText& t, bool separate_render_model) {
+  std::string k = std::string(separate_render_model ? "split " : "one ") + t.load_name + "\n";
+  for (const auto& [name, text] : t.files) k += name + " " + std::to_string(text.size()) + "\n" + text + "\n";
+  return k;
+}
+
 mjModel* compileText(const MjcfText& t, const std::string& what) {
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
@@ -272,6 +348,7 @@ mjModel* compileText(const MjcfText& t, const std::string& what) {
     std::memcpy(vfs->filedata[idx], text.data(), text.size());
   }
   char err[1000] = "";
+  countMjcfCompilation();
   mjModel* m = mj_loadXML(t.load_name.c_str(), vfs.get(), err, sizeof err);
   if (!m) throw ModelError(what + ": MJCF error: " + mujocoMessageLine(err));
   return m;
@@ -613,15 +690,25 @@ void CompiledScene::compile(const WorldParams& params) {
   std::optional<MjcfText> text;
   if (user) {
     char err[1000] = "";
+    countMjcfCompilation();
     render_ = mj_loadXML(params.model_file.c_str(), nullptr, err, sizeof err);
     if (!render_) throw ModelError(params.model_file + ": MJCF error: " + mujocoMessageLine(err));
+    physics_ = render_;
+    splitPhysics(params, text, user, what, render_, physics_, why_not_split_);
   } else {
     text = embeddedText(params, terrain_);
-    render_ = compileText(*text, "models/" + text->load_name);
+    const std::string key = mjcfKey(*text, params.separate_render_model);
+    if (const auto known = mjcfModelCache().find(key)) {
+      render_ = mj_copyModel(nullptr, known->render);
+      physics_ = known->physics == known->render ? render_ : mj_copyModel(nullptr, known->physics);
+      why_not_split_ = known->why_not_split;
+    } else {
+      render_ = compileText(*text, "models/" + text->load_name);
+      physics_ = render_;
+      splitPhysics(params, text, user, what, render_, physics_, why_not_split_);
+      mjcfModelCache().put(key, std::make_shared<const MjcfModels>(render_, physics_, why_not_split_));
+    }
   }
-  physics_ = render_;
-
-  splitPhysics(params, text, user, what, render_, physics_, why_not_split_);
 
   findIds(what);
   if (params.pad.enabled && ids_.pad_geom < 0) {
@@ -794,6 +881,10 @@ void SceneCache::adopt(const SceneCache& other) {
   while (merged.size() > capacity_) merged.pop_back();
   scenes_ = std::move(merged);
 }
+
+std::size_t mjcfCompilations() { return mjcfCompilationCount().load(); }
+
+std::size_t forgetCompiledMjcf() { return mjcfModelCache().clear(); }
 
 std::size_t SceneCache::compilations() const {
   std::lock_guard<std::mutex> lock(mutex_);

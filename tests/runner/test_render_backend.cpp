@@ -38,6 +38,17 @@ nlohmann::json flySummary(const std::vector<std::string>& sets, const std::strin
   return j;
 }
 
+// Whether a library whose file name starts with `prefix` is mapped into this process.
+bool mapped(const std::string& prefix) {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    const auto slash = line.rfind('/');
+    if (slash != std::string::npos && line.compare(slash + 1, prefix.size(), prefix) == 0) return true;
+  }
+  return false;
+}
+
 const std::vector<std::string> kRendered = {"detector.kind=rendered", "scenario.duration_s=0.5"};
 
 std::vector<std::string> with(std::vector<std::string> v, const std::string& s) {
@@ -48,10 +59,12 @@ std::vector<std::string> with(std::vector<std::string> v, const std::string& s) 
 }  // namespace
 
 TEST(RenderBackend, SummaryRecordsOsmesa) {
+  EXPECT_FALSE(mapped("libOSMesa")) << "loaded before anything rendered";
   const nlohmann::json j = flySummary(with(kRendered, "render.backend=osmesa"), "osmesa");
   EXPECT_EQ(j["render"]["backend"], "osmesa");
   EXPECT_NE(j["render"]["device"].get<std::string>().find("OSMesa"), std::string::npos) << j["render"];
   EXPECT_EQ(j["config"]["render"]["backend"], "osmesa");
+  EXPECT_TRUE(mapped("libOSMesa"));  // opened by the first OSMesa context
 }
 
 TEST(RenderBackend, SummaryRecordsEgl) {
@@ -76,6 +89,16 @@ TEST(RenderBackend, AFlightThatDrawsNothingRecordsNone) {
   EXPECT_EQ(j["render"]["backend"], "none");
   EXPECT_FALSE(j["render"].contains("device"));
   EXPECT_EQ(render::processBackend(), render::Backend::kAuto);  // no context was made
+}
+
+// The GL libraries are opened when something renders, never linked: a process
+// that only flies analytic flights (a campaign's parent and workers) never maps
+// libOSMesa, its LLVM or libEGL.
+TEST(RenderBackend, AnAnalyticFlightMapsNoGlLibrary) {
+  for (const char* lib : {"libOSMesa", "libLLVM", "libEGL", "libGL"}) EXPECT_FALSE(mapped(lib)) << lib << " at start";
+  flySummary({"detector.kind=analytic", "scenario.duration_s=0.5"}, "nogl");
+  for (const char* lib : {"libOSMesa", "libLLVM", "libEGL", "libGL"}) EXPECT_FALSE(mapped(lib)) << lib << " after the flight";
+  EXPECT_TRUE(mapped("libmujoco"));  // the test reads the maps it means to
 }
 
 TEST(RenderBackend, ABadValueIsAOneLineErrorNamingTheKey) {

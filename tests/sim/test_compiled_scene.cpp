@@ -359,3 +359,66 @@ TEST(CompiledScene, TouchableTargetKeepsListedContactPairs) {
   EXPECT_EQ(b.physicsModel()->ngeom, a.physicsModel()->ngeom + 1);
   EXPECT_EQ(b.net().radius_m, a.net().radius_m);
 }
+
+// A scene whose MJCF text equals one compiled before in this process starts
+// from copies of those models: scenes whose keys differ only in what is set
+// after compiling (timestep, camera fovy, off-screen size) compile the text
+// once, and fly exactly as a scene compiled from scratch.
+TEST(SceneCache, AnEqualMjcfTextIsCompiledOncePerProcess) {
+  WorldParams a = sceneParams("mountain");
+  a.terrain.peak_height_m = 6.125;  // a text no other test of this process compiles
+  WorldParams b = a;
+  b.camera_fovy_deg = 80.0;
+  b.offscreen_width_px = 1280;
+  b.offscreen_height_px = 960;
+  b.timestep_s = 0.0025;
+  ASSERT_NE(sceneKey(a), sceneKey(b));
+  forgetCompiledMjcf();  // whatever earlier tests of this process compiled
+  SceneCache cache;
+  const std::size_t before = mjcfCompilations();
+  const auto sa = cache.get(a);
+  const std::size_t first = mjcfCompilations() - before;
+  EXPECT_GE(first, 2u);  // the render model and the physics model
+  const auto sb = cache.get(b);
+  EXPECT_EQ(mjcfCompilations() - before, first);  // b's text is a's: nothing compiled
+  EXPECT_EQ(cache.compilations(), 2u);             // two scenes all the same
+  EXPECT_NE(sa->physicsModel(), sb->physicsModel());
+  EXPECT_EQ(sb->physicsModel()->opt.timestep, 0.0025);
+  EXPECT_EQ(sb->renderModel()->vis.global.offwidth, 1280);
+  EXPECT_EQ(sa->physicsModel()->opt.timestep, a.timestep_s);  // a's own settings are untouched
+  EXPECT_EQ(sb->split(), sa->split());
+  EXPECT_EQ(sb->listedContactPairs(), sa->listedContactPairs());
+
+  // b from copies flies bit for bit as b compiled from its text again.
+  World copied(b, sb);
+  EXPECT_GE(forgetCompiledMjcf(), 1u);
+  const std::size_t again = mjcfCompilations();
+  World compiled(b);
+  EXPECT_EQ(mjcfCompilations() - again, first);
+  ASSERT_NE(copied.model(), compiled.model());
+  EXPECT_EQ(copied.model()->nbuffer, compiled.model()->nbuffer);
+  copied.reset(Vec3(0, 0, 10), 0.2, Vec3(0, 0, 15));
+  compiled.reset(Vec3(0, 0, 10), 0.2, Vec3(0, 0, 15));
+  RotorArray cmd{2.4, 2.6, 2.5, 2.45, 2.55, 2.5};
+  for (int i = 0; i < 2000; ++i) {
+    copied.setRotorCommands(cmd);
+    compiled.setRotorCommands(cmd);
+    copied.step();
+    compiled.step();
+  }
+  EXPECT_TRUE(samePhysicsState(copied, compiled));
+}
+
+TEST(SceneCache, AnotherTextIsCompiledAgain) {
+  WorldParams a = sceneParams("mountain");
+  a.terrain.peak_height_m = 6.375;
+  forgetCompiledMjcf();
+  SceneCache cache;
+  cache.get(a);
+  const std::size_t before = mjcfCompilations();
+  WorldParams c = a;
+  c.scene = "flat";
+  c.terrain = TerrainParams{};
+  cache.get(c);
+  EXPECT_GE(mjcfCompilations() - before, 2u);
+}

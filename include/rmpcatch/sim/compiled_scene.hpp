@@ -97,6 +97,17 @@ class CompiledScene {
 /// Everything in `params` that changes the compiled models (not the motor lag).
 std::string sceneKey(const WorldParams& params);
 
+/// MJCF compilations (mj_loadXML calls) this process has made so far. An
+/// embedded scene whose MJCF text equals one compiled before in this process
+/// (one of the last 4 texts; scenes whose keys differ only in the timestep,
+/// camera fovy, off-screen size or height-field data share a text) starts from
+/// copies of those models (mj_copyModel) and compiles nothing. Forked workers
+/// inherit the texts their parent compiled.
+std::size_t mjcfCompilations();
+/// Drops the compiled texts this process keeps (the next scene of each text
+/// compiles it again); returns how many there were. For tests and memory.
+std::size_t forgetCompiledMjcf();
+
 /// Compiled scenes by sceneKey(), so that a campaign worker compiles each scene
 /// once and reuses it across flights. Thread-safe. Keeps the `capacity` scenes
 /// used last; a scene dropped from the cache lives on while a World holds it.
