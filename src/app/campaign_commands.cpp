@@ -90,7 +90,8 @@ void onCancelSignal(int) {
 }
 
 int campaignCommand(const CampaignArgs& a) {
-  const CampaignRequest request{a.file, a.out, a.jobs, a.resume, a.shard, a.sets};
+  CampaignRequest request{a.file, a.out, a.jobs, a.resume, a.shard, a.sets};
+  request.keep_campaign = true;  // the process ends after the run
   const CampaignLaunch launch = launchCampaign(request, [&a](const Campaign& camp, CampaignRunOptions& o) {
     o.quiet = a.quiet;
     o.plots = !a.no_plots;

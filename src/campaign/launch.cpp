@@ -1,5 +1,8 @@
 #include "rmpcatch/campaign/launch.hpp"
 
+#include <memory>
+#include <vector>
+
 #include "rmpcatch/config/config.hpp"
 #include "rmpcatch/runner/output.hpp"
 
@@ -38,7 +41,8 @@ CampaignLaunch launchCampaign(const CampaignRequest& request,
     throw config::ConfigError("--jobs: must be in [1, 256], got " + std::to_string(request.jobs));
   }
   const Shard shard = request.shard.empty() ? Shard{} : parseShard(request.shard);
-  const Campaign camp = loadCampaign(request.file, request.sets);  // validates every cell first
+  auto loaded = std::make_unique<const Campaign>(loadCampaign(request.file, request.sets));  // validates every cell first
+  const Campaign& camp = *loaded;
   CampaignLaunch launch;
   launch.name = camp.info.name;
   CampaignRunOptions& o = launch.options;
@@ -49,6 +53,10 @@ CampaignLaunch launchCampaign(const CampaignRequest& request,
   o.command = campaignCommandLine(request);
   if (prepare) prepare(camp, o);
   launch.result = runCampaign(camp, o);
+  if (request.keep_campaign) {
+    static std::vector<const Campaign*> kept;  // reachable to the end, never freed (see keep_campaign)
+    kept.push_back(loaded.release());
+  }
   return launch;
 }
 

@@ -20,6 +20,11 @@ struct CampaignRequest {
   bool resume = false;
   std::string shard;              ///< "" (all flights) or "K/N"
   std::vector<std::string> sets;  ///< --set overrides, applied to every cell
+  /// The CLI, whose process ends after the run: the loaded campaign (its cells'
+  /// configuration trees, scenarios and checked scenes) is left to the process's
+  /// end instead of freed (freeing it was ~10 % of a one-flight campaign's CPU).
+  /// Only memory: every file is written and closed before launchCampaign returns.
+  bool keep_campaign = false;
 };
 
 /// `s` as one shell word: unchanged when it has no character a shell treats
