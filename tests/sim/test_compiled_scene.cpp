@@ -82,6 +82,20 @@ template <class T>
   return ::testing::AssertionSuccess();
 }
 
+// Both worlds from the same start under the same rotor commands for `steps`
+// steps, then samePhysicsState.
+::testing::AssertionResult flyAlike(World& a, World& b, int steps) {
+  const RotorArray cmd{2.4, 2.6, 2.5, 2.45, 2.55, 2.5};
+  for (World* w : {&a, &b}) w->reset(Vec3(0, 0, 10), 0.2, Vec3(0, 0, 15));
+  for (int i = 0; i < steps; ++i) {
+    for (World* w : {&a, &b}) {
+      w->setRotorCommands(cmd);
+      w->step();
+    }
+  }
+  return samePhysicsState(a, b);
+}
+
 // Flies both worlds with the same rotor commands and compares their physics
 // after every step; returns the number of steps with contacts.
 int flyBothAndCompare(World& split, World& single, const Vec3& start, double yaw, int steps,
@@ -282,17 +296,9 @@ TEST(SceneCache, AWorldFromTheCacheFliesLikeOneThatCompiledItsOwn) {
   SceneCache cache;
   const WorldParams p = sceneParams("flat");
   World cached(p, cache);
+  forgetCompiledMjcf();  // its own compilation, not copies of the cached scene's text
   World own(p);
-  cached.reset(Vec3(0, 0, 10), 0.2, Vec3(0, 0, 15));
-  own.reset(Vec3(0, 0, 10), 0.2, Vec3(0, 0, 15));
-  RotorArray cmd{2.4, 2.6, 2.5, 2.45, 2.55, 2.5};
-  for (int i = 0; i < 500; ++i) {
-    cached.setRotorCommands(cmd);
-    own.setRotorCommands(cmd);
-    cached.step();
-    own.step();
-  }
-  EXPECT_TRUE(samePhysicsState(cached, own));
+  EXPECT_TRUE(flyAlike(cached, own, 500));
 }
 
 TEST(World, ASceneCompiledForOtherParamsIsRejected) {
@@ -397,16 +403,7 @@ TEST(SceneCache, AnEqualMjcfTextIsCompiledOncePerProcess) {
   EXPECT_EQ(mjcfCompilations() - again, first);
   ASSERT_NE(copied.model(), compiled.model());
   EXPECT_EQ(copied.model()->nbuffer, compiled.model()->nbuffer);
-  copied.reset(Vec3(0, 0, 10), 0.2, Vec3(0, 0, 15));
-  compiled.reset(Vec3(0, 0, 10), 0.2, Vec3(0, 0, 15));
-  RotorArray cmd{2.4, 2.6, 2.5, 2.45, 2.55, 2.5};
-  for (int i = 0; i < 2000; ++i) {
-    copied.setRotorCommands(cmd);
-    compiled.setRotorCommands(cmd);
-    copied.step();
-    compiled.step();
-  }
-  EXPECT_TRUE(samePhysicsState(copied, compiled));
+  EXPECT_TRUE(flyAlike(copied, compiled, 2000));
 }
 
 TEST(SceneCache, AnotherTextIsCompiledAgain) {
