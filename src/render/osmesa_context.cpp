@@ -4,8 +4,8 @@
 //
 // libOSMesa is opened at run time (dlopen), when the first OSMesa context is
 // made, never linked: linked, the dynamic loader would map and relocate it and
-// its LLVM (~70 MB of libraries) at the start of every process, also of the
-// many that never render (an analytic campaign, its workers). It is opened
+// its LLVM (libOSMesa + libLLVM-15: ~130 MB) at the start of every process,
+// also of those that never render (an analytic campaign, its workers). It is opened
 // RTLD_GLOBAL: MuJoCo 2.2.2's GL loader takes OSMesaGetProcAddress when it is
 // visible in the process (gl_context.hpp). Without the library, making a
 // context is a one-line RenderError naming it.
