@@ -54,8 +54,10 @@ CampaignLaunch launchCampaign(const CampaignRequest& request,
   if (prepare) prepare(camp, o);
   launch.result = runCampaign(camp, o);
   if (request.keep_campaign) {
-    static std::vector<const Campaign*> kept;  // reachable to the end, never freed (see keep_campaign)
-    kept.push_back(loaded.release());
+    // Reachable to the end and never destroyed, not even by the exit handlers
+    // (a leak checker at exit still finds it held).
+    static auto* kept = new std::vector<const Campaign*>;
+    kept->push_back(loaded.release());
   }
   return launch;
 }
