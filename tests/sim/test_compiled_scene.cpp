@@ -82,6 +82,20 @@ template <class T>
   return ::testing::AssertionSuccess();
 }
 
+// Both worlds from the same start under the same rotor commands for `steps`
+// steps, then samePhysicsState.
+::testing::AssertionResult flyAlike(World& a, World& b, int steps) {
+  const RotorArray cmd{2.4, 2.6, 2.5, 2.45, 2.55, 2.5};
+  for (World* w : {&a, &b}) w->reset(Vec3(0, 0, 10), 0.2, Vec3(0, 0, 15));
+  for (int i = 0; i < steps; ++i) {
+    for (World* w : {&a, &b}) {
+      w->setRotorCommands(cmd);
+      w->step();
+    }
+  }
+  return samePhysicsState(a, b);
+}
+
 // Flies both worlds with the same rotor commands and compares their physics
 // after every step; returns the number of steps with contacts.
 int flyBothAndCompare(World& split, World& single, const Vec3& start, double yaw, int steps,
@@ -282,17 +296,9 @@ TEST(SceneCache, AWorldFromTheCacheFliesLikeOneThatCompiledItsOwn) {
   SceneCache cache;
   const WorldParams p = sceneParams("flat");
   World cached(p, cache);
+  forgetCompiledMjcf();  // its own compilation, not copies of the cached scene's text
   World own(p);
-  cached.reset(Vec3(0, 0, 10), 0.2, Vec3(0, 0, 15));
-  own.reset(Vec3(0, 0, 10), 0.2, Vec3(0, 0, 15));
-  RotorArray cmd{2.4, 2.6, 2.5, 2.45, 2.55, 2.5};
-  for (int i = 0; i < 500; ++i) {
-    cached.setRotorCommands(cmd);
-    own.setRotorCommands(cmd);
-    cached.step();
-    own.step();
-  }
-  EXPECT_TRUE(samePhysicsState(cached, own));
+  EXPECT_TRUE(flyAlike(cached, own, 500));
 }
 
 TEST(World, ASceneCompiledForOtherParamsIsRejected) {
@@ -358,4 +364,58 @@ TEST(CompiledScene, TouchableTargetKeepsListedContactPairs) {
   EXPECT_GT(b.listedContactPairs(), a.listedContactPairs());
   EXPECT_EQ(b.physicsModel()->ngeom, a.physicsModel()->ngeom + 1);
   EXPECT_EQ(b.net().radius_m, a.net().radius_m);
+}
+
+// A scene whose MJCF text equals one compiled before in this process starts
+// from copies of those models: scenes whose keys differ only in what is set
+// after compiling (timestep, camera fovy, off-screen size) compile the text
+// once, and fly exactly as a scene compiled from scratch.
+TEST(SceneCache, AnEqualMjcfTextIsCompiledOncePerProcess) {
+  WorldParams a = sceneParams("mountain");
+  a.terrain.peak_height_m = 6.125;  // a text no other test of this process compiles
+  WorldParams b = a;
+  b.camera_fovy_deg = 80.0;
+  b.offscreen_width_px = 1280;
+  b.offscreen_height_px = 960;
+  b.timestep_s = 0.0025;
+  ASSERT_NE(sceneKey(a), sceneKey(b));
+  forgetCompiledMjcf();  // whatever earlier tests of this process compiled
+  SceneCache cache;
+  const std::size_t before = mjcfCompilations();
+  const auto sa = cache.get(a);
+  const std::size_t first = mjcfCompilations() - before;
+  EXPECT_GE(first, 2u);  // the render model and the physics model
+  const auto sb = cache.get(b);
+  EXPECT_EQ(mjcfCompilations() - before, first);  // b's text is a's: nothing compiled
+  EXPECT_EQ(cache.compilations(), 2u);             // two scenes all the same
+  EXPECT_NE(sa->physicsModel(), sb->physicsModel());
+  EXPECT_EQ(sb->physicsModel()->opt.timestep, 0.0025);
+  EXPECT_EQ(sb->renderModel()->vis.global.offwidth, 1280);
+  EXPECT_EQ(sa->physicsModel()->opt.timestep, a.timestep_s);  // a's own settings are untouched
+  EXPECT_EQ(sb->split(), sa->split());
+  EXPECT_EQ(sb->listedContactPairs(), sa->listedContactPairs());
+
+  // b from copies flies bit for bit as b compiled from its text again.
+  World copied(b, sb);
+  EXPECT_GE(forgetCompiledMjcf(), 1u);
+  const std::size_t again = mjcfCompilations();
+  World compiled(b);
+  EXPECT_EQ(mjcfCompilations() - again, first);
+  ASSERT_NE(copied.model(), compiled.model());
+  EXPECT_EQ(copied.model()->nbuffer, compiled.model()->nbuffer);
+  EXPECT_TRUE(flyAlike(copied, compiled, 2000));
+}
+
+TEST(SceneCache, AnotherTextIsCompiledAgain) {
+  WorldParams a = sceneParams("mountain");
+  a.terrain.peak_height_m = 6.375;
+  forgetCompiledMjcf();
+  SceneCache cache;
+  cache.get(a);
+  const std::size_t before = mjcfCompilations();
+  WorldParams c = a;
+  c.scene = "flat";
+  c.terrain = TerrainParams{};
+  cache.get(c);
+  EXPECT_GE(mjcfCompilations() - before, 2u);
 }
