@@ -296,6 +296,14 @@ net:
   pocket_tilt_stiffness_n_m_per_rad: 20.0  # hinge springs (x, y), [0.1, 1e4]
   pocket_tilt_damping_n_m_s_per_rad: 1.0   # hinge dampers, [0, 1e3]
   friction: 0.8              # sliding friction of the net and the target body, [0, 3]
+  # The release (docs/FLIGHT.md "Release"; only while a caught target is carried
+  # home, mission.return): the net lets the target go once the carried mass,
+  # estimated from the rotors' vertical thrust and the vertical momentum over
+  # release_window_s, exceeds release_mass_ratio x the mass the collective
+  # limit lifts; the carrier lands alone (outcome `released`).
+  release: true
+  release_window_s: 1.0      # s, [0.1, 10]
+  release_mass_ratio: 0.9    # [0.5, 2]: above 0.9, hovering leaves < 10 % of the collective to fly with
 
 scene:
   name: flat                 # flat | mountain (models/scene_<name>.xml)

@@ -9,7 +9,8 @@ Wilson interval; feasible flights (the feasibility bound) and landed of feasible
 the outcome counts (the bound is unknown for an evader, which reacts to the carrier); net entries and how many of them were retained (the flight
 did not end `bounced`); of the flights caught (held in the net): altitude loss
 <= 1.5 m and peak tilt <= 35 deg after the entry; of the landed: touchdown speed
-<= 1 m/s and its largest value; with the cue: the designated track the target at
+<= 1 m/s and its largest value; the flights `released` (caught, too heavy, let go,
+the carrier landed alone: no success, counted apart) with the carrier's touchdown; with the cue: the designated track the target at
 the camera's hand-over (cue_target_at_handover) and the mean designated-target
 fraction; the median time from the cue to the capture and to touchdown. Markdown
 on stdout. Only the Python standard library is used.
@@ -71,8 +72,9 @@ def main(argv):
         cells.setdefault(r["cell"], []).append(r)
     print("| cell | landed (95 % Wilson) | feasible | landed of feasible | outcomes | net entries retained |"
           " alt. loss ≤ 1.5 m of caught | peak tilt ≤ 35° of caught | touchdown ≤ 1 m/s of landed (max) |"
+          " released (carrier landed ≤ 1 m/s) |"
           " target designated at hand-over | cue → capture, → touchdown median s |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for name, rs in cells.items():
         n = len(rs)
         landed = sum(r["outcome"] == "landed" for r in rs)
@@ -88,6 +90,9 @@ def main(argv):
         lr = [r for r in rs if r["outcome"] == "landed"]
         td = [num(r["touchdown_speed_mps"]) for r in lr]
         tdok = sum(x <= 1.0 for x in td)
+        rel = [r for r in rs if r["outcome"] == "released"]
+        relok = sum(num(r["touchdown_speed_mps"]) <= 1.0 for r in rel)
+        rels = f"{len(rel)}/{n} ({relok} ≤ 1 m/s)" if rel else f"0/{n}"
         cue = [r for r in rs if r["cue_target_at_handover"] in ("0", "1")]
         right = sum(r["cue_target_at_handover"] == "1" for r in cue)
         fr = [num(r["cue_designated_target_fraction"]) for r in rs]
@@ -97,7 +102,7 @@ def main(argv):
         outs = ", ".join(f"{k} {v}" for k, v in oc.most_common())
         print(f"| {name} | {frac(landed, n)} | {fs} | {frac(feas_landed, len(feas))} | {outs} |"
               f" {frac(retained, len(entries))} | {frac(alt, len(caught))} | {frac(tilt, len(caught))} |"
-              f" {frac(tdok, len(lr))}{f' ({max(td):.2f})' if td else ''} | {frac(right, len(cue))}{frs} |"
+              f" {frac(tdok, len(lr))}{f' ({max(td):.2f})' if td else ''} | {rels} | {frac(right, len(cue))}{frs} |"
               f" {median([num(r['cue_to_capture_s']) for r in rs])}, "
               f"{median([num(r['touchdown_s']) - num(r['cue_first_designation_s']) for r in lr])} |")
     return 0

@@ -84,6 +84,7 @@
   var REASONS = {
     caught: 'the target entered the net and was caught (the catch rule)',
     landed: 'caught, carried home in the net and landed on the pad',
+    released: 'caught, but too heavy to carry: the net let it go and the carrier landed on the pad alone',
     followed: 'the time limit passed in a follow-only flight, the target never lost',
     lost: 'no valid detection for outcome.lost_after_s ({lost} s): the target left the up camera\'s view (the gold frustum) and was not found again',
     crashed: 'a carrier geom touched the ground or the terrain',

@@ -6,7 +6,8 @@
 # drag-limited top speed (20.9 m/s with the net's pocket), hands over to the
 # pilot when its gimballed camera has the target, nets it (net physics: the
 # target a body of target.mass_kg that cuts its motors in the net), flies it
-# home and lands (success = `landed`).
+# home and lands (success = `landed`; `released`: too heavy, let go, the
+# carrier landed alone, is no success).
 #
 # Design: a full factorial of range x speed x path x mass x wind x false
 # tracks x pilot is thousands of cells; this machine (2 cores shared by 4
@@ -25,9 +26,12 @@
 # (it flies on body-frame image coordinates, docs/PERCEPTION.md "Gimbal"), and
 # without the estimator it has no estimate for the outward flight to aim at
 # (the engagement waits over the pad): see the campaign's description.
-# Evaluation seed: campaign seed 24024 (flight seeds derived from it by cell
-# and index, docs/CAMPAIGNS.md), chosen before any flight of this campaign;
-# the engagement was tuned on run seeds 1000-1999 only (docs/FLIGHT.md).
+# Evaluation seed: campaign seed 24025 (flight seeds derived from it by cell
+# and index, docs/CAMPAIGNS.md), chosen fresh for the release of a load the
+# carrier cannot carry (net.release*) before any flight on it; 24024, the
+# first evaluation, had been flown and read before the slippery pocket and
+# the release. The engagement was tuned on run seeds 1000-1999 only
+# (docs/FLIGHT.md).
 # /usr/bin/python3 draws nothing here; the plots use Debian's python3.
 # rmpcatch campaign config/campaigns/engagement.yaml --out docs/results/engagement --jobs 2
 name: engagement
@@ -44,7 +48,7 @@ description: >-
   gimbal and flies on detections only, so the outward flight has no estimate
   to aim at (docs/FLIGHT.md). Analytic detector, 180 s limit.
 scenario: ../scenarios/engagement_pad.yaml
-seed: 24024
+seed: 24025
 seeds_per_cell: 50
 common_seeds: true
 success: landed

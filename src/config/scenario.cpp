@@ -262,6 +262,10 @@ void loadNetPhysics(const ConfigNode& root, ScenarioParams& s) {
   n.pocket_tilt_stiffness_n_m_per_rad = ne.getDouble("pocket_tilt_stiffness_n_m_per_rad", Range::closed(0.1, 1e4));
   n.pocket_tilt_damping_n_m_s_per_rad = ne.getDouble("pocket_tilt_damping_n_m_s_per_rad", Range::closed(0, 1e3));
   n.friction = ne.getDouble("friction", Range::closed(0, 3));
+  flight::LoadReleaseParams& r = s.mission.release;
+  r.enabled = ne.getBool("release");
+  r.window_s = ne.getDouble("release_window_s", Range::closed(0.1, 10));
+  r.mass_ratio = ne.getDouble("release_mass_ratio", Range::closed(0.5, 2));
 }
 
 

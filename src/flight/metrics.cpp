@@ -217,7 +217,8 @@ namespace {
 /// final states) or at a collision, from the flight's end state `fin`.
 void recordCapture(const Flight& f, const CarrierState& fin, FlightMetrics& m) {
   const CaptureEvent& cap = f.capture();
-  const bool caught = f.outcome() == Outcome::kCaught || f.outcome() == Outcome::kLanded;
+  const bool caught =
+      f.outcome() == Outcome::kCaught || f.outcome() == Outcome::kLanded || f.outcome() == Outcome::kReleased;
   if (caught && cap.happened) {  // net rule
     m.capture_relative_velocity_mps = cap.relative_velocity_world;
     m.capture_relative_speed_mps = cap.relative_velocity_world.norm();
@@ -260,7 +261,7 @@ void MetricsObserver::onEnd(const Flight& f) {
     m_.engagement = true;
     m_.engagement_record = e->record();
     m_.engagement_phase = engagementPhaseName(e->phase());
-    if (f.outcome() == Outcome::kLanded) m_.time_to_catch_s = e->record().capture_s;
+    if (f.outcome() == Outcome::kLanded || f.outcome() == Outcome::kReleased) m_.time_to_catch_s = e->record().capture_s;
   }
   if (const planner::Feasibility* b = f.feasibility()) {
     m_.feasibility_known = true;

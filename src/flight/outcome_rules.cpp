@@ -19,6 +19,7 @@ const char* outcomeName(Outcome o) {
     case Outcome::kEscaped: return "escaped";
     case Outcome::kBounced: return "bounced";
     case Outcome::kLanded: return "landed";
+    case Outcome::kReleased: return "released";
   }
   return "?";
 }
@@ -31,6 +32,7 @@ void EndRules::reset() {
   inside_ = false;
   inside_since_s_ = 0.0;
   held_ = false;
+  released_ = false;
 }
 
 Outcome EndRules::judge(const sim::World& world, const sim::TargetScene& scene, double t_s) {
@@ -117,6 +119,7 @@ Outcome EndRules::netPhysicsRule(const sim::World& world, const CarrierState& af
     return Outcome::kCollision;
   }
   if (!catching_) return Outcome::kRunning;
+  if (released_) return Outcome::kCaught;  // the target has left the pocket on purpose
   const double horizontal = rel.head<2>().norm();
   const bool inside = horizontal < net.radius_m && rel.z() < net.height_m && rel.z() > 0.0;
   NetCapture& n = net_capture_;

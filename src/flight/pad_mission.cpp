@@ -1,6 +1,10 @@
 #include "rmpcatch/flight/pad_mission.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "rmpcatch/flight/approach_law.hpp"
+#include "rmpcatch/sim/aerodynamics.hpp"
 
 namespace rmpcatch::flight {
 
@@ -31,6 +35,30 @@ void PadMission::init(FlightParams& params, const sim::World& world, const Accel
   params.carrier_start = rest;
   const double top = levelTopSpeed_mps(params.world.aero, world.vehicle(), envelope);
   engagement_ = std::make_unique<Engagement>(params.mission, rest, top);
+  const double dt = params.world.timestep_s;
+  const auto n = static_cast<std::size_t>(std::max<long long>(1, std::llround(params.mission.release.window_s / dt)));
+  carried_ = CarriedMassEstimate(n, dt, envelope.gravity_mps2);
+  liftable_kg_ = envelope.thrust_max_n / envelope.gravity_mps2;
+  aero_ = params.world.aero;
+}
+
+bool PadMission::cannotCarry(double t_s, const sim::World& world, const CarrierState& measured) {
+  if (!engagement_ || !engagement_->params().release.enabled || !world.netPhysics() || !engagement_->carrying()) return false;
+  const sim::RotorArray& rotors = world.rotorThrusts();
+  double thrust = 0.0;
+  for (double f : rotors) thrust += f;
+  const double up = measured.q_world_body.toRotationMatrix()(2, 2);  // body z's world-z component
+  // The airframe's drag model at the measured velocity in still air (the carrier does not know the wind).
+  const double drag_z =
+      aero_.enabled ? sim::aerodynamicWrench(aero_, world.vehicle(), measured, Vec3::Zero(), rotors.data(), rotors.size())
+                          .force_world.z()
+                    : 0.0;
+  carried_.add(thrust * up + drag_z, measured.v_world.z());
+  if (!carried_.full()) return false;
+  const double m = carried_.massKg();
+  if (!(m > engagement_->params().release.mass_ratio * liftable_kg_)) return false;
+  engagement_->onRelease(t_s, m);
+  return true;
 }
 
 PadMission::Turn PadMission::steer(double t_s, const CarrierState& carrier, const estimation::TargetFeed& feed,
@@ -63,7 +91,9 @@ Outcome PadMission::judge(Outcome o, double t_s, const sim::World& world) {
   if (o == Outcome::kCaught) engagement_->onCaught(t_s);
   if (o != Outcome::kCaught || !engagement_->carriesHome()) return o;
   // Carried home: the target held in the net (net physics says `caught` every step from then on).
-  if (world.carrierTouchesPad() && engagement_->onPadContact(t_s, world.carrierState())) return Outcome::kLanded;
+  if (world.carrierTouchesPad() && engagement_->onPadContact(t_s, world.carrierState())) {
+    return engagement_->released() ? Outcome::kReleased : Outcome::kLanded;
+  }
   return Outcome::kRunning;
 }
 

@@ -169,7 +169,9 @@ nlohmann::json engagementJson(const FlightMetrics& m) {
           {"touchdown_speed_mps", num(e.touchdown_speed_mps)},
           {"touchdown_vertical_speed_mps", num(e.touchdown_vertical_speed_mps)},
           {"pad_error_m", num(e.pad_error_m)},
-          {"max_speed_mps", num(m.max_speed_mps)}};
+          {"max_speed_mps", num(m.max_speed_mps)},
+          {"released_s", num(e.released_s)},
+          {"release_mass_estimate_kg", num(e.release_mass_estimate_kg)}};
 }
 
 /// What domain randomisation drew for this flight.

@@ -153,6 +153,7 @@ int World::decoyMocapId(int i) const { return scene_->ids().decoy_mocap.at(stati
 
 void World::reset(const Vec3& p, double yaw, const Vec3& target_p) {
   const SceneIds& ids = scene_->ids();
+  restoreTargetContacts();
   guarded([this] { mj_resetData(m_, d_); });
   physics_wall_s_ = 0.0;
   physics_steps_ = 0;
@@ -177,6 +178,32 @@ void World::reset(const Vec3& p, double yaw, const Vec3& target_p) {
     placeTargetBody(target_p, Vec3::Zero());
   }
   guarded([this] { mj_forward(m_, d_); });
+}
+
+// The release: the target's box in a copy of the model (the scene's is shared
+// by every world of the cache) with the contact bits of the ground's side only.
+void World::releaseTarget() {
+  const int b = scene_->ids().target_phys_body;
+  if (!netPhysics() || b < 0 || released_) return;
+  if (m_ != own_m_) guarded([&] { own_m_ = mj_copyModel(own_m_, m_); });
+  m_ = own_m_;
+  for (int g = m_->body_geomadr[b]; g < m_->body_geomadr[b] + m_->body_geomnum[b]; ++g) {
+    own_m_->geom_contype[g] = 1;     // the ground, terrain and pad (conaffinity 1) still hold it
+    own_m_->geom_conaffinity[g] = 0;  // the net (2) and the carrier's geoms (contype 1) no longer
+  }
+  released_ = true;
+}
+
+void World::restoreTargetContacts() {
+  if (!released_) return;
+  released_ = false;
+  const mjModel* base = scene_->physicsModel();
+  const int b = scene_->ids().target_phys_body;
+  for (int g = base->body_geomadr[b]; g < base->body_geomadr[b] + base->body_geomnum[b]; ++g) {
+    own_m_->geom_contype[g] = base->geom_contype[g];
+    own_m_->geom_conaffinity[g] = base->geom_conaffinity[g];
+  }
+  if (variation_.identity()) m_ = base;
 }
 
 void World::setTargetReference(const Vec3& p, const Vec3& v) {

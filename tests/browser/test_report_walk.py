@@ -162,7 +162,7 @@ try:
         text = re.sub(r"<[^>]+>", "", why.group(1)) if why else ""
         rules = {"lost": "no valid detection", "timeout": "time limit", "crashed": "touched the ground",
                  "collision": "touched the carrier", "diverged": "sane bounds", "escaped": "recording ended",
-                 "bounced": "left it again"}
+                 "bounced": "left it again", "released": "let it go"}
         check(("Failed: " + row["outcome"] + " after") in text and rules.get(row["outcome"], "\0") in text
               and "Closest approach" in text, "the why box: failed, its outcome and the rule (%s)" % text[:240])
         check("reproduces its results.csv row" in d3, "the page says the flight flown again reproduces its row")

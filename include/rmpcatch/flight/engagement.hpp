@@ -16,6 +16,8 @@
 //   return    (return_home) back to return_height_m over the pad
 //   landing   straight down onto the pad at landing_speed_mps
 //   landed    the carrier touched the pad: the flight ends `landed`
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,9 @@ struct EngagementRecord {
   double touchdown_speed_mps = std::numeric_limits<double>::quiet_NaN();
   double touchdown_vertical_speed_mps = std::numeric_limits<double>::quiet_NaN();
   double pad_error_m = std::numeric_limits<double>::quiet_NaN();  ///< horizontal, carrier centre to pad centre
+  /// The release (docs/FLIGHT.md "Release"): when the net let its load go, and the carried mass estimated then, kg.
+  double released_s = std::numeric_limits<double>::quiet_NaN();
+  double release_mass_estimate_kg = std::numeric_limits<double>::quiet_NaN();
 };
 
 class Engagement {
@@ -83,6 +88,17 @@ class Engagement {
   /// The target met the net (net physics): the flight brakes, the pilot stops.
   void onNetEntry() {
     if (phase_ == EngagementPhase::kPursuit) phase_ = EngagementPhase::kCapture;
+  }
+  /// Caught and carried home, not released: the release rule watches (the return and the landing).
+  bool carrying() const {
+    return params_.return_home && !std::isnan(record_.capture_s) && std::isnan(record_.released_s) &&
+           (phase_ == EngagementPhase::kReturn || phase_ == EngagementPhase::kLanding);
+  }
+  bool released() const { return !std::isnan(record_.released_s); }
+  /// The net let its load go at t_s (the carrier flies on home alone).
+  void onRelease(double t_s, double mass_estimate_kg) {
+    record_.released_s = t_s;
+    record_.release_mass_estimate_kg = mass_estimate_kg;
   }
   /// The carrier touched the pad at t_s with `carrier` (after the step): true
   /// when that is the landing (the flight ends `landed`).

@@ -11,8 +11,13 @@ namespace rmpcatch::flight {
 
 /// kBounced (net physics): the target met the net and left it again.
 /// kLanded (mission.return): caught, carried home and landed on the pad.
+/// kReleased (mission.return): caught, the carrier could not carry it (the
+/// release rule, docs/FLIGHT.md "Release"), let it go and landed on the pad
+/// alone. A carrier that crashes after the release ends `crashed`, one that
+/// is still flying at the time limit `timeout`.
 enum class Outcome {
-  kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError, kCollision, kEscaped, kBounced, kLanded
+  kRunning, kFollowed, kCaught, kLost, kCrashed, kTimeout, kDiverged, kError, kCollision, kEscaped, kBounced, kLanded,
+  kReleased
 };
 const char* outcomeName(Outcome o);
 
@@ -62,6 +67,9 @@ class EndRules {
   bool catching() const { return catching_; }
   const CaptureEvent& capture() const { return capture_; }
   const NetCapture& netCapture() const { return net_capture_; }
+  /// Net physics: the net let its load go after `caught` (World::releaseTarget):
+  /// the verdict stands (`caught` every step), the target is no longer judged.
+  void onRelease() { released_ = true; }
 
  private:
   Outcome netPhysicsRule(const sim::World& world, const CarrierState& after, double t_s);
@@ -74,6 +82,7 @@ class EndRules {
   double inside_since_s_ = 0.0;
   double entry_z_m_ = 0.0;
   bool held_ = false;       // net physics: `caught` was said (the flight may go on: mission.return)
+  bool released_ = false;   // net physics: the load was let go after `caught`
   bool have_prev_rel_ = false;
   Vec3 prev_rel_body_ = Vec3::Zero();  // target relative to the carrier, carrier frame, last step
   CaptureEvent capture_;

@@ -10,6 +10,7 @@
 #include "rmpcatch/control/envelope.hpp"
 #include "rmpcatch/estimation/target_feed.hpp"
 #include "rmpcatch/flight/engagement.hpp"
+#include "rmpcatch/flight/load_release.hpp"
 #include "rmpcatch/flight/outcome_rules.hpp"
 #include "rmpcatch/flight/params.hpp"
 #include "rmpcatch/sim/world.hpp"
@@ -32,6 +33,7 @@ class PadMission {
   bool onPad() const { return engagement_ && engagement_->onPad(); }
   void reset(double yaw_rad) {
     if (engagement_) engagement_->reset(yaw_rad);
+    carried_.reset();
   }
   void onNetEntry() {
     if (engagement_) engagement_->onNetEntry();
@@ -48,11 +50,20 @@ class PadMission {
              Trajectory& plan);
   /// After the end rules: with the return home, `caught` starts it (the flight
   /// goes on; `bounced`, `collision`, `crashed` still end it), and touching the
-  /// pad while landing ends the flight `landed`.
+  /// pad while landing ends the flight `landed` (`released` after a release).
   Outcome judge(Outcome o, double t_s, const sim::World& world);
+  /// After each physics step that did not end the flight: while the target is
+  /// carried home, the release rule (docs/FLIGHT.md "Release") on the rotors'
+  /// thrust after the step, its drag model and the measured (odometry) state `measured`; true
+  /// once the carried mass is beyond what the collective limit lifts: the
+  /// engagement records the release and the flight lets the load go.
+  bool cannotCarry(double t_s, const sim::World& world, const CarrierState& measured);
 
  private:
   std::unique_ptr<Engagement> engagement_;
+  CarriedMassEstimate carried_;
+  double liftable_kg_ = 0.0;  ///< the collective limit over g
+  sim::AeroParams aero_;      ///< the airframe's drag model (vehicle.aerodynamics)
 };
 
 }  // namespace rmpcatch::flight

@@ -13,6 +13,7 @@
 #include "rmpcatch/control/controller_params.hpp"
 #include "rmpcatch/estimation/cue_tracker.hpp"
 #include "rmpcatch/estimation/params.hpp"
+#include "rmpcatch/flight/load_release.hpp"
 #include "rmpcatch/perception/gimbal.hpp"
 #include "rmpcatch/perception/noise.hpp"
 #include "rmpcatch/perception/odometry.hpp"
@@ -210,6 +211,9 @@ struct MissionParams {
   double return_speed_mps = 5.0;
   double return_height_m = 6.0;    ///< above the pad's top
   double landing_speed_mps = 0.5;
+  /// The release of a load the carrier cannot carry (keys net.release*, with
+  /// net physics and the return home; docs/FLIGHT.md "Release").
+  LoadReleaseParams release;
 };
 
 struct FlightParams;

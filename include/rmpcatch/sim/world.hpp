@@ -296,6 +296,13 @@ class World {
   void placeTargetBody(const Vec3& p_world, const Vec3& v_world);
   /// From now on (reset() sets kFly).
   void setTargetBehaviour(TargetBehaviour b) { behaviour_ = b; }
+  /// The net lets its load go (docs/DYNAMICS.md "Net physics", "Release"):
+  /// from now until reset() the target body's box touches only the ground,
+  /// the terrain and the pad (contype 1, conaffinity 0 in a copy of the
+  /// model), not the net or the carrier: it falls out of the pocket. No-op
+  /// without net physics or when already released.
+  void releaseTarget();
+  bool targetReleased() const { return released_; }
   TargetBehaviour targetBehaviour() const { return behaviour_; }
   /// The target body's velocity (net physics) or zero.
   Vec3 targetBodyVelocity() const;
@@ -359,6 +366,8 @@ class World {
   Quat target_ref_q_ = Quat::Identity();
   TargetBehaviour behaviour_ = TargetBehaviour::kFly;
   Vec3 target_force_ = Vec3::Zero();
+  bool released_ = false;  // releaseTarget() was called since reset()
+  void restoreTargetContacts();
 };
 
 }  // namespace rmpcatch::sim

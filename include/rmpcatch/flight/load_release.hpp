@@ -1,0 +1,44 @@
+#pragma once
+// Whether the carrier can carry what it caught (docs/FLIGHT.md "Release"):
+// the mass it flies, estimated from its rotors' vertical thrust against the
+// vertical momentum it gained over a sliding window, compared with the mass
+// its collective limit lifts. Maths only (no MuJoCo): the flight hands it one
+// sample a physics step.
+#include <cstddef>
+#include <vector>
+
+namespace rmpcatch::flight {
+
+/// net.release* keys (docs/CONFIG.md "net").
+struct LoadReleaseParams {
+  bool enabled = true;       ///< net.release
+  double window_s = 1.0;     ///< net.release_window_s, [0.1, 10]
+  double mass_ratio = 0.9;   ///< net.release_mass_ratio, [0.5, 2]: release above this x the liftable mass
+};
+
+/// m̂ = Σ F_z dt / (g W + v_z(t) − v_z(t − W)) over the last W = n dt: the
+/// vertical impulse of the forces the flight knows (rotors, drag model)
+/// against the weight's plus the momentum gained. Infinite while the
+/// denominator is below 0.1 g W (a fall at more than 0.9 g).
+class CarriedMassEstimate {
+ public:
+  CarriedMassEstimate() = default;
+  /// `n` samples of `dt_s` make the window (n >= 1).
+  CarriedMassEstimate(std::size_t n, double dt_s, double gravity_mps2);
+  void reset();
+  /// One sample: the known force along world z over the step, N, and the vertical velocity after it, m/s.
+  void add(double force_z_n, double v_z_mps);
+  /// A whole window of samples since reset().
+  bool full() const { return count_ > n_; }
+  /// The estimate, kg (NaN until full()).
+  double massKg() const;
+
+ private:
+  std::size_t n_ = 1;
+  double dt_ = 0.0, g_ = 9.81;
+  std::vector<double> thrust_, vz_;  // ring of n_ + 1 samples
+  std::size_t next_ = 0, count_ = 0;
+  double thrust_sum_ = 0.0;  // the thrust of the newest n_ samples
+};
+
+}  // namespace rmpcatch::flight
