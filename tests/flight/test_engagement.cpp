@@ -6,6 +6,7 @@
 
 #include "rmpcatch/flight/approach_law.hpp"
 #include "rmpcatch/flight/engagement.hpp"
+#include "rmpcatch/flight/load_release.hpp"
 
 using namespace rmpcatch;
 using namespace rmpcatch::flight;
@@ -218,4 +219,37 @@ TEST(Engagement, LaunchTimeAndHandOverOnRange) {
   e.onCaught(9.0);
   EXPECT_EQ(e.phase(), EngagementPhase::kPursuit);
   EXPECT_FALSE(e.carriesHome());
+}
+
+// The carried-mass estimate (FLIGHT.md "Release"): a body of mass m under a
+// known vertical force F(t) and gravity, integrated exactly, gives m back once
+// the window is full, whatever F does; a fall faster than 0.9 g reads infinite.
+TEST(CarriedMass, AMassUnderAKnownForceIsRecoveredOverTheWindow) {
+  constexpr double dt = 0.002, g = 9.81;
+  for (double m : {1.63, 2.63, 3.63}) {
+    CarriedMassEstimate est(500, dt, g);
+    double v = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+      const double f = 30.0 + 5.0 * std::sin(0.01 * k);  // sinking (3.63 kg) or climbing, unevenly
+      v += (f / m - g) * dt;
+      est.add(f, v);
+      if (k < 500) {
+        EXPECT_FALSE(est.full()) << k;
+        EXPECT_TRUE(std::isnan(est.massKg()));
+      } else {
+        ASSERT_TRUE(est.full()) << k;
+        EXPECT_NEAR(est.massKg(), m, 1e-9 * m) << k;
+      }
+    }
+    est.reset();
+    EXPECT_FALSE(est.full());
+  }
+  CarriedMassEstimate fall(100, dt, g);
+  double v = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    v -= 0.95 * g * dt;
+    fall.add(1.0, v);
+  }
+  EXPECT_TRUE(std::isinf(fall.massKg()));
+  EXPECT_THROW(CarriedMassEstimate(0, dt, g), std::invalid_argument);
 }

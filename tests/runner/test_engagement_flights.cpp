@@ -202,3 +202,100 @@ TEST(EngagementFlight, ATargetWedgedOffThePocketsCentreCrashesOnTheWayHomeAndASl
     }
   }
 }
+
+namespace {
+
+// The campaign's m2 cell (config/campaigns/engagement.yaml: nominal, 200 m out, 40 m
+// up, 8 m/s) at target.mass_kg `mass`.
+std::vector<std::string> massCell(const std::string& mass, const std::string& release) {
+  return {"scenario.duration_s=180", "camera.gimbal.enabled=true", "target.position=[200,0,40]",
+          "target.speed_mps=8", "target.phi_min_deg=135", "target.phi_max_deg=225",
+          "target.mass_kg=" + mass, "net.release=" + release};
+}
+
+struct Flown {
+  flight::Outcome outcome = flight::Outcome::kRunning;
+  flight::EngagementRecord record;
+  bool touched_terrain = false;
+  double target_z_end = 0.0;
+};
+
+Flown flyStepwise(flight::Flight& f, std::uint64_t seed) {
+  Flown out;
+  f.reset(seed);
+  while (f.step()) out.touched_terrain = out.touched_terrain || f.world().carrierTouchesTerrain();
+  out.outcome = f.outcome();
+  out.record = f.engagement()->record();
+  out.target_z_end = f.world().targetPosition().z();
+  return out;
+}
+
+}  // namespace
+
+// The release (docs/FLIGHT.md "Release"), tuning seed 1000 of the m2 cell: carrier
+// 1.53 kg + pocket 0.1 kg + target 2 kg weigh 35.6 N, more than the collective limit
+// (32.4 N). Without the release the carrier comes down with the target and crashes;
+// with it the estimated carried mass (3.63 kg true) passes 0.9 x 3.30 kg a window
+// after `caught`, the target falls out of the pocket to the ground, and the carrier
+// lands on the pad alone (`released`), never touching the ground. Flown twice by one
+// Flight: the reset restores the target's contacts (the same flight bit for bit).
+// The same seed at 1 kg (2.63 kg carried) releases nothing and lands with it.
+TEST(EngagementFlight, ACarrierThatCannotCarryItsCatchReleasesItAndLandsAlone) {
+  const auto off = makeFlight(loadScenario(kPadScenario, massCell("2", "false")), false, nullptr, nullptr);
+  const Flown kept = flyStepwise(*off, 1000);
+  EXPECT_EQ(kept.outcome, flight::Outcome::kCrashed) << flight::outcomeName(kept.outcome);
+  EXPECT_TRUE(std::isfinite(kept.record.capture_s));
+
+  const auto f = makeFlight(loadScenario(kPadScenario, massCell("2", "true")), false, nullptr, nullptr);
+  Flown first;
+  for (int run = 0; run < 2; ++run) {
+    const Flown r = flyStepwise(*f, 1000);
+    ASSERT_EQ(r.outcome, flight::Outcome::kReleased) << flight::outcomeName(r.outcome);
+    EXPECT_FALSE(r.touched_terrain);
+    const flight::EngagementRecord& e = r.record;
+    EXPECT_NEAR(e.released_s - e.capture_s, 1.0, 0.01);  // one window after `caught`
+    EXPECT_GT(e.release_mass_estimate_kg, 0.9 * 32.4 / 9.81);
+    EXPECT_NEAR(e.release_mass_estimate_kg, 1.63 + 2.0, 0.15);
+    EXPECT_GT(e.touchdown_s, e.released_s);
+    EXPECT_LT(e.touchdown_speed_mps, 1.0);
+    EXPECT_LT(e.pad_error_m, 0.5);
+    EXPECT_LT(r.target_z_end, 0.5);  // it fell out of the pocket and lies on the ground
+    if (run == 0) {
+      first = r;
+    } else {  // bit for bit after the reset
+      EXPECT_EQ(e.released_s, first.record.released_s);
+      EXPECT_EQ(e.release_mass_estimate_kg, first.record.release_mass_estimate_kg);
+      EXPECT_EQ(e.touchdown_s, first.record.touchdown_s);
+      EXPECT_EQ(r.target_z_end, first.target_z_end);
+    }
+  }
+  EXPECT_EQ(flight::outcomeName(flight::Outcome::kReleased), std::string("released"));
+
+  const flight::FlightMetrics one = runFlight(loadScenario(kPadScenario, [] {
+    auto s = massCell("1", "true");
+    s.push_back("scenario.seed=1000");
+    return s;
+  }()));
+  EXPECT_EQ(one.outcome, flight::Outcome::kLanded) << flight::outcomeName(one.outcome);
+  EXPECT_TRUE(std::isnan(one.engagement_record.released_s));
+  EXPECT_GT(one.net_retention_s, one.engagement_record.touchdown_s - one.engagement_record.capture_s);
+}
+
+TEST(EngagementConfig, TheReleaseKeysAreReadAndBadValuesGiveOneLineErrors) {
+  const ScenarioParams s = loadScenario("", {"net.release=false", "net.release_window_s=2", "net.release_mass_ratio=1.1"});
+  EXPECT_FALSE(s.mission.release.enabled);
+  EXPECT_DOUBLE_EQ(s.mission.release.window_s, 2.0);
+  EXPECT_DOUBLE_EQ(s.mission.release.mass_ratio, 1.1);
+  const ScenarioParams d = loadScenario("", {});
+  EXPECT_TRUE(d.mission.release.enabled);
+  EXPECT_DOUBLE_EQ(d.mission.release.window_s, 1.0);
+  EXPECT_DOUBLE_EQ(d.mission.release.mass_ratio, 0.9);
+  for (const auto& [set, what] : std::vector<std::pair<std::string, std::string>>{
+           {"net.release_window_s=0.05", "[0.1, 10]"}, {"net.release_mass_ratio=3", "[0.5, 2]"},
+           {"net.release=sometimes", "net.release"}}) {
+    const std::string e = configErrorOf([&] { loadScenario("", {set}); });
+    EXPECT_NE(e.find(set.substr(0, set.find('='))), std::string::npos) << e;
+    EXPECT_NE(e.find(what), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
