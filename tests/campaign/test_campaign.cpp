@@ -212,7 +212,7 @@ cells:
   const auto th = resultsHeader(t.info);
   EXPECT_EQ(std::find(th.begin(), th.end(), "touchdown_speed_mps"), th.end());
   EXPECT_EQ(h.size() - e.info.modes.size() - e.info.key_columns.size(),
-            th.size() - t.info.modes.size() - t.info.key_columns.size() + 21);
+            th.size() - t.info.modes.size() - t.info.key_columns.size() + 23);  // the 23 engagement columns
 }
 
 // Loading a campaign copies the whole configuration tree once per scenario
