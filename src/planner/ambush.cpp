@@ -96,7 +96,6 @@ Vec3 AmbushLaw::command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, 
     mode_ = AmbushMode::kNoTarget;
     return -2.0 * vc;  // no track: brake to rest
   }
-  t_s_ = t_s;
   po_ = po, vo_ = vo, ao_ = p_.target_accel_weight * ao;
   memory_.add(t_s, po, vo);
   match_ = memory_.enabled() ? memory_.match(t_s, po, vo) : TrackMatch{};

@@ -99,7 +99,6 @@ class AmbushLaw {
   TrackMatch match_;
   Vec3 po_ = Vec3::Zero(), vo_ = Vec3::Zero(), ao_ = Vec3::Zero();
   Vec3 goal_ = Vec3::Zero();
-  double t_s_ = 0.0;
   double strike_T_ = 0.0;
   double last_t_s_ = 0.0;
   bool have_last_ = false;
