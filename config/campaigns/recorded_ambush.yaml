@@ -3,12 +3,14 @@
 # flights of data/trajectories/, the development set; a start every 2 s while
 # 8 s remain, 4 yaws, 6 m and 10 m above the carrier, 200 px image error), for
 # the ambush pilot as chosen on the tuning set (recorded_tuning.yaml, seed
-# 1000: chase_below_mps 4) beside the interceptor and pn, all three with the
+# 1000: chase_below_mps 4, the terminal phase and the strike settings below;
+# docs/PLANNER.md "The strike's terminal phase") beside the interceptor and pn, all three with the
 # same sensing (the camera on its gimbal, up to 90 deg, so that a shallow
 # loiter keeps the target in view) and the same pilot rate (50 Hz: the
 # ambush's; the interceptor catches 47 of the tuning set's 312 at 10 Hz and 48
 # at 50 Hz). The field world (net rule, drag), analytic detector, 2 seeds a
-# cell. Evaluation seed 9503, chosen before any of its flights was flown.
+# cell. Evaluation seed 9504, chosen before any of its flights was flown (the
+# design before the terminal phase was evaluated on seed 9503: docs/PLANNER.md).
 # 78 explicit cells x 4 yaws x 3 pilots = 936 cells, 1872 flights.
 # rmpcatch campaign config/campaigns/recorded_ambush.yaml --jobs 2
 name: recorded_ambush
@@ -20,7 +22,7 @@ description: >-
   camera on its gimbal, 50 Hz pilots, 2 seeds a cell, analytic detector, the
   field world (net rule, drag).
 scenario: ../scenarios/catch_stationary.yaml
-seed: 9503
+seed: 9504
 seeds_per_cell: 2
 common_seeds: true
 success: caught
@@ -37,6 +39,13 @@ set:
   camera.gimbal.max_angle_deg: 90.0
   sim.planner_rate_hz: 50.0
   pilot.ambush.chase_below_mps: 4.0
+  pilot.ambush.horizon_s: 4.0
+  pilot.ambush.horizon_free_s: 2.5
+  pilot.ambush.rise_mps: 1.25
+  pilot.ambush.end_accel_scale: 0.6
+  pilot.ambush.terminal_s: 0.4
+  pilot.ambush.terminal_align_m: 0.4
+  pilot.ambush.terminal_hold_m: 0.3
 axes:
   target.recorded.yaw_deg: {values: [0.0, 90.0, 180.0, 270.0], labels: [yaw0, yaw90, yaw180, yaw270]}
   pilot.kind: {values: [interceptor, ambush, pn], labels: [interceptor, ambush, pn]}

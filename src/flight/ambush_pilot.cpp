@@ -38,7 +38,7 @@ std::any loadAmbushSettings(const PilotSection& s) {
 }
 
 /// Its modes (Pilot::modeNames), by index.
-enum Mode { kNoTarget, kLoiter, kStrike, kChase };
+enum Mode { kNoTarget, kLoiter, kStrike, kChase, kTerminal };
 
 class AmbushPilot : public Pilot {
  public:
@@ -48,7 +48,7 @@ class AmbushPilot : public Pilot {
   }
   std::string kind() const override { return "ambush"; }
   bool usesCamera() const override { return true; }
-  std::vector<std::string> modeNames() const override { return {"no_target", "loiter", "strike", "chase"}; }
+  std::vector<std::string> modeNames() const override { return {"no_target", "loiter", "strike", "chase", "terminal"}; }
   int mode() const override { return mode_; }
 
   void reset(const PilotSetup& setup) override {
@@ -81,9 +81,12 @@ class AmbushPilot : public Pilot {
       mode_ = kChase;
       return chase_->plan(in, out);
     }
-    mode_ = law_.mode() == planner::AmbushMode::kStrike   ? kStrike
-            : law_.mode() == planner::AmbushMode::kLoiter ? kLoiter
-                                                          : kNoTarget;
+    switch (law_.mode()) {
+      case planner::AmbushMode::kStrike: mode_ = kStrike; break;
+      case planner::AmbushMode::kLoiter: mode_ = kLoiter; break;
+      case planner::AmbushMode::kTerminal: mode_ = kTerminal; break;
+      case planner::AmbushMode::kNoTarget: mode_ = kNoTarget; break;
+    }
     a_cmd_ = envelope_.clamp(a);
     const int n = static_cast<int>(std::lround(kSetpointHorizon_s / kDt)) + 1;
     const Vec3 a_cmd = a_cmd_;

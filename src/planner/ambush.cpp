@@ -20,8 +20,16 @@ const std::vector<AmbushField>& ambushFields() {
       {"accel_h_mps2", &P::accel_h_mps2, Range::openClosed(0.0, 50.0)},
       {"accel_up_mps2", &P::accel_up_mps2, Range::openClosed(0.0, 50.0)},
       {"accel_down_mps2", &P::accel_down_mps2, Range::openClosed(0.0, 50.0)},
+      {"end_accel_scale", &P::end_accel_scale, Range::openClosed(0.0, 1.0)},
       {"target_accel_weight", &P::target_accel_weight, Range::closed(0.0, 1.0)},
       {"end_match_h_mps2", &P::end_match_h_mps2, Range::closed(0.0, 50.0)},
+      {"terminal_s", &P::terminal_s, Range::closed(0.0, 2.0)},
+      {"terminal_kp", &P::terminal_kp, Range::openClosed(0.0, 400.0)},
+      {"terminal_kd", &P::terminal_kd, Range::closed(0.0, 100.0)},
+      {"terminal_align_m", &P::terminal_align_m, Range::closed(0.0, 5.0)},
+      {"terminal_hold_m", &P::terminal_hold_m, Range::closed(0.0, 5.0)},
+      {"terminal_exit_m", &P::terminal_exit_m, Range::openClosed(0.0, 20.0)},
+      {"terminal_max_s", &P::terminal_max_s, Range::openClosed(0.0, 10.0)},
       {"watch_window_s", &P::watch_window_s, Range::openClosed(0.0, 120.0)},
       {"depth_m", &P::depth_m, Range::closed(0.0, 50.0)},
       {"loiter_speed_mps", &P::loiter_speed_mps, Range::openClosed(0.0, 30.0)},
@@ -65,6 +73,7 @@ void AmbushLaw::reset() {
   memory_.clear();
   match_ = TrackMatch{};
   strike_T_ = 0.0;
+  terminal_ = false;
   have_last_ = false;
   recent_speed_ = 0.0;
   strikes_ = 0;
@@ -106,8 +115,10 @@ Vec3 AmbushLaw::command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, 
   const Vec3 below(0.0, 0.0, capture_height_m);
   const Vec3 rise(0.0, 0.0, p_.rise_mps);
   const auto fits = [this](const Vec3& a0, const Vec3& a1) {
-    return std::max(a0.head<2>().norm(), a1.head<2>().norm()) <= p_.accel_h_mps2 &&
-           std::max(a0.z(), a1.z()) <= p_.accel_up_mps2 && std::min(a0.z(), a1.z()) >= -p_.accel_down_mps2;
+    const double k = p_.end_accel_scale;  // the end's limits, of the start's
+    return a0.head<2>().norm() <= p_.accel_h_mps2 && a1.head<2>().norm() <= k * p_.accel_h_mps2 &&
+           a0.z() <= p_.accel_up_mps2 && a1.z() <= k * p_.accel_up_mps2 && a0.z() >= -p_.accel_down_mps2 &&
+           a1.z() >= -k * p_.accel_down_mps2;
   };
   const auto tryT = [&](double T, Vec3& a_out) {
     Vec3 pt, vt, a0, a1;
@@ -126,10 +137,28 @@ Vec3 AmbushLaw::command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, 
     return true;
   };
   Vec3 a;
+  if (terminal_) {  // the strike's end: a fixed-gain tracker under the target
+    const Vec3 e = po - below - pc;
+    const double miss = e.head<2>().norm();
+    if (miss <= p_.terminal_exit_m && t_s - terminal_t0_s_ <= p_.terminal_max_s) {
+      const bool aligned = miss <= p_.terminal_align_m;
+      const Vec3 e_p = e - Vec3(0.0, 0.0, aligned ? 0.0 : p_.terminal_hold_m);
+      const Vec3 e_v = vo + (aligned ? rise : Vec3::Zero()) - vc;
+      mode_ = AmbushMode::kTerminal;
+      goal_ = pc + e_p;
+      return ao_ + p_.terminal_kp * e_p + p_.terminal_kd * e_v;
+    }
+    terminal_ = false;
+    strike_T_ = 0.0;
+  }
   // A strike counts its own T down first, then the search runs from min_s.
   if (strike_T_ > 0.0 && tryT(std::max(strike_T_ - dt, 0.5 * p_.final_s), a)) {
     strike_T_ = std::max(strike_T_ - dt, 0.5 * p_.final_s);
     mode_ = AmbushMode::kStrike;
+    if (p_.terminal_s > 0.0 && strike_T_ <= p_.terminal_s) {
+      terminal_ = true;
+      terminal_t0_s_ = t_s;
+    }
     return a;
   }
   const double horizon = match_.found ? p_.horizon_s : p_.horizon_free_s;

@@ -2,7 +2,8 @@
 // a hand-solved case, the law against the Python pilot it ports
 // (examples/python/ambush_pilot.py, via a fixture written by
 // scripts/ambush_parity.py), and closed loops on a point mass: a hovering
-// target caught from below, a repeated lap replayed.
+// target caught from below, a repeated lap replayed, the terminal phase's
+// tracker by hand and on a lagging point mass, the end-acceleration scale.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -206,6 +207,150 @@ TEST(AmbushLaw, AnEndAccelerationBoundTakesOnlyStrikesThatMoveWithTheTarget) {
     bound.predict(bound.strikeTime() - 0.05, pb, vb);
     EXPECT_LE((a1 - (va - vb) / 0.1).head<2>().norm(), 3.0 + 1e-9);
   }
+}
+
+/// Flies the law at 50 Hz on a point mass whose acceleration follows the
+/// command with a first-order lag (tau_s; 0: none) against a target; stops
+/// when the target's centre crosses the net's plane (0.12 m above the carrier)
+/// from above. Returns whether it crossed, its miss from the axis, the
+/// relative speed then, and how many calls were in the terminal phase.
+struct Crossing {
+  bool crossed = false;
+  double miss_m = 0.0, rel_speed_mps = 0.0;
+  int terminal_calls = 0;
+};
+template <class Target>
+Crossing flyLagged(AmbushLaw& law, const Target& target, Vec3 pc, double seconds, double a_max, double tau_s) {
+  Vec3 vc = Vec3::Zero(), ac = Vec3::Zero();
+  const double dt = 0.02, cap_h = 0.12;
+  Crossing c;
+  law.reset();
+  double above_prev = 1e9;
+  for (int k = 0; k * dt < seconds; ++k) {
+    const double t = k * dt;
+    Vec3 p, v, a;
+    target(t, p, v, a);
+    Vec3 cmd = law.command(t, pc, vc, true, p, v, a, cap_h);
+    c.terminal_calls += law.mode() == AmbushMode::kTerminal;
+    if (cmd.norm() > a_max) cmd *= a_max / cmd.norm();
+    for (int s = 0; s < 20; ++s) {
+      if (tau_s > 0.0) ac += (0.001 / tau_s) * (cmd - ac); else ac = cmd;
+      vc += 0.001 * ac;
+      pc += 0.001 * vc;
+      Vec3 pt, vt, at;
+      target(t + 0.001 * (s + 1), pt, vt, at);
+      const Vec3 e = pt - (pc + Vec3(0, 0, cap_h));
+      if (above_prev >= 0.0 && e.z() < 0.0) {
+        c.crossed = true;
+        c.miss_m = e.head<2>().norm();
+        c.rel_speed_mps = (vt - vc).norm();
+        return c;
+      }
+      above_prev = e.z();
+    }
+  }
+  return c;
+}
+
+TEST(AmbushLaw, TheTerminalPhaseHoldsBelowUntilAlignedThenRises) {
+  // Into the terminal phase against a hovering target, then two calls by
+  // hand: 0.5 m off the axis it holds terminal_hold_m below the capture
+  // height, 0.1 m off it closes on the capture height rising at rise_mps.
+  AmbushParams p;
+  p.terminal_s = 0.4;
+  AmbushLaw law(p);
+  const Vec3 po(3.0, -2.0, 10.0), zero = Vec3::Zero();
+  Vec3 pc(0.0, 0.0, 4.0), vc = Vec3::Zero();
+  double t = 0.0;
+  law.reset();
+  for (; t < 6.0 && law.mode() != AmbushMode::kTerminal; t += 0.02) {
+    const Vec3 a = law.command(t, pc, vc, true, po, zero, zero, 0.12);
+    vc += 0.02 * a;
+    pc += 0.02 * vc;
+  }
+  ASSERT_EQ(law.mode(), AmbushMode::kTerminal);
+  const Vec3 vc1(0.3, -0.2, 0.4);
+  const Vec3 off = po - Vec3(0.0, 0.0, 0.12) - Vec3(0.5, 0.0, 0.2);  // 0.5 m off the axis, 0.2 m below
+  Vec3 a = law.command(t, off, vc1, true, po, zero, zero, 0.12);
+  EXPECT_EQ(law.mode(), AmbushMode::kTerminal);
+  // e = (0.5, 0, 0.2 - hold), e_v = -vc1.
+  Vec3 want = p.terminal_kp * Vec3(0.5, 0.0, 0.2 - p.terminal_hold_m) - p.terminal_kd * vc1;
+  EXPECT_LT((a - want).norm(), 1e-9);
+  const Vec3 near = po - Vec3(0.0, 0.0, 0.12) - Vec3(0.1, 0.0, 0.3);
+  a = law.command(t + 0.02, near, vc1, true, po, zero, zero, 0.12);
+  want = p.terminal_kp * Vec3(0.1, 0.0, 0.3) + p.terminal_kd * (Vec3(0.0, 0.0, p.rise_mps) - vc1);
+  EXPECT_LT((a - want).norm(), 1e-9);
+  // Beyond terminal_exit_m the phase ends and the law searches again.
+  law.command(t + 0.04, po - Vec3(p.terminal_exit_m + 0.5, 0.0, 3.0), zero, true, po, zero, zero, 0.12);
+  EXPECT_NE(law.mode(), AmbushMode::kTerminal);
+}
+
+TEST(AmbushLaw, WithTheTerminalPhaseALaggingCarrierCatchesACirclingTargetInsideTheRing) {
+  // A target circling at 5 m/s on a radius of 8 m, 6 m above the carrier's
+  // start; the carrier's acceleration lags its command by 0.15 s (a
+  // multicopter's attitude loop) and is at most 12 m/s². The law with the
+  // recorded campaign's settings strikes, ends in the terminal phase and the
+  // target crosses the net's plane inside the ring, slowly enough to hold.
+  const double w = 5.0 / 8.0;
+  const auto circle = [w](double t, Vec3& p, Vec3& v, Vec3& a) {
+    p = Vec3(8.0 * std::cos(w * t), 8.0 * std::sin(w * t), 10.0);
+    v = Vec3(-8.0 * w * std::sin(w * t), 8.0 * w * std::cos(w * t), 0.0);
+    a = -w * w * Vec3(p.x(), p.y(), 0.0);
+  };
+  AmbushParams p;
+  p.horizon_s = 4.0;
+  p.horizon_free_s = 2.5;
+  p.rise_mps = 1.25;
+  p.end_accel_scale = 0.6;
+  p.terminal_s = 0.4;
+  p.terminal_align_m = 0.4;
+  p.terminal_hold_m = 0.3;
+  AmbushLaw law(p);
+  const Crossing c = flyLagged(law, circle, Vec3(0.0, 0.0, 4.0), 20.0, 12.0, 0.15);
+  ASSERT_TRUE(c.crossed);
+  EXPECT_GT(c.terminal_calls, 0);
+  EXPECT_LT(c.miss_m, 0.32);        // inside the net's ring
+  EXPECT_LT(c.rel_speed_mps, 3.0);  // slow enough to hold
+}
+
+TEST(AmbushLaw, AnEndAccelerationScaleTakesOnlyStrikesEndingGently) {
+  // The circling target of the test above: the free strike ends accelerating
+  // harder than half the limits; with end_accel_scale 0.5 the strike taken is
+  // a later one whose end acceleration is within half of each limit.
+  const double w = 7.0 / 5.0, r = 5.0;
+  const auto lap = [&](double t, Vec3& q, Vec3& v, Vec3& a) {
+    q = Vec3(r * std::cos(w * t), r * std::sin(w * t), 8.0);
+    v = Vec3(-r * w * std::sin(w * t), r * w * std::cos(w * t), 0.0);
+    a = Vec3(-r * w * w * std::cos(w * t), -r * w * w * std::sin(w * t), 0.0);
+  };
+  Vec3 q, v, a;
+  lap(0.0, q, v, a);
+  const Vec3 pc(4.0, 1.0, 6.0), vc(0.0, 5.0, 0.0), below(0.0, 0.0, 0.12);
+  const auto endAccel = [&](const AmbushLaw& law) {
+    Vec3 pt, vt, a0, a1;
+    law.predict(law.strikeTime(), pt, vt);
+    cubicEndAccelerations(pc, vc, pt - below, vt + Vec3(0, 0, law.params().rise_mps), law.strikeTime(), a0, a1);
+    return a1;
+  };
+  AmbushLaw free_law;
+  free_law.reset();
+  free_law.command(0.0, pc, vc, true, q, v, a, 0.12);
+  ASSERT_EQ(free_law.mode(), AmbushMode::kStrike);
+  const AmbushParams& d = free_law.params();
+  const Vec3 a1_free = endAccel(free_law);
+  EXPECT_TRUE(a1_free.head<2>().norm() > 0.5 * d.accel_h_mps2 || a1_free.z() > 0.5 * d.accel_up_mps2 ||
+              a1_free.z() < -0.5 * d.accel_down_mps2);
+  AmbushParams p;
+  p.end_accel_scale = 0.5;
+  AmbushLaw gentle(p);
+  gentle.reset();
+  gentle.command(0.0, pc, vc, true, q, v, a, 0.12);
+  ASSERT_EQ(gentle.mode(), AmbushMode::kStrike);
+  EXPECT_GT(gentle.strikeTime(), free_law.strikeTime());
+  const Vec3 a1 = endAccel(gentle);
+  EXPECT_LE(a1.head<2>().norm(), 0.5 * p.accel_h_mps2 + 1e-9);
+  EXPECT_LE(a1.z(), 0.5 * p.accel_up_mps2 + 1e-9);
+  EXPECT_GE(a1.z(), -0.5 * p.accel_down_mps2 - 1e-9);
 }
 
 TEST(AmbushLaw, BrakesWithoutATrack) {

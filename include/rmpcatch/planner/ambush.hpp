@@ -32,12 +32,30 @@ struct AmbushParams {
   double accel_h_mps2 = 11.0;   ///< the cubic's end accelerations: horizontal at most this, m/s²
   double accel_up_mps2 = 10.0;  ///< ... vertical at most this up, m/s²
   double accel_down_mps2 = 8.0; ///< ... and this down, m/s²
+  /// The cubic's end acceleration within this fraction of the three limits
+  /// above (its initial one within the limits themselves). A strike that ends
+  /// accelerating hard curves into the target from its side; 1: no difference.
+  double end_accel_scale = 1.0;
   double target_accel_weight = 1.0;  ///< weight of the estimate's acceleration in the short prediction
   /// The cubic's horizontal end acceleration within this of the predicted
   /// target's (by central differences over ±0.05 s), m/s² (0: no such bound).
   /// Near its end the carrier then moves with the target horizontally and
   /// closes from below, instead of sweeping in beside it.
   double end_match_h_mps2 = 0.0;
+  // --- the strike's terminal phase ---
+  /// A strike whose T counts down to this flies its end on a fixed-gain
+  /// tracker under the target instead of the cubic (mode kTerminal), s (0: the
+  /// cubic to the end). The cubic's gains grow as 6/T², so that near its end
+  /// any lag or prediction error saturates it and the strike is dropped beside
+  /// the target; the tracker aligns under the target and rises only once
+  /// within terminal_align_m of its axis.
+  double terminal_s = 0.0;
+  double terminal_kp = 16.0;       ///< position gain, 1/s²
+  double terminal_kd = 8.0;        ///< velocity gain, 1/s
+  double terminal_align_m = 0.25;  ///< rise (at rise_mps) only this close to the target's axis, m
+  double terminal_hold_m = 0.5;    ///< ... else hold this far below the capture height, m
+  double terminal_exit_m = 2.0;    ///< leave the terminal phase this far from the axis, m
+  double terminal_max_s = 1.5;     ///< ... or after this long in it, s
   // --- the loiter (no strike fits) ---
   double watch_window_s = 7.0;  ///< loiter under the centre of this much of the recent track, s
   double depth_m = 2.5;         ///< ... this far below it, m
@@ -69,7 +87,7 @@ void validate(const AmbushParams& p);
 void cubicEndAccelerations(const Vec3& p0, const Vec3& v0, const Vec3& p1, const Vec3& v1, double T, Vec3& a0,
                            Vec3& a1);
 
-enum class AmbushMode { kNoTarget = 0, kLoiter, kStrike };
+enum class AmbushMode { kNoTarget = 0, kLoiter, kStrike, kTerminal };
 
 class AmbushLaw {
  public:
@@ -100,6 +118,8 @@ class AmbushLaw {
   Vec3 po_ = Vec3::Zero(), vo_ = Vec3::Zero(), ao_ = Vec3::Zero();
   Vec3 goal_ = Vec3::Zero();
   double strike_T_ = 0.0;
+  bool terminal_ = false;
+  double terminal_t0_s_ = 0.0;
   double last_t_s_ = 0.0;
   bool have_last_ = false;
   double recent_speed_ = 0.0;
