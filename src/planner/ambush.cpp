@@ -96,6 +96,24 @@ void AmbushLaw::predict(double tau, Vec3& p, Vec3& v) const {
   }
 }
 
+bool AmbushLaw::terminal(double t_s, const Vec3& pc, const Vec3& vc, const Vec3& capture, const Vec3& vo, Vec3& a) {
+  const Vec3 e = capture - pc;
+  const double miss = e.head<2>().norm();
+  if (miss > p_.terminal_exit_m || t_s - terminal_t0_s_ > p_.terminal_max_s) {
+    terminal_ = false;  // the search looks for a new strike
+    strike_T_ = 0.0;
+    return false;
+  }
+  // Rise only once aligned under the target; hold below it until then.
+  const bool aligned = miss <= p_.terminal_align_m;
+  const Vec3 e_p = e - Vec3(0.0, 0.0, aligned ? 0.0 : p_.terminal_hold_m);
+  const Vec3 e_v = vo + Vec3(0.0, 0.0, aligned ? p_.rise_mps : 0.0) - vc;
+  mode_ = AmbushMode::kTerminal;
+  goal_ = pc + e_p;
+  a = ao_ + p_.terminal_kp * e_p + p_.terminal_kd * e_v;
+  return true;
+}
+
 Vec3 AmbushLaw::command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, const Vec3& po, const Vec3& vo,
                         const Vec3& ao, double capture_height_m) {
   const double dt = have_last_ ? t_s - last_t_s_ : 0.0;
@@ -137,20 +155,7 @@ Vec3 AmbushLaw::command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, 
     return true;
   };
   Vec3 a;
-  if (terminal_) {  // the strike's end: a fixed-gain tracker under the target
-    const Vec3 e = po - below - pc;
-    const double miss = e.head<2>().norm();
-    if (miss <= p_.terminal_exit_m && t_s - terminal_t0_s_ <= p_.terminal_max_s) {
-      const bool aligned = miss <= p_.terminal_align_m;
-      const Vec3 e_p = e - Vec3(0.0, 0.0, aligned ? 0.0 : p_.terminal_hold_m);
-      const Vec3 e_v = vo + (aligned ? rise : Vec3::Zero()) - vc;
-      mode_ = AmbushMode::kTerminal;
-      goal_ = pc + e_p;
-      return ao_ + p_.terminal_kp * e_p + p_.terminal_kd * e_v;
-    }
-    terminal_ = false;
-    strike_T_ = 0.0;
-  }
+  if (terminal_ && terminal(t_s, pc, vc, po - below, vo, a)) return a;
   // A strike counts its own T down first, then the search runs from min_s.
   if (strike_T_ > 0.0 && tryT(std::max(strike_T_ - dt, 0.5 * p_.final_s), a)) {
     strike_T_ = std::max(strike_T_ - dt, 0.5 * p_.final_s);

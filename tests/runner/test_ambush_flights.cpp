@@ -1,8 +1,9 @@
 // The ambush pilot (pilot.kind: ambush; docs/PLANNER.md "The ambush pilot")
 // through the whole pipeline with the analytic detector, on fixed seeds
 // 1-5 (chosen before any was flown): a hovering target struck from below
-// inside the net ring, a slow linear target handed to the interceptor's chase
-// when chase_below_mps says so and never otherwise. Its numbers on the
+// inside the net ring (with and without the strike's terminal phase), a slow
+// linear target handed to the interceptor's chase when chase_below_mps says
+// so and never otherwise. Its numbers on the
 // recorded flights come from config/campaigns/recorded_ambush.yaml.
 #include <gtest/gtest.h>
 
@@ -41,6 +42,23 @@ TEST(AmbushFlights, StrikesAHoveringTargetFromBelowInsideTheRing) {
     EXPECT_LT(m.capture_horizontal_miss_m, 0.32) << "seed " << seed;  // inside the ring
     EXPECT_GT(timeIn(m, "strike"), 0.0) << "seed " << seed;
     EXPECT_EQ(timeIn(m, "chase"), 0.0) << "seed " << seed;
+  }
+}
+
+TEST(AmbushFlights, WithTheTerminalPhaseEndsItsStrikeInTheTrackerInsideTheRing) {
+  // recorded_ambush.yaml's strike settings: the strike's last 0.4 s flown by
+  // the tracker under the target (mode terminal), the capture inside the ring.
+  const std::vector<std::string> terminal = {
+      "scenario.duration_s=30",        "pilot.ambush.terminal_s=0.4",     "pilot.ambush.terminal_align_m=0.4",
+      "pilot.ambush.terminal_hold_m=0.3", "pilot.ambush.end_accel_scale=0.6", "pilot.ambush.rise_mps=1.25",
+      "pilot.ambush.horizon_s=4",      "pilot.ambush.horizon_free_s=2.5"};
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const FlightMetrics m = runFlight(ambushScenario("catch_stationary", terminal, seed));
+    ASSERT_EQ(m.outcome, flight::Outcome::kCaught) << "seed " << seed;
+    EXPECT_LT(m.capture_relative_speed_mps, 3.0) << "seed " << seed;
+    EXPECT_LT(m.capture_horizontal_miss_m, 0.32) << "seed " << seed;
+    EXPECT_GT(timeIn(m, "terminal"), 0.0) << "seed " << seed;
+    EXPECT_LE(timeIn(m, "terminal"), 1.5) << "seed " << seed;  // terminal_max_s
   }
 }
 

@@ -112,6 +112,10 @@ class AmbushLaw {
   double recentSpeed() const { return recent_speed_; }
 
  private:
+  /// The strike's terminal phase at the capture point `capture` (the net's
+  /// plane under the target): its acceleration in a, or false when it ends.
+  bool terminal(double t_s, const Vec3& pc, const Vec3& vc, const Vec3& capture, const Vec3& vo, Vec3& a);
+
   AmbushParams p_;
   TrackMemory memory_;
   TrackMatch match_;
