@@ -68,6 +68,7 @@ mission:
   climb_speed_mps: 3.0       # their vertical speed bound (up and down), m/s, (0, 10]
   standoff_m: 4.0            # the outward flight aims this far under the designated track, m, [0, 50]
   handover_range_m: 10.0     # ... and hands over to the pilot within this of that point (or when the camera has the target), m, [0, 1000]
+  floor_m: 3.0               # the outward flight and the return never descend below this height over the pad's top, m, [0, 500]
   return: false              # after the capture (net.physics: true) fly home and land: outcome landed
   return_speed_mps: 5.0      # m/s, (0, 50]
   return_height_m: 6.0       # over the pad's top, m, [1, 500]
@@ -304,6 +305,13 @@ net:
   release: true
   release_window_s: 1.0      # s, [0.1, 10]
   release_mass_ratio: 0.9    # [0.5, 2]: above 0.9, hovering leaves < 10 % of the collective to fly with
+  # The distress rule (same section): also let go once the carrier, carrying,
+  # has sunk faster than release_sink_mps or tilted beyond release_tilt_deg with
+  # its controller saturated for release_distress_s (a load it cannot balance).
+  release_distress: true
+  release_sink_mps: 4.0      # m/s, [0.5, 20]: 1 m/s beyond the return's descent bound (mission.climb_speed_mps)
+  release_tilt_deg: 60.0     # deg, [10, 180]: 15 deg beyond the controller's tilt limit
+  release_distress_s: 0.5    # s, [0, 10]
 
 scene:
   name: flat                 # flat | mountain (models/scene_<name>.xml)

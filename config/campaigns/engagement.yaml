@@ -26,11 +26,12 @@
 # (it flies on body-frame image coordinates, docs/PERCEPTION.md "Gimbal"), and
 # without the estimator it has no estimate for the outward flight to aim at
 # (the engagement waits over the pad): see the campaign's description.
-# Evaluation seed: campaign seed 24025 (flight seeds derived from it by cell
-# and index, docs/CAMPAIGNS.md), chosen fresh for the release of a load the
-# carrier cannot carry (net.release*) before any flight on it; 24024, the
-# first evaluation, had been flown and read before the slippery pocket and
-# the release. The engagement was tuned on run seeds 1000-1999 only
+# Evaluation seed: campaign seed 24026 (flight seeds derived from it by cell
+# and index, docs/CAMPAIGNS.md), chosen fresh for the distress rule
+# (net.release_distress*) and the floor of the outward flight and the return
+# (mission.floor_m) before any flight on it; 24025 (the release of a load too
+# heavy to carry) and 24024 (the slippery pocket) had been flown and read
+# before those. The engagement was tuned on run seeds 1000-1999 only
 # (docs/FLIGHT.md).
 # /usr/bin/python3 draws nothing here; the plots use Debian's python3.
 # rmpcatch campaign config/campaigns/engagement.yaml --out docs/results/engagement --jobs 2
@@ -48,7 +49,7 @@ description: >-
   gimbal and flies on detections only, so the outward flight has no estimate
   to aim at (docs/FLIGHT.md). Analytic detector, 180 s limit.
 scenario: ../scenarios/engagement_pad.yaml
-seed: 24025
+seed: 24026
 seeds_per_cell: 50
 common_seeds: true
 success: landed

@@ -172,7 +172,7 @@ constexpr const char* kEngagementColumns[] = {
     "net_retention_s", "cue_first_designation_s", "cue_designated_target_fraction", "cue_target_at_handover",
     "engagement_phase", "top_speed_mps", "launch_s", "handover_s", "handover_on_camera", "capture_s",
     "cue_to_capture_s", "touchdown_s", "time_to_land_s", "touchdown_speed_mps", "touchdown_vertical_speed_mps",
-    "pad_error_m", "max_speed_mps", "released_s", "release_mass_estimate_kg"};
+    "pad_error_m", "max_speed_mps", "released_s", "release_mass_estimate_kg", "release_rule"};
 
 void engagementCells(const FlightMetrics& m, std::vector<std::string>& r) {
   const auto& e = m.engagement_record;
@@ -201,6 +201,7 @@ void engagementCells(const FlightMetrics& m, std::vector<std::string>& r) {
   put(m.max_speed_mps);
   put(on ? e.released_s : kNaN);
   put(on ? e.release_mass_estimate_kg : kNaN);
+  r.push_back(on ? flight::releaseRuleName(e.release_rule) : "");
 }
 
 std::vector<std::string> resultsHeader(const CampaignInfo& c) {

@@ -266,6 +266,10 @@ void loadNetPhysics(const ConfigNode& root, ScenarioParams& s) {
   r.enabled = ne.getBool("release");
   r.window_s = ne.getDouble("release_window_s", Range::closed(0.1, 10));
   r.mass_ratio = ne.getDouble("release_mass_ratio", Range::closed(0.5, 2));
+  r.distress = ne.getBool("release_distress");
+  r.sink_mps = ne.getDouble("release_sink_mps", Range::closed(0.5, 20));
+  r.tilt_deg = ne.getDouble("release_tilt_deg", Range::closed(10, 180));
+  r.distress_s = ne.getDouble("release_distress_s", Range::closed(0, 10));
 }
 
 
@@ -311,6 +315,7 @@ void loadPadAndMission(const ConfigNode& pa, const ConfigNode& mi, ScenarioParam
   m.climb_speed_mps = mi.getDouble("climb_speed_mps", Range::openClosed(0, 10));
   m.standoff_m = mi.getDouble("standoff_m", Range::closed(0, 50));
   m.handover_range_m = mi.getDouble("handover_range_m", Range::closed(0, 1000));
+  m.floor_m = mi.getDouble("floor_m", Range::closed(0, 500));
   m.return_home = mi.getBool("return");
   m.return_speed_mps = mi.getDouble("return_speed_mps", Range::openClosed(0, 50));
   m.return_height_m = mi.getDouble("return_height_m", Range::closed(1, 500));

@@ -79,9 +79,19 @@ Trajectory approachTrajectory(const ApproachLimits& lim, const Vec3& p0, const V
       want += closing * e / d;
     }
     want.z() = goal_v.z() + std::clamp(want.z() - goal_v.z(), -lim.descent_max_mps, lim.climb_max_mps);
+    const double h = p.z() - lim.floor_z_m;  // +inf without a floor
+    const double a_floor = std::max(lim.accel_max_mps2, lim.floor_accel_max_mps2);
+    const double floor_vz = h > 0.0 ? -std::min(std::sqrt(a_floor * h), h / lim.tau_s) : 0.0;
+    want.z() = std::max(want.z(), floor_vz);
     if (want.norm() > lim.speed_max_mps) want *= lim.speed_max_mps / want.norm();
     Vec3 a = (want - v) / lim.tau_s;
-    if (a.norm() > lim.accel_max_mps2) a *= lim.accel_max_mps2 / a.norm();
+    if (v.z() < floor_vz) {  // braking a descent onto the floor: vertically at up to a_floor
+      a.z() = std::min(a.z(), a_floor);
+      const double ah = a.head<2>().norm();
+      if (ah > lim.accel_max_mps2) a.head<2>() *= lim.accel_max_mps2 / ah;
+    } else if (a.norm() > lim.accel_max_mps2) {
+      a *= lim.accel_max_mps2 / a.norm();
+    }
     tr.points.push_back(trajectoryPoint(p, v, a, yaw_rad));
     v += a * dt_s;
     p += v * dt_s;

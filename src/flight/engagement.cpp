@@ -35,6 +35,13 @@ Engagement::Engagement(const MissionParams& params, const Vec3& pad_rest, double
   landing_ = back_;
   landing_.speed_max_mps = std::max(params.landing_speed_mps, 0.5);
   landing_.descent_max_mps = params.landing_speed_mps;
+  // The outward flight and the return: never below floor_m over the pad (a
+  // target diving towards its floor clearance drew the aim under it).
+  // A carrier sinking onto it (a release after a tip) brakes at up to
+  // kFloorBrake_mps2: alone it has 0.9 x 36 N / 1.63 kg - g = 10 m/s² upwards.
+  constexpr double kFloorBrake_mps2 = 8.0;
+  outbound_.floor_z_m = back_.floor_z_m = pad_rest.z() + params.floor_m;
+  outbound_.floor_accel_max_mps2 = back_.floor_accel_max_mps2 = kFloorBrake_mps2;
 }
 
 void Engagement::reset(double yaw_rad) {

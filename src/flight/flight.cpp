@@ -194,7 +194,7 @@ bool Flight::physicsStep(std::uint64_t k) {
   const Outcome o = mission_.judge(rules_->judge(*world_, *scene_, sim_time_s_), sim_time_s_, *world_);
   if (o != Outcome::kRunning) endWith(o, sim_time_s_);
   if (net_physics_ && !after_capture_ && rules_->netCapture().entered) onNetEntry();
-  if (!ended() && mission_.cannotCarry(sim_time_s_, *world_, state_)) {  // the release (FLIGHT.md "Release")
+  if (!ended() && mission_.cannotCarry(sim_time_s_, *world_, state_, controller_->output().saturated())) {  // the release (FLIGHT.md "Release")
     world_->releaseTarget();
     rules_->onRelease();
   }

@@ -37,4 +37,24 @@ double CarriedMassEstimate::massKg() const {
   return thrust_sum_ * dt_ / denom;
 }
 
+const char* releaseRuleName(ReleaseRule r) {
+  switch (r) {
+    case ReleaseRule::kNone: return "";
+    case ReleaseRule::kMass: return "mass";
+    case ReleaseRule::kDistress: return "distress";
+  }
+  return "?";
+}
+
+void CarryDistress::add(double dt_s, double v_z_mps, double tilt_rad, bool saturated) {
+  constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+  const bool sinking = v_z_mps < -params_.sink_mps;
+  const bool tipped = tilt_rad * kRadToDeg > params_.tilt_deg;
+  if (!sinking && !tipped) {
+    time_s_ = 0.0;
+  } else if (saturated) {  // a step unsaturated in an episode adds nothing but does not end it
+    time_s_ += dt_s;
+  }
+}
+
 }  // namespace rmpcatch::flight

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "rmpcatch/flight/approach_law.hpp"
 #include "rmpcatch/sim/aerodynamics.hpp"
@@ -38,12 +39,15 @@ void PadMission::init(FlightParams& params, const sim::World& world, const Accel
   const double dt = params.world.timestep_s;
   const auto n = static_cast<std::size_t>(std::max<long long>(1, std::llround(params.mission.release.window_s / dt)));
   carried_ = CarriedMassEstimate(n, dt, envelope.gravity_mps2);
+  distress_ = CarryDistress(params.mission.release);
+  dt_s_ = dt;
   liftable_kg_ = envelope.thrust_max_n / envelope.gravity_mps2;
   aero_ = params.world.aero;
 }
 
-bool PadMission::cannotCarry(double t_s, const sim::World& world, const CarrierState& measured) {
-  if (!engagement_ || !engagement_->params().release.enabled || !world.netPhysics() || !engagement_->carrying()) return false;
+bool PadMission::cannotCarry(double t_s, const sim::World& world, const CarrierState& measured, bool saturated) {
+  if (!engagement_ || !engagement_->params().release.enabled || !world.netPhysics()) return false;
+  if (!engagement_->distressWatched()) return false;
   const sim::RotorArray& rotors = world.rotorThrusts();
   double thrust = 0.0;
   for (double f : rotors) thrust += f;
@@ -53,11 +57,18 @@ bool PadMission::cannotCarry(double t_s, const sim::World& world, const CarrierS
       aero_.enabled ? sim::aerodynamicWrench(aero_, world.vehicle(), measured, Vec3::Zero(), rotors.data(), rotors.size())
                           .force_world.z()
                     : 0.0;
-  carried_.add(thrust * up + drag_z, measured.v_world.z());
-  if (!carried_.full()) return false;
-  const double m = carried_.massKg();
-  if (!(m > engagement_->params().release.mass_ratio * liftable_kg_)) return false;
-  engagement_->onRelease(t_s, m);
+  distress_.add(dt_s_, measured.v_world.z(), std::acos(std::clamp(up, -1.0, 1.0)), saturated);
+  const bool carrying = engagement_->carrying();  // the mass estimate: from `caught` on
+  if (carrying) carried_.add(thrust * up + drag_z, measured.v_world.z());
+  const double m = carrying ? carried_.massKg() : std::numeric_limits<double>::quiet_NaN();  // NaN until full
+  ReleaseRule rule = ReleaseRule::kNone;
+  if (carrying && carried_.full() && m > engagement_->params().release.mass_ratio * liftable_kg_) {
+    rule = ReleaseRule::kMass;
+  } else if (distress_.distressed()) {
+    rule = ReleaseRule::kDistress;
+  }
+  if (rule == ReleaseRule::kNone) return false;
+  engagement_->onRelease(t_s, m, rule);
   return true;
 }
 

@@ -171,7 +171,10 @@ nlohmann::json engagementJson(const FlightMetrics& m) {
           {"pad_error_m", num(e.pad_error_m)},
           {"max_speed_mps", num(m.max_speed_mps)},
           {"released_s", num(e.released_s)},
-          {"release_mass_estimate_kg", num(e.release_mass_estimate_kg)}};
+          {"release_mass_estimate_kg", num(e.release_mass_estimate_kg)},
+          {"release_rule", e.release_rule == flight::ReleaseRule::kNone
+                               ? nlohmann::json(nullptr)
+                               : nlohmann::json(flight::releaseRuleName(e.release_rule))}};
 }
 
 /// What domain randomisation drew for this flight.

@@ -2,7 +2,9 @@
 // and the phases, without MuJoCo.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "rmpcatch/flight/approach_law.hpp"
 #include "rmpcatch/flight/engagement.hpp"
@@ -252,4 +254,67 @@ TEST(CarriedMass, AMassUnderAKnownForceIsRecoveredOverTheWindow) {
   }
   EXPECT_TRUE(std::isinf(fall.massKg()));
   EXPECT_THROW(CarriedMassEstimate(0, dt, g), std::invalid_argument);
+}
+
+// The distress rule (docs/FLIGHT.md "Release"): only time sinking or tipped
+// with the controller saturated counts; an unsaturated step in an episode adds
+// nothing and does not end it; being neither sinking nor tipped ends it.
+TEST(CarryDistress, CountsSaturatedSinkingOrTippedTimeSinceTheLastCalmStep) {
+  LoadReleaseParams p;  // 4 m/s, 60°, 0.5 s
+  CarryDistress d(p);
+  constexpr double dt = 0.002, deg = 3.14159265358979323846 / 180.0;
+  for (int k = 0; k < 1000; ++k) d.add(dt, -3.9, 59.0 * deg, true);  // within both bounds: never
+  EXPECT_FALSE(d.distressed());
+  EXPECT_EQ(d.timeS(), 0.0);
+  for (int k = 0; k < 1000; ++k) d.add(dt, -6.0, 10.0 * deg, false);  // sinking but not saturated: a descent it chose
+  EXPECT_FALSE(d.distressed());
+  for (int k = 0; k < 200; ++k) d.add(dt, -6.0, 10.0 * deg, true);  // 0.4 s saturated
+  EXPECT_FALSE(d.distressed()) << d.timeS();
+  for (int k = 0; k < 100; ++k) d.add(dt, -1.0, 70.0 * deg, k % 2 == 0);  // tipped, saturated every other step
+  EXPECT_NEAR(d.timeS(), 0.5, 1e-9);
+  EXPECT_TRUE(d.distressed());
+  d.add(dt, -1.0, 30.0 * deg, true);  // calm: over
+  EXPECT_FALSE(d.distressed());
+  EXPECT_EQ(d.timeS(), 0.0);
+  p.distress = false;
+  CarryDistress off(p);
+  for (int k = 0; k < 1000; ++k) off.add(dt, -10.0, 120.0 * deg, true);
+  EXPECT_FALSE(off.distressed());
+}
+
+// The floor (mission.floor_m): a goal below it, or one diving at 6 m/s, never
+// draws the reference through it; one sinking fast onto it brakes at up to
+// floor_accel_max, harder than accel_max, and stops above it.
+TEST(ApproachLaw, NeverDescendsThroughItsFloorAndBrakesOntoItHarder) {
+  ApproachLimits lim;
+  lim.speed_max_mps = 20.0;
+  lim.floor_z_m = 3.0;
+  lim.floor_accel_max_mps2 = 8.0;
+  const Flown under = flyOnItself(lim, Vec3(0, 0, 10), Vec3::Zero(), Vec3(60, 0, -5), Vec3::Zero(), 30.0);
+  EXPECT_NEAR(under.p.z() + (-5.0), 3.0, 0.05);  // at the floor, under the goal's height
+  double lowest = 1e9;
+  Vec3 p(0, 0, 30), v(12, 0, 0), goal(150, 0, 25);
+  for (double t = 0.0; t < 10.0; t += 0.1) {
+    const Trajectory tr = approachTrajectory(lim, p, v, goal, Vec3(-8, 0, -6), 0.0, t);
+    for (const TrajectoryPoint& pt : tr.points) lowest = std::min(lowest, pt.p_world.z());
+    const TrajectoryPoint next = tr.sample(t + 0.1);
+    p = next.p_world, v = next.v_world;
+    goal += Vec3(-8, 0, -6) * 0.1;
+  }
+  EXPECT_GT(lowest, 3.0 - 0.05) << lowest;
+  // Sinking at 12 m/s from 13 m: with accel_max (4 m/s²) alone it needs 18 m to stop.
+  const Trajectory brake = approachTrajectory(lim, Vec3(0, 0, 13), Vec3(0, 0, -12), Vec3(0, 0, 6), Vec3::Zero(), 0.0, 0.0, 4.0);
+  double low = 1e9, a_up = 0.0;
+  for (const TrajectoryPoint& pt : brake.points) {
+    low = std::min(low, pt.p_world.z());
+    a_up = std::max(a_up, pt.a_world.z());
+  }
+  EXPECT_GT(low, 0.5) << low;
+  EXPECT_GT(a_up, 4.0 + 1e-6);
+  EXPECT_LE(a_up, 8.0 + 1e-9);
+  lim.floor_z_m = -std::numeric_limits<double>::infinity();  // no floor: the old law, into the ground
+  const Trajectory old = approachTrajectory(lim, Vec3(0, 0, 13), Vec3(0, 0, -12), Vec3(0, 0, 6), Vec3::Zero(), 0.0, 0.0, 4.0);
+  low = 1e9;
+  for (const TrajectoryPoint& pt : old.points) low = std::min(low, pt.p_world.z());
+  EXPECT_LT(low, 0.0) << low;
 }

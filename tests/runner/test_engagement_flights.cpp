@@ -150,10 +150,11 @@ double median(std::vector<double> v) {
 }
 
 // The campaign's v12 cell (config/campaigns/engagement.yaml): 200 m out, 40 m up, 12 m/s.
-std::vector<std::string> v12Cell(std::uint64_t seed, const std::string& friction) {
+std::vector<std::string> v12Cell(std::uint64_t seed, const std::string& friction, bool distress = false) {
   return {"scenario.duration_s=180", "scenario.seed=" + std::to_string(seed), "camera.gimbal.enabled=true",
           "target.position=[200,0,40]", "target.speed_mps=12", "target.phi_min_deg=135",
-          "target.phi_max_deg=225", "target.mass_kg=1", "net.friction=" + friction};
+          "target.phi_max_deg=225", "target.mass_kg=1", "net.friction=" + friction,
+          std::string("net.release_distress=") + (distress ? "true" : "false")};
 }
 
 }  // namespace
@@ -240,6 +241,38 @@ Flown flyStepwise(flight::Flight& f, std::uint64_t seed) {
 // lands on the pad alone (`released`), never touching the ground. Flown twice by one
 // Flight: the reset restores the target's contacts (the same flight bit for bit).
 // The same seed at 1 kg (2.63 kg carried) releases nothing and lands with it.
+// The distress rule (docs/FLIGHT.md "Release"): the wedged target above (tuning
+// seed 1013 of the v12 cell, friction 0.8) weighs 2.61 kg with the carrier,
+// below the mass rule's 0.9 x 3.30 kg, but its torque leaves the collective
+// short and the carrier sinks: without the rule it crashes; with it the net lets
+// the target go once the carrier has sunk faster than 4 m/s with its controller
+// saturated for 0.5 s, and the carrier lands alone, never touching the ground.
+TEST(EngagementFlight, ACarrierSinkingWithAWedgedTargetReleasesItAndLandsAlone) {
+  std::uint64_t touched = 0;
+  for (bool distress : {false, true}) {
+    const auto f = makeFlight(loadScenario(kPadScenario, v12Cell(1013, "0.8", distress)), false, nullptr, nullptr);
+    f->reset(1013);
+    bool terrain = false;
+    while (f->step()) terrain = terrain || f->world().carrierTouchesTerrain();
+    const flight::EngagementRecord& e = f->engagement()->record();
+    ASSERT_TRUE(std::isfinite(e.capture_s));
+    if (!distress) {
+      EXPECT_EQ(f->outcome(), flight::Outcome::kCrashed) << flight::outcomeName(f->outcome());
+      EXPECT_TRUE(std::isnan(e.released_s));
+      continue;
+    }
+    EXPECT_EQ(f->outcome(), flight::Outcome::kReleased) << flight::outcomeName(f->outcome());
+    EXPECT_EQ(e.release_rule, flight::ReleaseRule::kDistress);
+    EXPECT_GT(e.released_s, e.capture_s);
+    EXPECT_LT(e.release_mass_estimate_kg, 0.9 * 32.4 / 9.81);  // the mass rule would not have let go
+    EXPECT_LT(e.touchdown_speed_mps, 1.0);
+    EXPECT_LT(e.pad_error_m, 0.5);
+    EXPECT_LT(f->world().targetPosition().z(), 0.5);  // it fell out of the pocket
+    touched += terrain ? 1 : 0;
+  }
+  EXPECT_EQ(touched, 0u);
+}
+
 TEST(EngagementFlight, ACarrierThatCannotCarryItsCatchReleasesItAndLandsAlone) {
   const auto off = makeFlight(loadScenario(kPadScenario, massCell("2", "false")), false, nullptr, nullptr);
   const Flown kept = flyStepwise(*off, 1000);
@@ -254,6 +287,7 @@ TEST(EngagementFlight, ACarrierThatCannotCarryItsCatchReleasesItAndLandsAlone) {
     EXPECT_FALSE(r.touched_terrain);
     const flight::EngagementRecord& e = r.record;
     EXPECT_NEAR(e.released_s - e.capture_s, 1.0, 0.01);  // one window after `caught`
+    EXPECT_EQ(e.release_rule, flight::ReleaseRule::kMass);
     EXPECT_GT(e.release_mass_estimate_kg, 0.9 * 32.4 / 9.81);
     EXPECT_NEAR(e.release_mass_estimate_kg, 1.63 + 2.0, 0.15);
     EXPECT_GT(e.touchdown_s, e.released_s);
@@ -282,17 +316,31 @@ TEST(EngagementFlight, ACarrierThatCannotCarryItsCatchReleasesItAndLandsAlone) {
 }
 
 TEST(EngagementConfig, TheReleaseKeysAreReadAndBadValuesGiveOneLineErrors) {
-  const ScenarioParams s = loadScenario("", {"net.release=false", "net.release_window_s=2", "net.release_mass_ratio=1.1"});
+  const ScenarioParams s = loadScenario("", {"net.release=false", "net.release_window_s=2", "net.release_mass_ratio=1.1",
+                                             "net.release_distress=false", "net.release_sink_mps=3",
+                                             "net.release_tilt_deg=50", "net.release_distress_s=1", "mission.floor_m=5"});
   EXPECT_FALSE(s.mission.release.enabled);
   EXPECT_DOUBLE_EQ(s.mission.release.window_s, 2.0);
   EXPECT_DOUBLE_EQ(s.mission.release.mass_ratio, 1.1);
+  EXPECT_FALSE(s.mission.release.distress);
+  EXPECT_DOUBLE_EQ(s.mission.release.sink_mps, 3.0);
+  EXPECT_DOUBLE_EQ(s.mission.release.tilt_deg, 50.0);
+  EXPECT_DOUBLE_EQ(s.mission.release.distress_s, 1.0);
+  EXPECT_DOUBLE_EQ(s.mission.floor_m, 5.0);
   const ScenarioParams d = loadScenario("", {});
   EXPECT_TRUE(d.mission.release.enabled);
   EXPECT_DOUBLE_EQ(d.mission.release.window_s, 1.0);
   EXPECT_DOUBLE_EQ(d.mission.release.mass_ratio, 0.9);
+  EXPECT_TRUE(d.mission.release.distress);
+  EXPECT_DOUBLE_EQ(d.mission.release.sink_mps, 4.0);
+  EXPECT_DOUBLE_EQ(d.mission.release.tilt_deg, 60.0);
+  EXPECT_DOUBLE_EQ(d.mission.release.distress_s, 0.5);
+  EXPECT_DOUBLE_EQ(d.mission.floor_m, 3.0);
   for (const auto& [set, what] : std::vector<std::pair<std::string, std::string>>{
            {"net.release_window_s=0.05", "[0.1, 10]"}, {"net.release_mass_ratio=3", "[0.5, 2]"},
-           {"net.release=sometimes", "net.release"}}) {
+           {"net.release=sometimes", "net.release"}, {"net.release_sink_mps=0.1", "[0.5, 20]"},
+           {"net.release_tilt_deg=200", "[10, 180]"}, {"net.release_distress_s=11", "[0, 10]"},
+           {"net.release_distress=maybe", "net.release_distress"}, {"mission.floor_m=-1", "[0, 500]"}}) {
     const std::string e = configErrorOf([&] { loadScenario("", {set}); });
     EXPECT_NE(e.find(set.substr(0, set.find('='))), std::string::npos) << e;
     EXPECT_NE(e.find(what), std::string::npos) << e;

@@ -7,6 +7,8 @@
 // moving at constant velocity, at most a speed, an acceleration and vertical
 // speeds, arriving at the goal's velocity (the outward flight under the
 // designated track, the return above the pad and the landing descent).
+#include <limits>
+
 #include "rmpcatch/common/envelope.hpp"
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/common/vehicle.hpp"
@@ -27,6 +29,13 @@ struct ApproachLimits {
   double climb_max_mps = 3.0;    ///< upward speed relative to the goal's
   double descent_max_mps = 2.0;  ///< downward speed relative to the goal's
   double tau_s = 0.5;            ///< the reference's velocity follows the wanted one at this time constant
+  /// The reference does not descend below this height (world z): above it
+  /// the wanted descent is at most min(sqrt(a_f h), h / tau) at h over it, at
+  /// or below it none, with a_f = max(accel_max, floor_accel_max); a reference
+  /// descending faster than that brakes vertically at up to a_f (its
+  /// horizontal part within accel_max). −∞: no floor.
+  double floor_z_m = -std::numeric_limits<double>::infinity();
+  double floor_accel_max_mps2 = 0.0;
 };
 
 /// A reference of `horizon_s` at `dt_s` from (p0, v0) at t0 towards goal(t) =
@@ -35,7 +44,7 @@ struct ApproachLimits {
 /// brakes at half the acceleration bound), its vertical part relative to the
 /// goal within [−descent_max, climb_max], its norm within speed_max; the
 /// reference's acceleration (wanted − current) / tau within accel_max,
-/// integrated forward (Euler). Yaw held at yaw_rad.
+/// integrated forward (Euler), never descending through floor_z_m. Yaw held at yaw_rad.
 Trajectory approachTrajectory(const ApproachLimits& limits, const Vec3& p0, const Vec3& v0, const Vec3& goal_p,
                               const Vec3& goal_v, double yaw_rad, double t0_s, double horizon_s = 2.0,
                               double dt_s = 0.02);

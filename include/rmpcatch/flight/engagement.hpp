@@ -24,6 +24,7 @@
 #include "rmpcatch/common/types.hpp"
 #include "rmpcatch/estimation/target_estimator.hpp"
 #include "rmpcatch/flight/approach_law.hpp"
+#include "rmpcatch/flight/load_release.hpp"
 #include "rmpcatch/flight/params.hpp"
 
 namespace rmpcatch::flight {
@@ -46,7 +47,8 @@ struct EngagementRecord {
   double pad_error_m = std::numeric_limits<double>::quiet_NaN();  ///< horizontal, carrier centre to pad centre
   /// The release (docs/FLIGHT.md "Release"): when the net let its load go, and the carried mass estimated then, kg.
   double released_s = std::numeric_limits<double>::quiet_NaN();
-  double release_mass_estimate_kg = std::numeric_limits<double>::quiet_NaN();
+  double release_mass_estimate_kg = std::numeric_limits<double>::quiet_NaN();  ///< NaN before a full window
+  ReleaseRule release_rule = ReleaseRule::kNone;  ///< which rule let it go (mass, distress)
 };
 
 class Engagement {
@@ -94,11 +96,18 @@ class Engagement {
     return params_.return_home && !std::isnan(record_.capture_s) && std::isnan(record_.released_s) &&
            (phase_ == EngagementPhase::kReturn || phase_ == EngagementPhase::kLanding);
   }
+  /// The distress rule watches from the net entry (the capture, where a wedged
+  /// target first tips the carrier) while carrying, until a release.
+  bool distressWatched() const {
+    return params_.return_home && std::isnan(record_.released_s) &&
+           (phase_ == EngagementPhase::kCapture || carrying());
+  }
   bool released() const { return !std::isnan(record_.released_s); }
   /// The net let its load go at t_s (the carrier flies on home alone).
-  void onRelease(double t_s, double mass_estimate_kg) {
+  void onRelease(double t_s, double mass_estimate_kg, ReleaseRule rule) {
     record_.released_s = t_s;
     record_.release_mass_estimate_kg = mass_estimate_kg;
+    record_.release_rule = rule;
   }
   /// The carrier touched the pad at t_s with `carrier` (after the step): true
   /// when that is the landing (the flight ends `landed`).

@@ -34,6 +34,7 @@ class PadMission {
   void reset(double yaw_rad) {
     if (engagement_) engagement_->reset(yaw_rad);
     carried_.reset();
+    distress_.reset();
   }
   void onNetEntry() {
     if (engagement_) engagement_->onNetEntry();
@@ -57,12 +58,17 @@ class PadMission {
   /// thrust after the step, its drag model and the measured (odometry) state `measured`; true
   /// once the carried mass is beyond what the collective limit lifts: the
   /// engagement records the release and the flight lets the load go.
-  bool cannotCarry(double t_s, const sim::World& world, const CarrierState& measured);
+  /// Or (the distress rule, CarryDistress) once the carrier has sunk or tipped
+  /// with its controller saturated (`saturated`: its last output) for
+  /// net.release_distress_s.
+  bool cannotCarry(double t_s, const sim::World& world, const CarrierState& measured, bool saturated);
 
  private:
   std::unique_ptr<Engagement> engagement_;
   CarriedMassEstimate carried_;
+  CarryDistress distress_;
   double liftable_kg_ = 0.0;  ///< the collective limit over g
+  double dt_s_ = 0.0;         ///< the physics step
   sim::AeroParams aero_;      ///< the airframe's drag model (vehicle.aerodynamics)
 };
 

@@ -207,6 +207,7 @@ struct MissionParams {
   double climb_speed_mps = 3.0;
   double standoff_m = 4.0;
   double handover_range_m = 10.0;
+  double floor_m = 3.0;  ///< mission.floor_m: the outward flight and the return stay this high over the pad's resting point
   bool return_home = false;
   double return_speed_mps = 5.0;
   double return_height_m = 6.0;    ///< above the pad's top
