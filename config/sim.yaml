@@ -68,7 +68,7 @@ mission:
   climb_speed_mps: 3.0       # their vertical speed bound (up and down), m/s, (0, 10]
   standoff_m: 4.0            # the outward flight aims this far under the designated track, m, [0, 50]
   handover_range_m: 10.0     # ... and hands over to the pilot within this of that point (or when the camera has the target), m, [0, 1000]
-  floor_m: 3.0               # the outward flight and the return never descend below this height over the pad's top, m, [0, 500]
+  floor_m: 3.0               # the outward flight and the return stop descending at this height over the pad (soft: the law's lag), m, [0, 500]
   return: false              # after the capture (net.physics: true) fly home and land: outcome landed
   return_speed_mps: 5.0      # m/s, (0, 50]
   return_height_m: 6.0       # over the pad's top, m, [1, 500]

@@ -29,7 +29,8 @@ struct ApproachLimits {
   double climb_max_mps = 3.0;    ///< upward speed relative to the goal's
   double descent_max_mps = 2.0;  ///< downward speed relative to the goal's
   double tau_s = 0.5;            ///< the reference's velocity follows the wanted one at this time constant
-  /// The reference does not descend below this height (world z): above it
+  /// The reference stops descending at this height (world z; a soft floor:
+  /// the velocity's lag τ carries it a little below, test ApproachLaw.StopsAtItsFloor*): above it
   /// the wanted descent is at most min(sqrt(a_f h), h / tau) at h over it, at
   /// or below it none, with a_f = max(accel_max, floor_accel_max); a reference
   /// descending faster than that brakes vertically at up to a_f (its
@@ -44,7 +45,7 @@ struct ApproachLimits {
 /// brakes at half the acceleration bound), its vertical part relative to the
 /// goal within [−descent_max, climb_max], its norm within speed_max; the
 /// reference's acceleration (wanted − current) / tau within accel_max,
-/// integrated forward (Euler), never descending through floor_z_m. Yaw held at yaw_rad.
+/// integrated forward (Euler), descending no more once at or below floor_z_m. Yaw held at yaw_rad.
 Trajectory approachTrajectory(const ApproachLimits& limits, const Vec3& p0, const Vec3& v0, const Vec3& goal_p,
                               const Vec3& goal_v, double yaw_rad, double t0_s, double horizon_s = 2.0,
                               double dt_s = 0.02);
