@@ -212,7 +212,8 @@ cells:
   const auto th = resultsHeader(t.info);
   EXPECT_EQ(std::find(th.begin(), th.end(), "touchdown_speed_mps"), th.end());
   EXPECT_EQ(h.size() - e.info.modes.size() - e.info.key_columns.size(),
-            th.size() - t.info.modes.size() - t.info.key_columns.size() + 23);  // the 23 engagement columns
+            th.size() - t.info.modes.size() - t.info.key_columns.size() + 24);  // the 24 engagement columns
+  EXPECT_NE(std::find(h.begin(), h.end(), "release_rule"), h.end());
 }
 
 // Loading a campaign copies the whole configuration tree once per scenario
