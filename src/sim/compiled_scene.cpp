@@ -16,6 +16,7 @@
 
 #include "rmpcatch/common/resources.hpp"
 #include "rmpcatch/sim/mjcf_text.hpp"
+#include "rmpcatch/sim/model_file_cache.hpp"
 
 namespace rmpcatch::sim {
 
@@ -282,6 +283,8 @@ struct MjcfModels {
     render = mj_copyModel(nullptr, r);
     physics = p == r ? render : mj_copyModel(nullptr, p);
   }
+  explicit MjcfModels(const StoredModels& loaded)  // takes them over
+      : render(loaded.render), physics(loaded.physics), why_not_split(loaded.why_not_split) {}
   ~MjcfModels() {
     if (physics != render) mj_deleteModel(physics);
     mj_deleteModel(render);
@@ -328,6 +331,18 @@ class MjcfModelCache {
 MjcfModelCache& mjcfModelCache() {
   static MjcfModelCache* cache = new MjcfModelCache;  // never destroyed: no model freed at exit
   return *cache;
+}
+
+// The models of the text `key` names as compiled before: by this process (or
+// the parent it was forked from), else by another process of this build, from
+// the compiled-model file cache; nullptr when it must be compiled.
+std::shared_ptr<const MjcfModels> knownModels(const std::string& key) {
+  if (auto known = mjcfModelCache().find(key)) return known;
+  const auto stored = loadStoredModels(key);
+  if (!stored) return nullptr;
+  auto loaded = std::make_shared<const MjcfModels>(*stored);
+  mjcfModelCache().put(key, loaded);
+  return loaded;
 }
 
 // The cache key of an embedded scene's text: every file, whole, and the split switch.
@@ -698,7 +713,7 @@ void CompiledScene::compile(const WorldParams& params) {
   } else {
     text = embeddedText(params, terrain_);
     const std::string key = mjcfKey(*text, params.separate_render_model);
-    if (const auto known = mjcfModelCache().find(key)) {
+    if (const auto known = knownModels(key)) {
       render_ = mj_copyModel(nullptr, known->render);
       physics_ = known->physics == known->render ? render_ : mj_copyModel(nullptr, known->physics);
       why_not_split_ = known->why_not_split;
@@ -707,6 +722,7 @@ void CompiledScene::compile(const WorldParams& params) {
       physics_ = render_;
       splitPhysics(params, text, user, what, render_, physics_, why_not_split_);
       mjcfModelCache().put(key, std::make_shared<const MjcfModels>(render_, physics_, why_not_split_));
+      storeModels(key, render_, physics_, why_not_split_);  // for later processes (model_file_cache.hpp)
     }
   }
 

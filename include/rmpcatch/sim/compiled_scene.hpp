@@ -102,10 +102,13 @@ std::string sceneKey(const WorldParams& params);
 /// (one of the last 4 texts; scenes whose keys differ only in the timestep,
 /// camera fovy, off-screen size or height-field data share a text) starts from
 /// copies of those models (mj_copyModel) and compiles nothing. Forked workers
-/// inherit the texts their parent compiled.
+/// inherit the texts their parent compiled. A text compiled by no earlier scene
+/// of this process is looked up in the compiled-model file cache
+/// (model_file_cache.hpp) before it is compiled, and stored there after.
 std::size_t mjcfCompilations();
 /// Drops the compiled texts this process keeps (the next scene of each text
-/// compiles it again); returns how many there were. For tests and memory.
+/// loads it from the file cache or compiles it again); returns how many there
+/// were. For tests and memory.
 std::size_t forgetCompiledMjcf();
 
 /// Compiled scenes by sceneKey(), so that a campaign worker compiles each scene
