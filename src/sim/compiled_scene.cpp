@@ -283,8 +283,6 @@ struct MjcfModels {
     render = mj_copyModel(nullptr, r);
     physics = p == r ? render : mj_copyModel(nullptr, p);
   }
-  explicit MjcfModels(const StoredModels& loaded)  // takes them over
-      : render(loaded.render), physics(loaded.physics), why_not_split(loaded.why_not_split) {}
   ~MjcfModels() {
     if (physics != render) mj_deleteModel(physics);
     mj_deleteModel(render);
@@ -331,18 +329,6 @@ class MjcfModelCache {
 MjcfModelCache& mjcfModelCache() {
   static MjcfModelCache* cache = new MjcfModelCache;  // never destroyed: no model freed at exit
   return *cache;
-}
-
-// The models of the text `key` names as compiled before: by this process (or
-// the parent it was forked from), else by another process of this build, from
-// the compiled-model file cache; nullptr when it must be compiled.
-std::shared_ptr<const MjcfModels> knownModels(const std::string& key) {
-  if (auto known = mjcfModelCache().find(key)) return known;
-  const auto stored = loadStoredModels(key);
-  if (!stored) return nullptr;
-  auto loaded = std::make_shared<const MjcfModels>(*stored);
-  mjcfModelCache().put(key, loaded);
-  return loaded;
 }
 
 // The cache key of an embedded scene's text: every file, whole, and the split switch.
@@ -713,10 +699,16 @@ void CompiledScene::compile(const WorldParams& params) {
   } else {
     text = embeddedText(params, terrain_);
     const std::string key = mjcfKey(*text, params.separate_render_model);
-    if (const auto known = knownModels(key)) {
+    if (const auto known = mjcfModelCache().find(key)) {
       render_ = mj_copyModel(nullptr, known->render);
       physics_ = known->physics == known->render ? render_ : mj_copyModel(nullptr, known->physics);
       why_not_split_ = known->why_not_split;
+    } else if (const auto stored = loadStoredModels(key)) {
+      // Compiled by an earlier process of this build (model_file_cache.hpp): this
+      // scene's own, not copied again (another scene of the text loads them again).
+      render_ = stored->render;
+      physics_ = stored->physics;
+      why_not_split_ = stored->why_not_split;
     } else {
       render_ = compileText(*text, "models/" + text->load_name);
       physics_ = render_;

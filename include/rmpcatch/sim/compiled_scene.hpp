@@ -103,8 +103,9 @@ std::string sceneKey(const WorldParams& params);
 /// camera fovy, off-screen size or height-field data share a text) starts from
 /// copies of those models (mj_copyModel) and compiles nothing. Forked workers
 /// inherit the texts their parent compiled. A text compiled by no earlier scene
-/// of this process is looked up in the compiled-model file cache
-/// (model_file_cache.hpp) before it is compiled, and stored there after.
+/// of this process is loaded from the compiled-model file cache
+/// (model_file_cache.hpp) if an earlier process stored it, else compiled and
+/// stored there.
 std::size_t mjcfCompilations();
 /// Drops the compiled texts this process keeps (the next scene of each text
 /// loads it from the file cache or compiles it again); returns how many there
