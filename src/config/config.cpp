@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <cstring>
@@ -36,10 +37,28 @@ const char* typeName(const YAML::Node& n) {
   }
 }
 
+// The common spelling of a number, [-]digits[.digits][e[+-]digits], with
+// std::from_chars: correctly rounded, as the stream's strtod below, so the same
+// double, without building a stream (that was ~6 % of a one-flight campaign run,
+// which reads ~80 scenarios' numbers). Anything else (a '+', hex, infinities,
+// subnormals, overflow, junk) goes the stream's way, as before.
+bool parsePlainDouble(const std::string& s, double& out) {
+  const char* begin = s.data();
+  const char* end = begin + s.size();
+  const char* p = begin + (begin != end && *begin == '-' ? 1 : 0);
+  if (p == end || !((*p >= '0' && *p <= '9') || *p == '.')) return false;
+  double x = 0.0;
+  const auto [stop, ec] = std::from_chars(begin, end, x);
+  if (ec != std::errc() || stop != end || !(std::isnormal(x) || x == 0.0)) return false;
+  out = x;
+  return true;
+}
+
 // Parses a YAML scalar strictly as a number (yaml-cpp's as<double> accepts
 // "1.5abc" in some versions; we do not).
 bool parseDouble(const std::string& s, double& out) {
   if (s.empty()) return false;
+  if (parsePlainDouble(s, out)) return true;
   std::istringstream is(s);
   is.imbue(std::locale::classic());
   is >> out;

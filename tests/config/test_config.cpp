@@ -4,9 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 
 #include "rmpcatch/campaign/campaign.hpp"
 #include "rmpcatch/config/config.hpp"
@@ -120,6 +122,30 @@ TEST(Config, WrongTypeIsRejected) {
   c.overlayText("sim:\n  timestep_s: fast\n", "t.yaml");
   const std::string e = errorOf([&] { loadScenario(c); });
   EXPECT_NE(e.find("t.yaml: sim.timestep_s: must be a number in [1e-05, 0.01], got 'fast'"), std::string::npos) << e;
+}
+
+// Numbers read as the standard stream reads them (the loader's only way before
+// its from_chars fast path), to the bit; what it rejected stays rejected. "+1.5"
+// and the subnormal go the stream's way.
+TEST(Config, NumbersReadAsTheStreamReadsThem) {
+  for (const char* text : {"0", "-0", "1", "10", "0.1", "-0.25", ".5", "5.", "-.5", "1e-3", "1.5E+2", "2e0",
+                           "0.30000000000000004", "123456789012345678", "6.02214076e23", "007.5",
+                           "2.2250738585072014e-308", "1.7976931348623157e308", "+1.5", "4.9e-324"}) {
+    SCOPED_TRACE(text);
+    std::istringstream is(text);
+    is.imbue(std::locale::classic());
+    double expected = 0.0;
+    is >> expected;
+    ASSERT_FALSE(is.fail());
+    const ConfigNode node(YAML::Load(std::string("x: ") + text), "", nullptr);
+    const double got = node.getDouble("x");
+    EXPECT_EQ(std::memcmp(&got, &expected, sizeof got), 0) << got << " vs " << expected;
+  }
+  for (const char* text : {"1.5abc", "nan", "0x10", "1e400", "-", ".", "1,5", "1e"}) {
+    SCOPED_TRACE(text);
+    const ConfigNode node(YAML::Load(std::string("x: '") + text + "'"), "", nullptr);
+    EXPECT_THROW(node.getDouble("x"), ConfigError);
+  }
 }
 
 TEST(Config, NonPositiveTimestepIsRejected) {
