@@ -325,13 +325,6 @@ bool storeModels(const std::string& key, const mjModel* render, const mjModel* p
   return true;
 }
 
-ModelCacheCounts modelCacheCounts() {
-  ModelCacheCounts c;
-  c.hits = g_hits;
-  c.misses = g_misses;
-  c.rejected = g_rejected;
-  c.stores = g_stores;
-  return c;
-}
+ModelCacheCounts modelCacheCounts() { return {g_hits.load(), g_misses.load(), g_rejected.load(), g_stores.load()}; }
 
 }  // namespace rmpcatch::sim
