@@ -16,6 +16,7 @@
 
 #include "rmpcatch/common/resources.hpp"
 #include "rmpcatch/sim/mjcf_text.hpp"
+#include "rmpcatch/sim/model_file_cache.hpp"
 
 namespace rmpcatch::sim {
 
@@ -702,11 +703,18 @@ void CompiledScene::compile(const WorldParams& params) {
       render_ = mj_copyModel(nullptr, known->render);
       physics_ = known->physics == known->render ? render_ : mj_copyModel(nullptr, known->physics);
       why_not_split_ = known->why_not_split;
+    } else if (const auto stored = loadStoredModels(key)) {
+      // Compiled by an earlier process of this build (model_file_cache.hpp): this
+      // scene's own, not copied again (another scene of the text loads them again).
+      render_ = stored->render;
+      physics_ = stored->physics;
+      why_not_split_ = stored->why_not_split;
     } else {
       render_ = compileText(*text, "models/" + text->load_name);
       physics_ = render_;
       splitPhysics(params, text, user, what, render_, physics_, why_not_split_);
       mjcfModelCache().put(key, std::make_shared<const MjcfModels>(render_, physics_, why_not_split_));
+      storeModels(key, render_, physics_, why_not_split_);  // for later processes (model_file_cache.hpp)
     }
   }
 
