@@ -18,6 +18,15 @@
 namespace rmpcatch::planner {
 namespace {
 
+/// A target circling the origin at 7 m/s on a radius of 5 m, 8 m up (a lap
+/// of 4.5 s, 9.8 m/s² towards the centre).
+void circling(double t, Vec3& q, Vec3& v, Vec3& a) {
+  const double w = 7.0 / 5.0, r = 5.0;
+  q = Vec3(r * std::cos(w * t), r * std::sin(w * t), 8.0);
+  v = Vec3(-r * w * std::sin(w * t), r * w * std::cos(w * t), 0.0);
+  a = Vec3(-r * w * w * std::cos(w * t), -r * w * w * std::sin(w * t), 0.0);
+}
+
 TEST(AmbushCubic, ItsEndAccelerationsIntegrateToTheEndState) {
   const Vec3 p0(1.0, -2.0, 3.0), v0(0.5, 2.0, -1.0), p1(4.0, 1.0, 5.5), v1(-1.0, 3.0, 0.5);
   for (double T : {0.3, 1.0, 2.7}) {
@@ -138,12 +147,7 @@ TEST(AmbushLaw, ReplaysARepeatedLapAndPredictsItBetterThanConstantVelocity) {
   AmbushParams p;
   AmbushLaw law(p);
   law.reset();
-  const double w = 7.0 / 5.0, r = 5.0;  // a lap of 4.5 s at 7 m/s
-  const auto lap = [&](double t, Vec3& q, Vec3& v, Vec3& a) {
-    q = Vec3(r * std::cos(w * t), r * std::sin(w * t), 8.0);
-    v = Vec3(-r * w * std::sin(w * t), r * w * std::cos(w * t), 0.0);
-    a = Vec3(-r * w * w * std::cos(w * t), -r * w * w * std::sin(w * t), 0.0);
-  };
+  const auto& lap = circling;  // a lap of 4.5 s at 7 m/s
   const Vec3 pc(0.0, 0.0, 2.0), vc = Vec3::Zero();
   double t = 0.0;
   for (; t < 8.0; t += 0.02) {
@@ -169,12 +173,7 @@ TEST(AmbushLaw, AnEndAccelerationBoundTakesOnlyStrikesThatMoveWithTheTarget) {
   // a bound of 3 m/s² on the cubic's end acceleration against the target's,
   // the strike found is a later one, whose end acceleration is the
   // target's to within the bound.
-  const double w = 7.0 / 5.0, r = 5.0;
-  const auto lap = [&](double t, Vec3& q, Vec3& v, Vec3& a) {
-    q = Vec3(r * std::cos(w * t), r * std::sin(w * t), 8.0);
-    v = Vec3(-r * w * std::sin(w * t), r * w * std::cos(w * t), 0.0);
-    a = Vec3(-r * w * w * std::cos(w * t), -r * w * w * std::sin(w * t), 0.0);
-  };
+  const auto& lap = circling;
   Vec3 q, v, a;
   lap(0.0, q, v, a);
   const Vec3 pc(4.0, 1.0, 6.0), vc(0.0, 5.0, 0.0);
@@ -317,12 +316,7 @@ TEST(AmbushLaw, AnEndAccelerationScaleTakesOnlyStrikesEndingGently) {
   // The circling target of the test above: the free strike ends accelerating
   // harder than half the limits; with end_accel_scale 0.5 the strike taken is
   // a later one whose end acceleration is within half of each limit.
-  const double w = 7.0 / 5.0, r = 5.0;
-  const auto lap = [&](double t, Vec3& q, Vec3& v, Vec3& a) {
-    q = Vec3(r * std::cos(w * t), r * std::sin(w * t), 8.0);
-    v = Vec3(-r * w * std::sin(w * t), r * w * std::cos(w * t), 0.0);
-    a = Vec3(-r * w * w * std::cos(w * t), -r * w * w * std::sin(w * t), 0.0);
-  };
+  const auto& lap = circling;
   Vec3 q, v, a;
   lap(0.0, q, v, a);
   const Vec3 pc(4.0, 1.0, 6.0), vc(0.0, 5.0, 0.0), below(0.0, 0.0, 0.12);
