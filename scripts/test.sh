@@ -16,6 +16,9 @@ if [ "${RMPCATCH_SKIP_SANITIZE:-0}" != "1" ]; then
   # Mesa (OSMesa/llvmpipe) keeps a few one-time allocations until exit: suppressed
   # by tests/lsan.supp (its statistics not printed: the CLI tests count output lines);
   # leaks in our own code still fail the run.
-  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp:print_suppressions=0" \
+  # Mesa's on-disk shader cache writes from a thread of its own at exit, where
+  # LeakSanitizer's tracer crashed (signal 11) after an EGL test had passed; it is
+  # off for this stage (the Release run above keeps it).
+  (cd build-asan && MESA_SHADER_CACHE_DISABLE=true ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp:print_suppressions=0" \
      ctest --output-on-failure -j"$jobs")
 fi
