@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 
 #include "rmpcatch/flight/interceptor_pilot.hpp"
 #include "rmpcatch/flight/point_mass.hpp"
@@ -26,12 +27,16 @@ namespace {
 struct AmbushSettings {
   planner::AmbushParams law;
   double chase_below_mps = 0.0;  ///< chase (interceptor) a target slower than this without a lap (0: never)
+  bool truth = false;  ///< prediction: truth (a diagnostic: the target's true future, not the estimate's)
 };
 
 std::any loadAmbushSettings(const PilotSection& s) {
   AmbushSettings p;
   for (const planner::AmbushField& f : planner::ambushFields()) p.law.*f.member = s.number(f.key, p.law.*f.member, f.range);
   p.chase_below_mps = s.number("chase_below_mps", p.chase_below_mps, Range::closed(0.0, 30.0));
+  const std::string prediction = s.text("prediction", "estimate");
+  if (prediction != "estimate" && prediction != "truth") s.fail("prediction", "must be estimate or truth");
+  p.truth = prediction == "truth";
   if (p.law.horizon_s < p.law.min_s) s.fail("horizon_s", "must be in [min_s, 10]");
   if (p.law.horizon_free_s < p.law.min_s) s.fail("horizon_free_s", "must be in [min_s, 10]");
   return p;
@@ -50,11 +55,13 @@ class AmbushPilot : public Pilot {
   bool usesCamera() const override { return true; }
   std::vector<std::string> modeNames() const override { return {"no_target", "loiter", "strike", "chase", "terminal"}; }
   int mode() const override { return mode_; }
+  bool readsTargetFuture() const override { return s_.truth; }
 
   void reset(const PilotSetup& setup) override {
     setup_ = setup;
     envelope_ = setup.envelope;
     law_.reset();
+    law_.setTruth(s_.truth ? setup.target_future : nullptr);
     mode_ = kNoTarget;
     a_cmd_.setZero();
     est_valid_ = false;

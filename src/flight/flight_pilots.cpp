@@ -2,6 +2,7 @@
 // its reset and at each call, and the engagement's turn before it (pad_mission.hpp).
 #include <chrono>
 #include <limits>
+#include <stdexcept>
 
 #include "rmpcatch/flight/feasibility.hpp"
 #include "rmpcatch/flight/flight.hpp"
@@ -17,6 +18,7 @@ PilotSetup Flight::pilotSetup(double t_s) const {
   setup.envelope = envelope_;
   setup.capture_height_m = net_rule_ ? world_->net().height_m : params_.outcome.catch_vertical_m;
   setup.terrain = terrain();
+  if (!target_future_.empty()) setup.target_future = &target_future_;
   return setup;
 }
 
@@ -25,6 +27,14 @@ void Flight::resetPilot(const Vec3& target0, std::uint64_t seed) {
   // A rate pilot that gives no set point at its first call hovers level.
   rate_cmd_ = control::RateThrustCommand{};
   rate_cmd_.collective_thrust_n = world_->vehicle().mass_kg * world_->vehicle().gravity_mps2;
+  target_future_.clear();
+  if (pilot_->readsTargetFuture()) {
+    if (scene_->reactive())
+      throw std::invalid_argument(pilot_->kind() +
+                                  " pilot: a prediction from the truth needs a target whose future does not depend "
+                                  "on the carrier (not target.path: evader)");
+    target_future_ = targetFuture(params_, target0, seed, terrain(), kFeasibilityPeriod_s);
+  }
   const PilotSetup setup = pilotSetup(0.0);
   pilot_->reset(setup);
   // The bound needs the target's future: none for a target that reacts to the carrier.

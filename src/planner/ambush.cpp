@@ -82,6 +82,22 @@ void AmbushLaw::reset() {
 }
 
 void AmbushLaw::predict(double tau, Vec3& p, Vec3& v) const {
+  if (truth_ && !truth_->empty()) {
+    const std::vector<TargetSample>& f = *truth_;
+    const double t = last_t_s_ + tau;
+    const auto it = std::lower_bound(f.begin(), f.end(), t,
+                                     [](const TargetSample& s, double x) { return s.t_s < x; });
+    if (it == f.end() || it == f.begin()) {
+      const TargetSample& s = it == f.end() ? f.back() : f.front();
+      p = s.p_world, v = s.v_world;
+      return;
+    }
+    const TargetSample& a = *(it - 1);
+    const double w = (t - a.t_s) / (it->t_s - a.t_s);
+    p = a.p_world + w * (it->p_world - a.p_world);
+    v = a.v_world + w * (it->v_world - a.v_world);
+    return;
+  }
   if (match_.found) {
     memory_.at(match_.t_s + std::min(tau, match_.span_s), p, v);
     p += match_.offset + v * std::max(0.0, tau - match_.span_s);

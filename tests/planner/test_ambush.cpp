@@ -357,4 +357,41 @@ TEST(AmbushLaw, BrakesWithoutATrack) {
 }
 
 }  // namespace
+
+TEST(AmbushLaw, PredictsFromTheTruthWhenGivenIt) {
+  // The circling target's true future every 0.02 s for 10 s; the estimate
+  // handed to the law is 3 m and 2 m/s off, and must not matter.
+  std::vector<TargetSample> future;
+  for (int k = 0; k <= 500; ++k) {
+    TargetSample s;
+    s.t_s = 0.02 * k;
+    Vec3 a;
+    circling(s.t_s, s.p_world, s.v_world, a);
+    future.push_back(s);
+  }
+  AmbushLaw law;
+  law.setTruth(&future);
+  Vec3 q, v, a;
+  circling(2.0, q, v, a);
+  law.command(2.0, Vec3::Zero(), Vec3::Zero(), true, q + Vec3(3.0, 0.0, 0.0), v + Vec3(0.0, 2.0, 0.0), a, 0.12);
+  for (double tau : {0.0, 0.01, 0.5, 1.37}) {
+    Vec3 p_hat, v_hat, q_true, v_true;
+    law.predict(tau, p_hat, v_hat);
+    circling(2.0 + tau, q_true, v_true, a);
+    // Linear between samples h = 0.02 s apart: off by at most |p''| h²/8 =
+    // 4.9e-4 m and |v''| h²/8 = 6.9e-4 m/s (9.8 m/s², 13.7 m/s³).
+    EXPECT_LT((p_hat - q_true).norm(), 6e-4) << tau;
+    EXPECT_LT((v_hat - v_true).norm(), 8e-4) << tau;
+  }
+  Vec3 p_end, v_end;
+  law.predict(20.0, p_end, v_end);  // beyond the future's end: its last sample, held
+  EXPECT_EQ(p_end, future.back().p_world);
+  EXPECT_EQ(v_end, future.back().v_world);
+  law.setTruth(nullptr);  // the estimate again: constant velocity from it
+  law.command(2.0, Vec3::Zero(), Vec3::Zero(), true, q + Vec3(3.0, 0.0, 0.0), v, Vec3::Zero(), 0.12);
+  Vec3 p_est, v_est;
+  law.predict(0.0, p_est, v_est);
+  EXPECT_LT((p_est - (q + Vec3(3.0, 0.0, 0.0))).norm(), 1e-12);
+}
+
 }  // namespace rmpcatch::planner

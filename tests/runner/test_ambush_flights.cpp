@@ -73,3 +73,20 @@ TEST(AmbushFlights, ChasesASlowTargetOnlyWhenToldTo) {
     EXPECT_GT(timeIn(alone, "strike") + timeIn(alone, "loiter"), 0.0) << "seed " << seed;
   }
 }
+
+TEST(AmbushFlights, PredictsFromTheTruthOnlyForATargetThatDoesNotReact) {
+  // pilot.ambush.prediction: truth (a diagnostic) strikes a hovering target
+  // from below as the estimate does; an evader's future is not known: a
+  // one-line error naming the pilot and the path.
+  const FlightMetrics m =
+      runFlight(ambushScenario("catch_stationary", {"scenario.duration_s=30", "pilot.ambush.prediction=truth"}, 1));
+  EXPECT_EQ(m.outcome, flight::Outcome::kCaught);
+  EXPECT_LT(m.capture_horizontal_miss_m, 0.32);
+  try {
+    runFlight(ambushScenario("catch_stationary", {"pilot.ambush.prediction=truth", "target.path=evader"}, 1));
+    ADD_FAILURE() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("target.path: evader"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ambushScenario("catch_stationary", {"pilot.ambush.prediction=tru"}, 1), std::exception);
+}

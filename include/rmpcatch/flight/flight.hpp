@@ -221,6 +221,7 @@ class Flight {
   std::unique_ptr<EndRules> rules_;
   RotorFailureSchedule failures_;
   planner::Feasibility feasibility_;
+  std::vector<planner::TargetSample> target_future_;  ///< for a pilot that reads it (a diagnostic)
   bool feasibility_known_ = false;
   RandomDraw draw_;
   std::unique_ptr<Pilot> pilot_;

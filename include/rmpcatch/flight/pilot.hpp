@@ -22,6 +22,7 @@
 #include "rmpcatch/estimation/target_estimator.hpp"
 #include "rmpcatch/flight/params.hpp"
 #include "rmpcatch/flight/policy_io.hpp"
+#include "rmpcatch/planner/feasibility.hpp"
 
 namespace rmpcatch::flight {
 
@@ -42,6 +43,11 @@ struct PilotSetup {
   /// caught: the SPEC box's top (outcome.catch_vertical_m) under the box rule,
   /// the net ring's plane under the net rule. The pilot's own net, not the target.
   double capture_height_m = 0.25;
+  /// The target's true future from the flight's start, every
+  /// kFeasibilityPeriod_s (a diagnostic: given only to pilots whose
+  /// readsTargetFuture() says so, and only for targets that do not react to the
+  /// carrier); else null.
+  const std::vector<planner::TargetSample>* target_future = nullptr;
 };
 
 /// What a pilot sees at one call.
@@ -82,6 +88,8 @@ class Pilot {
   /// Does this pilot read PilotInput::observation (a policy trained on
   /// rmpcatch.env: the learned pilot)? Then the flight takes it at each pilot tick.
   virtual bool readsPolicyObservation() const { return false; }
+  /// Does this pilot read PilotSetup::target_future (the truth: a diagnostic)?
+  virtual bool readsTargetFuture() const { return false; }
   /// A new flight begins (also after Flight::reset).
   virtual void reset(const PilotSetup& setup) = 0;
   /// One call at input.t_s. Returns true when `out` holds a new trajectory for

@@ -16,6 +16,7 @@
 
 #include "rmpcatch/common/range.hpp"
 #include "rmpcatch/common/types.hpp"
+#include "rmpcatch/planner/feasibility.hpp"
 #include "rmpcatch/planner/track_memory.hpp"
 
 namespace rmpcatch::planner {
@@ -100,8 +101,14 @@ class AmbushLaw {
   Vec3 command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, const Vec3& po, const Vec3& vo,
                const Vec3& ao, double capture_height_m);
   /// The target's predicted state τ ≥ 0 after the last command (the memory's
-  /// replay when it matched, blended below short_s).
+  /// replay when it matched, blended below short_s; the truth when given).
   void predict(double tau, Vec3& p, Vec3& v) const;
+  /// A diagnostic: predict from the target's true future (samples in time
+  /// order, on the clock of command's t_s; linear between them, the first and
+  /// last held) instead of the estimate and the memory, for the strike's
+  /// search and countdown. The estimate still feeds the memory, the terminal
+  /// phase and the loiter. Null: the estimate.
+  void setTruth(const std::vector<TargetSample>* future) { truth_ = future; }
 
   AmbushMode mode() const { return mode_; }
   bool replaying() const { return match_.found; }
@@ -117,6 +124,7 @@ class AmbushLaw {
   bool terminal(double t_s, const Vec3& pc, const Vec3& vc, const Vec3& capture, const Vec3& vo, Vec3& a);
 
   AmbushParams p_;
+  const std::vector<TargetSample>* truth_ = nullptr;
   TrackMemory memory_;
   TrackMatch match_;
   Vec3 po_ = Vec3::Zero(), vo_ = Vec3::Zero(), ao_ = Vec3::Zero();
