@@ -9,8 +9,14 @@
 # loiter keeps the target in view) and the same pilot rate (50 Hz: the
 # ambush's; the interceptor catches 47 of the tuning set's 312 at 10 Hz and 48
 # at 50 Hz). The field world (net rule, drag), analytic detector, 2 seeds a
-# cell. Evaluation seed 9504, chosen before any of its flights was flown (the
-# design before the terminal phase was evaluated on seed 9503: docs/PLANNER.md).
+# cell. Since 2026-12-25 all three pilots share an estimator with a third,
+# constant-acceleration model (chosen on the tuning seeds 1000-1002:
+# docs/PLANNER.md "A constant-acceleration model for the recorded flights"),
+# and the interceptor (the ambush's chase too) leaves the estimated target
+# acceleration out of its prediction. Evaluation seed 9505, chosen before any of
+# its flights was flown (the design before the terminal phase was evaluated on
+# seed 9503, the terminal phase with the estimator's defaults on 9504:
+# docs/PLANNER.md).
 # 78 explicit cells x 4 yaws x 3 pilots = 936 cells, 1872 flights.
 # rmpcatch campaign config/campaigns/recorded_ambush.yaml --jobs 2
 name: recorded_ambush
@@ -22,7 +28,7 @@ description: >-
   camera on its gimbal, 50 Hz pilots, 2 seeds a cell, analytic detector, the
   field world (net rule, drag).
 scenario: ../scenarios/catch_stationary.yaml
-seed: 9504
+seed: 9505
 seeds_per_cell: 2
 common_seeds: true
 success: caught
@@ -46,6 +52,11 @@ set:
   pilot.ambush.terminal_s: 0.4
   pilot.ambush.terminal_align_m: 0.4
   pilot.ambush.terminal_hold_m: 0.3
+  estimator.models:                # the defaults' two slow models, and a constant-acceleration one
+    - {kind: constant_velocity, process_noise_psd: 0.005, mean_sojourn_s: 2, initial_probability: 0.8}
+    - {kind: constant_velocity, process_noise_psd: 0.6, mean_sojourn_s: 4, initial_probability: 0.1}
+    - {kind: constant_acceleration, process_noise_psd: 30, mean_sojourn_s: 2, initial_probability: 0.1}
+  planner.interceptor.target_accel_feedforward: 0.0
 axes:
   target.recorded.yaw_deg: {values: [0.0, 90.0, 180.0, 270.0], labels: [yaw0, yaw90, yaw180, yaw270]}
   pilot.kind: {values: [interceptor, ambush, pn], labels: [interceptor, ambush, pn]}
