@@ -491,8 +491,12 @@ bool filteredOut(const mjModel* m, int g1, int g2) {
 // The geom pairs dynamic collision would test, in its order (body pair, then
 // geom ids), by name; nullopt when a list cannot stand in for it. The geoms the
 // physics model leaves out never pass the filter, so the full model answers
-// for it (same bodies, same order of the remaining geoms).
-std::optional<std::vector<NamePair>> worldContactPairs(const mjModel* m) {
+// for it (same bodies, same order of the remaining geoms). Pairs of two moving
+// bodies (net physics: the target's box and the net) are left out of the list
+// and `*moving` set: the list then stands in for dynamic collision only while
+// those bodies are apart (World's far mode, docs/PERFORMANCE.md "Net physics step").
+std::optional<std::vector<NamePair>> worldContactPairs(const mjModel* m, bool* moving) {
+  *moving = false;
   if (m->npair > 0 || m->nexclude > 0 || m->opt.collision != mjCOL_ALL) return std::nullopt;
   std::vector<NamePair> pairs;
   for (int b1 = 0; b1 < m->nbody; ++b1) {
@@ -504,7 +508,10 @@ std::optional<std::vector<NamePair>> worldContactPairs(const mjModel* m) {
           // static or mocap body (weld id 0: the net rule's target) is listed
           // too: pruning drops only pairs too far apart to touch, so the list
           // gives the same contacts (the net rule ends the flight at the first).
-          if (b1 != 0 && m->body_weldid[b1] != 0 && m->body_weldid[b2] != 0) return std::nullopt;
+          if (b1 != 0 && m->body_weldid[b1] != 0 && m->body_weldid[b2] != 0) {
+            *moving = true;
+            continue;
+          }
           if (!usedByName(m, mjOBJ_GEOM, g1) || !usedByName(m, mjOBJ_GEOM, g2)) return std::nullopt;
           pairs.emplace_back(mj_id2name(m, mjOBJ_GEOM, g1), mj_id2name(m, mjOBJ_GEOM, g2));
         }
@@ -597,7 +604,8 @@ void splitPhysics(const WorldParams& params, std::optional<MjcfText>& text, bool
   } else {
     std::set<std::string> removed;
     for (auto& [name, xml] : text->files) xml = removeGeoms(xml, strip, &removed);
-    const auto pairs = worldContactPairs(render);
+    bool moving = false;
+    const auto pairs = worldContactPairs(render, &moving);
     const auto listed = pairs ? withContactPairs(*text, *pairs) : std::nullopt;
     std::string mismatch;
     try {
@@ -616,7 +624,10 @@ void splitPhysics(const WorldParams& params, std::optional<MjcfText>& text, bool
         physics = compileText(*text, what + " (physics model)");
       }
       mismatch = splitMismatch(render, physics, removed.size());
-      if (pairs_ok) physics->opt.collision = mjCOL_PAIR;  // after the comparison of options
+      // After the comparison of options. With pairs of moving bodies left out of
+      // the list: dynamic collision (it ignores the list), the list only in the
+      // World's far mode.
+      if (pairs_ok) physics->opt.collision = moving ? mjCOL_DYNAMIC : mjCOL_PAIR;
     } catch (const ModelError& e) {
       mismatch = e.what();
     }
@@ -730,6 +741,7 @@ void CompiledScene::compile(const WorldParams& params) {
   if (split()) configure(physics_, params);
   extractVehicle();
   extractNet();
+  findMovingPairs();
   if (params.target_collision) {
     bool touchable = false;
     const int tb = ids_.target_body;
@@ -739,6 +751,40 @@ void CompiledScene::compile(const WorldParams& params) {
     if (!touchable) throw ModelError(what + ": outcome.catch_rule net (the default outside planner.profile thesis) needs a "
                                          "colliding geom on body 'target' (contype or conaffinity not 0); add one or "
                                          "set outcome.catch_rule: box");
+  }
+}
+
+void CompiledScene::findMovingPairs() {
+  moving_pairs_.clear();
+  const mjModel* m = physics_;
+  if (m->opt.collision != mjCOL_DYNAMIC || m->npair == 0) return;
+  // How far a body's colliding geoms reach from its origin (-1: unbounded).
+  std::vector<double> extent(static_cast<std::size_t>(m->nbody), 0.0);
+  for (int g = 0; g < m->ngeom; ++g) {
+    double& e = extent[static_cast<std::size_t>(m->geom_bodyid[g])];
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+    const mjtNum* p = m->geom_pos + 3 * g;
+    const double reach = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) + m->geom_rbound[g] + m->geom_margin[g];
+    e = (m->geom_rbound[g] <= 0 || e < 0) ? -1.0 : std::max(e, reach);
+  }
+  for (int b1 = 1; b1 < m->nbody; ++b1) {
+    for (int b2 = b1 + 1; b2 < m->nbody; ++b2) {
+      if (m->body_weldid[b1] == 0 || m->body_weldid[b2] == 0) continue;
+      bool touch = false;
+      for (int g1 = m->body_geomadr[b1]; !touch && g1 < m->body_geomadr[b1] + m->body_geomnum[b1]; ++g1) {
+        for (int g2 = m->body_geomadr[b2]; !touch && g2 < m->body_geomadr[b2] + m->body_geomnum[b2]; ++g2) {
+          touch = !filteredOut(m, g1, g2);
+        }
+      }
+      if (!touch) continue;
+      const double e1 = extent[static_cast<std::size_t>(b1)], e2 = extent[static_cast<std::size_t>(b2)];
+      // An unbounded geom (rbound 0) is never far: no list stands in then.
+      if (e1 < 0 || e2 < 0) {
+        moving_pairs_.clear();
+        return;
+      }
+      moving_pairs_.push_back(MovingPair{b1, b2, e1 + e2});
+    }
   }
 }
 

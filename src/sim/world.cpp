@@ -106,6 +106,11 @@ World::World(const WorldParams& params, std::shared_ptr<const CompiledScene> sce
   }
   m_ = scene_->physicsModel();
   render_m_ = scene_->renderModel();
+  far_switch_ = params_.net_physics.enabled && params_.net_far_mode && !scene_->movingPairs().empty();
+  if (far_switch_) {  // a copy whose collision mode chooseCollision() sets
+    guarded([&] { own_m_ = mj_copyModel(nullptr, m_); });
+    m_ = own_m_;
+  }
   guarded([this] { d_ = mj_makeData(m_); });
   updateMotorLag();
   reset(Vec3(0, 0, 10), 0.0, Vec3(3, 0, 16));
@@ -129,6 +134,15 @@ void World::setVariation(const PhysicalVariation& v) {
   updateMotorLag();
   const mjModel* base = scene_->physicsModel();
   if (v.identity()) {
+    if (far_switch_) {  // the scene's model, copied exactly (no mj_setConst)
+      guarded([&] { own_m_ = mj_copyModel(own_m_, base); });
+      m_ = own_m_;
+      if (released_) {
+        released_ = false;
+        releaseTarget();
+      }
+      return;
+    }
     m_ = base;
     return;
   }
@@ -157,6 +171,7 @@ void World::reset(const Vec3& p, double yaw, const Vec3& target_p) {
   guarded([this] { mj_resetData(m_, d_); });
   physics_wall_s_ = 0.0;
   physics_steps_ = 0;
+  far_steps_ = 0;
   d_->qpos[ids.carrier_qpos_adr + 0] = p.x();
   d_->qpos[ids.carrier_qpos_adr + 1] = p.y();
   d_->qpos[ids.carrier_qpos_adr + 2] = p.z();
@@ -178,6 +193,7 @@ void World::reset(const Vec3& p, double yaw, const Vec3& target_p) {
     placeTargetBody(target_p, Vec3::Zero());
   }
   guarded([this] { mj_forward(m_, d_); });
+  kinematics_current_ = true;
 }
 
 // The release: the target's box in a copy of the model (the scene's is shared
@@ -203,7 +219,28 @@ void World::restoreTargetContacts() {
     own_m_->geom_contype[g] = base->geom_contype[g];
     own_m_->geom_conaffinity[g] = base->geom_conaffinity[g];
   }
-  if (variation_.identity()) m_ = base;
+  if (variation_.identity() && !far_switch_) m_ = base;
+}
+
+bool World::movingBodiesApart() const {
+  constexpr double kMarginM = 1.0;  // > any body's travel in one step (300 m/s x 2 ms: diverged() beyond)
+  for (const MovingPair& p : scene_->movingPairs()) {
+    const mjtNum* a = d_->xpos + 3 * p.body1;
+    const mjtNum* b = d_->xpos + 3 * p.body2;
+    const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+    const double r = p.reach_m + kMarginM;
+    if (!(dx * dx + dy * dy + dz * dz > r * r)) return false;
+  }
+  return true;
+}
+
+// Far mode (WorldParams::net_far_mode): the listed pairs only while every
+// moving pair is apart (judged on the last step's positions, which differ from
+// this step's by less than the margin), else dynamic collision.
+void World::chooseCollision() {
+  const bool far = kinematics_current_ && movingBodiesApart();
+  own_m_->opt.collision = far ? mjCOL_PAIR : mjCOL_DYNAMIC;
+  if (far) ++far_steps_;
 }
 
 void World::setTargetReference(const Vec3& p, const Vec3& v) {
@@ -229,6 +266,7 @@ void World::placeTargetBody(const Vec3& p, const Vec3& v) {
   target_ref_p_ = p;
   target_ref_v_ = v;
   syncTargetMocap();
+  kinematics_current_ = false;  // the body moved: xpos is stale until the next step
 }
 
 Vec3 World::targetBodyVelocity() const {
@@ -446,13 +484,16 @@ void World::step() {
     }
   }
   if (netPhysics()) applyTargetForce();
+  if (far_switch_) chooseCollision();
   if (!params_.time_physics) {
     guarded([this] { mj_step(m_, d_); });
+    kinematics_current_ = true;
     if (netPhysics()) syncTargetMocap();
     return;
   }
   const auto t0 = std::chrono::steady_clock::now();
   guarded([this] { mj_step(m_, d_); });
+  kinematics_current_ = true;
   if (netPhysics()) syncTargetMocap();
   physics_wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++physics_steps_;

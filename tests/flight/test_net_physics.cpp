@@ -228,6 +228,86 @@ TEST(NetPhysics, TheSameSeedGivesTheSameContactsBitForBit) {
   EXPECT_EQ(a.sim_time_s, b.sim_time_s);
 }
 
+// The far mode (docs/PERFORMANCE.md "Net physics step"): the physics model
+// lists every pair but the target's with the carrier and the pocket, and runs
+// dynamic collision; the two moving pairs are bounded by their bodies' reach.
+TEST(NetPhysics, ThePhysicsModelListsEveryPairButTheMovingOnes) {
+  sim::WorldParams wp;
+  wp.net_physics.enabled = true;
+  const sim::CompiledScene s(wp);
+  const mjModel* m = s.physicsModel();
+  EXPECT_EQ(m->opt.collision, mjCOL_DYNAMIC);
+  EXPECT_GT(m->npair, 0);
+  const int target = mj_name2id(m, mjOBJ_BODY, "target_body");
+  const int carrier = s.ids().carrier_body, pocket = s.ids().net_pocket_body;
+  ASSERT_EQ(s.movingPairs().size(), 2u);
+  for (const sim::MovingPair& p : s.movingPairs()) {
+    EXPECT_TRUE(p.body2 == target && (p.body1 == carrier || p.body1 == pocket)) << p.body1 << " " << p.body2;
+    EXPECT_GT(p.reach_m, 0.3);  // at least the pocket's or the rotors' extent
+    EXPECT_LT(p.reach_m, 2.0);
+  }
+  for (int k = 0; k < m->npair; ++k) {  // none of the listed pairs is the target's with the carrier
+    const int b1 = m->geom_bodyid[m->pair_geom1[k]], b2 = m->geom_bodyid[m->pair_geom2[k]];
+    EXPECT_FALSE((b1 == target || b2 == target) && m->body_rootid[b1 == target ? b2 : b1] == carrier) << k;
+  }
+  // Without net physics nothing moves against anything: the list alone, as before.
+  EXPECT_TRUE(sim::CompiledScene(sim::WorldParams{}).movingPairs().empty());
+}
+
+// A target flying down at 1 m/s from 4 m above the carrier into the pocket,
+// its motors cut at the net: the far mode flies the first part on the listed
+// pairs only, then dynamic collision; every step's state equals, bit for bit,
+// that of a world colliding dynamically throughout.
+TEST(NetPhysics, TheFarModeGivesTheSameCaptureBitForBit) {
+  sim::WorldParams wp;
+  wp.net_physics.enabled = true;
+  wp.net_physics.friction = 0.3;
+  sim::WorldParams dyn = wp;
+  dyn.net_far_mode = false;
+  sim::World a(wp), b(dyn);
+  EXPECT_TRUE(a.farModeAvailable());
+  EXPECT_FALSE(b.farModeAvailable());
+  const Vec3 start(0.05, 0, 14.0);
+  for (sim::World* w : {&a, &b}) {
+    w->reset(Vec3(0, 0, 10), 0.3, start);
+    w->setHoverThrust();
+  }
+  int contact_steps = 0;
+  for (int k = 0; k < 3000; ++k) {
+    for (sim::World* w : {&a, &b}) {
+      w->setTargetReference(start - Vec3(0, 0, std::min(0.002 * k, 4.0)), Vec3(0, 0, -1.0));
+      if (w->targetNetContact().net) w->setTargetBehaviour(sim::TargetBehaviour::kCut);
+    }
+    a.step();
+    b.step();
+    for (int i = 0; i < a.model()->nq; ++i) ASSERT_EQ(a.data()->qpos[i], b.data()->qpos[i]) << "step " << k;
+    for (int i = 0; i < a.model()->nv; ++i) ASSERT_EQ(a.data()->qvel[i], b.data()->qvel[i]) << "step " << k;
+    ASSERT_EQ(a.data()->ncon, b.data()->ncon) << "step " << k;
+    contact_steps += a.targetNetContact().net ? 1 : 0;
+  }
+  EXPECT_GT(a.farSteps(), 500) << "the first ~2 m of the descent are far";
+  EXPECT_LT(a.farSteps(), 1500) << "and the capture is not";
+  EXPECT_EQ(b.farSteps(), 0);
+  EXPECT_GT(contact_steps, 1000) << "the target rests in the pocket";
+  EXPECT_TRUE(a.targetNetContact().net);
+}
+
+// The same through a whole flight (the Flight's own reset, target placement
+// and capture rules): the same metrics bit for bit.
+TEST(NetPhysics, AFlightInTheFarModeEqualsOneCollidingDynamically) {
+  FlightParams p = dropParams(2.0, 0.05, sim::TargetBehaviour::kCut, 3.0);
+  FlightParams q = p;
+  q.world.net_far_mode = false;
+  const FlightMetrics a = flyDrop(p, 5), b = flyDrop(q, 5);
+  ASSERT_EQ(a.outcome, Outcome::kCaught) << outcomeName(a.outcome);
+  EXPECT_EQ(a.outcome, b.outcome);
+  EXPECT_EQ(a.sim_time_s, b.sim_time_s);
+  EXPECT_EQ(a.net_entry_time_s, b.net_entry_time_s);
+  EXPECT_EQ(a.capture_impulse_ns, b.capture_impulse_ns);
+  EXPECT_EQ(a.capture_peak_tilt_deg, b.capture_peak_tilt_deg);
+  EXPECT_EQ(a.capture_altitude_loss_m, b.capture_altitude_loss_m);
+}
+
 TEST(NetPhysics, NeedsTheNetRuleAndThrustAboveTheTargetsWeight) {
   FlightParams p = dropParams(2.0, 0.0, sim::TargetBehaviour::kCut);
   p.outcome.catch_rule = OutcomeParams::CatchRule::kBox;

@@ -8,7 +8,9 @@
 //     ~6.7 µs vs ~2.5 µs per step (NOTES "Step cost").
 //     Its possible contacts (carrier geom vs ground / terrain) are listed as
 //     contact pairs when that provably changes nothing (compiled_scene.cpp),
-//     which skips MuJoCo's broad phase, most of what a step still cost then;
+//     which skips MuJoCo's broad phase, most of what a step still cost then
+//     (with net physics every pair but the target's with the carrier is listed
+//     and dynamic collision runs unless the World's far mode is on);
 //   - the render model: the full MJCF, for pictures. Bodies, joints, mocap
 //     bodies, cameras and lights are the same, in the same order, so a pose
 //     (qpos, mocap) copied from physics data renders as it is.
@@ -49,6 +51,16 @@ struct SceneIds {
   int pad_geom = -1;  ///< the landing pad's geom "pad" (WorldParams::pad), -1 without one
 };
 
+/// Two moving bodies whose geoms may touch (net physics: the target's body and
+/// the carrier, the target's body and the pocket): no geom of one comes within
+/// reach_m of the other's origin... precisely, while their origins (xpos) are
+/// more than reach_m apart, no pair of their geoms can touch.
+struct MovingPair {
+  int body1 = -1;
+  int body2 = -1;
+  double reach_m = 0.0;  ///< the two bodies' extents (|geom pos| + rbound + margin, max over geoms) summed
+};
+
 class CompiledScene {
  public:
   /// Compiles the scene `params` describes (scene or model_file, terrain,
@@ -68,6 +80,13 @@ class CompiledScene {
   int strippedGeoms() const { return render_->ngeom - physics_->ngeom; }
   /// Contact pairs the physics model lists instead of running the broad phase (0: dynamic collision).
   int listedContactPairs() const { return physics_->opt.collision == mjCOL_PAIR ? physics_->npair : 0; }
+  /// Net physics (any model with two moving bodies that may touch): the
+  /// physics model runs dynamic collision (mjCOL_DYNAMIC) but lists every
+  /// other pair (`npair`, checked as for listedContactPairs); these are the
+  /// moving pairs the list leaves out. While each is farther apart than its
+  /// reach, mjCOL_PAIR gives the same contacts in the same order (World's far
+  /// mode). Empty otherwise.
+  const std::vector<MovingPair>& movingPairs() const { return moving_pairs_; }
 
   const std::string& key() const { return key_; }
   const Terrain& terrain() const { return terrain_; }
@@ -83,6 +102,7 @@ class CompiledScene {
   void findIds(const std::string& what);
   void extractVehicle();
   void extractNet();
+  void findMovingPairs();
 
   std::string key_;
   Terrain terrain_;
@@ -92,6 +112,7 @@ class CompiledScene {
   SceneIds ids_;
   VehicleParams vehicle_;
   NetRing net_;
+  std::vector<MovingPair> moving_pairs_;
 };
 
 /// Everything in `params` that changes the compiled models (not the motor lag).

@@ -102,7 +102,9 @@ struct NetPhysicsParams {
   double pocket_tilt_stiffness_n_m_per_rad = 20.0;  ///< hinge springs (x, y)
   double pocket_tilt_damping_n_m_s_per_rad = 1.0;
   /// Sliding friction of the net's and the target's geoms. The physics model
-  /// runs MuJoCo's dynamic collision (two moving bodies touch: no pair list).
+  /// runs MuJoCo's dynamic collision when the target is near the carrier (two
+  /// moving bodies touch) and its listed pairs when it is far
+  /// (WorldParams::net_far_mode).
   double friction = 0.8;
 };
 
@@ -147,6 +149,13 @@ struct WorldParams {
   /// Time every mj_step with the steady clock (physicsWallTimeS()); for
   /// benchmarks: ~40 ns a step, off by default.
   bool time_physics = false;
+  /// Net physics' far mode (docs/PERFORMANCE.md "Net physics step"): while the
+  /// target's body is far from the carrier and its pocket (CompiledScene::
+  /// movingPairs, with a 1 m margin), a step collides only the listed pairs
+  /// (mjCOL_PAIR, no broad phase): the same contacts in the same order, so the
+  /// same flight bit for bit. false: dynamic collision every step, to compare
+  /// against. Not a config key (it changes no result).
+  bool net_far_mode = true;
 };
 
 
@@ -207,7 +216,12 @@ class World {
   const mjModel* renderModel() const { return render_m_; }
   const CompiledScene& scene() const { return *scene_; }
   const mjData* data() const { return d_; }
-  mjData* mutableData() { return d_; }
+  /// Writing it (moving bodies) makes the next step collide dynamically (the
+  /// far mode's test reads the last step's body positions).
+  mjData* mutableData() {
+    kinematics_current_ = false;
+    return d_;
+  }
   const Terrain& terrain() const;
   const WorldParams& params() const { return params_; }
 
@@ -260,6 +274,11 @@ class World {
   /// calls, since the last reset (0 otherwise).
   double physicsWallTimeS() const { return physics_wall_s_; }
   std::int64_t physicsSteps() const { return physics_steps_; }
+  /// Steps since the last reset that ran in the far mode (WorldParams::net_far_mode).
+  std::int64_t farSteps() const { return far_steps_; }
+  /// Whether this world switches to the far mode when it can (net physics,
+  /// net_far_mode, a scene with moving pairs).
+  bool farModeAvailable() const { return far_switch_; }
   double time() const { return d_->time; }
   CarrierState carrierState() const;
 
@@ -368,6 +387,12 @@ class World {
   Vec3 target_force_ = Vec3::Zero();
   bool released_ = false;  // releaseTarget() was called since reset()
   void restoreTargetContacts();
+  // The far mode: own_m_ is the model flown, its opt.collision set before each step.
+  bool far_switch_ = false;
+  bool kinematics_current_ = false;  ///< xpos is from this state's last mj_forward / mj_step
+  std::int64_t far_steps_ = 0;
+  bool movingBodiesApart() const;
+  void chooseCollision();
 };
 
 }  // namespace rmpcatch::sim
