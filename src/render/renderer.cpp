@@ -33,6 +33,7 @@ struct Hasher {
 // The GL calls the renderer makes itself (MuJoCo loads its own): from the
 // context's GetProcAddress, so they reach whichever backend drew.
 struct Renderer::GlFunctions {
+  void(APIENTRY* genTextures)(GLsizei, GLuint*) = nullptr;
   PFNGLGENFRAMEBUFFERSPROC genFramebuffers = nullptr;
   PFNGLGENRENDERBUFFERSPROC genRenderbuffers = nullptr;
   PFNGLBINDRENDERBUFFERPROC bindRenderbuffer = nullptr;
@@ -49,6 +50,7 @@ struct Renderer::GlFunctions {
   void(APIENTRY* readPixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*) = nullptr;
 
   explicit GlFunctions(const GlContext& c) {
+    load(c, &genTextures, "glGenTextures");
     load(c, &genFramebuffers, "glGenFramebuffers");
     load(c, &genRenderbuffers, "glGenRenderbuffers");
     load(c, &bindRenderbuffer, "glBindRenderbuffer");
@@ -112,7 +114,7 @@ mjvCamera trackingCamera(int body_id, double distance_m, double azimuth_deg, dou
   return c;
 }
 
-Renderer::Renderer(const mjModel* m, Backend backend) {
+Renderer::Renderer(const mjModel* m, Backend backend, TextureUpload textures) : texture_upload_(textures) {
   if (!m) throw RenderError("render: no model");
   sim::installMujocoHandlers();
   gl_ = render::makeGlContext(backend);
@@ -135,12 +137,41 @@ Renderer::~Renderer() {
 void Renderer::makeCurrent() { gl_->makeCurrent(); }
 
 void Renderer::makeGlContext() {
-  mjr_makeContext(m_, &con_, mjFONTSCALE_100);
+  // mjr_makeContext uploads textures only through its texture step (ntex of
+  // them, con.ntexture = ntex): given a shallow copy of the model without
+  // textures it makes everything else alike, and uploadTextures() does that
+  // step later, as MuJoCo does it.
+  mjModel untextured = *m_;
+  untextured.ntex = 0;
+  mjr_makeContext(texture_upload_ == TextureUpload::kAtOnce ? m_ : &untextured, &con_, mjFONTSCALE_100);
+  textures_uploaded_ = texture_upload_ == TextureUpload::kAtOnce || m_->ntex == 0;
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   if (con_.currentBuffer != mjFB_OFFSCREEN) throw RenderError("render: off-screen framebuffer not available");
   mjv_makeScene(m_, &scn_, 2000);
   scene_made_ = true;
   asset_hash_ = assetHash(m_);
+}
+
+void Renderer::uploadTexturesIfDrawn() {
+  if (textures_uploaded_) return;
+  // mjr_render samples a texture only for a geom (or skin) with one and for the
+  // sky box; reflections and shadows draw the same geoms again.
+  bool drawn = scn_.flags[mjRND_SKYBOX] != 0 || scn_.nskin > 0;
+  for (int i = 0; i < scn_.ngeom && !drawn; ++i) drawn = scn_.geoms[i].texid >= 0;
+  if (drawn) uploadTextures();
+}
+
+void Renderer::uploadTextures() {
+  // MuJoCo 2.2.2's makeTexture: names, types, then each texture's upload.
+  constexpr int kMax = static_cast<int>(sizeof con_.texture / sizeof con_.texture[0]);
+  if (m_->ntex > kMax) throw RenderError("render: more than " + std::to_string(kMax) + " textures");
+  con_.ntexture = m_->ntex;
+  fn_->genTextures(m_->ntex, con_.texture);
+  for (int i = 0; i < m_->ntex; ++i) {
+    con_.textureType[i] = m_->tex_type[i];
+    mjr_uploadTexture(m_, &con_, i);
+  }
+  textures_uploaded_ = true;
 }
 
 void Renderer::freeGlContext() {
@@ -402,6 +433,7 @@ void Renderer::updateScene(const mjData* d, const mjvCamera& camera, int width, 
   scn_.flags[mjRND_SKYBOX] = options.skybox;
   scn_.flags[mjRND_SHADOW] = options.shadows;
   scn_.flags[mjRND_REFLECTION] = options.reflections;
+  uploadTexturesIfDrawn();
   // Culling is exact only where nothing off screen shows: no shadows, no reflections.
   last_culled_ = options.cull && !options.shadows && !options.reflections ? cullOutsideFrustum(m_, &scn_, width, height)
                                                                           : 0;

@@ -232,3 +232,64 @@ TEST(Renderer, CullIsIgnoredWithShadowsOrReflections) {
   r.render(d, fixedCamera(w.upCameraId()), 128, 128, o, &img);
   EXPECT_EQ(r.lastCulledGeoms(), 0);
 }
+
+// Textures are uploaded at the first picture that draws one: the detector's
+// target-only pictures leave them out, and every picture, before and after the
+// upload, equals a renderer's that uploaded them with its context, bit for bit
+// (the sky box, the textured ground, depth, and target-only windows).
+TEST(Renderer, TexturesUploadedOnFirstUseGiveTheSamePixelsAsAtOnce) {
+  for (const char* scene : {"flat", "mountain"}) {
+    sim::World w(test::worldParams(scene));
+    Renderer lazy(w.renderModel());
+    Renderer eager(w.renderModel(), Backend::kOsmesa, Renderer::TextureUpload::kAtOnce);
+    EXPECT_FALSE(lazy.texturesUploaded());
+    EXPECT_TRUE(eager.texturesUploaded());
+    KinematicsMirror mirror;
+    test::setPose(w, Vec3(0, 0, 10), Quat(Eigen::AngleAxisd(1.1, Vec3::UnitX())), Vec3(1.0, 2.0, 14));
+    const mjData* d = mirror.update(w);
+    const Roi roi{900, 500, 300, 200};
+    int pictures = 0, differing = 0;
+    auto both = [&](const mjvCamera& cam, const RenderOptions& o, const Roi* window, bool with_depth) {
+      Image a, b;
+      DepthImage da, db;
+      lazy.render(d, cam, 2048, 1536, o, &a, with_depth ? &da : nullptr, window);
+      eager.render(d, cam, 2048, 1536, o, &b, with_depth ? &db : nullptr, window);
+      ++pictures;
+      differing += a.rgb != b.rgb || a.width != b.width ? 1 : 0;
+      if (with_depth) differing += da.z_m != db.z_m ? 1 : 0;
+    };
+    const mjvCamera up = fixedCamera(w.upCameraId());
+    both(up, RenderOptions::targetOnly(), nullptr, true);
+    both(up, RenderOptions::targetOnly(), &roi, false);
+    EXPECT_FALSE(lazy.texturesUploaded()) << scene;
+    RenderOptions no_sky = RenderOptions::full();
+    no_sky.skybox = false;  // the textured ground alone (tilted 63°: it is in view)
+    both(up, no_sky, nullptr, true);
+    EXPECT_TRUE(lazy.texturesUploaded()) << scene;
+    both(up, RenderOptions::full(), nullptr, false);
+    both(trackingCamera(w.carrierBodyId(), 4.0, 30.0, -20.0), RenderOptions::full(), nullptr, true);
+    both(up, RenderOptions::targetOnly(), &roi, false);
+    EXPECT_EQ(pictures, 6);
+    EXPECT_EQ(differing, 0) << scene;
+  }
+}
+
+// The sky box alone (no textured geom in view) uploads them too.
+TEST(Renderer, TheSkyBoxAloneUploadsTheTextures) {
+  sim::World w(test::worldParams());
+  Renderer lazy(w.renderModel());
+  Renderer eager(w.renderModel(), Backend::kOsmesa, Renderer::TextureUpload::kAtOnce);
+  KinematicsMirror mirror;
+  test::setPose(w, Vec3(0, 0, 10), Quat::Identity(), Vec3(0, 0, 15));
+  const mjData* d = mirror.update(w);
+  RenderOptions sky = RenderOptions::targetOnly();
+  sky.skybox = true;
+  Image a, b;
+  lazy.render(d, fixedCamera(w.upCameraId()), 640, 480, sky, &a);
+  eager.render(d, fixedCamera(w.upCameraId()), 640, 480, sky, &b);
+  EXPECT_TRUE(lazy.texturesUploaded());
+  EXPECT_EQ(a.rgb, b.rgb);
+  Image none;
+  lazy.render(d, fixedCamera(w.upCameraId()), 640, 480, RenderOptions::targetOnly(), &none);
+  EXPECT_NE(a.rgb, none.rgb);  // the sky is in the picture
+}

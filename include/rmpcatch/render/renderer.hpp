@@ -96,7 +96,14 @@ class Renderer {
   /// <visual><global offwidth offheight> (sim::WorldParams::offscreen_*_px),
   /// in a context of `backend` (makeGlContext: RenderError naming render.backend
   /// when it cannot be had).
-  explicit Renderer(const mjModel* m, Backend backend = Backend::kOsmesa);
+  /// Textures (sky box, checkers) are uploaded at the first render that draws
+  /// one (a textured geom, the sky box), not with the context: the detector's
+  /// target-only pictures never do, and llvmpipe JIT-compiles shaders for their
+  /// mipmaps (~0.15 s of a worker's first renderer). The pixels are the same
+  /// either way (tested); TextureUpload::kAtOnce uploads them with the context.
+  enum class TextureUpload { kOnFirstUse, kAtOnce };
+  explicit Renderer(const mjModel* m, Backend backend = Backend::kOsmesa,
+                    TextureUpload textures = TextureUpload::kOnFirstUse);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -139,6 +146,8 @@ class Renderer {
   void uploadHeightFields();
 
   RenderProfile& profile() { return profile_; }
+  /// Whether the model's textures are in the GL context yet (TextureUpload).
+  bool texturesUploaded() const { return textures_uploaded_; }
   /// Whether the last render() took the small-buffer window path.
   bool lastWindowWasFast() const { return last_fast_; }
   /// How many geoms RenderOptions::cull left out of the last render().
@@ -162,6 +171,9 @@ class Renderer {
   void makeCurrent();
   void makeGlContext();
   void freeGlContext();
+  /// Uploads the model's textures if the scene about to be drawn uses one.
+  void uploadTexturesIfDrawn();
+  void uploadTextures();
   std::uint64_t assetHash(const mjModel* m) const;
 
   struct WindowBuffer {
@@ -180,6 +192,8 @@ class Renderer {
   mjrContext con_;
   mjvScene scn_;
   bool scene_made_ = false;
+  TextureUpload texture_upload_ = TextureUpload::kOnFirstUse;
+  bool textures_uploaded_ = false;
   std::vector<float> depth_raw_;
   RenderProfile profile_;
   std::vector<WindowBuffer> window_fbos_;
