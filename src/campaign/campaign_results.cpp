@@ -5,6 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cerrno>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -56,16 +61,36 @@ struct Mean {
   double value() const { return n ? sum / static_cast<double>(n) : kNaN; }
 };
 
-std::string runCommandOutput(const std::string& cmd) {
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return "";
+/// The standard output of `argv` (found on PATH, spawned without a shell, its
+/// stderr to /dev/null), or "" when it cannot run or exits non-zero.
+std::string commandOutput(const std::vector<std::string>& argv) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return "";
+  posix_spawn_file_actions_t fa;
+  ::posix_spawn_file_actions_init(&fa);
+  ::posix_spawn_file_actions_adddup2(&fa, fds[1], STDOUT_FILENO);
+  ::posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = -1;
+  const int spawned = ::posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
+  ::posix_spawn_file_actions_destroy(&fa);
+  ::close(fds[1]);
   std::string out;
-  char buf[256];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  const int st = ::pclose(p);
-  if (st != 0) return "";
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
+  if (spawned == 0) {
+    char buf[4096];
+    for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) != 0;) {
+      if (n > 0) out.append(buf, static_cast<std::size_t>(n));
+      else if (errno != EINTR) break;
+    }
+  }
+  ::close(fds[0]);
+  if (spawned != 0) return "";
+  int st = 0;
+  while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(st) && WEXITSTATUS(st) == 0 ? out : "";
 }
 
 std::string mdEscape(const std::string& s) {
@@ -733,19 +758,32 @@ void writeSummary(const std::string& dir) {
                   summaryMarkdown(c, doc.value("runs", nlohmann::json::array()), results, expectedFlights(c, doc)));
 }
 
+std::string gitCommitIn(const std::vector<std::string>& dirs) {
+  // One git process a folder: porcelain v2 with --branch names HEAD
+  // ("# branch.oid <sha>", "(initial)" before the first commit) and lists
+  // each changed tracked file on a line of its own (untracked ones left out).
+  for (const auto& d : dirs) {
+    const std::string out = commandOutput({"git", "-C", d, "status", "--porcelain=v2", "--branch",
+                                           "--no-ahead-behind", "--untracked-files=no"});
+    std::string head;
+    bool dirty = false;
+    std::istringstream lines(out);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("# branch.oid ", 0) == 0) head = line.substr(13);
+      else if (!line.empty() && line[0] != '#') dirty = true;
+    }
+    if (head.size() != 40 || head.find_first_not_of("0123456789abcdef") != std::string::npos) continue;
+    return dirty ? head + "-dirty" : head;
+  }
+  return "unknown";
+}
+
 std::string gitCommit() {
   std::vector<std::string> dirs = {"."};
 #ifdef RMPCATCH_SOURCE_DIR
   dirs.push_back(RMPCATCH_SOURCE_DIR);
 #endif
-  for (const auto& d : dirs) {
-    const std::string head = runCommandOutput("git -C " + shellWord(d) + " rev-parse HEAD 2>/dev/null");
-    if (head.size() < 40) continue;
-    const std::string dirty =
-        runCommandOutput("git -C " + shellWord(d) + " status --porcelain --untracked-files=no 2>/dev/null");
-    return dirty.empty() ? head : head + "-dirty";
-  }
-  return "unknown";
+  return gitCommitIn(dirs);
 }
 
 std::string utcNow() {

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -743,4 +745,36 @@ TEST(CampaignFile, EveryShippedCampaignLoadsUnderTheLoadersLimitsAndRules) {
     ++n;
   }
   EXPECT_GE(n, 17);
+}
+
+// The commit recorded in campaign.json and summary.md: HEAD's hash, "-dirty"
+// for a changed tracked file (staged or not), untracked files do not count, a
+// folder outside any work tree falls through to the next, then "unknown".
+TEST_F(CampaignRun, GitCommitIsHeadAndDirtyOnlyForChangedTrackedFiles) {
+  const fs::path repo = root_ / "repo", plain = root_ / "plain";
+  fs::create_directories(repo);
+  fs::create_directories(plain);
+  const std::string git = "git -C '" + repo.string() + "' -c user.name=t -c user.email=t@t ";
+  EXPECT_EQ(gitCommitIn({repo.string()}), "unknown");  // not yet a work tree
+  ASSERT_EQ(std::system((git + "init -q").c_str()), 0);
+  EXPECT_EQ(gitCommitIn({repo.string()}), "unknown");  // no commit yet
+  std::ofstream(repo / "a.txt") << "one\n";
+  ASSERT_EQ(std::system((git + "add a.txt && " + git + "commit -qm one").c_str()), 0);
+  std::string head;
+  {
+    FILE* p = ::popen((git + "rev-parse HEAD").c_str(), "r");
+    char buf[64] = "";
+    ASSERT_NE(std::fgets(buf, sizeof buf, p), nullptr);
+    ::pclose(p);
+    head = std::string(buf, 40);
+  }
+  EXPECT_EQ(gitCommitIn({repo.string()}), head);
+  EXPECT_EQ(gitCommitIn({plain.string(), repo.string()}), head);
+  std::ofstream(repo / "new.txt") << "untracked\n";
+  EXPECT_EQ(gitCommitIn({repo.string()}), head);
+  std::ofstream(repo / "a.txt") << "two\n";
+  EXPECT_EQ(gitCommitIn({repo.string()}), head + "-dirty");
+  ASSERT_EQ(std::system((git + "add a.txt").c_str()), 0);
+  EXPECT_EQ(gitCommitIn({repo.string()}), head + "-dirty");  // staged
+  EXPECT_EQ(gitCommitIn({plain.string()}), "unknown");
 }

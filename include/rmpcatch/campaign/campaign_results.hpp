@@ -126,7 +126,11 @@ std::string summaryMarkdown(const CampaignInfo& c, const nlohmann::json& runs, c
 /// Rewrites DIR/summary.md from DIR/campaign.json + DIR/results.csv.
 void writeSummary(const std::string& dir);
 
-/// `git rev-parse HEAD` (+ "-dirty" when the work tree differs), or "unknown".
+/// The commit of the first of `dirs` inside a git work tree (HEAD's hash, +
+/// "-dirty" when a tracked file differs from it; untracked files do not count),
+/// or "unknown". One `git status` process a folder tried, no shell.
+std::string gitCommitIn(const std::vector<std::string>& dirs);
+/// gitCommitIn of the current folder, then the source tree's.
 std::string gitCommit();
 std::string utcNow();  ///< ISO 8601, seconds
 
