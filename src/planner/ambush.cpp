@@ -38,6 +38,7 @@ const std::vector<AmbushField>& ambushFields() {
       {"memory_min_age_s", &P::memory_min_age_s, Range::openClosed(0.0, 60.0)},
       {"memory_match_m", &P::memory_match_m, Range::openClosed(0.0, 50.0)},
       {"memory_match_mps", &P::memory_match_mps, Range::openClosed(0.0, 50.0)},
+      {"truth_horizon_s", &P::truth_horizon_s, Range::openClosed(0.0, 100.0)},
   };
   return fields;
 }
@@ -83,6 +84,11 @@ void AmbushLaw::reset() {
 
 void AmbushLaw::predict(double tau, Vec3& p, Vec3& v) const {
   if (truth_ && !truth_->empty()) {
+    if (tau > p_.truth_horizon_s) {  // the truth that far, then constant velocity
+      predict(p_.truth_horizon_s, p, v);
+      p += (tau - p_.truth_horizon_s) * v;
+      return;
+    }
     const std::vector<TargetSample>& f = *truth_;
     const double t = last_t_s_ + tau;
     const auto it = std::lower_bound(f.begin(), f.end(), t,

@@ -387,6 +387,16 @@ TEST(AmbushLaw, PredictsFromTheTruthWhenGivenIt) {
   law.predict(20.0, p_end, v_end);  // beyond the future's end: its last sample, held
   EXPECT_EQ(p_end, future.back().p_world);
   EXPECT_EQ(v_end, future.back().v_world);
+  AmbushParams short_truth;
+  short_truth.truth_horizon_s = 0.5;  // the truth 0.5 s ahead, then constant velocity from there
+  AmbushLaw law_h(short_truth);
+  law_h.setTruth(&future);
+  law_h.command(2.0, Vec3::Zero(), Vec3::Zero(), true, q, v, a, 0.12);
+  Vec3 p_h, v_h, q_h, v_true_h;
+  law_h.predict(1.37, p_h, v_h);
+  circling(2.5, q_h, v_true_h, a);
+  EXPECT_LT((p_h - (q_h + 0.87 * v_true_h)).norm(), 2e-3);
+  EXPECT_LT((v_h - v_true_h).norm(), 8e-4);
   law.setTruth(nullptr);  // the estimate again: constant velocity from it
   law.command(2.0, Vec3::Zero(), Vec3::Zero(), true, q + Vec3(3.0, 0.0, 0.0), v, Vec3::Zero(), 0.12);
   Vec3 p_est, v_est;

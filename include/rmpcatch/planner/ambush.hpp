@@ -67,6 +67,10 @@ struct AmbushParams {
   double memory_min_age_s = 3.0; ///< a matched past state is at least this old, s
   double memory_match_m = 4.0;   ///< position radius of a match, m
   double memory_match_mps = 4.0; ///< velocity radius of a match, m/s
+  // --- the diagnostic (setTruth) ---
+  /// With a truth given: the truth only this far ahead, then constant velocity
+  /// from its state there, s (how far ahead a perfect prediction is needed).
+  double truth_horizon_s = 100.0;
 };
 
 /// Every parameter with its key (pilot.ambush.<key>) and allowed range, stated
