@@ -17,6 +17,9 @@ it gives the horizontal error h seconds ahead of:
                 with which the ambush law catches 11 of forward_6's 96 tuning
                 starts (with truth_horizon_s=0.75: 95 of 96).
 The statistics are median / 90th percentile in metres, over the same instants.
+A second table gives each recording's horizontal speed and acceleration on the
+same grid, and the share of the time its acceleration exceeds the ambush law's
+horizontal planning limit (pilot.ambush.accel_h_mps2, 11 m/s^2).
 Run with Debian's /usr/bin/python3 (numpy):
   scripts/probe_predictability.py data/trajectories/uzh_fpv_indoor_forward_3.csv ...
 """
@@ -91,6 +94,15 @@ def probe(path):
     return err
 
 
+ACCEL_LIMIT = 11.0  # pilot.ambush.accel_h_mps2's default
+
+
+def motion(path):
+    t, P, V, A = load(path)
+    s, a = np.linalg.norm(V[:, :2], axis=1), np.linalg.norm(A[:, :2], axis=1)
+    return s, a
+
+
 NAMES = ("last lap", "best pass", "mean of passes", "const. accel.", "truth 0.5 s + CV")
 
 
@@ -107,6 +119,15 @@ def main(paths):
                 continue
             cells = [f"{np.median(err[(n, h)]):.2f} / {np.percentile(err[(n, h)], 90):.2f}" for n in NAMES]
             print(f"| {name} | {h:.2f} | " + " | ".join(cells) + f" | {len(err[(NAMES[0], h)])} |")
+    print()
+    print("| recording | speed median / p90 [m/s] | acceleration median / p90 / max [m/s²] "
+          f"| time above {ACCEL_LIMIT:g} m/s² |")
+    print("|---|---|---|---|")
+    for path in paths:
+        s, a = motion(path)
+        name = path.rsplit("/", 1)[-1].removesuffix(".csv").removeprefix("uzh_fpv_indoor_")
+        print(f"| {name} | {np.median(s):.1f} / {np.percentile(s, 90):.1f} | {np.median(a):.1f} / "
+              f"{np.percentile(a, 90):.1f} / {a.max():.1f} | {100 * np.mean(a > ACCEL_LIMIT):.0f} % |")
 
 
 if __name__ == "__main__":
