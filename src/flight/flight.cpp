@@ -198,7 +198,9 @@ bool Flight::physicsStep(std::uint64_t k) {
     world_->releaseTarget();
     rules_->onRelease();
   }
-  if (!ended() && scene_->ended()) endWith(rules_->atRecordingEnd(), sim_time_s_);
+  // The recording's end is the target's escape only before it has met the net:
+  // after that it is a body in the pocket (or let go), carried home or not.
+  if (!ended() && !after_capture_ && scene_->ended()) endWith(rules_->atRecordingEnd(), sim_time_s_);
   if (!ended() && tick_ >= n_ticks_) finish();
   return !ended();
 }

@@ -13,6 +13,7 @@
 #include "rmpcatch/flight/flight.hpp"
 #include "rmpcatch/runner/flight.hpp"
 #include "util/config_error.hpp"
+#include "util/temp_dir.hpp"
 
 using namespace rmpcatch;
 using namespace rmpcatch::config;
@@ -116,6 +117,33 @@ TEST(EngagementFlight, TakesOffOnTheCueCatchesASlowTargetAndLandsOnThePad) {
   EXPECT_DOUBLE_EQ(m.time_to_catch_s, e.capture_s);
   EXPECT_GT(m.net_retention_s, e.touchdown_s - e.capture_s);  // held in the pocket all the way home
   EXPECT_NEAR(e.top_speed_mps, 20.86, 0.01);  // the airframe with the net's pocket, 1.63 kg
+}
+
+// A recorded target that ends while the carrier is carrying it home: the
+// recording's end is no escape once the target is in the net (it was, before
+// 2026-12-25: a caught target's flight ended `escaped` with the recording).
+class RecordedEngagement : public test_util::TempDirTest {
+ protected:
+  RecordedEngagement() : TempDirTest("rmpcatch_recorded_engagement_") {}
+};
+
+TEST_F(RecordedEngagement, ARecordingThatEndsWhileTheTargetIsCarriedHomeStillLands) {
+  // The pad scenario's target (2 m/s, level, towards the pad) as a recording
+  // of 25 s: the capture comes at ~15 s, the landing at ~45 s.
+  std::string csv = "timestamp,tx,ty,tz\n";
+  for (int i = 0; i <= 250; ++i) {
+    const double t = 0.1 * i;
+    csv += std::to_string(t) + "," + std::to_string(-2.0 * t) + ",0,0\n";
+  }
+  const std::string file = write("line.csv", csv);
+  const ScenarioParams s = loadScenario(kPadScenario, {"target.path=recorded", "target.recorded.file=" + file});
+  const flight::FlightMetrics m = runFlight(s);
+  ASSERT_TRUE(m.engagement);
+  const flight::EngagementRecord& e = m.engagement_record;
+  EXPECT_LT(e.capture_s, 25.0);  // caught before the recording ends ...
+  EXPECT_GT(e.touchdown_s, 25.0);  // ... and landed after it
+  EXPECT_EQ(m.outcome, flight::Outcome::kLanded) << flight::outcomeName(m.outcome);
+  EXPECT_GT(m.net_retention_s, e.touchdown_s - e.capture_s);  // held in the pocket all the way home
 }
 
 namespace {
