@@ -89,3 +89,18 @@ cells:
   # pn: the nominal cell and the slow target, 20 flights each (the machine's time)
   - {name: pn_nominal, seeds: 20, set: {pilot.kind: pn}}
   - {name: pn_v4, seeds: 20, set: {pilot.kind: pn, target.speed_mps: 4.0}}
+  # the ambush pilot on the recorded flight (added 2026-12-25, issue 23's best
+  # pilot on recorded racing flights, with recorded_ambush.yaml's settings and
+  # a softer terminal tracker, chosen on tuning seeds 1000-1001 of this cell:
+  # terminal_kp 16 / kd 8 landed 33 of 60, 4 / 4 44 of 60; docs/FLIGHT.md)
+  - name: recorded100_ambush
+    set: {pilot.kind: ambush, target.path: recorded, target.position: [100.0, 0.0, 40.0],
+          target.recorded.file: data/trajectories/uzh_fpv_indoor_forward_3.csv, target.recorded.attitude_frame: rdf,
+          sim.planner_rate_hz: 50.0, pilot.ambush.chase_below_mps: 4.0, pilot.ambush.horizon_s: 4.0,
+          pilot.ambush.horizon_free_s: 2.5, pilot.ambush.rise_mps: 1.25, pilot.ambush.end_accel_scale: 0.6,
+          pilot.ambush.terminal_s: 0.4, pilot.ambush.terminal_align_m: 0.4, pilot.ambush.terminal_hold_m: 0.3,
+          pilot.ambush.short_s: 3.0, pilot.ambush.terminal_kp: 4.0, pilot.ambush.terminal_kd: 4.0,
+          planner.interceptor.target_accel_feedforward: 0.0,
+          estimator.models: [{kind: constant_velocity, process_noise_psd: 0.005, mean_sojourn_s: 2, initial_probability: 0.8},
+                             {kind: constant_velocity, process_noise_psd: 0.6, mean_sojourn_s: 4, initial_probability: 0.1},
+                             {kind: constant_acceleration, process_noise_psd: 30, mean_sojourn_s: 2, initial_probability: 0.1}]}
