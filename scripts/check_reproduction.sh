@@ -6,8 +6,8 @@
 # Usage: scripts/check_reproduction.sh [OUT_DIR] [JOBS] [CAMPAIGN...]
 #   OUT_DIR  where the campaigns are flown (default: a new temporary folder)
 #   JOBS     parallel flights (default 2)
-#   CAMPAIGN names under docs/results/ (default: all of them; `engagement`, 710 flights from the
-#            pad, alone took 14 min of wall at JOBS 2 on a shared machine)
+#   CAMPAIGN names under docs/results/ (default: all of them; `engagement`, 760 flights from the
+#            pad, alone took 3-14 min of wall at JOBS 2, quiet or shared machine)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT="${1:-$(mktemp -d /tmp/rmpcatch-repro.XXXXXX)}"
