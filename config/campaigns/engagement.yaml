@@ -45,7 +45,8 @@ description: >-
   air, no false tracks): range 100/300 m, height 20/60 m, speed 4/12 m/s,
   random/evader/recorded paths, mass 0.5/2 kg, wind, 2 false tracks; pilots
   interceptor (50 flights a cell; recorded 20) and pn (nominal and v4, 20
-  flights each, for the machine's time). The thesis planner is not flown: it refuses the camera
+  flights each, for the machine's time), and the ambush pilot on the recorded
+  path (50 flights). The thesis planner is not flown: it refuses the camera
   gimbal and flies on detections only, so the outward flight has no estimate
   to aim at (docs/FLIGHT.md). Analytic detector, 180 s limit.
 scenario: ../scenarios/engagement_pad.yaml
