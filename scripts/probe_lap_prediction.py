@@ -14,6 +14,8 @@ import sys
 
 import numpy as np
 
+from probe_predictability import passes  # the memory's matching rule, written once
+
 HORIZONS = (0.5, 1.0, 2.0, 3.0)
 
 
@@ -25,16 +27,10 @@ def probe(path):
     mem = {h: [] for h in HORIZONS}
     cv = {h: [] for h in HORIZONS}
     for i in range(len(t)):
-        old = np.where(t <= t[i] - 3.0)[0]
-        if len(old) == 0:
+        match = passes(t, p, v, i, match_m=1.5, match_mps=2.0, min_age_s=3.0, limit=1)
+        if not match:
             continue
-        dp = np.sum((p[old] - p[i]) ** 2, 1) / 1.5 ** 2
-        dv = np.sum((v[old] - v[i]) ** 2, 1) / 2.0 ** 2
-        cost = dp + dv + 0.1 * (t[i] - t[old]) / 3.0
-        cost[(dp > 1) | (dv > 1)] = np.inf
-        if not np.isfinite(cost.min()):
-            continue
-        j = old[np.argmin(cost)]
+        j = match[0]
         for h in HORIZONS:
             k = np.searchsorted(t, t[i] + h)
             kj = np.searchsorted(t, t[j] + h)

@@ -53,19 +53,22 @@ def load(path):
     return grid, P, V, A
 
 
-def passes(t, P, V, i):
-    """One match per earlier pass (best first), as TrackMemory matches: index list."""
-    old = np.arange(0, np.searchsorted(t, t[i] - MIN_AGE_S, side="right"))
+def passes(t, P, V, i, match_m=MATCH_M, match_mps=MATCH_MPS, min_age_s=MIN_AGE_S, limit=None):
+    """The past states matching state i as TrackMemory matches them (within both
+    radii, at least min_age_s old, cost |dp|²/r² + |dv|²/w² + 0.1 age/min_age_s):
+    one per earlier pass (at least min_age_s apart), best first, at most `limit`;
+    an index list (scripts/probe_lap_prediction.py takes the first)."""
+    old = np.arange(0, np.searchsorted(t, t[i] - min_age_s, side="right"))
     if len(old) == 0:
         return []
-    dp = np.sum((P[old] - P[i]) ** 2, 1) / MATCH_M**2
-    dv = np.sum((V[old] - V[i]) ** 2, 1) / MATCH_MPS**2
-    cost = np.where((dp <= 1) & (dv <= 1), dp + dv + 0.1 * (t[i] - t[old]) / MIN_AGE_S, np.inf)
+    dp = np.sum((P[old] - P[i]) ** 2, 1) / match_m**2
+    dv = np.sum((V[old] - V[i]) ** 2, 1) / match_mps**2
+    cost = np.where((dp <= 1) & (dv <= 1), dp + dv + 0.1 * (t[i] - t[old]) / min_age_s, np.inf)
     out = []
-    for j in old[np.argsort(cost)]:
-        if not np.isfinite(cost[j]):
+    for j in old[np.argsort(cost, kind="stable")]:
+        if not np.isfinite(cost[j]) or (limit is not None and len(out) >= limit):
             break
-        if all(abs(t[j] - t[k]) >= MIN_AGE_S for k in out):
+        if all(abs(t[j] - t[k]) >= min_age_s for k in out):
             out.append(j)
     return out
 
