@@ -288,17 +288,21 @@ if(RMPCATCH_BUILD_TESTS)
       set_tests_properties(python_install PROPERTIES LABELS python ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
     endif()
     # The HTML report in headless Chromium (tests/browser/; skipped, exit 77,
-    # only when chromium is not installed: scripts/setup.sh installs it).
-    add_test(NAME browser_report
-             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/test_report_browser.py
-                     $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
-    set_tests_properties(browser_report PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77)
-    # The newcomer's walk (README): the default campaign command, the report's
-    # worst cell, the link to a failed flight's replay and why it failed.
-    add_test(NAME browser_walk
-             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/test_report_walk.py
-                     $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
-    set_tests_properties(browser_walk PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77)
+    # only when chromium is not installed: scripts/setup.sh installs it). Not in
+    # the sanitizer build: their time is Chromium's, and the report writer they
+    # drive is checked under the sanitizers by tests/campaign/test_replay.cpp.
+    if(NOT RMPCATCH_SANITIZE)
+      add_test(NAME browser_report
+               COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/test_report_browser.py
+                       $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
+      set_tests_properties(browser_report PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77)
+      # The newcomer's walk (README): the default campaign command, the report's
+      # worst cell, the link to a failed flight's replay and why it failed.
+      add_test(NAME browser_walk
+               COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/test_report_walk.py
+                       $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
+      set_tests_properties(browser_walk PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77)
+    endif()
     # render.backend: osmesa and egl fly a small rendered campaign grid to the
     # same rows and per-frame detections (tests/render_backends/). Skipped, exit
     # 77, only where no EGL context can be made.
