@@ -93,14 +93,23 @@ cells:
   # the ambush pilot on the recorded flight (added 2026-12-25, issue 23's best
   # pilot on recorded racing flights, with recorded_ambush.yaml's settings and
   # a softer terminal tracker, chosen on tuning seeds 1000-1001 of this cell:
-  # terminal_kp 16 / kd 8 landed 33 of 60, 4 / 4 44 of 60; docs/FLIGHT.md)
+  # terminal_kp 16 / kd 8 landed 33 of 60, 4 / 4 44 of 60; docs/FLIGHT.md).
+  # Strikes begun only where the target is predicted to accelerate at most
+  # 7 m/s² (chosen on tuning seeds 1000-1003, 120 flights: landed 85 either
+  # way, peak tilt <= 35 deg in 62 of 89 caught instead of 31 of 95), so
+  # evaluated on fresh seeds of its own (the other cells keep 24026): 24027
+  # (50 flights, against the design without the gate: not separated), then
+  # 24028 with 150 flights (docs/FLIGHT.md).
   - name: recorded100_ambush
+    seed: 24028
+    seeds: 150
     set: {pilot.kind: ambush, target.path: recorded, target.position: [100.0, 0.0, 40.0],
           target.recorded.file: data/trajectories/uzh_fpv_indoor_forward_3.csv, target.recorded.attitude_frame: rdf,
           sim.planner_rate_hz: 50.0, pilot.ambush.chase_below_mps: 4.0, pilot.ambush.horizon_s: 4.0,
           pilot.ambush.horizon_free_s: 2.5, pilot.ambush.rise_mps: 1.25, pilot.ambush.end_accel_scale: 0.6,
           pilot.ambush.terminal_s: 0.4, pilot.ambush.terminal_align_m: 0.4, pilot.ambush.terminal_hold_m: 0.3,
           pilot.ambush.short_s: 3.0, pilot.ambush.terminal_kp: 4.0, pilot.ambush.terminal_kd: 4.0,
+          pilot.ambush.strike_target_accel_max_mps2: 7.0,
           planner.interceptor.target_accel_feedforward: 0.0,
           estimator.models: [{kind: constant_velocity, process_noise_psd: 0.005, mean_sojourn_s: 2, initial_probability: 0.8},
                              {kind: constant_velocity, process_noise_psd: 0.6, mean_sojourn_s: 4, initial_probability: 0.1},

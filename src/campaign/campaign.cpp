@@ -31,7 +31,8 @@ namespace {
 const std::vector<std::string> kTopKeys = {"name",    "description", "scenario", "seed",  "seeds_per_cell",
                                            "common_seeds", "success", "set",      "axes",  "cells",
                                            "thesis",  "plots"};
-const std::vector<std::string> kCellKeys = {"name", "scenario", "set", "seeds", "success", "thesis", "group", "label"};
+const std::vector<std::string> kCellKeys = {"name",    "scenario", "set",   "seeds", "seed",
+                                            "success", "thesis",   "group", "label"};
 const std::vector<std::string> kThesisKeys = {"success", "pixel_error_px", "horizontal_error_m", "distance_m", "note"};
 /// Figures of scripts/plots.py (docs/CAMPAIGNS.md); the first five default to every cell.
 const std::vector<std::string> kFigures = {"pixel_error",    "horizontal_error", "distance",        "successes",
@@ -253,8 +254,9 @@ int CampaignInfo::cellIndex(const std::string& n) const {
 }
 
 std::uint64_t campaignFlightSeed(const CampaignInfo& c, int cell, int index) {
-  if (c.common_seeds) return deriveSeed(c.seed, static_cast<std::uint64_t>(index));
-  return deriveSeed(deriveSeed(c.seed, static_cast<std::uint64_t>(cell)), static_cast<std::uint64_t>(index));
+  const std::uint64_t seed = c.cells.at(static_cast<std::size_t>(cell)).seed.value_or(c.seed);
+  if (c.common_seeds) return deriveSeed(seed, static_cast<std::uint64_t>(index));
+  return deriveSeed(deriveSeed(seed, static_cast<std::uint64_t>(cell)), static_cast<std::uint64_t>(index));
 }
 
 std::vector<FlightRef> campaignFlights(const CampaignInfo& c) {
@@ -302,6 +304,7 @@ struct ExplicitCell {
   bool has_group = false, has_label = false;
   std::vector<std::pair<std::string, YAML::Node>> sets;
   int seeds = 0;
+  std::optional<std::uint64_t> seed;  ///< the cell's own seed
   bool has_success = false;
   SuccessCriterion success = SuccessCriterion::kFollowed;
   ThesisFigures thesis;
@@ -338,6 +341,7 @@ std::vector<ExplicitCell> parseCells(const ConfigNode& top, const std::string& b
     e.scenario = cn.has("scenario") ? resolveScenario(cn, "scenario", base_dir) : base_scenario;
     if (cn.has("set") && !cn.yaml()["set"].IsNull()) flattenSets(cn.child("set").yaml(), "", e.sets);
     e.seeds = cn.has("seeds") ? cn.getInt("seeds", Range::closed(1, 1e6)) : seeds_per_cell;
+    if (cn.has("seed")) e.seed = cn.getUint64("seed");
     e.has_success = cn.has("success");
     if (e.has_success) e.success = parseSuccess(cn, "success");
     if (cn.has("thesis")) e.thesis = parseThesis(cn, "thesis");
@@ -448,6 +452,7 @@ CampaignCell namedCell(const ExplicitCell& e, const std::vector<Axis>& axes, con
     cell.label = e.has_label ? e.label : labels.back();
   }
   cell.flights = e.seeds;
+  cell.seed = e.seed;
   cell.thesis = e.thesis;
   cell.scenario_file = e.scenario;
   return cell;
@@ -552,7 +557,9 @@ void checkCellSuccess(const ExplicitCell& e, const CampaignCommon& common, const
 /// What the campaign hash covers of a cell: name, flights, criterion and its
 /// whole configuration tree (canonical text).
 void hashCell(const CampaignCell& cell, const Config& cfg, std::string& hash_text) {
-  hash_text += cell.name + ";" + std::to_string(cell.flights) + ";" + successName(cell.success) + "\n";
+  hash_text += cell.name + ";" + std::to_string(cell.flights) + ";" + successName(cell.success);
+  if (cell.seed) hash_text += ";seed=" + std::to_string(*cell.seed);  // absent: the text as before
+  hash_text += "\n";
   appendCanonical(cfg.tree(), hash_text);
   hash_text += '\n';
 }

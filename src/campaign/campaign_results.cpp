@@ -407,6 +407,7 @@ nlohmann::json campaignInfoJson(const CampaignInfo& c) {
     x["group"] = cell.group;
     x["label"] = cell.label;
     x["flights"] = cell.flights;
+    if (cell.seed) x["seed"] = std::to_string(*cell.seed);  // as text, as the campaign's
     x["success"] = successName(cell.success);
     x["scenario_file"] = recordedPath(cell.scenario_file);
     x["key_values"] = cell.key_values;
@@ -446,6 +447,7 @@ CampaignInfo campaignInfoFromJson(const nlohmann::json& j) {
       cell.group = x.value("group", "");
       cell.label = x.value("label", cell.name);
       cell.flights = x.at("flights").get<int>();
+      if (x.contains("seed")) cell.seed = std::stoull(x.at("seed").get<std::string>());
       const std::string s = x.at("success").get<std::string>();
       cell.success = s == "caught"        ? SuccessCriterion::kCaught
                      : s == "not_crashed" ? SuccessCriterion::kNotCrashed
@@ -699,7 +701,13 @@ std::string summaryMarkdown(const CampaignInfo& c, const nlohmann::json& runs, c
   md << "# Campaign " << c.name << "\n\n";
   if (!c.description.empty()) md << c.description << "\n\n";
   md << "Campaign file `" << c.file << "`, hash `" << c.hash << "`, seed " << c.seed
-     << (c.common_seeds ? " (common seeds across cells)" : "") << ".\n\n";
+     << (c.common_seeds ? " (common seeds across cells)" : "");
+  std::string own;  // the cells flown with their own seed instead
+  for (const auto& cell : c.cells) {
+    if (cell.seed) own += (own.empty() ? "" : ", ") + ("`" + cell.name + "` " + std::to_string(*cell.seed));
+  }
+  if (!own.empty()) md << "; cells with their own seed: " << own;
+  md << ".\n\n";
   md << "Written by:\n\n" << runsMarkdown(runs) << "\n";
   md << "Flights recorded: " << results.rows.size() << " of " << expected;
   if (expected != c.flightCount()) md << " (this shard; the campaign has " << c.flightCount() << ")";

@@ -23,6 +23,7 @@ const std::vector<AmbushField>& ambushFields() {
       {"end_accel_scale", &P::end_accel_scale, Range::openClosed(0.0, 1.0)},
       {"target_accel_weight", &P::target_accel_weight, Range::closed(0.0, 1.0)},
       {"end_match_h_mps2", &P::end_match_h_mps2, Range::closed(0.0, 50.0)},
+      {"strike_target_accel_max_mps2", &P::strike_target_accel_max_mps2, Range::closed(0.0, 50.0)},
       {"terminal_s", &P::terminal_s, Range::closed(0.0, 2.0)},
       {"terminal_kp", &P::terminal_kp, Range::openClosed(0.0, 400.0)},
       {"terminal_kd", &P::terminal_kd, Range::closed(0.0, 100.0)},
@@ -160,18 +161,22 @@ Vec3 AmbushLaw::command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, 
            a0.z() <= p_.accel_up_mps2 && a1.z() <= k * p_.accel_up_mps2 && a0.z() >= -p_.accel_down_mps2 &&
            a1.z() >= -k * p_.accel_down_mps2;
   };
-  const auto tryT = [&](double T, Vec3& a_out) {
+  const auto targetAccelAt = [this](double T) {  // the predicted target's, by central differences
+    Vec3 p_a, v_a, p_b, v_b;
+    predict(T + 0.05, p_a, v_a);
+    predict(std::max(0.0, T - 0.05), p_b, v_b);
+    return Vec3((v_a - v_b) / (T + 0.05 - std::max(0.0, T - 0.05)));
+  };
+  // begin: a new strike (the gate on the target's acceleration), not a countdown.
+  const auto tryT = [&](double T, bool begin, Vec3& a_out) {
     Vec3 pt, vt, a0, a1;
     predict(T, pt, vt);
     cubicEndAccelerations(pc, vc, pt - below, vt + rise, T, a0, a1);
     if (!fits(a0, a1)) return false;
-    if (p_.end_match_h_mps2 > 0.0) {  // the target's acceleration at T, by central differences
-      Vec3 p_a, v_a, p_b, v_b;
-      predict(T + 0.05, p_a, v_a);
-      predict(std::max(0.0, T - 0.05), p_b, v_b);
-      const Vec3 at = (v_a - v_b) / (T + 0.05 - std::max(0.0, T - 0.05));
-      if ((a1 - at).head<2>().norm() > p_.end_match_h_mps2) return false;
-    }
+    if (p_.end_match_h_mps2 > 0.0 && (a1 - targetAccelAt(T)).head<2>().norm() > p_.end_match_h_mps2) return false;
+    if (begin && p_.strike_target_accel_max_mps2 > 0.0 &&
+        targetAccelAt(T).head<2>().norm() > p_.strike_target_accel_max_mps2)
+      return false;
     a_out = a0;
     goal_ = pt - below;
     return true;
@@ -179,7 +184,7 @@ Vec3 AmbushLaw::command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, 
   Vec3 a;
   if (terminal_ && terminal(t_s, pc, vc, po - below, vo, a)) return a;
   // A strike counts its own T down first, then the search runs from min_s.
-  if (strike_T_ > 0.0 && tryT(std::max(strike_T_ - dt, 0.5 * p_.final_s), a)) {
+  if (strike_T_ > 0.0 && tryT(std::max(strike_T_ - dt, 0.5 * p_.final_s), false, a)) {
     strike_T_ = std::max(strike_T_ - dt, 0.5 * p_.final_s);
     mode_ = AmbushMode::kStrike;
     if (p_.terminal_s > 0.0 && strike_T_ <= p_.terminal_s) {
@@ -192,7 +197,7 @@ Vec3 AmbushLaw::command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, 
   const int n = static_cast<int>(std::floor((horizon - p_.min_s) / p_.step_s + 1e-9));
   for (int k = 0; k <= n; ++k) {
     const double T = p_.min_s + k * p_.step_s;
-    if (tryT(T, a)) {
+    if (tryT(T, true, a)) {
       if (strike_T_ == 0.0) ++strikes_;
       strike_T_ = T;
       mode_ = AmbushMode::kStrike;

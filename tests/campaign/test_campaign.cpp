@@ -355,6 +355,44 @@ TEST(CampaignSeeds, FlightSeedDerivesFromCampaignSeedCellAndIndex) {
   EXPECT_EQ(campaignFlightSeed(common, 1, 2), deriveSeed(11, 2));
 }
 
+TEST(CampaignSeeds, ACellsOwnSeedReplacesTheCampaignsForThatCellsFlightsOnly) {
+  const std::string two = R"(
+name: own
+scenario: config/scenarios/follow_linear_2ms.yaml
+seed: 11
+seeds_per_cell: 3
+success: followed
+set: {scenario.duration_s: 2.0, detector: {kind: analytic}}
+cells:
+  - {name: a}
+  - {name: b)";
+  const Campaign plain = loadCampaignText(two + "}\n", "own.yaml", kSrc);
+  const Campaign own = loadCampaignText(two + ", seed: 99}\n", "own.yaml", kSrc);
+  const auto fp = campaignFlights(plain.info), fo = campaignFlights(own.info);
+  ASSERT_EQ(fo.size(), 6u);
+  for (std::size_t k = 0; k < fo.size(); ++k) {
+    const std::uint64_t base = fo[k].cell == 1 ? 99 : 11;
+    EXPECT_EQ(fo[k].seed, deriveSeed(deriveSeed(base, static_cast<std::uint64_t>(fo[k].cell)),
+                                     static_cast<std::uint64_t>(fo[k].index)));
+    if (fo[k].cell == 0) EXPECT_EQ(fo[k].seed, fp[k].seed);  // the other cell keeps its flights
+    if (fo[k].cell == 1) EXPECT_NE(fo[k].seed, fp[k].seed);
+  }
+  CampaignInfo common = own.info;
+  common.common_seeds = true;
+  EXPECT_EQ(campaignFlightSeed(common, 1, 2), deriveSeed(99, 2));
+  EXPECT_EQ(campaignFlightSeed(common, 0, 2), deriveSeed(11, 2));
+  // The hash covers it (and a file without it hashes as before); campaign.json keeps it.
+  EXPECT_NE(own.info.hash, plain.info.hash);
+  EXPECT_EQ(plain.info.hash, loadCampaignText(two + "}\n", "own.yaml", kSrc).info.hash);
+  const CampaignInfo back = campaignInfoFromJson(campaignInfoJson(own.info));
+  ASSERT_EQ(back.cells.size(), 2u);
+  EXPECT_FALSE(back.cells[0].seed.has_value());
+  ASSERT_TRUE(back.cells[1].seed.has_value());
+  EXPECT_EQ(*back.cells[1].seed, 99u);
+  EXPECT_FALSE(campaignInfoJson(plain.info)["cells"][1].contains("seed"));
+  EXPECT_NE(errorOf(two + ", seed: -3}\n").find("cells[1].seed"), std::string::npos) << errorOf(two + ", seed: -3}\n");
+}
+
 TEST(CampaignSeeds, ShardsPartitionTheFlights) {
   const Campaign c = tiny();
   std::vector<int> count(6, 0);

@@ -208,6 +208,46 @@ TEST(AmbushLaw, AnEndAccelerationBoundTakesOnlyStrikesThatMoveWithTheTarget) {
   }
 }
 
+TEST(AmbushLaw, AGateOnTheTargetsAccelerationBeginsStrikesOnlyWhereItTurnsGently) {
+  // The circling target (9.8 m/s² towards the centre) from the same start: the
+  // free law's first strike ends where the target is predicted to accelerate
+  // harder than 7 m/s²; with the gate at 7 the strike begun (if any) ends
+  // where it does not, and a straight, unaccelerated target is struck exactly
+  // as without the gate.
+  Vec3 q, v, a;
+  circling(0.0, q, v, a);
+  const Vec3 pc(4.0, 1.0, 6.0), vc(0.0, 5.0, 0.0);
+  const auto accelAt = [](const AmbushLaw& law, double T) {
+    Vec3 pa, va, pb, vb;
+    law.predict(T + 0.05, pa, va);
+    law.predict(std::max(0.0, T - 0.05), pb, vb);
+    return ((va - vb) / (T + 0.05 - std::max(0.0, T - 0.05))).head<2>().norm();
+  };
+  AmbushLaw free_law;
+  free_law.reset();
+  free_law.command(0.0, pc, vc, true, q, v, a, 0.12);
+  ASSERT_EQ(free_law.mode(), AmbushMode::kStrike);
+  EXPECT_GT(accelAt(free_law, free_law.strikeTime()), 7.0);
+  AmbushParams p;
+  p.strike_target_accel_max_mps2 = 7.0;
+  AmbushLaw gated(p);
+  gated.reset();
+  gated.command(0.0, pc, vc, true, q, v, a, 0.12);
+  EXPECT_NE(gated.strikeTime(), free_law.strikeTime());
+  if (gated.mode() == AmbushMode::kStrike) EXPECT_LE(accelAt(gated, gated.strikeTime()), 7.0 + 1e-9);
+  // A straight line at 3 m/s, 2 m above and 1 m beside the carrier flying with it.
+  const Vec3 qs(1.0, 0.0, 8.0), vs(0.0, 3.0, 0.0), as = Vec3::Zero(), pcs(0.0, 0.0, 6.0), rest = vs;
+  AmbushLaw free_s, gated_s(p);
+  free_s.reset();
+  gated_s.reset();
+  const Vec3 a_free = free_s.command(0.0, pcs, rest, true, qs, vs, as, 0.12);
+  const Vec3 a_gated = gated_s.command(0.0, pcs, rest, true, qs, vs, as, 0.12);
+  ASSERT_EQ(free_s.mode(), AmbushMode::kStrike);
+  EXPECT_EQ(gated_s.mode(), AmbushMode::kStrike);
+  EXPECT_EQ(gated_s.strikeTime(), free_s.strikeTime());
+  EXPECT_EQ((a_gated - a_free).norm(), 0.0);
+}
+
 /// Flies the law at 50 Hz on a point mass whose acceleration follows the
 /// command with a first-order lag (tau_s; 0: none) against a target; stops
 /// when the target's centre crosses the net's plane (0.12 m above the carrier)

@@ -51,6 +51,9 @@ struct CampaignCell {
   std::string group;      ///< plots: cells of one group share a panel
   std::string label;      ///< plots: the line of this cell within its group
   int flights = 0;        ///< seeds of this cell
+  /// The cell's own seed (`cells[].seed`), used instead of the campaign's for
+  /// its flights; absent: the campaign's.
+  std::optional<std::uint64_t> seed;
   SuccessCriterion success = SuccessCriterion::kFollowed;
   std::string scenario_file;  ///< the base scenario file as resolved
   /// Value of each campaign key column (CampaignInfo::key_columns) in this

@@ -43,6 +43,12 @@ struct AmbushParams {
   /// Near its end the carrier then moves with the target horizontally and
   /// closes from below, instead of sweeping in beside it.
   double end_match_h_mps2 = 0.0;
+  /// A strike is begun only where the predicted target's horizontal
+  /// acceleration at T (central differences over ±0.05 s) is at most this,
+  /// m/s² (0: anywhere). A target met while it turns or brakes hard tips the
+  /// carrier in the net: the carrier is tilted to follow it, and the
+  /// acceleration the two do not share becomes the catch's impact.
+  double strike_target_accel_max_mps2 = 0.0;
   // --- the strike's terminal phase ---
   /// A strike whose T counts down to this flies its end on a fixed-gain
   /// tracker under the target instead of the cubic (mode kTerminal), s (0: the
