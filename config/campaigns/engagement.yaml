@@ -31,8 +31,9 @@
 # (net.release_distress*) and the floor of the outward flight and the return
 # (mission.floor_m) before any flight on it; 24025 (the release of a load too
 # heavy to carry) and 24024 (the slippery pocket) had been flown and read
-# before those. The engagement was tuned on run seeds 1000-1999 only
-# (docs/FLIGHT.md).
+# before those; the cell recorded100_ambush flies on its own seed, 24028
+# (its design changed after 24026). The engagement was tuned on run seeds
+# 1000-1999 only (docs/FLIGHT.md).
 # /usr/bin/python3 draws nothing here; the plots use Debian's python3.
 # rmpcatch campaign config/campaigns/engagement.yaml --out docs/results/engagement --jobs 2
 name: engagement
