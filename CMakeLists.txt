@@ -287,44 +287,36 @@ if(RMPCATCH_BUILD_TESTS)
                        -P ${PROJECT_SOURCE_DIR}/cmake/test_python_install.cmake)
       set_tests_properties(python_install PROPERTIES LABELS python ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
     endif()
+    # A test script run by Debian's python3 with the CLI and the source tree:
+    # ctest NAME, LABEL, TIMEOUT in s; exit 77 is a skip.
+    function(rmpcatch_script_test name script label timeout)
+      add_test(NAME ${name}
+               COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/${script} $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
+      set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout} SKIP_RETURN_CODE 77)
+    endfunction()
     # The HTML report in headless Chromium (tests/browser/; skipped, exit 77,
-    # only when chromium is not installed: scripts/setup.sh installs it). Not in
+    # only when chromium is not installed: scripts/setup.sh installs it), and
+    # the newcomer's walk (README): the default campaign command, the report's
+    # worst cell, the link to a failed flight's replay and why it failed. Not in
     # the sanitizer build: their time is Chromium's, and the report writer they
     # drive is checked under the sanitizers by tests/campaign/test_replay.cpp.
     if(NOT RMPCATCH_SANITIZE)
-      add_test(NAME browser_report
-               COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/test_report_browser.py
-                       $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
-      set_tests_properties(browser_report PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77)
-      # The newcomer's walk (README): the default campaign command, the report's
-      # worst cell, the link to a failed flight's replay and why it failed.
-      add_test(NAME browser_walk
-               COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/test_report_walk.py
-                       $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
-      set_tests_properties(browser_walk PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77)
+      rmpcatch_script_test(browser_report tests/browser/test_report_browser.py browser 600)
+      rmpcatch_script_test(browser_walk tests/browser/test_report_walk.py browser 600)
     endif()
     # render.backend: osmesa and egl fly a small rendered campaign grid to the
     # same rows and per-frame detections (tests/render_backends/). Skipped, exit
     # 77, only where no EGL context can be made.
-    add_test(NAME render_backends
-             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/render_backends/test_backend_campaign.py
-                     $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
-    set_tests_properties(render_backends PROPERTIES LABELS render TIMEOUT 300 SKIP_RETURN_CODE 77)
+    rmpcatch_script_test(render_backends tests/render_backends/test_backend_campaign.py render 300)
     # scripts/slurm/ without a cluster: arguments, SIGTERM mid-shard, resume, lock.
-    add_test(NAME slurm_scripts
-             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/slurm/test_slurm_scripts.py
-                     $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
-    set_tests_properties(slurm_scripts PROPERTIES LABELS slurm TIMEOUT 300)
+    rmpcatch_script_test(slurm_scripts tests/slurm/test_slurm_scripts.py slurm 300)
     # A campaign on a private one-node Slurm cluster: sharded, requeued, timed
     # out, resumed and merged (tests/slurm/; scripts/slurm/). Skipped, exit 77,
     # only where slurm-wlm and munge cannot be installed or started. Not in the
     # sanitizer build: it tests the scripts and Slurm, and the engine it drives
     # is the one the other campaign tests check under the sanitizers.
     if(NOT RMPCATCH_SANITIZE)
-      add_test(NAME slurm_campaign
-               COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/slurm/test_slurm_campaign.py
-                       $<TARGET_FILE:rmpcatch> ${PROJECT_SOURCE_DIR})
-      set_tests_properties(slurm_campaign PROPERTIES LABELS slurm TIMEOUT 900 SKIP_RETURN_CODE 77)
+      rmpcatch_script_test(slurm_campaign tests/slurm/test_slurm_campaign.py slurm 900)
     endif()
     if(TARGET test_app)
       add_dependencies(test_app rmpcatch)
