@@ -308,14 +308,15 @@ if(RMPCATCH_BUILD_TESTS)
     # same rows and per-frame detections (tests/render_backends/). Skipped, exit
     # 77, only where no EGL context can be made.
     rmpcatch_script_test(render_backends tests/render_backends/test_backend_campaign.py render 300)
-    # scripts/slurm/ without a cluster: arguments, SIGTERM mid-shard, resume, lock.
-    rmpcatch_script_test(slurm_scripts tests/slurm/test_slurm_scripts.py slurm 300)
-    # A campaign on a private one-node Slurm cluster: sharded, requeued, timed
-    # out, resumed and merged (tests/slurm/; scripts/slurm/). Skipped, exit 77,
-    # only where slurm-wlm and munge cannot be installed or started. Not in the
-    # sanitizer build: it tests the scripts and Slurm, and the engine it drives
-    # is the one the other campaign tests check under the sanitizers.
+    # scripts/slurm/ without a cluster (arguments, SIGTERM mid-shard, resume,
+    # lock), and a campaign on a private one-node Slurm cluster: sharded,
+    # requeued, timed out, resumed and merged (tests/slurm/; scripts/slurm/;
+    # skipped, exit 77, only where slurm-wlm and munge cannot be installed or
+    # started). Not in the sanitizer build: they test the scripts and Slurm, and
+    # the engine they drive (signals, resume, the folder's lock) is the one the
+    # campaign and reliability tests (tests/app/) check under the sanitizers.
     if(NOT RMPCATCH_SANITIZE)
+      rmpcatch_script_test(slurm_scripts tests/slurm/test_slurm_scripts.py slurm 300)
       rmpcatch_script_test(slurm_campaign tests/slurm/test_slurm_campaign.py slurm 900)
     endif()
     if(TARGET test_app)
