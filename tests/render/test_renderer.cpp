@@ -141,8 +141,9 @@ TEST(Renderer, RebindKeepsContextForTheSameSceneAndRemakesItOtherwise) {
   EXPECT_NEAR(d.d_m, std::sqrt(36.5), 0.3);
 }
 
-// The flight loop makes its renderer from World::model(), the physics model: the
-// render model keeps that GL context (same textures, planes and height fields).
+// A renderer made from World::model(), the physics model, keeps its GL context
+// for the render model (same textures, planes and height fields). The flight and
+// CatchEnv make theirs from World::renderModel() (flight/resources.cpp).
 TEST(Renderer, AContextMadeForThePhysicsModelServesTheRenderModel) {
   sim::World m(test::worldParams("mountain"));
   Renderer& r = test::sharedRenderer(m.model());
