@@ -603,7 +603,7 @@ void splitPhysics(const WorldParams& params, std::optional<MjcfText>& text, bool
     // `why` says what failed: one model serves both.
   } else {
     std::set<std::string> removed;
-    for (auto& [name, xml] : text->files) xml = removeGeoms(xml, strip, &removed);
+    for (auto& [name, xml] : text->files) xml = removeTextures(removeGeoms(xml, strip, &removed));
     bool moving = false;
     const auto pairs = worldContactPairs(render, &moving);
     const auto listed = pairs ? withContactPairs(*text, *pairs) : std::nullopt;

@@ -106,18 +106,22 @@ std::string setAttributes(std::string xml, const std::string& tag, const std::st
   return xml.replace(static_cast<std::size_t>(m.position()), static_cast<std::size_t>(m.length()), e);
 }
 
-std::string removeGeoms(const std::string& xml, const std::set<std::string>& names, std::set<std::string>* removed) {
+namespace {
+
+// Removes every <element> start tag (with its content and end tag) for which
+// `drop` is true; a removed element alone on its line takes the line with it.
+template <class Drop>
+std::string removeElements(const std::string& xml, const std::string& element, Drop drop) {
   std::string out;
   out.reserve(xml.size());
   std::size_t copied = 0;
-  for (const StartTag& t : startTags(xml, "geom")) {
+  for (const StartTag& t : startTags(xml, element)) {
     if (t.begin < copied) continue;  // inside an element already removed
-    const auto name = attribute(xml.substr(t.begin, t.end - t.begin), "name");
-    if (!name || names.count(*name) == 0) continue;
+    if (!drop(xml.substr(t.begin, t.end - t.begin))) continue;
     std::size_t begin = t.begin;
     std::size_t end = t.end;
     if (!t.self_closing) {
-      const std::size_t close = xml.find("</geom", end);
+      const std::size_t close = xml.find("</" + element, end);
       if (close == std::string::npos) continue;  // not well formed: leave it to MuJoCo's parser
       end = tagEnd(xml, close);
       if (end == std::string::npos) continue;
@@ -133,10 +137,38 @@ std::string removeGeoms(const std::string& xml, const std::set<std::string>& nam
     }
     out.append(xml, copied, begin - copied);
     copied = end;
-    if (removed) removed->insert(*name);
   }
   out.append(xml, copied, std::string::npos);
   return out;
+}
+
+}  // namespace
+
+std::string removeGeoms(const std::string& xml, const std::set<std::string>& names, std::set<std::string>* removed) {
+  return removeElements(xml, "geom", [&](const std::string& tag) {
+    const auto name = attribute(tag, "name");
+    if (!name || names.count(*name) == 0) return false;
+    if (removed) removed->insert(*name);
+    return true;
+  });
+}
+
+std::string removeTextures(const std::string& xml) {
+  std::string out = removeElements(xml, "texture", [](const std::string&) { return true; });
+  // The materials' texture="..." attributes (with the space before them).
+  std::string result;
+  result.reserve(out.size());
+  std::size_t copied = 0;
+  for (const StartTag& t : startTags(out, "material")) {
+    const std::string tag = out.substr(t.begin, t.end - t.begin);
+    if (!attribute(tag, "texture")) continue;
+    const std::regex attr("\\s+texture\\s*=\\s*(\"[^\"]*\"|'[^']*')");
+    result.append(out, copied, t.begin - copied);
+    result += std::regex_replace(tag, attr, "", std::regex_constants::format_first_only);
+    copied = t.end;
+  }
+  result.append(out, copied, std::string::npos);
+  return result;
 }
 
 std::vector<std::string> includedFiles(const std::string& xml) {

@@ -141,16 +141,20 @@ TEST(Renderer, RebindKeepsContextForTheSameSceneAndRemakesItOtherwise) {
   EXPECT_NEAR(d.d_m, std::sqrt(36.5), 0.3);
 }
 
-// A renderer made from World::model(), the physics model, keeps its GL context
-// for the render model (same textures, planes and height fields). The flight and
-// CatchEnv make theirs from World::renderModel() (flight/resources.cpp).
-TEST(Renderer, AContextMadeForThePhysicsModelServesTheRenderModel) {
+// The physics model carries no textures (sim/mjcf_text.hpp removeTextures), so a
+// renderer made from it needs a context of its own for the render model; the
+// flight and CatchEnv make theirs from World::renderModel() (flight/resources.cpp),
+// and a renderer keeps its context from one scene's render model to another's
+// with the same textures, planes and height fields.
+TEST(Renderer, APhysicsModelsContextDoesNotServeTheRenderModelButRenderModelsShareOne) {
   sim::World m(test::worldParams("mountain"));
   Renderer& r = test::sharedRenderer(m.model());
-  EXPECT_TRUE(r.bind(m.renderModel()));
+  EXPECT_FALSE(r.bind(m.renderModel()));
+  sim::World m2(test::worldParams("mountain"));
+  EXPECT_TRUE(r.bind(m2.renderModel()));
   sim::World f(test::worldParams());
   r.bind(f.model());
-  EXPECT_TRUE(r.bind(f.renderModel()));
+  EXPECT_FALSE(r.bind(f.renderModel()));
 }
 
 TEST(Renderer, TooLargeAFrameIsAClearError) {

@@ -179,6 +179,9 @@ TEST(CompiledScene, PhysicsAndRenderModelShareBodiesJointsMocapAndCameras) {
       EXPECT_EQ(p->cam_fovy[c], r->cam_fovy[c]);
     }
     EXPECT_EQ(p->opt.timestep, r->opt.timestep);
+    EXPECT_EQ(p->ntex, 0) << scene;  // the physics model draws nothing (mjcf_text.hpp removeTextures)
+    EXPECT_GE(r->ntex, 2) << scene;  // the sky box and the ground's checkers
+    EXPECT_EQ(p->nmat, r->nmat) << scene;
     EXPECT_EQ(p->nhfield, r->nhfield);
     if (p->nhfield > 0) {
       EXPECT_EQ(0, std::memcmp(p->hfield_data, r->hfield_data, sizeof(float) * p->nhfielddata));

@@ -31,6 +31,25 @@ TEST(MjcfText, RemoveGeomsDropsTheNamedGeomsAndNothingElse) {
             "</mujoco>\n");
 }
 
+TEST(MjcfText, RemoveTexturesDropsEveryTextureAndTheMaterialsReferencesToThem) {
+  const std::string xml =
+      "<mujoco><asset>\n"
+      "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" width=\"256\" height=\"256\"/>\n"
+      "    <!-- <texture name=\"old\"/> -->\n"
+      "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\"></texture>\n"
+      "    <material name=\"ground\" texture=\"grid\" texrepeat=\"40 40\" reflectance=\"0\"/>\n"
+      "    <material name='plain' rgba='1 0 0 1'/><material name='m' texture = 'grid'/>\n"
+      "    <texturefile name=\"not a texture\"/>\n"
+      "</asset></mujoco>\n";
+  EXPECT_EQ(removeTextures(xml),
+            "<mujoco><asset>\n"
+            "    <!-- <texture name=\"old\"/> -->\n"
+            "    <material name=\"ground\" texrepeat=\"40 40\" reflectance=\"0\"/>\n"
+            "    <material name='plain' rgba='1 0 0 1'/><material name='m'/>\n"
+            "    <texturefile name=\"not a texture\"/>\n"
+            "</asset></mujoco>\n");
+}
+
 TEST(MjcfText, IncludedFilesAreListedInDocumentOrderOutsideComments) {
   const std::string xml =
       "<mujoco><!-- <include file=\"old.xml\"/> --><include file=\"a.xml\"/>\n"
