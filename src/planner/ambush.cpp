@@ -173,10 +173,12 @@ Vec3 AmbushLaw::command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, 
     predict(T, pt, vt);
     cubicEndAccelerations(pc, vc, pt - below, vt + rise, T, a0, a1);
     if (!fits(a0, a1)) return false;
-    if (p_.end_match_h_mps2 > 0.0 && (a1 - targetAccelAt(T)).head<2>().norm() > p_.end_match_h_mps2) return false;
-    if (begin && p_.strike_target_accel_max_mps2 > 0.0 &&
-        targetAccelAt(T).head<2>().norm() > p_.strike_target_accel_max_mps2)
-      return false;
+    const bool gate = begin && p_.strike_target_accel_max_mps2 > 0.0;
+    if (p_.end_match_h_mps2 > 0.0 || gate) {
+      const Vec3 at = targetAccelAt(T);  // once for both bounds
+      if (p_.end_match_h_mps2 > 0.0 && (a1 - at).head<2>().norm() > p_.end_match_h_mps2) return false;
+      if (gate && at.head<2>().norm() > p_.strike_target_accel_max_mps2) return false;
+    }
     a_out = a0;
     goal_ = pt - below;
     return true;

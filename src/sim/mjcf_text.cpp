@@ -159,10 +159,10 @@ std::string removeTextures(const std::string& xml) {
   std::string result;
   result.reserve(out.size());
   std::size_t copied = 0;
+  const std::regex attr("\\s+texture\\s*=\\s*(\"[^\"]*\"|'[^']*')");
   for (const StartTag& t : startTags(out, "material")) {
     const std::string tag = out.substr(t.begin, t.end - t.begin);
     if (!attribute(tag, "texture")) continue;
-    const std::regex attr("\\s+texture\\s*=\\s*(\"[^\"]*\"|'[^']*')");
     result.append(out, copied, t.begin - copied);
     result += std::regex_replace(tag, attr, "", std::regex_constants::format_first_only);
     copied = t.end;
