@@ -8,7 +8,7 @@ OUT="${1:-renders/results}"  # relative paths keep the report readable
 JOBS="${2:-2}"
 [ -x build/rmpcatch ] || scripts/setup.sh build
 
-for c in thesis_follow thesis_follow_rd ours_follow thesis_catch ours_catch thesis_safety thesis_recover mountain_compare interceptor robustness decoys decoys_rendered exposure evasive_bounded evasive; do
+for c in thesis_follow thesis_follow_rd ours_follow thesis_catch ours_catch thesis_safety thesis_recover mountain_compare interceptor robustness decoys decoys_rendered exposure evasive_bounded evasive recorded_ambush sharp_corners; do
   echo "== $c"
   build/rmpcatch campaign "config/campaigns/$c.yaml" --jobs "$JOBS" --out "$OUT/$c" --resume -q
 done
@@ -26,7 +26,7 @@ build/rmpcatch campaign config/campaigns/recorded.yaml --jobs "$JOBS" --out "$OU
 # report from there so that its links and folders are inside the repository.
 CAMPAIGNS=(thesis_follow thesis_follow_rd ours_follow thesis_catch thesis_catch_rendered ours_catch
            thesis_safety thesis_recover mountain_compare interceptor interceptor_field robustness decoys decoys_rendered
-           exposure evasive_bounded evasive recorded)
+           exposure evasive_bounded evasive recorded recorded_ambush sharp_corners)
 dirs=()
 for c in "${CAMPAIGNS[@]}"; do
   rm -rf "docs/results/$c"  # only the campaign folders: docs/results/python_speed.md stays
