@@ -10,8 +10,12 @@
 # rule) for every pilot. The interceptor, pn and pursuit with their defaults
 # (the interceptor and evasive campaigns' settings); the ambush pilot with
 # recorded_ambush.yaml's settings (the camera on its gimbal, 50 Hz, the
-# constant-acceleration model). Nothing was tuned on it. Evaluation seed
-# 9901, chosen before any of its flights was flown; 50 seeds a cell.
+# constant-acceleration model, short_s 3), and again with short_s 1 (the
+# key's default: the memory's replay of the lap takes over from 1 s ahead
+# instead of 3 s; chosen on tuning seeds 1000-1001 of these cells, 100
+# flights a cell: 91, 96 and 99 of 100 caught against 84, 0 and 8 with 3).
+# First evaluated on seed 9901 (before the short_s 1 cells); evaluation seed
+# 9902, chosen before any of its flights was flown; 50 seeds a cell.
 # rmpcatch campaign config/campaigns/sharp_corners.yaml --jobs 2
 name: sharp_corners
 description: >-
@@ -21,7 +25,7 @@ description: >-
   interceptor, pn, pursuit (defaults) and ambush (recorded_ambush.yaml's
   settings). Success = caught; the goal is no `collision`. 50 seeds a cell,
   40 s, analytic detector, the field world (net rule, drag).
-seed: 9901
+seed: 9902
 seeds_per_cell: 50
 common_seeds: true
 success: caught
@@ -44,6 +48,16 @@ cells:
           estimator.models: [{kind: constant_velocity, process_noise_psd: 0.005, mean_sojourn_s: 2, initial_probability: 0.8},
                              {kind: constant_velocity, process_noise_psd: 0.6, mean_sojourn_s: 4, initial_probability: 0.1},
                              {kind: constant_acceleration, process_noise_psd: 30, mean_sojourn_s: 2, initial_probability: 0.1}]}
+  - name: square6_3ms_ambush_short1
+    scenario: ../scenarios/corners_square6_3ms.yaml
+    set: {pilot.kind: ambush, sim.planner_rate_hz: 50.0, camera.gimbal.enabled: true, camera.gimbal.max_angle_deg: 90.0,
+          pilot.ambush.chase_below_mps: 4.0, pilot.ambush.horizon_s: 4.0, pilot.ambush.horizon_free_s: 2.5,
+          pilot.ambush.rise_mps: 1.25, pilot.ambush.end_accel_scale: 0.6, pilot.ambush.terminal_s: 0.4,
+          pilot.ambush.terminal_align_m: 0.4, pilot.ambush.terminal_hold_m: 0.3, pilot.ambush.short_s: 1.0,
+          planner.interceptor.target_accel_feedforward: 0.0,
+          estimator.models: [{kind: constant_velocity, process_noise_psd: 0.005, mean_sojourn_s: 2, initial_probability: 0.8},
+                             {kind: constant_velocity, process_noise_psd: 0.6, mean_sojourn_s: 4, initial_probability: 0.1},
+                             {kind: constant_acceleration, process_noise_psd: 30, mean_sojourn_s: 2, initial_probability: 0.1}]}
   - {name: square10_5ms_interceptor, scenario: ../scenarios/corners_square10_5ms.yaml, set: {pilot.kind: interceptor}}
   - {name: square10_5ms_pn, scenario: ../scenarios/corners_square10_5ms.yaml, set: {pilot.kind: pn}}
   - {name: square10_5ms_pursuit, scenario: ../scenarios/corners_square10_5ms.yaml, set: {pilot.kind: pursuit}}
@@ -57,6 +71,16 @@ cells:
           estimator.models: [{kind: constant_velocity, process_noise_psd: 0.005, mean_sojourn_s: 2, initial_probability: 0.8},
                              {kind: constant_velocity, process_noise_psd: 0.6, mean_sojourn_s: 4, initial_probability: 0.1},
                              {kind: constant_acceleration, process_noise_psd: 30, mean_sojourn_s: 2, initial_probability: 0.1}]}
+  - name: square10_5ms_ambush_short1
+    scenario: ../scenarios/corners_square10_5ms.yaml
+    set: {pilot.kind: ambush, sim.planner_rate_hz: 50.0, camera.gimbal.enabled: true, camera.gimbal.max_angle_deg: 90.0,
+          pilot.ambush.chase_below_mps: 4.0, pilot.ambush.horizon_s: 4.0, pilot.ambush.horizon_free_s: 2.5,
+          pilot.ambush.rise_mps: 1.25, pilot.ambush.end_accel_scale: 0.6, pilot.ambush.terminal_s: 0.4,
+          pilot.ambush.terminal_align_m: 0.4, pilot.ambush.terminal_hold_m: 0.3, pilot.ambush.short_s: 1.0,
+          planner.interceptor.target_accel_feedforward: 0.0,
+          estimator.models: [{kind: constant_velocity, process_noise_psd: 0.005, mean_sojourn_s: 2, initial_probability: 0.8},
+                             {kind: constant_velocity, process_noise_psd: 0.6, mean_sojourn_s: 4, initial_probability: 0.1},
+                             {kind: constant_acceleration, process_noise_psd: 30, mean_sojourn_s: 2, initial_probability: 0.1}]}
   - {name: triangle8_4ms_interceptor, scenario: ../scenarios/corners_triangle8_4ms.yaml, set: {pilot.kind: interceptor}}
   - {name: triangle8_4ms_pn, scenario: ../scenarios/corners_triangle8_4ms.yaml, set: {pilot.kind: pn}}
   - {name: triangle8_4ms_pursuit, scenario: ../scenarios/corners_triangle8_4ms.yaml, set: {pilot.kind: pursuit}}
@@ -66,6 +90,16 @@ cells:
           pilot.ambush.chase_below_mps: 4.0, pilot.ambush.horizon_s: 4.0, pilot.ambush.horizon_free_s: 2.5,
           pilot.ambush.rise_mps: 1.25, pilot.ambush.end_accel_scale: 0.6, pilot.ambush.terminal_s: 0.4,
           pilot.ambush.terminal_align_m: 0.4, pilot.ambush.terminal_hold_m: 0.3, pilot.ambush.short_s: 3.0,
+          planner.interceptor.target_accel_feedforward: 0.0,
+          estimator.models: [{kind: constant_velocity, process_noise_psd: 0.005, mean_sojourn_s: 2, initial_probability: 0.8},
+                             {kind: constant_velocity, process_noise_psd: 0.6, mean_sojourn_s: 4, initial_probability: 0.1},
+                             {kind: constant_acceleration, process_noise_psd: 30, mean_sojourn_s: 2, initial_probability: 0.1}]}
+  - name: triangle8_4ms_ambush_short1
+    scenario: ../scenarios/corners_triangle8_4ms.yaml
+    set: {pilot.kind: ambush, sim.planner_rate_hz: 50.0, camera.gimbal.enabled: true, camera.gimbal.max_angle_deg: 90.0,
+          pilot.ambush.chase_below_mps: 4.0, pilot.ambush.horizon_s: 4.0, pilot.ambush.horizon_free_s: 2.5,
+          pilot.ambush.rise_mps: 1.25, pilot.ambush.end_accel_scale: 0.6, pilot.ambush.terminal_s: 0.4,
+          pilot.ambush.terminal_align_m: 0.4, pilot.ambush.terminal_hold_m: 0.3, pilot.ambush.short_s: 1.0,
           planner.interceptor.target_accel_feedforward: 0.0,
           estimator.models: [{kind: constant_velocity, process_noise_psd: 0.005, mean_sojourn_s: 2, initial_probability: 0.8},
                              {kind: constant_velocity, process_noise_psd: 0.6, mean_sojourn_s: 4, initial_probability: 0.1},
