@@ -16,10 +16,15 @@
 # acceleration out of its prediction. Since 2026-12-25 (later) the ambush's
 # short prediction (the estimate's constant acceleration) reaches 1.5 s ahead,
 # blended into the memory's replay by 3 s (short_s 3: docs/PLANNER.md "A
-# longer short prediction"). Evaluation seed 9506, chosen before any of its
-# flights was flown (the design before the terminal phase was evaluated on seed
-# 9503, the terminal phase with the estimator's defaults on 9504, the
-# constant-acceleration model with short_s 1 on 9505: docs/PLANNER.md).
+# longer short prediction"), and since 2026-12-25 (later still) by 1 s while
+# the replay has predicted the target better than the estimate does
+# (short_skilled_s 1: docs/PLANNER.md "The replay's skill"; chosen on tuning
+# seeds 1000 of this set and 1000-1001 of sharp_corners.yaml, so that one
+# setting serves racing laps and patrol polygons). Evaluation seed 9507,
+# chosen before any of its flights was flown (the design before the terminal
+# phase was evaluated on seed 9503, the terminal phase with the estimator's
+# defaults on 9504, the constant-acceleration model with short_s 1 on 9505,
+# short_s 3 on 9506: docs/PLANNER.md).
 # 78 explicit cells x 4 yaws x 3 pilots = 936 cells, 1872 flights.
 # rmpcatch campaign config/campaigns/recorded_ambush.yaml --jobs 2
 name: recorded_ambush
@@ -31,7 +36,7 @@ description: >-
   camera on its gimbal, 50 Hz pilots, 2 seeds a cell, analytic detector, the
   field world (net rule, drag).
 scenario: ../scenarios/catch_stationary.yaml
-seed: 9506
+seed: 9507
 seeds_per_cell: 2
 common_seeds: true
 success: caught
@@ -56,6 +61,7 @@ set:
   pilot.ambush.terminal_align_m: 0.4
   pilot.ambush.terminal_hold_m: 0.3
   pilot.ambush.short_s: 3.0        # the estimate's constant acceleration to 1.5 s ahead, blended into the replay by 3 s
+  pilot.ambush.short_skilled_s: 1.0  # ... by 1 s while the replay predicts the target better (docs/PLANNER.md "The replay's skill")
   estimator.models:                # the defaults' two slow models, and a constant-acceleration one
     - {kind: constant_velocity, process_noise_psd: 0.005, mean_sojourn_s: 2, initial_probability: 0.8}
     - {kind: constant_velocity, process_noise_psd: 0.6, mean_sojourn_s: 4, initial_probability: 0.1}

@@ -16,6 +16,10 @@ const std::vector<AmbushField>& ambushFields() {
       {"step_s", &P::step_s, Range::closed(0.005, 1.0)},
       {"final_s", &P::final_s, Range::openClosed(0.0, 2.0)},
       {"short_s", &P::short_s, Range::closed(0.0, 10.0)},
+      {"short_skilled_s", &P::short_skilled_s, Range::closed(0.0, 10.0)},
+      {"skill_lead_s", &P::skill_lead_s, Range::openClosed(0.0, 10.0)},
+      {"skill_tau_s", &P::skill_tau_s, Range::openClosed(0.0, 60.0)},
+      {"skill_ratio", &P::skill_ratio, Range::openClosed(0.0, 1.0)},
       {"rise_mps", &P::rise_mps, Range::closed(0.0, 5.0)},
       {"accel_h_mps2", &P::accel_h_mps2, Range::openClosed(0.0, 50.0)},
       {"accel_up_mps2", &P::accel_up_mps2, Range::openClosed(0.0, 50.0)},
@@ -69,6 +73,7 @@ void cubicEndAccelerations(const Vec3& p0, const Vec3& v0, const Vec3& p1, const
 AmbushLaw::AmbushLaw(const AmbushParams& p)
     : p_(p), memory_(TrackMemoryParams{p.memory_s, p.memory_min_age_s, p.memory_match_m, p.memory_match_mps, 0.1}) {
   validate(p_);
+  if (p_.short_skilled_s > 0.0) forecasts_.resize(1024);
 }
 
 void AmbushLaw::reset() {
@@ -80,6 +85,9 @@ void AmbushLaw::reset() {
   recent_speed_ = 0.0;
   strikes_ = 0;
   mode_ = AmbushMode::kNoTarget;
+  fc_head_ = fc_size_ = 0;
+  err_replay_ = err_estimate_ = -1.0;
+  skilled_ = false;
   goal_.setZero();
 }
 
@@ -105,6 +113,16 @@ void AmbushLaw::predict(double tau, Vec3& p, Vec3& v) const {
     v = a.v_world + w * (it->v_world - a.v_world);
     return;
   }
+  replay(tau, p, v);
+  const double short_s = shortHorizon();
+  if (tau < short_s) {  // blend into constant acceleration: all of it below short_s/2
+    const double w = std::clamp(2.0 - 2.0 * tau / short_s, 0.0, 1.0);
+    p = w * (po_ + tau * vo_ + 0.5 * tau * tau * ao_) + (1.0 - w) * p;
+    v = w * (vo_ + tau * ao_) + (1.0 - w) * v;
+  }
+}
+
+void AmbushLaw::replay(double tau, Vec3& p, Vec3& v) const {
   if (match_.found) {
     memory_.at(match_.t_s + std::min(tau, match_.span_s), p, v);
     p += match_.offset + v * std::max(0.0, tau - match_.span_s);
@@ -112,10 +130,36 @@ void AmbushLaw::predict(double tau, Vec3& p, Vec3& v) const {
     p = po_ + tau * vo_;
     v = vo_;
   }
-  if (tau < p_.short_s) {  // blend into constant acceleration: all of it below short_s/2
-    const double w = std::clamp(2.0 - 2.0 * tau / p_.short_s, 0.0, 1.0);
-    p = w * (po_ + tau * vo_ + 0.5 * tau * tau * ao_) + (1.0 - w) * p;
-    v = w * (vo_ + tau * ao_) + (1.0 - w) * v;
+}
+
+void AmbushLaw::scoreSkill(double t_s, double dt) {
+  const std::size_t cap = forecasts_.size();
+  const double k = std::min(1.0, dt / p_.skill_tau_s);
+  const auto mean = [k](double& m, double e) { m = m < 0.0 ? e : m + k * (e - m); };
+  while (fc_size_ > 0 && forecasts_[fc_head_].t_s <= t_s + 1e-9) {  // due: score it against the estimate now
+    const Forecast& f = forecasts_[fc_head_];
+    if (f.replayed) {
+      mean(err_replay_, (f.replay - po_).norm());
+      mean(err_estimate_, (f.estimate - po_).norm());
+    }
+    fc_head_ = (fc_head_ + 1) % cap;
+    --fc_size_;
+  }
+  if (fc_size_ == cap) {  // full (a planner far faster than lead/cap): the oldest goes unscored
+    fc_head_ = (fc_head_ + 1) % cap;
+    --fc_size_;
+  }
+  const double L = p_.skill_lead_s;
+  Forecast& f = forecasts_[(fc_head_ + fc_size_) % cap];
+  ++fc_size_;
+  f.t_s = t_s + L;
+  f.replayed = match_.found;
+  Vec3 v;
+  replay(L, f.replay, v);
+  f.estimate = po_ + L * vo_ + 0.5 * L * L * ao_;
+  if (err_replay_ >= 0.0 && err_estimate_ >= 0.0) {  // hysteresis between the ratio and 1
+    if (skilled_ && err_replay_ > err_estimate_) skilled_ = false;
+    if (!skilled_ && err_replay_ < p_.skill_ratio * err_estimate_) skilled_ = true;
   }
 }
 
@@ -149,6 +193,7 @@ Vec3 AmbushLaw::command(double t_s, const Vec3& pc, const Vec3& vc, bool valid, 
   po_ = po, vo_ = vo, ao_ = p_.target_accel_weight * ao;
   memory_.add(t_s, po, vo);
   match_ = memory_.enabled() ? memory_.match(t_s, po, vo) : TrackMatch{};
+  if (p_.short_skilled_s > 0.0) scoreSkill(t_s, dt);
   Vec3 centre = po;
   recent_speed_ = vo.norm();
   memory_.recentMean(t_s, p_.watch_window_s, centre, recent_speed_);

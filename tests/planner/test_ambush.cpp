@@ -167,6 +167,91 @@ TEST(AmbushLaw, ReplaysARepeatedLapAndPredictsItBetterThanConstantVelocity) {
   EXPECT_GT((q0 + 2.0 * v0 - q).norm(), 5.0);
 }
 
+/// A patrol: a 6 m square at 4 m/s, 8 m up, its velocity turning 90° at every
+/// corner (a lap of 6 s); the estimate's acceleration is zero along the legs.
+void square(double t, Vec3& q, Vec3& v, Vec3& a) {
+  const Vec3 c[4] = {Vec3(3, -3, 8), Vec3(3, 3, 8), Vec3(-3, 3, 8), Vec3(-3, -3, 8)};
+  const double s = std::fmod(t, 6.0) / 1.5;
+  const int i = static_cast<int>(s);
+  const Vec3 &from = c[i], &to = c[(i + 1) % 4];
+  q = from + (s - i) * (to - from);
+  v = (to - from) / 1.5;
+  a.setZero();
+}
+
+/// Flies the law against `target` from 0 to `seconds` at 50 Hz, the carrier held still; the last call's time.
+double watch(AmbushLaw& law, void (*target)(double, Vec3&, Vec3&, Vec3&), double seconds) {
+  double t = 0.0;
+  for (int k = 0; k * 0.02 < seconds; ++k) {
+    t = k * 0.02;
+    Vec3 q, v, a;
+    target(t, q, v, a);
+    law.command(t, Vec3(0.0, 0.0, 2.0), Vec3::Zero(), true, q, v, a, 0.12);
+  }
+  return t;
+}
+
+TEST(AmbushLaw, OnAPatrolThatRepeatsExactlyTheReplaysSkillShortensTheBlend) {
+  AmbushParams p;
+  p.short_s = 3.0;
+  p.short_skilled_s = 1.0;
+  p.skill_lead_s = 0.5;
+  p.skill_ratio = 0.5;
+  AmbushLaw law(p);
+  law.reset();
+  watch(law, square, 4.0);  // not a lap yet: nothing replayed, nothing scored
+  EXPECT_LT(law.replayError(), 0.0);
+  EXPECT_DOUBLE_EQ(law.shortHorizon(), 3.0);
+  // three laps and more, to 0.6 s before a corner (at 21 s)
+  const double t_end = watch(law, square, 20.41);
+  ASSERT_TRUE(law.replaying());
+  // The replay knows the corners (cut by at most the memory's 0.1 s spacing);
+  // constant acceleration (zero here) runs past them.
+  EXPECT_LT(law.replayError(), 0.1);
+  EXPECT_LT(law.replayError(), 0.3 * law.estimateError());
+  EXPECT_DOUBLE_EQ(law.shortHorizon(), 1.0);
+  // So 1 s ahead, past the corner (all estimate below 1.5 s with short_s 3),
+  // the prediction is the replay's.
+  Vec3 pred, vpred, q, v, a;
+  law.predict(1.0, pred, vpred);
+  square(t_end + 1.0, q, v, a);
+  EXPECT_LT((pred - q).norm(), 0.1);
+  // Off (the default), the same flight keeps short_s, and its prediction there is the estimate's.
+  AmbushParams off = p;
+  off.short_skilled_s = 0.0;
+  AmbushLaw plain(off);
+  plain.reset();
+  watch(plain, square, 20.41);
+  EXPECT_DOUBLE_EQ(plain.shortHorizon(), 3.0);
+  EXPECT_LT(plain.replayError(), 0.0);  // nothing scored
+  Vec3 q0, v0, a0, est, vest;
+  square(t_end, q0, v0, a0);
+  plain.predict(1.0, est, vest);
+  EXPECT_LT((est - (q0 + 1.0 * v0)).norm(), 1e-9);
+  EXPECT_GT((est - q).norm(), 1.0);  // it ran past the corner
+}
+
+/// A target flying straight at 6 m/s: its past never matches its present.
+void straight(double t, Vec3& q, Vec3& v, Vec3& a) {
+  v = Vec3(6.0, 0.0, 0.0);
+  q = Vec3(6.0 * t, 0.0, 8.0);
+  a.setZero();
+}
+
+TEST(AmbushLaw, WithoutAReplayTheBlendKeepsItsLongerHorizon) {
+  AmbushParams p;
+  p.short_s = 3.0;
+  p.short_skilled_s = 1.0;
+  AmbushLaw law(p);
+  law.reset();
+  watch(law, straight, 20.0);
+  EXPECT_FALSE(law.replaying());
+  EXPECT_LT(law.replayError(), 0.0);
+  EXPECT_DOUBLE_EQ(law.shortHorizon(), 3.0);
+  p.skill_ratio = 1.5;  // out of range: the loader's message names the key
+  EXPECT_THROW(AmbushLaw bad(p), std::invalid_argument);
+}
+
 TEST(AmbushLaw, AnEndAccelerationBoundTakesOnlyStrikesThatMoveWithTheTarget) {
   // A target circling at 7 m/s (9.8 m/s² towards the centre) struck from
   // 2 m below its start, moving with it at 5 m/s: without the bound the first strike is found at once; with

@@ -25,7 +25,7 @@ def section(lines, start, end):
 
 def test_the_development_set_gives_the_committed_campaigns_cells_and_settings(tmp_path):
     out = tmp_path / "again.yaml"
-    r = run("--seed", "9506", "--name", "recorded_ambush", "--out", str(out), *DEV)
+    r = run("--seed", "9507", "--name", "recorded_ambush", "--out", str(out), *DEV)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == f"{out}: 78 cells from 3 recording(s)"
     new = out.read_text().splitlines()
@@ -33,7 +33,7 @@ def test_the_development_set_gives_the_committed_campaigns_cells_and_settings(tm
     # Every start, height and speed label as written by hand for the committed campaign.
     assert section(new, "cells:", "plots:") == section(old, "cells:", "plots:")
     # The settings, axes, plots, seed and name are the template's.
-    assert section(new, "seed: 9506", "cells:") == section(old, "seed: 9506", "cells:")
+    assert section(new, "seed: 9507", "cells:") == section(old, "seed: 9507", "cells:")
     assert section(new, "plots:", None) == section(old, "plots:", None)
     assert "name: recorded_ambush" in new
     # The scenario is the template's file, named from where the campaign is written.

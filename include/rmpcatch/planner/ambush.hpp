@@ -29,6 +29,17 @@ struct AmbushParams {
   double step_s = 0.05;         ///< spacing of the T tried, s
   double final_s = 0.2;         ///< a strike counting down never plans T below half this, s
   double short_s = 1.0;         ///< below this T the prediction blends into constant acceleration, s
+  /// The replay's skill (docs/PLANNER.md "The replay's skill"): when > 0, the
+  /// blend's horizon is this instead of short_s while the memory's replay has
+  /// predicted the target skill_lead_s ahead better than constant acceleration
+  /// from the estimate did (their errors' running means over skill_tau_s; it
+  /// switches back once the replay's exceeds the other's, and forth once it is
+  /// below skill_ratio of it). A path that repeats exactly (a patrol polygon)
+  /// then flies on its replay; a racing lap that does not, on the estimate. s
+  double short_skilled_s = 0.0;
+  double skill_lead_s = 0.5;    ///< how far ahead the two predictions are scored, s
+  double skill_tau_s = 2.0;     ///< time constant of the errors' running means, s
+  double skill_ratio = 0.5;     ///< the replay's mean error below this of the other's: skilled
   double rise_mps = 1.0;        ///< rising this fast relative to the target at T, m/s
   double accel_h_mps2 = 11.0;   ///< the cubic's end accelerations: horizontal at most this, m/s²
   double accel_up_mps2 = 10.0;  ///< ... vertical at most this up, m/s²
@@ -122,6 +133,12 @@ class AmbushLaw {
 
   AmbushMode mode() const { return mode_; }
   bool replaying() const { return match_.found; }
+  /// The blend's horizon in use: short_s, or short_skilled_s while the replay is skilled.
+  double shortHorizon() const { return skilled_ ? p_.short_skilled_s : p_.short_s; }
+  /// The running mean errors of the replay's and of constant acceleration's
+  /// predictions skill_lead_s ahead, m (negative: none scored yet).
+  double replayError() const { return err_replay_; }
+  double estimateError() const { return err_estimate_; }
   double strikeTime() const { return strike_T_; }  ///< the strike's T (0: none)
   const Vec3& goal() const { return goal_; }       ///< the strike's end point or the loiter point
   int strikes() const { return strikes_; }         ///< strikes begun since reset
@@ -132,6 +149,18 @@ class AmbushLaw {
   /// The strike's terminal phase at the capture point `capture` (the net's
   /// plane under the target): its acceleration in a, or false when it ends.
   bool terminal(double t_s, const Vec3& pc, const Vec3& vc, const Vec3& capture, const Vec3& vo, Vec3& a);
+  /// The memory's replay alone (no blend): the match's path, or constant velocity without one.
+  void replay(double tau, Vec3& p, Vec3& v) const;
+  /// Scores the predictions made skill_lead_s ago against the estimate now and
+  /// files this call's, then sets skilled_ (short_skilled_s > 0 only).
+  void scoreSkill(double t_s, double dt);
+
+  /// A prediction awaiting its score: made for t_s, by the replay (if it matched) and by the estimate.
+  struct Forecast {
+    double t_s;
+    bool replayed;
+    Vec3 replay, estimate;
+  };
 
   AmbushParams p_;
   const std::vector<TargetSample>* truth_ = nullptr;
@@ -147,6 +176,10 @@ class AmbushLaw {
   double recent_speed_ = 0.0;
   int strikes_ = 0;
   AmbushMode mode_ = AmbushMode::kNoTarget;
+  std::vector<Forecast> forecasts_;  ///< a ring of pending forecasts (reserved once)
+  std::size_t fc_head_ = 0, fc_size_ = 0;
+  double err_replay_ = -1.0, err_estimate_ = -1.0;
+  bool skilled_ = false;
 };
 
 }  // namespace rmpcatch::planner
