@@ -117,9 +117,16 @@ void AmbushLaw::predict(double tau, Vec3& p, Vec3& v) const {
   const double short_s = shortHorizon();
   if (tau < short_s) {  // blend into constant acceleration: all of it below short_s/2
     const double w = std::clamp(2.0 - 2.0 * tau / short_s, 0.0, 1.0);
-    p = w * (po_ + tau * vo_ + 0.5 * tau * tau * ao_) + (1.0 - w) * p;
-    v = w * (vo_ + tau * ao_) + (1.0 - w) * v;
+    Vec3 pe, ve;
+    extrapolate(tau, pe, ve);
+    p = w * pe + (1.0 - w) * p;
+    v = w * ve + (1.0 - w) * v;
   }
+}
+
+void AmbushLaw::extrapolate(double tau, Vec3& p, Vec3& v) const {
+  p = po_ + tau * vo_ + 0.5 * tau * tau * ao_;
+  v = vo_ + tau * ao_;
 }
 
 void AmbushLaw::replay(double tau, Vec3& p, Vec3& v) const {
@@ -153,10 +160,10 @@ void AmbushLaw::scoreSkill(double t_s, double dt) {
   Forecast& f = forecasts_[(fc_head_ + fc_size_) % cap];
   ++fc_size_;
   f.t_s = t_s + L;
-  f.replayed = match_.found;
+  f.replayed = match_.found;  // scored only then
   Vec3 v;
-  replay(L, f.replay, v);
-  f.estimate = po_ + L * vo_ + 0.5 * L * L * ao_;
+  if (f.replayed) replay(L, f.replay, v);
+  extrapolate(L, f.estimate, v);
   if (err_replay_ >= 0.0 && err_estimate_ >= 0.0) {  // hysteresis between the ratio and 1
     if (skilled_ && err_replay_ > err_estimate_) skilled_ = false;
     if (!skilled_ && err_replay_ < p_.skill_ratio * err_estimate_) skilled_ = true;

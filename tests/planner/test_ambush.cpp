@@ -319,7 +319,9 @@ TEST(AmbushLaw, AGateOnTheTargetsAccelerationBeginsStrikesOnlyWhereItTurnsGently
   gated.reset();
   gated.command(0.0, pc, vc, true, q, v, a, 0.12);
   EXPECT_NE(gated.strikeTime(), free_law.strikeTime());
-  if (gated.mode() == AmbushMode::kStrike) EXPECT_LE(accelAt(gated, gated.strikeTime()), 7.0 + 1e-9);
+  if (gated.mode() == AmbushMode::kStrike) {
+    EXPECT_LE(accelAt(gated, gated.strikeTime()), 7.0 + 1e-9);
+  }
   // A straight line at 3 m/s, 2 m above and 1 m beside the carrier flying with it.
   const Vec3 qs(1.0, 0.0, 8.0), vs(0.0, 3.0, 0.0), as = Vec3::Zero(), pcs(0.0, 0.0, 6.0), rest = vs;
   AmbushLaw free_s, gated_s(p);

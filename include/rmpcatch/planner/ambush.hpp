@@ -151,6 +151,8 @@ class AmbushLaw {
   bool terminal(double t_s, const Vec3& pc, const Vec3& vc, const Vec3& capture, const Vec3& vo, Vec3& a);
   /// The memory's replay alone (no blend): the match's path, or constant velocity without one.
   void replay(double tau, Vec3& p, Vec3& v) const;
+  /// The present estimate's constant acceleration τ ahead (what the blend and the skill use).
+  void extrapolate(double tau, Vec3& p, Vec3& v) const;
   /// Scores the predictions made skill_lead_s ago against the estimate now and
   /// files this call's, then sets skilled_ (short_skilled_s > 0 only).
   void scoreSkill(double t_s, double dt);
